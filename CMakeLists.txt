@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.16)
+project(impact_docking VERSION 0.1.0 LANGUAGES C)
+
+# Release unless the caller says otherwise: the benchmarks and the README figures assume it.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(DOCK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DOCK_WITH_DDS "Build the Cyclone DDS processes" ON)
+
+add_compile_options(-Wall -Wextra -Werror -Wshadow -Wstrict-prototypes)
+# Bit-identical results between the in-process simulator and the DDS processes rely on
+# every program evaluating the same floating-point expressions the same way.
+add_compile_options(-ffp-contract=off)
+add_compile_definitions(_XOPEN_SOURCE=700)
+if(DOCK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
+pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+pkg_check_modules(CUNIT REQUIRED IMPORTED_TARGET cunit)
+
+enable_testing()
+
+# Pure C libraries (no DDS, no I/O, no globals) and the in-process programs.
+add_subdirectory(common)
+add_subdirectory(plant)
+add_subdirectory(components/impedance)
+add_subdirectory(components/latch-monitor)
+add_subdirectory(gnc)
+add_subdirectory(sim)
+
+# The distributed stack: IDL topics and the thin DDS nodes around the libraries.
+if(DOCK_WITH_DDS)
+  find_package(CycloneDDS 0.10 REQUIRED CONFIG)
+  add_subdirectory(idl)
+  add_subdirectory(dds)
+endif()
+
+add_subdirectory(tests)

@@ -1,0 +1,156 @@
+/**
+ * @file dock_params.h
+ * @brief The scenario: every parameter of a docking run, its unit, default and valid range.
+ *
+ * One table (dock_params.c) is the single definition of each parameter: the INI parser,
+ * the `--set NAME=VALUE` overrides, the validation, `--help-params` and docs/parameters.md
+ * all read it. Defaults are the paper's case F (plant-model.md section 7).
+ *
+ * Lifecycle: dock_params_defaults() -> dock_params_load_file() / dock_params_set() any
+ * number of times -> dock_params_finalize() (cross-checks and derived values). Only a
+ * finalized dock_params may be given to the libraries.
+ */
+#ifndef DOCK_PARAMS_H
+#define DOCK_PARAMS_H
+
+#include <stdbool.h>
+#include <stdio.h>
+
+#include "dock_status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum dock_contact_model {
+  DOCK_CONTACT_KV = 0, /**< Kelvin-Voigt, linear spring-damper (eq. 8-9) */
+  DOCK_CONTACT_HC = 1  /**< Hunt-Crossley, K p^n (1 + 1.5 (1 - e*) dp / v_in) */
+} dock_contact_model;
+
+typedef enum dock_approach {
+  DOCK_APPROACH_COAST = 0,  /**< the paper's: Chaser starts at U, no thrust */
+  DOCK_APPROACH_GUIDED = 1  /**< Chaser starts at rest at `standoff`; GNC thrusts to U, cuts before contact */
+} dock_approach;
+
+/** Parameter identifiers, in table order. */
+typedef enum dock_param_id {
+  DP_m1, DP_m2, DP_L0, DP_x2_0,
+  DP_m3, DP_m4, DP_k_t, DP_b_t, DP_l_t, DP_k_ty, DP_b_ty, DP_r2y, DP_r3x, DP_theta_deg, DP_x3_0,
+  DP_contact, DP_K_i, DP_t_imp, DP_e_star, DP_hc_exponent,
+  DP_m_f, DP_k_f, DP_b_f, DP_dt_control, DP_control_delay_steps, DP_F_c_max,
+  DP_approach, DP_U, DP_U_margin, DP_e_I_wanted, DP_standoff, DP_thrust_max, DP_thrust_cutoff, DP_v_gain,
+  DP_T, DP_settle_time,
+  DP_COUNT
+} dock_param_id;
+
+/** The whole scenario. SI units; the unit of each field is in brackets. */
+typedef struct dock_params {
+  /* [chaser] */
+  double m1;          /**< [kg] Chaser base (bus and lumped arm links) */
+  double m2;          /**< [kg] probe */
+  double L0;          /**< [m] probe rest offset x2 - x1 */
+  double x2_0;        /**< [m] initial probe tip position (coast approach) */
+  /* [target] */
+  double m3;          /**< [kg] drogue with latch */
+  double m4;          /**< [kg] Target base */
+  double k_t;         /**< [N/m] drogue-base link stiffness */
+  double b_t;         /**< [N s/m] drogue-base link damping */
+  double l_t;         /**< [m] drogue-base link free length x4 - x3 */
+  double k_ty;        /**< [N/m] latch pawl spring */
+  double b_ty;        /**< [N s/m] latch pawl damping */
+  double r2y;         /**< [m] pawl travel needed to open (pawl rests at y3 = -r2y) */
+  double r3x;         /**< [m] penetration at which the model stops being valid (eq. 12) */
+  double theta_deg;   /**< [deg] drogue cone angle: F_iy = F_ix tan(theta) */
+  double x3_0;        /**< [m] initial latch point A position */
+  /* [contact] */
+  int contact;        /**< [-] dock_contact_model */
+  double K_i;         /**< [N/m] contact stiffness (N/m^n for Hunt-Crossley) */
+  double t_imp;       /**< [s] impact duration, eq. 10; given instead of K_i */
+  double e_star;      /**< [-] coefficient of restitution, (0, 1] */
+  double hc_exponent; /**< [-] Hunt-Crossley exponent n */
+  /* [impedance] */
+  double m_f;         /**< [kg] impedance mass (default: m2) */
+  double k_f;         /**< [N/m] impedance stiffness */
+  double b_f;         /**< [N s/m] impedance damping (default: critical, eq. 29) */
+  double dt_control;  /**< [s] control period (zero-order hold) */
+  int control_delay_steps; /**< [-] command applied this many periods late */
+  double F_c_max;     /**< [N] actuator force limit (default: unlimited, +inf) */
+  /* [approach] */
+  int approach;       /**< [-] dock_approach */
+  double U;           /**< [m/s] approach velocity (default: the planner's U_cmd) */
+  double U_margin;    /**< [-] U_cmd = max(U_min, U_min_anchored) * U_margin */
+  double e_I_wanted;  /**< [-] wanted e_I for the probe-mass design (inverse of eq. 23) */
+  double standoff;    /**< [m] guided approach: initial gap x3 - x2 */
+  double thrust_max;  /**< [N] guided approach: thrust limit on body 1 */
+  double thrust_cutoff; /**< [m] guided approach: gap x3 - x2 at which thrust is cut */
+  double v_gain;      /**< [1/s] guided approach: velocity loop bandwidth */
+  /* [run] */
+  double T;           /**< [s] end time */
+  double settle_time; /**< [s] time kept after capture */
+
+  bool given[DP_COUNT]; /**< set by the file or --set, not defaulted */
+  bool finalized;       /**< dock_params_finalize() succeeded */
+} dock_params;
+
+typedef enum dock_param_kind { DOCK_PARAM_REAL, DOCK_PARAM_INT, DOCK_PARAM_ENUM } dock_param_kind;
+
+/** One row of the parameter table. */
+typedef struct dock_param_info {
+  const char *name;     /**< flat name, as in `--set NAME=VALUE` */
+  const char *section;  /**< INI section it belongs to */
+  dock_param_kind kind;
+  const char *unit;     /**< SI unit, "-" if dimensionless */
+  double min, max;      /**< valid range (REAL, INT) */
+  bool min_open, max_open; /**< range bound excluded */
+  const char *const *choices; /**< NULL-terminated names (ENUM) */
+  const char *default_text;   /**< the default, in words */
+  const char *description;
+} dock_param_info;
+
+/** The table row of @p id. */
+const dock_param_info *dock_param_info_of(dock_param_id id);
+/** Look a parameter up by flat name; returns DP_COUNT if unknown. */
+dock_param_id dock_param_find(const char *name);
+
+/** Case F defaults; nothing given. */
+void dock_params_defaults(dock_params *p);
+
+/**
+ * Set one parameter from text. @p where prefixes the error ("file:line" or "--set").
+ * @return DOCK_OK, or DOCK_ERR_BAD_PARAM with @p err naming the parameter.
+ */
+int dock_params_set_text(dock_params *p, const char *name, const char *value, const char *where,
+                         dock_error *err);
+
+/** `--set NAME=VALUE`. */
+int dock_params_set_assignment(dock_params *p, const char *assignment, dock_error *err);
+
+/**
+ * Read an INI scenario file (sections as in the table). Errors name file:line.
+ * @return DOCK_OK, DOCK_ERR_IO (missing file) or DOCK_ERR_BAD_PARAM.
+ */
+int dock_params_load_file(dock_params *p, const char *path, dock_error *err);
+
+/**
+ * Cross-checks (x3_0 > x2_0, not both K_i and t_imp) and derived values (K_i from t_imp,
+ * m_f = m2, b_f critical) for whatever was not given.
+ */
+int dock_params_finalize(dock_params *p, dock_error *err);
+
+/** Value of a numeric parameter as a double (ENUM and INT converted). */
+double dock_params_get(const dock_params *p, dock_param_id id);
+/** Text of a parameter's current value (bit-exact for reals). */
+void dock_params_format(const dock_params *p, dock_param_id id, char *buf, size_t len);
+
+/** Write the table as Markdown (docs/parameters.md is generated by this). */
+void dock_params_write_markdown(FILE *out);
+
+/** Derived contact quantities shared by plant, controller and planner. */
+double dock_mu_i(const dock_params *p);      /**< [kg] m2 m3 / (m2 + m3), eq. 11 */
+double dock_mu_c(const dock_params *p);      /**< [kg] m1 m2 / (m1 + m2), eq. 5 */
+double dock_contact_damping(const dock_params *p); /**< [N s/m] B_i from e_star (KV) */
+
+#ifdef __cplusplus
+}
+#endif
+#endif

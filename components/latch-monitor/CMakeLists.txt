@@ -1,0 +1,3 @@
+add_library(dock_latch_monitor STATIC latch_monitor.c)
+target_include_directories(dock_latch_monitor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dock_latch_monitor PUBLIC dock_common m)

@@ -1,0 +1,3 @@
+add_library(dock_gnc STATIC dock_design.c)
+target_include_directories(dock_gnc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dock_gnc PUBLIC dock_common m)

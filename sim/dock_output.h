@@ -1,0 +1,62 @@
+/**
+ * @file dock_output.h
+ * @brief The run's files: trajectory.csv, summary.json, and the gnuplot figures.
+ *
+ * Shared by dock-sim (in-process) and dock-recorder (over DDS), so that both write
+ * byte-identical files from the same rows. Every file is written to NAME.tmp and renamed
+ * into place when complete, so a reader never sees a half-written file.
+ */
+#ifndef DOCK_OUTPUT_H
+#define DOCK_OUTPUT_H
+
+#include <stdio.h>
+
+#include "dock_run.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** The CSV header line (without newline). */
+#define DOCK_TRAJECTORY_HEADER "t,x1,v1,x2,v2,x3,v3,x4,v4,y3,vy3,F_ix,F_iy,F_c,mode"
+
+typedef struct dock_trajectory_writer {
+  FILE *fp;
+  char path[1024];       /**< final path */
+  char tmp_path[1040];   /**< path being written */
+} dock_trajectory_writer;
+
+/** Create DIR if needed and open DIR/trajectory.csv.tmp; writes the header. */
+int dock_trajectory_open(dock_trajectory_writer *w, const char *dir, dock_error *err);
+/** One row, numbers as %.17g so they read back bit-exact. */
+int dock_trajectory_write(dock_trajectory_writer *w, const dock_row *row, dock_error *err);
+/** Flush, close and rename into place. */
+int dock_trajectory_close(dock_trajectory_writer *w, dock_error *err);
+/** Close and remove the temporary file (a failed run leaves no partial trajectory). */
+void dock_trajectory_abort(dock_trajectory_writer *w);
+
+/** Format one row as the CSV line (with newline) into @p buf. Returns the length. */
+int dock_trajectory_format_row(const dock_row *row, char *buf, size_t len);
+
+/**
+ * Write DIR/summary.json: the latch summary, the run facts and the located events.
+ * @p events may be NULL with @p n_events 0; @p extra (a cJSON object, may be NULL) is merged in.
+ */
+struct cJSON;
+int dock_summary_write(const char *dir, const dock_params *prm, const dock_run_result *res,
+                       const plant_event *events, int n_events, const struct cJSON *extra, dock_error *err);
+
+/** Build the summary JSON object (caller deletes it). */
+struct cJSON *dock_summary_json(const dock_params *prm, const dock_run_result *res, const plant_event *events,
+                                int n_events);
+
+/** Render the figures from DIR/trajectory.csv (and summary.json) with gnuplot into DIR/*.png. */
+int dock_plot_render(const char *dir, dock_error *err);
+
+/** Write @p text to @p path atomically (tmp + rename). */
+int dock_write_file_atomic(const char *path, const char *text, dock_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,78 @@
+/**
+ * @file dock_run.h
+ * @brief One docking run in one process: plant + impedance controller + latch monitor
+ *        (+ the planner's U when U is not given), sample by sample.
+ *
+ * The order of one control period k is the contract the DDS processes reproduce in
+ * lockstep, so that both give byte-identical trajectories:
+ *   1. sample the state at t_k; the controller issues F_c(k) from the Chaser's sensors;
+ *   2. the row for t_k is emitted (state, contact forces at t_k, F_c issued at t_k);
+ *   3. if t_k is the last sample of the run, stop;
+ *   4. the plant integrates [t_k, t_k+1] with the applied command held;
+ *   5. the latch monitor reads the step's located events, then the sample at t_k+1.
+ */
+#ifndef DOCK_RUN_H
+#define DOCK_RUN_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "dock_params.h"
+#include "latch_monitor.h"
+#include "plant.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** One trajectory row: the sample at t = k dt. */
+typedef struct dock_row {
+  int64_t k;             /**< [-] sample index */
+  double t;              /**< [s] k dt */
+  double x[PLANT_NX];    /**< [SI] state */
+  double F_ix, F_iy;     /**< [N] contact forces acting at t */
+  double F_c;            /**< [N] command issued at t (held over the next period) */
+  double F_thr;          /**< [N] GNC thrust commanded at t */
+  plant_mode mode;
+} dock_row;
+
+/** Receives rows and events as the run produces them; any callback may be NULL. */
+typedef struct dock_run_sink {
+  void *user;
+  int (*on_row)(void *user, const dock_row *row);
+  int (*on_event)(void *user, const plant_event *ev);
+} dock_run_sink;
+
+typedef struct dock_run_result {
+  latch_summary summary;
+  double U;              /**< [m/s] approach velocity used */
+  bool U_planned;        /**< U came from the planner, not the scenario */
+  int64_t samples;       /**< [-] rows emitted */
+  double t_end;          /**< [s] time of the last row */
+  int64_t rejected_commands; /**< [-] commands the plant refused */
+} dock_run_result;
+
+/** The approach velocity of a scenario: U if given, else the planner's U_cmd. */
+int dock_run_approach_velocity(const dock_params *prm, double *U, bool *planned, dock_error *err);
+
+/** Sample index of the run's end time T (the last sample <= T). */
+int64_t dock_run_last_sample(const dock_params *prm);
+
+/** Observation for the latch monitor from a located plant event (false: not one it reads). */
+bool dock_run_obs_from_event(const plant *pl, const plant_event *ev, latch_obs *obs);
+/** Observation for the latch monitor from the plant's current sample. */
+void dock_run_obs_from_sample(const plant *pl, latch_obs *obs);
+/** Joint-encoder and load-cell reading of the plant's current state. */
+void dock_run_sensor_sample(const plant *pl, double *extension, double *extension_rate, double *F_ix);
+
+/**
+ * Run @p prm (finalized) to its end. The scratch memory is the caller's (@p pl, about 20 kB).
+ * @return DOCK_OK or the first failing status, with @p err set.
+ */
+int dock_run(const dock_params *prm, plant *pl, const dock_run_sink *sink, dock_run_result *res,
+             dock_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
