@@ -1,1 +1,189 @@
-/* in progress */
+/* trajectory.csv and summary.json, written atomically (tmp + rename). */
+#include "dock_output.h"
+
+#include <cJSON.h>
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+static int make_dir(const char *dir, dock_error *err)
+{
+  char path[1024];
+  if (snprintf(path, sizeof path, "%s", dir) >= (int)sizeof path)
+    return dock_fail(err, DOCK_ERR_IO, "%s: output directory name too long", dir);
+  for (char *p = path + 1; *p; p++) {
+    if (*p != '/') continue;
+    *p = '\0';
+    if (mkdir(path, 0777) != 0 && errno != EEXIST)
+      return dock_fail(err, DOCK_ERR_IO, "%s: cannot create directory: %s", path, strerror(errno));
+    *p = '/';
+  }
+  if (mkdir(path, 0777) != 0 && errno != EEXIST)
+    return dock_fail(err, DOCK_ERR_IO, "%s: cannot create directory: %s", path, strerror(errno));
+  struct stat st;
+  if (stat(path, &st) != 0 || !S_ISDIR(st.st_mode))
+    return dock_fail(err, DOCK_ERR_IO, "%s: not a directory", path);
+  return DOCK_OK;
+}
+
+int dock_write_file_atomic(const char *path, const char *text, dock_error *err)
+{
+  char tmp[1100];
+  snprintf(tmp, sizeof tmp, "%s.tmp", path);
+  FILE *fp = fopen(tmp, "w");
+  if (fp == NULL) return dock_fail(err, DOCK_ERR_IO, "%s: cannot write: %s", tmp, strerror(errno));
+  size_t n = strlen(text);
+  bool ok = fwrite(text, 1, n, fp) == n;
+  ok = (fflush(fp) == 0) && ok;
+  ok = (fclose(fp) == 0) && ok;
+  if (!ok || rename(tmp, path) != 0) {
+    unlink(tmp);
+    return dock_fail(err, DOCK_ERR_IO, "%s: write failed: %s", path, strerror(errno));
+  }
+  return DOCK_OK;
+}
+
+int dock_trajectory_open(dock_trajectory_writer *w, const char *dir, dock_error *err)
+{
+  memset(w, 0, sizeof *w);
+  int rc = make_dir(dir, err);
+  if (rc != DOCK_OK) return rc;
+  snprintf(w->path, sizeof w->path, "%s/trajectory.csv", dir);
+  snprintf(w->tmp_path, sizeof w->tmp_path, "%s.tmp", w->path);
+  w->fp = fopen(w->tmp_path, "w");
+  if (w->fp == NULL) return dock_fail(err, DOCK_ERR_IO, "%s: cannot write: %s", w->tmp_path, strerror(errno));
+  if (fputs(DOCK_TRAJECTORY_HEADER "\n", w->fp) < 0) {
+    dock_trajectory_abort(w);
+    return dock_fail(err, DOCK_ERR_IO, "%s: write failed", w->tmp_path);
+  }
+  return DOCK_OK;
+}
+
+int dock_trajectory_format_row(const dock_row *r, char *buf, size_t len)
+{
+  const double *x = r->x;
+  /* %.17g: every double prints as the shortest text that reads back to the same bits or longer */
+  return snprintf(buf, len,
+                  "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s\n", r->t,
+                  x[PX1], x[PV1], x[PX2], x[PV2], x[PX3], x[PV3], x[PX4], x[PV4], x[PY3], x[PVY3], r->F_ix, r->F_iy,
+                  r->F_c, r->mode == PLANT_CAPTURED ? "CAPTURED" : "FREE");
+}
+
+int dock_trajectory_write(dock_trajectory_writer *w, const dock_row *row, dock_error *err)
+{
+  char line[512];
+  int n = dock_trajectory_format_row(row, line, sizeof line);
+  if (n < 0 || n >= (int)sizeof line || fwrite(line, 1, (size_t)n, w->fp) != (size_t)n)
+    return dock_fail(err, DOCK_ERR_IO, "%s: write failed", w->tmp_path);
+  return DOCK_OK;
+}
+
+int dock_trajectory_close(dock_trajectory_writer *w, dock_error *err)
+{
+  bool ok = fflush(w->fp) == 0;
+  ok = (fclose(w->fp) == 0) && ok;
+  w->fp = NULL;
+  if (!ok || rename(w->tmp_path, w->path) != 0) {
+    unlink(w->tmp_path);
+    return dock_fail(err, DOCK_ERR_IO, "%s: write failed: %s", w->path, strerror(errno));
+  }
+  return DOCK_OK;
+}
+
+void dock_trajectory_abort(dock_trajectory_writer *w)
+{
+  if (w->fp != NULL) fclose(w->fp);
+  w->fp = NULL;
+  if (w->tmp_path[0] != '\0') unlink(w->tmp_path);
+}
+
+static void add_opt(cJSON *o, const char *key, bool has, double v)
+{
+  if (has)
+    cJSON_AddNumberToObject(o, key, v);
+  else
+    cJSON_AddNullToObject(o, key);
+}
+
+cJSON *dock_summary_json(const dock_params *prm, const dock_run_result *res, const plant_event *events,
+                         int n_events)
+{
+  const latch_summary *s = &res->summary;
+  cJSON *o = cJSON_CreateObject();
+  cJSON_AddStringToObject(o, "verdict", latch_verdict_name(s->verdict));
+  cJSON_AddBoolToObject(o, "latched", s->latched);
+  cJSON_AddNumberToObject(o, "contacts", s->contacts);
+  cJSON_AddNumberToObject(o, "contacts_before_latch", s->contacts_before_latch);
+  add_opt(o, "t_latch", s->has_t_latch, s->t_latch);
+  add_opt(o, "t_first_contact", s->has_t_first_contact, s->t_first_contact);
+  add_opt(o, "t_first_contact_end", s->has_t_first_end, s->t_first_end);
+  add_opt(o, "y3_peak_after_first_impact", s->has_y3_peak, s->y3_peak_after_first_impact);
+  add_opt(o, "U_rel_pre", s->has_u_rel_pre, s->U_rel_pre);
+  add_opt(o, "U_rel_post_first", s->has_u_rel_post, s->U_rel_post_first);
+  cJSON_AddNumberToObject(o, "max_penetration", s->max_penetration);
+  add_opt(o, "t_model_limit", s->has_t_model_limit, s->t_model_limit);
+  cJSON_AddNumberToObject(o, "U", res->U);
+  cJSON_AddStringToObject(o, "U_source", res->U_planned ? "planner" : "scenario");
+  cJSON_AddNumberToObject(o, "samples", (double)res->samples);
+  cJSON_AddNumberToObject(o, "t_end", res->t_end);
+  cJSON_AddNumberToObject(o, "rejected_commands", (double)res->rejected_commands);
+  cJSON *ev = cJSON_AddArrayToObject(o, "events");
+  for (int i = 0; i < n_events; i++) {
+    cJSON *e = cJSON_CreateObject();
+    cJSON_AddStringToObject(e, "kind", plant_event_name(events[i].kind));
+    cJSON_AddNumberToObject(e, "t", events[i].t);
+    cJSON_AddNumberToObject(e, "p", events[i].x[PX2] - events[i].x[PX3]);
+    cJSON_AddNumberToObject(e, "y3", events[i].x[PY3]);
+    cJSON_AddItemToArray(ev, e);
+  }
+  if (prm != NULL) {
+    cJSON *pj = cJSON_AddObjectToObject(o, "parameters");
+    for (int id = 0; id < DP_COUNT; id++) {
+      const dock_param_info *in = dock_param_info_of((dock_param_id)id);
+      if (in->kind == DOCK_PARAM_ENUM) {
+        char buf[64];
+        dock_params_format(prm, (dock_param_id)id, buf, sizeof buf);
+        cJSON_AddStringToObject(pj, in->name, buf);
+      } else {
+        double v = dock_params_get(prm, (dock_param_id)id);
+        if (isfinite(v))
+          cJSON_AddNumberToObject(pj, in->name, v);
+        else
+          cJSON_AddNullToObject(pj, in->name); /* unlimited F_c_max, unused t_imp */
+      }
+    }
+  }
+  return o;
+}
+
+int dock_summary_write(const char *dir, const dock_params *prm, const dock_run_result *res,
+                       const plant_event *events, int n_events, const cJSON *extra, dock_error *err)
+{
+  int rc = make_dir(dir, err);
+  if (rc != DOCK_OK) return rc;
+  cJSON *o = dock_summary_json(prm, res, events, n_events);
+  if (extra != NULL)
+    for (const cJSON *it = extra->child; it != NULL; it = it->next)
+      cJSON_AddItemToObject(o, it->string, cJSON_Duplicate(it, 1));
+  char *text = cJSON_Print(o);
+  cJSON_Delete(o);
+  if (text == NULL) return dock_fail(err, DOCK_ERR_IO, "summary.json: out of memory");
+  char path[1100];
+  snprintf(path, sizeof path, "%s/summary.json", dir);
+  size_t n = strlen(text);
+  char *withnl = malloc(n + 2);
+  if (withnl == NULL) {
+    free(text);
+    return dock_fail(err, DOCK_ERR_IO, "summary.json: out of memory");
+  }
+  memcpy(withnl, text, n);
+  withnl[n] = '\n';
+  withnl[n + 1] = '\0';
+  free(text);
+  rc = dock_write_file_atomic(path, withnl, err);
+  free(withnl);
+  return rc;
+}

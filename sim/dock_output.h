@@ -50,7 +50,7 @@ int dock_summary_write(const char *dir, const dock_params *prm, const dock_run_r
 struct cJSON *dock_summary_json(const dock_params *prm, const dock_run_result *res, const plant_event *events,
                                 int n_events);
 
-/** Render the figures from DIR/trajectory.csv (and summary.json) with gnuplot into DIR/*.png. */
+/** Render the figures from DIR/trajectory.csv (and summary.json) with gnuplot into PNG files in DIR. */
 int dock_plot_render(const char *dir, dock_error *err);
 
 /** Write @p text to @p path atomically (tmp + rename). */

@@ -1,1 +1,127 @@
-/* in progress */
+/* One docking run in one process; the order of a period is documented in dock_run.h. */
+#include "dock_run.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "dock_design.h"
+#include "impedance.h"
+
+int dock_run_approach_velocity(const dock_params *prm, double *U, bool *planned, dock_error *err)
+{
+  dock_design d;
+  int rc = dock_design_compute(prm, &d, err);
+  if (rc != DOCK_OK) return rc;
+  *U = d.U_planned;
+  *planned = !prm->given[DP_U];
+  return DOCK_OK;
+}
+
+int64_t dock_run_last_sample(const dock_params *prm)
+{
+  int64_t n = llround(prm->T / prm->dt_control);
+  while (n > 0 && (double)n * prm->dt_control > prm->T * (1.0 + 1e-12)) n--;
+  return n;
+}
+
+bool dock_run_obs_from_event(const plant *pl, const plant_event *ev, latch_obs *obs)
+{
+  switch (ev->kind) {
+    case PLANT_EV_CONTACT_BEGIN: obs->kind = LATCH_OBS_CONTACT_BEGIN; break;
+    case PLANT_EV_CONTACT_END: obs->kind = LATCH_OBS_CONTACT_END; break;
+    case PLANT_EV_CAPTURE: obs->kind = LATCH_OBS_CAPTURE; break;
+    case PLANT_EV_MODEL_LIMIT: obs->kind = LATCH_OBS_MODEL_LIMIT; break;
+    case PLANT_EV_P_MAX: obs->kind = LATCH_OBS_P_MAX; break;
+    case PLANT_EV_Y3_MAX: obs->kind = LATCH_OBS_Y3_MAX; break;
+    default: return false; /* force-zero instants change the plant, not the latch state */
+  }
+  obs->t = ev->t;
+  obs->p = ev->x[PX2] - ev->x[PX3];
+  obs->y3 = ev->x[PY3];
+  obs->u_rel = plant_u_rel(pl, ev->x);
+  return true;
+}
+
+void dock_run_obs_from_sample(const plant *pl, latch_obs *obs)
+{
+  obs->kind = LATCH_OBS_SAMPLE;
+  obs->t = plant_time(pl);
+  obs->p = pl->x[PX2] - pl->x[PX3];
+  obs->y3 = pl->x[PY3];
+  obs->u_rel = plant_u_rel(pl, pl->x);
+}
+
+void dock_run_sensor_sample(const plant *pl, double *extension, double *extension_rate, double *F_ix)
+{
+  double fy;
+  *extension = pl->x[PX2] - pl->x[PX1];
+  *extension_rate = pl->x[PV2] - pl->x[PV1];
+  plant_contact_force(pl, F_ix, &fy);
+}
+
+static int observe(latch_monitor *lm, const latch_obs *o, dock_error *err)
+{
+  int rc = latch_monitor_observe(lm, o);
+  if (rc != DOCK_OK)
+    return dock_fail(err, rc, "latch monitor refused an observation at t = %.9f s (%s)", o->t, dock_status_name(rc));
+  return DOCK_OK;
+}
+
+int dock_run(const dock_params *prm, plant *pl, const dock_run_sink *sink, dock_run_result *res, dock_error *err)
+{
+  memset(res, 0, sizeof *res);
+  if (prm->approach != DOCK_APPROACH_COAST)
+    return dock_fail(err, DOCK_ERR_BAD_PARAM, "approach = guided: the guidance law is not in this build yet");
+  int rc = dock_run_approach_velocity(prm, &res->U, &res->U_planned, err);
+  if (rc != DOCK_OK) return rc;
+  if ((rc = plant_init(pl, prm, err)) != DOCK_OK) return rc;
+  double x0[PLANT_NX];
+  plant_initial_state_coast(prm, res->U, x0);
+  if ((rc = plant_reset(pl, x0, err)) != DOCK_OK) return rc;
+  impedance_config icfg;
+  impedance ctl;
+  if ((rc = impedance_config_from_params(prm, &icfg, err)) != DOCK_OK) return rc;
+  if ((rc = impedance_init(&ctl, &icfg, err)) != DOCK_OK) return rc;
+  latch_monitor lm;
+  if ((rc = latch_monitor_init(&lm, prm->settle_time, err)) != DOCK_OK) return rc;
+
+  latch_obs obs;
+  dock_run_obs_from_sample(pl, &obs);
+  if ((rc = observe(&lm, &obs, err)) != DOCK_OK) return rc;
+  const int64_t k_last = dock_run_last_sample(prm);
+  plant_step_report rep;
+  dock_row row;
+  for (int64_t k = 0;; k++) {
+    impedance_input sensed;
+    dock_run_sensor_sample(pl, &sensed.extension, &sensed.extension_rate, &sensed.F_ix);
+    double F_issued, F_applied;
+    if ((rc = impedance_step(&ctl, &sensed, &F_issued, &F_applied)) != DOCK_OK)
+      return dock_fail(err, rc, "impedance controller refused its sensor sample at step %lld", (long long)k);
+    row.k = k;
+    row.t = plant_time(pl);
+    memcpy(row.x, pl->x, sizeof row.x);
+    plant_contact_force(pl, &row.F_ix, &row.F_iy);
+    row.F_c = F_issued;
+    row.F_thr = 0.0;
+    row.mode = plant_mode_of(pl);
+    if (sink != NULL && sink->on_row != NULL && (rc = sink->on_row(sink->user, &row)) != DOCK_OK)
+      return dock_fail(err, rc, "writing the row of step %lld failed", (long long)k);
+    res->samples = k + 1;
+    res->t_end = row.t;
+    if (k == k_last || latch_monitor_run_complete(&lm, k, prm->dt_control)) break;
+    plant_input in = {F_applied, 0.0};
+    if ((rc = plant_step(pl, &in, &rep, err)) != DOCK_OK) return rc;
+    for (int i = 0; i < rep.n_events; i++) {
+      if (sink != NULL && sink->on_event != NULL && (rc = sink->on_event(sink->user, &rep.events[i])) != DOCK_OK)
+        return dock_fail(err, rc, "recording an event failed");
+      if (dock_run_obs_from_event(pl, &rep.events[i], &obs) && (rc = observe(&lm, &obs, err)) != DOCK_OK) return rc;
+    }
+    if (rep.ended) break;
+    dock_run_obs_from_sample(pl, &obs);
+    if ((rc = observe(&lm, &obs, err)) != DOCK_OK) return rc;
+  }
+  latch_monitor_finish(&lm, res->t_end);
+  res->summary = *latch_monitor_summary(&lm);
+  res->rejected_commands = pl->rejected_inputs;
+  return DOCK_OK;
+}

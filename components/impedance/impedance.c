@@ -1,1 +1,59 @@
-/* in progress */
+/* Discrete impedance controller (plant-model.md section 4). */
+#include "impedance.h"
+
+#include <math.h>
+#include <string.h>
+
+int impedance_config_from_params(const dock_params *prm, impedance_config *cfg, dock_error *err)
+{
+  if (prm == NULL || !prm->finalized)
+    return dock_fail(err, DOCK_ERR_BAD_PARAM, "impedance: parameters not finalized");
+  double mu_c = dock_mu_c(prm);
+  cfg->k_p = prm->k_f * mu_c / prm->m_f;
+  cfg->k_d = prm->b_f * mu_c / prm->m_f;
+  cfg->k_force = mu_c * (1.0 / prm->m2 - 1.0 / prm->m_f);
+  cfg->L0 = prm->L0;
+  cfg->F_c_max = prm->F_c_max;
+  cfg->delay_steps = prm->control_delay_steps;
+  return DOCK_OK;
+}
+
+int impedance_init(impedance *c, const impedance_config *cfg, dock_error *err)
+{
+  if (!isfinite(cfg->k_p) || !isfinite(cfg->k_d) || !isfinite(cfg->k_force) || !isfinite(cfg->L0))
+    return dock_fail(err, DOCK_ERR_BAD_PARAM, "impedance: gains must be finite");
+  if (cfg->delay_steps < 0 || cfg->delay_steps > IMPEDANCE_MAX_DELAY)
+    return dock_fail(err, DOCK_ERR_BAD_PARAM, "impedance: control_delay_steps = %d outside [0, %d]",
+                     cfg->delay_steps, IMPEDANCE_MAX_DELAY);
+  if (!(cfg->F_c_max > 0.0))
+    return dock_fail(err, DOCK_ERR_BAD_PARAM, "impedance: F_c_max = %g must be > 0", cfg->F_c_max);
+  memset(c, 0, sizeof *c);
+  c->cfg = *cfg;
+  return DOCK_OK;
+}
+
+void impedance_reset(impedance *c)
+{
+  memset(c->pending, 0, sizeof c->pending);
+  c->step = 0;
+}
+
+int impedance_step(impedance *c, const impedance_input *in, double *F_c_issued, double *F_c_applied)
+{
+  if (!isfinite(in->extension) || !isfinite(in->extension_rate) || !isfinite(in->F_ix)) return DOCK_ERR_BAD_INPUT;
+  const impedance_config *g = &c->cfg;
+  double d = in->extension - g->L0;
+  double f = -g->k_p * d - g->k_d * in->extension_rate + g->k_force * in->F_ix;
+  if (f > g->F_c_max) f = g->F_c_max;
+  if (f < -g->F_c_max) f = -g->F_c_max;
+  *F_c_issued = f;
+  /* ring of delay_steps + 1 slots: the slot written now is read delay_steps samples later;
+   * slots never written yet hold 0, the actuator's force before the first command arrives */
+  int n = g->delay_steps + 1;
+  int slot = (int)(c->step % n);
+  c->pending[slot] = f;
+  int64_t src = c->step - g->delay_steps;
+  *F_c_applied = (src >= 0) ? c->pending[(int)(src % n)] : 0.0;
+  c->step++;
+  return DOCK_OK;
+}

@@ -1,1 +1,130 @@
-/* in progress */
+/* Latch monitor: episodes, capture, verdict and summary (plant-model.md section 5). */
+#include "latch_monitor.h"
+
+#include <math.h>
+#include <string.h>
+
+const char *latch_verdict_name(latch_verdict v)
+{
+  switch (v) {
+    case LATCH_VERDICT_PENDING: return "PENDING";
+    case LATCH_VERDICT_LATCHED_FIRST_IMPACT: return "LATCHED_FIRST_IMPACT";
+    case LATCH_VERDICT_LATCHED_MULTIPLE_IMPACTS: return "LATCHED_MULTIPLE_IMPACTS";
+    case LATCH_VERDICT_REBOUND: return "REBOUND";
+    case LATCH_VERDICT_NO_CAPTURE: return "NO_CAPTURE";
+    case LATCH_VERDICT_MODEL_LIMIT: return "MODEL_LIMIT";
+    default: return "UNKNOWN";
+  }
+}
+
+int latch_monitor_init(latch_monitor *m, double settle_time, dock_error *err)
+{
+  if (!(settle_time >= 0.0) || !isfinite(settle_time))
+    return dock_fail(err, DOCK_ERR_BAD_PARAM, "latch monitor: settle_time = %g must be finite and >= 0", settle_time);
+  memset(m, 0, sizeof *m);
+  m->settle_time = settle_time;
+  latch_monitor_reset(m);
+  return DOCK_OK;
+}
+
+void latch_monitor_reset(latch_monitor *m)
+{
+  double settle = m->settle_time;
+  memset(m, 0, sizeof *m);
+  m->settle_time = settle;
+  m->t_last = -INFINITY;
+}
+
+/* The pawl-peak window: from the end of impact 1 to the start of impact 2 (or the run end). */
+static void pawl_window(latch_monitor *m, double y3)
+{
+  latch_summary *s = &m->s;
+  if (!s->has_t_first_end || s->contacts != 1) return;
+  if (!s->has_y3_peak || y3 > s->y3_peak_after_first_impact) {
+    s->y3_peak_after_first_impact = y3;
+    s->has_y3_peak = true;
+  }
+}
+
+static void end_first_impact(latch_monitor *m, const latch_obs *o)
+{
+  latch_summary *s = &m->s;
+  if (s->contacts != 1 || s->has_t_first_end) return;
+  s->has_t_first_end = true;
+  s->t_first_end = o->t;
+  s->has_u_rel_post = true;
+  s->U_rel_post_first = o->u_rel;
+}
+
+int latch_monitor_observe(latch_monitor *m, const latch_obs *o)
+{
+  if (m->ended) return DOCK_ERR_STATE;
+  if (!isfinite(o->t) || !isfinite(o->p) || !isfinite(o->y3) || !isfinite(o->u_rel)) return DOCK_ERR_BAD_INPUT;
+  if (o->t < m->t_last) return DOCK_ERR_BAD_INPUT;
+  m->t_last = o->t;
+  latch_summary *s = &m->s;
+  if (o->p > s->max_penetration) s->max_penetration = o->p;
+  pawl_window(m, o->y3);
+  switch (o->kind) {
+    case LATCH_OBS_CONTACT_BEGIN:
+      if (s->latched) return DOCK_ERR_BAD_INPUT; /* no impacts once captured */
+      s->contacts++;
+      m->in_contact = true;
+      if (s->contacts == 1) {
+        s->has_t_first_contact = true;
+        s->t_first_contact = o->t;
+        s->has_u_rel_pre = true;
+        s->U_rel_pre = o->u_rel;
+      }
+      break;
+    case LATCH_OBS_CONTACT_END:
+      m->in_contact = false;
+      end_first_impact(m, o);
+      pawl_window(m, o->y3);
+      break;
+    case LATCH_OBS_CAPTURE:
+      if (s->latched) return DOCK_ERR_BAD_INPUT;
+      s->latched = true;
+      s->has_t_latch = true;
+      s->t_latch = o->t;
+      s->contacts_before_latch = s->contacts;
+      if (m->in_contact) {
+        end_first_impact(m, o); /* capture ends the impact */
+        pawl_window(m, o->y3);
+      }
+      m->in_contact = false;
+      break;
+    case LATCH_OBS_MODEL_LIMIT:
+      s->has_t_model_limit = true;
+      s->t_model_limit = o->t;
+      break;
+    default:
+      break;
+  }
+  return DOCK_OK;
+}
+
+bool latch_monitor_run_complete(const latch_monitor *m, int64_t k, double dt)
+{
+  if (m->s.has_t_model_limit) return true;
+  if (!m->s.latched) return false;
+  return (double)(k + 1) * dt > m->s.t_latch + m->settle_time;
+}
+
+void latch_monitor_finish(latch_monitor *m, double t_end)
+{
+  (void)t_end;
+  latch_summary *s = &m->s;
+  if (s->has_t_model_limit)
+    s->verdict = LATCH_VERDICT_MODEL_LIMIT;
+  else if (s->latched)
+    s->verdict = s->contacts_before_latch <= 1 ? LATCH_VERDICT_LATCHED_FIRST_IMPACT
+                                                : LATCH_VERDICT_LATCHED_MULTIPLE_IMPACTS;
+  else if (s->has_u_rel_post && s->U_rel_post_first < 0.0)
+    s->verdict = LATCH_VERDICT_REBOUND;
+  else
+    s->verdict = LATCH_VERDICT_NO_CAPTURE;
+  m->ended = true;
+}
+
+const latch_summary *latch_monitor_summary(const latch_monitor *m) { return &m->s; }

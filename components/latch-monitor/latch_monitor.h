@@ -81,8 +81,11 @@ void latch_monitor_reset(latch_monitor *m);
  * @return DOCK_OK, DOCK_ERR_BAD_INPUT (NaN field, time going back), DOCK_ERR_STATE (after the end).
  */
 int latch_monitor_observe(latch_monitor *m, const latch_obs *o);
-/** True when the sample at @p t_sample [s] is the last one the run needs (capture + settle, limit). */
-bool latch_monitor_run_complete(const latch_monitor *m, double t_sample, double dt);
+/**
+ * True when sample @p k (at k dt [s]) is the last one the run needs: the last sample at or
+ * before capture + settle_time, or the model limit was reached.
+ */
+bool latch_monitor_run_complete(const latch_monitor *m, int64_t k, double dt);
 /** Close the run at @p t_end [s] and fix the verdict. */
 void latch_monitor_finish(latch_monitor *m, double t_end);
 const latch_summary *latch_monitor_summary(const latch_monitor *m);
