@@ -1,3 +1,7 @@
 add_library(dock_gnc STATIC dock_design.c)
 target_include_directories(dock_gnc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dock_gnc PUBLIC dock_common m)
+
+# The planner's analysis as a report: table or --json.
+add_executable(dock-design dock_design_main.c)
+target_link_libraries(dock-design PRIVATE dock_gnc PkgConfig::CJSON)

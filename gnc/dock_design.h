@@ -48,9 +48,21 @@ double dock_design_e_I(double m1, double m2, double m3, double m4);
 
 /**
  * The probe mass m2 [kg] that gives e_I = @p e_I_wanted for m1, m3, m4 [kg] (eq. 23 solved
- * for m2). @return DOCK_OK, or DOCK_ERR_NUMERIC if no positive m2 gives that e_I.
+ * for m2). e_I(m2) is not monotone in general: above m3 / (m3 + m4) it can be reached twice
+ * (the smaller, lighter probe is returned) or never.
+ * @return DOCK_OK, DOCK_ERR_BAD_PARAM (a mass not positive, e_I_wanted outside (0, 1)), or
+ *         DOCK_ERR_NUMERIC if no positive m2 gives that e_I (the message gives the peak e_I).
  */
 int dock_design_m2_for_e_I(double m1, double m3, double m4, double e_I_wanted, double *m2, dock_error *err);
+
+/**
+ * [-] The 2 % settling time of a critically damped 2nd-order loop in units of 1/omega: the root
+ * s of (1 + s) e^{-s} = 0.02 (about 5.834), solved by Newton. t_settle = this / omega_cl.
+ */
+double dock_design_settling_constant(void);
+
+/** [m/s] The velocity the 2nd requirement asks for: max(U_min, U_min_anchored). */
+double dock_design_U_required(const dock_design *d);
 
 #ifdef __cplusplus
 }

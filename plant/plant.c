@@ -319,14 +319,20 @@ static double qval(const plant *pl, quantity q, const double z[PLANT_NZ])
   }
 }
 
-static double qdot(const plant *pl, quantity q, const double z[PLANT_NZ], const double zd[PLANT_NZ])
+/* Slope of a quantity. Positions' slopes are state velocities; the others need z' (zd), which
+ * is computed only where asked for, off the hot path. */
+static double qdot(const plant *pl, plant_phase ph, quantity q, const double z[PLANT_NZ])
 {
-  (void)z;
+  double zd[PLANT_NZ];
+  switch (q) {
+    case Q_P: case Q_PLIM: return z[PV2] - z[PV3];
+    case Q_Y3: return z[PVY3];
+    default: break;
+  }
+  derivative(pl, ph, z, zd);
   double dp = zd[PX2] - zd[PX3], ddp = zd[PV2] - zd[PV3];
   switch (q) {
-    case Q_P: case Q_PLIM: return dp;
     case Q_DP: return ddp;
-    case Q_Y3: return zd[PY3];
     case Q_VY3: return zd[PVY3];
     case Q_FORCE:
       if (pl->contact_model == DOCK_CONTACT_HC) return 1.5 * (1.0 - pl->e_star) * ddp;
@@ -335,34 +341,28 @@ static double qdot(const plant *pl, quantity q, const double z[PLANT_NZ], const 
   }
 }
 
-/* The switching events watched in each phase. */
-static int switching_watches(const plant *pl, plant_phase ph, watch *w)
+/* The switching events watched in each phase, earliest first on a tie. The force-zero
+ * watch exists only with damping: undamped, the force is K_i p and vanishes with p. */
+static const watch watch_apart[] = {{Q_P, +1, PLANT_EV_CONTACT_BEGIN}}; /* CAPTURE if the pawl is open */
+static const watch watch_contact[] = {{Q_PLIM, +1, PLANT_EV_MODEL_LIMIT},
+                                      {Q_Y3, +1, PLANT_EV_CAPTURE},
+                                      {Q_P, -1, PLANT_EV_CONTACT_END},
+                                      {Q_FORCE, -1, PLANT_EV_FORCE_ZERO}};
+static const watch watch_slack[] = {{Q_PLIM, +1, PLANT_EV_MODEL_LIMIT},
+                                    {Q_Y3, +1, PLANT_EV_CAPTURE},
+                                    {Q_P, -1, PLANT_EV_CONTACT_END},
+                                    {Q_FORCE, +1, PLANT_EV_FORCE_RESUME}};
+static const watch watch_captured[] = {{Q_PLIM, +1, PLANT_EV_MODEL_LIMIT}};
+
+static int switching_watches(const plant *pl, plant_phase ph, const watch **w)
 {
-  int n = 0;
-  bool damped = pl->e_star < 1.0;
   switch (ph) {
-    case PLANT_PHASE_APART:
-      w[n++] = (watch){Q_P, +1, PLANT_EV_CONTACT_BEGIN}; /* becomes CAPTURE if the pawl is open */
-      break;
-    case PLANT_PHASE_CONTACT:
-      w[n++] = (watch){Q_PLIM, +1, PLANT_EV_MODEL_LIMIT};
-      w[n++] = (watch){Q_Y3, +1, PLANT_EV_CAPTURE};
-      w[n++] = (watch){Q_P, -1, PLANT_EV_CONTACT_END};
-      if (damped) w[n++] = (watch){Q_FORCE, -1, PLANT_EV_FORCE_ZERO};
-      break;
-    case PLANT_PHASE_SLACK:
-      w[n++] = (watch){Q_PLIM, +1, PLANT_EV_MODEL_LIMIT};
-      w[n++] = (watch){Q_Y3, +1, PLANT_EV_CAPTURE};
-      w[n++] = (watch){Q_P, -1, PLANT_EV_CONTACT_END};
-      w[n++] = (watch){Q_FORCE, +1, PLANT_EV_FORCE_RESUME};
-      break;
-    case PLANT_PHASE_CAPTURED:
-      w[n++] = (watch){Q_PLIM, +1, PLANT_EV_MODEL_LIMIT};
-      break;
-    default:
-      break;
+    case PLANT_PHASE_APART: *w = watch_apart; return 1;
+    case PLANT_PHASE_CONTACT: *w = watch_contact; return pl->e_star < 1.0 ? 4 : 3;
+    case PLANT_PHASE_SLACK: *w = watch_slack; return 4;
+    case PLANT_PHASE_CAPTURED: *w = watch_captured; return 1;
+    default: *w = NULL; return 0;
   }
-  return n;
 }
 
 static const watch report_watches[] = {{Q_DP, -1, PLANT_EV_P_MAX}, {Q_VY3, -1, PLANT_EV_Y3_MAX}};
@@ -387,12 +387,9 @@ typedef struct segment {
 /* dir * q at tau (and its slope): the oriented event function, rising at the event. */
 static double seg_eval(const segment *sg, quantity q, int dir, double tau, double *slope)
 {
-  double z[PLANT_NZ], zd[PLANT_NZ];
+  double z[PLANT_NZ];
   propagate(sg->pl, sg->ph, sg->z0, tau, z);
-  if (slope != NULL) {
-    derivative(sg->pl, sg->ph, z, zd);
-    *slope = dir * qdot(sg->pl, q, z, zd);
-  }
+  if (slope != NULL) *slope = dir * qdot(sg->pl, sg->ph, q, z);
   return dir * qval(sg->pl, q, z);
 }
 
@@ -426,8 +423,8 @@ static int locate_root(const segment *sg, quantity q, int dir, double a, double 
 }
 
 /* Earliest crossing of the watch inside (0, s], given values and slopes at both ends. */
-static int find_crossing(const segment *sg, const watch *w, double s, const double z1[PLANT_NZ],
-                         const double zd0[PLANT_NZ], const double zd1[PLANT_NZ], double *tau, bool *found)
+static int find_crossing(const segment *sg, const watch *w, double s, const double z1[PLANT_NZ], double *tau,
+                         bool *found)
 {
   const plant *pl = sg->pl;
   double g0 = w->dir * qval(pl, w->q, sg->z0), g1 = w->dir * qval(pl, w->q, z1);
@@ -439,7 +436,7 @@ static int find_crossing(const segment *sg, const watch *w, double s, const doub
   }
   /* Both ends short of zero: a brief excursion across it shows as the slope turning from
    * towards zero to away from it. Locate the turning point and look there. */
-  double d0 = w->dir * qdot(pl, w->q, sg->z0, zd0), d1 = w->dir * qdot(pl, w->q, z1, zd1);
+  double d0 = w->dir * qdot(pl, sg->ph, w->q, sg->z0), d1 = w->dir * qdot(pl, sg->ph, w->q, z1);
   if (!(d0 > 0.0 && d1 < 0.0)) return DOCK_OK;
   quantity dq = derivative_quantity(w->q);
   double tm;
@@ -536,7 +533,7 @@ int plant_step(plant *pl, const plant_input *in, plant_step_report *rep, dock_er
     return dock_fail(err, DOCK_ERR_BAD_INPUT, "plant_step: command rejected (F_c = %g N, F_thr = %g N, limit %g N)",
                      in->F_c, in->F_thr, pl->F_c_max);
   }
-  double z[PLANT_NZ], z1[PLANT_NZ], zd0[PLANT_NZ], zd1[PLANT_NZ];
+  double z[PLANT_NZ], z1[PLANT_NZ];
   memcpy(z, pl->x, sizeof pl->x);
   z[PZ_FC] = in->F_c;
   z[PZ_FTHR] = in->F_thr;
@@ -544,7 +541,6 @@ int plant_step(plant *pl, const plant_input *in, plant_step_report *rep, dock_er
   const double t_start = plant_time(pl);
   double tau = 0.0;
   quantity just_crossed = Q_COUNT;
-  derivative(pl, pl->phase, z, zd0);
   for (;;) {
     plant_phase ph = pl->phase;
     bool hc = phase_is_hc(pl, ph);
@@ -557,18 +553,16 @@ int plant_step(plant *pl, const plant_input *in, plant_step_report *rep, dock_er
       step_phi(pl, ph, z, z1);
     else
       propagate(pl, ph, z, s, z1);
-    derivative(pl, ph, z1, zd1);
-
     segment sg = {pl, ph, z};
-    watch ws[8];
-    int nw = switching_watches(pl, ph, ws);
+    const watch *ws;
+    int nw = switching_watches(pl, ph, &ws);
     double t_first = s;
     int first = -1;
     for (int i = 0; i < nw; i++) {
       if (ws[i].q == just_crossed) continue; /* it sits at zero, leaving: not a new crossing */
       double te;
       bool found;
-      int rc = find_crossing(&sg, &ws[i], s, z1, zd0, zd1, &te, &found);
+      int rc = find_crossing(&sg, &ws[i], s, z1, &te, &found);
       if (rc != DOCK_OK)
         return dock_fail(err, rc, "plant_step: could not locate %s near t = %.9f s", plant_event_name(ws[i].kind),
                          t_start + tau);
@@ -581,7 +575,6 @@ int plant_step(plant *pl, const plant_input *in, plant_step_report *rep, dock_er
     if (first < 0) {
       if ((rc = report_maxima(&sg, s, z1, t_start + tau, rep, err)) != DOCK_OK) return rc;
       memcpy(z, z1, sizeof z);
-      memcpy(zd0, zd1, sizeof zd0);
       tau += s;
       just_crossed = Q_COUNT;
       if (last) break;
@@ -615,7 +608,6 @@ int plant_step(plant *pl, const plant_input *in, plant_step_report *rep, dock_er
         return DOCK_OK;
       default: break;
     }
-    derivative(pl, pl->phase, z, zd0);
   }
   memcpy(pl->x, z, sizeof pl->x);
   pl->step++;

@@ -1,0 +1,58 @@
+# cmake -DPROG=<dock-design> [-DARGS="--set a=1 --set b=2"] [-DEXPECT_FEASIBLE=true|false] -P check_design_json.cmake
+# Runs `dock-design --json`, parses stdout and checks every key the contract names and its type.
+if(NOT PROG)
+  message(FATAL_ERROR "PROG not set")
+endif()
+separate_arguments(args UNIX_COMMAND "${ARGS}")
+execute_process(COMMAND ${PROG} --json ${args}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "dock-design --json ${ARGS} exited ${rc}: ${err}")
+endif()
+
+string(JSON type ERROR_VARIABLE jerr TYPE "${out}")
+if(jerr OR NOT type STREQUAL "OBJECT")
+  message(FATAL_ERROR "output is not one JSON object (type ${type}, error ${jerr}):\n${out}")
+endif()
+
+set(numbers e_I U_post_ratio t_imp U_min U_min_anchored U_cmd U_planned m_f k_f b_f k_p k_d
+    omega_cl t_settle mu_i mu_c mu_t m_i_ef K_i e_I_wanted)
+foreach(key IN LISTS numbers)
+  string(JSON t ERROR_VARIABLE jerr TYPE "${out}" ${key})
+  if(jerr OR NOT t STREQUAL "NUMBER")
+    message(FATAL_ERROR "key '${key}': expected a number, got '${t}' ${jerr}")
+  endif()
+endforeach()
+
+string(JSON t ERROR_VARIABLE jerr TYPE "${out}" m2_for_e_I)
+if(jerr OR NOT (t STREQUAL "NUMBER" OR t STREQUAL "NULL"))
+  message(FATAL_ERROR "key 'm2_for_e_I': expected a number or null, got '${t}' ${jerr}")
+endif()
+
+macro(expect_type type)
+  string(JSON t ERROR_VARIABLE jerr TYPE "${out}" ${ARGN})
+  if(jerr OR NOT t STREQUAL "${type}")
+    message(FATAL_ERROR "key '${ARGN}': expected ${type}, got '${t}' ${jerr}")
+  endif()
+endmacro()
+expect_type(BOOLEAN feasible)
+expect_type(OBJECT requirements)
+expect_type(BOOLEAN requirements e_I_below_half ok)
+expect_type(NUMBER requirements e_I_below_half value)
+expect_type(NUMBER requirements e_I_below_half limit)
+expect_type(BOOLEAN requirements velocity_above_U_min ok)
+expect_type(NUMBER requirements velocity_above_U_min U_planned)
+expect_type(NUMBER requirements velocity_above_U_min U_min_required)
+
+string(JSON limit GET "${out}" requirements e_I_below_half limit)
+if(NOT limit EQUAL 0.5)
+  message(FATAL_ERROR "e_I_below_half.limit = ${limit}, expected 0.5")
+endif()
+if(DEFINED EXPECT_FEASIBLE)
+  string(JSON feasible GET "${out}" feasible)
+  # string(JSON GET) gives ON/OFF for booleans
+  if((feasible AND NOT EXPECT_FEASIBLE) OR (NOT feasible AND EXPECT_FEASIBLE))
+    message(FATAL_ERROR "feasible = ${feasible}, expected ${EXPECT_FEASIBLE}")
+  endif()
+endif()
+message(STATUS "dock-design --json ${ARGS}: all keys present")
