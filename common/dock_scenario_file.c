@@ -20,8 +20,17 @@ typedef struct file_ctx {
 static char *counting_reader(char *str, int num, void *stream)
 {
   file_ctx *c = stream;
+  if (c->status != DOCK_OK) return NULL;
   char *r = fgets(str, num, c->fp);
-  if (r != NULL) c->line++;
+  if (r == NULL) return NULL;
+  c->line++;
+  size_t n = strlen(r);
+  if (n == (size_t)num - 1 && r[n - 1] != '\n' && !feof(c->fp)) {
+    /* inih would read the rest as a new line: refuse instead of misreading it */
+    c->status = dock_fail(c->err, DOCK_ERR_BAD_PARAM, "%s:%d: line longer than %d characters", c->path, c->line,
+                          num - 2);
+    return NULL;
+  }
   return r;
 }
 

@@ -1,0 +1,60 @@
+# Core libraries (CUnit) and the dock-sim program (CTest, via the binary).
+dock_add_cunit_test(test_plant test_plant.c)
+target_link_libraries(test_plant PRIVATE dock_plant)
+dock_add_cunit_test(test_components test_components.c)
+target_link_libraries(test_components PRIVATE dock_impedance dock_latch_monitor dock_common)
+dock_add_cunit_test(test_paper test_paper.c)
+target_link_libraries(test_paper PRIVATE dock_sim)
+
+# dock-sim, as a user runs it.
+set(SIM $<TARGET_FILE:dock-sim>)
+set(EXPECT_EXIT sh ${CMAKE_SOURCE_DIR}/tests/expect_exit.sh)
+set(SCEN ${CMAKE_SOURCE_DIR}/scenarios)
+
+add_test(NAME sim_default_is_case_F_with_planner_velocity
+         COMMAND ${EXPECT_EXIT} --stdout-regex "U +0\\.556187 m/s \\(planner's U_cmd\\)" 0 "" ${SIM})
+add_test(NAME sim_case_A_file_rebounds
+         COMMAND ${EXPECT_EXIT} --stdout-regex "verdict +REBOUND" 0 "" ${SIM} --scenario ${SCEN}/case_A.ini)
+add_test(NAME sim_case_F_file_at_0_7_latches_first_impact
+         COMMAND ${EXPECT_EXIT} --stdout-regex "verdict +LATCHED_FIRST_IMPACT" 0 ""
+                 ${SIM} --scenario ${SCEN}/case_F.ini --set U=0.7)
+foreach(c B C D E)
+  add_test(NAME sim_case_${c}_file_runs COMMAND ${EXPECT_EXIT} --stdout-regex "U_rel_post_first" 0 ""
+                                                ${SIM} --scenario ${SCEN}/case_${c}.ini)
+endforeach()
+add_test(NAME sim_writes_identical_trajectories_twice
+         COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/determinism
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_determinism.cmake)
+add_test(NAME sim_plot_renders_every_figure
+         COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/plot
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_plot.cmake)
+
+# Bad input: exit 2 and one line naming the problem.
+set(bad_inputs
+    "unknown_name|unknown parameter 'm7'|--set^m7=1"
+    "not_a_number|m1 = 'heavy': not a number|--set^m1=heavy"
+    "nan|m2 = 'nan': must be a finite number|--set^m2=nan"
+    "negative_mass|m3 = -20: out of range|--set^m3=-20"
+    "zero_mass|m4 = 0: out of range|--set^m4=0"
+    "zero_stiffness|k_t = 0: out of range|--set^k_t=0"
+    "negative_stiffness|k_ty = -1: out of range|--set^k_ty=-1"
+    "theta_0|theta_deg = 0: out of range \\(0, 90\\)|--set^theta_deg=0"
+    "theta_90|theta_deg = 90: out of range|--set^theta_deg=90"
+    "e_star_0|e_star = 0: out of range \\(0, 1|--set^e_star=0"
+    "e_star_above_1|e_star = 1.01: out of range|--set^e_star=1.01"
+    "missing_file|/nonexistent.ini: cannot open|--scenario^/nonexistent.ini"
+    "malformed_line|bad_malformed.ini:3: malformed line|--scenario^${CMAKE_CURRENT_SOURCE_DIR}/bad_malformed.ini"
+    "wrong_section|bad_section.ini:4: 'k_t' belongs in .target|--scenario^${CMAKE_CURRENT_SOURCE_DIR}/bad_section.ini"
+    "file_nan|bad_nan.ini:3: m1 = 'NaN': must be a finite number|--scenario^${CMAKE_CURRENT_SOURCE_DIR}/bad_nan.ini"
+    "both_K_i_and_t_imp|K_i and t_imp both given|--set^K_i=1e4^--set^t_imp=0.1"
+    "set_without_value|--set: missing its value|--set"
+    "unknown_option|unknown or incomplete option '--frobnicate'|--frobnicate"
+    "plot_without_out|--plot needs --out|--plot")
+foreach(entry ${bad_inputs})
+  string(REPLACE "^" ";" entry "${entry}")  # "^" separates arguments, "|" fields
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 regex)
+  list(SUBLIST parts 2 -1 args)
+  add_test(NAME sim_rejects_${name} COMMAND ${EXPECT_EXIT} --stderr-lines 1 2 "${regex}" ${SIM} ${args})
+endforeach()
