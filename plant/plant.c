@@ -423,12 +423,43 @@ static int locate_root(const segment *sg, quantity q, int dir, double a, double 
 }
 
 /* Earliest crossing of the watch inside (0, s], given values and slopes at both ends. */
-static int find_crossing(const segment *sg, const watch *w, double s, const double z1[PLANT_NZ], double *tau,
-                         bool *found)
+/* Where the oriented slope of w's quantity rises through zero inside (0, s). */
+static int locate_turn(const segment *sg, const watch *w, double s, double d0, double d1, int sense, double *tm)
+{
+  quantity dq = derivative_quantity(w->q);
+  if (dq != Q_COUNT) return locate_root(sg, dq, sense * w->dir, 0.0, sense * d0, s, sense * d1, tm);
+  /* no state quantity for the slope: bisect on its sign */
+  double a = 0.0, b = s;
+  for (int it = 0; it < 80 && b - a > ROOT_TOL_S; it++) {
+    double m = 0.5 * (a + b), sl;
+    (void)seg_eval(sg, w->q, w->dir, m, &sl);
+    if (sense * sl < 0.0) a = m; else b = m;
+  }
+  *tm = b;
+  return DOCK_OK;
+}
+
+/* Earliest crossing of the watch inside (0, s], given the values at both ends. @p leaving: the
+ * quantity was crossed at the start of this segment and may start at exactly zero. */
+static int find_crossing(const segment *sg, const watch *w, double s, const double z1[PLANT_NZ], bool leaving,
+                         double *tau, bool *found)
 {
   const plant *pl = sg->pl;
   double g0 = w->dir * qval(pl, w->q, sg->z0), g1 = w->dir * qval(pl, w->q, z1);
   *found = false;
+  if (leaving && g0 >= 0.0) {
+    /* It starts at the zero it just crossed, moving away (slope < 0). If it is back on the
+     * event side at the end, it turned once inside: the crossing lies after the turn. */
+    double d0 = w->dir * qdot(pl, sg->ph, w->q, sg->z0), d1 = w->dir * qdot(pl, sg->ph, w->q, z1);
+    if (!(g1 >= 0.0 && d0 < 0.0 && d1 > 0.0)) return DOCK_OK;
+    double tm;
+    int rc = locate_turn(sg, w, s, d0, d1, +1, &tm);
+    if (rc != DOCK_OK) return rc;
+    double gm = seg_eval(sg, w->q, w->dir, tm, NULL);
+    if (!(gm < 0.0)) return DOCK_OK;
+    *found = true;
+    return locate_root(sg, w->q, w->dir, tm, gm, s, g1, tau);
+  }
   if (!(g0 < 0.0)) return DOCK_OK; /* not armed: the function starts on the event side */
   if (g1 >= 0.0) {
     *found = true;
@@ -438,23 +469,8 @@ static int find_crossing(const segment *sg, const watch *w, double s, const doub
    * towards zero to away from it. Locate the turning point and look there. */
   double d0 = w->dir * qdot(pl, sg->ph, w->q, sg->z0), d1 = w->dir * qdot(pl, sg->ph, w->q, z1);
   if (!(d0 > 0.0 && d1 < 0.0)) return DOCK_OK;
-  quantity dq = derivative_quantity(w->q);
   double tm;
-  int rc;
-  if (dq != Q_COUNT) {
-    /* the slope dir * dq falls through zero: -dir * dq rises through it */
-    rc = locate_root(sg, dq, -w->dir, 0.0, -d0, s, -d1, &tm);
-  } else {
-    /* no state quantity for the slope: bisect on its sign */
-    double a = 0.0, b = s;
-    for (int it = 0; it < 80 && b - a > ROOT_TOL_S; it++) {
-      double m = 0.5 * (a + b), sl;
-      (void)seg_eval(sg, w->q, w->dir, m, &sl);
-      if (sl > 0.0) a = m; else b = m;
-    }
-    tm = b;
-    rc = DOCK_OK;
-  }
+  int rc = locate_turn(sg, w, s, d0, d1, -1, &tm); /* the slope falls through zero */
   if (rc != DOCK_OK) return rc;
   double gm = seg_eval(sg, w->q, w->dir, tm, NULL);
   if (gm >= 0.0) {
@@ -559,10 +575,9 @@ int plant_step(plant *pl, const plant_input *in, plant_step_report *rep, dock_er
     double t_first = s;
     int first = -1;
     for (int i = 0; i < nw; i++) {
-      if (ws[i].q == just_crossed) continue; /* it sits at zero, leaving: not a new crossing */
       double te;
       bool found;
-      int rc = find_crossing(&sg, &ws[i], s, z1, &te, &found);
+      int rc = find_crossing(&sg, &ws[i], s, z1, ws[i].q == just_crossed, &te, &found);
       if (rc != DOCK_OK)
         return dock_fail(err, rc, "plant_step: could not locate %s near t = %.9f s", plant_event_name(ws[i].kind),
                          t_start + tau);
