@@ -58,3 +58,8 @@ foreach(entry ${bad_inputs})
   list(SUBLIST parts 2 -1 args)
   add_test(NAME sim_rejects_${name} COMMAND ${EXPECT_EXIT} --stderr-lines 1 2 "${regex}" ${SIM} ${args})
 endforeach()
+
+# docs/parameters.md is generated from the parameter table: it must not drift.
+add_test(NAME docs_parameters_table_is_current
+         COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DDOC=${CMAKE_SOURCE_DIR}/docs/parameters.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_parameters_doc.cmake)

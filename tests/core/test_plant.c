@@ -62,6 +62,7 @@ static void test_event_times_do_not_depend_on_the_period(void)
       ref[1] = te[0];
       nref = 2;
     } else {
+      printf("\n    %s: onset differs by %.3g s, end by %.3g s", dts[d], tb[0] - ref[0], te[0] - ref[1]);
       CU_ASSERT_DOUBLE_EQUAL(tb[0], ref[0], 1e-11);
       CU_ASSERT_DOUBLE_EQUAL(te[0], ref[1], 1e-11);
     }
@@ -119,6 +120,7 @@ static void test_elastic_impact_conserves_x_energy(void)
     worst = fmax(worst, fabs(e - e0 - work));
   }
   CU_ASSERT_EQUAL(impacts, 1);
+  printf("\n    worst |E - E0 - W| = %.3g J of E0 = %.6g J (relative %.3g)", worst, e0, worst / e0);
   CU_ASSERT(worst < 1e-9 * e0);
 }
 

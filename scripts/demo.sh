@@ -1,0 +1,8 @@
+#!/bin/sh
+# Install what is missing, build, and run the main job: the paper's case F with its figures.
+set -eu
+cd "$(dirname "$0")/.."
+sh scripts/install-deps.sh
+cmake -S . -B build
+cmake --build build -j2
+./build/bin/dock-sim --out out/case_F --plot

@@ -1,0 +1,16 @@
+#!/bin/sh
+# Install the Debian 12 packages the project needs, only those missing (needs root).
+set -eu
+packages="cmake make gcc g++ pkg-config cyclonedds-dev cyclonedds-tools libcunit1-dev libinih-dev libcjson-dev
+          gnuplot-nox python3-scipy"
+missing=""
+for p in $packages; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+done
+if [ -n "$missing" ]; then
+  echo "installing:$missing"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  # shellcheck disable=SC2086
+  apt-get install -y -qq $missing
+fi

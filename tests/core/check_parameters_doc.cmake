@@ -1,0 +1,10 @@
+# The table in docs/parameters.md must be exactly what `dock-sim --help-params` prints.
+execute_process(COMMAND ${SIM} --help-params OUTPUT_VARIABLE table RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "dock-sim --help-params failed")
+endif()
+file(READ ${DOC} doc)
+string(FIND "${doc}" "${table}" at)
+if(at LESS 0)
+  message(FATAL_ERROR "docs/parameters.md is out of date: regenerate it from `dock-sim --help-params`")
+endif()
