@@ -2,7 +2,7 @@
 # Install what is missing, build, and run the main job: the paper's case F with its figures.
 set -eu
 cd "$(dirname "$0")/.."
-sh scripts/install-deps.sh
+./scripts/install-deps.sh
 cmake -S . -B build
 cmake --build build -j2
 ./build/bin/dock-sim --out out/case_F --plot

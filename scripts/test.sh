@@ -2,7 +2,7 @@
 # Install what is missing, build, and run every test (CTest).
 set -eu
 cd "$(dirname "$0")/.."
-sh scripts/install-deps.sh
+./scripts/install-deps.sh
 cmake -S . -B build
 cmake --build build -j2
 ctest --test-dir build -j2 --output-on-failure --timeout 600
