@@ -1,0 +1,454 @@
+/* Common infrastructure of the DDS processes. */
+#include "dock_node.h"
+
+#include <errno.h>
+#include <limits.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "dock_cli.h"
+#include "dock_scenario_text.h"
+
+static volatile sig_atomic_t stop_signal = 0;
+
+static void on_signal(int sig) { stop_signal = sig; }
+
+void dock_node_install_signals(void)
+{
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGTERM, &sa, NULL);
+}
+
+int dock_node_stop_signal(void) { return (int)stop_signal; }
+
+int64_t dock_now_ns(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (int64_t)ts.tv_sec * 1000000000 + ts.tv_nsec;
+}
+
+void dock_node_opts_defaults(dock_node_opts *o)
+{
+  memset(o, 0, sizeof *o);
+  o->domain = 0;
+  o->time_mode = DOCK_TIME_LOCKSTEP;
+  o->docking_id = 1;
+  o->startup_timeout = 30;
+  o->step_timeout = 10;
+}
+
+static int parse_long(const char *prog, const char *flag, const char *s, long lo, long hi, long *v)
+{
+  char *end = NULL;
+  errno = 0;
+  long x = strtol(s, &end, 10);
+  if (end == s || *end != '\0' || errno != 0 || x < lo || x > hi) {
+    fprintf(stderr, "%s: %s '%s': expected an integer in [%ld, %ld]\n", prog, flag, s, lo, hi);
+    return -1;
+  }
+  *v = x;
+  return 0;
+}
+
+static int parse_seconds(const char *prog, const char *flag, const char *s, double *v)
+{
+  char *end = NULL;
+  double x = strtod(s, &end);
+  if (end == s || *end != '\0' || !(x > 0) || x > 1e6) {
+    fprintf(stderr, "%s: %s '%s': expected a positive number of seconds\n", prog, flag, s);
+    return -1;
+  }
+  *v = x;
+  return 0;
+}
+
+int dock_node_parse_common(const char *prog, int argc, char **argv, int i, dock_node_opts *o)
+{
+  int w = dock_cli_scenario_flag_width(argc, argv, i);
+  if (w == 1) {
+    fprintf(stderr, "%s: %s: missing its value\n", prog, argv[i]);
+    return -1;
+  }
+  if (w == 2) {
+    o->scenario_given = true;
+    return 2;
+  }
+  const char *f = argv[i];
+  static const char *const valued[] = {"--domain", "--dds-config", "--time", "--docking-id", "--startup-timeout",
+                                       "--step-timeout", NULL};
+  int is_common = 0;
+  for (int k = 0; valued[k]; k++)
+    if (strcmp(f, valued[k]) == 0) is_common = 1;
+  if (!is_common) return 0;
+  if (i + 1 >= argc) {
+    fprintf(stderr, "%s: %s: missing its value\n", prog, f);
+    return -1;
+  }
+  const char *v = argv[i + 1];
+  long x;
+  if (strcmp(f, "--domain") == 0) {
+    /* 232 is the largest domain id the default port mapping allows. */
+    if (parse_long(prog, f, v, 0, 232, &x) != 0) return -1;
+    o->domain = (int)x;
+  } else if (strcmp(f, "--dds-config") == 0) {
+    o->dds_config = v;
+  } else if (strcmp(f, "--time") == 0) {
+    if (strcmp(v, "lockstep") == 0)
+      o->time_mode = DOCK_TIME_LOCKSTEP;
+    else if (strcmp(v, "realtime") == 0)
+      o->time_mode = DOCK_TIME_REALTIME;
+    else {
+      fprintf(stderr, "%s: --time '%s': expected lockstep or realtime\n", prog, v);
+      return -1;
+    }
+  } else if (strcmp(f, "--docking-id") == 0) {
+    if (parse_long(prog, f, v, 0, 4294967295L, &x) != 0) return -1;
+    o->docking_id = (uint32_t)x;
+  } else if (strcmp(f, "--startup-timeout") == 0) {
+    if (parse_seconds(prog, f, v, &o->startup_timeout) != 0) return -1;
+  } else if (strcmp(f, "--step-timeout") == 0) {
+    if (parse_seconds(prog, f, v, &o->step_timeout) != 0) return -1;
+  }
+  return 2;
+}
+
+const char *dock_node_common_usage(void)
+{
+  return "  --domain N            DDS domain id (default 0)\n"
+         "  --dds-config FILE     Cyclone DDS XML config (default: $CYCLONEDDS_URI, else built-in loopback-only)\n"
+         "  --time MODE           lockstep (default) or realtime\n"
+         "  --docking-id N        docking instance key (default 1)\n"
+         "  --startup-timeout S   give up if peers do not appear within S seconds (default 30)\n"
+         "  --step-timeout S      give up after S seconds without an expected sample (default 10)\n";
+}
+
+void dock_node_log(const dock_node *n, const char *fmt, ...)
+{
+  char line[1024];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(line, sizeof line, fmt, ap);
+  va_end(ap);
+  fprintf(stderr, "%s: %s\n", n->name, line);
+  fflush(stderr);
+}
+
+const char *dock_component_name(Docking_ComponentId c)
+{
+  switch (c) {
+    case Docking_PLANT: return "dock-plant";
+    case Docking_GNC: return "dock-gnc";
+    case Docking_IMPEDANCE: return "dock-impedance";
+    case Docking_LATCH_MONITOR: return "dock-latch-monitor";
+    case Docking_RECORDER: return "dock-recorder";
+  }
+  return "?";
+}
+
+static const char *state_name(Docking_HealthState s)
+{
+  switch (s) {
+    case Docking_STARTING: return "STARTING";
+    case Docking_WAITING: return "WAITING";
+    case Docking_RUNNING: return "RUNNING";
+    case Docking_DONE: return "DONE";
+    case Docking_FAILED: return "FAILED";
+  }
+  return "?";
+}
+
+static int choose_config(dock_node *n, char *desc, size_t len)
+{
+  if (n->opt.dds_config != NULL) {
+    char abs[PATH_MAX];
+    if (realpath(n->opt.dds_config, abs) == NULL || access(abs, R_OK) != 0) {
+      dock_node_log(n, "--dds-config %s: cannot read it (%s)", n->opt.dds_config, strerror(errno));
+      return DOCK_ERR_IO;
+    }
+    char uri[PATH_MAX + 16];
+    snprintf(uri, sizeof uri, "file://%s", abs);
+    setenv("CYCLONEDDS_URI", uri, 1);
+    snprintf(desc, len, "%s", uri);
+    return DOCK_OK;
+  }
+  const char *env = getenv("CYCLONEDDS_URI");
+  if (env != NULL && env[0] != '\0') {
+    snprintf(desc, len, "CYCLONEDDS_URI=%s", env);
+    return DOCK_OK;
+  }
+  /* Never Cyclone's own default: it multicasts on the first real interface. */
+  setenv("CYCLONEDDS_URI", DOCK_LOOPBACK_CONFIG, 1);
+  snprintf(desc, len, "built-in loopback-only config");
+  return DOCK_OK;
+}
+
+int dock_node_init(dock_node *n, const char *name, Docking_ComponentId component, const dock_node_opts *opt)
+{
+  memset(n, 0, sizeof *n);
+  n->name = name;
+  n->component = component;
+  n->opt = *opt;
+  char desc[PATH_MAX + 64];
+  int rc = choose_config(n, desc, sizeof desc);
+  if (rc != DOCK_OK) return rc;
+  n->participant = dds_create_participant((dds_domainid_t)opt->domain, NULL, NULL);
+  if (n->participant < 0) {
+    dock_node_log(n, "cannot create the DDS participant on domain %d with %s: %s", opt->domain, desc,
+                  dds_strretcode(n->participant));
+    return DOCK_ERR_IO;
+  }
+  n->waitset = dds_create_waitset(n->participant);
+  n->health_writer = dock_node_writer(n, DOCK_T_COMPONENT_HEALTH);
+  if (n->waitset < 0 || n->health_writer < 0) {
+    dock_node_log(n, "cannot create the waitset or the health writer");
+    dds_delete(n->participant);
+    n->participant = 0;
+    return DOCK_ERR_IO;
+  }
+  char detail[PATH_MAX + 96];
+  snprintf(detail, sizeof detail, "domain %d, docking %u, %s", opt->domain, (unsigned)opt->docking_id, desc);
+  dock_node_health(n, Docking_STARTING, 0, 0.0, detail);
+  return DOCK_OK;
+}
+
+void dock_node_fini(dock_node *n)
+{
+  if (n->participant > 0) dds_delete(n->participant);
+  n->participant = 0;
+}
+
+static dds_entity_t topic_of(dock_node *n, dock_topic_id id)
+{
+  if (n->topics[id] <= 0) {
+    const dock_topic_info *t = dock_topic_info_of(id);
+    n->topics[id] = dds_create_topic(n->participant, t->desc, t->name, NULL, NULL);
+    if (n->topics[id] < 0) dock_node_log(n, "cannot create topic %s: %s", t->name, dds_strretcode(n->topics[id]));
+  }
+  return n->topics[id];
+}
+
+dds_entity_t dock_node_reader(dock_node *n, dock_topic_id id)
+{
+  dds_entity_t tp = topic_of(n, id);
+  if (tp < 0) return tp;
+  dds_qos_t *q = dock_qos_create(id);
+  dds_entity_t rd = dds_create_reader(n->participant, tp, q, NULL);
+  dds_delete_qos(q);
+  if (rd < 0) {
+    dock_node_log(n, "cannot create a reader of %s: %s", dock_topic_info_of(id)->name, dds_strretcode(rd));
+    return rd;
+  }
+  dds_entity_t cond = dds_create_readcondition(rd, DDS_ANY_STATE);
+  dds_waitset_attach(n->waitset, cond, rd);
+  return rd;
+}
+
+dds_entity_t dock_node_writer(dock_node *n, dock_topic_id id)
+{
+  dds_entity_t tp = topic_of(n, id);
+  if (tp < 0) return tp;
+  dds_qos_t *q = dock_qos_create(id);
+  /* A clean end disposes the instance explicitly; a vanished writer only unregisters it,
+   * so readers can tell "run over" from "writer gone". */
+  dds_qset_writer_data_lifecycle(q, false);
+  dds_entity_t wr = dds_create_writer(n->participant, tp, q, NULL);
+  dds_delete_qos(q);
+  if (wr < 0) dock_node_log(n, "cannot create a writer of %s: %s", dock_topic_info_of(id)->name, dds_strretcode(wr));
+  return wr;
+}
+
+void dock_node_wait(dock_node *n, dds_duration_t timeout)
+{
+  if (timeout > DDS_MSECS(100)) timeout = DDS_MSECS(100);
+  if (timeout < 0) timeout = 0;
+  (void)dds_waitset_wait(n->waitset, NULL, 0, timeout);
+}
+
+void dock_node_health(dock_node *n, Docking_HealthState state, int64_t step, double t, const char *detail)
+{
+  Docking_ComponentHealth h;
+  memset(&h, 0, sizeof h);
+  h.docking_id = n->opt.docking_id;
+  h.component = n->component;
+  h.step = step;
+  h.t = t;
+  h.state = state;
+  h.rejected_inputs = n->rejected_inputs;
+  snprintf(h.detail, sizeof h.detail, "%s", detail ? detail : "");
+  if (n->health_writer > 0) (void)dds_write(n->health_writer, &h);
+  if (!n->state_published || state != n->state) {
+    if (detail && detail[0])
+      dock_node_log(n, "%s (step %lld): %s", state_name(state), (long long)step, detail);
+    else
+      dock_node_log(n, "%s (step %lld)", state_name(state), (long long)step);
+  }
+  n->state = state;
+  n->state_published = true;
+}
+
+static bool deadline_passed(int64_t t0, double seconds) { return (double)(dock_now_ns() - t0) * 1e-9 > seconds; }
+
+int dock_node_wait_scenario(dock_node *n, dds_entity_t reader, const dock_params *local, dock_params *p,
+                            uint64_t *hash)
+{
+  int64_t t0 = dock_now_ns();
+  for (;;) {
+    if (dock_node_stop_signal()) return DOCK_ERR_STATE;
+    void *buf[1] = {NULL};
+    dds_sample_info_t info;
+    int got = dds_take(reader, buf, &info, 1, 1);
+    if (got > 0) {
+      const Docking_ScenarioParams *s = buf[0];
+      int rc = DOCK_OK;
+      if (info.valid_data && dock_node_mine(n, s->docking_id)) {
+        dock_error err;
+        uint64_t h = dock_scenario_hash(s->ini);
+        if (h != s->hash) {
+          dock_node_log(n, "ScenarioParams: hash %016llx does not match its text (%016llx)", (unsigned long long)s->hash,
+                        (unsigned long long)h);
+          rc = DOCK_ERR_BAD_INPUT;
+        } else if ((rc = dock_scenario_from_text(s->ini, "ScenarioParams", p, &err)) != DOCK_OK) {
+          dock_node_log(n, "%s", err.msg);
+        } else if (local != NULL && !dock_scenario_same_values(local, p)) {
+          dock_node_log(n, "ScenarioParams %016llx from dock-gnc differs from this process's --scenario/--set",
+                        (unsigned long long)h);
+          rc = DOCK_ERR_BAD_PARAM;
+        } else {
+          *hash = h;
+          dds_return_loan(reader, buf, got);
+          return DOCK_OK;
+        }
+        dds_return_loan(reader, buf, got);
+        return rc;
+      }
+      dds_return_loan(reader, buf, got);
+      continue;
+    }
+    if (deadline_passed(t0, n->opt.startup_timeout)) {
+      dock_node_log(n, "no ScenarioParams within %g s: dock-gnc never appeared on domain %d", n->opt.startup_timeout,
+                    n->opt.domain);
+      return DOCK_ERR_STATE;
+    }
+    /* Not the waitset: other readers' untaken samples would make it spin. */
+    dds_sleepfor(DDS_MSECS(20));
+  }
+}
+
+static int match_count(dds_entity_t e, bool *is_reader)
+{
+  dds_subscription_matched_status_t rs;
+  dds_publication_matched_status_t ws;
+  if (dds_get_subscription_matched_status(e, &rs) == DDS_RETCODE_OK) {
+    *is_reader = true;
+    return (int)rs.current_count;
+  }
+  if (dds_get_publication_matched_status(e, &ws) == DDS_RETCODE_OK) {
+    *is_reader = false;
+    return (int)ws.current_count;
+  }
+  return -1;
+}
+
+static const char *entity_topic_name(dds_entity_t e, char *buf, size_t len)
+{
+  dds_entity_t tp = dds_get_topic(e);
+  if (tp < 0 || dds_get_name(tp, buf, len) < 0) snprintf(buf, len, "?");
+  return buf;
+}
+
+int dock_node_wait_matched(dock_node *n, const dds_entity_t *ents, int n_ents, dds_entity_t health_reader,
+                           const Docking_ComponentId *peers, int n_peers)
+{
+  int64_t t0 = dock_now_ns();
+  bool running[8] = {false};
+  for (;;) {
+    if (dock_node_stop_signal()) return DOCK_ERR_STATE;
+    if (health_reader > 0) {
+      void *buf[16] = {NULL};
+      dds_sample_info_t info[16];
+      int got = dds_take(health_reader, buf, info, 16, 16);
+      for (int i = 0; i < got; i++) {
+        const Docking_ComponentHealth *h = buf[i];
+        if (info[i].valid_data && dock_node_mine(n, h->docking_id) && (int)h->component < 8) {
+          if (h->state == Docking_RUNNING) running[h->component] = true;
+          if (h->state == Docking_FAILED) {
+            dock_node_log(n, "%s failed before the start: %s", dock_component_name(h->component), h->detail);
+            dds_return_loan(health_reader, buf, got);
+            return DOCK_ERR_STATE;
+          }
+        }
+      }
+      if (got > 0) dds_return_loan(health_reader, buf, got);
+    }
+    int missing = -1;
+    bool missing_is_reader = false;
+    for (int i = 0; i < n_ents && missing < 0; i++) {
+      bool is_reader = false;
+      if (match_count(ents[i], &is_reader) < 1) {
+        missing = i;
+        missing_is_reader = is_reader;
+      }
+    }
+    int missing_peer = -1;
+    for (int i = 0; i < n_peers && missing < 0 && missing_peer < 0; i++)
+      if (!running[peers[i]]) missing_peer = i;
+    if (missing < 0 && missing_peer < 0) return DOCK_OK;
+    if (deadline_passed(t0, n->opt.startup_timeout)) {
+      char tn[64];
+      if (missing >= 0)
+        dock_node_log(n, "no %s of %s appeared within %g s on domain %d", missing_is_reader ? "writer" : "reader",
+                      entity_topic_name(ents[missing], tn, sizeof tn), n->opt.startup_timeout, n->opt.domain);
+      else
+        dock_node_log(n, "%s never became ready within %g s on domain %d", dock_component_name(peers[missing_peer]),
+                      n->opt.startup_timeout, n->opt.domain);
+      return DOCK_ERR_STATE;
+    }
+    dds_sleepfor(DDS_MSECS(20));
+  }
+}
+
+int dock_node_finish(dock_node *n, int rc, int64_t step, double t, const char *done_detail)
+{
+  int status = 0;
+  if (rc == DOCK_OK) {
+    dock_node_health(n, Docking_DONE, step, t, done_detail);
+  } else if (dock_node_stop_signal()) {
+    dock_node_log(n, "stopped by signal %d at step %lld", dock_node_stop_signal(), (long long)step);
+    status = DOCK_EXIT_STOPPED;
+  } else {
+    dock_node_health(n, Docking_FAILED, step, t, "see the log");
+    status = rc == DOCK_ERR_BAD_PARAM ? DOCK_EXIT_BAD_INPUT : DOCK_EXIT_FAILURE;
+  }
+  dock_node_fini(n);
+  return status;
+}
+
+int dock_node_parse_simple(const char *prog, int argc, char **argv, const char *usage_text, dock_node_opts *o)
+{
+  dock_node_opts_defaults(o);
+  for (int i = 1; i < argc; i++) {
+    int w = dock_node_parse_common(prog, argc, argv, i, o);
+    if (w < 0) return DOCK_EXIT_BAD_INPUT;
+    if (w > 0) {
+      i += w - 1;
+      continue;
+    }
+    if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
+      printf("%s%s%s", usage_text, dock_cli_scenario_usage(), dock_node_common_usage());
+      return 0;
+    }
+    fprintf(stderr, "%s: unknown option '%s' (see --help)\n", prog, argv[i]);
+    return DOCK_EXIT_BAD_INPUT;
+  }
+  return -1;
+}

@@ -1,0 +1,145 @@
+/**
+ * @file dock_node.h
+ * @brief What every DDS process of the stack shares: the common flags, the Cyclone
+ *        configuration (loopback-only unless told otherwise), the participant, readers and
+ *        writers with the table's QoS, one waitset, the stop flag, the log and the health topic.
+ *
+ * A node maps topics to library calls; it holds no physics.
+ *
+ * Exit statuses: 0 the run ended cleanly; 1 a failure (one line says what); 2 bad input
+ * (flags, scenario: DOCK_EXIT_BAD_INPUT); 3 stopped by SIGINT/SIGTERM before the end.
+ */
+#ifndef DOCK_NODE_H
+#define DOCK_NODE_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include <dds/dds.h>
+
+#include "dock_params.h"
+#include "dock_qos.h"
+#include "docking.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define DOCK_EXIT_FAILURE 1
+#define DOCK_EXIT_STOPPED 3
+
+/** The built-in configuration used when neither CYCLONEDDS_URI nor --dds-config is given. */
+#define DOCK_LOOPBACK_CONFIG                                                                        \
+  "<General><Interfaces><NetworkInterface name=\"lo\"/></Interfaces>"                               \
+  "<AllowMulticast>false</AllowMulticast></General>"                                                \
+  "<Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>20</MaxAutoParticipantIndex>" \
+  "<Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery>"
+
+typedef enum dock_time_mode { DOCK_TIME_LOCKSTEP = 0, DOCK_TIME_REALTIME = 1 } dock_time_mode;
+
+/** The flags every process takes (besides --scenario / --set). */
+typedef struct dock_node_opts {
+  int domain;                 /**< --domain N (default 0) */
+  const char *dds_config;     /**< --dds-config FILE */
+  dock_time_mode time_mode;   /**< --time lockstep|realtime */
+  uint32_t docking_id;        /**< --docking-id N (default 1) */
+  double startup_timeout;     /**< [s] --startup-timeout S: discovery, scenario, matches (default 30) */
+  double step_timeout;        /**< [s] --step-timeout S: silence during the run (default 10) */
+  bool scenario_given;        /**< a --scenario or --set was given */
+} dock_node_opts;
+
+void dock_node_opts_defaults(dock_node_opts *o);
+
+/**
+ * Parse argv[i] if it is a common or scenario flag.
+ * @return slots consumed (1 or 2), 0 if not one, -1 on a bad value (message printed).
+ */
+int dock_node_parse_common(const char *prog, int argc, char **argv, int i, dock_node_opts *o);
+
+/** Usage text of the common flags. */
+const char *dock_node_common_usage(void);
+
+#define DOCK_NODE_MAX_READERS 12
+
+typedef struct dock_node {
+  const char *name;                 /**< "dock-plant", the log prefix */
+  Docking_ComponentId component;
+  dock_node_opts opt;
+  dds_entity_t participant;
+  dds_entity_t topics[DOCK_T_COUNT];
+  dds_entity_t waitset;
+  dds_entity_t health_writer;
+  Docking_HealthState state;
+  bool state_published;
+  int64_t rejected_inputs;          /**< [-] counted by the node, published with its health */
+} dock_node;
+
+/** Install SIGINT/SIGTERM handlers that only set the stop flag. */
+void dock_node_install_signals(void);
+/** Non-zero once SIGINT or SIGTERM arrived (the signal number). */
+int dock_node_stop_signal(void);
+
+/**
+ * Choose the Cyclone configuration (flag, else CYCLONEDDS_URI, else the built-in loopback
+ * one), create the participant, the health writer, the waitset.
+ * @return DOCK_OK or a negative status (message logged).
+ */
+int dock_node_init(dock_node *n, const char *name, Docking_ComponentId component, const dock_node_opts *opt);
+void dock_node_fini(dock_node *n);
+
+/** A reader / writer of topic @p id with the table's QoS; readers join the node's waitset. */
+dds_entity_t dock_node_reader(dock_node *n, dock_topic_id id);
+dds_entity_t dock_node_writer(dock_node *n, dock_topic_id id);
+
+/** Wait on the node's waitset for at most @p timeout (capped at 100 ms so the stop flag is seen). */
+void dock_node_wait(dock_node *n, dds_duration_t timeout);
+
+/** One line to stderr, prefixed by the node name. */
+void dock_node_log(const dock_node *n, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+/** Publish the health state (logged when it changes). */
+void dock_node_health(dock_node *n, Docking_HealthState state, int64_t step, double t, const char *detail);
+
+/** Name of a component ("dock-plant", ...). */
+const char *dock_component_name(Docking_ComponentId c);
+
+/**
+ * Wait for the scenario on ScenarioParams; parse it. If @p local is not NULL (the process
+ * was given scenario flags), the two must have the same values.
+ * @return DOCK_OK, or a negative status (message logged). @p hash receives its hash.
+ */
+int dock_node_wait_scenario(dock_node *n, dds_entity_t reader, const dock_params *local, dock_params *p,
+                            uint64_t *hash);
+
+/**
+ * Wait until each of @p ents (readers or writers) has at least one match, and then until each
+ * component in @p peers reports RUNNING on ComponentHealth (@p health_reader, may be 0 with no peers).
+ * @return DOCK_OK, or a negative status naming what never appeared.
+ */
+int dock_node_wait_matched(dock_node *n, const dds_entity_t *ents, int n_ents, dds_entity_t health_reader,
+                           const Docking_ComponentId *peers, int n_peers);
+
+/** True if the sample belongs to our docking. */
+static inline bool dock_node_mine(const dock_node *n, uint32_t docking_id) { return docking_id == n->opt.docking_id; }
+
+/**
+ * End the process's life cycle: DONE (rc == DOCK_OK, with @p done_detail), stopped by a signal,
+ * or FAILED; deletes the participant. @return the exit status (see the top of this file).
+ */
+int dock_node_finish(dock_node *n, int rc, int64_t step, double t, const char *done_detail);
+
+/** Parse argv with the common flags only (no options of its own besides --help, which prints
+ * @p usage_text). @return -1 to go on, else the exit status. */
+int dock_node_parse_simple(const char *prog, int argc, char **argv, const char *usage_text, dock_node_opts *o);
+
+/** [ns] monotonic clock. */
+int64_t dock_now_ns(void);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,86 @@
+/* The QoS table of the docking topics. */
+#include "dock_qos.h"
+
+#include "docking.h"
+
+#define SENSOR_WHY "lockstep has one sample outstanding per period; real time wants only the newest"
+
+/* Reliable everywhere: lockstep deadlocks on a lost sample, and a command or a latch edge
+ * lost on an avionics network is a wrong docking, not a glitch. */
+static const dock_topic_info table[DOCK_T_COUNT] = {
+  [DOCK_T_SCENARIO_PARAMS] = {"ScenarioParams", &Docking_ScenarioParams_desc, "Docking::ScenarioParams", true, true, 1,
+                              0, 0, "dock-gnc", "all", "a late joiner must get the scenario"},
+  [DOCK_T_APPROACH_PLAN] = {"ApproachPlan", &Docking_ApproachPlan_desc, "Docking::ApproachPlan", true, true, 1, 0, 0,
+                            "dock-gnc", "dock-plant, dock-recorder", "a late joiner must get the plan"},
+  [DOCK_T_THRUST_COMMAND] = {"ThrustCommand", &Docking_ThrustCommand_desc, "Docking::ThrustCommand", true, false, 1,
+                             50, 2000, "dock-gnc", "dock-plant", SENSOR_WHY},
+  [DOCK_T_ACTUATOR_COMMAND] = {"ActuatorCommand", &Docking_ActuatorCommand_desc, "Docking::ActuatorCommand", true,
+                               false, 1, 50, 2000, "dock-impedance", "dock-plant", SENSOR_WHY},
+  [DOCK_T_PROBE_SENSOR] = {"ProbeSensor", &Docking_ProbeSensor_desc, "Docking::ProbeSensor", true, false, 1, 50, 2000,
+                           "dock-plant", "dock-impedance", SENSOR_WHY},
+  [DOCK_T_LATCH_SENSOR] = {"LatchSensor", &Docking_LatchSensor_desc, "Docking::LatchSensor", true, false, 0, 50, 2000,
+                           "dock-plant", "dock-latch-monitor", "the monitor must see every time-tagged edge"},
+  [DOCK_T_RELNAV_SENSOR] = {"RelNavSensor", &Docking_RelNavSensor_desc, "Docking::RelNavSensor", true, false, 1, 50,
+                            2000, "dock-plant", "dock-gnc", SENSOR_WHY},
+  [DOCK_T_PLANT_TRUTH] = {"PlantTruth", &Docking_PlantTruth_desc, "Docking::PlantTruth", true, false, 0, 0, 0,
+                          "dock-plant", "dock-recorder", "every row recorded; the plant waits for a slow recorder"},
+  [DOCK_T_LATCH_STATUS] = {"LatchStatus", &Docking_LatchStatus_desc, "Docking::LatchStatus", true, true, 1, 50, 2000,
+                           "dock-latch-monitor", "dock-plant, dock-gnc, dock-recorder",
+                           "one verdict outstanding per lockstep period; a late reader still gets the final one"},
+  [DOCK_T_COMPONENT_HEALTH] = {"ComponentHealth", &Docking_ComponentHealth_desc, "Docking::ComponentHealth", true,
+                               true, 1, 0, 2000, "every process", "dock-plant, dock-launch",
+                               "the latest state of each component, also for a late joiner"},
+};
+
+const dock_topic_info *dock_topic_info_of(dock_topic_id id)
+{
+  return (id >= 0 && id < DOCK_T_COUNT) ? &table[id] : NULL;
+}
+
+dds_qos_t *dock_qos_create(dock_topic_id id)
+{
+  const dock_topic_info *t = &table[id];
+  dds_qos_t *q = dds_create_qos();
+  if (t->reliable)
+    dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_MSECS(DOCK_QOS_MAX_BLOCKING_MS));
+  else
+    dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
+  dds_qset_durability(q, t->transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
+  if (t->history_depth > 0)
+    dds_qset_history(q, DDS_HISTORY_KEEP_LAST, t->history_depth);
+  else
+    dds_qset_history(q, DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
+  dds_qset_deadline(q, t->deadline_ms > 0 ? DDS_MSECS(t->deadline_ms) : DDS_INFINITY);
+  dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, t->lease_ms > 0 ? DDS_MSECS(t->lease_ms) : DDS_INFINITY);
+  return q;
+}
+
+static void ms_text(int ms, char *buf, size_t len)
+{
+  if (ms == 0)
+    snprintf(buf, len, "infinite");
+  else
+    snprintf(buf, len, "%d ms", ms);
+}
+
+void dock_qos_write_markdown(FILE *out)
+{
+  fprintf(out, "| topic | type | writer | readers | reliability | durability | history | deadline | liveliness | why |\n"
+               "|---|---|---|---|---|---|---|---|---|---|\n");
+  for (int i = 0; i < DOCK_T_COUNT; i++) {
+    const dock_topic_info *t = &table[i];
+    char hist[32], dl[32], lease[32];
+    if (t->history_depth > 0)
+      snprintf(hist, sizeof hist, "KEEP_LAST %d", t->history_depth);
+    else
+      snprintf(hist, sizeof hist, "KEEP_ALL");
+    ms_text(t->deadline_ms, dl, sizeof dl);
+    ms_text(t->lease_ms, lease, sizeof lease);
+    fprintf(out, "| `%s` | `%s` | %s | %s | %s | %s | %s | %s | AUTOMATIC, %s | %s |\n", t->name, t->type_name,
+            t->writers, t->readers, t->reliable ? "RELIABLE" : "BEST_EFFORT",
+            t->transient_local ? "TRANSIENT_LOCAL" : "VOLATILE", hist, dl, lease, t->why);
+  }
+  fprintf(out, "\nEvery type is `@final` and keyed by `docking_id` (ComponentHealth also by `component`). "
+               "A KEEP_ALL writer blocks at most %d ms on a slow reader, then its write fails.\n",
+          DOCK_QOS_MAX_BLOCKING_MS);
+}

@@ -1,0 +1,63 @@
+/**
+ * @file dock_qos.h
+ * @brief The QoS of every docking topic, in one table.
+ *
+ * Every reader and writer of the stack takes its QoS from here; docs/dds-topics.md is the
+ * Markdown that dock_qos_write_markdown() prints (a CTest fails if the two drift).
+ */
+#ifndef DOCK_QOS_H
+#define DOCK_QOS_H
+
+#include <stdbool.h>
+#include <stdio.h>
+
+#include <dds/dds.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum dock_topic_id {
+  DOCK_T_SCENARIO_PARAMS,
+  DOCK_T_APPROACH_PLAN,
+  DOCK_T_THRUST_COMMAND,
+  DOCK_T_ACTUATOR_COMMAND,
+  DOCK_T_PROBE_SENSOR,
+  DOCK_T_LATCH_SENSOR,
+  DOCK_T_RELNAV_SENSOR,
+  DOCK_T_PLANT_TRUTH,
+  DOCK_T_LATCH_STATUS,
+  DOCK_T_COMPONENT_HEALTH,
+  DOCK_T_COUNT
+} dock_topic_id;
+
+/** One row of the table. Durations in milliseconds; 0 means infinite. */
+typedef struct dock_topic_info {
+  const char *name;                  /**< topic name on the wire */
+  const dds_topic_descriptor_t *desc;
+  const char *type_name;             /**< IDL type, for the docs */
+  bool reliable;                     /**< RELIABLE, else BEST_EFFORT */
+  bool transient_local;              /**< TRANSIENT_LOCAL, else VOLATILE */
+  int history_depth;                 /**< KEEP_LAST depth; 0 = KEEP_ALL */
+  int deadline_ms;                   /**< [ms] 0: none */
+  int lease_ms;                      /**< [ms] AUTOMATIC liveliness lease, 0: infinite */
+  const char *writers;               /**< who publishes it */
+  const char *readers;               /**< who reads it */
+  const char *why;                   /**< reason for the QoS, one line */
+} dock_topic_info;
+
+/** [ms] how long a KEEP_ALL writer may block on a slow reader before write() fails. */
+#define DOCK_QOS_MAX_BLOCKING_MS 10000
+
+const dock_topic_info *dock_topic_info_of(dock_topic_id id);
+
+/** A new QoS object for readers and writers of topic @p id (caller deletes it). */
+dds_qos_t *dock_qos_create(dock_topic_id id);
+
+/** The table as Markdown (docs/dds-topics.md). */
+void dock_qos_write_markdown(FILE *out);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

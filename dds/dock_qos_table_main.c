@@ -1,0 +1,19 @@
+/* dock-qos-table: print the QoS table as Markdown (docs/dds-topics.md is checked against it). */
+#include <stdio.h>
+#include <string.h>
+
+#include "dock_qos.h"
+
+int main(int argc, char **argv)
+{
+  if (argc > 1 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0)) {
+    printf("usage: dock-qos-table\nPrint the QoS of every docking topic as Markdown.\n");
+    return 0;
+  }
+  if (argc > 1) {
+    fprintf(stderr, "dock-qos-table: unexpected argument '%s'\n", argv[1]);
+    return 2;
+  }
+  dock_qos_write_markdown(stdout);
+  return ferror(stdout) ? 1 : 0;
+}
