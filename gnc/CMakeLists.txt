@@ -1,4 +1,4 @@
-add_library(dock_gnc STATIC dock_design.c)
+add_library(dock_gnc STATIC dock_design.c approach_guidance.c)
 target_include_directories(dock_gnc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dock_gnc PUBLIC dock_common m)
 

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "approach_guidance.h"
 #include "dock_design.h"
 #include "impedance.h"
 
@@ -59,6 +60,14 @@ void dock_run_sensor_sample(const plant *pl, double *extension, double *extensio
   plant_contact_force(pl, F_ix, &fy);
 }
 
+int dock_run_latch_state(const latch_monitor *lm)
+{
+  const latch_summary *s = latch_monitor_summary(lm);
+  if (s->latched) return GUIDANCE_LATCH_LATCHED;
+  if (s->has_u_rel_post && s->U_rel_post_first < 0.0) return GUIDANCE_LATCH_FAILED; /* rebound seen */
+  return GUIDANCE_LATCH_PENDING;
+}
+
 static int observe(latch_monitor *lm, const latch_obs *o, dock_error *err)
 {
   int rc = latch_monitor_observe(lm, o);
@@ -70,13 +79,15 @@ static int observe(latch_monitor *lm, const latch_obs *o, dock_error *err)
 int dock_run(const dock_params *prm, plant *pl, const dock_run_sink *sink, dock_run_result *res, dock_error *err)
 {
   memset(res, 0, sizeof *res);
-  if (prm->approach != DOCK_APPROACH_COAST)
-    return dock_fail(err, DOCK_ERR_BAD_PARAM, "approach = guided: the guidance law is not in this build yet");
   int rc = dock_run_approach_velocity(prm, &res->U, &res->U_planned, err);
   if (rc != DOCK_OK) return rc;
   if ((rc = plant_init(pl, prm, err)) != DOCK_OK) return rc;
   double x0[PLANT_NX];
-  plant_initial_state_coast(prm, res->U, x0);
+  const bool guided = prm->approach == DOCK_APPROACH_GUIDED;
+  if (guided)
+    plant_initial_state_guided(prm, x0);
+  else
+    plant_initial_state_coast(prm, res->U, x0);
   if ((rc = plant_reset(pl, x0, err)) != DOCK_OK) return rc;
   impedance_config icfg;
   impedance ctl;
@@ -84,6 +95,13 @@ int dock_run(const dock_params *prm, plant *pl, const dock_run_sink *sink, dock_
   if ((rc = impedance_init(&ctl, &icfg, err)) != DOCK_OK) return rc;
   latch_monitor lm;
   if ((rc = latch_monitor_init(&lm, prm->settle_time, err)) != DOCK_OK) return rc;
+  guidance gnc;
+  if (guided) {
+    guidance_config gcfg;
+    if ((rc = guidance_config_from_params(prm, res->U, &gcfg, err)) != DOCK_OK) return rc;
+    if ((rc = guidance_init(&gnc, &gcfg, err)) != DOCK_OK) return rc;
+    guidance_reset(&gnc);
+  }
 
   latch_obs obs;
   dock_run_obs_from_sample(pl, &obs);
@@ -97,19 +115,25 @@ int dock_run(const dock_params *prm, plant *pl, const dock_run_sink *sink, dock_
     double F_issued, F_applied;
     if ((rc = impedance_step(&ctl, &sensed, &F_issued, &F_applied)) != DOCK_OK)
       return dock_fail(err, rc, "impedance controller refused its sensor sample at step %lld", (long long)k);
+    double F_thr = 0.0;
+    if (guided) {
+      guidance_input gin = {pl->x[PX3] - pl->x[PX2], plant_u_rel(pl, pl->x), dock_run_latch_state(&lm)};
+      if ((rc = guidance_step(&gnc, &gin, &F_thr)) != DOCK_OK)
+        return dock_fail(err, rc, "guidance refused its navigation sample at step %lld", (long long)k);
+    }
     row.k = k;
     row.t = plant_time(pl);
     memcpy(row.x, pl->x, sizeof row.x);
     plant_contact_force(pl, &row.F_ix, &row.F_iy);
     row.F_c = F_issued;
-    row.F_thr = 0.0;
+    row.F_thr = F_thr;
     row.mode = plant_mode_of(pl);
     if (sink != NULL && sink->on_row != NULL && (rc = sink->on_row(sink->user, &row)) != DOCK_OK)
       return dock_fail(err, rc, "writing the row of step %lld failed", (long long)k);
     res->samples = k + 1;
     res->t_end = row.t;
     if (k == k_last || latch_monitor_run_complete(&lm, k, prm->dt_control)) break;
-    plant_input in = {F_applied, 0.0};
+    plant_input in = {F_applied, F_thr};
     if ((rc = plant_step(pl, &in, &rep, err)) != DOCK_OK) return rc;
     for (int i = 0; i < rep.n_events; i++) {
       if (sink != NULL && sink->on_event != NULL && (rc = sink->on_event(sink->user, &rep.events[i])) != DOCK_OK)

@@ -4,6 +4,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "approach_guidance.h"
 #include "impedance.h"
 #include "latch_monitor.h"
 #include "test_util.h"
@@ -183,6 +184,45 @@ static void test_monitor_rejects_nan_and_bad_settle_time(void)
   CU_ASSERT_EQUAL(latch_monitor_observe(&m, &late), DOCK_ERR_STATE);
 }
 
+/* ---- guidance ---- */
+
+static void test_guidance_modes_follow_gap_and_latch_state(void)
+{
+  dock_params p = scenario_with("approach=guided", "thrust_max=100", NULL);
+  guidance_config c;
+  guidance g;
+  dock_error err;
+  CU_ASSERT_FATAL(guidance_config_from_params(&p, 0.5, &c, &err) == DOCK_OK);
+  CU_ASSERT_FATAL(guidance_init(&g, &c, &err) == DOCK_OK);
+  guidance_reset(&g);
+  double f;
+  guidance_input far = {1.0, 0.0, GUIDANCE_LATCH_PENDING};
+  CU_ASSERT_FATAL(guidance_step(&g, &far, &f) == DOCK_OK);
+  CU_ASSERT_EQUAL(f, 100.0); /* limited */
+  guidance_input close = {0.04, 0.45, GUIDANCE_LATCH_PENDING};
+  CU_ASSERT_FATAL(guidance_step(&g, &close, &f) == DOCK_OK);
+  CU_ASSERT_EQUAL(g.mode, GUIDANCE_COAST);
+  CU_ASSERT_EQUAL(f, 0.0);
+  guidance_input failed = {-0.01, -0.1, GUIDANCE_LATCH_FAILED};
+  CU_ASSERT_FATAL(guidance_step(&g, &failed, &f) == DOCK_OK);
+  CU_ASSERT_EQUAL(g.mode, GUIDANCE_BACK_AWAY);
+  CU_ASSERT(f < 0.0); /* retreating slower than U_cmd / 2: thrust away */
+  guidance_input back = {2.0, -0.25, GUIDANCE_LATCH_FAILED};
+  CU_ASSERT_FATAL(guidance_step(&g, &back, &f) == DOCK_OK);
+  CU_ASSERT_EQUAL(g.mode, GUIDANCE_STATION_KEEP);
+  CU_ASSERT(f > 0.0); /* nulls the retreat velocity */
+  guidance_input nan = {NAN, 0.0, GUIDANCE_LATCH_PENDING};
+  CU_ASSERT_EQUAL(guidance_step(&g, &nan, &f), DOCK_ERR_BAD_INPUT);
+  guidance_reset(&g);
+  guidance_input latched = {0.0, 0.0, GUIDANCE_LATCH_LATCHED};
+  CU_ASSERT_FATAL(guidance_step(&g, &latched, &f) == DOCK_OK);
+  CU_ASSERT_EQUAL(g.mode, GUIDANCE_HOLD);
+  CU_ASSERT_EQUAL(f, 0.0);
+  guidance_config bad = c;
+  bad.U_cmd = 0.0;
+  CU_ASSERT_EQUAL(guidance_init(&g, &bad, &err), DOCK_ERR_BAD_PARAM);
+}
+
 /* ---- scenario parser ---- */
 
 static int parse_text(const char *text, dock_params *p, dock_error *err)
@@ -290,6 +330,7 @@ int main(void)
       {"test_reversed_chaser_is_rebound_else_no_capture", test_reversed_chaser_is_rebound_else_no_capture},
       {"test_run_completes_at_last_sample_before_settle", test_run_completes_at_last_sample_before_settle},
       {"test_monitor_rejects_nan_and_bad_settle_time", test_monitor_rejects_nan_and_bad_settle_time},
+      {"test_guidance_modes_follow_gap_and_latch_state", test_guidance_modes_follow_gap_and_latch_state},
       {"test_file_sets_values_in_their_sections", test_file_sets_values_in_their_sections},
       {"test_file_errors_name_line_and_parameter", test_file_errors_name_line_and_parameter},
       {"test_missing_file_is_an_io_error", test_missing_file_is_an_io_error},

@@ -120,6 +120,34 @@ static void test_heavy_case_A_fast_ends_model_limit(void)
   CU_ASSERT_DOUBLE_EQUAL(r.summary.max_penetration, p.r3x, 1e-12);
 }
 
+typedef struct thrust_probe {
+  double F_thr_last_free;   /* [N] thrust at the last sample before contact */
+  int rows_thrusting;
+  const plant *pl;
+} thrust_probe;
+
+static int watch_thrust(void *user, const dock_row *row)
+{
+  thrust_probe *t = user;
+  if (row->F_thr != 0.0) t->rows_thrusting++;
+  if (row->x[PX3] - row->x[PX2] > 0.0) t->F_thr_last_free = row->F_thr;
+  return DOCK_OK;
+}
+
+static void test_guided_approach_cuts_thrust_before_contact_and_latches(void)
+{
+  dock_params p = scenario_with("approach=guided", "U=0.7", NULL);
+  thrust_probe t = {NAN, 0, &pl};
+  dock_run_sink sink = {&t, watch_thrust, NULL};
+  dock_run_result r;
+  dock_error err;
+  CU_ASSERT_FATAL(dock_run(&p, &pl, &sink, &r, &err) == DOCK_OK);
+  CU_ASSERT(t.rows_thrusting > 1000);   /* it did accelerate from rest */
+  CU_ASSERT_EQUAL(t.F_thr_last_free, 0.0); /* and the impact is free-floating */
+  CU_ASSERT_EQUAL(r.summary.verdict, LATCH_VERDICT_LATCHED_FIRST_IMPACT);
+  CU_ASSERT_DOUBLE_EQUAL(r.summary.U_rel_pre, 0.7, 0.05);
+}
+
 static int check_row_round_trip(void *user, const dock_row *row)
 {
   int *bad = user;
@@ -160,6 +188,8 @@ int main(void)
       {"test_planner_velocity_is_used_when_U_not_given", test_planner_velocity_is_used_when_U_not_given},
       {"test_run_ends_at_T_and_rows_include_both_ends", test_run_ends_at_T_and_rows_include_both_ends},
       {"test_heavy_case_A_fast_ends_model_limit", test_heavy_case_A_fast_ends_model_limit},
+      {"test_guided_approach_cuts_thrust_before_contact_and_latches",
+       test_guided_approach_cuts_thrust_before_contact_and_latches},
       {"test_trajectory_numbers_read_back_bit_exact", test_trajectory_numbers_read_back_bit_exact},
       {NULL, NULL}};
   return run_suite("paper", tests);
