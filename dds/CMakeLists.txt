@@ -17,3 +17,10 @@ foreach(node plant gnc impedance latch-monitor recorder)
   add_executable(dock-${node} dock_${src}_main.c)
   target_link_libraries(dock-${node} PRIVATE dock_dds_glue)
 endforeach()
+
+# The launcher finds the loopback config beside its build tree (share/) or in the sources.
+configure_file(${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml ${CMAKE_BINARY_DIR}/share/cyclonedds-loopback.xml
+               COPYONLY)
+add_executable(dock-launch dock_launch_main.c)
+target_link_libraries(dock-launch PRIVATE dock_node dock_sim)
+target_compile_definitions(dock-launch PRIVATE DOCK_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy")

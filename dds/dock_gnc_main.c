@@ -1,15 +1,19 @@
 /*
  * dock-gnc: the approach planner (dock_design_compute) on DDS. It owns the scenario: it
  * publishes the canonical ScenarioParams and the ApproachPlan (both TRANSIENT_LOCAL, so a
- * late joiner gets them), reads RelNavSensor and the latch monitor's verdict, and in a guided
- * approach would command the thrust on body 1 (the guidance law is not in this build yet).
+ * late joiner gets them), reads RelNavSensor and the latch monitor's status, and in a guided
+ * approach commands the thrust on body 1 with the guidance law (guidance_step): one
+ * ThrustCommand for sample k once it has RelNavSensor k and LatchStatus k, the inputs
+ * dock_run gives guidance_step at that sample.
  */
 #include <stdio.h>
 #include <string.h>
 
 #include "dock_cli.h"
 #include "dock_convert.h"
+#include "approach_guidance.h"
 #include "dock_design.h"
+#include "dock_run.h"
 #include "dock_node.h"
 #include "dock_scenario_text.h"
 
@@ -20,7 +24,14 @@ typedef struct gnc_node {
   dock_params prm;
   dock_design d;
   uint64_t hash;
-  dds_entity_t wr_scn, wr_plan, rd_relnav, rd_status;
+  dds_entity_t wr_scn, wr_plan, wr_thrust, rd_relnav, rd_status;
+  bool guided;
+  guidance gd;
+  guidance_mode mode_logged;
+  bool have_nav, have_status;
+  Docking_RelNavSensor nav;     /* newest navigation sample */
+  Docking_LatchStatus status;   /* newest latch status */
+  int64_t thrust_step;          /* last step a thrust was commanded for */
   int64_t last_step;
   int verdict_logged;
 } gnc_node;
@@ -78,16 +89,26 @@ static int setup(gnc_node *g, int argc, char **argv)
   if (g->wr_scn < 0 || g->wr_plan < 0 || g->rd_relnav < 0 || g->rd_status < 0) return DOCK_ERR_IO;
   int rc = publish_scenario(g, argc, argv);
   if (rc != DOCK_OK) return rc;
-  if (g->prm.approach == DOCK_APPROACH_GUIDED) {
-    dock_node_log(n, "approach = guided: the guidance law (gnc/approach_guidance.h) is not in this build yet");
-    return DOCK_ERR_BAD_PARAM;
+  g->guided = g->prm.approach == DOCK_APPROACH_GUIDED;
+  if (g->guided) {
+    dock_error err = {{0}};
+    guidance_config cfg;
+    g->wr_thrust = dock_node_writer(n, DOCK_T_THRUST_COMMAND);
+    if (g->wr_thrust < 0) return DOCK_ERR_IO;
+    if ((rc = guidance_config_from_params(&g->prm, g->d.U_planned, &cfg, &err)) != DOCK_OK ||
+        (rc = guidance_init(&g->gd, &cfg, &err)) != DOCK_OK) {
+      dock_node_log(n, "%s", err.msg);
+      return rc;
+    }
+    guidance_reset(&g->gd);
+    g->mode_logged = g->gd.mode;
   }
   dock_node_health(n, Docking_WAITING, 0, 0.0, "waiting for dock-plant");
-  dds_entity_t ents[] = {g->rd_relnav, g->rd_status};
-  return dock_node_wait_matched(n, ents, 2, 0, NULL, 0);
+  dds_entity_t ents[] = {g->rd_relnav, g->rd_status, g->wr_thrust};
+  return dock_node_wait_matched(n, ents, g->guided ? 3 : 2, 0, NULL, 0);
 }
 
-/* Coast approach: nothing to command; the verdict decides what GNC would do next. */
+/* The final verdict, and what GNC does about it (in a guided approach the guidance law acts on it). */
 static void on_status(gnc_node *g, const Docking_LatchStatus *s)
 {
   if (!s->run_complete || g->verdict_logged) return;
@@ -95,8 +116,39 @@ static void on_status(gnc_node *g, const Docking_LatchStatus *s)
   const char *action = "hold";
   if (s->verdict == LATCH_VERDICT_REBOUND || s->verdict == LATCH_VERDICT_NO_CAPTURE) action = "back away";
   if (s->verdict == LATCH_VERDICT_MODEL_LIMIT) action = "abort";
-  dock_node_log(&g->n, "verdict %s at step %lld: %s (coast approach: no thrust to command)", s->verdict_name,
-                (long long)s->step, action);
+  dock_node_log(&g->n, "verdict %s at step %lld: %s%s", s->verdict_name, (long long)s->step, action,
+                g->guided ? "" : " (coast approach: no thrust to command)");
+}
+
+/* The thrust of sample k: from RelNavSensor k and the latch state after sample k (LatchStatus
+ * k; after the monitor's final status, that one). */
+static int command_thrust(gnc_node *g)
+{
+  if (!g->guided || !g->have_nav || g->nav.step <= g->thrust_step) return DOCK_OK;
+  if (!g->have_status || (g->status.step < g->nav.step && !g->status.run_complete)) return DOCK_OK;
+  latch_summary seen;
+  memset(&seen, 0, sizeof seen);
+  dock_conv_summary_from_status(&g->status, &seen);
+  guidance_input in = {g->nav.gap, g->nav.u_rel, (guidance_latch_state)dock_run_latch_state(&seen)};
+  double F_thr = 0.0;
+  if (guidance_step(&g->gd, &in, &F_thr) != DOCK_OK) {
+    g->n.rejected_inputs++;
+    dock_node_log(&g->n, "step %lld: refused a RelNavSensor sample (NaN or infinite); thrust cut", (long long)g->nav.step);
+    F_thr = 0.0;
+  }
+  if (g->gd.mode != g->mode_logged) {
+    dock_node_log(&g->n, "guidance %s -> %s at step %lld (gap %.4f m, u_rel %.4f m/s)", guidance_mode_name(g->mode_logged),
+                  guidance_mode_name(g->gd.mode), (long long)g->nav.step, g->nav.gap, g->nav.u_rel);
+    g->mode_logged = g->gd.mode;
+  }
+  Docking_ThrustCommand c = {.docking_id = g->n.opt.docking_id, .step = g->nav.step, .t = g->nav.t, .F_thr = F_thr};
+  g->thrust_step = g->nav.step;
+  int rc = dds_write(g->wr_thrust, &c);
+  if (rc != DDS_RETCODE_OK) {
+    dock_node_log(&g->n, "publishing ThrustCommand of step %lld failed: %s", (long long)c.step, dds_strretcode(rc));
+    return DOCK_ERR_IO;
+  }
+  return DOCK_OK;
 }
 
 static int run(gnc_node *g)
@@ -107,9 +159,14 @@ static int run(gnc_node *g)
     void *buf[8] = {NULL};
     dds_sample_info_t info[8];
     int got = dds_take(g->rd_status, buf, info, 8, 8);
-    for (int i = 0; i < got; i++)
-      if (info[i].valid_data && dock_node_mine(&g->n, ((Docking_LatchStatus *)buf[i])->docking_id))
-        on_status(g, buf[i]);
+    for (int i = 0; i < got; i++) {
+      const Docking_LatchStatus *st = buf[i];
+      if (info[i].valid_data && dock_node_mine(&g->n, st->docking_id) && (!g->have_status || st->step >= g->status.step)) {
+        g->status = *st;
+        g->have_status = true;
+        on_status(g, st);
+      }
+    }
     if (got > 0) dds_return_loan(g->rd_status, buf, got);
     buf[0] = NULL;
     int gotn = dds_take(g->rd_relnav, buf, info, 8, 8);
@@ -117,6 +174,8 @@ static int run(gnc_node *g)
     for (int i = 0; i < gotn; i++) {
       const Docking_RelNavSensor *s = buf[i];
       if (info[i].valid_data && dock_node_mine(&g->n, s->docking_id)) {
+        g->nav = *s;
+        g->have_nav = true;
         g->last_step = s->step;
         started = true;
         last_ns = dock_now_ns();
@@ -125,6 +184,8 @@ static int run(gnc_node *g)
       if (info[i].instance_state == DDS_IST_NOT_ALIVE_NO_WRITERS) gone = true;
     }
     if (gotn > 0) dds_return_loan(g->rd_relnav, buf, gotn);
+    int rc = command_thrust(g);
+    if (rc != DOCK_OK) return rc;
     if (ended) return DOCK_OK;
     if (gone) {
       dock_node_log(&g->n, "dock-plant left before the end of the run (after step %lld)", (long long)g->last_step);
@@ -153,6 +214,7 @@ int main(int argc, char **argv)
   dock_node_install_signals();
   if (dock_node_init(&g.n, NAME, Docking_GNC, &opt) != DOCK_OK) return DOCK_EXIT_FAILURE;
   g.last_step = -1;
+  g.thrust_step = -1;
   int rc = setup(&g, argc, argv);
   if (rc == DOCK_OK) {
     dock_node_health(&g.n, Docking_RUNNING, 0, 0.0, "plan published");

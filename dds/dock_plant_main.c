@@ -105,6 +105,26 @@ static bool writer_left(const inbox *b)
   return false;
 }
 
+/* Health samples must be taken, or the waitset keeps firing; a peer that reports FAILED
+ * ends the run at once. */
+static bool peer_failed(plant_node *pn)
+{
+  void *buf[8] = {NULL};
+  dds_sample_info_t info[8];
+  int got = dds_take(pn->rd_health, buf, info, 8, 8);
+  bool failed = false;
+  for (int i = 0; i < got; i++) {
+    const Docking_ComponentHealth *h = buf[i];
+    if (info[i].valid_data && dock_node_mine(&pn->n, h->docking_id) && h->state == Docking_FAILED &&
+        h->component != Docking_PLANT) {
+      dock_node_log(&pn->n, "%s reports FAILED: %s", dock_component_name(h->component), h->detail);
+      failed = true;
+    }
+  }
+  if (got > 0) dds_return_loan(pn->rd_health, buf, got);
+  return failed;
+}
+
 /*
  * Wait until the required inboxes hold step k. Lockstep: until they all do (or the step
  * timeout); real time: until the actuator command of step k is in or @p cutoff_ns passes.
@@ -119,6 +139,7 @@ static int await_step(plant_node *pn, int64_t k, int64_t cutoff_ns)
   if (cutoff_ns == 0) need[nn++] = &pn->st;
   int64_t t0 = dock_now_ns();
   for (;;) {
+    if (peer_failed(pn)) return DOCK_ERR_STATE;
     drain(pn, &pn->act);
     drain(pn, &pn->thr);
     drain(pn, &pn->st);
@@ -171,13 +192,14 @@ static int publish_sensors(plant_node *pn, int64_t k, const plant_step_report *r
   ls.edges._length = ne;
   ls.edges._maximum = Docking_MAX_OBS;
   ls.edges._release = false;
+  /* the controller's sample first: it is the one the plant waits for */
   if (pn->pub_ns) pn->pub_ns[k] = dock_now_ns();
-  rc = dds_write(pn->wr_latch, &ls);
-  if (rc == DDS_RETCODE_OK && with_sample) {
+  if (with_sample) {
     Docking_ProbeSensor ps = {.docking_id = id, .step = k, .t = t};
     dock_run_sensor_sample(pl, &ps.extension, &ps.extension_rate, &ps.F_ix);
     rc = dds_write(pn->wr_probe, &ps);
   }
+  if (rc == DDS_RETCODE_OK) rc = dds_write(pn->wr_latch, &ls);
   if (rc == DDS_RETCODE_OK && with_sample) {
     /* relative navigation: gap, CoM relative velocity, Chaser CoM velocity */
     Docking_RelNavSensor rn = {.docking_id = id, .step = k, .t = t};
@@ -239,9 +261,9 @@ static int step_plant(plant_node *pn, int64_t k, plant_input in, plant_step_repo
   if (rc == DOCK_ERR_BAD_INPUT) {
     *rejected = true;
     if (pn->pl.rejected_inputs <= MAX_REJECT_LOGS)
-      dock_node_log(&pn->n, "step %lld: rejected command F_c = %g N, F_thr = %g N (%s); holding F_c = %g N, F_thr = %g N%s",
-                    (long long)k, in.F_c, in.F_thr, err.msg[0] ? err.msg : "NaN, infinite or beyond F_c_max",
-                    pn->held.F_c, pn->held.F_thr, pn->pl.rejected_inputs == MAX_REJECT_LOGS ? " (further ones counted only)" : "");
+      dock_node_log(&pn->n, "step %lld: %s; holding the last valid F_c = %g N, F_thr = %g N%s", (long long)k,
+                    err.msg[0] ? err.msg : "command rejected (NaN, infinite or beyond F_c_max)", pn->held.F_c,
+                    pn->held.F_thr, pn->pl.rejected_inputs == MAX_REJECT_LOGS ? " (further ones only counted)" : "");
     pn->n.rejected_inputs = pn->pl.rejected_inputs;
     rc = plant_step(&pn->pl, &pn->held, rep, &err);
   } else if (rc == DOCK_OK) {
@@ -386,16 +408,15 @@ static int setup(plant_node *pn, int argc, char **argv)
   if (rc != DOCK_OK) return rc;
   if ((rc = take_plan(pn)) != DOCK_OK) return rc;
   pn->guided = pn->prm.approach == DOCK_APPROACH_GUIDED;
-  if (pn->guided) {
-    dock_node_log(n, "approach = guided: the guidance law (gnc/approach_guidance.h) is not in this build yet");
-    return DOCK_ERR_BAD_PARAM;
-  }
   if ((rc = plant_init(&pn->pl, &pn->prm, &err)) != DOCK_OK) {
     dock_node_log(n, "%s", err.msg);
     return rc;
   }
   double x0[PLANT_NX];
-  plant_initial_state_coast(&pn->prm, pn->plan.U_planned, x0);
+  if (pn->guided)
+    plant_initial_state_guided(&pn->prm, x0);
+  else
+    plant_initial_state_coast(&pn->prm, pn->plan.U_planned, x0);
   if ((rc = plant_reset(&pn->pl, x0, &err)) != DOCK_OK) {
     dock_node_log(n, "%s", err.msg);
     return rc;

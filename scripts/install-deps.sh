@@ -1,8 +1,9 @@
 #!/bin/sh
 # Install the Debian 12 packages the project needs, only those missing (needs root).
+# The lists are scripts/packages/*.txt, one file per area ('#' starts a comment).
 set -eu
-packages="cmake make gcc g++ pkg-config cyclonedds-dev cyclonedds-tools libcunit1-dev libinih-dev libcjson-dev
-          gnuplot-nox python3-scipy"
+cd "$(dirname "$0")"
+packages=$(cat packages/*.txt | sed 's/#.*//')
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

@@ -60,9 +60,8 @@ void dock_run_sensor_sample(const plant *pl, double *extension, double *extensio
   plant_contact_force(pl, F_ix, &fy);
 }
 
-int dock_run_latch_state(const latch_monitor *lm)
+int dock_run_latch_state(const latch_summary *s)
 {
-  const latch_summary *s = latch_monitor_summary(lm);
   if (s->latched) return GUIDANCE_LATCH_LATCHED;
   if (s->has_u_rel_post && s->U_rel_post_first < 0.0) return GUIDANCE_LATCH_FAILED; /* rebound seen */
   return GUIDANCE_LATCH_PENDING;
@@ -117,7 +116,7 @@ int dock_run(const dock_params *prm, plant *pl, const dock_run_sink *sink, dock_
       return dock_fail(err, rc, "impedance controller refused its sensor sample at step %lld", (long long)k);
     double F_thr = 0.0;
     if (guided) {
-      guidance_input gin = {pl->x[PX3] - pl->x[PX2], plant_u_rel(pl, pl->x), dock_run_latch_state(&lm)};
+      guidance_input gin = {pl->x[PX3] - pl->x[PX2], plant_u_rel(pl, pl->x), dock_run_latch_state(latch_monitor_summary(&lm))};
       if ((rc = guidance_step(&gnc, &gin, &F_thr)) != DOCK_OK)
         return dock_fail(err, rc, "guidance refused its navigation sample at step %lld", (long long)k);
     }

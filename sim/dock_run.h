@@ -62,8 +62,9 @@ int64_t dock_run_last_sample(const dock_params *prm);
 bool dock_run_obs_from_event(const plant *pl, const plant_event *ev, latch_obs *obs);
 /** Observation for the latch monitor from the plant's current sample. */
 void dock_run_obs_from_sample(const plant *pl, latch_obs *obs);
-/** What GNC is told of the latch (a guidance_latch_state): latched, rebound seen, or pending. */
-int dock_run_latch_state(const latch_monitor *lm);
+/** What GNC is told of the latch (a guidance_latch_state): latched, rebound seen, or pending.
+ *  A function of the summary alone, so a DDS node rebuilding it from LatchStatus gets the same. */
+int dock_run_latch_state(const latch_summary *s);
 /** Joint-encoder and load-cell reading of the plant's current state. */
 void dock_run_sensor_sample(const plant *pl, double *extension, double *extension_rate, double *F_ix);
 

@@ -1,0 +1,66 @@
+# The distributed stack over real Cyclone DDS on loopback (no mocked middleware).
+# Each test has its own DDS domain id, so parallel ctest runs never cross-talk, and a TIMEOUT.
+
+add_executable(dock-bad-commander dock_bad_commander.c)
+target_link_libraries(dock-bad-commander PRIVATE dock_node)
+set_target_properties(dock-bad-commander PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+
+set(DDS_BIN ${CMAKE_BINARY_DIR}/bin)
+set(DDS_TBIN ${CMAKE_BINARY_DIR}/tests)
+set(DDS_WORK ${CMAKE_CURRENT_BINARY_DIR})
+set(HERE ${CMAKE_CURRENT_SOURCE_DIR})
+set(EXPECT_EXIT sh ${CMAKE_SOURCE_DIR}/tests/expect_exit.sh)
+set(CASE_A --set m1=40 --set m2=1500 --set m3=2000 --set m4=20 --set U=0.05)
+
+# dds_add_test(NAME DOMAIN TIMEOUT COMMAND...): the domain id is the test's own. (ARGN drops empty
+# arguments: give expect_exit.sh a real stderr regex.)
+function(dds_add_test name domain timeout)
+  add_test(NAME ${name} COMMAND ${ARGN})
+  # CYCLONEDDS_URI unset: every process gets the loopback config from its flag or its built-in one
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS dds
+                       ENVIRONMENT "CYCLONEDDS_URI=;DOCK_TEST_DOMAIN=${domain}")
+endfunction()
+
+add_test(NAME dds_topics_doc_matches_qos_table
+         COMMAND sh ${HERE}/check_qos_doc.sh $<TARGET_FILE:dock-qos-table> ${CMAKE_SOURCE_DIR}/docs/dds-topics.md)
+set_tests_properties(dds_topics_doc_matches_qos_table PROPERTIES TIMEOUT 10)
+
+dds_add_test(dds_lockstep_case_A_matches_sim 50 120
+             sh ${HERE}/launch_vs_sim.sh identical ${DDS_BIN} ${DDS_WORK}/case_A 50 -- ${CASE_A})
+dds_add_test(dds_lockstep_case_F_U0303_matches_sim 51 120
+             sh ${HERE}/launch_vs_sim.sh identical ${DDS_BIN} ${DDS_WORK}/case_F_0303 51 -- --set U=0.303)
+dds_add_test(dds_lockstep_case_F_U07_matches_sim 52 120
+             sh ${HERE}/launch_vs_sim.sh identical ${DDS_BIN} ${DDS_WORK}/case_F_07 52 -- --set U=0.7)
+dds_add_test(dds_lockstep_guided_approach_matches_sim 53 120
+             sh ${HERE}/launch_vs_sim.sh identical ${DDS_BIN} ${DDS_WORK}/guided 53 -- --set approach=guided)
+dds_add_test(dds_lockstep_guided_case_A_backs_away_matches_sim 54 120
+             sh ${HERE}/launch_vs_sim.sh identical ${DDS_BIN} ${DDS_WORK}/guided_A 54 --
+             ${CASE_A} --set approach=guided --set T=8)
+dds_add_test(dds_realtime_case_F_same_verdict_reports_deadline_misses 55 120
+             sh ${HERE}/launch_vs_sim.sh verdict ${DDS_BIN} ${DDS_WORK}/realtime_F 55 --time realtime --)
+dds_add_test(dds_late_recorder_gets_params_and_plan 56 120
+             sh ${HERE}/late_recorder.sh ${DDS_BIN} ${DDS_WORK}/late_recorder 56)
+dds_add_test(dds_killed_component_fails_launcher_and_is_named 57 90
+             sh ${HERE}/kill_component.sh ${DDS_BIN} ${DDS_WORK}/kill 57 dock-impedance)
+dds_add_test(dds_plant_rejects_nan_and_over_limit_commands 58 120
+             sh ${HERE}/bad_commands.sh ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/bad_commands 58)
+dds_add_test(dds_node_without_config_uses_builtin_loopback 59 30
+             ${EXPECT_EXIT} 1 "dock-impedance: STARTING .*built-in loopback-only config"
+             ${DDS_BIN}/dock-impedance --domain 59 --startup-timeout 1)
+dds_add_test(dds_node_names_the_component_that_never_appears 63 30
+             ${EXPECT_EXIT} 1 "no ScenarioParams within 1 s: dock-gnc never appeared on domain 63"
+             ${DDS_BIN}/dock-impedance --domain 63 --startup-timeout 1)
+dds_add_test(dds_node_sigterm_leaves_cleanly 60 30 sh ${HERE}/sigterm_node.sh ${DDS_BIN}/dock-plant 60)
+dds_add_test(dds_launch_with_avionics_config_on_loopback 61 120
+             env DOCK_IFADDR=127.0.0.1 DOCK_PEER_GNC=127.0.0.1 DOCK_PEER_CHASER=127.0.0.1
+                 DOCK_PEER_TARGET=127.0.0.1 DOCK_PEER_SIM=127.0.0.1
+             ${EXPECT_EXIT} --stdout-regex "verdict LATCHED_FIRST_IMPACT" 0 "dock-launch: starting the processes with .*cyclonedds-avionics.xml"
+             ${DDS_BIN}/dock-launch --domain 61 --no-plot --dds-config ${CMAKE_SOURCE_DIR}/deploy/cyclonedds-avionics.xml
+             --set U=0.7 --out ${DDS_WORK}/avionics)
+dds_add_test(dds_launch_renders_plots 62 120
+             ${EXPECT_EXIT} --stdout-regex "plots" 0 "dock-launch: starting" ${DDS_BIN}/dock-launch --domain 62 --out ${DDS_WORK}/plots)
+add_test(NAME dds_bad_domain_flag_is_refused
+         COMMAND ${EXPECT_EXIT} --stderr-lines 1 2 "--domain '999'" ${DDS_BIN}/dock-plant --domain 999)
+add_test(NAME dds_launch_bad_scenario_is_refused_once
+         COMMAND ${EXPECT_EXIT} --stderr-lines 1 2 "m1" ${DDS_BIN}/dock-launch --out ${DDS_WORK}/bad --set m1=-5)
+set_tests_properties(dds_bad_domain_flag_is_refused dds_launch_bad_scenario_is_refused_once PROPERTIES TIMEOUT 10)

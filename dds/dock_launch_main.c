@@ -1,0 +1,425 @@
+/*
+ * dock-launch: the multi-process simulation on one workstation. Starts dock-gnc,
+ * dock-impedance, dock-latch-monitor, dock-plant and dock-recorder on loopback with
+ * deploy/cyclonedds-loopback.xml, waits for the recorder's files, renders the plots, and
+ * prints the verdict. A child that fails stops the run: the launcher names it, stops the
+ * others (SIGTERM, then SIGKILL) and reaps every one, on every exit path.
+ */
+#include <cJSON.h>
+#include <errno.h>
+#include <limits.h>
+#include <signal.h>
+#include <stdbool.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/prctl.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "dock_cli.h"
+#include "dock_node.h"
+#include "dock_output.h"
+
+#define NAME "dock-launch"
+#define MAX_ARGS 256
+
+enum { C_GNC, C_IMPEDANCE, C_MONITOR, C_PLANT, C_RECORDER, C_COUNT };
+static const char *const child_names[C_COUNT] = {"dock-gnc", "dock-impedance", "dock-latch-monitor", "dock-plant",
+                                                 "dock-recorder"};
+
+typedef struct child {
+  pid_t pid;
+  bool running;
+  int status;     /* waitpid status once it ended */
+} child;
+
+typedef struct launch {
+  child c[C_COUNT];
+  pid_t pgid;
+  char bin_dir[PATH_MAX];
+  const char *args[MAX_ARGS]; /* the flags every child gets */
+  int n_args;
+  const char *out_dir;
+  char config[PATH_MAX];
+  double timeout, delay_recorder;
+  bool plot;
+  const char *replace[C_COUNT]; /* --replace NAME=PATH: another program in that role */
+} launch;
+
+static volatile sig_atomic_t stop_signal = 0;
+static void on_signal(int sig) { stop_signal = sig; }
+
+static void nap_ms(long ms)
+{
+  struct timespec ts = {.tv_sec = ms / 1000, .tv_nsec = (ms % 1000) * 1000000L};
+  nanosleep(&ts, NULL);
+}
+
+static double now_s(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void usage(FILE *out)
+{
+  fprintf(out,
+          "usage: " NAME " --out DIR [flags]\n"
+          "Runs the five docking processes over Cyclone DDS on this machine and writes DIR/trajectory.csv,\n"
+          "DIR/summary.json and the plots, as dock-sim does.\n"
+          "%s"
+          "  --domain N            DDS domain id (default 0)\n"
+          "  --dds-config FILE     Cyclone config (default: deploy/cyclonedds-loopback.xml)\n"
+          "  --time MODE           lockstep (default) or realtime\n"
+          "  --docking-id N        docking instance key (default 1)\n"
+          "  --startup-timeout S   passed to the processes (default 30)\n"
+          "  --step-timeout S      passed to the processes (default 10)\n"
+          "  --timeout S           give up on the whole run after S seconds (default 600)\n"
+          "  --delay-recorder S    start dock-recorder S seconds after the others (a late joiner)\n"
+          "  --no-plot             do not render the plots\n"
+          "  --replace NAME=PATH   run PATH in the role of NAME (e.g. dock-impedance=./fault-injector)\n"
+          "The processes' pids are written to DIR/launch.pids while they run.\n",
+          dock_cli_scenario_usage());
+}
+
+static const char *describe(int status, char *buf, size_t len)
+{
+  if (WIFEXITED(status))
+    snprintf(buf, len, "exited with status %d", WEXITSTATUS(status));
+  else if (WIFSIGNALED(status))
+    snprintf(buf, len, "was killed by signal %d (%s)", WTERMSIG(status), strsignal(WTERMSIG(status)));
+  else
+    snprintf(buf, len, "ended with wait status %d", status);
+  return buf;
+}
+
+static int start_child(launch *L, int which)
+{
+  char path[PATH_MAX + 32];
+  if (L->replace[which] != NULL)
+    snprintf(path, sizeof path, "%s", L->replace[which]);
+  else
+    snprintf(path, sizeof path, "%s/%s", L->bin_dir, child_names[which]);
+  const char *argv[MAX_ARGS + 8];
+  int n = 0;
+  argv[n++] = path;
+  for (int i = 0; i < L->n_args; i++) argv[n++] = L->args[i];
+  if (which == C_RECORDER) {
+    argv[n++] = "--out";
+    argv[n++] = L->out_dir;
+  }
+  argv[n] = NULL;
+  pid_t parent = getpid();
+  pid_t pid = fork();
+  if (pid < 0) {
+    fprintf(stderr, NAME ": cannot start %s: %s\n", child_names[which], strerror(errno));
+    return -1;
+  }
+  if (pid == 0) {
+    /* the launcher's death (even SIGKILL) must not leave this process behind */
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() != parent) _exit(127);
+    if (setpgid(0, L->pgid) != 0) setpgid(0, 0);
+    signal(SIGINT, SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
+    execv(path, (char *const *)argv);
+    fprintf(stderr, NAME ": cannot run %s: %s\n", path, strerror(errno));
+    _exit(127);
+  }
+  if (L->pgid == 0) L->pgid = pid;
+  (void)setpgid(pid, L->pgid); /* also from here: no race with the child's own call */
+  L->c[which].pid = pid;
+  L->c[which].running = true;
+  return 0;
+}
+
+static void write_pids(const launch *L)
+{
+  char path[PATH_MAX], tmp[PATH_MAX + 8];
+  snprintf(path, sizeof path, "%s/launch.pids", L->out_dir);
+  snprintf(tmp, sizeof tmp, "%s.tmp", path);
+  FILE *f = fopen(tmp, "w");
+  if (f == NULL) return;
+  for (int i = 0; i < C_COUNT; i++)
+    if (L->c[i].pid > 0) fprintf(f, "%s %ld\n", child_names[i], (long)L->c[i].pid);
+  fclose(f);
+  rename(tmp, path);
+}
+
+/* Reap whatever ended. @return the index of a child that ended, or -1. */
+static int reap_one(launch *L)
+{
+  int status;
+  pid_t pid = waitpid(-1, &status, WNOHANG);
+  if (pid <= 0) return -1;
+  for (int i = 0; i < C_COUNT; i++) {
+    if (L->c[i].pid == pid && L->c[i].running) {
+      L->c[i].running = false;
+      L->c[i].status = status;
+      return i;
+    }
+  }
+  return -1;
+}
+
+static int n_running(const launch *L)
+{
+  int n = 0;
+  for (int i = 0; i < C_COUNT; i++) n += L->c[i].running;
+  return n;
+}
+
+/* Every exit path goes through here: SIGTERM, a grace period, SIGKILL, reap all. */
+static void stop_all(launch *L, double grace)
+{
+  if (n_running(L) == 0) return;
+  for (int i = 0; i < C_COUNT; i++)
+    if (L->c[i].running) kill(L->c[i].pid, SIGTERM);
+  if (L->pgid > 0) kill(-L->pgid, SIGTERM);
+  double t0 = now_s();
+  while (n_running(L) > 0 && now_s() - t0 < grace) {
+    if (reap_one(L) < 0) nap_ms(10);
+  }
+  for (int i = 0; i < C_COUNT; i++) {
+    if (!L->c[i].running) continue;
+    fprintf(stderr, NAME ": %s did not stop within %g s of SIGTERM; killing it\n", child_names[i], grace);
+    kill(L->c[i].pid, SIGKILL);
+  }
+  if (L->pgid > 0) kill(-L->pgid, SIGKILL);
+  for (int i = 0; i < C_COUNT; i++) {
+    if (!L->c[i].running) continue;
+    int st;
+    if (waitpid(L->c[i].pid, &st, 0) == L->c[i].pid) {
+      L->c[i].running = false;
+      L->c[i].status = st;
+    }
+  }
+}
+
+static int default_config(launch *L)
+{
+  char cand[2][PATH_MAX + 64];
+  snprintf(cand[0], sizeof cand[0], "%s", DOCK_DEPLOY_DIR "/cyclonedds-loopback.xml");
+  snprintf(cand[1], sizeof cand[1], "%s/../share/cyclonedds-loopback.xml", L->bin_dir);
+  for (int i = 0; i < 2; i++) {
+    if (realpath(cand[i], L->config) != NULL && access(L->config, R_OK) == 0) return 0;
+  }
+  fprintf(stderr, NAME ": cannot find cyclonedds-loopback.xml (looked in %s and %s); give --dds-config FILE\n",
+          cand[0], cand[1]);
+  return -1;
+}
+
+static int print_verdict(const launch *L)
+{
+  char path[PATH_MAX + 16];
+  snprintf(path, sizeof path, "%s/summary.json", L->out_dir);
+  FILE *f = fopen(path, "r");
+  if (f == NULL) {
+    fprintf(stderr, NAME ": dock-recorder ended but %s is missing\n", path);
+    return -1;
+  }
+  static char text[1 << 20];
+  size_t n = fread(text, 1, sizeof text - 1, f);
+  fclose(f);
+  text[n] = '\0';
+  cJSON *o = cJSON_Parse(text);
+  const cJSON *v = o ? cJSON_GetObjectItemCaseSensitive(o, "verdict") : NULL;
+  const cJSON *c = o ? cJSON_GetObjectItemCaseSensitive(o, "contacts") : NULL;
+  if (!cJSON_IsString(v)) {
+    fprintf(stderr, NAME ": %s has no verdict\n", path);
+    cJSON_Delete(o);
+    return -1;
+  }
+  printf("verdict %s (%d contact%s)\n", v->valuestring, cJSON_IsNumber(c) ? c->valueint : 0,
+         cJSON_IsNumber(c) && c->valueint == 1 ? "" : "s");
+  printf("output  %s/trajectory.csv, %s/summary.json%s\n", L->out_dir, L->out_dir, L->plot ? ", plots *.png" : "");
+  cJSON_Delete(o);
+  return 0;
+}
+
+/* The run; returns the exit status. Children are all reaped by the caller's stop_all. */
+static int supervise(launch *L)
+{
+  int order[] = {C_GNC, C_IMPEDANCE, C_MONITOR, C_PLANT};
+  for (size_t i = 0; i < sizeof order / sizeof order[0]; i++)
+    if (start_child(L, order[i]) != 0) return 1;
+  write_pids(L);
+  double t0 = now_s();
+  bool recorder_started = false, recorder_done = false;
+  double done_at = 0;
+  for (;;) {
+    if (!recorder_started && now_s() - t0 >= L->delay_recorder) {
+      if (start_child(L, C_RECORDER) != 0) return 1;
+      recorder_started = true;
+      write_pids(L);
+    }
+    int i = reap_one(L);
+    if (i >= 0) {
+      int st = L->c[i].status;
+      bool ok = WIFEXITED(st) && WEXITSTATUS(st) == 0;
+      if (!ok) {
+        char d[96];
+        fprintf(stderr, NAME ": %s %s; stopping the others\n", child_names[i], describe(st, d, sizeof d));
+        return 1;
+      }
+      if (i == C_RECORDER) {
+        recorder_done = true;
+        done_at = now_s();
+      }
+      continue;
+    }
+    if (recorder_done && n_running(L) == 0) return 0;
+    if (stop_signal) {
+      fprintf(stderr, NAME ": stopped by signal %d; stopping the processes\n", (int)stop_signal);
+      return DOCK_EXIT_STOPPED;
+    }
+    if (recorder_done && now_s() - done_at > 10.0) {
+      for (int k = 0; k < C_COUNT; k++)
+        if (L->c[k].running)
+          fprintf(stderr, NAME ": %s did not end within 10 s of the recorder's files; stopping it\n", child_names[k]);
+      return 1;
+    }
+    if (now_s() - t0 > L->timeout) {
+      fprintf(stderr, NAME ": no verdict within %g s; still running:", L->timeout);
+      for (int k = 0; k < C_COUNT; k++)
+        if (L->c[k].running) fprintf(stderr, " %s", child_names[k]);
+      fprintf(stderr, "\n");
+      return 1;
+    }
+    nap_ms(10);
+  }
+}
+
+static int parse(launch *L, int argc, char **argv)
+{
+  const char *dds_config = NULL;
+  for (int i = 1; i < argc; i++) {
+    const char *f = argv[i];
+    int w = dock_cli_scenario_flag_width(argc, argv, i);
+    bool passthrough = w == 2 || strcmp(f, "--domain") == 0 || strcmp(f, "--time") == 0 ||
+                       strcmp(f, "--docking-id") == 0 || strcmp(f, "--startup-timeout") == 0 ||
+                       strcmp(f, "--step-timeout") == 0;
+    bool valued = passthrough || strcmp(f, "--out") == 0 || strcmp(f, "--dds-config") == 0 || strcmp(f, "--replace") == 0 ||
+                  strcmp(f, "--timeout") == 0 || strcmp(f, "--delay-recorder") == 0;
+    if (strcmp(f, "--help") == 0 || strcmp(f, "-h") == 0) {
+      usage(stdout);
+      return 0;
+    }
+    if (strcmp(f, "--no-plot") == 0) {
+      L->plot = false;
+      continue;
+    }
+    if (!valued) {
+      fprintf(stderr, NAME ": unknown option '%s' (see --help)\n", f);
+      return DOCK_EXIT_BAD_INPUT;
+    }
+    if (i + 1 >= argc) {
+      fprintf(stderr, NAME ": %s: missing its value\n", f);
+      return DOCK_EXIT_BAD_INPUT;
+    }
+    const char *v = argv[++i];
+    if (passthrough) {
+      if (L->n_args + 2 > MAX_ARGS - 4) {
+        fprintf(stderr, NAME ": too many flags\n");
+        return DOCK_EXIT_BAD_INPUT;
+      }
+      L->args[L->n_args++] = f;
+      L->args[L->n_args++] = v;
+    } else if (strcmp(f, "--out") == 0) {
+      L->out_dir = v;
+    } else if (strcmp(f, "--replace") == 0) {
+      const char *eq = strchr(v, '=');
+      int which = -1;
+      for (int k = 0; eq != NULL && k < C_COUNT; k++)
+        if (strlen(child_names[k]) == (size_t)(eq - v) && strncmp(child_names[k], v, (size_t)(eq - v)) == 0) which = k;
+      if (which < 0 || eq[1] == '\0') {
+        fprintf(stderr, NAME ": --replace '%s': expected NAME=PATH with NAME one of dock-gnc, dock-impedance, "
+                        "dock-latch-monitor, dock-plant, dock-recorder\n", v);
+        return DOCK_EXIT_BAD_INPUT;
+      }
+      L->replace[which] = eq + 1;
+    } else if (strcmp(f, "--dds-config") == 0) {
+      dds_config = v;
+    } else {
+      char *end;
+      double x = strtod(v, &end);
+      if (end == v || *end != '\0' || !(x >= 0) || x > 1e6) {
+        fprintf(stderr, NAME ": %s '%s': expected seconds\n", f, v);
+        return DOCK_EXIT_BAD_INPUT;
+      }
+      if (strcmp(f, "--timeout") == 0) L->timeout = x;
+      else L->delay_recorder = x;
+    }
+  }
+  if (L->out_dir == NULL) {
+    fprintf(stderr, NAME ": --out DIR is required\n");
+    return DOCK_EXIT_BAD_INPUT;
+  }
+  if (dds_config != NULL) {
+    if (realpath(dds_config, L->config) == NULL || access(L->config, R_OK) != 0) {
+      fprintf(stderr, NAME ": --dds-config %s: cannot read it\n", dds_config);
+      return DOCK_EXIT_BAD_INPUT;
+    }
+  } else if (default_config(L) != 0) {
+    return DOCK_EXIT_BAD_INPUT;
+  }
+  L->args[L->n_args++] = "--dds-config";
+  L->args[L->n_args++] = L->config;
+  /* The scenario is checked here first, so that a typo gives one message, not five. */
+  dock_params prm;
+  dock_error err = {{0}};
+  if (dock_cli_load_scenario(argc, argv, &prm, &err) != DOCK_OK) {
+    fprintf(stderr, NAME ": %s\n", err.msg);
+    return DOCK_EXIT_BAD_INPUT;
+  }
+  return -1;
+}
+
+int main(int argc, char **argv)
+{
+  static launch L;
+  L.timeout = 600;
+  L.plot = true;
+  int st = parse(&L, argc, argv);
+  if (st >= 0) return st;
+  char self[PATH_MAX];
+  ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n <= 0) {
+    fprintf(stderr, NAME ": cannot find its own directory\n");
+    return 1;
+  }
+  self[n] = '\0';
+  char *slash = strrchr(self, '/');
+  *slash = '\0';
+  snprintf(L.bin_dir, sizeof L.bin_dir, "%s", self);
+  if (mkdir(L.out_dir, 0777) != 0 && errno != EEXIST) {
+    fprintf(stderr, NAME ": cannot create %s: %s\n", L.out_dir, strerror(errno));
+    return 1;
+  }
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGTERM, &sa, NULL);
+
+  fprintf(stderr, NAME ": starting the processes with %s\n", L.config);
+  int status = supervise(&L);
+  stop_all(&L, 5.0);
+  char pids[PATH_MAX + 16];
+  snprintf(pids, sizeof pids, "%s/launch.pids", L.out_dir);
+  unlink(pids);
+  if (status != 0) return status;
+  if (L.plot) {
+    dock_error err = {{0}};
+    if (dock_plot_render(L.out_dir, &err) != DOCK_OK) {
+      fprintf(stderr, NAME ": %s\n", err.msg);
+      return 1;
+    }
+  }
+  return print_verdict(&L) == 0 ? 0 : 1;
+}

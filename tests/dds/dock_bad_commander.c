@@ -1,0 +1,64 @@
+/*
+ * dock-bad-commander: a fault injector in the role of dock-impedance (dock-launch --replace).
+ * It answers every ProbeSensor with F_c = 0, except at the steps named by the environment:
+ *   DOCK_BAD_NAN_AT=K    F_c_applied = NaN at step K
+ *   DOCK_BAD_OVER_AT=K   F_c_applied = 1e9 N at step K (beyond any sane F_c_max)
+ * The plant must reject those two, count them and keep holding the last valid command (0),
+ * so the trajectory equals the one of a run without faults.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "dock_node.h"
+
+#define NAME "dock-bad-commander"
+
+static long long env_step(const char *var)
+{
+  const char *v = getenv(var);
+  return (v != NULL && v[0] != '\0') ? atoll(v) : -1;
+}
+
+int main(int argc, char **argv)
+{
+  static dock_node n;
+  dock_node_opts opt;
+  int st = dock_node_parse_simple(NAME, argc, argv, "usage: " NAME " [flags]\nA fault injector (see the source).\n", &opt);
+  if (st >= 0) return st;
+  long long nan_at = env_step("DOCK_BAD_NAN_AT"), over_at = env_step("DOCK_BAD_OVER_AT");
+  dock_node_install_signals();
+  if (dock_node_init(&n, NAME, Docking_IMPEDANCE, &opt) != DOCK_OK) return DOCK_EXIT_FAILURE;
+  dds_entity_t rd = dock_node_reader(&n, DOCK_T_PROBE_SENSOR), wr = dock_node_writer(&n, DOCK_T_ACTUATOR_COMMAND);
+  dds_entity_t ents[] = {rd, wr};
+  int rc = (rd < 0 || wr < 0) ? DOCK_ERR_IO : dock_node_wait_matched(&n, ents, 2, 0, NULL, 0);
+  if (rc == DOCK_OK) dock_node_health(&n, Docking_RUNNING, 0, 0.0, "commanding F_c = 0 with injected faults");
+  int64_t last = -1, t0 = dock_now_ns();
+  bool ended = false;
+  while (rc == DOCK_OK && !ended) {
+    void *buf[8] = {NULL};
+    dds_sample_info_t info[8];
+    int got = dds_take(rd, buf, info, 8, 8);
+    for (int i = 0; i < got; i++) {
+      const Docking_ProbeSensor *s = buf[i];
+      if (info[i].valid_data) {
+        double f = 0.0;
+        if (s->step == nan_at) f = NAN;
+        if (s->step == over_at) f = 1e9;
+        if (f != 0.0) dock_node_log(&n, "step %lld: injecting F_c = %g", (long long)s->step, f);
+        Docking_ActuatorCommand c = {.docking_id = s->docking_id, .step = s->step, .t = s->t, .F_c_issued = f,
+                                     .F_c_applied = f};
+        if (dds_write(wr, &c) != DDS_RETCODE_OK) rc = DOCK_ERR_IO;
+        last = s->step;
+        t0 = dock_now_ns();
+      }
+      if (info[i].instance_state != DDS_IST_ALIVE) ended = true;
+    }
+    if (got > 0) dds_return_loan(rd, buf, got);
+    if (dock_node_stop_signal() || (double)(dock_now_ns() - t0) * 1e-9 > opt.startup_timeout) rc = DOCK_ERR_STATE;
+    if (got <= 0 && rc == DOCK_OK && !ended) dock_node_wait(&n, DDS_MSECS(100));
+  }
+  if (rc == DOCK_OK) (void)dds_wait_for_acks(wr, DDS_SECS(2));
+  return dock_node_finish(&n, rc, last, 0.0, "done");
+}
