@@ -38,12 +38,18 @@ add_subdirectory(components/impedance)
 add_subdirectory(components/latch-monitor)
 add_subdirectory(gnc)
 add_subdirectory(sim)
+add_subdirectory(explore)
 
 # The distributed stack: IDL topics and the thin DDS nodes around the libraries.
 if(DOCK_WITH_DDS)
   find_package(CycloneDDS 0.10 REQUIRED CONFIG)
   add_subdirectory(idl)
   add_subdirectory(dds)
+endif()
+
+option(DOCK_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+if(DOCK_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 add_subdirectory(tests)

@@ -1,0 +1,1 @@
+# dock-explore: design-space studies (issue 4)
