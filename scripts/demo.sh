@@ -1,8 +1,9 @@
 #!/bin/sh
-# Install what is missing, build, and run the main job: the paper's case F with its figures.
+# Install what is missing, build, and run the main job: the paper's case F as five processes over
+# Cyclone DDS on loopback (dock-launch), with its figures.
 set -eu
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 cmake -S . -B build
 cmake --build build -j2
-./build/bin/dock-sim --out out/case_F --plot
+./build/bin/dock-launch --out out/case_F
