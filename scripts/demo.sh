@@ -6,4 +6,5 @@ cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 cmake -S . -B build
 cmake --build build -j2
+mkdir -p out
 ./build/bin/dock-launch --out out/case_F
