@@ -122,17 +122,8 @@ static void build_phase(plant *pl, const dock_params *prm, plant_phase ph)
   pl->nsub[ph] = n;
   pl->hsub[ph] = pl->dt / n;
   plant_expm(pl->Mbal[ph], sc, pl->hsub[ph], pl->Phi[ph]);
-  int nnz = 0;
-  for (int i = 0; i < PLANT_NX; i++) {
-    pl->phi_rowptr[ph][i] = nnz;
-    for (int j = 0; j < PLANT_NZ; j++)
-      if (pl->Phi[ph][i][j] != 0.0) {
-        pl->phi_col[ph][nnz] = (unsigned char)j;
-        pl->phi_val[ph][nnz] = pl->Phi[ph][i][j];
-        nnz++;
-      }
-  }
-  pl->phi_rowptr[ph][PLANT_NX] = nnz;
+  for (int j = 0; j < PLANT_NZ; j++)
+    for (int i = 0; i < PLANT_NX; i++) pl->phi_cols[ph][j][i] = pl->Phi[ph][i][j];
 }
 
 int plant_init(plant *pl, const dock_params *prm, dock_error *err)
@@ -289,12 +280,13 @@ static void propagate(const plant *pl, plant_phase ph, const double z0[PLANT_NZ]
 /* One full sub-step with the precomputed transition matrix (the hot path). */
 static void step_phi(const plant *pl, plant_phase ph, const double z0[PLANT_NZ], double z[PLANT_NZ])
 {
-  const int *rp = pl->phi_rowptr[ph];
-  for (int i = 0; i < PLANT_NX; i++) {
-    double s = 0.0;
-    for (int n = rp[i]; n < rp[i + 1]; n++) s += pl->phi_val[ph][n] * z0[pl->phi_col[ph][n]];
-    z[i] = s;
+  double acc[PLANT_NX] = {0};
+  for (int j = 0; j < PLANT_NZ; j++) {
+    const double *col = pl->phi_cols[ph][j];
+    const double zj = z0[j];
+    for (int i = 0; i < PLANT_NX; i++) acc[i] += col[i] * zj;
   }
+  for (int i = 0; i < PLANT_NX; i++) z[i] = acc[i];
   z[PZ_FC] = z0[PZ_FC];
   z[PZ_FTHR] = z0[PZ_FTHR];
   z[PZ_ONE] = z0[PZ_ONE];

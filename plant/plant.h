@@ -104,10 +104,8 @@ typedef struct plant {
   double Mbal[PLANT_PHASE_COUNT][PLANT_NZ][PLANT_NZ];
   double scale[PLANT_PHASE_COUNT][PLANT_NZ];
   double Phi[PLANT_PHASE_COUNT][PLANT_NZ][PLANT_NZ];
-  /* Phi's state rows without its structural zeros: one period costs ~40 multiply-adds, not 130 */
-  int phi_rowptr[PLANT_PHASE_COUNT][PLANT_NX + 1];
-  unsigned char phi_col[PLANT_PHASE_COUNT][PLANT_NX * PLANT_NZ];
-  double phi_val[PLANT_PHASE_COUNT][PLANT_NX * PLANT_NZ];
+  /* Phi's state rows stored by column, so one period is 13 vectorisable axpy over 10 rows */
+  double phi_cols[PLANT_PHASE_COUNT][PLANT_NZ][PLANT_NX];
   int nsub[PLANT_PHASE_COUNT];     /**< sub-steps per control period */
   double hsub[PLANT_PHASE_COUNT];  /**< [s] sub-step, dt / nsub */
   double h_hc;           /**< [s] RK4 step for Hunt-Crossley contact */
