@@ -101,6 +101,7 @@ int dock_design_m2_for_e_I(double m1, double m3, double m4, double e_I_wanted, d
     }
   }
   if (!(root > 0) || !isfinite(root)) {
+    if (err == NULL) return DOCK_ERR_NUMERIC; /* the peak search is only for the message */
     double m2_at;
     double peak = e_I_peak_over_m2(m1, m3, m4, &m2_at);
     if (isinf(m2_at))
