@@ -527,7 +527,7 @@ static double hc_substep(const plant *pl, double v_in)
   double p_max = pow((n + 1.0) * mu * v_in * v_in / (2.0 * pl->K_i), 1.0 / (n + 1.0));
   double k_eff = n * pl->K_i * pow(p_max, n - 1.0);
   double period = 2.0 * M_PI / sqrt(k_eff / mu);
-  return fmin(pl->dt, period / 600.0);
+  return fmin(pl->dt, period / 1200.0);
 }
 
 int plant_step(plant *pl, const plant_input *in, plant_step_report *rep, dock_error *err)

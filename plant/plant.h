@@ -15,7 +15,7 @@
  * iteration on the exact solution, to better than 1e-12 s, and integration restarts from
  * it. A crossing and its return inside one period are found from the sign of the event
  * function's derivative at both ends. Hunt-Crossley contact phases, which are nonlinear,
- * use classical RK4 sub-steps of 1/600 of the contact period. See docs/integration.md.
+ * use classical RK4 sub-steps of 1/1200 of the contact period. See docs/integration.md.
  *
  * No globals, no I/O, no allocation: the caller owns the plant struct.
  */
