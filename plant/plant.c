@@ -475,6 +475,8 @@ static int find_crossing(const segment *sg, const watch *w, double s, const doub
 static int push_event(plant_step_report *rep, plant_event_kind kind, double t, const double z[PLANT_NZ],
                       dock_error *err)
 {
+  /* t_start + tau can round one ulp past the period's end; an event belongs to its period */
+  if (t > rep->t_end) t = rep->t_end;
   if (rep->n_events >= PLANT_MAX_EVENTS)
     return dock_fail(err, DOCK_ERR_NUMERIC, "plant_step: more than %d events in one period at t = %.9f s",
                      PLANT_MAX_EVENTS, t);
@@ -534,6 +536,7 @@ int plant_step(plant *pl, const plant_input *in, plant_step_report *rep, dock_er
 {
   rep->n_events = 0;
   rep->ended = false;
+  rep->t_end = (double)(pl->step + 1) * pl->dt;
   if (!pl->initialized) return dock_fail(err, DOCK_ERR_STATE, "plant_step: plant not initialized");
   if (pl->ended) return dock_fail(err, DOCK_ERR_STATE, "plant_step: the run has ended (model limit)");
   if (!isfinite(in->F_c) || !isfinite(in->F_thr) || fabs(in->F_c) > pl->F_c_max) {

@@ -77,6 +77,7 @@ typedef struct plant_step_report {
   int n_events;
   plant_event events[PLANT_MAX_EVENTS];
   bool ended;            /**< MODEL_LIMIT reached: the state stays at the limit instant */
+  double t_end;          /**< [s] end of the period, (k+1) dt: no event is later */
 } plant_step_report;
 
 /** The inputs held over one control period. */

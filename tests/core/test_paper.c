@@ -148,6 +148,40 @@ static void test_guided_approach_cuts_thrust_before_contact_and_latches(void)
   CU_ASSERT_DOUBLE_EQUAL(r.summary.U_rel_pre, 0.7, 0.05);
 }
 
+typedef struct order_probe {
+  double t_last_row, t_last_event;
+  int late;
+} order_probe;
+
+static int order_row(void *user, const dock_row *row)
+{
+  order_probe *o = user;
+  if (row->t < o->t_last_event) o->late++;
+  o->t_last_row = row->t;
+  return DOCK_OK;
+}
+
+static int order_event(void *user, const plant_event *ev)
+{
+  order_probe *o = user;
+  if (ev->t < o->t_last_row) o->late++;
+  o->t_last_event = ev->t;
+  return DOCK_OK;
+}
+
+static void test_event_at_period_end_is_not_later_than_the_next_sample(void)
+{
+  /* a pawl maximum located at a period's end rounded one ulp past it (5.385000000000001 s) and
+   * the monitor then saw the next sample as time going back: found by a Monte Carlo study */
+  dock_params p = scenario_with("U=0.05", "k_t=394.61660153810732", "m3=19.675153916964788", NULL);
+  order_probe o = {0, 0, 0};
+  dock_run_sink sink = {&o, order_row, order_event};
+  dock_run_result r;
+  dock_error err;
+  CU_ASSERT_EQUAL_FATAL(dock_run(&p, &pl, &sink, &r, &err), DOCK_OK);
+  CU_ASSERT_EQUAL(o.late, 0);
+}
+
 static int check_row_round_trip(void *user, const dock_row *row)
 {
   int *bad = user;
@@ -190,6 +224,8 @@ int main(void)
       {"test_heavy_case_A_fast_ends_model_limit", test_heavy_case_A_fast_ends_model_limit},
       {"test_guided_approach_cuts_thrust_before_contact_and_latches",
        test_guided_approach_cuts_thrust_before_contact_and_latches},
+      {"test_event_at_period_end_is_not_later_than_the_next_sample",
+       test_event_at_period_end_is_not_later_than_the_next_sample},
       {"test_trajectory_numbers_read_back_bit_exact", test_trajectory_numbers_read_back_bit_exact},
       {NULL, NULL}};
   return run_suite("paper", tests);
