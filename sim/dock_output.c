@@ -100,10 +100,24 @@ void dock_trajectory_abort(dock_trajectory_writer *w)
   if (w->tmp_path[0] != '\0') unlink(w->tmp_path);
 }
 
+/* cJSON prints 15 digits when they read back within its tolerance, which is not always the
+ * same double; %.17g always is. */
+static cJSON *exact_number(double v)
+{
+  char buf[32];
+  snprintf(buf, sizeof buf, "%.17g", v);
+  return cJSON_CreateRaw(buf);
+}
+
+static void add_exact(cJSON *o, const char *key, double v)
+{
+  cJSON_AddItemToObject(o, key, isfinite(v) ? exact_number(v) : cJSON_CreateNull());
+}
+
 static void add_opt(cJSON *o, const char *key, bool has, double v)
 {
   if (has)
-    cJSON_AddNumberToObject(o, key, v);
+    add_exact(o, key, v);
   else
     cJSON_AddNullToObject(o, key);
 }
@@ -123,20 +137,20 @@ cJSON *dock_summary_json(const dock_params *prm, const dock_run_result *res, con
   add_opt(o, "y3_peak_after_first_impact", s->has_y3_peak, s->y3_peak_after_first_impact);
   add_opt(o, "U_rel_pre", s->has_u_rel_pre, s->U_rel_pre);
   add_opt(o, "U_rel_post_first", s->has_u_rel_post, s->U_rel_post_first);
-  cJSON_AddNumberToObject(o, "max_penetration", s->max_penetration);
+  add_exact(o, "max_penetration", s->max_penetration);
   add_opt(o, "t_model_limit", s->has_t_model_limit, s->t_model_limit);
-  cJSON_AddNumberToObject(o, "U", res->U);
+  add_exact(o, "U", res->U);
   cJSON_AddStringToObject(o, "U_source", res->U_planned ? "planner" : "scenario");
   cJSON_AddNumberToObject(o, "samples", (double)res->samples);
-  cJSON_AddNumberToObject(o, "t_end", res->t_end);
+  add_exact(o, "t_end", res->t_end);
   cJSON_AddNumberToObject(o, "rejected_commands", (double)res->rejected_commands);
   cJSON *ev = cJSON_AddArrayToObject(o, "events");
   for (int i = 0; i < n_events; i++) {
     cJSON *e = cJSON_CreateObject();
     cJSON_AddStringToObject(e, "kind", plant_event_name(events[i].kind));
-    cJSON_AddNumberToObject(e, "t", events[i].t);
-    cJSON_AddNumberToObject(e, "p", events[i].x[PX2] - events[i].x[PX3]);
-    cJSON_AddNumberToObject(e, "y3", events[i].x[PY3]);
+    add_exact(e, "t", events[i].t);
+    add_exact(e, "p", events[i].x[PX2] - events[i].x[PX3]);
+    add_exact(e, "y3", events[i].x[PY3]);
     cJSON_AddItemToArray(ev, e);
   }
   if (prm != NULL) {
@@ -148,11 +162,8 @@ cJSON *dock_summary_json(const dock_params *prm, const dock_run_result *res, con
         dock_params_format(prm, (dock_param_id)id, buf, sizeof buf);
         cJSON_AddStringToObject(pj, in->name, buf);
       } else {
-        double v = dock_params_get(prm, (dock_param_id)id);
-        if (isfinite(v))
-          cJSON_AddNumberToObject(pj, in->name, v);
-        else
-          cJSON_AddNullToObject(pj, in->name); /* unlimited F_c_max, unused t_imp */
+        /* null: unlimited F_c_max */
+        add_exact(pj, in->name, dock_params_get(prm, (dock_param_id)id));
       }
     }
   }
