@@ -1,5 +1,7 @@
 /* dock-design: the approach planner's analysis of a scenario, as a table or as JSON. */
 #include <cJSON.h>
+#include <errno.h>
+#include <stdint.h>
 #include <math.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -9,6 +11,7 @@
 #include "dock_cli.h"
 #include "dock_design.h"
 #include "dock_params.h"
+#include "dock_refine.h"
 
 #define PROG "dock-design"
 
@@ -19,6 +22,7 @@ static void usage(FILE *out)
 {
   fprintf(out,
           "Usage: " PROG " [--scenario FILE] [--set NAME=VALUE]... [--json] [--strict] [--help] [--help-params]\n"
+          "       [--refine | --robust P [--disperse SPEC]... [--runs N] [--seed S] [--threads N]]\n"
           "\n"
           "The approach planner's analysis (plant-model.md section 6, paper section III): effective\n"
           "masses, e_I (eq. 23), the post-impact velocity ratio (eq. 21), the minimum latching velocity\n"
@@ -28,6 +32,11 @@ static void usage(FILE *out)
           "%s"
           "  --json              print one JSON object instead of the table\n"
           "  --strict            exit 1 if a requirement fails (default: report only, exit 0)\n"
+          "  --refine            find by simulation the lowest velocity that latches at impact 1 and plan\n"
+          "                      U_cmd = that x U_margin (docs/explore.md: scan 0.1..4 x eq. 28, then bisection)\n"
+          "  --robust P          the lowest velocity whose first-impact latch probability is >= P under\n"
+          "                      --disperse NAME=10%%|NAME=0.01|NAME=normal:5%% (repeatable), --runs N (200),\n"
+          "                      --seed S (1), --threads N (all cores); U_cmd = that x U_margin\n"
           "  --help              this text\n"
           "\n"
           "Exit status: 0 report written; 1 --strict and a requirement fails (or out of memory);\n"
@@ -56,7 +65,10 @@ static bool add_number(cJSON *obj, const char *key, double v)
   return true;
 }
 
-static int print_json(const dock_params *prm, const dock_design *d)
+typedef struct refine_report refine_report;
+static int add_refine_json(cJSON *root, const refine_report *rr);
+
+static int print_json(const dock_params *prm, const dock_design *d, const refine_report *rr)
 {
   cJSON *root = cJSON_CreateObject();
   bool ok = root != NULL;
@@ -83,6 +95,7 @@ static int print_json(const dock_params *prm, const dock_design *d)
   ok = r2 != NULL && cJSON_AddBoolToObject(r2, "ok", d->req2_ok) && add_number(r2, "U_planned", d->U_planned) &&
        add_number(r2, "U_min_required", dock_design_U_required(d));
   if (ok) ok = cJSON_AddBoolToObject(root, "feasible", d->req1_ok && d->req2_ok) != NULL;
+  if (ok && rr != NULL) ok = add_refine_json(root, rr) == 0;
 
   char *text = ok ? cJSON_Print(root) : NULL;
   cJSON_Delete(root);
@@ -150,9 +163,69 @@ static void print_table(const dock_params *prm, const dock_design *d)
   printf("\nVerdict: %s\n", (d->req1_ok && d->req2_ok) ? "feasible" : "NOT feasible");
 }
 
+/* The simulation-verified plan (--refine / --robust), filled when asked for. */
+typedef struct refine_report {
+  bool asked, robust;
+  dock_refine_opts o;
+  dock_dispersion disp[DOCK_MAX_DISPERSIONS];
+  dock_refine_result r;
+} refine_report;
+
+static int add_refine_json(cJSON *root, const refine_report *rr)
+{
+  cJSON *o = cJSON_AddObjectToObject(root, "refined");
+  if (o == NULL) return -1;
+  const dock_refine_result *r = &rr->r;
+  bool ok = cJSON_AddStringToObject(o, "method", rr->robust ? "robust" : "refine") != NULL &&
+            cJSON_AddBoolToObject(o, "found", r->found) != NULL && cJSON_AddBoolToObject(o, "at_scan_floor", r->at_floor) != NULL &&
+            add_number(o, "U_first_latch", r->U_first) && add_number(o, "U_below", r->U_below) &&
+            add_number(o, "U_cmd", r->U_cmd) && add_number(o, "U_min_required", r->U_req) &&
+            add_number(o, "simulations", (double)r->runs) && add_number(o, "failed_runs", (double)r->errors);
+  if (ok && rr->robust) {
+    ok = add_number(o, "P_wanted", rr->o.P) && add_number(o, "P_at_U_first", r->P_first) &&
+         add_number(o, "P_at_U_below", r->P_below) && add_number(o, "runs_per_velocity", (double)rr->o.runs) &&
+         add_number(o, "seed", (double)rr->o.seed);
+    cJSON *a = ok ? cJSON_AddArrayToObject(o, "dispersions") : NULL;
+    ok = a != NULL;
+    for (int i = 0; ok && i < rr->o.n_disp; i++) {
+      char t[96];
+      dock_dispersion_format(&rr->disp[i], t, sizeof t);
+      ok = cJSON_AddItemToArray(a, cJSON_CreateString(t));
+    }
+  }
+  return ok ? 0 : -1;
+}
+
+static void print_refine(const refine_report *rr)
+{
+  const dock_refine_result *r = &rr->r;
+  printf("\nSimulation-verified plan (%s)\n", rr->robust ? "--robust" : "--refine");
+  if (rr->robust)
+    printf("  first-impact latch probability >= %.6g over %ld dispersed runs per velocity (seed %llu)\n", rr->o.P,
+           rr->o.runs, (unsigned long long)rr->o.seed);
+  if (!r->found) {
+    printf("  no velocity in %.6g..%.6g m/s latches at impact 1%s: no plan\n", rr->o.scan_lo * r->U_req,
+           rr->o.scan_hi * r->U_req, rr->robust ? " often enough" : "");
+  } else {
+    printf("  U_first_latch   %12.6g  m/s  lowest velocity found that %s%s\n", r->U_first,
+           rr->robust ? "reaches P" : "latches at impact 1",
+           r->at_floor ? " (the lowest scanned: it may be lower)" : "");
+    if (!r->at_floor) printf("  U_below         %12.6g  m/s  does not (bracket %.2g m/s)\n", r->U_below, r->U_first - r->U_below);
+    if (rr->robust) printf("  P at U_first    %12.6g  -    (P at U_below %.6g)\n", r->P_first, r->P_below);
+    printf("  U_cmd           %12.6g  m/s  U_first_latch x U_margin\n", r->U_cmd);
+    printf("  vs eq. 28       %12.6g  m/s  (%.4g x the analytic requirement)\n", r->U_req, r->U_first / r->U_req);
+  }
+  printf("  simulations     %12ld\n", r->runs);
+  if (r->errors > 0) printf("  failed runs     %12ld  (the simulator refused them mid-way; counted as not latched)\n", r->errors);
+}
+
 int main(int argc, char **argv)
 {
   bool json = false, strict = false;
+  refine_report rr;
+  memset(&rr, 0, sizeof rr);
+  dock_refine_opts_defaults(&rr.o);
+  rr.o.threads = dock_explore_cores();
   for (int i = 1; i < argc; i++) {
     int w = dock_cli_scenario_flag_width(argc, argv, i);
     if (w > 0) { /* a missing value (w == 1) is reported by dock_cli_load_scenario */
@@ -160,6 +233,44 @@ int main(int argc, char **argv)
       continue;
     }
     if (strcmp(argv[i], "--json") == 0) json = true;
+    else if (strcmp(argv[i], "--refine") == 0) rr.asked = true;
+    else if ((strcmp(argv[i], "--robust") == 0 || strcmp(argv[i], "--runs") == 0 || strcmp(argv[i], "--seed") == 0 ||
+              strcmp(argv[i], "--threads") == 0 || strcmp(argv[i], "--disperse") == 0)) {
+      if (i + 1 >= argc) {
+        fprintf(stderr, PROG ": %s: missing its value\n", argv[i]);
+        return DOCK_EXIT_BAD_INPUT;
+      }
+      const char *o = argv[i], *v = argv[++i];
+      char *end;
+      errno = 0;
+      if (strcmp(o, "--robust") == 0) {
+        rr.asked = rr.robust = true;
+        rr.o.P = strtod(v, &end);
+        if (*v == '\0' || *end != '\0' || !(rr.o.P > 0 && rr.o.P <= 1)) {
+          fprintf(stderr, PROG ": --robust '%s': expected a probability in (0, 1]\n", v);
+          return DOCK_EXIT_BAD_INPUT;
+        }
+      } else if (strcmp(o, "--disperse") == 0) {
+        dock_error e;
+        if (rr.o.n_disp == DOCK_MAX_DISPERSIONS || dock_dispersion_parse(v, &rr.disp[rr.o.n_disp], &e) != DOCK_OK) {
+          fprintf(stderr, PROG ": --disperse: %s\n", rr.o.n_disp == DOCK_MAX_DISPERSIONS ? "at most 16" : e.msg);
+          return DOCK_EXIT_BAD_INPUT;
+        }
+        rr.o.n_disp++;
+      } else {
+        long n = strtol(v, &end, 10);
+        long hi = strcmp(o, "--threads") == 0 ? 1024 : 100000000L;
+        bool seed = strcmp(o, "--seed") == 0;
+        if (*v == '\0' || *end != '\0' || errno != 0 || n < (seed ? 0 : 1) || n > (seed ? 0x7fffffffL : hi)) {
+          fprintf(stderr, PROG ": %s '%s': expected a whole number from %d to %ld\n", o, v, seed ? 0 : 1,
+                  seed ? 0x7fffffffL : hi);
+          return DOCK_EXIT_BAD_INPUT;
+        }
+        if (strcmp(o, "--runs") == 0) rr.o.runs = n;
+        else if (seed) rr.o.seed = (uint64_t)n;
+        else rr.o.threads = (int)n;
+      }
+    }
     else if (strcmp(argv[i], "--strict") == 0) strict = true;
     else if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
       usage(stdout);
@@ -185,14 +296,35 @@ int main(int argc, char **argv)
     fprintf(stderr, PROG ": %s\n", err.msg);
     return DOCK_EXIT_BAD_INPUT;
   }
+  if (rr.o.n_disp > 0 && !rr.robust) {
+    fprintf(stderr, PROG ": --disperse needs --robust P\n");
+    return DOCK_EXIT_BAD_INPUT;
+  }
+  if (rr.asked) {
+    rr.o.disp = rr.disp;
+    int rc;
+    if (rr.robust) {
+      rc = dock_refine_robust(&prm, &rr.o, &rr.r, &err);
+    } else {
+      plant *pl = malloc(sizeof *pl); /* ~20 kB: off the stack */
+      rc = pl ? dock_refine_first_latch(&prm, &rr.o, pl, &rr.r, &err) : dock_fail(&err, DOCK_ERR_IO, "out of memory");
+      free(pl);
+    }
+    if (rc != DOCK_OK) {
+      fprintf(stderr, PROG ": %s\n", err.msg);
+      return rc == DOCK_ERR_BAD_PARAM ? DOCK_EXIT_BAD_INPUT : 1;
+    }
+  }
   if (json) {
-    if (print_json(&prm, &d) != 0) return 1;
+    if (print_json(&prm, &d, rr.asked ? &rr : NULL) != 0) return 1;
   } else {
     print_table(&prm, &d);
+    if (rr.asked) print_refine(&rr);
   }
   if (fflush(stdout) != 0) {
     fprintf(stderr, PROG ": cannot write the output\n");
     return 1;
   }
+  if (strict && rr.asked && !rr.r.found) return EXIT_REQUIREMENT_FAILS;
   return (strict && !(d.req1_ok && d.req2_ok)) ? EXIT_REQUIREMENT_FAILS : 0;
 }

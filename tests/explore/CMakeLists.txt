@@ -1,1 +1,105 @@
-# (filled by the area's owner)
+# dock-explore (issue 4): the search library (CUnit), the studies' determinism across threads and
+# MPI ranks, SIGINT, bad input, and dock-design --refine / --robust.
+set(EXPLORE $<TARGET_FILE:dock-explore>)
+set(SIM $<TARGET_FILE:dock-sim>)
+set(DESIGN $<TARGET_FILE:dock-design>)
+set(EXPECT_EXIT sh ${CMAKE_SOURCE_DIR}/tests/expect_exit.sh)
+set(IDENT sh ${CMAKE_CURRENT_SOURCE_DIR}/check_identical.sh)
+set(WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
+file(MAKE_DIRECTORY ${WORK})
+
+dock_add_cunit_test(test_explore test_explore.c)
+target_link_libraries(test_explore PRIVATE dock_explore PkgConfig::CJSON)
+target_compile_definitions(test_explore PRIVATE EXPLORE_PROG="${EXPLORE}" SIM_PROG="${SIM}" WORK_DIR="${WORK}")
+add_dependencies(test_explore dock-explore dock-sim)
+
+# Small but real versions of each study (fig4: 2 k_t x 1 mass pair x 4 k_f).
+set(MC_ARGS montecarlo --set U=0.663 --runs 200 --seed 7 --disperse k_t=10% --disperse k_ty=10%
+            --disperse m1=5% --disperse m2=5% --disperse m3=normal:5% --disperse m4=5%)
+set(MAP_ARGS map --x U=0.55:0.75:21 --y k_f=100:1500:15)
+set(FIG4_ARGS fig4 --kt 300:700:2 --m2 40:40:1 --m3 20:20:1 --kf-ratio 0.5:2:4 --golden 2)
+set(MC_FILES "montecarlo.csv montecarlo.json montecarlo.png")
+set(MAP_FILES "map.csv map.json map_eq28.csv map.png")
+set(FIG4_FILES "fig4.csv fig4_curves.csv fig4.json fig4.png")
+
+add_test(NAME explore_montecarlo_same_seed_identical
+         COMMAND ${IDENT} ${WORK}/mc_seed ${MC_FILES} -- ${EXPLORE} ${MC_ARGS} --threads 2 -- ${EXPLORE} ${MC_ARGS} --threads 2)
+add_test(NAME explore_montecarlo_other_seed_differs
+         COMMAND ${IDENT} ${WORK}/mc_other montecarlo.csv -- ${EXPLORE} ${MC_ARGS} -- ${EXPLORE} ${MC_ARGS} --seed 8)
+set_tests_properties(explore_montecarlo_other_seed_differs PROPERTIES WILL_FAIL TRUE)
+foreach(s MC MAP FIG4)
+  string(TOLOWER ${s} l)
+  add_test(NAME explore_${l}_1_vs_2_threads_identical
+           COMMAND ${IDENT} ${WORK}/${l}_threads ${${s}_FILES} -- ${EXPLORE} ${${s}_ARGS} --threads 1
+                   -- ${EXPLORE} ${${s}_ARGS} --threads 2)
+endforeach()
+add_test(NAME explore_fig6_writes_every_file
+         COMMAND ${IDENT} ${WORK}/fig6 "fig6.csv fig6.json fig6.png" -- ${EXPLORE} fig6 -- ${EXPLORE} fig6 --threads 1)
+
+# MPI: 1 vs 2 ranks, loopback and shared memory only.
+find_program(MPIRUN mpirun)
+if(TARGET dock-explore-mpi AND MPIRUN)
+  set(MPI_RUN ${MPIRUN} --oversubscribe --mca btl self,vader --mca oob_tcp_if_include lo --mca btl_tcp_if_include lo)
+  foreach(s MC MAP FIG4)
+    string(TOLOWER ${s} l)
+    add_test(NAME explore_${l}_mpi_1_vs_2_ranks_identical
+             COMMAND ${IDENT} ${WORK}/${l}_mpi ${${s}_FILES}
+                     -- ${MPI_RUN} -np 1 $<TARGET_FILE:dock-explore-mpi> ${${s}_ARGS}
+                     -- ${MPI_RUN} -np 2 $<TARGET_FILE:dock-explore-mpi> ${${s}_ARGS})
+    set_tests_properties(explore_${l}_mpi_1_vs_2_ranks_identical PROPERTIES
+                         ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+  endforeach()
+  # The MPI build and the threaded build give the same bytes.
+  add_test(NAME explore_mc_mpi_equals_threads
+           COMMAND ${IDENT} ${WORK}/mc_mpi_thr ${MC_FILES} -- ${EXPLORE} ${MC_ARGS}
+                   -- ${MPI_RUN} -np 2 $<TARGET_FILE:dock-explore-mpi> ${MC_ARGS})
+  set_tests_properties(explore_mc_mpi_equals_threads PROPERTIES
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+else()
+  add_test(NAME explore_mpi_1_vs_2_ranks_identical
+           COMMAND ${IDENT} ${WORK}/mpi x -- SKIP:MPI-not-installed-(apt-get-install-libopenmpi-dev-openmpi-bin) -- x)
+  set_tests_properties(explore_mpi_1_vs_2_ranks_identical PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+
+# SIGINT keeps the finished rows.
+add_test(NAME explore_sigint_keeps_finished_rows
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_sigint.sh ${EXPLORE} ${WORK}/sigint)
+
+# dock-design --refine / --robust.
+add_test(NAME design_refine_plans_from_the_first_impact_latch
+         COMMAND ${EXPECT_EXIT} --stdout-regex [=[U_first_latch +0\.663]=] 0 "" ${DESIGN} --refine)
+add_test(NAME design_refine_json
+         COMMAND ${EXPECT_EXIT} --stdout-regex [=["U_first_latch":[[:space:]]+0\.663]=] 0 "" ${DESIGN} --refine --json)
+add_test(NAME design_robust_plans_above_refine
+         COMMAND ${EXPECT_EXIT} --stdout-regex [=[P at U_first +0\.9]=] 0 "" ${DESIGN} --robust 0.9 --runs 50
+                 --disperse k_t=10% --disperse m3=5% --threads 2)
+
+# Bad input: one line, exit 2.
+set(bad_inputs
+    "unknown_study|unknown study 'fig5'|fig5"
+    "unknown_param_x|unknown parameter 'k_z'|map^--x^k_z=1:2:3"
+    "empty_range|is empty: HI < LO|map^--x^U=0.9:0.5:3"
+    "zero_n|N = 0 must be a whole number|map^--y^k_f=100:200:0"
+    "zero_runs|--runs '0'|montecarlo^--runs^0"
+    "negative_dispersion|negative amount|montecarlo^--disperse^k_t=-10%"
+    "unknown_dispersed|unknown parameter 'q'|montecarlo^--disperse^q=10%"
+    "dispersion_out_of_range|outside the valid range of m3|montecarlo^--disperse^m3=150%"
+    "same_axis_twice|vary the same parameter|map^--x^U=0.5:0.7:3^--y^U=0.5:0.7:3"
+    "bad_scenario_set|unknown parameter 'zz'|fig6^--set^zz=1"
+    "zero_threads|--threads '0'|map^--threads^0"
+    "empty_kt|range '400:300:3' is empty|fig4^--kt^400:300:3"
+    "value_out_of_range|m1 = -5: out of range|map^--x^m1=-5:10:3"
+    "unknown_option|unknown option '--bogus'|map^--bogus^1")
+foreach(entry ${bad_inputs})
+  string(REPLACE "^" ";" entry "${entry}")
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 regex)
+  list(SUBLIST parts 2 -1 args)
+  add_test(NAME explore_rejects_${name}
+           COMMAND ${EXPECT_EXIT} --stderr-lines 1 2 "^dock-explore: .*${regex}" ${EXPLORE} ${args} --out ${WORK}/bad)
+endforeach()
+add_test(NAME design_rejects_bad_robust_P
+         COMMAND ${EXPECT_EXIT} --stderr-lines 1 2 "--robust '1.5'" ${DESIGN} --robust 1.5)
+add_test(NAME design_rejects_disperse_without_robust
+         COMMAND ${EXPECT_EXIT} --stderr-lines 1 2 "--disperse needs --robust" ${DESIGN} --disperse k_t=10%)

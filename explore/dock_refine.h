@@ -1,0 +1,72 @@
+/**
+ * @file dock_refine.h
+ * @brief The simulation-verified approach plan: the lowest approach velocity that latches at
+ *        the first impact (dock-design --refine), and the lowest whose first-impact latch
+ *        probability under dispersions is at least P (dock-design --robust P).
+ *
+ * The search (docs/explore.md): the set of velocities that latch at impact 1 need not be an
+ * interval (a latch window can close again at higher U), so a bisection on the whole range
+ * could converge on any transition. The range [scan_lo, scan_hi] x U_req (U_req = the larger
+ * eq. 28 velocity) is scanned upward on n_scan evenly spaced velocities; the first one that
+ * latches and the one before it bracket the lowest transition, which bisection narrows to
+ * tol. A latch window narrower than the scan step can be missed; a scenario that already
+ * latches at the lowest scanned velocity is reported as at_floor (the lowest is below the scan).
+ * Pure C, usable from dock-gnc: no I/O, no globals.
+ */
+#ifndef DOCK_REFINE_H
+#define DOCK_REFINE_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "dock_explore.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct dock_refine_opts {
+  double scan_lo, scan_hi; /**< [-] scan range as factors of U_req (default 0.1, 4) */
+  int n_scan;              /**< [-] scanned velocities (default 40) */
+  double tol;              /**< [m/s] final bracket width (default 1e-4) */
+  /* --robust only */
+  const dock_dispersion *disp;
+  int n_disp;
+  long runs;               /**< [-] Monte Carlo runs per velocity (default 200) */
+  uint64_t seed;
+  double P;                /**< [-] wanted first-impact latch probability, (0, 1] */
+  int threads;             /**< [-] worker threads for --robust (default 1) */
+} dock_refine_opts;
+
+/** Defaults listed above. */
+void dock_refine_opts_defaults(dock_refine_opts *o);
+
+typedef struct dock_refine_result {
+  bool found;              /**< a first-impact latch was found in the scan */
+  bool at_floor;           /**< the lowest scanned velocity already latches */
+  double U_first;          /**< [m/s] lowest velocity found that latches (the bracket's upper end) */
+  double U_below;          /**< [m/s] a velocity that does not, U_first - U_below <= tol (NAN at_floor) */
+  double U_req;            /**< [m/s] max(eq. 28 as printed, anchored) */
+  double U_cmd;            /**< [m/s] U_first * U_margin (NAN if not found) */
+  double P_first, P_below; /**< [-] --robust: the probabilities at U_first and U_below */
+  long runs;               /**< [-] simulations done */
+  long errors;             /**< [-] runs the core libraries refused mid-way (counted as not latched) */
+} dock_refine_result;
+
+/**
+ * Lowest first-impact latch velocity of @p prm (finalized; its U is ignored). @p pl: scratch plant.
+ */
+int dock_refine_first_latch(const dock_params *prm, const dock_refine_opts *o, plant *pl, dock_refine_result *r,
+                            dock_error *err);
+
+/**
+ * Lowest velocity whose first-impact latch probability over o->runs dispersed runs (the same
+ * seeds at every velocity: common random numbers) is at least o->P; same scan-then-bisect search.
+ * P is estimated, so see P_first and the Wilson interval in the caller's report.
+ */
+int dock_refine_robust(const dock_params *prm, const dock_refine_opts *o, dock_refine_result *r, dock_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
