@@ -9,6 +9,7 @@
 
 static const char *const contact_choices[] = {"kv", "hc", NULL};
 static const char *const approach_choices[] = {"coast", "guided", NULL};
+static const char *const plan_choices[] = {"eq28", "refine", NULL};
 
 typedef struct row {
   dock_param_info info;
@@ -56,6 +57,8 @@ static const row table[DP_COUNT] = {
   I(control_delay_steps, "impedance", 0, 1000, "0", "command applied this many periods late"),
   R(F_c_max, "impedance", "N", 0, true, INF, true, "unlimited", "actuator force limit |F_c|"),
   E(approach, "approach", approach_choices, "coast", "coast (start at U) or guided (GNC thrusts from standoff)"),
+  E(plan, "approach", plan_choices, "eq28",
+    "U when not given: eq28 (U_margin x eq. 28) or refine (U_margin x the simulated lowest first-impact latch)"),
   R(U, "approach", "m/s", 0, true, 100, false, "the planner's U_cmd", "approach velocity"),
   R(U_margin, "approach", "-", 1, false, 10, false, "1.1", "U_cmd = max(U_min, U_min_anchored) * U_margin"),
   R(e_I_wanted, "approach", "-", 0, true, 1, true, "0.02", "wanted e_I for the probe-mass design (inverse eq. 23)"),
@@ -97,7 +100,7 @@ void dock_params_defaults(dock_params *p)
   p->contact = DOCK_CONTACT_KV; p->K_i = 1e4; p->t_imp = NAN; p->e_star = 1; p->hc_exponent = 1.5;
   p->m_f = NAN; p->k_f = 513.3; p->b_f = NAN; p->dt_control = 1e-3;
   p->control_delay_steps = 0; p->F_c_max = INF;
-  p->approach = DOCK_APPROACH_COAST; p->U = NAN; p->U_margin = 1.1; p->e_I_wanted = 0.02;
+  p->approach = DOCK_APPROACH_COAST; p->plan = DOCK_PLAN_EQ28; p->U = NAN; p->U_margin = 1.1; p->e_I_wanted = 0.02;
   p->standoff = 1.5; p->thrust_max = 300; p->thrust_cutoff = 0.05; p->v_gain = 2;
   p->T = 20; p->settle_time = 3;
 }

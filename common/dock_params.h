@@ -27,6 +27,11 @@ typedef enum dock_contact_model {
   DOCK_CONTACT_HC = 1  /**< Hunt-Crossley, K p^n (1 + 1.5 (1 - e*) dp / v_in) */
 } dock_contact_model;
 
+typedef enum dock_plan {
+  DOCK_PLAN_EQ28 = 0,   /**< U_cmd = max(eq. 28 as printed, anchored) * U_margin */
+  DOCK_PLAN_REFINE = 1  /**< U_cmd = (lowest first-impact latch velocity by simulation) * U_margin */
+} dock_plan;
+
 typedef enum dock_approach {
   DOCK_APPROACH_COAST = 0,  /**< the paper's: Chaser starts at U, no thrust */
   DOCK_APPROACH_GUIDED = 1  /**< Chaser starts at rest at `standoff`; GNC thrusts to U, cuts before contact */
@@ -38,7 +43,7 @@ typedef enum dock_param_id {
   DP_m3, DP_m4, DP_k_t, DP_b_t, DP_l_t, DP_k_ty, DP_b_ty, DP_r2y, DP_r3x, DP_theta_deg, DP_x3_0,
   DP_contact, DP_K_i, DP_t_imp, DP_e_star, DP_hc_exponent,
   DP_m_f, DP_k_f, DP_b_f, DP_dt_control, DP_control_delay_steps, DP_F_c_max,
-  DP_approach, DP_U, DP_U_margin, DP_e_I_wanted, DP_standoff, DP_thrust_max, DP_thrust_cutoff, DP_v_gain,
+  DP_approach, DP_plan, DP_U, DP_U_margin, DP_e_I_wanted, DP_standoff, DP_thrust_max, DP_thrust_cutoff, DP_v_gain,
   DP_T, DP_settle_time,
   DP_COUNT
 } dock_param_id;
@@ -77,6 +82,7 @@ typedef struct dock_params {
   double F_c_max;     /**< [N] actuator force limit (default: unlimited, +inf) */
   /* [approach] */
   int approach;       /**< [-] dock_approach */
+  int plan;           /**< [-] dock_plan: how U is planned when not given */
   double U;           /**< [m/s] approach velocity (default: the planner's U_cmd) */
   double U_margin;    /**< [-] U_cmd = max(U_min, U_min_anchored) * U_margin */
   double e_I_wanted;  /**< [-] wanted e_I for the probe-mass design (inverse of eq. 23) */

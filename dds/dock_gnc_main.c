@@ -5,16 +5,23 @@
  * approach commands the thrust on body 1 with the guidance law (guidance_step): one
  * ThrustCommand for sample k once it has RelNavSensor k and LatchStatus k, the inputs
  * dock_run gives guidance_step at that sample.
+ *
+ * Faults (docs/fault-tolerance.md): on the latch monitor's FaultReport COMMAND_LOST (the
+ * impedance controller is gone, the plant commands zero force) before contact has begun,
+ * GNC aborts the approach: the guidance law backs away (thrust away from the Target) and then
+ * keeps station. After contact has begun it does not abort (the probe is already in the drogue).
  */
 #include <stdio.h>
 #include <string.h>
 
 #include "dock_cli.h"
 #include "dock_convert.h"
+#include "dock_fault.h"
 #include "approach_guidance.h"
 #include "dock_design.h"
 #include "dock_run.h"
 #include "dock_node.h"
+#include "dock_refine.h"
 #include "dock_scenario_text.h"
 
 #define NAME "dock-gnc"
@@ -24,7 +31,8 @@ typedef struct gnc_node {
   dock_params prm;
   dock_design d;
   uint64_t hash;
-  dds_entity_t wr_scn, wr_plan, wr_thrust, rd_relnav, rd_status;
+  dds_entity_t wr_scn, wr_plan, wr_thrust, rd_relnav, rd_status, rd_fault;
+  bool abort_approach;          /* a fault before contact: back away */
   bool guided;
   guidance gd;
   guidance_mode mode_logged;
@@ -64,6 +72,11 @@ static int publish_scenario(gnc_node *g, int argc, char **argv)
     dock_node_log(n, "%s", err.msg);
     return rc;
   }
+  bool refined;
+  if ((rc = dock_refine_plan(&g->prm, &g->d.U_planned, &refined, &err)) != DOCK_OK) {
+    dock_node_log(n, "%s", err.msg);
+    return rc;
+  }
   Docking_ApproachPlan p;
   memset(&p, 0, sizeof p);
   p.docking_id = n->opt.docking_id;
@@ -75,7 +88,7 @@ static int publish_scenario(gnc_node *g, int argc, char **argv)
   }
   dock_node_log(n, "scenario %016llx published; plan: e_I = %.4g, U_cmd = %.6g m/s, U = %.17g m/s (%s)",
                 (unsigned long long)g->hash, g->d.e_I, g->d.U_cmd, g->d.U_planned,
-                g->prm.given[DP_U] ? "scenario" : "planner");
+                g->prm.given[DP_U] ? "scenario" : refined ? "planner, refined by simulation" : "planner");
   return DOCK_OK;
 }
 
@@ -86,7 +99,8 @@ static int setup(gnc_node *g, int argc, char **argv)
   g->wr_plan = dock_node_writer(n, DOCK_T_APPROACH_PLAN);
   g->rd_relnav = dock_node_reader(n, DOCK_T_RELNAV_SENSOR);
   g->rd_status = dock_node_reader(n, DOCK_T_LATCH_STATUS);
-  if (g->wr_scn < 0 || g->wr_plan < 0 || g->rd_relnav < 0 || g->rd_status < 0) return DOCK_ERR_IO;
+  g->rd_fault = dock_node_reader(n, DOCK_T_FAULT_REPORT);
+  if (g->wr_scn < 0 || g->wr_plan < 0 || g->rd_relnav < 0 || g->rd_status < 0 || g->rd_fault < 0) return DOCK_ERR_IO;
   int rc = publish_scenario(g, argc, argv);
   if (rc != DOCK_OK) return rc;
   g->guided = g->prm.approach == DOCK_APPROACH_GUIDED;
@@ -130,6 +144,7 @@ static int command_thrust(gnc_node *g)
   memset(&seen, 0, sizeof seen);
   dock_conv_summary_from_status(&g->status, &seen);
   guidance_input in = {g->nav.gap, g->nav.u_rel, (guidance_latch_state)dock_run_latch_state(&seen)};
+  if (g->abort_approach && in.latch == GUIDANCE_LATCH_PENDING) in.latch = GUIDANCE_LATCH_FAILED; /* back away */
   double F_thr = 0.0;
   if (guidance_step(&g->gd, &in, &F_thr) != DOCK_OK) {
     g->n.rejected_inputs++;
@@ -151,11 +166,38 @@ static int command_thrust(gnc_node *g)
   return DOCK_OK;
 }
 
+/* FaultReport from the latch monitor: abort before contact, hold after. */
+static void take_faults(gnc_node *g)
+{
+  void *buf[8] = {NULL};
+  dds_sample_info_t info[8];
+  int got = dds_take(g->rd_fault, buf, info, 8, 8);
+  for (int i = 0; i < got; i++) {
+    const Docking_FaultReport *f = buf[i];
+    if (!info[i].valid_data || !dock_node_mine(&g->n, f->docking_id) || !f->active) continue;
+    if (f->kind != Docking_COMMAND_LOST && f->kind != Docking_SENSOR_LOST) continue;
+    bool contact = f->contact_begun || (g->have_status && g->status.contacts > 0);
+    if (contact) {
+      dock_node_log(&g->n, "fault %s at step %lld after contact began: no abort (%s)", dock_fault_kind_name(f->kind),
+                    (long long)f->step, g->guided ? "guidance goes on" : "coast approach");
+    } else if (!g->abort_approach) {
+      g->abort_approach = true;
+      dock_node_log(&g->n, "ABORT at step %lld: %s before contact; %s", (long long)(g->have_nav ? g->nav.step : f->step),
+                    dock_fault_kind_name(f->kind),
+                    g->guided ? "guidance backs away (thrust away from the Target), then keeps station"
+                              : "coast approach: no thrust to command, the Chaser drifts on with the probe unpowered");
+    }
+  }
+  if (got > 0) dds_return_loan(g->rd_fault, buf, got);
+}
+
 static int run(gnc_node *g)
 {
-  int64_t last_ns = dock_now_ns();
+  int64_t last_ns = dock_now_ns(), gone_since = 0;
   bool started = false;
   for (;;) {
+    dock_live_assert(&g->n);
+    take_faults(g);
     void *buf[8] = {NULL};
     dds_sample_info_t info[8];
     int got = dds_take(g->rd_status, buf, info, 8, 8);
@@ -184,6 +226,8 @@ static int run(gnc_node *g)
       if (info[i].instance_state == DDS_IST_NOT_ALIVE_NO_WRITERS) gone = true;
     }
     if (gotn > 0) dds_return_loan(g->rd_relnav, buf, gotn);
+    /* NO_WRITERS also follows a short lapse of the plant's lease: only a departure counts */
+    if (gone || (started && gotn <= 0)) gone = dock_writer_gone(g->rd_relnav, &gone_since);
     int rc = command_thrust(g);
     if (rc != DOCK_OK) return rc;
     if (ended) return DOCK_OK;
@@ -198,7 +242,7 @@ static int run(gnc_node *g)
       dock_node_log(&g->n, "no RelNavSensor sample for %g s: dock-plant stopped publishing", limit);
       return DOCK_ERR_STATE;
     }
-    if (got <= 0 && gotn <= 0) dock_node_wait(&g->n, DDS_MSECS(100));
+    if (got <= 0 && gotn <= 0) dock_node_wait(&g->n, DDS_MSECS(DOCK_LIVE_ASSERT_MS));
   }
 }
 

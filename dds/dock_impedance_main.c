@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "dock_cli.h"
+#include "dock_fault.h"
 #include "dock_node.h"
 #include "impedance.h"
 
@@ -76,9 +77,10 @@ static int on_probe(imp_node *in, const Docking_ProbeSensor *s)
 /* @return DOCK_OK when the plant ended the run, else a failure status. */
 static int run(imp_node *in)
 {
-  int64_t last_ns = dock_now_ns();
+  int64_t last_ns = dock_now_ns(), gone_since = 0;
   bool started = false;
   for (;;) {
+    dock_live_assert(&in->n);
     void *buf[8] = {NULL};
     dds_sample_info_t info[8];
     int got = dds_take(in->rd_probe, buf, info, 8, 8);
@@ -95,6 +97,8 @@ static int run(imp_node *in)
       if (info[i].instance_state == DDS_IST_NOT_ALIVE_NO_WRITERS) gone = true;
     }
     if (got > 0) dds_return_loan(in->rd_probe, buf, got);
+    /* NO_WRITERS also follows a short lapse of the plant's lease: only a departure counts */
+    if (gone || (started && got <= 0)) gone = dock_writer_gone(in->rd_probe, &gone_since);
     if (rc != DOCK_OK) return rc;
     if (ended) return DOCK_OK;
     if (gone) {
@@ -108,7 +112,7 @@ static int run(imp_node *in)
       dock_node_log(&in->n, "no ProbeSensor sample for %g s: dock-plant stopped publishing", limit);
       return DOCK_ERR_STATE;
     }
-    if (got <= 0) dock_node_wait(&in->n, DDS_MSECS(100));
+    if (got <= 0) dock_node_wait(&in->n, DDS_MSECS(DOCK_LIVE_ASSERT_MS));
   }
 }
 

@@ -2,12 +2,18 @@
  * dock-latch-monitor: the latch monitor library (latch_monitor_observe) on DDS.
  * LatchSensor (time-tagged edges, then the sample) in; LatchStatus (verdict, summary, and
  * whether the sample is the run's last) out, one per sample.
+ *
+ * It is also the stack's fault reporter (docs/fault-tolerance.md): it watches the liveliness
+ * of the impedance controller's ActuatorCommand and publishes FaultReport COMMAND_LOST when
+ * it stops. LatchSensor is TRANSIENT_LOCAL with the whole history kept, so a restarted monitor
+ * replays every sample since step 0 and resumes in the very state it had.
  */
 #include <stdio.h>
 #include <string.h>
 
 #include "dock_cli.h"
 #include "dock_convert.h"
+#include "dock_fault.h"
 #include "dock_node.h"
 #include "dock_run.h"
 #include "latch_monitor.h"
@@ -21,12 +27,33 @@ typedef struct mon_node {
   latch_monitor lm;
   int64_t k_last;
   double t_last_sample;   /* [s] the last regular sample observed: the run's end time */
-  dds_entity_t rd_scn, rd_latch, wr_status;
+  dds_entity_t rd_scn, rd_latch, wr_status, rd_act, wr_fault;
+  dock_watch act;           /* the impedance controller's commands */
   int64_t last_step;
   bool complete, ended, gone;
   int contacts_logged;
   bool latch_logged;
 } mon_node;
+
+/* A reader that only watches its writer's liveliness: BEST_EFFORT, so that a killed monitor
+ * never holds back the controller's reliable writer (Cyclone throttles a reliable writer on a
+ * reader that acknowledges nothing until that reader's participant lease expires). */
+static dds_entity_t liveliness_reader(dock_node *n, dock_topic_id id)
+{
+  const dock_topic_info *t = dock_topic_info_of(id);
+  dds_entity_t tp = dds_create_topic(n->participant, t->desc, t->name, NULL, NULL);
+  if (tp < 0) {
+    dock_node_log(n, "cannot create topic %s: %s", t->name, dds_strretcode(tp));
+    return tp;
+  }
+  dds_qos_t *q = dock_qos_create(id);
+  dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
+  dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
+  dds_entity_t rd = dds_create_reader(n->participant, tp, q, NULL);
+  dds_delete_qos(q);
+  if (rd < 0) dock_node_log(n, "cannot create a reader of %s: %s", t->name, dds_strretcode(rd));
+  return rd;
+}
 
 static int setup(mon_node *m, int argc, char **argv)
 {
@@ -35,7 +62,10 @@ static int setup(mon_node *m, int argc, char **argv)
   m->rd_scn = dock_node_reader(n, DOCK_T_SCENARIO_PARAMS);
   m->rd_latch = dock_node_reader(n, DOCK_T_LATCH_SENSOR);
   m->wr_status = dock_node_writer(n, DOCK_T_LATCH_STATUS);
-  if (m->rd_scn < 0 || m->rd_latch < 0 || m->wr_status < 0) return DOCK_ERR_IO;
+  m->rd_act = liveliness_reader(n, DOCK_T_ACTUATOR_COMMAND);
+  m->wr_fault = dock_node_writer(n, DOCK_T_FAULT_REPORT);
+  if (m->rd_scn < 0 || m->rd_latch < 0 || m->wr_status < 0 || m->rd_act < 0 || m->wr_fault < 0) return DOCK_ERR_IO;
+  dock_watch_init(&m->act, n, m->rd_act, "ActuatorCommand", Docking_IMPEDANCE);
   dock_params local;
   if (n->opt.scenario_given && dock_cli_load_scenario(argc, argv, &local, &err) != DOCK_OK) {
     dock_node_log(n, "%s", err.msg);
@@ -105,11 +135,39 @@ static int on_latch(mon_node *m, const Docking_LatchSensor *s)
   return DOCK_OK;
 }
 
+/* The controller's commands: taken only to time them; their writer's liveliness is the fault. */
+static int watch_controller(mon_node *m)
+{
+  void *buf[16] = {NULL};
+  dds_sample_info_t info[16];
+  int got;
+  while ((got = dds_take(m->rd_act, buf, info, 16, 16)) > 0) {
+    for (int i = 0; i < got; i++)
+      if (info[i].valid_data) m->act.last_sample_ns = dock_now_ns();
+    dds_return_loan(m->rd_act, buf, got);
+    buf[0] = NULL;
+  }
+  int ch = dock_watch_poll(&m->act, dock_watch_grace_ns(&m->n));
+  if (ch == 0) return DOCK_OK;
+  const latch_summary *s = latch_monitor_summary(&m->lm);
+  char d[200];
+  if (ch > 0)
+    snprintf(d, sizeof d, "no live ActuatorCommand writer: the plant commands zero force; %s",
+             s->contacts > 0 ? "contact has begun: GNC holds" : "no contact yet: GNC aborts the approach");
+  else
+    snprintf(d, sizeof d, "ActuatorCommand writer alive again (real time: the plant obeys its fresh commands again; lockstep: it stays safe for this run)");
+  return dock_fault_publish(&m->n, m->wr_fault, Docking_COMMAND_LOST, Docking_IMPEDANCE, m->last_step,
+                            m->last_step >= 0 ? (double)m->last_step * m->prm.dt_control : 0.0, ch > 0, s->contacts > 0,
+                            dock_watch_silence_ms(&m->act), d);
+}
+
 static int run(mon_node *m)
 {
-  int64_t last_ns = dock_now_ns();
+  int64_t last_ns = dock_now_ns(), gone_since = 0;
   bool started = false;
   for (;;) {
+    dock_live_assert(&m->n);
+    if (watch_controller(m) != DOCK_OK) return DOCK_ERR_IO;
     void *buf[8] = {NULL};
     dds_sample_info_t info[8];
     int got = dds_take(m->rd_latch, buf, info, 8, 8);
@@ -135,6 +193,8 @@ static int run(mon_node *m)
       }
       return DOCK_OK;
     }
+    /* NO_WRITERS also follows a short lapse of the plant's lease: only a departure counts */
+    if (m->gone || started) m->gone = dock_writer_gone(m->rd_latch, &gone_since);
     if (m->gone) {
       dock_node_log(&m->n, "dock-plant left before the end of the run (after step %lld)", (long long)m->last_step);
       return DOCK_ERR_STATE;
@@ -146,7 +206,7 @@ static int run(mon_node *m)
       dock_node_log(&m->n, "no LatchSensor sample for %g s: dock-plant stopped publishing", limit);
       return DOCK_ERR_STATE;
     }
-    dock_node_wait(&m->n, DDS_MSECS(100));
+    dock_node_wait(&m->n, DDS_MSECS(DOCK_LIVE_ASSERT_MS));
   }
 }
 

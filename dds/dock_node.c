@@ -192,6 +192,15 @@ static int choose_config(dock_node *n, char *desc, size_t len)
   return DOCK_OK;
 }
 
+int dock_node_choose_config(const char *prog, const dock_node_opts *opt, char *desc, size_t len)
+{
+  dock_node tmp;
+  memset(&tmp, 0, sizeof tmp);
+  tmp.name = prog;
+  tmp.opt = *opt;
+  return choose_config(&tmp, desc, len);
+}
+
 int dock_node_init(dock_node *n, const char *name, Docking_ComponentId component, const dock_node_opts *opt)
 {
   memset(n, 0, sizeof *n);
@@ -201,7 +210,13 @@ int dock_node_init(dock_node *n, const char *name, Docking_ComponentId component
   char desc[PATH_MAX + 64];
   int rc = choose_config(n, desc, sizeof desc);
   if (rc != DOCK_OK) return rc;
-  n->participant = dds_create_participant((dds_domainid_t)opt->domain, NULL, NULL);
+  /* The component's name travels with the participant and every endpoint (entity name and
+   * user data: neither takes part in matching), so that peers and dock-doctor can name it. */
+  dds_qos_t *pq = dds_create_qos();
+  dds_qset_entity_name(pq, name);
+  dds_qset_userdata(pq, name, strlen(name));
+  n->participant = dds_create_participant((dds_domainid_t)opt->domain, pq, NULL);
+  dds_delete_qos(pq);
   if (n->participant < 0) {
     dock_node_log(n, "cannot create the DDS participant on domain %d with %s: %s", opt->domain, desc,
                   dds_strretcode(n->participant));
@@ -227,6 +242,167 @@ void dock_node_fini(dock_node *n)
   n->participant = 0;
 }
 
+
+/* ---- QoS events: reported, never silently ignored ----
+ * Listeners run on Cyclone's threads; they only format one line to stderr (a single fprintf). */
+
+typedef struct qos_event_ctx {
+  const dock_node *n;
+  dock_topic_id id;
+  bool is_reader;
+  int logged_deadline; /* total_count at the last deadline line */
+} qos_event_ctx;
+
+#define MAX_QOS_CTX 32
+static qos_event_ctx qos_ctx[MAX_QOS_CTX];
+static int n_qos_ctx = 0;
+
+const char *dock_qos_policy_name(dds_qos_policy_id_t id)
+{
+  switch (id) {
+    case DDS_USERDATA_QOS_POLICY_ID: return "USER_DATA";
+    case DDS_DURABILITY_QOS_POLICY_ID: return "DURABILITY";
+    case DDS_PRESENTATION_QOS_POLICY_ID: return "PRESENTATION";
+    case DDS_DEADLINE_QOS_POLICY_ID: return "DEADLINE";
+    case DDS_LATENCYBUDGET_QOS_POLICY_ID: return "LATENCY_BUDGET";
+    case DDS_OWNERSHIP_QOS_POLICY_ID: return "OWNERSHIP";
+    case DDS_OWNERSHIPSTRENGTH_QOS_POLICY_ID: return "OWNERSHIP_STRENGTH";
+    case DDS_LIVELINESS_QOS_POLICY_ID: return "LIVELINESS";
+    case DDS_TIMEBASEDFILTER_QOS_POLICY_ID: return "TIME_BASED_FILTER";
+    case DDS_PARTITION_QOS_POLICY_ID: return "PARTITION";
+    case DDS_RELIABILITY_QOS_POLICY_ID: return "RELIABILITY";
+    case DDS_DESTINATIONORDER_QOS_POLICY_ID: return "DESTINATION_ORDER";
+    case DDS_HISTORY_QOS_POLICY_ID: return "HISTORY";
+    case DDS_RESOURCELIMITS_QOS_POLICY_ID: return "RESOURCE_LIMITS";
+    case DDS_DATA_REPRESENTATION_QOS_POLICY_ID: return "DATA_REPRESENTATION";
+    case DDS_TYPE_CONSISTENCY_ENFORCEMENT_QOS_POLICY_ID: return "TYPE_CONSISTENCY_ENFORCEMENT";
+    default: return "another policy";
+  }
+}
+
+/* What this endpoint asks or offers for the policy: the QoS the one table builds. */
+static void own_policy_text(dock_topic_id id, dds_qos_policy_id_t pol, char *buf, size_t len)
+{
+  dds_qos_t *q = dock_qos_create(id);
+  dds_reliability_kind_t rk;
+  dds_durability_kind_t dk;
+  dds_liveliness_kind_t lk;
+  dds_duration_t d = 0;
+  snprintf(buf, len, "the table's value (dds/dock_qos.c)");
+  switch (pol) {
+    case DDS_RELIABILITY_QOS_POLICY_ID:
+      if (dds_qget_reliability(q, &rk, &d)) snprintf(buf, len, "%s", rk == DDS_RELIABILITY_RELIABLE ? "RELIABLE" : "BEST_EFFORT");
+      break;
+    case DDS_DURABILITY_QOS_POLICY_ID:
+      if (dds_qget_durability(q, &dk))
+        snprintf(buf, len, "%s", dk == DDS_DURABILITY_VOLATILE ? "VOLATILE"
+                                 : dk == DDS_DURABILITY_TRANSIENT_LOCAL ? "TRANSIENT_LOCAL" : "TRANSIENT or PERSISTENT");
+      break;
+    case DDS_DEADLINE_QOS_POLICY_ID:
+      if (dds_qget_deadline(q, &d)) {
+        if (d == DDS_INFINITY) snprintf(buf, len, "infinite");
+        else snprintf(buf, len, "%lld ms", (long long)(d / DDS_MSECS(1)));
+      }
+      break;
+    case DDS_LIVELINESS_QOS_POLICY_ID:
+      if (dds_qget_liveliness(q, &lk, &d)) {
+        const char *k = lk == DDS_LIVELINESS_AUTOMATIC ? "AUTOMATIC"
+                        : lk == DDS_LIVELINESS_MANUAL_BY_PARTICIPANT ? "MANUAL_BY_PARTICIPANT" : "MANUAL_BY_TOPIC";
+        if (d == DDS_INFINITY) snprintf(buf, len, "%s, infinite lease", k);
+        else snprintf(buf, len, "%s, %lld ms lease", k, (long long)(d / DDS_MSECS(1)));
+      }
+      break;
+    case DDS_PARTITION_QOS_POLICY_ID: snprintf(buf, len, "the default partition"); break;
+    case DDS_OWNERSHIP_QOS_POLICY_ID: snprintf(buf, len, "SHARED"); break;
+    case DDS_DATA_REPRESENTATION_QOS_POLICY_ID: snprintf(buf, len, "XCDR1 (@final)"); break;
+    default: break;
+  }
+  dds_delete_qos(q);
+}
+
+/* "offers less RELIABILITY than it requests (RELIABLE)", or the policy's own wording. */
+static void mismatch_clause(const qos_event_ctx *c, dds_qos_policy_id_t pol, char *buf, size_t len)
+{
+  const dock_topic_info *t = dock_topic_info_of(c->id);
+  char own[64];
+  own_policy_text(c->id, pol, own, sizeof own);
+  if (pol == DDS_PARTITION_QOS_POLICY_ID)
+    snprintf(buf, len, "a %s in another partition (this one is in %s)", c->is_reader ? "writer" : "reader", own);
+  else if (pol == DDS_TYPE_CONSISTENCY_ENFORCEMENT_QOS_POLICY_ID || pol == DDS_DATA_REPRESENTATION_QOS_POLICY_ID)
+    snprintf(buf, len, "a %s of another type or data representation (this one: %s, XCDR1)", c->is_reader ? "writer" : "reader",
+             t->type_name);
+  else if (c->is_reader)
+    snprintf(buf, len, "a writer that offers less %s than it requests (%s)", dock_qos_policy_name(pol), own);
+  else
+    snprintf(buf, len, "a reader that requests more %s than it offers (it offers %s)", dock_qos_policy_name(pol), own);
+}
+
+static void on_requested_incompatible(dds_entity_t rd, const dds_requested_incompatible_qos_status_t st, void *arg)
+{
+  (void)rd;
+  const qos_event_ctx *c = arg;
+  const dock_topic_info *t = dock_topic_info_of(c->id);
+  char why[192];
+  mismatch_clause(c, st.last_policy_id, why, sizeof why);
+  dock_node_log(c->n, "QoS mismatch: the reader of %s ignores %s; %u such writer%s so far (expected writer: %s; see dock-doctor)",
+                t->name, why, (unsigned)st.total_count, st.total_count == 1 ? "" : "s", t->writers);
+}
+
+static void on_offered_incompatible(dds_entity_t wr, const dds_offered_incompatible_qos_status_t st, void *arg)
+{
+  (void)wr;
+  const qos_event_ctx *c = arg;
+  const dock_topic_info *t = dock_topic_info_of(c->id);
+  char why[192];
+  mismatch_clause(c, st.last_policy_id, why, sizeof why);
+  dock_node_log(c->n, "QoS mismatch: the writer of %s does not serve %s; %u such reader%s so far (expected readers: %s; "
+                      "see dock-doctor)",
+                t->name, why, (unsigned)st.total_count, st.total_count == 1 ? "" : "s", t->readers);
+}
+
+/* The first miss, then the 10th, 100th, ...: a stalled loop is reported, a long stall does not flood. */
+static bool log_this_count(qos_event_ctx *c, uint32_t total)
+{
+  if (total == 0) return false;
+  if (c->logged_deadline == 0 || (uint32_t)c->logged_deadline * 10 <= total) {
+    c->logged_deadline = (int)total;
+    return true;
+  }
+  return false;
+}
+
+static void on_requested_deadline_missed(dds_entity_t rd, const dds_requested_deadline_missed_status_t st, void *arg)
+{
+  (void)rd;
+  qos_event_ctx *c = arg;
+  const dock_topic_info *t = dock_topic_info_of(c->id);
+  if (log_this_count(c, st.total_count))
+    dock_node_log(c->n, "deadline missed: no %s sample from %s within %d ms (%u miss%s so far)", t->name, t->writers,
+                  t->deadline_ms, (unsigned)st.total_count, st.total_count == 1 ? "" : "es");
+}
+
+static dds_listener_t *qos_event_listener(const dock_node *n, dock_topic_id id, bool is_reader)
+{
+  if (n_qos_ctx >= MAX_QOS_CTX) return NULL;
+  qos_event_ctx *c = &qos_ctx[n_qos_ctx++];
+  *c = (qos_event_ctx){.n = n, .id = id, .is_reader = is_reader};
+  dds_listener_t *l = dds_create_listener(c);
+  if (is_reader) {
+    dds_lset_requested_incompatible_qos(l, on_requested_incompatible);
+    /* Readers only: a writer's offered deadline always "misses" once the run is over and it
+     * has nothing left to say; a reader that stops hearing its writer is the real symptom. */
+    /* In lockstep the plant paces the loop: its readers fall silent whenever it stops asking
+     * (at the end, while it waits for acknowledgements), and a component that stops answering
+     * is named by its step timeout. Every other reader, and the plant in real time, reports. */
+    bool pacer = n->component == Docking_PLANT && n->opt.time_mode == DOCK_TIME_LOCKSTEP;
+    if (dock_topic_info_of(id)->deadline_ms > 0 && !pacer)
+      dds_lset_requested_deadline_missed(l, on_requested_deadline_missed);
+  } else {
+    dds_lset_offered_incompatible_qos(l, on_offered_incompatible);
+  }
+  return l;
+}
+
 static dds_entity_t topic_of(dock_node *n, dock_topic_id id)
 {
   if (n->topics[id] <= 0) {
@@ -242,7 +418,10 @@ dds_entity_t dock_node_reader(dock_node *n, dock_topic_id id)
   dds_entity_t tp = topic_of(n, id);
   if (tp < 0) return tp;
   dds_qos_t *q = dock_qos_create(id);
-  dds_entity_t rd = dds_create_reader(n->participant, tp, q, NULL);
+  dds_qset_userdata(q, n->name, strlen(n->name));
+  dds_listener_t *l = qos_event_listener(n, id, true);
+  dds_entity_t rd = dds_create_reader(n->participant, tp, q, l);
+  if (l) dds_delete_listener(l);
   dds_delete_qos(q);
   if (rd < 0) {
     dock_node_log(n, "cannot create a reader of %s: %s", dock_topic_info_of(id)->name, dds_strretcode(rd));
@@ -261,7 +440,10 @@ dds_entity_t dock_node_writer(dock_node *n, dock_topic_id id)
   /* A clean end disposes the instance explicitly; a vanished writer only unregisters it,
    * so readers can tell "run over" from "writer gone". */
   dds_qset_writer_data_lifecycle(q, false);
-  dds_entity_t wr = dds_create_writer(n->participant, tp, q, NULL);
+  dds_qset_userdata(q, n->name, strlen(n->name));
+  dds_listener_t *l = qos_event_listener(n, id, false);
+  dds_entity_t wr = dds_create_writer(n->participant, tp, q, l);
+  if (l) dds_delete_listener(l);
   dds_delete_qos(q);
   if (wr < 0) dock_node_log(n, "cannot create a writer of %s: %s", dock_topic_info_of(id)->name, dds_strretcode(wr));
   return wr;
@@ -302,6 +484,7 @@ int dock_node_wait_scenario(dock_node *n, dds_entity_t reader, const dock_params
                             uint64_t *hash)
 {
   int64_t t0 = dock_now_ns();
+  bool warned = false;
   for (;;) {
     if (dock_node_stop_signal()) return DOCK_ERR_STATE;
     void *buf[1] = {NULL};
@@ -334,9 +517,23 @@ int dock_node_wait_scenario(dock_node *n, dds_entity_t reader, const dock_params
       dds_return_loan(reader, buf, got);
       continue;
     }
+    if (!warned && deadline_passed(t0, dock_node_match_warn_after(n))) {
+      char who[256];
+      warned = true;
+      (void)dock_node_describe_matches(reader, who, sizeof who);
+      dock_node_log(n, "warning: after %g s no ScenarioParams yet (expected from dock-gnc; matched writers: %s); still "
+                       "waiting up to %g s (dock-doctor --domain %d explains why)",
+                    dock_node_match_warn_after(n), who, n->opt.startup_timeout, n->opt.domain);
+    }
     if (deadline_passed(t0, n->opt.startup_timeout)) {
-      dock_node_log(n, "no ScenarioParams within %g s: dock-gnc never appeared on domain %d", n->opt.startup_timeout,
-                    n->opt.domain);
+      dds_requested_incompatible_qos_status_t iq;
+      if (dds_get_requested_incompatible_qos_status(reader, &iq) == DDS_RETCODE_OK && iq.total_count > 0)
+        dock_node_log(n, "no ScenarioParams within %g s on domain %d: a writer appeared but its %s QoS does not match "
+                         "(see the QoS mismatch above)",
+                      n->opt.startup_timeout, n->opt.domain, dock_qos_policy_name(iq.last_policy_id));
+      else
+        dock_node_log(n, "no ScenarioParams within %g s: dock-gnc never appeared on domain %d", n->opt.startup_timeout,
+                      n->opt.domain);
       return DOCK_ERR_STATE;
     }
     /* Not the waitset: other readers' untaken samples would make it spin. */
@@ -366,11 +563,87 @@ static const char *entity_topic_name(dds_entity_t e, char *buf, size_t len)
   return buf;
 }
 
+/* The peer's name: the user data every node puts on its endpoints, else its GUID prefix. */
+static void peer_name(const dds_builtintopic_endpoint_t *ep, char *buf, size_t len)
+{
+  void *ud = NULL;
+  size_t sz = 0;
+  if (ep->qos && dds_qget_userdata(ep->qos, &ud, &sz) && sz > 0 && sz < 64) {
+    snprintf(buf, len, "%.*s", (int)sz, (const char *)ud);
+  } else {
+    const unsigned char *g = ep->participant_key.v;
+    snprintf(buf, len, "participant %02x%02x%02x%02x:%02x%02x%02x%02x", g[0], g[1], g[2], g[3], g[4], g[5], g[6], g[7]);
+  }
+  dds_free(ud);
+}
+
+int dock_node_describe_matches(dds_entity_t e, char *buf, size_t len)
+{
+  dds_instance_handle_t ih[16];
+  bool is_reader = false;
+  if (match_count(e, &is_reader) < 0) {
+    snprintf(buf, len, "?");
+    return -1;
+  }
+  dds_return_t k = is_reader ? dds_get_matched_publications(e, ih, 16) : dds_get_matched_subscriptions(e, ih, 16);
+  if (k < 0) k = 0;
+  if (k > 16) k = 16;
+  size_t used = 0;
+  buf[0] = '\0';
+  for (int i = 0; i < k; i++) {
+    dds_builtintopic_endpoint_t *ep = is_reader ? dds_get_matched_publication_data(e, ih[i])
+                                                : dds_get_matched_subscription_data(e, ih[i]);
+    char nm[80];
+    if (ep) {
+      peer_name(ep, nm, sizeof nm);
+      dds_builtintopic_free_endpoint(ep);
+    } else {
+      snprintf(nm, sizeof nm, "(gone)");
+    }
+    int w = snprintf(buf + used, len - used, "%s%s", i ? ", " : "", nm);
+    if (w < 0 || (size_t)w >= len - used) break;
+    used += (size_t)w;
+  }
+  if (k == 0) snprintf(buf, len, "nobody");
+  return (int)k;
+}
+
+void dock_node_log_matched(const dock_node *n, const dds_entity_t *ents, int n_ents)
+{
+  for (int i = 0; i < n_ents; i++) {
+    bool is_reader = false;
+    if (match_count(ents[i], &is_reader) < 0) continue;
+    char tn[64], who[512];
+    int k = dock_node_describe_matches(ents[i], who, sizeof who);
+    dock_node_log(n, "matched: %s %s <-> %d %s%s: %s", entity_topic_name(ents[i], tn, sizeof tn),
+                  is_reader ? "reader" : "writer", k, is_reader ? "writer" : "reader", k == 1 ? "" : "s", who);
+  }
+}
+
+/* The component(s) the table expects at the other end of an endpoint of ours. */
+static const char *expected_peer(dds_entity_t e, bool is_reader)
+{
+  char tn[64];
+  entity_topic_name(e, tn, sizeof tn);
+  for (int i = 0; i < DOCK_T_COUNT; i++) {
+    const dock_topic_info *t = dock_topic_info_of((dock_topic_id)i);
+    if (strcmp(t->name, tn) == 0) return is_reader ? t->writers : t->readers;
+  }
+  return "?";
+}
+
+double dock_node_match_warn_after(const dock_node *n)
+{
+  double w = n->opt.startup_timeout / 2;
+  return w > 5.0 ? 5.0 : w;
+}
+
 int dock_node_wait_matched(dock_node *n, const dds_entity_t *ents, int n_ents, dds_entity_t health_reader,
                            const Docking_ComponentId *peers, int n_peers)
 {
   int64_t t0 = dock_now_ns();
   bool running[8] = {false};
+  bool warned = false;
   for (;;) {
     if (dock_node_stop_signal()) return DOCK_ERR_STATE;
     if (health_reader > 0) {
@@ -402,7 +675,25 @@ int dock_node_wait_matched(dock_node *n, const dds_entity_t *ents, int n_ents, d
     int missing_peer = -1;
     for (int i = 0; i < n_peers && missing < 0 && missing_peer < 0; i++)
       if (!running[peers[i]]) missing_peer = i;
-    if (missing < 0 && missing_peer < 0) return DOCK_OK;
+    if (missing < 0 && missing_peer < 0) {
+      dock_node_log_matched(n, ents, n_ents);
+      return DOCK_OK;
+    }
+    if (!warned && deadline_passed(t0, dock_node_match_warn_after(n))) {
+      /* Once: the usual cause of silent non-communication is a peer that exists but does not
+       * match (QoS, type, partition, security, domain): say so long before the timeout. */
+      char tn[64];
+      warned = true;
+      if (missing >= 0)
+        dock_node_log(n, "warning: after %g s the %s of %s has matched no %s (expected: %s); still waiting up to %g s "
+                         "(dock-doctor --domain %d explains why)",
+                      dock_node_match_warn_after(n), missing_is_reader ? "reader" : "writer",
+                      entity_topic_name(ents[missing], tn, sizeof tn), missing_is_reader ? "writer" : "reader",
+                      expected_peer(ents[missing], missing_is_reader), n->opt.startup_timeout, n->opt.domain);
+      else
+        dock_node_log(n, "warning: after %g s %s has not reported RUNNING; still waiting up to %g s",
+                      dock_node_match_warn_after(n), dock_component_name(peers[missing_peer]), n->opt.startup_timeout);
+    }
     if (deadline_passed(t0, n->opt.startup_timeout)) {
       char tn[64];
       if (missing >= 0)

@@ -136,6 +136,30 @@ int dock_node_finish(dock_node *n, int rc, int64_t step, double t, const char *d
  * @p usage_text). @return -1 to go on, else the exit status. */
 int dock_node_parse_simple(const char *prog, int argc, char **argv, const char *usage_text, dock_node_opts *o);
 
+/* ---- Diagnostics (issue 6). dock_node_reader/_writer already attach a listener that logs
+ * incompatible-QoS events (requested and offered) and a reader's missed deadlines; every
+ * endpoint and the participant carry the component's name as user data (and entity name). */
+
+/** The configuration rule of every node (--dds-config, else CYCLONEDDS_URI, else the built-in
+ * loopback one) for a program that is not a component (dock-doctor, test peers): sets
+ * CYCLONEDDS_URI, describes the choice in @p desc. @return DOCK_OK or a negative status. */
+int dock_node_choose_config(const char *prog, const dock_node_opts *opt, char *desc, size_t len);
+
+/** The name of a QoS policy id ("RELIABILITY", ...). */
+const char *dock_qos_policy_name(dds_qos_policy_id_t id);
+
+/** Comma-separated names of the endpoints matched with @p e ("nobody" if none).
+ * @return how many are matched, -1 if @p e is not a reader or writer. */
+int dock_node_describe_matches(dds_entity_t e, char *buf, size_t len);
+
+/** Log one line per endpoint: its topic and the peers it is matched with (dock_node_wait_matched
+ * does this when the matches are complete). */
+void dock_node_log_matched(const dock_node *n, const dds_entity_t *ents, int n_ents);
+
+/** [s] after how long dock_node_wait_matched warns (once) about an endpoint that has not matched:
+ * min(5, startup_timeout / 2). */
+double dock_node_match_warn_after(const dock_node *n);
+
 /** [ns] monotonic clock. */
 int64_t dock_now_ns(void);
 

@@ -16,6 +16,7 @@
 
 #include "dock_cli.h"
 #include "dock_convert.h"
+#include "dock_fault.h"
 #include "dock_node.h"
 #include "dock_rt_stats.h"
 #include "dock_scenario_text.h"
@@ -31,6 +32,8 @@ typedef struct inbox {
   int64_t step;           /* step of the newest sample */
   int64_t arrived_ns;     /* when it was taken */
   bool writer_gone;
+  dock_watch watch;       /* liveliness of its writer */
+  int64_t gone_since;     /* dock_writer_gone's state */
   union {
     Docking_ActuatorCommand act;
     Docking_ThrustCommand thr;
@@ -51,6 +54,19 @@ typedef struct plant_node {
   plant_input held;       /* last valid command: what a rejected one is replaced by */
   int64_t *pub_ns;        /* [ns] when the sensors of step k were published (real time) */
   int64_t k_last;
+  /* faults (docs/fault-tolerance.md) */
+  int max_age;            /* [periods] a command older than this is never applied */
+  bool act_safe;          /* ActuatorCommand lost: zero force for the rest of the run */
+  bool thr_safe;          /* ThrustCommand lost: zero thrust for the rest of the run */
+  int64_t safe_step;      /* first period run in the safe state */
+  double safe_after_ms;   /* [ms] from the last command to the first zero-force period */
+  double detect_ms;       /* [ms] from the last command to the liveliness detection */
+  bool zeroing;           /* real time: the current periods run at zero force for want of a fresh command */
+  int64_t zero_periods;   /* [-] periods run at zero force for want of a fresh command */
+  int64_t zero_logs;
+  int64_t thr_refused;    /* [-] periods whose thrust command was older than max_age: zero thrust */
+  int64_t max_age_applied;/* [periods] oldest command applied */
+  int64_t max_wall_age_ns;/* [ns] oldest command applied, from the publication of the sample it answers */
 } plant_node;
 
 static void usage(FILE *out)
@@ -59,7 +75,9 @@ static void usage(FILE *out)
           "usage: " NAME " [flags]\n"
           "The docking plant on DDS: publishes the sensors, integrates each control period with the commands.\n"
           "%s%s"
-          "  --no-recorder         do not wait for dock-recorder before step 0\n",
+          "  --no-recorder         do not wait for dock-recorder before step 0\n"
+          "  --max-command-age N   [periods] never apply a command older than N control periods (default 5):\n"
+          "                        real time commands zero force instead (docs/fault-tolerance.md)\n",
           dock_cli_scenario_usage(), dock_node_common_usage());
 }
 
@@ -83,6 +101,7 @@ static void drain(plant_node *pn, inbox *b)
       b->have = true;
       b->step = any->step;
       b->arrived_ns = dock_now_ns();
+      b->watch.last_sample_ns = b->arrived_ns;
       if (b == &pn->act)
         b->u.act = *(const Docking_ActuatorCommand *)buf[i];
       else if (b == &pn->thr)
@@ -92,17 +111,6 @@ static void drain(plant_node *pn, inbox *b)
     }
     dds_return_loan(b->rd, buf, got);
   }
-}
-
-static bool writer_left(const inbox *b)
-{
-  dds_subscription_matched_status_t m;
-  dds_liveliness_changed_status_t l;
-  if (b->writer_gone) return true;
-  if (dds_get_subscription_matched_status(b->rd, &m) == DDS_RETCODE_OK && m.current_count == 0) return true;
-  if (dds_get_liveliness_changed_status(b->rd, &l) == DDS_RETCODE_OK && l.alive_count == 0 && l.not_alive_count > 0)
-    return true;
-  return false;
 }
 
 /* Health samples must be taken, or the waitset keeps firing; a peer that reports FAILED
@@ -125,6 +133,54 @@ static bool peer_failed(plant_node *pn)
   return failed;
 }
 
+/* The safe state: a lost controller means zero actuator force, a lost GNC zero thrust. In real
+ * time a writer that is alive again (restarted, link restored, or a lapse of an overloaded
+ * machine) is obeyed again with fresh commands only (the age bound still holds); in lockstep the
+ * safe state holds for the rest of the run (a new writer missed the sample it would answer).
+ * A lost latch monitor is waited for (lockstep) or not needed (real time): it may rejoin. */
+static void check_watches(plant_node *pn, int64_t k)
+{
+  inbox *bs[3] = {&pn->act, &pn->thr, &pn->st};
+  for (int i = 0; i < 3; i++) {
+    inbox *b = bs[i];
+    if (b == &pn->thr && !pn->guided) continue;
+    int ch = dock_watch_poll(&b->watch, dock_watch_grace_ns(&pn->n));
+    if (ch == 0) continue;
+    double silent = dock_watch_silence_ms(&b->watch);
+    if (ch < 0) {
+      bool resume = pn->n.opt.time_mode == DOCK_TIME_REALTIME && ((b == &pn->act && pn->act_safe) ||
+                                                                   (b == &pn->thr && pn->thr_safe));
+      dock_node_log(&pn->n, "%s from %s alive again at step %lld%s", b->topic, dock_component_name(b->from), (long long)k,
+                    resume ? ": fresh commands are applied again" : "");
+      if (resume && b == &pn->act) pn->act_safe = false;
+      if (resume && b == &pn->thr) pn->thr_safe = false;
+      continue;
+    }
+    if (b == &pn->act && !pn->act_safe) {
+      pn->act_safe = true;
+      pn->detect_ms = silent;
+      if (!pn->zeroing) {
+        pn->safe_step = k;
+        pn->safe_after_ms = silent;
+      }
+      char d[200];
+      snprintf(d, sizeof d, "SAFE: %s lost (%s not alive); zero actuator force from step %lld", b->topic,
+               dock_component_name(b->from), (long long)pn->safe_step);
+      dock_node_log(&pn->n, "%s; zero force %.1f ms after the last command, loss detected after %.1f ms", d,
+                    pn->safe_after_ms, silent);
+      dock_node_health(&pn->n, Docking_RUNNING, k, plant_time(&pn->pl), d);
+    } else if (b == &pn->thr && !pn->thr_safe) {
+      pn->thr_safe = true;
+      dock_node_log(&pn->n, "SAFE: %s lost (%s not alive, %.1f ms after its last sample); zero thrust from step %lld",
+                    b->topic, dock_component_name(b->from), silent, (long long)k);
+    } else if (b == &pn->st) {
+      dock_node_log(&pn->n, "%s lost at step %lld (%s not alive, %.1f ms after its last sample); %s", b->topic,
+                    (long long)k, dock_component_name(b->from), silent,
+                    pn->n.opt.time_mode == DOCK_TIME_LOCKSTEP ? "waiting for it to rejoin" : "running on");
+    }
+  }
+}
+
 /*
  * Wait until the required inboxes hold step k. Lockstep: until they all do (or the step
  * timeout); real time: until the actuator command of step k is in or @p cutoff_ns passes.
@@ -132,17 +188,19 @@ static bool peer_failed(plant_node *pn)
  */
 static int await_step(plant_node *pn, int64_t k, int64_t cutoff_ns)
 {
-  inbox *need[3];
-  int nn = 0;
-  need[nn++] = &pn->act;
-  if (pn->guided) need[nn++] = &pn->thr;
-  if (cutoff_ns == 0) need[nn++] = &pn->st;
   int64_t t0 = dock_now_ns();
   for (;;) {
+    dock_live_assert(&pn->n);
     if (peer_failed(pn)) return DOCK_ERR_STATE;
     drain(pn, &pn->act);
     drain(pn, &pn->thr);
     drain(pn, &pn->st);
+    check_watches(pn, k);
+    inbox *need[3];
+    int nn = 0;
+    if (!pn->act_safe) need[nn++] = &pn->act;
+    if (pn->guided && !pn->thr_safe) need[nn++] = &pn->thr;
+    if (cutoff_ns == 0) need[nn++] = &pn->st;
     int missing = -1;
     for (int i = 0; i < nn && missing < 0; i++)
       if (!need[i]->have || need[i]->step < k) missing = i;
@@ -150,7 +208,9 @@ static int await_step(plant_node *pn, int64_t k, int64_t cutoff_ns)
     int64_t now = dock_now_ns();
     if (cutoff_ns > 0 && now >= cutoff_ns) return DOCK_OK;
     if (dock_node_stop_signal()) return DOCK_ERR_STATE;
-    if (writer_left(need[missing])) {
+    /* a lost controller or GNC is handled by the watches (safe state); a lost monitor may rejoin */
+    if (need[missing] != &pn->st && !need[missing]->watch.seen_alive &&
+        dock_writer_gone(need[missing]->rd, &need[missing]->gone_since)) {
       dock_node_log(&pn->n, "%s left before step %lld (no %s writer any more)", dock_component_name(need[missing]->from),
                     (long long)k, need[missing]->topic);
       return DOCK_ERR_STATE;
@@ -162,9 +222,9 @@ static int await_step(plant_node *pn, int64_t k, int64_t cutoff_ns)
     }
     if (cutoff_ns > 0) {
       int64_t left = cutoff_ns - now;
-      dock_node_wait(&pn->n, left < DDS_MSECS(100) ? left : DDS_MSECS(100));
+      dock_node_wait(&pn->n, left < DDS_MSECS(DOCK_LIVE_ASSERT_MS) ? left : DDS_MSECS(DOCK_LIVE_ASSERT_MS));
     } else {
-      dock_node_wait(&pn->n, DDS_MSECS(100));
+      dock_node_wait(&pn->n, DDS_MSECS(DOCK_LIVE_ASSERT_MS));
     }
   }
 }
@@ -288,9 +348,10 @@ static int run_lockstep(plant_node *pn, int64_t *k_end)
   for (int64_t k = 0; rc == DOCK_OK; k++) {
     *k_end = k;
     if ((rc = await_step(pn, k, 0)) != DOCK_OK) return rc;
-    plant_input in = {pn->act.u.act.F_c_applied, pn->guided ? pn->thr.u.thr.F_thr : 0.0};
+    plant_input in = {pn->act_safe ? 0.0 : pn->act.u.act.F_c_applied,
+                      pn->guided && !pn->thr_safe ? pn->thr.u.thr.F_thr : 0.0};
     dock_row row;
-    make_row(pn, k, pn->act.u.act.F_c_issued, in.F_thr, &row);
+    make_row(pn, k, pn->act_safe ? 0.0 : pn->act.u.act.F_c_issued, in.F_thr, &row);
     if (is_last(pn, k)) return publish_truth(pn, &row, NULL, true);
     bool rejected;
     if ((rc = step_plant(pn, k, in, &rep, &rejected)) != DOCK_OK) return rc;
@@ -327,17 +388,43 @@ static int run_realtime(plant_node *pn, dock_rt_stats *rs, int64_t *k_end)
     if (dock_node_stop_signal()) return DOCK_ERR_STATE;
     if ((rc = publish_sensors(pn, k, prev, true)) != DOCK_OK) return rc;
     if ((rc = await_step(pn, k, start + dt_ns / 2)) != DOCK_OK) return rc;
-    plant_input in = pn->held;
-    double F_issued = pn->held.F_c;
-    if (pn->act.have) {
+    /* Never a command older than max_age periods: without a fresh one the actuator commands
+     * zero force (the safe state), as it does for good once the controller is lost. */
+    plant_input in = {0.0, 0.0};
+    double F_issued = 0.0;
+    int64_t age = pn->act.have ? k - pn->act.step : -1;
+    /* the bound holds in periods and in wall time: a late loop does not stretch it */
+    int64_t wall_age = pn->act.have ? dock_now_ns() - pn->pub_ns[pn->act.step] : 0;
+    if (!pn->act_safe && pn->act.have && age <= pn->max_age && wall_age <= (pn->max_age + 1) * dt_ns) {
+      if (wall_age > pn->max_wall_age_ns) pn->max_wall_age_ns = wall_age;
       in.F_c = pn->act.u.act.F_c_applied;
       F_issued = pn->act.u.act.F_c_issued;
-      if (pn->act.step != k) rs->stale_commands++;
-      dock_rt_stats_add_age(rs, dock_now_ns() - pn->pub_ns[pn->act.step]);
+      if (age > 0) rs->stale_commands++;
+      if (age > pn->max_age_applied) pn->max_age_applied = age;
+      dock_rt_stats_add_age(rs, wall_age);
+      pn->zeroing = false;
     } else {
-      rs->stale_commands++;
+      if (!pn->act_safe && pn->act.have) rs->stale_refused++;
+      if (!pn->act_safe) {
+        pn->zero_periods++;
+        if (!pn->zeroing && pn->act.have) {
+          pn->zeroing = true;
+          pn->safe_step = k;
+          pn->safe_after_ms = (double)(dock_now_ns() - pn->act.arrived_ns) * 1e-6;
+          if (pn->zero_logs++ < MAX_REJECT_LOGS)
+            dock_node_log(&pn->n, "step %lld: newest ActuatorCommand is of step %lld (%.1f ms old), beyond the bound "
+                          "of %d periods: refused, zero force (%.1f ms after it arrived)%s", (long long)k,
+                          (long long)pn->act.step, (double)wall_age * 1e-6, pn->max_age, pn->safe_after_ms,
+                          pn->zero_logs == MAX_REJECT_LOGS ? " (further ones only counted)" : "");
+        }
+      }
     }
-    if (pn->guided) in.F_thr = pn->thr.have ? pn->thr.u.thr.F_thr : 0.0;
+    if (pn->guided && !pn->thr_safe && pn->thr.have) {
+      if (k - pn->thr.step <= pn->max_age && dock_now_ns() - pn->pub_ns[pn->thr.step] <= (pn->max_age + 1) * dt_ns)
+        in.F_thr = pn->thr.u.thr.F_thr;
+      else
+        pn->thr_refused++;
+    }
     dock_row row;
     make_row(pn, k, F_issued, in.F_thr, &row);
     if (is_last(pn, k)) return publish_truth(pn, &row, NULL, true);
@@ -390,6 +477,9 @@ static int setup(plant_node *pn, int argc, char **argv)
   pn->act = (inbox){.rd = dock_node_reader(n, DOCK_T_ACTUATOR_COMMAND), .topic = "ActuatorCommand", .from = Docking_IMPEDANCE};
   pn->thr = (inbox){.rd = dock_node_reader(n, DOCK_T_THRUST_COMMAND), .topic = "ThrustCommand", .from = Docking_GNC};
   pn->st = (inbox){.rd = dock_node_reader(n, DOCK_T_LATCH_STATUS), .topic = "LatchStatus", .from = Docking_LATCH_MONITOR};
+  if (pn->act.rd > 0) dock_watch_init(&pn->act.watch, n, pn->act.rd, pn->act.topic, pn->act.from);
+  if (pn->thr.rd > 0) dock_watch_init(&pn->thr.watch, n, pn->thr.rd, pn->thr.topic, pn->thr.from);
+  if (pn->st.rd > 0) dock_watch_init(&pn->st.watch, n, pn->st.rd, pn->st.topic, pn->st.from);
   pn->wr_probe = dock_node_writer(n, DOCK_T_PROBE_SENSOR);
   pn->wr_latch = dock_node_writer(n, DOCK_T_LATCH_SENSOR);
   pn->wr_relnav = dock_node_writer(n, DOCK_T_RELNAV_SENSOR);
@@ -464,6 +554,13 @@ static void report_realtime(plant_node *pn, dock_rt_stats *rs, int64_t steps)
                 (long long)steps, pn->prm.dt_control * 1e3, (long long)rs->deadline_misses, (double)rs->max_late_ns * 1e-6,
                 (long long)rs->stale_commands, (double)dock_rt_stats_age_quantile(rs, 0.5) * 1e-3,
                 (double)dock_rt_stats_age_quantile(rs, 0.99) * 1e-3, (double)dock_rt_stats_age_quantile(rs, 1.0) * 1e-3);
+  dock_node_log(&pn->n,
+                "commands: bound %d periods; %lld applied late within the bound, %lld refused as older than the bound, "
+                "%lld periods at zero force for want of a fresh command, oldest applied %lld periods (%.3f ms, bound "
+                "%.3f ms); %lld stale thrust commands refused",
+                pn->max_age, (long long)rs->stale_commands, (long long)rs->stale_refused, (long long)pn->zero_periods,
+                (long long)pn->max_age_applied, (double)pn->max_wall_age_ns * 1e-6,
+                (pn->max_age + 1) * pn->prm.dt_control * 1e3, (long long)pn->thr_refused);
 }
 
 int main(int argc, char **argv)
@@ -472,6 +569,7 @@ int main(int argc, char **argv)
   dock_node_opts opt;
   dock_node_opts_defaults(&opt);
   pn.need_recorder = true;
+  pn.max_age = 5;
   for (int i = 1; i < argc; i++) {
     int w = dock_node_parse_common(NAME, argc, argv, i, &opt);
     if (w < 0) return DOCK_EXIT_BAD_INPUT;
@@ -484,6 +582,14 @@ int main(int argc, char **argv)
       return 0;
     } else if (strcmp(argv[i], "--no-recorder") == 0) {
       pn.need_recorder = false;
+    } else if (strcmp(argv[i], "--max-command-age") == 0 && i + 1 < argc) {
+      char *end = NULL;
+      long v = strtol(argv[++i], &end, 10);
+      if (end == argv[i] || *end != '\0' || v < 0 || v > 1000) {
+        fprintf(stderr, NAME ": --max-command-age '%s': expected an integer in [0, 1000]\n", argv[i]);
+        return DOCK_EXIT_BAD_INPUT;
+      }
+      pn.max_age = (int)v;
     } else {
       fprintf(stderr, NAME ": unknown option '%s' (see --help)\n", argv[i]);
       return DOCK_EXIT_BAD_INPUT;
@@ -515,8 +621,12 @@ int main(int argc, char **argv)
     end_run(&pn);
     if (opt.time_mode == DOCK_TIME_REALTIME) report_realtime(&pn, &rs, k_end + 1);
     char detail[200];
-    snprintf(detail, sizeof detail, "run over at step %lld (t = %.6f s), %lld rejected commands", (long long)k_end,
-             (double)k_end * pn.prm.dt_control, (long long)pn.pl.rejected_inputs);
+    snprintf(detail, sizeof detail, "run over at step %lld (t = %.6f s), %lld rejected commands%s", (long long)k_end,
+             (double)k_end * pn.prm.dt_control, (long long)pn.pl.rejected_inputs,
+             pn.act_safe ? ", SAFE (zero force) since the controller was lost" : "");
+    if (pn.act.watch.losses > 0 && !pn.act_safe)
+      snprintf(detail + strlen(detail), sizeof detail - strlen(detail), ", controller lost %d time(s) and back",
+               pn.act.watch.losses);
     dock_node_health(&pn.n, Docking_DONE, k_end, plant_time(&pn.pl), detail);
   } else if (dock_node_stop_signal()) {
     dock_node_log(&pn.n, "stopped by signal %d at step %lld", dock_node_stop_signal(), (long long)k_end);

@@ -2,6 +2,10 @@
 #include "dock_qos.h"
 
 #include "docking.h"
+#include "dock_fault_topic.h"
+
+#define DL DOCK_QOS_DEADLINE_MS
+#define LEASE DOCK_QOS_LEASE_MS
 
 #define SENSOR_WHY "lockstep has one sample outstanding per period; real time wants only the newest"
 
@@ -13,29 +17,35 @@ static const dock_topic_info table[DOCK_T_COUNT] = {
   [DOCK_T_APPROACH_PLAN] = {"ApproachPlan", &Docking_ApproachPlan_desc, "Docking::ApproachPlan", true, true, 1, 0, 0,
                             "dock-gnc", "dock-plant, dock-recorder", "a late joiner must get the plan"},
   [DOCK_T_THRUST_COMMAND] = {"ThrustCommand", &Docking_ThrustCommand_desc, "Docking::ThrustCommand", true, false, 1,
-                             50, 2000, "dock-gnc", "dock-plant", SENSOR_WHY},
+                             DL, LEASE, "dock-gnc", "dock-plant", SENSOR_WHY, true},
   [DOCK_T_ACTUATOR_COMMAND] = {"ActuatorCommand", &Docking_ActuatorCommand_desc, "Docking::ActuatorCommand", true,
-                               false, 1, 50, 2000, "dock-impedance", "dock-plant", SENSOR_WHY},
-  [DOCK_T_PROBE_SENSOR] = {"ProbeSensor", &Docking_ProbeSensor_desc, "Docking::ProbeSensor", true, false, 1, 50, 2000,
-                           "dock-plant", "dock-impedance", SENSOR_WHY},
-  [DOCK_T_LATCH_SENSOR] = {"LatchSensor", &Docking_LatchSensor_desc, "Docking::LatchSensor", true, false, 0, 50, 2000,
-                           "dock-plant", "dock-latch-monitor", "the monitor must see every time-tagged edge"},
-  [DOCK_T_RELNAV_SENSOR] = {"RelNavSensor", &Docking_RelNavSensor_desc, "Docking::RelNavSensor", true, false, 1, 50,
-                            2000, "dock-plant", "dock-gnc", SENSOR_WHY},
+                               false, 1, DL, LEASE, "dock-impedance", "dock-plant, dock-latch-monitor (liveliness only, BEST_EFFORT)",
+                               SENSOR_WHY, true},
+  [DOCK_T_PROBE_SENSOR] = {"ProbeSensor", &Docking_ProbeSensor_desc, "Docking::ProbeSensor", true, false, 1, DL, LEASE,
+                           "dock-plant", "dock-impedance", SENSOR_WHY, true},
+  [DOCK_T_LATCH_SENSOR] = {"LatchSensor", &Docking_LatchSensor_desc, "Docking::LatchSensor", true, true, 0, DL, LEASE,
+                           "dock-plant", "dock-latch-monitor",
+                           "the monitor must see every time-tagged edge; a restarted monitor replays them all", true},
+  [DOCK_T_RELNAV_SENSOR] = {"RelNavSensor", &Docking_RelNavSensor_desc, "Docking::RelNavSensor", true, false, 1, DL,
+                            LEASE, "dock-plant", "dock-gnc", SENSOR_WHY, true},
   [DOCK_T_PLANT_TRUTH] = {"PlantTruth", &Docking_PlantTruth_desc, "Docking::PlantTruth", true, false, 0, 0, 0,
                           "dock-plant", "dock-recorder", "every row recorded; the plant waits for a slow recorder"},
-  [DOCK_T_LATCH_STATUS] = {"LatchStatus", &Docking_LatchStatus_desc, "Docking::LatchStatus", true, true, 1, 50, 2000,
+  [DOCK_T_LATCH_STATUS] = {"LatchStatus", &Docking_LatchStatus_desc, "Docking::LatchStatus", true, true, 1, DL, LEASE,
                            "dock-latch-monitor", "dock-plant, dock-gnc, dock-recorder",
-                           "one verdict outstanding per lockstep period; a late reader still gets the final one"},
+                           "one verdict outstanding per lockstep period; a late reader still gets the final one", true},
   [DOCK_T_COMPONENT_HEALTH] = {"ComponentHealth", &Docking_ComponentHealth_desc, "Docking::ComponentHealth", true,
                                true, 1, 0, 2000, "every process", "dock-plant, dock-launch",
                                "the latest state of each component, also for a late joiner"},
+  [DOCK_T_FAULT_REPORT] = {"FaultReport", &Docking_FaultReport_desc, "Docking::FaultReport", true, true, 1, 0, 0,
+                           "dock-latch-monitor", "dock-gnc, dock-recorder",
+                           "the latest state of each kind of fault, also for a late joiner"},
 };
 
 const dock_topic_info *dock_topic_info_of(dock_topic_id id)
 {
   return (id >= 0 && id < DOCK_T_COUNT) ? &table[id] : NULL;
 }
+
 
 dds_qos_t *dock_qos_create(dock_topic_id id)
 {
@@ -50,8 +60,20 @@ dds_qos_t *dock_qos_create(dock_topic_id id)
     dds_qset_history(q, DDS_HISTORY_KEEP_LAST, t->history_depth);
   else
     dds_qset_history(q, DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
+  /* What a TRANSIENT_LOCAL writer keeps for a late joiner: the same history as the topic's
+   * (Cyclone's default is KEEP_LAST 1, which would replay only the newest LatchSensor). */
+  if (t->transient_local)
+    dds_qset_durability_service(q, 0, t->history_depth > 0 ? DDS_HISTORY_KEEP_LAST : DDS_HISTORY_KEEP_ALL,
+                                t->history_depth > 0 ? t->history_depth : DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED,
+                                DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
   dds_qset_deadline(q, t->deadline_ms > 0 ? DDS_MSECS(t->deadline_ms) : DDS_INFINITY);
-  dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, t->lease_ms > 0 ? DDS_MSECS(t->lease_ms) : DDS_INFINITY);
+  /* The short leases are MANUAL_BY_PARTICIPANT: the node's loop asserts them (dock_live_assert),
+   * so a hung loop is a lost writer too. Cyclone renews an idle AUTOMATIC writer only at the
+   * participant's lease, so an AUTOMATIC 50 ms lease lapses whenever the writer has nothing to send. */
+  if (t->lease_manual)
+    dds_qset_liveliness(q, DDS_LIVELINESS_MANUAL_BY_PARTICIPANT, DDS_MSECS(t->lease_ms));
+  else
+    dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, t->lease_ms > 0 ? DDS_MSECS(t->lease_ms) : DDS_INFINITY);
   return q;
 }
 
@@ -76,11 +98,13 @@ void dock_qos_write_markdown(FILE *out)
       snprintf(hist, sizeof hist, "KEEP_ALL");
     ms_text(t->deadline_ms, dl, sizeof dl);
     ms_text(t->lease_ms, lease, sizeof lease);
-    fprintf(out, "| `%s` | `%s` | %s | %s | %s | %s | %s | %s | AUTOMATIC, %s | %s |\n", t->name, t->type_name,
+    fprintf(out, "| `%s` | `%s` | %s | %s | %s | %s | %s | %s | %s, %s | %s |\n", t->name, t->type_name,
             t->writers, t->readers, t->reliable ? "RELIABLE" : "BEST_EFFORT",
-            t->transient_local ? "TRANSIENT_LOCAL" : "VOLATILE", hist, dl, lease, t->why);
+            t->transient_local ? "TRANSIENT_LOCAL" : "VOLATILE", hist, dl,
+            t->lease_manual ? "MANUAL_BY_PARTICIPANT" : "AUTOMATIC", lease, t->why);
   }
-  fprintf(out, "\nEvery type is `@final` and keyed by `docking_id` (ComponentHealth also by `component`). "
-               "A KEEP_ALL writer blocks at most %d ms on a slow reader, then its write fails.\n",
-          DOCK_QOS_MAX_BLOCKING_MS);
+  fprintf(out, "\nEvery type is `@final` and keyed by `docking_id` (ComponentHealth also by `component`, FaultReport "
+               "by `kind`). A KEEP_ALL writer blocks at most %d ms on a slow reader, then its write fails. "
+               "Deadline %d and lease %d control periods of the nominal %d ms (docs/fault-tolerance.md).\n",
+          DOCK_QOS_MAX_BLOCKING_MS, DOCK_QOS_DEADLINE_PERIODS, DOCK_QOS_LEASE_PERIODS, DOCK_QOS_CONTROL_PERIOD_MS);
 }

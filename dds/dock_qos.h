@@ -28,6 +28,7 @@ typedef enum dock_topic_id {
   DOCK_T_PLANT_TRUTH,
   DOCK_T_LATCH_STATUS,
   DOCK_T_COMPONENT_HEALTH,
+  DOCK_T_FAULT_REPORT,
   DOCK_T_COUNT
 } dock_topic_id;
 
@@ -44,10 +45,22 @@ typedef struct dock_topic_info {
   const char *writers;               /**< who publishes it */
   const char *readers;               /**< who reads it */
   const char *why;                   /**< reason for the QoS, one line */
+  bool lease_manual;                 /**< liveliness MANUAL_BY_PARTICIPANT (the node's loop asserts it), else AUTOMATIC */
 } dock_topic_info;
 
 /** [ms] how long a KEEP_ALL writer may block on a slow reader before write() fails. */
 #define DOCK_QOS_MAX_BLOCKING_MS 10000
+
+/* The periodic topics' deadline and liveliness lease are counted in control periods of the
+ * nominal dt_control (1 ms, the default; docs/fault-tolerance.md). */
+#define DOCK_QOS_CONTROL_PERIOD_MS 1
+/** [periods] a periodic topic that misses this many periods is late (a diagnostic). */
+#define DOCK_QOS_DEADLINE_PERIODS 10
+/** [periods] AUTOMATIC liveliness lease of the command, sensor and status topics: a writer
+ * that is gone (process killed, link cut) is declared not alive within this. */
+#define DOCK_QOS_LEASE_PERIODS 100
+#define DOCK_QOS_DEADLINE_MS (DOCK_QOS_DEADLINE_PERIODS * DOCK_QOS_CONTROL_PERIOD_MS)
+#define DOCK_QOS_LEASE_MS (DOCK_QOS_LEASE_PERIODS * DOCK_QOS_CONTROL_PERIOD_MS)
 
 const dock_topic_info *dock_topic_info_of(dock_topic_id id);
 

@@ -2,17 +2,68 @@
  * dock-recorder: writes trajectory.csv and summary.json from PlantTruth and LatchStatus with
  * sim/dock_output.h's writers, the code dock-sim uses, so both give the same bytes.
  * ScenarioParams and ApproachPlan are TRANSIENT_LOCAL: a recorder that joins late gets them.
+ *
+ * Nothing lost (docs/fault-tolerance.md): every row is flushed to trajectory.csv.tmp as it
+ * comes; however the run ends (complete, a component lost, a fault, SIGTERM), the rows received
+ * are renamed into trajectory.csv and a summary is written, each file atomically (tmp + rename),
+ * so a reader never sees a half-written file. recording.json says how the run ended, which
+ * samples never arrived (per-topic sequence gaps) and which faults were reported. A clean run's
+ * summary.json stays byte-identical to dock-sim's; any other end adds "run_end" and
+ * "missing_samples" to it.
  */
+#include <cJSON.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "dock_cli.h"
 #include "dock_convert.h"
+#include "dock_fault.h"
 #include "dock_node.h"
 #include "dock_output.h"
 
 #define NAME "dock-recorder"
+
+/* Sequence gaps of one topic: the steps that never arrived, as ranges. */
+typedef struct gaps {
+  const char *topic;
+  int64_t next;        /* the step due next (-1: none seen yet) */
+  int64_t missing;     /* [-] samples missing */
+  int64_t ranges[16][2];
+  int n_ranges;        /* the first 16 ranges are listed */
+  int64_t received;
+} gaps;
+
+static void gaps_see(gaps *g, int64_t step)
+{
+  g->received++;
+  if (g->next >= 0 && step > g->next) {
+    g->missing += step - g->next;
+    if (g->n_ranges < 16) {
+      g->ranges[g->n_ranges][0] = g->next;
+      g->ranges[g->n_ranges][1] = step - 1;
+      g->n_ranges++;
+    }
+  }
+  if (step >= g->next) g->next = step + 1;
+}
+
+static cJSON *gaps_json(const gaps *g)
+{
+  cJSON *o = cJSON_CreateObject();
+  cJSON_AddNumberToObject(o, "received", (double)g->received);
+  cJSON_AddNumberToObject(o, "missing", (double)g->missing);
+  cJSON *r = cJSON_AddArrayToObject(o, "ranges");
+  for (int i = 0; i < g->n_ranges; i++) {
+    cJSON *pair = cJSON_CreateArray();
+    cJSON_AddItemToArray(pair, cJSON_CreateNumber((double)g->ranges[i][0]));
+    cJSON_AddItemToArray(pair, cJSON_CreateNumber((double)g->ranges[i][1]));
+    cJSON_AddItemToArray(r, pair);
+  }
+  cJSON_AddBoolToObject(o, "ranges_truncated", g->missing > 0 && g->n_ranges == 16);
+  return o;
+}
 
 typedef struct rec_node {
   dock_node n;
@@ -29,6 +80,15 @@ typedef struct rec_node {
   Docking_LatchStatus final;
   plant_event *events;
   int n_events, cap_events;
+  /* how the run ended, what never arrived, which faults were reported */
+  dds_entity_t rd_fault;
+  const char *run_end;       /* "complete", "plant_lost", "monitor_lost", "stopped_by_signal", ... */
+  char end_detail[256];
+  gaps g_truth, g_status;
+  bool have_status;
+  Docking_LatchStatus newest; /* the newest status: the summary of a run that never completed */
+  cJSON *faults;
+  bool recording;            /* past the start gate: whatever the end, the files are written */
 } rec_node;
 
 static int take_plan(rec_node *r)
@@ -64,7 +124,8 @@ static int setup(rec_node *r, int argc, char **argv)
   r->rd_plan = dock_node_reader(n, DOCK_T_APPROACH_PLAN);
   r->rd_truth = dock_node_reader(n, DOCK_T_PLANT_TRUTH);
   r->rd_status = dock_node_reader(n, DOCK_T_LATCH_STATUS);
-  if (r->rd_scn < 0 || r->rd_plan < 0 || r->rd_truth < 0 || r->rd_status < 0) return DOCK_ERR_IO;
+  r->rd_fault = dock_node_reader(n, DOCK_T_FAULT_REPORT);
+  if (r->rd_scn < 0 || r->rd_plan < 0 || r->rd_truth < 0 || r->rd_status < 0 || r->rd_fault < 0) return DOCK_ERR_IO;
   dock_params local;
   if (n->opt.scenario_given && dock_cli_load_scenario(argc, argv, &local, &err) != DOCK_OK) {
     dock_node_log(n, "%s", err.msg);
@@ -101,15 +162,16 @@ static int on_truth(rec_node *r, const Docking_PlantTruth *s)
 {
   dock_error err = {{0}};
   if (r->have_last) return DOCK_OK;
-  if (s->step != r->next_step) {
-    dock_node_log(&r->n, "PlantTruth of step %lld arrived where step %lld was due: rows lost", (long long)s->step,
-                  (long long)r->next_step);
-    return DOCK_ERR_STATE;
-  }
+  if (s->step < r->next_step) return DOCK_OK; /* a duplicate */
+  if (s->step != r->next_step)
+    dock_node_log(&r->n, "PlantTruth of step %lld arrived where step %lld was due: %lld rows missing, recorded as a gap",
+                  (long long)s->step, (long long)r->next_step, (long long)(s->step - r->next_step));
+  gaps_see(&r->g_truth, s->step);
   dock_row row;
   dock_conv_row_from_truth(s, &row);
-  if (dock_trajectory_write(&r->traj, &row, &err) != DOCK_OK) {
-    dock_node_log(&r->n, "%s", err.msg);
+  /* flushed as it comes: a crash of anything, this process included, loses no received row */
+  if (dock_trajectory_write(&r->traj, &row, &err) != DOCK_OK || fflush(r->traj.fp) != 0) {
+    dock_node_log(&r->n, "%s", err.msg[0] ? err.msg : "trajectory.csv.tmp: write failed");
     return DOCK_ERR_IO;
   }
   for (uint32_t i = 0; i < s->events._length; i++) {
@@ -120,11 +182,52 @@ static int on_truth(rec_node *r, const Docking_PlantTruth *s)
       return DOCK_ERR_IO;
     }
   }
-  r->next_step++;
+  r->next_step = s->step + 1;
   r->t_end = s->t;
   r->rejected = s->rejected_commands;
   r->have_last = s->last;
   return DOCK_OK;
+}
+
+static void end_as(rec_node *r, const char *how, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+static void end_as(rec_node *r, const char *how, const char *fmt, ...)
+{
+  if (r->run_end != NULL) return;
+  r->run_end = how;
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(r->end_detail, sizeof r->end_detail, fmt, ap);
+  va_end(ap);
+}
+
+/* FaultReport: every one received goes into recording.json. */
+static void take_faults(rec_node *r)
+{
+  void *buf[8] = {NULL};
+  dds_sample_info_t info[8];
+  int got = dds_take(r->rd_fault, buf, info, 8, 8);
+  for (int i = 0; i < got; i++) {
+    const Docking_FaultReport *f = buf[i];
+    if (!info[i].valid_data || !dock_node_mine(&r->n, f->docking_id)) continue;
+    cJSON *o = cJSON_CreateObject();
+    cJSON_AddStringToObject(o, "kind", dock_fault_kind_name(f->kind));
+    cJSON_AddBoolToObject(o, "active", f->active);
+    cJSON_AddStringToObject(o, "component", dock_component_name((Docking_ComponentId)f->component));
+    cJSON_AddStringToObject(o, "reporter", dock_component_name((Docking_ComponentId)f->reporter));
+    cJSON_AddNumberToObject(o, "step", (double)f->step);
+    cJSON_AddNumberToObject(o, "t", f->t);
+    cJSON_AddBoolToObject(o, "contact_begun", f->contact_begun);
+    cJSON_AddNumberToObject(o, "detect_ms", f->detect_ms);
+    cJSON_AddStringToObject(o, "detail", f->detail);
+    cJSON_AddItemToArray(r->faults, o);
+    dock_node_log(&r->n, "recorded fault %s %s (%s)", dock_fault_kind_name(f->kind), f->active ? "raised" : "cleared",
+                  dock_component_name((Docking_ComponentId)f->component));
+  }
+  if (got > 0) dds_return_loan(r->rd_fault, buf, got);
 }
 
 static int run(rec_node *r)
@@ -132,6 +235,7 @@ static int run(rec_node *r)
   int64_t last_ns = dock_now_ns();
   bool started = false;
   while (!(r->have_last && r->have_final)) {
+    dock_live_assert(&r->n);
     void *buf[32] = {NULL};
     dds_sample_info_t info[32];
     int got = dds_take(r->rd_truth, buf, info, 32, 32);
@@ -145,34 +249,72 @@ static int run(rec_node *r)
       if (info[i].instance_state != DDS_IST_ALIVE) r->plant_ended = true;
     }
     if (got > 0) dds_return_loan(r->rd_truth, buf, got);
-    if (rc != DOCK_OK) return rc;
+    if (rc != DOCK_OK) {
+      end_as(r, "recorder_error", "the recorder could not write a row");
+      return rc;
+    }
     buf[0] = NULL;
     int gots = dds_take(r->rd_status, buf, info, 8, 8);
     for (int i = 0; i < gots; i++) {
       const Docking_LatchStatus *s = buf[i];
-      if (info[i].valid_data && dock_node_mine(&r->n, s->docking_id) && s->run_complete && !r->have_final) {
+      if (!info[i].valid_data || !dock_node_mine(&r->n, s->docking_id)) continue;
+      if (!r->have_status || s->step >= r->newest.step) {
+        if (!r->have_status || s->step > r->newest.step) gaps_see(&r->g_status, s->step);
+        r->newest = *s;
+        r->have_status = true;
+      }
+      if (s->run_complete && !r->have_final) {
         r->final = *s;
         r->have_final = true;
       }
     }
     if (gots > 0) dds_return_loan(r->rd_status, buf, gots);
+    take_faults(r);
     if (r->have_last && r->have_final) break;
     /* the instance state shows on every sample still queued: the end counts once they are taken */
     if (r->plant_ended && !r->have_last && got <= 0) {
       dock_node_log(&r->n, "dock-plant left before the last row (after step %lld)", (long long)r->next_step - 1);
+      end_as(r, "plant_lost", "dock-plant left before the last row (after step %lld)", (long long)r->next_step - 1);
       return DOCK_ERR_STATE;
     }
-    if (dock_node_stop_signal()) return DOCK_ERR_STATE;
+    if (dock_node_stop_signal()) {
+      end_as(r, "stopped_by_signal", "dock-recorder stopped by signal %d after step %lld", dock_node_stop_signal(),
+             (long long)r->next_step - 1);
+      return DOCK_ERR_STATE;
+    }
     double quiet = (double)(dock_now_ns() - last_ns) * 1e-9;
     double limit = started ? r->n.opt.step_timeout : r->n.opt.startup_timeout;
     if (quiet > limit) {
       dock_node_log(&r->n, "nothing recorded for %g s: %s", limit,
                     r->have_last ? "no final LatchStatus from dock-latch-monitor" : "dock-plant stopped publishing");
+      if (r->have_last)
+        end_as(r, "monitor_lost", "the last row came but no final LatchStatus within %g s", limit);
+      else
+        end_as(r, "plant_silent", "no PlantTruth for %g s after step %lld", limit, (long long)r->next_step - 1);
       return DOCK_ERR_STATE;
     }
-    if (got <= 0 && gots <= 0) dock_node_wait(&r->n, DDS_MSECS(100));
+    if (got <= 0 && gots <= 0) dock_node_wait(&r->n, DDS_MSECS(DOCK_LIVE_ASSERT_MS));
   }
+  take_faults(r);
+  end_as(r, "complete", "last row and final LatchStatus received");
   return DOCK_OK;
+}
+
+/* recording.json: how the run ended, per-topic gaps, faults. */
+static cJSON *recording_json(rec_node *r, bool complete)
+{
+  cJSON *o = cJSON_CreateObject();
+  cJSON_AddStringToObject(o, "run_end", r->run_end);
+  cJSON_AddStringToObject(o, "detail", r->end_detail);
+  cJSON_AddBoolToObject(o, "verdict_final", r->have_final);
+  cJSON_AddNumberToObject(o, "rows", (double)r->g_truth.received);
+  cJSON_AddNumberToObject(o, "last_step", (double)(r->next_step - 1));
+  cJSON_AddBoolToObject(o, "last_row_received", r->have_last);
+  cJSON *m = cJSON_AddObjectToObject(o, "missing_samples");
+  cJSON_AddItemToObject(m, "PlantTruth", gaps_json(&r->g_truth));
+  cJSON_AddItemToObject(m, "LatchStatus", gaps_json(&r->g_status));
+  (void)complete;
+  return o;
 }
 
 static int write_files(rec_node *r)
@@ -180,20 +322,49 @@ static int write_files(rec_node *r)
   dock_error err = {{0}};
   dock_run_result res;
   memset(&res, 0, sizeof res);
-  dock_conv_summary_from_status(&r->final, &res.summary);
+  if (r->run_end == NULL) end_as(r, "unknown", "-");
+  bool complete = strcmp(r->run_end, "complete") == 0;
+  /* a run that never completed: the newest summary the monitor gave */
+  if (r->have_final)
+    dock_conv_summary_from_status(&r->final, &res.summary);
+  else if (r->have_status)
+    dock_conv_summary_from_status(&r->newest, &res.summary);
   res.U = r->plan.U_planned;
   res.U_planned = !r->prm.given[DP_U];
   res.samples = r->next_step;
   res.t_end = r->t_end;
   res.rejected_commands = r->rejected;
+  res.samples = r->g_truth.received;
   r->traj_open = false;
-  if (dock_trajectory_close(&r->traj, &err) != DOCK_OK ||
-      dock_summary_write(r->out_dir, &r->prm, &res, r->events, r->n_events, NULL, &err) != DOCK_OK) {
-    dock_node_log(&r->n, "%s", err.msg);
-    return DOCK_ERR_IO;
+  cJSON *rec = recording_json(r, complete);
+  cJSON_AddItemToObject(rec, "faults", r->faults);
+  r->faults = NULL;
+  cJSON *extra = NULL;
+  if (!complete) {
+    extra = cJSON_CreateObject();
+    cJSON_AddStringToObject(extra, "run_end", r->run_end);
+    cJSON_AddStringToObject(extra, "run_end_detail", r->end_detail);
+    cJSON_AddBoolToObject(extra, "verdict_final", r->have_final);
+    cJSON_AddItemToObject(extra, "missing_samples", cJSON_Duplicate(cJSON_GetObjectItem(rec, "missing_samples"), 1));
   }
-  dock_node_log(&r->n, "wrote %s/trajectory.csv (%lld rows) and %s/summary.json: %s", r->out_dir,
-                (long long)r->next_step, r->out_dir, latch_verdict_name(res.summary.verdict));
+  char path[1100];
+  snprintf(path, sizeof path, "%s/recording.json", r->out_dir);
+  char *text = cJSON_Print(rec);
+  int rc = DOCK_OK;
+  if (dock_trajectory_close(&r->traj, &err) != DOCK_OK ||
+      dock_summary_write(r->out_dir, &r->prm, &res, r->events, r->n_events, extra, &err) != DOCK_OK ||
+      text == NULL || dock_write_file_atomic(path, text, &err) != DOCK_OK) {
+    dock_node_log(&r->n, "%s", err.msg[0] ? err.msg : "out of memory");
+    rc = DOCK_ERR_IO;
+  }
+  free(text);
+  cJSON_Delete(rec);
+  cJSON_Delete(extra);
+  if (rc != DOCK_OK) return rc;
+  dock_node_log(&r->n, "wrote %s/trajectory.csv (%lld rows), summary.json and recording.json: %s, run end %s%s%s",
+                r->out_dir, (long long)r->g_truth.received, latch_verdict_name(res.summary.verdict), r->run_end,
+                r->have_final ? "" : " (verdict not final)",
+                r->g_truth.missing || r->g_status.missing ? ", with gaps" : "");
   return DOCK_OK;
 }
 
@@ -227,13 +398,22 @@ int main(int argc, char **argv)
   }
   dock_node_install_signals();
   if (dock_node_init(&r.n, NAME, Docking_RECORDER, &opt) != DOCK_OK) return DOCK_EXIT_FAILURE;
+  r.g_truth = (gaps){.topic = "PlantTruth", .next = 0};
+  r.g_status = (gaps){.topic = "LatchStatus", .next = -1};
+  r.faults = cJSON_CreateArray();
   int rc = setup(&r, argc, argv);
   if (rc == DOCK_OK) {
     dock_node_health(&r.n, Docking_RUNNING, 0, 0.0, "recording");
+    r.recording = true;
     rc = run(&r);
   }
-  if (rc == DOCK_OK) rc = write_files(&r);
-  if (r.traj_open) dock_trajectory_abort(&r.traj); /* a failed run leaves no partial trajectory */
+  /* whatever the end, once recording had begun: the rows received and a summary that says how it ended */
+  if (r.traj_open && r.recording) {
+    int wr = write_files(&r);
+    if (rc == DOCK_OK) rc = wr;
+  }
+  if (r.traj_open) dock_trajectory_abort(&r.traj); /* only if the files could not be written */
+  cJSON_Delete(r.faults);
   free(r.events);
   char detail[64];
   snprintf(detail, sizeof detail, "%lld rows recorded", (long long)r.next_step);

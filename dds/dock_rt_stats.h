@@ -11,7 +11,8 @@ typedef struct dock_rt_stats {
   int64_t *age_ns;     /**< [ns] age of the command applied at each step */
   int64_t n, cap;
   int64_t deadline_misses; /**< [-] periods whose work ended after the next period began */
-  int64_t stale_commands;  /**< [-] periods run with a command older than their sample */
+  int64_t stale_commands;  /**< [-] periods run with a command older than their sample, within the age bound */
+  int64_t stale_refused;   /**< [-] periods whose newest command was older than the bound: refused, zero force */
   int64_t max_late_ns;     /**< [ns] worst lateness past a deadline */
 } dock_rt_stats;
 

@@ -168,3 +168,24 @@ int dock_refine_robust(const dock_params *prm, const dock_refine_opts *o, dock_r
   /* With no dispersion the runs are all the same: still a valid (if wasteful) estimate. */
   return search(&J, r, err);
 }
+
+int dock_refine_plan(const dock_params *prm, double *U, bool *refined, dock_error *err)
+{
+  *refined = false;
+  if (prm->plan != DOCK_PLAN_REFINE || prm->given[DP_U]) return DOCK_OK;
+  plant *pl = malloc(sizeof *pl);
+  if (pl == NULL) return dock_fail(err, DOCK_ERR_IO, "plan = refine: out of memory");
+  dock_refine_opts o;
+  dock_refine_opts_defaults(&o);
+  dock_refine_result r;
+  int rc = dock_refine_first_latch(prm, &o, pl, &r, err);
+  free(pl);
+  if (rc != DOCK_OK) return rc;
+  if (!r.found)
+    return dock_fail(err, DOCK_ERR_NUMERIC,
+                     "plan = refine: no first-impact latch between %g and %g x U_req = %.6g m/s; give U instead",
+                     o.scan_lo, o.scan_hi, r.U_req);
+  *U = r.U_cmd;
+  *refined = true;
+  return DOCK_OK;
+}

@@ -66,6 +66,15 @@ int dock_refine_first_latch(const dock_params *prm, const dock_refine_opts *o, p
  */
 int dock_refine_robust(const dock_params *prm, const dock_refine_opts *o, dock_refine_result *r, dock_error *err);
 
+/**
+ * The approach velocity a run uses when the scenario asks for `plan = refine` and gives no U:
+ * dock_refine_first_latch() with the default options, times U_margin. @p refined is false (and
+ * @p U untouched) for any other scenario. dock-sim and dock-gnc both call this, so the DDS stack
+ * flies the very velocity the in-process run does.
+ * @return DOCK_OK, or DOCK_ERR_NUMERIC if the scan finds no first-impact latch.
+ */
+int dock_refine_plan(const dock_params *prm, double *U, bool *refined, dock_error *err);
+
 #ifdef __cplusplus
 }
 #endif

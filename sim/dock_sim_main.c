@@ -8,6 +8,7 @@
 
 #include "dock_cli.h"
 #include "dock_output.h"
+#include "dock_refine.h"
 #include "dock_run.h"
 
 typedef struct recorder {
@@ -153,7 +154,20 @@ int main(int argc, char **argv)
     fprintf(stderr, "dock-sim: %s\n", err.msg);
     return DOCK_EXIT_BAD_INPUT;
   }
-  if (bench_runs > 0) return run_bench(&prm, bench_runs);
+  /* plan = refine: the velocity comes from a simulation search; the run uses it as a given U,
+   * the files describe the scenario as written (as dock-launch's recorder does). */
+  dock_params run_prm = prm;
+  double U_refined;
+  bool refined;
+  if (dock_refine_plan(&prm, &U_refined, &refined, &err) != DOCK_OK) {
+    fprintf(stderr, "dock-sim: %s\n", err.msg);
+    return 1;
+  }
+  if (refined) {
+    run_prm.U = U_refined;
+    run_prm.given[DP_U] = true;
+  }
+  if (bench_runs > 0) return run_bench(&run_prm, bench_runs);
 
   static plant pl; /* ~20 kB of matrices: kept off the stack */
   dock_trajectory_writer traj;
@@ -167,7 +181,8 @@ int main(int argc, char **argv)
   }
   dock_run_sink sink = {&rec, on_row, on_event};
   dock_run_result res;
-  int rc = dock_run(&prm, &pl, &sink, &res, &err);
+  int rc = dock_run(&run_prm, &pl, &sink, &res, &err);
+  if (refined) res.U_planned = true;
   if (rc != DOCK_OK) {
     if (rec.traj) dock_trajectory_abort(rec.traj);
     fprintf(stderr, "dock-sim: %s\n", rec.err.msg[0] ? rec.err.msg : err.msg);

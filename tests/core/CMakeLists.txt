@@ -63,3 +63,9 @@ endforeach()
 add_test(NAME docs_parameters_table_is_current
          COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DDOC=${CMAKE_SOURCE_DIR}/docs/parameters.md
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_parameters_doc.cmake)
+
+# plan = refine: the simulated lowest first-impact latch velocity times U_margin, and it latches at impact 1.
+add_test(NAME sim_refined_plan_latches_at_first_impact
+         COMMAND ${EXPECT_EXIT} --stdout-regex "U +0\\.729452 m/s \\(planner's U_cmd\\)" 0 "" ${SIM} --set plan=refine)
+add_test(NAME sim_refined_plan_verdict
+         COMMAND ${EXPECT_EXIT} --stdout-regex "verdict +LATCHED_FIRST_IMPACT" 0 "" ${SIM} --set plan=refine)

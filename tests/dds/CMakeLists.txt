@@ -64,3 +64,7 @@ add_test(NAME dds_bad_domain_flag_is_refused
 add_test(NAME dds_launch_bad_scenario_is_refused_once
          COMMAND ${EXPECT_EXIT} --stderr-lines 1 2 "m1" ${DDS_BIN}/dock-launch --out ${DDS_WORK}/bad --set m1=-5)
 set_tests_properties(dds_bad_domain_flag_is_refused dds_launch_bad_scenario_is_refused_once PROPERTIES TIMEOUT 10)
+
+# plan = refine: dock-gnc plans the simulation-verified velocity, and the stack flies exactly it.
+dds_add_test(dds_lockstep_refined_plan_matches_sim 49 180
+             sh ${HERE}/launch_vs_sim.sh identical ${DDS_BIN} ${DDS_WORK}/refined 49 -- --set plan=refine)

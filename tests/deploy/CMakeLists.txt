@@ -1,1 +1,32 @@
-# (filled by the area's owner)
+# Multi-host deployment and faults (issue 5, items 1-3): the avionics configs and the network
+# namespace hosts (deploy/avionics/), fault detection and safe states, the recorder's bad ends.
+# Each test is bounded (TIMEOUT), has its own DDS domain (70-79) and its own namespace prefix;
+# the namespace tests need root (CI runs as root) and the packages of scripts/packages/deploy.txt.
+set(DEP_BIN ${CMAKE_BINARY_DIR}/bin)
+set(DEP_WORK ${CMAKE_CURRENT_BINARY_DIR})
+set(DEP ${CMAKE_CURRENT_SOURCE_DIR})
+set(SRC ${CMAKE_SOURCE_DIR})
+# [ms] the command and sensor topics' liveliness lease (dds/dock_qos.h), [periods] the plant's
+# command age bound (--max-command-age, default)
+set(DEP_LEASE_MS 100)
+set(DEP_BOUND 5)
+
+function(deploy_add_test name timeout)
+  add_test(NAME ${name} COMMAND ${ARGN})
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS "dds;deploy" ENVIRONMENT "CYCLONEDDS_URI=")
+endfunction()
+
+deploy_add_test(deploy_four_namespace_hosts_unicast_case_F_matches_sim_no_multicast 90
+                sh ${DEP}/four_hosts.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/four_hosts 70)
+deploy_add_test(deploy_restarted_latch_monitor_resumes_run_matches_sim 60
+                sh ${DEP}/restart_monitor.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/restart_monitor 71)
+deploy_add_test(deploy_killed_controller_safe_state_within_lease_fault_abort 60
+                sh ${DEP}/kill_controller.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/kill_controller 72 ${DEP_LEASE_MS})
+deploy_add_test(deploy_recorder_keeps_rows_when_plant_is_killed 60
+                sh ${DEP}/recorder_bad_end.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/recorder_plant_kill 73 plant-kill)
+deploy_add_test(deploy_recorder_sigterm_writes_whole_files 60
+                sh ${DEP}/recorder_bad_end.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/recorder_sigterm 74 sigterm)
+deploy_add_test(deploy_realtime_5pct_loss_on_command_link_safe_no_stale_command 90
+                sh ${DEP}/loss_realtime.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/loss 75 5 ${DEP_BOUND})
+deploy_add_test(deploy_netns_hosts_torn_down_on_failure_and_sigterm 90
+                sh ${DEP}/netns_teardown.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/teardown 76)

@@ -1,1 +1,69 @@
-# (filled by the area's owner)
+# A second vendor (issue 6): eProsima Fast DDS 2.9 peers built from idl/docking.idl with
+# fastddsgen at build time, and the RTPS wire check with tshark. Every Fast DDS process runs in a
+# network namespace that its test creates (ns_run.sh), with the loopback-only profile; each test
+# has its own domain (90-99) and a TIMEOUT. Without Fast DDS / fastddsgen / tshark the tests are
+# registered anyway and skip (exit 77) saying what is missing (scripts/packages/interop.txt).
+set(IOP_BIN ${CMAKE_BINARY_DIR}/bin)
+set(IOP_TBIN ${CMAKE_BINARY_DIR}/tests)
+set(IOP_WORK ${CMAKE_CURRENT_BINARY_DIR})
+set(HERE ${CMAKE_CURRENT_SOURCE_DIR})
+set(IOP_PROFILE ${HERE}/fastdds-loopback.xml)
+
+find_package(fastrtps 2.9 QUIET CONFIG)
+find_package(fastcdr QUIET CONFIG)
+find_program(FASTDDSGEN fastddsgen)
+find_program(TSHARK tshark)
+find_program(IP_CMD ip)
+
+set(IOP_SKIP "")
+if(NOT fastrtps_FOUND OR NOT fastcdr_FOUND OR NOT FASTDDSGEN)
+  set(IOP_SKIP "Fast DDS 2.9 (libfastrtps-dev, fastddsgen) is not installed: scripts/install-deps.sh installs it")
+  message(STATUS "interop: ${IOP_SKIP}; the Fast DDS tests will be skipped")
+else()
+  enable_language(CXX)
+  # the project's warning flags include a C-only one; C++ here gets the others (-Werror included)
+  get_directory_property(iop_opts COMPILE_OPTIONS)
+  list(REMOVE_ITEM iop_opts -Wstrict-prototypes)
+  set_directory_properties(PROPERTIES COMPILE_OPTIONS "${iop_opts}")
+  set(GEN ${CMAKE_CURRENT_BINARY_DIR}/fastdds_gen)
+  set(GEN_SRC ${GEN}/docking.cxx ${GEN}/dockingPubSubTypes.cxx)
+  file(MAKE_DIRECTORY ${GEN}/tmp)
+  # fastddsgen leaves its preprocessed IDL in its temporary directory (default /tmp): give it one.
+  add_custom_command(OUTPUT ${GEN_SRC} ${GEN}/docking.h ${GEN}/dockingPubSubTypes.h
+                     COMMAND ${FASTDDSGEN} -replace -t ${GEN}/tmp -d ${GEN}
+                             ${PROJECT_SOURCE_DIR}/idl/docking.idl
+                     # fastddsgen 2.x names the module's constants unqualified outside the module
+                     # in the .cxx (bounded strings): qualify them.
+                     COMMAND sed -i "s/fixed_string<MAX_/fixed_string<Docking::MAX_/g" ${GEN}/docking.cxx
+                     DEPENDS ${PROJECT_SOURCE_DIR}/idl/docking.idl WORKING_DIRECTORY ${GEN}
+                     COMMENT "fastddsgen idl/docking.idl" VERBATIM)
+  add_library(dock_fastdds_types STATIC ${GEN_SRC})
+  target_include_directories(dock_fastdds_types PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+  target_link_libraries(dock_fastdds_types PUBLIC fastrtps fastcdr)
+  target_compile_options(dock_fastdds_types PRIVATE -Wno-error -Wno-shadow -w)
+  set_target_properties(dock_fastdds_types PROPERTIES CXX_STANDARD 11)
+  foreach(role sensors impedance)
+    add_executable(dock-fastdds-${role} fastdds_peer.cpp)
+    target_link_libraries(dock-fastdds-${role} PRIVATE dock_fastdds_types dock_node dock_impedance)
+    set_target_properties(dock-fastdds-${role} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests
+                          CXX_STANDARD 11)
+  endforeach()
+  target_compile_definitions(dock-fastdds-sensors PRIVATE PEER_SENSORS)
+endif()
+set(TSHARK_SKIP "")
+if(NOT TSHARK)
+  set(TSHARK_SKIP "tshark is not installed: scripts/install-deps.sh installs it")
+endif()
+
+function(iop_add_test name domain timeout)
+  add_test(NAME ${name} COMMAND ${ARGN})
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS "dds;interop" SKIP_RETURN_CODE 77
+                       ENVIRONMENT "CYCLONEDDS_URI=;DOCK_TEST_DOMAIN=${domain};IOP_SKIP=${IOP_SKIP};TSHARK_SKIP=${TSHARK_SKIP}")
+endfunction()
+
+iop_add_test(interop_fastdds_reads_plant_sensors_as_recorded 90 90
+             sh ${HERE}/fastdds_sensors.sh ${IOP_BIN} ${IOP_TBIN} ${IOP_WORK}/sensors 90 ${IOP_PROFILE})
+iop_add_test(interop_fastdds_impedance_latches_case_F 91 120
+             sh ${HERE}/fastdds_impedance.sh ${IOP_BIN} ${IOP_TBIN} ${IOP_WORK}/impedance 91 ${IOP_PROFILE})
+iop_add_test(interop_rtps_wire_matches_docs 92 90
+             sh ${HERE}/wire_check.sh ${IOP_BIN} ${IOP_WORK}/wire 92 ${HERE})

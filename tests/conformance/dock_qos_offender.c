@@ -1,0 +1,109 @@
+/*
+ * dock-qos-offender: a participant whose endpoints deliberately break the docking contract,
+ * to prove that the components and dock-doctor report what does not match.
+ *
+ * usage: dock-qos-offender [--domain N] [--dds-config F] [--duration S]
+ *                          { [--best-effort] [--volatile] [--deadline-ms N] [--partition P] [--type-of T2]
+ *                            (--writer TOPIC | --reader TOPIC) }...
+ * The modifiers apply to the next --writer/--reader only (table QoS otherwise). Writers write one
+ * sample (docking_id 1, zeros). Exits 0 after S seconds (default 5), 1 on a DDS error.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "dock_node.h"
+
+#define NAME "dock-qos-offender"
+
+static int topic_id(const char *name)
+{
+  for (int i = 0; i < DOCK_T_COUNT; i++)
+    if (strcmp(dock_topic_info_of((dock_topic_id)i)->name, name) == 0) return i;
+  fprintf(stderr, NAME ": unknown topic '%s'\n", name);
+  return -1;
+}
+
+int main(int argc, char **argv)
+{
+  dock_node_opts opt;
+  dock_node_opts_defaults(&opt);
+  double duration = 5;
+  /* first pass: the common flags, so the participant exists before the endpoints */
+  for (int i = 1; i < argc; i++) {
+    int w = dock_node_parse_common(NAME, argc, argv, i, &opt);
+    if (w < 0) return 2;
+    if (w > 0) i += w - 1;
+    else if (strcmp(argv[i], "--duration") == 0 && i + 1 < argc) duration = atof(argv[++i]);
+    else if (strcmp(argv[i], "--best-effort") == 0 || strcmp(argv[i], "--volatile") == 0) continue;
+    else if (i + 1 < argc) i++;
+  }
+  char desc[4200];
+  if (dock_node_choose_config(NAME, &opt, desc, sizeof desc) != DOCK_OK) return 1;
+  dds_qos_t *pq = dds_create_qos();
+  dds_qset_entity_name(pq, NAME);
+  dds_qset_userdata(pq, NAME, strlen(NAME));
+  dds_entity_t pp = dds_create_participant((dds_domainid_t)opt.domain, pq, NULL);
+  dds_delete_qos(pq);
+  if (pp < 0) {
+    fprintf(stderr, NAME ": cannot create the participant with %s: %s\n", desc, dds_strretcode(pp));
+    return 1;
+  }
+  bool best_effort = false, is_volatile = false;
+  int deadline_ms = -1, type_of = -1;
+  const char *partition = NULL;
+  for (int i = 1; i < argc; i++) {
+    const char *f = argv[i];
+    if (strcmp(f, "--best-effort") == 0) best_effort = true;
+    else if (strcmp(f, "--volatile") == 0) is_volatile = true;
+    else if (strcmp(f, "--deadline-ms") == 0 && i + 1 < argc) deadline_ms = atoi(argv[++i]);
+    else if (strcmp(f, "--partition") == 0 && i + 1 < argc) partition = argv[++i];
+    else if (strcmp(f, "--type-of") == 0 && i + 1 < argc) {
+      if ((type_of = topic_id(argv[++i])) < 0) return 2;
+    } else if ((strcmp(f, "--writer") == 0 || strcmp(f, "--reader") == 0) && i + 1 < argc) {
+      bool is_writer = f[2] == 'w';
+      int id = topic_id(argv[++i]);
+      if (id < 0) return 2;
+      const dock_topic_info *t = dock_topic_info_of((dock_topic_id)id);
+      const dds_topic_descriptor_t *td = type_of >= 0 ? dock_topic_info_of((dock_topic_id)type_of)->desc : t->desc;
+      dds_entity_t tp = dds_create_topic(pp, td, t->name, NULL, NULL);
+      dds_qos_t *q = dock_qos_create((dock_topic_id)id);
+      dds_qset_userdata(q, NAME, strlen(NAME));
+      if (best_effort) dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
+      if (is_volatile) dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
+      if (deadline_ms > 0) dds_qset_deadline(q, DDS_MSECS(deadline_ms));
+      if (partition) {
+        const char *ps[1] = {partition};
+        dds_qset_partition(q, 1, ps);
+      }
+      dds_entity_t e = tp < 0 ? tp
+                       : is_writer ? dds_create_writer(pp, tp, q, NULL)
+                                   : dds_create_reader(pp, tp, q, NULL);
+      dds_delete_qos(q);
+      if (e < 0) {
+        fprintf(stderr, NAME ": cannot create the %s of %s: %s\n", is_writer ? "writer" : "reader", t->name,
+                dds_strretcode(e));
+        return 1;
+      }
+      if (is_writer) {
+        /* one sample with docking_id 1 and zeros: every docking type starts with docking_id */
+        static uint64_t sample[2048];
+        memset(sample, 0, sizeof sample);
+        const uint32_t one = 1;
+        memcpy(sample, &one, sizeof one);
+        if (td == dock_topic_info_of(DOCK_T_PROBE_SENSOR)->desc || td == dock_topic_info_of(DOCK_T_ACTUATOR_COMMAND)->desc ||
+            td == dock_topic_info_of(DOCK_T_THRUST_COMMAND)->desc)
+          (void)dds_write(e, sample);
+      }
+      fprintf(stderr, NAME ": %s of %s (type %s)%s%s%s%s\n", is_writer ? "writer" : "reader", t->name, td->m_typename,
+              best_effort ? ", BEST_EFFORT" : "", is_volatile ? ", VOLATILE" : "", deadline_ms > 0 ? ", short deadline" : "",
+              partition ? ", own partition" : "");
+      best_effort = is_volatile = false;
+      deadline_ms = type_of = -1;
+      partition = NULL;
+    }
+  }
+  dds_sleepfor((dds_duration_t)(duration * 1e9));
+  dds_delete(pp);
+  return 0;
+}

@@ -1,0 +1,18 @@
+# Sourced by the interop tests: re-run the calling script inside a network namespace of its own,
+# with only its own loopback up, so that nothing Fast DDS sends (multicast included) leaves it.
+# The namespace is removed on every exit path; processes still in it are stopped by their pid.
+# Usage (at the top of a script, after setting $domain):  . "$here/netns.sh"; in_netns "$0" "$@"
+in_netns() {
+  [ -n "${DOCK_IN_NETNS:-}" ] && return 0
+  [ "$(id -u)" -eq 0 ] || { echo "SKIP: network namespaces need root"; exit 77; }
+  command -v ip >/dev/null || { echo "SKIP: ip (iproute2) is not installed"; exit 77; }
+  ns="dock-iop-${domain}-$$"
+  ip netns add "$ns" || { echo "FAIL: cannot create network namespace $ns"; exit 1; }
+  trap 'for p in $(ip netns pids "$ns" 2>/dev/null); do kill -9 "$p" 2>/dev/null; done; ip netns del "$ns" 2>/dev/null' EXIT
+  trap 'exit 1' HUP INT TERM
+  ip netns exec "$ns" ip link set lo up || exit 1
+  script=$1
+  shift
+  DOCK_IN_NETNS=$ns ip netns exec "$ns" sh "$script" "$@"
+  exit $?
+}
