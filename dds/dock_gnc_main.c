@@ -11,6 +11,7 @@
  * GNC aborts the approach: the guidance law backs away (thrust away from the Target) and then
  * keeps station. After contact has begun it does not abort (the probe is already in the drogue).
  */
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -216,7 +217,19 @@ static int run(gnc_node *g)
     for (int i = 0; i < gotn; i++) {
       const Docking_RelNavSensor *s = buf[i];
       if (info[i].valid_data && dock_node_mine(&g->n, s->docking_id)) {
-        g->nav = *s;
+        dock_sample_limits lim;
+        dock_sample_limits_from_params(&g->prm, g->n.opt.docking_id, &lim);
+        dock_error why;
+        if (dock_check_relnav_sensor(s, &lim, &why) != DOCK_OK) {
+          /* out of range or wrong step: navigation is lost for this period, cut thrust */
+          g->n.rejected_inputs++;
+          dock_node_log(&g->n, "%s; thrust cut", why.msg);
+          Docking_RelNavSensor cut = *s;
+          cut.gap = NAN; /* guidance_step refuses it and commands zero thrust */
+          g->nav = cut;
+        } else {
+          g->nav = *s;
+        }
         g->have_nav = true;
         g->last_step = s->step;
         started = true;

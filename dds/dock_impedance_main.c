@@ -7,6 +7,7 @@
 
 #include "dock_cli.h"
 #include "dock_fault.h"
+#include "dock_convert.h"
 #include "dock_node.h"
 #include "impedance.h"
 
@@ -54,7 +55,16 @@ static int on_probe(imp_node *in, const Docking_ProbeSensor *s)
 {
   impedance_input x = {s->extension, s->extension_rate, s->F_ix};
   double issued, applied;
-  if (impedance_step(&in->ctl, &x, &issued, &applied) != DOCK_OK) {
+  dock_sample_limits lim;
+  dock_sample_limits_from_params(&in->prm, in->n.opt.docking_id, &lim);
+  dock_error why;
+  if (dock_check_probe_sensor(s, &lim, &why) != DOCK_OK) {
+    /* out of range, wrong key or step: the same answer as for NaN, with the reason */
+    in->n.rejected_inputs++;
+    dock_node_log(&in->n, "%s; repeating the last command", why.msg);
+    issued = in->last_issued;
+    applied = in->last_applied;
+  } else if (impedance_step(&in->ctl, &x, &issued, &applied) != DOCK_OK) {
     in->n.rejected_inputs++;
     dock_node_log(&in->n, "step %lld: refused a ProbeSensor sample (NaN or infinite); repeating the last command",
                   (long long)s->step);

@@ -99,6 +99,15 @@ static void log_changes(mon_node *m)
 static int on_latch(mon_node *m, const Docking_LatchSensor *s)
 {
   if (m->complete) return DOCK_OK; /* real time: the plant may run a few periods past the end */
+  dock_sample_limits lim;
+  dock_sample_limits_from_params(&m->prm, m->n.opt.docking_id, &lim);
+  dock_error why;
+  if (dock_check_latch_sensor(s, &lim, &why) != DOCK_OK) {
+    /* its edges are one period's: refuse it whole, as a malformed observation */
+    m->n.rejected_inputs++;
+    dock_node_log(&m->n, "%s", why.msg);
+    return DOCK_ERR_BAD_INPUT;
+  }
   for (uint32_t i = 0; i < s->edges._length; i++) {
     latch_obs o;
     dock_conv_obs_from_edge(&s->edges._buffer[i], &o);

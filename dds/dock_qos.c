@@ -13,9 +13,9 @@
  * lost on an avionics network is a wrong docking, not a glitch. */
 static const dock_topic_info table[DOCK_T_COUNT] = {
   [DOCK_T_SCENARIO_PARAMS] = {"ScenarioParams", &Docking_ScenarioParams_desc, "Docking::ScenarioParams", true, true, 1,
-                              0, 0, "dock-gnc", "all", "a late joiner must get the scenario"},
+                              0, 0, "dock-gnc", "all", "a late joiner must get the scenario", false},
   [DOCK_T_APPROACH_PLAN] = {"ApproachPlan", &Docking_ApproachPlan_desc, "Docking::ApproachPlan", true, true, 1, 0, 0,
-                            "dock-gnc", "dock-plant, dock-recorder", "a late joiner must get the plan"},
+                            "dock-gnc", "dock-plant, dock-recorder", "a late joiner must get the plan", false},
   [DOCK_T_THRUST_COMMAND] = {"ThrustCommand", &Docking_ThrustCommand_desc, "Docking::ThrustCommand", true, false, 1,
                              DL, LEASE, "dock-gnc", "dock-plant", SENSOR_WHY, true},
   [DOCK_T_ACTUATOR_COMMAND] = {"ActuatorCommand", &Docking_ActuatorCommand_desc, "Docking::ActuatorCommand", true,
@@ -29,16 +29,16 @@ static const dock_topic_info table[DOCK_T_COUNT] = {
   [DOCK_T_RELNAV_SENSOR] = {"RelNavSensor", &Docking_RelNavSensor_desc, "Docking::RelNavSensor", true, false, 1, DL,
                             LEASE, "dock-plant", "dock-gnc", SENSOR_WHY, true},
   [DOCK_T_PLANT_TRUTH] = {"PlantTruth", &Docking_PlantTruth_desc, "Docking::PlantTruth", true, false, 0, 0, 0,
-                          "dock-plant", "dock-recorder", "every row recorded; the plant waits for a slow recorder"},
+                          "dock-plant", "dock-recorder", "every row recorded; the plant waits for a slow recorder", false},
   [DOCK_T_LATCH_STATUS] = {"LatchStatus", &Docking_LatchStatus_desc, "Docking::LatchStatus", true, true, 1, DL, LEASE,
                            "dock-latch-monitor", "dock-plant, dock-gnc, dock-recorder",
                            "one verdict outstanding per lockstep period; a late reader still gets the final one", true},
   [DOCK_T_COMPONENT_HEALTH] = {"ComponentHealth", &Docking_ComponentHealth_desc, "Docking::ComponentHealth", true,
                                true, 1, 0, 2000, "every process", "dock-plant, dock-launch",
-                               "the latest state of each component, also for a late joiner"},
+                               "the latest state of each component, also for a late joiner", false},
   [DOCK_T_FAULT_REPORT] = {"FaultReport", &Docking_FaultReport_desc, "Docking::FaultReport", true, true, 1, 0, 0,
                            "dock-latch-monitor", "dock-gnc, dock-recorder",
-                           "the latest state of each kind of fault, also for a late joiner"},
+                           "the latest state of each kind of fault, also for a late joiner", false},
 };
 
 const dock_topic_info *dock_topic_info_of(dock_topic_id id)

@@ -1,1 +1,38 @@
-# fuzz targets (issue 5)
+# libFuzzer targets (issue 5, item 5): the scenario parser and every sample handler.
+# Built with -DDOCK_FUZZ=ON and clang (Debian's clang with libclang-rt-14-dev). For coverage of
+# the libraries too, configure the whole build with the fuzzer's instrumentation:
+#   CC=clang cmake -S . -B build-fuzz -DDOCK_FUZZ=ON \
+#     -DCMAKE_C_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all"
+# (tests/fuzz/run_fuzz.sh does exactly this when the main build is not a fuzz build.)
+if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "DOCK_FUZZ needs clang (libFuzzer): configure with CC=clang")
+endif()
+if(NOT DOCK_WITH_DDS)
+  message(FATAL_ERROR "DOCK_FUZZ needs DOCK_WITH_DDS (the sample handlers and the scenario text are DDS glue)")
+endif()
+
+set(DOCK_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
+
+add_executable(dock-fuzz-scenario fuzz_scenario.c)
+target_link_libraries(dock-fuzz-scenario PRIVATE dock_node)
+target_compile_options(dock-fuzz-scenario PRIVATE ${DOCK_FUZZ_FLAGS})
+target_link_options(dock-fuzz-scenario PRIVATE ${DOCK_FUZZ_FLAGS})
+set(DOCK_FUZZ_TARGETS dock-fuzz-scenario)
+
+# One target per topic: the same source, the topic chosen at compile time.
+foreach(topic SCENARIO_PARAMS APPROACH_PLAN THRUST_COMMAND ACTUATOR_COMMAND PROBE_SENSOR LATCH_SENSOR RELNAV_SENSOR
+              PLANT_TRUTH LATCH_STATUS COMPONENT_HEALTH)
+  string(TOLOWER ${topic} lower)
+  string(REPLACE "_" "-" lower ${lower})
+  add_executable(dock-fuzz-${lower} fuzz_sample.c)
+  target_compile_definitions(dock-fuzz-${lower} PRIVATE FUZZ_TOPIC=DOCK_T_${topic})
+  # ddsi_cdrstream.h (Cyclone's CDR validation) pulls in ddsrt atomics, which use GNU asm
+  set_target_properties(dock-fuzz-${lower} PROPERTIES C_EXTENSIONS ON)
+  target_link_libraries(dock-fuzz-${lower} PRIVATE dock_dds_glue dock_gnc)
+  target_compile_options(dock-fuzz-${lower} PRIVATE ${DOCK_FUZZ_FLAGS})
+  target_link_options(dock-fuzz-${lower} PRIVATE ${DOCK_FUZZ_FLAGS})
+  list(APPEND DOCK_FUZZ_TARGETS dock-fuzz-${lower})
+endforeach()
+set_target_properties(${DOCK_FUZZ_TARGETS} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
+add_custom_target(dock-fuzz-all DEPENDS ${DOCK_FUZZ_TARGETS})
+set(DOCK_FUZZ_TARGETS ${DOCK_FUZZ_TARGETS} PARENT_SCOPE)

@@ -1,1 +1,29 @@
-# (filled by the area's owner)
+# DDS Security (issue 5, item 4): test PKI, encryption on the wire, authentication and access
+# control. Every participant runs on loopback only; each test has its own domain id (90-97) and a
+# TIMEOUT. The PKI (private keys included) is made at test time in this build directory.
+
+add_executable(dock-sec-probe dock_sec_probe.c)
+target_link_libraries(dock-sec-probe PRIVATE dock_node)
+set_target_properties(dock-sec-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+
+set(SEC_TEST sh ${CMAKE_CURRENT_SOURCE_DIR}/security_test.sh)
+set(SEC_PKI ${CMAKE_CURRENT_BINARY_DIR}/pki)
+set(SEC_ARGS ${CMAKE_BINARY_DIR}/bin ${CMAKE_BINARY_DIR}/tests ${CMAKE_SOURCE_DIR} ${SEC_PKI})
+
+# security_add_test(NAME CASE DOMAIN TIMEOUT)
+function(security_add_test name case domain timeout)
+  add_test(NAME ${name} COMMAND ${SEC_TEST} ${case} ${SEC_ARGS} ${CMAKE_CURRENT_BINARY_DIR}/${case} ${domain})
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS "dds;security" FIXTURES_REQUIRED security_pki
+                       ENVIRONMENT "CYCLONEDDS_URI=")
+endfunction()
+
+add_test(NAME security_make_test_pki COMMAND ${SEC_TEST} pki ${SEC_ARGS} ${CMAKE_CURRENT_BINARY_DIR}/pki_check 0)
+set_tests_properties(security_make_test_pki PROPERTIES TIMEOUT 120 LABELS security FIXTURES_SETUP security_pki)
+
+security_add_test(security_stack_latches_encrypted_no_topic_name_on_lo encrypted 90 150)
+security_add_test(security_participant_without_credentials_discovers_nothing no-creds 91 120)
+security_add_test(security_no_actuator_write_grant_no_writer_plant_gets_nothing no-write 92 120)
+security_add_test(security_tampered_permissions_refused_at_startup tampered-permissions 93 60)
+security_add_test(security_tampered_governance_refused_at_startup tampered-governance 94 60)
+security_add_test(security_avionics_configs_start_a_secure_participant avionics 97 90)
+

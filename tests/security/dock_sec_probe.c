@@ -1,0 +1,189 @@
+/*
+ * dock-sec-probe: an outsider on the docking domain, for the DDS Security tests.
+ *
+ *   dock-sec-probe --dds-config FILE --domain N --mode discover --duration S
+ *     Joins the domain for S seconds and reports what it could see of the others: remote
+ *     participants and endpoints (the DCPSParticipant / DCPSPublication / DCPSSubscription
+ *     built-in topics), the ActuatorCommand writers it matched and the samples it received.
+ *     One line on stdout:
+ *       discover: participants=P endpoints=E matched_writers=M actuator_samples=S topics=NAME,...
+ *
+ *   dock-sec-probe --dds-config FILE --domain N --mode write-actuator --duration S
+ *     Tries to command the actuator: creates an ActuatorCommand writer and, for S seconds,
+ *     writes NaN commands for docking 1 with steps beyond any real one (so a plant that took
+ *     one would have to reject it and count it). One line on stdout:
+ *       write-actuator: written=W matched_readers_max=R
+ *     If the writer cannot be created it says why on stderr and exits 3.
+ *
+ * Exit status: 0 done, 1 the participant could not be created (reason on stderr), 2 bad
+ * flags, 3 the writer was refused.
+ */
+#include <limits.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <dds/dds.h>
+
+#include "dock_qos.h"
+#include "docking.h"
+
+#define NAME "dock-sec-probe"
+
+static int usage(void)
+{
+  fprintf(stderr, "usage: " NAME " --dds-config FILE --domain N --mode discover|write-actuator --duration S\n");
+  return 2;
+}
+
+static bool same_guid(const dds_guid_t *a, const dds_guid_t *b) { return memcmp(a->v, b->v, sizeof a->v) == 0; }
+
+/* Remote endpoints seen on one built-in topic; their topic names are appended to @p names. */
+static int count_endpoints(dds_entity_t rd, const dds_guid_t *own, char *names, size_t len)
+{
+  int n = 0;
+  for (;;) {
+    void *buf[16] = {NULL};
+    dds_sample_info_t info[16];
+    int got = dds_take(rd, buf, info, 16, 16);
+    if (got <= 0) break;
+    for (int i = 0; i < got; i++) {
+      const dds_builtintopic_endpoint_t *e = buf[i];
+      if (!info[i].valid_data || same_guid(&e->participant_key, own)) continue;
+      n++;
+      if (e->topic_name && strstr(names, e->topic_name) == NULL && strlen(names) + strlen(e->topic_name) + 2 < len) {
+        if (names[0]) strcat(names, ",");
+        strcat(names, e->topic_name);
+      }
+    }
+    dds_return_loan(rd, buf, got);
+  }
+  return n;
+}
+
+static int discover(dds_entity_t pp, double duration)
+{
+  dds_guid_t own;
+  if (dds_get_guid(pp, &own) != DDS_RETCODE_OK) return 1;
+  dds_entity_t rd_pp = dds_create_reader(pp, DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, NULL, NULL);
+  dds_entity_t rd_pub = dds_create_reader(pp, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, NULL, NULL);
+  dds_entity_t rd_sub = dds_create_reader(pp, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, NULL, NULL);
+  const dock_topic_info *ti = dock_topic_info_of(DOCK_T_ACTUATOR_COMMAND);
+  dds_entity_t tp = dds_create_topic(pp, ti->desc, ti->name, NULL, NULL);
+  dds_entity_t rd_act = 0;
+  if (tp > 0) {
+    dds_qos_t *q = dock_qos_create(DOCK_T_ACTUATOR_COMMAND);
+    rd_act = dds_create_reader(pp, tp, q, NULL);
+    dds_delete_qos(q);
+  }
+  if (rd_pp < 0 || rd_pub < 0 || rd_sub < 0 || rd_act < 0) {
+    fprintf(stderr, NAME ": cannot create the readers: %s\n", dds_strretcode(rd_act < 0 ? rd_act : rd_pp));
+    return 1;
+  }
+  if (tp < 0) fprintf(stderr, NAME ": cannot create topic ActuatorCommand: %s (not reading it)\n", dds_strretcode(tp));
+  int participants = 0, endpoints = 0, samples = 0, matched_max = 0;
+  char names[512] = "";
+  int64_t end = dds_time() + (int64_t)(duration * 1e9);
+  while (dds_time() < end) {
+    void *buf[16] = {NULL};
+    dds_sample_info_t info[16];
+    int got = dds_take(rd_pp, buf, info, 16, 16);
+    for (int i = 0; i < got; i++) {
+      const dds_builtintopic_participant_t *p = buf[i];
+      if (info[i].valid_data && !same_guid(&p->key, &own)) participants++;
+    }
+    if (got > 0) dds_return_loan(rd_pp, buf, got);
+    endpoints += count_endpoints(rd_pub, &own, names, sizeof names);
+    endpoints += count_endpoints(rd_sub, &own, names, sizeof names);
+    if (rd_act > 0) {
+      buf[0] = NULL;
+      got = dds_take(rd_act, buf, info, 16, 16);
+      for (int i = 0; i < got; i++) samples += info[i].valid_data;
+      if (got > 0) dds_return_loan(rd_act, buf, got);
+      dds_subscription_matched_status_t m;
+      if (dds_get_subscription_matched_status(rd_act, &m) == DDS_RETCODE_OK && (int)m.current_count > matched_max)
+        matched_max = (int)m.current_count;
+    }
+    dds_sleepfor(DDS_MSECS(5));
+  }
+  printf("discover: participants=%d endpoints=%d matched_writers=%d actuator_samples=%d topics=%s\n", participants,
+         endpoints, matched_max, samples, names[0] ? names : "-");
+  return 0;
+}
+
+static int write_actuator(dds_entity_t pp, double duration)
+{
+  const dock_topic_info *ti = dock_topic_info_of(DOCK_T_ACTUATOR_COMMAND);
+  dds_entity_t tp = dds_create_topic(pp, ti->desc, ti->name, NULL, NULL);
+  if (tp < 0) {
+    fprintf(stderr, NAME ": cannot create topic ActuatorCommand: %s\n", dds_strretcode(tp));
+    return 3;
+  }
+  dds_qos_t *q = dock_qos_create(DOCK_T_ACTUATOR_COMMAND);
+  dds_entity_t wr = dds_create_writer(pp, tp, q, NULL);
+  dds_delete_qos(q);
+  if (wr < 0) {
+    fprintf(stderr, NAME ": cannot create a writer of ActuatorCommand: %s\n", dds_strretcode(wr));
+    return 3;
+  }
+  int written = 0, matched_max = 0;
+  int64_t end = dds_time() + (int64_t)(duration * 1e9);
+  while (dds_time() < end) {
+    Docking_ActuatorCommand c = {.docking_id = 1, .step = 1000000 + written, .t = 0.0, .F_c_issued = NAN,
+                                 .F_c_applied = NAN};
+    if (dds_write(wr, &c) == DDS_RETCODE_OK) written++;
+    dds_publication_matched_status_t m;
+    if (dds_get_publication_matched_status(wr, &m) == DDS_RETCODE_OK && (int)m.current_count > matched_max)
+      matched_max = (int)m.current_count;
+    dds_sleepfor(DDS_MSECS(1));
+  }
+  printf("write-actuator: written=%d matched_readers_max=%d\n", written, matched_max);
+  return 0;
+}
+
+int main(int argc, char **argv)
+{
+  const char *config = NULL, *mode = NULL;
+  long domain = -1;
+  double duration = 0;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (strcmp(argv[i], "--dds-config") == 0)
+      config = argv[i + 1];
+    else if (strcmp(argv[i], "--domain") == 0)
+      domain = strtol(argv[i + 1], NULL, 10);
+    else if (strcmp(argv[i], "--mode") == 0)
+      mode = argv[i + 1];
+    else if (strcmp(argv[i], "--duration") == 0)
+      duration = strtod(argv[i + 1], NULL);
+    else
+      return usage();
+  }
+  if (argc % 2 == 0 || config == NULL || mode == NULL || domain < 0 || domain > 230 || !(duration > 0 && duration < 600))
+    return usage();
+  char abs[PATH_MAX], uri[PATH_MAX + 16];
+  if (realpath(config, abs) == NULL) {
+    fprintf(stderr, NAME ": --dds-config %s: cannot read it\n", config);
+    return 2;
+  }
+  /* never Cyclone's default configuration: the file given is loopback-only */
+  snprintf(uri, sizeof uri, "file://%s", abs);
+  setenv("CYCLONEDDS_URI", uri, 1);
+  dds_entity_t pp = dds_create_participant((dds_domainid_t)domain, NULL, NULL);
+  if (pp < 0) {
+    fprintf(stderr, NAME ": cannot create the DDS participant on domain %ld with %s: %s\n", domain, uri,
+            dds_strretcode(pp));
+    return 1;
+  }
+  int rc;
+  if (strcmp(mode, "discover") == 0)
+    rc = discover(pp, duration);
+  else if (strcmp(mode, "write-actuator") == 0)
+    rc = write_actuator(pp, duration);
+  else
+    rc = usage();
+  fflush(stdout);
+  dds_delete(pp);
+  return rc;
+}
