@@ -38,6 +38,13 @@ add_test(NAME explore_fig6_writes_every_file
 
 # MPI: 1 vs 2 ranks, loopback and shared memory only.
 find_program(MPIRUN mpirun)
+# Open MPI keeps allocations of its own (op tables, dlopen'ed components) to the end of the
+# process; LeakSanitizer would fail every MPI run of the sanitizer build on them. Leak checks
+# stay on for every other test, and AddressSanitizer's other checks stay on here.
+set(MPI_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+if(DOCK_SANITIZE)
+  list(APPEND MPI_TEST_ENV "ASAN_OPTIONS=detect_leaks=0:abort_on_error=0:detect_stack_use_after_return=1")
+endif()
 if(TARGET dock-explore-mpi AND MPIRUN)
   set(MPI_RUN ${MPIRUN} --oversubscribe --mca btl self,vader --mca oob_tcp_if_include lo --mca btl_tcp_if_include lo)
   foreach(s MC MAP FIG4)
@@ -46,15 +53,13 @@ if(TARGET dock-explore-mpi AND MPIRUN)
              COMMAND ${IDENT} ${WORK}/${l}_mpi ${${s}_FILES}
                      -- ${MPI_RUN} -np 1 $<TARGET_FILE:dock-explore-mpi> ${${s}_ARGS}
                      -- ${MPI_RUN} -np 2 $<TARGET_FILE:dock-explore-mpi> ${${s}_ARGS})
-    set_tests_properties(explore_${l}_mpi_1_vs_2_ranks_identical PROPERTIES
-                         ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+    set_tests_properties(explore_${l}_mpi_1_vs_2_ranks_identical PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}")
   endforeach()
   # The MPI build and the threaded build give the same bytes.
   add_test(NAME explore_mc_mpi_equals_threads
            COMMAND ${IDENT} ${WORK}/mc_mpi_thr ${MC_FILES} -- ${EXPLORE} ${MC_ARGS}
                    -- ${MPI_RUN} -np 2 $<TARGET_FILE:dock-explore-mpi> ${MC_ARGS})
-  set_tests_properties(explore_mc_mpi_equals_threads PROPERTIES
-                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  set_tests_properties(explore_mc_mpi_equals_threads PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}")
 else()
   add_test(NAME explore_mpi_1_vs_2_ranks_identical
            COMMAND ${IDENT} ${WORK}/mpi x -- SKIP:MPI-not-installed-(apt-get-install-libopenmpi-dev-openmpi-bin) -- x)

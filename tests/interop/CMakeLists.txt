@@ -55,10 +55,19 @@ if(NOT TSHARK)
   set(TSHARK_SKIP "tshark is not installed: scripts/install-deps.sh installs it")
 endif()
 
+# In the sanitizer build: Debian's libfastrtps 2.9 deletes a StatisticsReaderImpl through a base
+# pointer of another size in its own destructors (new-delete-type-mismatch, inside the library)
+# and keeps allocations to exit; those two checks are off for these tests only. Every other
+# AddressSanitizer and UBSan check stays on, and our processes are leak-checked everywhere else.
+set(IOP_ASAN "")
+if(DOCK_SANITIZE)
+  set(IOP_ASAN ";ASAN_OPTIONS=new_delete_type_mismatch=0:detect_leaks=0:detect_stack_use_after_return=1")
+endif()
+
 function(iop_add_test name domain timeout)
   add_test(NAME ${name} COMMAND ${ARGN})
   set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS "dds;interop" SKIP_RETURN_CODE 77
-                       ENVIRONMENT "CYCLONEDDS_URI=;DOCK_TEST_DOMAIN=${domain};IOP_SKIP=${IOP_SKIP};TSHARK_SKIP=${TSHARK_SKIP}")
+                       ENVIRONMENT "CYCLONEDDS_URI=;DOCK_TEST_DOMAIN=${domain};IOP_SKIP=${IOP_SKIP};TSHARK_SKIP=${TSHARK_SKIP}${IOP_ASAN}")
 endfunction()
 
 iop_add_test(interop_fastdds_reads_plant_sensors_as_recorded 90 90
