@@ -480,6 +480,31 @@ void dock_node_health(dock_node *n, Docking_HealthState state, int64_t step, dou
 
 static bool deadline_passed(int64_t t0, double seconds) { return (double)(dock_now_ns() - t0) * 1e-9 > seconds; }
 
+int dock_node_wait_plan(dock_node *n, dds_entity_t reader, uint64_t hash, Docking_ApproachPlan *plan)
+{
+  int64_t t0 = dock_now_ns();
+  for (;;) {
+    void *buf[1] = {NULL};
+    dds_sample_info_t info;
+    int got = dds_take(reader, buf, &info, 1, 1);
+    if (got > 0) {
+      const Docking_ApproachPlan *p = buf[0];
+      bool ok = info.valid_data && dock_node_mine(n, p->docking_id) && p->scenario_hash == hash;
+      if (ok) *plan = *p;
+      dds_return_loan(reader, buf, got);
+      if (ok) return DOCK_OK;
+      continue;
+    }
+    if (dock_node_stop_signal()) return DOCK_ERR_STATE;
+    if ((double)(dock_now_ns() - t0) * 1e-9 > n->opt.startup_timeout) {
+      dock_node_log(n, "no ApproachPlan for scenario %016llx within %g s (dock-gnc)", (unsigned long long)hash,
+                    n->opt.startup_timeout);
+      return DOCK_ERR_STATE;
+    }
+    dds_sleepfor(DDS_MSECS(10));
+  }
+}
+
 int dock_node_wait_scenario(dock_node *n, dds_entity_t reader, const dock_params *local, dock_params *p,
                             uint64_t *hash)
 {

@@ -116,6 +116,13 @@ int dock_node_wait_scenario(dock_node *n, dds_entity_t reader, const dock_params
                             uint64_t *hash);
 
 /**
+ * Wait for the ApproachPlan of the scenario with @p hash (a late joiner gets it: TRANSIENT_LOCAL).
+ * @return DOCK_OK with @p plan filled, or DOCK_ERR_STATE (stopped, or none within the start-up
+ *         timeout; logged).
+ */
+int dock_node_wait_plan(dock_node *n, dds_entity_t reader, uint64_t hash, Docking_ApproachPlan *plan);
+
+/**
  * Wait until each of @p ents (readers or writers) has at least one match, and then until each
  * component in @p peers reports RUNNING on ComponentHealth (@p health_reader, may be 0 with no peers).
  * @return DOCK_OK, or a negative status naming what never appeared.

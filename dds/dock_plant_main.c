@@ -442,31 +442,6 @@ static int run_realtime(plant_node *pn, dock_rt_stats *rs, int64_t *k_end)
   }
 }
 
-static int take_plan(plant_node *pn)
-{
-  int64_t t0 = dock_now_ns();
-  for (;;) {
-    void *buf[1] = {NULL};
-    dds_sample_info_t info;
-    int got = dds_take(pn->rd_plan, buf, &info, 1, 1);
-    if (got > 0) {
-      const Docking_ApproachPlan *p = buf[0];
-      bool ok = info.valid_data && dock_node_mine(&pn->n, p->docking_id) && p->scenario_hash == pn->hash;
-      if (ok) pn->plan = *p;
-      dds_return_loan(pn->rd_plan, buf, got);
-      if (ok) return DOCK_OK;
-      continue;
-    }
-    if (dock_node_stop_signal()) return DOCK_ERR_STATE;
-    if ((double)(dock_now_ns() - t0) * 1e-9 > pn->n.opt.startup_timeout) {
-      dock_node_log(&pn->n, "no ApproachPlan for scenario %016llx within %g s (dock-gnc)", (unsigned long long)pn->hash,
-                    pn->n.opt.startup_timeout);
-      return DOCK_ERR_STATE;
-    }
-    dds_sleepfor(DDS_MSECS(10));
-  }
-}
-
 static int setup(plant_node *pn, int argc, char **argv)
 {
   dock_node *n = &pn->n;
@@ -496,7 +471,7 @@ static int setup(plant_node *pn, int argc, char **argv)
   dock_node_health(n, Docking_WAITING, 0, 0.0, "waiting for ScenarioParams and ApproachPlan from dock-gnc");
   int rc = dock_node_wait_scenario(n, pn->rd_scn, n->opt.scenario_given ? &local : NULL, &pn->prm, &pn->hash);
   if (rc != DOCK_OK) return rc;
-  if ((rc = take_plan(pn)) != DOCK_OK) return rc;
+  if ((rc = dock_node_wait_plan(&pn->n, pn->rd_plan, pn->hash, &pn->plan)) != DOCK_OK) return rc;
   pn->guided = pn->prm.approach == DOCK_APPROACH_GUIDED;
   if ((rc = plant_init(&pn->pl, &pn->prm, &err)) != DOCK_OK) {
     dock_node_log(n, "%s", err.msg);

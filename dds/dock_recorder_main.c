@@ -91,31 +91,6 @@ typedef struct rec_node {
   bool recording;            /* past the start gate: whatever the end, the files are written */
 } rec_node;
 
-static int take_plan(rec_node *r)
-{
-  int64_t t0 = dock_now_ns();
-  for (;;) {
-    void *buf[1] = {NULL};
-    dds_sample_info_t info;
-    int got = dds_take(r->rd_plan, buf, &info, 1, 1);
-    if (got > 0) {
-      const Docking_ApproachPlan *p = buf[0];
-      bool ok = info.valid_data && dock_node_mine(&r->n, p->docking_id) && p->scenario_hash == r->hash;
-      if (ok) r->plan = *p;
-      dds_return_loan(r->rd_plan, buf, got);
-      if (ok) return DOCK_OK;
-      continue;
-    }
-    if (dock_node_stop_signal()) return DOCK_ERR_STATE;
-    if ((double)(dock_now_ns() - t0) * 1e-9 > r->n.opt.startup_timeout) {
-      dock_node_log(&r->n, "no ApproachPlan for scenario %016llx within %g s (dock-gnc)", (unsigned long long)r->hash,
-                    r->n.opt.startup_timeout);
-      return DOCK_ERR_STATE;
-    }
-    dds_sleepfor(DDS_MSECS(10));
-  }
-}
-
 static int setup(rec_node *r, int argc, char **argv)
 {
   dock_node *n = &r->n;
@@ -133,7 +108,7 @@ static int setup(rec_node *r, int argc, char **argv)
   }
   dock_node_health(n, Docking_WAITING, 0, 0.0, "waiting for ScenarioParams and ApproachPlan");
   int rc = dock_node_wait_scenario(n, r->rd_scn, n->opt.scenario_given ? &local : NULL, &r->prm, &r->hash);
-  if (rc != DOCK_OK || (rc = take_plan(r)) != DOCK_OK) return rc;
+  if (rc != DOCK_OK || (rc = dock_node_wait_plan(&r->n, r->rd_plan, r->hash, &r->plan)) != DOCK_OK) return rc;
   dock_node_log(n, "got ScenarioParams %016llx and ApproachPlan (U = %.17g m/s)", (unsigned long long)r->hash,
                 r->plan.U_planned);
   if ((rc = dock_trajectory_open(&r->traj, r->out_dir, &err)) != DOCK_OK) {
