@@ -31,20 +31,28 @@ pkg_check_modules(CUNIT REQUIRED IMPORTED_TARGET cunit)
 
 enable_testing()
 
-# Pure C libraries (no DDS, no I/O, no globals) and the in-process programs.
+if(DOCK_WITH_DDS)
+  find_package(CycloneDDS 0.10 REQUIRED CONFIG)
+endif()
+
+# Each component's folder holds its pure C library (no DDS, no I/O, no globals), its DDS node
+# (built when DOCK_WITH_DDS) and its unit tests or a pointer to them.
 add_subdirectory(common)
 add_subdirectory(plant)
 add_subdirectory(components/impedance)
 add_subdirectory(components/latch-monitor)
+add_subdirectory(components/command-guard)
 add_subdirectory(gnc)
 add_subdirectory(sim)
 add_subdirectory(explore)
 
-# The distributed stack: IDL topics and the thin DDS nodes around the libraries.
+# The distributed stack: the IDL topics, the framework every node shares (dds/), the recorder,
+# and the tools (launcher, doctor, QoS table).
 if(DOCK_WITH_DDS)
-  find_package(CycloneDDS 0.10 REQUIRED CONFIG)
   add_subdirectory(idl)
   add_subdirectory(dds)
+  add_subdirectory(components/recorder)
+  add_subdirectory(tools)
 endif()
 
 option(DOCK_FUZZ "Build the libFuzzer targets (needs clang)" OFF)

@@ -8,14 +8,13 @@
 #ifndef DOCK_CLI_H
 #define DOCK_CLI_H
 
+#include "dock_exit.h"
 #include "dock_params.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/** Exit status for bad input (unknown parameter, bad value, missing file). */
-#define DOCK_EXIT_BAD_INPUT 2
 
 /**
  * How many argv slots the scenario flag at argv[i] takes (2), or 0 if argv[i] is not one.

@@ -251,3 +251,10 @@ void dock_params_write_markdown(FILE *out)
             in->description);
   }
 }
+
+int64_t dock_params_last_sample(const dock_params *p)
+{
+  int64_t n = llround(p->T / p->dt_control);
+  while (n > 0 && (double)n * p->dt_control > p->T * (1.0 + 1e-12)) n--;
+  return n;
+}

@@ -14,6 +14,7 @@
 #define DOCK_PARAMS_H
 
 #include <stdbool.h>
+#include <stdint.h>
 #include <stdio.h>
 
 #include "dock_status.h"
@@ -145,6 +146,8 @@ int dock_params_finalize(dock_params *p, dock_error *err);
 
 /** Value of a numeric parameter as a double (ENUM and INT converted). */
 double dock_params_get(const dock_params *p, dock_param_id id);
+/** [-] index of the run's last sample: the last k with k dt_control <= T (finalized @p p). */
+int64_t dock_params_last_sample(const dock_params *p);
 /** Text of a parameter's current value (bit-exact for reals). */
 void dock_params_format(const dock_params *p, dock_param_id id, char *buf, size_t len);
 

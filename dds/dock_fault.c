@@ -65,10 +65,9 @@ double dock_watch_silence_ms(const dock_watch *w)
 
 void dock_live_assert(dock_node *n)
 {
-  static int64_t last_ns = 0;
   int64_t now = dock_now_ns();
-  if (now - last_ns < (int64_t)DOCK_LIVE_ASSERT_MS * 500000) return;
-  last_ns = now;
+  if (now - n->live_asserted_ns < (int64_t)DOCK_LIVE_ASSERT_MS * 500000) return;
+  n->live_asserted_ns = now;
   (void)dds_assert_liveliness(n->participant);
 }
 

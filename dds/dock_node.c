@@ -12,11 +12,19 @@
 #include <unistd.h>
 
 #include "dock_cli.h"
+#include "dock_rt.h"
 #include "dock_scenario_text.h"
 
 static volatile sig_atomic_t stop_signal = 0;
 
 static void on_signal(int sig) { stop_signal = sig; }
+
+void dock_node_set_stop_signal(int sig) { stop_signal = sig; }
+
+bool dock_node_stopping(const dock_node *n)
+{
+  return stop_signal != 0 || (n != NULL && n->stop_requested != NULL && *n->stop_requested != 0);
+}
 
 void dock_node_install_signals(void)
 {
@@ -85,7 +93,7 @@ int dock_node_parse_common(const char *prog, int argc, char **argv, int i, dock_
   }
   const char *f = argv[i];
   static const char *const valued[] = {"--domain", "--dds-config", "--time", "--docking-id", "--startup-timeout",
-                                       "--step-timeout", NULL};
+                                       "--step-timeout", "--rt-priority", "--cpu", NULL};
   int is_common = 0;
   for (int k = 0; valued[k]; k++)
     if (strcmp(f, valued[k]) == 0) is_common = 1;
@@ -118,6 +126,15 @@ int dock_node_parse_common(const char *prog, int argc, char **argv, int i, dock_
     if (parse_seconds(prog, f, v, &o->startup_timeout) != 0) return -1;
   } else if (strcmp(f, "--step-timeout") == 0) {
     if (parse_seconds(prog, f, v, &o->step_timeout) != 0) return -1;
+  } else if (strcmp(f, "--rt-priority") == 0) {
+    if (parse_long(prog, f, v, 1, 99, &x) != 0) return -1;
+    o->rt_priority = (int)x;
+  } else if (strcmp(f, "--cpu") == 0) {
+    if (dock_rt_parse_cpus(v, NULL) != 0) {
+      fprintf(stderr, "%s: --cpu '%s': expected a list of CPU numbers such as 1 or 0,1 or 0-1\n", prog, v);
+      return -1;
+    }
+    o->cpu_list = v;
   }
   return 2;
 }
@@ -129,7 +146,9 @@ const char *dock_node_common_usage(void)
          "  --time MODE           lockstep (default) or realtime\n"
          "  --docking-id N        docking instance key (default 1)\n"
          "  --startup-timeout S   give up if peers do not appear within S seconds (default 30)\n"
-         "  --step-timeout S      give up after S seconds without an expected sample (default 10)\n";
+         "  --step-timeout S      give up after S seconds without an expected sample (default 10)\n"
+         "  --rt-priority N       run at SCHED_FIFO priority N (1-99), memory locked (default: normal scheduling)\n"
+         "  --cpu LIST            run on these CPUs only, e.g. 1 or 0,1 (default: any)\n";
 }
 
 void dock_node_log(const dock_node *n, const char *fmt, ...)
@@ -223,8 +242,10 @@ int dock_node_init(dock_node *n, const char *name, Docking_ComponentId component
     return DOCK_ERR_IO;
   }
   n->waitset = dds_create_waitset(n->participant);
+  n->stop_gc = dds_create_guardcondition(n->participant);
+  if (n->waitset > 0 && n->stop_gc > 0) (void)dds_waitset_attach(n->waitset, n->stop_gc, n->stop_gc);
   n->health_writer = dock_node_writer(n, DOCK_T_COMPONENT_HEALTH);
-  if (n->waitset < 0 || n->health_writer < 0) {
+  if (n->waitset < 0 || n->stop_gc < 0 || n->health_writer < 0) {
     dock_node_log(n, "cannot create the waitset or the health writer");
     dds_delete(n->participant);
     n->participant = 0;
@@ -246,16 +267,7 @@ void dock_node_fini(dock_node *n)
 /* ---- QoS events: reported, never silently ignored ----
  * Listeners run on Cyclone's threads; they only format one line to stderr (a single fprintf). */
 
-typedef struct qos_event_ctx {
-  const dock_node *n;
-  dock_topic_id id;
-  bool is_reader;
-  int logged_deadline; /* total_count at the last deadline line */
-} qos_event_ctx;
-
-#define MAX_QOS_CTX 32
-static qos_event_ctx qos_ctx[MAX_QOS_CTX];
-static int n_qos_ctx = 0;
+typedef dock_qos_event_ctx qos_event_ctx;
 
 const char *dock_qos_policy_name(dds_qos_policy_id_t id)
 {
@@ -381,10 +393,10 @@ static void on_requested_deadline_missed(dds_entity_t rd, const dds_requested_de
                   t->deadline_ms, (unsigned)st.total_count, st.total_count == 1 ? "" : "es");
 }
 
-static dds_listener_t *qos_event_listener(const dock_node *n, dock_topic_id id, bool is_reader)
+static dds_listener_t *qos_event_listener(dock_node *n, dock_topic_id id, bool is_reader)
 {
-  if (n_qos_ctx >= MAX_QOS_CTX) return NULL;
-  qos_event_ctx *c = &qos_ctx[n_qos_ctx++];
+  if (n->n_qos_ctx >= DOCK_NODE_MAX_ENDPOINTS) return NULL;
+  qos_event_ctx *c = &n->qos_ctx[n->n_qos_ctx++];
   *c = (qos_event_ctx){.n = n, .id = id, .is_reader = is_reader};
   dds_listener_t *l = dds_create_listener(c);
   if (is_reader) {
@@ -451,7 +463,6 @@ dds_entity_t dock_node_writer(dock_node *n, dock_topic_id id)
 
 void dock_node_wait(dock_node *n, dds_duration_t timeout)
 {
-  if (timeout > DDS_MSECS(100)) timeout = DDS_MSECS(100);
   if (timeout < 0) timeout = 0;
   (void)dds_waitset_wait(n->waitset, NULL, 0, timeout);
 }
@@ -495,7 +506,7 @@ int dock_node_wait_plan(dock_node *n, dds_entity_t reader, uint64_t hash, Dockin
       if (ok) return DOCK_OK;
       continue;
     }
-    if (dock_node_stop_signal()) return DOCK_ERR_STATE;
+    if (dock_node_stopping(n)) return DOCK_ERR_STATE;
     if ((double)(dock_now_ns() - t0) * 1e-9 > n->opt.startup_timeout) {
       dock_node_log(n, "no ApproachPlan for scenario %016llx within %g s (dock-gnc)", (unsigned long long)hash,
                     n->opt.startup_timeout);
@@ -511,7 +522,7 @@ int dock_node_wait_scenario(dock_node *n, dds_entity_t reader, const dock_params
   int64_t t0 = dock_now_ns();
   bool warned = false;
   for (;;) {
-    if (dock_node_stop_signal()) return DOCK_ERR_STATE;
+    if (dock_node_stopping(n)) return DOCK_ERR_STATE;
     void *buf[1] = {NULL};
     dds_sample_info_t info;
     int got = dds_take(reader, buf, &info, 1, 1);
@@ -670,7 +681,7 @@ int dock_node_wait_matched(dock_node *n, const dds_entity_t *ents, int n_ents, d
   bool running[8] = {false};
   bool warned = false;
   for (;;) {
-    if (dock_node_stop_signal()) return DOCK_ERR_STATE;
+    if (dock_node_stopping(n)) return DOCK_ERR_STATE;
     if (health_reader > 0) {
       void *buf[16] = {NULL};
       dds_sample_info_t info[16];
@@ -738,8 +749,11 @@ int dock_node_finish(dock_node *n, int rc, int64_t step, double t, const char *d
   int status = 0;
   if (rc == DOCK_OK) {
     dock_node_health(n, Docking_DONE, step, t, done_detail);
-  } else if (dock_node_stop_signal()) {
-    dock_node_log(n, "stopped by signal %d at step %lld", dock_node_stop_signal(), (long long)step);
+  } else if (dock_node_stopping(n)) {
+    if (dock_node_stop_signal())
+      dock_node_log(n, "stopped by signal %d at step %lld", dock_node_stop_signal(), (long long)step);
+    else
+      dock_node_log(n, "stopped at step %lld", (long long)step);
     status = DOCK_EXIT_STOPPED;
   } else {
     dock_node_health(n, Docking_FAILED, step, t, "see the log");

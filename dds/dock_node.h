@@ -6,8 +6,7 @@
  *
  * A node maps topics to library calls; it holds no physics.
  *
- * Exit statuses: 0 the run ended cleanly; 1 a failure (one line says what); 2 bad input
- * (flags, scenario: DOCK_EXIT_BAD_INPUT); 3 stopped by SIGINT/SIGTERM before the end.
+ * Exit statuses: dock_exit.h.
  */
 #ifndef DOCK_NODE_H
 #define DOCK_NODE_H
@@ -17,6 +16,7 @@
 
 #include <dds/dds.h>
 
+#include "dock_exit.h"
 #include "dock_params.h"
 #include "dock_qos.h"
 #include "docking.h"
@@ -25,8 +25,6 @@
 extern "C" {
 #endif
 
-#define DOCK_EXIT_FAILURE 1
-#define DOCK_EXIT_STOPPED 3
 
 /** The built-in configuration used when neither CYCLONEDDS_URI nor --dds-config is given. */
 #define DOCK_LOOPBACK_CONFIG                                                                        \
@@ -46,6 +44,8 @@ typedef struct dock_node_opts {
   double startup_timeout;     /**< [s] --startup-timeout S: discovery, scenario, matches (default 30) */
   double step_timeout;        /**< [s] --step-timeout S: silence during the run (default 10) */
   bool scenario_given;        /**< a --scenario or --set was given */
+  int rt_priority;            /**< --rt-priority N: SCHED_FIFO priority 1-99 (0: the default scheduler) */
+  const char *cpu_list;       /**< --cpu LIST: CPU affinity, e.g. "1" or "0,1" (NULL: any) */
 } dock_node_opts;
 
 void dock_node_opts_defaults(dock_node_opts *o);
@@ -60,6 +60,16 @@ int dock_node_parse_common(const char *prog, int argc, char **argv, int i, dock_
 const char *dock_node_common_usage(void);
 
 #define DOCK_NODE_MAX_READERS 12
+#define DOCK_NODE_MAX_ENDPOINTS 24
+
+struct dock_node;
+/** What a QoS-event listener knows of its endpoint (one per endpoint, inside its node). */
+typedef struct dock_qos_event_ctx {
+  const struct dock_node *n;
+  dock_topic_id id;
+  bool is_reader;
+  int logged_deadline; /**< [-] total_count at the last deadline line */
+} dock_qos_event_ctx;
 
 typedef struct dock_node {
   const char *name;                 /**< "dock-plant", the log prefix */
@@ -72,12 +82,21 @@ typedef struct dock_node {
   Docking_HealthState state;
   bool state_published;
   int64_t rejected_inputs;          /**< [-] counted by the node, published with its health */
+  dds_entity_t stop_gc;             /**< guard condition in the waitset: triggered to stop the node */
+  volatile int *stop_requested;     /**< the executor's own stop flag (NULL: only signals stop it) */
+  int64_t live_asserted_ns;         /**< [ns] last dds_assert_liveliness */
+  dock_qos_event_ctx qos_ctx[DOCK_NODE_MAX_ENDPOINTS];
+  int n_qos_ctx;
 } dock_node;
 
 /** Install SIGINT/SIGTERM handlers that only set the stop flag. */
 void dock_node_install_signals(void);
 /** Non-zero once SIGINT or SIGTERM arrived (the signal number). */
 int dock_node_stop_signal(void);
+/** Record a stop signal (the executor's signal thread). */
+void dock_node_set_stop_signal(int sig);
+/** True once this node is to stop: a signal arrived, or its executor was asked to stop. */
+bool dock_node_stopping(const dock_node *n);
 
 /**
  * Choose the Cyclone configuration (flag, else CYCLONEDDS_URI, else the built-in loopback
@@ -91,7 +110,7 @@ void dock_node_fini(dock_node *n);
 dds_entity_t dock_node_reader(dock_node *n, dock_topic_id id);
 dds_entity_t dock_node_writer(dock_node *n, dock_topic_id id);
 
-/** Wait on the node's waitset for at most @p timeout (capped at 100 ms so the stop flag is seen). */
+/** Wait on the node's waitset for at most @p timeout (its stop guard condition wakes it). */
 void dock_node_wait(dock_node *n, dds_duration_t timeout);
 
 /** One line to stderr, prefixed by the node name. */

@@ -247,7 +247,7 @@ static void handle(const void *sample)
       const Docking_LatchStatus *s = sample;
       latch_summary sum;
       dock_conv_summary_from_status(s, &sum);
-      (void)dock_run_latch_state(&sum);
+      (void)guidance_latch_from_summary(sum.latched, sum.has_u_rel_post, sum.U_rel_post_first);
       (void)latch_verdict_name(sum.verdict);
       break;
     }

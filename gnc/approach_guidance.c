@@ -64,3 +64,10 @@ int guidance_step(guidance *g, const guidance_input *in, double *F_thr)
   }
   return DOCK_OK;
 }
+
+guidance_latch_state guidance_latch_from_summary(bool latched, bool has_u_rel_post, double U_rel_post_first)
+{
+  if (latched) return GUIDANCE_LATCH_LATCHED;
+  if (has_u_rel_post && U_rel_post_first < 0.0) return GUIDANCE_LATCH_FAILED; /* rebound seen */
+  return GUIDANCE_LATCH_PENDING;
+}

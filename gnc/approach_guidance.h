@@ -34,6 +34,11 @@ typedef enum guidance_latch_state {
   GUIDANCE_LATCH_FAILED       /**< rebound seen, or the run ended without capture */
 } guidance_latch_state;
 
+/** What GNC is told of the latch from the latch monitor's summary: latched, rebound seen
+ *  (@p has_u_rel_post and @p U_rel_post_first < 0 [m/s]), or pending. The in-process run and
+ *  dock-gnc both call it, so they tell guidance the same. */
+guidance_latch_state guidance_latch_from_summary(bool latched, bool has_u_rel_post, double U_rel_post_first);
+
 typedef struct guidance_config {
   double U_cmd;         /**< [m/s] commanded approach velocity */
   double m_c;           /**< [kg] Chaser mass m1 + m2 */

@@ -1,3 +1,16 @@
 add_library(dock_plant STATIC plant.c plant_linalg.c)
 target_include_directories(dock_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dock_plant PUBLIC dock_common m)
+
+# The sensor models and the trajectory row: the in-process run and the plant node share them.
+add_library(dock_plant_sensors STATIC dock_sensors.c)
+target_link_libraries(dock_plant_sensors PUBLIC dock_plant dock_latch_monitor)
+
+# The plant node (unit tests: tests/core/test_plant.c; the node's: tests/dds, tests/deploy).
+if(DOCK_WITH_DDS)
+  add_library(dock_plant_node STATIC dock_plant_node.c)
+  target_include_directories(dock_plant_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dock_plant_node PUBLIC dock_node dock_command_guard)
+  add_executable(dock-plant dock_plant_main.c)
+  target_link_libraries(dock-plant PRIVATE dock_plant_node)
+endif()

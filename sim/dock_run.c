@@ -18,54 +18,9 @@ int dock_run_approach_velocity(const dock_params *prm, double *U, bool *planned,
   return DOCK_OK;
 }
 
-int64_t dock_run_last_sample(const dock_params *prm)
-{
-  int64_t n = llround(prm->T / prm->dt_control);
-  while (n > 0 && (double)n * prm->dt_control > prm->T * (1.0 + 1e-12)) n--;
-  return n;
-}
 
-bool dock_run_obs_from_event(const plant *pl, const plant_event *ev, latch_obs *obs)
-{
-  switch (ev->kind) {
-    case PLANT_EV_CONTACT_BEGIN: obs->kind = LATCH_OBS_CONTACT_BEGIN; break;
-    case PLANT_EV_CONTACT_END: obs->kind = LATCH_OBS_CONTACT_END; break;
-    case PLANT_EV_CAPTURE: obs->kind = LATCH_OBS_CAPTURE; break;
-    case PLANT_EV_MODEL_LIMIT: obs->kind = LATCH_OBS_MODEL_LIMIT; break;
-    case PLANT_EV_P_MAX: obs->kind = LATCH_OBS_P_MAX; break;
-    case PLANT_EV_Y3_MAX: obs->kind = LATCH_OBS_Y3_MAX; break;
-    default: return false; /* force-zero instants change the plant, not the latch state */
-  }
-  obs->t = ev->t;
-  obs->p = ev->x[PX2] - ev->x[PX3];
-  obs->y3 = ev->x[PY3];
-  obs->u_rel = plant_u_rel(pl, ev->x);
-  return true;
-}
 
-void dock_run_obs_from_sample(const plant *pl, latch_obs *obs)
-{
-  obs->kind = LATCH_OBS_SAMPLE;
-  obs->t = plant_time(pl);
-  obs->p = pl->x[PX2] - pl->x[PX3];
-  obs->y3 = pl->x[PY3];
-  obs->u_rel = plant_u_rel(pl, pl->x);
-}
 
-void dock_run_sensor_sample(const plant *pl, double *extension, double *extension_rate, double *F_ix)
-{
-  double fy;
-  *extension = pl->x[PX2] - pl->x[PX1];
-  *extension_rate = pl->x[PV2] - pl->x[PV1];
-  plant_contact_force(pl, F_ix, &fy);
-}
-
-int dock_run_latch_state(const latch_summary *s)
-{
-  if (s->latched) return GUIDANCE_LATCH_LATCHED;
-  if (s->has_u_rel_post && s->U_rel_post_first < 0.0) return GUIDANCE_LATCH_FAILED; /* rebound seen */
-  return GUIDANCE_LATCH_PENDING;
-}
 
 static int observe(latch_monitor *lm, const latch_obs *o, dock_error *err)
 {
@@ -103,30 +58,26 @@ int dock_run(const dock_params *prm, plant *pl, const dock_run_sink *sink, dock_
   }
 
   latch_obs obs;
-  dock_run_obs_from_sample(pl, &obs);
+  dock_sensor_latch_sample(pl, &obs);
   if ((rc = observe(&lm, &obs, err)) != DOCK_OK) return rc;
-  const int64_t k_last = dock_run_last_sample(prm);
+  const int64_t k_last = dock_params_last_sample(prm);
   plant_step_report rep;
   dock_row row;
   for (int64_t k = 0;; k++) {
     impedance_input sensed;
-    dock_run_sensor_sample(pl, &sensed.extension, &sensed.extension_rate, &sensed.F_ix);
+    dock_sensor_probe(pl, &sensed.extension, &sensed.extension_rate, &sensed.F_ix);
     double F_issued, F_applied;
     if ((rc = impedance_step(&ctl, &sensed, &F_issued, &F_applied)) != DOCK_OK)
       return dock_fail(err, rc, "impedance controller refused its sensor sample at step %lld", (long long)k);
     double F_thr = 0.0;
     if (guided) {
-      guidance_input gin = {pl->x[PX3] - pl->x[PX2], plant_u_rel(pl, pl->x), dock_run_latch_state(latch_monitor_summary(&lm))};
+      const latch_summary *seen = latch_monitor_summary(&lm);
+      guidance_input gin = {pl->x[PX3] - pl->x[PX2], plant_u_rel(pl, pl->x),
+                            guidance_latch_from_summary(seen->latched, seen->has_u_rel_post, seen->U_rel_post_first)};
       if ((rc = guidance_step(&gnc, &gin, &F_thr)) != DOCK_OK)
         return dock_fail(err, rc, "guidance refused its navigation sample at step %lld", (long long)k);
     }
-    row.k = k;
-    row.t = plant_time(pl);
-    memcpy(row.x, pl->x, sizeof row.x);
-    plant_contact_force(pl, &row.F_ix, &row.F_iy);
-    row.F_c = F_issued;
-    row.F_thr = F_thr;
-    row.mode = plant_mode_of(pl);
+    dock_row_from_plant(pl, k, F_issued, F_thr, &row);
     if (sink != NULL && sink->on_row != NULL && (rc = sink->on_row(sink->user, &row)) != DOCK_OK)
       return dock_fail(err, rc, "writing the row of step %lld failed", (long long)k);
     res->samples = k + 1;
@@ -137,10 +88,10 @@ int dock_run(const dock_params *prm, plant *pl, const dock_run_sink *sink, dock_
     for (int i = 0; i < rep.n_events; i++) {
       if (sink != NULL && sink->on_event != NULL && (rc = sink->on_event(sink->user, &rep.events[i])) != DOCK_OK)
         return dock_fail(err, rc, "recording an event failed");
-      if (dock_run_obs_from_event(pl, &rep.events[i], &obs) && (rc = observe(&lm, &obs, err)) != DOCK_OK) return rc;
+      if (dock_sensor_latch_edge(pl, &rep.events[i], &obs) && (rc = observe(&lm, &obs, err)) != DOCK_OK) return rc;
     }
     if (rep.ended) break;
-    dock_run_obs_from_sample(pl, &obs);
+    dock_sensor_latch_sample(pl, &obs);
     if ((rc = observe(&lm, &obs, err)) != DOCK_OK) return rc;
   }
   latch_monitor_finish(&lm, res->t_end);

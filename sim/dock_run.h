@@ -19,22 +19,12 @@
 
 #include "dock_params.h"
 #include "latch_monitor.h"
+#include "dock_sensors.h"
 #include "plant.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-/** One trajectory row: the sample at t = k dt. */
-typedef struct dock_row {
-  int64_t k;             /**< [-] sample index */
-  double t;              /**< [s] k dt */
-  double x[PLANT_NX];    /**< [SI] state */
-  double F_ix, F_iy;     /**< [N] contact forces acting at t */
-  double F_c;            /**< [N] command issued at t (held over the next period) */
-  double F_thr;          /**< [N] GNC thrust commanded at t */
-  plant_mode mode;
-} dock_row;
 
 /** Receives rows and events as the run produces them; any callback may be NULL. */
 typedef struct dock_run_sink {
@@ -55,18 +45,6 @@ typedef struct dock_run_result {
 /** The approach velocity of a scenario: U if given, else the planner's U_cmd. */
 int dock_run_approach_velocity(const dock_params *prm, double *U, bool *planned, dock_error *err);
 
-/** Sample index of the run's end time T (the last sample <= T). */
-int64_t dock_run_last_sample(const dock_params *prm);
-
-/** Observation for the latch monitor from a located plant event (false: not one it reads). */
-bool dock_run_obs_from_event(const plant *pl, const plant_event *ev, latch_obs *obs);
-/** Observation for the latch monitor from the plant's current sample. */
-void dock_run_obs_from_sample(const plant *pl, latch_obs *obs);
-/** What GNC is told of the latch (a guidance_latch_state): latched, rebound seen, or pending.
- *  A function of the summary alone, so a DDS node rebuilding it from LatchStatus gets the same. */
-int dock_run_latch_state(const latch_summary *s);
-/** Joint-encoder and load-cell reading of the plant's current state. */
-void dock_run_sensor_sample(const plant *pl, double *extension, double *extension_rate, double *F_ix);
 
 /**
  * Run @p prm (finalized) to its end. The scratch memory is the caller's (@p pl, about 20 kB).

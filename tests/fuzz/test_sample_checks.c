@@ -34,7 +34,7 @@ static void setup_limits(void)
   dock_params_set_assignment(&p, "F_c_max=100", &e);
   CU_ASSERT_EQUAL_FATAL(dock_params_finalize(&p, &e), DOCK_OK);
   dock_sample_limits_from_params(&p, 1, &lim);
-  CU_ASSERT_EQUAL(lim.max_step, dock_run_last_sample(&p) + 1);
+  CU_ASSERT_EQUAL(lim.max_step, dock_params_last_sample(&p) + 1);
 }
 
 static void test_probe_sensor(void)

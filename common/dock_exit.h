@@ -1,0 +1,17 @@
+/**
+ * @file dock_exit.h
+ * @brief The exit statuses of every program of the project, in one place.
+ *
+ * 0 the run (or the command) ended cleanly; 1 a failure, with one line saying what; 2 bad input
+ * (a flag, a scenario, a file: the line names it); 3 stopped by SIGINT or SIGTERM before the end
+ * (systemd units list it as a success: SuccessExitStatus=3).
+ */
+#ifndef DOCK_EXIT_H
+#define DOCK_EXIT_H
+
+#define DOCK_EXIT_OK 0
+#define DOCK_EXIT_FAILURE 1
+#define DOCK_EXIT_BAD_INPUT 2
+#define DOCK_EXIT_STOPPED 3
+
+#endif

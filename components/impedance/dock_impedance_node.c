@@ -1,0 +1,85 @@
+/*
+ * dock-impedance: the impedance controller library (impedance_step) as a component.
+ * ProbeSensor (joint encoder, load cell) in, ActuatorCommand out, one per sample; the run is
+ * over when the plant disposes its sensors.
+ */
+#include "dock_impedance_node.h"
+
+#include <stdio.h>
+#include <string.h>
+
+#include "impedance.h"
+
+typedef struct imp_node {
+  impedance ctl;
+  int64_t last_step;                /* [-] step of the last command */
+  double last_issued, last_applied; /* [N] held when a sensor sample is refused */
+} imp_node;
+
+/* One sample: one command. A refused sample (out of range, NaN) issues no new command: the last
+ * one is sent again for this step, so the plant keeps its actuator where it was. */
+static int on_probe(void *self, dock_exec *x, const void *sample, const dock_error *refused)
+{
+  imp_node *in = self;
+  const Docking_ProbeSensor *s = sample;
+  double issued = in->last_issued, applied = in->last_applied;
+  if (refused == NULL) { /* a refused one was logged and counted by the executor */
+    impedance_input u = {s->extension, s->extension_rate, s->F_ix};
+    if (impedance_step(&in->ctl, &u, &issued, &applied) != DOCK_OK) {
+      x->n.rejected_inputs++;
+      dock_node_log(&x->n, "step %lld: the controller refused its sample; repeating the last command", (long long)s->step);
+      issued = in->last_issued;
+      applied = in->last_applied;
+    }
+  }
+  in->last_issued = issued;
+  in->last_applied = applied;
+  in->last_step = s->step;
+  Docking_ActuatorCommand c = {.docking_id = x->n.opt.docking_id, .step = s->step, .t = s->t,
+                               .F_c_issued = issued, .F_c_applied = applied};
+  return dock_exec_write(x, DOCK_T_ACTUATOR_COMMAND, &c, s->step);
+}
+
+static int configure(void *self, dock_exec *x)
+{
+  imp_node *in = self;
+  dock_error err = {{0}};
+  impedance_config cfg;
+  int rc;
+  if ((rc = impedance_config_from_params(&x->prm, &cfg, &err)) != DOCK_OK ||
+      (rc = impedance_init(&in->ctl, &cfg, &err)) != DOCK_OK) {
+    dock_node_log(&x->n, "%s", err.msg);
+    return rc;
+  }
+  in->last_step = -1;
+  const dock_input probe = {DOCK_T_PROBE_SENSOR, DOCK_IN_PACER | DOCK_IN_REQUIRED, on_probe};
+  if ((rc = dock_exec_input_add(x, &probe)) != DOCK_OK) return rc;
+  (void)dock_exec_output(x, DOCK_T_ACTUATOR_COMMAND, true);
+  snprintf(x->running_detail, sizeof x->running_detail, "answering ProbeSensor with ActuatorCommand");
+  return DOCK_OK;
+}
+
+static int step(void *self, dock_exec *x)
+{
+  (void)self;
+  return x->pacer_ended ? DOCK_EXEC_DONE : DOCK_OK;
+}
+
+static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)
+{
+  imp_node *in = self;
+  if (rc == DOCK_OK) (void)dds_wait_for_acks(x->out[DOCK_T_ACTUATOR_COMMAND], DDS_SECS(2));
+  snprintf(detail, len, "run over after step %lld, %lld refused sensor samples", (long long)in->last_step,
+           (long long)x->n.rejected_inputs);
+  return rc;
+}
+
+const dock_component dock_impedance_component = {
+  .name = "dock-impedance",
+  .id = Docking_IMPEDANCE,
+  .summary = "The impedance controller on DDS: ProbeSensor in, ActuatorCommand out.",
+  .size = sizeof(imp_node),
+  .configure = configure,
+  .step = step,
+  .finish = finish,
+};

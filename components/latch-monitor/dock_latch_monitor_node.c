@@ -1,0 +1,152 @@
+/*
+ * dock-latch-monitor: the latch monitor library (latch_monitor_observe) as a component.
+ * LatchSensor (time-tagged edges, then the sample) in; LatchStatus (verdict, summary, and
+ * whether the sample is the run's last) out, one per sample.
+ *
+ * It is also the stack's fault reporter (docs/fault-tolerance.md): it watches the liveliness
+ * of the impedance controller's ActuatorCommand and publishes FaultReport COMMAND_LOST when
+ * it stops. LatchSensor is TRANSIENT_LOCAL with the whole history kept, so a restarted monitor
+ * replays every sample since step 0 and resumes in the very state it had.
+ */
+#include "dock_latch_monitor_node.h"
+
+#include <stdio.h>
+#include <string.h>
+
+#include "dock_convert.h"
+#include "latch_monitor.h"
+
+typedef struct mon_node {
+  latch_monitor lm;
+  int64_t k_last;
+  double t_last_sample;   /* [s] the last regular sample observed: the run's end time */
+  int64_t last_step;
+  bool complete;
+  int contacts_logged;
+  bool latch_logged;
+} mon_node;
+
+static void log_changes(mon_node *m, dock_exec *x)
+{
+  const latch_summary *s = latch_monitor_summary(&m->lm);
+  if (s->contacts > m->contacts_logged) {
+    m->contacts_logged = s->contacts;
+    dock_node_log(&x->n, "impact %d begins", s->contacts);
+  }
+  if (s->latched && !m->latch_logged) {
+    m->latch_logged = true;
+    dock_node_log(&x->n, "captured at t = %.9f s after %d impact(s)", s->t_latch, s->contacts_before_latch);
+  }
+}
+
+static int observe_edges(mon_node *m, dock_exec *x, const Docking_LatchSensor *s)
+{
+  for (uint32_t i = 0; i < s->edges._length; i++) {
+    latch_obs o;
+    dock_conv_obs_from_edge(&s->edges._buffer[i], &o);
+    int rc = latch_monitor_observe(&m->lm, &o);
+    if (rc != DOCK_OK) {
+      x->n.rejected_inputs++;
+      dock_node_log(&x->n, "step %lld: refused latch observation %u (kind %d, t = %.9f s): %s", (long long)s->step, i,
+                    (int)o.kind, o.t, dock_status_name(rc));
+      return rc;
+    }
+    if (o.kind == LATCH_OBS_SAMPLE) m->t_last_sample = o.t;
+  }
+  return DOCK_OK;
+}
+
+static int on_latch(void *self, dock_exec *x, const void *sample, const dock_error *refused)
+{
+  mon_node *m = self;
+  const Docking_LatchSensor *s = sample;
+  if (m->complete) return DOCK_OK; /* real time: the plant may run a few periods past the end */
+  if (refused != NULL) return DOCK_ERR_BAD_INPUT; /* its edges are one period's: a malformed observation */
+  int rc = observe_edges(m, x, s);
+  if (rc != DOCK_OK) return rc;
+  log_changes(m, x);
+  m->last_step = s->step;
+  /* dock_run's end test, on the monitor's own state after the sample */
+  m->complete = s->step >= m->k_last || latch_monitor_run_complete(&m->lm, s->step, x->prm.dt_control);
+  if (m->complete) {
+    latch_monitor_finish(&m->lm, m->t_last_sample);
+    dock_node_log(&x->n, "verdict %s at step %lld", latch_verdict_name(latch_monitor_summary(&m->lm)->verdict),
+                  (long long)s->step);
+  }
+  Docking_LatchStatus st;
+  memset(&st, 0, sizeof st);
+  st.docking_id = x->n.opt.docking_id;
+  st.step = s->step;
+  st.t = s->t;
+  dock_conv_status_from_summary(latch_monitor_summary(&m->lm), &st);
+  st.run_complete = m->complete;
+  return dock_exec_write(x, DOCK_T_LATCH_STATUS, &st, s->step);
+}
+
+/* The controller's commands are read only for their writer's liveliness: that is the fault. */
+static void on_watch(void *self, dock_exec *x, dock_topic_id topic, int change, double silence_ms)
+{
+  mon_node *m = self;
+  (void)topic;
+  const latch_summary *s = latch_monitor_summary(&m->lm);
+  char d[200];
+  if (change > 0)
+    snprintf(d, sizeof d, "no live ActuatorCommand writer: the plant commands zero force; %s",
+             s->contacts > 0 ? "contact has begun: GNC holds" : "no contact yet: GNC aborts the approach");
+  else
+    snprintf(d, sizeof d, "ActuatorCommand writer alive again (real time: the plant obeys its fresh commands again; "
+                          "lockstep: it stays safe for this run)");
+  (void)dock_fault_publish(&x->n, x->out[DOCK_T_FAULT_REPORT], Docking_COMMAND_LOST, Docking_IMPEDANCE, m->last_step,
+                           m->last_step >= 0 ? (double)m->last_step * x->prm.dt_control : 0.0, change > 0,
+                           s->contacts > 0, silence_ms, d);
+}
+
+static int configure(void *self, dock_exec *x)
+{
+  mon_node *m = self;
+  dock_error err = {{0}};
+  int rc = latch_monitor_init(&m->lm, x->prm.settle_time, &err);
+  if (rc != DOCK_OK) {
+    dock_node_log(&x->n, "%s", err.msg);
+    return rc;
+  }
+  m->last_step = -1;
+  m->k_last = dock_params_last_sample(&x->prm);
+  const dock_input latch = {DOCK_T_LATCH_SENSOR, DOCK_IN_PACER | DOCK_IN_REQUIRED, on_latch};
+  const dock_input act = {DOCK_T_ACTUATOR_COMMAND, DOCK_IN_LIVELINESS_ONLY, NULL};
+  if ((rc = dock_exec_input_add(x, &latch)) != DOCK_OK || (rc = dock_exec_input_add(x, &act)) != DOCK_OK) return rc;
+  (void)dock_exec_output(x, DOCK_T_LATCH_STATUS, true);
+  (void)dock_exec_output(x, DOCK_T_FAULT_REPORT, false);
+  snprintf(x->running_detail, sizeof x->running_detail, "observing LatchSensor");
+  return DOCK_OK;
+}
+
+static int step(void *self, dock_exec *x)
+{
+  mon_node *m = self;
+  if (!x->pacer_ended) return DOCK_OK;
+  if (!m->complete) {
+    dock_node_log(&x->n, "dock-plant ended the run at step %lld before the monitor's end", (long long)m->last_step);
+    return DOCK_ERR_STATE;
+  }
+  return DOCK_EXEC_DONE;
+}
+
+static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)
+{
+  mon_node *m = self;
+  if (rc == DOCK_OK) (void)dds_wait_for_acks(x->out[DOCK_T_LATCH_STATUS], DDS_SECS(2));
+  snprintf(detail, len, "verdict %s", latch_verdict_name(latch_monitor_summary(&m->lm)->verdict));
+  return rc;
+}
+
+const dock_component dock_latch_monitor_component = {
+  .name = "dock-latch-monitor",
+  .id = Docking_LATCH_MONITOR,
+  .summary = "The latch monitor on DDS: LatchSensor in, LatchStatus out.",
+  .size = sizeof(mon_node),
+  .configure = configure,
+  .step = step,
+  .on_watch = on_watch,
+  .finish = finish,
+};

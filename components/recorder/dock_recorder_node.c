@@ -1,0 +1,371 @@
+/*
+ * dock-recorder: writes trajectory.csv and summary.json from PlantTruth and LatchStatus with
+ * sim/dock_output.h's writers, the code dock-sim uses, so both give the same bytes.
+ * ScenarioParams and ApproachPlan are TRANSIENT_LOCAL: a recorder that joins late gets them.
+ *
+ * Nothing lost (docs/fault-tolerance.md): every row is flushed to trajectory.csv.tmp as it
+ * comes; however the run ends (complete, a component lost, a fault, SIGTERM), the rows received
+ * are renamed into trajectory.csv and a summary is written, each file atomically (tmp + rename),
+ * so a reader never sees a half-written file. recording.json says how the run ended, which
+ * samples never arrived (per-topic sequence gaps) and which faults were reported. A clean run's
+ * summary.json stays byte-identical to dock-sim's; any other end adds "run_end" and
+ * "missing_samples" to it.
+ */
+#include <cJSON.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "dock_recorder_node.h"
+
+#include "dock_convert.h"
+#include "dock_output.h"
+
+/* Sequence gaps of one topic: the steps that never arrived, as ranges. */
+typedef struct gaps {
+  const char *topic;
+  int64_t next;        /* the step due next (-1: none seen yet) */
+  int64_t missing;     /* [-] samples missing */
+  int64_t ranges[16][2];
+  int n_ranges;        /* the first 16 ranges are listed */
+  int64_t received;
+} gaps;
+
+static void gaps_see(gaps *g, int64_t step)
+{
+  g->received++;
+  if (g->next >= 0 && step > g->next) {
+    g->missing += step - g->next;
+    if (g->n_ranges < 16) {
+      g->ranges[g->n_ranges][0] = g->next;
+      g->ranges[g->n_ranges][1] = step - 1;
+      g->n_ranges++;
+    }
+  }
+  if (step >= g->next) g->next = step + 1;
+}
+
+static cJSON *gaps_json(const gaps *g)
+{
+  cJSON *o = cJSON_CreateObject();
+  cJSON_AddNumberToObject(o, "received", (double)g->received);
+  cJSON_AddNumberToObject(o, "missing", (double)g->missing);
+  cJSON *r = cJSON_AddArrayToObject(o, "ranges");
+  for (int i = 0; i < g->n_ranges; i++) {
+    cJSON *pair = cJSON_CreateArray();
+    cJSON_AddItemToArray(pair, cJSON_CreateNumber((double)g->ranges[i][0]));
+    cJSON_AddItemToArray(pair, cJSON_CreateNumber((double)g->ranges[i][1]));
+    cJSON_AddItemToArray(r, pair);
+  }
+  cJSON_AddBoolToObject(o, "ranges_truncated", g->missing > 0 && g->n_ranges == 16);
+  return o;
+}
+
+typedef struct rec_node {
+  dock_exec *x;
+  const char *out_dir;
+  dock_trajectory_writer traj;
+  bool traj_open;
+  int64_t next_step, rejected;
+  double t_end;
+  bool have_last, have_final, plant_ended;
+  Docking_LatchStatus final;
+  plant_event *events;
+  int n_events, cap_events;
+  /* how the run ended, what never arrived, which faults were reported */
+  const char *run_end;       /* "complete", "plant_lost", "monitor_lost", "stopped_by_signal", ... */
+  char end_detail[256];
+  gaps g_truth, g_status;
+  bool have_status;
+  Docking_LatchStatus newest; /* the newest status: the summary of a run that never completed */
+  cJSON *faults;
+  bool recording;            /* past the start gate: whatever the end, the files are written */
+} rec_node;
+
+static int add_event(rec_node *r, const plant_event *ev)
+{
+  if (r->n_events == r->cap_events) {
+    int cap = r->cap_events ? 2 * r->cap_events : 64;
+    plant_event *e = realloc(r->events, sizeof *e * (size_t)cap);
+    if (e == NULL) return DOCK_ERR_IO;
+    r->events = e;
+    r->cap_events = cap;
+  }
+  r->events[r->n_events++] = *ev;
+  return DOCK_OK;
+}
+
+static int on_truth(void *self, dock_exec *x, const void *sample, const dock_error *refused)
+{
+  (void)x;
+  rec_node *r = self;
+  const Docking_PlantTruth *s = sample;
+  dock_error err = {{0}};
+  if (refused != NULL) return DOCK_OK; /* counted and logged; recorded as a gap */
+  if (r->have_last) return DOCK_OK;
+  if (s->step < r->next_step) return DOCK_OK; /* a duplicate */
+  if (s->step != r->next_step)
+    dock_node_log(&r->x->n, "PlantTruth of step %lld arrived where step %lld was due: %lld rows missing, recorded as a gap",
+                  (long long)s->step, (long long)r->next_step, (long long)(s->step - r->next_step));
+  gaps_see(&r->g_truth, s->step);
+  dock_row row;
+  dock_conv_row_from_truth(s, &row);
+  /* flushed as it comes: a crash of anything, this process included, loses no received row */
+  if (dock_trajectory_write(&r->traj, &row, &err) != DOCK_OK || fflush(r->traj.fp) != 0) {
+    dock_node_log(&r->x->n, "%s", err.msg[0] ? err.msg : "trajectory.csv.tmp: write failed");
+    return DOCK_ERR_IO;
+  }
+  for (uint32_t i = 0; i < s->events._length; i++) {
+    plant_event ev;
+    dock_conv_event_from_sample(&s->events._buffer[i], &ev);
+    if (add_event(r, &ev) != DOCK_OK) {
+      dock_node_log(&r->x->n, "out of memory");
+      return DOCK_ERR_IO;
+    }
+  }
+  r->next_step = s->step + 1;
+  r->t_end = s->t;
+  r->rejected = s->rejected_commands;
+  r->have_last = s->last;
+  return DOCK_OK;
+}
+
+static void end_as(rec_node *r, const char *how, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+static void end_as(rec_node *r, const char *how, const char *fmt, ...)
+{
+  if (r->run_end != NULL) return;
+  r->run_end = how;
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(r->end_detail, sizeof r->end_detail, fmt, ap);
+  va_end(ap);
+}
+
+/* FaultReport: every one received goes into recording.json. */
+static int on_fault(void *self, dock_exec *x, const void *sample, const dock_error *refused)
+{
+  rec_node *r = self;
+  const Docking_FaultReport *f = sample;
+  if (refused != NULL) return DOCK_OK;
+  cJSON *o = cJSON_CreateObject();
+  cJSON_AddStringToObject(o, "kind", dock_fault_kind_name(f->kind));
+  cJSON_AddBoolToObject(o, "active", f->active);
+  cJSON_AddStringToObject(o, "component", dock_component_name((Docking_ComponentId)f->component));
+  cJSON_AddStringToObject(o, "reporter", dock_component_name((Docking_ComponentId)f->reporter));
+  cJSON_AddNumberToObject(o, "step", (double)f->step);
+  cJSON_AddNumberToObject(o, "t", f->t);
+  cJSON_AddBoolToObject(o, "contact_begun", f->contact_begun);
+  cJSON_AddNumberToObject(o, "detect_ms", f->detect_ms);
+  cJSON_AddStringToObject(o, "detail", f->detail);
+  cJSON_AddItemToArray(r->faults, o);
+  dock_node_log(&x->n, "recorded fault %s %s (%s)", dock_fault_kind_name(f->kind), f->active ? "raised" : "cleared",
+                dock_component_name((Docking_ComponentId)f->component));
+  return DOCK_OK;
+}
+
+static int on_status(void *self, dock_exec *x, const void *sample, const dock_error *refused)
+{
+  rec_node *r = self;
+  const Docking_LatchStatus *s = sample;
+  (void)x;
+  if (refused != NULL) return DOCK_OK;
+  if (!r->have_status || s->step >= r->newest.step) {
+    if (!r->have_status || s->step > r->newest.step) gaps_see(&r->g_status, s->step);
+    r->newest = *s;
+    r->have_status = true;
+  }
+  if (s->run_complete && !r->have_final) {
+    r->final = *s;
+    r->have_final = true;
+  }
+  return DOCK_OK;
+}
+
+static int parse(void *self, int argc, char **argv, int i)
+{
+  rec_node *r = self;
+  if (strcmp(argv[i], "--out") != 0) return 0;
+  if (i + 1 >= argc) {
+    fprintf(stderr, "dock-recorder: --out: missing its value\n");
+    return -1;
+  }
+  r->out_dir = argv[i + 1];
+  return 2;
+}
+
+static int configure(void *self, dock_exec *x)
+{
+  rec_node *r = self;
+  dock_error err = {{0}};
+  r->x = x;
+  if (r->out_dir == NULL) {
+    dock_node_log(&x->n, "--out DIR is required");
+    return DOCK_ERR_BAD_PARAM;
+  }
+  r->g_truth = (gaps){.topic = "PlantTruth", .next = 0};
+  r->g_status = (gaps){.topic = "LatchStatus", .next = -1};
+  r->faults = cJSON_CreateArray();
+  dock_node_log(&x->n, "got ScenarioParams %016llx and ApproachPlan (U = %.17g m/s)", (unsigned long long)x->hash,
+                x->plan.U_planned);
+  const dock_input truth = {DOCK_T_PLANT_TRUTH, DOCK_IN_PACER | DOCK_IN_REQUIRED, on_truth};
+  const dock_input status = {DOCK_T_LATCH_STATUS, DOCK_IN_REQUIRED, on_status};
+  const dock_input fault = {DOCK_T_FAULT_REPORT, 0, on_fault};
+  int rc;
+  if ((rc = dock_exec_input_add(x, &truth)) != DOCK_OK || (rc = dock_exec_input_add(x, &status)) != DOCK_OK ||
+      (rc = dock_exec_input_add(x, &fault)) != DOCK_OK)
+    return rc;
+  if ((rc = dock_trajectory_open(&r->traj, r->out_dir, &err)) != DOCK_OK) {
+    dock_node_log(&x->n, "%s", err.msg);
+    return rc;
+  }
+  r->traj_open = true;
+  snprintf(x->running_detail, sizeof x->running_detail, "recording");
+  return DOCK_OK;
+}
+
+static int start(void *self, dock_exec *x)
+{
+  rec_node *r = self;
+  (void)x;
+  r->recording = true;
+  return DOCK_OK;
+}
+
+/* Done once the last row and the final verdict are in; the plant disposing its truth before the
+ * last row is a lost run. A silent plant or monitor is the executor's pacer check. */
+static int step(void *self, dock_exec *x)
+{
+  rec_node *r = self;
+  if (r->have_last && r->have_final) {
+    end_as(r, "complete", "last row and final LatchStatus received");
+    return DOCK_EXEC_DONE;
+  }
+  if (x->pacer_ended && !r->have_last) {
+    dock_node_log(&x->n, "dock-plant left before the last row (after step %lld)", (long long)r->next_step - 1);
+    end_as(r, "plant_lost", "dock-plant left before the last row (after step %lld)", (long long)r->next_step - 1);
+    return DOCK_ERR_STATE;
+  }
+  return DOCK_OK;
+}
+
+/* Why the run ended, in recording.json's words. */
+static void end_reason(rec_node *r, dock_exec *x)
+{
+  long long last = (long long)r->next_step - 1;
+  switch (x->end) {
+    case DOCK_END_PACER_GONE: end_as(r, "plant_lost", "dock-plant left before the last row (after step %lld)", last); break;
+    case DOCK_END_STOPPED:
+      end_as(r, "stopped_by_signal", "dock-recorder stopped by signal %d after step %lld", dock_node_stop_signal(), last);
+      break;
+    case DOCK_END_PACER_SILENT:
+      if (r->have_last)
+        end_as(r, "monitor_lost", "the last row came but no final LatchStatus within %g s", x->n.opt.step_timeout);
+      else
+        end_as(r, "plant_silent", "no PlantTruth for %g s after step %lld", x->n.opt.step_timeout, last);
+      break;
+    default: end_as(r, "recorder_error", "the recorder could not go on"); break;
+  }
+}
+
+/* recording.json: how the run ended, per-topic gaps, faults. */
+static cJSON *recording_json(rec_node *r, bool complete)
+{
+  cJSON *o = cJSON_CreateObject();
+  cJSON_AddStringToObject(o, "run_end", r->run_end);
+  cJSON_AddStringToObject(o, "detail", r->end_detail);
+  cJSON_AddBoolToObject(o, "verdict_final", r->have_final);
+  cJSON_AddNumberToObject(o, "rows", (double)r->g_truth.received);
+  cJSON_AddNumberToObject(o, "last_step", (double)(r->next_step - 1));
+  cJSON_AddBoolToObject(o, "last_row_received", r->have_last);
+  cJSON *m = cJSON_AddObjectToObject(o, "missing_samples");
+  cJSON_AddItemToObject(m, "PlantTruth", gaps_json(&r->g_truth));
+  cJSON_AddItemToObject(m, "LatchStatus", gaps_json(&r->g_status));
+  (void)complete;
+  return o;
+}
+
+static int write_files(rec_node *r)
+{
+  dock_error err = {{0}};
+  dock_run_result res;
+  memset(&res, 0, sizeof res);
+  if (r->run_end == NULL) end_as(r, "unknown", "-");
+  bool complete = strcmp(r->run_end, "complete") == 0;
+  /* a run that never completed: the newest summary the monitor gave */
+  if (r->have_final)
+    dock_conv_summary_from_status(&r->final, &res.summary);
+  else if (r->have_status)
+    dock_conv_summary_from_status(&r->newest, &res.summary);
+  res.U = r->x->plan.U_planned;
+  res.U_planned = !r->x->prm.given[DP_U];
+  res.samples = r->next_step;
+  res.t_end = r->t_end;
+  res.rejected_commands = r->rejected;
+  res.samples = r->g_truth.received;
+  r->traj_open = false;
+  cJSON *rec = recording_json(r, complete);
+  cJSON_AddItemToObject(rec, "faults", r->faults);
+  r->faults = NULL;
+  cJSON *extra = NULL;
+  if (!complete) {
+    extra = cJSON_CreateObject();
+    cJSON_AddStringToObject(extra, "run_end", r->run_end);
+    cJSON_AddStringToObject(extra, "run_end_detail", r->end_detail);
+    cJSON_AddBoolToObject(extra, "verdict_final", r->have_final);
+    cJSON_AddItemToObject(extra, "missing_samples", cJSON_Duplicate(cJSON_GetObjectItem(rec, "missing_samples"), 1));
+  }
+  char path[1100];
+  snprintf(path, sizeof path, "%s/recording.json", r->out_dir);
+  char *text = cJSON_Print(rec);
+  int rc = DOCK_OK;
+  if (dock_trajectory_close(&r->traj, &err) != DOCK_OK ||
+      dock_summary_write(r->out_dir, &r->x->prm, &res, r->events, r->n_events, extra, &err) != DOCK_OK ||
+      text == NULL || dock_write_file_atomic(path, text, &err) != DOCK_OK) {
+    dock_node_log(&r->x->n, "%s", err.msg[0] ? err.msg : "out of memory");
+    rc = DOCK_ERR_IO;
+  }
+  free(text);
+  cJSON_Delete(rec);
+  cJSON_Delete(extra);
+  if (rc != DOCK_OK) return rc;
+  dock_node_log(&r->x->n, "wrote %s/trajectory.csv (%lld rows), summary.json and recording.json: %s, run end %s%s%s",
+                r->out_dir, (long long)r->g_truth.received, latch_verdict_name(res.summary.verdict), r->run_end,
+                r->have_final ? "" : " (verdict not final)",
+                r->g_truth.missing || r->g_status.missing ? ", with gaps" : "");
+  return DOCK_OK;
+}
+
+/* Whatever the end, once recording had begun: the rows received and a summary that says how it ended. */
+static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)
+{
+  rec_node *r = self;
+  if (r->run_end == NULL && rc != DOCK_OK) end_reason(r, x);
+  if (r->traj_open && r->recording) {
+    int wr = write_files(r);
+    if (rc == DOCK_OK) rc = wr;
+  }
+  if (r->traj_open) dock_trajectory_abort(&r->traj); /* only if the files could not be written */
+  cJSON_Delete(r->faults);
+  free(r->events);
+  snprintf(detail, len, "%lld rows recorded", (long long)r->next_step);
+  return rc;
+}
+
+const dock_component dock_recorder_component = {
+  .name = "dock-recorder",
+  .id = Docking_RECORDER,
+  .summary = "Records PlantTruth and LatchStatus into DIR/trajectory.csv and DIR/summary.json.",
+  .usage = "  --out DIR             the output folder (required)\n",
+  .size = sizeof(rec_node),
+  .needs_plan = true,
+  .parse = parse,
+  .configure = configure,
+  .start = start,
+  .step = step,
+  .finish = finish,
+};

@@ -1,0 +1,470 @@
+/* The executor every DDS node runs in (dock_exec.h). */
+#include "dock_exec.h"
+
+#include <errno.h>
+#include <pthread.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "dock_cli.h"
+#include "dock_rt.h"
+
+#define MAX_REFUSAL_LOGS 10
+/* [ns] a timer wake-up closer than this is slept with clock_nanosleep, not the waitset's wait */
+#define PRECISE_SLEEP_NS 200000
+/* [ns] the loop turns at least this often, to assert liveliness (half the assertion interval) */
+#define TICK_NS ((int64_t)DOCK_LIVE_ASSERT_MS * 500000)
+
+/* ---- Signals: one thread per process takes SIGINT and SIGTERM and stops every executor ---- */
+
+#define MAX_EXECS 16
+static pthread_mutex_t registry_lock = PTHREAD_MUTEX_INITIALIZER;
+static dock_exec *registry[MAX_EXECS];
+static pthread_once_t signals_once = PTHREAD_ONCE_INIT;
+
+void dock_exec_request_stop(dock_exec *x)
+{
+  x->stop_requested = 1;
+  if (x->n.stop_gc > 0) (void)dds_set_guardcondition(x->n.stop_gc, true);
+}
+
+void dock_exec_stop_all(int sig)
+{
+  if (sig != 0) dock_node_set_stop_signal(sig);
+  pthread_mutex_lock(&registry_lock);
+  for (int i = 0; i < MAX_EXECS; i++)
+    if (registry[i] != NULL) dock_exec_request_stop(registry[i]);
+  pthread_mutex_unlock(&registry_lock);
+}
+
+static void *signal_thread(void *arg)
+{
+  (void)arg;
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  for (;;) {
+    int sig = 0;
+    if (sigwait(&set, &sig) == 0) dock_exec_stop_all(sig);
+  }
+  return NULL;
+}
+
+static void start_signal_thread(void)
+{
+  pthread_t t;
+  if (pthread_create(&t, NULL, signal_thread, NULL) == 0) pthread_detach(t);
+}
+
+/* Called before any other thread exists in this thread's lineage: Cyclone's threads inherit the
+ * mask, so a signal reaches only the signal thread, never a thread inside DDS. */
+static void take_signals(void)
+{
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &set, NULL);
+  pthread_once(&signals_once, start_signal_thread);
+}
+
+static void registry_set(dock_exec *x, bool add)
+{
+  pthread_mutex_lock(&registry_lock);
+  for (int i = 0; i < MAX_EXECS; i++) {
+    if (add && registry[i] == NULL) {
+      registry[i] = x;
+      break;
+    }
+    if (!add && registry[i] == x) registry[i] = NULL;
+  }
+  pthread_mutex_unlock(&registry_lock);
+  /* a stop that came before the registration is not lost */
+  if (add && dock_node_stop_signal()) dock_exec_request_stop(x);
+}
+
+/* ---- Declarations ---- */
+
+static dock_exec_input *input_of(const dock_exec *x, dock_topic_id topic)
+{
+  for (int i = 0; i < x->n_in; i++)
+    if (x->in[i].decl.topic == topic) return (dock_exec_input *)&x->in[i];
+  return NULL;
+}
+
+/* A reader that only watches its writer's liveliness: BEST_EFFORT, so that a killed reader never
+ * holds back the writer (Cyclone throttles a reliable writer on a reader that acknowledges nothing
+ * until that reader's lease expires); not in the waitset for data: its watch wakes the loop. */
+static dds_entity_t liveliness_reader(dock_node *n, dock_topic_id id)
+{
+  const dock_topic_info *t = dock_topic_info_of(id);
+  dds_entity_t tp = n->topics[id] > 0 ? n->topics[id] : dds_create_topic(n->participant, t->desc, t->name, NULL, NULL);
+  if (tp < 0) return tp;
+  n->topics[id] = tp;
+  dds_qos_t *q = dock_qos_create(id);
+  dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
+  dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
+  dds_qset_userdata(q, n->name, strlen(n->name));
+  dds_entity_t rd = dds_create_reader(n->participant, tp, q, NULL);
+  dds_delete_qos(q);
+  return rd;
+}
+
+int dock_exec_input_add(dock_exec *x, const dock_input *in)
+{
+  if (x->n_in >= DOCK_EXEC_MAX_INPUTS || input_of(x, in->topic) != NULL) {
+    dock_node_log(&x->n, "input %s declared twice, or more than %d inputs", dock_topic_info_of(in->topic)->name,
+                  DOCK_EXEC_MAX_INPUTS);
+    return DOCK_ERR_STATE;
+  }
+  dock_exec_input *e = &x->in[x->n_in];
+  memset(e, 0, sizeof *e);
+  e->decl = *in;
+  e->rd = (in->flags & DOCK_IN_LIVELINESS_ONLY) ? liveliness_reader(&x->n, in->topic) : dock_node_reader(&x->n, in->topic);
+  if (e->rd < 0) {
+    dock_node_log(&x->n, "cannot create a reader of %s: %s", dock_topic_info_of(in->topic)->name, dds_strretcode(e->rd));
+    return DOCK_ERR_IO;
+  }
+  if (in->flags & (DOCK_IN_WATCH | DOCK_IN_LIVELINESS_ONLY)) {
+    const dock_topic_info *t = dock_topic_info_of(in->topic);
+    dock_watch_init(&e->watch, &x->n, e->rd, t->name, Docking_PLANT);
+  }
+  x->n_in++;
+  return DOCK_OK;
+}
+
+dds_entity_t dock_exec_output(dock_exec *x, dock_topic_id topic, bool required)
+{
+  if (x->out[topic] <= 0) x->out[topic] = dock_node_writer(&x->n, topic);
+  if (required) x->out_required[topic] = true;
+  return x->out[topic];
+}
+
+dds_entity_t dock_exec_reader(const dock_exec *x, dock_topic_id topic)
+{
+  const dock_exec_input *e = input_of(x, topic);
+  return e ? e->rd : 0;
+}
+
+dock_watch *dock_exec_watch(dock_exec *x, dock_topic_id topic)
+{
+  dock_exec_input *e = input_of(x, topic);
+  return e && (e->decl.flags & (DOCK_IN_WATCH | DOCK_IN_LIVELINESS_ONLY)) ? &e->watch : NULL;
+}
+
+int dock_exec_write(dock_exec *x, dock_topic_id topic, const void *sample, int64_t step)
+{
+  int rc = dds_write(x->out[topic], sample);
+  if (rc != DDS_RETCODE_OK) {
+    dock_node_log(&x->n, "publishing %s of step %lld failed: %s", dock_topic_info_of(topic)->name, (long long)step,
+                  dds_strretcode(rc));
+    return DOCK_ERR_IO;
+  }
+  return DOCK_OK;
+}
+
+/* ---- Start-up: scenario, plan, configure, start gate ---- */
+
+static int load_local(dock_exec *x, dock_params *p)
+{
+  dock_error err = {{0}};
+  if (dock_cli_load_scenario(x->argc, x->argv, p, &err) != DOCK_OK) {
+    dock_node_log(&x->n, "%s", err.msg);
+    return DOCK_ERR_BAD_PARAM;
+  }
+  return DOCK_OK;
+}
+
+/* The scenario: from the flags for its owner; from ScenarioParams (and the plan) for the others,
+ * which must then agree with their own flags if they were given any. */
+static int get_scenario(dock_exec *x)
+{
+  dock_node *n = &x->n;
+  if (x->c->owns_scenario) return load_local(x, &x->prm);
+  dock_params local;
+  if (n->opt.scenario_given && load_local(x, &local) != DOCK_OK) return DOCK_ERR_BAD_PARAM;
+  dds_entity_t rd_scn = dock_node_reader(n, DOCK_T_SCENARIO_PARAMS);
+  dds_entity_t rd_plan = x->c->needs_plan ? dock_node_reader(n, DOCK_T_APPROACH_PLAN) : 0;
+  if (rd_scn < 0 || rd_plan < 0) return DOCK_ERR_IO;
+  dock_node_health(n, Docking_WAITING, 0, 0.0,
+                   x->c->needs_plan ? "waiting for ScenarioParams and ApproachPlan from dock-gnc"
+                                    : "waiting for ScenarioParams");
+  int rc = dock_node_wait_scenario(n, rd_scn, n->opt.scenario_given ? &local : NULL, &x->prm, &x->hash);
+  if (rc == DOCK_OK && rd_plan > 0) rc = dock_node_wait_plan(n, rd_plan, x->hash, &x->plan);
+  /* both are TRANSIENT_LOCAL and read once: their readers leave the waitset with them */
+  (void)dds_delete(rd_scn);
+  if (rd_plan > 0) (void)dds_delete(rd_plan);
+  return rc;
+}
+
+static int start_gate(dock_exec *x)
+{
+  dds_entity_t ents[DOCK_EXEC_MAX_INPUTS + DOCK_T_COUNT];
+  int ne = 0;
+  for (int i = 0; i < x->n_in; i++)
+    if (x->in[i].decl.flags & DOCK_IN_REQUIRED) ents[ne++] = x->in[i].rd;
+  for (int t = 0; t < DOCK_T_COUNT; t++)
+    if (x->out_required[t] && x->out[t] > 0) ents[ne++] = x->out[t];
+  return dock_node_wait_matched(&x->n, ents, ne, x->rd_health, x->start_peers, x->n_start_peers);
+}
+
+static int setup(dock_exec *x)
+{
+  int rc = get_scenario(x);
+  if (rc != DOCK_OK) return rc;
+  dock_sample_limits_from_params(&x->prm, x->n.opt.docking_id, &x->lim);
+  if (x->c->watch_peer_health) {
+    x->rd_health = dock_node_reader(&x->n, DOCK_T_COMPONENT_HEALTH);
+    if (x->rd_health < 0) return DOCK_ERR_IO;
+  }
+  if ((rc = x->c->configure(x->self, x)) != DOCK_OK) return rc;
+  for (int t = 0; t < DOCK_T_COUNT; t++)
+    if (x->out[t] < 0) return DOCK_ERR_IO;
+  if ((rc = start_gate(x)) != DOCK_OK) return rc;
+  return x->c->start ? x->c->start(x->self, x) : DOCK_OK;
+}
+
+/* ---- The loop ---- */
+
+/* Every sample type of the IDL starts with its key docking_id; the sensors and commands with
+ * docking_id, step. */
+typedef struct sample_head {
+  uint32_t docking_id;
+  int64_t step;
+} sample_head;
+
+static void log_refusal(dock_exec *x, dock_exec_input *e, const dock_error *why)
+{
+  x->n.rejected_inputs++;
+  e->refused++;
+  if (e->refused <= MAX_REFUSAL_LOGS)
+    dock_node_log(&x->n, "%s%s", why->msg, e->refused == MAX_REFUSAL_LOGS ? " (further refusals only counted)" : "");
+}
+
+static int dispatch_one(dock_exec *x, dock_exec_input *e, const void *sample, const dds_sample_info_t *info)
+{
+  const unsigned flags = e->decl.flags;
+  if ((flags & DOCK_IN_PACER) && info->instance_state == DDS_IST_NOT_ALIVE_DISPOSED) x->pacer_ended = true;
+  if (!info->valid_data) return DOCK_OK;
+  const sample_head *h = sample;
+  if (!dock_node_mine(&x->n, h->docking_id)) return DOCK_OK; /* another docking on the same bus */
+  if (flags & (DOCK_IN_WATCH | DOCK_IN_LIVELINESS_ONLY)) e->watch.last_sample_ns = x->taken_ns;
+  if (flags & DOCK_IN_LIVELINESS_ONLY) return DOCK_OK;
+  dock_error why = {{0}};
+  bool refused = dock_sample_checks[e->decl.topic](sample, &x->lim, &why) != DOCK_OK;
+  if (refused) log_refusal(x, e, &why);
+  if (flags & DOCK_IN_PACER) {
+    x->pacer_started = true;
+    x->pacer_last_ns = x->taken_ns;
+    if (!refused) x->pacer_step = h->step;
+  }
+  return e->decl.on_sample ? e->decl.on_sample(x->self, x, sample, refused ? &why : NULL) : DOCK_OK;
+}
+
+static int dispatch_input(dock_exec *x, dock_exec_input *e)
+{
+  void *buf[16];
+  dds_sample_info_t info[16];
+  for (;;) {
+    buf[0] = NULL;
+    int got = dds_take(e->rd, buf, info, 16, 16);
+    if (got <= 0) return DOCK_OK;
+    x->taken_ns = dock_now_ns();
+    int rc = DOCK_OK;
+    for (int i = 0; i < got && rc == DOCK_OK; i++) rc = dispatch_one(x, e, buf[i], &info[i]);
+    dds_return_loan(e->rd, buf, got);
+    if (rc != DOCK_OK) return rc;
+  }
+}
+
+/* A peer that reports FAILED ends the run at once (watch_peer_health). */
+static int take_health(dock_exec *x)
+{
+  void *buf[8];
+  dds_sample_info_t info[8];
+  int rc = DOCK_OK, got;
+  do {
+    buf[0] = NULL;
+    got = dds_take(x->rd_health, buf, info, 8, 8);
+    for (int i = 0; i < got; i++) {
+      const Docking_ComponentHealth *h = buf[i];
+      if (!info[i].valid_data || !dock_node_mine(&x->n, h->docking_id) || h->component == x->c->id) continue;
+      if (dock_check_component_health(h, &x->lim, NULL) != DOCK_OK) continue;
+      if (h->state == Docking_FAILED && x->c->watch_peer_health && rc == DOCK_OK) {
+        dock_node_log(&x->n, "%s reports FAILED: %s", dock_component_name(h->component), h->detail);
+        rc = DOCK_ERR_STATE;
+      }
+    }
+    if (got > 0) dds_return_loan(x->rd_health, buf, got);
+  } while (got == 8);
+  return rc;
+}
+
+static void poll_watches(dock_exec *x)
+{
+  int64_t grace = dock_watch_grace_ns(&x->n);
+  for (int i = 0; i < x->n_in; i++) {
+    dock_exec_input *e = &x->in[i];
+    if (!(e->decl.flags & (DOCK_IN_WATCH | DOCK_IN_LIVELINESS_ONLY))) continue;
+    int ch = dock_watch_poll(&e->watch, grace);
+    if (ch != 0 && x->c->on_watch) x->c->on_watch(x->self, x, e->decl.topic, ch, dock_watch_silence_ms(&e->watch));
+  }
+}
+
+static dock_exec_input *pacer_of(dock_exec *x)
+{
+  for (int i = 0; i < x->n_in; i++)
+    if (x->in[i].decl.flags & DOCK_IN_PACER) return &x->in[i];
+  return NULL;
+}
+
+/* The pacing input's writer left, or fell silent: the run is lost. */
+static int check_pacer(dock_exec *x)
+{
+  dock_exec_input *p = pacer_of(x);
+  if (p == NULL) return DOCK_OK;
+  const dock_topic_info *t = dock_topic_info_of(p->decl.topic);
+  int64_t gone_since = 0;
+  /* once the run is over (the instance disposed) the writer may leave */
+  if (x->pacer_started && !x->pacer_ended && dock_writer_gone(p->rd, &gone_since)) {
+    dock_node_log(&x->n, "%s left before the end of the run (after step %lld)", t->writers, (long long)x->pacer_step);
+    x->end = DOCK_END_PACER_GONE;
+    return DOCK_ERR_STATE;
+  }
+  double quiet = (double)(x->now_ns - x->pacer_last_ns) * 1e-9;
+  double limit = x->pacer_started ? x->n.opt.step_timeout : x->n.opt.startup_timeout;
+  if (quiet > limit) {
+    dock_node_log(&x->n, "no %s sample for %g s: %s stopped publishing", t->name, limit, t->writers);
+    x->end = DOCK_END_PACER_SILENT;
+    return DOCK_ERR_STATE;
+  }
+  return DOCK_OK;
+}
+
+static void sleep_until_ns(int64_t t_ns)
+{
+  struct timespec ts = {.tv_sec = t_ns / 1000000000, .tv_nsec = t_ns % 1000000000};
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL) == EINTR) {
+  }
+}
+
+/* Until a sample, a watch change, the stop guard, the component's wake time or the next
+ * liveliness tick, whichever comes first; the last stretch before a wake time is slept
+ * precisely, so a period starts on time. */
+static void wait_round(dock_exec *x)
+{
+  int64_t now = dock_now_ns();
+  int64_t until = now + TICK_NS;
+  bool timer = x->wake_ns > 0 && x->wake_ns < until;
+  if (timer) until = x->wake_ns;
+  int64_t left = until - now;
+  if (left <= 0) return;
+  if (timer && left <= PRECISE_SLEEP_NS) {
+    sleep_until_ns(until);
+    return;
+  }
+  (void)dds_waitset_wait(x->n.waitset, NULL, 0, timer ? left - PRECISE_SLEEP_NS : left);
+}
+
+static int run_loop(dock_exec *x)
+{
+  x->pacer_last_ns = dock_now_ns();
+  for (;;) {
+    x->now_ns = dock_now_ns();
+    dock_live_assert(&x->n);
+    if (dock_node_stopping(&x->n)) {
+      x->end = DOCK_END_STOPPED;
+      return DOCK_ERR_STATE;
+    }
+    int rc = DOCK_OK;
+    for (int i = 0; i < x->n_in && rc == DOCK_OK; i++) rc = dispatch_input(x, &x->in[i]);
+    if (rc == DOCK_OK && x->rd_health > 0) rc = take_health(x);
+    if (rc != DOCK_OK) return rc;
+    poll_watches(x);
+    x->now_ns = dock_now_ns();
+    rc = x->c->step(x->self, x);
+    if (rc == DOCK_EXEC_DONE) {
+      x->end = DOCK_END_DONE;
+      return DOCK_OK;
+    }
+    if (rc != DOCK_OK || (rc = check_pacer(x)) != DOCK_OK) return rc;
+    wait_round(x);
+  }
+}
+
+/* ---- The program ---- */
+
+static int parse_args(dock_exec *x, dock_node_opts *o)
+{
+  const dock_component *c = x->c;
+  dock_node_opts_defaults(o);
+  for (int i = 1; i < x->argc; i++) {
+    int w = dock_node_parse_common(c->name, x->argc, x->argv, i, o);
+    if (w == 0 && c->parse) w = c->parse(x->self, x->argc, x->argv, i);
+    if (w < 0) return DOCK_EXIT_BAD_INPUT;
+    if (w > 0) {
+      i += w - 1;
+      continue;
+    }
+    if (strcmp(x->argv[i], "--help") == 0 || strcmp(x->argv[i], "-h") == 0) {
+      printf("usage: %s [flags]\n%s\n%s%s%s", c->name, c->summary, c->usage ? c->usage : "", dock_cli_scenario_usage(),
+             dock_node_common_usage());
+      return DOCK_EXIT_OK;
+    }
+    fprintf(stderr, "%s: unknown option '%s' (see --help)\n", c->name, x->argv[i]);
+    return DOCK_EXIT_BAD_INPUT;
+  }
+  return -1;
+}
+
+static int run_exec(dock_exec *x, const dock_node_opts *opt)
+{
+  char why[256];
+  if (dock_rt_apply(opt->rt_priority, opt->cpu_list, why, sizeof why) != 0) {
+    fprintf(stderr, "%s: %s\n", x->c->name, why);
+    return DOCK_EXIT_FAILURE;
+  }
+  if (dock_node_init(&x->n, x->c->name, x->c->id, opt) != DOCK_OK) return DOCK_EXIT_FAILURE;
+  x->n.stop_requested = &x->stop_requested;
+  x->pacer_step = -1;
+  registry_set(x, true);
+  int rc = setup(x);
+  if (rc == DOCK_OK) {
+    dock_node_health(&x->n, Docking_RUNNING, 0, 0.0, x->running_detail);
+    rc = run_loop(x);
+  }
+  if (x->end == DOCK_END_NONE) x->end = rc == DOCK_OK ? DOCK_END_DONE : dock_node_stopping(&x->n) ? DOCK_END_STOPPED : DOCK_END_FAILED;
+  char detail[256];
+  snprintf(detail, sizeof detail, "run over");
+  if (x->c->finish) rc = x->c->finish(x->self, x, rc, detail, sizeof detail);
+  registry_set(x, false);
+  return dock_node_finish(&x->n, rc, x->pacer_step, 0.0, detail);
+}
+
+int dock_exec_main(const dock_component *c, int argc, char **argv)
+{
+  take_signals();
+  dock_exec *x = calloc(1, sizeof *x);
+  void *self = calloc(1, c->size > 0 ? c->size : 1);
+  if (x == NULL || self == NULL) {
+    fprintf(stderr, "%s: out of memory\n", c->name);
+    free(x);
+    free(self);
+    return DOCK_EXIT_FAILURE;
+  }
+  x->c = c;
+  x->self = self;
+  x->argc = argc;
+  x->argv = argv;
+  if (c->defaults) c->defaults(self);
+  dock_node_opts opt;
+  int status = parse_args(x, &opt);
+  if (status < 0) status = run_exec(x, &opt);
+  free(self);
+  free(x);
+  return status;
+}

@@ -1,0 +1,511 @@
+/*
+ * dock-plant: the plant library (plant_step) as a component. It publishes what the sensors
+ * measure (ProbeSensor, LatchSensor, RelNavSensor) and the truth for the recorder (PlantTruth),
+ * and integrates each control period with what the command guard (components/command-guard)
+ * lets the actuator apply. The node only drains, selects, steps and publishes.
+ *
+ * Lockstep: the order of a period is dock_run.h's, so the trajectory is dock-sim's bit for bit:
+ *   sensors(k) -> [impedance: F_c(k)], [monitor: status(k)] -> end test -> plant_step -> truth(k)
+ * Real time, like the hardware it stands for: at each period boundary t_k (wall clock) the
+ * plant publishes the sensors of x(t_k), and integrates [t_k, t_k+1] with the command the
+ * actuator holds at that instant (zero-order hold): the newest one the guard accepts, which
+ * answers sample k-1 when the controller kept its deadline. It never waits for a component.
+ * docs/lockstep.md explains the choices.
+ */
+#include "dock_plant_node.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "command_guard.h"
+#include "dock_convert.h"
+#include "dock_rt_stats.h"
+
+#define MAX_LOGS 10
+
+typedef struct plant_node {
+  bool need_recorder;     /* wait for dock-recorder before step 0 */
+  int max_age;            /* [periods] a command older than this is never applied */
+  bool guided, realtime;
+  plant pl;
+  int64_t k, k_last;      /* [-] the period to integrate next; the run's last sample */
+  int64_t k_pub;          /* [-] the newest sample whose sensors are out (-1: none) */
+  command_guard act, thr; /* the actuator's and the thrusters' command guards */
+  bool act_lost, thr_lost;
+  bool have_status;
+  Docking_LatchStatus status; /* the monitor's newest */
+  int64_t dt_ns;          /* [ns] control period */
+  int64_t t0_ns;          /* [ns] real time: the wall-clock start of period 0 */
+  int64_t wait_since_ns;  /* [ns] lockstep: since when period k waits for its inputs */
+  plant_step_report rep;  /* the period that ended at sample k */
+  bool have_rep;
+  /* what the report gives (real time), and the safe state's timing */
+  dock_rt_stats latency;  /* [ns] sensor publication -> command arrival, per accepted command */
+  dock_rt_stats jitter;   /* [ns] period start -> its sensors out */
+  int64_t deadline_misses;/* [-] periods that began without the answer to the previous sample */
+  int64_t last_act_ns;    /* [ns] arrival of the newest accepted ActuatorCommand */
+  bool zeroing;
+  int64_t zero_logs, refusal_logs;
+  int64_t safe_step;
+  double safe_after_ms, detect_ms;
+} plant_node;
+
+/* ---- The inputs: every command goes to its guard; the guard validates its step ---- */
+
+static int64_t total_refused(const plant_node *pn)
+{
+  const command_guard_counts *a = command_guard_counts_of(&pn->act), *t = command_guard_counts_of(&pn->thr);
+  return a->refused_value + a->refused_future + a->refused_duplicate + a->refused_stale + t->refused_value +
+         t->refused_future + t->refused_duplicate + t->refused_stale;
+}
+
+static void log_refused(plant_node *pn, dock_exec *x, const char *topic, int64_t step, command_guard_verdict v,
+                        const dock_error *why, double held)
+{
+  x->n.rejected_inputs = total_refused(pn) > x->n.rejected_inputs ? total_refused(pn) : x->n.rejected_inputs;
+  if (pn->refusal_logs++ >= MAX_LOGS) return;
+  dock_node_log(&x->n, "step %lld: %s of step %lld rejected (%s%s%s); holding the last valid command, %g N%s",
+                (long long)pn->k, topic, (long long)step, command_guard_verdict_name(v), why ? ": " : "",
+                why ? why->msg : "", held, pn->refusal_logs == MAX_LOGS ? " (further ones only counted)" : "");
+}
+
+static int on_act(void *self, dock_exec *x, const void *sample, const dock_error *refused)
+{
+  plant_node *pn = self;
+  const Docking_ActuatorCommand *c = sample;
+  /* a sample its check refused is offered as invalid: the guard still judges its step */
+  double applied = refused ? NAN : c->F_c_applied, issued = refused ? NAN : c->F_c_issued;
+  command_guard_verdict v = command_guard_offer(&pn->act, pn->k_pub, c->step, applied, issued);
+  if (v != COMMAND_GUARD_ACCEPTED) {
+    log_refused(pn, x, "ActuatorCommand", c->step, v, refused, pn->act.held_applied);
+    return DOCK_OK;
+  }
+  pn->last_act_ns = x->taken_ns;
+  int64_t pub = 0;
+  if (pn->realtime && command_guard_published_at(&pn->act, c->step, &pub)) dock_rt_stats_add_age(&pn->latency, x->taken_ns - pub);
+  return DOCK_OK;
+}
+
+static int on_thr(void *self, dock_exec *x, const void *sample, const dock_error *refused)
+{
+  plant_node *pn = self;
+  const Docking_ThrustCommand *c = sample;
+  double f = refused ? NAN : c->F_thr;
+  command_guard_verdict v = command_guard_offer(&pn->thr, pn->k_pub, c->step, f, f);
+  if (v != COMMAND_GUARD_ACCEPTED) log_refused(pn, x, "ThrustCommand", c->step, v, refused, pn->thr.held_applied);
+  return DOCK_OK;
+}
+
+static int on_status(void *self, dock_exec *x, const void *sample, const dock_error *refused)
+{
+  plant_node *pn = self;
+  const Docking_LatchStatus *s = sample;
+  (void)x;
+  if (refused != NULL || s->step > pn->k_pub) return DOCK_OK; /* a status can only follow its sample */
+  if (!pn->have_status || s->step >= pn->status.step) {
+    pn->status = *s;
+    pn->have_status = true;
+  }
+  return DOCK_OK;
+}
+
+/* The safe state: a lost controller means zero actuator force, a lost GNC zero thrust. In real
+ * time a writer that is alive again is obeyed again with fresh commands only (the guard drops
+ * what it held); in lockstep the safe state holds for the rest of the run. */
+static void on_watch(void *self, dock_exec *x, dock_topic_id topic, int change, double silence_ms)
+{
+  plant_node *pn = self;
+  bool act = topic == DOCK_T_ACTUATOR_COMMAND, thr = topic == DOCK_T_THRUST_COMMAND;
+  if (thr && !pn->guided) return;
+  const dock_topic_info *t = dock_topic_info_of(topic);
+  if (change < 0) {
+    bool resume = pn->realtime && ((act && pn->act_lost) || (thr && pn->thr_lost));
+    dock_node_log(&x->n, "%s from %s alive again at step %lld%s", t->name, t->writers, (long long)pn->k,
+                  resume ? ": fresh commands are applied again" : "");
+    if (act) command_guard_writer_alive(&pn->act);
+    if (thr) command_guard_writer_alive(&pn->thr);
+    if (resume && act) pn->act_lost = false;
+    if (resume && thr) pn->thr_lost = false;
+    return;
+  }
+  if (act && !pn->act_lost) {
+    pn->act_lost = true;
+    command_guard_writer_lost(&pn->act);
+    pn->detect_ms = silence_ms;
+    if (!pn->zeroing) {
+      pn->safe_step = pn->k;
+      pn->safe_after_ms = silence_ms;
+    }
+    char d[200];
+    snprintf(d, sizeof d, "SAFE: %s lost (%s not alive); zero actuator force from step %lld", t->name, t->writers,
+             (long long)pn->safe_step);
+    dock_node_log(&x->n, "%s; zero force %.1f ms after the last command, loss detected after %.1f ms", d,
+                  pn->safe_after_ms, silence_ms);
+    dock_node_health(&x->n, Docking_RUNNING, pn->k, plant_time(&pn->pl), d);
+  } else if (thr && !pn->thr_lost) {
+    pn->thr_lost = true;
+    command_guard_writer_lost(&pn->thr);
+    dock_node_log(&x->n, "SAFE: %s lost (%s not alive, %.1f ms after its last sample); zero thrust from step %lld",
+                  t->name, t->writers, silence_ms, (long long)pn->k);
+  } else if (topic == DOCK_T_LATCH_STATUS) {
+    dock_node_log(&x->n, "%s lost at step %lld (%s not alive, %.1f ms after its last sample); %s", t->name,
+                  (long long)pn->k, t->writers, silence_ms, pn->realtime ? "running on" : "waiting for it to rejoin");
+  }
+}
+
+/* ---- Publishing ---- */
+
+/* Sensors of the current sample k; pn->rep is the period that ended at it (none at k = 0);
+ * @p with_sample false when the plant stopped at the model limit inside that period. */
+static int publish_sensors(plant_node *pn, dock_exec *x, bool with_sample)
+{
+  const plant *pl = &pn->pl;
+  const int64_t k = pn->k;
+  uint32_t id = x->n.opt.docking_id;
+  double t = plant_time(pl);
+  Docking_LatchEdge edges[Docking_MAX_OBS];
+  uint32_t ne = 0;
+  latch_obs obs;
+  for (int i = 0; pn->have_rep && i < pn->rep.n_events && ne < Docking_MAX_OBS - 1; i++)
+    if (dock_sensor_latch_edge(pl, &pn->rep.events[i], &obs)) dock_conv_edge_from_obs(&obs, &edges[ne++]);
+  if (with_sample) {
+    dock_sensor_latch_sample(pl, &obs);
+    dock_conv_edge_from_obs(&obs, &edges[ne++]);
+  }
+  Docking_LatchSensor ls = {.docking_id = id, .step = k, .t = t, .y3 = pl->x[PY3], .p = pl->x[PX2] - pl->x[PX3]};
+  ls.edges = (dds_sequence_Docking_LatchEdge){._maximum = Docking_MAX_OBS, ._length = ne, ._buffer = edges, ._release = false};
+  /* the guards time every command from the publication of the sample it answers */
+  int64_t now = pn->realtime ? dock_now_ns() : k * pn->dt_ns;
+  command_guard_sensed(&pn->act, k, now);
+  command_guard_sensed(&pn->thr, k, now);
+  pn->k_pub = k;
+  int rc = DOCK_OK;
+  if (with_sample) { /* the controller's sample first: it is the one the loop waits for */
+    Docking_ProbeSensor ps = {.docking_id = id, .step = k, .t = t};
+    dock_sensor_probe(pl, &ps.extension, &ps.extension_rate, &ps.F_ix);
+    rc = dock_exec_write(x, DOCK_T_PROBE_SENSOR, &ps, k);
+  }
+  if (rc == DOCK_OK) rc = dock_exec_write(x, DOCK_T_LATCH_SENSOR, &ls, k);
+  if (rc == DOCK_OK && with_sample) { /* relative navigation: gap, CoM relative velocity, Chaser CoM velocity */
+    Docking_RelNavSensor rn = {.docking_id = id, .step = k, .t = t};
+    rn.gap = pl->x[PX3] - pl->x[PX2];
+    rn.u_rel = plant_u_rel(pl, pl->x);
+    rn.v_chaser = (x->prm.m1 * pl->x[PV1] + x->prm.m2 * pl->x[PV2]) / (x->prm.m1 + x->prm.m2);
+    rc = dock_exec_write(x, DOCK_T_RELNAV_SENSOR, &rn, k);
+  }
+  return rc;
+}
+
+static int publish_truth(plant_node *pn, dock_exec *x, const dock_row *row, const plant_step_report *rep, bool last)
+{
+  Docking_PlantTruth tr;
+  memset(&tr, 0, sizeof tr);
+  Docking_PlantEvent evs[Docking_MAX_EDGES];
+  tr.docking_id = x->n.opt.docking_id;
+  dock_conv_truth_from_row(row, &tr);
+  uint32_t ne = 0;
+  for (int i = 0; rep != NULL && i < rep->n_events && ne < Docking_MAX_EDGES; i++)
+    dock_conv_event_to_sample(&rep->events[i], &evs[ne++]);
+  tr.events = (dds_sequence_Docking_PlantEvent){._maximum = Docking_MAX_EDGES, ._length = ne, ._buffer = evs, ._release = false};
+  tr.rejected_commands = total_refused(pn) + pn->pl.rejected_inputs;
+  tr.last = last;
+  return dock_exec_write(x, DOCK_T_PLANT_TRUTH, &tr, row->k);
+}
+
+/* ---- One period ---- */
+
+/* What the actuator and the thrusters apply over period k (real time: logged when it turns to zero). */
+static void select_commands(plant_node *pn, dock_exec *x, int64_t now, command_guard_output *a, command_guard_output *t)
+{
+  command_guard_select(&pn->act, pn->k, now, a);
+  command_guard_select(&pn->thr, pn->k, now, t);
+  if (!pn->guided) *t = (command_guard_output){0};
+  if (!pn->realtime) return;
+  if (pn->act.answered < pn->k - 1 && !pn->act_lost) pn->deadline_misses++; /* sample k-1 unanswered */
+  if (a->source != COMMAND_GUARD_ZERO) {
+    pn->zeroing = false;
+    return;
+  }
+  if (pn->zeroing || pn->act_lost || !pn->act.have_held) return;
+  pn->zeroing = true;
+  pn->safe_step = pn->k;
+  pn->safe_after_ms = (double)(now - pn->last_act_ns) * 1e-6;
+  if (pn->zero_logs++ < MAX_LOGS)
+    dock_node_log(&x->n, "step %lld: newest ActuatorCommand is of step %lld (%.1f ms old), beyond the bound of %d "
+                  "periods: refused, zero force (%.1f ms after it arrived)%s", (long long)pn->k, (long long)pn->act.held_step,
+                  (double)a->age_ns * 1e-6, pn->max_age, pn->safe_after_ms, pn->zero_logs == MAX_LOGS ? " (further ones only counted)" : "");
+}
+
+static bool is_last(const plant_node *pn)
+{
+  return pn->k == pn->k_last || (pn->have_status && pn->status.run_complete);
+}
+
+#define PERIOD_MODEL_LIMIT 2 /* run_period: the plant stopped at the model limit inside the period */
+
+/* Row k, the end test, plant_step over period k, truth(k); then k is k + 1.
+ * @return DOCK_OK, DOCK_EXEC_DONE (row k was the last), PERIOD_MODEL_LIMIT, or a failure. */
+static int run_period(plant_node *pn, dock_exec *x, int64_t now)
+{
+  command_guard_output a, t;
+  select_commands(pn, x, now, &a, &t);
+  dock_row row;
+  dock_row_from_plant(&pn->pl, pn->k, a.issued, t.applied, &row);
+  if (is_last(pn)) return publish_truth(pn, x, &row, NULL, true) == DOCK_OK ? DOCK_EXEC_DONE : DOCK_ERR_IO;
+  plant_input in = {a.applied, t.applied};
+  dock_error err = {{0}};
+  int rc = plant_step(&pn->pl, &in, &pn->rep, &err);
+  if (rc != DOCK_OK) {
+    dock_node_log(&x->n, "plant_step at step %lld failed: %s", (long long)pn->k, err.msg);
+    return rc;
+  }
+  pn->have_rep = true;
+  if ((rc = publish_truth(pn, x, &row, &pn->rep, pn->rep.ended)) != DOCK_OK) return rc;
+  pn->k++;
+  return pn->rep.ended ? PERIOD_MODEL_LIMIT : DOCK_OK;
+}
+
+/* After run_period: the run's end at the model limit still gives the monitor its last edges. */
+static int after_period(plant_node *pn, dock_exec *x, int rc)
+{
+  if (rc != PERIOD_MODEL_LIMIT) return rc;
+  return publish_sensors(pn, x, false) == DOCK_OK ? DOCK_EXEC_DONE : DOCK_ERR_IO;
+}
+
+/* ---- Lockstep: period k runs once its commands and the monitor's status of sample k are in ---- */
+
+static const char *missing_input(const plant_node *pn, dock_topic_id *topic)
+{
+  if (!pn->act_lost && !command_guard_answered(&pn->act, pn->k)) return *topic = DOCK_T_ACTUATOR_COMMAND, "ActuatorCommand";
+  if (pn->guided && !pn->thr_lost && !command_guard_answered(&pn->thr, pn->k))
+    return *topic = DOCK_T_THRUST_COMMAND, "ThrustCommand";
+  if (!pn->have_status || pn->status.step < pn->k) return *topic = DOCK_T_LATCH_STATUS, "LatchStatus";
+  return NULL;
+}
+
+static int step_lockstep(plant_node *pn, dock_exec *x)
+{
+  dock_topic_id topic;
+  const char *missing = missing_input(pn, &topic);
+  if (missing == NULL) {
+    pn->wait_since_ns = x->now_ns;
+    if (dock_node_stopping(&x->n)) return DOCK_ERR_STATE;
+    int rc = after_period(pn, x, run_period(pn, x, pn->k * pn->dt_ns));
+    return rc == DOCK_OK ? publish_sensors(pn, x, true) : rc;
+  }
+  const dock_topic_info *t = dock_topic_info_of(topic);
+  dock_watch *w = dock_exec_watch(x, topic);
+  int64_t since = 0;
+  /* a controller or GNC lost while running is the safe state (on_watch); one that never came is a failure */
+  if (topic != DOCK_T_LATCH_STATUS && w && !w->seen_alive && dock_writer_gone(dock_exec_reader(x, topic), &since)) {
+    dock_node_log(&x->n, "%s left before step %lld (no %s writer any more)", t->writers, (long long)pn->k, missing);
+    return DOCK_ERR_STATE;
+  }
+  if ((double)(x->now_ns - pn->wait_since_ns) * 1e-9 > x->n.opt.step_timeout) {
+    dock_node_log(&x->n, "no %s for step %lld within %g s: %s stopped answering", missing, (long long)pn->k,
+                  x->n.opt.step_timeout, t->writers);
+    return DOCK_ERR_STATE;
+  }
+  return DOCK_OK;
+}
+
+/* ---- Real time: period k begins at t0 + k dt by the wall clock ---- */
+
+static int step_realtime(plant_node *pn, dock_exec *x)
+{
+  int64_t start = pn->t0_ns + pn->k * pn->dt_ns;
+  if (dock_now_ns() < start) {
+    x->wake_ns = start;
+    return DOCK_OK;
+  }
+  /* x(t_k) was integrated at the previous boundary: its sensors go out first, on time */
+  int rc = publish_sensors(pn, x, true);
+  dock_rt_stats_add_age(&pn->jitter, dock_now_ns() - start);
+  if (rc != DOCK_OK) return rc;
+  rc = after_period(pn, x, run_period(pn, x, dock_now_ns()));
+  x->wake_ns = pn->t0_ns + pn->k * pn->dt_ns;
+  return rc;
+}
+
+static int step(void *self, dock_exec *x)
+{
+  plant_node *pn = self;
+  x->n.rejected_inputs = total_refused(pn) + pn->pl.rejected_inputs;
+  return pn->realtime ? step_realtime(pn, x) : step_lockstep(pn, x);
+}
+
+/* ---- Life cycle ---- */
+
+static int parse(void *self, int argc, char **argv, int i)
+{
+  plant_node *pn = self;
+  if (strcmp(argv[i], "--no-recorder") == 0) {
+    pn->need_recorder = false;
+    return 1;
+  }
+  if (strcmp(argv[i], "--max-command-age") != 0) return 0;
+  char *end = NULL;
+  long v = i + 1 < argc ? strtol(argv[i + 1], &end, 10) : -1;
+  if (i + 1 >= argc || end == argv[i + 1] || *end != '\0' || v < 0 || v > COMMAND_GUARD_RING - 2) {
+    fprintf(stderr, "dock-plant: --max-command-age '%s': expected an integer in [0, %d]\n", i + 1 < argc ? argv[i + 1] : "",
+            COMMAND_GUARD_RING - 2);
+    return -1;
+  }
+  pn->max_age = (int)v;
+  return 2;
+}
+
+static int init_guards(plant_node *pn, dock_exec *x)
+{
+  dock_error err = {{0}};
+  /* the sample checks already bound every command by the scenario's limits; the guard's own
+   * bound is the same, finite even when the scenario leaves F_c_max unlimited */
+  double f_lim = isfinite(x->prm.F_c_max) ? x->prm.F_c_max : DOCK_SAMPLE_MAX_ABS;
+  double t_lim = isfinite(x->prm.thrust_max) ? x->prm.thrust_max : DOCK_SAMPLE_MAX_ABS;
+  command_guard_config a = {pn->max_age, pn->dt_ns, f_lim, pn->realtime};
+  command_guard_config t = {pn->max_age, pn->dt_ns, t_lim, pn->realtime};
+  int rc;
+  if ((rc = command_guard_init(&pn->act, &a, &err)) != DOCK_OK || (rc = command_guard_init(&pn->thr, &t, &err)) != DOCK_OK)
+    dock_node_log(&x->n, "command guard: %s", err.msg);
+  return rc;
+}
+
+static int init_plant(plant_node *pn, dock_exec *x)
+{
+  dock_error err = {{0}};
+  int rc = plant_init(&pn->pl, &x->prm, &err);
+  double x0[PLANT_NX];
+  if (pn->guided)
+    plant_initial_state_guided(&x->prm, x0);
+  else
+    plant_initial_state_coast(&x->prm, x->plan.U_planned, x0);
+  if (rc == DOCK_OK) rc = plant_reset(&pn->pl, x0, &err);
+  if (rc != DOCK_OK) dock_node_log(&x->n, "%s", err.msg);
+  return rc;
+}
+
+static int declare_endpoints(plant_node *pn, dock_exec *x)
+{
+  const unsigned cmd = DOCK_IN_REQUIRED | DOCK_IN_WATCH;
+  const dock_input act = {DOCK_T_ACTUATOR_COMMAND, cmd, on_act};
+  const dock_input thr = {DOCK_T_THRUST_COMMAND, pn->guided ? cmd : DOCK_IN_WATCH, on_thr};
+  const dock_input st = {DOCK_T_LATCH_STATUS, cmd, on_status};
+  int rc;
+  if ((rc = dock_exec_input_add(x, &act)) != DOCK_OK || (rc = dock_exec_input_add(x, &thr)) != DOCK_OK ||
+      (rc = dock_exec_input_add(x, &st)) != DOCK_OK)
+    return rc;
+  (void)dock_exec_output(x, DOCK_T_PROBE_SENSOR, true);
+  (void)dock_exec_output(x, DOCK_T_LATCH_SENSOR, true);
+  (void)dock_exec_output(x, DOCK_T_RELNAV_SENSOR, pn->guided);
+  (void)dock_exec_output(x, DOCK_T_PLANT_TRUTH, pn->need_recorder);
+  /* the start gate: every component RUNNING before step 0 */
+  const Docking_ComponentId peers[] = {Docking_IMPEDANCE, Docking_LATCH_MONITOR, Docking_GNC, Docking_RECORDER};
+  x->n_start_peers = pn->need_recorder ? 4 : 3;
+  memcpy(x->start_peers, peers, sizeof peers);
+  return DOCK_OK;
+}
+
+static int configure(void *self, dock_exec *x)
+{
+  plant_node *pn = self;
+  pn->guided = x->prm.approach == DOCK_APPROACH_GUIDED;
+  pn->realtime = x->n.opt.time_mode == DOCK_TIME_REALTIME;
+  pn->dt_ns = (int64_t)llround(x->prm.dt_control * 1e9);
+  pn->k_last = dock_params_last_sample(&x->prm);
+  pn->k_pub = -1;
+  int rc;
+  if ((rc = init_plant(pn, x)) != DOCK_OK || (rc = init_guards(pn, x)) != DOCK_OK ||
+      (rc = declare_endpoints(pn, x)) != DOCK_OK)
+    return rc;
+  if (dock_rt_stats_init(&pn->latency, pn->k_last + 2) != 0 || dock_rt_stats_init(&pn->jitter, pn->k_last + 2) != 0) {
+    dock_node_log(&x->n, "out of memory");
+    return DOCK_ERR_IO;
+  }
+  snprintf(x->running_detail, sizeof x->running_detail, "%s, U = %.17g m/s, up to %lld steps of %g s",
+           pn->realtime ? "realtime" : "lockstep", x->plan.U_planned, (long long)pn->k_last, x->prm.dt_control);
+  return DOCK_OK;
+}
+
+static int start(void *self, dock_exec *x)
+{
+  plant_node *pn = self;
+  pn->wait_since_ns = dock_now_ns();
+  if (pn->realtime) {
+    pn->t0_ns = dock_now_ns() + DDS_MSECS(20);
+    x->wake_ns = pn->t0_ns;
+    return DOCK_OK;
+  }
+  return publish_sensors(pn, x, true);
+}
+
+/* The end of the run: dispose the sensor instances (readers see "run over", not "plant gone"),
+ * and wait until the readers have acknowledged everything. */
+static void end_run(dock_exec *x)
+{
+  Docking_ProbeSensor key = {.docking_id = x->n.opt.docking_id};
+  const dock_topic_id ts[] = {DOCK_T_PLANT_TRUTH, DOCK_T_LATCH_SENSOR, DOCK_T_PROBE_SENSOR, DOCK_T_RELNAV_SENSOR};
+  for (size_t i = 0; i < sizeof ts / sizeof ts[0]; i++) (void)dds_dispose(x->out[ts[i]], &key);
+  for (size_t i = 0; i < sizeof ts / sizeof ts[0]; i++) (void)dds_wait_for_acks(x->out[ts[i]], DDS_SECS(5));
+}
+
+static double q_us(const dock_rt_stats *s, double q) { return (double)dock_rt_stats_age_quantile(s, q) * 1e-3; }
+
+static void report_realtime(const plant_node *pn, dock_exec *x)
+{
+  const command_guard_counts *a = command_guard_counts_of(&pn->act);
+  dock_node_log(&x->n, "realtime: %lld periods of %g ms; latency sensor-to-command p50 %.1f us p99 %.1f us p99.9 %.1f us "
+                "max %.1f us; deadline misses %lld; period-start jitter p50 %.1f us p99 %.1f us max %.1f us",
+                (long long)pn->k, x->prm.dt_control * 1e3, q_us(&pn->latency, 0.5), q_us(&pn->latency, 0.99),
+                q_us(&pn->latency, 0.999), q_us(&pn->latency, 1.0), (long long)pn->deadline_misses, q_us(&pn->jitter, 0.5),
+                q_us(&pn->jitter, 0.99), q_us(&pn->jitter, 1.0));
+  dock_node_log(&x->n, "commands: bound %d periods; %lld periods applied a command within the bound, %lld periods at zero "
+                "force for want of a fresh command, oldest applied %lld periods (%.3f ms, bound %.3f ms); %lld refused "
+                "(%lld value, %lld future, %lld duplicate, %lld stale)",
+                pn->max_age, (long long)(a->periods_held + a->periods_fresh), (long long)a->periods_zero,
+                (long long)a->max_age_applied_periods, (double)a->max_age_applied_ns * 1e-6,
+                (pn->max_age + 1) * x->prm.dt_control * 1e3, (long long)total_refused(pn), (long long)a->refused_value,
+                (long long)a->refused_future, (long long)a->refused_duplicate, (long long)a->refused_stale);
+}
+
+static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)
+{
+  plant_node *pn = self;
+  if (rc == DOCK_OK) {
+    end_run(x);
+    if (pn->realtime) report_realtime(pn, x);
+  }
+  snprintf(detail, len, "run over at step %lld (t = %.6f s), %lld rejected commands%s", (long long)pn->k,
+           (double)pn->k * x->prm.dt_control, (long long)(total_refused(pn) + pn->pl.rejected_inputs),
+           pn->act_lost ? ", SAFE (zero force) since the controller was lost" : "");
+  dock_rt_stats_fini(&pn->latency);
+  dock_rt_stats_fini(&pn->jitter);
+  return rc;
+}
+
+static void defaults(void *self)
+{
+  plant_node *pn = self;
+  pn->need_recorder = true;
+  pn->max_age = 5;
+}
+
+const dock_component dock_plant_component = {
+  .name = "dock-plant",
+  .id = Docking_PLANT,
+  .summary = "The docking plant on DDS: publishes the sensors, integrates each control period with the commands.",
+  .usage = "  --no-recorder         do not wait for dock-recorder before step 0\n"
+           "  --max-command-age N   [periods] never apply a command older than N control periods (default 5):\n"
+           "                        zero force instead (docs/fault-tolerance.md)\n",
+  .size = sizeof(plant_node),
+  .needs_plan = true,
+  .watch_peer_health = true,
+  .defaults = defaults,
+  .parse = parse,
+  .configure = configure,
+  .start = start,
+  .step = step,
+  .on_watch = on_watch,
+  .finish = finish,
+};

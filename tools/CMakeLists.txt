@@ -1,0 +1,16 @@
+# Tools of the distributed stack, not components: the launcher, the doctor, the QoS table.
+add_executable(dock-qos-table dock_qos_table_main.c)
+target_link_libraries(dock-qos-table PRIVATE dock_node)
+
+# The launcher finds the loopback config beside its build tree (share/) or in the sources.
+configure_file(${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml ${CMAKE_BINARY_DIR}/share/cyclonedds-loopback.xml
+               COPYONLY)
+add_executable(dock-launch dock_launch_main.c)
+# --composed runs the very components as threads of this process
+target_link_libraries(dock-launch PRIVATE dock_sim dock_plant_node dock_gnc_node dock_impedance_node
+                      dock_latch_monitor_node dock_recorder_node)
+target_compile_definitions(dock-launch PRIVATE DOCK_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy")
+
+# dock-doctor (issue 6): discovery, matches and mismatches explained; the conformance table.
+add_executable(dock-doctor dock_doctor.c dock_doctor_rules.c)
+target_link_libraries(dock-doctor PRIVATE dock_node)
