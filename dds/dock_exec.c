@@ -62,7 +62,7 @@ static void start_signal_thread(void)
 
 /* Called before any other thread exists in this thread's lineage: Cyclone's threads inherit the
  * mask, so a signal reaches only the signal thread, never a thread inside DDS. */
-static void take_signals(void)
+void dock_exec_take_signals(void)
 {
   sigset_t set;
   sigemptyset(&set);
@@ -447,7 +447,7 @@ static int run_exec(dock_exec *x, const dock_node_opts *opt)
 
 int dock_exec_main(const dock_component *c, int argc, char **argv)
 {
-  take_signals();
+  dock_exec_take_signals();
   dock_exec *x = calloc(1, sizeof *x);
   void *self = calloc(1, c->size > 0 ? c->size : 1);
   if (x == NULL || self == NULL) {

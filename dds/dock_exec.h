@@ -149,6 +149,9 @@ int dock_exec_write(dock_exec *x, dock_topic_id topic, const void *sample, int64
 
 /** Ask a running executor to stop at its next round (from another thread of a composed process). */
 void dock_exec_request_stop(dock_exec *x);
+/** Block SIGINT and SIGTERM in the calling thread and start the process's signal thread (once).
+ * dock_exec_main does it; a process that starts executors on threads calls it first. */
+void dock_exec_take_signals(void);
 /** Stop every executor of this process (the signal thread does this on SIGINT / SIGTERM). */
 void dock_exec_stop_all(int sig);
 

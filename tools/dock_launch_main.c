@@ -20,6 +20,7 @@
 #include <unistd.h>
 
 #include "dock_cli.h"
+#include "dock_compose.h"
 #include "dock_node.h"
 #include "dock_output.h"
 
@@ -46,6 +47,7 @@ typedef struct launch {
   char config[PATH_MAX];
   double timeout, delay_recorder;
   bool plot;
+  bool composed;                /* --composed: the components as threads of this process */
   const char *replace[C_COUNT]; /* --replace NAME=PATH: another program in that role */
 } launch;
 
@@ -82,6 +84,9 @@ static void usage(FILE *out)
           "  --delay-recorder S    start dock-recorder S seconds after the others (a late joiner)\n"
           "  --no-plot             do not render the plots\n"
           "  --replace NAME=PATH   run PATH in the role of NAME (e.g. dock-impedance=./fault-injector)\n"
+          "  --composed            run the five components as threads of this one process (same topics, QoS, executor)\n"
+          "  --rt-priority N       passed to the components: SCHED_FIFO priority N, memory locked\n"
+          "  --cpu LIST            passed to the components: their CPU affinity, e.g. 1 or 0,1\n"
           "The processes' pids are written to DIR/launch.pids while they run.\n",
           dock_cli_scenario_usage());
 }
@@ -302,7 +307,7 @@ static int parse(launch *L, int argc, char **argv)
     int w = dock_cli_scenario_flag_width(argc, argv, i);
     bool passthrough = w == 2 || strcmp(f, "--domain") == 0 || strcmp(f, "--time") == 0 ||
                        strcmp(f, "--docking-id") == 0 || strcmp(f, "--startup-timeout") == 0 ||
-                       strcmp(f, "--step-timeout") == 0;
+                       strcmp(f, "--step-timeout") == 0 || strcmp(f, "--rt-priority") == 0 || strcmp(f, "--cpu") == 0;
     bool valued = passthrough || strcmp(f, "--out") == 0 || strcmp(f, "--dds-config") == 0 || strcmp(f, "--replace") == 0 ||
                   strcmp(f, "--timeout") == 0 || strcmp(f, "--delay-recorder") == 0;
     if (strcmp(f, "--help") == 0 || strcmp(f, "-h") == 0) {
@@ -311,6 +316,10 @@ static int parse(launch *L, int argc, char **argv)
     }
     if (strcmp(f, "--no-plot") == 0) {
       L->plot = false;
+      continue;
+    }
+    if (strcmp(f, "--composed") == 0) {
+      L->composed = true;
       continue;
     }
     if (!valued) {
@@ -367,8 +376,16 @@ static int parse(launch *L, int argc, char **argv)
   } else if (default_config(L) != 0) {
     return DOCK_EXIT_BAD_INPUT;
   }
-  L->args[L->n_args++] = "--dds-config";
-  L->args[L->n_args++] = L->config;
+  for (int k = 0; L->composed && k < C_COUNT; k++)
+    if (L->replace[k] != NULL) {
+      fprintf(stderr, NAME ": --replace runs another program: it cannot be composed into this process\n");
+      return DOCK_EXIT_BAD_INPUT;
+    }
+  /* composed: one CYCLONEDDS_URI, set before any thread exists (setenv is not thread-safe) */
+  if (!L->composed) {
+    L->args[L->n_args++] = "--dds-config";
+    L->args[L->n_args++] = L->config;
+  }
   /* The scenario is checked here first, so that a typo gives one message, not five. */
   dock_params prm;
   dock_error err = {{0}};
@@ -402,14 +419,25 @@ int main(int argc, char **argv)
   }
   struct sigaction sa;
   memset(&sa, 0, sizeof sa);
+  if (!L.composed) {
   sa.sa_handler = on_signal;
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, NULL);
   sigaction(SIGTERM, &sa, NULL);
+  }
 
-  fprintf(stderr, NAME ": starting the processes with %s\n", L.config);
-  int status = supervise(&L);
-  stop_all(&L, 5.0);
+  int status;
+  if (L.composed) {
+    char uri[PATH_MAX + 16];
+    snprintf(uri, sizeof uri, "file://%s", L.config);
+    setenv("CYCLONEDDS_URI", uri, 1);
+    fprintf(stderr, NAME ": starting the components as threads of this process with %s\n", L.config);
+    status = dock_compose_run(L.args, L.n_args, L.out_dir, L.delay_recorder, L.timeout);
+  } else {
+    fprintf(stderr, NAME ": starting the processes with %s\n", L.config);
+    status = supervise(&L);
+    stop_all(&L, 5.0);
+  }
   char pids[PATH_MAX + 16];
   snprintf(pids, sizeof pids, "%s/launch.pids", L.out_dir);
   unlink(pids);

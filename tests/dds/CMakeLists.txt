@@ -68,3 +68,13 @@ set_tests_properties(dds_bad_domain_flag_is_refused dds_launch_bad_scenario_is_r
 # plan = refine: dock-gnc plans the simulation-verified velocity, and the stack flies exactly it.
 dds_add_test(dds_lockstep_refined_plan_matches_sim 49 180
              sh ${HERE}/launch_vs_sim.sh identical ${DDS_BIN} ${DDS_WORK}/refined 49 -- --set plan=refine)
+
+# dock-launch --composed: the same components as threads of one process (issue 9, item 4).
+dds_add_test(dds_composed_case_A_matches_sim 45 120
+             sh ${HERE}/launch_vs_sim.sh identical ${DDS_BIN} ${DDS_WORK}/composed_A 45 --composed -- ${CASE_A})
+dds_add_test(dds_composed_case_F_U0303_matches_sim 46 120
+             sh ${HERE}/launch_vs_sim.sh identical ${DDS_BIN} ${DDS_WORK}/composed_F_0303 46 --composed -- --set U=0.303)
+dds_add_test(dds_composed_case_F_U07_matches_sim 47 120
+             sh ${HERE}/launch_vs_sim.sh identical ${DDS_BIN} ${DDS_WORK}/composed_F_07 47 --composed -- --set U=0.7)
+dds_add_test(dds_composed_guided_approach_matches_sim 48 120
+             sh ${HERE}/launch_vs_sim.sh identical ${DDS_BIN} ${DDS_WORK}/composed_guided 48 --composed -- --set approach=guided)

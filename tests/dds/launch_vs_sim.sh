@@ -31,7 +31,7 @@ case "$mode" in
     echo "trajectory.csv and summary.json byte-identical ($(wc -l <"$work/dds/trajectory.csv") lines)"
     ;;
   verdict)
-    line=$(grep -E 'dock-plant: realtime: .* [0-9]+ deadline misses' "$work/dds.err") || { echo "FAIL: no real-time report"; cat "$work/dds.err"; exit 1; }
+    line=$(grep -E 'dock-plant: realtime: .*deadline misses [0-9]+' "$work/dds.err") || { echo "FAIL: no real-time report"; cat "$work/dds.err"; exit 1; }
     echo "$line"
     ;;
   *) echo "launch_vs_sim.sh: unknown mode $mode"; exit 2 ;;
