@@ -137,6 +137,12 @@ int dock_exec_input_add(dock_exec *x, const dock_input *in)
   return DOCK_OK;
 }
 
+void dock_exec_require_input(dock_exec *x, dock_topic_id topic)
+{
+  dock_exec_input *e = input_of(x, topic);
+  if (e != NULL) e->decl.flags |= DOCK_IN_REQUIRED;
+}
+
 dds_entity_t dock_exec_output(dock_exec *x, dock_topic_id topic, bool required)
 {
   if (x->out[topic] <= 0) x->out[topic] = dock_node_writer(&x->n, topic);
@@ -187,17 +193,16 @@ static int get_scenario(dock_exec *x)
   if (x->c->owns_scenario) return load_local(x, &x->prm);
   dock_params local;
   if (n->opt.scenario_given && load_local(x, &local) != DOCK_OK) return DOCK_ERR_BAD_PARAM;
-  dds_entity_t rd_scn = dock_node_reader(n, DOCK_T_SCENARIO_PARAMS);
-  dds_entity_t rd_plan = x->c->needs_plan ? dock_node_reader(n, DOCK_T_APPROACH_PLAN) : 0;
+  dds_entity_t rd_scn = dock_node_reader_unattached(n, DOCK_T_SCENARIO_PARAMS);
+  dds_entity_t rd_plan = x->c->needs_plan ? dock_node_reader_unattached(n, DOCK_T_APPROACH_PLAN) : 0;
   if (rd_scn < 0 || rd_plan < 0) return DOCK_ERR_IO;
   dock_node_health(n, Docking_WAITING, 0, 0.0,
                    x->c->needs_plan ? "waiting for ScenarioParams and ApproachPlan from dock-gnc"
                                     : "waiting for ScenarioParams");
   int rc = dock_node_wait_scenario(n, rd_scn, n->opt.scenario_given ? &local : NULL, &x->prm, &x->hash);
   if (rc == DOCK_OK && rd_plan > 0) rc = dock_node_wait_plan(n, rd_plan, x->hash, &x->plan);
-  /* both are TRANSIENT_LOCAL and read once: their readers leave the waitset with them */
-  (void)dds_delete(rd_scn);
-  if (rd_plan > 0) (void)dds_delete(rd_plan);
+  /* Both are TRANSIENT_LOCAL and read once, here; their readers stay (discovery shows every
+   * reader the table names) but never wake the loop. */
   return rc;
 }
 
@@ -214,7 +219,9 @@ static int start_gate(dock_exec *x)
 
 static int setup(dock_exec *x)
 {
-  int rc = get_scenario(x);
+  int rc = x->c->owns_scenario ? get_scenario(x) : DOCK_OK;
+  if (rc == DOCK_OK && x->c->declare) rc = x->c->declare(x->self, x);
+  if (rc == DOCK_OK && !x->c->owns_scenario) rc = get_scenario(x);
   if (rc != DOCK_OK) return rc;
   dock_sample_limits_from_params(&x->prm, x->n.opt.docking_id, &x->lim);
   if (x->c->watch_peer_health) {

@@ -84,7 +84,10 @@ typedef struct dock_component {
   void (*defaults)(void *self);
   /** Its own flag at argv[i]: slots consumed, 0 if not one of its own, -1 if bad (printed). May be NULL. */
   int (*parse)(void *self, int argc, char **argv, int i);
-  /** Its scenario is known: declare inputs and outputs, init the library. Logs its own failures. */
+  /** Before the scenario: declare inputs and outputs, so that discovery shows them and a QoS
+   * mismatch is reported while the component still waits. May be NULL. */
+  int (*declare)(void *self, dock_exec *x);
+  /** Its scenario is known: init the library (and declare what depends on the scenario). */
   int (*configure)(void *self, dock_exec *x);
   /** Past the start gate, before the loop. May be NULL. */
   int (*start)(void *self, dock_exec *x);
@@ -137,7 +140,9 @@ int dock_exec_main(const dock_component *c, int argc, char **argv);
 
 /** Declare an input (in configure). @return DOCK_OK or DOCK_ERR_IO (logged). */
 int dock_exec_input_add(dock_exec *x, const dock_input *in);
-/** Declare an output (in configure): a writer of @p topic with the table's QoS; @p required: it
+/** An input already declared must be matched before the start (in configure). */
+void dock_exec_require_input(dock_exec *x, dock_topic_id topic);
+/** Declare an output (in declare or configure): a writer of @p topic with the table's QoS; @p required: it
  * must have matched a reader before the start. @return the writer, or < 0 (logged). */
 dds_entity_t dock_exec_output(dock_exec *x, dock_topic_id topic, bool required);
 /** The reader of a declared input. */

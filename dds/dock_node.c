@@ -425,7 +425,7 @@ static dds_entity_t topic_of(dock_node *n, dock_topic_id id)
   return n->topics[id];
 }
 
-dds_entity_t dock_node_reader(dock_node *n, dock_topic_id id)
+static dds_entity_t create_reader(dock_node *n, dock_topic_id id, bool attach)
 {
   dds_entity_t tp = topic_of(n, id);
   if (tp < 0) return tp;
@@ -439,10 +439,15 @@ dds_entity_t dock_node_reader(dock_node *n, dock_topic_id id)
     dock_node_log(n, "cannot create a reader of %s: %s", dock_topic_info_of(id)->name, dds_strretcode(rd));
     return rd;
   }
-  dds_entity_t cond = dds_create_readcondition(rd, DDS_ANY_STATE);
-  dds_waitset_attach(n->waitset, cond, rd);
+  if (attach) {
+    dds_entity_t cond = dds_create_readcondition(rd, DDS_ANY_STATE);
+    dds_waitset_attach(n->waitset, cond, rd);
+  }
   return rd;
 }
+
+dds_entity_t dock_node_reader(dock_node *n, dock_topic_id id) { return create_reader(n, id, true); }
+dds_entity_t dock_node_reader_unattached(dock_node *n, dock_topic_id id) { return create_reader(n, id, false); }
 
 dds_entity_t dock_node_writer(dock_node *n, dock_topic_id id)
 {

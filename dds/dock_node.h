@@ -109,6 +109,8 @@ void dock_node_fini(dock_node *n);
 /** A reader / writer of topic @p id with the table's QoS; readers join the node's waitset. */
 dds_entity_t dock_node_reader(dock_node *n, dock_topic_id id);
 dds_entity_t dock_node_writer(dock_node *n, dock_topic_id id);
+/** A reader that is not in the waitset (it is polled, or read once). */
+dds_entity_t dock_node_reader_unattached(dock_node *n, dock_topic_id id);
 
 /** Wait on the node's waitset for at most @p timeout (its stop guard condition wakes it). */
 void dock_node_wait(dock_node *n, dds_duration_t timeout);

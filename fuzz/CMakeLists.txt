@@ -21,14 +21,14 @@ set(DOCK_FUZZ_TARGETS dock-fuzz-scenario)
 
 # One target per topic: the same source, the topic chosen at compile time.
 foreach(topic SCENARIO_PARAMS APPROACH_PLAN THRUST_COMMAND ACTUATOR_COMMAND PROBE_SENSOR LATCH_SENSOR RELNAV_SENSOR
-              PLANT_TRUTH LATCH_STATUS COMPONENT_HEALTH)
+              PLANT_TRUTH LATCH_STATUS COMPONENT_HEALTH FAULT_REPORT)
   string(TOLOWER ${topic} lower)
   string(REPLACE "_" "-" lower ${lower})
   add_executable(dock-fuzz-${lower} fuzz_sample.c)
   target_compile_definitions(dock-fuzz-${lower} PRIVATE FUZZ_TOPIC=DOCK_T_${topic})
   # ddsi_cdrstream.h (Cyclone's CDR validation) pulls in ddsrt atomics, which use GNU asm
   set_target_properties(dock-fuzz-${lower} PROPERTIES C_EXTENSIONS ON)
-  target_link_libraries(dock-fuzz-${lower} PRIVATE dock_node dock_gnc)
+  target_link_libraries(dock-fuzz-${lower} PRIVATE dock_node dock_run)
   target_compile_options(dock-fuzz-${lower} PRIVATE ${DOCK_FUZZ_FLAGS})
   target_link_options(dock-fuzz-${lower} PRIVATE ${DOCK_FUZZ_FLAGS})
   list(APPEND DOCK_FUZZ_TARGETS dock-fuzz-${lower})

@@ -273,19 +273,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     dds_istream_fini(&is);
     dock_error err = {{0}};
     int rc;
-    switch (FUZZ_TOPIC) {
-      case DOCK_T_SCENARIO_PARAMS: rc = dock_check_scenario_params(sample, &lim, &err); break;
-      case DOCK_T_APPROACH_PLAN: rc = dock_check_approach_plan(sample, &lim, &err); break;
-      case DOCK_T_THRUST_COMMAND: rc = dock_check_thrust_command(sample, &lim, &err); break;
-      case DOCK_T_ACTUATOR_COMMAND: rc = dock_check_actuator_command(sample, &lim, &err); break;
-      case DOCK_T_PROBE_SENSOR: rc = dock_check_probe_sensor(sample, &lim, &err); break;
-      case DOCK_T_LATCH_SENSOR: rc = dock_check_latch_sensor(sample, &lim, &err); break;
-      case DOCK_T_RELNAV_SENSOR: rc = dock_check_relnav_sensor(sample, &lim, &err); break;
-      case DOCK_T_PLANT_TRUTH: rc = dock_check_plant_truth(sample, &lim, &err); break;
-      case DOCK_T_LATCH_STATUS: rc = dock_check_latch_status(sample, &lim, &err); break;
-      case DOCK_T_COMPONENT_HEALTH: rc = dock_check_component_health(sample, &lim, &err); break;
-      default: rc = DOCK_ERR_BAD_INPUT; break;
-    }
+    /* the very check the executor runs at dispatch: the topic's row */
+    rc = dock_sample_checks[FUZZ_TOPIC](sample, &lim, &err);
     if (rc == DOCK_OK)
       handle(sample);
     else if (err.msg[0] == '\0')

@@ -386,11 +386,12 @@ static int init_plant(plant_node *pn, dock_exec *x)
   return rc;
 }
 
-static int declare_endpoints(plant_node *pn, dock_exec *x)
+static int declare(void *self, dock_exec *x)
 {
+  plant_node *pn = self;
   const unsigned cmd = DOCK_IN_REQUIRED | DOCK_IN_WATCH;
   const dock_input act = {DOCK_T_ACTUATOR_COMMAND, cmd, on_act};
-  const dock_input thr = {DOCK_T_THRUST_COMMAND, pn->guided ? cmd : DOCK_IN_WATCH, on_thr};
+  const dock_input thr = {DOCK_T_THRUST_COMMAND, DOCK_IN_WATCH, on_thr};
   const dock_input st = {DOCK_T_LATCH_STATUS, cmd, on_status};
   int rc;
   if ((rc = dock_exec_input_add(x, &act)) != DOCK_OK || (rc = dock_exec_input_add(x, &thr)) != DOCK_OK ||
@@ -398,7 +399,7 @@ static int declare_endpoints(plant_node *pn, dock_exec *x)
     return rc;
   (void)dock_exec_output(x, DOCK_T_PROBE_SENSOR, true);
   (void)dock_exec_output(x, DOCK_T_LATCH_SENSOR, true);
-  (void)dock_exec_output(x, DOCK_T_RELNAV_SENSOR, pn->guided);
+  (void)dock_exec_output(x, DOCK_T_RELNAV_SENSOR, false);
   (void)dock_exec_output(x, DOCK_T_PLANT_TRUTH, pn->need_recorder);
   /* the start gate: every component RUNNING before step 0 */
   const Docking_ComponentId peers[] = {Docking_IMPEDANCE, Docking_LATCH_MONITOR, Docking_GNC, Docking_RECORDER};
@@ -416,9 +417,11 @@ static int configure(void *self, dock_exec *x)
   pn->k_last = dock_params_last_sample(&x->prm);
   pn->k_pub = -1;
   int rc;
-  if ((rc = init_plant(pn, x)) != DOCK_OK || (rc = init_guards(pn, x)) != DOCK_OK ||
-      (rc = declare_endpoints(pn, x)) != DOCK_OK)
-    return rc;
+  if ((rc = init_plant(pn, x)) != DOCK_OK || (rc = init_guards(pn, x)) != DOCK_OK) return rc;
+  if (pn->guided) { /* a guided approach needs GNC's thrust and gives it navigation */
+    dock_exec_require_input(x, DOCK_T_THRUST_COMMAND);
+    (void)dock_exec_output(x, DOCK_T_RELNAV_SENSOR, true);
+  }
   if (dock_rt_stats_init(&pn->latency, pn->k_last + 2) != 0 || dock_rt_stats_init(&pn->jitter, pn->k_last + 2) != 0) {
     dock_node_log(&x->n, "out of memory");
     return DOCK_ERR_IO;
@@ -481,6 +484,7 @@ static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)
            pn->act_lost ? ", SAFE (zero force) since the controller was lost" : "");
   dock_rt_stats_fini(&pn->latency);
   dock_rt_stats_fini(&pn->jitter);
+  x->pacer_step = pn->k; /* the plant is its own clock: the step it ended at */
   return rc;
 }
 
@@ -503,6 +507,7 @@ const dock_component dock_plant_component = {
   .watch_peer_health = true,
   .defaults = defaults,
   .parse = parse,
+  .declare = declare,
   .configure = configure,
   .start = start,
   .step = step,

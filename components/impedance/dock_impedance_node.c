@@ -40,6 +40,15 @@ static int on_probe(void *self, dock_exec *x, const void *sample, const dock_err
   return dock_exec_write(x, DOCK_T_ACTUATOR_COMMAND, &c, s->step);
 }
 
+static int declare(void *self, dock_exec *x)
+{
+  (void)self;
+  const dock_input probe = {DOCK_T_PROBE_SENSOR, DOCK_IN_PACER | DOCK_IN_REQUIRED, on_probe};
+  int rc = dock_exec_input_add(x, &probe);
+  (void)dock_exec_output(x, DOCK_T_ACTUATOR_COMMAND, true);
+  return rc;
+}
+
 static int configure(void *self, dock_exec *x)
 {
   imp_node *in = self;
@@ -52,9 +61,6 @@ static int configure(void *self, dock_exec *x)
     return rc;
   }
   in->last_step = -1;
-  const dock_input probe = {DOCK_T_PROBE_SENSOR, DOCK_IN_PACER | DOCK_IN_REQUIRED, on_probe};
-  if ((rc = dock_exec_input_add(x, &probe)) != DOCK_OK) return rc;
-  (void)dock_exec_output(x, DOCK_T_ACTUATOR_COMMAND, true);
   snprintf(x->running_detail, sizeof x->running_detail, "answering ProbeSensor with ActuatorCommand");
   return DOCK_OK;
 }
@@ -79,6 +85,7 @@ const dock_component dock_impedance_component = {
   .id = Docking_IMPEDANCE,
   .summary = "The impedance controller on DDS: ProbeSensor in, ActuatorCommand out.",
   .size = sizeof(imp_node),
+  .declare = declare,
   .configure = configure,
   .step = step,
   .finish = finish,

@@ -101,6 +101,18 @@ static void on_watch(void *self, dock_exec *x, dock_topic_id topic, int change, 
                            s->contacts > 0, silence_ms, d);
 }
 
+static int declare(void *self, dock_exec *x)
+{
+  (void)self;
+  const dock_input latch = {DOCK_T_LATCH_SENSOR, DOCK_IN_PACER | DOCK_IN_REQUIRED, on_latch};
+  const dock_input act = {DOCK_T_ACTUATOR_COMMAND, DOCK_IN_LIVELINESS_ONLY, NULL};
+  int rc;
+  if ((rc = dock_exec_input_add(x, &latch)) != DOCK_OK || (rc = dock_exec_input_add(x, &act)) != DOCK_OK) return rc;
+  (void)dock_exec_output(x, DOCK_T_LATCH_STATUS, true);
+  (void)dock_exec_output(x, DOCK_T_FAULT_REPORT, false);
+  return DOCK_OK;
+}
+
 static int configure(void *self, dock_exec *x)
 {
   mon_node *m = self;
@@ -112,11 +124,6 @@ static int configure(void *self, dock_exec *x)
   }
   m->last_step = -1;
   m->k_last = dock_params_last_sample(&x->prm);
-  const dock_input latch = {DOCK_T_LATCH_SENSOR, DOCK_IN_PACER | DOCK_IN_REQUIRED, on_latch};
-  const dock_input act = {DOCK_T_ACTUATOR_COMMAND, DOCK_IN_LIVELINESS_ONLY, NULL};
-  if ((rc = dock_exec_input_add(x, &latch)) != DOCK_OK || (rc = dock_exec_input_add(x, &act)) != DOCK_OK) return rc;
-  (void)dock_exec_output(x, DOCK_T_LATCH_STATUS, true);
-  (void)dock_exec_output(x, DOCK_T_FAULT_REPORT, false);
   snprintf(x->running_detail, sizeof x->running_detail, "observing LatchSensor");
   return DOCK_OK;
 }
@@ -145,6 +152,7 @@ const dock_component dock_latch_monitor_component = {
   .id = Docking_LATCH_MONITOR,
   .summary = "The latch monitor on DDS: LatchSensor in, LatchStatus out.",
   .size = sizeof(mon_node),
+  .declare = declare,
   .configure = configure,
   .step = step,
   .on_watch = on_watch,

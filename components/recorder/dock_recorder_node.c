@@ -198,20 +198,17 @@ static int parse(void *self, int argc, char **argv, int i)
   return 2;
 }
 
-static int configure(void *self, dock_exec *x)
+static int declare(void *self, dock_exec *x)
 {
   rec_node *r = self;
-  dock_error err = {{0}};
   r->x = x;
+  r->g_truth = (gaps){.topic = "PlantTruth", .next = 0};
+  r->g_status = (gaps){.topic = "LatchStatus", .next = -1};
+  r->faults = cJSON_CreateArray();
   if (r->out_dir == NULL) {
     dock_node_log(&x->n, "--out DIR is required");
     return DOCK_ERR_BAD_PARAM;
   }
-  r->g_truth = (gaps){.topic = "PlantTruth", .next = 0};
-  r->g_status = (gaps){.topic = "LatchStatus", .next = -1};
-  r->faults = cJSON_CreateArray();
-  dock_node_log(&x->n, "got ScenarioParams %016llx and ApproachPlan (U = %.17g m/s)", (unsigned long long)x->hash,
-                x->plan.U_planned);
   const dock_input truth = {DOCK_T_PLANT_TRUTH, DOCK_IN_PACER | DOCK_IN_REQUIRED, on_truth};
   const dock_input status = {DOCK_T_LATCH_STATUS, DOCK_IN_REQUIRED, on_status};
   const dock_input fault = {DOCK_T_FAULT_REPORT, 0, on_fault};
@@ -219,6 +216,16 @@ static int configure(void *self, dock_exec *x)
   if ((rc = dock_exec_input_add(x, &truth)) != DOCK_OK || (rc = dock_exec_input_add(x, &status)) != DOCK_OK ||
       (rc = dock_exec_input_add(x, &fault)) != DOCK_OK)
     return rc;
+  return DOCK_OK;
+}
+
+static int configure(void *self, dock_exec *x)
+{
+  rec_node *r = self;
+  dock_error err = {{0}};
+  int rc;
+  dock_node_log(&x->n, "got ScenarioParams %016llx and ApproachPlan (U = %.17g m/s)", (unsigned long long)x->hash,
+                x->plan.U_planned);
   if ((rc = dock_trajectory_open(&r->traj, r->out_dir, &err)) != DOCK_OK) {
     dock_node_log(&x->n, "%s", err.msg);
     return rc;
@@ -364,6 +371,7 @@ const dock_component dock_recorder_component = {
   .size = sizeof(rec_node),
   .needs_plan = true,
   .parse = parse,
+  .declare = declare,
   .configure = configure,
   .start = start,
   .step = step,

@@ -14,7 +14,7 @@ DOCK_BAD_NAN_AT=5 DOCK_BAD_OVER_AT=9 "$bin/dock-launch" $flags --out "$work/bad"
   { echo "FAIL: faulty run"; cat "$work/bad.err"; exit 1; }
 ok=1
 grep -E "dock-plant: step 5: .*rejected.*nan" "$work/bad.err" || { echo "FAIL: NaN not reported"; ok=0; }
-grep -E "dock-plant: step 9: .*rejected.*1e\+09" "$work/bad.err" || { echo "FAIL: over-limit not reported"; ok=0; }
+grep -E "dock-plant: step 9: .*rejected.*(1e\+09|1000000000)" "$work/bad.err" || { echo "FAIL: over-limit not reported"; ok=0; }
 grep -E "dock-plant: DONE .* 2 rejected commands" "$work/bad.err" || { echo "FAIL: count not reported"; ok=0; }
 grep -E '"rejected_commands":[[:space:]]*2,' "$work/bad/summary.json" || { echo "FAIL: summary count"; ok=0; }
 cmp "$work/clean/trajectory.csv" "$work/bad/trajectory.csv" || { echo "FAIL: a bad command was applied"; ok=0; }

@@ -50,7 +50,9 @@ static void test_probe_sensor(void)
   b.extension_rate = INFINITY;
   REFUSED(dock_check_probe_sensor(&b, &lim, &err), "extension_rate = inf");
   b = s;
-  b.F_ix = -1;
+  b.F_ix = -1; /* a captured link's load cell reads a pull */
+  ACCEPTED(dock_check_probe_sensor(&b, &lim, &err));
+  b.F_ix = -1e300;
   REFUSED(dock_check_probe_sensor(&b, &lim, &err), "F_ix");
   b = s;
   b.extension = 1e300;
@@ -252,11 +254,54 @@ static void test_scenario_health_plan(void)
   }
 }
 
+/* The executor checks every sample with its topic's row: no topic may lack one. */
+static void test_every_topic_has_a_check(void)
+{
+  for (int t = 0; t < DOCK_T_COUNT; t++) {
+    CU_ASSERT_PTR_NOT_NULL(dock_sample_checks[t]);
+    CU_ASSERT_PTR_NOT_NULL(dock_topic_info_of((dock_topic_id)t));
+  }
+}
+
+static void test_fault_report(void)
+{
+  dock_sample_limits_default(1, &lim);
+  Docking_FaultReport f;
+  memset(&f, 0, sizeof f);
+  f.docking_id = 1;
+  f.kind = Docking_COMMAND_LOST;
+  f.step = 12;
+  f.t = 0.012;
+  f.component = Docking_IMPEDANCE;
+  f.reporter = Docking_LATCH_MONITOR;
+  f.detect_ms = 101.5;
+  snprintf(f.detail, sizeof f.detail, "lost");
+  ACCEPTED(dock_check_fault_report(&f, &lim, &err));
+  ACCEPTED(dock_sample_checks[DOCK_T_FAULT_REPORT](&f, &lim, &err));
+  Docking_FaultReport b = f;
+  b.kind = (Docking_FaultKind)9;
+  REFUSED(dock_check_fault_report(&b, &lim, &err), "kind = 9");
+  b = f;
+  b.component = 17;
+  REFUSED(dock_check_fault_report(&b, &lim, &err), "component = 17");
+  b = f;
+  b.detect_ms = NAN;
+  REFUSED(dock_check_fault_report(&b, &lim, &err), "detect_ms");
+  b = f;
+  memset(b.detail, 'x', sizeof b.detail);
+  REFUSED(dock_check_fault_report(&b, &lim, &err), "not terminated");
+  b = f;
+  b.docking_id = 2;
+  REFUSED(dock_check_fault_report(&b, &lim, &err), "not this docking");
+}
+
 int main(void)
 {
   if (CU_initialize_registry() != CUE_SUCCESS) return 1;
   CU_pSuite s = CU_add_suite("sample_checks", NULL, NULL);
   CU_add_test(s, "probe sensor: NaN, inf, range, key, step, time", test_probe_sensor);
+  CU_add_test(s, "every topic of the QoS table has its check", test_every_topic_has_a_check);
+  CU_add_test(s, "fault report: kind, ids, detection time, detail, key", test_fault_report);
   CU_add_test(s, "commands: NaN, inf, beyond F_c_max and thrust_max", test_commands);
   CU_add_test(s, "latch sensor: edge kinds, order, period, sequence bounds", test_latch_sensor);
   CU_add_test(s, "plant truth and latch status: state, enums, strings, consistency", test_plant_truth_and_status);
