@@ -45,6 +45,10 @@ typedef struct plant_node {
   dock_rt_stats latency;  /* [ns] sensor publication -> command arrival, per accepted command */
   dock_rt_stats jitter;   /* [ns] period start -> its sensors out */
   int64_t deadline_misses;/* [-] periods that began without the answer to the previous sample */
+  int64_t overruns;       /* [-] periods that began more than a period late: the schedule slips, it does not burst */
+  int64_t slip_ns;        /* [ns] total slip of the schedule */
+  int64_t late_applied;   /* [-] real time: periods that applied a command older than the previous sample's */
+  int64_t zero_held;      /* [-] periods at zero although a command was held: older than the bound */
   int64_t last_act_ns;    /* [ns] arrival of the newest accepted ActuatorCommand */
   bool zeroing;
   int64_t zero_logs, refusal_logs;
@@ -225,9 +229,11 @@ static void select_commands(plant_node *pn, dock_exec *x, int64_t now, command_g
   if (!pn->realtime) return;
   if (pn->act.answered < pn->k - 1 && !pn->act_lost) pn->deadline_misses++; /* sample k-1 unanswered */
   if (a->source != COMMAND_GUARD_ZERO) {
+    if (a->age_periods >= 2) pn->late_applied++;
     pn->zeroing = false;
     return;
   }
+  if (!pn->act_lost && pn->act.have_held) pn->zero_held++;
   if (pn->zeroing || pn->act_lost || !pn->act.have_held) return;
   pn->zeroing = true;
   pn->safe_step = pn->k;
@@ -316,9 +322,18 @@ static int step_lockstep(plant_node *pn, dock_exec *x)
 static int step_realtime(plant_node *pn, dock_exec *x)
 {
   int64_t start = pn->t0_ns + pn->k * pn->dt_ns;
-  if (dock_now_ns() < start) {
+  int64_t now = dock_now_ns();
+  if (now < start) {
     x->wake_ns = start;
     return DOCK_OK;
+  }
+  /* More than a period late (the machine stalled us): the schedule slips instead of running the
+   * missed periods back to back, which no controller could answer. Counted and reported. */
+  if (now - start > pn->dt_ns) {
+    pn->overruns++;
+    pn->slip_ns += now - start;
+    pn->t0_ns += now - start;
+    start = now;
   }
   /* x(t_k) was integrated at the previous boundary: its sensors go out first, on time */
   int rc = publish_sensors(pn, x, true);
@@ -459,14 +474,15 @@ static void report_realtime(const plant_node *pn, dock_exec *x)
 {
   const command_guard_counts *a = command_guard_counts_of(&pn->act);
   dock_node_log(&x->n, "realtime: %lld periods of %g ms; latency sensor-to-command p50 %.1f us p99 %.1f us p99.9 %.1f us "
-                "max %.1f us; deadline misses %lld; period-start jitter p50 %.1f us p99 %.1f us max %.1f us",
+                "max %.1f us; deadline misses %lld; period-start jitter p50 %.1f us p99 %.1f us max %.1f us; "
+                "overruns %lld (schedule slipped %.1f ms)",
                 (long long)pn->k, x->prm.dt_control * 1e3, q_us(&pn->latency, 0.5), q_us(&pn->latency, 0.99),
                 q_us(&pn->latency, 0.999), q_us(&pn->latency, 1.0), (long long)pn->deadline_misses, q_us(&pn->jitter, 0.5),
-                q_us(&pn->jitter, 0.99), q_us(&pn->jitter, 1.0));
-  dock_node_log(&x->n, "commands: bound %d periods; %lld periods applied a command within the bound, %lld periods at zero "
-                "force for want of a fresh command, oldest applied %lld periods (%.3f ms, bound %.3f ms); %lld refused "
-                "(%lld value, %lld future, %lld duplicate, %lld stale)",
-                pn->max_age, (long long)(a->periods_held + a->periods_fresh), (long long)a->periods_zero,
+                q_us(&pn->jitter, 0.99), q_us(&pn->jitter, 1.0), (long long)pn->overruns, (double)pn->slip_ns * 1e-6);
+  dock_node_log(&x->n, "commands: bound %d periods; %lld applied late within the bound, %lld refused as older than the "
+                "bound, %lld periods at zero force for want of a fresh command, oldest applied %lld periods (%.3f ms, "
+                "bound %.3f ms); %lld refused on arrival (%lld value, %lld future, %lld duplicate, %lld stale)",
+                pn->max_age, (long long)pn->late_applied, (long long)pn->zero_held, (long long)a->periods_zero,
                 (long long)a->max_age_applied_periods, (double)a->max_age_applied_ns * 1e-6,
                 (pn->max_age + 1) * x->prm.dt_control * 1e3, (long long)total_refused(pn), (long long)a->refused_value,
                 (long long)a->refused_future, (long long)a->refused_duplicate, (long long)a->refused_stale);
