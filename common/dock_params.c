@@ -258,3 +258,10 @@ int64_t dock_params_last_sample(const dock_params *p)
   while (n > 0 && (double)n * p->dt_control > p->T * (1.0 + 1e-12)) n--;
   return n;
 }
+
+void dock_impedance_gains(const dock_params *p, double *k_p, double *k_d)
+{
+  double mu_c = dock_mu_c(p);
+  *k_p = p->k_f * mu_c / p->m_f;
+  *k_d = p->b_f * mu_c / p->m_f;
+}

@@ -157,6 +157,9 @@ void dock_params_write_markdown(FILE *out);
 /** Derived contact quantities shared by plant, controller and planner. */
 double dock_mu_i(const dock_params *p);      /**< [kg] m2 m3 / (m2 + m3), eq. 11 */
 double dock_mu_c(const dock_params *p);      /**< [kg] m1 m2 / (m1 + m2), eq. 5 */
+/** The impedance gains of eq. 7: @p k_p [N/m] = k_f mu_c / m_f, @p k_d [N s/m] = b_f mu_c / m_f.
+ *  The one formula: the planner (dock_design) and the controller (impedance) both call it. */
+void dock_impedance_gains(const dock_params *p, double *k_p, double *k_d);
 double dock_contact_damping(const dock_params *p); /**< [N s/m] B_i from e_star (KV) */
 
 #ifdef __cplusplus

@@ -15,7 +15,7 @@ static const dock_topic_info table[DOCK_T_COUNT] = {
   [DOCK_T_SCENARIO_PARAMS] = {"ScenarioParams", &Docking_ScenarioParams_desc, "Docking::ScenarioParams", true, true, 1,
                               0, 0, "dock-gnc", "all", "a late joiner must get the scenario", false},
   [DOCK_T_APPROACH_PLAN] = {"ApproachPlan", &Docking_ApproachPlan_desc, "Docking::ApproachPlan", true, true, 1, 0, 0,
-                            "dock-gnc", "dock-plant, dock-recorder", "a late joiner must get the plan", false},
+                            "dock-gnc", "dock-plant, dock-impedance, dock-recorder", "a late joiner must get the plan", false},
   [DOCK_T_THRUST_COMMAND] = {"ThrustCommand", &Docking_ThrustCommand_desc, "Docking::ThrustCommand", true, false, 1,
                              DL, LEASE, "dock-gnc", "dock-plant", SENSOR_WHY, true},
   [DOCK_T_ACTUATOR_COMMAND] = {"ActuatorCommand", &Docking_ActuatorCommand_desc, "Docking::ActuatorCommand", true,

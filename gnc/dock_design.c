@@ -153,8 +153,7 @@ int dock_design_compute(const dock_params *prm, dock_design *d, dock_error *err)
   r.m_f = prm->m_f;
   r.k_f = prm->k_f;
   r.b_f = prm->b_f;
-  r.k_p = r.k_f * r.mu_c / r.m_f;
-  r.k_d = r.b_f * r.mu_c / r.m_f;
+  dock_impedance_gains(prm, &r.k_p, &r.k_d);
   r.omega_cl = sqrt(r.k_f / r.m_f);
   r.t_settle = settling_constant_2pct() / r.omega_cl;
 

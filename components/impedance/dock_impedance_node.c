@@ -61,6 +61,12 @@ static int configure(void *self, dock_exec *x)
     return rc;
   }
   in->last_step = -1;
+  /* the planner's gains (ApproachPlan) and the controller's are one formula: they must agree */
+  if (memcmp(&cfg.k_p, &x->plan.k_p, sizeof cfg.k_p) != 0 || memcmp(&cfg.k_d, &x->plan.k_d, sizeof cfg.k_d) != 0) {
+    dock_node_log(&x->n, "ApproachPlan gains k_p = %.17g N/m, k_d = %.17g N s/m differ from the controller's %.17g, %.17g",
+                  x->plan.k_p, x->plan.k_d, cfg.k_p, cfg.k_d);
+    return DOCK_ERR_STATE;
+  }
   snprintf(x->running_detail, sizeof x->running_detail, "answering ProbeSensor with ActuatorCommand");
   return DOCK_OK;
 }
@@ -85,6 +91,7 @@ const dock_component dock_impedance_component = {
   .id = Docking_IMPEDANCE,
   .summary = "The impedance controller on DDS: ProbeSensor in, ActuatorCommand out.",
   .size = sizeof(imp_node),
+  .needs_plan = true,
   .declare = declare,
   .configure = configure,
   .step = step,

@@ -9,8 +9,7 @@ int impedance_config_from_params(const dock_params *prm, impedance_config *cfg, 
   if (prm == NULL || !prm->finalized)
     return dock_fail(err, DOCK_ERR_BAD_PARAM, "impedance: parameters not finalized");
   double mu_c = dock_mu_c(prm);
-  cfg->k_p = prm->k_f * mu_c / prm->m_f;
-  cfg->k_d = prm->b_f * mu_c / prm->m_f;
+  dock_impedance_gains(prm, &cfg->k_p, &cfg->k_d);
   cfg->k_force = mu_c * (1.0 / prm->m2 - 1.0 / prm->m_f);
   cfg->L0 = prm->L0;
   cfg->F_c_max = prm->F_c_max;
