@@ -26,12 +26,14 @@ extern "C" {
 #endif
 
 
-/** The built-in configuration used when neither CYCLONEDDS_URI nor --dds-config is given. */
+/** The built-in configuration used when neither CYCLONEDDS_URI nor --dds-config is given: loopback
+ * only, and an SPDP announcement every DOCK_SPDP_INTERVAL (1 s unless set), so that a peer whose
+ * proxy was deleted by a forged participant message is rediscovered within it (docs/security.md). */
 #define DOCK_LOOPBACK_CONFIG                                                                        \
   "<General><Interfaces><NetworkInterface name=\"lo\"/></Interfaces>"                               \
   "<AllowMulticast>false</AllowMulticast></General>"                                                \
   "<Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>20</MaxAutoParticipantIndex>" \
-  "<Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery>"
+  "<Peers><Peer address=\"127.0.0.1\"/></Peers><SPDPInterval>${DOCK_SPDP_INTERVAL:-1s}</SPDPInterval></Discovery>"
 
 typedef enum dock_time_mode { DOCK_TIME_LOCKSTEP = 0, DOCK_TIME_REALTIME = 1 } dock_time_mode;
 

@@ -33,6 +33,10 @@
       </Peers>
       <!-- a computer that vanishes is noticed within 2 s, not Cyclone's default 10 s -->
       <LeaseDuration>2s</LeaseDuration>
+      <!-- How often the participant announces itself (SPDP): a peer whose proxy was deleted (a
+           forged participant message, docs/security.md) rediscovers it within this. A deployment
+           setting: DOCK_SPDP_INTERVAL in the environment, 1 s by default (Cyclone's own is 30 s). -->
+      <SPDPInterval>${DOCK_SPDP_INTERVAL:-1s}</SPDPInterval>
     </Discovery>
   </Domain>
 </CycloneDDS>

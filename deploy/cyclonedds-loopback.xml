@@ -20,6 +20,10 @@
       <Peers>
         <Peer address="127.0.0.1"/>
       </Peers>
+      <!-- How often the participant announces itself (SPDP): a peer whose proxy was deleted (a
+           forged participant message, docs/security.md) rediscovers it within this. A deployment
+           setting: DOCK_SPDP_INTERVAL in the environment, 1 s by default (Cyclone's own is 30 s). -->
+      <SPDPInterval>${DOCK_SPDP_INTERVAL:-1s}</SPDPInterval>
     </Discovery>
   </Domain>
 </CycloneDDS>

@@ -36,6 +36,10 @@
            (docs/fault-tolerance.md). The topics' own 100 ms liveliness leases detect a lost
            component much sooner. -->
       <LeaseDuration>1s</LeaseDuration>
+      <!-- How often the participant announces itself (SPDP): a peer whose proxy was deleted (a
+           forged participant message, docs/security.md) rediscovers it within this. A deployment
+           setting: DOCK_SPDP_INTERVAL in the environment, 1 s by default (Cyclone's own is 30 s). -->
+      <SPDPInterval>${DOCK_SPDP_INTERVAL:-1s}</SPDPInterval>
     </Discovery>
     <Internal>
       <!-- a reliable KEEP_ALL writer (LatchSensor, PlantTruth) blocks once this much is unacked;
