@@ -78,3 +78,8 @@ dds_add_test(dds_composed_case_F_U07_matches_sim 47 120
              sh ${HERE}/launch_vs_sim.sh identical ${DDS_BIN} ${DDS_WORK}/composed_F_07 47 --composed -- --set U=0.7)
 dds_add_test(dds_composed_guided_approach_matches_sim 48 120
              sh ${HERE}/launch_vs_sim.sh identical ${DDS_BIN} ${DDS_WORK}/composed_guided 48 --composed -- --set approach=guided)
+
+# A long settle after capture: the captured link's load cell reads a pull (F_ix < 0), which the
+# ProbeSensor check once refused, making the DDS run diverge from dock-sim (issue 16, item 8).
+dds_add_test(dds_lockstep_long_settle_matches_sim 41 180
+             sh ${HERE}/launch_vs_sim.sh identical ${DDS_BIN} ${DDS_WORK}/long_settle 41 -- --set U=0.7 --set settle_time=8)
