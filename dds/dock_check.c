@@ -237,8 +237,8 @@ int dock_check_plant_truth(const Docking_PlantTruth *s, const dock_sample_limits
   TRY(real_abs(&c, "F_thr", "N", s->F_thr));
   if (s->mode != (int32_t)PLANT_FREE && s->mode != (int32_t)PLANT_CAPTURED)
     return refuse(&c, "mode = %d: not a plant_mode", (int)s->mode);
-  if (s->rejected_commands < 0 || s->rejected_commands > s->step + 1)
-    return refuse(&c, "rejected_commands = %lld: out of range [0, step + 1]", (long long)s->rejected_commands);
+  /* not bounded by the step: hostile peers can send many commands per period, all refused */
+  if (s->rejected_commands < 0) return refuse(&c, "rejected_commands = %lld: negative", (long long)s->rejected_commands);
   TRY(seq_in(&c, "events", s->events._length, s->events._maximum, s->events._buffer, Docking_MAX_EDGES));
   /* the events located in the period [t, t + dt] that starts at the row, in time order */
   double t_hi = l->dt > 0 ? s->t + l->dt * (1.0 + 1e-9) : l->max_abs;

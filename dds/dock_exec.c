@@ -252,6 +252,32 @@ static void log_refusal(dock_exec *x, dock_exec_input *e, const dock_error *why)
     dock_node_log(&x->n, "%s%s", why->msg, e->refused == MAX_REFUSAL_LOGS ? " (further refusals only counted)" : "");
 }
 
+/* DOCK_IN_ONE_WRITER: is this sample from the writer obeyed? The first writer heard is pinned
+ * until it is no longer matched (a restarted controller is a new writer). */
+static bool from_pinned_writer(dock_exec *x, dock_exec_input *e, dds_instance_handle_t from)
+{
+  const dock_topic_info *t = dock_topic_info_of(e->decl.topic);
+  char who[96];
+  if (e->writer == from) return true;
+  dds_builtintopic_endpoint_t *old = e->writer ? dds_get_matched_publication_data(e->rd, e->writer) : NULL;
+  if (old == NULL) {
+    e->writer = from;
+    dock_node_writer_name(e->rd, from, who, sizeof who);
+    dock_node_log(&x->n, "%s: obeying the writer of %s", t->name, who);
+    return true;
+  }
+  dds_builtintopic_free_endpoint(old);
+  x->n.rejected_inputs++;
+  if (e->foreign++ == 0) {
+    char d[200];
+    dock_node_writer_name(e->rd, from, who, sizeof who);
+    snprintf(d, sizeof d, "a second writer of %s (%s) is refused: only one writer is obeyed", t->name, who);
+    dock_node_log(&x->n, "%s (further samples only counted)", d);
+    dock_node_health(&x->n, x->n.state, x->pacer_step, 0.0, d);
+  }
+  return false;
+}
+
 static int dispatch_one(dock_exec *x, dock_exec_input *e, const void *sample, const dds_sample_info_t *info)
 {
   const unsigned flags = e->decl.flags;
@@ -261,6 +287,7 @@ static int dispatch_one(dock_exec *x, dock_exec_input *e, const void *sample, co
   if (!dock_node_mine(&x->n, h->docking_id)) return DOCK_OK; /* another docking on the same bus */
   if (flags & (DOCK_IN_WATCH | DOCK_IN_LIVELINESS_ONLY)) e->watch.last_sample_ns = x->taken_ns;
   if (flags & DOCK_IN_LIVELINESS_ONLY) return DOCK_OK;
+  if ((flags & DOCK_IN_ONE_WRITER) && !from_pinned_writer(x, e, info->publication_handle)) return DOCK_OK;
   dock_error why = {{0}};
   bool refused = dock_sample_checks[e->decl.topic](sample, &x->lim, &why) != DOCK_OK;
   if (refused) log_refusal(x, e, &why);

@@ -52,7 +52,9 @@ enum {
   DOCK_IN_PACER = 1u,           /**< the run's clock: its writer leaving or falling silent ends the run as a failure */
   DOCK_IN_REQUIRED = 2u,        /**< matched before the start */
   DOCK_IN_WATCH = 4u,           /**< the writer's liveliness is watched (dock_component.on_watch) */
-  DOCK_IN_LIVELINESS_ONLY = 8u  /**< BEST_EFFORT, VOLATILE: only its writer's liveliness matters */
+  DOCK_IN_LIVELINESS_ONLY = 8u, /**< BEST_EFFORT, VOLATILE: only its writer's liveliness matters */
+  DOCK_IN_ONE_WRITER = 16u      /**< obey one writer: the first one heard, until it is unmatched; a
+                                     second writer's samples are refused, counted and reported */
 };
 
 typedef struct dock_input {
@@ -104,6 +106,8 @@ typedef struct dock_exec_input {
   dds_entity_t rd;
   dock_watch watch;
   int64_t refused;                  /**< [-] samples its check refused */
+  dds_instance_handle_t writer;     /**< DOCK_IN_ONE_WRITER: the writer obeyed (0: none yet) */
+  int64_t foreign;                  /**< [-] samples refused as another writer's */
 } dock_exec_input;
 
 struct dock_exec {

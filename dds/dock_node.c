@@ -618,6 +618,17 @@ static void peer_name(const dds_builtintopic_endpoint_t *ep, char *buf, size_t l
   dds_free(ud);
 }
 
+void dock_node_writer_name(dds_entity_t rd, dds_instance_handle_t wr, char *buf, size_t len)
+{
+  dds_builtintopic_endpoint_t *ep = dds_get_matched_publication_data(rd, wr);
+  if (ep == NULL) {
+    snprintf(buf, len, "a writer no longer matched");
+    return;
+  }
+  peer_name(ep, buf, len);
+  dds_builtintopic_free_endpoint(ep);
+}
+
 int dock_node_describe_matches(dds_entity_t e, char *buf, size_t len)
 {
   dds_instance_handle_t ih[16];

@@ -182,6 +182,9 @@ const char *dock_qos_policy_name(dds_qos_policy_id_t id);
  * @return how many are matched, -1 if @p e is not a reader or writer. */
 int dock_node_describe_matches(dds_entity_t e, char *buf, size_t len);
 
+/** The name of the writer @p wr matched with reader @p rd (its user data, else its GUID prefix). */
+void dock_node_writer_name(dds_entity_t rd, dds_instance_handle_t wr, char *buf, size_t len);
+
 /** Log one line per endpoint: its topic and the peers it is matched with (dock_node_wait_matched
  * does this when the matches are complete). */
 void dock_node_log_matched(const dock_node *n, const dds_entity_t *ents, int n_ents);

@@ -8,6 +8,9 @@
 #define LEASE DOCK_QOS_LEASE_MS
 
 #define SENSOR_WHY "lockstep has one sample outstanding per period; real time wants only the newest"
+#define COMMAND_WHY "the plant judges every command (duplicates, hostile steps, a second writer): a burst must not push the real one out"
+/* [-] history of the command topics: a burst of this many commands cannot overwrite the real one */
+#define COMMAND_DEPTH 8
 
 /* Reliable everywhere: lockstep deadlocks on a lost sample, and a command or a latch edge
  * lost on an avionics network is a wrong docking, not a glitch. */
@@ -16,11 +19,11 @@ static const dock_topic_info table[DOCK_T_COUNT] = {
                               0, 0, "dock-gnc", "all", "a late joiner must get the scenario", false},
   [DOCK_T_APPROACH_PLAN] = {"ApproachPlan", &Docking_ApproachPlan_desc, "Docking::ApproachPlan", true, true, 1, 0, 0,
                             "dock-gnc", "dock-plant, dock-impedance, dock-recorder", "a late joiner must get the plan", false},
-  [DOCK_T_THRUST_COMMAND] = {"ThrustCommand", &Docking_ThrustCommand_desc, "Docking::ThrustCommand", true, false, 1,
-                             DL, LEASE, "dock-gnc", "dock-plant", SENSOR_WHY, true},
+  [DOCK_T_THRUST_COMMAND] = {"ThrustCommand", &Docking_ThrustCommand_desc, "Docking::ThrustCommand", true, false,
+                             COMMAND_DEPTH, DL, LEASE, "dock-gnc", "dock-plant", COMMAND_WHY, true},
   [DOCK_T_ACTUATOR_COMMAND] = {"ActuatorCommand", &Docking_ActuatorCommand_desc, "Docking::ActuatorCommand", true,
-                               false, 1, DL, LEASE, "dock-impedance", "dock-plant, dock-latch-monitor (liveliness only, BEST_EFFORT)",
-                               SENSOR_WHY, true},
+                               false, COMMAND_DEPTH, DL, LEASE, "dock-impedance", "dock-plant, dock-latch-monitor (liveliness only, BEST_EFFORT)",
+                               COMMAND_WHY, true},
   [DOCK_T_PROBE_SENSOR] = {"ProbeSensor", &Docking_ProbeSensor_desc, "Docking::ProbeSensor", true, false, 1, DL, LEASE,
                            "dock-plant", "dock-impedance", SENSOR_WHY, true},
   [DOCK_T_LATCH_SENSOR] = {"LatchSensor", &Docking_LatchSensor_desc, "Docking::LatchSensor", true, true, 0, DL, LEASE,

@@ -65,10 +65,11 @@ static int64_t total_refused(const plant_node *pn)
          t->refused_future + t->refused_duplicate + t->refused_stale;
 }
 
+/* A command the guard refused; one its check refused was counted already by the executor. */
 static void log_refused(plant_node *pn, dock_exec *x, const char *topic, int64_t step, command_guard_verdict v,
                         const dock_error *why, double held)
 {
-  x->n.rejected_inputs = total_refused(pn) > x->n.rejected_inputs ? total_refused(pn) : x->n.rejected_inputs;
+  if (why == NULL) x->n.rejected_inputs++;
   if (pn->refusal_logs++ >= MAX_LOGS) return;
   dock_node_log(&x->n, "step %lld: %s of step %lld rejected (%s%s%s); holding the last valid command, %g N%s",
                 (long long)pn->k, topic, (long long)step, command_guard_verdict_name(v), why ? ": " : "",
@@ -213,7 +214,7 @@ static int publish_truth(plant_node *pn, dock_exec *x, const dock_row *row, cons
   for (int i = 0; rep != NULL && i < rep->n_events && ne < Docking_MAX_EDGES; i++)
     dock_conv_event_to_sample(&rep->events[i], &evs[ne++]);
   tr.events = (dds_sequence_Docking_PlantEvent){._maximum = Docking_MAX_EDGES, ._length = ne, ._buffer = evs, ._release = false};
-  tr.rejected_commands = total_refused(pn) + pn->pl.rejected_inputs;
+  tr.rejected_commands = x->n.rejected_inputs + pn->pl.rejected_inputs; /* every input the plant refused */
   tr.last = last;
   return dock_exec_write(x, DOCK_T_PLANT_TRUTH, &tr, row->k);
 }
@@ -347,7 +348,6 @@ static int step_realtime(plant_node *pn, dock_exec *x)
 static int step(void *self, dock_exec *x)
 {
   plant_node *pn = self;
-  x->n.rejected_inputs = total_refused(pn) + pn->pl.rejected_inputs;
   return pn->realtime ? step_realtime(pn, x) : step_lockstep(pn, x);
 }
 
@@ -404,9 +404,9 @@ static int init_plant(plant_node *pn, dock_exec *x)
 static int declare(void *self, dock_exec *x)
 {
   plant_node *pn = self;
-  const unsigned cmd = DOCK_IN_REQUIRED | DOCK_IN_WATCH;
+  const unsigned cmd = DOCK_IN_REQUIRED | DOCK_IN_WATCH | DOCK_IN_ONE_WRITER;
   const dock_input act = {DOCK_T_ACTUATOR_COMMAND, cmd, on_act};
-  const dock_input thr = {DOCK_T_THRUST_COMMAND, DOCK_IN_WATCH, on_thr};
+  const dock_input thr = {DOCK_T_THRUST_COMMAND, DOCK_IN_WATCH | DOCK_IN_ONE_WRITER, on_thr};
   const dock_input st = {DOCK_T_LATCH_STATUS, cmd, on_status};
   int rc;
   if ((rc = dock_exec_input_add(x, &act)) != DOCK_OK || (rc = dock_exec_input_add(x, &thr)) != DOCK_OK ||
@@ -496,7 +496,7 @@ static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)
     if (pn->realtime) report_realtime(pn, x);
   }
   snprintf(detail, len, "run over at step %lld (t = %.6f s), %lld rejected commands%s", (long long)pn->k,
-           (double)pn->k * x->prm.dt_control, (long long)(total_refused(pn) + pn->pl.rejected_inputs),
+           (double)pn->k * x->prm.dt_control, (long long)(x->n.rejected_inputs + pn->pl.rejected_inputs),
            pn->act_lost ? ", SAFE (zero force) since the controller was lost" : "");
   dock_rt_stats_fini(&pn->latency);
   dock_rt_stats_fini(&pn->jitter);

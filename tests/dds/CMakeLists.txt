@@ -83,3 +83,11 @@ dds_add_test(dds_composed_guided_approach_matches_sim 48 120
 # ProbeSensor check once refused, making the DDS run diverge from dock-sim (issue 16, item 8).
 dds_add_test(dds_lockstep_long_settle_matches_sim 41 180
              sh ${HERE}/launch_vs_sim.sh identical ${DDS_BIN} ${DDS_WORK}/long_settle 41 -- --set U=0.7 --set settle_time=8)
+
+# Hostile peers (issue 16): step numbers from the wire, duplicates, a second writer.
+dds_add_test(dds_hostile_step_numbers_lockstep_refused 42 120
+             sh ${HERE}/hostile_commands.sh steps-lockstep ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/hostile_lockstep 42)
+dds_add_test(dds_hostile_step_numbers_realtime_plant_survives 43 120
+             sh ${HERE}/hostile_commands.sh steps-realtime ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/hostile_realtime 43)
+dds_add_test(dds_second_actuator_writer_refused_and_reported 44 120
+             sh ${HERE}/hostile_commands.sh second-writer ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/second_writer 44)

@@ -3,10 +3,17 @@
  * It answers every ProbeSensor with F_c = 0, except at the steps named by the environment:
  *   DOCK_BAD_NAN_AT=K    F_c_applied = NaN at step K
  *   DOCK_BAD_OVER_AT=K   F_c_applied = 1e9 N at step K (beyond any sane F_c_max)
- * The plant must reject those two, count them and keep holding the last valid command (0),
+ *   DOCK_BAD_STEPS_AT=K  after the answer to step K, hostile step numbers (issue 16, item 1):
+ *                        K + 1e9, K - 1e9, INT64_MAX, INT64_MIN, -1 and K + 1 (a future step),
+ *                        then a duplicate of step K with 50 N: six steps the plant must never
+ *                        use and one duplicate, all refused and counted
+ *   DOCK_BAD_CONST=F     answer every sample with F newtons: as a second writer next to the real
+ *                        controller (issue 16, item 3), whose commands the plant must refuse
+ * The plant must reject those, count them and keep holding the last valid command (0),
  * so the trajectory equals the one of a run without faults.
  */
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -28,6 +35,9 @@ int main(int argc, char **argv)
   int st = dock_node_parse_simple(NAME, argc, argv, "usage: " NAME " [flags]\nA fault injector (see the source).\n", &opt);
   if (st >= 0) return st;
   long long nan_at = env_step("DOCK_BAD_NAN_AT"), over_at = env_step("DOCK_BAD_OVER_AT");
+  long long steps_at = env_step("DOCK_BAD_STEPS_AT");
+  const char *cst = getenv("DOCK_BAD_CONST");
+  double f_const = (cst != NULL && cst[0] != '\0') ? atof(cst) : 0.0;
   dock_node_install_signals();
   if (dock_node_init(&n, NAME, Docking_IMPEDANCE, &opt) != DOCK_OK) return DOCK_EXIT_FAILURE;
   dds_entity_t rd = dock_node_reader(&n, DOCK_T_PROBE_SENSOR), wr = dock_node_writer(&n, DOCK_T_ACTUATOR_COMMAND);
@@ -43,13 +53,24 @@ int main(int argc, char **argv)
     for (int i = 0; i < got; i++) {
       const Docking_ProbeSensor *s = buf[i];
       if (info[i].valid_data) {
-        double f = 0.0;
+        double f = f_const;
         if (s->step == nan_at) f = NAN;
         if (s->step == over_at) f = 1e9;
-        if (f != 0.0) dock_node_log(&n, "step %lld: injecting F_c = %g", (long long)s->step, f);
+        if (f != f_const) dock_node_log(&n, "step %lld: injecting F_c = %g", (long long)s->step, f);
         Docking_ActuatorCommand c = {.docking_id = s->docking_id, .step = s->step, .t = s->t, .F_c_issued = f,
                                      .F_c_applied = f};
         if (dds_write(wr, &c) != DDS_RETCODE_OK) rc = DOCK_ERR_IO;
+        if (s->step == steps_at) {
+          const int64_t k = s->step;
+          const int64_t hostile[] = {k + 1000000000LL, k - 1000000000LL, INT64_MAX, INT64_MIN, -1, k + 1, k};
+          for (size_t h = 0; h < sizeof hostile / sizeof hostile[0] && rc == DOCK_OK; h++) {
+            Docking_ActuatorCommand b = c;
+            b.step = hostile[h];
+            b.F_c_issued = b.F_c_applied = 50.0;
+            dock_node_log(&n, "step %lld: injecting a command for step %lld", (long long)k, (long long)b.step);
+            if (dds_write(wr, &b) != DDS_RETCODE_OK) rc = DOCK_ERR_IO;
+          }
+        }
         last = s->step;
         t0 = dock_now_ns();
       }

@@ -1,0 +1,57 @@
+#!/bin/sh
+# Hostile commands on the bus (issue 16, items 1 and 3), judged from outside the plant: its exit
+# status, the recorded rows (trajectory.csv, column 14 is F_c) and its summary.
+#   steps-lockstep  : after the answer to step 5, commands for steps k + 1e9, k - 1e9, INT64_MAX,
+#                     INT64_MIN, -1, k + 1 and a duplicate of k, all 50 N: none is applied (the
+#                     trajectory equals the fault-free one) and all 7 are counted
+#   steps-realtime  : the same at step 200 in real time: the plant survives (exit 0), no row has
+#                     the 50 N of a hostile command, at least 7 refusals counted
+#   second-writer   : a second ActuatorCommand writer answering every sample with 50 N next to the
+#                     real controller: its commands are refused and reported, the trajectory is
+#                     dock-sim's (lockstep)
+# Usage: hostile_commands.sh MODE BIN_DIR TEST_BIN_DIR WORK DOMAIN
+set -u
+mode=$1 bin=$2 tbin=$3 work=$4 domain=$5
+rm -rf "$work" && mkdir -p "$work" || exit 1
+fail() { echo "FAIL: $*"; for f in "$work"/*.err; do echo "---- $f"; tail -n 25 "$f"; done; exit 1; }
+rejected() { sed -n 's/.*"rejected_commands":[[:space:]]*\([0-9]*\).*/\1/p' "$1/summary.json"; }
+no_50N_row() { awk -F, 'NR > 1 && ($14 == 50 || $14 == -50) { bad++ } END { exit bad > 0 }' "$1/trajectory.csv"; }
+inject="--replace dock-impedance=$tbin/dock-bad-commander"
+case "$mode" in
+  steps-lockstep)
+    flags="--domain $domain --no-plot --set F_c_max=100 --set T=0.5 $inject"
+    # shellcheck disable=SC2086
+    env -u DOCK_BAD_STEPS_AT "$bin/dock-launch" $flags --out "$work/clean" >/dev/null 2>"$work/clean.err" || fail "clean run"
+    # shellcheck disable=SC2086
+    DOCK_BAD_STEPS_AT=5 "$bin/dock-launch" $flags --out "$work/bad" >/dev/null 2>"$work/bad.err" || fail "hostile run: exit $?"
+    cmp "$work/clean/trajectory.csv" "$work/bad/trajectory.csv" || fail "a hostile command was applied"
+    [ "$(rejected "$work/bad")" = 7 ] || fail "rejected_commands = $(rejected "$work/bad"), expected 7"
+    echo "ok: 7 hostile commands refused and counted, trajectory unchanged" ;;
+  steps-realtime)
+    flags="--domain $domain --no-plot --time realtime --set F_c_max=100 --set T=0.5 $inject"
+    # shellcheck disable=SC2086
+    DOCK_BAD_STEPS_AT=200 "$bin/dock-launch" $flags --out "$work/bad" >/dev/null 2>"$work/bad.err" || fail "hostile run: exit $?"
+    no_50N_row "$work/bad" || fail "a row applied a hostile 50 N command"
+    n=$(rejected "$work/bad")
+    [ -n "$n" ] && [ "$n" -ge 7 ] || fail "rejected_commands = '$n', expected at least 7"
+    grep -q "dock-plant: DONE" "$work/bad.err" || fail "the plant did not end cleanly"
+    echo "ok: the real-time plant refused $n commands, none applied, and ended cleanly" ;;
+  second-writer)
+    "$bin/dock-sim" --set U=0.7 --out "$work/sim" >/dev/null 2>"$work/sim.err" || fail "dock-sim"
+    "$bin/dock-launch" --domain "$domain" --no-plot --set U=0.7 --out "$work/dds" >/dev/null 2>"$work/dds.err" &
+    launch=$!
+    i=0
+    while ! grep -q "dock-plant: RUNNING" "$work/dds.err" 2>/dev/null && [ $i -lt 300 ]; do sleep 0.1; i=$((i + 1)); done
+    DOCK_BAD_CONST=50 timeout 60 "$tbin/dock-bad-commander" --domain "$domain" --startup-timeout 20 \
+      >/dev/null 2>"$work/second.err" &
+    second=$!
+    wait "$launch"; rc=$?
+    kill "$second" 2>/dev/null; wait "$second" 2>/dev/null
+    [ $rc -eq 0 ] || fail "dock-launch exited $rc"
+    grep -q "dock-plant: a second writer of ActuatorCommand (dock-bad-commander) is refused" "$work/dds.err" ||
+      fail "the second writer was not reported"
+    cmp "$work/sim/trajectory.csv" "$work/dds/trajectory.csv" || fail "a second writer's command was applied"
+    echo "ok: the second writer was refused and reported; trajectory byte-identical to dock-sim" ;;
+  *) echo "hostile_commands.sh: unknown mode $mode"; exit 2 ;;
+esac
+exit 0
