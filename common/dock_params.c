@@ -55,7 +55,7 @@ static const row table[DP_COUNT] = {
   R(b_f, "impedance", "N s/m", 0, false, INF, true, "2 sqrt(m_f k_f) (eq. 29)", "impedance damping"),
   R(dt_control, "impedance", "s", 0, true, 1, false, "1e-3", "control period (zero-order hold)"),
   I(control_delay_steps, "impedance", 0, 1000, "0", "command applied this many periods late"),
-  R(F_c_max, "impedance", "N", 0, true, INF, true, "unlimited", "actuator force limit |F_c|"),
+  R(F_c_max, "impedance", "N", 0, true, 1e9, false, "10000", "actuator force limit |F_c| (always finite: the plant refuses any command beyond it)"),
   E(approach, "approach", approach_choices, "coast", "coast (start at U) or guided (GNC thrusts from standoff)"),
   E(plan, "approach", plan_choices, "eq28",
     "U when not given: eq28 (U_margin x eq. 28) or refine (U_margin x the simulated lowest first-impact latch)"),
@@ -63,7 +63,7 @@ static const row table[DP_COUNT] = {
   R(U_margin, "approach", "-", 1, false, 10, false, "1.1", "U_cmd = max(U_min, U_min_anchored) * U_margin"),
   R(e_I_wanted, "approach", "-", 0, true, 1, true, "0.02", "wanted e_I for the probe-mass design (inverse eq. 23)"),
   R(standoff, "approach", "m", 0, true, INF, true, "1.5", "guided: initial gap x3 - x2"),
-  R(thrust_max, "approach", "N", 0, true, INF, true, "300", "guided: thrust limit on body 1"),
+  R(thrust_max, "approach", "N", 0, true, 1e9, false, "300", "guided: thrust limit on body 1 (the plant refuses any command beyond it)"),
   R(thrust_cutoff, "approach", "m", 0, false, INF, true, "0.05", "guided: gap x3 - x2 at which thrust is cut"),
   R(v_gain, "approach", "1/s", 0, true, 1000, false, "2", "guided: velocity loop bandwidth"),
   R(T, "run", "s", 0, true, 1e6, false, "20", "end time"),
@@ -99,7 +99,7 @@ void dock_params_defaults(dock_params *p)
   p->k_ty = 100; p->b_ty = 0; p->r2y = 0.3; p->r3x = 0.1; p->theta_deg = 45; p->x3_0 = 0.3;
   p->contact = DOCK_CONTACT_KV; p->K_i = 1e4; p->t_imp = NAN; p->e_star = 1; p->hc_exponent = 1.5;
   p->m_f = NAN; p->k_f = 513.3; p->b_f = NAN; p->dt_control = 1e-3;
-  p->control_delay_steps = 0; p->F_c_max = INF;
+  p->control_delay_steps = 0; p->F_c_max = 1e4;
   p->approach = DOCK_APPROACH_COAST; p->plan = DOCK_PLAN_EQ28; p->U = NAN; p->U_margin = 1.1; p->e_I_wanted = 0.02;
   p->standoff = 1.5; p->thrust_max = 300; p->thrust_cutoff = 0.05; p->v_gain = 2;
   p->T = 20; p->settle_time = 3;

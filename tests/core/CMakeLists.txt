@@ -69,3 +69,9 @@ add_test(NAME sim_refined_plan_latches_at_first_impact
          COMMAND ${EXPECT_EXIT} --stdout-regex "U +0\\.729452 m/s \\(planner's U_cmd\\)" 0 "" ${SIM} --set plan=refine)
 add_test(NAME sim_refined_plan_verdict
          COMMAND ${EXPECT_EXIT} --stdout-regex "verdict +LATCHED_FIRST_IMPACT" 0 "" ${SIM} --set plan=refine)
+
+# The actuator and thrust limits are always finite (issue 16, item 3): an unlimited one is bad input.
+add_test(NAME sim_unlimited_actuator_force_is_refused
+         COMMAND ${EXPECT_EXIT} --stderr-lines 1 2 "F_c_max = 'inf': must be a finite number" ${SIM} --set F_c_max=inf)
+add_test(NAME sim_unlimited_thrust_is_refused
+         COMMAND ${EXPECT_EXIT} --stderr-lines 1 2 "thrust_max = 1e12: out of range" ${SIM} --set thrust_max=1e12)
