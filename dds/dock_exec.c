@@ -17,6 +17,9 @@
 #define PRECISE_SLEEP_NS 200000
 /* [ns] the loop turns at least this often, to assert liveliness (half the assertion interval) */
 #define TICK_NS ((int64_t)DOCK_LIVE_ASSERT_MS * 500000)
+/* [ns] how long the pacing writer may vanish and come back (re-discovery: the configs announce
+ * every 1 s, DOCK_SPDP_INTERVAL) before the run counts as lost */
+#define PACER_REJOIN_NS 3000000000LL
 
 /* ---- Signals: one thread per process takes SIGINT and SIGTERM and stops every executor ---- */
 
@@ -175,6 +178,8 @@ int dock_exec_write(dock_exec *x, dock_topic_id topic, const void *sample, int64
 
 /* ---- Start-up: scenario, plan, configure, start gate ---- */
 
+static bool health_sender_ok(void *ctx, const Docking_ComponentHealth *h, dds_instance_handle_t writer);
+
 static int load_local(dock_exec *x, dock_params *p)
 {
   dock_error err = {{0}};
@@ -201,6 +206,7 @@ static int get_scenario(dock_exec *x)
                                     : "waiting for ScenarioParams");
   int rc = dock_node_wait_scenario(n, rd_scn, n->opt.scenario_given ? &local : NULL, &x->prm, &x->hash);
   if (rc == DOCK_OK && rd_plan > 0) rc = dock_node_wait_plan(n, rd_plan, x->hash, &x->plan);
+  x->rd_plan = rd_plan;
   /* Both are TRANSIENT_LOCAL and read once, here; their readers stay (discovery shows every
    * reader the table names) but never wake the loop. */
   return rc;
@@ -227,6 +233,8 @@ static int setup(dock_exec *x)
   if (x->c->watch_peer_health) {
     x->rd_health = dock_node_reader(&x->n, DOCK_T_COMPONENT_HEALTH);
     if (x->rd_health < 0) return DOCK_ERR_IO;
+    x->n.health_sender_ok = health_sender_ok;
+    x->n.health_ctx = x;
   }
   if ((rc = x->c->configure(x->self, x)) != DOCK_OK) return rc;
   for (int t = 0; t < DOCK_T_COUNT; t++)
@@ -315,6 +323,66 @@ static int dispatch_input(dock_exec *x, dock_exec_input *e)
   }
 }
 
+/* ---- Who may speak for a component on ComponentHealth ----
+ * Any participant granted ComponentHealth can fill in any `component`. A sample counts only if its
+ * writer's participant is the one this node sees in that component's role: the writer of the
+ * commands it reads (dock-impedance: ActuatorCommand), of the status (dock-latch-monitor:
+ * LatchStatus), of the plan (dock-gnc: ApproachPlan), or the reader of its truth (dock-recorder:
+ * PlantTruth). Under DDS Security those endpoints are granted to one identity each. */
+
+static bool has_match_in(dds_entity_t e, bool e_is_reader, const dds_guid_t *participant)
+{
+  dds_instance_handle_t ih[16];
+  dds_return_t k = e_is_reader ? dds_get_matched_publications(e, ih, 16) : dds_get_matched_subscriptions(e, ih, 16);
+  bool found = false;
+  for (int i = 0; i < k && i < 16 && !found; i++) {
+    dds_builtintopic_endpoint_t *ep = e_is_reader ? dds_get_matched_publication_data(e, ih[i])
+                                                  : dds_get_matched_subscription_data(e, ih[i]);
+    if (ep == NULL) continue;
+    found = memcmp(&ep->participant_key, participant, sizeof *participant) == 0;
+    dds_builtintopic_free_endpoint(ep);
+  }
+  return found;
+}
+
+/* The endpoint of ours matched with component @p c's role (0 if we have none: then unbound). */
+static dds_entity_t role_witness(const dock_exec *x, Docking_ComponentId c, bool *is_reader)
+{
+  *is_reader = true;
+  switch (c) {
+    case Docking_IMPEDANCE: return dock_exec_reader(x, DOCK_T_ACTUATOR_COMMAND);
+    case Docking_LATCH_MONITOR: return dock_exec_reader(x, DOCK_T_LATCH_STATUS);
+    case Docking_GNC: return x->rd_plan;
+    case Docking_RECORDER: *is_reader = false; return x->out[DOCK_T_PLANT_TRUTH];
+    default: return 0;
+  }
+}
+
+static bool health_sender_ok(void *ctx, const Docking_ComponentHealth *h, dds_instance_handle_t writer)
+{
+  dock_exec *x = ctx;
+  bool is_reader;
+  dds_entity_t witness = role_witness(x, h->component, &is_reader);
+  if (witness <= 0) return true;
+  dds_builtintopic_endpoint_t *ep = dds_get_matched_publication_data(x->rd_health, writer);
+  bool ok = ep != NULL && has_match_in(witness, is_reader, &ep->participant_key);
+  if (!ok) {
+    char who[96];
+    dock_node_writer_name(x->rd_health, writer, who, sizeof who);
+    x->n.rejected_inputs++;
+    if (x->spoofed_health++ < MAX_REFUSAL_LOGS) {
+      char d[240];
+      snprintf(d, sizeof d, "ignored ComponentHealth naming %s (%s) from %s: not the participant in %s's role",
+               dock_component_name(h->component), h->state == Docking_FAILED ? "FAILED" : "a state",
+               who, dock_component_name(h->component));
+      dock_node_log(&x->n, "%s", d);
+      dock_node_health(&x->n, x->n.state, x->pacer_step, 0.0, d);
+    }
+  }
+  if (ep) dds_builtintopic_free_endpoint(ep);
+  return ok;
+}
+
 /* A peer that reports FAILED ends the run at once (watch_peer_health). */
 static int take_health(dock_exec *x)
 {
@@ -328,6 +396,7 @@ static int take_health(dock_exec *x)
       const Docking_ComponentHealth *h = buf[i];
       if (!info[i].valid_data || !dock_node_mine(&x->n, h->docking_id) || h->component == x->c->id) continue;
       if (dock_check_component_health(h, &x->lim, NULL) != DOCK_OK) continue;
+      if (!health_sender_ok(x, h, info[i].publication_handle)) continue;
       if (h->state == Docking_FAILED && x->c->watch_peer_health && rc == DOCK_OK) {
         dock_node_log(&x->n, "%s reports FAILED: %s", dock_component_name(h->component), h->detail);
         rc = DOCK_ERR_STATE;
@@ -363,16 +432,33 @@ static int check_pacer(dock_exec *x)
   if (p == NULL) return DOCK_OK;
   const dock_topic_info *t = dock_topic_info_of(p->decl.topic);
   int64_t gone_since = 0;
-  /* once the run is over (the instance disposed) the writer may leave */
-  if (x->pacer_started && !x->pacer_ended && dock_writer_gone(p->rd, &gone_since)) {
+  /* Once the run is over (the instance disposed) the writer may leave. Before, a writer that
+   * vanishes may come back (its proxy deleted by a forged participant message is rebuilt by its
+   * next SPDP announcement): it has PACER_REJOIN_NS to do so. */
+  bool gone = x->pacer_started && !x->pacer_ended && dock_writer_gone(p->rd, &gone_since);
+  if (!gone && x->pacer_gone_ns != 0) {
+    dock_node_log(&x->n, "%s is back after %.2f s", t->writers, (double)(x->now_ns - x->pacer_gone_ns) * 1e-9);
+    x->pacer_gone_ns = 0;
+  } else if (gone && x->pacer_gone_ns == 0) {
+    x->pacer_gone_ns = x->now_ns;
+    dock_node_log(&x->n, "%s vanished after step %lld; waiting up to %.0f s for it to come back", t->writers,
+                  (long long)x->pacer_step, PACER_REJOIN_NS * 1e-9);
+  } else if (gone && x->now_ns - x->pacer_gone_ns > PACER_REJOIN_NS) {
     dock_node_log(&x->n, "%s left before the end of the run (after step %lld)", t->writers, (long long)x->pacer_step);
     x->end = DOCK_END_PACER_GONE;
     return DOCK_ERR_STATE;
   }
+  if (x->pacer_gone_ns != 0) return DOCK_OK; /* silence while it is away is the absence, not a stall */
   double quiet = (double)(x->now_ns - x->pacer_last_ns) * 1e-9;
   double limit = x->pacer_started ? x->n.opt.step_timeout : x->n.opt.startup_timeout;
   if (quiet > limit) {
-    dock_node_log(&x->n, "no %s sample for %g s: %s stopped publishing", t->name, limit, t->writers);
+    char who[256];
+    bool matched = dock_node_describe_matches(p->rd, who, sizeof who) > 0;
+    /* a writer still matched but silent to us may have dropped this participant: a forged
+     * participant message deletes proxies on Cyclone 0.10.2 (docs/security.md) */
+    dock_node_log(&x->n, "no %s sample for %g s: %s %s", t->name, limit, t->writers,
+                  matched && x->pacer_started ? "is still matched but sends nothing to us (it may have dropped this participant)"
+                                              : "stopped publishing");
     x->end = DOCK_END_PACER_SILENT;
     return DOCK_ERR_STATE;
   }

@@ -125,6 +125,8 @@ struct dock_exec {
   dds_entity_t out[DOCK_T_COUNT];   /**< writers, by topic */
   bool out_required[DOCK_T_COUNT];
   dds_entity_t rd_health;
+  dds_entity_t rd_plan;             /**< the ApproachPlan's reader (when needs_plan): GNC's witness */
+  int64_t spoofed_health;           /**< [-] ComponentHealth samples whose sender may not speak for their component */
   Docking_ComponentId start_peers[8]; /**< peers that must report RUNNING before its start (configure) */
   int n_start_peers;
   int64_t wake_ns;                  /**< [ns] monotonic: the component wants its step by then (0: none) */
@@ -133,6 +135,7 @@ struct dock_exec {
   bool pacer_started, pacer_ended;  /**< a pacing sample came; its instance was disposed (run over) */
   int64_t pacer_last_ns;
   int64_t pacer_step;               /**< [-] step of the newest pacing sample (-1: none) */
+  int64_t pacer_gone_ns;            /**< [ns] since when the pacing writer is unmatched (0: it is not) */
   dock_end end;
   char running_detail[192];         /**< the RUNNING health detail (configure may set it) */
   volatile int stop_requested;      /**< dock_exec_request_stop */

@@ -698,13 +698,25 @@ int dock_node_wait_matched(dock_node *n, const dds_entity_t *ents, int n_ents, d
   bool warned = false;
   for (;;) {
     if (dock_node_stopping(n)) return DOCK_ERR_STATE;
-    if (health_reader > 0) {
+    int missing = -1;
+    bool missing_is_reader = false;
+    for (int i = 0; i < n_ents && missing < 0; i++) {
+      bool is_reader = false;
+      if (match_count(ents[i], &is_reader) < 1) {
+        missing = i;
+        missing_is_reader = is_reader;
+      }
+    }
+    /* health only once every endpoint is matched: a RUNNING sample counts only from a sender
+     * already seen in its role (health_sender_ok), so it is not taken before */
+    if (health_reader > 0 && missing < 0) {
       void *buf[16] = {NULL};
       dds_sample_info_t info[16];
       int got = dds_take(health_reader, buf, info, 16, 16);
       for (int i = 0; i < got; i++) {
         const Docking_ComponentHealth *h = buf[i];
-        if (info[i].valid_data && dock_node_mine(n, h->docking_id) && (int)h->component < 8) {
+        if (info[i].valid_data && dock_node_mine(n, h->docking_id) && (int)h->component < 8 &&
+            (n->health_sender_ok == NULL || n->health_sender_ok(n->health_ctx, h, info[i].publication_handle))) {
           if (h->state == Docking_RUNNING) running[h->component] = true;
           if (h->state == Docking_FAILED) {
             dock_node_log(n, "%s failed before the start: %s", dock_component_name(h->component), h->detail);
@@ -714,15 +726,6 @@ int dock_node_wait_matched(dock_node *n, const dds_entity_t *ents, int n_ents, d
         }
       }
       if (got > 0) dds_return_loan(health_reader, buf, got);
-    }
-    int missing = -1;
-    bool missing_is_reader = false;
-    for (int i = 0; i < n_ents && missing < 0; i++) {
-      bool is_reader = false;
-      if (match_count(ents[i], &is_reader) < 1) {
-        missing = i;
-        missing_is_reader = is_reader;
-      }
     }
     int missing_peer = -1;
     for (int i = 0; i < n_peers && missing < 0 && missing_peer < 0; i++)

@@ -89,6 +89,10 @@ typedef struct dock_node {
   int64_t live_asserted_ns;         /**< [ns] last dds_assert_liveliness */
   dock_qos_event_ctx qos_ctx[DOCK_NODE_MAX_ENDPOINTS];
   int n_qos_ctx;
+  /** When set, a ComponentHealth sample counts only if this says its writer may speak for the
+   *  component it names (the executor's binding of the field to the sender, docs/security.md). */
+  bool (*health_sender_ok)(void *ctx, const Docking_ComponentHealth *h, dds_instance_handle_t writer);
+  void *health_ctx;
 } dock_node;
 
 /** Install SIGINT/SIGTERM handlers that only set the stop flag. */

@@ -3,7 +3,9 @@
 
 add_executable(dock-bad-commander dock_bad_commander.c)
 target_link_libraries(dock-bad-commander PRIVATE dock_node)
-set_target_properties(dock-bad-commander PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+add_executable(dock-health-spoofer dock_health_spoofer.c)
+target_link_libraries(dock-health-spoofer PRIVATE dock_node)
+set_target_properties(dock-bad-commander dock-health-spoofer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 
 set(DDS_BIN ${CMAKE_BINARY_DIR}/bin)
 set(DDS_TBIN ${CMAKE_BINARY_DIR}/tests)
@@ -91,3 +93,5 @@ dds_add_test(dds_hostile_step_numbers_realtime_plant_survives 43 120
              sh ${HERE}/hostile_commands.sh steps-realtime ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/hostile_realtime 43)
 dds_add_test(dds_second_actuator_writer_refused_and_reported 44 120
              sh ${HERE}/hostile_commands.sh second-writer ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/second_writer 44)
+dds_add_test(dds_spoofed_health_ignored_and_reported 39 120
+             sh ${HERE}/spoofed_health.sh ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/spoofed_health 39)

@@ -1,10 +1,14 @@
 # DDS Security (issue 5, item 4): test PKI, encryption on the wire, authentication and access
-# control. Every participant runs on loopback only; each test has its own domain id (90-97) and a
+# control. Every participant runs on loopback only; each test has its own domain id (90-99) and a
 # TIMEOUT. The PKI (private keys included) is made at test time in this build directory.
 
 add_executable(dock-sec-probe dock_sec_probe.c)
 target_link_libraries(dock-sec-probe PRIVATE dock_node)
 set_target_properties(dock-sec-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+
+# A forged, unauthenticated participant-message dispose (docs/security-pmd.md); no DDS, 127.0.0.1 only.
+add_executable(dock-forge-pmd dock_forge_pmd.c)
+set_target_properties(dock-forge-pmd PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 
 set(SEC_TEST sh ${CMAKE_CURRENT_SOURCE_DIR}/security_test.sh)
 set(SEC_PKI ${CMAKE_CURRENT_BINARY_DIR}/pki)
@@ -27,3 +31,21 @@ security_add_test(security_tampered_permissions_refused_at_startup tampered-perm
 security_add_test(security_tampered_governance_refused_at_startup tampered-governance 94 60)
 security_add_test(security_avionics_configs_start_a_secure_participant avionics 97 90)
 
+# A hostile peer (issue "Hostile peers on the bus", item 2; docs/security-pmd.md): one forged
+# participant-message dispose naming dock-impedance, sent to the running plant before contact.
+# The stack must ride through or end cleanly (forged_pmd.sh says what each process did). On
+# Cyclone 0.10.2 the secured stack never re-authenticates the controller: that test fails today.
+set(PMD_TEST sh ${CMAKE_CURRENT_SOURCE_DIR}/forged_pmd.sh)
+add_test(NAME security_forged_pmd_dispose_stack_rides_through_or_ends_cleanly
+         COMMAND ${PMD_TEST} ${CMAKE_BINARY_DIR}/bin ${CMAKE_BINARY_DIR}/tests ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/forged_pmd 98 lockstep realtime)
+set_tests_properties(security_forged_pmd_dispose_stack_rides_through_or_ends_cleanly PROPERTIES
+                     TIMEOUT 120 LABELS "dds;security" ENVIRONMENT "CYCLONEDDS_URI=")
+add_test(NAME security_forged_pmd_dispose_secure_stack_rides_through_or_ends_cleanly
+         COMMAND ${PMD_TEST} --pki ${SEC_PKI} ${CMAKE_BINARY_DIR}/bin ${CMAKE_BINARY_DIR}/tests ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/forged_pmd_secure 99 secure-lockstep secure-realtime)
+set_tests_properties(security_forged_pmd_dispose_secure_stack_rides_through_or_ends_cleanly PROPERTIES
+                     TIMEOUT 120 LABELS "dds;security" FIXTURES_REQUIRED security_pki ENVIRONMENT "CYCLONEDDS_URI=")
+
+# The minimal reproducer for the Cyclone DDS maintainers (built, not run by CTest).
+add_subdirectory(pmd_reproducer)

@@ -1,0 +1,66 @@
+/*
+ * dock-health-spoofer: a participant with the right to publish ComponentHealth (the recorder's,
+ * the lowest privilege) that claims "dock-impedance FAILED" once the plant runs (issue 16,
+ * item 4). The plant must ignore it and say so; the run goes on.
+ * Usage: dock-health-spoofer [common flags]; exits 0 once it has sent 3 claims, 1 if the plant
+ * never ran within the start-up timeout.
+ */
+#include <stdio.h>
+#include <string.h>
+
+#include "dock_node.h"
+
+#define NAME "dock-health-spoofer"
+
+static bool plant_running(dds_entity_t rd, uint32_t docking_id)
+{
+  void *buf[8] = {NULL};
+  dds_sample_info_t info[8];
+  bool yes = false;
+  int got = dds_take(rd, buf, info, 8, 8);
+  for (int i = 0; i < got; i++) {
+    const Docking_ComponentHealth *h = buf[i];
+    if (info[i].valid_data && h->docking_id == docking_id && h->component == Docking_PLANT && h->state == Docking_RUNNING)
+      yes = true;
+  }
+  if (got > 0) dds_return_loan(rd, buf, got);
+  return yes;
+}
+
+int main(int argc, char **argv)
+{
+  static dock_node n;
+  dock_node_opts opt;
+  int st = dock_node_parse_simple(NAME, argc, argv, "usage: " NAME " [flags]\nClaims dock-impedance FAILED.\n", &opt);
+  if (st >= 0) return st;
+  dock_node_install_signals();
+  if (dock_node_init(&n, NAME, Docking_RECORDER, &opt) != DOCK_OK) return DOCK_EXIT_FAILURE;
+  dds_entity_t rd = dock_node_reader_unattached(&n, DOCK_T_COMPONENT_HEALTH);
+  int64_t t0 = dock_now_ns();
+  bool running = false;
+  while (rd > 0 && !running && !dock_node_stop_signal() && (double)(dock_now_ns() - t0) * 1e-9 < opt.startup_timeout) {
+    running = plant_running(rd, opt.docking_id);
+    dds_sleepfor(DDS_MSECS(10));
+  }
+  if (!running) {
+    dock_node_log(&n, "dock-plant never reported RUNNING");
+    dock_node_fini(&n);
+    return DOCK_EXIT_FAILURE;
+  }
+  dds_sleepfor(DDS_MSECS(100));
+  Docking_ComponentHealth h;
+  memset(&h, 0, sizeof h);
+  h.docking_id = opt.docking_id;
+  h.component = Docking_IMPEDANCE;
+  h.state = Docking_FAILED;
+  snprintf(h.detail, sizeof h.detail, "spoofed");
+  for (int i = 0; i < 3; i++) {
+    h.step = 100 + i;
+    dock_node_log(&n, "claiming dock-impedance FAILED (%d of 3)", i + 1);
+    if (dds_write(n.health_writer, &h) != DDS_RETCODE_OK) dock_node_log(&n, "write failed");
+    dds_sleepfor(DDS_MSECS(50));
+  }
+  (void)dds_wait_for_acks(n.health_writer, DDS_SECS(2));
+  dock_node_fini(&n);
+  return 0;
+}
