@@ -1,54 +1,338 @@
 #!/bin/sh
-# The distributed stack's speed, measured side by side in one run (the machine is shared):
-#  1. Cyclone's own ddsperf ping/pong round trip on loopback: the floor of a request/response loop;
-#  2. dock-launch --time lockstep on case F: control steps per second, and its ratio to
-#     1 / (ddsperf median round trip) (target >= 50 %);
-#  3. dock-launch --time realtime at 1 kHz over 20 s: command age p50/p99/max and deadline misses
-#     (target p99 < 200 us, no miss, on an idle machine).
-# Every DDS process uses deploy/cyclonedds-loopback.xml; every step is bounded by timeout.
+# The distributed stack's speed and timeliness, measured side by side in one run (the machine is
+# shared, so every figure is set against a baseline taken in the same run):
+#  1. cyclictest -m -p 80 -i 1000 -D 20 -q -h: the machine's own wake-up latency floor at 1 kHz
+#     (p50, p99, p99.9 from the 1-us histogram, max, wake-ups later than 500 us and of 1 ms or more);
+#  2. ddsperf ping/pong on loopback: median round trip, round trips/s, and CPU time and context
+#     switches per round trip (ping + pong, from /usr/bin/time; round trips counted from ddsperf's
+#     per-second "cnt");
+#  3. dock-launch --time lockstep, case F, multi-process and --composed (one process, components as
+#     threads): steps/s, CPU and context switches per step over all processes of the run, from
+#     T = 20 s minus T = 2 s (start-up and discovery cancel out); /usr/bin/time on dock-launch counts
+#     its reaped children, which the script checks against the children's /proc/PID/stat.
+#     Targets: steps/s >= 50 % of ddsperf's round trips/s, CPU per step <= 3x ddsperf's CPU per
+#     round trip; --composed >= 20,000 steps/s;
+#  4. dock-launch --time realtime at 1 kHz over 20 s of case F, without and with --rt-priority 80,
+#     back to back, each with a cyclictest (as in 1) over the same 20 s: the plant's final realtime
+#     line (sensor-to-command latency p50/p99/p99.9/max, deadline misses, period-start jitter).
+#     Targets: misses <= that cyclictest's wake-ups later than half a period (500 us);
+#     latency p99 <= that cyclictest's p99 + 2 x ddsperf's median round trip.
+# A Markdown table of every figure with its baseline or target and met / not met ends the output.
+#
+# Every DDS process uses deploy/cyclonedds-loopback.xml (DOCK_BENCH_CONFIG to change); every step
+# is bounded by timeout; about 100 s in all. Environment: DOCK_BENCH_DOMAIN (78), DOCK_BENCH_PARTS
+# ("1 2 3 4": the parts to run; a part left out is listed as "not run", never skipped silently),
+# DOCK_BENCH_RT_CPUS (a --cpu LIST for the realtime runs, default none), DOCK_LAUNCH (the launcher,
+# default build/bin/dock-launch).
+# Exit status: 0 every target of the parts run met; 2 a target not met; 3 a tool or flag missing, a run failed, or a
+# program did not print the line this script reads.
 set -eu
 cd "$(dirname "$0")/.."
-[ -x build/bin/dock-launch ] || { cmake -S . -B build >/dev/null && cmake --build build -j2 >/dev/null; }
+root=$PWD
+
+die() { echo "bench_dds: $*"; exit 3; }
+need() { command -v "$1" >/dev/null 2>&1 || die "$1 not found (apt-get install $2; see scripts/packages/bench.txt)"; }
+need cyclictest rt-tests
+need ddsperf cyclonedds-tools
+[ -x /usr/bin/time ] || die "/usr/bin/time not found (apt-get install time; see scripts/packages/bench.txt)"
+[ -x build/bin/dock-launch ] || { cmake -S . -B build >/dev/null && cmake --build build -j2 >/dev/null; } ||
+  die "build failed"
+launch=${DOCK_LAUNCH:-$root/build/bin/dock-launch}
 domain=${DOCK_BENCH_DOMAIN:-78}
-cfg="file://$PWD/deploy/cyclonedds-loopback.xml"
+config=${DOCK_BENCH_CONFIG:-$root/deploy/cyclonedds-loopback.xml}
+parts=${DOCK_BENCH_PARTS:-1 2 3 4}
+rt_cpus=${DOCK_BENCH_RT_CPUS:-}
 work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-echo "== machine: $(nproc) CPUs, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), load $(cut -d' ' -f1-3 /proc/loadavg)"
-
-echo "== 1. ddsperf ping/pong on loopback (domain $domain, 6 s)"
-CYCLONEDDS_URI=$cfg timeout 15 ddsperf -i "$domain" -D 7 pong waitset >/dev/null 2>&1 &
-pong=$!
-sleep 0.5
-CYCLONEDDS_URI=$cfg timeout 15 ddsperf -i "$domain" -D 6 ping waitset > "$work/ping.txt" 2>&1 || true
-wait "$pong" 2>/dev/null || true
-# ddsperf prints half the round trip; take the median of its per-second medians (skip the first second)
-half_us=$(grep ' 50% ' "$work/ping.txt" | tail -n +2 | sed 's/.* 50% \([0-9.]*\)us.*/\1/' | sort -n |
-          awk '{v[NR]=$1} END {if (NR == 0) exit 1; print v[int((NR + 1) / 2)]}') || {
-  echo "ddsperf printed no latency: see $work/ping.txt"; cat "$work/ping.txt"; exit 3; }
-rtt_us=$(awk -v h="$half_us" 'BEGIN {printf "%.1f", 2 * h}')
-rtt_rate=$(awk -v r="$rtt_us" 'BEGIN {printf "%.0f", 1e6 / r}')
-echo "ddsperf median round trip : $rtt_us us (printed half round trip $half_us us) -> $rtt_rate round trips/s"
-
-echo "== 2. dock-launch --time lockstep, case F U = 0.7: T = 20 s and T = 2 s (start-up cancels out)"
-run_lockstep() { # T -> wall seconds
-  s=$(date +%s.%N)
-  timeout 300 build/bin/dock-launch --domain "$domain" --time lockstep --set U=0.7 --set T="$1" \
-    --set settle_time="$1" --no-plot --out "$work/ls$1" > "$work/ls$1.log" 2>&1 || {
-    echo "dock-launch failed:"; tail -5 "$work/ls$1.log"; exit 3; }
-  e=$(date +%s.%N)
-  awk -v s="$s" -v e="$e" 'BEGIN {printf "%.3f", e - s}'
+bg=""
+cleanup() {
+  for p in $bg; do kill -TERM "$p" 2>/dev/null || true; done
+  rm -rf "$work"
 }
-w20=$(run_lockstep 20)
-w2=$(run_lockstep 2)
-steps_per_s=$(awk -v a="$w20" -v b="$w2" 'BEGIN {printf "%.0f", 18000 / (a - b)}')
-ratio=$(awk -v s="$steps_per_s" -v r="$rtt_rate" 'BEGIN {printf "%.0f", 100 * s / r}')
-echo "wall time T=20: $w20 s, T=2: $w2 s -> lockstep $steps_per_s control steps/s"
-echo "lockstep rate / ddsperf round-trip rate: $ratio % (target >= 50 %)"
-verdict=$(grep -o '"verdict":[^,]*' "$work/ls20/summary.json" | head -1)
-echo "verdict: $verdict"
+trap cleanup EXIT
+trap 'exit 3' INT TERM
+hz=$(getconf CLK_TCK)
 
-echo "== 3. dock-launch --time realtime at 1 kHz over 20 s"
-timeout 120 build/bin/dock-launch --domain "$domain" --time realtime --set U=0.7 --set T=20 --set settle_time=20 \
-  --no-plot --out "$work/rt" > "$work/rt.log" 2>&1 || { echo "dock-launch realtime failed:"; tail -5 "$work/rt.log"; exit 3; }
-grep 'dock-plant: realtime:' "$work/rt.log" | sed 's/^dock-plant: //'
-echo "(targets: p99 command age < 200 us and no deadline miss, on an idle machine)"
+# Results: one "key value" line each in $work/results; the final table reads them.
+put() { echo "$1 $2" >> "$work/results"; }
+get() { awk -v k="$1" '$1 == k {v = $2} END {if (v != "") print v; else exit 1}' "$work/results" 2>/dev/null; }
+calc() { awk "BEGIN {printf \"$1\", $2}"; }
+has_part() { case " $parts " in *" $1 "*) return 0 ;; esac; return 1; }
+launch_has() { "$launch" --help 2>&1 | grep -q -- "$1"; }
+time_fmt='%e %U %S %w %c'   # wall, user, system seconds, voluntary, involuntary context switches
+last_line() { tail -n 1 "$1"; }  # /usr/bin/time -o: a "Command exited with ..." line may come first
+
+echo "== machine: $(nproc) CPUs, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//'), load $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "== config $config, domain $domain, parts: $parts"
+
+# ---- 1. cyclictest ------------------------------------------------------------------------------
+
+# cyclictest_run FILE: 20 s at 1 kHz, SCHED_FIFO 80, memory locked, 1-us histogram up to 10 ms
+cyclictest_run() {
+  timeout 40 cyclictest -m -p 80 -i 1000 -D 20 -q -h 10000 > "$1" 2>&1 ||
+    { tail -3 "$1"; die "cyclictest failed (it needs root for SCHED_FIFO and mlockall)"; }
+}
+
+# cyclictest_stats FILE PREFIX: PREFIX_p50 _p99 _p999 _max (us; a quantile in the overflow is given as
+# 10000, the histogram's end), _late500 (wake-ups 500 us late or more: 1-us buckets, so "later than
+# 500 us" to the histogram's resolution), _late1ms (1000 us or more, overflows included), _n (wake-ups)
+cyclictest_stats() {
+  awk -v pre="$2" '
+    /^# Max Latencies:/ { max = $4 + 0 }
+    /^# Histogram Overflows:/ { ovf = $4 + 0 }
+    /^[0-9]+[ \t]+[0-9]+/ { b = $1 + 0; c[b] = $2 + 0; n += $2; if (b > top) top = b
+                            if (b >= 500) l5 += $2; if (b >= 1000) l1 += $2 }
+    END {
+      n += ovf; if (n == 0) exit 1
+      split("0.5 0.99 0.999", q, " "); split("p50 p99 p999", k, " ")
+      for (i = 1; i <= 3; i++) {
+        cum = 0; v = top + 1   # in the overflow: the end of the histogram, a lower bound
+        for (b = 0; b <= top; b++) { cum += c[b]; if (cum >= q[i] * n) { v = b; break } }
+        print pre "_" k[i], v
+      }
+      print pre "_max", max; print pre "_late500", l5 + ovf; print pre "_late1ms", l1 + ovf; print pre "_n", n
+    }' "$1" >> "$work/results" || { tail -5 "$1"; die "cyclictest printed no histogram ($1)"; }
+}
+
+part_cyclictest() {
+  echo "== 1. cyclictest -m -p 80 -i 1000 -D 20 -q -h 10000 (the machine alone, 20 s)"
+  cyclictest_run "$work/ct.txt"
+  cyclictest_stats "$work/ct.txt" ct
+  echo "wake-up latency p50 $(get ct_p50) us, p99 $(get ct_p99) us, p99.9 $(get ct_p999) us, max $(get ct_max) us;" \
+       "$(get ct_late500) of $(get ct_n) wake-ups later than 500 us, $(get ct_late1ms) of 1 ms or more"
+}
+
+# ---- 2. ddsperf ---------------------------------------------------------------------------------
+
+part_ddsperf() {
+  echo "== 2. ddsperf ping/pong on loopback (domain $domain, 6 s)"
+  CYCLONEDDS_URI="file://$config" timeout 20 /usr/bin/time -f "$time_fmt" -o "$work/pong.time" \
+    ddsperf -i "$domain" -D 7 pong waitset > "$work/pong.txt" 2>&1 &
+  pong=$!; bg="$bg $pong"
+  sleep 0.5
+  CYCLONEDDS_URI="file://$config" timeout 20 /usr/bin/time -f "$time_fmt" -o "$work/ping.time" \
+    ddsperf -i "$domain" -D 6 ping waitset > "$work/ping.txt" 2>&1 || { cat "$work/ping.txt"; die "ddsperf ping failed"; }
+  wait "$pong" || { cat "$work/pong.txt"; die "ddsperf pong failed"; }
+  bg=$(echo "$bg" | sed "s/ $pong//")
+  # "[pid] t  host:peer size S mean .. 50% Xus .. cnt N" per second and peer; ddsperf prints half the
+  # round trip. Median of the per-second medians without the first report; round trips = sum of cnt.
+  awk '/ 50% / && / cnt / {
+      for (i = 1; i <= NF; i++) { if ($i == "cnt") c = $(i + 1); if ($i == "50%") h = $(i + 1) }
+      sub(/us/, "", h); print ++n, 2 * h, c }' "$work/ping.txt" > "$work/rt.txt"
+  med=$(awk '$1 > 1 {print $2}' "$work/rt.txt" | sort -n | awk '{v[NR] = $1} END {if (NR) print v[int((NR + 1) / 2)]}')
+  rts=$(awk '{s += $3} END {print s + 0}' "$work/rt.txt")
+  [ -n "$med" ] && [ "$rts" -gt 0 ] || { cat "$work/ping.txt"; die "ddsperf printed no latency"; }
+  read -r _ pu ps pw pc <<EOF
+$(last_line "$work/ping.time")
+EOF
+  read -r _ qu qs qw qc <<EOF
+$(last_line "$work/pong.time")
+EOF
+  put dp_rtt "$(calc %.1f "$med")"
+  put dp_rate "$(calc %.0f "1e6 / $med")"
+  put dp_rts "$rts"
+  put dp_cpu "$(calc %.1f "($pu + $ps + $qu + $qs) * 1e6 / $rts")"
+  put dp_cs "$(calc %.2f "($pw + $pc + $qw + $qc) / $rts")"
+  echo "median round trip $(get dp_rtt) us -> $(get dp_rate) round trips/s; $rts round trips counted;" \
+       "CPU $(get dp_cpu) us and $(get dp_cs) context switches per round trip (ping + pong)"
+}
+
+# ---- 3. lockstep --------------------------------------------------------------------------------
+
+# children_cpu_poll PIDFILE OUT: while dock-launch runs, the children's utime + stime (ticks) at the
+# last poll, each child's last value kept (a lower bound of what they spent)
+children_cpu_poll() {
+  while [ ! -s "$1" ]; do sleep 0.05; [ -e "$work/lockstep.done" ] || [ ! -d "$work" ] && return 0; done
+  while [ ! -e "$work/lockstep.done" ] && [ -d "$work" ]; do
+    { while read -r name pid; do   # launch.pids goes away at the end: errors to /dev/null
+        # fields 14 and 15 (comm has no spaces for our programs)
+        read -r _ _ _ _ _ _ _ _ _ _ _ _ _ ut st _ < "/proc/$pid/stat" || continue
+        echo "$name $((ut + st))" >> "$2"
+      done < "$1"; } 2>/dev/null
+    sleep 0.1
+  done
+}
+
+# lockstep_run LABEL T [FLAGS]: puts LABEL_T_{wall,cpu,cs,step}
+lockstep_run() {
+  label=$1 T=$2; shift 2
+  d="$work/ls-$label-$T"; mkdir -p "$d"
+  rm -f "$work/lockstep.done"
+  poll=""
+  if [ "$label" = multi ] && [ "$T" = 20 ]; then
+    children_cpu_poll "$d/out/launch.pids" "$d/poll.txt" & poll=$!; bg="$bg $poll"
+  fi
+  timeout 300 /usr/bin/time -f "$time_fmt" -o "$d/time" "$launch" --domain "$domain" --dds-config "$config" \
+    --time lockstep "$@" --set U=0.7 --set T="$T" --set settle_time="$T" --no-plot --out "$d/out" > "$d/log" 2>&1 ||
+    { touch "$work/lockstep.done"; tail -5 "$d/log"; die "dock-launch lockstep $label T=$T failed"; }
+  touch "$work/lockstep.done"
+  [ -n "$poll" ] && { wait "$poll" || true; bg=$(echo "$bg" | sed "s/ $poll//"); }
+  read -r wall u s w c <<EOF
+$(last_line "$d/time")
+EOF
+  step=$(sed -n 's/.*run over at step \([0-9]*\).*/\1/p' "$d/log" | tail -n 1)
+  put "${label}_${T}_wall" "$wall"; put "${label}_${T}_cpu" "$(calc %.3f "$u + $s")"; put "${label}_${T}_cs" $((w + c))
+  put "${label}_${T}_step" "${step:-none}"
+  verdict=$(grep -o '"verdict"[^,]*' "$d/out/summary.json" 2>/dev/null | head -1 | sed 's/.*: *//' | tr -d '"\t ')
+  echo "$label T=$T: wall $wall s, CPU $(calc %.2f "$u + $s") s, $((w + c)) context switches (all processes), last step ${step:-?}, verdict ${verdict:-?}"
+  if [ -n "$poll" ]; then
+    seen=$(awk -v hz="$hz" '{v[$1] = $2} END {for (k in v) s += v[k]; printf "%.2f", s / hz}' "$d/poll.txt" 2>/dev/null || echo 0)
+    tot=$(calc %.2f "$u + $s")
+    echo "rusage check: the children had used $seen s of CPU at the last poll; /usr/bin/time on dock-launch reports $tot s"
+    awk -v a="$seen" -v b="$tot" 'BEGIN {exit !(a > 0.5 && b >= 0.95 * a)}' ||
+      die "/usr/bin/time on dock-launch ($tot s) does not include its children ($seen s seen in /proc)"
+  fi
+}
+
+# lockstep_pair LABEL [FLAGS]: T = 20 and T = 2, differenced
+lockstep_pair() {
+  label=$1; shift
+  lockstep_run "$label" 20 "$@"
+  lockstep_run "$label" 2 "$@"
+  s20=$(get "${label}_20_step"); s2=$(get "${label}_2_step")
+  if [ "$s20" != none ] && [ "$s2" != none ]; then steps=$((s20 - s2)); else steps=18000; fi
+  dw=$(calc %.4f "$(get "${label}_20_wall") - $(get "${label}_2_wall")")
+  awk -v d="$dw" 'BEGIN {exit !(d > 0)}' || die "lockstep $label: T=20 took no longer than T=2"
+  put "${label}_rate" "$(calc %.0f "$steps / $dw")"
+  put "${label}_cpu" "$(calc %.1f "($(get "${label}_20_cpu") - $(get "${label}_2_cpu")) * 1e6 / $steps")"
+  put "${label}_cs" "$(calc %.2f "($(get "${label}_20_cs") - $(get "${label}_2_cs")) / $steps")"
+  echo "$label: $steps steps in $dw s -> $(get "${label}_rate") steps/s; CPU $(get "${label}_cpu") us and" \
+       "$(get "${label}_cs") context switches per step (all processes)"
+}
+
+part_lockstep() {
+  echo "== 3. dock-launch --time lockstep, case F U = 0.7: T = 20 s and T = 2 s, multi-process and --composed"
+  lockstep_pair multi
+  launch_has --composed || die "dock-launch has no --composed flag (one process, components as threads)"
+  lockstep_pair composed --composed
+}
+
+# ---- 4. real time -------------------------------------------------------------------------------
+
+# rt_value TEXT KEY: the number after KEY (p50, p99, p99\.9, max) in TEXT, in us (ms and ns converted)
+rt_value() {
+  echo "$1" | sed -n -E "s/(^|.*[^0-9A-Za-z.])$2[ :=]+([0-9])/\2/p" | awk 'NR == 1 && match($0, /^[0-9]+(\.[0-9]+)?/) {
+    v = substr($0, 1, RLENGTH) + 0; u = substr($0, RLENGTH + 1); sub(/^ +/, "", u)
+    if (u ~ /^ms/) v *= 1000; else if (u ~ /^ns/) v /= 1000
+    printf "%.1f", v }'
+}
+
+# parse_rt LOG PREFIX: the plant's final line, e.g.
+#   dock-plant: realtime: N periods of 1 ms; latency sensor-to-command p50 X us p99 X us p99.9 X us
+#   max X us; deadline misses N; period-start jitter p50 X us p99 X us max X us
+parse_rt() {
+  line=$(grep 'dock-plant: realtime:' "$1" | tail -n 1)
+  [ -n "$line" ] || { tail -3 "$1"; die "dock-plant printed no 'dock-plant: realtime:' line ($1)"; }
+  lat=$(echo "$line" | sed -n -E 's/.*(latency[^;]*).*/\1/p')
+  jit=$(echo "$line" | sed -n -E 's/.*(jitter[^;]*).*/\1/p')
+  misses=$(echo "$line" | sed -n -E 's/.*deadline misses[ :=]+([0-9]+).*/\1/p')
+  periods=$(echo "$line" | sed -n -E 's/.*realtime:[ ]*([0-9]+) periods.*/\1/p')
+  for k in p50 p99 'p99\.9' max; do
+    v=$(rt_value "$lat" "$k")
+    [ -n "$v" ] || die "the realtime line has no latency $(echo "$k" | tr -d '\\') (expected '...; latency sensor-to-command p50 X us p99 X us p99.9 X us max X us; deadline misses N; period-start jitter p50 X us p99 X us max X us'): $line"
+    put "$2_lat_$(echo "$k" | tr -d '\\.')" "$v"
+  done
+  for k in p50 p99 max; do
+    v=$(rt_value "$jit" "$k")
+    [ -n "$v" ] || die "the realtime line has no period-start jitter $k: $line"
+    put "$2_jit_$k" "$v"
+  done
+  [ -n "$misses" ] || die "the realtime line has no 'deadline misses N': $line"
+  [ -n "$periods" ] || die "the realtime line has no 'N periods': $line"
+  put "$2_misses" "$misses"; put "$2_periods" "$periods"
+}
+
+# realtime_run LABEL [FLAGS]: case F over 20 s with a cyclictest started when the plant runs
+realtime_run() {
+  label=$1; shift
+  d="$work/rt-$label"; mkdir -p "$d"
+  timeout 120 "$launch" --domain "$domain" --dds-config "$config" --time realtime "$@" \
+    --set U=0.7 --set T=20 --set settle_time=20 --no-plot --out "$d/out" > "$d/log" 2>&1 &
+  lp=$!; bg="$bg $lp"
+  i=0
+  until grep -q 'dock-plant: RUNNING' "$d/log" 2>/dev/null; do
+    kill -0 "$lp" 2>/dev/null || { wait "$lp" || true; tail -5 "$d/log"; die "dock-launch realtime $label ended before the run began"; }
+    i=$((i + 1)); [ $i -le 800 ] || die "dock-plant not RUNNING after 40 s ($label)"
+    sleep 0.05
+  done
+  cyclictest_run "$d/ct.txt"
+  wait "$lp" || { tail -5 "$d/log"; die "dock-launch realtime $label failed"; }
+  bg=$(echo "$bg" | sed "s/ $lp//")
+  cyclictest_stats "$d/ct.txt" "ct_$label"
+  parse_rt "$d/log" "$label"
+  echo "$label: $(grep 'dock-plant: realtime:' "$d/log" | tail -n 1 | sed 's/^dock-plant: //')"
+  echo "$label: cyclictest over the same 20 s: p50 $(get "ct_${label}_p50") us, p99 $(get "ct_${label}_p99") us," \
+       "p99.9 $(get "ct_${label}_p999") us, max $(get "ct_${label}_max") us, $(get "ct_${label}_late500") later than 500 us"
+}
+
+part_realtime() {
+  cpu_flags=""; [ -n "$rt_cpus" ] && cpu_flags="--cpu $rt_cpus"
+  echo "== 4. dock-launch --time realtime at 1 kHz, case F, 20 s: normal scheduling, then --rt-priority 80 ${cpu_flags}"
+  # shellcheck disable=SC2086
+  realtime_run normal $cpu_flags
+  launch_has --rt-priority || die "dock-launch has no --rt-priority flag (SCHED_FIFO for every node)"
+  # shellcheck disable=SC2086
+  realtime_run fifo80 --rt-priority 80 $cpu_flags
+}
+
+for p in $parts; do
+  case $p in
+    1) part_cyclictest ;;
+    2) part_ddsperf ;;
+    3) part_lockstep ;;
+    4) part_realtime ;;
+    *) die "DOCK_BENCH_PARTS: unknown part $p (1 2 3 4)" ;;
+  esac
+done
+
+# ---- table --------------------------------------------------------------------------------------
+
+status=0
+row() { echo "| $1 | $2 | $3 | $4 |"; }
+# verdict EXPR: v = met / not met (and the exit status remembers a miss); not in a subshell
+verdict() { if awk "BEGIN {exit !($1)}"; then v=met; else status=2; v="**not met**"; fi; }
+nr="not run"
+echo
+echo "load at end $(cut -d' ' -f1-3 /proc/loadavg)"
+skipped=""; for p in 1 2 3 4; do has_part $p || skipped="$skipped $p"; done
+[ -z "$skipped" ] || echo "parts NOT run (DOCK_BENCH_PARTS=\"$parts\"):$skipped; their targets are not judged"
+echo
+row figure measured "baseline / target" result
+row --- --- --- ---
+if has_part 1; then
+  row "cyclictest wake-up latency p50 / p99 / p99.9 / max" "$(get ct_p50) / $(get ct_p99) / $(get ct_p999) / $(get ct_max) us" "the machine's floor" "-"
+  row "cyclictest wake-ups later than 500 us / of 1 ms or more" "$(get ct_late500) / $(get ct_late1ms) of $(get ct_n)" "the machine's floor" "-"
+else row "cyclictest (machine alone)" "$nr" "" ""; fi
+if has_part 2; then
+  row "ddsperf median round trip" "$(get dp_rtt) us ($(get dp_rate) round trips/s)" "the DDS floor" "-"
+  row "ddsperf CPU / context switches per round trip (ping + pong)" "$(get dp_cpu) us / $(get dp_cs)" "the DDS floor" "-"
+else row "ddsperf ping/pong" "$nr" "" ""; fi
+if has_part 3; then
+  for m in multi composed; do
+    name="lockstep case F, multi-process"; [ $m = composed ] && name="lockstep case F, --composed"
+    rate=$(get ${m}_rate); cpu=$(get ${m}_cpu); cs=$(get ${m}_cs)
+    if has_part 2; then
+      r=$(get dp_rate); c=$(get dp_cpu)
+      verdict "$rate >= 0.5 * $r"; row "$name: steps/s" "$rate = $(calc %.0f "100 * $rate / $r") % of ddsperf's $r round trips/s" ">= 50 %" "$v"
+      verdict "$cpu <= 3 * $c"; row "$name: CPU per step (all processes)" "$cpu us = $(calc %.1f "$cpu / $c")x ddsperf's $c us" "<= 3x" "$v"
+      row "$name: context switches per step" "$cs" "ddsperf: $(get dp_cs) per round trip" "-"
+    else
+      row "$name: steps/s, CPU, context switches per step" "$rate, $cpu us, $cs" "ddsperf $nr" ""
+    fi
+    if [ $m = composed ]; then verdict "$rate >= 20000"; row "$name: steps/s" "$rate" ">= 20,000" "$v"; fi
+  done
+else row "lockstep case F" "$nr" "" ""; fi
+if has_part 4; then
+  for m in normal fifo80; do
+    name="realtime 1 kHz 20 s, normal scheduling"; [ $m = fifo80 ] && name="realtime 1 kHz 20 s, --rt-priority 80"
+    row "$name: latency sensor-to-command p50 / p99.9 / max" "$(get ${m}_lat_p50) / $(get ${m}_lat_p999) / $(get ${m}_lat_max) us" "cyclictest alongside: p50 $(get ct_${m}_p50), p99.9 $(get ct_${m}_p999), max $(get ct_${m}_max) us" "-"
+    if has_part 2; then
+      lim=$(calc %.1f "$(get ct_${m}_p99) + 2 * $(get dp_rtt)")
+      verdict "$(get ${m}_lat_p99) <= $lim"; row "$name: latency p99" "$(get ${m}_lat_p99) us" "<= cyclictest p99 $(get ct_${m}_p99) + 2 x $(get dp_rtt) = $lim us" "$v"
+    else
+      row "$name: latency p99" "$(get ${m}_lat_p99) us" "ddsperf $nr" ""
+    fi
+    verdict "$(get ${m}_misses) <= $(get ct_${m}_late500)"; row "$name: deadline misses" "$(get ${m}_misses) of $(get ${m}_periods) periods" "<= cyclictest's $(get ct_${m}_late500) wake-ups later than 500 us" "$v"
+    row "$name: period-start jitter p50 / p99 / max" "$(get ${m}_jit_p50) / $(get ${m}_jit_p99) / $(get ${m}_jit_max) us" "cyclictest alongside: $(get ct_${m}_p50) / $(get ct_${m}_p99) / $(get ct_${m}_max) us" "-"
+  done
+else row "realtime case F" "$nr" "" ""; fi
+exit $status

@@ -308,7 +308,7 @@ int dock_check_fault_report(const Docking_FaultReport *s, const dock_sample_limi
 {
   chk c = {"FaultReport", (long long)s->step, l, err};
   if (s->docking_id != l->docking_id) return refuse(&c, "docking_id = %u: not this docking (%u)", (unsigned)s->docking_id, (unsigned)l->docking_id);
-  if ((int)s->kind < (int)Docking_COMMAND_LOST || (int)s->kind > (int)Docking_STATUS_LOST)
+  if ((int)s->kind < (int)Docking_COMMAND_LOST || (int)s->kind > (int)Docking_INPUT_FLOOD)
     return refuse(&c, "kind = %d: not a FaultKind", (int)s->kind);
   if (s->component < (int32_t)Docking_PLANT || s->component > (int32_t)Docking_RECORDER)
     return refuse(&c, "component = %d: not a ComponentId", (int)s->component);

@@ -252,6 +252,44 @@ typedef struct sample_head {
   int64_t step;
 } sample_head;
 
+/* ---- Floods: more samples on an input than the control periods that passed warrant ----
+ * In a window of FLOOD_WINDOW_NS an input may bring FLOOD_PER_PERIOD samples per control period
+ * of the node (its pacer's steps, or the plant's own) plus FLOOD_SLACK; lockstep may run far
+ * faster than real time, so the bound counts periods, not seconds. A flood is logged, put in the
+ * health and, where the node writes FaultReport, reported as INPUT_FLOOD; once per episode. */
+#define FLOOD_WINDOW_NS 100000000LL
+#define FLOOD_PER_PERIOD 4
+#define FLOOD_SLACK 64
+
+static void flood_check(dock_exec *x, dock_exec_input *e)
+{
+  const dock_topic_info *t = dock_topic_info_of(e->decl.topic);
+  int64_t periods = x->clock_step - e->window_clock + 1;
+  int64_t allowed = FLOOD_PER_PERIOD * (periods > 0 ? periods : 1) + FLOOD_SLACK;
+  if (e->window_samples > allowed && !e->flooding) {
+    e->flooding = true;
+    e->floods++;
+    char d[220];
+    snprintf(d, sizeof d, "flood on %s: %lld samples in %lld ms for %lld control periods (at most %lld expected)", t->name,
+             (long long)e->window_samples, (long long)((x->now_ns - e->window_ns) / 1000000), (long long)periods,
+             (long long)allowed);
+    dock_node_log(&x->n, "%s", d);
+    dock_node_health(&x->n, x->n.state, x->clock_step, 0.0, d);
+    if (x->out[DOCK_T_FAULT_REPORT] > 0)
+      (void)dock_fault_publish(&x->n, x->out[DOCK_T_FAULT_REPORT], Docking_INPUT_FLOOD, x->c->id, x->clock_step,
+                               (double)x->clock_step * x->prm.dt_control, true, false, 0.0, d);
+  }
+  if (x->now_ns - e->window_ns >= FLOOD_WINDOW_NS) {
+    if (e->flooding && e->window_samples <= allowed) {
+      e->flooding = false;
+      dock_node_log(&x->n, "flood on %s over", t->name);
+    }
+    e->window_ns = x->now_ns;
+    e->window_samples = 0;
+    e->window_clock = x->clock_step;
+  }
+}
+
 static void log_refusal(dock_exec *x, dock_exec_input *e, const dock_error *why)
 {
   x->n.rejected_inputs++;
@@ -302,7 +340,7 @@ static int dispatch_one(dock_exec *x, dock_exec_input *e, const void *sample, co
   if (flags & DOCK_IN_PACER) {
     x->pacer_started = true;
     x->pacer_last_ns = x->taken_ns;
-    if (!refused) x->pacer_step = h->step;
+    if (!refused) x->pacer_step = x->clock_step = h->step;
   }
   return e->decl.on_sample ? e->decl.on_sample(x->self, x, sample, refused ? &why : NULL) : DOCK_OK;
 }
@@ -316,10 +354,12 @@ static int dispatch_input(dock_exec *x, dock_exec_input *e)
     int got = dds_take(e->rd, buf, info, 16, 16);
     if (got <= 0) return DOCK_OK;
     x->taken_ns = dock_now_ns();
+    e->window_samples += got;
     int rc = DOCK_OK;
     for (int i = 0; i < got && rc == DOCK_OK; i++) rc = dispatch_one(x, e, buf[i], &info[i]);
     dds_return_loan(e->rd, buf, got);
     if (rc != DOCK_OK) return rc;
+    flood_check(x, e);
   }
 }
 
@@ -414,6 +454,11 @@ static void poll_watches(dock_exec *x)
     dock_exec_input *e = &x->in[i];
     if (!(e->decl.flags & (DOCK_IN_WATCH | DOCK_IN_LIVELINESS_ONLY))) continue;
     int ch = dock_watch_poll(&e->watch, grace);
+    /* the writer obeyed is not alive any more: the next one heard is obeyed (a restarted
+     * controller, before the old one's participant lease has run out) */
+    if ((e->decl.flags & DOCK_IN_ONE_WRITER) && e->writer != 0 && e->watch.last_changed == e->writer &&
+        e->watch.last_changed_died)
+      e->writer = 0;
     if (ch != 0 && x->c->on_watch) x->c->on_watch(x->self, x, e->decl.topic, ch, dock_watch_silence_ms(&e->watch));
   }
 }

@@ -107,6 +107,11 @@ typedef struct dock_exec_input {
   dock_watch watch;
   int64_t refused;                  /**< [-] samples its check refused */
   dds_instance_handle_t writer;     /**< DOCK_IN_ONE_WRITER: the writer obeyed (0: none yet) */
+  int64_t window_ns;                /**< [ns] start of the flood check's window */
+  int64_t window_samples;           /**< [-] samples taken in it */
+  int64_t window_clock;             /**< [-] the node's clock step at its start */
+  bool flooding;                    /**< [-] a flood is being reported (until a quiet window) */
+  int64_t floods;                   /**< [-] flood episodes */
   int64_t foreign;                  /**< [-] samples refused as another writer's */
 } dock_exec_input;
 
@@ -136,6 +141,7 @@ struct dock_exec {
   int64_t pacer_last_ns;
   int64_t pacer_step;               /**< [-] step of the newest pacing sample (-1: none) */
   int64_t pacer_gone_ns;            /**< [ns] since when the pacing writer is unmatched (0: it is not) */
+  int64_t clock_step;               /**< [-] the node's control period: the pacer's step, or the plant's own */
   dock_end end;
   char running_detail[192];         /**< the RUNNING health detail (configure may set it) */
   volatile int stop_requested;      /**< dock_exec_request_stop */

@@ -35,6 +35,10 @@ int dock_watch_poll(dock_watch *w, int64_t grace_ns)
   dds_subscription_matched_status_t m;
   if (dds_get_liveliness_changed_status(w->rd, &l) != DDS_RETCODE_OK) return 0;
   if (dds_get_subscription_matched_status(w->rd, &m) != DDS_RETCODE_OK) return 0;
+  if (l.alive_count_change != 0 || l.not_alive_count_change != 0) {
+    w->last_changed = l.last_publication_handle;
+    w->last_changed_died = l.not_alive_count_change > 0;
+  }
   bool alive = m.current_count > 0 && (grace_ns > 0 || l.alive_count > 0);
   if (alive) {
     w->seen_alive = true;
@@ -78,6 +82,7 @@ const char *dock_fault_kind_name(Docking_FaultKind k)
     case Docking_THRUST_LOST: return "THRUST_LOST";
     case Docking_SENSOR_LOST: return "SENSOR_LOST";
     case Docking_STATUS_LOST: return "STATUS_LOST";
+    case Docking_INPUT_FLOOD: return "INPUT_FLOOD";
   }
   return "?";
 }

@@ -40,7 +40,7 @@ static const dock_topic_info table[DOCK_T_COUNT] = {
                                true, 1, 0, 2000, "every process", "dock-plant, dock-launch",
                                "the latest state of each component, also for a late joiner", false},
   [DOCK_T_FAULT_REPORT] = {"FaultReport", &Docking_FaultReport_desc, "Docking::FaultReport", true, true, 1, 0, 0,
-                           "dock-latch-monitor", "dock-gnc, dock-recorder",
+                           "dock-latch-monitor, dock-plant", "dock-gnc, dock-recorder",
                            "the latest state of each kind of fault, also for a late joiner", false},
 };
 
@@ -69,6 +69,11 @@ dds_qos_t *dock_qos_create(dock_topic_id id)
     dds_qset_durability_service(q, 0, t->history_depth > 0 ? DDS_HISTORY_KEEP_LAST : DDS_HISTORY_KEEP_ALL,
                                 t->history_depth > 0 ? t->history_depth : DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED,
                                 DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+  /* Bounded reader resources: a flood of new keys must not grow memory without end. */
+  if (t->history_depth > 0)
+    dds_qset_resource_limits(q, DOCK_QOS_MAX_INSTANCES * t->history_depth, DOCK_QOS_MAX_INSTANCES, t->history_depth);
+  else
+    dds_qset_resource_limits(q, DDS_LENGTH_UNLIMITED, DOCK_QOS_MAX_INSTANCES, DDS_LENGTH_UNLIMITED);
   dds_qset_deadline(q, t->deadline_ms > 0 ? DDS_MSECS(t->deadline_ms) : DDS_INFINITY);
   /* The short leases are MANUAL_BY_PARTICIPANT: the node's loop asserts them (dock_live_assert),
    * so a hung loop is a lost writer too. Cyclone renews an idle AUTOMATIC writer only at the

@@ -348,6 +348,7 @@ static int step_realtime(plant_node *pn, dock_exec *x)
 static int step(void *self, dock_exec *x)
 {
   plant_node *pn = self;
+  x->clock_step = pn->k;
   return pn->realtime ? step_realtime(pn, x) : step_lockstep(pn, x);
 }
 
@@ -407,7 +408,8 @@ static int declare(void *self, dock_exec *x)
   const unsigned cmd = DOCK_IN_REQUIRED | DOCK_IN_WATCH | DOCK_IN_ONE_WRITER;
   const dock_input act = {DOCK_T_ACTUATOR_COMMAND, cmd, on_act};
   const dock_input thr = {DOCK_T_THRUST_COMMAND, DOCK_IN_WATCH | DOCK_IN_ONE_WRITER, on_thr};
-  const dock_input st = {DOCK_T_LATCH_STATUS, cmd, on_status};
+  /* the status is not pinned: a restarted monitor replays the run and takes over at once */
+  const dock_input st = {DOCK_T_LATCH_STATUS, DOCK_IN_REQUIRED | DOCK_IN_WATCH, on_status};
   int rc;
   if ((rc = dock_exec_input_add(x, &act)) != DOCK_OK || (rc = dock_exec_input_add(x, &thr)) != DOCK_OK ||
       (rc = dock_exec_input_add(x, &st)) != DOCK_OK)
@@ -416,6 +418,7 @@ static int declare(void *self, dock_exec *x)
   (void)dock_exec_output(x, DOCK_T_LATCH_SENSOR, true);
   (void)dock_exec_output(x, DOCK_T_RELNAV_SENSOR, false);
   (void)dock_exec_output(x, DOCK_T_PLANT_TRUTH, pn->need_recorder);
+  (void)dock_exec_output(x, DOCK_T_FAULT_REPORT, false); /* INPUT_FLOOD */
   /* the start gate: every component RUNNING before step 0 */
   const Docking_ComponentId peers[] = {Docking_IMPEDANCE, Docking_LATCH_MONITOR, Docking_GNC, Docking_RECORDER};
   x->n_start_peers = pn->need_recorder ? 4 : 3;

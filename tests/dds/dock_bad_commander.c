@@ -9,6 +9,8 @@
  *                        use and one duplicate, all refused and counted
  *   DOCK_BAD_CONST=F     answer every sample with F newtons: as a second writer next to the real
  *                        controller (issue 16, item 3), whose commands the plant must refuse
+ *   DOCK_BAD_FLOOD=N     write every command N + 1 times (N <= 6; issue 16, item 5): a flood
+ *                        the plant must detect and report
  * The plant must reject those, count them and keep holding the last valid command (0),
  * so the trajectory equals the one of a run without faults.
  */
@@ -38,6 +40,9 @@ int main(int argc, char **argv)
   long long steps_at = env_step("DOCK_BAD_STEPS_AT");
   const char *cst = getenv("DOCK_BAD_CONST");
   double f_const = (cst != NULL && cst[0] != '\0') ? atof(cst) : 0.0;
+  long long flood = env_step("DOCK_BAD_FLOOD");
+  if (flood < 0) flood = 0;
+  if (flood > 6) flood = 6; /* bounded: the real command must still fit the plant's history */
   dock_node_install_signals();
   if (dock_node_init(&n, NAME, Docking_IMPEDANCE, &opt) != DOCK_OK) return DOCK_EXIT_FAILURE;
   dds_entity_t rd = dock_node_reader(&n, DOCK_T_PROBE_SENSOR), wr = dock_node_writer(&n, DOCK_T_ACTUATOR_COMMAND);
@@ -60,6 +65,8 @@ int main(int argc, char **argv)
         Docking_ActuatorCommand c = {.docking_id = s->docking_id, .step = s->step, .t = s->t, .F_c_issued = f,
                                      .F_c_applied = f};
         if (dds_write(wr, &c) != DDS_RETCODE_OK) rc = DOCK_ERR_IO;
+        for (long long r = 0; r < flood && rc == DOCK_OK; r++)
+          if (dds_write(wr, &c) != DDS_RETCODE_OK) rc = DOCK_ERR_IO;
         if (s->step == steps_at) {
           const int64_t k = s->step;
           const int64_t hostile[] = {k + 1000000000LL, k - 1000000000LL, INT64_MAX, INT64_MIN, -1, k + 1, k};

@@ -6,6 +6,9 @@
 #                     trajectory equals the fault-free one) and all 7 are counted
 #   steps-realtime  : the same at step 200 in real time: the plant survives (exit 0), no row has
 #                     the 50 N of a hostile command, at least 7 refusals counted
+#   flood           : the controller writes every command 7 times (a bounded flood, issue 16 item 5):
+#                     the plant detects it, the recorder gets its FaultReport INPUT_FLOOD, and the
+#                     duplicates are refused (the trajectory equals the fault-free one)
 #   second-writer   : a second ActuatorCommand writer answering every sample with 50 N next to the
 #                     real controller: its commands are refused and reported, the trajectory is
 #                     dock-sim's (lockstep)
@@ -36,6 +39,16 @@ case "$mode" in
     [ -n "$n" ] && [ "$n" -ge 7 ] || fail "rejected_commands = '$n', expected at least 7"
     grep -q "dock-plant: DONE" "$work/bad.err" || fail "the plant did not end cleanly"
     echo "ok: the real-time plant refused $n commands, none applied, and ended cleanly" ;;
+  flood)
+    flags="--domain $domain --no-plot --set F_c_max=100 --set T=0.5 $inject"
+    # shellcheck disable=SC2086
+    env -u DOCK_BAD_FLOOD "$bin/dock-launch" $flags --out "$work/clean" >/dev/null 2>"$work/clean.err" || fail "clean run"
+    # shellcheck disable=SC2086
+    DOCK_BAD_FLOOD=6 "$bin/dock-launch" $flags --out "$work/bad" >/dev/null 2>"$work/bad.err" || fail "flooded run: exit $?"
+    grep -q "dock-plant: flood on ActuatorCommand" "$work/bad.err" || fail "the plant did not detect the flood"
+    grep -q '"INPUT_FLOOD"' "$work/bad/recording.json" || fail "no FaultReport INPUT_FLOOD reached the recorder"
+    cmp "$work/clean/trajectory.csv" "$work/bad/trajectory.csv" || fail "a flooded duplicate was applied"
+    echo "ok: the flood was detected, reported (FaultReport INPUT_FLOOD recorded) and its duplicates refused" ;;
   second-writer)
     "$bin/dock-sim" --set U=0.7 --out "$work/sim" >/dev/null 2>"$work/sim.err" || fail "dock-sim"
     "$bin/dock-launch" --domain "$domain" --no-plot --set U=0.7 --out "$work/dds" >/dev/null 2>"$work/dds.err" &

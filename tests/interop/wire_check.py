@@ -64,7 +64,12 @@ def announcement(fl):
     dk = get("rtps.durability")
     a["durability"] = {0: "VOLATILE", 1: "TRANSIENT_LOCAL", 2: "TRANSIENT", 3: "PERSISTENT"}[int(dk[0], 16) if dk else 0]
     hk, hd = get("rtps.history.kind"), get("rtps.history_depth")
-    a["history"] = "KEEP_ALL" if hk and int(hk[0], 16) == 1 else "KEEP_LAST %s" % (hd[0] if hd else "1")
+    # History is not part of matching and not every vendor announces it (Fast DDS 2.9 does not):
+    # absent on the wire, it is not compared
+    if not hk and not hd:
+        a["history"] = None
+    else:
+        a["history"] = "KEEP_ALL" if hk and int(hk[0], 16) == 1 else "KEEP_LAST %s" % (hd[0] if hd else "1")
     a["deadline"] = ntp_ms(fl, "0x0023") if "0x0023" in ids else "infinite"
     lk = get("rtps.liveliness.kind")
     kind = {0: "AUTOMATIC", 1: "MANUAL_BY_PARTICIPANT", 2: "MANUAL_BY_TOPIC"}[int(lk[0], 16) if lk else 0]
@@ -92,13 +97,13 @@ def main():
     for topic, anns in sorted(seen.items()):
         for v, a in anns.values():
             print("%-16s %-26s %-8s %-16s %-12s deadline %-9s liveliness %-18s %s  (%s)" % (
-                topic, a["type"], a["reliability"], a["durability"], a["history"], a["deadline"],
+                topic, a["type"], a["reliability"], a["durability"], a["history"] or "(history not announced)", a["deadline"],
                 a["liveliness"], a["repr"], v))
             d = table.get(topic)
             if d is None:
                 bad.append("%s: a writer of an undocumented topic (%s)" % (topic, v)); continue
             for k in ("type", "reliability", "durability", "history", "deadline", "liveliness"):
-                if a[k] != d[k]:
+                if a[k] is not None and a[k] != d[k]:
                     bad.append("%s: the writer (%s) announces %s %s; docs/conformance.md says %s" % (topic, v, k, a[k], d[k]))
             if d["ext"] == "final" and not a["repr"].startswith("XCDR1"):
                 bad.append("%s: the writer (%s) announces %s first; a @final type is written as XCDR1" % (topic, v, a["repr"]))
