@@ -327,10 +327,10 @@ static bool from_pinned_writer(dock_exec *x, dock_exec_input *e, dds_instance_ha
 static int dispatch_one(dock_exec *x, dock_exec_input *e, const void *sample, const dds_sample_info_t *info)
 {
   const unsigned flags = e->decl.flags;
+  const sample_head *h = sample; /* an invalid sample (a dispose) still carries its key */
+  if (!dock_node_mine(&x->n, h->docking_id)) return DOCK_OK; /* another docking on the same bus */
   if ((flags & DOCK_IN_PACER) && info->instance_state == DDS_IST_NOT_ALIVE_DISPOSED) x->pacer_ended = true;
   if (!info->valid_data) return DOCK_OK;
-  const sample_head *h = sample;
-  if (!dock_node_mine(&x->n, h->docking_id)) return DOCK_OK; /* another docking on the same bus */
   if (flags & (DOCK_IN_WATCH | DOCK_IN_LIVELINESS_ONLY)) e->watch.last_sample_ns = x->taken_ns;
   if (flags & DOCK_IN_LIVELINESS_ONLY) return DOCK_OK;
   if ((flags & DOCK_IN_ONE_WRITER) && !from_pinned_writer(x, e, info->publication_handle)) return DOCK_OK;

@@ -33,9 +33,9 @@ static const dock_topic_info table[DOCK_T_COUNT] = {
                             LEASE, "dock-plant", "dock-gnc", SENSOR_WHY, true},
   [DOCK_T_PLANT_TRUTH] = {"PlantTruth", &Docking_PlantTruth_desc, "Docking::PlantTruth", true, false, 0, 0, 0,
                           "dock-plant", "dock-recorder", "every row recorded; the plant waits for a slow recorder", false},
-  [DOCK_T_LATCH_STATUS] = {"LatchStatus", &Docking_LatchStatus_desc, "Docking::LatchStatus", true, true, 1, DL, LEASE,
+  [DOCK_T_LATCH_STATUS] = {"LatchStatus", &Docking_LatchStatus_desc, "Docking::LatchStatus", true, true, 0, DL, LEASE,
                            "dock-latch-monitor", "dock-plant, dock-gnc, dock-recorder",
-                           "one verdict outstanding per lockstep period; a late reader still gets the final one", true},
+                           "the recorder records every verdict, a late reader gets them all (writer and reader KEEP_ALL: none is overwritten)", true},
   [DOCK_T_COMPONENT_HEALTH] = {"ComponentHealth", &Docking_ComponentHealth_desc, "Docking::ComponentHealth", true,
                                true, 1, 0, 2000, "every process", "dock-plant, dock-launch",
                                "the latest state of each component, also for a late joiner", false},
@@ -69,11 +69,10 @@ dds_qos_t *dock_qos_create(dock_topic_id id)
     dds_qset_durability_service(q, 0, t->history_depth > 0 ? DDS_HISTORY_KEEP_LAST : DDS_HISTORY_KEEP_ALL,
                                 t->history_depth > 0 ? t->history_depth : DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED,
                                 DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
-  /* Bounded reader resources: a flood of new keys must not grow memory without end. */
-  if (t->history_depth > 0)
-    dds_qset_resource_limits(q, DOCK_QOS_MAX_INSTANCES * t->history_depth, DOCK_QOS_MAX_INSTANCES, t->history_depth);
-  else
-    dds_qset_resource_limits(q, DDS_LENGTH_UNLIMITED, DOCK_QOS_MAX_INSTANCES, DDS_LENGTH_UNLIMITED);
+  /* Bounded reader resources: a flood of new keys (docking ids) must not grow memory without end;
+   * the depth per key is the history's. (A per-instance sample limit as well would throttle a
+   * reliable writer on any reader that keeps more history than the table, e.g. a KEEP_ALL probe.) */
+  dds_qset_resource_limits(q, DDS_LENGTH_UNLIMITED, DOCK_QOS_MAX_INSTANCES, DDS_LENGTH_UNLIMITED);
   dds_qset_deadline(q, t->deadline_ms > 0 ? DDS_MSECS(t->deadline_ms) : DDS_INFINITY);
   /* The short leases are MANUAL_BY_PARTICIPANT: the node's loop asserts them (dock_live_assert),
    * so a hung loop is a lost writer too. Cyclone renews an idle AUTOMATIC writer only at the

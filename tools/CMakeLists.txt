@@ -5,7 +5,7 @@ target_link_libraries(dock-qos-table PRIVATE dock_node)
 # The launcher finds the loopback config beside its build tree (share/) or in the sources.
 configure_file(${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml ${CMAKE_BINARY_DIR}/share/cyclonedds-loopback.xml
                COPYONLY)
-add_executable(dock-launch dock_launch_main.c dock_compose.c)
+add_executable(dock-launch dock_launch_main.c dock_compose.c dock_domain_lock.c)
 # --composed runs the very components as threads of this process
 target_link_libraries(dock-launch PRIVATE dock_sim dock_plant_node dock_gnc_node dock_impedance_node
                       dock_latch_monitor_node dock_recorder_node)

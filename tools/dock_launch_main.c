@@ -21,6 +21,7 @@
 
 #include "dock_cli.h"
 #include "dock_compose.h"
+#include "dock_domain_lock.h"
 #include "dock_node.h"
 #include "dock_output.h"
 
@@ -48,6 +49,8 @@ typedef struct launch {
   double timeout, delay_recorder;
   bool plot;
   bool composed;                /* --composed: the components as threads of this process */
+  int domain;                   /* --domain N (-1: the first free one on this host) */
+  char domain_text[16];
   const char *replace[C_COUNT]; /* --replace NAME=PATH: another program in that role */
 } launch;
 
@@ -74,7 +77,7 @@ static void usage(FILE *out)
           "Runs the five docking processes over Cyclone DDS on this machine and writes DIR/trajectory.csv,\n"
           "DIR/summary.json and the plots, as dock-sim does.\n"
           "%s"
-          "  --domain N            DDS domain id (default 0)\n"
+          "  --domain N            DDS domain id (default: the first free one from 0 on this host; one run per domain)\n"
           "  --dds-config FILE     Cyclone config (default: deploy/cyclonedds-loopback.xml)\n"
           "  --time MODE           lockstep (default) or realtime\n"
           "  --docking-id N        docking instance key (default 1)\n"
@@ -331,6 +334,16 @@ static int parse(launch *L, int argc, char **argv)
       return DOCK_EXIT_BAD_INPUT;
     }
     const char *v = argv[++i];
+    if (strcmp(f, "--domain") == 0) {
+      char *end = NULL;
+      long d = strtol(v, &end, 10);
+      if (end == v || *end != '\0' || d < 0 || d > 232) {
+        fprintf(stderr, NAME ": --domain '%s': expected an integer in [0, 232]\n", v);
+        return DOCK_EXIT_BAD_INPUT;
+      }
+      L->domain = (int)d;
+      continue; /* passed on once claimed (main) */
+    }
     if (passthrough) {
       if (L->n_args + 2 > MAX_ARGS - 4) {
         fprintf(stderr, NAME ": too many flags\n");
@@ -399,6 +412,7 @@ static int parse(launch *L, int argc, char **argv)
 int main(int argc, char **argv)
 {
   static launch L;
+  L.domain = -1;
   L.timeout = 600;
   L.plot = true;
   int st = parse(&L, argc, argv);
@@ -426,6 +440,18 @@ int main(int argc, char **argv)
   sigaction(SIGTERM, &sa, NULL);
   }
 
+  /* one run per domain on this host: two studies at once never see each other's samples */
+  char why[PATH_MAX + 128];
+  int claimed = -1;
+  int lock_fd = dock_domain_claim(L.domain, L.out_dir, &claimed, why, sizeof why);
+  if (lock_fd < 0) {
+    fprintf(stderr, NAME ": %s\n", why);
+    return DOCK_EXIT_FAILURE;
+  }
+  snprintf(L.domain_text, sizeof L.domain_text, "%d", claimed);
+  L.args[L.n_args++] = "--domain";
+  L.args[L.n_args++] = L.domain_text;
+  if (L.domain < 0) fprintf(stderr, NAME ": domain %d (the first free one on this host)\n", claimed);
   int status;
   if (L.composed) {
     char uri[PATH_MAX + 16];

@@ -97,3 +97,8 @@ dds_add_test(dds_spoofed_health_ignored_and_reported 39 120
              sh ${HERE}/spoofed_health.sh ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/spoofed_health 39)
 dds_add_test(dds_flood_detected_and_reported 38 120
              sh ${HERE}/hostile_commands.sh flood ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/flood 38)
+# Concurrent default runs (issue 10): no --domain, so they claim domains 0-31 of this host.
+add_test(NAME dds_two_concurrent_default_runs_complete_and_match_sim
+         COMMAND sh ${HERE}/concurrent_runs.sh ${DDS_BIN} ${DDS_WORK}/concurrent)
+set_tests_properties(dds_two_concurrent_default_runs_complete_and_match_sim PROPERTIES TIMEOUT 120 LABELS dds
+                     ENVIRONMENT "CYCLONEDDS_URI=" RUN_SERIAL TRUE)

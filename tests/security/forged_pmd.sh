@@ -222,6 +222,14 @@ run_case() {
         if [ -n "$t_safe" ] && awk -v a="$t_forge" -v b="$t_safe" 'BEGIN { exit !(b - a > 1.0) }'; then
           what="$what (more than 1 s: perhaps a lapse under load, not the forgery)"
         fi
+        # the plain stack re-matches at the next SPDP announcement: within 1 s (DOCK_SPDP_INTERVAL), 2.5 s with margin
+        case "$c" in
+          lockstep | realtime)
+            if [ -z "$t_back" ]; then fail "the plant never re-matched dock-impedance"
+            elif ! awk -v a="$t_forge" -v b="$t_back" 'BEGIN { exit !(b - a <= 2.5) }'; then
+              fail "the plant re-matched dock-impedance only $(since "$t_forge" "$t_back") s after the forgery (SPDP every 1 s)"
+            fi ;;
+        esac
         if [ -n "$t_back" ]; then what="$what, re-matched it $(since "$t_forge" "$t_back") s after the forgery"
         elif [ -n "$what" ]; then what="$what, never re-matched it"
         else what="did not lose dock-impedance"; fi
