@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/mman.h>
+#include <sys/prctl.h>
 
 int dock_rt_parse_cpus(const char *list, unsigned long long *mask)
 {
@@ -58,6 +59,7 @@ int dock_rt_apply(int priority, const char *cpu_list, char *why, unsigned long w
     }
   }
   if (priority <= 0) return 0;
+  (void)prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL); /* wake-ups on time, not up to 50 us late */
   struct sched_param sp = {.sched_priority = priority};
   if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0) {
     snprintf(why, why_len, "--rt-priority %d: sched_setscheduler(SCHED_FIFO): %s (needs root or CAP_SYS_NICE)",

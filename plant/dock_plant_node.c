@@ -18,12 +18,15 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "command_guard.h"
 #include "dock_convert.h"
 #include "dock_rt_stats.h"
 
 #define MAX_LOGS 10
+/* [ns] the plant sleeps the last stretch before a period boundary itself (clock_nanosleep) */
+#define PRECISE_START_NS 300000
 
 typedef struct plant_node {
   bool need_recorder;     /* wait for dock-recorder before step 0 */
@@ -43,7 +46,7 @@ typedef struct plant_node {
   bool have_rep;
   /* what the report gives (real time), and the safe state's timing */
   dock_rt_stats latency;  /* [ns] sensor publication -> command arrival, per accepted command */
-  dock_rt_stats jitter;   /* [ns] period start -> its sensors out */
+  dock_rt_stats jitter;   /* [ns] period boundary -> the plant awake for it */
   int64_t deadline_misses;/* [-] periods that began without the answer to the previous sample */
   int64_t overruns;       /* [-] periods that began more than a period late: the schedule slips, it does not burst */
   int64_t slip_ns;        /* [ns] total slip of the schedule */
@@ -324,8 +327,15 @@ static int step_realtime(plant_node *pn, dock_exec *x)
 {
   int64_t start = pn->t0_ns + pn->k * pn->dt_ns;
   int64_t now = dock_now_ns();
+  /* the last stretch is slept here, not in another dispatch round: the period starts on time */
+  if (now < start && start - now <= PRECISE_START_NS) {
+    struct timespec ts = {.tv_sec = start / 1000000000, .tv_nsec = start % 1000000000};
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL) != 0) {
+    }
+    now = dock_now_ns();
+  }
   if (now < start) {
-    x->wake_ns = start;
+    x->wake_ns = start - PRECISE_START_NS / 2;
     return DOCK_OK;
   }
   /* More than a period late (the machine stalled us): the schedule slips instead of running the
@@ -337,8 +347,8 @@ static int step_realtime(plant_node *pn, dock_exec *x)
     start = now;
   }
   /* x(t_k) was integrated at the previous boundary: its sensors go out first, on time */
+  dock_rt_stats_add_age(&pn->jitter, now - start); /* the wake-up's lateness: the period's start */
   int rc = publish_sensors(pn, x, true);
-  dock_rt_stats_add_age(&pn->jitter, dock_now_ns() - start);
   if (rc != DOCK_OK) return rc;
   rc = after_period(pn, x, run_period(pn, x, dock_now_ns()));
   x->wake_ns = pn->t0_ns + pn->k * pn->dt_ns;
