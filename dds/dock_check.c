@@ -237,6 +237,8 @@ int dock_check_plant_truth(const Docking_PlantTruth *s, const dock_sample_limits
   TRY(real_abs(&c, "F_thr", "N", s->F_thr));
   if (s->mode != (int32_t)PLANT_FREE && s->mode != (int32_t)PLANT_CAPTURED)
     return refuse(&c, "mode = %d: not a plant_mode", (int)s->mode);
+  if (s->cmd_step < -1 || s->cmd_step > s->step)
+    return refuse(&c, "cmd_step = %lld: out of range [-1, step]", (long long)s->cmd_step);
   /* not bounded by the step: hostile peers can send many commands per period, all refused */
   if (s->rejected_commands < 0) return refuse(&c, "rejected_commands = %lld: negative", (long long)s->rejected_commands);
   TRY(seq_in(&c, "events", s->events._length, s->events._maximum, s->events._buffer, Docking_MAX_EDGES));

@@ -95,6 +95,7 @@ void dock_conv_truth_from_row(const dock_row *row, Docking_PlantTruth *s)
   s->F_c = row->F_c;
   s->F_thr = row->F_thr;
   s->mode = (int32_t)row->mode;
+  s->cmd_step = row->cmd_step;
 }
 
 void dock_conv_row_from_truth(const Docking_PlantTruth *s, dock_row *row)
@@ -107,6 +108,7 @@ void dock_conv_row_from_truth(const Docking_PlantTruth *s, dock_row *row)
   row->F_c = s->F_c;
   row->F_thr = s->F_thr;
   row->mode = (plant_mode)s->mode;
+  row->cmd_step = s->cmd_step;
 }
 
 void dock_conv_event_to_sample(const plant_event *ev, Docking_PlantEvent *s)

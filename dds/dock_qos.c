@@ -22,7 +22,7 @@ static const dock_topic_info table[DOCK_T_COUNT] = {
   [DOCK_T_THRUST_COMMAND] = {"ThrustCommand", &Docking_ThrustCommand_desc, "Docking::ThrustCommand", true, false,
                              COMMAND_DEPTH, DL, LEASE, "dock-gnc", "dock-plant", COMMAND_WHY, true},
   [DOCK_T_ACTUATOR_COMMAND] = {"ActuatorCommand", &Docking_ActuatorCommand_desc, "Docking::ActuatorCommand", true,
-                               false, COMMAND_DEPTH, DL, LEASE, "dock-impedance", "dock-plant, dock-latch-monitor (liveliness only, BEST_EFFORT)",
+                               false, COMMAND_DEPTH, DL, LEASE, "dock-impedance", "dock-plant, dock-recorder, dock-latch-monitor (liveliness only, BEST_EFFORT)",
                                COMMAND_WHY, true},
   [DOCK_T_PROBE_SENSOR] = {"ProbeSensor", &Docking_ProbeSensor_desc, "Docking::ProbeSensor", true, false, 1, DL, LEASE,
                            "dock-plant", "dock-impedance", SENSOR_WHY, true},

@@ -12,6 +12,7 @@ void dock_row_from_plant(const plant *pl, int64_t k, double F_c_issued, double F
   row->F_c = F_c_issued;
   row->F_thr = F_thr;
   row->mode = plant_mode_of(pl);
+  row->cmd_step = k;
 }
 
 bool dock_sensor_latch_edge(const plant *pl, const plant_event *ev, latch_obs *obs)

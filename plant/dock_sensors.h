@@ -32,9 +32,11 @@ typedef struct dock_row {
   double F_c;            /**< [N] command issued at t (held over the next period) */
   double F_thr;          /**< [N] GNC thrust commanded at t */
   plant_mode mode;
+  int64_t cmd_step;      /**< [-] step of the command the actuator applies over the period from t (-1: none, zero force) */
 } dock_row;
 
-/** The row of the plant's current sample @p k, with the commands issued at it. */
+/** The row of the plant's current sample @p k, with the commands issued at it (cmd_step = k: set it
+ *  otherwise where the actuator applies an older command, or none). */
 void dock_row_from_plant(const plant *pl, int64_t k, double F_c_issued, double F_thr, dock_row *row);
 
 /** Observation for the latch monitor from a located plant event (false: not one it reads). */

@@ -9,10 +9,12 @@ set -eu
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 dir=${1:-build-asan}
-# Leaks are errors; a report names the file and line; UBSan prints the stack.
-export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1}"
-export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
-export LSAN_OPTIONS="${LSAN_OPTIONS:-}"
+# Leaks are errors; a report names the file and line; UBSan prints the stack. A sanitizer report
+# exits 86, a status no test expects (negative tests expect 1 or 2): it can never pass as an
+# expected failure.
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1:exitcode=86}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:exitcode=86}"
+export LSAN_OPTIONS="${LSAN_OPTIONS:-exitcode=86}"
 cmake -S . -B "$dir" -DDOCK_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build "$dir" -j2
 # Sanitized processes are slower: the DDS tests' own timeouts are generous; ctest's is a backstop.

@@ -67,9 +67,9 @@ int dock_trajectory_format_row(const dock_row *r, char *buf, size_t len)
   const double *x = r->x;
   /* %.17g: every double prints as the shortest text that reads back to the same bits or longer */
   return snprintf(buf, len,
-                  "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s\n", r->t,
+                  "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%lld\n", r->t,
                   x[PX1], x[PV1], x[PX2], x[PV2], x[PX3], x[PV3], x[PX4], x[PV4], x[PY3], x[PVY3], r->F_ix, r->F_iy,
-                  r->F_c, r->mode == PLANT_CAPTURED ? "CAPTURED" : "FREE");
+                  r->F_c, r->mode == PLANT_CAPTURED ? "CAPTURED" : "FREE", (long long)r->cmd_step);
 }
 
 int dock_trajectory_write(dock_trajectory_writer *w, const dock_row *row, dock_error *err)

@@ -18,7 +18,7 @@ extern "C" {
 #endif
 
 /** The CSV header line (without newline). */
-#define DOCK_TRAJECTORY_HEADER "t,x1,v1,x2,v2,x3,v3,x4,v4,y3,vy3,F_ix,F_iy,F_c,mode"
+#define DOCK_TRAJECTORY_HEADER "t,x1,v1,x2,v2,x3,v3,x4,v4,y3,vy3,F_ix,F_iy,F_c,mode,cmd_step"
 
 typedef struct dock_trajectory_writer {
   FILE *fp;

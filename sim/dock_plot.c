@@ -80,8 +80,9 @@ static int scan_trajectory(const char *path, plot_scan *scan, dock_error *err)
       }
       p = end + 1;
     }
-    bool free_mode = strcmp(p, "FREE") == 0;
-    if (!free_mode && strcmp(p, "CAPTURED") != 0) {
+    size_t mode_len = strcspn(p, ","); /* cmd_step follows the mode */
+    bool free_mode = mode_len == 4 && strncmp(p, "FREE", 4) == 0;
+    if (!free_mode && !(mode_len == 8 && strncmp(p, "CAPTURED", 8) == 0)) {
       rc = dock_fail(err, DOCK_ERR_BAD_INPUT, "%s line %ld: mode is neither FREE nor CAPTURED", path,
                      scan->rows + 2);
       goto out;

@@ -21,6 +21,7 @@
 
 #include "dock_convert.h"
 #include "dock_output.h"
+#include "rx_log.h"
 
 /* Sequence gaps of one topic: the steps that never arrived, as ranges. */
 typedef struct gaps {
@@ -68,6 +69,9 @@ typedef struct rec_node {
   dock_trajectory_writer traj;
   bool traj_open;
   int64_t next_step, rejected;
+  /* arrival times (CLOCK_MONOTONIC ns, the host's clock): the fault tests judge the plant with them */
+  rx_log commands;           /* commands.csv: every ActuatorCommand received */
+  rx_log truth_rx;           /* truth_rx.csv: when each PlantTruth row arrived */
   double t_end;
   bool have_last, have_final, plant_ended;
   Docking_LatchStatus final;
@@ -109,6 +113,8 @@ static int on_truth(void *self, dock_exec *x, const void *sample, const dock_err
     dock_node_log(&r->x->n, "PlantTruth of step %lld arrived where step %lld was due: %lld rows missing, recorded as a gap",
                   (long long)s->step, (long long)r->next_step, (long long)(s->step - r->next_step));
   gaps_see(&r->g_truth, s->step);
+  if (rx_log_add(&r->truth_rx, "%lld,%lld", (long long)s->step, (long long)r->x->taken_ns) != DOCK_OK)
+    return DOCK_ERR_IO;
   dock_row row;
   dock_conv_row_from_truth(s, &row);
   /* flushed as it comes: a crash of anything, this process included, loses no received row */
@@ -168,6 +174,16 @@ static int on_fault(void *self, dock_exec *x, const void *sample, const dock_err
   return DOCK_OK;
 }
 
+/* Every ActuatorCommand, with its arrival time: what the plant could have applied, and when. */
+static int on_command(void *self, dock_exec *x, const void *sample, const dock_error *refused)
+{
+  rec_node *r = self;
+  const Docking_ActuatorCommand *c = sample;
+  if (refused != NULL) return DOCK_OK;
+  return rx_log_add(&r->commands, "%lld,%.17g,%.17g,%lld", (long long)c->step, c->F_c_issued, c->F_c_applied,
+                    (long long)x->taken_ns);
+}
+
 static int on_status(void *self, dock_exec *x, const void *sample, const dock_error *refused)
 {
   rec_node *r = self;
@@ -212,10 +228,14 @@ static int declare(void *self, dock_exec *x)
   const dock_input truth = {DOCK_T_PLANT_TRUTH, DOCK_IN_PACER | DOCK_IN_REQUIRED, on_truth};
   const dock_input status = {DOCK_T_LATCH_STATUS, DOCK_IN_REQUIRED, on_status};
   const dock_input fault = {DOCK_T_FAULT_REPORT, 0, on_fault};
+  const dock_input command = {DOCK_T_ACTUATOR_COMMAND, 0, on_command};
   int rc;
   if ((rc = dock_exec_input_add(x, &truth)) != DOCK_OK || (rc = dock_exec_input_add(x, &status)) != DOCK_OK ||
-      (rc = dock_exec_input_add(x, &fault)) != DOCK_OK)
+      (rc = dock_exec_input_add(x, &fault)) != DOCK_OK || (rc = dock_exec_input_add(x, &command)) != DOCK_OK)
     return rc;
+  if (rx_log_init(&r->commands, "step,F_c_issued,F_c_applied,rx_ns") != DOCK_OK ||
+      rx_log_init(&r->truth_rx, "step,rx_ns") != DOCK_OK)
+    return DOCK_ERR_IO;
   return DOCK_OK;
 }
 
@@ -330,7 +350,8 @@ static int write_files(rec_node *r)
   snprintf(path, sizeof path, "%s/recording.json", r->out_dir);
   char *text = cJSON_Print(rec);
   int rc = DOCK_OK;
-  if (dock_trajectory_close(&r->traj, &err) != DOCK_OK ||
+  if (dock_trajectory_close(&r->traj, &err) != DOCK_OK || rx_log_write(&r->commands, r->out_dir, "commands.csv", &err) != DOCK_OK ||
+      rx_log_write(&r->truth_rx, r->out_dir, "truth_rx.csv", &err) != DOCK_OK ||
       dock_summary_write(r->out_dir, &r->x->prm, &res, r->events, r->n_events, extra, &err) != DOCK_OK ||
       text == NULL || dock_write_file_atomic(path, text, &err) != DOCK_OK) {
     dock_node_log(&r->x->n, "%s", err.msg[0] ? err.msg : "out of memory");
@@ -359,6 +380,8 @@ static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)
   if (r->traj_open) dock_trajectory_abort(&r->traj); /* only if the files could not be written */
   cJSON_Delete(r->faults);
   free(r->events);
+  rx_log_fini(&r->commands);
+  rx_log_fini(&r->truth_rx);
   snprintf(detail, len, "%lld rows recorded", (long long)r->next_step);
   return rc;
 }

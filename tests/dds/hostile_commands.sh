@@ -27,7 +27,12 @@ case "$mode" in
     env -u DOCK_BAD_STEPS_AT "$bin/dock-launch" $flags --out "$work/clean" >/dev/null 2>"$work/clean.err" || fail "clean run"
     # shellcheck disable=SC2086
     DOCK_BAD_STEPS_AT=5 "$bin/dock-launch" $flags --out "$work/bad" >/dev/null 2>"$work/bad.err" || fail "hostile run: exit $?"
-    cmp "$work/clean/trajectory.csv" "$work/bad/trajectory.csv" || fail "a hostile command was applied"
+    # the physics (columns 1-15) is the fault-free run's; a malformed early answer to step 6 may
+    # have been held in its period (cmd_step, column 16): holding is what the guard does with it
+    cut -d, -f1-15 "$work/clean/trajectory.csv" >"$work/clean.phys"
+    cut -d, -f1-15 "$work/bad/trajectory.csv" >"$work/bad.phys"
+    cmp "$work/clean.phys" "$work/bad.phys" || fail "a hostile command was applied"
+    no_50N_row "$work/bad" || fail "a row applied a hostile 50 N command"
     [ "$(rejected "$work/bad")" = 7 ] || fail "rejected_commands = $(rejected "$work/bad"), expected 7"
     echo "ok: 7 hostile commands refused and counted, trajectory unchanged" ;;
   steps-realtime)

@@ -1,11 +1,11 @@
 #!/bin/sh
 # Real time on the namespace hosts with random loss of 5 % of the datagrams both ways on the
-# command link (the Chaser host: ProbeSensor in, ActuatorCommand out): the run still latches
-# (or aborts safely without contact), and the plant never applies a command older than the
+# command link (the Chaser host: ProbeSensor in, ActuatorCommand out): the run still latches, and the plant never applies a command older than the
 # bound (--max-command-age periods); the stale commands it refused are counted and reported.
 # Usage: loss_realtime.sh SRC BIN WORK DOMAIN LOSS_PCT BOUND
 set -u
 SRC=$1 BIN=$2 WORK=$3 DOMAIN=$4 LOSS=$5 BOUND=$6
+DEP_DIR=$(dirname "$0")
 PREFIX="dkls$$"
 rm -rf "$WORK" && mkdir -p "$WORK" || exit 1
 trap 'sh "$SRC/deploy/avionics/netns-hosts.sh" down "$PREFIX"' EXIT
@@ -21,24 +21,23 @@ set -- $drops
 [ $# -eq 2 ] && [ "$1" -gt 0 ] && [ "$2" -gt 0 ] || fail "no datagram was dropped: the loss was not applied"
 echo "datagrams dropped: $1 received, $2 sent by the Chaser host"
 grep -E "dock-plant: (realtime|commands):" "$WORK/hosts/plant.log"
-oldest=$(sed -nE 's/.*oldest applied ([0-9]+) periods.*/\1/p' "$WORK/hosts/plant.log")
-late=$(sed -nE 's/.*commands: bound [0-9]+ periods; ([0-9]+) applied late.*/\1/p' "$WORK/hosts/plant.log")
-refused=$(sed -nE 's/.* ([0-9]+) refused as older than the bound.*/\1/p' "$WORK/hosts/plant.log")
-[ -n "$oldest" ] && [ -n "$refused" ] || fail "no command report from the plant"
-[ "$oldest" -le "$BOUND" ] || fail "a command $oldest periods old was applied (bound $BOUND)"
-oldest_ms=$(sed -nE 's/.*oldest applied [0-9]+ periods \(([0-9.]+) ms, bound ([0-9.]+) ms\).*/\1 \2/p' "$WORK/hosts/plant.log")
-set -- $oldest_ms
-[ $# -eq 2 ] && awk -v a="$1" -v b="$2" 'BEGIN { exit !(a <= b) }' || fail "a command older than the wall-time bound was applied ($oldest_ms)"
-oldest="$oldest periods ($1 ms; bound $BOUND periods, $2 ms)"
-[ "$late" -gt 0 ] || fail "no command was late: the loss did not reach the command link"
+# From outside the plant (issue 10): the recorded rows against the recorder's own log of every
+# command and of when each row arrived; the wall-time bound (BOUND + 1 periods) is checked on the
+# recorder's clock to 1 ms (its own delivery jitter).
+run="$WORK/hosts/run"
+for f in trajectory.csv commands.csv truth_rx.csv; do [ -s "$run/$f" ] || fail "the recorder wrote no $f"; done
+judged=$(awk -F, -v bound="$BOUND" -v dt_ns=1000000 -v tol_ns=1000000 -f "$DEP_DIR/applied_commands.awk" \
+  "$run/commands.csv" "$run/truth_rx.csv" "$run/trajectory.csv") || fail "a command beyond the bound was applied: $judged"
+echo "judged from the recorded rows: $judged"
+oldest=$(echo "$judged" | sed -n 's/.*oldest=\([0-9]*\) wall_ns=\([0-9]*\).*/\1 periods (\2 ns by the recorder)/p')
+late=$(echo "$judged" | sed -n 's/.* late=\([0-9]*\).*/\1/p')
+refused=$(echo "$judged" | sed -n 's/.* zero=\([0-9]*\).*/\1/p')
+[ -n "$late" ] && [ "$late" -gt 0 ] || fail "no command was late: the loss did not reach the command link"
 v=$(sed -n 's/^verdict \([A-Z_]*\)$/\1/p' "$WORK/run.txt")
 case $v in
   LATCHED_FIRST_IMPACT | LATCHED_MULTIPLE_IMPACTS) outcome="latched ($v)" ;;
-  NO_CAPTURE)
-    grep -q "dock-gnc: ABORT" "$WORK/hosts/gnc.log" && grep -q '"contacts":[[:space:]]*0,' "$WORK/hosts/run/summary.json" \
-      || fail "NO_CAPTURE without a clean abort"
-    outcome="aborted safely before contact" ;;
-  *) fail "unsafe outcome: verdict '$v'" ;;
+  # the README says case F still latches at 5 % loss: an abort, however safe, is not that
+  *) fail "case F did not latch at $LOSS % loss: verdict '$v'" ;;
 esac
 echo "ok: $LOSS % loss on the command link: $outcome; oldest command applied $oldest;" \
-     "$late applied late within the bound, $refused refused as stale"
+     "$late applied late within the bound, $refused periods at zero force"

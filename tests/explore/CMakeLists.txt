@@ -25,8 +25,7 @@ set(FIG4_FILES "fig4.csv fig4_curves.csv fig4.json fig4.png")
 add_test(NAME explore_montecarlo_same_seed_identical
          COMMAND ${IDENT} ${WORK}/mc_seed ${MC_FILES} -- ${EXPLORE} ${MC_ARGS} --threads 2 -- ${EXPLORE} ${MC_ARGS} --threads 2)
 add_test(NAME explore_montecarlo_other_seed_differs
-         COMMAND ${IDENT} ${WORK}/mc_other montecarlo.csv -- ${EXPLORE} ${MC_ARGS} -- ${EXPLORE} ${MC_ARGS} --seed 8)
-set_tests_properties(explore_montecarlo_other_seed_differs PROPERTIES WILL_FAIL TRUE)
+         COMMAND ${IDENT} --differ ${WORK}/mc_other montecarlo.csv -- ${EXPLORE} ${MC_ARGS} -- ${EXPLORE} ${MC_ARGS} --seed 8)
 foreach(s MC MAP FIG4)
   string(TOLOWER ${s} l)
   add_test(NAME explore_${l}_1_vs_2_threads_identical

@@ -1,10 +1,14 @@
 #!/bin/sh
 # Run two commands that write the same study and check their files are byte-identical.
 #
-# Usage: check_identical.sh WORK "FILE..." -- COMMAND_A [ARG]... -- COMMAND_B [ARG]...
+# Usage: check_identical.sh [--differ] WORK "FILE..." -- COMMAND_A [ARG]... -- COMMAND_B [ARG]...
+# With --differ, every FILE must differ instead (both commands must still succeed): a crash is a
+# failure, never an expected difference.
 # Each command gets "--out WORK/a" (resp. WORK/b) appended. Exit 0 if every FILE is identical,
 # 1 if one differs or a command fails, 77 (CTest's skip) if a command is "SKIP:reason".
 set -u
+differ=0
+[ "${1:-}" = "--differ" ] && { differ=1; shift; }
 [ $# -ge 5 ] || { echo "usage: check_identical.sh WORK FILES -- CMD_A... -- CMD_B..." >&2; exit 2; }
 work=$1
 files=$2
@@ -24,11 +28,13 @@ eval "$a --out '$work/a' --quiet" >"$work/a.log" 2>&1 || { echo "FAIL: command A
 eval "$b --out '$work/b' --quiet" >"$work/b.log" 2>&1 || { echo "FAIL: command B: $b"; cat "$work/b.log"; exit 1; }
 status=0
 for f in $files; do
+  [ -s "$work/a/$f" ] && [ -s "$work/b/$f" ] || { echo "FAIL: $f missing or empty"; status=1; continue; }
   if cmp -s "$work/a/$f" "$work/b/$f"; then
-    echo "identical: $f ($(wc -c <"$work/a/$f") bytes)"
+    if [ $differ -eq 1 ]; then echo "FAIL: $f is identical between A and B"; status=1
+    else echo "identical: $f ($(wc -c <"$work/a/$f") bytes)"; fi
   else
-    echo "FAIL: $f differs between A and B"
-    status=1
+    if [ $differ -eq 1 ]; then echo "differs: $f"
+    else echo "FAIL: $f differs between A and B"; status=1; fi
   fi
 done
 exit $status
