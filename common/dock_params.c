@@ -265,3 +265,12 @@ void dock_impedance_gains(const dock_params *p, double *k_p, double *k_d)
   *k_p = p->k_f * mu_c / p->m_f;
   *k_d = p->b_f * mu_c / p->m_f;
 }
+
+int dock_params_set_number(dock_params *p, dock_param_id id, double v, dock_error *err)
+{
+  char buf[40];
+  snprintf(buf, sizeof buf, "%.17g", v);
+  int rc = dock_params_set_text(p, dock_param_info_of(id)->name, buf, "explore", err);
+  if (rc != DOCK_OK) return rc;
+  return dock_params_finalize(p, err);
+}

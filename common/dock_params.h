@@ -146,6 +146,8 @@ int dock_params_finalize(dock_params *p, dock_error *err);
 
 /** Value of a numeric parameter as a double (ENUM and INT converted). */
 double dock_params_get(const dock_params *p, dock_param_id id);
+/** Set parameter @p id to @p v (as its %.17g text, so it reads back bit-exact) and finalize again. */
+int dock_params_set_number(dock_params *p, dock_param_id id, double v, dock_error *err);
 /** [-] index of the run's last sample: the last k with k dt_control <= T (finalized @p p). */
 int64_t dock_params_last_sample(const dock_params *p);
 /** Text of a parameter's current value (bit-exact for reals). */

@@ -1,9 +1,9 @@
-# dock-explore: design-space studies (issue 4). The search is a library (dock_explore) that links
-# dock_sim, so dock-design and later dock-gnc can call dock_refine_*() without a library cycle.
-add_library(dock_explore STATIC dock_explore.c dock_refine.c)
+# dock-explore: design-space studies (issue 4). The studies are a library (dock_explore) that links
+# dock_sim; the first-latch search (dock_refine) is the planner's, in gnc/; --robust is dock_robust.c.
+add_library(dock_explore STATIC dock_explore.c dock_robust.c)
 target_include_directories(dock_explore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(dock_explore PUBLIC dock_sim dock_gnc Threads::Threads m)
+target_link_libraries(dock_explore PUBLIC dock_sim dock_gnc_refine Threads::Threads m)
 
 add_library(dock_explore_util STATIC explore_util.c)
 target_include_directories(dock_explore_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -161,15 +161,6 @@ double dock_rng_normal(dock_rng *g)
 
 /* ---------- parameters ---------- */
 
-int dock_explore_set(dock_params *p, dock_param_id id, double v, dock_error *err)
-{
-  char buf[40];
-  snprintf(buf, sizeof buf, "%.17g", v);
-  int rc = dock_params_set_text(p, dock_param_info_of(id)->name, buf, "explore", err);
-  if (rc != DOCK_OK) return rc;
-  return dock_params_finalize(p, err);
-}
-
 void dock_explore_hold_design(dock_params *p)
 {
   p->given[DP_m_f] = true;
@@ -237,35 +228,6 @@ void dock_wilson(long k, long n, double z, double *lo, double *hi)
 /* ---------- first-impact latch ---------- */
 
 /* A status no library returns: the sink stopped the run because the answer is known. */
-#define STOP_DECIDED 7
-
-typedef struct first_latch_sink {
-  int contact_begins;
-} first_latch_sink;
-
-static int on_event_first(void *user, const plant_event *ev)
-{
-  first_latch_sink *s = user;
-  if (ev->kind == PLANT_EV_CONTACT_BEGIN && ++s->contact_begins >= 2) return STOP_DECIDED;
-  return DOCK_OK;
-}
-
-int dock_explore_first_latch(const dock_params *prm, plant *pl, bool early_stop, bool *first_latch, dock_error *err)
-{
-  first_latch_sink fs = {0};
-  dock_run_sink sink = {&fs, NULL, on_event_first};
-  dock_run_result res;
-  int rc = dock_run(prm, pl, early_stop ? &sink : NULL, &res, err);
-  if (rc == STOP_DECIDED) { /* impact 2 began before any capture could count as first-impact */
-    *first_latch = false;
-    if (err) err->msg[0] = '\0';
-    return DOCK_OK;
-  }
-  if (rc != DOCK_OK) return rc;
-  *first_latch = res.summary.verdict == LATCH_VERDICT_LATCHED_FIRST_IMPACT;
-  return DOCK_OK;
-}
-
 /* ---------- parallel map ---------- */
 
 typedef struct pool {

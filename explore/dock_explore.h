@@ -91,19 +91,10 @@ int dock_dispersion_check(const dock_params *nominal, const dock_dispersion *d, 
  */
 void dock_explore_hold_design(dock_params *p);
 
-/** Set a real parameter to @p v (validated against its range) and re-finalize. */
-int dock_explore_set(dock_params *p, dock_param_id id, double v, dock_error *err);
 
 /** Wilson score interval for @p k successes in @p n trials at normal quantile @p z (1.959964 for 95 %). */
 void dock_wilson(long k, long n, double z, double *lo, double *hi);
 
-/**
- * Run @p prm to decide one thing: is it LATCHED_FIRST_IMPACT? With @p early_stop the run is
- * stopped as soon as the answer is known to be no (impact 2 begins); it is otherwise the same
- * dock_run, so the answer equals (full run's verdict == LATCHED_FIRST_IMPACT).
- * @return DOCK_OK with @p *first_latch set.
- */
-int dock_explore_first_latch(const dock_params *prm, plant *pl, bool early_stop, bool *first_latch, dock_error *err);
 
 /** The work of one index: fill @p slot (slot_size bytes). @p pl is the worker's own plant. */
 typedef int (*dock_work_fn)(void *ctx, long index, void *slot, plant *pl, dock_error *err);

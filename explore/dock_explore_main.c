@@ -412,8 +412,8 @@ static int map_params(const dock_params *base, const dock_range *x, const dock_r
                       dock_error *err)
 {
   *p = *base;
-  int rc = dock_explore_set(p, x->id, dock_range_value(x, ix), err);
-  if (rc == DOCK_OK) rc = dock_explore_set(p, y->id, dock_range_value(y, iy), err);
+  int rc = dock_params_set_number(p, x->id, dock_range_value(x, ix), err);
+  if (rc == DOCK_OK) rc = dock_params_set_number(p, y->id, dock_range_value(y, iy), err);
   return rc;
 }
 
@@ -500,7 +500,7 @@ static int study_map(cli *c, const dock_params *prm, dock_error *err)
     for (int i = 0; i < other->n; i++) {
       dock_params p = *prm;
       dock_design d;
-      if ((rc = dock_explore_set(&p, other->id, dock_range_value(other, i), err)) != DOCK_OK ||
+      if ((rc = dock_params_set_number(&p, other->id, dock_range_value(other, i), err)) != DOCK_OK ||
           (rc = dock_design_compute(&p, &d, err)) != DOCK_OK) {
         sb_free(&e28);
         goto out_b;
@@ -658,7 +658,7 @@ static int study_montecarlo(cli *c, const dock_params *prm, dock_error *err)
     double U;
     bool planned;
     if ((rc = dock_run_approach_velocity(prm, &U, &planned, err)) != DOCK_OK) return rc;
-    if ((rc = dock_explore_set(&m.nominal, DP_U, U, err)) != DOCK_OK) return rc;
+    if ((rc = dock_params_set_number(&m.nominal, DP_U, U, err)) != DOCK_OK) return rc;
   }
   for (int i = 0; i < c->n_disp; i++)
     if ((rc = dock_dispersion_check(&m.nominal, &c->disp[i], err)) != DOCK_OK) return rc;
@@ -806,16 +806,16 @@ static void f4_point_params(const f4ctx *f, long pidx, dock_params *p, dock_erro
   const cli *c = f->c;
   int ikt = (int)(pidx % c->kt.n), im3 = (int)(pidx / c->kt.n % c->m3.n), im2 = (int)(pidx / c->kt.n / c->m3.n);
   *p = f->base;
-  dock_explore_set(p, DP_k_t, dock_range_value(&c->kt, ikt), err);
-  dock_explore_set(p, DP_m2, dock_range_value(&c->m2, im2), err);
-  dock_explore_set(p, DP_m3, dock_range_value(&c->m3, im3), err);
+  dock_params_set_number(p, DP_k_t, dock_range_value(&c->kt, ikt), err);
+  dock_params_set_number(p, DP_m2, dock_range_value(&c->m2, im2), err);
+  dock_params_set_number(p, DP_m3, dock_range_value(&c->m3, im3), err);
 }
 
 static int f4_eval(const f4ctx *f, long pidx, double ratio, plant *pl, dock_refine_result *r, dock_error *err)
 {
   dock_params p;
   f4_point_params(f, pidx, &p, err);
-  int rc = dock_explore_set(&p, DP_k_f, ratio * p.k_t, err);
+  int rc = dock_params_set_number(&p, DP_k_f, ratio * p.k_t, err);
   if (rc != DOCK_OK) return rc;
   return dock_refine_first_latch(&p, &f->c->ro, pl, r, err);
 }
@@ -908,11 +908,11 @@ static int study_fig4(cli *c, const dock_params *prm, dock_error *err)
   const dock_range *ax[] = {&c->kt, &c->m2, &c->m3};
   const dock_param_id ids[] = {DP_k_t, DP_m2, DP_m3};
   for (int k = 0; k < 3; k++)
-    if ((rc = dock_explore_set(&probe, ids[k], ax[k]->lo, err)) != DOCK_OK ||
-        (rc = dock_explore_set(&probe, ids[k], ax[k]->hi, err)) != DOCK_OK)
+    if ((rc = dock_params_set_number(&probe, ids[k], ax[k]->lo, err)) != DOCK_OK ||
+        (rc = dock_params_set_number(&probe, ids[k], ax[k]->hi, err)) != DOCK_OK)
       return rc;
-  if ((rc = dock_explore_set(&probe, DP_k_f, c->kfr.lo * c->kt.lo, err)) != DOCK_OK ||
-      (rc = dock_explore_set(&probe, DP_k_f, c->kfr.hi * c->kt.hi, err)) != DOCK_OK)
+  if ((rc = dock_params_set_number(&probe, DP_k_f, c->kfr.lo * c->kt.lo, err)) != DOCK_OK ||
+      (rc = dock_params_set_number(&probe, DP_k_f, c->kfr.hi * c->kt.hi, err)) != DOCK_OK)
     return rc;
   long np = (long)c->kt.n * c->m2.n * c->m3.n, nc = np * c->kfr.n;
   f4_curve *cv = calloc((size_t)nc, sizeof *cv);
@@ -990,7 +990,7 @@ static int study_fig4(cli *c, const dock_params *prm, dock_error *err)
     dock_params pp = *prm;
     dock_refine_result rr;
     plant *pl = malloc(sizeof *pl);
-    if (pl && dock_explore_set(&pp, DP_k_t, 360, err) == DOCK_OK && dock_explore_set(&pp, DP_k_f, 513.3, err) == DOCK_OK &&
+    if (pl && dock_params_set_number(&pp, DP_k_t, 360, err) == DOCK_OK && dock_params_set_number(&pp, DP_k_f, 513.3, err) == DOCK_OK &&
         dock_refine_first_latch(&pp, &c->ro, pl, &rr, err) == DOCK_OK) {
       cJSON *po = cJSON_AddObjectToObject(root, "paper_point");
       cJSON_AddNumberToObject(po, "m2", pp.m2);

@@ -11,7 +11,7 @@
 #include "dock_cli.h"
 #include "dock_design.h"
 #include "dock_params.h"
-#include "dock_refine.h"
+#include "dock_robust.h"
 
 #define PROG "dock-design"
 

@@ -10,4 +10,4 @@ add_library(dock_sim STATIC dock_plot.c)
 target_link_libraries(dock_sim PUBLIC dock_output)
 
 add_executable(dock-sim dock_sim_main.c)
-target_link_libraries(dock-sim PRIVATE dock_sim dock_explore)
+target_link_libraries(dock-sim PRIVATE dock_sim dock_gnc_refine)

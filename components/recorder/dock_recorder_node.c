@@ -168,6 +168,7 @@ static int on_fault(void *self, dock_exec *x, const void *sample, const dock_err
   cJSON_AddBoolToObject(o, "contact_begun", f->contact_begun);
   cJSON_AddNumberToObject(o, "detect_ms", f->detect_ms);
   cJSON_AddStringToObject(o, "detail", f->detail);
+  cJSON_AddNumberToObject(o, "rx_ns", (double)x->taken_ns); /* [ns] CLOCK_MONOTONIC, when it arrived here */
   cJSON_AddItemToArray(r->faults, o);
   dock_node_log(&x->n, "recorded fault %s %s (%s)", dock_fault_kind_name(f->kind), f->active ? "raised" : "cleared",
                 dock_component_name((Docking_ComponentId)f->component));

@@ -93,6 +93,8 @@ dds_add_test(dds_hostile_step_numbers_realtime_plant_survives 43 120
              sh ${HERE}/hostile_commands.sh steps-realtime ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/hostile_realtime 43)
 dds_add_test(dds_second_actuator_writer_refused_and_reported 44 120
              sh ${HERE}/hostile_commands.sh second-writer ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/second_writer 44)
+dds_add_test(dds_second_actuator_writer_refused_in_realtime 37 120
+             sh ${HERE}/hostile_commands.sh second-writer-realtime ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/second_writer_rt 37)
 dds_add_test(dds_spoofed_health_ignored_and_reported 39 120
              sh ${HERE}/spoofed_health.sh ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/spoofed_health 39)
 dds_add_test(dds_flood_detected_and_reported 38 120

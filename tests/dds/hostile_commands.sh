@@ -12,6 +12,7 @@
 #   second-writer   : a second ActuatorCommand writer answering every sample with 50 N next to the
 #                     real controller: its commands are refused and reported, the trajectory is
 #                     dock-sim's (lockstep)
+#   second-writer-realtime : the same in real time: refused and reported, no row applies 50 N
 # Usage: hostile_commands.sh MODE BIN_DIR TEST_BIN_DIR WORK DOMAIN
 set -u
 mode=$1 bin=$2 tbin=$3 work=$4 domain=$5
@@ -54,9 +55,12 @@ case "$mode" in
     grep -q '"INPUT_FLOOD"' "$work/bad/recording.json" || fail "no FaultReport INPUT_FLOOD reached the recorder"
     cmp "$work/clean/trajectory.csv" "$work/bad/trajectory.csv" || fail "a flooded duplicate was applied"
     echo "ok: the flood was detected, reported (FaultReport INPUT_FLOOD recorded) and its duplicates refused" ;;
-  second-writer)
+  second-writer | second-writer-realtime)
+    time_flag=""
+    [ "$mode" = second-writer-realtime ] && time_flag="--time realtime"
     "$bin/dock-sim" --set U=0.7 --out "$work/sim" >/dev/null 2>"$work/sim.err" || fail "dock-sim"
-    "$bin/dock-launch" --domain "$domain" --no-plot --set U=0.7 --out "$work/dds" >/dev/null 2>"$work/dds.err" &
+    # shellcheck disable=SC2086
+    "$bin/dock-launch" --domain "$domain" --no-plot $time_flag --set U=0.7 --out "$work/dds" >/dev/null 2>"$work/dds.err" &
     launch=$!
     i=0
     while ! grep -q "dock-plant: RUNNING" "$work/dds.err" 2>/dev/null && [ $i -lt 300 ]; do sleep 0.1; i=$((i + 1)); done
@@ -68,8 +72,13 @@ case "$mode" in
     [ $rc -eq 0 ] || fail "dock-launch exited $rc"
     grep -q "dock-plant: a second writer of ActuatorCommand (dock-bad-commander) is refused" "$work/dds.err" ||
       fail "the second writer was not reported"
-    cmp "$work/sim/trajectory.csv" "$work/dds/trajectory.csv" || fail "a second writer's command was applied"
-    echo "ok: the second writer was refused and reported; trajectory byte-identical to dock-sim" ;;
+    no_50N_row "$work/dds" || fail "a row applied the second writer's 50 N"
+    if [ "$mode" = second-writer ]; then
+      cmp "$work/sim/trajectory.csv" "$work/dds/trajectory.csv" || fail "a second writer's command was applied"
+      echo "ok: the second writer was refused and reported; trajectory byte-identical to dock-sim"
+    else
+      echo "ok: the second writer was refused and reported; no row applied its 50 N (real time)"
+    fi ;;
   *) echo "hostile_commands.sh: unknown mode $mode"; exit 2 ;;
 esac
 exit 0

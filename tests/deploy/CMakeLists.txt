@@ -21,7 +21,9 @@ deploy_add_test(deploy_four_namespace_hosts_unicast_case_F_matches_sim_no_multic
 deploy_add_test(deploy_restarted_latch_monitor_resumes_run_matches_sim 60
                 sh ${DEP}/restart_monitor.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/restart_monitor 71)
 deploy_add_test(deploy_killed_controller_safe_state_within_lease_fault_abort 60
-                sh ${DEP}/kill_controller.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/kill_controller 72 ${DEP_LEASE_MS})
+                sh ${DEP}/kill_controller.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/kill_controller 72 ${DEP_LEASE_MS} before)
+deploy_add_test(deploy_killed_controller_after_contact_safe_state_no_abort 60
+                sh ${DEP}/kill_controller.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/kill_controller_after 69 ${DEP_LEASE_MS} after)
 deploy_add_test(deploy_recorder_keeps_rows_when_plant_is_killed 60
                 sh ${DEP}/recorder_bad_end.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/recorder_plant_kill 73 plant-kill)
 deploy_add_test(deploy_recorder_sigterm_writes_whole_files 60

@@ -1,10 +1,17 @@
 #!/bin/sh
-# Kill the impedance controller (SIGKILL) in the middle of a guided approach, in real time:
-#  - the plant commands zero force within one liveliness lease of the last command,
-#  - the latch monitor reports FaultReport COMMAND_LOST,
-#  - GNC aborts (thrusts away) since contact has not begun; no contact ever happens,
+# Kill the impedance controller (SIGKILL) in a guided approach, in real time, where contact would
+# otherwise happen (guided, T = 8 s: contact at 4.2 s without the kill) and, with MODE after,
+# once contact has begun. Judged from outside the plant (the kill instant on this host's clock,
+# the recorder's rows and arrival times: tests/deploy/kill_timing.py):
+#  - zero actuator force 4-12 ms after the last command (the 5-period, 6 ms age bound), and every
+#    row after it at zero force;
+#  - FaultReport COMMAND_LOST at the recorder 95-200 ms after the last command (one 100 ms lease,
+#    plus the monitor's and the recorder's delivery);
+#  - before contact: GNC aborts (backs away), the Chaser base moves away, no capture (the unpowered
+#    probe may still drift into the drogue: contacts are reported, not failed);
+#    after contact: GNC does not abort;
 #  - every other process ends by itself, the recorder writes its files.
-# Usage: kill_controller.sh SRC BIN WORK DOMAIN LEASE_MS
+# Usage: kill_controller.sh SRC BIN WORK DOMAIN LEASE_MS [before|after]
 set -u
 # In a network namespace of its own (only lo, gone with its last process): no other run on
 # this machine can see or disturb this one, whatever its DDS domain.
@@ -13,18 +20,24 @@ if [ -z "${DOCK_OWN_NETNS:-}" ]; then
   exec unshare -n sh "$0" "$@"
 fi
 ip link set lo up || { echo "FAIL: cannot bring up lo in the test's namespace"; exit 1; }
-SRC=$1 BIN=$2 WORK=$3 DOMAIN=$4 LEASE=$5
+SRC=$1 BIN=$2 WORK=$3 DOMAIN=$4 LEASE=$5 MODE=${6:-before}
 . "$SRC/tests/deploy/lib.sh"
 trap stop_all EXIT
 rm -rf "$WORK" && mkdir -p "$WORK" || exit 1
 COMMON="--time realtime --startup-timeout 20 --step-timeout 5"
-GNC_FLAGS="--set approach=guided --set T=2.5"
+GNC_FLAGS="--set approach=guided --set T=8"
 PLANT_FLAGS=""
 start_stack_loopback
 wait_log plant "dock-plant: RUNNING" 20 || die "the plant never started"
-sleep 0.8
-kill -KILL "$PID_impedance"
-echo "killed dock-impedance (pid $PID_impedance) 0.8 s into the run"
+if [ "$MODE" = after ]; then
+  wait_log monitor "dock-latch-monitor: impact 1 begins" 20 || die "contact never began"
+else
+  sleep 0.8
+fi
+# the kill and its instant on CLOCK_MONOTONIC (the recorder's clock) in one process
+kill_ns=$(python3 -c 'import os, sys, time; os.kill(int(sys.argv[1]), 9); print(time.monotonic_ns())' "$PID_impedance") ||
+  die "could not kill dock-impedance"
+echo "killed dock-impedance (pid $PID_impedance) $([ "$MODE" = after ] && echo "after contact began" || echo "0.8 s into the run")"
 wait_exit "$PID_plant" 20 || die "the plant did not end"
 [ "$WAIT_RC" -eq 0 ] || die "the plant exited $WAIT_RC"
 for c in gnc monitor recorder; do
@@ -41,20 +54,29 @@ zero_ms=$(echo "$line" | sed -nE 's/.*zero force ([0-9.]+) ms after the last com
 det_ms=$(echo "$line" | sed -nE 's/.*loss detected after ([0-9.]+) ms.*/\1/p')
 echo "zero force $zero_ms ms after the last command (lease $LEASE ms); loss detected after $det_ms ms"
 awk -v z="$zero_ms" -v l="$LEASE" 'BEGIN { exit !(z <= l) }' || { echo "FAIL: safe state later than one lease"; ok=0; }
-grep -E "dock-latch-monitor: FAULT COMMAND_LOST raised: dock-impedance .*before contact" "$WORK/monitor.log" \
-  || { echo "FAIL: the latch monitor reported no fault"; ok=0; }
-grep -E "dock-gnc: ABORT at step [0-9]+: COMMAND_LOST before contact; guidance backs away" "$WORK/gnc.log" \
-  || { echo "FAIL: GNC did not abort"; ok=0; }
-# the recorded outcome: no contact, the Chaser moving away at the end, zero force after the safe step
-v=$(sed -n 's/.*"verdict":[[:space:]]*"\([A-Z_]*\)".*/\1/p' "$WORK/out/summary.json")
-c=$(sed -n 's/.*"contacts":[[:space:]]*\([0-9]*\).*/\1/p' "$WORK/out/summary.json")
-echo "recorded verdict $v, $c contacts"
-[ "$v" = NO_CAPTURE ] && [ "$c" = 0 ] || { echo "FAIL: expected NO_CAPTURE without contact"; ok=0; }
-safe_step=$(echo "$line" | sed -nE 's/.*zero actuator force from step ([0-9]+).*/\1/p')
-awk -F, -v s="$safe_step" 'NR > 1 && NR - 2 > s && $14 != 0 { bad++ } END { exit bad > 0 }' "$WORK/out/trajectory.csv" \
-  || { echo "FAIL: nonzero F_c after the safe step $safe_step"; ok=0; }
-v1=$(tail -n 1 "$WORK/out/trajectory.csv" | cut -d, -f3)
-echo "Chaser base velocity at the end: $v1 m/s"
-awk -v v="$v1" 'BEGIN { exit !(v < 0) }' || { echo "FAIL: the Chaser is not moving away"; ok=0; }
+timing=$(python3 "$SRC/tests/deploy/kill_timing.py" "$WORK/out" "$kill_ns" 4 12 95 200 2>&1) || { echo "$timing"; ok=0; }
+echo "from the recorded rows: $timing"
+if [ "$MODE" = after ]; then
+  grep -E "dock-latch-monitor: FAULT COMMAND_LOST raised: dock-impedance .*contact had begun" "$WORK/monitor.log" \
+    || { echo "FAIL: the latch monitor reported no fault after contact"; ok=0; }
+  grep -E "dock-gnc: fault COMMAND_LOST at step [0-9]+ after contact began: no abort" "$WORK/gnc.log" \
+    || { echo "FAIL: GNC did not hold"; ok=0; }
+  grep -q "dock-gnc: ABORT" "$WORK/gnc.log" && { echo "FAIL: GNC aborted after contact had begun"; ok=0; }
+else
+  grep -E "dock-latch-monitor: FAULT COMMAND_LOST raised: dock-impedance .*before contact" "$WORK/monitor.log" \
+    || { echo "FAIL: the latch monitor reported no fault"; ok=0; }
+  grep -E "dock-gnc: ABORT at step [0-9]+: COMMAND_LOST before contact; guidance backs away" "$WORK/gnc.log" \
+    || { echo "FAIL: GNC did not abort"; ok=0; }
+  # the recorded outcome: no capture (without the kill: contact at 4.2 s, latched). The base backs
+  # away, but the probe, unpowered on its joint, keeps its velocity and may still reach the drogue
+  # (docs/decisions.md): contacts are reported, a capture would be a failure of the abort.
+  v=$(sed -n 's/.*"verdict":[[:space:]]*"\([A-Z_]*\)".*/\1/p' "$WORK/out/summary.json")
+  c=$(sed -n 's/.*"contacts":[[:space:]]*\([0-9]*\).*/\1/p' "$WORK/out/summary.json")
+  echo "recorded verdict $v, $c contacts"
+  case "$v" in NO_CAPTURE | REBOUND) ;; *) echo "FAIL: expected no capture after the abort, got $v"; ok=0 ;; esac
+  v1=$(tail -n 1 "$WORK/out/trajectory.csv" | cut -d, -f3)
+  echo "Chaser base velocity at the end: $v1 m/s"
+  awk -v v="$v1" 'BEGIN { exit !(v < 0) }' || { echo "FAIL: the Chaser is not moving away"; ok=0; }
+fi
 [ $ok -eq 1 ] || { dump_logs; exit 1; }
-echo "ok: safe state ${zero_ms} ms after the last command (lease $LEASE ms), fault reported, approach aborted"
+echo "ok ($MODE contact): $timing; the plant's own report: zero force ${zero_ms} ms, loss detected after ${det_ms} ms"

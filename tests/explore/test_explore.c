@@ -36,7 +36,7 @@ static latch_verdict verdict_at(const dock_params *base, double U)
 {
   dock_params p = *base;
   dock_error e = {{0}};
-  CU_ASSERT_EQUAL_FATAL(dock_explore_set(&p, DP_U, U, &e), DOCK_OK);
+  CU_ASSERT_EQUAL_FATAL(dock_params_set_number(&p, DP_U, U, &e), DOCK_OK);
   plant *pl = malloc(sizeof *pl);
   dock_run_result r;
   CU_ASSERT_EQUAL_FATAL(dock_run(&p, pl, NULL, &r, &e), DOCK_OK);
@@ -220,11 +220,11 @@ static void test_early_stop_agrees_with_the_full_run(void)
     for (int k = 0; k < 3; k++) {
       dock_params p = scenario(NULL);
       dock_error e = {{0}};
-      CU_ASSERT_EQUAL_FATAL(dock_explore_set(&p, DP_U, Us[i], &e), DOCK_OK);
-      CU_ASSERT_EQUAL_FATAL(dock_explore_set(&p, DP_k_f, kfs[k], &e), DOCK_OK);
+      CU_ASSERT_EQUAL_FATAL(dock_params_set_number(&p, DP_U, Us[i], &e), DOCK_OK);
+      CU_ASSERT_EQUAL_FATAL(dock_params_set_number(&p, DP_k_f, kfs[k], &e), DOCK_OK);
       bool early, full;
-      CU_ASSERT_EQUAL(dock_explore_first_latch(&p, pl, true, &early, &e), DOCK_OK);
-      CU_ASSERT_EQUAL(dock_explore_first_latch(&p, pl, false, &full, &e), DOCK_OK);
+      CU_ASSERT_EQUAL(dock_refine_latches_first(&p, pl, true, &early, &e), DOCK_OK);
+      CU_ASSERT_EQUAL(dock_refine_latches_first(&p, pl, false, &full, &e), DOCK_OK);
       CU_ASSERT_EQUAL(early, full);
       CU_ASSERT_EQUAL(full, verdict_at(&p, Us[i]) == LATCH_VERDICT_LATCHED_FIRST_IMPACT);
     }

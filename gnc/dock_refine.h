@@ -11,7 +11,8 @@
  * latches and the one before it bracket the lowest transition, which bisection narrows to
  * tol. A latch window narrower than the scan step can be missed; a scenario that already
  * latches at the lowest scanned velocity is reported as at_floor (the lowest is below the scan).
- * Pure C, usable from dock-gnc: no I/O, no globals.
+ * Pure C, usable from dock-gnc: no I/O, no globals. It runs the in-process simulation
+ * (sim/dock_run), not the explorer; the Monte Carlo variant (--robust) is explore/dock_robust.h.
  */
 #ifndef DOCK_REFINE_H
 #define DOCK_REFINE_H
@@ -19,7 +20,11 @@
 #include <stdbool.h>
 #include <stdint.h>
 
-#include "dock_explore.h"
+#include "dock_params.h"
+#include "dock_status.h"
+#include "plant.h"
+
+struct dock_dispersion; /* explore/dock_explore.h: only --robust (explore/dock_robust.h) reads it */
 
 #ifdef __cplusplus
 extern "C" {
@@ -30,7 +35,7 @@ typedef struct dock_refine_opts {
   int n_scan;              /**< [-] scanned velocities (default 40) */
   double tol;              /**< [m/s] final bracket width (default 1e-4) */
   /* --robust only */
-  const dock_dispersion *disp;
+  const struct dock_dispersion *disp;
   int n_disp;
   long runs;               /**< [-] Monte Carlo runs per velocity (default 200) */
   uint64_t seed;
@@ -59,12 +64,16 @@ typedef struct dock_refine_result {
 int dock_refine_first_latch(const dock_params *prm, const dock_refine_opts *o, plant *pl, dock_refine_result *r,
                             dock_error *err);
 
-/**
- * Lowest velocity whose first-impact latch probability over o->runs dispersed runs (the same
- * seeds at every velocity: common random numbers) is at least o->P; same scan-then-bisect search.
- * P is estimated, so see P_first and the Wilson interval in the caller's report.
- */
-int dock_refine_robust(const dock_params *prm, const dock_refine_opts *o, dock_refine_result *r, dock_error *err);
+/** Does the scenario @p p (U set) pass? @p P receives its latch probability (NAN if none). */
+typedef int (*dock_refine_judge)(void *ctx, const dock_params *p, bool *pass, double *P, long *runs, long *errors,
+                                 dock_error *err);
+
+/** The scan-then-bisect search of the lowest velocity that @p judge passes (--refine, --robust). */
+int dock_refine_search(const dock_params *prm, const dock_refine_opts *o, dock_refine_judge judge, void *ctx,
+                       dock_refine_result *r, dock_error *err);
+
+/** Whether @p prm latches at the first impact (a run stopped as soon as impact 2 begins). */
+int dock_refine_latches_first(const dock_params *prm, plant *pl, bool early_stop, bool *first_latch, dock_error *err);
 
 /**
  * The approach velocity a run uses when the scenario asks for `plan = refine` and gives no U:

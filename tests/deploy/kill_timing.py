@@ -1,0 +1,46 @@
+#!/usr/bin/env python3
+"""From outside the plant: the safe-state and detection times of a killed controller.
+
+Reads the recorder's files of a real-time run (commands.csv, truth_rx.csv, trajectory.csv,
+recording.json: every time on the host's CLOCK_MONOTONIC) and the kill instant the test took on
+the same clock. Prints 'safe_ms=S detect_ms=D zero_after_kill=N' and exits 1 (saying why) unless
+S and D lie in the given windows and every row after the first zero-force row has F_c = 0.
+An empty or missing file is a failure, never a pass.
+Usage: kill_timing.py RUN_DIR KILL_NS SAFE_LO SAFE_HI DETECT_LO DETECT_HI
+"""
+import csv
+import json
+import sys
+
+
+def main():
+    run, kill_ns = sys.argv[1], int(sys.argv[2])
+    safe_lo, safe_hi, det_lo, det_hi = (float(a) for a in sys.argv[3:7])
+    cmds = list(csv.DictReader(open(run + "/commands.csv")))
+    rx = {int(r["step"]): int(r["rx_ns"]) for r in csv.DictReader(open(run + "/truth_rx.csv"))}
+    rows = list(csv.DictReader(open(run + "/trajectory.csv")))
+    faults = json.load(open(run + "/recording.json"))["faults"]
+    if not cmds or not rx or not rows:
+        sys.exit("FAIL: empty recorder files")
+    last_cmd = max(int(c["rx_ns"]) for c in cmds if int(c["rx_ns"]) <= kill_ns + 50_000_000)
+    if not kill_ns - 50_000_000 <= last_cmd <= kill_ns + 5_000_000:
+        sys.exit("FAIL: the last command arrived %.1f ms from the kill" % ((last_cmd - kill_ns) / 1e6))
+    first_zero = next((k for k, r in enumerate(rows) if int(r["cmd_step"]) == -1 and rx.get(k, 0) > last_cmd), None)
+    if first_zero is None:
+        sys.exit("FAIL: no zero-force row after the last command")
+    bad = [k for k, r in enumerate(rows) if k > first_zero and float(r["F_c"]) != 0.0]
+    if bad:
+        sys.exit("FAIL: rows after the safe state with F_c != 0: %s" % bad[:5])
+    lost = [f for f in faults if f["kind"] == "COMMAND_LOST" and f["active"] and f.get("rx_ns", 0) > last_cmd]
+    if not lost:
+        sys.exit("FAIL: no FaultReport COMMAND_LOST recorded after the last command")
+    safe_ms = (rx[first_zero] - last_cmd) / 1e6
+    det_ms = (lost[0]["rx_ns"] - last_cmd) / 1e6
+    print("safe_ms=%.1f detect_ms=%.1f zero_after_kill=%d" % (safe_ms, det_ms, len(rows) - first_zero))
+    if not safe_lo <= safe_ms <= safe_hi:
+        sys.exit("FAIL: zero force %.1f ms after the last command, expected %g-%g ms" % (safe_ms, safe_lo, safe_hi))
+    if not det_lo <= det_ms <= det_hi:
+        sys.exit("FAIL: the fault reached the recorder %.1f ms after the last command, expected %g-%g ms" % (det_ms, det_lo, det_hi))
+
+
+main()
