@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "command_guard.h"
+#include "test_util.h" /* tests/core: run_suite */
 
 #define PERIOD_NS 1000000 /* [ns] 1 ms */
 #define MAX_AGE 5         /* [periods] */
@@ -718,11 +719,6 @@ static void test_realtime_silent_controller(void)
   CU_ASSERT_EQUAL(c->periods_zero, 20 - 1 - MAX_AGE);
 }
 
-typedef struct test_entry {
-  const char *name;
-  void (*fn)(void);
-} test_entry;
-
 int main(void)
 {
 #define T(f) {#f, f}
@@ -769,13 +765,5 @@ int main(void)
                                      T(test_realtime_silent_controller),
                                      {NULL, NULL}};
 #undef T
-  if (CU_initialize_registry() != CUE_SUCCESS) return 1;
-  CU_pSuite s = CU_add_suite("command_guard", NULL, NULL);
-  for (const test_entry *t = tests; t->name != NULL; t++) CU_add_test(s, t->name, t->fn);
-  CU_basic_set_mode(CU_BRM_VERBOSE);
-  CU_basic_run_tests();
-  unsigned failed = CU_get_number_of_failures() + CU_get_number_of_tests_failed();
-  unsigned ran = CU_get_number_of_tests_run();
-  CU_cleanup_registry();
-  return (failed == 0 && ran > 0) ? 0 : 1;
+  return run_suite("command_guard", tests);
 }
