@@ -298,21 +298,31 @@ static void log_refusal(dock_exec *x, dock_exec_input *e, const dock_error *why)
     dock_node_log(&x->n, "%s%s", why->msg, e->refused == MAX_REFUSAL_LOGS ? " (further refusals only counted)" : "");
 }
 
+static bool refused_before(const dock_exec_input *e, dds_instance_handle_t w)
+{
+  for (int i = 0; i < e->n_refused_writers && i < 8; i++)
+    if (e->refused_writers[i] == w) return true;
+  return false;
+}
+
 /* DOCK_IN_ONE_WRITER: is this sample from the writer obeyed? The first writer heard is pinned
- * until it is no longer matched (a restarted controller is a new writer). */
+ * until it is no longer matched or not alive (a restarted controller is a new writer); a writer
+ * refused once is never obeyed later, so a second writer cannot take over when the real one's
+ * lease lapses on a loaded machine. */
 static bool from_pinned_writer(dock_exec *x, dock_exec_input *e, dds_instance_handle_t from)
 {
   const dock_topic_info *t = dock_topic_info_of(e->decl.topic);
   char who[96];
   if (e->writer == from) return true;
   dds_builtintopic_endpoint_t *old = e->writer ? dds_get_matched_publication_data(e->rd, e->writer) : NULL;
-  if (old == NULL) {
+  if (old == NULL && !refused_before(e, from)) {
     e->writer = from;
     dock_node_writer_name(e->rd, from, who, sizeof who);
     dock_node_log(&x->n, "%s: obeying the writer of %s", t->name, who);
     return true;
   }
-  dds_builtintopic_free_endpoint(old);
+  if (old != NULL) dds_builtintopic_free_endpoint(old);
+  if (!refused_before(e, from)) e->refused_writers[e->n_refused_writers++ % 8] = from;
   x->n.rejected_inputs++;
   if (e->foreign++ == 0) {
     char d[200];
@@ -332,6 +342,7 @@ static int dispatch_one(dock_exec *x, dock_exec_input *e, const void *sample, co
   if ((flags & DOCK_IN_PACER) && info->instance_state == DDS_IST_NOT_ALIVE_DISPOSED) x->pacer_ended = true;
   if (!info->valid_data) return DOCK_OK;
   if (flags & (DOCK_IN_WATCH | DOCK_IN_LIVELINESS_ONLY)) e->watch.last_sample_ns = x->taken_ns;
+  x->source_ns = info->source_timestamp;
   if (flags & DOCK_IN_LIVELINESS_ONLY) return DOCK_OK;
   if ((flags & DOCK_IN_ONE_WRITER) && !from_pinned_writer(x, e, info->publication_handle)) return DOCK_OK;
   dock_error why = {{0}};

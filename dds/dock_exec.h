@@ -113,6 +113,8 @@ typedef struct dock_exec_input {
   bool flooding;                    /**< [-] a flood is being reported (until a quiet window) */
   int64_t floods;                   /**< [-] flood episodes */
   int64_t foreign;                  /**< [-] samples refused as another writer's */
+  dds_instance_handle_t refused_writers[8]; /**< writers refused once: never obeyed later (a ring) */
+  int n_refused_writers;
 } dock_exec_input;
 
 struct dock_exec {
@@ -137,6 +139,7 @@ struct dock_exec {
   int64_t wake_ns;                  /**< [ns] monotonic: the component wants its step by then (0: none) */
   int64_t now_ns;                   /**< [ns] monotonic time of this round's start */
   int64_t taken_ns;                 /**< [ns] monotonic time the sample being handled was taken */
+  int64_t source_ns;                /**< [ns] its source timestamp: the writer's middleware stamped it when written */
   bool pacer_started, pacer_ended;  /**< a pacing sample came; its instance was disposed (run over) */
   int64_t pacer_last_ns;
   int64_t pacer_step;               /**< [-] step of the newest pacing sample (-1: none) */

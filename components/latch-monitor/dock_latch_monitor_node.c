@@ -24,7 +24,10 @@ typedef struct mon_node {
   bool complete;
   int contacts_logged;
   bool latch_logged;
+  int pending_change;     /* a watch change before the run's first sample: judged at that sample */
 } mon_node;
+
+static void report_controller(mon_node *m, dock_exec *x, int change, double silence_ms);
 
 static void log_changes(mon_node *m, dock_exec *x)
 {
@@ -65,7 +68,10 @@ static int on_latch(void *self, dock_exec *x, const void *sample, const dock_err
   int rc = observe_edges(m, x, s);
   if (rc != DOCK_OK) return rc;
   log_changes(m, x);
+  bool first = m->last_step < 0;
   m->last_step = s->step;
+  dock_watch *w = dock_exec_watch(x, DOCK_T_ACTUATOR_COMMAND);
+  if (first && m->pending_change > 0 && w != NULL && w->lost) report_controller(m, x, 1, dock_watch_silence_ms(w));
   /* dock_run's end test, on the monitor's own state after the sample */
   m->complete = s->step >= m->k_last || latch_monitor_run_complete(&m->lm, s->step, x->prm.dt_control);
   if (m->complete) {
@@ -83,11 +89,21 @@ static int on_latch(void *self, dock_exec *x, const void *sample, const dock_err
   return dock_exec_write(x, DOCK_T_LATCH_STATUS, &st, s->step);
 }
 
-/* The controller's commands are read only for their writer's liveliness: that is the fault. */
+/* The controller's commands are read only for their writer's liveliness: that is the fault.
+ * Before the run's first sample a lapse (a slow start) is no fault yet: it is judged then. */
 static void on_watch(void *self, dock_exec *x, dock_topic_id topic, int change, double silence_ms)
 {
   mon_node *m = self;
   (void)topic;
+  if (m->last_step < 0) {
+    m->pending_change = change > 0 ? 1 : 0;
+    return;
+  }
+  report_controller(m, x, change, silence_ms);
+}
+
+static void report_controller(mon_node *m, dock_exec *x, int change, double silence_ms)
+{
   const latch_summary *s = latch_monitor_summary(&m->lm);
   char d[200];
   if (change > 0)

@@ -69,7 +69,8 @@ typedef struct rec_node {
   dock_trajectory_writer traj;
   bool traj_open;
   int64_t next_step, rejected;
-  /* arrival times (CLOCK_MONOTONIC ns, the host's clock): the fault tests judge the plant with them */
+  /* arrival times (CLOCK_MONOTONIC ns, the host's clock) and the rows' source timestamps (stamped
+   * by the plant's middleware when written): the fault tests judge the plant with them */
   rx_log commands;           /* commands.csv: every ActuatorCommand received */
   rx_log truth_rx;           /* truth_rx.csv: when each PlantTruth row arrived */
   double t_end;
@@ -113,7 +114,8 @@ static int on_truth(void *self, dock_exec *x, const void *sample, const dock_err
     dock_node_log(&r->x->n, "PlantTruth of step %lld arrived where step %lld was due: %lld rows missing, recorded as a gap",
                   (long long)s->step, (long long)r->next_step, (long long)(s->step - r->next_step));
   gaps_see(&r->g_truth, s->step);
-  if (rx_log_add(&r->truth_rx, "%lld,%lld", (long long)s->step, (long long)r->x->taken_ns) != DOCK_OK)
+  if (rx_log_add(&r->truth_rx, "%lld,%lld,%lld", (long long)s->step, (long long)r->x->taken_ns,
+                 (long long)r->x->source_ns) != DOCK_OK)
     return DOCK_ERR_IO;
   dock_row row;
   dock_conv_row_from_truth(s, &row);
@@ -229,13 +231,14 @@ static int declare(void *self, dock_exec *x)
   const dock_input truth = {DOCK_T_PLANT_TRUTH, DOCK_IN_PACER | DOCK_IN_REQUIRED, on_truth};
   const dock_input status = {DOCK_T_LATCH_STATUS, DOCK_IN_REQUIRED, on_status};
   const dock_input fault = {DOCK_T_FAULT_REPORT, 0, on_fault};
-  const dock_input command = {DOCK_T_ACTUATOR_COMMAND, 0, on_command};
+  /* required: every command the plant may apply is logged (the start gate waits for the match) */
+  const dock_input command = {DOCK_T_ACTUATOR_COMMAND, DOCK_IN_REQUIRED, on_command};
   int rc;
   if ((rc = dock_exec_input_add(x, &truth)) != DOCK_OK || (rc = dock_exec_input_add(x, &status)) != DOCK_OK ||
       (rc = dock_exec_input_add(x, &fault)) != DOCK_OK || (rc = dock_exec_input_add(x, &command)) != DOCK_OK)
     return rc;
   if (rx_log_init(&r->commands, "step,F_c_issued,F_c_applied,rx_ns") != DOCK_OK ||
-      rx_log_init(&r->truth_rx, "step,rx_ns") != DOCK_OK)
+      rx_log_init(&r->truth_rx, "step,rx_ns,src_ns") != DOCK_OK)
     return DOCK_ERR_IO;
   return DOCK_OK;
 }

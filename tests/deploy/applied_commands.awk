@@ -1,11 +1,13 @@
 # Judge, from outside the plant, which command the actuator applied in every period of a real-time
 # run: the recorded rows (trajectory.csv: F_c in column 14, cmd_step in column 16) against the
-# recorder's own log of every ActuatorCommand (commands.csv) and of when each row arrived
-# (truth_rx.csv). The plant's counters are not used.
+# recorder's own log of every ActuatorCommand (commands.csv) and of each row's source timestamp,
+# stamped by the middleware when the plant wrote it, right after the period's decision
+# (truth_rx.csv). The plant's counters are not used. (The rows' arrival times at the recorder
+# would do too on an idle machine, but a slow recorder takes them in bursts.)
 # Usage: awk -F, -v bound=N -v dt_ns=D -v tol_ns=T -f applied_commands.awk commands.csv truth_rx.csv trajectory.csv
 # Prints "oldest=P wall_ns=W late=L zero=Z rows=R bad=B" and the first bad rows; exits 1 if any is bad.
 FILENAME == ARGV[1] && FNR > 1 { if (!($1 in cmd)) cmd[$1] = $2; next }
-FILENAME == ARGV[2] && FNR > 1 { rx[$1] = $2; next }
+FILENAME == ARGV[2] && FNR > 1 { rx[$1] = $3; next } # the row's source timestamp: its publication
 FILENAME == ARGV[3] && FNR > 1 {
   k = FNR - 2; cs = $16; F = $14; rows++
   if (cs == -1) {

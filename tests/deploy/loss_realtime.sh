@@ -22,11 +22,11 @@ set -- $drops
 echo "datagrams dropped: $1 received, $2 sent by the Chaser host"
 grep -E "dock-plant: (realtime|commands):" "$WORK/hosts/plant.log"
 # From outside the plant (issue 10): the recorded rows against the recorder's own log of every
-# command and of when each row arrived; the wall-time bound (BOUND + 1 periods) is checked on the
-# recorder's clock to 2 ms (its own delivery jitter, up to 1 ms measured).
+# command and the rows' source timestamps (the middleware's stamp of each row's publication, right
+# after the period's decision); the wall-time bound (BOUND + 1 periods) to 0.5 ms.
 run="$WORK/hosts/run"
 for f in trajectory.csv commands.csv truth_rx.csv; do [ -s "$run/$f" ] || fail "the recorder wrote no $f"; done
-judged=$(awk -F, -v bound="$BOUND" -v dt_ns=1000000 -v tol_ns=2000000 -f "$DEP_DIR/applied_commands.awk" \
+judged=$(awk -F, -v bound="$BOUND" -v dt_ns=1000000 -v tol_ns=500000 -f "$DEP_DIR/applied_commands.awk" \
   "$run/commands.csv" "$run/truth_rx.csv" "$run/trajectory.csv") || fail "a command beyond the bound was applied: $judged"
 echo "judged from the recorded rows: $judged"
 oldest=$(echo "$judged" | sed -n 's/.*oldest=\([0-9]*\) wall_ns=\([0-9]*\).*/\1 periods (\2 ns by the recorder)/p')
