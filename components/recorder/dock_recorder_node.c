@@ -183,8 +183,8 @@ static int on_command(void *self, dock_exec *x, const void *sample, const dock_e
   rec_node *r = self;
   const Docking_ActuatorCommand *c = sample;
   if (refused != NULL) return DOCK_OK;
-  return rx_log_add(&r->commands, "%lld,%.17g,%.17g,%lld", (long long)c->step, c->F_c_issued, c->F_c_applied,
-                    (long long)x->taken_ns);
+  return rx_log_add(&r->commands, "%lld,%.17g,%.17g,%lld,%lld", (long long)c->step, c->F_c_issued, c->F_c_applied,
+                    (long long)x->taken_ns, (long long)x->source_ns);
 }
 
 static int on_status(void *self, dock_exec *x, const void *sample, const dock_error *refused)
@@ -237,7 +237,7 @@ static int declare(void *self, dock_exec *x)
   if ((rc = dock_exec_input_add(x, &truth)) != DOCK_OK || (rc = dock_exec_input_add(x, &status)) != DOCK_OK ||
       (rc = dock_exec_input_add(x, &fault)) != DOCK_OK || (rc = dock_exec_input_add(x, &command)) != DOCK_OK)
     return rc;
-  if (rx_log_init(&r->commands, "step,F_c_issued,F_c_applied,rx_ns") != DOCK_OK ||
+  if (rx_log_init(&r->commands, "step,F_c_issued,F_c_applied,rx_ns,src_ns") != DOCK_OK ||
       rx_log_init(&r->truth_rx, "step,rx_ns,src_ns") != DOCK_OK)
     return DOCK_ERR_IO;
   return DOCK_OK;

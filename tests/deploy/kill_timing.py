@@ -2,8 +2,10 @@
 """From outside the plant: the safe-state and detection times of a killed controller.
 
 Reads the recorder's files of a real-time run (commands.csv, truth_rx.csv, trajectory.csv,
-recording.json: every time on the host's CLOCK_MONOTONIC) and the kill instant the test took on
-the same clock. Prints 'safe_ms=S detect_ms=D zero_after_kill=N' and exits 1 (saying why) unless
+recording.json) and the kill instant the test took on CLOCK_MONOTONIC, the recorder's clock for
+arrivals. The safe-state time is between source timestamps (the middleware's stamps when the
+controller wrote its last command and when the plant wrote the first zero-force row); the
+detection time between arrivals at the recorder (the last command, the FaultReport). Prints 'safe_ms=S detect_ms=D zero_after_kill=N' and exits 1 (saying why) unless
 S and D lie in the given windows and every row after the first zero-force row has F_c = 0.
 An empty or missing file is a failure, never a pass.
 Usage: kill_timing.py RUN_DIR KILL_NS SAFE_LO SAFE_HI DETECT_LO DETECT_HI
@@ -17,12 +19,17 @@ def main():
     run, kill_ns = sys.argv[1], int(sys.argv[2])
     safe_lo, safe_hi, det_lo, det_hi = (float(a) for a in sys.argv[3:7])
     cmds = list(csv.DictReader(open(run + "/commands.csv")))
-    rx = {int(r["step"]): int(r["rx_ns"]) for r in csv.DictReader(open(run + "/truth_rx.csv"))}
+    truth = list(csv.DictReader(open(run + "/truth_rx.csv")))
+    rx = {int(r["step"]): int(r["rx_ns"]) for r in truth}
+    # when each row was written (its source timestamp, the plant's middleware's stamp): a slow
+    # recorder takes rows in bursts, so arrival times are not when the plant decided
+    src = {int(r["step"]): int(r["src_ns"]) for r in truth}
     rows = list(csv.DictReader(open(run + "/trajectory.csv")))
     faults = json.load(open(run + "/recording.json"))["faults"]
     if not cmds or not rx or not rows:
         sys.exit("FAIL: empty recorder files")
-    last_cmd = max(int(c["rx_ns"]) for c in cmds if int(c["rx_ns"]) <= kill_ns + 50_000_000)
+    last = max((c for c in cmds if int(c["rx_ns"]) <= kill_ns + 50_000_000), key=lambda c: int(c["rx_ns"]))
+    last_cmd, last_cmd_src = int(last["rx_ns"]), int(last["src_ns"])
     if not kill_ns - 50_000_000 <= last_cmd <= kill_ns + 5_000_000:
         sys.exit("FAIL: the last command arrived %.1f ms from the kill" % ((last_cmd - kill_ns) / 1e6))
     first_zero = next((k for k, r in enumerate(rows) if int(r["cmd_step"]) == -1 and rx.get(k, 0) > last_cmd), None)
@@ -34,7 +41,7 @@ def main():
     lost = [f for f in faults if f["kind"] == "COMMAND_LOST" and f["active"] and f.get("rx_ns", 0) > last_cmd]
     if not lost:
         sys.exit("FAIL: no FaultReport COMMAND_LOST recorded after the last command")
-    safe_ms = (rx[first_zero] - last_cmd) / 1e6
+    safe_ms = (src[first_zero] - last_cmd_src) / 1e6  # both source stamps: the host's one real-time clock
     det_ms = (lost[0]["rx_ns"] - last_cmd) / 1e6
     print("safe_ms=%.1f detect_ms=%.1f zero_after_kill=%d" % (safe_ms, det_ms, len(rows) - first_zero))
     if not safe_lo <= safe_ms <= safe_hi:

@@ -1,7 +1,7 @@
 # A second vendor (issue 6): eProsima Fast DDS 2.9 peers built from idl/docking.idl with
 # fastddsgen at build time, and the RTPS wire check with tshark. Every Fast DDS process runs in a
 # network namespace that its test creates (ns_run.sh), with the loopback-only profile; each test
-# has its own domain (90-99) and a TIMEOUT. Without Fast DDS / fastddsgen / tshark the tests are
+# has its own domain (100-102) and a TIMEOUT. Without Fast DDS / fastddsgen / tshark the tests are
 # registered anyway and skip (exit 77) saying what is missing (scripts/packages/interop.txt).
 set(IOP_BIN ${CMAKE_BINARY_DIR}/bin)
 set(IOP_TBIN ${CMAKE_BINARY_DIR}/tests)
@@ -70,9 +70,9 @@ function(iop_add_test name domain timeout)
                        ENVIRONMENT "CYCLONEDDS_URI=;DOCK_TEST_DOMAIN=${domain};IOP_SKIP=${IOP_SKIP};TSHARK_SKIP=${TSHARK_SKIP}${IOP_ASAN}")
 endfunction()
 
-iop_add_test(interop_fastdds_reads_plant_sensors_as_recorded 90 90
-             sh ${HERE}/fastdds_sensors.sh ${IOP_BIN} ${IOP_TBIN} ${IOP_WORK}/sensors 90 ${IOP_PROFILE})
-iop_add_test(interop_fastdds_impedance_latches_case_F 91 120
-             sh ${HERE}/fastdds_impedance.sh ${IOP_BIN} ${IOP_TBIN} ${IOP_WORK}/impedance 91 ${IOP_PROFILE})
-iop_add_test(interop_rtps_wire_matches_docs 92 90
-             sh ${HERE}/wire_check.sh ${IOP_BIN} ${IOP_WORK}/wire 92 ${HERE})
+iop_add_test(interop_fastdds_reads_plant_sensors_as_recorded 100 90
+             sh ${HERE}/fastdds_sensors.sh ${IOP_BIN} ${IOP_TBIN} ${IOP_WORK}/sensors 100 ${IOP_PROFILE})
+iop_add_test(interop_fastdds_impedance_latches_case_F 101 120
+             sh ${HERE}/fastdds_impedance.sh ${IOP_BIN} ${IOP_TBIN} ${IOP_WORK}/impedance 101 ${IOP_PROFILE})
+iop_add_test(interop_rtps_wire_matches_docs 102 90
+             sh ${HERE}/wire_check.sh ${IOP_BIN} ${IOP_WORK}/wire 102 ${HERE})
