@@ -220,6 +220,47 @@ int dock_node_choose_config(const char *prog, const dock_node_opts *opt, char *d
   return choose_config(&tmp, desc, len);
 }
 
+static void utc_text(time_t t, char *buf, size_t len)
+{
+  struct tm tm;
+  if (gmtime_r(&t, &tm) == NULL || strftime(buf, len, "%Y-%m-%d %H:%M:%S UTC", &tm) == 0) snprintf(buf, len, "?");
+}
+
+/* DDS Security deletes a participant whose certificate or grant expires, silently: say it ahead. */
+static void warn_credentials(dock_node *n)
+{
+  char why[4200];
+  if (dock_credentials_read(getenv("CYCLONEDDS_URI"), &n->cred, why, sizeof why) != 0) {
+    dock_node_log(n, "warning: %s", why);
+    return;
+  }
+  const struct { const char *what; time_t end; } ends[] = {{"identity certificate", n->cred.identity_not_after},
+                                                           {"permissions grant", n->cred.grant_not_after}};
+  for (size_t i = 0; i < 2; i++) {
+    double left = difftime(ends[i].end, time(NULL));
+    if (ends[i].end == 0 || left > DOCK_CREDENTIALS_WARN_S) continue;
+    char at[40];
+    utc_text(ends[i].end, at, sizeof at);
+    if (left <= 0)
+      dock_node_log(n, "warning: this node's DDS Security %s expired at %s: its participant will be refused", ends[i].what, at);
+    else
+      dock_node_log(n, "warning: this node's DDS Security %s expires in %.0f s (at %s): DDS Security deletes the "
+                       "participant then", ends[i].what, left, at);
+  }
+}
+
+/* After a failure: was it the credentials running out? (Nothing else says so.) */
+static void name_expiry(const dock_node *n)
+{
+  time_t end = dock_credentials_end(&n->cred);
+  if (end == 0 || difftime(time(NULL), end) < 0) return;
+  char at[40];
+  utc_text(end, at, sizeof at);
+  dock_node_log(n, "DDS Security: this node's %s expired at %s, %.0f s ago: its participant was deleted then, "
+                   "which is why its peers fell silent",
+                end == n->cred.grant_not_after ? "permissions grant" : "identity certificate", at, difftime(time(NULL), end));
+}
+
 int dock_node_init(dock_node *n, const char *name, Docking_ComponentId component, const dock_node_opts *opt)
 {
   memset(n, 0, sizeof *n);
@@ -229,6 +270,7 @@ int dock_node_init(dock_node *n, const char *name, Docking_ComponentId component
   char desc[PATH_MAX + 64];
   int rc = choose_config(n, desc, sizeof desc);
   if (rc != DOCK_OK) return rc;
+  warn_credentials(n);
   /* The component's name travels with the participant and every endpoint (entity name and
    * user data: neither takes part in matching), so that peers and dock-doctor can name it. */
   dds_qos_t *pq = dds_create_qos();
@@ -775,6 +817,7 @@ int dock_node_finish(dock_node *n, int rc, int64_t step, double t, const char *d
       dock_node_log(n, "stopped at step %lld", (long long)step);
     status = DOCK_EXIT_STOPPED;
   } else {
+    name_expiry(n);
     dock_node_health(n, Docking_FAILED, step, t, "see the log");
     status = rc == DOCK_ERR_BAD_PARAM ? DOCK_EXIT_BAD_INPUT : DOCK_EXIT_FAILURE;
   }

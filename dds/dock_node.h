@@ -16,6 +16,7 @@
 
 #include <dds/dds.h>
 
+#include "dock_credentials.h"
 #include "dock_exit.h"
 #include "dock_params.h"
 #include "dock_qos.h"
@@ -93,6 +94,7 @@ typedef struct dock_node {
    *  component it names (the executor's binding of the field to the sender, docs/security.md). */
   bool (*health_sender_ok)(void *ctx, const Docking_ComponentHealth *h, dds_instance_handle_t writer);
   void *health_ctx;
+  dock_credentials cred;            /**< the DDS Security validity ends of this node (0: none) */
 } dock_node;
 
 /** Install SIGINT/SIGTERM handlers that only set the stop flag. */

@@ -5,7 +5,7 @@
 # component, and one Cyclone DDS configuration per component (loopback-only, or the avionics
 # network with --avionics).
 #
-# Usage: make-test-pki.sh [--avionics | --base FILE] [--lib-dir DIR] [--days N] OUT_DIR
+# Usage: make-test-pki.sh [--avionics | --base FILE] [--lib-dir DIR] [--days N] [--grant-seconds S] OUT_DIR
 #   --base FILE  take the network settings (everything inside <Domain>) of each config from the
 #                Cyclone XML FILE (default deploy/cyclonedds-loopback.xml); --avionics is
 #                --base deploy/cyclonedds-avionics.xml
@@ -29,16 +29,18 @@ here=$(cd "$(dirname "$0")" && pwd)
 base="$here/../cyclonedds-loopback.xml"
 lib_dir=""
 days=3650
+grant_seconds="" # --grant-seconds S: grants that end S seconds from now (a test of expiry mid-run)
 while [ $# -gt 1 ]; do
   case "$1" in
     --avionics) base="$here/../cyclonedds-avionics.xml"; shift ;;
     --base) base=$2; shift 2 ;;
     --lib-dir) lib_dir=$2; shift 2 ;;
     --days) days=$2; shift 2 ;;
+    --grant-seconds) grant_seconds=$2; shift 2 ;;
     *) echo "make-test-pki.sh: unknown option '$1'" >&2; exit 2 ;;
   esac
 done
-[ $# -eq 1 ] || { echo "usage: make-test-pki.sh [--avionics | --base FILE] [--lib-dir DIR] [--days N] OUT_DIR" >&2; exit 2; }
+[ $# -eq 1 ] || { echo "usage: make-test-pki.sh [--avionics | --base FILE] [--lib-dir DIR] [--days N] [--grant-seconds S] OUT_DIR" >&2; exit 2; }
 [ -r "$base" ] || { echo "make-test-pki.sh: $base: cannot read the base config" >&2; exit 1; }
 grep -q "<Security" "$base" && { echo "make-test-pki.sh: $base already has a <Security> section" >&2; exit 1; }
 out=$1
@@ -108,6 +110,7 @@ make_ca permissions_ca "Docking Test Permissions CA"
 # Validity of the grants: from yesterday (clock skew) for as long as the certificates.
 not_before=$(date -u -d "-1 day" +%Y-%m-%dT%H:%M:%S)
 not_after=$(date -u -d "+$days days" +%Y-%m-%dT%H:%M:%S)
+[ -n "$grant_seconds" ] && not_after=$(date -u -d "+$grant_seconds seconds" +%Y-%m-%dT%H:%M:%S)
 
 sign_doc() { # in.xml out.p7s
   ossl smime -sign -text -in "$1" -out "$2" -signer "$out/permissions_ca.pem" -inkey "$out/private/permissions_ca_key.pem"

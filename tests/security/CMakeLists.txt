@@ -49,3 +49,10 @@ set_tests_properties(security_forged_pmd_dispose_secure_stack_rides_through_or_e
 
 # The minimal reproducer for the Cyclone DDS maintainers (built, not run by CTest).
 add_subdirectory(pmd_reproducer)
+
+# A grant that ends mid-run is warned about at start and named when the run fails (issue 16, item 7).
+add_test(NAME security_expiring_grant_warned_and_named
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/expiry.sh ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/expiry 36)
+set_tests_properties(security_expiring_grant_warned_and_named PROPERTIES TIMEOUT 90 LABELS "dds;security"
+                     ENVIRONMENT "CYCLONEDDS_URI=")
