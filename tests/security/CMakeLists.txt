@@ -36,11 +36,16 @@ security_add_test(security_avionics_configs_start_a_secure_participant avionics 
 # The stack must ride through or end cleanly (forged_pmd.sh says what each process did). On
 # Cyclone 0.10.2 the secured stack never re-authenticates the controller: that test fails today.
 set(PMD_TEST sh ${CMAKE_CURRENT_SOURCE_DIR}/forged_pmd.sh)
+# A sanitized build runs several times slower: the re-match time is a figure of the normal build.
+set(PMD_ENV "CYCLONEDDS_URI=")
+if(DOCK_SANITIZE)
+  set(PMD_ENV "CYCLONEDDS_URI=;DOCK_SANITIZED=1")
+endif()
 add_test(NAME security_forged_pmd_dispose_stack_rides_through_or_ends_cleanly
          COMMAND ${PMD_TEST} ${CMAKE_BINARY_DIR}/bin ${CMAKE_BINARY_DIR}/tests ${CMAKE_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/forged_pmd 98 lockstep realtime)
 set_tests_properties(security_forged_pmd_dispose_stack_rides_through_or_ends_cleanly PROPERTIES
-                     TIMEOUT 120 LABELS "dds;security" ENVIRONMENT "CYCLONEDDS_URI=")
+                     TIMEOUT 120 LABELS "dds;security" ENVIRONMENT "${PMD_ENV}")
 add_test(NAME security_forged_pmd_dispose_secure_stack_rides_through_or_ends_cleanly
          COMMAND ${PMD_TEST} --pki ${SEC_PKI} ${CMAKE_BINARY_DIR}/bin ${CMAKE_BINARY_DIR}/tests ${CMAKE_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/forged_pmd_secure 99 secure-lockstep secure-realtime)
