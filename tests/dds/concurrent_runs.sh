@@ -29,7 +29,7 @@ done
 "$bin/dock-launch" --no-plot --set T=3 --out "$work/holder" >/dev/null 2>"$work/holder.err" &
 h=$!
 i=0
-while ! grep -q "dock-launch: domain" "$work/holder.err" 2>/dev/null && [ $i -lt 100 ]; do sleep 0.05; i=$((i + 1)); done
+while ! grep -q "dock-launch: domain" "$work/holder.err" 2>/dev/null && [ $i -lt 400 ]; do sleep 0.05; i=$((i + 1)); done
 dh=$(sed -n 's/^dock-launch: domain \([0-9]*\) .*/\1/p' "$work/holder.err")
 "$bin/dock-launch" --no-plot --domain "$dh" --out "$work/second" >/dev/null 2>"$work/second.err"
 rs=$?

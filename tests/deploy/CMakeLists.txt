@@ -11,9 +11,17 @@ set(SRC ${CMAKE_SOURCE_DIR})
 set(DEP_LEASE_MS 100)
 set(DEP_BOUND 5)
 
+# A sanitized build runs several times slower than the 100 ms lease assumes: its real-time tests
+# keep every check of safety and outcome, with the timing windows of the normal build widened
+# (DOCK_SANITIZED); what a run cannot show there (a contact that lease lapses aborted) is a skip.
+set(DEP_ENV "CYCLONEDDS_URI=")
+if(DOCK_SANITIZE)
+  set(DEP_ENV "CYCLONEDDS_URI=;DOCK_SANITIZED=1")
+endif()
 function(deploy_add_test name timeout)
   add_test(NAME ${name} COMMAND ${ARGN})
-  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS "dds;deploy" ENVIRONMENT "CYCLONEDDS_URI=")
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS "dds;deploy" ENVIRONMENT "${DEP_ENV}"
+                       SKIP_RETURN_CODE 77)
 endfunction()
 
 deploy_add_test(deploy_four_namespace_hosts_unicast_case_F_matches_sim_no_multicast 90

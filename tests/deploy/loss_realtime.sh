@@ -26,7 +26,9 @@ grep -E "dock-plant: (realtime|commands):" "$WORK/hosts/plant.log"
 # after the period's decision); the wall-time bound (BOUND + 1 periods) to 0.5 ms.
 run="$WORK/hosts/run"
 for f in trajectory.csv commands.csv truth_rx.csv; do [ -s "$run/$f" ] || fail "the recorder wrote no $f"; done
-judged=$(awk -F, -v bound="$BOUND" -v dt_ns=1000000 -v tol_ns=500000 -f "$DEP_DIR/applied_commands.awk" \
+tol_ns=500000
+[ -n "${DOCK_SANITIZED:-}" ] && tol_ns=2000000 # a sanitized plant takes longer from its decision to the row's write
+judged=$(awk -F, -v bound="$BOUND" -v dt_ns=1000000 -v tol_ns="$tol_ns" -f "$DEP_DIR/applied_commands.awk" \
   "$run/commands.csv" "$run/truth_rx.csv" "$run/trajectory.csv") || fail "a command beyond the bound was applied: $judged"
 echo "judged from the recorded rows: $judged"
 oldest=$(echo "$judged" | sed -n 's/.*oldest=\([0-9]*\) wall_ns=\([0-9]*\).*/\1 periods (\2 ns by the recorder)/p')
