@@ -1,6 +1,6 @@
 /**
  * @file dock_rt_stats.h
- * @brief Real-time loop statistics of the plant: deadline misses and command age percentiles.
+ * @brief Durations and their percentiles (the real-time plant's latencies and period-start jitter).
  */
 #ifndef DOCK_RT_STATS_H
 #define DOCK_RT_STATS_H
@@ -8,12 +8,8 @@
 #include <stdint.h>
 
 typedef struct dock_rt_stats {
-  int64_t *age_ns;     /**< [ns] age of the command applied at each step */
+  int64_t *age_ns;     /**< [ns] the durations recorded */
   int64_t n, cap;
-  int64_t deadline_misses; /**< [-] periods whose work ended after the next period began */
-  int64_t stale_commands;  /**< [-] periods run with a command older than their sample, within the age bound */
-  int64_t stale_refused;   /**< [-] periods whose newest command was older than the bound: refused, zero force */
-  int64_t max_late_ns;     /**< [ns] worst lateness past a deadline */
 } dock_rt_stats;
 
 int dock_rt_stats_init(dock_rt_stats *s, int64_t cap);
