@@ -99,24 +99,6 @@ static dock_exec_input *input_of(const dock_exec *x, dock_topic_id topic)
   return NULL;
 }
 
-/* A reader that only watches its writer's liveliness: BEST_EFFORT, so that a killed reader never
- * holds back the writer (Cyclone throttles a reliable writer on a reader that acknowledges nothing
- * until that reader's lease expires); not in the waitset for data: its watch wakes the loop. */
-static dds_entity_t liveliness_reader(dock_node *n, dock_topic_id id)
-{
-  const dock_topic_info *t = dock_topic_info_of(id);
-  dds_entity_t tp = n->topics[id] > 0 ? n->topics[id] : dds_create_topic(n->participant, t->desc, t->name, NULL, NULL);
-  if (tp < 0) return tp;
-  n->topics[id] = tp;
-  dds_qos_t *q = dock_qos_create(id);
-  dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
-  dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
-  dds_qset_userdata(q, n->name, strlen(n->name));
-  dds_entity_t rd = dds_create_reader(n->participant, tp, q, NULL);
-  dds_delete_qos(q);
-  return rd;
-}
-
 int dock_exec_input_add(dock_exec *x, const dock_input *in)
 {
   if (x->n_in >= DOCK_EXEC_MAX_INPUTS || input_of(x, in->topic) != NULL) {
@@ -127,11 +109,9 @@ int dock_exec_input_add(dock_exec *x, const dock_input *in)
   dock_exec_input *e = &x->in[x->n_in];
   memset(e, 0, sizeof *e);
   e->decl = *in;
-  e->rd = (in->flags & DOCK_IN_LIVELINESS_ONLY) ? liveliness_reader(&x->n, in->topic) : dock_node_reader(&x->n, in->topic);
-  if (e->rd < 0) {
-    dock_node_log(&x->n, "cannot create a reader of %s: %s", dock_topic_info_of(in->topic)->name, dds_strretcode(e->rd));
-    return DOCK_ERR_IO;
-  }
+  e->rd = (in->flags & DOCK_IN_LIVELINESS_ONLY) ? dock_node_reader_liveliness(&x->n, in->topic)
+                                                 : dock_node_reader(&x->n, in->topic);
+  if (e->rd < 0) return DOCK_ERR_IO; /* logged */
   if (in->flags & (DOCK_IN_WATCH | DOCK_IN_LIVELINESS_ONLY)) {
     const dock_topic_info *t = dock_topic_info_of(in->topic);
     dock_watch_init(&e->watch, &x->n, e->rd, t->name, Docking_PLANT);

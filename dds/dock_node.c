@@ -467,13 +467,23 @@ static dds_entity_t topic_of(dock_node *n, dock_topic_id id)
   return n->topics[id];
 }
 
-static dds_entity_t create_reader(dock_node *n, dock_topic_id id, bool attach)
+typedef enum reader_kind {
+  READER_DATA,        /* the table's QoS, in the waitset for data */
+  READER_UNATTACHED,  /* the table's QoS, read by polling */
+  READER_LIVELINESS   /* BEST_EFFORT, VOLATILE, no listener, not in the waitset: only its writers' liveliness */
+} reader_kind;
+
+static dds_entity_t create_reader(dock_node *n, dock_topic_id id, reader_kind kind)
 {
   dds_entity_t tp = topic_of(n, id);
   if (tp < 0) return tp;
   dds_qos_t *q = dock_qos_create(id);
   dds_qset_userdata(q, n->name, strlen(n->name));
-  dds_listener_t *l = qos_event_listener(n, id, true);
+  if (kind == READER_LIVELINESS) {
+    dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
+    dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
+  }
+  dds_listener_t *l = kind == READER_LIVELINESS ? NULL : qos_event_listener(n, id, true);
   dds_entity_t rd = dds_create_reader(n->participant, tp, q, l);
   if (l) dds_delete_listener(l);
   dds_delete_qos(q);
@@ -481,15 +491,16 @@ static dds_entity_t create_reader(dock_node *n, dock_topic_id id, bool attach)
     dock_node_log(n, "cannot create a reader of %s: %s", dock_topic_info_of(id)->name, dds_strretcode(rd));
     return rd;
   }
-  if (attach) {
+  if (kind == READER_DATA) {
     dds_entity_t cond = dds_create_readcondition(rd, DDS_ANY_STATE);
     dds_waitset_attach(n->waitset, cond, rd);
   }
   return rd;
 }
 
-dds_entity_t dock_node_reader(dock_node *n, dock_topic_id id) { return create_reader(n, id, true); }
-dds_entity_t dock_node_reader_unattached(dock_node *n, dock_topic_id id) { return create_reader(n, id, false); }
+dds_entity_t dock_node_reader(dock_node *n, dock_topic_id id) { return create_reader(n, id, READER_DATA); }
+dds_entity_t dock_node_reader_unattached(dock_node *n, dock_topic_id id) { return create_reader(n, id, READER_UNATTACHED); }
+dds_entity_t dock_node_reader_liveliness(dock_node *n, dock_topic_id id) { return create_reader(n, id, READER_LIVELINESS); }
 
 dds_entity_t dock_node_writer(dock_node *n, dock_topic_id id)
 {

@@ -119,6 +119,10 @@ dds_entity_t dock_node_reader(dock_node *n, dock_topic_id id);
 dds_entity_t dock_node_writer(dock_node *n, dock_topic_id id);
 /** A reader that is not in the waitset (it is polled, or read once). */
 dds_entity_t dock_node_reader_unattached(dock_node *n, dock_topic_id id);
+/** A reader that only watches its writers' liveliness: BEST_EFFORT, so that a killed reader never
+ * holds back the writer (Cyclone throttles a reliable writer on a reader that acknowledges nothing
+ * until that reader's lease expires); not in the waitset for data (its status wakes it). */
+dds_entity_t dock_node_reader_liveliness(dock_node *n, dock_topic_id id);
 
 /** Wait on the node's waitset for at most @p timeout (its stop guard condition wakes it). */
 void dock_node_wait(dock_node *n, dds_duration_t timeout);

@@ -4,7 +4,6 @@
 #include <pthread.h>
 #include <stdio.h>
 #include <string.h>
-#include <time.h>
 
 #include "dock_exec.h"
 #include "dock_gnc_node.h"
@@ -34,18 +33,7 @@ static void *member_main(void *arg)
   return NULL;
 }
 
-static double now_s(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static void nap_ms(long ms)
-{
-  struct timespec ts = {.tv_sec = 0, .tv_nsec = ms * 1000000L};
-  nanosleep(&ts, NULL);
-}
+static double now_s(void) { return (double)dock_now_ns() * 1e-9; }
 
 static int start_member(member *m)
 {
@@ -106,7 +94,7 @@ static int supervise(member *ms, int n, double delay_recorder, double timeout_s)
       if (!ms[n - 1].started) ms[n - 1].started = true, ms[n - 1].done = 1, ms[n - 1].status = 0;
       dock_exec_stop_all(0);
     }
-    nap_ms(5);
+    dds_sleepfor(DDS_MSECS(5));
   }
 }
 
