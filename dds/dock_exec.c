@@ -248,7 +248,6 @@ static void flood_check(dock_exec *x, dock_exec_input *e)
   int64_t allowed = FLOOD_PER_PERIOD * (periods > 0 ? periods : 1) + FLOOD_SLACK;
   if (e->window_samples > allowed && !e->flooding) {
     e->flooding = true;
-    e->floods++;
     char d[220];
     snprintf(d, sizeof d, "flood on %s: %lld samples in %lld ms for %lld control periods (at most %lld expected)", t->name,
              (long long)e->window_samples, (long long)((x->now_ns - e->window_ns) / 1000000), (long long)periods,

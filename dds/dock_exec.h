@@ -111,7 +111,6 @@ typedef struct dock_exec_input {
   int64_t window_samples;           /**< [-] samples taken in it */
   int64_t window_clock;             /**< [-] the node's clock step at its start */
   bool flooding;                    /**< [-] a flood is being reported (until a quiet window) */
-  int64_t floods;                   /**< [-] flood episodes */
   int64_t foreign;                  /**< [-] samples refused as another writer's */
   dds_instance_handle_t refused_writers[8]; /**< writers refused once: never obeyed later (a ring) */
   int n_refused_writers;

@@ -56,7 +56,7 @@ typedef struct plant_node {
   bool zeroing;
   int64_t zero_logs, refusal_logs;
   int64_t safe_step;
-  double safe_after_ms, detect_ms;
+  double safe_after_ms;   /* [ms] from the last command to the first zero-force period */
 } plant_node;
 
 /* ---- The inputs: every command goes to its guard; the guard validates its step ---- */
@@ -141,7 +141,6 @@ static void on_watch(void *self, dock_exec *x, dock_topic_id topic, int change, 
   if (act && !pn->act_lost) {
     pn->act_lost = true;
     command_guard_writer_lost(&pn->act);
-    pn->detect_ms = silence_ms;
     if (!pn->zeroing) {
       pn->safe_step = pn->k;
       pn->safe_after_ms = silence_ms;
