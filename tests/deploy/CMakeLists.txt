@@ -13,7 +13,8 @@ set(DEP_BOUND 5)
 
 # A sanitized build runs several times slower than the 100 ms lease assumes: its real-time tests
 # keep every check of safety and outcome, with the timing windows of the normal build widened
-# (DOCK_SANITIZED); what a run cannot show there (a contact that lease lapses aborted) is a skip.
+# (DOCK_SANITIZED). A run that cannot show what it tests (an approach that a lease lapse of the
+# loaded machine aborted before any kill) is a skip, in any build.
 set(DEP_ENV "CYCLONEDDS_URI=")
 if(DOCK_SANITIZE)
   set(DEP_ENV "CYCLONEDDS_URI=;DOCK_SANITIZED=1")
