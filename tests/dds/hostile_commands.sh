@@ -3,7 +3,8 @@
 # status, the recorded rows (trajectory.csv, column 14 is F_c) and its summary.
 #   steps-lockstep  : after the answer to step 5, commands for steps k + 1e9, k - 1e9, INT64_MAX,
 #                     INT64_MIN, -1, k + 1 and a duplicate of k, all 50 N: none is applied (the
-#                     trajectory equals the fault-free one) and all 7 are counted
+#                     trajectory equals the fault-free one) and all 7 are counted, plus the real
+#                     answer to step 6 when the malformed one took its place (the row says which)
 #   steps-realtime  : the same at step 200 in real time: the plant survives (exit 0), no row has
 #                     the 50 N of a hostile command, at least 7 refusals counted
 #   flood           : the controller writes every command 7 times (a bounded flood, issue 16 item 5):
@@ -34,8 +35,15 @@ case "$mode" in
     cut -d, -f1-15 "$work/bad/trajectory.csv" >"$work/bad.phys"
     cmp "$work/clean.phys" "$work/bad.phys" || fail "a hostile command was applied"
     no_50N_row "$work/bad" || fail "a row applied a hostile 50 N command"
-    [ "$(rejected "$work/bad")" = 7 ] || fail "rejected_commands = $(rejected "$work/bad"), expected 7"
-    echo "ok: 7 hostile commands refused and counted, trajectory unchanged" ;;
+    # the malformed answer to step 6 either arrives before the plant publishes step 6 (refused as
+    # future; the real answer is applied) or after (it answers step 6 with a bad value, the row of
+    # step 6 holds step 5's command, and the real answer is then refused as a duplicate): 7 or 8
+    # refusals, and which one the recorded row of step 6 (line 8) says
+    held=$(awk -F, 'NR == 8 { print ($16 == 5) ? 1 : ($16 == 6) ? 0 : "bad" }' "$work/bad/trajectory.csv")
+    case "$held" in 0 | 1) ;; *) fail "row of step 6 names cmd_step '$(sed -n 8p "$work/bad/trajectory.csv" | cut -d, -f16)'" ;; esac
+    want=$((7 + held))
+    [ "$(rejected "$work/bad")" = "$want" ] || fail "rejected_commands = $(rejected "$work/bad"), expected $want (step 6 held: $held)"
+    echo "ok: 7 hostile commands refused and counted (step 6 held: $held), trajectory unchanged" ;;
   steps-realtime)
     flags="--domain $domain --no-plot --time realtime --set F_c_max=100 --set T=0.5 $inject"
     # shellcheck disable=SC2086
