@@ -92,7 +92,8 @@ int dock_credentials_read(const char *config, dock_credentials *c, char *why, si
   if (strncmp(config, "file://", 7) == 0 && (owned = slurp(config + 7)) != NULL) xml = owned;
   int rc = 0;
   char path[4096];
-  if (strstr(xml, "<Security>") != NULL) {
+  c->secure = strstr(xml, "<Security>") != NULL;
+  if (c->secure) {
     if (file_of(xml, "IdentityCertificate", path, sizeof path) == 0 && (c->identity_not_after = cert_not_after(path)) == 0) {
       snprintf(why, why_len, "cannot read the validity of the identity certificate %s", path);
       rc = -1;

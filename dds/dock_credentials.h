@@ -15,6 +15,7 @@
 #define DOCK_CREDENTIALS_WARN_S (24 * 3600)
 
 typedef struct dock_credentials {
+  int secure;                /**< [-] 1: the config has a <Security> section (the node runs DDS Security) */
   time_t identity_not_after; /**< [s since the epoch] the identity certificate's notAfter (0: none found) */
   time_t grant_not_after;    /**< [s since the epoch] the permissions grant's <not_after> (0: none found) */
 } dock_credentials;

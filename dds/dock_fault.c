@@ -72,7 +72,7 @@ void dock_live_assert(dock_node *n)
   int64_t now = dock_now_ns();
   if (now - n->live_asserted_ns < (int64_t)DOCK_LIVE_ASSERT_MS * 500000) return;
   n->live_asserted_ns = now;
-  (void)dds_assert_liveliness(n->participant);
+  for (int i = 0; i < n->n_manual_writers; i++) (void)dds_assert_liveliness(n->manual_writers[i]);
 }
 
 const char *dock_fault_kind_name(Docking_FaultKind k)

@@ -72,7 +72,7 @@ const char *dock_fault_kind_name(Docking_FaultKind k);
 /** [ms] how often a node's loop asserts the liveliness of its writers (a fifth of the lease). */
 #define DOCK_LIVE_ASSERT_MS (DOCK_QOS_LEASE_MS / 5)
 
-/** Assert the liveliness of the node's MANUAL_BY_PARTICIPANT writers, at most every
+/** Assert the liveliness of the node's MANUAL_BY_TOPIC writers, at most every
  * DOCK_LIVE_ASSERT_MS / 2; call it from every turn of the node's loop. */
 void dock_live_assert(dock_node *n);
 

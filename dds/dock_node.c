@@ -261,6 +261,25 @@ static void name_expiry(const dock_node *n)
                 end == n->cred.grant_not_after ? "permissions grant" : "identity certificate", at, difftime(time(NULL), end));
 }
 
+/* The component's name travels with every endpoint (user data, outside matching), so that peers
+ * and dock-doctor can name it. Without security the participant carries it too (entity name and
+ * user data), beside the host, process and pid that Cyclone adds. With security the participant
+ * announcement (SPDP) is the one discovery message left in the clear, so it carries none of them
+ * (issue 16, item 6): the endpoints' names travel in encrypted discovery. Cyclone 0.10.2 adds its
+ * __Hostname, __ProcessName and __Pid only to a participant QoS without a property list, so a
+ * local (not propagated) property keeps them off the wire. */
+dds_qos_t *dock_node_participant_qos(const char *name, bool secure)
+{
+  dds_qos_t *pq = dds_create_qos();
+  if (secure) {
+    dds_qset_prop(pq, DOCK_DISCREET_PROPERTY, "no name, host, process or pid in the clear");
+  } else {
+    dds_qset_entity_name(pq, name);
+    dds_qset_userdata(pq, name, strlen(name));
+  }
+  return pq;
+}
+
 int dock_node_init(dock_node *n, const char *name, Docking_ComponentId component, const dock_node_opts *opt)
 {
   memset(n, 0, sizeof *n);
@@ -271,11 +290,7 @@ int dock_node_init(dock_node *n, const char *name, Docking_ComponentId component
   int rc = choose_config(n, desc, sizeof desc);
   if (rc != DOCK_OK) return rc;
   warn_credentials(n);
-  /* The component's name travels with the participant and every endpoint (entity name and
-   * user data: neither takes part in matching), so that peers and dock-doctor can name it. */
-  dds_qos_t *pq = dds_create_qos();
-  dds_qset_entity_name(pq, name);
-  dds_qset_userdata(pq, name, strlen(name));
+  dds_qos_t *pq = dock_node_participant_qos(name, n->cred.secure);
   n->participant = dds_create_participant((dds_domainid_t)opt->domain, pq, NULL);
   dds_delete_qos(pq);
   if (n->participant < 0) {
@@ -516,6 +531,8 @@ dds_entity_t dock_node_writer(dock_node *n, dock_topic_id id)
   if (l) dds_delete_listener(l);
   dds_delete_qos(q);
   if (wr < 0) dock_node_log(n, "cannot create a writer of %s: %s", dock_topic_info_of(id)->name, dds_strretcode(wr));
+  else if (dock_topic_info_of(id)->lease_manual && n->n_manual_writers < DOCK_T_COUNT)
+    n->manual_writers[n->n_manual_writers++] = wr;
   return wr;
 }
 

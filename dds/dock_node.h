@@ -26,6 +26,14 @@
 extern "C" {
 #endif
 
+/** A local participant property (never sent) set in secure mode: a participant QoS with a property
+ * list keeps Cyclone 0.10.2 from announcing __Hostname, __ProcessName and __Pid in the clear SPDP. */
+#define DOCK_DISCREET_PROPERTY "impact_docking.discreet"
+
+/** The QoS of a participant named @p name: with @p secure (its config has DDS Security) no name
+ * and no Cyclone location properties in the clear SPDP, else the name as entity name and user
+ * data. The caller deletes it. */
+dds_qos_t *dock_node_participant_qos(const char *name, bool secure);
 
 /** The built-in configuration used when neither CYCLONEDDS_URI nor --dds-config is given: loopback
  * only, and an SPDP announcement every DOCK_SPDP_INTERVAL (1 s unless set), so that a peer whose
@@ -88,6 +96,8 @@ typedef struct dock_node {
   dds_entity_t stop_gc;             /**< guard condition in the waitset: triggered to stop the node */
   volatile int *stop_requested;     /**< the executor's own stop flag (NULL: only signals stop it) */
   int64_t live_asserted_ns;         /**< [ns] last dds_assert_liveliness */
+  dds_entity_t manual_writers[DOCK_T_COUNT]; /**< the writers with a MANUAL_BY_TOPIC lease, asserted by the loop */
+  int n_manual_writers;
   dock_qos_event_ctx qos_ctx[DOCK_NODE_MAX_ENDPOINTS];
   int n_qos_ctx;
   /** When set, a ComponentHealth sample counts only if this says its writer may speak for the

@@ -74,11 +74,15 @@ dds_qos_t *dock_qos_create(dock_topic_id id)
    * reliable writer on any reader that keeps more history than the table, e.g. a KEEP_ALL probe.) */
   dds_qset_resource_limits(q, DDS_LENGTH_UNLIMITED, DOCK_QOS_MAX_INSTANCES, DDS_LENGTH_UNLIMITED);
   dds_qset_deadline(q, t->deadline_ms > 0 ? DDS_MSECS(t->deadline_ms) : DDS_INFINITY);
-  /* The short leases are MANUAL_BY_PARTICIPANT: the node's loop asserts them (dock_live_assert),
-   * so a hung loop is a lost writer too. Cyclone renews an idle AUTOMATIC writer only at the
-   * participant's lease, so an AUTOMATIC 50 ms lease lapses whenever the writer has nothing to send. */
+  /* The short leases are MANUAL_BY_TOPIC: each write asserts its writer, and the node's loop
+   * asserts the idle ones (dock_live_assert), so a hung loop is a lost writer too. Cyclone renews
+   * an idle AUTOMATIC writer only at the participant's lease, so an AUTOMATIC 50 ms lease lapses
+   * whenever the writer has nothing to send. Not MANUAL_BY_PARTICIPANT: Cyclone 0.10.2 sends those
+   * assertions on the participant-message writer that DDS Security leaves in the clear, about 300
+   * datagrams per second per node; a writer's assertion is a heartbeat of that writer, encrypted
+   * with its messages (issue 16, item 6). */
   if (t->lease_manual)
-    dds_qset_liveliness(q, DDS_LIVELINESS_MANUAL_BY_PARTICIPANT, DDS_MSECS(t->lease_ms));
+    dds_qset_liveliness(q, DDS_LIVELINESS_MANUAL_BY_TOPIC, DDS_MSECS(t->lease_ms));
   else
     dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, t->lease_ms > 0 ? DDS_MSECS(t->lease_ms) : DDS_INFINITY);
   return q;
@@ -108,7 +112,7 @@ void dock_qos_write_markdown(FILE *out)
     fprintf(out, "| `%s` | `%s` | %s | %s | %s | %s | %s | %s | %s, %s | %s |\n", t->name, t->type_name,
             t->writers, t->readers, t->reliable ? "RELIABLE" : "BEST_EFFORT",
             t->transient_local ? "TRANSIENT_LOCAL" : "VOLATILE", hist, dl,
-            t->lease_manual ? "MANUAL_BY_PARTICIPANT" : "AUTOMATIC", lease, t->why);
+            t->lease_manual ? "MANUAL_BY_TOPIC" : "AUTOMATIC", lease, t->why);
   }
   fprintf(out, "\nEvery type is `@final` and keyed by `docking_id` (ComponentHealth also by `component`, FaultReport "
                "by `kind`). A KEEP_ALL writer blocks at most %d ms on a slow reader, then its write fails. "

@@ -45,7 +45,7 @@ typedef struct dock_topic_info {
   const char *writers;               /**< who publishes it */
   const char *readers;               /**< who reads it */
   const char *why;                   /**< reason for the QoS, one line */
-  bool lease_manual;                 /**< liveliness MANUAL_BY_PARTICIPANT (the node's loop asserts it), else AUTOMATIC */
+  bool lease_manual;                 /**< liveliness MANUAL_BY_TOPIC (each write, and the node's loop when idle, assert it), else AUTOMATIC */
 } dock_topic_info;
 
 /** [-] instances a reader keeps at most: 16 dockings on one domain, each with up to 8 keys

@@ -25,6 +25,7 @@
 typedef struct participant {
   dds_guid_t key;
   char name[64];
+  bool named;          /* by its own QoS (a secure node's participant carries no name: issue 16, item 6) */
 } participant;
 
 typedef struct endpoint {
@@ -99,10 +100,26 @@ static void collect_participants(doctor *d)
     participant *p = &d->p[d->n_p++];
     p->key = s->key;
     qos_name(s->qos, p->name, sizeof p->name);
-    if (p->name[0] == '\0') guid_text(&s->key, p->name, sizeof p->name);
+    p->named = p->name[0] != '\0';
+    if (!p->named) guid_text(&s->key, p->name, sizeof p->name);
   }
   if (n > 0) dds_return_loan(rd, buf, n);
   dds_delete(rd);
+}
+
+/* A participant without a name of its own (a secure node's) takes its endpoints' name: they
+ * travel in (encrypted) discovery, which this doctor reads when its identity is granted that. */
+static void name_participants_by_endpoints(doctor *d)
+{
+  for (int i = 0; i < d->n_p; i++) {
+    participant *p = &d->p[i];
+    for (int j = 0; j < d->n_e && !p->named; j++) {
+      const endpoint *e = &d->e[j];
+      if (!guid_eq(&e->pp, &p->key) || strncmp(e->who, "dock-", 5) != 0) continue;
+      memcpy(p->name, e->who, sizeof p->name); /* both 64 bytes */
+      p->named = true;
+    }
+  }
 }
 
 static topic_types *types_of(doctor *d, const char *topic)
@@ -364,9 +381,11 @@ int main(int argc, char **argv)
   }
   char desc[4200];
   if (dock_node_choose_config(NAME, &opt, desc, sizeof desc) != DOCK_OK) return DOCK_EXIT_FAILURE;
-  dds_qos_t *pq = dds_create_qos();
-  dds_qset_entity_name(pq, NAME);
-  dds_qset_userdata(pq, NAME, strlen(NAME));
+  dock_credentials cred;
+  char why[4200];
+  if (dock_credentials_read(getenv("CYCLONEDDS_URI"), &cred, why, sizeof why) != 0)
+    fprintf(stderr, NAME ": warning: %s\n", why);
+  dds_qos_t *pq = dock_node_participant_qos(NAME, cred.secure);
   d.pp = dds_create_participant((dds_domainid_t)opt.domain, pq, NULL);
   dds_delete_qos(pq);
   if (d.pp < 0) {
@@ -387,6 +406,7 @@ int main(int argc, char **argv)
   collect_participants(&d);
   collect_endpoints(&d, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, true);
   collect_endpoints(&d, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, false);
+  name_participants_by_endpoints(&d);
 
   printf("dock-doctor: domain %d, %s, listened %g s\n", opt.domain, desc, listen);
   printf("participants (%d):\n", d.n_p);

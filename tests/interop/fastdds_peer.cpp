@@ -285,7 +285,7 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
       fprintf(stderr, "%s: no ScenarioParams within %g s\n", NAME, startup_timeout);
       return 1;
     }
-    P.pp->assert_liveliness();
+    wa->assert_liveliness();
     if (!have) rs->wait_for_unread_message(Duration_t(0, 10000000));
   }
   impedance_config cfg;
@@ -306,7 +306,7 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
       fprintf(stderr, "%s: the plant's ProbeSensor/ActuatorCommand did not match within %g s\n", NAME, startup_timeout);
       return 1;
     }
-    P.pp->assert_liveliness();
+    wa->assert_liveliness();
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   fprintf(stderr, "%s: matched: ProbeSensor reader and ActuatorCommand writer with dock-plant (Cyclone DDS)\n", NAME);
@@ -340,7 +340,7 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
       last = (long long)s.step();
     }
     if (ended) break;
-    P.pp->assert_liveliness(); /* MANUAL_BY_PARTICIPANT leases (the table's short ones) */
+    wa->assert_liveliness(); /* MANUAL_BY_TOPIC lease (the table's short ones): idle periods too */
     if (any) quiet_since = now_s();
     else if (now_s() - quiet_since > (last < 0 ? startup_timeout : step_timeout)) {
       fprintf(stderr, "%s: no ProbeSensor sample for %g s\n", NAME, now_s() - quiet_since);

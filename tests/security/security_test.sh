@@ -105,6 +105,12 @@ raw_names_outside_grants() { # FILE
   LC_ALL=C grep -a -o -E ".{0,7}($topic_names)|Docking::[A-Za-z]+" "$1" | grep -v '^<topic>' | sort -u
 }
 raw_names() { LC_ALL=C grep -a -o -E "$topic_names|Docking::[A-Za-z]+" "$1" | sort -u; }
+# what the participant announcements (SPDP, clear by design) say about who and where: entity
+# names, user data that spells a component (hex of "dock-"), and Cyclone's location properties
+who_and_where() { # FILE
+  tshark -r "$1" -n -T fields -E separator=/t -e rtps.param.entityName -e rtps.param.userData -e rtps.property_name \
+    2>/dev/null | tr '\t,' '\n\n' | grep -E '^(dock-|646f636b2d|__Hostname|__ProcessName|__Pid)' | sort -u
+}
 case "$case_" in
   pki)
     sh "$src/deploy/security/make-test-pki.sh" "$pki" || fail "make-test-pki.sh failed"
@@ -200,6 +206,28 @@ case "$case_" in
       [ "$nsec" -gt 1000 ] || fail "only $nsec of $n packets carry SRTPS_PREFIX (RTPS message protection)"
       echo "secure run: $n RTPS packets, $nsec with SRTPS_PREFIX (encrypted messages)"
     fi
+    # issue 16, item 6: the clear SPDP of a secure node names no component, host, process or pid
+    # (the control: the plain run's announcements carry all of them)
+    plain_who=$(who_and_where "$work/plain.pcap" | tr '\n' ' ')
+    for w in dock-impedance 646f636b2d696d706564616e6365 __Hostname __ProcessName __Pid; do
+      echo " $plain_who" | grep -q " $w " || fail "the capture method does not see '$w' in the plain SPDP: $plain_who"
+    done
+    sec_who=$(who_and_where "$work/secure.pcap" | tr '\n' ' ')
+    [ -z "$sec_who" ] || fail "the secure participants announce in the clear: $sec_who"
+    echo "secure run: SPDP carries no entity name, user data, host, process or pid (plain run: $plain_who)"
+    # and liveliness travels encrypted: the commands', sensors' and status' leases are MANUAL_BY_TOPIC
+    # (a writer's heartbeat, inside the protected messages), not MANUAL_BY_PARTICIPANT, which
+    # Cyclone 0.10.2 asserts in the clear on the participant-message writer 0x000200c2 (about 300
+    # per second per node). What is left there is Cyclone's own, at start and end: under 10 per
+    # second per component over the run, counted in the capture.
+    pmd=$(tshark -r "$work/secure.pcap" -n -T fields -E separator=/t -e frame.time_relative -e rtps.sm.id -e rtps.sm.wrEntityId \
+      2>/dev/null | awk -F'\t' 'NR == 1 { t0 = $1 } { t = $1 } $2 !~ /0x33/ && $3 ~ /0x000200c2/ && $2 ~ /0x15/ { n++ }
+                              END { printf "%d %.3f\n", n, t - t0 }')
+    n_pmd=${pmd% *} s_pmd=${pmd#* }
+    [ "$n_pmd" -gt 0 ] || fail "the capture method finds no participant message at all (0x000200c2)"
+    awk -v n="$n_pmd" -v s="$s_pmd" -v k=5 'BEGIN { exit !(s > 0 && n / s / k < 10) }' ||
+      fail "$n_pmd clear participant messages in $s_pmd s: liveliness in the clear"
+    echo "secure run: $n_pmd clear participant messages (DATA on 0x000200c2) in $s_pmd s for 5 components"
     sec_names=$(dissected_names "$work/secure.pcap" | tr '\n' ' ')
     [ -z "$sec_names" ] || fail "names visible in the discovery messages of the secure capture: $sec_names"
     leaks=$(raw_names_outside_grants "$work/secure.pcap" | tr '\n' ' ')
