@@ -60,9 +60,9 @@ if(TARGET dock-explore-mpi AND MPIRUN)
                    -- ${MPI_RUN} -np 2 $<TARGET_FILE:dock-explore-mpi> ${MC_ARGS})
   set_tests_properties(explore_mc_mpi_equals_threads PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}")
 else()
+  # without MPI the claim "byte-identical for any rank count" is untested: that fails, it is no skip
   add_test(NAME explore_mpi_1_vs_2_ranks_identical
-           COMMAND ${IDENT} ${WORK}/mpi x -- SKIP:MPI-not-installed-(apt-get-install-libopenmpi-dev-openmpi-bin) -- x)
-  set_tests_properties(explore_mpi_1_vs_2_ranks_identical PROPERTIES SKIP_RETURN_CODE 77)
+           COMMAND sh -c "echo 'FAIL: MPI is not installed (libopenmpi-dev openmpi-bin, scripts/packages/explore.txt)'; exit 1")
 endif()
 
 # SIGINT keeps the finished rows.
@@ -75,8 +75,9 @@ add_test(NAME design_refine_plans_from_the_first_impact_latch
 add_test(NAME design_refine_json
          COMMAND ${EXPECT_EXIT} --stdout-regex [=["U_first_latch":[[:space:]]+0\.663]=] 0 "" ${DESIGN} --refine --json)
 add_test(NAME design_robust_plans_above_refine
-         COMMAND ${EXPECT_EXIT} --stdout-regex [=[P at U_first +0\.9]=] 0 "" ${DESIGN} --robust 0.9 --runs 50
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_robust_above_refine.py ${DESIGN} 0.9 --runs 50
                  --disperse k_t=10% --disperse m3=5% --threads 2)
+set_tests_properties(design_robust_plans_above_refine PROPERTIES TIMEOUT 120)
 
 # Bad input: one line, exit 2.
 set(bad_inputs

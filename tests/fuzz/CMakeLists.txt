@@ -27,8 +27,8 @@ foreach(run "coast;95" "guided;96")
 endforeach()
 
 # Every fuzz target for a bounded time: directly when this is a fuzz build (-DDOCK_FUZZ=ON with
-# clang), else from a clang fuzz build of its own in this build tree (skipped, exit 77, when
-# clang or libFuzzer is missing). DOCK_FUZZ_SECONDS in the environment lengthens the runs.
+# clang), else from a clang fuzz build of its own in this build tree (failing when clang or
+# libFuzzer is missing: CI installs every tool). DOCK_FUZZ_SECONDS in the environment lengthens the runs.
 set(FUZZ_RUN sh ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh)
 if(DOCK_FUZZ)
   foreach(t ${DOCK_FUZZ_TARGETS})
@@ -40,7 +40,7 @@ elseif(NOT DOCK_SANITIZE)
   add_test(NAME fuzz_targets_build_and_run_bounded
            COMMAND ${FUZZ_RUN} build ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz-build 3 ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
   set_tests_properties(fuzz_targets_build_and_run_bounded PROPERTIES TIMEOUT 400 LABELS "fuzz;hardening"
-                       SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+                       RUN_SERIAL TRUE)
 endif()
 
 # valgrind on a full dock-sim run of case F (not under ASan, which it cannot run beside).

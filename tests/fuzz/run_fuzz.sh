@@ -6,8 +6,8 @@
 #          sanitizer report, leak or time-out (the reproducer is kept in WORK)
 #        run_fuzz.sh build SRC_DIR BUILD_DIR SECONDS WORK
 #          configure BUILD_DIR as a clang fuzz build of SRC_DIR (whole project instrumented),
-#          build the targets and run each one as above; exits 77 (skipped) when clang or its
-#          libFuzzer runtime is missing
+#          build the targets and run each one as above; fails (exit 1, one line) when clang or
+#          its libFuzzer runtime is missing: CI installs them, a missing tool is no pass
 # Environment: DOCK_FUZZ_SECONDS overrides SECONDS (e.g. 300 for a longer campaign).
 set -u
 fail() { echo "FAIL: $*"; exit 1; }
@@ -39,10 +39,10 @@ case "${1:-}" in
   build)
     [ $# -eq 5 ] || { echo "usage: run_fuzz.sh build SRC_DIR BUILD_DIR SECONDS WORK"; exit 2; }
     src=$2 bdir=$3 secs=$4 work=$5
-    cc=$(command -v clang || command -v clang-14) || { echo "SKIP: clang is not installed (scripts/packages/security.txt)"; exit 77; }
+    cc=$(command -v clang || command -v clang-14) || { echo "FAIL: clang is not installed (scripts/packages/security.txt)"; exit 1; }
     rt=$("$cc" -print-file-name=libclang_rt.fuzzer-x86_64.a 2>/dev/null)
     [ -f "$rt" ] || rt=$(ls /usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a 2>/dev/null | head -n 1)
-    [ -n "$rt" ] && [ -f "$rt" ] || { echo "SKIP: libFuzzer runtime missing (libclang-rt-14-dev)"; exit 77; }
+    [ -n "$rt" ] && [ -f "$rt" ] || { echo "FAIL: libFuzzer runtime missing (libclang-rt-14-dev, scripts/packages/security.txt)"; exit 1; }
     here=$(cd "$(dirname "$0")" && pwd)
     CC=$cc cmake -S "$src" -B "$bdir" -DDOCK_FUZZ=ON -DDOCK_SANITIZE=OFF -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_C_COMPILER_LAUNCHER="$here/no_werror.sh" \

@@ -2,7 +2,9 @@
 # fastddsgen at build time, and the RTPS wire check with tshark. Every Fast DDS process runs in a
 # network namespace that its test creates (ns_run.sh), with the loopback-only profile; each test
 # has its own domain (100-102) and a TIMEOUT. Without Fast DDS / fastddsgen / tshark the tests are
-# registered anyway and skip (exit 77) saying what is missing (scripts/packages/interop.txt).
+# registered anyway and FAIL saying what is missing (scripts/packages/interop.txt): CI installs every
+# tool, and a wire check that quietly became Cyclone-only would claim what it did not check.
+# They skip (77) only when not run as root (network namespaces need it; CI runs as root).
 set(IOP_BIN ${CMAKE_BINARY_DIR}/bin)
 set(IOP_TBIN ${CMAKE_BINARY_DIR}/tests)
 set(IOP_WORK ${CMAKE_CURRENT_BINARY_DIR})
@@ -15,10 +17,10 @@ find_program(FASTDDSGEN fastddsgen)
 find_program(TSHARK tshark)
 find_program(IP_CMD ip)
 
-set(IOP_SKIP "")
+set(IOP_MISSING "")
 if(NOT fastrtps_FOUND OR NOT fastcdr_FOUND OR NOT FASTDDSGEN)
-  set(IOP_SKIP "Fast DDS 2.9 (libfastrtps-dev, fastddsgen) is not installed: scripts/install-deps.sh installs it")
-  message(STATUS "interop: ${IOP_SKIP}; the Fast DDS tests will be skipped")
+  set(IOP_MISSING "Fast DDS 2.9 (libfastrtps-dev, fastddsgen) is not installed: scripts/install-deps.sh installs it")
+  message(WARNING "interop: ${IOP_MISSING}; the Fast DDS tests will fail")
 else()
   enable_language(CXX)
   # the project's warning flags include a C-only one; C++ here gets the others (-Werror included)
@@ -50,9 +52,10 @@ else()
   endforeach()
   target_compile_definitions(dock-fastdds-sensors PRIVATE PEER_SENSORS)
 endif()
-set(TSHARK_SKIP "")
+set(TSHARK_MISSING "")
 if(NOT TSHARK)
-  set(TSHARK_SKIP "tshark is not installed: scripts/install-deps.sh installs it")
+  set(TSHARK_MISSING "tshark is not installed: scripts/install-deps.sh installs it")
+  message(WARNING "interop: ${TSHARK_MISSING}; the wire check will fail")
 endif()
 
 # In the sanitizer build: Debian's libfastrtps 2.9 deletes a StatisticsReaderImpl through a base
@@ -67,7 +70,7 @@ endif()
 function(iop_add_test name domain timeout)
   add_test(NAME ${name} COMMAND ${ARGN})
   set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS "dds;interop" SKIP_RETURN_CODE 77
-                       ENVIRONMENT "CYCLONEDDS_URI=;DOCK_TEST_DOMAIN=${domain};IOP_SKIP=${IOP_SKIP};TSHARK_SKIP=${TSHARK_SKIP}${IOP_ASAN}")
+                       ENVIRONMENT "CYCLONEDDS_URI=;DOCK_TEST_DOMAIN=${domain};IOP_MISSING=${IOP_MISSING};TSHARK_MISSING=${TSHARK_MISSING}${IOP_ASAN}")
 endfunction()
 
 iop_add_test(interop_fastdds_reads_plant_sensors_as_recorded 100 90

@@ -6,7 +6,7 @@
 set -u
 bin=$1 tbin=$2 work=$3 domain=$4 profile=$5
 here=$(dirname "$0")
-[ -n "${IOP_SKIP:-}" ] && { echo "SKIP: $IOP_SKIP"; exit 77; }
+[ -n "${IOP_MISSING:-}" ] && { echo "FAIL: $IOP_MISSING"; exit 1; }
 . "$here/netns.sh"
 in_netns "$0" "$@"
 export FASTRTPS_DEFAULT_PROFILES_FILE=$profile

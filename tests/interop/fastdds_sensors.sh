@@ -10,7 +10,7 @@
 set -u
 bin=$1 tbin=$2 work=$3 domain=$4 profile=$5
 here=$(dirname "$0")
-[ -n "${IOP_SKIP:-}" ] && { echo "SKIP: $IOP_SKIP"; exit 77; }
+[ -n "${IOP_MISSING:-}" ] && { echo "FAIL: $IOP_MISSING"; exit 1; }
 . "$here/netns.sh"
 in_netns "$0" "$@"
 rm -rf "$work" && mkdir -p "$work" || exit 1

@@ -5,7 +5,7 @@
 in_netns() {
   [ -n "${DOCK_IN_NETNS:-}" ] && return 0
   [ "$(id -u)" -eq 0 ] || { echo "SKIP: network namespaces need root"; exit 77; }
-  command -v ip >/dev/null || { echo "SKIP: ip (iproute2) is not installed"; exit 77; }
+  command -v ip >/dev/null || { echo "FAIL: ip (iproute2) is not installed (scripts/packages/interop.txt)"; exit 1; }
   ns="dock-iop-${domain}-$$"
   ip netns add "$ns" || { echo "FAIL: cannot create network namespace $ns"; exit 1; }
   trap 'for p in $(ip netns pids "$ns" 2>/dev/null); do kill -9 "$p" 2>/dev/null; done; ip netns del "$ns" 2>/dev/null' EXIT

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """RTPS wire check: the DATA submessages of a capture against docs/conformance.md.
 
-usage: wire_check.py SEDP.pdml USERDATA.pdml CONFORMANCE.md [--optional TOPIC]...
+usage: wire_check.py SEDP.pdml USERDATA.pdml CONFORMANCE.md [--optional TOPIC]... [--writer TOPIC=VENDOR]...
+  --writer TOPIC=VENDOR  TOPIC must have a writer of VENDOR (a vendor id, e.g. 0x010f): the check of
+                         a second vendor must not quietly become a check of one
 
 SEDP.pdml: the packets of the SEDP publications writer (entity 0x000003c2); every DATA there is
 one writer's announcement: topic, type, reliability, durability, history, deadline, liveliness,
@@ -83,6 +85,7 @@ VENDORS = {"0x0110": "Eclipse Cyclone DDS", "0x010f": "eProsima Fast DDS"}
 def main():
     sedp, user, doc = sys.argv[1:4]
     optional = [sys.argv[i + 1] for i, x in enumerate(sys.argv) if x == "--optional"]
+    writers = [sys.argv[i + 1].split("=", 1) for i, x in enumerate(sys.argv) if x == "--writer"]
     table = doc_table(doc)
     bad = []
     seen = {}
@@ -110,6 +113,10 @@ def main():
     for topic in table:
         if topic not in seen and topic not in optional:
             bad.append("%s: no writer announced it on the wire" % topic)
+    for topic, vid in writers:
+        v = VENDORS.get(vid, vid)
+        if not any(wv == v for wv, _ in seen.get(topic, {}).values()):
+            bad.append("%s: no writer of %s on the wire" % (topic, v))
     # the payloads: encapsulation per topic
     enc = {}
     for vendor, wr, fl in submessages(user):

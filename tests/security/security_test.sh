@@ -26,6 +26,10 @@ loopback="$src/deploy/cyclonedds-loopback.xml"
 fail() { echo "FAIL: $*"; exit 1; }
 
 rm -rf "$work" && mkdir -p "$work" || exit 1
+# the encrypted case judges the wire with tshark's RTPS dissector: without it the test cannot
+# show what it claims, so it fails (CI installs it: scripts/packages/security.txt), never skips
+[ "$case_" != encrypted ] || command -v tshark >/dev/null ||
+  fail "tshark is not installed (scripts/packages/security.txt): the capture checks cannot run"
 pids=""
 cleanup() {
   for p in $pids; do kill "$p" 2>/dev/null; done
@@ -65,19 +69,14 @@ port_hi=$((port_lo + 60))
 capture_filter="udp and udp[8:4] == 0x52545053 and udp portrange $port_lo-$port_hi"
 capture_pid=""
 capture_start() { # FILE
-  if command -v tshark >/dev/null; then
-    tshark -i lo -n -q -f "$capture_filter" -w "$1" >"$1.log" 2>&1 &
-  elif command -v tcpdump >/dev/null; then
-    tcpdump -i lo -n -U -w "$1" "$capture_filter" >"$1.log" 2>&1 &
-  else
-    fail "neither tshark nor tcpdump is installed (scripts/packages/security.txt)"
-  fi
+  # tshark only: its dissector is what sees topic names and SRTPS prefixes (a raw capture could not)
+  tshark -i lo -n -q -f "$capture_filter" -w "$1" >"$1.log" 2>&1 &
   capture_pid=$!
   pids="$pids $capture_pid"
   # the capture must be listening before the first packet
   i=0
-  while [ $i -lt 100 ] && ! grep -qE "Capturing on|listening on" "$1.log" 2>/dev/null; do sleep 0.1; i=$((i + 1)); done
-  grep -qE "Capturing on|listening on" "$1.log" || fail "the capture did not start: $(cat "$1.log")"
+  while [ $i -lt 100 ] && ! grep -q "Capturing on" "$1.log" 2>/dev/null; do sleep 0.1; i=$((i + 1)); done
+  grep -q "Capturing on" "$1.log" || fail "the capture did not start: $(cat "$1.log")"
   sleep 0.3
 }
 capture_stop() {
@@ -89,12 +88,8 @@ topic_names="ActuatorCommand|ProbeSensor|LatchSensor|RelNavSensor|ThrustCommand|
 # One dissector pass over a capture: FILE.fields gets, per RTPS packet, its submessage ids and
 # the topic and type names the dissector finds in discovery (SEDP) messages.
 dissect() { # FILE
-  if command -v tshark >/dev/null; then
-    tshark -r "$1" -n -T fields -E separator=/t -e rtps.sm.id -e rtps.param.topicName -e rtps.param.typeName \
-      >"$1.fields" 2>/dev/null
-  else
-    tcpdump -r "$1" -n 2>/dev/null | sed 's/.*//' >"$1.fields"
-  fi
+  tshark -r "$1" -n -T fields -E separator=/t -e rtps.sm.id -e rtps.param.topicName -e rtps.param.typeName \
+    >"$1.fields" 2>/dev/null || fail "tshark could not read $1"
 }
 dissected_names() { cut -f2- "$1.fields" | tr '\t,' '\n\n' | grep -v '^$' | sort -u; }
 packets_in() { wc -l <"$1.fields" | tr -d ' '; }
@@ -104,7 +99,6 @@ srtps_packets_in() { cut -f1 "$1.fields" | grep -c '0x33'; } # SRTPS_PREFIX: a p
 raw_names_outside_grants() { # FILE
   LC_ALL=C grep -a -o -E ".{0,7}($topic_names)|Docking::[A-Za-z]+" "$1" | grep -v '^<topic>' | sort -u
 }
-raw_names() { LC_ALL=C grep -a -o -E "$topic_names|Docking::[A-Za-z]+" "$1" | sort -u; }
 case "$case_" in
   pki)
     sh "$src/deploy/security/make-test-pki.sh" "$pki" || fail "make-test-pki.sh failed"
@@ -179,7 +173,6 @@ case "$case_" in
     capture_stop
     dissect "$work/plain.pcap"
     plain_names=$(dissected_names "$work/plain.pcap" | tr '\n' ' ')
-    [ -n "$plain_names" ] || plain_names=$(raw_names "$work/plain.pcap" | tr '\n' ' ')
     echo "unsecured run: $(packets_in "$work/plain.pcap") RTPS packets; names seen: $plain_names"
     echo "$plain_names" | grep -q ActuatorCommand || fail "the capture method does not see topic names in plain RTPS"
     # the authorised stack with security
@@ -195,11 +188,9 @@ case "$case_" in
     done
     n=$(packets_in "$work/secure.pcap")
     [ "$n" -gt 1000 ] || fail "only $n RTPS packets captured from the secure run"
-    if command -v tshark >/dev/null; then
-      nsec=$(srtps_packets_in "$work/secure.pcap")
-      [ "$nsec" -gt 1000 ] || fail "only $nsec of $n packets carry SRTPS_PREFIX (RTPS message protection)"
-      echo "secure run: $n RTPS packets, $nsec with SRTPS_PREFIX (encrypted messages)"
-    fi
+    nsec=$(srtps_packets_in "$work/secure.pcap")
+    [ "$nsec" -gt 1000 ] || fail "only $nsec of $n packets carry SRTPS_PREFIX (RTPS message protection)"
+    echo "secure run: $n RTPS packets, $nsec with SRTPS_PREFIX (encrypted messages)"
     sec_names=$(dissected_names "$work/secure.pcap" | tr '\n' ' ')
     [ -z "$sec_names" ] || fail "names visible in the discovery messages of the secure capture: $sec_names"
     leaks=$(raw_names_outside_grants "$work/secure.pcap" | tr '\n' ' ')
