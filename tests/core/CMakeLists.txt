@@ -18,9 +18,15 @@ add_test(NAME sim_case_A_file_rebounds
 add_test(NAME sim_case_F_file_at_0_7_latches_first_impact
          COMMAND ${EXPECT_EXIT} --stdout-regex "verdict +LATCHED_FIRST_IMPACT" 0 ""
                  ${SIM} --scenario ${SCEN}/case_F.ini --set U=0.7)
-foreach(c B C D E)
-  add_test(NAME sim_case_${c}_file_runs COMMAND ${EXPECT_EXIT} --stdout-regex "U_rel_post_first" 0 ""
-                                                ${SIM} --scenario ${SCEN}/case_${c}.ini)
+# Cases B-E: the verdict (README's table) and U+ against eq. 21 (dock-design) and Table 2 (1e-5 m/s).
+foreach(cv B:NO_CAPTURE C:REBOUND D:NO_CAPTURE E:NO_CAPTURE)
+  string(REPLACE ":" ";" cv ${cv})
+  list(GET cv 0 c)
+  list(GET cv 1 v)
+  add_test(NAME sim_case_${c}_file_matches_table_2
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_table2_case.sh ${SIM} $<TARGET_FILE:dock-design>
+                   ${SCEN}/case_${c}.ini ${v} 1e-5)
+  set_tests_properties(sim_case_${c}_file_matches_table_2 PROPERTIES TIMEOUT 30)
 endforeach()
 add_test(NAME sim_writes_identical_trajectories_twice
          COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/determinism

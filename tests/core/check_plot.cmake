@@ -1,8 +1,15 @@
-# --plot renders the four figures as non-empty PNG files and leaves no temporary file.
+# The run renders the four figures as PNG files and leaves no temporary file.
+# -DCMD="prog|arg|..." (the command, "|" between arguments; it must write to WORK), -DWORK=DIR.
+# Legacy form: -DSIM=dock-sim runs "dock-sim --set U=0.7 --out WORK --plot".
 file(REMOVE_RECURSE ${WORK})
-execute_process(COMMAND ${SIM} --set U=0.7 --out ${WORK} --plot RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(DEFINED CMD)
+  string(REPLACE "|" ";" cmd "${CMD}")
+else()
+  set(cmd ${SIM} --set U=0.7 --out ${WORK} --plot)
+endif()
+execute_process(COMMAND ${cmd} RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err TIMEOUT 110)
 if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "dock-sim --plot failed (${rc}): ${err}")
+  message(FATAL_ERROR "${cmd} failed (${rc}): ${err}")
 endif()
 foreach(f positions relative impact_force actuator_force)
   if(NOT EXISTS ${WORK}/${f}.png)
@@ -12,8 +19,14 @@ foreach(f positions relative impact_force actuator_force)
   if(NOT magic STREQUAL "89504e47")
     message(FATAL_ERROR "${f}.png is not a PNG")
   endif()
+  # a figure with its curves: gnuplot's bare axes and labels alone come to a few kB
+  file(SIZE ${WORK}/${f}.png size)
+  if(size LESS 10000)
+    message(FATAL_ERROR "${f}.png is only ${size} bytes: no curves drawn?")
+  endif()
 endforeach()
 file(GLOB leftovers ${WORK}/*.tmp ${WORK}/*.gp)
 if(leftovers)
   message(FATAL_ERROR "temporary files left: ${leftovers}")
 endif()
+message(STATUS "four PNG figures in ${WORK}")

@@ -135,6 +135,50 @@ static void test_damped_contact_locates_force_zero_and_loses_energy(void)
   double fx, fy;
   plant_contact_force(&pl, &fx, &fy);
   CU_ASSERT(fx == 0.0);
+
+  /* The energy: open loop (no actuator work) and b_t = 0, so the x-axis energy changes only in
+   * the contact. Between the onset and the end of impact 1 (p = 0 at both: no contact potential)
+   * it must drop by what the damper takes of the pair's relative kinetic energy. With an impulsive
+   * contact (t_imp = 1 ms, against 1.5 s for the drogue spring) the pair (m2, m3) is an isolated
+   * damped oscillator, solved here in closed form: the force K p + B dp reaches zero at
+   * wd t = pi - atan(2 z sqrt(1 - z^2) / (1 - 2 z^2)), and the pair parts with the relative speed
+   * it has then, e_c v0 (above e* v0: the clamp drops the tensile part). It must lose
+   * (1 - e_c^2) of 1/2 mu_i v0^2, to 0.1 % (the slow springs). */
+  p = scenario_with("U=0.7", "e_star=0.5", "t_imp=1e-3", NULL);
+  dock_error err;
+  CU_ASSERT_FATAL(plant_init(&pl, &p, &err) == DOCK_OK);
+  double x0[PLANT_NX];
+  plant_initial_state_coast(&p, 0.7, x0);
+  CU_ASSERT_FATAL(plant_reset(&pl, x0, &err) == DOCK_OK);
+  plant_input in = {0.0, 0.0};
+  plant_step_report rep;
+  double e_in = NAN, e_out = NAN, dp_in = NAN, dp_out = NAN;
+  while (plant_time(&pl) < 1.2 && isnan(e_out) && !pl.ended) {
+    CU_ASSERT_FATAL(plant_step(&pl, &in, &rep, &err) == DOCK_OK);
+    for (int i = 0; i < rep.n_events; i++) {
+      const double *x = rep.events[i].x;
+      if (rep.events[i].kind == PLANT_EV_CONTACT_BEGIN && isnan(e_in)) {
+        e_in = plant_energy_x(&pl, PLANT_PHASE_APART, x);
+        dp_in = x[PV2] - x[PV3];
+      }
+      if (rep.events[i].kind == PLANT_EV_CONTACT_END && !isnan(e_in) && isnan(e_out)) {
+        e_out = plant_energy_x(&pl, PLANT_PHASE_APART, x);
+        dp_out = x[PV2] - x[PV3];
+      }
+    }
+  }
+  CU_ASSERT_FATAL(!isnan(e_in) && !isnan(e_out));
+  double mu_i = p.m2 * p.m3 / (p.m2 + p.m3), ke_rel = 0.5 * mu_i * dp_in * dp_in;
+  double w = sqrt(p.K_i / mu_i), z = dock_contact_damping(&p) / (2.0 * sqrt(p.K_i * mu_i)), r = sqrt(1.0 - z * z);
+  double t_f = (M_PI - atan(2.0 * z * r / (1.0 - 2.0 * z * z))) / (w * r);
+  double e_c = exp(-z * w * t_f) * fabs(cos(w * r * t_f) - z / r * sin(w * r * t_f));
+  double lost = e_in - e_out, want = (1.0 - e_c * e_c) * ke_rel;
+  printf("\n    impact 1 loses %.6g J, the isolated pair %.6g J (e_c = %.4f, e* = %.2f), dp %.4g -> %.4g m/s",
+         lost, want, e_c, p.e_star, dp_in, dp_out);
+  CU_ASSERT(lost > 0.0);
+  CU_ASSERT_DOUBLE_EQUAL(lost, want, 0.001 * ke_rel);
+  /* and the energy agrees with the velocities: what the pair lost is what the local motion lost */
+  CU_ASSERT_DOUBLE_EQUAL(lost, 0.5 * mu_i * (dp_in * dp_in - dp_out * dp_out), 0.01 * ke_rel);
 }
 
 static void test_hunt_crossley_contact_is_elastic_with_e_star_1(void)

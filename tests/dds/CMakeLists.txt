@@ -16,11 +16,16 @@ set(CASE_A --set m1=40 --set m2=1500 --set m3=2000 --set m4=20 --set U=0.05)
 
 # dds_add_test(NAME DOMAIN TIMEOUT COMMAND...): the domain id is the test's own. (ARGN drops empty
 # arguments: give expect_exit.sh a real stderr regex.)
+# DOCK_SANITIZED tells a timing check that every process is several times slower.
+set(DDS_SANITIZED "")
+if(DOCK_SANITIZE)
+  set(DDS_SANITIZED ";DOCK_SANITIZED=1")
+endif()
 function(dds_add_test name domain timeout)
   add_test(NAME ${name} COMMAND ${ARGN})
   # CYCLONEDDS_URI unset: every process gets the loopback config from its flag or its built-in one
   set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS dds
-                       ENVIRONMENT "CYCLONEDDS_URI=;DOCK_TEST_DOMAIN=${domain}")
+                       ENVIRONMENT "CYCLONEDDS_URI=;DOCK_TEST_DOMAIN=${domain}${DDS_SANITIZED}")
 endfunction()
 
 add_test(NAME dds_topics_doc_matches_qos_table
@@ -38,7 +43,7 @@ dds_add_test(dds_lockstep_guided_approach_matches_sim 53 120
 dds_add_test(dds_lockstep_guided_case_A_backs_away_matches_sim 54 120
              sh ${HERE}/launch_vs_sim.sh identical ${DDS_BIN} ${DDS_WORK}/guided_A 54 --
              ${CASE_A} --set approach=guided --set T=8)
-dds_add_test(dds_realtime_case_F_same_verdict_reports_deadline_misses 55 120
+dds_add_test(dds_realtime_case_F_same_verdict_report_within_bounds 55 120
              sh ${HERE}/launch_vs_sim.sh verdict ${DDS_BIN} ${DDS_WORK}/realtime_F 55 --time realtime --)
 dds_add_test(dds_late_recorder_gets_params_and_plan 56 120
              sh ${HERE}/late_recorder.sh ${DDS_BIN} ${DDS_WORK}/late_recorder 56)
@@ -59,8 +64,10 @@ dds_add_test(dds_launch_with_avionics_config_on_loopback 61 120
              ${EXPECT_EXIT} --stdout-regex "verdict LATCHED_FIRST_IMPACT" 0 "dock-launch: starting the processes with .*cyclonedds-avionics.xml"
              ${DDS_BIN}/dock-launch --domain 61 --no-plot --dds-config ${CMAKE_SOURCE_DIR}/deploy/cyclonedds-avionics.xml
              --set U=0.7 --out ${DDS_WORK}/avionics)
+# the four figures, as PNG files with their curves, from what the recorder received
 dds_add_test(dds_launch_renders_plots 62 120
-             ${EXPECT_EXIT} --stdout-regex "plots" 0 "dock-launch: starting" ${DDS_BIN}/dock-launch --domain 62 --out ${DDS_WORK}/plots)
+             ${CMAKE_COMMAND} -DCMD=${DDS_BIN}/dock-launch|--domain|62|--out|${DDS_WORK}/plots -DWORK=${DDS_WORK}/plots
+             -P ${CMAKE_SOURCE_DIR}/tests/core/check_plot.cmake)
 add_test(NAME dds_bad_domain_flag_is_refused
          COMMAND ${EXPECT_EXIT} --stderr-lines 1 2 "--domain '999'" ${DDS_BIN}/dock-plant --domain 999)
 add_test(NAME dds_launch_bad_scenario_is_refused_once

@@ -3,7 +3,8 @@
 #
 # Usage: launch_vs_sim.sh MODE BIN_DIR WORK DOMAIN [LAUNCH_FLAG]... -- [SCENARIO_FLAG]...
 #   MODE  identical: same verdict, byte-identical trajectory.csv and summary.json (lockstep)
-#         verdict:   same verdict only, and the plant's real-time report counts deadline misses
+#         verdict:   same verdict only, and the plant's real-time report parses, its figures are
+#                    within their bounds and agree with the recorded rows (check_realtime_report.py)
 # Exits 0 when the checks hold, 1 (saying which) when not.
 set -u
 mode=$1 bin=$2 work=$3 domain=$4
@@ -31,8 +32,8 @@ case "$mode" in
     echo "trajectory.csv and summary.json byte-identical ($(wc -l <"$work/dds/trajectory.csv") lines)"
     ;;
   verdict)
-    line=$(grep -E 'dock-plant: realtime: .*deadline misses [0-9]+' "$work/dds.err") || { echo "FAIL: no real-time report"; cat "$work/dds.err"; exit 1; }
-    echo "$line"
+    grep 'dock-plant: realtime:' "$work/dds.err"
+    python3 "$(dirname "$0")/check_realtime_report.py" "$work/dds.err" "$work/dds/trajectory.csv" || exit 1
     ;;
   *) echo "launch_vs_sim.sh: unknown mode $mode"; exit 2 ;;
 esac

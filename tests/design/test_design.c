@@ -85,10 +85,20 @@ static void test_case_F_gains_k_p_500_k_d_279(void)
 
 static void test_paper_b_f_282_8_is_2_sqrt_40_times_500_and_misses_k_d_279(void)
 {
-  /* The paper's printed b_f = 282.8 does not give its printed k_d = 279 (plant-model.md 7). */
-  ASSERT_PRINTED(2 * sqrt(40.0 * 500.0), 1, 282.8);
-  double mu_c = 1500.0 * 40 / 1540;
-  CU_ASSERT_NOT_EQUAL(printed(282.8 * mu_c / 40, 0), 279);
+  /* The paper's printed b_f = 282.8 does not give its printed k_d = 279 (plant-model.md 7).
+   * The planner itself, given the k_f = 500 that 282.8 implies, must print b_f = 282.8 (eq. 29)
+   * and a k_d (eq. 7) that is not 279: the paper's two numbers come from different k_f. */
+  dock_params p;
+  dock_error err = {{0}};
+  dock_params_defaults(&p);
+  p.k_f = 500.0;
+  CU_ASSERT_EQUAL_FATAL(dock_params_finalize(&p, &err), DOCK_OK);
+  dock_design d = design_of(&p);
+  CU_ASSERT_DOUBLE_EQUAL(d.m_f, 40, 0);
+  ASSERT_PRINTED(d.b_f, 1, 282.8);
+  CU_ASSERT_DOUBLE_EQUAL(d.k_d, d.b_f * d.mu_c / d.m_f, 1e-12);
+  CU_ASSERT_NOT_EQUAL(printed(d.k_d, 0), 279);
+  ASSERT_PRINTED(d.k_d, 1, 275.5); /* 282.8 x 38.96 / 40: 3.5 N s/m short of the paper's 279 */
 }
 
 static void test_case_F_omega_and_settling(void)
