@@ -6,7 +6,9 @@ code shared with the C simulator:
 
   state   x1 v1 x2 v2 x3 v3 x4 v4 y3 vy3
   forces  actuator F_c (+ on body 2, - on body 1), drogue link F_t, pawl spring,
-          Kelvin-Voigt contact F_ix = max(0, K_i p + B_i dp), F_iy = F_ix tan(theta)
+          Kelvin-Voigt contact F_ix = max(0, K_i p + B_i dp), F_iy = F_ix tan(theta), or
+          Hunt-Crossley (contact=hc) F_ix = max(0, K_i p^n (1 + 1.5 (1 - e_star) dp / v_in)),
+          v_in the approach rate at the episode's onset (floored at 1e-12 m/s)
   gate    FREE: contact acts only while p > 0 and y3 < 0; capture at the first instant
           with p >= 0 and y3 >= 0; CAPTURED: bilateral link, F_iy = 0; MODEL_LIMIT at p = r3x
   control impedance law sampled every dt_control and held (zero-order hold)
@@ -45,7 +47,7 @@ DEFAULTS = {
     "m3": 20.0, "m4": 2000.0, "k_t": 360.0, "b_t": 0.0, "l_t": 0.5,
     "k_ty": 100.0, "b_ty": 0.0, "r2y": 0.3, "r3x": 0.1, "theta_deg": 45.0, "x3_0": 0.3,
     # contact (K_i or t_imp, not both)
-    "K_i": None, "t_imp": None, "e_star": 1.0,
+    "K_i": None, "t_imp": None, "e_star": 1.0, "hc_exponent": 1.5,
     # impedance controller
     "m_f": None, "k_f": 513.3, "b_f": None, "dt_control": 1e-3,
     "control_delay_steps": 0, "F_c_max": None,
@@ -58,16 +60,19 @@ K_I_DEFAULT = 1e4
 
 def parse_sets(assignments):
     vals = dict(DEFAULTS)
+    vals["contact"] = "kv"
     for a in assignments:
         if "=" not in a:
             sys.exit(f"scipy_peer: --set '{a}': expected NAME=VALUE")
         name, text = a.split("=", 1)
         name = ALIASES.get(name.strip(), name.strip())
         if name in ("contact", "approach"):
-            if text.strip() not in ("kv", "coast"):
-                sys.exit(f"scipy_peer: {name} = {text}: this peer implements only contact=kv, approach=coast")
+            if text.strip() not in ("kv", "hc", "coast"):
+                sys.exit(f"scipy_peer: {name} = {text}: this peer implements only contact=kv|hc, approach=coast")
+            if name == "contact":
+                vals["contact"] = text.strip()
             continue
-        if name not in vals:
+        if name not in vals or name == "contact":
             sys.exit(f"scipy_peer: unknown parameter '{name}' (known: {', '.join(sorted(vals))})")
         try:
             v = float(text)
@@ -102,6 +107,14 @@ class Plant:
         self.zeta = (0.0 - le) / math.sqrt(math.pi ** 2 + le ** 2)   # 0 (not -0) for e_star = 1
         self.B_i = 2.0 * self.zeta * math.sqrt(self.K_i * self.mu_i)
         self.B_link = 2.0 * math.sqrt(self.K_i * self.mu_i)                      # CAPTURED link damping
+        # Hunt-Crossley (contract section 2): K_i in N/m^n; the damping factor 1.5 (1 - e*) over the
+        # episode's onset rate v_in, set at each onset (decisions.md: floored at 1e-12 m/s)
+        self.hc = v["contact"] == "hc"
+        self.n = v["hc_exponent"]
+        self.hc_c = 1.5 * (1.0 - e)
+        self.v_in = 1.0
+        if self.hc:
+            self.B_i = 0.0
         self.mu_c = self.m1 * self.m2 / (self.m1 + self.m2)                       # eq. 5
         self.m_f = self.m2 if v["m_f"] is None else v["m_f"]
         self.k_f = v["k_f"]
@@ -126,11 +139,14 @@ class Plant:
             return self.K_i * p + self.B_link * dp, 0.0
         if phase in IN_CONTACT:
             p, dp = s[2] - s[4], s[3] - s[5]
-            f = self.K_i * p + self.B_i * dp
+            f = self.hc_force(p, dp) if self.hc else self.K_i * p + self.B_i * dp
             if f < 0.0:
                 f = 0.0
             return f, f * self.tan_th
         return 0.0, 0.0
+
+    def hc_force(self, p, dp):
+        return self.K_i * max(p, 0.0) ** self.n * (1.0 + self.hc_c * dp / self.v_in)
 
     def rhs(self, phase, F_c):
         m1, m2, m3, m4 = self.m1, self.m2, self.m3, self.m4
@@ -139,12 +155,13 @@ class Plant:
         K, B, tan_th, BL = self.K_i, self.B_i, self.tan_th, self.B_link
         kv = phase in IN_CONTACT
         link = phase == CAPTURED
+        hc, hc_force = self.hc, self.hc_force
 
         def f(_t, s):
             x1, v1, x2, v2, x3, v3, x4, v4, y3, vy3 = s
             F_t = k_t * (l_t - (x4 - x3)) + b_t * (v3 - v4)
             if kv:
-                F_ix = K * (x2 - x3) + B * (v2 - v3)
+                F_ix = hc_force(x2 - x3, v2 - v3) if hc else K * (x2 - x3) + B * (v2 - v3)
                 if F_ix < 0.0:
                     F_ix = 0.0
                 F_iy = F_ix * tan_th
@@ -208,7 +225,18 @@ def phase_switches(pl, phase, rhs):
         sw.append(("p_down", lambda t, s: s[2] - s[4], -1, lambda t, s: s[3] - s[5]))
         sw.append(("y3_up", lambda t, s: s[8], +1, lambda t, s: s[9]))
         sw.append(("limit", lambda t, s: s[2] - s[4] - r3x, +1, lambda t, s: s[3] - s[5]))
-        if pl.B_i > 0.0:
+        if pl.hc and pl.hc_c > 0.0:
+            # Hunt-Crossley force reaching zero: its factor 1 + c dp / v_in (p^n > 0 inside)
+            c, vin = pl.hc_c, pl.v_in
+
+            def g_hc(t, s):
+                return 1.0 + c * (s[3] - s[5]) / vin
+
+            def dg_hc(t, s):
+                d = rhs(t, s)
+                return c * (d[3] - d[5]) / vin
+            sw.append(("kv_zero_down", g_hc, -1, dg_hc) if phase == CONTACT else ("kv_zero_up", g_hc, +1, dg_hc))
+        elif pl.B_i > 0.0:
             # Kelvin-Voigt force reaching zero inside an episode (clamped part) and coming back:
             # the right-hand side changes form there, so the step is restarted at it.
             K, B = pl.K_i, pl.B_i
@@ -355,6 +383,7 @@ def simulate(pl, method="DOP853"):
                 if s[8] < 0.0:
                     phase = CONTACT
                     contacts += 1
+                    pl.v_in = max(dp_of(s), 1e-12)
                     events.append({"kind": "CONTACT_BEGIN", "t": t})
                     if contacts == 1:
                         t_first_contact = t
@@ -421,7 +450,7 @@ def simulate(pl, method="DOP853"):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description="SciPy solve_ivp peer of dock-sim (coast approach, Kelvin-Voigt)")
+    ap = argparse.ArgumentParser(description="SciPy solve_ivp peer of dock-sim (coast approach, Kelvin-Voigt or Hunt-Crossley)")
     ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                     help="override a parameter (names as in dock-sim --help-params)")
     ap.add_argument("--runs", type=int, default=1, help="repeat the simulation N times (timing)")
