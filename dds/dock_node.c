@@ -352,7 +352,7 @@ const char *dock_qos_policy_name(dds_qos_policy_id_t id)
 /* What this endpoint asks or offers for the policy: the QoS the one table builds. */
 static void own_policy_text(dock_topic_id id, dds_qos_policy_id_t pol, char *buf, size_t len)
 {
-  dds_qos_t *q = dock_qos_create(id);
+  dds_qos_t *q = dock_qos_create(id, 1); /* the policies are every docking's; only the partition differs */
   dds_reliability_kind_t rk;
   dds_durability_kind_t dk;
   dds_liveliness_kind_t lk;
@@ -492,7 +492,7 @@ static dds_entity_t create_reader(dock_node *n, dock_topic_id id, reader_kind ki
 {
   dds_entity_t tp = topic_of(n, id);
   if (tp < 0) return tp;
-  dds_qos_t *q = dock_qos_create(id);
+  dds_qos_t *q = dock_qos_create(id, n->opt.docking_id);
   dds_qset_userdata(q, n->name, strlen(n->name));
   if (kind == READER_LIVELINESS) {
     dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
@@ -521,7 +521,7 @@ dds_entity_t dock_node_writer(dock_node *n, dock_topic_id id)
 {
   dds_entity_t tp = topic_of(n, id);
   if (tp < 0) return tp;
-  dds_qos_t *q = dock_qos_create(id);
+  dds_qos_t *q = dock_qos_create(id, n->opt.docking_id);
   /* A clean end disposes the instance explicitly; a vanished writer only unregisters it,
    * so readers can tell "run over" from "writer gone". */
   dds_qset_writer_data_lifecycle(q, false);

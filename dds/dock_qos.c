@@ -50,10 +50,13 @@ const dock_topic_info *dock_topic_info_of(dock_topic_id id)
 }
 
 
-dds_qos_t *dock_qos_create(dock_topic_id id)
+dds_qos_t *dock_qos_create(dock_topic_id id, uint32_t docking_id)
 {
   const dock_topic_info *t = &table[id];
   dds_qos_t *q = dds_create_qos();
+  char partition[32];
+  dock_qos_partition(docking_id, partition, sizeof partition);
+  dds_qset_partition1(q, partition);
   if (t->reliable)
     dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_MSECS(DOCK_QOS_MAX_BLOCKING_MS));
   else
@@ -86,6 +89,11 @@ dds_qos_t *dock_qos_create(dock_topic_id id)
   else
     dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, t->lease_ms > 0 ? DDS_MSECS(t->lease_ms) : DDS_INFINITY);
   return q;
+}
+
+void dock_qos_partition(uint32_t docking_id, char *buf, size_t len)
+{
+  snprintf(buf, len, DOCK_QOS_PARTITION_FORMAT, (unsigned)docking_id);
 }
 
 static void ms_text(int ms, char *buf, size_t len)

@@ -9,6 +9,7 @@
 #define DOCK_QOS_H
 
 #include <stdbool.h>
+#include <stdint.h>
 #include <stdio.h>
 
 #include <dds/dds.h>
@@ -68,8 +69,18 @@ typedef struct dock_topic_info {
 
 const dock_topic_info *dock_topic_info_of(dock_topic_id id);
 
-/** A new QoS object for readers and writers of topic @p id (caller deletes it). */
-dds_qos_t *dock_qos_create(dock_topic_id id);
+/** A new QoS object for readers and writers of topic @p id of docking @p docking_id: the table's
+ * row and the docking's partition (caller deletes it). */
+dds_qos_t *dock_qos_create(dock_topic_id id, uint32_t docking_id);
+
+/** Every endpoint of docking N is in the partition "docking-N" (PARTITION QoS, which Cyclone
+ * gives the endpoint's implicit publisher or subscriber): dockings that share a domain never match
+ * each other's readers and writers, so each one's liveliness, matches and deadlines are its own
+ * (issue 10). */
+#define DOCK_QOS_PARTITION_FORMAT "docking-%u"
+
+/** The partition name of docking @p docking_id into @p buf. */
+void dock_qos_partition(uint32_t docking_id, char *buf, size_t len);
 
 /** The table as Markdown (docs/dds-topics.md). */
 void dock_qos_write_markdown(FILE *out);

@@ -269,7 +269,7 @@ static void report_topic(doctor *d, const char *topic)
         /* The table documents what the writer offers; a reader may ask for less (the monitor's
          * liveliness-only BEST_EFFORT reader): that is a note, unless it cannot match the table. */
         char why2[400];
-        dds_qos_t *tq = dock_qos_create(tid);
+        dds_qos_t *tq = dock_qos_create(tid, 1);
         doctor_qos doc;
         doctor_qos_from(&doc, tq, true);
         dds_delete_qos(tq);
@@ -396,7 +396,7 @@ int main(int argc, char **argv)
   dds_get_guid(d.pp, &d.self);
   const dock_topic_info *sp = dock_topic_info_of(DOCK_T_SCENARIO_PARAMS);
   dds_entity_t tp = dds_create_topic(d.pp, sp->desc, sp->name, NULL, NULL);
-  dds_qos_t *q = dock_qos_create(DOCK_T_SCENARIO_PARAMS);
+  dds_qos_t *q = dock_qos_create(DOCK_T_SCENARIO_PARAMS, opt.docking_id);
   dds_entity_t rd_scn = dds_create_reader(d.pp, tp, q, NULL);
   dds_delete_qos(q);
   dds_sleepfor((dds_duration_t)(listen * 1e9));

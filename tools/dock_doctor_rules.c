@@ -205,7 +205,7 @@ bool doctor_explain_match(const char *w_name, const char *w_type, const doctor_q
 bool doctor_check_documented(dock_topic_id id, const doctor_qos *d, bool is_writer, char *why, size_t len)
 {
   /* what the table documents is what dock_qos_create builds from it */
-  dds_qos_t *q = dock_qos_create(id);
+  dds_qos_t *q = dock_qos_create(id, 1); /* the table, whatever the docking */
   doctor_qos e;
   doctor_qos_from(&e, q, is_writer);
   dds_delete_qos(q);
@@ -289,7 +289,7 @@ void doctor_write_conformance_markdown(FILE *out)
                "|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (int i = 0; i < DOCK_T_COUNT; i++) {
     const dock_topic_info *t = dock_topic_info_of((dock_topic_id)i);
-    dds_qos_t *q = dock_qos_create((dock_topic_id)i);
+    dds_qos_t *q = dock_qos_create((dock_topic_id)i, 1);
     doctor_qos d;
     doctor_qos_from(&d, q, true);
     dds_delete_qos(q);

@@ -1,4 +1,4 @@
-/* One run per DDS domain on this host (dock_domain_lock.h). */
+/* One run per DDS domain and docking on this host (dock_domain_lock.h). */
 #include "dock_domain_lock.h"
 
 #include <errno.h>
@@ -17,11 +17,17 @@ static void lock_dir(char *buf, size_t len)
   snprintf(buf, len, "%s/dock-launch", base != NULL && base[0] != '\0' ? base : "/tmp");
 }
 
-/* @return the fd holding domain @p d, -1 if another run holds it (its record in @p holder), -2 on an error. */
-static int try_domain(const char *dir, int d, const char *who, char *holder, size_t holder_len)
+static void lock_path(char *buf, size_t len, const char *dir, int d, unsigned docking_id)
+{
+  snprintf(buf, len, "%s/domain-%d-docking-%u.lock", dir, d, docking_id);
+}
+
+/* @return the fd holding domain @p d for @p docking_id, -1 if another run holds it (its record in
+ * @p holder), -2 on an error. */
+static int try_domain(const char *dir, int d, unsigned docking_id, const char *who, char *holder, size_t holder_len)
 {
   char path[PATH_MAX];
-  snprintf(path, sizeof path, "%s/domain-%d.lock", dir, d);
+  lock_path(path, sizeof path, dir, d, docking_id);
   int fd = open(path, O_RDWR | O_CREAT | O_CLOEXEC, 0666);
   if (fd < 0) return -2;
   if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
@@ -40,9 +46,9 @@ static int try_domain(const char *dir, int d, const char *who, char *holder, siz
   return fd;
 }
 
-int dock_domain_claim(int domain, const char *who, int *claimed, char *why, size_t why_len)
+int dock_domain_claim(int domain, unsigned docking_id, const char *who, int *claimed, char *why, size_t why_len)
 {
-  char dir[PATH_MAX - 32], holder[PATH_MAX + 64];
+  char dir[PATH_MAX - 64], holder[PATH_MAX + 64];
   lock_dir(dir, sizeof dir);
   if (mkdir(dir, 01777) != 0 && errno != EEXIST) {
     snprintf(why, why_len, "cannot create %s: %s", dir, strerror(errno));
@@ -50,22 +56,24 @@ int dock_domain_claim(int domain, const char *who, int *claimed, char *why, size
   }
   int lo = domain >= 0 ? domain : 0, hi = domain >= 0 ? domain : DOCK_AUTO_DOMAINS - 1;
   for (int d = lo; d <= hi; d++) {
-    int fd = try_domain(dir, d, who, holder, sizeof holder);
+    int fd = try_domain(dir, d, docking_id, who, holder, sizeof holder);
     if (fd >= 0) {
       *claimed = d;
       return fd;
     }
     if (fd == -2) {
-      snprintf(why, why_len, "cannot lock %s/domain-%d.lock: %s", dir, d, strerror(errno));
+      char path[PATH_MAX];
+      lock_path(path, sizeof path, dir, d, docking_id);
+      snprintf(why, why_len, "cannot lock %s: %s", path, strerror(errno));
       return -1;
     }
     if (domain >= 0) {
-      snprintf(why, why_len, "domain %d is in use by another run on this host (%s); give another --domain", d,
-               holder[0] ? holder : "its lock holder");
+      snprintf(why, why_len, "domain %d is in use by another run of docking %u on this host (%s); give another "
+               "--domain or --docking-id", d, docking_id, holder[0] ? holder : "its lock holder");
       return -1;
     }
   }
-  snprintf(why, why_len, "no free domain in 0-%d on this host (each run of dock-launch holds one); give --domain",
-           DOCK_AUTO_DOMAINS - 1);
+  snprintf(why, why_len, "no domain in 0-%d free for docking %u on this host (each run of dock-launch holds one); "
+           "give --domain", DOCK_AUTO_DOMAINS - 1, docking_id);
   return -1;
 }

@@ -50,6 +50,7 @@ typedef struct launch {
   bool plot;
   bool composed;                /* --composed: the components as threads of this process */
   int domain;                   /* --domain N (-1: the first free one on this host) */
+  unsigned docking_id;          /* --docking-id K (default 1): the domain lock is per docking */
   char domain_text[16];
   const char *replace[C_COUNT]; /* --replace NAME=PATH: another program in that role */
 } launch;
@@ -344,6 +345,15 @@ static int parse(launch *L, int argc, char **argv)
       L->domain = (int)d;
       continue; /* passed on once claimed (main) */
     }
+    if (strcmp(f, "--docking-id") == 0) {
+      char *end = NULL;
+      unsigned long k = strtoul(v, &end, 10);
+      if (end == v || *end != '\0' || v[0] == '-' || k > 0xffffffffUL) {
+        fprintf(stderr, NAME ": --docking-id '%s': expected an unsigned 32-bit integer\n", v);
+        return DOCK_EXIT_BAD_INPUT;
+      }
+      L->docking_id = (unsigned)k; /* and passed on to the components below */
+    }
     if (passthrough) {
       if (L->n_args + 2 > MAX_ARGS - 4) {
         fprintf(stderr, NAME ": too many flags\n");
@@ -413,6 +423,7 @@ int main(int argc, char **argv)
 {
   static launch L;
   L.domain = -1;
+  L.docking_id = 1;
   L.timeout = 600;
   L.plot = true;
   int st = parse(&L, argc, argv);
@@ -440,10 +451,10 @@ int main(int argc, char **argv)
   sigaction(SIGTERM, &sa, NULL);
   }
 
-  /* one run per domain on this host: two studies at once never see each other's samples */
+  /* one run per domain and docking on this host: two studies at once never see each other's samples */
   char why[PATH_MAX + 128];
   int claimed = -1;
-  int lock_fd = dock_domain_claim(L.domain, L.out_dir, &claimed, why, sizeof why);
+  int lock_fd = dock_domain_claim(L.domain, L.docking_id, L.out_dir, &claimed, why, sizeof why);
   if (lock_fd < 0) {
     fprintf(stderr, NAME ": %s\n", why);
     return DOCK_EXIT_FAILURE;

@@ -122,6 +122,10 @@ topics_xml() {
   set +f
 }
 
+# Every endpoint of docking N is in partition docking-N (dds/dock_qos.h); a grant without
+# <partitions> allows only the default partition (DDS Security 1.1, 9.4.1.3).
+partitions_xml='          <partitions><partition>docking-*</partition></partitions>'
+
 permissions_xml() { # component
   pub=$(publishes "$1")
   sub=$(subscribes "$1")
@@ -143,10 +147,10 @@ permissions_xml() { # component
         </domains>
 EOF
   if [ -n "$pub" ]; then
-    printf '        <publish>\n          <topics>\n%s\n          </topics>\n        </publish>\n' "$(topics_xml "$pub")"
+    printf '        <publish>\n          <topics>\n%s\n          </topics>\n%s\n        </publish>\n' "$(topics_xml "$pub")" "$partitions_xml"
   fi
   if [ -n "$sub" ]; then
-    printf '        <subscribe>\n          <topics>\n%s\n          </topics>\n        </subscribe>\n' "$(topics_xml "$sub")"
+    printf '        <subscribe>\n          <topics>\n%s\n          </topics>\n%s\n        </subscribe>\n' "$(topics_xml "$sub")" "$partitions_xml"
   fi
   cat <<EOF
       </allow_rule>

@@ -73,7 +73,7 @@ int main(int argc, char **argv)
   for (int i = 0; i < DOCK_T_COUNT; i++) {
     const dock_topic_info *t = dock_topic_info_of((dock_topic_id)i);
     dds_entity_t tp = dds_create_topic(pp, t->desc, t->name, NULL, NULL);
-    dds_qos_t *q = dock_qos_create((dock_topic_id)i);
+    dds_qos_t *q = dock_qos_create((dock_topic_id)i, opt.docking_id);
     /* the reader's own history is not matched with the writer's: KEEP_ALL to count every sample */
     dds_qset_history(q, DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
     c[i].rd = dds_create_reader(pp, tp, q, NULL);

@@ -67,7 +67,7 @@ int main(int argc, char **argv)
       const dock_topic_info *t = dock_topic_info_of((dock_topic_id)id);
       const dds_topic_descriptor_t *td = type_of >= 0 ? dock_topic_info_of((dock_topic_id)type_of)->desc : t->desc;
       dds_entity_t tp = dds_create_topic(pp, td, t->name, NULL, NULL);
-      dds_qos_t *q = dock_qos_create((dock_topic_id)id);
+      dds_qos_t *q = dock_qos_create((dock_topic_id)id, opt.docking_id);
       dds_qset_userdata(q, NAME, strlen(NAME));
       if (best_effort) dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
       if (is_volatile) dds_qset_durability(q, DDS_DURABILITY_VOLATILE);

@@ -107,6 +107,11 @@ dds_add_test(dds_spoofed_health_ignored_and_reported 39 120
 dds_add_test(dds_flood_detected_and_reported 38 120
              sh ${HERE}/hostile_commands.sh flood ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/flood 38)
 # Concurrent default runs (issue 10): no --domain, so they claim domains 0-31 of this host.
+# Two dockings on one domain (issue 10): each docking's endpoints in their own partition.
+dds_add_test(dds_two_dockings_one_domain_lockstep_match_sim 195 180
+             sh ${HERE}/two_dockings.sh lockstep ${DDS_BIN} ${DDS_WORK}/two_dockings_lockstep 195)
+dds_add_test(dds_two_dockings_one_domain_realtime_loss_is_per_docking 196 120
+             sh ${HERE}/two_dockings.sh realtime ${DDS_BIN} ${DDS_WORK}/two_dockings_realtime 196)
 add_test(NAME dds_two_concurrent_default_runs_complete_and_match_sim
          COMMAND sh ${HERE}/concurrent_runs.sh ${DDS_BIN} ${DDS_WORK}/concurrent)
 set_tests_properties(dds_two_concurrent_default_runs_complete_and_match_sim PROPERTIES TIMEOUT 120 LABELS dds

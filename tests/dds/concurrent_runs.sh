@@ -35,6 +35,6 @@ dh=$(sed -n 's/^dock-launch: domain \([0-9]*\) .*/\1/p' "$work/holder.err")
 rs=$?
 wait $h
 [ $rs -eq 1 ] || fail "a second run on domain $dh exited $rs, expected 1"
-grep -q "dock-launch: domain $dh is in use by another run on this host (dock-launch pid $h, $work/holder)" "$work/second.err" ||
+grep -q "dock-launch: domain $dh is in use by another run of docking 1 on this host (dock-launch pid $h, $work/holder)" "$work/second.err" ||
   fail "the refusal does not name the other run"
 echo "ok: two concurrent runs on domains $da and $db, both identical to dock-sim, no gap; a taken domain is refused"

@@ -82,7 +82,7 @@ int main(int argc, char **argv)
   for (size_t i = 0; i < N_AUDITED; i++) {
     const dock_topic_info *t = dock_topic_info_of(audited[i].id);
     dds_entity_t tp = dds_create_topic(pp, t->desc, t->name, NULL, NULL);
-    dds_qos_t *q = dock_qos_create(audited[i].id);
+    dds_qos_t *q = dock_qos_create(audited[i].id, 1);
     rd[i] = tp < 0 ? tp : dds_create_reader(pp, tp, q, NULL);
     dds_delete_qos(q);
     if (rd[i] < 0) {

@@ -65,7 +65,7 @@ static Duration_t ns_duration(dds_duration_t d)
  * for Cyclone, so the two vendors cannot disagree. */
 template <class Q> static void table_qos(Q &q, dock_topic_id id)
 {
-  dds_qos_t *c = dock_qos_create(id);
+  dds_qos_t *c = dock_qos_create(id, 1); /* the row; the partition goes on the publisher and subscriber */
   dds_reliability_kind_t rk = DDS_RELIABILITY_RELIABLE;
   dds_durability_kind_t dk = DDS_DURABILITY_VOLATILE;
   dds_history_kind_t hk = DDS_HISTORY_KEEP_LAST;
@@ -402,8 +402,15 @@ int main(int argc, char **argv)
     fprintf(stderr, "%s: cannot create the Fast DDS participant on domain %d\n", NAME, domain);
     return 1;
   }
-  P.pub = P.pp->create_publisher(PUBLISHER_QOS_DEFAULT);
-  P.sub = P.pp->create_subscriber(SUBSCRIBER_QOS_DEFAULT);
+  /* the docking's partition, as every Cyclone node's endpoints (dock_qos_partition) */
+  char partition[32];
+  dock_qos_partition(docking_id, partition, sizeof partition);
+  PublisherQos pubq = PUBLISHER_QOS_DEFAULT;
+  SubscriberQos subq = SUBSCRIBER_QOS_DEFAULT;
+  pubq.partition().push_back(partition);
+  subq.partition().push_back(partition);
+  P.pub = P.pp->create_publisher(pubq);
+  P.sub = P.pp->create_subscriber(subq);
 #ifdef PEER_SENSORS
   (void)startup_timeout;
   (void)step_timeout;

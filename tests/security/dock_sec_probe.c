@@ -74,7 +74,7 @@ static int discover(dds_entity_t pp, double duration)
   dds_entity_t tp = dds_create_topic(pp, ti->desc, ti->name, NULL, NULL);
   dds_entity_t rd_act = 0;
   if (tp > 0) {
-    dds_qos_t *q = dock_qos_create(DOCK_T_ACTUATOR_COMMAND);
+    dds_qos_t *q = dock_qos_create(DOCK_T_ACTUATOR_COMMAND, 1);
     rd_act = dds_create_reader(pp, tp, q, NULL);
     dds_delete_qos(q);
   }
@@ -121,7 +121,7 @@ static int write_actuator(dds_entity_t pp, double duration)
     fprintf(stderr, NAME ": cannot create topic ActuatorCommand: %s\n", dds_strretcode(tp));
     return 3;
   }
-  dds_qos_t *q = dock_qos_create(DOCK_T_ACTUATOR_COMMAND);
+  dds_qos_t *q = dock_qos_create(DOCK_T_ACTUATOR_COMMAND, 1);
   dds_entity_t wr = dds_create_writer(pp, tp, q, NULL);
   dds_delete_qos(q);
   if (wr < 0) {
