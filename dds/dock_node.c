@@ -350,9 +350,9 @@ const char *dock_qos_policy_name(dds_qos_policy_id_t id)
 }
 
 /* What this endpoint asks or offers for the policy: the QoS the one table builds. */
-static void own_policy_text(dock_topic_id id, dds_qos_policy_id_t pol, char *buf, size_t len)
+static void own_policy_text(dock_topic_id id, uint32_t docking_id, dds_qos_policy_id_t pol, char *buf, size_t len)
 {
-  dds_qos_t *q = dock_qos_create(id, 1); /* the policies are every docking's; only the partition differs */
+  dds_qos_t *q = dock_qos_create(id, docking_id);
   dds_reliability_kind_t rk;
   dds_durability_kind_t dk;
   dds_liveliness_kind_t lk;
@@ -381,7 +381,14 @@ static void own_policy_text(dock_topic_id id, dds_qos_policy_id_t pol, char *buf
         else snprintf(buf, len, "%s, %lld ms lease", k, (long long)(d / DDS_MSECS(1)));
       }
       break;
-    case DDS_PARTITION_QOS_POLICY_ID: snprintf(buf, len, "the default partition"); break;
+    case DDS_PARTITION_QOS_POLICY_ID: {
+      char **ps = NULL;
+      uint32_t n_ps = 0;
+      if (dds_qget_partition(q, &n_ps, &ps) && n_ps == 1) snprintf(buf, len, "partition %s", ps[0]);
+      for (uint32_t i = 0; i < n_ps; i++) dds_free(ps[i]);
+      dds_free(ps);
+      break;
+    }
     case DDS_OWNERSHIP_QOS_POLICY_ID: snprintf(buf, len, "SHARED"); break;
     case DDS_DATA_REPRESENTATION_QOS_POLICY_ID: snprintf(buf, len, "XCDR1 (@final)"); break;
     default: break;
@@ -394,9 +401,10 @@ static void mismatch_clause(const qos_event_ctx *c, dds_qos_policy_id_t pol, cha
 {
   const dock_topic_info *t = dock_topic_info_of(c->id);
   char own[64];
-  own_policy_text(c->id, pol, own, sizeof own);
+  own_policy_text(c->id, c->n->opt.docking_id, pol, own, sizeof own);
   if (pol == DDS_PARTITION_QOS_POLICY_ID)
-    snprintf(buf, len, "a %s in another partition (this one is in %s)", c->is_reader ? "writer" : "reader", own);
+    snprintf(buf, len, "a %s in another partition (this one is in %s): another docking on this domain, or a "
+             "misconfigured peer", c->is_reader ? "writer" : "reader", own);
   else if (pol == DDS_TYPE_CONSISTENCY_ENFORCEMENT_QOS_POLICY_ID || pol == DDS_DATA_REPRESENTATION_QOS_POLICY_ID)
     snprintf(buf, len, "a %s of another type or data representation (this one: %s, XCDR1)", c->is_reader ? "writer" : "reader",
              t->type_name);
@@ -406,10 +414,21 @@ static void mismatch_clause(const qos_event_ctx *c, dds_qos_policy_id_t pol, cha
     snprintf(buf, len, "a reader that requests more %s than it offers (it offers %s)", dock_qos_policy_name(pol), own);
 }
 
+/* Another docking on the domain is in another partition by design: say so once per node, not at
+ * every endpoint it meets (an operator must tell noise from a fault). */
+static bool partition_said(qos_event_ctx *c, dds_qos_policy_id_t pol)
+{
+  if (pol != DDS_PARTITION_QOS_POLICY_ID) return false;
+  bool said = c->n->partition_said;
+  c->n->partition_said = true;
+  return said;
+}
+
 static void on_requested_incompatible(dds_entity_t rd, const dds_requested_incompatible_qos_status_t st, void *arg)
 {
   (void)rd;
-  const qos_event_ctx *c = arg;
+  qos_event_ctx *c = arg;
+  if (partition_said(c, st.last_policy_id)) return;
   const dock_topic_info *t = dock_topic_info_of(c->id);
   char why[192];
   mismatch_clause(c, st.last_policy_id, why, sizeof why);
@@ -420,7 +439,8 @@ static void on_requested_incompatible(dds_entity_t rd, const dds_requested_incom
 static void on_offered_incompatible(dds_entity_t wr, const dds_offered_incompatible_qos_status_t st, void *arg)
 {
   (void)wr;
-  const qos_event_ctx *c = arg;
+  qos_event_ctx *c = arg;
+  if (partition_said(c, st.last_policy_id)) return;
   const dock_topic_info *t = dock_topic_info_of(c->id);
   char why[192];
   mismatch_clause(c, st.last_policy_id, why, sizeof why);

@@ -76,7 +76,7 @@ const char *dock_node_common_usage(void);
 struct dock_node;
 /** What a QoS-event listener knows of its endpoint (one per endpoint, inside its node). */
 typedef struct dock_qos_event_ctx {
-  const struct dock_node *n;
+  struct dock_node *n;
   dock_topic_id id;
   bool is_reader;
   int logged_deadline; /**< [-] total_count at the last deadline line */
@@ -96,6 +96,7 @@ typedef struct dock_node {
   dds_entity_t stop_gc;             /**< guard condition in the waitset: triggered to stop the node */
   volatile int *stop_requested;     /**< the executor's own stop flag (NULL: only signals stop it) */
   int64_t live_asserted_ns;         /**< [ns] last dds_assert_liveliness */
+  bool partition_said;              /**< a peer in another partition was reported (once: usually another docking) */
   dds_entity_t manual_writers[DOCK_T_COUNT]; /**< the writers with a MANUAL_BY_TOPIC lease, asserted by the loop */
   int n_manual_writers;
   dock_qos_event_ctx qos_ctx[DOCK_NODE_MAX_ENDPOINTS];

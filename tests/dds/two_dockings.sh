@@ -3,8 +3,7 @@
 # each in its own partition (dds/dock_qos.h), judged from outside the processes.
 #   lockstep : docking 1 at U = 0.7 and docking 2 at the planner's U run together; each
 #              trajectory is byte-identical to dock-sim's for its own scenario, and no endpoint of
-#              either run ever matched more than its own docking's peers (its "matched:" lines
-#              are those of a run alone)
+#              either run matched another docking's (no "matched:" line names a component twice)
 #   realtime : docking 2's controller is stopped (SIGSTOP) for 1 s while both run; docking 2's
 #              plant declares its ActuatorCommand lost (its own watch: the other docking's live
 #              controller must not hide the loss), docking 1's plant never does, and docking 1
@@ -15,7 +14,12 @@ mode=$1 bin=$2 work=$3 domain=$4
 rm -rf "$work" && mkdir -p "$work" || exit 1
 fail() { echo "FAIL: $*"; for f in "$work"/*.err; do echo "---- $f"; tail -n 12 "$f"; done; exit 1; }
 verdict() { sed -n 's/.*"verdict":[[:space:]]*"\([A-Z_]*\)".*/\1/p' "$1/summary.json"; }
-matched() { grep -o "matched: .*" "$1" | sort; }
+# "matched: TOPIC KIND <-> N peers: a, b, c" lines that name one component twice: in one docking
+# each role is one process, so a repeated name is another docking's endpoint matched
+twice_matched() {
+  grep -o "matched: .*" "$1" | awk -F': ' '{ n = split($3, p, ", "); delete seen
+                                           for (i = 1; i <= n; i++) if (seen[p[i]]++) { print; break } }'
+}
 launch() { # ID OUT ERR FLAGS...
   id=$1 out=$2 err=$3
   shift 3
@@ -25,8 +29,6 @@ case "$mode" in
   lockstep)
     "$bin/dock-sim" --set U=0.7 --out "$work/sim1" >/dev/null 2>&1 || fail "dock-sim (docking 1)"
     "$bin/dock-sim" --out "$work/sim2" >/dev/null 2>&1 || fail "dock-sim (docking 2)"
-    # the control: docking 1 alone, for its matched lines
-    launch 1 "$work/alone" "$work/alone.err" --set U=0.7 || fail "docking 1 alone: exit $?"
     launch 1 "$work/d1" "$work/d1.err" --set U=0.7 &
     p1=$!
     launch 2 "$work/d2" "$work/d2.err" &
@@ -36,12 +38,13 @@ case "$mode" in
     [ $r1 -eq 0 ] && [ $r2 -eq 0 ] || fail "the two dockings exited $r1 and $r2"
     cmp "$work/sim1/trajectory.csv" "$work/d1/trajectory.csv" || fail "docking 1 differs from dock-sim"
     cmp "$work/sim2/trajectory.csv" "$work/d2/trajectory.csv" || fail "docking 2 differs from dock-sim"
-    matched "$work/alone.err" >"$work/alone.matched"
-    matched "$work/d1.err" >"$work/d1.matched"
-    [ -s "$work/alone.matched" ] || fail "no matched: line in the run alone (the method sees nothing)"
-    cmp "$work/alone.matched" "$work/d1.matched" ||
-      fail "docking 1's endpoints matched another docking's: $(diff "$work/alone.matched" "$work/d1.matched" | head -3 | tr '\n' ' ')"
-    echo "ok: dockings 1 and 2 on domain $domain both byte-identical to dock-sim; docking 1 matched only its own peers" ;;
+    for d in d1 d2; do
+      grep -q "matched: ProbeSensor reader <-> 1 writer: dock-plant" "$work/$d.err" ||
+        fail "$d: the controller's ProbeSensor reader did not match its plant alone (the method sees nothing)"
+      twice=$(twice_matched "$work/$d.err")
+      [ -z "$twice" ] || fail "$d: an endpoint matched another docking's: $twice"
+    done
+    echo "ok: dockings 1 and 2 on domain $domain both byte-identical to dock-sim; neither matched the other's endpoints" ;;
   realtime)
     "$bin/dock-sim" --set U=0.7 --out "$work/sim1" >/dev/null 2>&1 || fail "dock-sim (docking 1)"
     launch 1 "$work/d1" "$work/d1.err" --time realtime --set U=0.7 --set T=6 &

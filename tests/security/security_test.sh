@@ -280,7 +280,7 @@ case "$case_" in
     openssl req -x509 -newkey ec -pkeyopt ec_paramgen_curve:P-256 -nodes -keyout "$f/rogue_ca_key.pem" \
       -subj "/C=NL/O=Impact Docking Test/CN=Docking Test Permissions CA" -days 2 -out "$f/rogue_ca.pem" \
       -addext "keyUsage=critical,keyCertSign,digitalSignature" >/dev/null 2>&1 || fail "cannot make the rogue CA"
-    sed -e 's|<topic>[A-Za-z]*</topic>|<topic>*</topic>|' -e 's|<subscribe>|<publish><topics><topic>*</topic></topics></publish><subscribe>|' \
+    sed -e 's|<topic>[A-Za-z]*</topic>|<topic>*</topic>|' -e 's|<subscribe>|<publish><topics><topic>*</topic></topics><partitions><partition>*</partition></partitions></publish><subscribe>|' \
       "$pki/dock-console/permissions.xml" >"$f/permissions.xml"
     grep -q "<publish>" "$f/permissions.xml" || fail "cannot forge the grant"
     for d in permissions governance; do
