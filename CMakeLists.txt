@@ -30,6 +30,7 @@ pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 pkg_check_modules(CUNIT REQUIRED IMPORTED_TARGET cunit)
 
 enable_testing()
+include(cmake/dock_install.cmake)
 
 if(DOCK_WITH_DDS)
   find_package(CycloneDDS 0.10 REQUIRED CONFIG)
@@ -60,4 +61,12 @@ if(DOCK_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
-add_subdirectory(tests)
+# What `cmake --install` and the Debian packages carry (programs, data, units, CMake and
+# pkg-config files, CPack): docs/decisions.md, "Install layout". Before the tests, which use its lists.
+include(cmake/dock_package.cmake)
+
+# OFF for a package build (tests/install/package_test.sh): the programs and libraries alone.
+option(DOCK_BUILD_TESTS "Build the tests" ON)
+if(DOCK_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

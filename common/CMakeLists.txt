@@ -1,3 +1,18 @@
-add_library(dock_common STATIC dock_status.c dock_params.c dock_scenario_file.c dock_cli.c)
-target_include_directories(dock_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The build's revision, regenerated at every build (a configure-time value would go stale).
+set(DOCK_GIT_REVISION "unknown" CACHE STRING "Revision --version prints when the sources are not a git checkout")
+set(DOCK_REVISION_C ${CMAKE_CURRENT_BINARY_DIR}/dock_revision.c)
+add_custom_target(dock_revision ALL BYPRODUCTS ${DOCK_REVISION_C}
+                  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${DOCK_REVISION_C}
+                          -DFALLBACK=${DOCK_GIT_REVISION} -P ${PROJECT_SOURCE_DIR}/cmake/dock_revision.cmake
+                  COMMENT "git revision for --version" VERBATIM)
+
+add_library(dock_common STATIC dock_status.c dock_params.c dock_scenario_file.c dock_cli.c dock_version.c dock_paths.c
+                               ${DOCK_REVISION_C})
+add_dependencies(dock_common dock_revision)
+target_include_directories(dock_common PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(dock_common PUBLIC PkgConfig::INIH m)
+set_source_files_properties(dock_version.c PROPERTIES COMPILE_DEFINITIONS "DOCK_VERSION=\"${PROJECT_VERSION}\"")
+# installed data is found from the executable by this relative path (dock_paths.h), never an absolute one
+file(RELATIVE_PATH DOCK_REL_DATADIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/impact_docking)
+set_source_files_properties(dock_paths.c PROPERTIES COMPILE_DEFINITIONS "DOCK_REL_DATADIR=\"${DOCK_REL_DATADIR}\"")
+dock_export_library(dock_common common dock_params.h dock_status.h dock_exit.h dock_cli.h dock_version.h dock_paths.h)

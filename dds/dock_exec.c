@@ -10,6 +10,7 @@
 #include <time.h>
 
 #include "dock_cli.h"
+#include "dock_version.h"
 #include "dock_rt.h"
 
 #define MAX_REFUSAL_LOGS 10
@@ -564,6 +565,10 @@ static int parse_args(dock_exec *x, dock_node_opts *o)
     if (w > 0) {
       i += w - 1;
       continue;
+    }
+    if (strcmp(x->argv[i], "--version") == 0) {
+      dock_version_print(c->name);
+      return DOCK_EXIT_OK;
     }
     if (strcmp(x->argv[i], "--help") == 0 || strcmp(x->argv[i], "-h") == 0) {
       printf("usage: %s [flags]\n%s\n%s%s%s", c->name, c->summary, c->usage ? c->usage : "", dock_cli_scenario_usage(),

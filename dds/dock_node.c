@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "dock_cli.h"
+#include "dock_version.h"
 #include "dock_rt.h"
 #include "dock_scenario_text.h"
 
@@ -148,7 +149,8 @@ const char *dock_node_common_usage(void)
          "  --startup-timeout S   give up if peers do not appear within S seconds (default 30)\n"
          "  --step-timeout S      give up after S seconds without an expected sample (default 10)\n"
          "  --rt-priority N       run at SCHED_FIFO priority N (1-99), memory locked (default: normal scheduling)\n"
-         "  --cpu LIST            run on these CPUs only, e.g. 1 or 0,1 (default: any)\n";
+         "  --cpu LIST            run on these CPUs only, e.g. 1 or 0,1 (default: any)\n"
+         "  --version             print the version and the git revision, and exit\n";
 }
 
 void dock_node_log(const dock_node *n, const char *fmt, ...)
@@ -845,6 +847,10 @@ int dock_node_parse_simple(const char *prog, int argc, char **argv, const char *
     if (w > 0) {
       i += w - 1;
       continue;
+    }
+    if (strcmp(argv[i], "--version") == 0) {
+      dock_version_print(prog);
+      return 0;
     }
     if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
       printf("%s%s%s", usage_text, dock_cli_scenario_usage(), dock_node_common_usage());

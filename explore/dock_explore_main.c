@@ -16,6 +16,7 @@
 #endif
 
 #include "dock_cli.h"
+#include "dock_version.h"
 #include "dock_design.h"
 #include "dock_explore.h"
 #include "dock_output.h"
@@ -74,6 +75,7 @@ static void usage(FILE *out)
           "  --threads N         worker threads (default: all cores%s)\n"
           "  --out DIR           where STUDY.csv, STUDY.png, STUDY.json go (default out/explore)\n"
           "  --quiet             no progress on stderr\n"
+          "  --version           (alone) print the version and the git revision, and exit\n"
           "Exit: 0 done; 1 failure; 2 bad input; 130 interrupted (the finished rows are written).\n",
           dock_cli_scenario_usage(),
 #ifdef DOCK_EXPLORE_MPI
@@ -1061,6 +1063,10 @@ int main(int argc, char **argv)
 {
   cli c;
   int rank = 0, nranks = 1;
+  if (argc == 2 && strcmp(argv[1], "--version") == 0) {
+    dock_version_print(PROG);
+    return 0;
+  }
 #ifdef DOCK_EXPLORE_MPI
   MPI_Init(&argc, &argv);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);

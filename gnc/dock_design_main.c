@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "dock_cli.h"
+#include "dock_version.h"
 #include "dock_design.h"
 #include "dock_params.h"
 #include "dock_robust.h"
@@ -21,7 +22,7 @@
 static void usage(FILE *out)
 {
   fprintf(out,
-          "Usage: " PROG " [--scenario FILE] [--set NAME=VALUE]... [--json] [--strict] [--help] [--help-params]\n"
+          "Usage: " PROG " [--scenario FILE] [--set NAME=VALUE]... [--json] [--strict] [--help] [--help-params] [--version]\n"
           "       [--refine | --robust P [--disperse SPEC]... [--runs N] [--seed S] [--threads N]]\n"
           "\n"
           "The approach planner's analysis (plant-model.md section 6, paper section III): effective\n"
@@ -274,6 +275,9 @@ int main(int argc, char **argv)
     else if (strcmp(argv[i], "--strict") == 0) strict = true;
     else if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
       usage(stdout);
+      return 0;
+    } else if (strcmp(argv[i], "--version") == 0) {
+      dock_version_print(PROG);
       return 0;
     } else if (strcmp(argv[i], "--help-params") == 0) {
       dock_params_write_markdown(stdout);

@@ -1,10 +1,12 @@
 add_library(dock_plant STATIC plant.c plant_linalg.c)
-target_include_directories(dock_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(dock_plant PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(dock_plant PUBLIC dock_common m)
+dock_export_library(dock_plant plant plant.h)
 
 # The sensor models and the trajectory row: the in-process run and the plant node share them.
 add_library(dock_plant_sensors STATIC dock_sensors.c)
 target_link_libraries(dock_plant_sensors PUBLIC dock_plant dock_latch_monitor)
+dock_export_library(dock_plant_sensors plant_sensors dock_sensors.h)
 
 # The plant node (unit tests: tests/core/test_plant.c; the node's: tests/dds, tests/deploy).
 if(DOCK_WITH_DDS)

@@ -1,13 +1,17 @@
 # The in-process run (the lockstep contract the DDS stack reproduces), its files, its figures.
 add_library(dock_run STATIC dock_run.c)
-target_include_directories(dock_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(dock_run PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(dock_run PUBLIC dock_plant_sensors dock_impedance dock_latch_monitor dock_gnc)
+dock_export_library(dock_run run dock_run.h)
 
 add_library(dock_output STATIC dock_output.c)
 target_link_libraries(dock_output PUBLIC dock_run PkgConfig::CJSON)
+dock_export_library(dock_output output dock_output.h)
 
 add_library(dock_sim STATIC dock_plot.c)
 target_link_libraries(dock_sim PUBLIC dock_output)
+# ImpactDocking::sim: the in-process run with its files and figures (what dock-sim is made of)
+dock_export_library(dock_sim sim)
 
 add_executable(dock-sim dock_sim_main.c)
 target_link_libraries(dock-sim PRIVATE dock_sim dock_gnc_refine)

@@ -1,5 +1,6 @@
 /* trajectory.csv and summary.json, written atomically (tmp + rename). */
 #include "dock_output.h"
+#include "dock_version.h"
 
 #include <cJSON.h>
 #include <errno.h>
@@ -153,6 +154,10 @@ cJSON *dock_summary_json(const dock_params *prm, const dock_run_result *res, con
     add_exact(e, "y3", events[i].x[PY3]);
     cJSON_AddItemToArray(ev, e);
   }
+  /* which build wrote it: a result file names the exact sources (dock-sim and the recorder alike) */
+  cJSON *sw = cJSON_AddObjectToObject(o, "software");
+  cJSON_AddStringToObject(sw, "version", dock_version());
+  cJSON_AddStringToObject(sw, "git_revision", dock_git_revision());
   if (prm != NULL) {
     cJSON *pj = cJSON_AddObjectToObject(o, "parameters");
     for (int id = 0; id < DP_COUNT; id++) {

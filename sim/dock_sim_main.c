@@ -10,6 +10,7 @@
 #include "dock_output.h"
 #include "dock_refine.h"
 #include "dock_run.h"
+#include "dock_version.h"
 
 typedef struct recorder {
   dock_trajectory_writer *traj; /* NULL: rows are not written */
@@ -47,7 +48,8 @@ static void usage(FILE *out)
           "  --out DIR           write DIR/trajectory.csv and DIR/summary.json\n"
           "  --plot              also render DIR/*.png with gnuplot (needs --out)\n"
           "  --json              print summary.json to stdout instead of the text summary\n"
-          "  --bench N           run N times in-process without output; print timing as JSON\n",
+          "  --bench N           run N times in-process without output; print timing as JSON\n"
+          "  --version           print the version and the git revision, and exit\n",
           dock_cli_scenario_usage());
 }
 
@@ -121,6 +123,9 @@ int main(int argc, char **argv)
     }
     if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
       usage(stdout);
+      return 0;
+    } else if (strcmp(argv[i], "--version") == 0) {
+      dock_version_print("dock-sim");
       return 0;
     } else if (strcmp(argv[i], "--help-params") == 0) {
       dock_params_write_markdown(stdout);

@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "dock_cli.h"
+#include "dock_version.h"
 #include "dock_doctor.h"
 #include "dock_node.h"
 #include "dock_scenario_text.h"
@@ -340,6 +341,10 @@ int main(int argc, char **argv)
     }
     if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
       usage(stdout);
+      return 0;
+    }
+    if (strcmp(argv[i], "--version") == 0) {
+      dock_version_print(NAME);
       return 0;
     }
     if (strcmp(argv[i], "--markdown") == 0) {

@@ -24,6 +24,8 @@
 #include "dock_domain_lock.h"
 #include "dock_node.h"
 #include "dock_output.h"
+#include "dock_paths.h"
+#include "dock_version.h"
 
 #define NAME "dock-launch"
 #define MAX_ARGS 256
@@ -78,7 +80,7 @@ static void usage(FILE *out)
           "DIR/summary.json and the plots, as dock-sim does.\n"
           "%s"
           "  --domain N            DDS domain id (default: the first free one from 0 on this host; one run per domain)\n"
-          "  --dds-config FILE     Cyclone config (default: deploy/cyclonedds-loopback.xml)\n"
+          "  --dds-config FILE     Cyclone config (default: cyclonedds-loopback.xml in ../share/impact_docking/ of this program)\n"
           "  --time MODE           lockstep (default) or realtime\n"
           "  --docking-id N        docking instance key (default 1)\n"
           "  --startup-timeout S   passed to the processes (default 30)\n"
@@ -90,6 +92,7 @@ static void usage(FILE *out)
           "  --composed            run the five components as threads of this one process (same topics, QoS, executor)\n"
           "  --rt-priority N       passed to the components: SCHED_FIFO priority N, memory locked\n"
           "  --cpu LIST            passed to the components: their CPU affinity, e.g. 1 or 0,1\n"
+          "  --version             print the version and the git revision, and exit\n"
           "The processes' pids are written to DIR/launch.pids while they run.\n",
           dock_cli_scenario_usage());
 }
@@ -208,16 +211,12 @@ static void stop_all(launch *L, double grace)
   }
 }
 
+/* No --dds-config: the loopback config relative to this program (installed, then build tree). */
 static int default_config(launch *L)
 {
-  char cand[2][PATH_MAX + 64];
-  snprintf(cand[0], sizeof cand[0], "%s", DOCK_DEPLOY_DIR "/cyclonedds-loopback.xml");
-  snprintf(cand[1], sizeof cand[1], "%s/../share/cyclonedds-loopback.xml", L->bin_dir);
-  for (int i = 0; i < 2; i++) {
-    if (realpath(cand[i], L->config) != NULL && access(L->config, R_OK) == 0) return 0;
-  }
-  fprintf(stderr, NAME ": cannot find cyclonedds-loopback.xml (looked in %s and %s); give --dds-config FILE\n",
-          cand[0], cand[1]);
+  char tried[2 * PATH_MAX + 128];
+  if (dock_find_data("cyclonedds-loopback.xml", L->config, sizeof L->config, tried, sizeof tried) == 0) return 0;
+  fprintf(stderr, NAME ": cannot find cyclonedds-loopback.xml (looked in %s); give --dds-config FILE\n", tried);
   return -1;
 }
 
@@ -315,6 +314,10 @@ static int parse(launch *L, int argc, char **argv)
                   strcmp(f, "--timeout") == 0 || strcmp(f, "--delay-recorder") == 0;
     if (strcmp(f, "--help") == 0 || strcmp(f, "-h") == 0) {
       usage(stdout);
+      return 0;
+    }
+    if (strcmp(f, "--version") == 0) {
+      dock_version_print(NAME);
       return 0;
     }
     if (strcmp(f, "--no-plot") == 0) {
@@ -417,16 +420,11 @@ int main(int argc, char **argv)
   L.plot = true;
   int st = parse(&L, argc, argv);
   if (st >= 0) return st;
-  char self[PATH_MAX];
-  ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
-  if (n <= 0) {
+  /* the components are this program's siblings, wherever the install was moved */
+  if (dock_self_dir(L.bin_dir, sizeof L.bin_dir) != 0) {
     fprintf(stderr, NAME ": cannot find its own directory\n");
     return 1;
   }
-  self[n] = '\0';
-  char *slash = strrchr(self, '/');
-  *slash = '\0';
-  snprintf(L.bin_dir, sizeof L.bin_dir, "%s", self);
   if (mkdir(L.out_dir, 0777) != 0 && errno != EEXIST) {
     fprintf(stderr, NAME ": cannot create %s: %s\n", L.out_dir, strerror(errno));
     return 1;

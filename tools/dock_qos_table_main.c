@@ -3,11 +3,16 @@
 #include <string.h>
 
 #include "dock_qos.h"
+#include "dock_version.h"
 
 int main(int argc, char **argv)
 {
   if (argc > 1 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0)) {
-    printf("usage: dock-qos-table\nPrint the QoS of every docking topic as Markdown.\n");
+    printf("usage: dock-qos-table [--version]\nPrint the QoS of every docking topic as Markdown.\n");
+    return 0;
+  }
+  if (argc == 2 && strcmp(argv[1], "--version") == 0) {
+    dock_version_print("dock-qos-table");
     return 0;
   }
   if (argc > 1) {

@@ -1,0 +1,24 @@
+# The install and the Debian packages (issue 11): each test installs or packages the build
+# tree into a temporary place and uses it from there alone. Domains 165-179.
+add_test(NAME install_relocated_consumer_and_case_F
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} 165)
+# CYCLONEDDS_URI unset: dock-launch must find its loopback config itself
+set_tests_properties(install_relocated_consumer_and_case_F PROPERTIES TIMEOUT 300 LABELS install
+                     ENVIRONMENT "CYCLONEDDS_URI=")
+
+# every installed program answers --version (installed into a temporary prefix)
+add_test(NAME install_every_program_answers_version
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/version_test.sh --install ${PROJECT_BINARY_DIR} ${PROJECT_VERSION}
+                 ${DOCK_INSTALLED_PROGRAMS})
+set_tests_properties(install_every_program_answers_version PROPERTIES TIMEOUT 60 LABELS install)
+
+# The Debian packages: built in a package build of their own (prefix /usr), extracted and run.
+# RUN_SERIAL: its compile must not starve the real-time DDS tests of the 2 cores.
+add_test(NAME package_deb_extract_and_run_case_F
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} 166)
+set_tests_properties(package_deb_extract_and_run_case_F PROPERTIES TIMEOUT 600 LABELS "install;package" RUN_SERIAL TRUE
+                     ENVIRONMENT "CYCLONEDDS_URI=" FIXTURES_SETUP dock_debs)
+add_test(NAME package_deb_lintian_no_errors
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lintian_test.sh ${PROJECT_BINARY_DIR}/tests/install/package-build)
+set_tests_properties(package_deb_lintian_no_errors PROPERTIES TIMEOUT 300 LABELS "install;package" SKIP_RETURN_CODE 77
+                     FIXTURES_REQUIRED dock_debs)
