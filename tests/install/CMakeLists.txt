@@ -1,16 +1,22 @@
 # The install and the Debian packages (issue 11): each test installs or packages the build
 # tree into a temporary place and uses it from there alone. Domains 165-179.
-add_test(NAME install_relocated_consumer_and_case_F
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} 165)
-# CYCLONEDDS_URI unset: dock-launch must find its loopback config itself
-set_tests_properties(install_relocated_consumer_and_case_F PROPERTIES TIMEOUT 300 LABELS install
-                     ENVIRONMENT "CYCLONEDDS_URI=")
-
 # every installed program answers --version (installed into a temporary prefix)
 add_test(NAME install_every_program_answers_version
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/version_test.sh --install ${PROJECT_BINARY_DIR} ${PROJECT_VERSION}
                  ${DOCK_INSTALLED_PROGRAMS})
 set_tests_properties(install_every_program_answers_version PROPERTIES TIMEOUT 60 LABELS install)
+
+# Not in a sanitizer build: its instrumentation embeds source file names (for its reports) and its
+# static libraries need the sanitizer runtime in the outside project; what is installed and
+# packaged is the normal build, checked in the normal suite.
+if(DOCK_SANITIZE)
+  return()
+endif()
+add_test(NAME install_relocated_consumer_and_case_F
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} 165)
+# CYCLONEDDS_URI unset: dock-launch must find its loopback config itself
+set_tests_properties(install_relocated_consumer_and_case_F PROPERTIES TIMEOUT 300 LABELS install
+                     ENVIRONMENT "CYCLONEDDS_URI=")
 
 # The Debian packages: built in a package build of their own (prefix /usr), extracted and run.
 # RUN_SERIAL: its compile must not starve the real-time DDS tests of the 2 cores.

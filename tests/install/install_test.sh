@@ -16,7 +16,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 
 tmp=$(mktemp -d /tmp/dock-install.XXXXXX) || exit 1
 trap 'rm -rf "$tmp"' EXIT
-cmake --install "$build" --prefix "$tmp/stage" >"$tmp/install.log" 2>&1 || { cat "$tmp/install.log"; fail "cmake --install"; }
+cmake --install "$build" --strip --prefix "$tmp/stage" >"$tmp/install.log" 2>&1 || { cat "$tmp/install.log"; fail "cmake --install"; }
 mkdir -p "$tmp/elsewhere" && mv "$tmp/stage" "$tmp/elsewhere/impact_docking" || fail "cannot move the install"
 root=$tmp/elsewhere/impact_docking
 [ -x "$root/bin/dock-sim" ] && [ -x "$root/bin/dock-launch" ] || fail "dock-sim or dock-launch not installed in bin/"

@@ -24,8 +24,10 @@ prepare_tmp() {
   cp -r "$1/tests/install/consumer" "$3/consumer-src" && cp "$1/tests/install/relocated_run.sh" "$3/"
 }
 
-# no_tree_paths SRC BUILD DIR: no file under DIR names the source or build tree
+# no_tree_paths SRC BUILD DIR: no file under DIR names the source or build tree. The static
+# archives are left out: built with -g (RelWithDebInfo) their debug info names the sources, as it
+# should; the programs are installed stripped.
 no_tree_paths() {
-  _hits=$(grep -rlF -e "$1" -e "$2" "$3" 2>/dev/null)
+  _hits=$(grep -rlF --exclude='*.a' -e "$1" -e "$2" "$3" 2>/dev/null)
   [ -z "$_hits" ] || { echo "FAIL: installed files name the source or build tree: $_hits"; return 1; }
 }

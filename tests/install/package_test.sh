@@ -29,6 +29,9 @@ cmake -S "$src" -B "$pb" -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX=/usr 
 rm -f "$pb"/*.deb
 (cd "$pb" && cpack -G DEB) >>"$pb.log" 2>&1 || { tail -30 "$pb.log"; fail "cpack -G DEB"; }
 echo "ok: package build and cpack in $(( $(date +%s) - t0 )) s"
+# the files are compared byte for byte, revision included: both builds must be of the same sources
+rev() { sed -n 's/.*"\(.*\)";$/\1/p' "$1/common/dock_revision.c"; }
+[ "$(rev "$build")" = "$(rev "$pb")" ] || fail "the build tree is at revision $(rev "$build") but the sources at $(rev "$pb"): rebuild it (cmake --build) first"
 
 # 2. the two packages and what each holds
 run=$(ls "$pb"/impact-docking_*.deb 2>/dev/null) dev=$(ls "$pb"/impact-docking-dev_*.deb 2>/dev/null)
