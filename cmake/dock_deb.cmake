@@ -12,7 +12,7 @@ foreach(pkg impact-docking impact-docking-dev impact-docking-mpi)
   set(dir ${PROJECT_BINARY_DIR}/debian-doc/${pkg})
   file(WRITE ${dir}/changelog
        "${pkg} (${PROJECT_VERSION}) unstable; urgency=medium\n\n"
-       "  * Built with CPack from the project's sources; the project's history is its git log.\n\n"
+       "  * Built with CPack; the project's history is its git log.\n\n"
        " -- ${DOCK_PACKAGE_MAINTAINER}  ${DOCK_CHANGELOG_DATE}\n")
   execute_process(COMMAND gzip -9nf ${dir}/changelog RESULT_VARIABLE rc)
   if(rc EQUAL 0)

@@ -26,5 +26,5 @@ set_tests_properties(package_deb_extract_and_run_case_F PROPERTIES TIMEOUT 600 L
                      ENVIRONMENT "CYCLONEDDS_URI=" FIXTURES_SETUP dock_debs)
 add_test(NAME package_deb_lintian_no_errors
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lintian_test.sh ${PROJECT_BINARY_DIR}/tests/install/package-build)
-set_tests_properties(package_deb_lintian_no_errors PROPERTIES TIMEOUT 300 LABELS "install;package" SKIP_RETURN_CODE 77
+set_tests_properties(package_deb_lintian_no_errors PROPERTIES TIMEOUT 300 LABELS "install;package"
                      FIXTURES_REQUIRED dock_debs)

@@ -1,9 +1,9 @@
 #!/bin/sh
 # lintian on the packages package_test.sh built: no error (warnings are printed; the accepted
 # ones are listed in docs/decisions.md, "Install layout").
-# Usage: lintian_test.sh PACKAGE_BUILD_DIR. Exits 0, 1 on an error, 77 (skipped) without lintian.
+# Usage: lintian_test.sh PACKAGE_BUILD_DIR. Exits 0, or 1 on an error and without lintian (CI installs it: scripts/packages/package.txt).
 set -u
-command -v lintian >/dev/null 2>&1 || { echo "lintian is not installed (scripts/packages/package.txt): not checked"; exit 77; }
+command -v lintian >/dev/null 2>&1 || { echo "FAIL: lintian is not installed (scripts/packages/package.txt)"; exit 1; }
 debs=$(ls "$1"/*.deb 2>/dev/null) || { echo "FAIL: no packages in $1 (package_test.sh makes them)"; exit 1; }
 # shellcheck disable=SC2086
 out=$(lintian --fail-on error --no-tag-display-limit $debs 2>&1)
