@@ -22,6 +22,8 @@
 #                        report RTPS and multicast packet counts per link
 #       --timeout S      give up after S seconds (default 120)
 #       --plant-flag F   one more flag for dock-plant (repeatable)
+#       --security-dir D DDS Security: component C runs with D/C/cyclonedds.xml, its own identity
+#                        (deploy/security/make-test-pki.sh --hosts D: the role configs plus <Security>)
 #
 # Everything stays inside the namespaces: the veth pairs are created inside them (nothing is
 # added to the machine's own namespace), IPv6 is off in them (no link-local multicast), and
@@ -100,7 +102,7 @@ loss_report() {
 # ---- run: the whole stack, one component per host ----
 run() {
   bin="$HERE/../../build/bin" prefix="dk$$" domain=7 out="" tmode=lockstep netem_spec="" loss_spec="" capture=0 timeout=120
-  plant_flags=""
+  plant_flags="" secdir=""
   while [ $# -gt 0 ] && [ "$1" != "--" ]; do
     case $1 in
       --bin) bin=$2; shift 2 ;;
@@ -113,6 +115,7 @@ run() {
       --capture) capture=1; shift ;;
       --timeout) timeout=$2; shift 2 ;;
       --plant-flag) plant_flags="$plant_flags $2"; shift 2 ;;
+      --security-dir) secdir=$2; shift 2 ;;
       *) echo "netns-hosts.sh: unknown option $1" >&2; return 2 ;;
     esac
   done
@@ -146,6 +149,15 @@ run() {
       while ! grep -q "listening on" "$out/tcpdump-$h.log" 2>/dev/null && [ $i -lt 50 ]; do sleep 0.1; i=$((i + 1)); done
     done
   fi
+  # each component's config: its host's role file, or with --security-dir its own secured one
+  cfg() { # COMPONENT HOST
+    if [ -n "$secdir" ]; then echo "$secdir/$1/cyclonedds.xml"; else echo "$HERE/cyclonedds-$2.xml"; fi
+  }
+  if [ -n "$secdir" ]; then
+    for c in dock-gnc dock-impedance dock-latch-monitor dock-recorder dock-plant; do
+      [ -r "$secdir/$c/cyclonedds.xml" ] || { echo "netns-hosts.sh: $secdir/$c/cyclonedds.xml: cannot read it" >&2; return 1; }
+    done
+  fi
   nodeflags="--domain $domain --time $tmode --startup-timeout 30 --step-timeout 10"
   pids=""
   node() { # HOST LOG PROGRAM FLAGS...
@@ -157,12 +169,12 @@ run() {
     pids="$pids $!"
     eval "pid_$log=$!"
   }
-  node gnc gnc "$bin/dock-gnc" $nodeflags --dds-config "$HERE/cyclonedds-gnc.xml" "$@"
-  node chaser impedance "$bin/dock-impedance" $nodeflags --dds-config "$HERE/cyclonedds-chaser.xml"
-  node target monitor "$bin/dock-latch-monitor" $nodeflags --dds-config "$HERE/cyclonedds-target.xml"
-  node sim recorder "$bin/dock-recorder" $nodeflags --dds-config "$HERE/cyclonedds-sim.xml" --out "$out/run"
+  node gnc gnc "$bin/dock-gnc" $nodeflags --dds-config "$(cfg dock-gnc gnc)" "$@"
+  node chaser impedance "$bin/dock-impedance" $nodeflags --dds-config "$(cfg dock-impedance chaser)"
+  node target monitor "$bin/dock-latch-monitor" $nodeflags --dds-config "$(cfg dock-latch-monitor target)"
+  node sim recorder "$bin/dock-recorder" $nodeflags --dds-config "$(cfg dock-recorder sim)" --out "$out/run"
   # shellcheck disable=SC2086
-  node sim plant "$bin/dock-plant" $nodeflags --dds-config "$HERE/cyclonedds-sim.xml" $plant_flags
+  node sim plant "$bin/dock-plant" $nodeflags --dds-config "$(cfg dock-plant sim)" $plant_flags
   echo "started on 4 hosts: dock-gnc@10.77.0.11 dock-impedance@10.77.0.12 dock-latch-monitor@10.77.0.13" \
        "dock-plant+dock-recorder@10.77.0.14 (domain $domain, $tmode)"
   rc=0
@@ -213,5 +225,5 @@ case $cmd in
   netem) netem "$@" ;;
   loss) loss "$@" ;;
   run) run "$@"; exit $? ;;
-  *) sed -n '2,27p' "$0"; exit 2 ;;
+  *) sed -n '2,29p' "$0"; exit 2 ;;
 esac

@@ -5,10 +5,25 @@
 # component, and one Cyclone DDS configuration per component (loopback-only, or the avionics
 # network with --avionics).
 #
-# Usage: make-test-pki.sh [--avionics | --base FILE] [--lib-dir DIR] [--days N] [--grant-seconds S] OUT_DIR
+# Usage: make-test-pki.sh [--avionics | --hosts | --base FILE] [--lib-dir DIR] [--days N] [--grant-seconds S]
+#                         [--grants FILE] [--refused COMPONENT] OUT_DIR
 #   --base FILE  take the network settings (everything inside <Domain>) of each config from the
 #                Cyclone XML FILE (default deploy/cyclonedds-loopback.xml); --avionics is
 #                --base deploy/cyclonedds-avionics.xml
+#   --hosts      each component's network settings from the role config of its avionics host,
+#                deploy/avionics/cyclonedds-HOST.xml, HOST the one its systemd unit
+#                (deploy/avionics/systemd/COMPONENT.service) starts it with; dock-console on the
+#                sim host. The configs bind to DOCK_IFADDR and list the DOCK_PEER_* as the units'.
+#   --grants FILE  the policy (default grants.txt beside this script)
+#   --refused COMPONENT  also make identities of COMPONENT that its peers must refuse, each in
+#                OUT_DIR/refused/KIND/ with its certificate, key, permissions and cyclonedds.xml:
+#                  expired       the identity CA's certificate, valid only until yesterday
+#                  foreign-ca    the right subject, signed by another CA with the identity CA's
+#                                very name; the config trusts the real identity CA
+#                  rogue-ca      the same certificate, and the config trusts that other CA (an
+#                                insider with its own trust anchor: it starts, its peers refuse it)
+#                  wrong-subject a valid certificate of the identity CA for CN=dock-impostor, with
+#                                COMPONENT's genuine signed grant (a copied grant)
 #
 # OUT_DIR receives (it is created; an existing set is replaced):
 #   identity_ca.pem, permissions_ca.pem        the two CA certificates (public)
@@ -30,9 +45,15 @@ base="$here/../cyclonedds-loopback.xml"
 lib_dir=""
 days=3650
 grant_seconds="" # --grant-seconds S: grants that end S seconds from now (a test of expiry mid-run)
+hosts=0
+grants="$here/grants.txt"
+refused=""
 while [ $# -gt 1 ]; do
   case "$1" in
     --avionics) base="$here/../cyclonedds-avionics.xml"; shift ;;
+    --hosts) hosts=1; shift ;;
+    --grants) grants=$2; shift 2 ;;
+    --refused) refused=$2; shift 2 ;;
     --base) base=$2; shift 2 ;;
     --lib-dir) lib_dir=$2; shift 2 ;;
     --days) days=$2; shift 2 ;;
@@ -40,7 +61,7 @@ while [ $# -gt 1 ]; do
     *) echo "make-test-pki.sh: unknown option '$1'" >&2; exit 2 ;;
   esac
 done
-[ $# -eq 1 ] || { echo "usage: make-test-pki.sh [--avionics | --base FILE] [--lib-dir DIR] [--days N] [--grant-seconds S] OUT_DIR" >&2; exit 2; }
+[ $# -eq 1 ] || { echo "usage: make-test-pki.sh [--avionics | --hosts | --base FILE] [--lib-dir DIR] [--days N] [--grant-seconds S] [--grants FILE] [--refused COMPONENT] OUT_DIR" >&2; exit 2; }
 [ -r "$base" ] || { echo "make-test-pki.sh: $base: cannot read the base config" >&2; exit 1; }
 grep -q "<Security" "$base" && { echo "make-test-pki.sh: $base already has a <Security> section" >&2; exit 1; }
 out=$1
@@ -64,9 +85,26 @@ plugins=$(find_plugins) || {
   exit 1
 }
 
-grants="$here/grants.txt"
 [ -r "$grants" ] || { echo "make-test-pki.sh: $grants: cannot read the grants" >&2; exit 1; }
 components=$(sed 's/#.*//' "$grants" | awk 'NF { print $1 }' | awk '!seen[$0]++' | tr '\n' ' ')
+if [ -n "$refused" ]; then
+  echo " $components " | grep -q " $refused " || { echo "make-test-pki.sh: --refused $refused: not a component of $grants" >&2; exit 2; }
+fi
+
+# --hosts: the base config of a component is its avionics host's, the one its unit names
+units="$here/../avionics/systemd"
+host_base_of() { # component
+  [ "$1" = dock-console ] && { echo "$here/../avionics/cyclonedds-sim.xml"; return 0; }
+  h=$(sed -n 's|^ExecStart=.*/deploy/avionics/\(cyclonedds-[a-z]*\.xml\).*|\1|p' "$units/$1.service" 2>/dev/null)
+  [ -n "$h" ] && [ -r "$here/../avionics/$h" ] || {
+    echo "make-test-pki.sh: --hosts: $units/$1.service names no readable deploy/avionics/cyclonedds-HOST.xml" >&2
+    return 1
+  }
+  echo "$here/../avionics/$h"
+}
+if [ $hosts -eq 1 ]; then
+  for c in $components; do host_base_of "$c" >/dev/null || exit 1; done
+fi
 
 # Least privilege: what each component may publish and subscribe to (grants.txt).
 topics_of() { # component publish|subscribe
@@ -158,23 +196,26 @@ EOF
 }
 
 # The network settings of the base config: what is inside its <Domain> element.
-general_xml() {
-  sed -n '/<Domain[ >]/,/<\/Domain>/p' "$base" | sed '1d;$d'
+general_xml() { # component
+  b=$base
+  [ $hosts -eq 1 ] && b=$(host_base_of "$1")
+  sed -n '/<Domain[ >]/,/<\/Domain>/p' "$b" | sed '1d;$d'
 }
 
-config_xml() { # component
-  d="$out/$1"
+config_xml() { # component [DIR [IDENTITY_CA]]: DIR holds its identity and permissions (default OUT_DIR/component)
+  d=${2:-$out/$1}
+  ca=${3:-$out/identity_ca.pem}
   cat <<EOF
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Cyclone DDS config of $1 with DDS Security (made by deploy/security/make-test-pki.sh). -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain Id="any">
-$(general_xml)
+$(general_xml "$1")
     <Security>
       <Authentication>
         <Library path="$plugins/libdds_security_auth.so" initFunction="init_authentication" finalizeFunction="finalize_authentication"/>
         <IdentityCertificate>file:$d/identity.pem</IdentityCertificate>
-        <IdentityCA>file:$out/identity_ca.pem</IdentityCA>
+        <IdentityCA>file:$ca</IdentityCA>
         <PrivateKey>file:$d/identity_key.pem</PrivateKey>
       </Authentication>
       <AccessControl>
@@ -208,5 +249,55 @@ for c in $components; do
   sign_doc "$d/permissions.xml" "$d/permissions.p7s"
   config_xml "$c" >"$d/cyclonedds.xml"
 done
-rm -f "$out"/private/*.csr "$out"/*.srl
+
+# --refused COMPONENT: identities that the stack must refuse (tests/security/security_test.sh refused)
+r="$out/refused"
+if [ -n "$refused" ]; then
+  c=$refused
+  mkdir -p "$r/expired" "$r/foreign-ca" "$r/rogue-ca" "$r/wrong-subject" "$out/private/ca-db"
+  # expired: the identity CA signs a certificate valid from two days ago until yesterday
+  # (openssl ca: x509 -req of OpenSSL 3.0 cannot date a certificate in the past)
+  : >"$out/private/ca-db/index.txt"
+  echo 1000 >"$out/private/ca-db/serial"
+  printf '%s\n' "[ca]" "default_ca = expired" "[expired]" "database = $out/private/ca-db/index.txt" \
+    "new_certs_dir = $out/private/ca-db" "serial = $out/private/ca-db/serial" "default_md = sha256" \
+    "policy = any" "unique_subject = no" "[any]" "commonName = supplied" >"$out/private/ca-db/ca.cnf"
+  umask 077
+  ec_key "$r/expired/identity_key.pem"
+  umask 022
+  ossl req -new -key "$r/expired/identity_key.pem" -subj "/C=NL/O=$org/CN=$c" -out "$out/private/expired.csr"
+  ossl ca -batch -config "$out/private/ca-db/ca.cnf" -notext -preserveDN -cert "$out/identity_ca.pem" \
+    -keyfile "$out/private/identity_ca_key.pem" -startdate "$(date -u -d '-2 days' +%Y%m%d%H%M%SZ)" \
+    -enddate "$(date -u -d '-1 day' +%Y%m%d%H%M%SZ)" -extfile "$out/private/ca.ext" -extensions leaf \
+    -in "$out/private/expired.csr" -out "$r/expired/identity.pem"
+  # foreign-ca and rogue-ca: another CA, with the identity CA's name, signs the right subject
+  umask 077
+  ec_key "$out/private/foreign_ca_key.pem"
+  umask 022
+  ossl req -x509 -new -key "$out/private/foreign_ca_key.pem" -sha256 -days "$days" \
+    -subj "/C=NL/O=$org/CN=Docking Test Identity CA" -extensions ca -config "$out/private/ca.ext" -out "$r/foreign_ca.pem"
+  umask 077
+  ec_key "$r/foreign-ca/identity_key.pem"
+  umask 022
+  ossl req -new -key "$r/foreign-ca/identity_key.pem" -subj "/C=NL/O=$org/CN=$c" -out "$out/private/foreign.csr"
+  ossl x509 -req -in "$out/private/foreign.csr" -CA "$r/foreign_ca.pem" -CAkey "$out/private/foreign_ca_key.pem" \
+    -CAcreateserial -CAserial "$out/private/foreign_ca.srl" -sha256 -days "$days" -extfile "$out/private/ca.ext" \
+    -extensions leaf -out "$r/foreign-ca/identity.pem"
+  cp -p "$r/foreign-ca/identity.pem" "$r/foreign-ca/identity_key.pem" "$r/rogue-ca/"
+  # wrong-subject: a genuine certificate, for another subject than the grant's
+  umask 077
+  ec_key "$r/wrong-subject/identity_key.pem"
+  umask 022
+  ossl req -new -key "$r/wrong-subject/identity_key.pem" -subj "/C=NL/O=$org/CN=dock-impostor" -out "$out/private/impostor.csr"
+  ossl x509 -req -in "$out/private/impostor.csr" -CA "$out/identity_ca.pem" -CAkey "$out/private/identity_ca_key.pem" \
+    -CAcreateserial -sha256 -days "$days" -extfile "$out/private/ca.ext" -extensions leaf -out "$r/wrong-subject/identity.pem"
+  # each with COMPONENT's genuine signed grant
+  for k in expired foreign-ca rogue-ca wrong-subject; do
+    cp "$out/$c/permissions.xml" "$out/$c/permissions.p7s" "$r/$k/"
+    ca="$out/identity_ca.pem"
+    [ $k = rogue-ca ] && ca="$r/foreign_ca.pem"
+    config_xml "$c" "$r/$k" "$ca" >"$r/$k/cyclonedds.xml"
+  done
+fi
+rm -f "$out"/private/*.csr "$out"/*.srl "$r"/*.srl
 echo "make-test-pki.sh: made $out (plugins in $plugins; $(echo $components | wc -w) identities)"

@@ -1,5 +1,6 @@
 # DDS Security (issue 5, item 4): test PKI, encryption on the wire, authentication and access
-# control. Every participant runs on loopback only; each test has its own domain id (90-99) and a
+# control. Every participant runs on loopback only (the four-hosts test: in namespaces it makes);
+# each test has its own domain id (90-99, 180-182) and a
 # TIMEOUT. The PKI (private keys included) is made at test time in this build directory.
 
 add_executable(dock-sec-probe dock_sec_probe.c)
@@ -30,6 +31,17 @@ security_add_test(security_no_actuator_write_grant_no_writer_plant_gets_nothing 
 security_add_test(security_tampered_permissions_refused_at_startup tampered-permissions 93 60)
 security_add_test(security_tampered_governance_refused_at_startup tampered-governance 94 60)
 security_add_test(security_avionics_configs_start_a_secure_participant avionics 97 90)
+# Issue 10, "Security": refused identities and the whole access-control matrix (domains 180-194).
+security_add_test(security_expired_foreign_ca_wrong_subject_identities_refused_never_join refused-identity 181 90)
+security_add_test(security_every_ungranted_write_and_read_refused_forged_grant_matches_nobody matrix 182 90)
+
+# The secured stack on the four namespace hosts, one identity per component (needs root, as the
+# deploy tests; skipped, exit 77, without it).
+add_test(NAME security_four_namespace_hosts_own_identities_case_F_matches_sim
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/secure_hosts.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin
+                 ${CMAKE_CURRENT_BINARY_DIR}/secure_hosts 180)
+set_tests_properties(security_four_namespace_hosts_own_identities_case_F_matches_sim PROPERTIES TIMEOUT 150
+                     LABELS "dds;security;deploy" ENVIRONMENT "CYCLONEDDS_URI=" SKIP_RETURN_CODE 77)
 
 # A hostile peer (issue "Hostile peers on the bus", item 2; docs/security-pmd.md): one forged
 # participant-message dispose naming dock-impedance, sent to the running plant before contact.

@@ -15,8 +15,19 @@
  *       write-actuator: written=W matched_readers_max=R
  *     If the writer cannot be created it says why on stderr and exits 3.
  *
+ *   dock-sec-probe --dds-config FILE --domain N --mode matrix --duration S
+ *     Tries, for every topic of the QoS table (dds/dock_qos.c), to create the topic, a writer
+ *     and a reader with the table's QoS, all in one participant, then holds what it got for S
+ *     seconds and counts the remote endpoints (of other participants) each one matched. Per
+ *     topic, in the table's order, one line as it is tried and one at the end:
+ *       matrix: TOPIC topic=R writer=R reader=R
+ *       matched: TOPIC writer=N reader=M
+ *     R is ok, refused (DDS_RETCODE_NOT_ALLOWED_BY_SECURITY: the local access control said no)
+ *     or error:REASON (anything else); N, M the most remote readers / writers matched at once,
+ *     or - where there is no such endpoint. A refused topic refuses its writer and reader.
+ *
  * Exit status: 0 done, 1 the participant could not be created (reason on stderr), 2 bad
- * flags, 3 the writer was refused.
+ * flags, 3 the writer was refused (write-actuator).
  */
 #include <limits.h>
 #include <math.h>
@@ -34,7 +45,7 @@
 
 static int usage(void)
 {
-  fprintf(stderr, "usage: " NAME " --dds-config FILE --domain N --mode discover|write-actuator --duration S\n");
+  fprintf(stderr, "usage: " NAME " --dds-config FILE --domain N --mode discover|write-actuator|matrix --duration S\n");
   return 2;
 }
 
@@ -143,6 +154,75 @@ static int write_actuator(dds_entity_t pp, double duration)
   return 0;
 }
 
+static const char *verdict_of(dds_return_t rc, char *buf, size_t len)
+{
+  if (rc > 0) return "ok";
+  if (rc == DDS_RETCODE_NOT_ALLOWED_BY_SECURITY) return "refused";
+  snprintf(buf, len, "error:%s", dds_strretcode(rc));
+  for (char *c = buf; *c; c++)
+    if (*c == ' ') *c = '_';
+  return buf;
+}
+
+/* Remote endpoints matched by @p ep (a writer if @p is_writer): the participants other than
+ * @p own. Cyclone matches a writer and a reader of one participant with each other, which says
+ * nothing about access control between nodes. */
+static int remote_matches(dds_entity_t ep, bool is_writer, const dds_guid_t *own)
+{
+  dds_instance_handle_t h[64];
+  dds_return_t n = is_writer ? dds_get_matched_subscriptions(ep, h, 64) : dds_get_matched_publications(ep, h, 64);
+  if (n < 0) return -1;
+  int remote = 0;
+  for (int i = 0; i < n && i < 64; i++) {
+    dds_builtintopic_endpoint_t *e =
+      is_writer ? dds_get_matched_subscription_data(ep, h[i]) : dds_get_matched_publication_data(ep, h[i]);
+    if (e == NULL) continue;
+    if (!same_guid(&e->participant_key, own)) remote++;
+    dds_builtintopic_free_endpoint(e);
+  }
+  return remote;
+}
+
+static int matrix(dds_entity_t pp, double duration)
+{
+  dds_guid_t own;
+  if (dds_get_guid(pp, &own) != DDS_RETCODE_OK) return 1;
+  dds_entity_t wr[DOCK_T_COUNT], rd[DOCK_T_COUNT];
+  int wmax[DOCK_T_COUNT], rmax[DOCK_T_COUNT];
+  for (int i = 0; i < DOCK_T_COUNT; i++) {
+    const dock_topic_info *ti = dock_topic_info_of((dock_topic_id)i);
+    char b1[64], b2[64], b3[64];
+    dds_entity_t tp = dds_create_topic(pp, ti->desc, ti->name, NULL, NULL);
+    wr[i] = rd[i] = tp;
+    if (tp > 0) {
+      dds_qos_t *q = dock_qos_create((dock_topic_id)i);
+      wr[i] = dds_create_writer(pp, tp, q, NULL);
+      rd[i] = dds_create_reader(pp, tp, q, NULL);
+      dds_delete_qos(q);
+    }
+    wmax[i] = rmax[i] = 0;
+    printf("matrix: %s topic=%s writer=%s reader=%s\n", ti->name, verdict_of(tp, b1, sizeof b1),
+           verdict_of(wr[i], b2, sizeof b2), verdict_of(rd[i], b3, sizeof b3));
+  }
+  fflush(stdout);
+  int64_t end = dds_time() + (int64_t)(duration * 1e9);
+  while (dds_time() < end) {
+    for (int i = 0; i < DOCK_T_COUNT; i++) {
+      int n;
+      if (wr[i] > 0 && (n = remote_matches(wr[i], true, &own)) > wmax[i]) wmax[i] = n;
+      if (rd[i] > 0 && (n = remote_matches(rd[i], false, &own)) > rmax[i]) rmax[i] = n;
+    }
+    dds_sleepfor(DDS_MSECS(50));
+  }
+  for (int i = 0; i < DOCK_T_COUNT; i++) {
+    char w[16] = "-", r[16] = "-";
+    if (wr[i] > 0) snprintf(w, sizeof w, "%d", wmax[i]);
+    if (rd[i] > 0) snprintf(r, sizeof r, "%d", rmax[i]);
+    printf("matched: %s writer=%s reader=%s\n", dock_topic_info_of((dock_topic_id)i)->name, w, r);
+  }
+  return 0;
+}
+
 int main(int argc, char **argv)
 {
   const char *config = NULL, *mode = NULL;
@@ -181,6 +261,8 @@ int main(int argc, char **argv)
     rc = discover(pp, duration);
   else if (strcmp(mode, "write-actuator") == 0)
     rc = write_actuator(pp, duration);
+  else if (strcmp(mode, "matrix") == 0)
+    rc = matrix(pp, duration);
   else
     rc = usage();
   fflush(stdout);

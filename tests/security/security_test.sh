@@ -16,6 +16,16 @@
 #                writer; an intruder with a forged grant can, but the plant never receives a
 #                sample from it (the run equals dock-sim's, no command rejected)
 #   avionics     make-test-pki.sh --avionics makes configs that Cyclone accepts (addresses 127.0.0.1)
+#   refused-identity
+#                an expired identity certificate, one signed by a CA that is not the identity CA
+#                (trusting the real CA, or its own), and a valid certificate whose subject is not
+#                its grant's: none joins (dock-doctor with the console identity never sees its
+#                endpoints, while the genuine identity's control run shows them), each is refused
+#                with its reason in one line, and the node exits 1 within bounded time
+#   matrix       every identity (5 components, dock-console) tries a writer and a reader of every
+#                topic: the local access control creates exactly what grants.txt allows and
+#                refuses the rest; every granted endpoint matches the granted remote ones, and an
+#                intruder with a forged all-topics grant gets its endpoints but matches no one
 #   tampered-permissions / tampered-governance
 #                a permissions or governance document edited after signing is refused at start-up
 # Exits 0 if the checks hold, 1 (saying which) if not.
@@ -105,6 +115,31 @@ who_and_where() { # FILE
   tshark -r "$1" -n -T fields -E separator=/t -e rtps.param.entityName -e rtps.param.userData -e rtps.property_name \
     2>/dev/null | tr '\t,' '\n\n' | grep -E '^(dock-|646f636b2d|__Hostname|__ProcessName|__Pid)' | sort -u
 }
+# forge_console DIR: the console's genuine identity with a grant to publish and subscribe every
+# topic, signed (with the governance) by a permissions CA of its own: DIR/cyclonedds.xml
+forge_console() {
+  f=$1
+  mkdir -p "$f"
+  openssl req -x509 -newkey ec -pkeyopt ec_paramgen_curve:P-256 -nodes -keyout "$f/rogue_ca_key.pem" \
+    -subj "/C=NL/O=Impact Docking Test/CN=Docking Test Permissions CA" -days 2 -out "$f/rogue_ca.pem" \
+    -addext "keyUsage=critical,keyCertSign,digitalSignature" >/dev/null 2>&1 || fail "cannot make the rogue CA"
+  sed -e 's|<topic>[A-Za-z]*</topic>|<topic>*</topic>|' -e 's|<subscribe>|<publish><topics><topic>*</topic></topics></publish><subscribe>|' \
+    "$pki/dock-console/permissions.xml" >"$f/permissions.xml"
+  grep -q "<publish>" "$f/permissions.xml" || fail "cannot forge the grant"
+  for d in permissions governance; do
+    src_xml="$f/permissions.xml"
+    [ $d = governance ] && src_xml="$pki/governance.xml"
+    openssl smime -sign -text -in "$src_xml" -out "$f/$d.p7s" -signer "$f/rogue_ca.pem" -inkey "$f/rogue_ca_key.pem" ||
+      fail "cannot sign the forged $d"
+  done
+  sed -e "s|file:$pki/permissions_ca.pem|file:$f/rogue_ca.pem|" -e "s|file:$pki/governance.p7s|file:$f/governance.p7s|" \
+    -e "s|file:$pki/dock-console/permissions.p7s|file:$f/permissions.p7s|" "$pki/dock-console/cyclonedds.xml" >"$f/cyclonedds.xml"
+  grep -q rogue_ca "$f/cyclonedds.xml" || fail "cannot make the intruder's config"
+}
+
+# elapsed_since T0: seconds since T0 (date +%s.%N)
+elapsed_since() { echo "$(date +%s.%N) $1" | awk '{ printf "%.1f", $1 - $2 }'; }
+
 case "$case_" in
   pki)
     sh "$src/deploy/security/make-test-pki.sh" "$pki" || fail "make-test-pki.sh failed"
@@ -276,22 +311,7 @@ case "$case_" in
     # 2. the same identity with a grant forged by its own CA: it gets its writer locally, but
     #    no component trusts that CA, so the plant never matches it, never receives a sample
     f="$work/forged"
-    mkdir -p "$f"
-    openssl req -x509 -newkey ec -pkeyopt ec_paramgen_curve:P-256 -nodes -keyout "$f/rogue_ca_key.pem" \
-      -subj "/C=NL/O=Impact Docking Test/CN=Docking Test Permissions CA" -days 2 -out "$f/rogue_ca.pem" \
-      -addext "keyUsage=critical,keyCertSign,digitalSignature" >/dev/null 2>&1 || fail "cannot make the rogue CA"
-    sed -e 's|<topic>[A-Za-z]*</topic>|<topic>*</topic>|' -e 's|<subscribe>|<publish><topics><topic>*</topic></topics></publish><subscribe>|' \
-      "$pki/dock-console/permissions.xml" >"$f/permissions.xml"
-    grep -q "<publish>" "$f/permissions.xml" || fail "cannot forge the grant"
-    for d in permissions governance; do
-      src_xml="$f/permissions.xml"
-      [ $d = governance ] && src_xml="$pki/governance.xml"
-      openssl smime -sign -text -in "$src_xml" -out "$f/$d.p7s" -signer "$f/rogue_ca.pem" -inkey "$f/rogue_ca_key.pem" ||
-        fail "cannot sign the forged $d"
-    done
-    sed -e "s|file:$pki/permissions_ca.pem|file:$f/rogue_ca.pem|" -e "s|file:$pki/governance.p7s|file:$f/governance.p7s|" \
-      -e "s|file:$pki/dock-console/permissions.p7s|file:$f/permissions.p7s|" "$pki/dock-console/cyclonedds.xml" >"$f/cyclonedds.xml"
-    grep -q rogue_ca "$f/cyclonedds.xml" || fail "cannot make the intruder's config"
+    forge_console "$f"
     "$tbin/dock-sec-probe" --dds-config "$f/cyclonedds.xml" --domain "$domain" --mode write-actuator --duration 8 \
       >"$work/intruder.out" 2>"$work/intruder.err" &
     p1=$!
@@ -351,6 +371,105 @@ case "$case_" in
     [ $rc -eq 1 ] && grep -q "no ScenarioParams within 1 s" "$work/err" ||
       fail "dock-plant with the secure avionics config: exit $rc: $(cat "$work/err")"
     echo "ok: the secure avionics configs start a participant (and wait for dock-gnc)"
+    ;;
+
+  refused-identity)
+    # the refused identities of dock-impedance, beside a genuine set (make-test-pki.sh --refused)
+    sh "$src/deploy/security/make-test-pki.sh" --refused dock-impedance "$work/pki" >"$work/pki.log" 2>&1 ||
+      fail "make-test-pki.sh --refused: $(cat "$work/pki.log")"
+    rp="$work/pki"
+    startup=5
+    for k in genuine expired foreign-ca wrong-subject rogue-ca; do
+      cfg="$rp/refused/$k/cyclonedds.xml"
+      [ $k = genuine ] && cfg="$rp/dock-impedance/cyclonedds.xml"
+      [ -r "$cfg" ] || fail "$cfg missing"
+      # a peer with credentials, the read-only console, listens while the node tries to join (and
+      # takes stock before a node that joined would give up waiting for dock-gnc)
+      "$bin/dock-doctor" --domain "$domain" --dds-config "$rp/dock-console/cyclonedds.xml" --only dock-impedance \
+        --listen $((startup - 1)) >"$work/$k.doctor" 2>"$work/$k.doctor.err" &
+      pd=$!
+      pids="$pids $pd"
+      sleep 0.5
+      t0=$(date +%s.%N)
+      timeout $((startup + 10)) "$bin/dock-impedance" --domain "$domain" --dds-config "$cfg" --startup-timeout $startup \
+        >"$work/$k.out" 2>"$work/$k.err"
+      rc=$?
+      took=$(elapsed_since "$t0")
+      wait "$pd"
+      # what the console saw of dock-impedance: a participant named by its endpoints, and its writers
+      seen=$(grep -c "^  dock-impedance  *[0-9a-f:]*  [1-9][0-9]* writers" "$work/$k.doctor")
+      if [ $k = genuine ]; then
+        [ "$seen" -eq 1 ] || fail "control: the console did not see the genuine dock-impedance: $(cat "$work/$k.doctor")"
+        grep -q "MISSING: no writer of ActuatorCommand" "$work/$k.doctor" && fail "control: the console missed its ActuatorCommand writer"
+        echo "genuine identity (control): the console sees dock-impedance and its endpoints; it exits $rc after $took s (no dock-gnc)"
+        continue
+      fi
+      [ "$seen" -eq 0 ] || fail "$k: the console saw dock-impedance's endpoints: it joined"
+      grep -q "MISSING: no writer of ActuatorCommand from dock-impedance" "$work/$k.doctor" ||
+        fail "$k: the console's doctor does not report the missing ActuatorCommand writer: $(cat "$work/$k.doctor")"
+      [ $rc -eq 1 ] || fail "$k: dock-impedance exited $rc, expected 1: $(cat "$work/$k.err")"
+      case $k in
+        expired) why="Certificate not valid: error: certificate has expired" ;;
+        foreign-ca) why="Certificate not valid: error: unable to get local issuer certificate" ;;
+        wrong-subject) why="validating local permissions: Subject name is invalid" ;;
+        rogue-ca) why="no ScenarioParams within $startup s" ;;
+      esac
+      line=$(grep -F "$why" "$work/$k.err" | head -n 1)
+      [ -n "$line" ] || fail "$k: dock-impedance does not say '$why': $(cat "$work/$k.err")"
+      [ $k = expired ] && { grep -q "^dock-impedance: warning: this node's DDS Security identity certificate expired at " "$work/$k.err" ||
+        fail "expired: the node does not name its certificate's expiry"; }
+      if [ $k = rogue-ca ]; then
+        # it trusts its own CA and starts; the genuine peer refuses every handshake, and says why
+        peer=$(grep -F "handshake" "$work/$k.doctor.err" | grep -F "Certificate not valid: error: unable to get local issuer certificate; subject: /C=NL/O=Impact Docking Test/CN=dock-impedance" | head -n 1)
+        [ -n "$peer" ] || fail "rogue-ca: the console does not refuse the handshake: $(head -5 "$work/$k.doctor.err")"
+        awk -v t="$took" -v s=$startup 'BEGIN { exit !(t < s + 3) }' || fail "rogue-ca: it took $took s to give up"
+        echo "$k: refused by its peer ($(echo "$peer" | sed 's/^[0-9.]* \[[0-9]*\] *//' | cut -c1-160)); dock-impedance: '$line' after $took s, exit 1"
+      else
+        # refused by its own access control: no participant, at once
+        grep -q "dock-impedance: cannot create the DDS participant" "$work/$k.err" || fail "$k: no participant refusal line"
+        grep -q "STARTING\|WAITING" "$work/$k.err" && fail "$k: the node went on after the refusal"
+        awk -v t="$took" 'BEGIN { exit !(t < 3) }' || fail "$k: it took $took s to refuse"
+        echo "$k: '$(echo "$line" | sed 's/^[0-9.]* \[[0-9]*\] *//' | cut -c1-160)', exit 1 after $took s"
+      fi
+    done
+    echo "ok: expired, foreign-CA and wrong-subject identities never joined; each refused with its reason, exit 1 within bounded time"
+    ;;
+
+  matrix)
+    # one participant per identity, each tries every topic; plus an intruder with a forged grant
+    grants="$src/deploy/security/grants.txt"
+    ids=$(sed 's/#.*//' "$grants" | awk 'NF { print $1 }' | awk '!seen[$0]++' | tr '\n' ' ')
+    [ "$(echo $ids | wc -w)" -eq 6 ] || fail "grants.txt names $(echo $ids | wc -w) identities, expected 6: $ids"
+    forge_console "$work/forged"
+    mkdir -p "$work/matrix"
+    hold=20
+    t0=$(date +%s.%N)
+    for c in $ids forged; do
+      cfg="$pki/$c/cyclonedds.xml"
+      [ $c = forged ] && cfg="$work/forged/cyclonedds.xml"
+      "$tbin/dock-sec-probe" --dds-config "$cfg" --domain "$domain" --mode matrix --duration $hold \
+        >"$work/matrix/$c.out" 2>"$work/matrix/$c.err" &
+      pids="$pids $!"
+      eval "pid_$(echo "$c" | tr - _)=$!"
+    done
+    for c in $ids forged; do
+      eval "p=\$pid_$(echo "$c" | tr - _)"
+      wait "$p" || fail "the matrix probe of $c failed: $(cat "$work/matrix/$c.err")"
+    done
+    echo "7 matrix probes done in $(elapsed_since "$t0") s"
+    # the topics tried are the QoS table's, all of them
+    "$bin/dock-qos-table" | grep '^| `' | cut -d'|' -f2 | tr -d ' `' | sort >"$work/qos_topics" || fail "dock-qos-table failed"
+    for c in $ids forged; do
+      sed -n 's/^matrix: \([A-Za-z]*\) .*/\1/p' "$work/matrix/$c.out" | sort | cmp -s - "$work/qos_topics" ||
+        fail "$c tried other topics than the QoS table's: $(sed -n 's/^matrix: \([A-Za-z]*\) .*/\1/p' "$work/matrix/$c.out" | tr '\n' ' ')"
+    done
+    echo "topics: $(tr '\n' ' ' <"$work/qos_topics")"
+    for c in $ids forged; do
+      echo "$c: writers $(awk '$1 == "matrix:" && $4 == "writer=ok" { printf "%s ", $2 }' "$work/matrix/$c.out")| readers" \
+        "$(awk '$1 == "matrix:" && $5 == "reader=ok" { printf "%s ", $2 }' "$work/matrix/$c.out")"
+    done
+    awk -f "$src/tests/security/matrix_check.awk" "$grants" "$work"/matrix/*.out || fail "the access control does not enforce grants.txt (above)"
+    echo "ok: every write and read not granted is refused at creation; the forged grant's endpoints match no one"
     ;;
 
   *) echo "security_test.sh: unknown case $case_"; exit 2 ;;
