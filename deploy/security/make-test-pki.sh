@@ -12,7 +12,7 @@
 #                --base deploy/cyclonedds-avionics.xml
 #   --hosts      each component's network settings from the role config of its avionics host,
 #                deploy/avionics/cyclonedds-HOST.xml, HOST the one its systemd unit
-#                (deploy/avionics/systemd/COMPONENT.service) starts it with; dock-console on the
+#                (deploy/avionics/systemd/COMPONENT.service.in) starts it with; dock-console on the
 #                sim host. The configs bind to DOCK_IFADDR and list the DOCK_PEER_* as the units'.
 #   --grants FILE  the policy (default grants.txt beside this script)
 #   --refused COMPONENT  also make identities of COMPONENT that its peers must refuse, each in
@@ -95,9 +95,10 @@ fi
 units="$here/../avionics/systemd"
 host_base_of() { # component
   [ "$1" = dock-console ] && { echo "$here/../avionics/cyclonedds-sim.xml"; return 0; }
-  h=$(sed -n 's|^ExecStart=.*/deploy/avionics/\(cyclonedds-[a-z]*\.xml\).*|\1|p' "$units/$1.service" 2>/dev/null)
+  # the unit template (deploy/avionics/systemd/*.service.in) names it under the installed data dir
+  h=$(sed -n 's|^ExecStart=.*/avionics/\(cyclonedds-[a-z]*\.xml\).*|\1|p' "$units/$1.service.in" 2>/dev/null)
   [ -n "$h" ] && [ -r "$here/../avionics/$h" ] || {
-    echo "make-test-pki.sh: --hosts: $units/$1.service names no readable deploy/avionics/cyclonedds-HOST.xml" >&2
+    echo "make-test-pki.sh: --hosts: $units/$1.service.in names no readable deploy/avionics/cyclonedds-HOST.xml" >&2
     return 1
   }
   echo "$here/../avionics/$h"

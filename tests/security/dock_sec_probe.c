@@ -195,7 +195,7 @@ static int matrix(dds_entity_t pp, double duration)
     dds_entity_t tp = dds_create_topic(pp, ti->desc, ti->name, NULL, NULL);
     wr[i] = rd[i] = tp;
     if (tp > 0) {
-      dds_qos_t *q = dock_qos_create((dock_topic_id)i);
+      dds_qos_t *q = dock_qos_create((dock_topic_id)i, 1);
       wr[i] = dds_create_writer(pp, tp, q, NULL);
       rd[i] = dds_create_reader(pp, tp, q, NULL);
       dds_delete_qos(q);

@@ -31,7 +31,7 @@ fail() {
 sh "$SRC/deploy/security/make-test-pki.sh" --hosts "$WORK/pki" >"$WORK/pki.log" 2>&1 || fail "make-test-pki.sh --hosts: $(cat "$WORK/pki.log")"
 # each config is its host's role config (the one the component's unit names) plus <Security>
 for c in $roles; do
-  h=$(sed -n 's|^ExecStart=.*/deploy/avionics/\(cyclonedds-[a-z]*\.xml\).*|\1|p' "$SRC/deploy/avionics/systemd/$c.service")
+  h=$(sed -n 's|^ExecStart=.*/avionics/\(cyclonedds-[a-z]*\.xml\).*|\1|p' "$SRC/deploy/avionics/systemd/$c.service.in")
   [ -n "$h" ] || fail "the unit of $c names no host config"
   sed -n '/<Domain[ >]/,/<\/Domain>/p' "$SRC/deploy/avionics/$h" | sed '1d;$d' >"$WORK/$c.want"
   sed -n '/<Domain[ >]/,/<Security>/p' "$WORK/pki/$c/cyclonedds.xml" | sed '1d;$d' >"$WORK/$c.got"
