@@ -16,8 +16,6 @@
 #define MAX_REFUSAL_LOGS 10
 /* [ns] a timer wake-up closer than this is slept with clock_nanosleep, not the waitset's wait */
 #define PRECISE_SLEEP_NS 200000
-/* [ns] the loop turns at least this often, to assert liveliness (half the assertion interval) */
-#define TICK_NS ((int64_t)DOCK_LIVE_ASSERT_MS * 500000)
 /* [ns] how long the pacing writer may vanish and come back (re-discovery: the configs announce
  * every 1 s, DOCK_SPDP_INTERVAL) before the run counts as lost */
 #define PACER_REJOIN_NS 3000000000LL
@@ -514,7 +512,7 @@ static void sleep_until_ns(int64_t t_ns)
 static void wait_round(dock_exec *x)
 {
   int64_t now = dock_now_ns();
-  int64_t until = now + TICK_NS;
+  int64_t until = now + dock_live_tick_ns(&x->n);
   bool timer = x->wake_ns > 0 && x->wake_ns < until;
   if (timer) until = x->wake_ns;
   int64_t left = until - now;

@@ -67,10 +67,12 @@ double dock_watch_silence_ms(const dock_watch *w)
   return (double)(end - w->last_sample_ns) * 1e-6;
 }
 
+int64_t dock_live_tick_ns(const dock_node *n) { return (int64_t)n->opt.lease_ms * 100000; }
+
 void dock_live_assert(dock_node *n)
 {
   int64_t now = dock_now_ns();
-  if (now - n->live_asserted_ns < (int64_t)DOCK_LIVE_ASSERT_MS * 500000) return;
+  if (now - n->live_asserted_ns < dock_live_tick_ns(n)) return;
   n->live_asserted_ns = now;
   for (int i = 0; i < n->n_manual_writers; i++) (void)dds_assert_liveliness(n->manual_writers[i]);
 }

@@ -69,11 +69,12 @@ int dock_fault_publish(dock_node *n, dds_entity_t wr, Docking_FaultKind kind, Do
 
 const char *dock_fault_kind_name(Docking_FaultKind k);
 
-/** [ms] how often a node's loop asserts the liveliness of its writers (a fifth of the lease). */
-#define DOCK_LIVE_ASSERT_MS (DOCK_QOS_LEASE_MS / 5)
+/** [ns] the loop's turn when idle, and the least time between two liveliness assertions: a tenth
+ * of the node's lease (--lease-ms), so a writer is asserted every 1/10 to 1/5 of it. */
+int64_t dock_live_tick_ns(const dock_node *n);
 
 /** Assert the liveliness of the node's MANUAL_BY_TOPIC writers, at most every
- * DOCK_LIVE_ASSERT_MS / 2; call it from every turn of the node's loop. */
+ * dock_live_tick_ns(); call it from every turn of the node's loop. */
 void dock_live_assert(dock_node *n);
 
 #endif

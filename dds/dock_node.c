@@ -54,6 +54,8 @@ void dock_node_opts_defaults(dock_node_opts *o)
   o->docking_id = 1;
   o->startup_timeout = 30;
   o->step_timeout = 10;
+  o->lease_ms = DOCK_QOS_LEASE_MS;
+  o->deadline_ms = DOCK_QOS_DEADLINE_MS;
 }
 
 static int parse_long(const char *prog, const char *flag, const char *s, long lo, long hi, long *v)
@@ -94,7 +96,8 @@ int dock_node_parse_common(const char *prog, int argc, char **argv, int i, dock_
   }
   const char *f = argv[i];
   static const char *const valued[] = {"--domain", "--dds-config", "--time", "--docking-id", "--startup-timeout",
-                                       "--step-timeout", "--rt-priority", "--cpu", NULL};
+                                       "--step-timeout", "--rt-priority", "--cpu", "--lease-ms",
+                                       "--deadline-ms", NULL};
   int is_common = 0;
   for (int k = 0; valued[k]; k++)
     if (strcmp(f, valued[k]) == 0) is_common = 1;
@@ -130,6 +133,13 @@ int dock_node_parse_common(const char *prog, int argc, char **argv, int i, dock_
   } else if (strcmp(f, "--rt-priority") == 0) {
     if (parse_long(prog, f, v, 1, 99, &x) != 0) return -1;
     o->rt_priority = (int)x;
+  } else if (strcmp(f, "--lease-ms") == 0) {
+    /* at least 10 ms: the loop asserts every lease / 5 and wakes every lease / 10 */
+    if (parse_long(prog, f, v, DOCK_QOS_LEASE_MIN_MS, DOCK_QOS_LEASE_MAX_MS, &x) != 0) return -1;
+    o->lease_ms = (int)x;
+  } else if (strcmp(f, "--deadline-ms") == 0) {
+    if (parse_long(prog, f, v, 1, DOCK_QOS_LEASE_MAX_MS, &x) != 0) return -1;
+    o->deadline_ms = (int)x;
   } else if (strcmp(f, "--cpu") == 0) {
     if (dock_rt_parse_cpus(v, NULL) != 0) {
       fprintf(stderr, "%s: --cpu '%s': expected a list of CPU numbers such as 1 or 0,1 or 0-1\n", prog, v);
@@ -150,6 +160,10 @@ const char *dock_node_common_usage(void)
          "  --step-timeout S      give up after S seconds without an expected sample (default 10)\n"
          "  --rt-priority N       run at SCHED_FIFO priority N (1-99), memory locked (default: normal scheduling)\n"
          "  --cpu LIST            run on these CPUs only, e.g. 1 or 0,1 (default: any)\n"
+         "  --lease-ms N          liveliness lease of the command, sensor and status topics (default 100; every\n"
+         "                        node of a docking must have the same: a reader asking a shorter one than its\n"
+         "                        writer offers does not match, and says so)\n"
+         "  --deadline-ms N       deadline of the periodic topics, a diagnostic (default 10; the same on every node)\n"
          "  --version             print the version and the git revision, and exit\n";
 }
 
@@ -469,7 +483,7 @@ static void on_requested_deadline_missed(dds_entity_t rd, const dds_requested_de
   const dock_topic_info *t = dock_topic_info_of(c->id);
   if (log_this_count(c, st.total_count))
     dock_node_log(c->n, "deadline missed: no %s sample from %s within %d ms (%u miss%s so far)", t->name, t->writers,
-                  t->deadline_ms, (unsigned)st.total_count, st.total_count == 1 ? "" : "es");
+                  c->n->opt.deadline_ms, (unsigned)st.total_count, st.total_count == 1 ? "" : "es");
 }
 
 static dds_listener_t *qos_event_listener(dock_node *n, dock_topic_id id, bool is_reader)
@@ -515,6 +529,7 @@ static dds_entity_t create_reader(dock_node *n, dock_topic_id id, reader_kind ki
   dds_entity_t tp = topic_of(n, id);
   if (tp < 0) return tp;
   dds_qos_t *q = dock_qos_create(id, n->opt.docking_id);
+  dock_qos_set_timing(q, id, n->opt.lease_ms, n->opt.deadline_ms);
   dds_qset_userdata(q, n->name, strlen(n->name));
   if (kind == READER_LIVELINESS) {
     dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
@@ -544,6 +559,7 @@ dds_entity_t dock_node_writer(dock_node *n, dock_topic_id id)
   dds_entity_t tp = topic_of(n, id);
   if (tp < 0) return tp;
   dds_qos_t *q = dock_qos_create(id, n->opt.docking_id);
+  dock_qos_set_timing(q, id, n->opt.lease_ms, n->opt.deadline_ms);
   /* A clean end disposes the instance explicitly; a vanished writer only unregisters it,
    * so readers can tell "run over" from "writer gone". */
   dds_qset_writer_data_lifecycle(q, false);

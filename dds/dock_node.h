@@ -57,6 +57,8 @@ typedef struct dock_node_opts {
   bool scenario_given;        /**< a --scenario or --set was given */
   int rt_priority;            /**< --rt-priority N: SCHED_FIFO priority 1-99 (0: the default scheduler) */
   const char *cpu_list;       /**< --cpu LIST: CPU affinity, e.g. "1" or "0,1" (NULL: any) */
+  int lease_ms;               /**< [ms] --lease-ms N: liveliness lease of the short-lease topics (default DOCK_QOS_LEASE_MS) */
+  int deadline_ms;            /**< [ms] --deadline-ms N: deadline of the periodic topics (default DOCK_QOS_DEADLINE_MS) */
 } dock_node_opts;
 
 void dock_node_opts_defaults(dock_node_opts *o);

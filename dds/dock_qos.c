@@ -96,6 +96,13 @@ void dock_qos_partition(uint32_t docking_id, char *buf, size_t len)
   snprintf(buf, len, DOCK_QOS_PARTITION_FORMAT, (unsigned)docking_id);
 }
 
+void dock_qos_set_timing(dds_qos_t *q, dock_topic_id id, int lease_ms, int deadline_ms)
+{
+  const dock_topic_info *t = &table[id];
+  if (t->lease_manual) dds_qset_liveliness(q, DDS_LIVELINESS_MANUAL_BY_TOPIC, DDS_MSECS(lease_ms));
+  if (t->deadline_ms > 0) dds_qset_deadline(q, DDS_MSECS(deadline_ms));
+}
+
 static void ms_text(int ms, char *buf, size_t len)
 {
   if (ms == 0)

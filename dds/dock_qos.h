@@ -66,6 +66,9 @@ typedef struct dock_topic_info {
 #define DOCK_QOS_LEASE_PERIODS 100
 #define DOCK_QOS_DEADLINE_MS (DOCK_QOS_DEADLINE_PERIODS * DOCK_QOS_CONTROL_PERIOD_MS)
 #define DOCK_QOS_LEASE_MS (DOCK_QOS_LEASE_PERIODS * DOCK_QOS_CONTROL_PERIOD_MS)
+/** [ms] the range a deployment may set the lease in (--lease-ms) */
+#define DOCK_QOS_LEASE_MIN_MS 10
+#define DOCK_QOS_LEASE_MAX_MS 60000
 
 const dock_topic_info *dock_topic_info_of(dock_topic_id id);
 
@@ -81,6 +84,10 @@ dds_qos_t *dock_qos_create(dock_topic_id id, uint32_t docking_id);
 
 /** The partition name of docking @p docking_id into @p buf. */
 void dock_qos_partition(uint32_t docking_id, char *buf, size_t len);
+
+/** A deployment's timing (--lease-ms, --deadline-ms) on QoS @p q of topic @p id: the lease of
+ * the short-lease rows, the deadline of the rows with one; the other rows keep the table's. */
+void dock_qos_set_timing(dds_qos_t *q, dock_topic_id id, int lease_ms, int deadline_ms);
 
 /** The table as Markdown (docs/dds-topics.md). */
 void dock_qos_write_markdown(FILE *out);

@@ -93,6 +93,8 @@ static void usage(FILE *out)
           "  --composed            run the five components as threads of this one process (same topics, QoS, executor)\n"
           "  --rt-priority N       passed to the components: SCHED_FIFO priority N, memory locked\n"
           "  --cpu LIST            passed to the components: their CPU affinity, e.g. 1 or 0,1\n"
+          "  --lease-ms N          passed to the components: the liveliness lease (default 100)\n"
+          "  --deadline-ms N       passed to the components: the periodic topics' deadline (default 10)\n"
           "  --version             print the version and the git revision, and exit\n"
           "The processes' pids are written to DIR/launch.pids while they run.\n",
           dock_cli_scenario_usage());
@@ -310,7 +312,8 @@ static int parse(launch *L, int argc, char **argv)
     int w = dock_cli_scenario_flag_width(argc, argv, i);
     bool passthrough = w == 2 || strcmp(f, "--domain") == 0 || strcmp(f, "--time") == 0 ||
                        strcmp(f, "--docking-id") == 0 || strcmp(f, "--startup-timeout") == 0 ||
-                       strcmp(f, "--step-timeout") == 0 || strcmp(f, "--rt-priority") == 0 || strcmp(f, "--cpu") == 0;
+                       strcmp(f, "--step-timeout") == 0 || strcmp(f, "--rt-priority") == 0 || strcmp(f, "--cpu") == 0 ||
+                       strcmp(f, "--lease-ms") == 0 || strcmp(f, "--deadline-ms") == 0;
     bool valued = passthrough || strcmp(f, "--out") == 0 || strcmp(f, "--dds-config") == 0 || strcmp(f, "--replace") == 0 ||
                   strcmp(f, "--timeout") == 0 || strcmp(f, "--delay-recorder") == 0;
     if (strcmp(f, "--help") == 0 || strcmp(f, "-h") == 0) {

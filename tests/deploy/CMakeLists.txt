@@ -31,6 +31,9 @@ deploy_add_test(deploy_restarted_latch_monitor_resumes_run_matches_sim 60
                 sh ${DEP}/restart_monitor.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/restart_monitor 71)
 deploy_add_test(deploy_killed_controller_safe_state_within_lease_fault_abort 60
                 sh ${DEP}/kill_controller.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/kill_controller 72 ${DEP_LEASE_MS} before)
+# the lease is the deployment's (--lease-ms, issue 10): a 300 ms lease detects after 300 ms
+deploy_add_test(deploy_killed_controller_lease_300ms_fault_after_one_lease 60
+                sh ${DEP}/kill_controller.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/kill_controller_300 77 300 before)
 deploy_add_test(deploy_killed_controller_after_contact_safe_state_no_abort 60
                 sh ${DEP}/kill_controller.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/kill_controller_after 69 ${DEP_LEASE_MS} after)
 deploy_add_test(deploy_recorder_keeps_rows_when_plant_is_killed 60

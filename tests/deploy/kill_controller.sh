@@ -5,8 +5,8 @@
 # the recorder's rows and arrival times: tests/deploy/kill_timing.py):
 #  - zero actuator force 4-12 ms after the last command (the 5-period, 6 ms age bound), and every
 #    row after it at zero force;
-#  - FaultReport COMMAND_LOST at the recorder 95-200 ms after the last command (one 100 ms lease,
-#    plus the monitor's and the recorder's delivery);
+#  - FaultReport COMMAND_LOST at the recorder LEASE-5 to LEASE+100 ms after the last command (one
+#    lease, given to every node as --lease-ms LEASE, plus the monitor's and the recorder's delivery);
 #  - before contact: GNC aborts (backs away); the verdict is reported (the unpowered probe still
 #    drifts into the drogue: a rebound or even a capture);
 #    after contact: GNC does not abort;
@@ -24,7 +24,7 @@ SRC=$1 BIN=$2 WORK=$3 DOMAIN=$4 LEASE=$5 MODE=${6:-before}
 . "$SRC/tests/deploy/lib.sh"
 trap stop_all EXIT
 rm -rf "$WORK" && mkdir -p "$WORK" || exit 1
-COMMON="--time realtime --startup-timeout 20 --step-timeout 5"
+COMMON="--time realtime --startup-timeout 20 --step-timeout 5 --lease-ms $LEASE"
 GNC_FLAGS="--set approach=guided --set T=8"
 PLANT_FLAGS=""
 start_stack_loopback
@@ -60,8 +60,10 @@ zero_ms=$(echo "$line" | sed -nE 's/.*zero force ([0-9.]+) ms after the last com
 det_ms=$(echo "$line" | sed -nE 's/.*loss detected after ([0-9.]+) ms.*/\1/p')
 echo "zero force $zero_ms ms after the last command (lease $LEASE ms); loss detected after $det_ms ms"
 awk -v z="$zero_ms" -v l="$LEASE" 'BEGIN { exit !(z <= l) }' || { echo "FAIL: safe state later than one lease"; ok=0; }
-windows="4 12 95 200"
-[ -n "${DOCK_SANITIZED:-}" ] && windows="2 40 90 600" # several times slower: the normal build's figure is the claim
+# the fault at the recorder: one lease (the deployment's --lease-ms) after the last command, plus
+# at most 100 ms for the monitor's and the recorder's delivery
+windows="4 12 $((LEASE - 5)) $((LEASE + 100))"
+[ -n "${DOCK_SANITIZED:-}" ] && windows="2 40 $((LEASE - 10)) $((LEASE + 500))" # several times slower: the normal build's figure is the claim
 # shellcheck disable=SC2086
 timing=$(python3 "$SRC/tests/deploy/kill_timing.py" "$WORK/out" "$kill_ns" $windows 2>&1) || { echo "$timing"; ok=0; }
 echo "from the recorded rows: $timing"
