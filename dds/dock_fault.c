@@ -104,7 +104,7 @@ int dock_fault_publish(dock_node *n, dds_entity_t wr, Docking_FaultKind kind, Do
   f.contact_begun = contact_begun;
   f.detect_ms = detect_ms;
   snprintf(f.detail, sizeof f.detail, "%s", detail ? detail : "");
-  dock_node_log(n, "FAULT %s %s: %s (step %lld, %.1f ms after its last sample%s): %s", dock_fault_kind_name(kind),
+  dock_node_log_at(n, active ? DOCK_LOG_ERR : DOCK_LOG_WARNING, "FAULT %s %s: %s (step %lld, %.1f ms after its last sample%s): %s", dock_fault_kind_name(kind),
                 active ? "raised" : "cleared", dock_component_name(component), (long long)step, detect_ms,
                 contact_begun ? ", contact had begun" : ", before contact", f.detail);
   int rc = wr > 0 ? dds_write(wr, &f) : DDS_RETCODE_OK;

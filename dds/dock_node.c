@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "dock_cli.h"
@@ -167,15 +168,41 @@ const char *dock_node_common_usage(void)
          "  --version             print the version and the git revision, and exit\n";
 }
 
-void dock_node_log(const dock_node *n, const char *fmt, ...)
+/* Is stderr the journal? systemd sets JOURNAL_STREAM to its device and inode (systemd.exec(5));
+ * a child that redirected stderr elsewhere must not prefix. */
+static bool stderr_is_journal(void)
+{
+  const char *js = getenv("JOURNAL_STREAM");
+  unsigned long long dev, ino;
+  struct stat st;
+  if (js == NULL || sscanf(js, "%llu:%llu", &dev, &ino) != 2 || fstat(STDERR_FILENO, &st) != 0) return false;
+  return (unsigned long long)st.st_dev == dev && (unsigned long long)st.st_ino == ino;
+}
+
+static void log_line(const dock_node *n, dock_log_level level, const char *fmt, va_list ap)
 {
   char line[1024];
+  vsnprintf(line, sizeof line, fmt, ap);
+  char prefix[8] = "";
+  if (stderr_is_journal()) snprintf(prefix, sizeof prefix, "<%d>", (int)level);
+  fprintf(stderr, "%s%s: %s%s\n", prefix, n->name, level == DOCK_LOG_NOTICE ? "note: " : "", line);
+  fflush(stderr);
+}
+
+void dock_node_log(const dock_node *n, const char *fmt, ...)
+{
   va_list ap;
   va_start(ap, fmt);
-  vsnprintf(line, sizeof line, fmt, ap);
+  log_line(n, DOCK_LOG_INFO, fmt, ap);
   va_end(ap);
-  fprintf(stderr, "%s: %s\n", n->name, line);
-  fflush(stderr);
+}
+
+void dock_node_log_at(const dock_node *n, dock_log_level level, const char *fmt, ...)
+{
+  va_list ap;
+  va_start(ap, fmt);
+  log_line(n, level, fmt, ap);
+  va_end(ap);
 }
 
 const char *dock_component_name(Docking_ComponentId c)
@@ -247,7 +274,7 @@ static void warn_credentials(dock_node *n)
 {
   char why[4200];
   if (dock_credentials_read(getenv("CYCLONEDDS_URI"), &n->cred, why, sizeof why) != 0) {
-    dock_node_log(n, "warning: %s", why);
+    dock_node_log_at(n, DOCK_LOG_WARNING, "warning: %s", why);
     return;
   }
   const struct { const char *what; time_t end; } ends[] = {{"identity certificate", n->cred.identity_not_after},
@@ -258,9 +285,9 @@ static void warn_credentials(dock_node *n)
     char at[40];
     utc_text(ends[i].end, at, sizeof at);
     if (left <= 0)
-      dock_node_log(n, "warning: this node's DDS Security %s expired at %s: its participant will be refused", ends[i].what, at);
+      dock_node_log_at(n, DOCK_LOG_WARNING, "warning: this node's DDS Security %s expired at %s: its participant will be refused", ends[i].what, at);
     else
-      dock_node_log(n, "warning: this node's DDS Security %s expires in %.0f s (at %s): DDS Security deletes the "
+      dock_node_log_at(n, DOCK_LOG_WARNING, "warning: this node's DDS Security %s expires in %.0f s (at %s): DDS Security deletes the "
                        "participant then", ends[i].what, left, at);
   }
 }
@@ -448,7 +475,7 @@ static void on_requested_incompatible(dds_entity_t rd, const dds_requested_incom
   const dock_topic_info *t = dock_topic_info_of(c->id);
   char why[192];
   mismatch_clause(c, st.last_policy_id, why, sizeof why);
-  dock_node_log(c->n, "QoS mismatch: the reader of %s ignores %s; %u such writer%s so far (expected writer: %s; see dock-doctor)",
+  dock_node_log_at(c->n, DOCK_LOG_WARNING, "QoS mismatch: the reader of %s ignores %s; %u such writer%s so far (expected writer: %s; see dock-doctor)",
                 t->name, why, (unsigned)st.total_count, st.total_count == 1 ? "" : "s", t->writers);
 }
 
@@ -460,7 +487,7 @@ static void on_offered_incompatible(dds_entity_t wr, const dds_offered_incompati
   const dock_topic_info *t = dock_topic_info_of(c->id);
   char why[192];
   mismatch_clause(c, st.last_policy_id, why, sizeof why);
-  dock_node_log(c->n, "QoS mismatch: the writer of %s does not serve %s; %u such reader%s so far (expected readers: %s; "
+  dock_node_log_at(c->n, DOCK_LOG_WARNING, "QoS mismatch: the writer of %s does not serve %s; %u such reader%s so far (expected readers: %s; "
                       "see dock-doctor)",
                 t->name, why, (unsigned)st.total_count, st.total_count == 1 ? "" : "s", t->readers);
 }
@@ -482,7 +509,7 @@ static void on_requested_deadline_missed(dds_entity_t rd, const dds_requested_de
   qos_event_ctx *c = arg;
   const dock_topic_info *t = dock_topic_info_of(c->id);
   if (log_this_count(c, st.total_count))
-    dock_node_log(c->n, "deadline missed: no %s sample from %s within %d ms (%u miss%s so far)", t->name, t->writers,
+    dock_node_log_at(c->n, DOCK_LOG_NOTICE, "deadline missed: no %s sample from %s within %d ms (%u miss%s so far)", t->name, t->writers,
                   c->n->opt.deadline_ms, (unsigned)st.total_count, st.total_count == 1 ? "" : "es");
 }
 
@@ -670,7 +697,7 @@ int dock_node_wait_scenario(dock_node *n, dds_entity_t reader, const dock_params
       char who[256];
       warned = true;
       (void)dock_node_describe_matches(reader, who, sizeof who);
-      dock_node_log(n, "warning: after %g s no ScenarioParams yet (expected from dock-gnc; matched writers: %s); still "
+      dock_node_log_at(n, DOCK_LOG_WARNING, "warning: after %g s no ScenarioParams yet (expected from dock-gnc; matched writers: %s); still "
                        "waiting up to %g s (dock-doctor --domain %d explains why)",
                     dock_node_match_warn_after(n), who, n->opt.startup_timeout, n->opt.domain);
     }
@@ -848,13 +875,13 @@ int dock_node_wait_matched(dock_node *n, const dds_entity_t *ents, int n_ents, d
       char tn[64];
       warned = true;
       if (missing >= 0)
-        dock_node_log(n, "warning: after %g s the %s of %s has matched no %s (expected: %s); still waiting up to %g s "
+        dock_node_log_at(n, DOCK_LOG_WARNING, "warning: after %g s the %s of %s has matched no %s (expected: %s); still waiting up to %g s "
                          "(dock-doctor --domain %d explains why)",
                       dock_node_match_warn_after(n), missing_is_reader ? "reader" : "writer",
                       entity_topic_name(ents[missing], tn, sizeof tn), missing_is_reader ? "writer" : "reader",
                       expected_peer(ents[missing], missing_is_reader), n->opt.startup_timeout, n->opt.domain);
       else
-        dock_node_log(n, "warning: after %g s %s has not reported RUNNING; still waiting up to %g s",
+        dock_node_log_at(n, DOCK_LOG_WARNING, "warning: after %g s %s has not reported RUNNING; still waiting up to %g s",
                       dock_node_match_warn_after(n), dock_component_name(peers[missing_peer]), n->opt.startup_timeout);
     }
     if (deadline_passed(t0, n->opt.startup_timeout)) {

@@ -140,6 +140,19 @@ dds_entity_t dock_node_reader_liveliness(dock_node *n, dock_topic_id id);
 /** Wait on the node's waitset for at most @p timeout (its stop guard condition wakes it). */
 void dock_node_wait(dock_node *n, dds_duration_t timeout);
 
+/** Log levels, as syslog's and sd-daemon's (journalctl -p warning shows DOCK_LOG_WARNING and up). */
+typedef enum dock_log_level {
+  DOCK_LOG_ERR = 3,     /**< a fault: the run is hurt (FAULT raised, a component lost for good) */
+  DOCK_LOG_WARNING = 4, /**< the safety policy acted or something is off (SAFE, ABORT, QoS mismatch) */
+  DOCK_LOG_NOTICE = 5,  /**< noise a loaded machine makes, no fault: a deadline miss, a late command refused */
+  DOCK_LOG_INFO = 6     /**< progress (dock_node_log) */
+} dock_log_level;
+
+/** One line at @p level: "NAME: TEXT", a notice as "NAME: note: TEXT"; with the sd-daemon
+ * prefix "<N>" when stderr is the journal (systemd's JOURNAL_STREAM names it). */
+void dock_node_log_at(const dock_node *n, dock_log_level level, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
 /** One line to stderr, prefixed by the node name. */
 void dock_node_log(const dock_node *n, const char *fmt, ...)
 #if defined(__GNUC__)

@@ -123,11 +123,11 @@ static int on_fault(void *self, dock_exec *x, const void *sample, const dock_err
   if (f->kind != Docking_COMMAND_LOST && f->kind != Docking_SENSOR_LOST) return DOCK_OK;
   bool contact = f->contact_begun || (g->have_status && g->status.contacts > 0);
   if (contact) {
-    dock_node_log(&x->n, "fault %s at step %lld after contact began: no abort (%s)", dock_fault_kind_name(f->kind),
+    dock_node_log_at(&x->n, DOCK_LOG_WARNING, "fault %s at step %lld after contact began: no abort (%s)", dock_fault_kind_name(f->kind),
                   (long long)f->step, g->guided ? "guidance goes on" : "coast approach");
   } else if (!g->abort_approach) {
     g->abort_approach = true;
-    dock_node_log(&x->n, "ABORT at step %lld: %s before contact; %s", (long long)(g->have_nav ? g->nav.step : f->step),
+    dock_node_log_at(&x->n, DOCK_LOG_WARNING, "ABORT at step %lld: %s before contact; %s", (long long)(g->have_nav ? g->nav.step : f->step),
                   dock_fault_kind_name(f->kind),
                   g->guided ? "guidance backs away (thrust away from the Target), then keeps station"
                             : "coast approach: no thrust to command, the Chaser drifts on with the probe unpowered");

@@ -148,13 +148,13 @@ static void on_watch(void *self, dock_exec *x, dock_topic_id topic, int change, 
     char d[200];
     snprintf(d, sizeof d, "SAFE: %s lost (%s not alive); zero actuator force from step %lld", t->name, t->writers,
              (long long)pn->safe_step);
-    dock_node_log(&x->n, "%s; zero force %.1f ms after the last command, loss detected after %.1f ms", d,
+    dock_node_log_at(&x->n, DOCK_LOG_WARNING, "%s; zero force %.1f ms after the last command, loss detected after %.1f ms", d,
                   pn->safe_after_ms, silence_ms);
     dock_node_health(&x->n, Docking_RUNNING, pn->k, plant_time(&pn->pl), d);
   } else if (thr && !pn->thr_lost) {
     pn->thr_lost = true;
     command_guard_writer_lost(&pn->thr);
-    dock_node_log(&x->n, "SAFE: %s lost (%s not alive, %.1f ms after its last sample); zero thrust from step %lld",
+    dock_node_log_at(&x->n, DOCK_LOG_WARNING, "SAFE: %s lost (%s not alive, %.1f ms after its last sample); zero thrust from step %lld",
                   t->name, t->writers, silence_ms, (long long)pn->k);
   } else if (topic == DOCK_T_LATCH_STATUS) {
     dock_node_log(&x->n, "%s lost at step %lld (%s not alive, %.1f ms after its last sample); %s", t->name,
@@ -242,7 +242,7 @@ static void select_commands(plant_node *pn, dock_exec *x, int64_t now, command_g
   pn->safe_step = pn->k;
   pn->safe_after_ms = (double)(now - pn->last_act_ns) * 1e-6;
   if (pn->zero_logs++ < MAX_LOGS)
-    dock_node_log(&x->n, "step %lld: newest ActuatorCommand is of step %lld (%.1f ms old), beyond the bound of %d "
+    dock_node_log_at(&x->n, DOCK_LOG_NOTICE, "step %lld: newest ActuatorCommand is of step %lld (%.1f ms old), beyond the bound of %d "
                   "periods: refused, zero force (%.1f ms after it arrived)%s", (long long)pn->k, (long long)pn->act.held_step,
                   (double)a->age_ns * 1e-6, pn->max_age, pn->safe_after_ms, pn->zero_logs == MAX_LOGS ? " (further ones only counted)" : "");
 }

@@ -25,9 +25,9 @@ wait $launch; rc=$?
 trap - EXIT
 grep "deadline missed" "$work/launch.err"
 [ $rc -eq 0 ] || { echo "FAIL: dock-launch exited $rc"; cat "$work/launch.err"; exit 1; }
-grep -Eq "^dock-impedance: deadline missed: no ProbeSensor sample from dock-plant within [0-9]+ ms" "$work/launch.err" ||
+grep -Eq "^dock-impedance: note: deadline missed: no ProbeSensor sample from dock-plant within [0-9]+ ms" "$work/launch.err" ||
   { echo "FAIL: dock-impedance did not report the missed deadline"; cat "$work/launch.err"; exit 1; }
-grep -Eq "^dock-latch-monitor: deadline missed: no LatchSensor sample" "$work/launch.err" ||
+grep -Eq "^dock-latch-monitor: note: deadline missed: no LatchSensor sample" "$work/launch.err" ||
   { echo "FAIL: dock-latch-monitor did not report the missed deadline"; exit 1; }
 cmp "$work/sim/trajectory.csv" "$work/run/trajectory.csv" || { echo "FAIL: trajectory differs after the stall"; exit 1; }
 echo "ok: missed deadlines reported, trajectory still dock-sim's"

@@ -107,6 +107,11 @@ dds_add_test(dds_spoofed_health_ignored_and_reported 39 120
 dds_add_test(dds_flood_detected_and_reported 38 120
              sh ${HERE}/hostile_commands.sh flood ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/flood 38)
 # Concurrent default runs (issue 10): no --domain, so they claim domains 0-31 of this host.
+# Faults apart from noise in the log, with sd-daemon priorities (issue 10, issue 11 item 3).
+dds_add_test(dds_log_fault_free_realtime_run_nothing_above_notice 197 120
+             sh ${HERE}/log_levels.sh quiet ${DDS_BIN} ${DDS_WORK}/log_quiet 197)
+dds_add_test(dds_log_killed_controller_safe_state_warning_fault_err 198 120
+             sh ${HERE}/log_levels.sh fault ${DDS_BIN} ${DDS_WORK}/log_fault 198)
 # Two dockings on one domain (issue 10): each docking's endpoints in their own partition.
 dds_add_test(dds_two_dockings_one_domain_lockstep_match_sim 195 180
              sh ${HERE}/two_dockings.sh lockstep ${DDS_BIN} ${DDS_WORK}/two_dockings_lockstep 195)

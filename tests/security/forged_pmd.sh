@@ -213,7 +213,7 @@ run_case() {
     st="" rc="" t_r=""
     [ -s "$d/status/$r" ] && read -r rc t_r <"$d/status/$r"
     # the last line the process said about itself (its reason, or its DONE)
-    last=$(grep "^$r: " "$err" | grep -vE ": (deadline missed|ProbeSensor step [0-9]+ refused|step [0-9]+: newest)" |
+    last=$(grep "^$r: " "$err" | grep -vE ": (note: |ProbeSensor step [0-9]+ refused)" |
       grep -vE ": FAILED \(step [0-9]+\): see the log$" | tail -n 1 | cut -c1-200)
     what=""
     case "$r" in
