@@ -230,7 +230,8 @@ static void select_commands(plant_node *pn, dock_exec *x, int64_t now, command_g
   command_guard_select(&pn->thr, pn->k, now, t);
   if (!pn->guided) *t = (command_guard_output){0};
   if (!pn->realtime) return;
-  if (pn->act.answered < pn->k - 1 && !pn->act_lost) pn->deadline_misses++; /* sample k-1 unanswered */
+  /* sample k-1 unanswered, whatever the reason (a lost controller too): the rows count the same */
+  if (pn->act.answered < pn->k - 1) pn->deadline_misses++;
   if (a->source != COMMAND_GUARD_ZERO) {
     if (a->age_periods >= 2) pn->late_applied++;
     pn->zeroing = false;

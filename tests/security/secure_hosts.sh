@@ -70,6 +70,16 @@ for h in gnc chaser target sim; do
   all=$(tcpdump -n -r "$WORK/hosts/capture-$h.pcap" 'udp and udp[8:4] = 0x52545053' 2>/dev/null | wc -l)
   echo "link $h: $sec of $all RTPS packets protected (SRTPS)"
   [ "$sec" -gt 1000 ] || fail "only $sec of $all RTPS packets on the $h link are SRTPS-protected"
-  awk -v s="$sec" -v a="$all" 'BEGIN { exit !(s >= 0.9 * a) }' || fail "under 90 % of the RTPS packets on the $h link are protected"
+  # and nothing a component says in the clear: no clear packet carries a DATA (0x15) of a user
+  # writer (entity kind 0x02/0x03) or a topic name (endpoint discovery). What is left in the clear
+  # is SPDP, the handshake, Cyclone's participant messages and, on 0.10.2, the deletion of an
+  # endpoint on the non-secure SEDP writer (its GUID only; docs/security.md). A share of protected
+  # packets would depend on how long discovery took on a loaded machine.
+  clear=$(tshark -r "$WORK/hosts/capture-$h.pcap" -n -T fields -E separator=/t -e rtps.sm.id -e rtps.sm.wrEntityId \
+            -e rtps.param.topicName 2>/dev/null |
+    awk -F'\t' '$1 !~ /0x33/ && $1 ~ /0x15/ { n = split($2, w, ","); u = $3 != ""
+                   for (i = 1; i <= n; i++) if (w[i] ~ /0[23]$/) u = 1
+                   if (u) c++ } END { print c + 0 }')
+  [ "$clear" -eq 0 ] || fail "$clear clear packets on the $h link carry user data or a topic name"
 done
 echo "ok: secured case F on 4 namespace hosts, one identity each, = dock-sim byte for byte; SRTPS and 0 multicast on 4 links"
