@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "dock_cli.h"
+#include "dock_mw_log.h"
 #include "dock_version.h"
 #include "dock_rt.h"
 #include "dock_scenario_text.h"
@@ -179,14 +180,19 @@ static bool stderr_is_journal(void)
   return (unsigned long long)st.st_dev == dev && (unsigned long long)st.st_ino == ino;
 }
 
+void dock_log_write(const char *name, dock_log_level level, const char *text)
+{
+  char prefix[8] = "";
+  if (stderr_is_journal()) snprintf(prefix, sizeof prefix, "<%d>", (int)level);
+  fprintf(stderr, "%s%s: %s%s\n", prefix, name, level == DOCK_LOG_NOTICE ? "note: " : "", text);
+  fflush(stderr);
+}
+
 static void log_line(const dock_node *n, dock_log_level level, const char *fmt, va_list ap)
 {
   char line[1024];
   vsnprintf(line, sizeof line, fmt, ap);
-  char prefix[8] = "";
-  if (stderr_is_journal()) snprintf(prefix, sizeof prefix, "<%d>", (int)level);
-  fprintf(stderr, "%s%s: %s%s\n", prefix, n->name, level == DOCK_LOG_NOTICE ? "note: " : "", line);
-  fflush(stderr);
+  dock_log_write(n->name, level, line);
 }
 
 void dock_node_log(const dock_node *n, const char *fmt, ...)
@@ -329,6 +335,7 @@ int dock_node_init(dock_node *n, const char *name, Docking_ComponentId component
   n->name = name;
   n->component = component;
   n->opt = *opt;
+  dock_mw_log_install(name); /* before the participant: the middleware's lines rate-limited from its first */
   char desc[PATH_MAX + 64];
   int rc = choose_config(n, desc, sizeof desc);
   if (rc != DOCK_OK) return rc;
@@ -359,6 +366,7 @@ int dock_node_init(dock_node *n, const char *name, Docking_ComponentId component
 
 void dock_node_fini(dock_node *n)
 {
+  dock_mw_log_flush();
   if (n->participant > 0) dds_delete(n->participant);
   n->participant = 0;
 }

@@ -148,6 +148,9 @@ typedef enum dock_log_level {
   DOCK_LOG_INFO = 6     /**< progress (dock_node_log) */
 } dock_log_level;
 
+/** One line of @p name at @p level (what dock_node_log_at prints). */
+void dock_log_write(const char *name, dock_log_level level, const char *text);
+
 /** One line at @p level: "NAME: TEXT", a notice as "NAME: note: TEXT"; with the sd-daemon
  * prefix "<N>" when stderr is the journal (systemd's JOURNAL_STREAM names it). */
 void dock_node_log_at(const dock_node *n, dock_log_level level, const char *fmt, ...)

@@ -18,6 +18,7 @@
 #       --time MODE      lockstep (default) or realtime
 #       --netem HOST:ARGS   e.g. "chaser:delay 2ms" (tc netem, both directions of that link)
 #       --loss HOST:PCT  e.g. "chaser:5": random loss of PCT % both ways on HOST's link
+#       --outage HOST:AT:FOR  cut HOST's link (ip link set down) AT s after the plant runs, for FOR s
 #       --capture        capture every host's link with tcpdump (DIR/capture-HOST.pcap) and
 #                        report RTPS and multicast packet counts per link
 #       --timeout S      give up after S seconds (default 120)
@@ -102,7 +103,7 @@ loss_report() {
 # ---- run: the whole stack, one component per host ----
 run() {
   bin="$HERE/../../build/bin" prefix="dk$$" domain=7 out="" tmode=lockstep netem_spec="" loss_spec="" capture=0 timeout=120
-  plant_flags="" secdir=""
+  plant_flags="" secdir="" outage_spec=""
   while [ $# -gt 0 ] && [ "$1" != "--" ]; do
     case $1 in
       --bin) bin=$2; shift 2 ;;
@@ -116,6 +117,7 @@ run() {
       --timeout) timeout=$2; shift 2 ;;
       --plant-flag) plant_flags="$plant_flags $2"; shift 2 ;;
       --security-dir) secdir=$2; shift 2 ;;
+      --outage) outage_spec=$2; shift 2 ;;
       *) echo "netns-hosts.sh: unknown option $1" >&2; return 2 ;;
     esac
   done
@@ -175,6 +177,19 @@ run() {
   node sim recorder "$bin/dock-recorder" $nodeflags --dds-config "$(cfg dock-recorder sim)" --out "$out/run"
   # shellcheck disable=SC2086
   node sim plant "$bin/dock-plant" $nodeflags --dds-config "$(cfg dock-plant sim)" $plant_flags
+  if [ -n "$outage_spec" ]; then
+    oh=${outage_spec%%:*} o_rest=${outage_spec#*:}
+    o_at=${o_rest%%:*} o_for=${o_rest#*:}
+    (
+      i=0
+      while ! grep -q "dock-plant: RUNNING" "$out/plant.log" 2>/dev/null && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
+      sleep "$o_at"
+      ip -n "$prefix-$oh" link set av0 down && echo "link $oh down at $(date +%s.%N)" >>"$out/outage.txt"
+      sleep "$o_for"
+      ip -n "$prefix-$oh" link set av0 up && echo "link $oh up at $(date +%s.%N)" >>"$out/outage.txt"
+    ) &
+    echo "outage of the $oh link: ${o_for} s, ${o_at} s after the plant runs"
+  fi
   echo "started on 4 hosts: dock-gnc@10.77.0.11 dock-impedance@10.77.0.12 dock-latch-monitor@10.77.0.13" \
        "dock-plant+dock-recorder@10.77.0.14 (domain $domain, $tmode)"
   rc=0

@@ -42,5 +42,8 @@ deploy_add_test(deploy_recorder_sigterm_writes_whole_files 60
                 sh ${DEP}/recorder_bad_end.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/recorder_sigterm 74 sigterm)
 deploy_add_test(deploy_realtime_5pct_loss_on_command_link_safe_no_stale_command 90
                 sh ${DEP}/loss_realtime.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/loss 75 5 ${DEP_BOUND})
+# a cut link longer than the participant lease (1 s in the role configs): ridden through (issue 10)
+deploy_add_test(deploy_realtime_chaser_link_cut_1500ms_ridden_through 120
+                sh ${DEP}/outage.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/outage 78 1.5)
 deploy_add_test(deploy_netns_hosts_torn_down_on_failure_and_sigterm 90
                 sh ${DEP}/netns_teardown.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/teardown 76)
