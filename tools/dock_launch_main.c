@@ -94,7 +94,11 @@ static void usage(FILE *out)
           "  --rt-priority N       passed to the components: SCHED_FIFO priority N, memory locked\n"
           "  --cpu LIST            passed to the components: their CPU affinity, e.g. 1 or 0,1\n"
           "  --version             print the version and the git revision, and exit\n"
-          "The processes' pids are written to DIR/launch.pids while they run.\n",
+          "The processes' pids are written to DIR/launch.pids while they run.\n"
+          "Exit status: 0 the run completed; 1 a process failed or the run timed out (named on stderr); 2 bad\n"
+          "input; 3 stopped by SIGINT or SIGTERM: every process is stopped and reaped first, and DIR holds either\n"
+          "no run files or whole ones whose recording.json and summary.json say \"run_end\": \"stopped_by_signal\"\n"
+          "(or \"complete\" if the run had ended before the signal).\n",
           dock_cli_scenario_usage());
 }
 
@@ -302,6 +306,10 @@ static int supervise(launch *L)
   }
 }
 
+/* The SIGINT or SIGTERM taken so far (0: none): this process's handler, or the composed
+ * components' signal thread. */
+static int signal_seen(const launch *L) { return L->composed ? dock_node_stop_signal() : (int)stop_signal; }
+
 static int parse(launch *L, int argc, char **argv)
 {
   const char *dds_config = NULL;
@@ -477,6 +485,13 @@ int main(int argc, char **argv)
   snprintf(pids, sizeof pids, "%s/launch.pids", L.out_dir);
   unlink(pids);
   if (status != 0) return status;
+  /* A signal that came once the recorder had written a complete run: the files are whole and say
+   * so (recording.json run_end complete); the plots are not rendered (or not all), and the exit
+   * status is still the signal's, so that a script that interrupted the run sees it. */
+  if (signal_seen(&L)) {
+    fprintf(stderr, NAME ": stopped by signal %d after the run had completed; no plots\n", signal_seen(&L));
+    return DOCK_EXIT_STOPPED;
+  }
   if (L.plot) {
     dock_error err = {{0}};
     if (dock_plot_render(L.out_dir, &err) != DOCK_OK) {
@@ -484,5 +499,10 @@ int main(int argc, char **argv)
       return 1;
     }
   }
-  return print_verdict(&L) == 0 ? 0 : 1;
+  int v = print_verdict(&L) == 0 ? 0 : 1;
+  if (signal_seen(&L) && v == 0) {
+    fprintf(stderr, NAME ": stopped by signal %d while rendering the plots (the run had completed)\n", signal_seen(&L));
+    return DOCK_EXIT_STOPPED;
+  }
+  return v;
 }

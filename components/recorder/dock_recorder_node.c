@@ -291,7 +291,13 @@ static void end_reason(rec_node *r, dock_exec *x)
   switch (x->end) {
     case DOCK_END_PACER_GONE: end_as(r, "plant_lost", "dock-plant left before the last row (after step %lld)", last); break;
     case DOCK_END_STOPPED:
-      end_as(r, "stopped_by_signal", "dock-recorder stopped by signal %d after step %lld", dock_node_stop_signal(), last);
+      /* stopped while the plant was already away (a dock-launch stopping the run because the plant
+       * ended): say so, the signal alone would hide why the run is short */
+      if (x->pacer_gone_ns != 0)
+        end_as(r, "stopped_by_signal", "dock-recorder stopped by signal %d after step %lld; dock-plant had left %.3f s before",
+               dock_node_stop_signal(), last, (double)(dock_now_ns() - x->pacer_gone_ns) * 1e-9);
+      else
+        end_as(r, "stopped_by_signal", "dock-recorder stopped by signal %d after step %lld", dock_node_stop_signal(), last);
       break;
     case DOCK_END_PACER_SILENT:
       if (r->have_last)

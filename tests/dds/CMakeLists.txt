@@ -116,3 +116,22 @@ add_test(NAME dds_two_concurrent_default_runs_complete_and_match_sim
          COMMAND sh ${HERE}/concurrent_runs.sh ${DDS_BIN} ${DDS_WORK}/concurrent)
 set_tests_properties(dds_two_concurrent_default_runs_complete_and_match_sim PROPERTIES TIMEOUT 120 LABELS dds
                      ENVIRONMENT "CYCLONEDDS_URI=" RUN_SERIAL TRUE)
+
+# Signals mid-run (issue 10): SIGINT/SIGTERM to dock-launch itself (exit 3, no process left, the
+# files whole and marked stopped_by_signal) and SIGTERM to the plant mid-step (exit 3, named by
+# dock-launch, which stops the others and exits 1), in lockstep and in real time.
+dds_add_test(dds_sigint_to_launch_lockstep_no_process_left_files_marked 200 120
+             sh ${HERE}/signals.sh launch INT lockstep ${DDS_BIN} ${DDS_WORK}/sig_launch_int_lockstep 200)
+dds_add_test(dds_sigterm_to_launch_realtime_no_process_left_files_marked 201 120
+             sh ${HERE}/signals.sh launch TERM realtime ${DDS_BIN} ${DDS_WORK}/sig_launch_term_realtime 201)
+dds_add_test(dds_sigterm_to_plant_mid_step_lockstep_exit_3_others_stopped 202 120
+             sh ${HERE}/signals.sh plant TERM lockstep ${DDS_BIN} ${DDS_WORK}/sig_plant_lockstep 202)
+dds_add_test(dds_sigterm_to_plant_mid_step_realtime_exit_3_others_stopped 203 120
+             sh ${HERE}/signals.sh plant TERM realtime ${DDS_BIN} ${DDS_WORK}/sig_plant_realtime 203)
+
+# Recorder gaps (issue 10): the main job (./scripts/demo.sh's dock-launch run of case F) reports no
+# gap; a recorder stopped (SIGSTOP) for 1.5 s mid-run loses LatchStatus samples and says so.
+dds_add_test(dds_main_job_case_F_recorder_reports_no_gap 204 120
+             sh ${HERE}/recorder_gaps.sh none ${DDS_BIN} ${DDS_WORK}/gaps_main_job 204)
+dds_add_test(dds_stopped_recorder_latch_status_gap_reported 205 120
+             sh ${HERE}/recorder_gaps.sh gap ${DDS_BIN} ${DDS_WORK}/gaps_stopped_recorder 205 1.5)

@@ -28,3 +28,10 @@ add_test(NAME package_deb_lintian_no_errors
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lintian_test.sh ${PROJECT_BINARY_DIR}/tests/install/package-build)
 set_tests_properties(package_deb_lintian_no_errors PROPERTIES TIMEOUT 300 LABELS "install;package"
                      FIXTURES_REQUIRED dock_debs)
+
+# The units as installed, verified by systemd (issue 10; issue 11 item 3): a DESTDIR install of this
+# build, `systemd-analyze verify --root` (any word from it fails), and the unit semantics it does
+# not judge (SuccessExitStatus=3, StateDirectory=, no LimitMEMLOCK without a memory lock).
+add_test(NAME install_systemd_units_verify
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/systemd_verify.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install_systemd_units_verify PROPERTIES TIMEOUT 120 LABELS install)

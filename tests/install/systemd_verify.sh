@@ -1,0 +1,57 @@
+#!/bin/sh
+# The systemd units as installed (issue 10 and issue 11 item 3): the build tree installed with
+# DESTDIR into a temporary root, the host's own systemd units copied beside them (the targets the
+# units name: verify loads the whole dependency tree from that root), then
+# `systemd-analyze verify --root=ROOT` on every installed dock-*.service. Any word from it fails
+# the test, not only its exit status: systemd 252 exits 0 on an unknown key or a value it cannot
+# parse ("ignoring"). verify also fails when an ExecStart= binary is missing at the path the
+# unit names (under the root). Then the documented semantics verify does not judge:
+#   SuccessExitStatus=3 (a node stopped by SIGTERM exits 3: systemctl stop is a success);
+#   no LimitMEMLOCK= unless the unit passes --rt-priority (dds/dock_rt.c locks memory only then);
+#   the recorder's --out is under /var/lib/dock, created by StateDirectory=dock; no unit names a
+#   ReadWritePaths= that nothing creates; a Restart=no unit claims no rejoin or restart settings.
+# Usage: systemd_verify.sh BUILD_DIR
+set -u
+build=$1
+command -v systemd-analyze >/dev/null || { echo "FAIL: systemd-analyze missing (package systemd, scripts/packages/package.txt)"; exit 1; }
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+root=$tmp/root
+DESTDIR=$root cmake --install "$build" >"$tmp/install.log" 2>&1 || { cat "$tmp/install.log"; fail "cmake --install failed"; }
+units=$(find "$root" -name 'dock-*.service' | sort)
+n=$(echo "$units" | grep -c .)
+[ "$n" -eq 5 ] || fail "$n units installed, expected 5: $units"
+hostunits=/usr/lib/systemd/system
+[ -f "$hostunits/sysinit.target" ] || fail "no $hostunits/sysinit.target on this host"
+mkdir -p "$root/usr/lib/systemd" && cp -a "$hostunits" "$root/usr/lib/systemd/" || fail "cannot copy the host's units"
+# shellcheck disable=SC2086
+systemd-analyze verify --root="$root" $units >"$tmp/verify.out" 2>&1
+rc=$?
+sed "s|$root||g" "$tmp/verify.out"
+[ $rc -eq 0 ] || fail "systemd-analyze verify exited $rc"
+[ ! -s "$tmp/verify.out" ] || fail "systemd-analyze verify reported the lines above"
+echo "systemd-analyze verify --root: $n units, no complaint ($(systemd-analyze --version | head -n 1))"
+bad=0
+for u in $units; do
+  name=$(basename "$u")
+  exec_line=$(grep '^ExecStart=' "$u")
+  grep -qx 'SuccessExitStatus=3' "$u" || { echo "FAIL: $name: no SuccessExitStatus=3 (a SIGTERM stop exits 3)"; bad=1; }
+  if grep -q '^LimitMEMLOCK=' "$u" && ! echo "$exec_line" | grep -q -- '--rt-priority'; then
+    echo "FAIL: $name: LimitMEMLOCK= but nothing locks memory (no --rt-priority)"; bad=1
+  fi
+  for p in $(sed -n 's/^ReadWritePaths=//p' "$u"); do
+    echo "FAIL: $name: ReadWritePaths=$p (a path nothing creates fails the start under ProtectSystem=strict)"; bad=1
+  done
+  if grep -qx 'Restart=no' "$u"; then
+    grep -Eq '^(RestartSec|RestartPreventExitStatus)=' "$u" && { echo "FAIL: $name: restart settings next to Restart=no"; bad=1; }
+    grep -qi 'rejoin' "$u" && { echo "FAIL: $name: claims a rejoin next to Restart=no"; bad=1; }
+  fi
+  bin=$(echo "$exec_line" | sed 's/^ExecStart=\([^ ]*\).*/\1/')
+  [ -x "$root$bin" ] || { echo "FAIL: $name: $bin is not installed"; bad=1; }
+done
+rec=$(echo "$units" | grep '/dock-recorder.service$')
+grep -qx 'StateDirectory=dock' "$rec" || { echo "FAIL: dock-recorder.service: no StateDirectory=dock"; bad=1; }
+grep -q '^ExecStart=.* --out /var/lib/dock/' "$rec" || { echo "FAIL: dock-recorder.service: --out is not under /var/lib/dock"; bad=1; }
+[ $bad -eq 0 ] || exit 1
+echo "ok: every unit verified; clean stop is success, no memory lock, the recorder's state directory, no rejoin claimed"
