@@ -41,9 +41,10 @@ static void say_held(mw_limiter *m)
 static void sink(void *arg, const dds_log_data_t *d)
 {
   mw_limiter *m = arg;
-  /* the message starts with Cyclone's header (time, domain, thread) and ends with a newline */
-  size_t skip = d->hdrsize <= d->size ? d->hdrsize : 0, len = d->size - skip;
-  while (len > 0 && (d->message[skip + len - 1] == '\n' || d->message[skip + len - 1] == '\r')) len--;
+  /* the message follows Cyclone's header (time, domain, thread: hdrsize bytes before it) and
+   * ends with a newline */
+  size_t len = d->size;
+  while (len > 0 && (d->message[len - 1] == '\n' || d->message[len - 1] == '\r')) len--;
   pthread_mutex_lock(&m->lock);
   int64_t now = dock_now_ns();
   if (now - m->window_start_ns >= 1000000000) {
@@ -54,7 +55,7 @@ static void sink(void *arg, const dds_log_data_t *d)
     m->passed++;
     say_held(m);
     char text[1100];
-    snprintf(text, sizeof text, "cyclone: %.*s", (int)(len < 1024 ? len : 1024), d->message + skip);
+    snprintf(text, sizeof text, "cyclone: %.*s", (int)(len < 1024 ? len : 1024), d->message);
     dock_log_write(m->name, level_of(d->priority), text);
   } else {
     m->held++;
