@@ -12,6 +12,7 @@
 #include "dock_cli.h"
 #include "dock_version.h"
 #include "dock_rt.h"
+#include "dock_scenario_text.h"
 
 #define MAX_REFUSAL_LOGS 10
 /* [ns] a timer wake-up closer than this is slept with clock_nanosleep, not the waitset's wait */
@@ -188,6 +189,7 @@ static int get_scenario(dock_exec *x)
   int rc = dock_node_wait_scenario(n, rd_scn, n->opt.scenario_given ? &local : NULL, &x->prm, &x->hash);
   if (rc == DOCK_OK && rd_plan > 0) rc = dock_node_wait_plan(n, rd_plan, x->hash, &x->plan);
   x->rd_plan = rd_plan;
+  x->rd_scn = rd_scn;
   /* Both are TRANSIENT_LOCAL and read once, here; their readers stay (discovery shows every
    * reader the table names) but never wake the loop. */
   return rc;
@@ -323,12 +325,19 @@ static int dispatch_one(dock_exec *x, dock_exec_input *e, const void *sample, co
   if (!info->valid_data) return DOCK_OK;
   if (flags & (DOCK_IN_WATCH | DOCK_IN_LIVELINESS_ONLY)) e->watch.last_sample_ns = x->taken_ns;
   x->source_ns = info->source_timestamp;
+  x->publication = info->publication_handle;
   if (flags & DOCK_IN_LIVELINESS_ONLY) return DOCK_OK;
   if ((flags & DOCK_IN_ONE_WRITER) && !from_pinned_writer(x, e, info->publication_handle)) return DOCK_OK;
   dock_error why = {{0}};
   bool refused = dock_sample_checks[e->decl.topic](sample, &x->lim, &why) != DOCK_OK;
   if (refused) log_refusal(x, e, &why);
   if (flags & DOCK_IN_PACER) {
+    /* a first sample past step 0: this process joined a run under way (a restart); the pacing
+     * topic's durable history brought it (docs/fault-tolerance.md, "Restarts") */
+    int64_t joined = x->n.opt.time_mode == DOCK_TIME_LOCKSTEP ? 0 : 10; /* real time may miss the first few */
+    if (!x->pacer_started && h->step > joined)
+      dock_node_log(&x->n, "joined a run under way: first %s of step %lld (a restart)", dock_topic_info_of(e->decl.topic)->name,
+                    (long long)h->step);
     x->pacer_started = true;
     x->pacer_last_ns = x->taken_ns;
     if (!refused) x->pacer_step = x->clock_step = h->step;
@@ -438,6 +447,39 @@ static int take_health(dock_exec *x)
   return rc;
 }
 
+/* A restarted dock-gnc publishes ScenarioParams again. With the run's hash (the same flags give
+ * the same canonical text) it is the same scenario: counted and logged once. With another hash
+ * it is ignored: a run never changes its scenario midway (logged, in the health). Cheap: a take
+ * of a reader that holds nothing. */
+static void watch_scenario(dock_exec *x)
+{
+  if (x->rd_scn <= 0) return;
+  void *buf[1];
+  dds_sample_info_t info;
+  for (;;) {
+    buf[0] = NULL;
+    int got = dds_take(x->rd_scn, buf, &info, 1, 1);
+    if (got <= 0) return;
+    const Docking_ScenarioParams *s = buf[0];
+    if (info.valid_data && dock_node_mine(&x->n, s->docking_id)) {
+      uint64_t h = dock_scenario_hash(s->ini);
+      if (h == x->hash && s->hash == h) {
+        if (x->scenario_republished++ == 0)
+          dock_node_log(&x->n, "ScenarioParams %016llx published again (a restarted dock-gnc): the run's scenario, going on",
+                        (unsigned long long)h);
+      } else if (x->scenario_foreign++ < MAX_REFUSAL_LOGS) {
+        char d[200];
+        snprintf(d, sizeof d, "ignored ScenarioParams %016llx published during the run: the run keeps its scenario %016llx",
+                 (unsigned long long)h, (unsigned long long)x->hash);
+        dock_node_log(&x->n, "%s", d);
+        x->n.rejected_inputs++;
+        dock_node_health(&x->n, x->n.state, x->pacer_step, 0.0, d);
+      }
+    }
+    dds_return_loan(x->rd_scn, buf, got);
+  }
+}
+
 static void poll_watches(dock_exec *x)
 {
   int64_t grace = dock_watch_grace_ns(&x->n);
@@ -541,6 +583,7 @@ static int run_loop(dock_exec *x)
     if (rc == DOCK_OK && x->rd_health > 0) rc = take_health(x);
     if (rc != DOCK_OK) return rc;
     poll_watches(x);
+    watch_scenario(x);
     x->now_ns = dock_now_ns();
     rc = x->c->step(x->self, x);
     if (rc == DOCK_EXEC_DONE) {

@@ -139,6 +139,10 @@ struct dock_exec {
   int64_t now_ns;                   /**< [ns] monotonic time of this round's start */
   int64_t taken_ns;                 /**< [ns] monotonic time the sample being handled was taken */
   int64_t source_ns;                /**< [ns] its source timestamp: the writer's middleware stamped it when written */
+  dds_instance_handle_t publication;/**< its writer (dds_get_matched_publication_data of its reader) */
+  dds_entity_t rd_scn;              /**< the ScenarioParams reader (not the owner's): watched for a republished scenario */
+  int64_t scenario_republished;     /**< [-] ScenarioParams seen again after the start, with the run's hash (a restarted dock-gnc) */
+  int64_t scenario_foreign;         /**< [-] ... with another hash: ignored, logged, in the health */
   bool pacer_started, pacer_ended;  /**< a pacing sample came; its instance was disposed (run over) */
   int64_t pacer_last_ns;
   int64_t pacer_step;               /**< [-] step of the newest pacing sample (-1: none) */

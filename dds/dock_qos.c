@@ -8,6 +8,8 @@
 #define LEASE DOCK_QOS_LEASE_MS
 
 #define SENSOR_WHY "lockstep has one sample outstanding per period; real time wants only the newest"
+/* TRANSIENT_LOCAL, newest sample kept: a restarted reader gets the sample the plant waits on */
+#define RESTART_WHY "; a restarted reader gets the newest sample (the one lockstep waits on)"
 #define COMMAND_WHY "the plant judges every command (duplicates, hostile steps, a second writer): a burst must not push the real one out"
 /* [-] history of the command topics: a burst of this many commands cannot overwrite the real one */
 #define COMMAND_DEPTH 8
@@ -24,15 +26,16 @@ static const dock_topic_info table[DOCK_T_COUNT] = {
   [DOCK_T_ACTUATOR_COMMAND] = {"ActuatorCommand", &Docking_ActuatorCommand_desc, "Docking::ActuatorCommand", true,
                                false, COMMAND_DEPTH, DL, LEASE, "dock-impedance", "dock-plant, dock-recorder, dock-latch-monitor (liveliness only, BEST_EFFORT)",
                                COMMAND_WHY, true},
-  [DOCK_T_PROBE_SENSOR] = {"ProbeSensor", &Docking_ProbeSensor_desc, "Docking::ProbeSensor", true, false, 1, DL, LEASE,
-                           "dock-plant", "dock-impedance", SENSOR_WHY, true},
+  [DOCK_T_PROBE_SENSOR] = {"ProbeSensor", &Docking_ProbeSensor_desc, "Docking::ProbeSensor", true, true, 1, DL, LEASE,
+                           "dock-plant", "dock-impedance", SENSOR_WHY RESTART_WHY, true},
   [DOCK_T_LATCH_SENSOR] = {"LatchSensor", &Docking_LatchSensor_desc, "Docking::LatchSensor", true, true, 0, DL, LEASE,
                            "dock-plant", "dock-latch-monitor",
                            "the monitor must see every time-tagged edge; a restarted monitor replays them all", true},
-  [DOCK_T_RELNAV_SENSOR] = {"RelNavSensor", &Docking_RelNavSensor_desc, "Docking::RelNavSensor", true, false, 1, DL,
-                            LEASE, "dock-plant", "dock-gnc", SENSOR_WHY, true},
-  [DOCK_T_PLANT_TRUTH] = {"PlantTruth", &Docking_PlantTruth_desc, "Docking::PlantTruth", true, false, 0, 0, 0,
-                          "dock-plant", "dock-recorder", "every row recorded; the plant waits for a slow recorder", false},
+  [DOCK_T_RELNAV_SENSOR] = {"RelNavSensor", &Docking_RelNavSensor_desc, "Docking::RelNavSensor", true, true, 1, DL,
+                            LEASE, "dock-plant", "dock-gnc", SENSOR_WHY RESTART_WHY, true},
+  [DOCK_T_PLANT_TRUTH] = {"PlantTruth", &Docking_PlantTruth_desc, "Docking::PlantTruth", true, true, 0, 0, 0,
+                          "dock-plant", "dock-recorder",
+                          "every row recorded; the plant waits for a slow recorder; a restarted recorder gets every row since step 0", false},
   [DOCK_T_LATCH_STATUS] = {"LatchStatus", &Docking_LatchStatus_desc, "Docking::LatchStatus", true, true, 64, DL, LEASE,
                            "dock-latch-monitor", "dock-plant, dock-gnc, dock-recorder",
                            "the recorder records every verdict: 64 deep, a reliable writer never overwrites one a slow reader lacks (KEEP_ALL costs a quarter of lockstep's speed)", true},

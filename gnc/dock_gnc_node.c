@@ -122,7 +122,12 @@ static int on_fault(void *self, dock_exec *x, const void *sample, const dock_err
   if (refused != NULL || !f->active) return DOCK_OK;
   if (f->kind != Docking_COMMAND_LOST && f->kind != Docking_SENSOR_LOST) return DOCK_OK;
   bool contact = f->contact_begun || (g->have_status && g->status.contacts > 0);
-  if (contact) {
+  if (x->n.opt.time_mode == DOCK_TIME_LOCKSTEP) {
+    /* lockstep: no period runs without its command, so simulated time stands still while the
+     * controller is gone; there is nothing to abort from (a restarted one resumes the run) */
+    dock_node_log(&x->n, "fault %s at step %lld in lockstep: the plant waits for its answer; no abort",
+                  dock_fault_kind_name(f->kind), (long long)f->step);
+  } else if (contact) {
     dock_node_log(&x->n, "fault %s at step %lld after contact began: no abort (%s)", dock_fault_kind_name(f->kind),
                   (long long)f->step, g->guided ? "guidance goes on" : "coast approach");
   } else if (!g->abort_approach) {

@@ -121,13 +121,26 @@ static int on_status(void *self, dock_exec *x, const void *sample, const dock_er
 
 /* The safe state: a lost controller means zero actuator force, a lost GNC zero thrust. In real
  * time a writer that is alive again is obeyed again with fresh commands only (the guard drops
- * what it held); in lockstep the safe state holds for the rest of the run. */
+ * what it held). In lockstep no period runs without its answer: simulated time stops while the
+ * writer is gone (nothing is applied, so nothing unsafe can be), and the period waits, up to
+ * --step-timeout, for a restarted controller or GNC to answer it; a restarted one gets the
+ * sample from the sensor's durable history (TRANSIENT_LOCAL, the newest one), so the run goes on
+ * as if nothing had happened (docs/fault-tolerance.md, "Restarts"). */
 static void on_watch(void *self, dock_exec *x, dock_topic_id topic, int change, double silence_ms)
 {
   plant_node *pn = self;
   bool act = topic == DOCK_T_ACTUATOR_COMMAND, thr = topic == DOCK_T_THRUST_COMMAND;
   if (thr && !pn->guided) return;
   const dock_topic_info *t = dock_topic_info_of(topic);
+  if (!pn->realtime && (act || thr)) {
+    if (change > 0)
+      dock_node_log(&x->n, "%s lost at step %lld (%s not alive, %.1f ms after its last sample); lockstep: step %lld "
+                    "waits for a restarted %s to answer it", t->name, (long long)pn->k, t->writers, silence_ms,
+                    (long long)pn->k, t->writers);
+    else
+      dock_node_log(&x->n, "%s from %s alive again at step %lld", t->name, t->writers, (long long)pn->k);
+    return;
+  }
   if (change < 0) {
     bool resume = pn->realtime && ((act && pn->act_lost) || (thr && pn->thr_lost));
     dock_node_log(&x->n, "%s from %s alive again at step %lld%s", t->name, t->writers, (long long)pn->k,
@@ -308,7 +321,7 @@ static int step_lockstep(plant_node *pn, dock_exec *x)
   const dock_topic_info *t = dock_topic_info_of(topic);
   dock_watch *w = dock_exec_watch(x, topic);
   int64_t since = 0;
-  /* a controller or GNC lost while running is the safe state (on_watch); one that never came is a failure */
+  /* a controller or GNC lost while running is waited for (on_watch: a restarted one answers); one that never came is a failure */
   if (topic != DOCK_T_LATCH_STATUS && w && !w->seen_alive && dock_writer_gone(dock_exec_reader(x, topic), &since)) {
     dock_node_log(&x->n, "%s left before step %lld (no %s writer any more)", t->writers, (long long)pn->k, missing);
     return DOCK_ERR_STATE;

@@ -203,3 +203,5 @@ int dock_summary_write(const char *dir, const dock_params *prm, const dock_run_r
   free(withnl);
   return rc;
 }
+
+int dock_make_dir(const char *dir, dock_error *err) { return make_dir(dir, err); }

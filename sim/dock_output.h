@@ -26,6 +26,8 @@ typedef struct dock_trajectory_writer {
   char tmp_path[1040];   /**< path being written */
 } dock_trajectory_writer;
 
+/** Create DIR if needed (one level, as the writers do). */
+int dock_make_dir(const char *dir, dock_error *err);
 /** Create DIR if needed and open DIR/trajectory.csv.tmp; writes the header. */
 int dock_trajectory_open(dock_trajectory_writer *w, const char *dir, dock_error *err);
 /** One row, numbers as %.17g so they read back bit-exact. */

@@ -23,6 +23,12 @@ static int on_probe(void *self, dock_exec *x, const void *sample, const dock_err
   imp_node *in = self;
   const Docking_ProbeSensor *s = sample;
   double issued = in->last_issued, applied = in->last_applied;
+  /* Joined a run under way (a restart): with no delay the controller is memoryless and answers
+   * the sample as its predecessor would have; a delay line starts empty, as at step 0. */
+  if (in->last_step < 0 && s->step > 0 && in->ctl.cfg.delay_steps > 0)
+    dock_node_log(&x->n, "restarted at step %lld with control_delay_steps = %d: the delay line starts empty, so the "
+                  "next %d commands apply 0 N (an uninterrupted controller would apply its earlier ones)",
+                  (long long)s->step, in->ctl.cfg.delay_steps, in->ctl.cfg.delay_steps);
   if (refused == NULL) { /* a refused one was logged and counted by the executor */
     impedance_input u = {s->extension, s->extension_rate, s->F_ix};
     if (impedance_step(&in->ctl, &u, &issued, &applied) != DOCK_OK) {

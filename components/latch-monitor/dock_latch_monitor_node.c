@@ -106,12 +106,16 @@ static void report_controller(mon_node *m, dock_exec *x, int change, double sile
 {
   const latch_summary *s = latch_monitor_summary(&m->lm);
   char d[200];
-  if (change > 0)
+  bool lockstep = x->n.opt.time_mode == DOCK_TIME_LOCKSTEP;
+  if (change > 0 && lockstep)
+    snprintf(d, sizeof d, "no live ActuatorCommand writer: lockstep, the plant waits for a restarted controller to "
+                          "answer its step (simulated time stands still); GNC does not abort");
+  else if (change > 0)
     snprintf(d, sizeof d, "no live ActuatorCommand writer: the plant commands zero force; %s",
              s->contacts > 0 ? "contact has begun: GNC holds" : "no contact yet: GNC aborts the approach");
   else
-    snprintf(d, sizeof d, "ActuatorCommand writer alive again (real time: the plant obeys its fresh commands again; "
-                          "lockstep: it stays safe for this run)");
+    snprintf(d, sizeof d, "ActuatorCommand writer alive again (%s)",
+             lockstep ? "lockstep: it answers the step the plant waits for" : "real time: the plant obeys its fresh commands again");
   (void)dock_fault_publish(&x->n, x->out[DOCK_T_FAULT_REPORT], Docking_COMMAND_LOST, Docking_IMPEDANCE, m->last_step,
                            m->last_step >= 0 ? (double)m->last_step * x->prm.dt_control : 0.0, change > 0,
                            s->contacts > 0, silence_ms, d);

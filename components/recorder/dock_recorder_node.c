@@ -10,12 +10,27 @@
  * samples never arrived (per-topic sequence gaps) and which faults were reported. A clean run's
  * summary.json stays byte-identical to dock-sim's; any other end adds "run_end" and
  * "missing_samples" to it.
+ *
+ * Restarted (docs/fault-tolerance.md, "Restarts"): a recorder started with the --out of a
+ * predecessor that was killed (trajectory.csv.tmp left) or stopped (trajectory.csv with a
+ * recording.json that does not say "complete") resumes that recording when it is of the same
+ * run: recording.run names the run by the plant's PlantTruth writer (its GUID) and the scenario
+ * hash. It keeps every whole row on disk, appends and never truncates them (only an unfinished
+ * last line, which is no row, is cut and reported). PlantTruth is TRANSIENT_LOCAL with the whole
+ * history kept, so the new recorder receives every row since step 0: those already on disk are
+ * compared byte for byte with the file (a difference ends it as a recorder error, the file
+ * untouched), the others appended. A row that never arrives is a gap in recording.json.
+ * The files of another run are replaced, as before.
  */
 #include <cJSON.h>
+#include <errno.h>
+#include <inttypes.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "dock_recorder_node.h"
 
@@ -86,6 +101,18 @@ typedef struct rec_node {
   Docking_LatchStatus newest; /* the newest status: the summary of a run that never completed */
   cJSON *faults;
   bool recording;            /* past the start gate: whatever the end, the files are written */
+  /* a predecessor's recording (a restart): found at configure, resumed at the first row */
+  char prev_path[1100];      /* its trajectory (.csv.tmp after SIGKILL, .csv after a clean stop); "" if none */
+  char prev_end[32];         /* "killed" (no recording.json end), or its run_end */
+  char prev_run[128];        /* its recording.run: "PLANT-WRITER-GUID SCENARIO-HASH" ("" if none) */
+  bool decided;              /* the first row has come: fresh or resumed */
+  bool resumed;
+  char *disk;                /* resumed: the file's text (header and whole rows) */
+  size_t *line_off;          /* offset of row i's line in disk */
+  int64_t disk_rows;         /* rows on disk when resumed */
+  int64_t verified, unverified, appended;
+  long long cut_bytes;       /* an unfinished last line cut off */
+  int64_t first_rx;          /* step of the first row received (-1: none) */
 } rec_node;
 
 static int add_event(rec_node *r, const plant_event *ev)
@@ -101,6 +128,182 @@ static int add_event(rec_node *r, const plant_event *ev)
   return DOCK_OK;
 }
 
+static void end_as(rec_node *r, const char *how, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
+static int read_text(const char *path, char **text, size_t *len)
+{
+  FILE *f = fopen(path, "rb");
+  if (f == NULL) return DOCK_ERR_IO;
+  size_t cap = 1 << 16, n = 0;
+  char *b = malloc(cap + 1);
+  size_t got;
+  while (b != NULL && (got = fread(b + n, 1, cap - n, f)) > 0) {
+    n += got;
+    if (n == cap) {
+      char *nb = realloc(b, 2 * cap + 1);
+      if (nb == NULL) {
+        free(b);
+        b = NULL;
+        break;
+      }
+      b = nb;
+      cap *= 2;
+    }
+  }
+  bool bad = ferror(f) != 0;
+  fclose(f);
+  if (b == NULL || bad) {
+    free(b);
+    return DOCK_ERR_IO;
+  }
+  b[n] = '\0';
+  *text = b;
+  *len = n;
+  return DOCK_OK;
+}
+
+/* The run this recording is of: the plant's PlantTruth writer and the scenario. */
+static void run_identity(rec_node *r, dock_exec *x, char *buf, size_t len)
+{
+  dds_builtintopic_endpoint_t *ep = dds_get_matched_publication_data(dock_exec_reader(x, DOCK_T_PLANT_TRUTH), x->publication);
+  char g[40] = "unknown";
+  if (ep != NULL) {
+    for (int i = 0; i < 16; i++) snprintf(g + 2 * i, 3, "%02x", ep->key.v[i]);
+    dds_builtintopic_free_endpoint(ep);
+  }
+  snprintf(buf, len, "%s %016llx", g, (unsigned long long)x->hash);
+  (void)r;
+}
+
+/* configure: is there a predecessor's recording in --out? */
+static void find_previous(rec_node *r)
+{
+  char p[1100];
+  struct stat st;
+  r->prev_path[0] = '\0';
+  snprintf(p, sizeof p, "%s/trajectory.csv.tmp", r->out_dir);
+  if (stat(p, &st) == 0) {
+    snprintf(r->prev_path, sizeof r->prev_path, "%s", p);
+    snprintf(r->prev_end, sizeof r->prev_end, "killed");
+  } else {
+    char *text = NULL;
+    size_t n = 0;
+    snprintf(p, sizeof p, "%s/recording.json", r->out_dir);
+    if (read_text(p, &text, &n) == DOCK_OK) {
+      cJSON *j = cJSON_Parse(text);
+      const char *end = cJSON_GetStringValue(cJSON_GetObjectItem(j, "run_end"));
+      snprintf(p, sizeof p, "%s/trajectory.csv", r->out_dir);
+      if (end != NULL && strcmp(end, "complete") != 0 && stat(p, &st) == 0) {
+        snprintf(r->prev_path, sizeof r->prev_path, "%s", p);
+        snprintf(r->prev_end, sizeof r->prev_end, "%s", end);
+      }
+      cJSON_Delete(j);
+      free(text);
+    }
+  }
+  r->prev_run[0] = '\0';
+  char *text = NULL;
+  size_t n = 0;
+  snprintf(p, sizeof p, "%s/recording.run", r->out_dir);
+  if (read_text(p, &text, &n) == DOCK_OK) {
+    snprintf(r->prev_run, sizeof r->prev_run, "%s", text);
+    char *nl = strchr(r->prev_run, '\n');
+    if (nl) *nl = '\0';
+    free(text);
+  }
+}
+
+/* Take over the predecessor's file: whole rows kept, an unfinished last line cut, appended to. */
+static int resume_file(rec_node *r, dock_exec *x)
+{
+  dock_trajectory_writer *w = &r->traj;
+  memset(w, 0, sizeof *w);
+  snprintf(w->path, sizeof w->path, "%s/trajectory.csv", r->out_dir);
+  snprintf(w->tmp_path, sizeof w->tmp_path, "%s.tmp", w->path);
+  /* a clean stop renamed it into place: it becomes the file being written again */
+  if (strcmp(r->prev_path, w->tmp_path) != 0 && rename(r->prev_path, w->tmp_path) != 0) {
+    dock_node_log(&x->n, "%s: cannot resume it: %s", r->prev_path, strerror(errno));
+    return DOCK_ERR_IO;
+  }
+  size_t n = 0;
+  if (read_text(w->tmp_path, &r->disk, &n) != DOCK_OK) {
+    dock_node_log(&x->n, "%s: cannot read it to resume", w->tmp_path);
+    return DOCK_ERR_IO;
+  }
+  const size_t hl = strlen(DOCK_TRAJECTORY_HEADER "\n");
+  if (n < hl || memcmp(r->disk, DOCK_TRAJECTORY_HEADER "\n", hl) != 0) {
+    dock_node_log(&x->n, "%s: not a trajectory (its header differs): not resumed, left as it is", w->tmp_path);
+    return DOCK_ERR_STATE;
+  }
+  size_t whole = hl, cap = 1024;
+  r->line_off = malloc(sizeof *r->line_off * cap);
+  if (r->line_off == NULL) return DOCK_ERR_IO;
+  for (size_t i = hl; i < n; i++) {
+    if (r->disk[i] != '\n') continue;
+    if ((size_t)r->disk_rows == cap) {
+      size_t *nl = realloc(r->line_off, sizeof *nl * cap * 2);
+      if (nl == NULL) return DOCK_ERR_IO;
+      r->line_off = nl;
+      cap *= 2;
+    }
+    r->line_off[r->disk_rows++] = whole;
+    whole = i + 1;
+  }
+  if (whole < n) {
+    r->cut_bytes = (long long)(n - whole);
+    if (truncate(w->tmp_path, (off_t)whole) != 0) {
+      dock_node_log(&x->n, "%s: cannot cut its unfinished last line: %s", w->tmp_path, strerror(errno));
+      return DOCK_ERR_IO;
+    }
+    r->disk[whole] = '\0';
+  }
+  w->fp = fopen(w->tmp_path, "a");
+  if (w->fp == NULL) {
+    dock_node_log(&x->n, "%s: cannot append: %s", w->tmp_path, strerror(errno));
+    return DOCK_ERR_IO;
+  }
+  r->resumed = true;
+  /* a clean stop wrote its arrival logs: they are kept, this recorder's lines follow */
+  char lp[1100];
+  snprintf(lp, sizeof lp, "%s/commands.csv", r->out_dir);
+  if (rx_log_load(&r->commands, lp) != DOCK_OK) return DOCK_ERR_IO;
+  snprintf(lp, sizeof lp, "%s/truth_rx.csv", r->out_dir);
+  if (rx_log_load(&r->truth_rx, lp) != DOCK_OK) return DOCK_ERR_IO;
+  dock_node_log(&x->n, "resuming the recording of this run (its predecessor %s): %lld rows on disk kept%s", r->prev_end,
+                (long long)r->disk_rows, r->cut_bytes ? ", an unfinished last line cut" : "");
+  return DOCK_OK;
+}
+
+/* The first row: resume the predecessor's recording of this run, or start afresh. */
+static int decide(rec_node *r, dock_exec *x)
+{
+  char id[128], path[1100];
+  dock_error err = {{0}};
+  r->decided = true;
+  run_identity(r, x, id, sizeof id);
+  if (r->prev_path[0] != '\0' && strcmp(id, r->prev_run) == 0) return resume_file(r, x);
+  if (r->prev_path[0] != '\0')
+    dock_node_log(&x->n, "%s is of another run (%s, this one %s): replaced", r->prev_path,
+                  r->prev_run[0] ? r->prev_run : "no recording.run", id);
+  if (dock_trajectory_open(&r->traj, r->out_dir, &err) != DOCK_OK) {
+    dock_node_log(&x->n, "%s", err.msg);
+    return DOCK_ERR_IO;
+  }
+  r->traj_open = true;
+  char line[160];
+  snprintf(line, sizeof line, "%s\n", id);
+  snprintf(path, sizeof path, "%s/recording.run", r->out_dir);
+  if (dock_write_file_atomic(path, line, &err) != DOCK_OK) {
+    dock_node_log(&x->n, "%s", err.msg);
+    return DOCK_ERR_IO;
+  }
+  return DOCK_OK;
+}
+
 static int on_truth(void *self, dock_exec *x, const void *sample, const dock_error *refused)
 {
   (void)x;
@@ -109,18 +312,51 @@ static int on_truth(void *self, dock_exec *x, const void *sample, const dock_err
   dock_error err = {{0}};
   if (refused != NULL) return DOCK_OK; /* counted and logged; recorded as a gap */
   if (r->have_last) return DOCK_OK;
+  if (!r->decided) {
+    int rc = decide(r, x);
+    if (rc != DOCK_OK) {
+      end_as(r, "recorder_error", "could not resume or start the recording (see the log)");
+      return rc;
+    }
+    r->traj_open = true;
+    r->first_rx = s->step;
+    if (r->resumed && s->step > 0) {
+      /* the durable history began later: rows before it are on disk, unverified, or missing */
+      int64_t from = s->step <= r->disk_rows ? s->step : r->disk_rows;
+      r->unverified = from;
+      r->next_step = from;
+      r->g_truth.next = from;
+    }
+  }
   if (s->step < r->next_step) return DOCK_OK; /* a duplicate */
   if (s->step != r->next_step)
     dock_node_log(&r->x->n, "PlantTruth of step %lld arrived where step %lld was due: %lld rows missing, recorded as a gap",
                   (long long)s->step, (long long)r->next_step, (long long)(s->step - r->next_step));
   gaps_see(&r->g_truth, s->step);
-  if (rx_log_add(&r->truth_rx, "%lld,%lld,%lld", (long long)s->step, (long long)r->x->taken_ns,
-                 (long long)r->x->source_ns) != DOCK_OK)
-    return DOCK_ERR_IO;
   dock_row row;
   dock_conv_row_from_truth(s, &row);
+  bool on_disk = r->resumed && s->step < r->disk_rows;
+  if (on_disk) {
+    /* already written by the predecessor: the same run must give the same bytes */
+    char line[512];
+    int n = dock_trajectory_format_row(&row, line, sizeof line);
+    size_t off = r->line_off[s->step];
+    size_t end = s->step + 1 < r->disk_rows ? r->line_off[s->step + 1] : strlen(r->disk);
+    if (n < 0 || (size_t)n != end - off || memcmp(r->disk + off, line, (size_t)n) != 0) {
+      dock_node_log(&x->n, "row %lld on disk differs from the PlantTruth received: not this run's file; left as it is",
+                    (long long)s->step);
+      end_as(r, "recorder_error", "row %lld on disk differs from the PlantTruth received", (long long)s->step);
+      return DOCK_ERR_STATE;
+    }
+    r->verified++;
+  } else {
+    if (rx_log_add(&r->truth_rx, "%lld,%lld,%lld", (long long)s->step, (long long)r->x->taken_ns,
+                   (long long)r->x->source_ns) != DOCK_OK)
+      return DOCK_ERR_IO;
+    r->appended++;
+  }
   /* flushed as it comes: a crash of anything, this process included, loses no received row */
-  if (dock_trajectory_write(&r->traj, &row, &err) != DOCK_OK || fflush(r->traj.fp) != 0) {
+  if (!on_disk && (dock_trajectory_write(&r->traj, &row, &err) != DOCK_OK || fflush(r->traj.fp) != 0)) {
     dock_node_log(&r->x->n, "%s", err.msg[0] ? err.msg : "trajectory.csv.tmp: write failed");
     return DOCK_ERR_IO;
   }
@@ -139,11 +375,6 @@ static int on_truth(void *self, dock_exec *x, const void *sample, const dock_err
   return DOCK_OK;
 }
 
-static void end_as(rec_node *r, const char *how, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 3, 4)))
-#endif
-    ;
 static void end_as(rec_node *r, const char *how, const char *fmt, ...)
 {
   if (r->run_end != NULL) return;
@@ -223,6 +454,7 @@ static int declare(void *self, dock_exec *x)
   r->x = x;
   r->g_truth = (gaps){.topic = "PlantTruth", .next = 0};
   r->g_status = (gaps){.topic = "LatchStatus", .next = -1};
+  r->first_rx = -1;
   r->faults = cJSON_CreateArray();
   if (r->out_dir == NULL) {
     dock_node_log(&x->n, "--out DIR is required");
@@ -250,11 +482,16 @@ static int configure(void *self, dock_exec *x)
   int rc;
   dock_node_log(&x->n, "got ScenarioParams %016llx and ApproachPlan (U = %.17g m/s)", (unsigned long long)x->hash,
                 x->plan.U_planned);
-  if ((rc = dock_trajectory_open(&r->traj, r->out_dir, &err)) != DOCK_OK) {
+  /* the folder must be writable before the start, as when the file was opened here */
+  if ((rc = dock_make_dir(r->out_dir, &err)) != DOCK_OK) {
     dock_node_log(&x->n, "%s", err.msg);
     return rc;
   }
-  r->traj_open = true;
+  /* the file is opened at the first row: a predecessor's recording of the same run is resumed */
+  find_previous(r);
+  if (r->prev_path[0] != '\0')
+    dock_node_log(&x->n, "found a recording that did not end (%s, %s): resumed at the first row if it is this run's",
+                  r->prev_path, r->prev_end);
   snprintf(x->running_detail, sizeof x->running_detail, "recording");
   return DOCK_OK;
 }
@@ -310,12 +547,23 @@ static cJSON *recording_json(rec_node *r, bool complete)
   cJSON_AddStringToObject(o, "run_end", r->run_end);
   cJSON_AddStringToObject(o, "detail", r->end_detail);
   cJSON_AddBoolToObject(o, "verdict_final", r->have_final);
-  cJSON_AddNumberToObject(o, "rows", (double)r->g_truth.received);
+  cJSON_AddNumberToObject(o, "rows", (double)(r->disk_rows + r->appended));
   cJSON_AddNumberToObject(o, "last_step", (double)(r->next_step - 1));
   cJSON_AddBoolToObject(o, "last_row_received", r->have_last);
   cJSON *m = cJSON_AddObjectToObject(o, "missing_samples");
   cJSON_AddItemToObject(m, "PlantTruth", gaps_json(&r->g_truth));
   cJSON_AddItemToObject(m, "LatchStatus", gaps_json(&r->g_status));
+  if (r->resumed) {
+    /* a restart: what the predecessor left and what became of it */
+    cJSON *z = cJSON_AddObjectToObject(o, "resumed");
+    cJSON_AddStringToObject(z, "predecessor_end", r->prev_end);
+    cJSON_AddNumberToObject(z, "rows_on_disk", (double)r->disk_rows);
+    cJSON_AddNumberToObject(z, "rows_verified", (double)r->verified);
+    cJSON_AddNumberToObject(z, "rows_unverified", (double)r->unverified);
+    cJSON_AddNumberToObject(z, "rows_appended", (double)r->appended);
+    cJSON_AddNumberToObject(z, "first_step_received", (double)r->first_rx);
+    cJSON_AddNumberToObject(z, "unfinished_line_bytes_cut", (double)r->cut_bytes);
+  }
   (void)complete;
   return o;
 }
@@ -337,7 +585,7 @@ static int write_files(rec_node *r)
   res.samples = r->next_step;
   res.t_end = r->t_end;
   res.rejected_commands = r->rejected;
-  res.samples = r->g_truth.received;
+  res.samples = r->disk_rows + r->appended; /* the rows in trajectory.csv */
   r->traj_open = false;
   cJSON *rec = recording_json(r, complete);
   cJSON_AddItemToObject(rec, "faults", r->faults);
@@ -365,8 +613,8 @@ static int write_files(rec_node *r)
   cJSON_Delete(rec);
   cJSON_Delete(extra);
   if (rc != DOCK_OK) return rc;
-  dock_node_log(&r->x->n, "wrote %s/trajectory.csv (%lld rows), summary.json and recording.json: %s, run end %s%s%s",
-                r->out_dir, (long long)r->g_truth.received, latch_verdict_name(res.summary.verdict), r->run_end,
+  dock_node_log(&r->x->n, "wrote %s/trajectory.csv (%lld rows%s), summary.json and recording.json: %s, run end %s%s%s",
+                r->out_dir, (long long)(r->disk_rows + r->appended), r->resumed ? ", resumed" : "", latch_verdict_name(res.summary.verdict), r->run_end,
                 r->have_final ? "" : " (verdict not final)",
                 r->g_truth.missing || r->g_status.missing ? ", with gaps" : "");
   return DOCK_OK;
@@ -377,11 +625,25 @@ static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)
 {
   rec_node *r = self;
   if (r->run_end == NULL && rc != DOCK_OK) end_reason(r, x);
+  if (r->recording && !r->decided) {
+    /* no row came: a predecessor's files stay as they are; otherwise the empty recording is written */
+    dock_error err = {{0}};
+    if (r->prev_path[0] != '\0')
+      dock_node_log(&x->n, "no row received: %s left as it was", r->prev_path);
+    else if (dock_trajectory_open(&r->traj, r->out_dir, &err) == DOCK_OK)
+      r->traj_open = true;
+    else
+      dock_node_log(&x->n, "%s", err.msg);
+  }
   if (r->traj_open && r->recording) {
     int wr = write_files(r);
     if (rc == DOCK_OK) rc = wr;
   }
-  if (r->traj_open) dock_trajectory_abort(&r->traj); /* only if the files could not be written */
+  /* only if the files could not be written; a resumed recording's rows are never removed */
+  if (r->traj_open && r->resumed && r->traj.fp != NULL) fclose(r->traj.fp);
+  else if (r->traj_open) dock_trajectory_abort(&r->traj);
+  free(r->disk);
+  free(r->line_off);
   cJSON_Delete(r->faults);
   free(r->events);
   rx_log_fini(&r->commands);

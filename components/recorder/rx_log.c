@@ -55,3 +55,27 @@ void rx_log_fini(rx_log *l)
   free(l->text);
   memset(l, 0, sizeof *l);
 }
+
+int rx_log_load(rx_log *l, const char *path)
+{
+  FILE *f = fopen(path, "rb");
+  if (f == NULL) return DOCK_OK; /* none: the log starts as it is */
+  char line[512];
+  rx_log k;
+  memset(&k, 0, sizeof k);
+  int rc = DOCK_OK;
+  while (rc == DOCK_OK && fgets(line, sizeof line, f) != NULL) {
+    size_t n = strlen(line);
+    if (n == 0 || line[n - 1] != '\n') break; /* an unfinished last line is no entry */
+    line[n - 1] = '\0';
+    rc = rx_log_add(&k, "%s", line);
+  }
+  fclose(f);
+  if (rc != DOCK_OK || k.text == NULL) {
+    rx_log_fini(&k);
+    return rc;
+  }
+  rx_log_fini(l);
+  *l = k;
+  return DOCK_OK;
+}

@@ -27,5 +27,8 @@ int rx_log_add(rx_log *l, const char *fmt, ...)
 /** Write it to DIR/NAME atomically. */
 int rx_log_write(const rx_log *l, const char *dir, const char *name, dock_error *err);
 void rx_log_fini(rx_log *l);
+/** Replace the log by the whole lines of the file @p path, header included (a restarted recorder
+ *  keeps its predecessor's log and appends to it); no file: unchanged. */
+int rx_log_load(rx_log *l, const char *path);
 
 #endif

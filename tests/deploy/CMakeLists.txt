@@ -41,3 +41,22 @@ deploy_add_test(deploy_realtime_5pct_loss_on_command_link_safe_no_stale_command 
                 sh ${DEP}/loss_realtime.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/loss 75 5 ${DEP_BOUND})
 deploy_add_test(deploy_netns_hosts_torn_down_on_failure_and_sigterm 90
                 sh ${DEP}/netns_teardown.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/teardown 76)
+# Restart and resume of every component (issue 10): kill one mid-run (SIGKILL; the recorder also
+# SIGTERM), start a new one with the same arguments; judged from the recorder's files, dock-sim's
+# and the other processes' exit statuses (tests/deploy/restart_component.sh). Domains 210-219.
+set(RESTART sh ${DEP}/restart_component.sh ${SRC} ${DEP_BIN})
+set(RST_CASE_A --set m1=40 --set m2=1500 --set m3=2000 --set m4=20 --set U=0.05)
+deploy_add_test(deploy_restarted_impedance_lockstep_plant_waits_matches_sim 60
+                ${RESTART} ${DEP_WORK}/restart_imp_ls 210 impedance lockstep KILL ${RST_CASE_A})
+deploy_add_test(deploy_restarted_impedance_realtime_safe_then_fresh_commands 60
+                ${RESTART} ${DEP_WORK}/restart_imp_rt 211 impedance realtime KILL --set approach=guided --set T=8)
+deploy_add_test(deploy_restarted_gnc_lockstep_guided_matches_sim 60
+                ${RESTART} ${DEP_WORK}/restart_gnc_ls 212 gnc lockstep KILL --set approach=guided --set T=8)
+deploy_add_test(deploy_restarted_gnc_realtime_guided_same_hash_thrust_obeyed 60
+                ${RESTART} ${DEP_WORK}/restart_gnc_rt 213 gnc realtime KILL --set approach=guided --set T=8)
+deploy_add_test(deploy_restarted_recorder_sigkill_lockstep_appends_matches_sim 60
+                ${RESTART} ${DEP_WORK}/restart_rec_kill_ls 214 recorder lockstep KILL ${RST_CASE_A})
+deploy_add_test(deploy_restarted_recorder_sigterm_lockstep_appends_matches_sim 60
+                ${RESTART} ${DEP_WORK}/restart_rec_term_ls 215 recorder lockstep TERM ${RST_CASE_A})
+deploy_add_test(deploy_restarted_recorder_sigkill_realtime_appends_complete 60
+                ${RESTART} ${DEP_WORK}/restart_rec_kill_rt 216 recorder realtime KILL --set approach=guided --set T=8)

@@ -1,0 +1,173 @@
+#!/bin/sh
+# Kill one component (dock-impedance, dock-gnc or dock-recorder) in the middle of a run and start
+# a new one of the same role with the same arguments, as systemd's Restart= (200 ms later) or an
+# operator would; nothing else is restarted. Judged from outside the killed process: the
+# recorder's files (trajectory.csv, recording.json, commands.csv, truth_rx.csv), dock-sim's
+# output, the other processes' exit statuses and logs.
+#
+# Usage: restart_component.sh SRC BIN WORK DOMAIN ROLE MODE SIGNAL [SCENARIO_FLAG]...
+#   ROLE impedance | gnc | recorder; MODE lockstep | realtime; SIGNAL KILL | TERM
+# What each one must show (docs/fault-tolerance.md, "Restarts"):
+#   lockstep, any role: every process exits 0 and trajectory.csv and summary.json are
+#     byte-identical to dock-sim's (the plant waits for the answer of its step; the restarted
+#     recorder appends to what its predecessor wrote and never truncates it).
+#   realtime impedance: zero force (cmd_step -1) from at most 12 ms after the last command of the
+#     killed controller; no command of it applied after that; the new controller's commands are
+#     applied again (each within the 5-period bound), the run completes.
+#   realtime gnc: the plant goes on, the new GNC republishes the scenario with the same hash
+#     and the plant obeys its thrust again; the run completes.
+#   recorder (both modes): the rows on disk at the kill are kept byte for byte (a prefix of the
+#     final file), every row 0..last is in trajectory.csv once, in order, and recording.json says
+#     it resumed and reports no gap.
+set -u
+if [ -z "${DOCK_OWN_NETNS:-}" ]; then
+  export DOCK_OWN_NETNS=1
+  exec unshare -n sh "$0" "$@"
+fi
+ip link set lo up || { echo "FAIL: cannot bring up lo in the test's namespace"; exit 1; }
+SRC=$1 BIN=$2 WORK=$3 DOMAIN=$4 ROLE=$5 MODE=$6 SIG=$7
+shift 7
+. "$SRC/tests/deploy/lib.sh"
+trap stop_all EXIT
+rm -rf "$WORK" && mkdir -p "$WORK" || exit 1
+COMMON="--time $MODE --startup-timeout 20 --step-timeout 15"
+GNC_FLAGS="$*"
+PLANT_FLAGS=""
+if [ "$MODE" = lockstep ]; then
+  "$BIN/dock-sim" "$@" --out "$WORK/sim" >"$WORK/sim.txt" 2>&1 || die "dock-sim failed"
+fi
+now_ms() { python3 -c 'import time; print(time.monotonic_ns() // 1000000)'; }
+rows() { f="$WORK/out/trajectory.csv.tmp"; [ -f "$f" ] || f="$WORK/out/trajectory.csv"; [ -f "$f" ] && wc -l <"$f" || echo 0; }
+
+start_stack_loopback
+wait_log plant "dock-plant: RUNNING" 30 || die "the plant never started"
+# the kill instant: some rows into the run (lockstep: 1500 rows, before contact in case F, a
+# fifth into case A; real time: 1.5 s); the recorder's own rows are the clock seen from outside
+lim=1500
+i=0
+while [ "$(rows)" -lt $lim ] && [ $i -lt 300 ]; do sleep 0.05; i=$((i + 1)); done
+[ "$(rows)" -ge $lim ] || die "the run never reached row $lim"
+victim=$ROLE
+old=$(pid_of "$victim")
+kill_ms=$(python3 -c 'import os, sys, time; os.kill(int(sys.argv[1]), int(sys.argv[2])); print(time.monotonic_ns() // 1000000)' \
+          "$old" "$( [ "$SIG" = KILL ] && echo 9 || echo 15 )") || die "cannot signal $victim"
+echo "sent SIG$SIG to dock-$victim (pid $old) at row $(rows)"
+kill -0 "$PID_plant" 2>/dev/null || die "the run was over before the kill: the test shows nothing"
+wait_exit "$old" 10 || die "dock-$victim did not end after SIG$SIG"
+echo "dock-$victim ended with status $WAIT_RC"
+if [ "$SIG" = TERM ]; then [ "$WAIT_RC" -eq 3 ] || die "dock-$victim exited $WAIT_RC on SIGTERM, not 3"; fi
+# what the killed recorder left on disk: must survive the restart byte for byte
+if [ "$ROLE" = recorder ]; then
+  f="$WORK/out/trajectory.csv.tmp"; [ -f "$f" ] || f="$WORK/out/trajectory.csv"
+  [ -f "$f" ] || die "the killed recorder left no trajectory"
+  cp "$f" "$WORK/before.csv"
+  echo "the killed recorder left $(($(wc -l <"$WORK/before.csv") - 1)) rows in $(basename "$f")"
+fi
+sleep 0.2 # systemd's RestartSec
+restart_ms=$(now_ms)
+case $ROLE in
+  impedance) start imp impedance2 "$BIN/dock-impedance" --domain "$DOMAIN" --dds-config "$(role_cfg chaser)" $COMMON ;;
+  gnc) start gnc gnc2 "$BIN/dock-gnc" --domain "$DOMAIN" --dds-config "$(role_cfg gnc)" $COMMON $GNC_FLAGS ;;
+  recorder) start rec recorder2 "$BIN/dock-recorder" --domain "$DOMAIN" --dds-config "$(role_cfg sim)" $COMMON --out "$WORK/out" ;;
+esac
+echo "started a new dock-$ROLE (pid $(pid_of ${ROLE}2))"
+for c in plant monitor gnc impedance recorder; do
+  [ "$c" = "$ROLE" ] && c=${ROLE}2
+  wait_exit "$(pid_of $c)" 45 || die "$c did not end"
+  [ "$WAIT_RC" -eq 0 ] || die "$c exited $WAIT_RC"
+done
+[ -f "$WORK/out/trajectory.csv" ] || die "no trajectory.csv"
+grep -q '"run_end":[[:space:]]*"complete"' "$WORK/out/recording.json" || die "recording.json does not say complete"
+
+# ---- the recorder: appended, never truncated, complete ----
+if [ "$ROLE" = recorder ]; then
+  n=$(wc -c <"$WORK/before.csv")
+  cmp -n "$n" "$WORK/before.csv" "$WORK/out/trajectory.csv" || die "the rows the killed recorder had written were changed or truncated"
+  grep -q '"resumed"' "$WORK/out/recording.json" || die "recording.json does not say the recording was resumed"
+  python3 - "$WORK/out" "$WORK/before.csv" <<'EOF' || die "the resumed recording is not complete"
+import json, sys
+out, before = sys.argv[1], sys.argv[2]
+rec = json.load(open(out + "/recording.json"))
+rows = open(out + "/trajectory.csv").read().splitlines()[1:]
+kept = len(open(before).read().splitlines()) - 1
+steps = [int(r.split(",")[-1]) for r in rows]  # cmd_step: in lockstep the row's own step
+z = rec["resumed"]
+print(f"rows {len(rows)}; on disk at the restart {z['rows_on_disk']} (the test saw {kept}), verified {z['rows_verified']}, "
+      f"appended {z['rows_appended']}, unfinished bytes cut {z['unfinished_line_bytes_cut']}; "
+      f"missing PlantTruth {rec['missing_samples']['PlantTruth']['missing']}")
+assert rec["rows"] == len(rows), "recording.json's rows differ from the file's"
+assert z["rows_on_disk"] >= kept, "rows on disk at the restart fewer than the test saw"
+assert rec["missing_samples"]["PlantTruth"]["missing"] == 0, "a gap"
+assert z["rows_on_disk"] + z["rows_appended"] == len(rows)
+t = [float(r.split(",")[0]) for r in rows]
+assert all(b > a for a, b in zip(t, t[1:])), "rows out of order or repeated"
+assert rec["last_row_received"], "the last row is missing"
+EOF
+fi
+
+# ---- lockstep: dock-sim's files, byte for byte ----
+if [ "$MODE" = lockstep ]; then
+  cmp "$WORK/sim/trajectory.csv" "$WORK/out/trajectory.csv" || die "trajectory.csv differs from dock-sim's"
+  cmp "$WORK/sim/summary.json" "$WORK/out/summary.json" || die "summary.json differs from dock-sim's"
+  grep -h "lockstep: step [0-9]* waits\|joined a run under way\|published again\|resuming the recording" "$WORK"/*.log
+  echo "ok: dock-$ROLE restarted (SIG$SIG) in lockstep; trajectory.csv and summary.json byte-identical to dock-sim"
+  exit 0
+fi
+
+# ---- real time ----
+case $ROLE in
+  impedance)
+    grep -h "SAFE: ActuatorCommand lost\|alive again" "$WORK/plant.log"
+    python3 - "$WORK/out" "$kill_ms" "$restart_ms" "${DOCK_SANITIZED:-0}" <<'EOF' || die "the restart of the controller in real time is not as required"
+import sys
+out, kill_ms, restart_ms, sanitized = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), sys.argv[4] == "1"
+rows = open(out + "/trajectory.csv").read().splitlines()[1:]
+cmd = [int(r.split(",")[-1]) for r in rows]
+rx, src = {}, {}
+for l in open(out + "/truth_rx.csv").read().splitlines()[1:]:
+    s, r, w = (int(v) for v in l.split(","))
+    rx[s], src[s] = r / 1e6, w / 1e6
+cs = {}
+for l in open(out + "/commands.csv").read().splitlines()[1:]:
+    f = l.split(",")
+    cs.setdefault(int(f[0]), (int(f[3]) / 1e6, int(f[4]) / 1e6))  # arrival (monotonic), source stamp
+assert rows and rx and cs, "empty recorder files"
+old = [s for s, (t, _) in cs.items() if t <= kill_ms + 50]
+new = [s for s, (t, _) in cs.items() if t >= restart_ms]
+assert old and new, f"commands of the old ({len(old)}) and of the new controller ({len(new)}) must both be on record"
+k_old, k_new = max(old), min(new)
+# the first zero-force row after the old controller's last command; the time between the source
+# stamps (when the controller wrote it, when the plant wrote the row): a loaded recorder takes
+# rows in bursts, so arrivals are not when the plant decided
+z = next(k for k in range(k_old, len(cmd)) if cmd[k] == -1)
+safe_ms = src[z] - cs[k_old][1]
+late = [k for k in range(z, len(cmd)) if 0 <= cmd[k] <= k_old]
+stale = [k for k in range(len(cmd)) if cmd[k] >= 0 and k - cmd[k] > 5]
+fresh = [k for k in range(z, len(cmd)) if cmd[k] >= k_new]
+assert fresh, "no command of the new controller was ever applied"
+f0 = fresh[0]
+resume_ms = rx[f0] - restart_ms
+print(f"old controller's last command step {k_old}; zero force from row {z}, {safe_ms:.1f} ms after it was written; "
+      f"{f0 - z} rows at zero force; the new controller's first command step {k_new}, first applied at row {f0} "
+      f"(recorded {resume_ms:.0f} ms after the restart); rows applying a fresh command from then on: {len(fresh)} of {len(cmd) - f0}")
+hi = 50 if sanitized else 12
+assert 0 <= safe_ms <= hi, f"zero force {safe_ms:.1f} ms after the last command (bound {hi} ms)"
+assert not late, f"a command of the killed controller applied after the safe state: rows {late[:5]}"
+assert not stale, f"a command older than 5 periods applied: rows {stale[:5]}"
+assert all(cmd[k] == -1 for k in range(z, f0)), "a non-zero force between the kill and the new controller"
+assert resume_ms < 10000, "the new controller took more than 10 s to be obeyed"
+assert len(fresh) >= 0.9 * (len(cmd) - f0), "the new controller's commands are not applied as a rule"
+EOF
+    ;;
+  gnc)
+    h1=$(sed -nE 's/.*scenario ([0-9a-f]{16}) published.*/\1/p' "$WORK/gnc.log")
+    h2=$(sed -nE 's/.*scenario ([0-9a-f]{16}) published.*/\1/p' "$WORK/gnc2.log")
+    echo "scenario hash: killed dock-gnc $h1, restarted $h2"
+    [ -n "$h1" ] && [ "$h1" = "$h2" ] || die "the restarted dock-gnc published another scenario hash"
+    grep -h "SAFE: ThrustCommand lost\|ThrustCommand from dock-gnc alive again\|published again" "$WORK"/plant.log
+    grep -q "ThrustCommand from dock-gnc alive again.*fresh commands" "$WORK/plant.log" || die "the plant did not obey the new GNC"
+    grep -q "published again (a restarted dock-gnc)" "$WORK/plant.log" || die "the plant did not see the republished scenario"
+    ;;
+esac
+v=$(sed -n 's/.*"verdict":[[:space:]]*"\([A-Z_]*\)".*/\1/p' "$WORK/out/summary.json")
+echo "ok: dock-$ROLE restarted (SIG$SIG) in real time; run complete, verdict $v (reported, not asserted)"
