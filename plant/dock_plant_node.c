@@ -134,7 +134,7 @@ static void on_watch(void *self, dock_exec *x, dock_topic_id topic, int change, 
   const dock_topic_info *t = dock_topic_info_of(topic);
   if (!pn->realtime && (act || thr)) {
     if (change > 0)
-      dock_node_log(&x->n, "%s lost at step %lld (%s not alive, %.1f ms after its last sample); lockstep: step %lld "
+      dock_node_log_at(&x->n, DOCK_LOG_WARNING, "%s lost at step %lld (%s not alive, %.1f ms after its last sample); lockstep: step %lld "
                     "waits for a restarted %s to answer it", t->name, (long long)pn->k, t->writers, silence_ms,
                     (long long)pn->k, t->writers);
     else

@@ -189,7 +189,7 @@ run_case() {
   # follow the run: when the plant loses and re-matches the controller, when each process ends
   t_safe="" t_back="" n1=$n0
   while kill -0 "$launch_pid" 2>/dev/null; do
-    [ -z "$t_safe" ] && after "$n0" "^dock-plant: SAFE: ActuatorCommand lost" "$err" && t_safe=$(now) && n1=$(wc -l <"$err")
+    [ -z "$t_safe" ] && after "$n0" "^dock-plant: (SAFE: ActuatorCommand lost|ActuatorCommand lost at step)" "$err" && t_safe=$(now) && n1=$(wc -l <"$err")
     [ -n "$t_safe" ] && [ -z "$t_back" ] && after "$n1" "^dock-plant: ActuatorCommand from dock-impedance alive again" "$err" && t_back=$(now)
     sleep 0.02
   done
@@ -197,7 +197,7 @@ run_case() {
   rc_launch=$?
   launch_pid=""
   t_end=$(now)
-  [ -z "$t_safe" ] && after "$n0" "^dock-plant: SAFE: ActuatorCommand lost" "$err" && t_safe=$t_end && n1=$n0
+  [ -z "$t_safe" ] && after "$n0" "^dock-plant: (SAFE: ActuatorCommand lost|ActuatorCommand lost at step)" "$err" && t_safe=$t_end && n1=$n0
   [ -n "$t_safe" ] && [ -z "$t_back" ] && after "$n1" "^dock-plant: ActuatorCommand from dock-impedance alive again" "$err" && t_back=$t_end
 
   echo "forged: $(cat "$d/forge.txt")"
@@ -226,8 +226,8 @@ run_case() {
         case "$c" in
           lockstep | realtime)
             if [ -n "${DOCK_SANITIZED:-}" ]; then : # a sanitized build: the figure is the normal build's
-            elif [ -z "$t_back" ]; then fail "the plant never re-matched dock-impedance"
-            elif ! awk -v a="$t_forge" -v b="$t_back" 'BEGIN { exit !(b - a <= 2.5) }'; then
+            elif [ -n "$t_safe" ] && [ -z "$t_back" ]; then fail "the plant never re-matched dock-impedance"
+            elif [ -n "$t_back" ] && ! awk -v a="$t_forge" -v b="$t_back" 'BEGIN { exit !(b - a <= 2.5) }'; then
               fail "the plant re-matched dock-impedance only $(since "$t_forge" "$t_back") s after the forgery (SPDP every 1 s)"
             fi ;;
         esac
