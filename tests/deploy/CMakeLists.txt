@@ -42,6 +42,9 @@ deploy_add_test(deploy_recorder_sigterm_writes_whole_files 60
                 sh ${DEP}/recorder_bad_end.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/recorder_sigterm 74 sigterm)
 deploy_add_test(deploy_realtime_5pct_loss_on_command_link_safe_no_stale_command 90
                 sh ${DEP}/loss_realtime.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/loss 75 5 ${DEP_BOUND})
+# the deployment exactly as the installed units start it (issue 10): the documented fault response
+deploy_add_test(deploy_as_installed_units_killed_controller_fault_within_lease 120
+                sh ${DEP}/as_units.sh ${SRC} ${PROJECT_BINARY_DIR} ${DEP_WORK}/as_units 79)
 # a cut link longer than the participant lease (1 s in the role configs): ridden through (issue 10)
 deploy_add_test(deploy_realtime_chaser_link_cut_1500ms_ridden_through 120
                 sh ${DEP}/outage.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/outage 78 1.5)
