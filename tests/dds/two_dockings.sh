@@ -4,7 +4,7 @@
 #   lockstep : docking 1 at U = 0.7 and docking 2 at the planner's U run together; each
 #              trajectory is byte-identical to dock-sim's for its own scenario, and no endpoint of
 #              either run matched another docking's (no "matched:" line names a component twice)
-#   realtime : docking 2's controller is stopped (SIGSTOP) for 1 s while both run; docking 2's
+#   realtime : docking 2's controller is stopped (SIGSTOP) for 1.5 s (lease 500 ms) while both run; docking 2's
 #              plant declares its ActuatorCommand lost (its own watch: the other docking's live
 #              controller must not hide the loss), docking 1's plant never does, and docking 1
 #              ends with dock-sim's verdict
@@ -47,9 +47,10 @@ case "$mode" in
     echo "ok: dockings 1 and 2 on domain $domain both byte-identical to dock-sim; neither matched the other's endpoints" ;;
   realtime)
     "$bin/dock-sim" --set U=0.7 --out "$work/sim1" >/dev/null 2>&1 || fail "dock-sim (docking 1)"
-    launch 1 "$work/d1" "$work/d1.err" --time realtime --set U=0.7 --set T=6 &
+    # a 500 ms lease on both: a loaded test machine's lapse of a 100 ms one is not the claim here
+    launch 1 "$work/d1" "$work/d1.err" --time realtime --lease-ms 500 --set U=0.7 --set T=6 &
     p1=$!
-    launch 2 "$work/d2" "$work/d2.err" --time realtime --set U=0.05 --set T=6 &
+    launch 2 "$work/d2" "$work/d2.err" --time realtime --lease-ms 500 --set U=0.05 --set T=6 &
     p2=$!
     i=0
     while [ $i -lt 300 ] && ! { grep -q "^dock-plant: RUNNING" "$work/d2.err" 2>/dev/null && [ -f "$work/d2/launch.pids" ]; }; do
@@ -59,7 +60,7 @@ case "$mode" in
     [ -n "$imp" ] || { kill $p1 $p2 2>/dev/null; wait; fail "docking 2 never ran"; }
     sleep 0.5
     kill -STOP "$imp"
-    sleep 1
+    sleep 1.5
     kill -CONT "$imp"
     wait $p1; r1=$?
     wait $p2; r2=$?
