@@ -47,7 +47,9 @@ deploy_add_test(deploy_as_installed_units_killed_controller_fault_within_lease 1
                 sh ${DEP}/as_units.sh ${SRC} ${PROJECT_BINARY_DIR} ${DEP_WORK}/as_units 79)
 # a cut link longer than the participant lease (1 s in the role configs): ridden through (issue 10)
 deploy_add_test(deploy_realtime_chaser_link_cut_1500ms_ridden_through 120
-                sh ${DEP}/outage.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/outage 78 1.5)
+                sh ${DEP}/outage.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/outage 78 1.5 realtime)
+deploy_add_test(deploy_lockstep_chaser_link_cut_1500ms_plant_waits_matches_sim 120
+                sh ${DEP}/outage.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/outage_lockstep 80 1.5 lockstep)
 deploy_add_test(deploy_netns_hosts_torn_down_on_failure_and_sigterm 90
                 sh ${DEP}/netns_teardown.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/teardown 76)
 # Restart and resume of every component (issue 10): kill one mid-run (SIGKILL; the recorder also

@@ -1,7 +1,9 @@
 #!/bin/sh
 # A cut link longer than the participant lease (issue 10): the Chaser host's link (the
-# controller's) goes down for OUTAGE s, 1 s into a real-time run on the four namespace hosts
-# (participant lease 1 s in the role configs). Judged from outside the processes:
+# controller's) goes down for OUTAGE s on the four namespace hosts (participant lease 1 s in the
+# role configs), 1 s into a real-time run or 0.3 s into a lockstep one. Lockstep: the plant
+# waits at its step for the controller, which rejoins; the run is byte-identical to dock-sim.
+# Real time, judged from outside the processes:
 #  - the stack rides through: every process ends by itself with status 0, the recorder's
 #    trajectory has every row (row k at t = k dt) and its files say the run end is complete;
 #  - the plant went to its safe state (zero force rows while the controller was cut off) and
@@ -9,22 +11,46 @@
 #    last second of the run);
 #  - the middleware's own lines are rate-limited: every log line is the node's ("dock-..."), and
 #    no log has more than 5 "cyclone:" lines a second of the run (Cyclone wrote 333 in 1.5 s).
-# Usage: outage.sh SRC BIN WORK DOMAIN OUTAGE_S
+# Both: the middleware's lines rate-limited as below.
+# Usage: outage.sh SRC BIN WORK DOMAIN OUTAGE_S [realtime|lockstep]
 set -u
-SRC=$1 BIN=$2 WORK=$3 DOMAIN=$4 OUTAGE=$5
+SRC=$1 BIN=$2 WORK=$3 DOMAIN=$4 OUTAGE=$5 MODE=${6:-realtime}
 PREFIX="dkot$$"
 T=6
 rm -rf "$WORK" && mkdir -p "$WORK" || exit 1
 trap 'sh "$SRC/deploy/avionics/netns-hosts.sh" down "$PREFIX"' EXIT
 fail() { echo "FAIL: $*"; for f in "$WORK"/hosts/*.log; do echo "---- $f"; grep -v "note:" "$f" | tail -n 12; done; exit 1; }
+at=1
+[ "$MODE" = lockstep ] && at=0.3
 sh "$SRC/deploy/avionics/netns-hosts.sh" run --bin "$BIN" --prefix "$PREFIX" --domain "$DOMAIN" --out "$WORK/hosts" \
-  --time realtime --outage "chaser:1:$OUTAGE" --timeout 60 -- --set T=$T >"$WORK/run.txt" 2>&1
+  --time "$MODE" --outage "chaser:$at:$OUTAGE" --timeout 60 -- --set T=$T >"$WORK/run.txt" 2>&1
 rc=$?
 cat "$WORK/run.txt"
 grep -q "link chaser down" "$WORK/hosts/outage.txt" 2>/dev/null && grep -q "link chaser up" "$WORK/hosts/outage.txt" ||
   fail "the link was not cut and restored"
 [ $rc -eq 0 ] || fail "the run did not ride through the outage (exit $rc)"
 run="$WORK/hosts/run"
+middleware_lines_bounded() {
+  for f in "$WORK"/hosts/gnc.log "$WORK"/hosts/impedance.log "$WORK"/hosts/monitor.log "$WORK"/hosts/plant.log \
+           "$WORK"/hosts/recorder.log; do
+    raw=$(grep -cv "^dock-" "$f")
+    [ "$raw" -eq 0 ] || fail "$(basename "$f"): $raw lines that are not the node's: $(grep -v "^dock-" "$f" | head -n 2 | tr '\n' ' ')"
+    mw=$(grep -c ": cyclone: " "$f")
+    [ "$mw" -le $((5 * (T + 4))) ] || fail "$(basename "$f"): $mw middleware lines in a run of $T s"
+  done
+}
+if [ "$MODE" = lockstep ]; then
+  "$BIN/dock-sim" --set T=$T --out "$WORK/sim" >/dev/null 2>&1 || fail "dock-sim"
+  grep -q "^dock-plant: ActuatorCommand lost at step [0-9]* .*waits" "$WORK/hosts/plant.log" ||
+    fail "the plant never lost the controller: the outage did not reach the run"
+  grep -q "^dock-plant: ActuatorCommand from dock-impedance alive again" "$WORK/hosts/plant.log" ||
+    fail "the controller never came back"
+  cmp "$WORK/sim/trajectory.csv" "$run/trajectory.csv" || fail "the run differs from dock-sim's"
+  middleware_lines_bounded
+  echo "ok: the $OUTAGE s outage ridden through in lockstep: the plant waited, the controller rejoined," \
+       "trajectory byte-identical to dock-sim"
+  exit 0
+fi
 # every row, none missing: row k at t = k dt (the run ends at T, or earlier after a capture)
 rows=$(($(wc -l <"$run/trajectory.csv") - 1))
 gaps=$(awk -F, 'NR > 1 { k = NR - 2; if ($1 < k * 0.001 - 1e-9 || $1 > k * 0.001 + 1e-9) bad++ } END { print bad + 0 }' "$run/trajectory.csv")
@@ -40,12 +66,6 @@ zs=${judged#zero_stretch=}; zs=${zs%% *}
 fr=${judged#*fresh_last_s=}
 [ "$zs" -ge 50 ] || fail "no stretch of zero force while the controller was cut off ($judged)"
 [ "$fr" -ge 500 ] || fail "the controller's fresh commands were not applied again after the outage ($judged)"
-for f in "$WORK"/hosts/gnc.log "$WORK"/hosts/impedance.log "$WORK"/hosts/monitor.log "$WORK"/hosts/plant.log \
-         "$WORK"/hosts/recorder.log; do
-  raw=$(grep -cv "^dock-" "$f")
-  [ "$raw" -eq 0 ] || fail "$(basename "$f"): $raw lines that are not the node's: $(grep -v "^dock-" "$f" | head -n 2 | tr '\n' ' ')"
-  mw=$(grep -c ": cyclone: " "$f")
-  [ "$mw" -le $((5 * (T + 4))) ] || fail "$(basename "$f"): $mw middleware lines in a run of $T s"
-done
+middleware_lines_bounded
 echo "ok: the $OUTAGE s outage ridden through: $judged; middleware lines at most 5 a second:" \
      "$(grep -c ": cyclone: " "$WORK/hosts/impedance.log") in the controller's log"
