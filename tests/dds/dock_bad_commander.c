@@ -20,6 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "dock_fault.h"
 #include "dock_node.h"
 
 #define NAME "dock-bad-commander"
@@ -85,7 +86,10 @@ int main(int argc, char **argv)
     }
     if (got > 0) dds_return_loan(rd, buf, got);
     if (dock_node_stop_signal() || (double)(dock_now_ns() - t0) * 1e-9 > opt.startup_timeout) rc = DOCK_ERR_STATE;
-    if (got <= 0 && rc == DOCK_OK && !ended) dock_node_wait(&n, DDS_MSECS(100));
+    /* asserts its idle writer as a node's loop does: a lapse of its lease while the plant is slow
+     * would be a fault of this injector, not one of the faults it injects */
+    dock_live_assert(&n);
+    if (got <= 0 && rc == DOCK_OK && !ended) dock_node_wait(&n, dock_live_tick_ns(&n));
   }
   if (rc == DOCK_OK) (void)dds_wait_for_acks(wr, DDS_SECS(2));
   return dock_node_finish(&n, rc, last, 0.0, "done");
