@@ -80,7 +80,7 @@ static void usage(FILE *out)
           "Runs the five docking processes over Cyclone DDS on this machine and writes DIR/trajectory.csv,\n"
           "DIR/summary.json and the plots, as dock-sim does.\n"
           "%s"
-          "  --domain N            DDS domain id (default: the first free one from 0 on this host; one run per domain)\n"
+          "  --domain N            DDS domain id (default: the first one from 0 free for this docking on this host; one run per domain and docking)\n"
           "  --dds-config FILE     Cyclone config (default: cyclonedds-loopback.xml in ../share/impact_docking/ of this program)\n"
           "  --time MODE           lockstep (default) or realtime\n"
           "  --docking-id N        docking instance key (default 1)\n"
