@@ -3,7 +3,7 @@
 # installed systemd units start them (ExecStart, EnvironmentFile, the installed role configs),
 # one per namespace host, then the controller killed (SIGKILL) in a guided approach before
 # contact. The documented response, judged from outside the processes (the kill instant and the
-# recorder's rows and arrival times, tests/deploy/kill_timing.py): zero force 4-12 ms after the
+# recorder's rows and arrival times, tests/deploy/kill_timing.py): zero force 2-12 ms after the
 # last command, the FaultReport at the recorder within 95-200 ms (one 100 ms lease: every unit
 # runs in real time), GNC aborts.
 # Usage: as_units.sh SRC BUILD_DIR WORK DOMAIN
@@ -89,7 +89,7 @@ for l in plant gnc monitor recorder; do
   wait "$p"; rc=$?
   [ $rc -eq 0 ] || fail "dock-$l exited $rc"
 done
-windows="4 12 95 200"
+windows="2 12 95 200"
 [ -n "${DOCK_SANITIZED:-}" ] && windows="2 40 90 600" # several times slower: the normal build's figure is the claim
 # shellcheck disable=SC2086
 timing=$(python3 "$SRC/tests/deploy/kill_timing.py" "$WORK/state/run" "$kill_ns" $windows 2>&1) || fail "$timing"

@@ -3,7 +3,8 @@
 # otherwise happen (guided, T = 8 s: contact at 4.2 s without the kill) and, with MODE after,
 # once contact has begun. Judged from outside the plant (the kill instant on this host's clock,
 # the recorder's rows and arrival times: tests/deploy/kill_timing.py):
-#  - zero actuator force 4-12 ms after the last command (the 5-period, 6 ms age bound), and every
+#  - zero actuator force 2-12 ms after the last command (the 5-period, 6 ms age bound counts from
+#    the command's sample: a last command that arrived late reaches it sooner), and every
 #    row after it at zero force;
 #  - FaultReport COMMAND_LOST at the recorder LEASE-5 to LEASE+100 ms after the last command (one
 #    lease, given to every node as --lease-ms LEASE, plus the monitor's and the recorder's delivery);
@@ -62,7 +63,7 @@ echo "zero force $zero_ms ms after the last command (lease $LEASE ms); loss dete
 awk -v z="$zero_ms" -v l="$LEASE" 'BEGIN { exit !(z <= l) }' || { echo "FAIL: safe state later than one lease"; ok=0; }
 # the fault at the recorder: one lease (the deployment's --lease-ms) after the last command, plus
 # at most 100 ms for the monitor's and the recorder's delivery
-windows="4 12 $((LEASE - 5)) $((LEASE + 100))"
+windows="2 12 $((LEASE - 5)) $((LEASE + 100))"
 [ -n "${DOCK_SANITIZED:-}" ] && windows="2 40 $((LEASE - 10)) $((LEASE + 500))" # several times slower: the normal build's figure is the claim
 # shellcheck disable=SC2086
 timing=$(python3 "$SRC/tests/deploy/kill_timing.py" "$WORK/out" "$kill_ns" $windows 2>&1) || { echo "$timing"; ok=0; }
