@@ -15,11 +15,16 @@ set(SEC_TEST sh ${CMAKE_CURRENT_SOURCE_DIR}/security_test.sh)
 set(SEC_PKI ${CMAKE_CURRENT_BINARY_DIR}/pki)
 set(SEC_ARGS ${CMAKE_BINARY_DIR}/bin ${CMAKE_BINARY_DIR}/tests ${CMAKE_SOURCE_DIR} ${SEC_PKI})
 
+# A sanitized build runs several times slower: its time figures are the normal build's.
+set(PMD_ENV "CYCLONEDDS_URI=")
+if(DOCK_SANITIZE)
+  set(PMD_ENV "CYCLONEDDS_URI=;DOCK_SANITIZED=1")
+endif()
 # security_add_test(NAME CASE DOMAIN TIMEOUT)
 function(security_add_test name case domain timeout)
   add_test(NAME ${name} COMMAND ${SEC_TEST} ${case} ${SEC_ARGS} ${CMAKE_CURRENT_BINARY_DIR}/${case} ${domain})
   set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS "dds;security" FIXTURES_REQUIRED security_pki
-                       ENVIRONMENT "CYCLONEDDS_URI=")
+                       ENVIRONMENT "${PMD_ENV}")
 endfunction()
 
 add_test(NAME security_make_test_pki COMMAND ${SEC_TEST} pki ${SEC_ARGS} ${CMAKE_CURRENT_BINARY_DIR}/pki_check 0)
@@ -48,11 +53,6 @@ set_tests_properties(security_four_namespace_hosts_own_identities_case_F_matches
 # The stack must ride through or end cleanly (forged_pmd.sh says what each process did). On
 # Cyclone 0.10.2 the secured stack never re-authenticates the controller: that test fails today.
 set(PMD_TEST sh ${CMAKE_CURRENT_SOURCE_DIR}/forged_pmd.sh)
-# A sanitized build runs several times slower: the re-match time is a figure of the normal build.
-set(PMD_ENV "CYCLONEDDS_URI=")
-if(DOCK_SANITIZE)
-  set(PMD_ENV "CYCLONEDDS_URI=;DOCK_SANITIZED=1")
-endif()
 add_test(NAME security_forged_pmd_dispose_stack_rides_through_or_ends_cleanly
          COMMAND ${PMD_TEST} ${CMAKE_BINARY_DIR}/bin ${CMAKE_BINARY_DIR}/tests ${CMAKE_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/forged_pmd 98 lockstep realtime)

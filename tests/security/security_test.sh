@@ -422,7 +422,9 @@ case "$case_" in
         # it trusts its own CA and starts; the genuine peer refuses every handshake, and says why
         peer=$(grep -F "handshake" "$work/$k.doctor.err" | grep -F "Certificate not valid: error: unable to get local issuer certificate; subject: /C=NL/O=Impact Docking Test/CN=dock-impedance" | head -n 1)
         [ -n "$peer" ] || fail "rogue-ca: the console does not refuse the handshake: $(head -5 "$work/$k.doctor.err")"
-        awk -v t="$took" -v s=$startup 'BEGIN { exit !(t < s + 3) }' || fail "rogue-ca: it took $took s to give up"
+        slack=3
+        [ -n "${DOCK_SANITIZED:-}" ] && slack=15 # several times slower: the normal build's figure is the claim
+        awk -v t="$took" -v s=$startup -v k=$slack 'BEGIN { exit !(t < s + k) }' || fail "rogue-ca: it took $took s to give up"
         echo "$k: refused by its peer ($(echo "$peer" | sed 's/^[0-9.]* \[[0-9]*\] *//' | cut -c1-160)); dock-impedance: '$line' after $took s, exit 1"
       else
         # refused by its own access control: no participant, at once
