@@ -79,7 +79,7 @@ dds_qos_t *dock_qos_create(dock_topic_id id, uint32_t docking_id)
    * the depth per key is the history's. (A per-instance sample limit as well would throttle a
    * reliable writer on any reader that keeps more history than the table, e.g. a KEEP_ALL probe.) */
   dds_qset_resource_limits(q, DDS_LENGTH_UNLIMITED, DOCK_QOS_MAX_INSTANCES, DDS_LENGTH_UNLIMITED);
-  dds_qset_deadline(q, t->deadline_ms > 0 ? DDS_MSECS(t->deadline_ms) : DDS_INFINITY);
+  if (t->deadline_ms == 0) dds_qset_deadline(q, DDS_INFINITY);
   /* The short leases are MANUAL_BY_TOPIC: each write asserts its writer, and the node's loop
    * asserts the idle ones (dock_live_assert), so a hung loop is a lost writer too. Cyclone renews
    * an idle AUTOMATIC writer only at the participant's lease, so an AUTOMATIC 50 ms lease lapses
@@ -87,10 +87,10 @@ dds_qos_t *dock_qos_create(dock_topic_id id, uint32_t docking_id)
    * assertions on the participant-message writer that DDS Security leaves in the clear, about 300
    * datagrams per second per node; a writer's assertion is a heartbeat of that writer, encrypted
    * with its messages (issue 16, item 6). */
-  if (t->lease_manual)
-    dds_qset_liveliness(q, DDS_LIVELINESS_MANUAL_BY_TOPIC, DDS_MSECS(t->lease_ms));
-  else
+  if (!t->lease_manual)
     dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, t->lease_ms > 0 ? DDS_MSECS(t->lease_ms) : DDS_INFINITY);
+  /* the table's own short lease and deadline, set where a deployment's replace them */
+  dock_qos_set_timing(q, id, t->lease_ms, t->deadline_ms);
   return q;
 }
 
