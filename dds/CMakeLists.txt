@@ -4,7 +4,7 @@
 # lives here: each node is in its component's folder.
 find_package(Threads REQUIRED)
 find_package(OpenSSL REQUIRED) # the identity certificate's validity (dock_credentials.c)
-add_library(dock_node STATIC dock_qos.c dock_check.c dock_node.c dock_mw_log.c dock_exec.c dock_scenario_text.c dock_convert.c
+add_library(dock_node STATIC dock_answer_gate.c dock_qos.c dock_check.c dock_node.c dock_mw_log.c dock_exec.c dock_scenario_text.c dock_convert.c
                              dock_fault.c dock_rt_stats.c dock_rt.c dock_credentials.c)
 target_include_directories(dock_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dock_node PUBLIC dock_idl dock_common dock_plant_sensors dock_latch_monitor dock_gnc

@@ -20,6 +20,8 @@
 /* [ns] how long the pacing writer may vanish and come back (re-discovery: the configs announce
  * every 1 s, DOCK_SPDP_INTERVAL) before the run counts as lost */
 #define PACER_REJOIN_NS 3000000000LL
+/* [ns] how often a held pacing sample looks again at the matches (dock_answer_gate.h) */
+#define HOLD_POLL_NS 1000000LL
 
 /* ---- Signals: one thread per process takes SIGINT and SIGTERM and stops every executor ---- */
 
@@ -204,6 +206,47 @@ static int start_gate(dock_exec *x)
   return dock_node_wait_matched(&x->n, ents, ne, x->rd_health, x->start_peers, x->n_start_peers);
 }
 
+static dock_exec_input *pacer_of(dock_exec *x);
+
+/* The answers to the pacing input are the required outputs that its writer's participant reads
+ * (dock_answer_gate.h): known once the start gate has matched them. */
+static void init_answer_gate(dock_exec *x)
+{
+  dock_exec_input *p = pacer_of(x);
+  dds_entity_t outs[DOCK_T_COUNT];
+  int n = 0;
+  for (int t = 0; t < DOCK_T_COUNT; t++)
+    if (x->out_required[t] && x->out[t] > 0) outs[n++] = x->out[t];
+  x->gate_on = p != NULL && dock_answer_gate_init(&x->gate, p->rd, outs, n) > 0;
+}
+
+/* A pacing sample is left in the reader's cache while the participant that sent it cannot hear
+ * the answer yet; after PACER_REJOIN_NS it is answered anyway (the asker then times out, named). */
+static bool hold_pacer(dock_exec *x, const dock_exec_input *e)
+{
+  if (!(e->decl.flags & DOCK_IN_PACER) || !x->gate_on) return false;
+  const dock_topic_info *t = dock_topic_info_of(e->decl.topic);
+  if (dock_answer_gate_open(&x->gate)) {
+    if (x->held_since_ns != 0)
+      dock_node_log_at(&x->n, DOCK_LOG_NOTICE, "%s can hear our answers again after %.1f ms: answering its %s",
+                       t->writers, (double)(x->now_ns - x->held_since_ns) * 1e-6, t->name);
+    x->held_since_ns = 0;
+    return false;
+  }
+  if (x->held_since_ns == 0) {
+    x->held_since_ns = x->now_ns;
+    x->pacer_held++;
+    dock_node_log_at(&x->n, DOCK_LOG_NOTICE, "holding %s: %s does not read our answers yet (rejoining)", t->name,
+                     t->writers);
+  } else if (x->now_ns - x->held_since_ns > PACER_REJOIN_NS) {
+    dock_node_log(&x->n, "%s still does not read our answers after %.0f s: answering its %s anyway", t->writers,
+                  PACER_REJOIN_NS * 1e-9, t->name);
+    x->gate_on = false;
+    return false;
+  }
+  return true;
+}
+
 static int setup(dock_exec *x)
 {
   int rc = x->c->owns_scenario ? get_scenario(x) : DOCK_OK;
@@ -221,6 +264,7 @@ static int setup(dock_exec *x)
   for (int t = 0; t < DOCK_T_COUNT; t++)
     if (x->out[t] < 0) return DOCK_ERR_IO;
   if ((rc = start_gate(x)) != DOCK_OK) return rc;
+  init_answer_gate(x);
   return x->c->start ? x->c->start(x->self, x) : DOCK_OK;
 }
 
@@ -347,6 +391,7 @@ static int dispatch_input(dock_exec *x, dock_exec_input *e)
 {
   void *buf[16];
   dds_sample_info_t info[16];
+  if (hold_pacer(x, e)) return DOCK_OK;
   for (;;) {
     buf[0] = NULL;
     int got = dds_take(e->rd, buf, info, 16, 16);
@@ -368,21 +413,6 @@ static int dispatch_input(dock_exec *x, dock_exec_input *e)
  * LatchStatus), of the plan (dock-gnc: ApproachPlan), or the reader of its truth (dock-recorder:
  * PlantTruth). Under DDS Security those endpoints are granted to one identity each. */
 
-static bool has_match_in(dds_entity_t e, bool e_is_reader, const dds_guid_t *participant)
-{
-  dds_instance_handle_t ih[16];
-  dds_return_t k = e_is_reader ? dds_get_matched_publications(e, ih, 16) : dds_get_matched_subscriptions(e, ih, 16);
-  bool found = false;
-  for (int i = 0; i < k && i < 16 && !found; i++) {
-    dds_builtintopic_endpoint_t *ep = e_is_reader ? dds_get_matched_publication_data(e, ih[i])
-                                                  : dds_get_matched_subscription_data(e, ih[i]);
-    if (ep == NULL) continue;
-    found = memcmp(&ep->participant_key, participant, sizeof *participant) == 0;
-    dds_builtintopic_free_endpoint(ep);
-  }
-  return found;
-}
-
 /* The endpoint of ours matched with component @p c's role (0 if we have none: then unbound). */
 static dds_entity_t role_witness(const dock_exec *x, Docking_ComponentId c, bool *is_reader)
 {
@@ -403,7 +433,7 @@ static bool health_sender_ok(void *ctx, const Docking_ComponentHealth *h, dds_in
   dds_entity_t witness = role_witness(x, h->component, &is_reader);
   if (witness <= 0) return true;
   dds_builtintopic_endpoint_t *ep = dds_get_matched_publication_data(x->rd_health, writer);
-  bool ok = ep != NULL && has_match_in(witness, is_reader, &ep->participant_key);
+  bool ok = ep != NULL && dock_has_match_in(witness, is_reader, &ep->participant_key);
   if (!ok) {
     char who[96];
     dock_node_writer_name(x->rd_health, writer, who, sizeof who);
@@ -553,6 +583,10 @@ static void sleep_until_ns(int64_t t_ns)
  * precisely, so a period starts on time. */
 static void wait_round(dock_exec *x)
 {
+  if (x->held_since_ns != 0) { /* a held sample keeps the waitset triggered: poll the matches */
+    sleep_until_ns(dock_now_ns() + HOLD_POLL_NS);
+    return;
+  }
   int64_t now = dock_now_ns();
   int64_t until = now + dock_live_tick_ns(&x->n);
   bool timer = x->wake_ns > 0 && x->wake_ns < until;

@@ -25,6 +25,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "dock_answer_gate.h"
 #include "dock_check.h"
 #include "dock_fault.h"
 #include "dock_node.h"
@@ -148,6 +149,10 @@ struct dock_exec {
   int64_t pacer_step;               /**< [-] step of the newest pacing sample (-1: none) */
   int64_t pacer_gone_ns;            /**< [ns] since when the pacing writer is unmatched (0: it is not) */
   int64_t clock_step;               /**< [-] the node's control period: the pacer's step, or the plant's own */
+  dock_answer_gate gate;            /**< the pacing sample is answered only when its sender can hear us */
+  bool gate_on;                     /**< [-] the gate has answers to check (and has not given up) */
+  int64_t held_since_ns;            /**< [ns] monotonic: a pacing sample is held since (0: none is) */
+  int64_t pacer_held;               /**< [-] times a pacing sample was held (a rejoin) */
   dock_end end;
   char running_detail[192];         /**< the RUNNING health detail (configure may set it) */
   volatile int stop_requested;      /**< dock_exec_request_stop */

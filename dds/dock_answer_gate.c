@@ -1,0 +1,86 @@
+/* The answer gate (dock_answer_gate.h). */
+#include "dock_answer_gate.h"
+
+#include <string.h>
+
+#define MAX_PEERS 16
+
+bool dock_has_match_in(dds_entity_t e, bool e_is_reader, const dds_guid_t *participant)
+{
+  dds_instance_handle_t ih[MAX_PEERS];
+  dds_return_t k = e_is_reader ? dds_get_matched_publications(e, ih, MAX_PEERS)
+                               : dds_get_matched_subscriptions(e, ih, MAX_PEERS);
+  bool found = false;
+  for (int i = 0; i < k && i < MAX_PEERS && !found; i++) {
+    dds_builtintopic_endpoint_t *ep = e_is_reader ? dds_get_matched_publication_data(e, ih[i])
+                                                  : dds_get_matched_subscription_data(e, ih[i]);
+    if (ep == NULL) continue;
+    found = memcmp(&ep->participant_key, participant, sizeof *participant) == 0;
+    dds_builtintopic_free_endpoint(ep);
+  }
+  return found;
+}
+
+/* The participants of the pacing topic's matched writers; returns how many. */
+static int pacer_participants(dds_entity_t pacer_rd, dds_guid_t *pp)
+{
+  dds_instance_handle_t ih[MAX_PEERS];
+  dds_return_t k = dds_get_matched_publications(pacer_rd, ih, MAX_PEERS);
+  int n = 0;
+  for (int i = 0; i < k && i < MAX_PEERS; i++) {
+    dds_builtintopic_endpoint_t *ep = dds_get_matched_publication_data(pacer_rd, ih[i]);
+    if (ep == NULL) continue;
+    pp[n++] = ep->participant_key;
+    dds_builtintopic_free_endpoint(ep);
+  }
+  return n;
+}
+
+/* Every match count that the gate depends on, folded into one number: any rematch changes it. */
+static uint64_t match_counts(const dock_answer_gate *g)
+{
+  dds_subscription_matched_status_t s = {0};
+  (void)dds_get_subscription_matched_status(g->pacer_rd, &s);
+  uint64_t sig = ((uint64_t)s.total_count << 32) ^ (uint64_t)(uint32_t)s.current_count;
+  for (int i = 0; i < g->n_answers; i++) {
+    dds_publication_matched_status_t p = {0};
+    (void)dds_get_publication_matched_status(g->answers[i], &p);
+    sig = sig * 1000003u + (((uint64_t)p.total_count << 32) ^ (uint64_t)(uint32_t)p.current_count);
+  }
+  return sig;
+}
+
+int dock_answer_gate_init(dock_answer_gate *g, dds_entity_t pacer_rd, const dds_entity_t *outs, int n)
+{
+  memset(g, 0, sizeof *g);
+  g->pacer_rd = pacer_rd;
+  dds_guid_t pp[MAX_PEERS];
+  int npp = pacer_participants(pacer_rd, pp);
+  for (int i = 0; i < n && g->n_answers < DOCK_T_COUNT; i++) {
+    bool heard = false;
+    for (int j = 0; j < npp && !heard && outs[i] > 0; j++) heard = dock_has_match_in(outs[i], false, &pp[j]);
+    if (heard) g->answers[g->n_answers++] = outs[i];
+  }
+  g->open = true;
+  g->seen_matches = match_counts(g);
+  return g->n_answers;
+}
+
+bool dock_answer_gate_open(dock_answer_gate *g)
+{
+  if (g->n_answers == 0) return true;
+  uint64_t now = match_counts(g);
+  if (now == g->seen_matches) return g->open;
+  g->seen_matches = now;
+  dds_guid_t pp[MAX_PEERS];
+  int npp = pacer_participants(g->pacer_rd, pp);
+  /* no pacing writer matched: nothing is in flight to answer (or it is already in the cache) */
+  bool open = npp == 0;
+  for (int j = 0; j < npp && !open; j++) {
+    bool all = true;
+    for (int i = 0; i < g->n_answers && all; i++) all = dock_has_match_in(g->answers[i], false, &pp[j]);
+    open = all;
+  }
+  g->open = open;
+  return open;
+}

@@ -1,0 +1,51 @@
+/**
+ * @file dock_answer_gate.h
+ * @brief A node answers its pacing input only when the participant that asked can hear it.
+ *
+ * Lockstep is "step k in, step k out": the plant waits at step k for the answer to its sample k.
+ * After a rejoin (a cut link, a proxy deleted by a forged participant message) Cyclone rebuilds
+ * the matches of the two participants one endpoint at a time. It may match our reader with the
+ * pacer's writer, and deliver the durable sample k that the plant waits on, before it matches
+ * our writer with the plant's reader. An answer written then by a VOLATILE writer reaches no one,
+ * and the plant waits for it until its step timeout (seen in CI under load: the run lost).
+ *
+ * The gate: the outputs that a pacer writer's participant read at the start are the answers.
+ * A pacing sample is dispatched only while some participant that writes the pacing topic to us
+ * is matched by every answer. The matches are read again only when their counts change.
+ */
+#ifndef DOCK_ANSWER_GATE_H
+#define DOCK_ANSWER_GATE_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "dds/dds.h"
+#include "dock_qos.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct dock_answer_gate {
+  dds_entity_t pacer_rd;                /**< the pacing input's reader */
+  dds_entity_t answers[DOCK_T_COUNT];   /**< our writers that the pacer's participant reads */
+  int n_answers;
+  uint64_t seen_matches;                /**< [-] the match counts when @c open was last computed */
+  bool open;                            /**< [-] some pacer writer's participant hears every answer */
+} dock_answer_gate;
+
+/**
+ * Records which of @p outs (our writers, @p n of them, entries <= 0 skipped) are matched with a
+ * reader in the participant of a matched writer of @p pacer_rd now, at the start.
+ * @return the number of answers (0: the gate is always open).
+ */
+int dock_answer_gate_init(dock_answer_gate *g, dds_entity_t pacer_rd, const dds_entity_t *outs, int n);
+/** Whether a pacing sample may be answered now. */
+bool dock_answer_gate_open(dock_answer_gate *g);
+/** Whether @p e (a reader if @p e_is_reader, else a writer) has a match in @p participant. */
+bool dock_has_match_in(dds_entity_t e, bool e_is_reader, const dds_guid_t *participant);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
