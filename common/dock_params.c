@@ -10,6 +10,7 @@
 static const char *const contact_choices[] = {"kv", "hc", NULL};
 static const char *const approach_choices[] = {"coast", "guided", NULL};
 static const char *const plan_choices[] = {"eq28", "refine", NULL};
+static const char *const load_cell_choices[] = {"none", "ideal", NULL};
 
 typedef struct row {
   dock_param_info info;
@@ -56,6 +57,9 @@ static const row table[DP_COUNT] = {
   R(dt_control, "impedance", "s", 0, true, 1, false, "1e-3", "control period (zero-order hold)"),
   I(control_delay_steps, "impedance", 0, 1000, "0", "command applied this many periods late"),
   R(F_c_max, "impedance", "N", 0, true, 1e9, false, "10000", "actuator force limit |F_c| (always finite: the plant refuses any command beyond it)"),
+  E(load_cell, "impedance", load_cell_choices, "none",
+    "probe load cell: none (the law has no force term, so m_f must be m2) or ideal (its reading feeds eq. 5)"),
+  R(load_cell_bias, "impedance", "N", -INF, true, INF, true, "0", "load cell bias, added to the true contact force it measures"),
   E(approach, "approach", approach_choices, "coast", "coast (start at U) or guided (GNC thrusts from standoff)"),
   E(plan, "approach", plan_choices, "eq28",
     "U when not given: eq28 (U_margin x eq. 28) or refine (U_margin x the simulated lowest first-impact latch)"),
@@ -99,7 +103,7 @@ void dock_params_defaults(dock_params *p)
   p->k_ty = 100; p->b_ty = 0; p->r2y = 0.3; p->r3x = 0.1; p->theta_deg = 45; p->x3_0 = 0.3;
   p->contact = DOCK_CONTACT_KV; p->K_i = 1e4; p->t_imp = NAN; p->e_star = 1; p->hc_exponent = 1.5;
   p->m_f = NAN; p->k_f = 513.3; p->b_f = NAN; p->dt_control = 1e-3;
-  p->control_delay_steps = 0; p->F_c_max = 1e4;
+  p->control_delay_steps = 0; p->F_c_max = 1e4; p->load_cell = DOCK_LOAD_CELL_NONE; p->load_cell_bias = 0;
   p->approach = DOCK_APPROACH_COAST; p->plan = DOCK_PLAN_EQ28; p->U = NAN; p->U_margin = 1.1; p->e_I_wanted = 0.02;
   p->standoff = 1.5; p->thrust_max = 300; p->thrust_cutoff = 0.05; p->v_gain = 2;
   p->T = 20; p->settle_time = 3;

@@ -33,6 +33,11 @@ typedef enum dock_plan {
   DOCK_PLAN_REFINE = 1  /**< U_cmd = (lowest first-impact latch velocity by simulation) * U_margin */
 } dock_plan;
 
+typedef enum dock_load_cell {
+  DOCK_LOAD_CELL_NONE = 0,  /**< no force sensor: the law has no force term, so it needs m_f = m2 */
+  DOCK_LOAD_CELL_IDEAL = 1  /**< a probe load cell: the measured contact force (plus its bias) feeds eq. 5 */
+} dock_load_cell;
+
 typedef enum dock_approach {
   DOCK_APPROACH_COAST = 0,  /**< the paper's: Chaser starts at U, no thrust */
   DOCK_APPROACH_GUIDED = 1  /**< Chaser starts at rest at `standoff`; GNC thrusts to U, cuts before contact */
@@ -43,7 +48,7 @@ typedef enum dock_param_id {
   DP_m1, DP_m2, DP_L0, DP_x2_0,
   DP_m3, DP_m4, DP_k_t, DP_b_t, DP_l_t, DP_k_ty, DP_b_ty, DP_r2y, DP_r3x, DP_theta_deg, DP_x3_0,
   DP_contact, DP_K_i, DP_t_imp, DP_e_star, DP_hc_exponent,
-  DP_m_f, DP_k_f, DP_b_f, DP_dt_control, DP_control_delay_steps, DP_F_c_max,
+  DP_m_f, DP_k_f, DP_b_f, DP_dt_control, DP_control_delay_steps, DP_F_c_max, DP_load_cell, DP_load_cell_bias,
   DP_approach, DP_plan, DP_U, DP_U_margin, DP_e_I_wanted, DP_standoff, DP_thrust_max, DP_thrust_cutoff, DP_v_gain,
   DP_T, DP_settle_time,
   DP_COUNT
@@ -81,6 +86,8 @@ typedef struct dock_params {
   double dt_control;  /**< [s] control period (zero-order hold) */
   int control_delay_steps; /**< [-] command applied this many periods late */
   double F_c_max;     /**< [N] actuator force limit (default: unlimited, +inf) */
+  int load_cell;      /**< [-] dock_load_cell: whether the controller has a measured contact force */
+  double load_cell_bias; /**< [N] added by the load cell to the true contact force (a truth: the controller assumes 0) */
   /* [approach] */
   int approach;       /**< [-] dock_approach */
   int plan;           /**< [-] dock_plan: how U is planned when not given */

@@ -609,7 +609,7 @@ static int mc_work(void *ctx, long i, void *slot, plant *pl, dock_error *err)
   int rc = dock_disperse(&m->nominal, m->c->disp, m->c->n_disp, m->c->seed, (uint64_t)i, &p, r->v, err);
   if (rc != DOCK_OK) return rc;
   dock_run_result res;
-  if ((rc = dock_run(&p, pl, NULL, &res, err)) != DOCK_OK) {
+  if ((rc = dock_run_designed(&p, &m->nominal, pl, NULL, &res, err)) != DOCK_OK) {
     if (rc == DOCK_ERR_BAD_PARAM) return rc;
     r->verdict = VERDICT_RUN_ERROR;
     r->contacts = 0;
@@ -700,7 +700,7 @@ static int study_montecarlo(cli *c, const dock_params *prm, dock_error *err)
   cJSON_AddNumberToObject(root, "runs", (double)nd);
   cJSON_AddNumberToObject(root, "seed", (double)c->seed);
   cJSON_AddStringToObject(root, "prng", "xoshiro256** seeded per run by splitmix64(seed, run index)");
-  cJSON_AddStringToObject(root, "design_held", "m_f, k_f, b_f fixed at the nominal design; the plant's masses vary");
+  cJSON_AddStringToObject(root, "design_held", "the controller holds the nominal design (m_f, k_f, b_f and the gains of the nominal masses, no load cell term unless declared); the plant runs the dispersed values");
   cJSON *dj = cJSON_AddArrayToObject(root, "dispersions");
   for (int k = 0; k < c->n_disp; k++) {
     char t[96];

@@ -21,7 +21,7 @@ static int mc_work(void *ctx, long i, void *slot, plant *pl, dock_error *err)
   int rc = dock_disperse(&c->nominal, c->o->disp, c->o->n_disp, c->o->seed, (uint64_t)i, &p, NULL, err);
   if (rc != DOCK_OK) return rc;
   bool first = false;
-  rc = dock_refine_latches_first(&p, pl, true, &first, err);
+  rc = dock_refine_latches_first(&p, &c->nominal, pl, true, &first, err);
   ((mc_slot *)slot)->first = rc == DOCK_OK && first;
   ((mc_slot *)slot)->error = rc != DOCK_OK;
   /* A run the core refuses mid-way counts as not latched (and is counted); bad parameters stop the search. */

@@ -48,12 +48,13 @@ static int on_event_first(void *user, const plant_event *ev)
   return DOCK_OK;
 }
 
-int dock_refine_latches_first(const dock_params *prm, plant *pl, bool early_stop, bool *first_latch, dock_error *err)
+int dock_refine_latches_first(const dock_params *prm, const dock_params *design, plant *pl, bool early_stop,
+                              bool *first_latch, dock_error *err)
 {
   int contact_begins = 0;
   dock_run_sink sink = {&contact_begins, NULL, on_event_first};
   dock_run_result res;
-  int rc = dock_run(prm, pl, early_stop ? &sink : NULL, &res, err);
+  int rc = dock_run_designed(prm, design ? design : prm, pl, early_stop ? &sink : NULL, &res, err);
   if (rc == STOP_DECIDED) { /* impact 2 began before any capture could count as first-impact */
     *first_latch = false;
     if (err) err->msg[0] = '\0';
@@ -70,7 +71,7 @@ static int first_latch_judge(void *ctx, const dock_params *p, bool *pass, double
 {
   (void)P;
   (*runs)++;
-  int rc = dock_refine_latches_first(p, ctx, true, pass, err);
+  int rc = dock_refine_latches_first(p, NULL, ctx, true, pass, err);
   if (rc != DOCK_OK && rc != DOCK_ERR_BAD_PARAM) {
     (*errors)++;
     *pass = false;

@@ -72,8 +72,12 @@ typedef int (*dock_refine_judge)(void *ctx, const dock_params *p, bool *pass, do
 int dock_refine_search(const dock_params *prm, const dock_refine_opts *o, dock_refine_judge judge, void *ctx,
                        dock_refine_result *r, dock_error *err);
 
-/** Whether @p prm latches at the first impact (a run stopped as soon as impact 2 begins). */
-int dock_refine_latches_first(const dock_params *prm, plant *pl, bool early_stop, bool *first_latch, dock_error *err);
+/**
+ * Whether @p prm latches at the first impact (a run stopped as soon as impact 2 begins), its
+ * controller configured from @p design (NULL: from @p prm; see dock_run_designed).
+ */
+int dock_refine_latches_first(const dock_params *prm, const dock_params *design, plant *pl, bool early_stop,
+                              bool *first_latch, dock_error *err);
 
 /**
  * The approach velocity a run uses when the scenario asks for `plan = refine` and gives no U:

@@ -48,4 +48,5 @@ void dock_sensor_probe(const plant *pl, double *extension, double *extension_rat
   *extension = pl->x[PX2] - pl->x[PX1];
   *extension_rate = pl->x[PV2] - pl->x[PV1];
   plant_contact_force(pl, F_ix, &fy);
+  *F_ix += pl->load_cell_bias;
 }

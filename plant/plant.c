@@ -144,6 +144,7 @@ int plant_init(plant *pl, const dock_params *prm, dock_error *err)
   pl->contact_model = prm->contact;
   pl->dt = prm->dt_control;
   pl->F_c_max = prm->F_c_max;
+  pl->load_cell_bias = prm->load_cell_bias;
   for (int ph = 0; ph < PLANT_PHASE_COUNT; ph++) build_phase(pl, prm, (plant_phase)ph);
   for (int ph = 0; ph < PLANT_PHASE_COUNT; ph++)
     for (int i = 0; i < PLANT_NZ; i++)

@@ -100,6 +100,7 @@ typedef struct plant {
   int contact_model;     /**< dock_contact_model */
   double dt;             /**< [s] control period */
   double F_c_max;        /**< [N] commands beyond it are rejected */
+  double load_cell_bias; /**< [N] the probe load cell's bias (its reading: the contact force plus this) */
   /* per-phase matrices: M (derivative), D (balancing scale), Phi over one sub-step */
   double M[PLANT_PHASE_COUNT][PLANT_NZ][PLANT_NZ];
   double Mbal[PLANT_PHASE_COUNT][PLANT_NZ][PLANT_NZ];

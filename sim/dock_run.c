@@ -32,6 +32,12 @@ static int observe(latch_monitor *lm, const latch_obs *o, dock_error *err)
 
 int dock_run(const dock_params *prm, plant *pl, const dock_run_sink *sink, dock_run_result *res, dock_error *err)
 {
+  return dock_run_designed(prm, prm, pl, sink, res, err);
+}
+
+int dock_run_designed(const dock_params *prm, const dock_params *design, plant *pl, const dock_run_sink *sink,
+                      dock_run_result *res, dock_error *err)
+{
   memset(res, 0, sizeof *res);
   int rc = dock_run_approach_velocity(prm, &res->U, &res->U_planned, err);
   if (rc != DOCK_OK) return rc;
@@ -45,14 +51,14 @@ int dock_run(const dock_params *prm, plant *pl, const dock_run_sink *sink, dock_
   if ((rc = plant_reset(pl, x0, err)) != DOCK_OK) return rc;
   impedance_config icfg;
   impedance ctl;
-  if ((rc = impedance_config_from_params(prm, &icfg, err)) != DOCK_OK) return rc;
+  if ((rc = impedance_config_from_params(design, &icfg, err)) != DOCK_OK) return rc;
   if ((rc = impedance_init(&ctl, &icfg, err)) != DOCK_OK) return rc;
   latch_monitor lm;
   if ((rc = latch_monitor_init(&lm, prm->settle_time, err)) != DOCK_OK) return rc;
   guidance gnc;
   if (guided) {
     guidance_config gcfg;
-    if ((rc = guidance_config_from_params(prm, res->U, &gcfg, err)) != DOCK_OK) return rc;
+    if ((rc = guidance_config_from_params(design, res->U, &gcfg, err)) != DOCK_OK) return rc;
     if ((rc = guidance_init(&gnc, &gcfg, err)) != DOCK_OK) return rc;
     guidance_reset(&gnc);
   }

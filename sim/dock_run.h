@@ -52,6 +52,13 @@ int dock_run_approach_velocity(const dock_params *prm, double *U, bool *planned,
  */
 int dock_run(const dock_params *prm, plant *pl, const dock_run_sink *sink, dock_run_result *res,
              dock_error *err);
+/**
+ * The same run, its controllers (impedance, guidance) configured from @p design, the values the
+ * flight software holds, while the plant runs the truth @p prm (a study's dispersed draw). Both
+ * finalized; dock_run is this with design = prm.
+ */
+int dock_run_designed(const dock_params *prm, const dock_params *design, plant *pl, const dock_run_sink *sink,
+                      dock_run_result *res, dock_error *err);
 
 #ifdef __cplusplus
 }

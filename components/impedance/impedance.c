@@ -8,9 +8,14 @@ int impedance_config_from_params(const dock_params *prm, impedance_config *cfg, 
 {
   if (prm == NULL || !prm->finalized)
     return dock_fail(err, DOCK_ERR_BAD_PARAM, "impedance: parameters not finalized");
+  /* prm holds what the flight software knows: the design values, never a study's dispersed truth */
   double mu_c = dock_mu_c(prm);
   dock_impedance_gains(prm, &cfg->k_p, &cfg->k_d);
-  cfg->k_force = mu_c * (1.0 / prm->m2 - 1.0 / prm->m_f);
+  if (prm->load_cell == DOCK_LOAD_CELL_NONE && prm->m_f != prm->m2)
+    return dock_fail(err, DOCK_ERR_BAD_PARAM,
+                     "impedance: m_f = %g differs from m2 = %g, which needs the probe's contact force (eq. 5): "
+                     "declare load_cell=ideal, or leave m_f at m2", prm->m_f, prm->m2);
+  cfg->k_force = prm->load_cell == DOCK_LOAD_CELL_NONE ? 0.0 : mu_c * (1.0 / prm->m2 - 1.0 / prm->m_f);
   cfg->L0 = prm->L0;
   cfg->F_c_max = prm->F_c_max;
   cfg->delay_steps = prm->control_delay_steps;

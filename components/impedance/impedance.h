@@ -27,7 +27,7 @@ extern "C" {
 typedef struct impedance_config {
   double k_p;        /**< [N/m] position gain, eq. 7 */
   double k_d;        /**< [N s/m] rate gain, eq. 7 */
-  double k_force;    /**< [-] force-sensor gain mu_c (1/m2 - 1/m_f); 0 when m_f = m2 */
+  double k_force;    /**< [-] force-sensor gain mu_c (1/m2 - 1/m_f) with a load cell; 0 without one (then m_f = m2) */
   double L0;         /**< [m] probe rest extension */
   double F_c_max;    /**< [N] command limit (+inf: none) */
   int delay_steps;   /**< [-] transport/compute delay in periods */
@@ -46,7 +46,11 @@ typedef struct impedance {
   int64_t step;          /**< [-] samples taken since reset */
 } impedance;
 
-/** Gains from the scenario (eq. 5, 7, 29). */
+/**
+ * Gains from the design values that the flight software holds (eq. 5, 7, 29): in a study these
+ * are the nominal scenario, not the dispersed truth the plant runs. The force term needs
+ * load_cell = ideal; without a load cell m_f must equal m2 (DOCK_ERR_BAD_PARAM otherwise).
+ */
 int impedance_config_from_params(const dock_params *prm, impedance_config *cfg, dock_error *err);
 int impedance_init(impedance *c, const impedance_config *cfg, dock_error *err);
 void impedance_reset(impedance *c);

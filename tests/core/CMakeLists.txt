@@ -1,6 +1,6 @@
 # Core libraries (CUnit) and the dock-sim program (CTest, via the binary).
 dock_add_cunit_test(test_plant test_plant.c)
-target_link_libraries(test_plant PRIVATE dock_plant)
+target_link_libraries(test_plant PRIVATE dock_plant dock_plant_sensors)
 dock_add_cunit_test(test_components test_components.c)
 target_link_libraries(test_components PRIVATE dock_impedance dock_latch_monitor dock_gnc dock_common)
 dock_add_cunit_test(test_paper test_paper.c)

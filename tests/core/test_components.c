@@ -23,9 +23,19 @@ static void test_gains_follow_eq_7(void)
   CU_ASSERT_EQUAL(c.k_force, 0.0); /* m_f = m2: no force sensor needed (eq. 6) */
 }
 
-static void test_control_law_signs_and_force_term(void)
+/* No load cell, no force term: m_f other than m2 cannot be realised, and is refused by name. */
+static void test_m_f_without_load_cell_is_refused(void)
 {
   dock_params p = scenario_with("m_f=60", NULL);
+  impedance_config c;
+  dock_error err = {{0}};
+  CU_ASSERT_EQUAL(impedance_config_from_params(&p, &c, &err), DOCK_ERR_BAD_PARAM);
+  CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, "load_cell=ideal"));
+}
+
+static void test_control_law_signs_and_force_term(void)
+{
+  dock_params p = scenario_with("m_f=60", "load_cell=ideal", NULL);
   impedance_config c;
   impedance ctl;
   dock_error err;
@@ -322,6 +332,7 @@ int main(void)
   static const test_entry tests[] = {
       {"test_gains_follow_eq_7", test_gains_follow_eq_7},
       {"test_control_law_signs_and_force_term", test_control_law_signs_and_force_term},
+      {"test_m_f_without_load_cell_is_refused", test_m_f_without_load_cell_is_refused},
       {"test_delay_applies_commands_late_and_zero_before", test_delay_applies_commands_late_and_zero_before},
       {"test_command_is_limited_to_F_c_max", test_command_is_limited_to_F_c_max},
       {"test_impedance_rejects_nan_sample_and_bad_config", test_impedance_rejects_nan_sample_and_bad_config},

@@ -2,6 +2,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "dock_sensors.h"
 #include "plant.h"
 #include "test_util.h"
 
@@ -32,6 +33,30 @@ static int run_open_loop(const dock_params *prm, double U, double F_c, double t_
       if (rep.events[i].kind == kind && n < max_times) times[n++] = rep.events[i].t;
   }
   return n;
+}
+
+/* The load cell reads the true contact force plus its bias (a truth the controller does not know),
+ * in contact as well as out of it. */
+static void test_load_cell_reads_contact_force_plus_bias(void)
+{
+  dock_params p = scenario_with("load_cell=ideal", "load_cell_bias=2.5", NULL);
+  dock_error err;
+  CU_ASSERT_FATAL(plant_init(&pl, &p, &err) == DOCK_OK);
+  double x0[PLANT_NX];
+  plant_initial_state_coast(&p, 0.6, x0);
+  CU_ASSERT_FATAL(plant_reset(&pl, x0, &err) == DOCK_OK);
+  plant_input in = {0.0, 0.0};
+  plant_step_report rep;
+  int in_contact = 0;
+  for (int k = 0; k < 1500 && !pl.ended; k++) {
+    double ext, rate, F_read, F_true, F_y;
+    dock_sensor_probe(&pl, &ext, &rate, &F_read);
+    plant_contact_force(&pl, &F_true, &F_y);
+    CU_ASSERT_DOUBLE_EQUAL(F_read, F_true + 2.5, 1e-12);
+    if (F_true != 0.0) in_contact++;
+    CU_ASSERT_FATAL(plant_step(&pl, &in, &rep, &err) == DOCK_OK);
+  }
+  CU_ASSERT(in_contact > 10); /* the bias was read in contact too */
 }
 
 static void test_free_flight_onset_time_is_exact(void)
@@ -278,6 +303,7 @@ int main(void)
 {
   static const test_entry tests[] = {
       {"test_free_flight_onset_time_is_exact", test_free_flight_onset_time_is_exact},
+      {"test_load_cell_reads_contact_force_plus_bias", test_load_cell_reads_contact_force_plus_bias},
       {"test_event_times_do_not_depend_on_the_period", test_event_times_do_not_depend_on_the_period},
       {"test_brief_double_crossing_inside_one_period_is_found", test_brief_double_crossing_inside_one_period_is_found},
       {"test_elastic_impact_conserves_x_energy", test_elastic_impact_conserves_x_energy},

@@ -22,6 +22,11 @@ set(MC_FILES "montecarlo.csv montecarlo.json montecarlo.png")
 set(MAP_FILES "map.csv map.json map_eq28.csv map.png")
 set(FIG4_FILES "fig4.csv fig4_curves.csv fig4.json fig4.png")
 
+# The README's Monte Carlo table and --robust sentence, re-run (about 30 s on 2 cores)
+add_test(NAME explore_readme_montecarlo_figures_hold
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme_montecarlo.py ${CMAKE_SOURCE_DIR}/README.md ${EXPLORE}
+                 $<TARGET_FILE:dock-design> ${WORK}/readme_mc)
+set_tests_properties(explore_readme_montecarlo_figures_hold PROPERTIES TIMEOUT 300)
 add_test(NAME explore_montecarlo_same_seed_identical
          COMMAND ${IDENT} ${WORK}/mc_seed ${MC_FILES} -- ${EXPLORE} ${MC_ARGS} --threads 2 -- ${EXPLORE} ${MC_ARGS} --threads 2)
 add_test(NAME explore_montecarlo_other_seed_differs

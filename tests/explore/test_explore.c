@@ -44,6 +44,53 @@ static latch_verdict verdict_at(const dock_params *base, double U)
   return r.summary.verdict;
 }
 
+/* Every row's command against the impedance law written out here with the given gains. */
+typedef struct gain_check {
+  double k_p, k_d, L0;             /* [N/m], [N s/m], [m] the gains the commands must follow */
+  double k_p_true, k_d_true;       /* [N/m], [N s/m] the gains the truth's masses would give */
+  long rows, off;                  /* [-] rows seen, rows whose command is not the law's */
+  double max_dev_true;             /* [N] largest distance of a command from the truth's law */
+} gain_check;
+
+static int check_row_gains(void *user, const dock_row *r)
+{
+  gain_check *g = user;
+  double d = r->x[PX2] - r->x[PX1] - g->L0, rate = r->x[PV2] - r->x[PV1];
+  double nominal = -g->k_p * d - g->k_d * rate, truth = -g->k_p_true * d - g->k_d_true * rate;
+  g->rows++;
+  if (fabs(r->F_c - nominal) > 1e-12 * (1.0 + fabs(nominal))) g->off++;
+  if (fabs(r->F_c - truth) > g->max_dev_true) g->max_dev_true = fabs(r->F_c - truth);
+  return DOCK_OK;
+}
+
+/* Issue 15: a study's controller holds the design values. With m2 dispersed by +20 %, every
+ * command still follows the nominal k_p, k_d (mu_c of the nominal masses) and has no force
+ * term, and it measurably differs from what the true masses would give. */
+static void test_dispersed_m2_leaves_the_controller_at_nominal_gains(void)
+{
+  dock_params design = scenario((const char *const[]){"U=0.6", NULL});
+  dock_explore_hold_design(&design);
+  dock_params truth = design;
+  dock_error e = {{0}};
+  CU_ASSERT_EQUAL_FATAL(dock_params_set_number(&truth, DP_m2, 1.2 * design.m2, &e), DOCK_OK);
+  CU_ASSERT_EQUAL(truth.m_f, design.m_f); /* held at the design value, not following m2 */
+  gain_check g = {0};
+  dock_impedance_gains(&design, &g.k_p, &g.k_d);
+  dock_impedance_gains(&truth, &g.k_p_true, &g.k_d_true);
+  g.L0 = design.L0;
+  plant *pl = malloc(sizeof *pl);
+  dock_run_sink sink = {&g, check_row_gains, NULL};
+  dock_run_result r;
+  CU_ASSERT_EQUAL_FATAL(dock_run_designed(&truth, &design, pl, &sink, &r, &e), DOCK_OK);
+  CU_ASSERT(g.rows > 1000);
+  CU_ASSERT_EQUAL(g.off, 0);
+  CU_ASSERT(g.max_dev_true > 1e-3);
+  /* the truth as its own design is refused: m_f (held) != m2 needs a load cell it does not have */
+  CU_ASSERT_EQUAL(dock_run(&truth, pl, NULL, &r, &e), DOCK_ERR_BAD_PARAM);
+  CU_ASSERT_PTR_NOT_NULL(strstr(e.msg, "load_cell"));
+  free(pl);
+}
+
 /* Eq. 23 written out independently of gnc/: e_I = mu_i / m_i_ef. */
 static double eq23(double m1, double m2, double m3, double m4)
 {
@@ -223,8 +270,8 @@ static void test_early_stop_agrees_with_the_full_run(void)
       CU_ASSERT_EQUAL_FATAL(dock_params_set_number(&p, DP_U, Us[i], &e), DOCK_OK);
       CU_ASSERT_EQUAL_FATAL(dock_params_set_number(&p, DP_k_f, kfs[k], &e), DOCK_OK);
       bool early, full;
-      CU_ASSERT_EQUAL(dock_refine_latches_first(&p, pl, true, &early, &e), DOCK_OK);
-      CU_ASSERT_EQUAL(dock_refine_latches_first(&p, pl, false, &full, &e), DOCK_OK);
+      CU_ASSERT_EQUAL(dock_refine_latches_first(&p, NULL, pl, true, &early, &e), DOCK_OK);
+      CU_ASSERT_EQUAL(dock_refine_latches_first(&p, NULL, pl, false, &full, &e), DOCK_OK);
       CU_ASSERT_EQUAL(early, full);
       CU_ASSERT_EQUAL(full, verdict_at(&p, Us[i]) == LATCH_VERDICT_LATCHED_FIRST_IMPACT);
     }
@@ -358,6 +405,7 @@ int main(void)
   if (CU_initialize_registry() != CUE_SUCCESS) return 1;
   CU_pSuite s = CU_add_suite("explore", NULL, NULL);
   CU_add_test(s, "fig6 values match eq. 23", test_fig6_values_match_eq_23);
+  CU_add_test(s, "a dispersed m2 leaves the controller at nominal gains", test_dispersed_m2_leaves_the_controller_at_nominal_gains);
   CU_add_test(s, "a latch-map cell equals a dock-sim run", test_map_cell_equals_dock_sim_run);
   CU_add_test(s, "refined velocity brackets the first-impact latch", test_refined_velocity_brackets_the_first_impact_latch);
   CU_add_test(s, "early stop agrees with the full run", test_early_stop_agrees_with_the_full_run);
