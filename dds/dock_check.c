@@ -235,6 +235,7 @@ int dock_check_plant_truth(const Docking_PlantTruth *s, const dock_sample_limits
   TRY(real_abs(&c, "F_iy", "N", s->F_iy));
   TRY(real_abs(&c, "F_c", "N", s->F_c));
   TRY(real_abs(&c, "F_thr", "N", s->F_thr));
+  TRY(real_abs(&c, "F_c_applied", "N", s->F_c_applied));
   if (s->mode != (int32_t)PLANT_FREE && s->mode != (int32_t)PLANT_CAPTURED)
     return refuse(&c, "mode = %d: not a plant_mode", (int)s->mode);
   if (s->cmd_step < -1 || s->cmd_step > s->step)

@@ -94,6 +94,7 @@ void dock_conv_truth_from_row(const dock_row *row, Docking_PlantTruth *s)
   s->F_iy = row->F_iy;
   s->F_c = row->F_c;
   s->F_thr = row->F_thr;
+  s->F_c_applied = row->F_c_applied;
   s->mode = (int32_t)row->mode;
   s->cmd_step = row->cmd_step;
 }
@@ -107,6 +108,7 @@ void dock_conv_row_from_truth(const Docking_PlantTruth *s, dock_row *row)
   row->F_iy = s->F_iy;
   row->F_c = s->F_c;
   row->F_thr = s->F_thr;
+  row->F_c_applied = s->F_c_applied;
   row->mode = (plant_mode)s->mode;
   row->cmd_step = s->cmd_step;
 }

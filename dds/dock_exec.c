@@ -110,6 +110,7 @@ int dock_exec_input_add(dock_exec *x, const dock_input *in)
   memset(e, 0, sizeof *e);
   e->decl = *in;
   e->rd = (in->flags & DOCK_IN_LIVELINESS_ONLY) ? dock_node_reader_liveliness(&x->n, in->topic)
+         : (in->flags & DOCK_IN_KEEP_ALL)        ? dock_node_reader_keep_all(&x->n, in->topic)
                                                  : dock_node_reader(&x->n, in->topic);
   if (e->rd < 0) return DOCK_ERR_IO; /* logged */
   if (in->flags & (DOCK_IN_WATCH | DOCK_IN_LIVELINESS_ONLY)) {

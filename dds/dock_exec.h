@@ -36,7 +36,7 @@ extern "C" {
 /** A step's "the run is over for this component" (not an error). */
 #define DOCK_EXEC_DONE 1
 
-#define DOCK_EXEC_MAX_INPUTS 8
+#define DOCK_EXEC_MAX_INPUTS DOCK_T_COUNT /* the recorder reads every topic */
 
 typedef struct dock_exec dock_exec;
 
@@ -53,8 +53,10 @@ enum {
   DOCK_IN_REQUIRED = 2u,        /**< matched before the start */
   DOCK_IN_WATCH = 4u,           /**< the writer's liveliness is watched (dock_component.on_watch) */
   DOCK_IN_LIVELINESS_ONLY = 8u, /**< BEST_EFFORT, VOLATILE: only its writer's liveliness matters */
-  DOCK_IN_ONE_WRITER = 16u      /**< obey one writer: the first one heard, until it is unmatched; a
+  DOCK_IN_ONE_WRITER = 16u,     /**< obey one writer: the first one heard, until it is unmatched; a
                                      second writer's samples are refused, counted and reported */
+  DOCK_IN_KEEP_ALL = 32u        /**< a KEEP_ALL reader whatever the table's depth: the recorder loses
+                                     none it has received, however far behind it falls */
 };
 
 typedef struct dock_input {

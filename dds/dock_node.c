@@ -556,6 +556,7 @@ static dds_entity_t topic_of(dock_node *n, dock_topic_id id)
 typedef enum reader_kind {
   READER_DATA,        /* the table's QoS, in the waitset for data */
   READER_UNATTACHED,  /* the table's QoS, read by polling */
+  READER_KEEP_ALL,    /* the table's QoS but KEEP_ALL, in the waitset (the recorder's) */
   READER_LIVELINESS   /* BEST_EFFORT, VOLATILE, no listener, not in the waitset: only its writers' liveliness */
 } reader_kind;
 
@@ -570,6 +571,7 @@ static dds_entity_t create_reader(dock_node *n, dock_topic_id id, reader_kind ki
     dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
     dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
   }
+  if (kind == READER_KEEP_ALL) dds_qset_history(q, DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
   dds_listener_t *l = kind == READER_LIVELINESS ? NULL : qos_event_listener(n, id, true);
   dds_entity_t rd = dds_create_reader(n->participant, tp, q, l);
   if (l) dds_delete_listener(l);
@@ -578,7 +580,7 @@ static dds_entity_t create_reader(dock_node *n, dock_topic_id id, reader_kind ki
     dock_node_log(n, "cannot create a reader of %s: %s", dock_topic_info_of(id)->name, dds_strretcode(rd));
     return rd;
   }
-  if (kind == READER_DATA) {
+  if (kind == READER_DATA || kind == READER_KEEP_ALL) {
     dds_entity_t cond = dds_create_readcondition(rd, DDS_ANY_STATE);
     dds_waitset_attach(n->waitset, cond, rd);
   }
@@ -588,6 +590,7 @@ static dds_entity_t create_reader(dock_node *n, dock_topic_id id, reader_kind ki
 dds_entity_t dock_node_reader(dock_node *n, dock_topic_id id) { return create_reader(n, id, READER_DATA); }
 dds_entity_t dock_node_reader_unattached(dock_node *n, dock_topic_id id) { return create_reader(n, id, READER_UNATTACHED); }
 dds_entity_t dock_node_reader_liveliness(dock_node *n, dock_topic_id id) { return create_reader(n, id, READER_LIVELINESS); }
+dds_entity_t dock_node_reader_keep_all(dock_node *n, dock_topic_id id) { return create_reader(n, id, READER_KEEP_ALL); }
 
 dds_entity_t dock_node_writer(dock_node *n, dock_topic_id id)
 {

@@ -136,6 +136,8 @@ dds_entity_t dock_node_reader_unattached(dock_node *n, dock_topic_id id);
  * holds back the writer (Cyclone throttles a reliable writer on a reader that acknowledges nothing
  * until that reader's lease expires); not in the waitset for data (its status wakes it). */
 dds_entity_t dock_node_reader_liveliness(dock_node *n, dock_topic_id id);
+/** A reader as dock_node_reader, but KEEP_ALL whatever the table's depth (the recorder's). */
+dds_entity_t dock_node_reader_keep_all(dock_node *n, dock_topic_id id);
 
 /** Wait on the node's waitset for at most @p timeout (its stop guard condition wakes it). */
 void dock_node_wait(dock_node *n, dds_duration_t timeout);

@@ -9,3 +9,16 @@ target_include_directories(dock_idl PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(dock_idl PUBLIC CycloneDDS::ddsc)
 # Generated code is not ours to keep warning-free.
 target_compile_options(dock_idl PRIVATE -Wno-error -Wno-shadow -Wno-strict-prototypes)
+
+# The members of every IDL struct with their offsets and units (the [unit] their comments start
+# with): what dock-recorder writes into recording.h5, generated so that no unit is typed twice.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(DOCK_IDL_FILES ${CMAKE_CURRENT_SOURCE_DIR}/docking.idl ${CMAKE_CURRENT_SOURCE_DIR}/dock_fault_topic.idl)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/dock_idl_fields.c
+                   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/idl_fields.py
+                           ${CMAKE_CURRENT_BINARY_DIR}/dock_idl_fields.c ${DOCK_IDL_FILES}
+                   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/idl_fields.py ${DOCK_IDL_FILES}
+                   COMMENT "Field table of the IDL structs (units from their comments)")
+add_library(dock_idl_fields STATIC ${CMAKE_CURRENT_BINARY_DIR}/dock_idl_fields.c)
+target_include_directories(dock_idl_fields PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dock_idl_fields PUBLIC dock_idl)

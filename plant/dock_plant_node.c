@@ -275,7 +275,7 @@ static int run_period(plant_node *pn, dock_exec *x, int64_t now)
   command_guard_output a, t;
   select_commands(pn, x, now, &a, &t);
   dock_row row;
-  dock_row_from_plant(&pn->pl, pn->k, a.issued, t.applied, &row);
+  dock_row_from_plant(&pn->pl, pn->k, a.issued, a.applied, t.applied, &row);
   row.cmd_step = a.source == COMMAND_GUARD_ZERO ? -1 : pn->act.held_step;
   if (is_last(pn)) return publish_truth(pn, x, &row, NULL, true) == DOCK_OK ? DOCK_EXEC_DONE : DOCK_ERR_IO;
   plant_input in = {a.applied, t.applied};

@@ -3,7 +3,7 @@
 
 #include <string.h>
 
-void dock_row_from_plant(const plant *pl, int64_t k, double F_c_issued, double F_thr, dock_row *row)
+void dock_row_from_plant(const plant *pl, int64_t k, double F_c_issued, double F_c_applied, double F_thr, dock_row *row)
 {
   row->k = k;
   row->t = plant_time(pl);
@@ -11,6 +11,7 @@ void dock_row_from_plant(const plant *pl, int64_t k, double F_c_issued, double F
   plant_contact_force(pl, &row->F_ix, &row->F_iy);
   row->F_c = F_c_issued;
   row->F_thr = F_thr;
+  row->F_c_applied = F_c_applied;
   row->mode = plant_mode_of(pl);
   row->cmd_step = k;
 }

@@ -31,13 +31,14 @@ typedef struct dock_row {
   double F_ix, F_iy;     /**< [N] contact forces acting at t */
   double F_c;            /**< [N] command issued at t (held over the next period) */
   double F_thr;          /**< [N] GNC thrust commanded at t */
+  double F_c_applied;    /**< [N] actuator force applied over the period from t (F_c delayed, or zero: the guard) */
   plant_mode mode;
   int64_t cmd_step;      /**< [-] step of the command the actuator applies over the period from t (-1: none, zero force) */
 } dock_row;
 
-/** The row of the plant's current sample @p k, with the commands issued at it (cmd_step = k: set it
- *  otherwise where the actuator applies an older command, or none). */
-void dock_row_from_plant(const plant *pl, int64_t k, double F_c_issued, double F_thr, dock_row *row);
+/** The row of the plant's current sample @p k, with the commands issued at it and the force applied
+ *  over its period (cmd_step = k: set it otherwise where the actuator applies an older command, or none). */
+void dock_row_from_plant(const plant *pl, int64_t k, double F_c_issued, double F_c_applied, double F_thr, dock_row *row);
 
 /** Observation for the latch monitor from a located plant event (false: not one it reads). */
 bool dock_sensor_latch_edge(const plant *pl, const plant_event *ev, latch_obs *obs);

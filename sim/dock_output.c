@@ -68,9 +68,9 @@ int dock_trajectory_format_row(const dock_row *r, char *buf, size_t len)
   const double *x = r->x;
   /* %.17g: every double prints as the shortest text that reads back to the same bits or longer */
   return snprintf(buf, len,
-                  "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%lld\n", r->t,
-                  x[PX1], x[PV1], x[PX2], x[PV2], x[PX3], x[PV3], x[PX4], x[PV4], x[PY3], x[PVY3], r->F_ix, r->F_iy,
-                  r->F_c, r->mode == PLANT_CAPTURED ? "CAPTURED" : "FREE", (long long)r->cmd_step);
+                  "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%lld,%.17g,%.17g\n",
+                  r->t, x[PX1], x[PV1], x[PX2], x[PV2], x[PX3], x[PV3], x[PX4], x[PV4], x[PY3], x[PVY3], r->F_ix, r->F_iy,
+                  r->F_c, r->mode == PLANT_CAPTURED ? "CAPTURED" : "FREE", (long long)r->cmd_step, r->F_thr, r->F_c_applied);
 }
 
 int dock_trajectory_write(dock_trajectory_writer *w, const dock_row *row, dock_error *err)
@@ -91,7 +91,10 @@ int dock_trajectory_close(dock_trajectory_writer *w, dock_error *err)
     unlink(w->tmp_path);
     return dock_fail(err, DOCK_ERR_IO, "%s: write failed: %s", w->path, strerror(errno));
   }
-  return DOCK_OK;
+  /* the units in a file of their own: trajectory.csv's first line stays the only header its readers know */
+  char units[1100];
+  snprintf(units, sizeof units, "%.*s.units.csv", (int)(strlen(w->path) - strlen(".csv")), w->path);
+  return dock_write_file_atomic(units, DOCK_TRAJECTORY_HEADER "\n" DOCK_TRAJECTORY_UNITS "\n", err);
 }
 
 void dock_trajectory_abort(dock_trajectory_writer *w)

@@ -17,8 +17,11 @@
 extern "C" {
 #endif
 
-/** The CSV header line (without newline). */
-#define DOCK_TRAJECTORY_HEADER "t,x1,v1,x2,v2,x3,v3,x4,v4,y3,vy3,F_ix,F_iy,F_c,mode,cmd_step"
+/** The CSV header line (without newline). Columns are only ever appended (readers use their numbers:
+ *  tests/deploy/outage.sh); their units are in DOCK_TRAJECTORY_UNITS, trajectory.units.csv. */
+#define DOCK_TRAJECTORY_HEADER "t,x1,v1,x2,v2,x3,v3,x4,v4,y3,vy3,F_ix,F_iy,F_c,mode,cmd_step,F_thr,F_c_applied"
+/** [unit] of each column of DOCK_TRAJECTORY_HEADER, in its order (trajectory.units.csv's second line). */
+#define DOCK_TRAJECTORY_UNITS "s,m,m/s,m,m/s,m,m/s,m,m/s,m,m/s,N,N,N,-,-,N,N"
 
 typedef struct dock_trajectory_writer {
   FILE *fp;

@@ -77,7 +77,7 @@ int dock_run(const dock_params *prm, plant *pl, const dock_run_sink *sink, dock_
       if ((rc = guidance_step(&gnc, &gin, &F_thr)) != DOCK_OK)
         return dock_fail(err, rc, "guidance refused its navigation sample at step %lld", (long long)k);
     }
-    dock_row_from_plant(pl, k, F_issued, F_thr, &row);
+    dock_row_from_plant(pl, k, F_issued, F_applied, F_thr, &row);
     if (sink != NULL && sink->on_row != NULL && (rc = sink->on_row(sink->user, &row)) != DOCK_OK)
       return dock_fail(err, rc, "writing the row of step %lld failed", (long long)k);
     res->samples = k + 1;

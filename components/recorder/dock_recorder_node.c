@@ -30,12 +30,15 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "dock_recorder_node.h"
 
 #include "dock_convert.h"
 #include "dock_output.h"
+#include "dock_scenario_text.h"
+#include "h5_record.h"
 #include "rx_log.h"
 
 /* Sequence gaps of one topic: the steps that never arrived, as ranges. */
@@ -78,6 +81,19 @@ static cJSON *gaps_json(const gaps *g)
   return o;
 }
 
+/* Every stepwise topic's type starts with docking_id, step (as dock_exec.c's sample_head). */
+typedef struct step_head {
+  uint32_t docking_id;
+  int64_t step;
+} step_head;
+
+/* The topics whose step numbers one sample per control period: a missing step is a lost sample. */
+static bool stepwise(dock_topic_id t)
+{
+  return t == DOCK_T_PLANT_TRUTH || t == DOCK_T_PROBE_SENSOR || t == DOCK_T_LATCH_SENSOR || t == DOCK_T_RELNAV_SENSOR ||
+         t == DOCK_T_ACTUATOR_COMMAND || t == DOCK_T_THRUST_COMMAND || t == DOCK_T_LATCH_STATUS;
+}
+
 typedef struct rec_node {
   dock_exec *x;
   const char *out_dir;
@@ -113,6 +129,16 @@ typedef struct rec_node {
   int64_t verified, unverified, appended;
   long long cut_bytes;       /* an unfinished last line cut off */
   int64_t first_rx;          /* step of the first row received (-1: none) */
+  /* recording.h5: every sample of every recorded topic */
+  bool record[DOCK_T_COUNT]; /* the topics recorded (--record; default all) */
+  bool record_given;
+  h5_record h5;
+  bool h5_attached, h5_written;
+  char h5_note[600];         /* what became of a predecessor's recording.h5 ("" if none) */
+  gaps seq[DOCK_T_COUNT];    /* per recorded topic: samples received, steps missing (where steps are a sequence) */
+  dds_instance_handle_t guid_of[16]; /* the writers seen: their handles and GUIDs (a cache) */
+  char guid_hex[16][33];
+  int n_guids;
 } rec_node;
 
 static int add_event(rec_node *r, const plant_event *ev)
@@ -278,6 +304,47 @@ static int resume_file(rec_node *r, dock_exec *x)
   return DOCK_OK;
 }
 
+/* recording.h5 of a new recording: the scenario and version in its attributes. */
+static int h5_create(rec_node *r, dock_exec *x)
+{
+  dock_error err = {{0}};
+  static const size_t ini_len = sizeof ((Docking_ScenarioParams *)0)->ini;
+  char *ini = malloc(ini_len);
+  int rc = ini != NULL ? dock_scenario_to_text(&x->prm, ini, ini_len, &err) : DOCK_ERR_IO;
+  h5_run_info info = {ini, x->hash, x->n.opt.docking_id};
+  if (rc == DOCK_OK) rc = h5_record_create(&r->h5, r->out_dir, &info, &err);
+  free(ini);
+  if (rc != DOCK_OK) {
+    dock_node_log(&x->n, "%s", err.msg[0] ? err.msg : "out of memory");
+    return rc;
+  }
+  r->h5_attached = true;
+  return DOCK_OK;
+}
+
+/* A resumed recording appends to its predecessor's recording.h5; one that cannot be opened (a
+ * SIGKILL in the middle of an append) is kept aside and a new one begun, from what the durable
+ * topics replay: recording.json says so. */
+static int h5_resume(rec_node *r, dock_exec *x)
+{
+  dock_error err = {{0}};
+  if (h5_record_reopen(&r->h5, r->out_dir, &err) == DOCK_OK) {
+    r->h5_attached = true;
+    snprintf(r->h5_note, sizeof r->h5_note, "appended to the predecessor's recording.h5");
+    for (int t = 0; t < DOCK_T_COUNT; t++)
+      if (r->record[t] && stepwise((dock_topic_id)t) && r->h5.t[t].last_step >= 0) r->seq[t].next = r->h5.t[t].last_step + 1;
+    return DOCK_OK;
+  }
+  char from[1100], to[1100];
+  snprintf(from, sizeof from, "%s/recording.h5.tmp", r->out_dir);
+  snprintf(to, sizeof to, "%s/recording.h5.damaged", r->out_dir);
+  bool kept = rename(from, to) == 0;
+  snprintf(r->h5_note, sizeof r->h5_note, "the predecessor's recording.h5 could not be reopened (%s)%s; a new one begun: "
+           "it has what the durable topics replayed and what came since", err.msg, kept ? ", kept as recording.h5.damaged" : "");
+  dock_node_log(&x->n, "%s", r->h5_note);
+  return h5_create(r, x);
+}
+
 /* The first row: resume the predecessor's recording of this run, or start afresh. */
 static int decide(rec_node *r, dock_exec *x)
 {
@@ -285,7 +352,10 @@ static int decide(rec_node *r, dock_exec *x)
   dock_error err = {{0}};
   r->decided = true;
   run_identity(r, x, id, sizeof id);
-  if (r->prev_path[0] != '\0' && strcmp(id, r->prev_run) == 0) return resume_file(r, x);
+  if (r->prev_path[0] != '\0' && strcmp(id, r->prev_run) == 0) {
+    int rc = resume_file(r, x);
+    return rc == DOCK_OK ? h5_resume(r, x) : rc;
+  }
   if (r->prev_path[0] != '\0')
     dock_node_log(&x->n, "%s is of another run (%s, this one %s): replaced", r->prev_path,
                   r->prev_run[0] ? r->prev_run : "no recording.run", id);
@@ -294,6 +364,7 @@ static int decide(rec_node *r, dock_exec *x)
     return DOCK_ERR_IO;
   }
   r->traj_open = true;
+  if (h5_create(r, x) != DOCK_OK) return DOCK_ERR_IO;
   char line[160];
   snprintf(line, sizeof line, "%s\n", id);
   snprintf(path, sizeof path, "%s/recording.run", r->out_dir);
@@ -304,16 +375,67 @@ static int decide(rec_node *r, dock_exec *x)
   return DOCK_OK;
 }
 
+/* The GUID of the writer of the sample being handled, as 32 hex digits (looked up once per writer). */
+static const char *writer_guid(rec_node *r, dock_exec *x, dock_topic_id topic)
+{
+  for (int i = 0; i < r->n_guids; i++)
+    if (r->guid_of[i] == x->publication) return r->guid_hex[i];
+  int slot = r->n_guids < 16 ? r->n_guids++ : (int)(x->publication % 16);
+  char *g = r->guid_hex[slot];
+  snprintf(g, 33, "unknown");
+  dds_builtintopic_endpoint_t *ep = dds_get_matched_publication_data(dock_exec_reader(x, topic), x->publication);
+  if (ep != NULL) {
+    for (int i = 0; i < 16; i++) snprintf(g + 2 * i, 3, "%02x", ep->key.v[i]);
+    dds_builtintopic_free_endpoint(ep);
+    r->guid_of[slot] = x->publication; /* an unknown writer is looked up again */
+  }
+  return g;
+}
+
+/* Every sample of a recorded topic, refused ones too (marked): a row of recording.h5. */
+static int record(rec_node *r, dock_exec *x, dock_topic_id topic, const void *sample, const dock_error *refused)
+{
+  if (!r->record[topic]) return DOCK_OK;
+  struct timespec now;
+  clock_gettime(CLOCK_REALTIME, &now);
+  h5_rx rx = {x->source_ns, (int64_t)now.tv_sec * 1000000000 + now.tv_nsec, x->taken_ns, {0}, refused != NULL};
+  snprintf(rx.writer_guid, sizeof rx.writer_guid, "%s", writer_guid(r, x, topic));
+  if (stepwise(topic)) gaps_see(&r->seq[topic], ((const step_head *)sample)->step);
+  else r->seq[topic].received++;
+  dock_error err = {{0}};
+  if (h5_record_add(&r->h5, topic, sample, &rx, &err) != DOCK_OK) {
+    dock_node_log(&x->n, "%s", err.msg);
+    end_as(r, "recorder_error", "%s", err.msg);
+    return DOCK_ERR_IO;
+  }
+  return DOCK_OK;
+}
+
+/* The topics recorded and read for nothing else: a row each. */
+#define RECORD_ONLY(fn, topic)                                                                 \
+  static int fn(void *self, dock_exec *x, const void *sample, const dock_error *refused)       \
+  {                                                                                            \
+    return record(self, x, topic, sample, refused);                                            \
+  }
+RECORD_ONLY(on_scenario, DOCK_T_SCENARIO_PARAMS)
+RECORD_ONLY(on_plan, DOCK_T_APPROACH_PLAN)
+RECORD_ONLY(on_thrust, DOCK_T_THRUST_COMMAND)
+RECORD_ONLY(on_probe, DOCK_T_PROBE_SENSOR)
+RECORD_ONLY(on_latch_sensor, DOCK_T_LATCH_SENSOR)
+RECORD_ONLY(on_relnav, DOCK_T_RELNAV_SENSOR)
+RECORD_ONLY(on_health, DOCK_T_COMPONENT_HEALTH)
+
 static int on_truth(void *self, dock_exec *x, const void *sample, const dock_error *refused)
 {
-  (void)x;
   rec_node *r = self;
   const Docking_PlantTruth *s = sample;
   dock_error err = {{0}};
+  int rc = record(r, x, DOCK_T_PLANT_TRUTH, sample, refused);
+  if (rc != DOCK_OK) return rc;
   if (refused != NULL) return DOCK_OK; /* counted and logged; recorded as a gap */
   if (r->have_last) return DOCK_OK;
   if (!r->decided) {
-    int rc = decide(r, x);
+    rc = decide(r, x);
     if (rc != DOCK_OK) {
       end_as(r, "recorder_error", "could not resume or start the recording (see the log)");
       return rc;
@@ -390,7 +512,8 @@ static int on_fault(void *self, dock_exec *x, const void *sample, const dock_err
 {
   rec_node *r = self;
   const Docking_FaultReport *f = sample;
-  if (refused != NULL) return DOCK_OK;
+  int rc = record(r, x, DOCK_T_FAULT_REPORT, sample, refused);
+  if (rc != DOCK_OK || refused != NULL) return rc;
   cJSON *o = cJSON_CreateObject();
   cJSON_AddStringToObject(o, "kind", dock_fault_kind_name(f->kind));
   cJSON_AddBoolToObject(o, "active", f->active);
@@ -413,7 +536,8 @@ static int on_command(void *self, dock_exec *x, const void *sample, const dock_e
 {
   rec_node *r = self;
   const Docking_ActuatorCommand *c = sample;
-  if (refused != NULL) return DOCK_OK;
+  int rc = record(r, x, DOCK_T_ACTUATOR_COMMAND, sample, refused);
+  if (rc != DOCK_OK || refused != NULL) return rc;
   return rx_log_add(&r->commands, "%lld,%.17g,%.17g,%lld,%lld", (long long)c->step, c->F_c_issued, c->F_c_applied,
                     (long long)x->taken_ns, (long long)x->source_ns);
 }
@@ -422,8 +546,8 @@ static int on_status(void *self, dock_exec *x, const void *sample, const dock_er
 {
   rec_node *r = self;
   const Docking_LatchStatus *s = sample;
-  (void)x;
-  if (refused != NULL) return DOCK_OK;
+  int rc = record(r, x, DOCK_T_LATCH_STATUS, sample, refused);
+  if (rc != DOCK_OK || refused != NULL) return rc;
   if (!r->have_status || s->step >= r->newest.step) {
     if (!r->have_status || s->step > r->newest.step) gaps_see(&r->g_status, s->step);
     r->newest = *s;
@@ -436,14 +560,34 @@ static int on_status(void *self, dock_exec *x, const void *sample, const dock_er
   return DOCK_OK;
 }
 
+/* --record TOPIC,...: the topics recorded.h5 gets tables for (their names in the QoS table). */
+static int parse_record(rec_node *r, const char *list)
+{
+  char buf[512];
+  snprintf(buf, sizeof buf, "%s", list);
+  memset(r->record, 0, sizeof r->record);
+  for (char *save = NULL, *name = strtok_r(buf, ",", &save); name != NULL; name = strtok_r(NULL, ",", &save)) {
+    int t = 0;
+    while (t < DOCK_T_COUNT && strcmp(dock_topic_info_of((dock_topic_id)t)->name, name) != 0) t++;
+    if (t == DOCK_T_COUNT) {
+      fprintf(stderr, "dock-recorder: --record: no topic %s (dock-qos-table lists them)\n", name);
+      return -1;
+    }
+    r->record[t] = true;
+  }
+  r->record_given = true;
+  return 2;
+}
+
 static int parse(void *self, int argc, char **argv, int i)
 {
   rec_node *r = self;
-  if (strcmp(argv[i], "--out") != 0) return 0;
+  if (strcmp(argv[i], "--out") != 0 && strcmp(argv[i], "--record") != 0) return 0;
   if (i + 1 >= argc) {
-    fprintf(stderr, "dock-recorder: --out: missing its value\n");
+    fprintf(stderr, "dock-recorder: %s: missing its value\n", argv[i]);
     return -1;
   }
+  if (strcmp(argv[i], "--record") == 0) return parse_record(r, argv[i + 1]);
   r->out_dir = argv[i + 1];
   return 2;
 }
@@ -460,15 +604,37 @@ static int declare(void *self, dock_exec *x)
     dock_node_log(&x->n, "--out DIR is required");
     return DOCK_ERR_BAD_PARAM;
   }
-  const dock_input truth = {DOCK_T_PLANT_TRUTH, DOCK_IN_PACER | DOCK_IN_REQUIRED, on_truth};
-  const dock_input status = {DOCK_T_LATCH_STATUS, DOCK_IN_REQUIRED, on_status};
-  const dock_input fault = {DOCK_T_FAULT_REPORT, 0, on_fault};
-  /* required: every command the plant may apply is logged (the start gate waits for the match) */
-  const dock_input command = {DOCK_T_ACTUATOR_COMMAND, DOCK_IN_REQUIRED, on_command};
+  if (!r->record_given)
+    for (int t = 0; t < DOCK_T_COUNT; t++) r->record[t] = true;
+  /* KEEP_ALL: nothing received is lost, however far behind the recorder falls. Required (the start
+   * gate waits for the match, and the plant for the recorder): every sample from the first is
+   * recorded; ThrustCommand's writer exists only in a guided approach. */
+  const unsigned all = DOCK_IN_KEEP_ALL | DOCK_IN_REQUIRED;
+  const dock_input in[] = {
+    {DOCK_T_PLANT_TRUTH, DOCK_IN_PACER | all, on_truth},
+    {DOCK_T_LATCH_STATUS, all, on_status},
+    {DOCK_T_FAULT_REPORT, all, on_fault},
+    {DOCK_T_ACTUATOR_COMMAND, all, on_command}, /* every command the plant may apply is logged */
+    {DOCK_T_SCENARIO_PARAMS, all, on_scenario},
+    {DOCK_T_APPROACH_PLAN, all, on_plan},
+    {DOCK_T_THRUST_COMMAND, DOCK_IN_KEEP_ALL, on_thrust},
+    {DOCK_T_PROBE_SENSOR, all, on_probe},
+    {DOCK_T_LATCH_SENSOR, all, on_latch_sensor},
+    {DOCK_T_RELNAV_SENSOR, all, on_relnav},
+    {DOCK_T_COMPONENT_HEALTH, all, on_health},
+  };
   int rc;
-  if ((rc = dock_exec_input_add(x, &truth)) != DOCK_OK || (rc = dock_exec_input_add(x, &status)) != DOCK_OK ||
-      (rc = dock_exec_input_add(x, &fault)) != DOCK_OK || (rc = dock_exec_input_add(x, &command)) != DOCK_OK)
-    return rc;
+  for (size_t i = 0; i < sizeof in / sizeof in[0]; i++) {
+    /* the first four make trajectory.csv and summary.json; the others only recording.h5 */
+    if (i >= 4 && !r->record[in[i].topic]) continue;
+    if ((rc = dock_exec_input_add(x, &in[i])) != DOCK_OK) return rc;
+    r->seq[in[i].topic] = (gaps){.topic = dock_topic_info_of(in[i].topic)->name, .next = in[i].topic == DOCK_T_LATCH_STATUS ? -1 : 0};
+  }
+  dock_error err = {{0}};
+  if (h5_record_init(&r->h5, r->record, &err) != DOCK_OK) {
+    dock_node_log(&x->n, "%s", err.msg);
+    return DOCK_ERR_IO;
+  }
   if (rx_log_init(&r->commands, "step,F_c_issued,F_c_applied,rx_ns,src_ns") != DOCK_OK ||
       rx_log_init(&r->truth_rx, "step,rx_ns,src_ns") != DOCK_OK)
     return DOCK_ERR_IO;
@@ -546,6 +712,41 @@ static void end_reason(rec_node *r, dock_exec *x)
   }
 }
 
+/* Whether the writer's QoS lets a sample go before this KEEP_ALL reader has it, and why. */
+static const char *loss_why(dock_topic_id t, char *buf, size_t len)
+{
+  const dock_topic_info *q = dock_topic_info_of(t);
+  if (!q->reliable) return "the writer is BEST_EFFORT: a sample lost on the network is not resent";
+  if (q->history_depth == 0) return NULL;
+  snprintf(buf, len, "the writer keeps the newest %d per instance (KEEP_LAST): a sample this reader has not acknowledged "
+           "is replaced once %d newer ones are written; %s", q->history_depth, q->history_depth,
+           stepwise(t) ? "\"missing\" counts the steps that never came" : "undetectable here");
+  return buf;
+}
+
+/* recording.json's "topics": per table of recording.h5, its rows and what may be missing. */
+static cJSON *topics_json(rec_node *r)
+{
+  cJSON *o = cJSON_CreateObject();
+  for (int t = 0; t < DOCK_T_COUNT; t++) {
+    if (!r->record[t]) continue;
+    const dock_topic_info *q = dock_topic_info_of((dock_topic_id)t);
+    char buf[300];
+    const char *why = loss_why((dock_topic_id)t, buf, sizeof buf);
+    cJSON *e = stepwise((dock_topic_id)t) ? gaps_json(&r->seq[t]) : cJSON_CreateObject();
+    if (!stepwise((dock_topic_id)t)) {
+      cJSON_AddNumberToObject(e, "received", (double)r->seq[t].received);
+      cJSON_AddStringToObject(e, "gaps", "not detectable (its steps are no sequence)");
+    }
+    cJSON_AddNumberToObject(e, "rows", (double)h5_record_rows(&r->h5, (dock_topic_id)t));
+    cJSON_AddStringToObject(e, "reader", "RELIABLE, KEEP_ALL");
+    cJSON_AddBoolToObject(e, "loss_possible", why != NULL);
+    cJSON_AddStringToObject(e, "why", why ? why : "RELIABLE, KEEP_ALL writer: it blocks rather than drop a sample");
+    cJSON_AddItemToObject(o, q->name, e);
+  }
+  return o;
+}
+
 /* recording.json: how the run ended, per-topic gaps, faults. */
 static cJSON *recording_json(rec_node *r, bool complete)
 {
@@ -559,6 +760,10 @@ static cJSON *recording_json(rec_node *r, bool complete)
   cJSON *m = cJSON_AddObjectToObject(o, "missing_samples");
   cJSON_AddItemToObject(m, "PlantTruth", gaps_json(&r->g_truth));
   cJSON_AddItemToObject(m, "LatchStatus", gaps_json(&r->g_status));
+  cJSON *h = cJSON_AddObjectToObject(o, "recording_h5");
+  cJSON_AddBoolToObject(h, "written", r->h5_written);
+  if (r->h5_note[0]) cJSON_AddStringToObject(h, "restart", r->h5_note);
+  cJSON_AddItemToObject(h, "topics", topics_json(r));
   if (r->resumed) {
     /* a restart: what the predecessor left and what became of it */
     cJSON *z = cJSON_AddObjectToObject(o, "resumed");
@@ -593,6 +798,10 @@ static int write_files(rec_node *r)
   res.rejected_commands = r->rejected;
   res.samples = r->disk_rows + r->appended; /* the rows in trajectory.csv */
   r->traj_open = false;
+  int rc = DOCK_OK;
+  if (r->h5_attached && (rc = h5_record_close(&r->h5, &err)) != DOCK_OK) dock_node_log(&r->x->n, "%s", err.msg);
+  r->h5_written = r->h5_attached && rc == DOCK_OK;
+  r->h5_attached = false;
   cJSON *rec = recording_json(r, complete);
   cJSON_AddItemToObject(rec, "faults", r->faults);
   r->faults = NULL;
@@ -607,7 +816,6 @@ static int write_files(rec_node *r)
   char path[1100];
   snprintf(path, sizeof path, "%s/recording.json", r->out_dir);
   char *text = cJSON_Print(rec);
-  int rc = DOCK_OK;
   if (dock_trajectory_close(&r->traj, &err) != DOCK_OK || rx_log_write(&r->commands, r->out_dir, "commands.csv", &err) != DOCK_OK ||
       rx_log_write(&r->truth_rx, r->out_dir, "truth_rx.csv", &err) != DOCK_OK ||
       dock_summary_write(r->out_dir, &r->x->prm, &res, r->events, r->n_events, extra, &err) != DOCK_OK ||
@@ -636,9 +844,10 @@ static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)
     dock_error err = {{0}};
     if (r->prev_path[0] != '\0')
       dock_node_log(&x->n, "no row received: %s left as it was", r->prev_path);
-    else if (dock_trajectory_open(&r->traj, r->out_dir, &err) == DOCK_OK)
+    else if (dock_trajectory_open(&r->traj, r->out_dir, &err) == DOCK_OK) {
       r->traj_open = true;
-    else
+      if (h5_create(r, x) != DOCK_OK && rc == DOCK_OK) rc = DOCK_ERR_IO; /* logged */
+    } else
       dock_node_log(&x->n, "%s", err.msg);
   }
   if (r->traj_open && r->recording) {
@@ -648,6 +857,8 @@ static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)
   /* only if the files could not be written; a resumed recording's rows are never removed */
   if (r->traj_open && r->resumed && r->traj.fp != NULL) fclose(r->traj.fp);
   else if (r->traj_open) dock_trajectory_abort(&r->traj);
+  /* not closed by write_files: a predecessor's file, or one that could not be finished, stays as it is */
+  h5_record_abandon(&r->h5);
   free(r->disk);
   free(r->line_off);
   cJSON_Delete(r->faults);
@@ -661,8 +872,10 @@ static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)
 const dock_component dock_recorder_component = {
   .name = "dock-recorder",
   .id = Docking_RECORDER,
-  .summary = "Records PlantTruth and LatchStatus into DIR/trajectory.csv and DIR/summary.json.",
-  .usage = "  --out DIR             the output folder (required)\n",
+  .summary = "Records PlantTruth and LatchStatus into DIR/trajectory.csv and DIR/summary.json, and every sample of "
+             "every topic into DIR/recording.h5.",
+  .usage = "  --out DIR             the output folder (required)\n"
+           "  --record TOPIC,...    the topics recording.h5 has a table for (default: all eleven)\n",
   .size = sizeof(rec_node),
   .needs_plan = true,
   .parse = parse,

@@ -140,3 +140,14 @@ dds_add_test(dds_main_job_case_F_recorder_reports_no_gap 204 120
              sh ${HERE}/recorder_gaps.sh none ${DDS_BIN} ${DDS_WORK}/gaps_main_job 204)
 dds_add_test(dds_stopped_recorder_latch_status_gap_reported 205 120
              sh ${HERE}/recorder_gaps.sh gap ${DDS_BIN} ${DDS_WORK}/gaps_stopped_recorder 205 1.5)
+
+# recording.h5 (issue 12, docs/recording.md): the default lockstep run (case F) records every topic;
+# h5py reads it back: rows per step, PlantTruth = trajectory.csv double for double (domain 231). The
+# Python example of docs/recording.md runs on the same recording (a fixture).
+find_program(DOCK_GNUPLOT gnuplot REQUIRED)
+dds_add_test(dds_recording_h5_every_topic_matches_trajectory 231 120
+             sh -c "rm -rf '${DDS_WORK}/recording_h5' && '${DDS_BIN}/dock-launch' --domain 231 --no-plot --out '${DDS_WORK}/recording_h5' >/dev/null && /usr/bin/python3 '${HERE}/check_recording_h5.py' '${DDS_BIN}' '${DDS_WORK}/recording_h5'")
+set_tests_properties(dds_recording_h5_every_topic_matches_trajectory PROPERTIES FIXTURES_SETUP recording_h5)
+add_test(NAME recording_python_example_plots
+         COMMAND sh -c "rm -f '${DDS_WORK}/recording_h5/gap_force.png' && /usr/bin/python3 '${CMAKE_SOURCE_DIR}/tools/plot_recording.py' '${DDS_WORK}/recording_h5' && test $(stat -c %s '${DDS_WORK}/recording_h5/gap_force.png') -gt 5000")
+set_tests_properties(recording_python_example_plots PROPERTIES FIXTURES_REQUIRED recording_h5 TIMEOUT 60)
