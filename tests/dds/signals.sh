@@ -93,7 +93,7 @@ summ = json.load(open(out + "/summary.json"))
 text = open(out + "/trajectory.csv").read()
 assert text.endswith("\n"), "the trajectory does not end with a whole line"
 rows = text.split("\n")[1:-1]
-assert rows and all(r.count(",") == 15 for r in rows), "a row is not whole"
+assert rows and all(r.count(",") == 17 for r in rows), "a row is not whole"
 assert rec["run_end"] == "stopped_by_signal", "recording.json run_end %r" % rec["run_end"]
 assert summ.get("run_end") == "stopped_by_signal" and summ.get("verdict_final") is False, "summary.json is not marked"
 assert rec["verdict_final"] is False and rec["last_row_received"] is False

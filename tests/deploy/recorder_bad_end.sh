@@ -51,7 +51,7 @@ summ = json.load(open(out + "/summary.json"))
 rows = open(out + "/trajectory.csv").read().split("\n")
 assert rows[-1] == "", "the trajectory does not end with a whole line"
 rows = rows[1:-1]
-assert all(r.count(",") == 15 for r in rows), "a row is not whole"
+assert all(r.count(",") == 17 for r in rows), "a row is not whole"
 assert rec["run_end"] == expect, "run_end %s, expected %s" % (rec["run_end"], expect)
 assert summ["run_end"] == expect and summ["verdict_final"] is False, "summary.json does not say how the run ended"
 assert rec["rows"] == len(rows) > 100, "rows %d in recording.json, %d in the file" % (rec["rows"], len(rows))

@@ -90,7 +90,7 @@ out, before = sys.argv[1], sys.argv[2]
 rec = json.load(open(out + "/recording.json"))
 rows = open(out + "/trajectory.csv").read().splitlines()[1:]
 kept = len(open(before).read().splitlines()) - 1
-steps = [int(r.split(",")[-1]) for r in rows]  # cmd_step: in lockstep the row's own step
+steps = [int(r.split(",")[15]) for r in rows]  # cmd_step (column 16): in lockstep the row's own step
 z = rec["resumed"]
 print(f"rows {len(rows)}; on disk at the restart {z['rows_on_disk']} (the test saw {kept}), verified {z['rows_verified']}, "
       f"appended {z['rows_appended']}, unfinished bytes cut {z['unfinished_line_bytes_cut']}; "
@@ -128,7 +128,7 @@ case $ROLE in
 import sys
 out, kill_ms, restart_ms, sanitized = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), sys.argv[4] == "1"
 rows = open(out + "/trajectory.csv").read().splitlines()[1:]
-cmd = [int(r.split(",")[-1]) for r in rows]
+cmd = [int(r.split(",")[15]) for r in rows]  # cmd_step (column 16)
 rx, src = {}, {}
 for l in open(out + "/truth_rx.csv").read().splitlines()[1:]:
     s, r, w = (int(v) for v in l.split(","))
