@@ -35,6 +35,8 @@ static const row table[DP_COUNT] = {
   R(m2, "chaser", "kg", 0, true, INF, true, "40", "probe mass"),
   R(L0, "chaser", "m", 0, true, INF, true, "0.5", "probe rest offset x2 - x1"),
   R(x2_0, "chaser", "m", -INF, true, INF, true, "-0.3", "initial probe tip position (coast approach)"),
+  R(x1_0, "chaser", "m", -INF, true, INF, true, "x2_0 - L0 (every spring at rest)",
+    "initial base position (coast approach); the paper's literal reading d = x2 - x1, x1(0) = 0 is x2_0 - L0 + 0.3 = -0.5"),
   R(m3, "target", "kg", 0, true, INF, true, "20", "drogue (with latch) mass"),
   R(m4, "target", "kg", 0, true, INF, true, "2000", "Target base mass"),
   R(k_t, "target", "N/m", 0, true, INF, true, "360", "drogue-base link stiffness"),
@@ -98,7 +100,7 @@ static int *int_field(dock_params *p, dock_param_id id)
 void dock_params_defaults(dock_params *p)
 {
   memset(p, 0, sizeof *p);
-  p->m1 = 1500; p->m2 = 40; p->L0 = 0.5; p->x2_0 = -0.3;
+  p->m1 = 1500; p->m2 = 40; p->L0 = 0.5; p->x2_0 = -0.3; p->x1_0 = NAN;
   p->m3 = 20; p->m4 = 2000; p->k_t = 360; p->b_t = 0; p->l_t = 0.5;
   p->k_ty = 100; p->b_ty = 0; p->r2y = 0.3; p->r3x = 0.1; p->theta_deg = 45; p->x3_0 = 0.3;
   p->contact = DOCK_CONTACT_KV; p->K_i = 1e4; p->t_imp = NAN; p->e_star = 1; p->hc_exponent = 1.5;
@@ -212,6 +214,7 @@ int dock_params_finalize(dock_params *p, dock_error *err)
     p->K_i = mu_i * M_PI * M_PI / (p->t_imp * p->t_imp);
   else
     p->t_imp = M_PI * sqrt(mu_i / p->K_i);
+  if (!p->given[DP_x1_0]) p->x1_0 = p->x2_0 - p->L0;
   if (!p->given[DP_m_f]) p->m_f = p->m2;
   if (!p->given[DP_b_f]) p->b_f = 2.0 * sqrt(p->m_f * p->k_f);
   if (!isfinite(p->K_i) || !(p->K_i > 0))

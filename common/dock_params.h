@@ -45,7 +45,7 @@ typedef enum dock_approach {
 
 /** Parameter identifiers, in table order. */
 typedef enum dock_param_id {
-  DP_m1, DP_m2, DP_L0, DP_x2_0,
+  DP_m1, DP_m2, DP_L0, DP_x2_0, DP_x1_0,
   DP_m3, DP_m4, DP_k_t, DP_b_t, DP_l_t, DP_k_ty, DP_b_ty, DP_r2y, DP_r3x, DP_theta_deg, DP_x3_0,
   DP_contact, DP_K_i, DP_t_imp, DP_e_star, DP_hc_exponent,
   DP_m_f, DP_k_f, DP_b_f, DP_dt_control, DP_control_delay_steps, DP_F_c_max, DP_load_cell, DP_load_cell_bias,
@@ -61,6 +61,7 @@ typedef struct dock_params {
   double m2;          /**< [kg] probe */
   double L0;          /**< [m] probe rest offset x2 - x1 */
   double x2_0;        /**< [m] initial probe tip position (coast approach) */
+  double x1_0;        /**< [m] initial base position (coast approach; default x2_0 - L0: every spring at rest) */
   /* [target] */
   double m3;          /**< [kg] drogue with latch */
   double m4;          /**< [kg] Target base */

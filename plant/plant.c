@@ -159,7 +159,7 @@ void plant_initial_state_coast(const dock_params *prm, double U, double x[PLANT_
 {
   memset(x, 0, sizeof(double) * PLANT_NX);
   x[PX2] = prm->x2_0;
-  x[PX1] = prm->x2_0 - prm->L0;
+  x[PX1] = prm->x1_0;
   x[PX3] = prm->x3_0;
   x[PX4] = prm->x3_0 + prm->l_t;
   x[PY3] = -prm->r2y;

@@ -22,6 +22,11 @@ set(MC_FILES "montecarlo.csv montecarlo.json montecarlo.png")
 set(MAP_FILES "map.csv map.json map_eq28.csv map.png")
 set(FIG4_FILES "fig4.csv fig4_curves.csv fig4.json fig4.png")
 
+# docs/paper-figures.md: its table, threshold and figure-4 optimum re-run (about 10 s)
+add_test(NAME docs_paper_readings_table_is_current
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_paper_readings.py ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin
+                 ${WORK}/paper_readings)
+set_tests_properties(docs_paper_readings_table_is_current PROPERTIES TIMEOUT 300)
 # The README's Monte Carlo table and --robust sentence, re-run (about 30 s on 2 cores)
 add_test(NAME explore_readme_montecarlo_figures_hold
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme_montecarlo.py ${CMAKE_SOURCE_DIR}/README.md ${EXPLORE}
