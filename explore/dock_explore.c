@@ -114,7 +114,7 @@ void dock_dispersion_format(const dock_dispersion *d, char *buf, size_t len)
 
 /* ---------- PRNG ---------- */
 
-static uint64_t splitmix64(uint64_t *x)
+uint64_t dock_splitmix64(uint64_t *x)
 {
   uint64_t z = (*x += 0x9E3779B97F4A7C15ull);
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
@@ -126,9 +126,9 @@ void dock_rng_seed(dock_rng *g, uint64_t seed, uint64_t stream)
 {
   /* Mix the stream index first so that nearby (seed, stream) pairs give unrelated states. */
   uint64_t x = stream;
-  uint64_t h = splitmix64(&x);
+  uint64_t h = dock_splitmix64(&x);
   x = seed ^ h;
-  for (int i = 0; i < 4; i++) g->s[i] = splitmix64(&x);
+  for (int i = 0; i < 4; i++) g->s[i] = dock_splitmix64(&x);
 }
 
 static inline uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }

@@ -69,6 +69,8 @@ typedef struct dock_rng {
   uint64_t s[4];
 } dock_rng;
 void dock_rng_seed(dock_rng *g, uint64_t seed, uint64_t stream);
+/** Vigna's splitmix64: advance @p x and return its next output (dock_rng_seed's mixer). */
+uint64_t dock_splitmix64(uint64_t *x);
 uint64_t dock_rng_next(dock_rng *g);
 /** [-] Uniform in [0, 1), 53 random bits. */
 double dock_rng_uniform(dock_rng *g);

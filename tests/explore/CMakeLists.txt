@@ -22,6 +22,11 @@ set(MC_FILES "montecarlo.csv montecarlo.json montecarlo.png")
 set(MAP_FILES "map.csv map.json map_eq28.csv map.png")
 set(FIG4_FILES "fig4.csv fig4_curves.csv fig4.json fig4.png")
 
+# The studies against independent computations: a probability known from the threshold, fig4's
+# search against a brute-force scan, --robust against Monte Carlo at its answer (about 15 s)
+add_test(NAME explore_studies_match_independent_computations
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_study_correctness.py ${CMAKE_BINARY_DIR}/bin ${WORK}/correctness)
+set_tests_properties(explore_studies_match_independent_computations PROPERTIES TIMEOUT 300)
 # docs/paper-figures.md: its table, threshold and figure-4 optimum re-run (about 10 s)
 add_test(NAME docs_paper_readings_table_is_current
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_paper_readings.py ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin

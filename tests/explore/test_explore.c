@@ -278,6 +278,24 @@ static void test_early_stop_agrees_with_the_full_run(void)
   free(pl);
 }
 
+/* The generators against their authors' published outputs (the reference C code, as the tests of
+ * the rand_xoshiro crate carry them): xoshiro256** from the state {1, 2, 3, 4}; splitmix64 from 0
+ * and from 1477776061723855037. */
+static void test_rng_matches_published_vectors(void)
+{
+  static const uint64_t xoshiro[10] = {11520u, 0u, 1509978240u, 1215971899390074240u, 1216172134540287360u,
+                                       607988272756665600u, 16172922978634559625u, 8476171486693032832u,
+                                       10595114339597558777u, 2904607092377533576u};
+  dock_rng g = {{1, 2, 3, 4}};
+  for (int i = 0; i < 10; i++) CU_ASSERT_EQUAL(dock_rng_next(&g), xoshiro[i]);
+  uint64_t x = 0;
+  CU_ASSERT_EQUAL(dock_splitmix64(&x), 0xE220A8397B1DCDAFu);
+  static const uint64_t splitmix[5] = {1985237415132408290u, 2979275885539914483u, 13511426838097143398u,
+                                       8488337342461049707u, 15141737807933549159u};
+  x = 1477776061723855037u;
+  for (int i = 0; i < 5; i++) CU_ASSERT_EQUAL(dock_splitmix64(&x), splitmix[i]);
+}
+
 static void test_rng_is_reproducible_per_stream(void)
 {
   dock_rng a, b, c;
@@ -410,6 +428,7 @@ int main(void)
   CU_add_test(s, "refined velocity brackets the first-impact latch", test_refined_velocity_brackets_the_first_impact_latch);
   CU_add_test(s, "early stop agrees with the full run", test_early_stop_agrees_with_the_full_run);
   CU_add_test(s, "PRNG is reproducible per stream", test_rng_is_reproducible_per_stream);
+  CU_add_test(s, "PRNG matches the published vectors", test_rng_matches_published_vectors);
   CU_add_test(s, "Wilson interval known values", test_wilson_interval_known_values);
   CU_add_test(s, "ranges and dispersions parse and reject", test_ranges_and_dispersions_parse_and_reject);
   CU_add_test(s, "parallel results do not depend on thread count", test_parallel_results_do_not_depend_on_thread_count);
