@@ -22,8 +22,13 @@ db=$(sed -n 's/^dock-launch: domain \([0-9]*\) (the first free one.*/\1/p' "$wor
 for r in a b; do
   cmp "$work/sim/trajectory.csv" "$work/$r/trajectory.csv" || fail "run $r differs from dock-sim"
   cmp "$work/sim/summary.json" "$work/$r/summary.json" || fail "run $r: summary.json differs from dock-sim"
-  n=$(grep -c '"missing":[[:space:]]*0,' "$work/$r/recording.json")
-  [ "$n" -eq 2 ] || fail "run $r: recording.json reports missing samples"
+  # nothing missing on any topic whose gaps can be seen (recording.json, both of its sections)
+  missing=$(python3 -c 'import json, sys
+j = json.load(open(sys.argv[1]))
+t = list(j["missing_samples"].values()) + list(j["recording_h5"]["topics"].values())
+print(sum(x.get("missing", 0) for x in t), sum("missing" in x for x in t))' "$work/$r/recording.json") ||
+    fail "run $r: recording.json unreadable"
+  [ "${missing%% *}" = 0 ] && [ "${missing#* }" -ge 9 ] || fail "run $r: recording.json reports missing samples ($missing)"
 done
 # an explicit domain held by another run: refused at start, naming the holder
 "$bin/dock-launch" --no-plot --set T=3 --out "$work/holder" >/dev/null 2>"$work/holder.err" &
