@@ -594,6 +594,8 @@ typedef struct mc_run {
   double v[DOCK_MAX_DISPERSIONS];
   int verdict, contacts;
   double U_post, y3_peak, t_latch, max_pen;
+  double t_contact1;  /* [s] duration of the first contact (NaN: none ended) */
+  dock_loads loads;   /* peak loads and strokes: what a review asks of the worst runs */
 } mc_run;
 
 typedef struct mcx {
@@ -613,12 +615,14 @@ static int mc_work(void *ctx, long i, void *slot, plant *pl, dock_error *err)
     if (rc == DOCK_ERR_BAD_PARAM) return rc;
     r->verdict = VERDICT_RUN_ERROR;
     r->contacts = 0;
-    r->U_post = r->y3_peak = r->t_latch = r->max_pen = NAN;
+    r->U_post = r->y3_peak = r->t_latch = r->max_pen = r->t_contact1 = NAN;
     return DOCK_OK;
   }
   const latch_summary *s = &res.summary;
   r->verdict = (int)s->verdict;
   r->contacts = s->contacts;
+  r->loads = res.loads;
+  r->t_contact1 = s->has_t_first_contact && s->has_t_first_end ? s->t_first_end - s->t_first_contact : NAN;
   r->U_post = s->has_u_rel_post ? s->U_rel_post_first : NAN;
   r->y3_peak = s->has_y3_peak ? s->y3_peak_after_first_impact : NAN;
   r->t_latch = s->has_t_latch ? s->t_latch : NAN;
@@ -680,7 +684,9 @@ static int study_montecarlo(cli *c, const dock_params *prm, dock_error *err)
   sbuf b = {0};
   sb_printf(&b, "run");
   for (int k = 0; k < c->n_disp; k++) sb_printf(&b, ",%s", dock_param_info_of(c->disp[k].id)->name);
-  sb_printf(&b, ",verdict,code,contacts,U_rel_post_first,y3_peak_after_first_impact,t_latch,max_penetration\n");
+  sb_printf(&b, ",verdict,code,contacts,U_rel_post_first,y3_peak_after_first_impact,t_latch,max_penetration,"
+                "F_contact_peak,F_link_peak,F_c_peak,stroke_min,stroke_max,link_deflection_min,link_deflection_max,"
+                "contact1_duration\n");
   for (long i = 0; i < n; i++) {
     if (!done[i]) continue;
     order[nd++] = i;
@@ -693,6 +699,16 @@ static int study_montecarlo(cli *c, const dock_params *prm, dock_error *err)
     num(&b, r->y3_peak);
     num(&b, r->t_latch);
     num(&b, r->max_pen);
+    const dock_loads *l = &r->loads;
+    const double no = NAN;
+    num(&b, l->any ? l->F_contact_peak : no);
+    num(&b, l->any ? l->F_link_peak : no);
+    num(&b, l->any ? l->F_c_peak : no);
+    num(&b, l->any ? l->stroke_min : no);
+    num(&b, l->any ? l->stroke_max : no);
+    num(&b, l->any ? l->link_defl_min : no);
+    num(&b, l->any ? l->link_defl_max : no);
+    num(&b, r->t_contact1);
     sb_printf(&b, "\n");
   }
   if ((rc = write_text(c->out, "montecarlo.csv", &b, err)) != DOCK_OK) goto out_b;

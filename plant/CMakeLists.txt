@@ -4,9 +4,9 @@ target_link_libraries(dock_plant PUBLIC dock_common m)
 dock_export_library(dock_plant plant plant.h)
 
 # The sensor models and the trajectory row: the in-process run and the plant node share them.
-add_library(dock_plant_sensors STATIC dock_sensors.c)
+add_library(dock_plant_sensors STATIC dock_sensors.c dock_loads.c)
 target_link_libraries(dock_plant_sensors PUBLIC dock_plant dock_latch_monitor)
-dock_export_library(dock_plant_sensors plant_sensors dock_sensors.h)
+dock_export_library(dock_plant_sensors plant_sensors dock_sensors.h dock_loads.h)
 
 # The plant node (unit tests: tests/core/test_plant.c; the node's: tests/dds, tests/deploy).
 if(DOCK_WITH_DDS)

@@ -126,6 +126,34 @@ static void add_opt(cJSON *o, const char *key, bool has, double v)
     cJSON_AddNullToObject(o, key);
 }
 
+/* The review quantities: peak loads, strokes, and each contact's duration (from its begin to its
+ * end, or to the capture that ends it). */
+static void add_loads(cJSON *o, const dock_loads *l, const plant_event *events, int n_events)
+{
+  cJSON *j = cJSON_AddObjectToObject(o, "loads");
+  add_opt(j, "F_contact_peak", l->any, l->F_contact_peak);
+  add_opt(j, "F_link_peak", l->any, l->F_link_peak);
+  add_opt(j, "F_c_peak", l->any, l->F_c_peak);
+  add_opt(j, "stroke_min", l->any, l->stroke_min);
+  add_opt(j, "stroke_max", l->any, l->stroke_max);
+  add_opt(j, "link_deflection_min", l->any, l->link_defl_min);
+  add_opt(j, "link_deflection_max", l->any, l->link_defl_max);
+  cJSON *d = cJSON_AddArrayToObject(j, "contact_durations");
+  double begun = NAN;
+  for (int i = 0; i < n_events; i++) {
+    plant_event_kind k = events[i].kind;
+    if (k == PLANT_EV_CONTACT_BEGIN) begun = events[i].t;
+    if ((k == PLANT_EV_CONTACT_END || k == PLANT_EV_CAPTURE) && !isnan(begun)) {
+      cJSON *v = cJSON_CreateObject();
+      add_exact(v, "t", begun);
+      add_exact(v, "duration", events[i].t - begun);
+      cJSON_AddStringToObject(v, "ended_by", k == PLANT_EV_CAPTURE ? "capture" : "separation");
+      cJSON_AddItemToArray(d, v);
+      begun = NAN;
+    }
+  }
+}
+
 cJSON *dock_summary_json(const dock_params *prm, const dock_run_result *res, const plant_event *events,
                          int n_events)
 {
@@ -148,6 +176,7 @@ cJSON *dock_summary_json(const dock_params *prm, const dock_run_result *res, con
   cJSON_AddNumberToObject(o, "samples", (double)res->samples);
   add_exact(o, "t_end", res->t_end);
   cJSON_AddNumberToObject(o, "rejected_commands", (double)res->rejected_commands);
+  add_loads(o, &res->loads, events, n_events);
   cJSON *ev = cJSON_AddArrayToObject(o, "events");
   for (int i = 0; i < n_events; i++) {
     cJSON *e = cJSON_CreateObject();

@@ -84,6 +84,7 @@ int dock_run_designed(const dock_params *prm, const dock_params *design, plant *
         return dock_fail(err, rc, "guidance refused its navigation sample at step %lld", (long long)k);
     }
     dock_row_from_plant(pl, k, F_issued, F_applied, F_thr, &row);
+    dock_loads_add(&res->loads, &row, prm->l_t);
     if (sink != NULL && sink->on_row != NULL && (rc = sink->on_row(sink->user, &row)) != DOCK_OK)
       return dock_fail(err, rc, "writing the row of step %lld failed", (long long)k);
     res->samples = k + 1;

@@ -19,6 +19,7 @@
 
 #include "dock_params.h"
 #include "latch_monitor.h"
+#include "dock_loads.h"
 #include "dock_sensors.h"
 #include "plant.h"
 
@@ -40,6 +41,7 @@ typedef struct dock_run_result {
   int64_t samples;       /**< [-] rows emitted */
   double t_end;          /**< [s] time of the last row */
   int64_t rejected_commands; /**< [-] commands the plant refused */
+  dock_loads loads;      /**< [-] peak loads and strokes over the rows emitted */
 } dock_run_result;
 
 /** The approach velocity of a scenario: U if given, else the planner's U_cmd. */

@@ -95,6 +95,7 @@ static bool stepwise(dock_topic_id t)
 }
 
 typedef struct rec_node {
+  dock_loads loads;          /* peak loads and strokes over the rows (summary.json, as dock-sim's) */
   dock_exec *x;
   const char *out_dir;
   dock_trajectory_writer traj;
@@ -457,6 +458,7 @@ static int on_truth(void *self, dock_exec *x, const void *sample, const dock_err
   gaps_see(&r->g_truth, s->step);
   dock_row row;
   dock_conv_row_from_truth(s, &row);
+  dock_loads_add(&r->loads, &row, x->prm.l_t); /* from every row, the predecessor's too (replayed) */
   bool on_disk = r->resumed && s->step < r->disk_rows;
   if (on_disk) {
     /* already written by the predecessor: the same run must give the same bytes */
@@ -797,6 +799,7 @@ static int write_files(rec_node *r)
   res.t_end = r->t_end;
   res.rejected_commands = r->rejected;
   res.samples = r->disk_rows + r->appended; /* the rows in trajectory.csv */
+  res.loads = r->loads;
   r->traj_open = false;
   int rc = DOCK_OK;
   if (r->h5_attached && (rc = h5_record_close(&r->h5, &err)) != DOCK_OK) dock_node_log(&r->x->n, "%s", err.msg);

@@ -28,6 +28,9 @@ foreach(cv B:NO_CAPTURE C:REBOUND D:NO_CAPTURE E:NO_CAPTURE)
                    ${SCEN}/case_${c}.ini ${v} 1e-5)
   set_tests_properties(sim_case_${c}_file_matches_table_2 PROPERTIES TIMEOUT 30)
 endforeach()
+# summary.json's peak loads, strokes and contact durations against the rows and events (issue 15)
+add_test(NAME sim_summary_loads_match_the_rows
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_loads.py ${SIM} ${CMAKE_CURRENT_BINARY_DIR}/loads --set U=0.303)
 add_test(NAME sim_writes_identical_trajectories_twice
          COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/determinism
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_determinism.cmake)

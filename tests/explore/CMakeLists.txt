@@ -27,6 +27,10 @@ set(FIG4_FILES "fig4.csv fig4_curves.csv fig4.json fig4.png")
 add_test(NAME explore_studies_match_independent_computations
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_study_correctness.py ${CMAKE_BINARY_DIR}/bin ${WORK}/correctness)
 set_tests_properties(explore_studies_match_independent_computations PROPERTIES TIMEOUT 300)
+# Monte Carlo rows (verdict, loads, strokes) equal dock-sim runs of their draws
+add_test(NAME explore_montecarlo_rows_equal_dock_sim_runs
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_mc_rows.py ${CMAKE_BINARY_DIR}/bin ${WORK}/mc_rows)
+set_tests_properties(explore_montecarlo_rows_equal_dock_sim_runs PROPERTIES TIMEOUT 120)
 # docs/paper-figures.md: its table, threshold and figure-4 optimum re-run (about 10 s)
 add_test(NAME docs_paper_readings_table_is_current
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_paper_readings.py ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin
