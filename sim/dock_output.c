@@ -1,5 +1,6 @@
 /* trajectory.csv and summary.json, written atomically (tmp + rename). */
 #include "dock_output.h"
+#include "dock_warnings.h"
 #include "dock_version.h"
 
 #include <cJSON.h>
@@ -177,6 +178,17 @@ cJSON *dock_summary_json(const dock_params *prm, const dock_run_result *res, con
   add_exact(o, "t_end", res->t_end);
   cJSON_AddNumberToObject(o, "rejected_commands", (double)res->rejected_commands);
   add_loads(o, &res->loads, events, n_events);
+  if (prm != NULL) {
+    dock_warning w[DOCK_MAX_WARNINGS];
+    int nw = dock_warnings(prm, &res->loads, w);
+    cJSON *wj = cJSON_AddArrayToObject(o, "warnings");
+    for (int i = 0; i < nw; i++) {
+      cJSON *e = cJSON_CreateObject();
+      cJSON_AddStringToObject(e, "code", w[i].code);
+      cJSON_AddStringToObject(e, "text", w[i].text);
+      cJSON_AddItemToArray(wj, e);
+    }
+  }
   cJSON *ev = cJSON_AddArrayToObject(o, "events");
   for (int i = 0; i < n_events; i++) {
     cJSON *e = cJSON_CreateObject();

@@ -8,6 +8,7 @@
 
 #include "dock_cli.h"
 #include "dock_output.h"
+#include "dock_warnings.h"
 #include "dock_refine.h"
 #include "dock_run.h"
 #include "dock_version.h"
@@ -211,6 +212,9 @@ int main(int argc, char **argv)
     cJSON_Delete(o);
   } else {
     print_text_summary(&res);
+    dock_warning w[DOCK_MAX_WARNINGS];
+    int nw = dock_warnings(&prm, &res.loads, w);
+    for (int i = 0; i < nw; i++) fprintf(stderr, "dock-sim: warning: %s\n", w[i].text);
     if (out_dir != NULL && status == 0)
       printf("output             %s/trajectory.csv, %s/summary.json%s\n", out_dir, out_dir,
              plot ? " and *.png" : "");

@@ -28,6 +28,20 @@ foreach(cv B:NO_CAPTURE C:REBOUND D:NO_CAPTURE E:NO_CAPTURE)
                    ${SCEN}/case_${c}.ini ${v} 1e-5)
   set_tests_properties(sim_case_${c}_file_matches_table_2 PROPERTIES TIMEOUT 30)
 endforeach()
+# Warnings about the run itself (issue 15): case F's defaults, unit slips, the model's validity left
+add_test(NAME sim_warns_case_F_defaults
+         COMMAND ${EXPECT_EXIT} 0 "12 physical parameters at case F's values.*e_star = 1.*optimistic" ${SIM})
+add_test(NAME sim_warns_drogue_through_base
+         COMMAND ${EXPECT_EXIT} 0 "compressed by 0.619 m.*drogue passes through its base" ${SIM})
+add_test(NAME sim_warns_theta_in_radians
+         COMMAND ${EXPECT_EXIT} 0 "theta_deg = 0.78: a cone angle below 5 degrees" ${SIM} --set theta_deg=0.78 --set U=0.8)
+add_test(NAME sim_warns_U_in_mm_per_s
+         COMMAND ${EXPECT_EXIT} 0 "U = 12 m/s: above 5 m/s" ${SIM} --set U=12)
+add_test(NAME sim_warns_base_through_probe
+         COMMAND ${EXPECT_EXIT} 0 "stroke x2 - x1 reached -0.0154.*base passes through the probe" ${SIM} --set k_t=391.35 --set U=0.663)
+add_test(NAME sim_given_mission_parameters_not_called_defaults
+         COMMAND ${EXPECT_EXIT} --stdout-regex "LATCHED" 0 "at case F's values \\(r2y, theta_deg\\)" ${SIM} --set m1=900 --set m2=30
+                 --set m3=18 --set m4=1200 --set k_t=400 --set b_t=1 --set k_ty=120 --set b_ty=0.5 --set K_i=2e4 --set e_star=0.9 --set U=0.8)
 # summary.json's peak loads, strokes and contact durations against the rows and events (issue 15)
 add_test(NAME sim_summary_loads_match_the_rows
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_loads.py ${SIM} ${CMAKE_CURRENT_BINARY_DIR}/loads --set U=0.303)
