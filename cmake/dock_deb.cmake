@@ -47,6 +47,9 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME impact-docking)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_SECTION science)
 # dock-sim --plot and dock-launch (unless --no-plot) render the figures with gnuplot
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS "gnuplot-nox | gnuplot")
+# the postinst creates the units' user dock (systemd-sysusers); 0755 in the control archive
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_CONTROL_EXTRA ${PROJECT_SOURCE_DIR}/deploy/debian/postinst)
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_CONTROL_STRICT_PERMISSION ON)
 # one string (separate arguments would make a list, joined with ';'): synopsis, then the long text
 set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "robotic impact docking: simulator, DDS components and tools
 The in-process simulator (dock-sim), the planner (dock-design), the

@@ -12,6 +12,7 @@
 #include "dock_cli.h"
 #include "dock_version.h"
 #include "dock_rt.h"
+#include "dock_sd.h"
 #include "dock_scenario_text.h"
 
 #define MAX_REFUSAL_LOGS 10
@@ -572,6 +573,7 @@ static int run_loop(dock_exec *x)
   for (;;) {
     x->now_ns = dock_now_ns();
     dock_live_assert(&x->n);
+    dock_sd_watchdog(x->now_ns); /* a hung loop stops both: peers lose its writers, systemd restarts it */
     if (dock_node_stopping(&x->n)) {
       x->end = DOCK_END_STOPPED;
       return DOCK_ERR_STATE;
@@ -636,8 +638,10 @@ static int run_exec(dock_exec *x, const dock_node_opts *opt)
   int rc = setup(x);
   if (rc == DOCK_OK) {
     dock_node_health(&x->n, Docking_RUNNING, 0, 0.0, x->running_detail);
+    dock_sd_ready(x->running_detail[0] ? x->running_detail : "RUNNING");
     rc = run_loop(x);
   }
+  dock_sd_stopping(rc == DOCK_OK ? "run over, finishing" : "stopping");
   if (x->end == DOCK_END_NONE) x->end = rc == DOCK_OK ? DOCK_END_DONE : dock_node_stopping(&x->n) ? DOCK_END_STOPPED : DOCK_END_FAILED;
   char detail[256];
   snprintf(detail, sizeof detail, "run over");

@@ -9,7 +9,11 @@
 #   SuccessExitStatus=3 (a node stopped by SIGTERM exits 3: systemctl stop is a success);
 #   no LimitMEMLOCK= unless the unit passes --rt-priority (dds/dock_rt.c locks memory only then);
 #   the recorder's --out is under /var/lib/dock, created by StateDirectory=dock; no unit names a
-#   ReadWritePaths= that nothing creates; a Restart=no unit claims no rejoin or restart settings.
+#   ReadWritePaths= that nothing creates; a Restart=no unit claims no rejoin or restart settings;
+#   Type=notify with WatchdogSec= (dds/dock_sd.c notifies); User=dock, a user the installed
+#   sysusers.d file creates; real-time priority from the unit (CPUSchedulingPolicy=fifo, a
+#   LimitRTPRIO= ceiling equal to CPUSchedulingPriority=); each of the four role targets wants
+#   units that are installed, and every unit is wanted by exactly one.
 # Usage: systemd_verify.sh BUILD_DIR
 set -u
 build=$1
@@ -22,16 +26,19 @@ DESTDIR=$root cmake --install "$build" >"$tmp/install.log" 2>&1 || { cat "$tmp/i
 units=$(find "$root" -name 'dock-*.service' | sort)
 n=$(echo "$units" | grep -c .)
 [ "$n" -eq 5 ] || fail "$n units installed, expected 5: $units"
+targets=$(find "$root" -name 'dock-*.target' | sort)
+nt=$(echo "$targets" | grep -c .)
+[ "$nt" -eq 4 ] || fail "$nt targets installed, expected 4 (gnc, chaser, target, sim): $targets"
 hostunits=/usr/lib/systemd/system
 [ -f "$hostunits/sysinit.target" ] || fail "no $hostunits/sysinit.target on this host"
 mkdir -p "$root/usr/lib/systemd" && cp -a "$hostunits" "$root/usr/lib/systemd/" || fail "cannot copy the host's units"
 # shellcheck disable=SC2086
-systemd-analyze verify --root="$root" $units >"$tmp/verify.out" 2>&1
+systemd-analyze verify --root="$root" $units $targets >"$tmp/verify.out" 2>&1
 rc=$?
 sed "s|$root||g" "$tmp/verify.out"
 [ $rc -eq 0 ] || fail "systemd-analyze verify exited $rc"
 [ ! -s "$tmp/verify.out" ] || fail "systemd-analyze verify reported the lines above"
-echo "systemd-analyze verify --root: $n units, no complaint ($(systemd-analyze --version | head -n 1))"
+echo "systemd-analyze verify --root: $n units and $nt targets, no complaint ($(systemd-analyze --version | head -n 1))"
 bad=0
 for u in $units; do
   name=$(basename "$u")
@@ -47,11 +54,26 @@ for u in $units; do
     grep -Eq '^(RestartSec|RestartPreventExitStatus)=' "$u" && { echo "FAIL: $name: restart settings next to Restart=no"; bad=1; }
     grep -qi 'rejoin' "$u" && { echo "FAIL: $name: claims a rejoin next to Restart=no"; bad=1; }
   fi
+  grep -qx 'Type=notify' "$u" || { echo "FAIL: $name: not Type=notify"; bad=1; }
+  grep -Eqx 'WatchdogSec=[1-9][0-9]*(ms|s)?' "$u" || { echo "FAIL: $name: no WatchdogSec="; bad=1; }
+  grep -qx 'User=dock' "$u" || { echo "FAIL: $name: not User=dock"; bad=1; }
+  prio=$(sed -n 's/^CPUSchedulingPriority=//p' "$u")
+  grep -qx 'CPUSchedulingPolicy=fifo' "$u" && [ -n "$prio" ] || { echo "FAIL: $name: no fifo priority from the unit"; bad=1; }
+  grep -qx "LimitRTPRIO=$prio" "$u" || { echo "FAIL: $name: LimitRTPRIO= is not CPUSchedulingPriority=$prio"; bad=1; }
+  wanted=$(grep -l "^Wants=.*\b$name\b" $targets | wc -l)
+  [ "$wanted" -eq 1 ] || { echo "FAIL: $name: wanted by $wanted role targets, expected 1"; bad=1; }
   bin=$(echo "$exec_line" | sed 's/^ExecStart=\([^ ]*\).*/\1/')
   [ -x "$root$bin" ] || { echo "FAIL: $name: $bin is not installed"; bad=1; }
 done
 rec=$(echo "$units" | grep '/dock-recorder.service$')
 grep -qx 'StateDirectory=dock' "$rec" || { echo "FAIL: dock-recorder.service: no StateDirectory=dock"; bad=1; }
 grep -q '^ExecStart=.* --out /var/lib/dock/' "$rec" || { echo "FAIL: dock-recorder.service: --out is not under /var/lib/dock"; bad=1; }
+for t in $targets; do
+  for w in $(sed -n 's/^Wants=//p' "$t"); do
+    echo "$units" | grep -q "/$w\$" || { echo "FAIL: $(basename "$t") wants $w, not installed"; bad=1; }
+  done
+done
+sysusers=$(find "$root" -path '*/sysusers.d/impact-docking.conf')
+[ -n "$sysusers" ] && grep -Eq '^u dock ' "$sysusers" || { echo "FAIL: no sysusers.d/impact-docking.conf creating user dock"; bad=1; }
 [ $bad -eq 0 ] || exit 1
-echo "ok: every unit verified; clean stop is success, no memory lock, the recorder's state directory, no rejoin claimed"
+echo "ok: every unit verified; clean stop is success, notify with a watchdog, user dock, priority from the unit, no memory lock, the recorder's state directory, no rejoin claimed, one role target each"

@@ -1,0 +1,24 @@
+/**
+ * @file dock_sd.h
+ * @brief The service manager's notifications (sd_notify(3)) of a node run as a systemd
+ *        `Type=notify` unit with `WatchdogSec=`; the executor calls them, no node does.
+ *
+ * Without NOTIFY_SOCKET (not under systemd, or not Type=notify) every call does nothing: sd_notify
+ * checks it itself. The watchdog interval is the unit's (WATCHDOG_USEC, sd_watchdog_enabled(3)).
+ */
+#ifndef DOCK_SD_H
+#define DOCK_SD_H
+
+#include <stdint.h>
+
+/** READY=1 with STATUS=@p status: the node is RUNNING (call once, after it said so on its log). */
+void dock_sd_ready(const char *status);
+
+/** WATCHDOG=1 if the unit has a watchdog and a quarter of its interval passed since the last one;
+ *  called from every round of the loop, where liveliness is asserted. @p now_ns: CLOCK_MONOTONIC. */
+void dock_sd_watchdog(int64_t now_ns);
+
+/** STOPPING=1 with STATUS=@p status: the run is over, the node is finishing. */
+void dock_sd_stopping(const char *status);
+
+#endif
