@@ -140,3 +140,10 @@ dds_add_test(dds_main_job_case_F_recorder_reports_no_gap 204 120
              sh ${HERE}/recorder_gaps.sh none ${DDS_BIN} ${DDS_WORK}/gaps_main_job 204)
 dds_add_test(dds_stopped_recorder_latch_status_gap_reported 205 120
              sh ${HERE}/recorder_gaps.sh gap ${DDS_BIN} ${DDS_WORK}/gaps_stopped_recorder 205 1.5)
+
+# The systemd notifications of a Type=notify unit with WatchdogSec= (issue 11 item 3,
+# dds/dock_sd.c): each node of a lockstep case F given its own NOTIFY_SOCKET and WATCHDOG_USEC;
+# READY=1 after RUNNING, WATCHDOG=1 at least every WATCHDOG_USEC/2, STOPPING=1 last, judged at the
+# sockets. Domain 228: 241-250 are above the largest id the nodes accept (232, the port mapping).
+dds_add_test(dds_nodes_notify_systemd_ready_watchdog_stopping 228 180
+             python3 ${HERE}/sd_notify.py ${DDS_BIN} ${DDS_WORK}/sd_notify 228)

@@ -1,0 +1,119 @@
+#!/usr/bin/env python3
+"""Every node tells systemd what a Type=notify unit with WatchdogSec= needs (dds/dock_sd.c),
+judged from outside: the datagrams that arrive on the socket each node is given as NOTIFY_SOCKET
+(as systemd gives one), with WATCHDOG_USEC set (as WatchdogSec= sets it). The five nodes run a
+lockstep case F, each with its own socket and log, started the way dock-launch starts them.
+Asserted for each node, in the order of arrival:
+  - READY=1 (with a STATUS=) comes once, and only after the node's log says RUNNING;
+  - WATCHDOG=1 comes repeatedly (at least 3), the first within WATCHDOG_USEC/2 of READY, and no
+    gap between READY, the WATCHDOGs and STOPPING is longer than WATCHDOG_USEC/2;
+  - STOPPING=1 comes last, and the node exits 0.
+Usage: sd_notify.py BIN_DIR WORK DOMAIN"""
+import os
+import socket
+import subprocess
+import sys
+import time
+
+BIN, WORK, DOMAIN = sys.argv[1], sys.argv[2], sys.argv[3]
+NODES = ["dock-gnc", "dock-impedance", "dock-latch-monitor", "dock-recorder", "dock-plant"]
+# 400 ms: pings every 100 ms (a quarter); a gap may reach 200 ms on a loaded 2-core machine
+# before this fails. Sanitized builds run several times slower.
+WATCHDOG_USEC = 1000000 if os.environ.get("DOCK_SANITIZED") else 400000
+HALF_S = WATCHDOG_USEC / 2 / 1e6
+
+
+def fail(msg):
+    print("FAIL: " + msg)
+    for name in NODES:
+        log = os.path.join(WORK, name + ".log")
+        if os.path.exists(log):
+            print("---- " + name)
+            print("".join(open(log).readlines()[-8:]), end="")
+    sys.exit(1)
+
+
+os.makedirs(WORK, exist_ok=True)
+socks, procs = {}, {}
+for name in NODES:
+    path = os.path.join(WORK, name + ".notify")
+    if os.path.exists(path):
+        os.unlink(path)
+    s = socket.socket(socket.AF_UNIX, socket.SOCK_DGRAM)
+    s.bind(path)
+    s.setblocking(False)
+    socks[name] = (s, path)
+
+events = {name: [] for name in NODES}  # (arrival time, message, log had RUNNING at arrival)
+# CYCLONEDDS_URI empty (the test's environment): each node uses its built-in loopback-only config
+common = ["--domain", DOMAIN, "--time", "lockstep", "--set", "T=6", "--startup-timeout", "60"]
+for name in NODES:
+    env = dict(os.environ, NOTIFY_SOCKET=socks[name][1], WATCHDOG_USEC=str(WATCHDOG_USEC), CYCLONEDDS_URI="")
+    env.pop("WATCHDOG_PID", None)
+    extra = ["--out", os.path.join(WORK, "run")] if name == "dock-recorder" else []
+    with open(os.path.join(WORK, name + ".log"), "w") as log:
+        procs[name] = subprocess.Popen([os.path.join(BIN, name)] + common + extra, env=env, stderr=log,
+                                       stdout=subprocess.DEVNULL)
+
+
+def log_says_running(name):
+    with open(os.path.join(WORK, name + ".log")) as f:
+        return any((name + ": RUNNING") in line for line in f)
+
+
+deadline = time.monotonic() + 120
+try:
+    while any(p.poll() is None for p in procs.values()) and time.monotonic() < deadline:
+        for name, (s, _) in socks.items():
+            while True:
+                try:
+                    data = s.recv(4096)
+                except BlockingIOError:
+                    break
+                msg = data.decode()
+                running = log_says_running(name) if "READY=1" in msg.split("\n") else None
+                events[name].append((time.monotonic(), msg, running))
+        time.sleep(0.002)
+finally:
+    for p in procs.values():
+        if p.poll() is None:
+            p.kill()
+for name, (s, _) in socks.items():  # what came after the last poll
+    while True:
+        try:
+            events[name].append((time.monotonic(), s.recv(4096).decode(), None))
+        except BlockingIOError:
+            break
+
+for name in NODES:
+    rc = procs[name].wait()
+    if rc != 0:
+        fail("%s exited %d" % (name, rc))
+    ev = events[name]
+    kinds = [m.split("\n")[0] for _, m, _ in ev]
+    ready = [i for i, k in enumerate(kinds) if k == "READY=1"]
+    if len(ready) != 1:
+        fail("%s: %d READY=1 messages, expected 1 (got %s)" % (name, len(ready), kinds[:5]))
+    r = ready[0]
+    if not ev[r][2]:
+        fail("%s: READY=1 arrived before its log said RUNNING" % name)
+    if "STATUS=" not in ev[r][1]:
+        fail("%s: READY=1 without a STATUS=" % name)
+    if "WATCHDOG=1" in kinds[:r]:
+        fail("%s: WATCHDOG=1 before READY=1" % name)
+    if kinds[-1] != "STOPPING=1":
+        fail("%s: the last message is %r, not STOPPING=1" % (name, kinds[-1]))
+    between = ev[r:]
+    if any(k not in ("WATCHDOG=1",) for k in kinds[r + 1:-1]):
+        fail("%s: unexpected messages between READY and STOPPING: %s" % (name, sorted(set(kinds[r + 1:-1]))))
+    n_wd = len(between) - 2
+    if n_wd < 3:
+        fail("%s: %d WATCHDOG=1 between READY=1 and STOPPING=1, expected at least 3" % (name, n_wd))
+    gaps = [b[0] - a[0] for a, b in zip(between, between[1:])]
+    worst = max(gaps)
+    if worst > HALF_S:
+        fail("%s: a gap of %.0f ms between notifications, more than WATCHDOG_USEC/2 = %.0f ms"
+             % (name, worst * 1e3, HALF_S * 1e3))
+    print("%-18s READY after RUNNING, %3d WATCHDOG over %.2f s (largest gap %.0f ms <= %.0f ms), STOPPING last"
+          % (name, n_wd, between[-1][0] - between[0][0], worst * 1e3, HALF_S * 1e3))
+print("ok: every node notified READY, WATCHDOG and STOPPING as a Type=notify unit with a watchdog")
