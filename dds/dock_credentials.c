@@ -83,13 +83,43 @@ static time_t grant_not_after(const char *path)
   return t;
 }
 
+/* The text of a CYCLONEDDS_URI, which may be a comma-separated list of file:// URIs and XML
+ * fragments that Cyclone merges (--dds-config adds its file to it): every file read in its place,
+ * the rest kept as written (caller frees; NULL if out of memory). */
+static char *config_text(const char *config)
+{
+  size_t cap = strlen(config) + 2, len = 0;
+  char *out = malloc(cap), *list = strdup(config), *save = NULL;
+  if (out == NULL || list == NULL) {
+    free(out);
+    free(list);
+    return NULL;
+  }
+  out[0] = '\0';
+  for (char *item = strtok_r(list, ",", &save); item != NULL; item = strtok_r(NULL, ",", &save)) {
+    char *file = strncmp(item, "file://", 7) == 0 ? slurp(item + 7) : NULL;
+    const char *text = file ? file : item;
+    size_t n = strlen(text);
+    char *grown = len + n + 2 > cap ? realloc(out, cap = (len + n + 2) * 2) : out;
+    if (grown != NULL) {
+      out = grown;
+      memcpy(out + len, text, n);
+      len += n;
+      out[len++] = ',';
+      out[len] = '\0';
+    }
+    free(file);
+  }
+  free(list);
+  return out;
+}
+
 int dock_credentials_read(const char *config, dock_credentials *c, char *why, size_t why_len)
 {
   memset(c, 0, sizeof *c);
   if (config == NULL) return 0;
-  char *owned = NULL;
-  const char *xml = config;
-  if (strncmp(config, "file://", 7) == 0 && (owned = slurp(config + 7)) != NULL) xml = owned;
+  char *owned = config_text(config);
+  const char *xml = owned ? owned : config;
   int rc = 0;
   char path[4096];
   c->secure = strstr(xml, "<Security>") != NULL;

@@ -155,7 +155,8 @@ int dock_node_parse_common(const char *prog, int argc, char **argv, int i, dock_
 const char *dock_node_common_usage(void)
 {
   return "  --domain N            DDS domain id (default 0)\n"
-         "  --dds-config FILE     Cyclone DDS XML config (default: $CYCLONEDDS_URI, else built-in loopback-only)\n"
+         "  --dds-config FILE     Cyclone DDS XML config, added after $CYCLONEDDS_URI (Cyclone merges the list:\n"
+         "                        FILE wins where both set a value); neither: a built-in loopback-only one\n"
          "  --time MODE           lockstep (default) or realtime\n"
          "  --docking-id N        docking instance key (default 1)\n"
          "  --startup-timeout S   give up if peers do not appear within S seconds (default 30)\n"
@@ -235,6 +236,16 @@ static const char *state_name(Docking_HealthState s)
   return "?";
 }
 
+char *dock_node_config_uri(const char *abs_file)
+{
+  const char *env = getenv("CYCLONEDDS_URI");
+  bool add = env != NULL && env[0] != '\0';
+  size_t len = strlen(abs_file) + (add ? strlen(env) + 1 : 0) + 8;
+  char *uri = malloc(len);
+  if (uri != NULL) snprintf(uri, len, "%s%sfile://%s", add ? env : "", add ? "," : "", abs_file);
+  return uri;
+}
+
 static int choose_config(dock_node *n, char *desc, size_t len)
 {
   if (n->opt.dds_config != NULL) {
@@ -243,10 +254,14 @@ static int choose_config(dock_node *n, char *desc, size_t len)
       dock_node_log(n, "--dds-config %s: cannot read it (%s)", n->opt.dds_config, strerror(errno));
       return DOCK_ERR_IO;
     }
-    char uri[PATH_MAX + 16];
-    snprintf(uri, sizeof uri, "file://%s", abs);
-    setenv("CYCLONEDDS_URI", uri, 1);
+    char *uri = dock_node_config_uri(abs);
+    if (uri == NULL || setenv("CYCLONEDDS_URI", uri, 1) != 0) {
+      free(uri);
+      dock_node_log(n, "--dds-config %s: cannot set CYCLONEDDS_URI", abs);
+      return DOCK_ERR_IO;
+    }
     snprintf(desc, len, "%s", uri);
+    free(uri);
     return DOCK_OK;
   }
   const char *env = getenv("CYCLONEDDS_URI");

@@ -209,8 +209,14 @@ int dock_node_parse_simple(const char *prog, int argc, char **argv, const char *
  * incompatible-QoS events (requested and offered) and a reader's missed deadlines; every
  * endpoint and the participant carry the component's name as user data (and entity name). */
 
-/** The configuration rule of every node (--dds-config, else CYCLONEDDS_URI, else the built-in
- * loopback one) for a program that is not a component (dock-doctor, test peers): sets
+/** The CYCLONEDDS_URI that adds the config file @p abs_file (absolute) to the environment's
+ * CYCLONEDDS_URI, after it: Cyclone 0.10 merges a comma-separated list in order, so the file's
+ * settings win where both set one, and the environment's others stay (a trace, a port). The
+ * file's alone without one. @return malloc'ed (caller frees), or NULL out of memory. */
+char *dock_node_config_uri(const char *abs_file);
+
+/** The configuration rule of every node (--dds-config added to CYCLONEDDS_URI, else
+ * CYCLONEDDS_URI, else the built-in loopback one) for a program that is not a component (dock-doctor, test peers): sets
  * CYCLONEDDS_URI, describes the choice in @p desc. @return DOCK_OK or a negative status. */
 int dock_node_choose_config(const char *prog, const dock_node_opts *opt, char *desc, size_t len);
 

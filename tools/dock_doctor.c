@@ -336,7 +336,8 @@ static void usage(FILE *out)
           "do not match, why. Exits 1 when a documented endpoint (dds/dock_qos.c) is missing, differs from\n"
           "the table or matches nobody.\n"
           "  --domain N            DDS domain id (default 0)\n"
-          "  --dds-config FILE     Cyclone DDS XML config (default: $CYCLONEDDS_URI, else built-in loopback-only)\n"
+          "  --dds-config FILE     Cyclone DDS XML config, added after $CYCLONEDDS_URI (Cyclone merges the list:\n"
+          "                        FILE wins where both set a value); neither: a built-in loopback-only one\n"
           "  --listen S            listen to discovery for S seconds (default 2)\n"
           "  --only COMPONENT      expect only the endpoints of COMPONENT (e.g. dock-impedance)\n"
           "  --markdown            print the conformance table (docs/conformance.md) and exit\n");

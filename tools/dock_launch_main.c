@@ -81,7 +81,8 @@ static void usage(FILE *out)
           "DIR/summary.json and the plots, as dock-sim does.\n"
           "%s"
           "  --domain N            DDS domain id (default: the first one from 0 free for this docking on this host; one run per domain and docking)\n"
-          "  --dds-config FILE     Cyclone config (default: cyclonedds-loopback.xml in ../share/impact_docking/ of this program)\n"
+          "  --dds-config FILE     Cyclone config, added after $CYCLONEDDS_URI (default: cyclonedds-loopback.xml in\n"
+          "                        ../share/impact_docking/ of this program)\n"
           "  --time MODE           lockstep (default) or realtime\n"
           "  --docking-id N        docking instance key (default 1)\n"
           "  --startup-timeout S   passed to the processes (default 30)\n"
@@ -474,9 +475,12 @@ int main(int argc, char **argv)
   if (L.domain < 0) fprintf(stderr, NAME ": domain %d (the first free one on this host)\n", claimed);
   int status;
   if (L.composed) {
-    char uri[PATH_MAX + 16];
-    snprintf(uri, sizeof uri, "file://%s", L.config);
-    setenv("CYCLONEDDS_URI", uri, 1);
+    char *uri = dock_node_config_uri(L.config); /* added to CYCLONEDDS_URI, as each node does */
+    if (uri == NULL || setenv("CYCLONEDDS_URI", uri, 1) != 0) {
+      fprintf(stderr, NAME ": cannot set CYCLONEDDS_URI\n");
+      return DOCK_EXIT_FAILURE;
+    }
+    free(uri);
     fprintf(stderr, NAME ": starting the components as threads of this process with %s\n", L.config);
     status = dock_compose_run(L.args, L.n_args, L.out_dir, L.delay_recorder, L.timeout);
   } else {

@@ -147,3 +147,8 @@ dds_add_test(dds_stopped_recorder_latch_status_gap_reported 205 120
 # sockets. Domain 228: 241-250 are above the largest id the nodes accept (232, the port mapping).
 dds_add_test(dds_nodes_notify_systemd_ready_watchdog_stopping 228 180
              python3 ${HERE}/sd_notify.py ${DDS_BIN} ${DDS_WORK}/sd_notify 228)
+
+# --dds-config adds to CYCLONEDDS_URI (issue 11 item 4): a fragment in the environment and the
+# loopback file, both applied by Cyclone. Domain 229.
+dds_add_test(dds_config_flag_adds_to_cyclonedds_uri 229 30
+             sh ${HERE}/dds_config_adds.sh ${DDS_BIN}/dock-impedance ${CMAKE_SOURCE_DIR}/deploy/cyclonedds-loopback.xml 229)
