@@ -1,5 +1,8 @@
 #include "dock_cli.h"
 
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 int dock_cli_scenario_flag_width(int argc, char **argv, int i)
@@ -40,4 +43,102 @@ const char *dock_cli_scenario_usage(void)
   return "  --scenario FILE     INI scenario (sections chaser, target, contact, impedance, approach, run)\n"
          "  --set NAME=VALUE    override one parameter (applied after the file, in order)\n"
          "  --help-params       list every parameter with unit, default and valid range\n";
+}
+
+const struct option dock_cli_scenario_options[] = {
+    {"scenario", required_argument, NULL, 0}, {"set", required_argument, NULL, 0}, {"help-params", no_argument, NULL, 0},
+    {"help", no_argument, NULL, 0},           {"version", no_argument, NULL, 0},   {NULL, 0, NULL, 0}};
+
+/* The tables one after the other, for getopt_long (caller frees). */
+static struct option *merge_tables(const struct option *const *tables)
+{
+  size_t n = 0;
+  for (int t = 0; tables[t]; t++)
+    for (const struct option *o = tables[t]; o->name; o++) n++;
+  struct option *all = calloc(n + 1, sizeof *all), *a = all;
+  for (int t = 0; all && tables[t]; t++)
+    for (const struct option *o = tables[t]; o->name; o++) *a++ = *o;
+  return all;
+}
+
+/* One argument getopt_long did not take as an option: an unknown --name=value is split (the
+ * program's own loop names --name); anything else is kept as written. */
+static int keep_unknown(char **out, int k, const char *arg)
+{
+  const char *eq = strncmp(arg, "--", 2) == 0 ? strchr(arg, '=') : NULL;
+  if (eq == NULL) {
+    out[k++] = strdup(arg);
+    return k;
+  }
+  out[k++] = strndup(arg, (size_t)(eq - arg));
+  out[k++] = strdup(eq + 1);
+  return k;
+}
+
+static char *long_name(const char *name)
+{
+  char *s = malloc(strlen(name) + 3);
+  if (s) sprintf(s, "--%s", name);
+  return s;
+}
+
+void dock_cli_getopt_free(char **spelled)
+{
+  for (int i = 0; spelled && spelled[i]; i++) free(spelled[i]);
+  free(spelled);
+}
+
+int dock_cli_getopt(int argc, char **argv, const struct option *const *tables, char ***spelled)
+{
+  struct option *opts = merge_tables(tables);
+  char **copy = calloc((size_t)argc + 1, sizeof *copy); /* getopt_long permutes what it parses */
+  char **out = calloc(2 * (size_t)argc + 2, sizeof *out); /* at worst every argument split in two */
+  if (opts == NULL || copy == NULL || out == NULL) {
+    free(opts), free(copy), free(out);
+    return -1;
+  }
+  memcpy(copy, argv, sizeof *copy * (size_t)argc);
+  int k = 0, c, idx = 0;
+  out[k++] = strdup(argv[0]);
+  opterr = 0;
+  optind = 0; /* glibc: a full reset, so that a parse can run again (composed executors) */
+  /* "-": non-options come back in place (code 1), not moved to the end; ":": a missing value is ':' */
+  while ((c = getopt_long(argc, copy, "-:h", opts, &idx)) != -1) {
+    if (c == 1) {
+      out[k++] = strdup(optarg);
+    } else if (c == 'h') {
+      out[k++] = strdup("-h");
+    } else if (c == 0) {
+      out[k++] = long_name(opts[idx].name);
+      if (opts[idx].has_arg == required_argument) out[k++] = strdup(optarg);
+    } else { /* ':' a valued option last, '?' unknown: as written, for the program's own message */
+      k = keep_unknown(out, k, copy[optind - 1]);
+    }
+  }
+  /* "--" ended the options (unless it was the last option's value): kept, the program decides */
+  if (optind > 1 && strcmp(copy[optind - 1], "--") == 0 && (out[k - 1] == NULL || strcmp(out[k - 1], "--") != 0))
+    out[k++] = strdup("--");
+  for (int i = optind; i < argc; i++) out[k++] = strdup(copy[i]);
+  free(opts);
+  free(copy);
+  for (int i = 0; i < k; i++)
+    if (out[i] == NULL) {
+      dock_cli_getopt_free(out);
+      return -1;
+    }
+  *spelled = out;
+  return k;
+}
+
+int dock_cli_main(const char *prog, int argc, char **argv, const struct option *const *tables, int (*run)(int, char **))
+{
+  char **spelled = NULL;
+  int n = dock_cli_getopt(argc, argv, tables, &spelled);
+  if (n < 0) {
+    fprintf(stderr, "%s: out of memory\n", prog);
+    return DOCK_EXIT_FAILURE;
+  }
+  int status = run(n, spelled);
+  dock_cli_getopt_free(spelled);
+  return status;
 }

@@ -8,6 +8,8 @@
 #ifndef DOCK_CLI_H
 #define DOCK_CLI_H
 
+#include <getopt.h>
+
 #include "dock_exit.h"
 #include "dock_params.h"
 
@@ -28,6 +30,27 @@ int dock_cli_scenario_flag_width(int argc, char **argv, int i);
  * @return DOCK_OK or a negative status with @p err set.
  */
 int dock_cli_load_scenario(int argc, char **argv, dock_params *p, dock_error *err);
+
+/** The options of dock_cli_scenario_usage() and --help, --version, for dock_cli_getopt(). */
+extern const struct option dock_cli_scenario_options[];
+
+/**
+ * argv through getopt_long(3), spelled out for the program's own loop: every option the tables
+ * name as "--name" or "--name" "value", whatever way it was written (`--opt=value`, `--opt value`,
+ * an unambiguous abbreviation), in order, the other arguments in place. What getopt_long refuses
+ * (an unknown option, a value missing) is kept as written (an unknown --name=value split at '='),
+ * so that the program's loop prints its own message and exits 2 as before.
+ * Not thread-safe (getopt_long's state is global): threads serialize their calls.
+ * @param tables NULL-terminated list of option tables, each ending with a zero entry.
+ * @param spelled the new argv (NULL-terminated), freed with dock_cli_getopt_free().
+ * @return its argc, or -1 out of memory.
+ */
+int dock_cli_getopt(int argc, char **argv, const struct option *const *tables, char ***spelled);
+void dock_cli_getopt_free(char **spelled);
+
+/** A program's main through getopt_long: @p run on the spelled-out argv (dock_cli_getopt), which
+ *  lives until it returns. @return @p run's status (1 out of memory). */
+int dock_cli_main(const char *prog, int argc, char **argv, const struct option *const *tables, int (*run)(int, char **));
 
 /** Text for `--help` listing the scenario flags. */
 const char *dock_cli_scenario_usage(void);

@@ -613,6 +613,10 @@ static int parse_args(dock_exec *x, dock_node_opts *o)
       dock_version_print(c->name);
       return DOCK_EXIT_OK;
     }
+    if (strcmp(x->argv[i], "--help-params") == 0) {
+      dock_params_write_markdown(stdout);
+      return DOCK_EXIT_OK;
+    }
     if (strcmp(x->argv[i], "--help") == 0 || strcmp(x->argv[i], "-h") == 0) {
       printf("usage: %s [flags]\n%s\n%s%s%s", c->name, c->summary, c->usage ? c->usage : "", dock_cli_scenario_usage(),
              dock_node_common_usage());
@@ -663,12 +667,21 @@ int dock_exec_main(const dock_component *c, int argc, char **argv)
   }
   x->c = c;
   x->self = self;
-  x->argc = argc;
-  x->argv = argv;
-  if (c->defaults) c->defaults(self);
+  /* getopt_long: --opt=value as --opt value (a component's own --name=value is split at '=');
+   * the composed process parses in several threads, one at a time */
+  static pthread_mutex_t getopt_lock = PTHREAD_MUTEX_INITIALIZER;
+  const struct option *tables[] = {dock_node_common_options, dock_cli_scenario_options, NULL};
+  pthread_mutex_lock(&getopt_lock);
+  char **spelled = NULL;
+  x->argc = dock_cli_getopt(argc, argv, tables, &spelled);
+  pthread_mutex_unlock(&getopt_lock);
+  x->argv = spelled;
+  int status = DOCK_EXIT_FAILURE;
+  if (x->argc < 0) fprintf(stderr, "%s: out of memory\n", c->name);
+  if (x->argc >= 0 && c->defaults) c->defaults(self);
   dock_node_opts opt;
-  int status = parse_args(x, &opt);
-  if (status < 0) status = run_exec(x, &opt);
+  if (x->argc >= 0 && (status = parse_args(x, &opt)) < 0) status = run_exec(x, &opt);
+  dock_cli_getopt_free(spelled);
   free(self);
   free(x);
   return status;

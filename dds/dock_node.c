@@ -152,6 +152,14 @@ int dock_node_parse_common(const char *prog, int argc, char **argv, int i, dock_
   return 2;
 }
 
+const struct option dock_node_common_options[] = {
+    {"domain", required_argument, NULL, 0},       {"dds-config", required_argument, NULL, 0},
+    {"time", required_argument, NULL, 0},         {"docking-id", required_argument, NULL, 0},
+    {"startup-timeout", required_argument, NULL, 0}, {"step-timeout", required_argument, NULL, 0},
+    {"rt-priority", required_argument, NULL, 0},  {"cpu", required_argument, NULL, 0},
+    {"lease-ms", required_argument, NULL, 0},     {"deadline-ms", required_argument, NULL, 0},
+    {NULL, 0, NULL, 0}};
+
 const char *dock_node_common_usage(void)
 {
   return "  --domain N            DDS domain id (default 0)\n"
@@ -941,9 +949,8 @@ int dock_node_finish(dock_node *n, int rc, int64_t step, double t, const char *d
   return status;
 }
 
-int dock_node_parse_simple(const char *prog, int argc, char **argv, const char *usage_text, dock_node_opts *o)
+static int parse_simple_spelled(const char *prog, int argc, char **argv, const char *usage_text, dock_node_opts *o)
 {
-  dock_node_opts_defaults(o);
   for (int i = 1; i < argc; i++) {
     int w = dock_node_parse_common(prog, argc, argv, i, o);
     if (w < 0) return DOCK_EXIT_BAD_INPUT;
@@ -955,6 +962,10 @@ int dock_node_parse_simple(const char *prog, int argc, char **argv, const char *
       dock_version_print(prog);
       return 0;
     }
+    if (strcmp(argv[i], "--help-params") == 0) {
+      dock_params_write_markdown(stdout);
+      return 0;
+    }
     if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
       printf("%s%s%s", usage_text, dock_cli_scenario_usage(), dock_node_common_usage());
       return 0;
@@ -963,4 +974,19 @@ int dock_node_parse_simple(const char *prog, int argc, char **argv, const char *
     return DOCK_EXIT_BAD_INPUT;
   }
   return -1;
+}
+
+int dock_node_parse_simple(const char *prog, int argc, char **argv, const char *usage_text, dock_node_opts *o)
+{
+  dock_node_opts_defaults(o);
+  const struct option *tables[] = {dock_node_common_options, dock_cli_scenario_options, NULL};
+  char **spelled = NULL;
+  int n = dock_cli_getopt(argc, argv, tables, &spelled);
+  if (n < 0) {
+    fprintf(stderr, "%s: out of memory\n", prog);
+    return DOCK_EXIT_FAILURE;
+  }
+  static char **kept; /* the options' values point into it for the life of the process */
+  kept = spelled;
+  return parse_simple_spelled(prog, n, kept, usage_text, o);
 }

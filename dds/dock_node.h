@@ -11,6 +11,7 @@
 #ifndef DOCK_NODE_H
 #define DOCK_NODE_H
 
+#include <getopt.h>
 #include <stdbool.h>
 #include <stdint.h>
 
@@ -214,6 +215,9 @@ int dock_node_parse_simple(const char *prog, int argc, char **argv, const char *
  * settings win where both set one, and the environment's others stay (a trace, a port). The
  * file's alone without one. @return malloc'ed (caller frees), or NULL out of memory. */
 char *dock_node_config_uri(const char *abs_file);
+
+/** The options dock_node_parse_common() takes, for dock_cli_getopt(). */
+extern const struct option dock_node_common_options[];
 
 /** The configuration rule of every node (--dds-config added to CYCLONEDDS_URI, else
  * CYCLONEDDS_URI, else the built-in loopback one) for a program that is not a component (dock-doctor, test peers): sets

@@ -1059,7 +1059,7 @@ out:
   return rc;
 }
 
-int main(int argc, char **argv)
+static int run(int argc, char **argv)
 {
   cli c;
   int rank = 0, nranks = 1;
@@ -1127,4 +1127,19 @@ int main(int argc, char **argv)
 #endif
   }
   FINISH(status);
+}
+
+/* getopt_long first (common/dock_cli.h): --opt=value is --opt value */
+int main(int argc, char **argv)
+{
+  static const struct option own[] = {
+      {"threads", required_argument, NULL, 0}, {"out", required_argument, NULL, 0},
+      {"runs", required_argument, NULL, 0}, {"seed", required_argument, NULL, 0},
+      {"disperse", required_argument, NULL, 0}, {"chaser-ratios", required_argument, NULL, 0},
+      {"golden", required_argument, NULL, 0}, {"tol", required_argument, NULL, 0},
+      {"scan", required_argument, NULL, 0}, {"x", required_argument, NULL, 0}, {"y", required_argument, NULL, 0},
+      {"kt", required_argument, NULL, 0}, {"kf-ratio", required_argument, NULL, 0},
+      {"ratio", required_argument, NULL, 0}, {"quiet", no_argument, NULL, 0}, {NULL, 0, NULL, 0}};
+  const struct option *const tables[] = {own, dock_cli_scenario_options, NULL};
+  return dock_cli_main(PROG, argc, argv, tables, run);
 }

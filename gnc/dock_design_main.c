@@ -220,7 +220,7 @@ static void print_refine(const refine_report *rr)
   if (r->errors > 0) printf("  failed runs     %12ld  (the simulator refused them mid-way; counted as not latched)\n", r->errors);
 }
 
-int main(int argc, char **argv)
+static int run(int argc, char **argv)
 {
   bool json = false, strict = false;
   refine_report rr;
@@ -331,4 +331,16 @@ int main(int argc, char **argv)
   }
   if (strict && rr.asked && !rr.r.found) return EXIT_REQUIREMENT_FAILS;
   return (strict && !(d.req1_ok && d.req2_ok)) ? EXIT_REQUIREMENT_FAILS : 0;
+}
+
+/* getopt_long first (common/dock_cli.h): --opt=value is --opt value */
+int main(int argc, char **argv)
+{
+  static const struct option own[] = {
+      {"robust", required_argument, NULL, 0}, {"runs", required_argument, NULL, 0},
+      {"seed", required_argument, NULL, 0}, {"threads", required_argument, NULL, 0},
+      {"disperse", required_argument, NULL, 0}, {"json", no_argument, NULL, 0}, {"refine", no_argument, NULL, 0},
+      {"strict", no_argument, NULL, 0}, {NULL, 0, NULL, 0}};
+  const struct option *const tables[] = {own, dock_cli_scenario_options, NULL};
+  return dock_cli_main(PROG, argc, argv, tables, run);
 }

@@ -110,7 +110,7 @@ static int run_bench(const dock_params *prm, long runs)
   return 0;
 }
 
-int main(int argc, char **argv)
+static int run(int argc, char **argv)
 {
   const char *out_dir = NULL;
   bool plot = false, json = false;
@@ -217,4 +217,14 @@ int main(int argc, char **argv)
   }
   free(rec.events);
   return status;
+}
+
+/* getopt_long first (common/dock_cli.h): --opt=value is --opt value */
+int main(int argc, char **argv)
+{
+  static const struct option own[] = {
+      {"out", required_argument, NULL, 0}, {"bench", required_argument, NULL, 0}, {"plot", no_argument, NULL, 0},
+      {"json", no_argument, NULL, 0}, {NULL, 0, NULL, 0}};
+  const struct option *const tables[] = {own, dock_cli_scenario_options, NULL};
+  return dock_cli_main("dock-sim", argc, argv, tables, run);
 }

@@ -343,7 +343,7 @@ static void usage(FILE *out)
           "  --markdown            print the conformance table (docs/conformance.md) and exit\n");
 }
 
-int main(int argc, char **argv)
+static int run(int argc, char **argv)
 {
   static doctor d;
   dock_node_opts opt;
@@ -439,4 +439,14 @@ int main(int argc, char **argv)
   for (int i = 0; i < d.n_e; i++) doctor_qos_fini(&d.e[i].q);
   dds_delete(d.pp);
   return d.problems || d.n_p == 0 ? DOCK_EXIT_FAILURE : 0;
+}
+
+/* getopt_long first (common/dock_cli.h): --opt=value is --opt value */
+int main(int argc, char **argv)
+{
+  static const struct option own[] = {
+      {"listen", required_argument, NULL, 0}, {"only", required_argument, NULL, 0},
+      {"markdown", no_argument, NULL, 0}, {NULL, 0, NULL, 0}};
+  const struct option *const tables[] = {own, dock_node_common_options, dock_cli_scenario_options, NULL};
+  return dock_cli_main(NAME, argc, argv, tables, run);
 }

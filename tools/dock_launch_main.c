@@ -434,7 +434,7 @@ static int parse(launch *L, int argc, char **argv)
   return -1;
 }
 
-int main(int argc, char **argv)
+static int run(int argc, char **argv)
 {
   static launch L;
   L.domain = -1;
@@ -512,4 +512,15 @@ int main(int argc, char **argv)
     return DOCK_EXIT_STOPPED;
   }
   return v;
+}
+
+/* getopt_long first (common/dock_cli.h): --opt=value is --opt value */
+int main(int argc, char **argv)
+{
+  static const struct option own[] = {
+      {"out", required_argument, NULL, 0}, {"replace", required_argument, NULL, 0},
+      {"timeout", required_argument, NULL, 0}, {"delay-recorder", required_argument, NULL, 0},
+      {"no-plot", no_argument, NULL, 0}, {"composed", no_argument, NULL, 0}, {NULL, 0, NULL, 0}};
+  const struct option *const tables[] = {own, dock_node_common_options, dock_cli_scenario_options, NULL};
+  return dock_cli_main(NAME, argc, argv, tables, run);
 }
