@@ -5,6 +5,11 @@ add_test(NAME install_every_program_answers_version
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/version_test.sh --install ${PROJECT_BINARY_DIR} ${PROJECT_VERSION}
                  ${DOCK_INSTALLED_PROGRAMS})
 set_tests_properties(install_every_program_answers_version PROPERTIES TIMEOUT 60 LABELS install)
+# every installed program answers --opt=value as --opt value (getopt_long)
+add_test(NAME install_every_program_answers_opt_equals_value
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/opt_equals_test.sh ${PROJECT_BINARY_DIR} ${DOCK_INSTALLED_PROGRAMS})
+set_tests_properties(install_every_program_answers_opt_equals_value PROPERTIES TIMEOUT 60 LABELS install
+                     ENVIRONMENT "CYCLONEDDS_URI=")
 
 # Not in a sanitizer build: its instrumentation embeds source file names (for its reports) and its
 # static libraries need the sanitizer runtime in the outside project; what is installed and
