@@ -124,6 +124,10 @@ static int parse_args(int argc, char **argv, cli *c)
     usage(stdout);
     return -1;
   }
+  if (strcmp(argv[1], "--help-params") == 0) { /* as --help, with or without a study */
+    dock_params_write_markdown(stdout);
+    return -1;
+  }
   c->study = argv[1];
   if (strcmp(c->study, "fig6") && strcmp(c->study, "fig4") && strcmp(c->study, "map") && strcmp(c->study, "montecarlo"))
     return bad("unknown study '%s' (fig6, fig4, map, montecarlo)", c->study);

@@ -333,6 +333,10 @@ static int parse(launch *L, int argc, char **argv)
       dock_version_print(NAME);
       return 0;
     }
+    if (strcmp(f, "--help-params") == 0) {
+      dock_params_write_markdown(stdout);
+      return 0;
+    }
     if (strcmp(f, "--no-plot") == 0) {
       L->plot = false;
       continue;

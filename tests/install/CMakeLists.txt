@@ -10,6 +10,10 @@ add_test(NAME install_every_program_answers_opt_equals_value
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/opt_equals_test.sh ${PROJECT_BINARY_DIR} ${DOCK_INSTALLED_PROGRAMS})
 set_tests_properties(install_every_program_answers_opt_equals_value PROPERTIES TIMEOUT 60 LABELS install
                      ENVIRONMENT "CYCLONEDDS_URI=")
+# --help-params works wherever --help advertises it
+add_test(NAME install_help_params_works_where_advertised
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/help_params_test.sh ${PROJECT_BINARY_DIR} ${DOCK_INSTALLED_PROGRAMS})
+set_tests_properties(install_help_params_works_where_advertised PROPERTIES TIMEOUT 60 LABELS install)
 
 # Not in a sanitizer build: its instrumentation embeds source file names (for its reports) and its
 # static libraries need the sanitizer runtime in the outside project; what is installed and
