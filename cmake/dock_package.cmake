@@ -20,6 +20,8 @@ foreach(p IN LISTS DOCK_INSTALLED_PROGRAMS)
   endif()
   install(TARGETS ${p} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT ${comp})
 endforeach()
+# ---- their man pages, from their --help (help2man at build time)
+include(cmake/dock_man.cmake)
 
 # ---- data: share/impact_docking/ (configs, the avionics role files, scenarios)
 install(FILES deploy/cyclonedds-loopback.xml deploy/cyclonedds-avionics.xml deploy/cyclonedds-shm.xml deploy/iox-roudi.toml

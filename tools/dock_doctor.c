@@ -340,7 +340,8 @@ static void usage(FILE *out)
           "                        FILE wins where both set a value); neither: a built-in loopback-only one\n"
           "  --listen S            listen to discovery for S seconds (default 2)\n"
           "  --only COMPONENT      expect only the endpoints of COMPONENT (e.g. dock-impedance)\n"
-          "  --markdown            print the conformance table (docs/conformance.md) and exit\n");
+          "  --markdown            print the conformance table (docs/conformance.md) and exit\n"
+          "  --version             print the version and the git revision, and exit\n");
 }
 
 static int run(int argc, char **argv)

@@ -14,6 +14,10 @@ set_tests_properties(install_every_program_answers_opt_equals_value PROPERTIES T
 add_test(NAME install_help_params_works_where_advertised
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/help_params_test.sh ${PROJECT_BINARY_DIR} ${DOCK_INSTALLED_PROGRAMS})
 set_tests_properties(install_help_params_works_where_advertised PROPERTIES TIMEOUT 60 LABELS install)
+# one man page per installed program, rendered without warnings
+add_test(NAME install_man_page_per_program_renders
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/man_test.sh ${PROJECT_BINARY_DIR} ${DOCK_INSTALLED_PROGRAMS})
+set_tests_properties(install_man_page_per_program_renders PROPERTIES TIMEOUT 60 LABELS install)
 
 # Not in a sanitizer build: its instrumentation embeds source file names (for its reports) and its
 # static libraries need the sanitizer runtime in the outside project; what is installed and
