@@ -49,15 +49,21 @@ const struct option dock_cli_scenario_options[] = {
     {"scenario", required_argument, NULL, 0}, {"set", required_argument, NULL, 0}, {"help-params", no_argument, NULL, 0},
     {"help", no_argument, NULL, 0},           {"version", no_argument, NULL, 0},   {NULL, 0, NULL, 0}};
 
+/* getopt_long's code for option i of the merged table: distinct codes, because glibc takes an
+ * abbreviation that fits several options of the same code for the first of them (--s: --scenario)
+ * instead of refusing it as ambiguous */
+#define OPT_CODE0 256
+
 /* The tables one after the other, for getopt_long (caller frees). */
 static struct option *merge_tables(const struct option *const *tables)
 {
-  size_t n = 0;
+  int n = 0;
   for (int t = 0; tables[t]; t++)
     for (const struct option *o = tables[t]; o->name; o++) n++;
-  struct option *all = calloc(n + 1, sizeof *all), *a = all;
-  for (int t = 0; all && tables[t]; t++)
-    for (const struct option *o = tables[t]; o->name; o++) *a++ = *o;
+  struct option *all = calloc((size_t)n + 1, sizeof *all);
+  for (int t = 0, i = 0; all && tables[t]; t++)
+    for (const struct option *o = tables[t]; o->name; o++, i++)
+      all[i] = (struct option){o->name, o->has_arg, NULL, OPT_CODE0 + i};
   return all;
 }
 
@@ -98,25 +104,29 @@ int dock_cli_getopt(int argc, char **argv, const struct option *const *tables, c
     return -1;
   }
   memcpy(copy, argv, sizeof *copy * (size_t)argc);
-  int k = 0, c, idx = 0;
+  int k = 0, c;
   out[k++] = strdup(argv[0]);
   opterr = 0;
   optind = 0; /* glibc: a full reset, so that a parse can run again (composed executors) */
   /* "-": non-options come back in place (code 1), not moved to the end; ":": a missing value is ':' */
-  while ((c = getopt_long(argc, copy, "-:h", opts, &idx)) != -1) {
+  while ((c = getopt_long(argc, copy, "-:h", opts, NULL)) != -1) {
     if (c == 1) {
       out[k++] = strdup(optarg);
     } else if (c == 'h') {
       out[k++] = strdup("-h");
-    } else if (c == 0) {
-      out[k++] = long_name(opts[idx].name);
-      if (opts[idx].has_arg == required_argument) out[k++] = strdup(optarg);
-    } else { /* ':' a valued option last, '?' unknown: as written, for the program's own message */
+    } else if (c >= OPT_CODE0) {
+      const struct option *o = &opts[c - OPT_CODE0];
+      out[k++] = long_name(o->name);
+      if (o->has_arg == required_argument) out[k++] = strdup(optarg);
+    } else if (c == '?' && optopt != 0) { /* an unknown short option, -x (of -xy: x, then y) */
+      char s[3] = {'-', (char)optopt, '\0'};
+      out[k++] = strdup(s);
+    } else { /* ':' a valued option last, '?' an unknown long one: as written, for the program to name */
       k = keep_unknown(out, k, copy[optind - 1]);
     }
   }
   /* "--" ended the options (unless it was the last option's value): kept, the program decides */
-  if (optind > 1 && strcmp(copy[optind - 1], "--") == 0 && (out[k - 1] == NULL || strcmp(out[k - 1], "--") != 0))
+  if (optind > 1 && strcmp(copy[optind - 1], "--") == 0 && strcmp(out[k - 1], "--") != 0)
     out[k++] = strdup("--");
   for (int i = optind; i < argc; i++) out[k++] = strdup(copy[i]);
   free(opts);
