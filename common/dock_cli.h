@@ -41,7 +41,8 @@ extern const struct option dock_cli_scenario_options[];
  * (an unknown option, a value missing) is kept as written (an unknown --name=value split at '='),
  * so that the program's loop prints its own message and exits 2 as before.
  * Not thread-safe (getopt_long's state is global): threads serialize their calls.
- * @param tables NULL-terminated list of option tables, each ending with a zero entry.
+ * @param tables NULL-terminated list of option tables, each ending with a zero entry (only
+ *        name and has_arg are read).
  * @param spelled the new argv (NULL-terminated), freed with dock_cli_getopt_free().
  * @return its argc, or -1 out of memory.
  */

@@ -153,11 +153,11 @@ int dock_node_parse_common(const char *prog, int argc, char **argv, int i, dock_
 }
 
 const struct option dock_node_common_options[] = {
-    {"domain", required_argument, NULL, 0},       {"dds-config", required_argument, NULL, 0},
-    {"time", required_argument, NULL, 0},         {"docking-id", required_argument, NULL, 0},
+    {"domain", required_argument, NULL, 0},          {"dds-config", required_argument, NULL, 0},
+    {"time", required_argument, NULL, 0},            {"docking-id", required_argument, NULL, 0},
     {"startup-timeout", required_argument, NULL, 0}, {"step-timeout", required_argument, NULL, 0},
-    {"rt-priority", required_argument, NULL, 0},  {"cpu", required_argument, NULL, 0},
-    {"lease-ms", required_argument, NULL, 0},     {"deadline-ms", required_argument, NULL, 0},
+    {"rt-priority", required_argument, NULL, 0},     {"cpu", required_argument, NULL, 0},
+    {"lease-ms", required_argument, NULL, 0},        {"deadline-ms", required_argument, NULL, 0},
     {NULL, 0, NULL, 0}};
 
 const char *dock_node_common_usage(void)

@@ -220,8 +220,8 @@ char *dock_node_config_uri(const char *abs_file);
 extern const struct option dock_node_common_options[];
 
 /** The configuration rule of every node (--dds-config added to CYCLONEDDS_URI, else
- * CYCLONEDDS_URI, else the built-in loopback one) for a program that is not a component (dock-doctor, test peers): sets
- * CYCLONEDDS_URI, describes the choice in @p desc. @return DOCK_OK or a negative status. */
+ * CYCLONEDDS_URI, else the built-in loopback one) for a program that is not a component
+ * (dock-doctor, test peers): sets CYCLONEDDS_URI, describes the choice in @p desc. @return DOCK_OK or a negative status. */
 int dock_node_choose_config(const char *prog, const dock_node_opts *opt, char *desc, size_t len);
 
 /** The name of a QoS policy id ("RELIABILITY", ...). */

@@ -104,7 +104,7 @@ for name in NODES:
     if kinds[-1] != "STOPPING=1":
         fail("%s: the last message is %r, not STOPPING=1" % (name, kinds[-1]))
     between = ev[r:]
-    if any(k not in ("WATCHDOG=1",) for k in kinds[r + 1:-1]):
+    if any(k != "WATCHDOG=1" for k in kinds[r + 1:-1]):
         fail("%s: unexpected messages between READY and STOPPING: %s" % (name, sorted(set(kinds[r + 1:-1]))))
     n_wd = len(between) - 2
     if n_wd < 3:
