@@ -12,6 +12,7 @@
 #include "dock_cli.h"
 #include "dock_version.h"
 #include "dock_rt.h"
+#include "dock_sd.h"
 #include "dock_scenario_text.h"
 
 #define MAX_REFUSAL_LOGS 10
@@ -607,6 +608,7 @@ static int run_loop(dock_exec *x)
   for (;;) {
     x->now_ns = dock_now_ns();
     dock_live_assert(&x->n);
+    dock_sd_watchdog(x->now_ns); /* a hung loop stops both: peers lose its writers, systemd restarts it */
     if (dock_node_stopping(&x->n)) {
       x->end = DOCK_END_STOPPED;
       return DOCK_ERR_STATE;
@@ -646,6 +648,10 @@ static int parse_args(dock_exec *x, dock_node_opts *o)
       dock_version_print(c->name);
       return DOCK_EXIT_OK;
     }
+    if (strcmp(x->argv[i], "--help-params") == 0) {
+      dock_params_write_markdown(stdout);
+      return DOCK_EXIT_OK;
+    }
     if (strcmp(x->argv[i], "--help") == 0 || strcmp(x->argv[i], "-h") == 0) {
       printf("usage: %s [flags]\n%s\n%s%s%s", c->name, c->summary, c->usage ? c->usage : "", dock_cli_scenario_usage(),
              dock_node_common_usage());
@@ -671,8 +677,10 @@ static int run_exec(dock_exec *x, const dock_node_opts *opt)
   int rc = setup(x);
   if (rc == DOCK_OK) {
     dock_node_health(&x->n, Docking_RUNNING, 0, 0.0, x->running_detail);
+    dock_sd_ready(x->running_detail[0] ? x->running_detail : "RUNNING");
     rc = run_loop(x);
   }
+  dock_sd_stopping(rc == DOCK_OK ? "run over, finishing" : "stopping");
   if (x->end == DOCK_END_NONE) x->end = rc == DOCK_OK ? DOCK_END_DONE : dock_node_stopping(&x->n) ? DOCK_END_STOPPED : DOCK_END_FAILED;
   char detail[256];
   snprintf(detail, sizeof detail, "run over");
@@ -694,12 +702,21 @@ int dock_exec_main(const dock_component *c, int argc, char **argv)
   }
   x->c = c;
   x->self = self;
-  x->argc = argc;
-  x->argv = argv;
-  if (c->defaults) c->defaults(self);
+  /* getopt_long: --opt=value as --opt value (a component's own --name=value is split at '=');
+   * the composed process parses in several threads, one at a time */
+  static pthread_mutex_t getopt_lock = PTHREAD_MUTEX_INITIALIZER;
+  const struct option *tables[] = {dock_node_common_options, dock_cli_scenario_options, NULL};
+  pthread_mutex_lock(&getopt_lock);
+  char **spelled = NULL;
+  x->argc = dock_cli_getopt(argc, argv, tables, &spelled);
+  pthread_mutex_unlock(&getopt_lock);
+  x->argv = spelled;
+  int status = DOCK_EXIT_FAILURE;
+  if (x->argc < 0) fprintf(stderr, "%s: out of memory\n", c->name);
+  if (x->argc >= 0 && c->defaults) c->defaults(self);
   dock_node_opts opt;
-  int status = parse_args(x, &opt);
-  if (status < 0) status = run_exec(x, &opt);
+  if (x->argc >= 0 && (status = parse_args(x, &opt)) < 0) status = run_exec(x, &opt);
+  dock_cli_getopt_free(spelled);
   free(self);
   free(x);
   return status;

@@ -152,10 +152,19 @@ int dock_node_parse_common(const char *prog, int argc, char **argv, int i, dock_
   return 2;
 }
 
+const struct option dock_node_common_options[] = {
+    {"domain", required_argument, NULL, 0},          {"dds-config", required_argument, NULL, 0},
+    {"time", required_argument, NULL, 0},            {"docking-id", required_argument, NULL, 0},
+    {"startup-timeout", required_argument, NULL, 0}, {"step-timeout", required_argument, NULL, 0},
+    {"rt-priority", required_argument, NULL, 0},     {"cpu", required_argument, NULL, 0},
+    {"lease-ms", required_argument, NULL, 0},        {"deadline-ms", required_argument, NULL, 0},
+    {NULL, 0, NULL, 0}};
+
 const char *dock_node_common_usage(void)
 {
   return "  --domain N            DDS domain id (default 0)\n"
-         "  --dds-config FILE     Cyclone DDS XML config (default: $CYCLONEDDS_URI, else built-in loopback-only)\n"
+         "  --dds-config FILE     Cyclone DDS XML config, added after $CYCLONEDDS_URI (Cyclone merges the list:\n"
+         "                        FILE wins where both set a value); neither: a built-in loopback-only one\n"
          "  --time MODE           lockstep (default) or realtime\n"
          "  --docking-id N        docking instance key (default 1)\n"
          "  --startup-timeout S   give up if peers do not appear within S seconds (default 30)\n"
@@ -235,6 +244,16 @@ static const char *state_name(Docking_HealthState s)
   return "?";
 }
 
+char *dock_node_config_uri(const char *abs_file)
+{
+  const char *env = getenv("CYCLONEDDS_URI");
+  bool add = env != NULL && env[0] != '\0';
+  size_t len = strlen(abs_file) + (add ? strlen(env) + 1 : 0) + 8;
+  char *uri = malloc(len);
+  if (uri != NULL) snprintf(uri, len, "%s%sfile://%s", add ? env : "", add ? "," : "", abs_file);
+  return uri;
+}
+
 static int choose_config(dock_node *n, char *desc, size_t len)
 {
   if (n->opt.dds_config != NULL) {
@@ -243,10 +262,14 @@ static int choose_config(dock_node *n, char *desc, size_t len)
       dock_node_log(n, "--dds-config %s: cannot read it (%s)", n->opt.dds_config, strerror(errno));
       return DOCK_ERR_IO;
     }
-    char uri[PATH_MAX + 16];
-    snprintf(uri, sizeof uri, "file://%s", abs);
-    setenv("CYCLONEDDS_URI", uri, 1);
+    char *uri = dock_node_config_uri(abs);
+    if (uri == NULL || setenv("CYCLONEDDS_URI", uri, 1) != 0) {
+      free(uri);
+      dock_node_log(n, "--dds-config %s: cannot set CYCLONEDDS_URI", abs);
+      return DOCK_ERR_IO;
+    }
     snprintf(desc, len, "%s", uri);
+    free(uri);
     return DOCK_OK;
   }
   const char *env = getenv("CYCLONEDDS_URI");
@@ -929,9 +952,8 @@ int dock_node_finish(dock_node *n, int rc, int64_t step, double t, const char *d
   return status;
 }
 
-int dock_node_parse_simple(const char *prog, int argc, char **argv, const char *usage_text, dock_node_opts *o)
+static int parse_simple_spelled(const char *prog, int argc, char **argv, const char *usage_text, dock_node_opts *o)
 {
-  dock_node_opts_defaults(o);
   for (int i = 1; i < argc; i++) {
     int w = dock_node_parse_common(prog, argc, argv, i, o);
     if (w < 0) return DOCK_EXIT_BAD_INPUT;
@@ -943,6 +965,10 @@ int dock_node_parse_simple(const char *prog, int argc, char **argv, const char *
       dock_version_print(prog);
       return 0;
     }
+    if (strcmp(argv[i], "--help-params") == 0) {
+      dock_params_write_markdown(stdout);
+      return 0;
+    }
     if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
       printf("%s%s%s", usage_text, dock_cli_scenario_usage(), dock_node_common_usage());
       return 0;
@@ -951,4 +977,19 @@ int dock_node_parse_simple(const char *prog, int argc, char **argv, const char *
     return DOCK_EXIT_BAD_INPUT;
   }
   return -1;
+}
+
+int dock_node_parse_simple(const char *prog, int argc, char **argv, const char *usage_text, dock_node_opts *o)
+{
+  dock_node_opts_defaults(o);
+  const struct option *tables[] = {dock_node_common_options, dock_cli_scenario_options, NULL};
+  char **spelled = NULL;
+  int n = dock_cli_getopt(argc, argv, tables, &spelled);
+  if (n < 0) {
+    fprintf(stderr, "%s: out of memory\n", prog);
+    return DOCK_EXIT_FAILURE;
+  }
+  static char **kept; /* the options' values point into it for the life of the process */
+  kept = spelled;
+  return parse_simple_spelled(prog, n, kept, usage_text, o);
 }

@@ -15,6 +15,7 @@ void dock_loads_add(dock_loads *l, const dock_row *row, double l_t)
   if (!l->any) {
     l->stroke_min = l->stroke_max = stroke;
     l->link_defl_min = l->link_defl_max = defl;
+    l->y3_min = row->x[PY3];
     l->any = true;
   }
   if (row->mode == PLANT_CAPTURED)
@@ -26,4 +27,5 @@ void dock_loads_add(dock_loads *l, const dock_row *row, double l_t)
   l->stroke_max = fmax(l->stroke_max, stroke);
   l->link_defl_min = fmin(l->link_defl_min, defl);
   l->link_defl_max = fmax(l->link_defl_max, defl);
+  l->y3_min = fmin(l->y3_min, row->x[PY3]);
 }

@@ -26,6 +26,7 @@ typedef struct dock_loads {
   double stroke_max;      /**< [m] largest arm stroke x2 - x1 */
   double link_defl_min;   /**< [m] smallest drogue-link deflection x4 - x3 - l_t (< 0: compressed) */
   double link_defl_max;   /**< [m] largest drogue-link deflection */
+  double y3_min;          /**< [m] lowest pawl position (its rest is -r2y) */
 } dock_loads;
 
 void dock_loads_init(dock_loads *l);

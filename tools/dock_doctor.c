@@ -336,13 +336,15 @@ static void usage(FILE *out)
           "do not match, why. Exits 1 when a documented endpoint (dds/dock_qos.c) is missing, differs from\n"
           "the table or matches nobody.\n"
           "  --domain N            DDS domain id (default 0)\n"
-          "  --dds-config FILE     Cyclone DDS XML config (default: $CYCLONEDDS_URI, else built-in loopback-only)\n"
+          "  --dds-config FILE     Cyclone DDS XML config, added after $CYCLONEDDS_URI (Cyclone merges the list:\n"
+          "                        FILE wins where both set a value); neither: a built-in loopback-only one\n"
           "  --listen S            listen to discovery for S seconds (default 2)\n"
           "  --only COMPONENT      expect only the endpoints of COMPONENT (e.g. dock-impedance)\n"
-          "  --markdown            print the conformance table (docs/conformance.md) and exit\n");
+          "  --markdown            print the conformance table (docs/conformance.md) and exit\n"
+          "  --version             print the version and the git revision, and exit\n");
 }
 
-int main(int argc, char **argv)
+static int run(int argc, char **argv)
 {
   static doctor d;
   dock_node_opts opt;
@@ -438,4 +440,14 @@ int main(int argc, char **argv)
   for (int i = 0; i < d.n_e; i++) doctor_qos_fini(&d.e[i].q);
   dds_delete(d.pp);
   return d.problems || d.n_p == 0 ? DOCK_EXIT_FAILURE : 0;
+}
+
+/* getopt_long first (common/dock_cli.h): --opt=value is --opt value */
+int main(int argc, char **argv)
+{
+  static const struct option own[] = {
+      {"listen", required_argument, NULL, 0}, {"only", required_argument, NULL, 0},
+      {"markdown", no_argument, NULL, 0}, {NULL, 0, NULL, 0}};
+  const struct option *const tables[] = {own, dock_node_common_options, dock_cli_scenario_options, NULL};
+  return dock_cli_main(NAME, argc, argv, tables, run);
 }

@@ -151,3 +151,15 @@ set_tests_properties(dds_recording_h5_every_topic_matches_trajectory PROPERTIES 
 add_test(NAME recording_python_example_plots
          COMMAND sh -c "rm -f '${DDS_WORK}/recording_h5/gap_force.png' && /usr/bin/python3 '${CMAKE_SOURCE_DIR}/tools/plot_recording.py' '${DDS_WORK}/recording_h5' && test $(stat -c %s '${DDS_WORK}/recording_h5/gap_force.png') -gt 5000")
 set_tests_properties(recording_python_example_plots PROPERTIES FIXTURES_REQUIRED recording_h5 TIMEOUT 60)
+
+# The systemd notifications of a Type=notify unit with WatchdogSec= (issue 11 item 3,
+# dds/dock_sd.c): each node of a lockstep case F given its own NOTIFY_SOCKET and WATCHDOG_USEC;
+# READY=1 after RUNNING, WATCHDOG=1 at least every WATCHDOG_USEC/2, STOPPING=1 last, judged at the
+# sockets. Domain 228: 241-250 are above the largest id the nodes accept (232, the port mapping).
+dds_add_test(dds_nodes_notify_systemd_ready_watchdog_stopping 228 180
+             python3 ${HERE}/sd_notify.py ${DDS_BIN} ${DDS_WORK}/sd_notify 228)
+
+# --dds-config adds to CYCLONEDDS_URI (issue 11 item 4): a fragment in the environment and the
+# loopback file, both applied by Cyclone. Domain 229.
+dds_add_test(dds_config_flag_adds_to_cyclonedds_uri 229 30
+             sh ${HERE}/dds_config_adds.sh ${DDS_BIN}/dock-impedance ${CMAKE_SOURCE_DIR}/deploy/cyclonedds-loopback.xml 229)
