@@ -6,7 +6,7 @@ add_custom_target(dock_revision ALL BYPRODUCTS ${DOCK_REVISION_C}
                           -DFALLBACK=${DOCK_GIT_REVISION} -P ${PROJECT_SOURCE_DIR}/cmake/dock_revision.cmake
                   COMMENT "git revision for --version" VERBATIM)
 
-add_library(dock_common STATIC dock_status.c dock_params.c dock_scenario_file.c dock_cli.c dock_version.c dock_paths.c
+add_library(dock_common STATIC dock_status.c dock_params.c dock_scenario_file.c dock_scenario_text.c dock_cli.c dock_version.c dock_paths.c
                                ${DOCK_REVISION_C})
 add_dependencies(dock_common dock_revision)
 target_include_directories(dock_common PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
@@ -15,4 +15,4 @@ set_source_files_properties(dock_version.c PROPERTIES COMPILE_DEFINITIONS "DOCK_
 # installed data is found from the executable by this relative path (dock_paths.h), never an absolute one
 file(RELATIVE_PATH DOCK_REL_DATADIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/impact_docking)
 set_source_files_properties(dock_paths.c PROPERTIES COMPILE_DEFINITIONS "DOCK_REL_DATADIR=\"${DOCK_REL_DATADIR}\"")
-dock_export_library(dock_common common dock_params.h dock_status.h dock_exit.h dock_cli.h dock_version.h dock_paths.h)
+dock_export_library(dock_common common dock_params.h dock_scenario_text.h dock_status.h dock_exit.h dock_cli.h dock_version.h dock_paths.h)

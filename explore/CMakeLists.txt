@@ -1,6 +1,6 @@
 # dock-explore: design-space studies (issue 4). The studies are a library (dock_explore) that links
 # dock_sim; the first-latch search (dock_refine) is the planner's, in gnc/; --robust is dock_robust.c.
-add_library(dock_explore STATIC dock_explore.c dock_robust.c)
+add_library(dock_explore STATIC dock_explore.c dock_robust.c study_runs.c)
 target_include_directories(dock_explore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(dock_explore PUBLIC dock_sim dock_gnc_refine Threads::Threads m)

@@ -22,6 +22,7 @@
 #include "dock_output.h"
 #include "dock_refine.h"
 #include "explore_util.h"
+#include "study_runs.h"
 
 #define EXIT_INTERRUPTED 130
 
@@ -47,6 +48,10 @@ typedef struct cli {
   int golden;
   dock_refine_opts ro;
   int rank, nranks;
+  long rerun;             /* montecarlo --rerun I: run I again, in full (-1: the study) */
+  long keep_n;            /* montecarlo --keep-runs: the worst N runs kept in full (0: none; all: runs) */
+  int argc;               /* the command line, for the provenance in STUDY.json */
+  char **argv;
 } cli;
 
 static int bad(const char *fmt, const char *a)
@@ -70,6 +75,8 @@ static void usage(FILE *out)
           "  map         the verdict over a grid of two parameters\n"
           "              --x NAME=LO:HI:N (U=0.4:1.2:41)  --y NAME=LO:HI:N (k_f=100:2000:39)\n"
           "  montecarlo  --runs N (1000) --seed S (1) --disperse NAME=10%%|NAME=0.01|NAME=normal:5%% (repeatable)\n"
+          "              --rerun I (run I again in full: DIR/run_I with its scenario, design, trajectory, summary)\n"
+          "              --keep-runs N|worst|all (keep the N worst runs, the 10 worst, or every run in DIR/runs/)\n"
           "Velocity search (fig4): --scan LO:HI:N (factors of eq. 28's U, 0.1:4:40)  --tol DU (1e-4 m/s)\n"
           "%s"
           "  --threads N         worker threads (default: all cores%s)\n"
@@ -105,6 +112,9 @@ static int parse_args(int argc, char **argv, cli *c)
   c->runs = 1000;
   c->seed = 1;
   c->golden = 4;
+  c->rerun = -1;
+  c->argc = argc;
+  c->argv = argv;
   dock_refine_opts_defaults(&c->ro);
   dock_range_parse("U=0.4:1.2:41", NULL, &c->x, &e);
   dock_range_parse("k_f=100:2000:39", NULL, &c->y, &e);
@@ -189,6 +199,14 @@ static int parse_args(int argc, char **argv, cli *c)
         p = *end ? end + 1 : end;
       }
       if (c->n_cr == 0) return bad("--chaser-ratios '%s': empty", v);
+    } else if (strcmp(o, "--rerun") == 0) {
+      if (parse_long(v, 0, 100000000 - 1, &n)) return bad("--rerun '%s': expected a run index from 0", v);
+      c->rerun = n;
+    } else if (strcmp(o, "--keep-runs") == 0) {
+      if (strcmp(v, "all") == 0) c->keep_n = -1;
+      else if (strcmp(v, "worst") == 0) c->keep_n = 10;
+      else if (parse_long(v, 1, 100000000, &n)) return bad("--keep-runs '%s': expected N, worst or all", v);
+      else c->keep_n = n;
     } else if (strcmp(o, "--golden") == 0) {
       if (parse_long(v, 0, 50, &n)) return bad("--golden '%s': expected 0 to 50", v);
       c->golden = (int)n;
@@ -218,6 +236,13 @@ static int parse_args(int argc, char **argv, cli *c)
     }
   }
   if (strcmp(c->study, "map") == 0 && c->x.id == c->y.id) return bad("--x and --y vary the same parameter %s", c->x.name);
+  if ((c->rerun >= 0 || c->keep_n != 0) && strcmp(c->study, "montecarlo") != 0)
+    return bad("--rerun and --keep-runs are montecarlo's (not %s)", c->study);
+  if (c->rerun >= c->runs) {
+    char t[32];
+    snprintf(t, sizeof t, "%ld", c->rerun);
+    return bad("--rerun %s: beyond --runs (the runs are 0 to runs - 1)", t);
+  }
   return 0;
 }
 
@@ -286,6 +311,7 @@ static int write_text(const char *dir, const char *file, sbuf *b, dock_error *er
 
 static int write_json(const char *dir, const char *study, cJSON *root, dock_error *err)
 {
+  dock_json_exact_numbers(root); /* STUDY.json numbers read back to the same double */
   char *text = cJSON_Print(root);
   if (text == NULL) return dock_fail(err, DOCK_ERR_IO, "out of memory building the JSON");
   sbuf b = {0};
@@ -306,6 +332,11 @@ static cJSON *json_base(const cli *c, const dock_params *prm, bool interrupted, 
   cJSON_AddBoolToObject(root, "interrupted", interrupted);
   cJSON_AddNumberToObject(root, "items_done", (double)done);
   cJSON_AddNumberToObject(root, "items_total", (double)total);
+  cJSON *sw = cJSON_AddObjectToObject(root, "software"); /* provenance: what made this, and how */
+  cJSON_AddStringToObject(sw, "version", dock_version());
+  cJSON_AddStringToObject(sw, "git_revision", dock_git_revision());
+  cJSON *cl = cJSON_AddArrayToObject(root, "command_line");
+  for (int i = 0; i < c->argc; i++) cJSON_AddItemToArray(cl, cJSON_CreateString(c->argv[i]));
   cJSON *sc = cJSON_AddObjectToObject(root, "scenario");
   for (int i = 0; i < DP_COUNT; i++) {
     char buf[64];
@@ -658,6 +689,47 @@ static int worse_first(const void *a, const void *b)
   return i < j ? -1 : (i > j);
 }
 
+/* --rerun I: run I of the study again, in full, in DIR/run_I, and say how to run it outside. */
+static int rerun_one(const cli *c, const dock_study_draws *d, dock_error *err)
+{
+  char dir[1100], cmd[3400];
+  snprintf(dir, sizeof dir, "%s/run_%ld", c->out, c->rerun);
+  plant *pl = malloc(sizeof *pl);
+  if (pl == NULL) return dock_fail(err, DOCK_ERR_IO, "out of memory");
+  dock_run_result res;
+  int rc = dock_study_keep_run(d, c->rerun, dir, pl, &res, cmd, sizeof cmd, err);
+  free(pl);
+  if (rc != DOCK_OK) return rc;
+  printf("montecarlo run %ld (seed %llu): %s, %d contacts -> %s/{scenario.ini,design.ini,trajectory.csv,summary.json}\n"
+         "again outside the study: %s\n",
+         c->rerun, (unsigned long long)c->seed, latch_verdict_name(res.summary.verdict), res.summary.contacts, dir, cmd);
+  return DOCK_OK;
+}
+
+/* --keep-runs: the first @p n runs of @p order (worst first) in full, in DIR/runs/run_I; each must
+ * give its study row's verdict again. */
+static int keep_runs(const cli *c, const dock_study_draws *d, const long *order, long n, const mc_run *runs,
+                     cJSON *root, dock_error *err)
+{
+  char dir[1100], cmd[3400];
+  snprintf(dir, sizeof dir, "%s/runs", c->out);
+  int rc = dock_make_dir(dir, err);
+  plant *pl = rc == DOCK_OK ? malloc(sizeof *pl) : NULL;
+  if (rc == DOCK_OK && pl == NULL) rc = dock_fail(err, DOCK_ERR_IO, "out of memory");
+  cJSON *kj = cJSON_AddArrayToObject(root, "kept_runs");
+  for (long q = 0; q < n && rc == DOCK_OK; q++) {
+    dock_run_result res;
+    snprintf(dir, sizeof dir, "%s/runs/run_%ld", c->out, order[q]);
+    rc = dock_study_keep_run(d, order[q], dir, pl, &res, cmd, sizeof cmd, err);
+    if (rc == DOCK_OK && (int)res.summary.verdict != runs[order[q]].verdict)
+      rc = dock_fail(err, DOCK_ERR_STATE, "run %ld kept gives %s, its study row %s", order[q],
+                     latch_verdict_name(res.summary.verdict), vname(runs[order[q]].verdict));
+    cJSON_AddItemToArray(kj, cJSON_CreateNumber((double)order[q]));
+  }
+  free(pl);
+  return rc;
+}
+
 static int study_montecarlo(cli *c, const dock_params *prm, dock_error *err)
 {
   mcx m = {c, *prm};
@@ -672,6 +744,8 @@ static int study_montecarlo(cli *c, const dock_params *prm, dock_error *err)
   }
   for (int i = 0; i < c->n_disp; i++)
     if ((rc = dock_dispersion_check(&m.nominal, &c->disp[i], err)) != DOCK_OK) return rc;
+  dock_study_draws draws = {&m.nominal, c->disp, c->n_disp, c->seed};
+  if (c->rerun >= 0) return c->rank == 0 ? rerun_one(c, &draws, err) : DOCK_OK;
   long n = c->runs;
   mc_run *runs = calloc((size_t)n, sizeof *runs);
   unsigned char *done = calloc((size_t)n, 1);
@@ -759,6 +833,11 @@ static int study_montecarlo(cli *c, const dock_params *prm, dock_error *err)
     cJSON_AddItemToArray(wj, o);
   }
   cJSON_AddStringToObject(root, "worst_order", "RUN_ERROR, MODEL_LIMIT, REBOUND, NO_CAPTURE, LATCHED_MULTIPLE_IMPACTS, LATCHED_FIRST_IMPACT; within one, the lowest pawl peak after impact 1 first");
+  if (c->keep_n != 0 &&
+      (rc = keep_runs(c, &draws, order, c->keep_n < 0 || c->keep_n > nd ? nd : c->keep_n, runs, root, err)) != DOCK_OK) {
+    cJSON_Delete(root);
+    goto out_b;
+  }
   rc = write_json(c->out, "montecarlo", root, err);
   cJSON_Delete(root);
   if (rc != DOCK_OK) goto out_b;
@@ -1159,7 +1238,8 @@ int main(int argc, char **argv)
       {"golden", required_argument, NULL, 0}, {"tol", required_argument, NULL, 0},
       {"scan", required_argument, NULL, 0}, {"x", required_argument, NULL, 0}, {"y", required_argument, NULL, 0},
       {"kt", required_argument, NULL, 0}, {"kf-ratio", required_argument, NULL, 0},
-      {"ratio", required_argument, NULL, 0}, {"quiet", no_argument, NULL, 0}, {NULL, 0, NULL, 0}};
+      {"ratio", required_argument, NULL, 0}, {"quiet", no_argument, NULL, 0}, {"rerun", required_argument, NULL, 0},
+      {"keep-runs", required_argument, NULL, 0}, {NULL, 0, NULL, 0}};
   const struct option *const tables[] = {own, dock_cli_scenario_options, NULL};
   return dock_cli_main(PROG, argc, argv, tables, run);
 }

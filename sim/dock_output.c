@@ -114,6 +114,24 @@ static cJSON *exact_number(double v)
   return cJSON_CreateRaw(buf);
 }
 
+void dock_json_exact_numbers(cJSON *node)
+{
+  for (cJSON *it = node; it != NULL; it = it->next) {
+    if (cJSON_IsNumber(it) && isfinite(it->valuedouble)) {
+      char buf[32];
+      for (int digits = 15; digits <= 17; digits++) { /* the shortest text that reads back the same double */
+        snprintf(buf, sizeof buf, "%.*g", digits, it->valuedouble);
+        if (strtod(buf, NULL) == it->valuedouble) break;
+      }
+      char *text = strdup(buf);
+      if (text == NULL) continue; /* out of memory: cJSON's own printing stays */
+      it->type = cJSON_Raw;
+      it->valuestring = text;
+    }
+    if (it->child != NULL) dock_json_exact_numbers(it->child);
+  }
+}
+
 static void add_exact(cJSON *o, const char *key, double v)
 {
   cJSON_AddItemToObject(o, key, isfinite(v) ? exact_number(v) : cJSON_CreateNull());

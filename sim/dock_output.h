@@ -60,6 +60,9 @@ int dock_plot_render(const char *dir, dock_error *err);
 
 /** Write @p text to @p path atomically (tmp + rename). */
 int dock_write_file_atomic(const char *path, const char *text, dock_error *err);
+/** Every finite number under @p node printed as the shortest text that reads back the same double
+ *  (cJSON's own printing may not: it accepts a near miss). */
+void dock_json_exact_numbers(struct cJSON *node);
 
 #ifdef __cplusplus
 }

@@ -43,9 +43,11 @@ static int on_event(void *user, const plant_event *ev)
 static void usage(FILE *out)
 {
   fprintf(out,
-          "usage: dock-sim [--scenario FILE] [--set NAME=VALUE]... [--out DIR [--plot]] [--json] [--bench N]\n"
+          "usage: dock-sim [--scenario FILE] [--set NAME=VALUE]... [--design FILE] [--out DIR [--plot]] [--json] [--bench N]\n"
           "Runs plant, impedance controller and latch monitor in one process (default: the paper's case F).\n"
           "%s"
+          "  --design FILE       configure the controllers from this scenario (the values the flight software\n"
+          "                      holds) while the plant runs the one above (a study's draw: dock-explore --rerun)\n"
           "  --out DIR           write DIR/trajectory.csv and DIR/summary.json\n"
           "  --plot              also render DIR/*.png with gnuplot (needs --out)\n"
           "  --json              print summary.json to stdout instead of the text summary\n"
@@ -113,7 +115,7 @@ static int run_bench(const dock_params *prm, long runs)
 
 static int run(int argc, char **argv)
 {
-  const char *out_dir = NULL;
+  const char *out_dir = NULL, *design_file = NULL;
   bool plot = false, json = false;
   long bench_runs = 0;
   for (int i = 1; i < argc; i++) {
@@ -133,6 +135,8 @@ static int run(int argc, char **argv)
       return 0;
     } else if (strcmp(argv[i], "--out") == 0 && i + 1 < argc) {
       out_dir = argv[++i];
+    } else if (strcmp(argv[i], "--design") == 0 && i + 1 < argc) {
+      design_file = argv[++i];
     } else if (strcmp(argv[i], "--plot") == 0) {
       plot = true;
     } else if (strcmp(argv[i], "--json") == 0) {
@@ -174,6 +178,14 @@ static int run(int argc, char **argv)
     run_prm.given[DP_U] = true;
   }
   if (bench_runs > 0) return run_bench(&run_prm, bench_runs);
+  dock_params design = run_prm;
+  if (design_file != NULL) {
+    dock_params_defaults(&design);
+    if (dock_params_load_file(&design, design_file, &err) != DOCK_OK || dock_params_finalize(&design, &err) != DOCK_OK) {
+      fprintf(stderr, "dock-sim: --design %s: %s\n", design_file, err.msg);
+      return DOCK_EXIT_BAD_INPUT;
+    }
+  }
 
   static plant pl; /* ~20 kB of matrices: kept off the stack */
   dock_trajectory_writer traj;
@@ -187,7 +199,7 @@ static int run(int argc, char **argv)
   }
   dock_run_sink sink = {&rec, on_row, on_event};
   dock_run_result res;
-  int rc = dock_run(&run_prm, &pl, &sink, &res, &err);
+  int rc = dock_run_designed(&run_prm, &design, &pl, &sink, &res, &err);
   if (refined) res.U_planned = true;
   if (rc != DOCK_OK) {
     if (rec.traj) dock_trajectory_abort(rec.traj);
@@ -227,7 +239,7 @@ static int run(int argc, char **argv)
 int main(int argc, char **argv)
 {
   static const struct option own[] = {
-      {"out", required_argument, NULL, 0}, {"bench", required_argument, NULL, 0}, {"plot", no_argument, NULL, 0},
+      {"out", required_argument, NULL, 0}, {"design", required_argument, NULL, 0}, {"bench", required_argument, NULL, 0}, {"plot", no_argument, NULL, 0},
       {"json", no_argument, NULL, 0}, {NULL, 0, NULL, 0}};
   const struct option *const tables[] = {own, dock_cli_scenario_options, NULL};
   return dock_cli_main("dock-sim", argc, argv, tables, run);

@@ -25,6 +25,7 @@ typedef struct mon_node {
   int contacts_logged;
   bool latch_logged;
   int pending_change;     /* a watch change before the run's first sample: judged at that sample */
+  int64_t replayed;       /* LatchSensor samples of steps already observed, in the current replay */
 } mon_node;
 
 static void report_controller(mon_node *m, dock_exec *x, int change, double silence_ms);
@@ -59,12 +60,35 @@ static int observe_edges(mon_node *m, dock_exec *x, const Docking_LatchSensor *s
   return DOCK_OK;
 }
 
+/* The monitor's answer to the LatchSensor sample of a step: the summary so far. */
+static int write_status(mon_node *m, dock_exec *x, const Docking_LatchSensor *s)
+{
+  Docking_LatchStatus st;
+  memset(&st, 0, sizeof st);
+  st.docking_id = x->n.opt.docking_id;
+  st.step = s->step;
+  st.t = s->t;
+  dock_conv_status_from_summary(latch_monitor_summary(&m->lm), &st);
+  st.run_complete = m->complete;
+  return dock_exec_write(x, DOCK_T_LATCH_STATUS, &st, s->step);
+}
+
 static int on_latch(void *self, dock_exec *x, const void *sample, const dock_error *refused)
 {
   mon_node *m = self;
   const Docking_LatchSensor *s = sample;
   if (m->complete) return DOCK_OK; /* real time: the plant may run a few periods past the end */
   if (refused != NULL) return DOCK_ERR_BAD_INPUT; /* its edges are one period's: a malformed observation */
+  /* A step already observed: the durable history replayed after the plant's proxy was rebuilt (a
+   * lease lapsed on a loaded host, a forged participant message). Observed once only; the newest
+   * one's status is written again, in case the answer was lost with the match. */
+  if (m->last_step >= 0 && s->step <= m->last_step) {
+    if (m->replayed++ == 0)
+      dock_node_log_at(&x->n, DOCK_LOG_NOTICE, "LatchSensor of step %lld again (the plant's history replayed after a rematch): "
+                       "already observed, skipped", (long long)s->step);
+    return s->step == m->last_step ? write_status(m, x, s) : DOCK_OK;
+  }
+  m->replayed = 0;
   int rc = observe_edges(m, x, s);
   if (rc != DOCK_OK) return rc;
   log_changes(m, x);
@@ -79,14 +103,7 @@ static int on_latch(void *self, dock_exec *x, const void *sample, const dock_err
     dock_node_log(&x->n, "verdict %s at step %lld", latch_verdict_name(latch_monitor_summary(&m->lm)->verdict),
                   (long long)s->step);
   }
-  Docking_LatchStatus st;
-  memset(&st, 0, sizeof st);
-  st.docking_id = x->n.opt.docking_id;
-  st.step = s->step;
-  st.t = s->t;
-  dock_conv_status_from_summary(latch_monitor_summary(&m->lm), &st);
-  st.run_complete = m->complete;
-  return dock_exec_write(x, DOCK_T_LATCH_STATUS, &st, s->step);
+  return write_status(m, x, s);
 }
 
 /* The controller's commands are read only for their writer's liveliness: that is the fault.

@@ -27,6 +27,11 @@ set(FIG4_FILES "fig4.csv fig4_curves.csv fig4.json fig4.png")
 add_test(NAME explore_studies_match_independent_computations
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_study_correctness.py ${CMAKE_BINARY_DIR}/bin ${WORK}/correctness)
 set_tests_properties(explore_studies_match_independent_computations PROPERTIES TIMEOUT 300)
+# --rerun I and --keep-runs: a run again, bit for bit, inside the study and through dock-sim --design;
+# montecarlo.json's numbers read back to the CSV's doubles, with its provenance
+add_test(NAME explore_montecarlo_rerun_reproduces_the_row_bit_for_bit
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_rerun.py ${CMAKE_BINARY_DIR}/bin ${WORK}/rerun)
+set_tests_properties(explore_montecarlo_rerun_reproduces_the_row_bit_for_bit PROPERTIES TIMEOUT 120)
 # Monte Carlo rows (verdict, loads, strokes) equal dock-sim runs of their draws
 add_test(NAME explore_montecarlo_rows_equal_dock_sim_runs
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_mc_rows.py ${CMAKE_BINARY_DIR}/bin ${WORK}/mc_rows)

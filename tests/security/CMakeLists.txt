@@ -58,6 +58,13 @@ add_test(NAME security_forged_pmd_dispose_stack_rides_through_or_ends_cleanly
                  ${CMAKE_CURRENT_BINARY_DIR}/forged_pmd 98 lockstep realtime)
 set_tests_properties(security_forged_pmd_dispose_stack_rides_through_or_ends_cleanly PROPERTIES
                      TIMEOUT 120 LABELS "dds;security" ENVIRONMENT "${PMD_ENV}")
+# The same forgery naming dock-plant, sent to dock-latch-monitor: the plant's durable LatchSensor
+# history comes again from step 0 and the monitor observes each step once (domain 226)
+add_test(NAME security_forged_pmd_to_monitor_history_replay_observed_once_matches_sim
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/forged_pmd_monitor.sh ${CMAKE_BINARY_DIR}/bin ${CMAKE_BINARY_DIR}/tests
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/forged_pmd_monitor 226)
+set_tests_properties(security_forged_pmd_to_monitor_history_replay_observed_once_matches_sim PROPERTIES
+                     TIMEOUT 150 LABELS "dds;security" ENVIRONMENT "CYCLONEDDS_URI=")
 add_test(NAME security_forged_pmd_dispose_secure_stack_rides_through_or_ends_cleanly
          COMMAND ${PMD_TEST} --pki ${SEC_PKI} ${CMAKE_BINARY_DIR}/bin ${CMAKE_BINARY_DIR}/tests ${CMAKE_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/forged_pmd_secure 99 secure-lockstep secure-realtime)
