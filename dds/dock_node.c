@@ -97,7 +97,7 @@ int dock_node_parse_common(const char *prog, int argc, char **argv, int i, dock_
     return 2;
   }
   const char *f = argv[i];
-  static const char *const valued[] = {"--domain", "--dds-config", "--time", "--docking-id", "--startup-timeout",
+  static const char *const valued[] = {"--domain", "--dds-config", "--security-dir", "--time", "--docking-id", "--startup-timeout",
                                        "--step-timeout", "--rt-priority", "--cpu", "--lease-ms",
                                        "--deadline-ms", NULL};
   int is_common = 0;
@@ -116,6 +116,8 @@ int dock_node_parse_common(const char *prog, int argc, char **argv, int i, dock_
     o->domain = (int)x;
   } else if (strcmp(f, "--dds-config") == 0) {
     o->dds_config = v;
+  } else if (strcmp(f, "--security-dir") == 0) {
+    o->security_dir = v;
   } else if (strcmp(f, "--time") == 0) {
     if (strcmp(v, "lockstep") == 0)
       o->time_mode = DOCK_TIME_LOCKSTEP;
@@ -154,6 +156,7 @@ int dock_node_parse_common(const char *prog, int argc, char **argv, int i, dock_
 
 const struct option dock_node_common_options[] = {
     {"domain", required_argument, NULL, 0},          {"dds-config", required_argument, NULL, 0},
+    {"security-dir", required_argument, NULL, 0},
     {"time", required_argument, NULL, 0},            {"docking-id", required_argument, NULL, 0},
     {"startup-timeout", required_argument, NULL, 0}, {"step-timeout", required_argument, NULL, 0},
     {"rt-priority", required_argument, NULL, 0},     {"cpu", required_argument, NULL, 0},
@@ -165,6 +168,8 @@ const char *dock_node_common_usage(void)
   return "  --domain N            DDS domain id (default 0)\n"
          "  --dds-config FILE     Cyclone DDS XML config, added after $CYCLONEDDS_URI (Cyclone merges the list:\n"
          "                        FILE wins where both set a value); neither: a built-in loopback-only one\n"
+         "  --security-dir DIR    DDS Security: add DIR/<program>/cyclonedds.xml, this role's whole config (identity,\n"
+         "                        permissions, governance, network; deploy/security/make-test-pki.sh lays one out)\n"
          "  --time MODE           lockstep (default) or realtime\n"
          "  --docking-id N        docking instance key (default 1)\n"
          "  --startup-timeout S   give up if peers do not appear within S seconds (default 30)\n"
@@ -254,32 +259,41 @@ char *dock_node_config_uri(const char *abs_file)
   return uri;
 }
 
+/* CYCLONEDDS_URI gets FILE added after what it holds (@p flag names where FILE came from). */
+static int add_config_file(dock_node *n, const char *flag, const char *file)
+{
+  char abs[PATH_MAX];
+  if (realpath(file, abs) == NULL || access(abs, R_OK) != 0) {
+    dock_node_log(n, "%s: %s: cannot read it (%s)", flag, file, strerror(errno));
+    return DOCK_ERR_IO;
+  }
+  char *uri = dock_node_config_uri(abs);
+  if (uri == NULL || setenv("CYCLONEDDS_URI", uri, 1) != 0) {
+    free(uri);
+    dock_node_log(n, "%s: %s: cannot set CYCLONEDDS_URI", flag, abs);
+    return DOCK_ERR_IO;
+  }
+  free(uri);
+  return DOCK_OK;
+}
+
+/* $CYCLONEDDS_URI, then --dds-config, then --security-dir's file of this role (a whole config:
+ * its interfaces too, which Cyclone adds up, so nothing else should name them): Cyclone merges the
+ * list, the last one winning where two set a value. Nothing at all: the built-in loopback config,
+ * never Cyclone's own default (it multicasts on the first real interface). */
 static int choose_config(dock_node *n, char *desc, size_t len)
 {
-  if (n->opt.dds_config != NULL) {
-    char abs[PATH_MAX];
-    if (realpath(n->opt.dds_config, abs) == NULL || access(abs, R_OK) != 0) {
-      dock_node_log(n, "--dds-config %s: cannot read it (%s)", n->opt.dds_config, strerror(errno));
-      return DOCK_ERR_IO;
-    }
-    char *uri = dock_node_config_uri(abs);
-    if (uri == NULL || setenv("CYCLONEDDS_URI", uri, 1) != 0) {
-      free(uri);
-      dock_node_log(n, "--dds-config %s: cannot set CYCLONEDDS_URI", abs);
-      return DOCK_ERR_IO;
-    }
-    snprintf(desc, len, "%s", uri);
-    free(uri);
-    return DOCK_OK;
-  }
   const char *env = getenv("CYCLONEDDS_URI");
-  if (env != NULL && env[0] != '\0') {
-    snprintf(desc, len, "CYCLONEDDS_URI=%s", env);
-    return DOCK_OK;
+  bool builtin = (env == NULL || env[0] == '\0') && n->opt.dds_config == NULL && n->opt.security_dir == NULL;
+  if (builtin) setenv("CYCLONEDDS_URI", DOCK_LOOPBACK_CONFIG, 1);
+  int rc = n->opt.dds_config != NULL ? add_config_file(n, "--dds-config", n->opt.dds_config) : DOCK_OK;
+  if (rc == DOCK_OK && n->opt.security_dir != NULL) {
+    char file[PATH_MAX];
+    snprintf(file, sizeof file, "%s/%s/cyclonedds.xml", n->opt.security_dir, n->name);
+    rc = add_config_file(n, "--security-dir", file);
   }
-  /* Never Cyclone's own default: it multicasts on the first real interface. */
-  setenv("CYCLONEDDS_URI", DOCK_LOOPBACK_CONFIG, 1);
-  snprintf(desc, len, "built-in loopback-only config");
+  if (rc != DOCK_OK) return rc;
+  snprintf(desc, len, "%s", builtin ? "built-in loopback-only config" : getenv("CYCLONEDDS_URI"));
   return DOCK_OK;
 }
 

@@ -48,6 +48,7 @@ typedef struct launch {
   int n_args;
   const char *out_dir;
   char config[PATH_MAX];
+  char security_dir[PATH_MAX]; /* --security-dir DIR, absolute ("" if not given): passed to every node */
   double timeout, delay_recorder;
   bool plot;
   bool composed;                /* --composed: the components as threads of this process */
@@ -83,6 +84,8 @@ static void usage(FILE *out)
           "  --domain N            DDS domain id (default: the first one from 0 free for this docking on this host; one run per domain and docking)\n"
           "  --dds-config FILE     Cyclone config, added after $CYCLONEDDS_URI (default: cyclonedds-loopback.xml in\n"
           "                        ../share/impact_docking/ of this program)\n"
+          "  --security-dir DIR    DDS Security: each process adds DIR/<its program>/cyclonedds.xml, its role's whole\n"
+          "                        config (identity, permissions, governance, network), instead of the default above\n"
           "  --time MODE           lockstep (default) or realtime\n"
           "  --docking-id N        docking instance key (default 1)\n"
           "  --startup-timeout S   passed to the processes (default 30)\n"
@@ -323,7 +326,8 @@ static int parse(launch *L, int argc, char **argv)
                        strcmp(f, "--docking-id") == 0 || strcmp(f, "--startup-timeout") == 0 ||
                        strcmp(f, "--step-timeout") == 0 || strcmp(f, "--rt-priority") == 0 || strcmp(f, "--cpu") == 0 ||
                        strcmp(f, "--lease-ms") == 0 || strcmp(f, "--deadline-ms") == 0;
-    bool valued = passthrough || strcmp(f, "--out") == 0 || strcmp(f, "--dds-config") == 0 || strcmp(f, "--replace") == 0 ||
+    bool valued = passthrough || strcmp(f, "--out") == 0 || strcmp(f, "--dds-config") == 0 ||
+                  strcmp(f, "--security-dir") == 0 || strcmp(f, "--replace") == 0 ||
                   strcmp(f, "--timeout") == 0 || strcmp(f, "--delay-recorder") == 0;
     if (strcmp(f, "--help") == 0 || strcmp(f, "-h") == 0) {
       usage(stdout);
@@ -395,6 +399,11 @@ static int parse(launch *L, int argc, char **argv)
       L->replace[which] = eq + 1;
     } else if (strcmp(f, "--dds-config") == 0) {
       dds_config = v;
+    } else if (strcmp(f, "--security-dir") == 0) {
+      if (realpath(v, L->security_dir) == NULL) {
+        fprintf(stderr, NAME ": --security-dir %s: no such folder\n", v);
+        return DOCK_EXIT_BAD_INPUT;
+      }
     } else {
       char *end;
       double x = strtod(v, &end);
@@ -415,7 +424,7 @@ static int parse(launch *L, int argc, char **argv)
       fprintf(stderr, NAME ": --dds-config %s: cannot read it\n", dds_config);
       return DOCK_EXIT_BAD_INPUT;
     }
-  } else if (default_config(L) != 0) {
+  } else if (L->security_dir[0] == '\0' && default_config(L) != 0) {
     return DOCK_EXIT_BAD_INPUT;
   }
   for (int k = 0; L->composed && k < C_COUNT; k++)
@@ -424,9 +433,17 @@ static int parse(launch *L, int argc, char **argv)
       return DOCK_EXIT_BAD_INPUT;
     }
   /* composed: one CYCLONEDDS_URI, set before any thread exists (setenv is not thread-safe) */
-  if (!L->composed) {
+  if (!L->composed && L->config[0] != '\0') { /* with --security-dir alone, each role's file is its whole config */
     L->args[L->n_args++] = "--dds-config";
     L->args[L->n_args++] = L->config;
+  }
+  if (L->security_dir[0] != '\0') {
+    if (L->composed) { /* one process, one CYCLONEDDS_URI: the roles' identities cannot differ */
+      fprintf(stderr, NAME ": --security-dir gives each process its own identity: it cannot be --composed\n");
+      return DOCK_EXIT_BAD_INPUT;
+    }
+    L->args[L->n_args++] = "--security-dir";
+    L->args[L->n_args++] = L->security_dir;
   }
   /* The scenario is checked here first, so that a typo gives one message, not five. */
   dock_params prm;
@@ -488,7 +505,8 @@ static int run(int argc, char **argv)
     fprintf(stderr, NAME ": starting the components as threads of this process with %s\n", L.config);
     status = dock_compose_run(L.args, L.n_args, L.out_dir, L.delay_recorder, L.timeout);
   } else {
-    fprintf(stderr, NAME ": starting the processes with %s\n", L.config);
+    fprintf(stderr, NAME ": starting the processes with %s%s%s\n", L.config, L.config[0] && L.security_dir[0] ? " and " : "",
+            L.security_dir[0] ? "each role's config in --security-dir" : "");
     status = supervise(&L);
     stop_all(&L, 5.0);
   }
