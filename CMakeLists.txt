@@ -54,6 +54,7 @@ if(DOCK_WITH_DDS)
   add_subdirectory(dds)
   add_subdirectory(components/recorder)
   add_subdirectory(tools)
+  add_subdirectory(components/console)
 endif()
 
 option(DOCK_FUZZ "Build the libFuzzer targets (needs clang)" OFF)

@@ -6,7 +6,7 @@ target_link_libraries(dock-qos-table PRIVATE dock_node)
 # installed, bin/../share/ in the build tree (this copy); no source path is compiled in.
 configure_file(${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml ${CMAKE_BINARY_DIR}/share/cyclonedds-loopback.xml
                COPYONLY)
-add_executable(dock-launch dock_launch_main.c dock_compose.c dock_domain_lock.c)
+add_executable(dock-launch dock_launch_main.c dock_compose.c dock_domain_lock.c dock_launch_console.c)
 # --composed runs the very components as threads of this process
 target_link_libraries(dock-launch PRIVATE dock_sim dock_plant_node dock_gnc_node dock_impedance_node
                       dock_latch_monitor_node dock_recorder_node)

@@ -22,6 +22,7 @@
 #include "dock_cli.h"
 #include "dock_compose.h"
 #include "dock_domain_lock.h"
+#include "dock_launch_console.h"
 #include "dock_node.h"
 #include "dock_output.h"
 #include "dock_paths.h"
@@ -55,6 +56,8 @@ typedef struct launch {
   unsigned docking_id;          /* --docking-id K (default 1): the domain lock is per docking */
   char domain_text[16];
   const char *replace[C_COUNT]; /* --replace NAME=PATH: another program in that role */
+  const char *console;          /* --console / --console-listen ADDR:PORT: dock-console beside the stack (NULL: none) */
+  double console_linger;        /* [s] --console-linger S: it serves the finished run this long */
 } launch;
 
 static volatile sig_atomic_t stop_signal = 0;
@@ -90,6 +93,9 @@ static void usage(FILE *out)
           "  --delay-recorder S    start dock-recorder S seconds after the others (a late joiner)\n"
           "  --no-plot             do not render the plots\n"
           "  --replace NAME=PATH   run PATH in the role of NAME (e.g. dock-impedance=./fault-injector)\n"
+          "  --console             also start dock-console (the live mission console, docs/console.md) at 127.0.0.1:8090\n"
+          "  --console-listen A:P  ... at this address instead (implies --console)\n"
+          "  --console-linger S    the console serves the finished run S seconds more (default 0; Ctrl-C ends it)\n"
           "  --composed            run the five components as threads of this one process (same topics, QoS, executor)\n"
           "  --rt-priority N       passed to the components: SCHED_FIFO priority N, memory locked\n"
           "  --cpu LIST            passed to the components: their CPU affinity, e.g. 1 or 0,1\n"
@@ -323,7 +329,8 @@ static int parse(launch *L, int argc, char **argv)
                        strcmp(f, "--step-timeout") == 0 || strcmp(f, "--rt-priority") == 0 || strcmp(f, "--cpu") == 0 ||
                        strcmp(f, "--lease-ms") == 0 || strcmp(f, "--deadline-ms") == 0;
     bool valued = passthrough || strcmp(f, "--out") == 0 || strcmp(f, "--dds-config") == 0 || strcmp(f, "--replace") == 0 ||
-                  strcmp(f, "--timeout") == 0 || strcmp(f, "--delay-recorder") == 0;
+                  strcmp(f, "--timeout") == 0 || strcmp(f, "--delay-recorder") == 0 ||
+                  strcmp(f, "--console-listen") == 0 || strcmp(f, "--console-linger") == 0;
     if (strcmp(f, "--help") == 0 || strcmp(f, "-h") == 0) {
       usage(stdout);
       return 0;
@@ -338,6 +345,10 @@ static int parse(launch *L, int argc, char **argv)
     }
     if (strcmp(f, "--composed") == 0) {
       L->composed = true;
+      continue;
+    }
+    if (strcmp(f, "--console") == 0) {
+      if (L->console == NULL) L->console = "127.0.0.1:8090";
       continue;
     }
     if (!valued) {
@@ -390,6 +401,8 @@ static int parse(launch *L, int argc, char **argv)
       L->replace[which] = eq + 1;
     } else if (strcmp(f, "--dds-config") == 0) {
       dds_config = v;
+    } else if (strcmp(f, "--console-listen") == 0) {
+      L->console = v; /* dock-console checks it, and refuses a bad one at its start */
     } else {
       char *end;
       double x = strtod(v, &end);
@@ -398,6 +411,7 @@ static int parse(launch *L, int argc, char **argv)
         return DOCK_EXIT_BAD_INPUT;
       }
       if (strcmp(f, "--timeout") == 0) L->timeout = x;
+      else if (strcmp(f, "--console-linger") == 0) L->console_linger = x;
       else L->delay_recorder = x;
     }
   }
@@ -473,6 +487,16 @@ int main(int argc, char **argv)
   L.args[L.n_args++] = L.domain_text;
   if (L.domain < 0) fprintf(stderr, NAME ": domain %d (the first free one on this host)\n", claimed);
   int status;
+  /* the console gets the stack's flags (domain, docking, timing, config) and reads the whole run */
+  const char *cargs[MAX_ARGS];
+  int nc = 0;
+  for (int i = 0; i < L.n_args; i++) cargs[nc++] = L.args[i];
+  if (L.composed) {
+    cargs[nc++] = "--dds-config";
+    cargs[nc++] = L.config;
+  }
+  pid_t console = L.console ? dock_launch_console_start(L.bin_dir, L.console, cargs, nc) : 0;
+  if (console < 0) return DOCK_EXIT_FAILURE;
   if (L.composed) {
     char uri[PATH_MAX + 16];
     snprintf(uri, sizeof uri, "file://%s", L.config);
@@ -487,6 +511,8 @@ int main(int argc, char **argv)
   char pids[PATH_MAX + 16];
   snprintf(pids, sizeof pids, "%s/launch.pids", L.out_dir);
   unlink(pids);
+  for (double s = 0; console > 0 && status == 0 && s < L.console_linger && !signal_seen(&L); s += 0.1) nap_ms(100);
+  dock_launch_console_stop(console);
   if (status != 0) return status;
   /* A signal that came once the recorder had written a complete run: the files are whole and say
    * so (recording.json run_end complete); the plots are not rendered (or not all), and the exit
