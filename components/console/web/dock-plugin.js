@@ -32,6 +32,7 @@
     dictionary: null,
     values: {},        // key -> newest {utc, value}
     received: 0,       // live samples received
+    taps: [],          // functions given every live sample, whole (a test's hook)
     listeners: {}      // key -> Set of callbacks
   };
 
@@ -39,7 +40,8 @@
 
   function pointObject(topic, f) {
     return {
-      identifier: id(f.key), name: f.key + (f.unit && f.unit !== '-' ? ' [' + f.unit + ']' : ''),
+      identifier: id(f.key),
+      name: f.key + (f.name !== f.field ? ' (' + f.name + ')' : '') + (f.unit && f.unit !== '-' ? ' [' + f.unit + ']' : ''),
       type: 'docking.point', location: NS + ':topic.' + topic.name,
       notes: f.doc, unit: f.unit,
       telemetry: {
@@ -74,7 +76,7 @@
       objects[o.identifier.key] = o;
       const col = i % 2, row = Math.floor(i / 2);
       return { type: 'subobject-view', identifier: o.identifier, id: 'item-' + p.id, hasFrame: true,
-               x: 1 + col * 61, y: 1 + row * 23, width: 60, height: 22 };
+               x: 1 + col * 47, y: 1 + row * 21, width: 46, height: 20 };
     });
     objects.display = { identifier: id('display'), name: 'Docking ' + dict.docking_id + ': live display',
                         type: 'layout', location: NS + ':root', composition: items.map((it) => it.identifier),
@@ -90,6 +92,7 @@
     es.onmessage = (ev) => {
       JSON.parse(ev.data).forEach((d) => {
         api.received++;
+        api.taps.forEach((f) => f(d));
         Object.keys(d.values).forEach((k) => {
           const datum = { utc: d.utc, value: d.values[k] };
           api.values[k] = datum;
@@ -124,7 +127,9 @@
       const objects = buildObjects(dict);
       openmct.types.addType('docking.point', { name: 'Docking telemetry point', cssClass: 'icon-telemetry' });
       openmct.objects.addRoot(id('root'));
-      openmct.objects.addProvider(NS, { get: (ident) => Promise.resolve(objects[ident.key]) });
+      // in memory only: the views may adjust their objects (a plot its series), nothing is persisted
+      const keep = (o) => { objects[o.identifier.key] = o; return Promise.resolve(true); };
+      openmct.objects.addProvider(NS, { get: (ident) => Promise.resolve(objects[ident.key]), create: keep, update: keep });
       openmct.telemetry.addProvider(telemetry);
       return fetch('api/status').then((r) => r.json());
     }).then((status) => {
