@@ -1,4 +1,5 @@
 /* dock-console's telemetry dictionary (console_dict.h). */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -106,6 +107,19 @@ const console_field *console_dict_find(const console_dict *d, const char *key)
   return NULL;
 }
 
+/* A double as the shortest text that reads back to it bit for bit (%.17g): cJSON's own printing
+ * rounds to 15 digits when they compare equal within an epsilon, and a plot would differ from the
+ * recording in the last bits. Not finite: null (JSON has no NaN). */
+static cJSON *double_json(const unsigned char *p)
+{
+  double v;
+  memcpy(&v, p, sizeof v);
+  if (!isfinite(v)) return cJSON_CreateNull();
+  char text[32];
+  snprintf(text, sizeof text, "%.17g", v);
+  return cJSON_CreateRaw(text);
+}
+
 cJSON *console_field_json(const console_field *c, const void *sample)
 {
   const unsigned char *p = (const unsigned char *)sample + c->f->offset + (size_t)c->index * (c->f->size / (size_t)c->f->count);
@@ -114,7 +128,7 @@ cJSON *console_field_json(const console_field *c, const void *sample)
     case DOCK_F_I32: { int32_t v; memcpy(&v, p, sizeof v); return cJSON_CreateNumber(v); }
     case DOCK_F_I64: { int64_t v; memcpy(&v, p, sizeof v); return cJSON_CreateNumber((double)v); }
     case DOCK_F_U64: { uint64_t v; memcpy(&v, p, sizeof v); return cJSON_CreateNumber((double)v); }
-    case DOCK_F_F64: { double v; memcpy(&v, p, sizeof v); return v == v ? cJSON_CreateNumber(v) : cJSON_CreateNull(); }
+    case DOCK_F_F64: return double_json(p);
     case DOCK_F_BOOL: return cJSON_CreateNumber(*p ? 1 : 0);
     case DOCK_F_ENUM: { int v; memcpy(&v, p, sizeof v); return cJSON_CreateNumber(v); }
     case DOCK_F_STRING: {

@@ -141,6 +141,13 @@ static bool number_arg(struct MHD_Connection *c, const char *name, double dflt, 
   return s[0] != '\0' && *end == '\0' && errno == 0 && isfinite(*v) && *v >= lo && *v <= hi;
 }
 
+/* [ns] of @p ms in [0, 1e15]: whole milliseconds exactly (a double holds no 19-digit ns count exactly). */
+static int64_t ms_to_ns(double ms)
+{
+  double whole = floor(ms);
+  return (int64_t)whole * 1000000 + (int64_t)llround((ms - whole) * 1e6);
+}
+
 static enum MHD_Result serve_history(console_http *h, struct MHD_Connection *c)
 {
   const char *key = MHD_lookup_connection_value(c, MHD_GET_ARGUMENT_KIND, "key");
@@ -156,8 +163,7 @@ static enum MHD_Result serve_history(console_http *h, struct MHD_Connection *c)
   if (strategy != NULL && strcmp(strategy, "latest") == 0) max = 1;
   q.rows = cJSON_CreateArray();
   pthread_mutex_lock(&h->store->mu);
-  console_store_range(h->store, q.f->topic, (int64_t)(start * 1e6), (int64_t)fmin(end * 1e6, 9e18), (int64_t)max,
-                      history_row, &q);
+  console_store_range(h->store, q.f->topic, ms_to_ns(start), ms_to_ns(end), (int64_t)max, history_row, &q);
   pthread_mutex_unlock(&h->store->mu);
   return answer_json(c, MHD_HTTP_OK, q.rows);
 }
