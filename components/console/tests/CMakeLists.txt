@@ -1,6 +1,6 @@
 # dock-console's tests (issue 13): real Cyclone DDS on loopback (CYCLONEDDS_URI empty: every process
 # takes its built-in loopback-only config), the HTTP server on 127.0.0.1 only, ports 18090-18099,
-# domains 226-229 (their own: tests/*/CMakeLists.txt use none of them). A missing tool fails; Debian's
+# domains 225-229 (their own: tests/*/CMakeLists.txt use none of them). A missing tool fails; Debian's
 # /usr/bin/python3 has h5py (scripts/packages/recording.txt), as tests/dds uses it.
 add_executable(check_dictionary check_dictionary.c)
 target_link_libraries(check_dictionary PRIVATE dock_idl_fields dock_node PkgConfig::CJSON)
@@ -22,3 +22,5 @@ console_add_test(console_history_of_a_finished_recording 180
                  /usr/bin/python3 ${HERE}/console_history.py recording ${CONSOLE_BIN} ${CONSOLE_WORK}/recording 228 18096)
 console_add_test(console_browser_shows_the_run_live 240
                  sh ${HERE}/console_browser.sh ${CONSOLE_BIN} ${CONSOLE_WORK}/browser 229 18097)
+console_add_test(console_secure_reads_the_secured_stack 240
+                 sh ${HERE}/console_secure.sh ${CMAKE_SOURCE_DIR} ${CONSOLE_BIN} ${CONSOLE_WORK}/secure 225 18098)
