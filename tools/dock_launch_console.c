@@ -12,7 +12,7 @@
 #include "dock_launch_console.h"
 
 #define MAX_ARGS 300
-/* [s] dock-console joins the domain and binds its port well within this; dying sooner is a failure */
+/* [s] dock-console checks its flags, joins the domain and binds its port well within this */
 #define CONSOLE_START_S 1.0
 
 static void nap_ms(long ms)
@@ -53,7 +53,7 @@ pid_t dock_launch_console_start(const char *bin_dir, const char *listen, const c
     if (waitpid(pid, &st, WNOHANG) == pid) {
       fprintf(stderr, "dock-launch: dock-console ended at its start (status %d; its line above says why)\n",
               WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st));
-      return -1;
+      return WIFEXITED(st) && WEXITSTATUS(st) == 2 ? DOCK_CONSOLE_BAD_INPUT : -1;
     }
     nap_ms(50);
   }

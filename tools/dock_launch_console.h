@@ -9,8 +9,12 @@
 
 #include <sys/types.h>
 
+/** dock_launch_console_start's answer when dock-console refused its flags (exit 2: a bad --console-listen). */
+#define DOCK_CONSOLE_BAD_INPUT (-2)
+
 /** Start BIN_DIR/dock-console --listen @p listen with the stack's flags @p args (its domain, docking,
- * timing, config) and wait until it serves. @return its pid, or -1 (one line printed). */
+ * timing, config); it has 1 s to fail at its start (a bad flag, a port in use), else it runs.
+ * @return its pid, DOCK_CONSOLE_BAD_INPUT, or -1 (one line printed by it or here). */
 pid_t dock_launch_console_start(const char *bin_dir, const char *listen, const char *const *args, int n_args);
 
 /** SIGTERM, then reap it (SIGKILL after 5 s). */

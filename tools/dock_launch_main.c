@@ -447,6 +447,17 @@ static int parse(launch *L, int argc, char **argv)
   return -1;
 }
 
+/* The end with --console: after a good run it serves --console-linger seconds more (a signal ends
+ * that), then it is stopped. @return @p rc. */
+static int console_done(const launch *L, pid_t console, int rc)
+{
+  if (console > 0 && rc == 0 && L->console_linger > 0)
+    fprintf(stderr, NAME ": dock-console serves the finished run %g s more (Ctrl-C ends it)\n", L->console_linger);
+  for (double s = 0; console > 0 && rc == 0 && s < L->console_linger && !signal_seen(L); s += 0.1) nap_ms(100);
+  dock_launch_console_stop(console);
+  return rc;
+}
+
 int main(int argc, char **argv)
 {
   static launch L;
@@ -496,7 +507,7 @@ int main(int argc, char **argv)
     cargs[nc++] = L.config;
   }
   pid_t console = L.console ? dock_launch_console_start(L.bin_dir, L.console, cargs, nc) : 0;
-  if (console < 0) return DOCK_EXIT_FAILURE;
+  if (console < 0) return console == DOCK_CONSOLE_BAD_INPUT ? DOCK_EXIT_BAD_INPUT : DOCK_EXIT_FAILURE;
   if (L.composed) {
     char uri[PATH_MAX + 16];
     snprintf(uri, sizeof uri, "file://%s", L.config);
@@ -511,27 +522,25 @@ int main(int argc, char **argv)
   char pids[PATH_MAX + 16];
   snprintf(pids, sizeof pids, "%s/launch.pids", L.out_dir);
   unlink(pids);
-  for (double s = 0; console > 0 && status == 0 && s < L.console_linger && !signal_seen(&L); s += 0.1) nap_ms(100);
-  dock_launch_console_stop(console);
-  if (status != 0) return status;
+  if (status != 0) return console_done(&L, console, status);
   /* A signal that came once the recorder had written a complete run: the files are whole and say
    * so (recording.json run_end complete); the plots are not rendered (or not all), and the exit
    * status is still the signal's, so that a script that interrupted the run sees it. */
   if (signal_seen(&L)) {
     fprintf(stderr, NAME ": stopped by signal %d after the run had completed; no plots\n", signal_seen(&L));
-    return DOCK_EXIT_STOPPED;
+    return console_done(&L, console, DOCK_EXIT_STOPPED);
   }
   if (L.plot) {
     dock_error err = {{0}};
     if (dock_plot_render(L.out_dir, &err) != DOCK_OK) {
       fprintf(stderr, NAME ": %s\n", err.msg);
-      return 1;
+      return console_done(&L, console, 1);
     }
   }
   int v = print_verdict(&L) == 0 ? 0 : 1;
   if (signal_seen(&L) && v == 0) {
     fprintf(stderr, NAME ": stopped by signal %d while rendering the plots (the run had completed)\n", signal_seen(&L));
-    return DOCK_EXIT_STOPPED;
+    return console_done(&L, console, DOCK_EXIT_STOPPED);
   }
-  return v;
+  return console_done(&L, console, v);
 }
