@@ -141,7 +141,10 @@ static bool number_arg(struct MHD_Connection *c, const char *name, double dflt, 
   return s[0] != '\0' && *end == '\0' && errno == 0 && isfinite(*v) && *v >= lo && *v <= hi;
 }
 
-/* [ns] of @p ms in [0, 1e15]: whole milliseconds exactly (a double holds no 19-digit ns count exactly). */
+/* [ms] the latest time a query may name (the year 2255): its nanoseconds fit an int64 */
+#define CONSOLE_MAX_MS 9e12
+
+/* [ns] of @p ms in [0, CONSOLE_MAX_MS]: whole milliseconds exactly (a double holds no 19-digit ns count exactly). */
 static int64_t ms_to_ns(double ms)
 {
   double whole = floor(ms);
@@ -155,8 +158,9 @@ static enum MHD_Result serve_history(console_http *h, struct MHD_Connection *c)
   history q = {console_dict_find(h->dict, key), NULL};
   if (q.f == NULL) return refuse(c, MHD_HTTP_NOT_FOUND, "no such telemetry key (see /api/dictionary)");
   double start, end, max;
-  if (!number_arg(c, "start", 0, 0, 1e15, &start) || !number_arg(c, "end", 1e15, 0, 1e15, &end) || !(start <= end))
-    return refuse(c, MHD_HTTP_BAD_REQUEST, "start and end are milliseconds since 1970, start <= end");
+  if (!number_arg(c, "start", 0, 0, CONSOLE_MAX_MS, &start) || !number_arg(c, "end", CONSOLE_MAX_MS, 0, CONSOLE_MAX_MS, &end) ||
+      !(start <= end))
+    return refuse(c, MHD_HTTP_BAD_REQUEST, "start and end are milliseconds since 1970 in [0, 9e12], start <= end");
   if (!number_arg(c, "max", CONSOLE_HISTORY_MAX, 1, CONSOLE_HISTORY_MAX, &max) || max != floor(max))
     return refuse(c, MHD_HTTP_BAD_REQUEST, "max is an integer in [1, 20000]");
   const char *strategy = MHD_lookup_connection_value(c, MHD_GET_ARGUMENT_KIND, "strategy");

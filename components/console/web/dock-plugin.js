@@ -107,7 +107,7 @@
     supportsRequest: (o) => o.identifier.namespace === NS && o.type === 'docking.point',
     supportsSubscribe: (o) => o.identifier.namespace === NS && o.type === 'docking.point',
     request: (o, opts) => {
-      const q = new URLSearchParams({ key: o.identifier.key, start: Math.floor(opts.start || 0), end: Math.ceil(opts.end || 1e15) });
+      const q = new URLSearchParams({ key: o.identifier.key, start: Math.floor(opts.start || 0), end: Math.ceil(opts.end || 9e12) });
       if (opts.strategy === 'latest') q.set('strategy', 'latest');
       return fetch('api/history?' + q).then((r) => r.json()).then((rows) => {
         if (rows.length && !api.values[o.identifier.key]) api.values[o.identifier.key] = rows[rows.length - 1];
