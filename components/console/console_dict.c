@@ -11,13 +11,6 @@ const char *console_topic_name(int topic)
   return topic == CONSOLE_TOPIC ? "Console" : dock_topic_info_of((dock_topic_id)topic)->name;
 }
 
-int console_topic_of(const char *name)
-{
-  for (int t = 0; t < CONSOLE_N_TOPICS; t++)
-    if (strcmp(console_topic_name(t), name) == 0) return t;
-  return -1;
-}
-
 static const dock_idl_struct *struct_of(int topic)
 {
   if (topic == CONSOLE_TOPIC) return &console_derived_struct;

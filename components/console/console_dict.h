@@ -46,8 +46,6 @@ void console_dict_free(console_dict *d);
 
 /** The topic's name ("LatchSensor", "Console"). */
 const char *console_topic_name(int topic);
-/** The topic whose name is @p name, or -1. */
-int console_topic_of(const char *name);
 
 /** The point with @p key, or NULL. */
 const console_field *console_dict_find(const console_dict *d, const char *key);
