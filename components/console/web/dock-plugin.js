@@ -78,7 +78,7 @@
       return { type: 'subobject-view', identifier: o.identifier, id: 'item-' + p.id, hasFrame: true,
                x: 1 + col * 47, y: 1 + row * 21, width: 46, height: 20 };
     });
-    objects.display = { identifier: id('display'), name: 'Docking ' + dict.docking_id + ': live display',
+    objects.display = { identifier: id('display'), name: 'Docking ' + dict.docking_id + (dict.source === 'live' ? ': live display' : ': display of the recording'),
                         type: 'layout', location: NS + ':root', composition: items.map((it) => it.identifier),
                         configuration: { items: items, layoutGrid: [10, 10], objectStyles: {} } };
     objects.root = { identifier: id('root'), name: 'Impact docking ' + dict.docking_id + ' (' + dict.source + ')',
