@@ -10,6 +10,7 @@ usage: console_history.py live|recording BIN WORK DOMAIN PORT
 """
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -121,9 +122,9 @@ def live():
 
 def recording():
     run = os.path.join(work, "run")
-    if not os.path.exists(os.path.join(run, "recording.h5")):  # a run of its own
-        subprocess.run([os.path.join(bin_dir, "dock-launch"), "--out", run, "--domain", domain, "--no-plot"],
-                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=120, check=True)
+    shutil.rmtree(run, ignore_errors=True)  # a run of its own, fresh
+    subprocess.run([os.path.join(bin_dir, "dock-launch"), "--out", run, "--domain", domain, "--no-plot"],
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=120, check=True)
     out = os.path.join(work, "console.out")
     console = subprocess.Popen([os.path.join(bin_dir, "dock-console"), "--recording", run, "--listen", "127.0.0.1:" + port],
                                stdout=open(out, "w"), stderr=subprocess.STDOUT)
