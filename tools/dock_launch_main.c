@@ -22,6 +22,7 @@
 #include "dock_cli.h"
 #include "dock_compose.h"
 #include "dock_domain_lock.h"
+#include "dock_launch_console.h"
 #include "dock_node.h"
 #include "dock_output.h"
 #include "dock_paths.h"
@@ -56,6 +57,8 @@ typedef struct launch {
   unsigned docking_id;          /* --docking-id K (default 1): the domain lock is per docking */
   char domain_text[16];
   const char *replace[C_COUNT]; /* --replace NAME=PATH: another program in that role */
+  const char *console;          /* --console / --console-listen ADDR:PORT: dock-console beside the stack (NULL: none) */
+  double console_linger;        /* [s] --console-linger S: it serves the finished run this long */
 } launch;
 
 static volatile sig_atomic_t stop_signal = 0;
@@ -94,6 +97,9 @@ static void usage(FILE *out)
           "  --delay-recorder S    start dock-recorder S seconds after the others (a late joiner)\n"
           "  --no-plot             do not render the plots\n"
           "  --replace NAME=PATH   run PATH in the role of NAME (e.g. dock-impedance=./fault-injector)\n"
+          "  --console             also start dock-console (the live mission console, docs/console.md) at 127.0.0.1:8090\n"
+          "  --console-listen A:P  ... at this address instead (implies --console)\n"
+          "  --console-linger S    the console serves the finished run S seconds more (default 0; Ctrl-C ends it)\n"
           "  --composed            run the five components as threads of this one process (same topics, QoS, executor)\n"
           "  --rt-priority N       passed to the components: SCHED_FIFO priority N, memory locked\n"
           "  --cpu LIST            passed to the components: their CPU affinity, e.g. 1 or 0,1\n"
@@ -328,7 +334,8 @@ static int parse(launch *L, int argc, char **argv)
                        strcmp(f, "--lease-ms") == 0 || strcmp(f, "--deadline-ms") == 0;
     bool valued = passthrough || strcmp(f, "--out") == 0 || strcmp(f, "--dds-config") == 0 ||
                   strcmp(f, "--security-dir") == 0 || strcmp(f, "--replace") == 0 ||
-                  strcmp(f, "--timeout") == 0 || strcmp(f, "--delay-recorder") == 0;
+                  strcmp(f, "--timeout") == 0 || strcmp(f, "--delay-recorder") == 0 ||
+                  strcmp(f, "--console-listen") == 0 || strcmp(f, "--console-linger") == 0;
     if (strcmp(f, "--help") == 0 || strcmp(f, "-h") == 0) {
       usage(stdout);
       return 0;
@@ -347,6 +354,10 @@ static int parse(launch *L, int argc, char **argv)
     }
     if (strcmp(f, "--composed") == 0) {
       L->composed = true;
+      continue;
+    }
+    if (strcmp(f, "--console") == 0) {
+      if (L->console == NULL) L->console = "127.0.0.1:8090";
       continue;
     }
     if (!valued) {
@@ -404,6 +415,8 @@ static int parse(launch *L, int argc, char **argv)
         fprintf(stderr, NAME ": --security-dir %s: no such folder\n", v);
         return DOCK_EXIT_BAD_INPUT;
       }
+    } else if (strcmp(f, "--console-listen") == 0) {
+      L->console = v; /* dock-console checks it, and refuses a bad one at its start */
     } else {
       char *end;
       double x = strtod(v, &end);
@@ -412,6 +425,7 @@ static int parse(launch *L, int argc, char **argv)
         return DOCK_EXIT_BAD_INPUT;
       }
       if (strcmp(f, "--timeout") == 0) L->timeout = x;
+      else if (strcmp(f, "--console-linger") == 0) L->console_linger = x;
       else L->delay_recorder = x;
     }
   }
@@ -455,6 +469,17 @@ static int parse(launch *L, int argc, char **argv)
   return -1;
 }
 
+/* The end with --console: after a good run it serves --console-linger seconds more (a signal ends
+ * that), then it is stopped. @return @p rc. */
+static int console_done(const launch *L, pid_t console, int rc)
+{
+  if (console > 0 && rc == 0 && L->console_linger > 0)
+    fprintf(stderr, NAME ": dock-console serves the finished run %g s more (Ctrl-C ends it)\n", L->console_linger);
+  for (double s = 0; console > 0 && rc == 0 && s < L->console_linger && !signal_seen(L); s += 0.1) nap_ms(100);
+  dock_launch_console_stop(console);
+  return rc;
+}
+
 static int run(int argc, char **argv)
 {
   static launch L;
@@ -495,6 +520,16 @@ static int run(int argc, char **argv)
   L.args[L.n_args++] = L.domain_text;
   if (L.domain < 0) fprintf(stderr, NAME ": domain %d (the first free one on this host)\n", claimed);
   int status;
+  /* the console gets the stack's flags (domain, docking, timing, config) and reads the whole run */
+  const char *cargs[MAX_ARGS];
+  int nc = 0;
+  for (int i = 0; i < L.n_args; i++) cargs[nc++] = L.args[i];
+  if (L.composed) {
+    cargs[nc++] = "--dds-config";
+    cargs[nc++] = L.config;
+  }
+  pid_t console = L.console ? dock_launch_console_start(L.bin_dir, L.console, cargs, nc) : 0;
+  if (console < 0) return console == DOCK_CONSOLE_BAD_INPUT ? DOCK_EXIT_BAD_INPUT : DOCK_EXIT_FAILURE;
   if (L.composed) {
     char *uri = dock_node_config_uri(L.config); /* added to CYCLONEDDS_URI, as each node does */
     if (uri == NULL || setenv("CYCLONEDDS_URI", uri, 1) != 0) {
@@ -513,27 +548,27 @@ static int run(int argc, char **argv)
   char pids[PATH_MAX + 16];
   snprintf(pids, sizeof pids, "%s/launch.pids", L.out_dir);
   unlink(pids);
-  if (status != 0) return status;
+  if (status != 0) return console_done(&L, console, status);
   /* A signal that came once the recorder had written a complete run: the files are whole and say
    * so (recording.json run_end complete); the plots are not rendered (or not all), and the exit
    * status is still the signal's, so that a script that interrupted the run sees it. */
   if (signal_seen(&L)) {
     fprintf(stderr, NAME ": stopped by signal %d after the run had completed; no plots\n", signal_seen(&L));
-    return DOCK_EXIT_STOPPED;
+    return console_done(&L, console, DOCK_EXIT_STOPPED);
   }
   if (L.plot) {
     dock_error err = {{0}};
     if (dock_plot_render(L.out_dir, &err) != DOCK_OK) {
       fprintf(stderr, NAME ": %s\n", err.msg);
-      return 1;
+      return console_done(&L, console, 1);
     }
   }
   int v = print_verdict(&L) == 0 ? 0 : 1;
   if (signal_seen(&L) && v == 0) {
     fprintf(stderr, NAME ": stopped by signal %d while rendering the plots (the run had completed)\n", signal_seen(&L));
-    return DOCK_EXIT_STOPPED;
+    return console_done(&L, console, DOCK_EXIT_STOPPED);
   }
-  return v;
+  return console_done(&L, console, v);
 }
 
 /* getopt_long first (common/dock_cli.h): --opt=value is --opt value */
@@ -542,7 +577,8 @@ int main(int argc, char **argv)
   static const struct option own[] = {
       {"out", required_argument, NULL, 0}, {"replace", required_argument, NULL, 0},
       {"timeout", required_argument, NULL, 0}, {"delay-recorder", required_argument, NULL, 0},
-      {"no-plot", no_argument, NULL, 0}, {"composed", no_argument, NULL, 0}, {NULL, 0, NULL, 0}};
+      {"no-plot", no_argument, NULL, 0}, {"composed", no_argument, NULL, 0}, {"console", no_argument, NULL, 0},
+      {"console-listen", required_argument, NULL, 0}, {"console-linger", required_argument, NULL, 0}, {NULL, 0, NULL, 0}};
   const struct option *const tables[] = {own, dock_node_common_options, dock_cli_scenario_options, NULL};
   return dock_cli_main(NAME, argc, argv, tables, run);
 }
