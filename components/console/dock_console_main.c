@@ -16,6 +16,7 @@
 #include "console_dds.h"
 #include "console_h5.h"
 #include "console_http.h"
+#include "dock_cli.h"
 #include "dock_paths.h"
 #include "dock_version.h"
 
@@ -125,7 +126,7 @@ static int serve(const console_opts *o, console_dds *dds, sigset_t *stop)
   }
 }
 
-int main(int argc, char **argv)
+static int run(int argc, char **argv)
 {
   static console_opts o;
   dock_node_opts_defaults(&o.node);
@@ -175,4 +176,13 @@ int main(int argc, char **argv)
   console_store_free(&s);
   console_dict_free(&d);
   return st;
+}
+
+/* getopt_long first (common/dock_cli.h), as every program: --opt=value is --opt value */
+int main(int argc, char **argv)
+{
+  static const struct option own[] = {{"listen", required_argument, NULL, 0}, {"recording", required_argument, NULL, 0},
+                                      {"ring-mb", required_argument, NULL, 0}, {NULL, 0, NULL, 0}};
+  const struct option *const tables[] = {own, dock_node_common_options, NULL};
+  return dock_cli_main(NAME, argc, argv, tables, run);
 }

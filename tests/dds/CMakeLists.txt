@@ -155,11 +155,11 @@ set_tests_properties(recording_python_example_plots PROPERTIES FIXTURES_REQUIRED
 # The systemd notifications of a Type=notify unit with WatchdogSec= (issue 11 item 3,
 # dds/dock_sd.c): each node of a lockstep case F given its own NOTIFY_SOCKET and WATCHDOG_USEC;
 # READY=1 after RUNNING, WATCHDOG=1 at least every WATCHDOG_USEC/2, STOPPING=1 last, judged at the
-# sockets. Domain 228: 241-250 are above the largest id the nodes accept (232, the port mapping).
-dds_add_test(dds_nodes_notify_systemd_ready_watchdog_stopping 228 180
-             python3 ${HERE}/sd_notify.py ${DDS_BIN} ${DDS_WORK}/sd_notify 228)
+# sockets. Domain 219 (the nodes accept at most 232: the port mapping).
+dds_add_test(dds_nodes_notify_systemd_ready_watchdog_stopping 219 180
+             python3 ${HERE}/sd_notify.py ${DDS_BIN} ${DDS_WORK}/sd_notify 219)
 
 # --dds-config adds to CYCLONEDDS_URI (issue 11 item 4): a fragment in the environment and the
-# loopback file, both applied by Cyclone. Domain 229.
-dds_add_test(dds_config_flag_adds_to_cyclonedds_uri 229 30
-             sh ${HERE}/dds_config_adds.sh ${DDS_BIN}/dock-impedance ${CMAKE_SOURCE_DIR}/deploy/cyclonedds-loopback.xml 229)
+# loopback file, both applied by Cyclone. Domain 220.
+dds_add_test(dds_config_flag_adds_to_cyclonedds_uri 220 30
+             sh ${HERE}/dds_config_adds.sh ${DDS_BIN}/dock-impedance ${CMAKE_SOURCE_DIR}/deploy/cyclonedds-loopback.xml 220)

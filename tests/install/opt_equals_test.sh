@@ -21,6 +21,7 @@ case_of() {
     dock-doctor) echo "|--listen|0" ;;
     dock-plant | dock-gnc | dock-impedance | dock-latch-monitor) echo "|--domain|999" ;;
     dock-recorder) echo "|--lease-ms|1" ;;
+    dock-console) echo "|--ring-mb|0" ;;
     *) return 1 ;;
   esac
 }

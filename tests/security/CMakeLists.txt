@@ -58,17 +58,17 @@ add_test(NAME security_forged_pmd_dispose_stack_rides_through_or_ends_cleanly
                  ${CMAKE_CURRENT_BINARY_DIR}/forged_pmd 98 lockstep realtime)
 set_tests_properties(security_forged_pmd_dispose_stack_rides_through_or_ends_cleanly PROPERTIES
                      TIMEOUT 120 LABELS "dds;security" ENVIRONMENT "${PMD_ENV}")
-# --security-dir: each process its own role's config from one keystore folder (domain 225)
+# --security-dir: each process its own role's config from one keystore folder (domain 217)
 add_test(NAME security_dir_gives_each_process_its_role_config_matches_sim
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/security_dir.sh ${CMAKE_BINARY_DIR}/bin ${SEC_PKI}
-                 ${CMAKE_CURRENT_BINARY_DIR}/security_dir 225)
+                 ${CMAKE_CURRENT_BINARY_DIR}/security_dir 217)
 set_tests_properties(security_dir_gives_each_process_its_role_config_matches_sim PROPERTIES
                      TIMEOUT 150 LABELS "dds;security" FIXTURES_REQUIRED security_pki ENVIRONMENT "CYCLONEDDS_URI=")
 # The same forgery naming dock-plant, sent to dock-latch-monitor: the plant's durable LatchSensor
-# history comes again from step 0 and the monitor observes each step once (domain 226)
+# history comes again from step 0 and the monitor observes each step once (domain 218)
 add_test(NAME security_forged_pmd_to_monitor_history_replay_observed_once_matches_sim
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/forged_pmd_monitor.sh ${CMAKE_BINARY_DIR}/bin ${CMAKE_BINARY_DIR}/tests
-                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/forged_pmd_monitor 226)
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/forged_pmd_monitor 218)
 set_tests_properties(security_forged_pmd_to_monitor_history_replay_observed_once_matches_sim PROPERTIES
                      TIMEOUT 150 LABELS "dds;security" ENVIRONMENT "CYCLONEDDS_URI=")
 add_test(NAME security_forged_pmd_dispose_secure_stack_rides_through_or_ends_cleanly

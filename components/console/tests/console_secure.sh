@@ -6,10 +6,7 @@
 set -u
 src=$1 bin=$2 work=$3 domain=$4 port=$5
 rm -rf "$work" && mkdir -p "$work/roles"
-# The recorder records every topic since issue 12 (recording.h5), beyond its grant's topics (its
-# ThrustCommand topic is refused): here it may read them all, as the console may.
-sed 's/^dock-recorder  *subscribe .*/dock-recorder subscribe */' "$src/deploy/security/grants.txt" >"$work/grants.txt"
-sh "$src/deploy/security/make-test-pki.sh" --grants "$work/grants.txt" "$work/pki" >"$work/pki.log" 2>&1 || { echo "FAIL: make-test-pki.sh: $(tail -3 "$work/pki.log")"; exit 1; }
+sh "$src/deploy/security/make-test-pki.sh" "$work/pki" >"$work/pki.log" 2>&1 || { echo "FAIL: make-test-pki.sh: $(tail -3 "$work/pki.log")"; exit 1; }
 "$bin/dock-console" --domain "$domain" --dds-config "$work/pki/dock-console/cyclonedds.xml" --listen "127.0.0.1:$port" \
   >"$work/console.out" 2>"$work/console.err" &
 console=$!
