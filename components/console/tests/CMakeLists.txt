@@ -22,5 +22,7 @@ console_add_test(console_history_of_a_finished_recording 180
                  /usr/bin/python3 ${HERE}/console_history.py recording ${CONSOLE_BIN} ${CONSOLE_WORK}/recording 228 18096)
 console_add_test(console_browser_shows_the_run_live 240
                  sh ${HERE}/console_browser.sh ${CONSOLE_BIN} ${CONSOLE_WORK}/browser 229 18097)
+console_add_test(console_browser_shows_the_lockstep_run_live 240
+                 sh ${HERE}/console_browser.sh ${CONSOLE_BIN} ${CONSOLE_WORK}/browser_lockstep 221 18099 lockstep)
 console_add_test(console_secure_reads_the_secured_stack 240
                  sh ${HERE}/console_secure.sh ${CMAKE_SOURCE_DIR} ${CONSOLE_BIN} ${CONSOLE_WORK}/secure 225 18098)
