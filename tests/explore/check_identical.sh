@@ -4,7 +4,9 @@
 # Usage: check_identical.sh [--differ] WORK "FILE..." -- COMMAND_A [ARG]... -- COMMAND_B [ARG]...
 # With --differ, every FILE must differ instead (both commands must still succeed): a crash is a
 # failure, never an expected difference.
-# Each command gets "--out WORK/a" (resp. WORK/b) appended. Exit 0 if every FILE is identical,
+# Each command gets "--out WORK/a" (resp. WORK/b) appended. A JSON file is compared without its
+# "command_line" line: the provenance names how each was run, which is what A and B differ in.
+# Exit 0 if every FILE is identical,
 # 1 if one differs or a command fails, 77 (CTest's skip) if a command is "SKIP:reason".
 set -u
 differ=0
@@ -27,9 +29,16 @@ mkdir -p "$work"
 eval "$a --out '$work/a' --quiet" >"$work/a.log" 2>&1 || { echo "FAIL: command A: $a"; cat "$work/a.log"; exit 1; }
 eval "$b --out '$work/b' --quiet" >"$work/b.log" 2>&1 || { echo "FAIL: command B: $b"; cat "$work/b.log"; exit 1; }
 status=0
+same() { # FILE: A's and B's bytes, but for a JSON file's command line
+  case $1 in
+    *.json) grep -v '^[[:space:]]*"command_line":' "$work/a/$1" >"$work/a.cmp" &&
+              grep -v '^[[:space:]]*"command_line":' "$work/b/$1" >"$work/b.cmp" && cmp -s "$work/a.cmp" "$work/b.cmp" ;;
+    *) cmp -s "$work/a/$1" "$work/b/$1" ;;
+  esac
+}
 for f in $files; do
   [ -s "$work/a/$f" ] && [ -s "$work/b/$f" ] || { echo "FAIL: $f missing or empty"; status=1; continue; }
-  if cmp -s "$work/a/$f" "$work/b/$f"; then
+  if same "$f"; then
     if [ $differ -eq 1 ]; then echo "FAIL: $f is identical between A and B"; status=1
     else echo "identical: $f ($(wc -c <"$work/a/$f") bytes)"; fi
   else
