@@ -7,34 +7,6 @@
 #include "dock_output.h"
 #include "dock_scenario_text.h"
 
-/* Events for the summary, as dock-sim collects them. */
-typedef struct kept {
-  dock_trajectory_writer traj;
-  plant_event *events;
-  int n_events, cap_events;
-  dock_error err;
-} kept;
-
-static int on_row(void *user, const dock_row *row)
-{
-  kept *k = user;
-  return dock_trajectory_write(&k->traj, row, &k->err);
-}
-
-static int on_event(void *user, const plant_event *ev)
-{
-  kept *k = user;
-  if (k->n_events == k->cap_events) {
-    int cap = k->cap_events ? 2 * k->cap_events : 64;
-    plant_event *e = realloc(k->events, sizeof *e * (size_t)cap);
-    if (e == NULL) return DOCK_ERR_IO;
-    k->events = e;
-    k->cap_events = cap;
-  }
-  k->events[k->n_events++] = *ev;
-  return DOCK_OK;
-}
-
 /* A scenario as the canonical INI text, bit-exact, written whole or not at all. */
 static int write_scenario(const char *dir, const char *file, const dock_params *p, dock_error *err)
 {
@@ -55,18 +27,19 @@ int dock_study_keep_run(const dock_study_draws *d, long i, const char *dir, plan
   if ((rc = write_scenario(dir, "scenario.ini", &truth, err)) != DOCK_OK ||
       (rc = write_scenario(dir, "design.ini", d->nominal, err)) != DOCK_OK)
     return rc;
-  kept k = {0};
-  if ((rc = dock_trajectory_open(&k.traj, dir, err)) != DOCK_OK) return rc;
-  dock_run_sink sink = {&k, on_row, on_event};
+  dock_trajectory_writer traj;
+  if ((rc = dock_trajectory_open(&traj, dir, err)) != DOCK_OK) return rc;
+  dock_run_collector k = {&traj, NULL, 0, 0, {{0}}};
+  dock_run_sink sink = dock_run_collector_sink(&k);
   dock_run_result r;
   rc = dock_run_designed(&truth, d->nominal, pl, &sink, &r, err);
   if (rc != DOCK_OK) {
-    dock_trajectory_abort(&k.traj);
+    dock_trajectory_abort(&traj);
     if (k.err.msg[0]) *err = k.err;
-  } else if ((rc = dock_trajectory_close(&k.traj, err)) == DOCK_OK) {
+  } else if ((rc = dock_trajectory_close(&traj, err)) == DOCK_OK) {
     rc = dock_summary_write(dir, &truth, &r, k.events, k.n_events, NULL, err);
   }
-  free(k.events);
+  dock_run_collector_free(&k);
   if (rc == DOCK_OK && res != NULL) *res = r;
   snprintf(cmd, cmd_len, "dock-sim --scenario %s/scenario.ini --design %s/design.ini --out %s/dock-sim", dir, dir, dir);
   return rc;

@@ -98,6 +98,39 @@ int dock_trajectory_close(dock_trajectory_writer *w, dock_error *err)
   return dock_write_file_atomic(units, DOCK_TRAJECTORY_HEADER "\n" DOCK_TRAJECTORY_UNITS "\n", err);
 }
 
+static int collect_row(void *user, const dock_row *row)
+{
+  dock_run_collector *c = user;
+  return c->traj ? dock_trajectory_write(c->traj, row, &c->err) : DOCK_OK;
+}
+
+static int collect_event(void *user, const plant_event *ev)
+{
+  dock_run_collector *c = user;
+  if (c->n_events == c->cap_events) {
+    int cap = c->cap_events ? 2 * c->cap_events : 64;
+    plant_event *e = realloc(c->events, sizeof *e * (size_t)cap);
+    if (e == NULL) return DOCK_ERR_IO;
+    c->events = e;
+    c->cap_events = cap;
+  }
+  c->events[c->n_events++] = *ev;
+  return DOCK_OK;
+}
+
+dock_run_sink dock_run_collector_sink(dock_run_collector *c)
+{
+  dock_run_sink s = {c, collect_row, collect_event};
+  return s;
+}
+
+void dock_run_collector_free(dock_run_collector *c)
+{
+  free(c->events);
+  c->events = NULL;
+  c->n_events = c->cap_events = 0;
+}
+
 void dock_trajectory_abort(dock_trajectory_writer *w)
 {
   if (w->fp != NULL) fclose(w->fp);

@@ -40,6 +40,18 @@ int dock_trajectory_close(dock_trajectory_writer *w, dock_error *err);
 /** Close and remove the temporary file (a failed run leaves no partial trajectory). */
 void dock_trajectory_abort(dock_trajectory_writer *w);
 
+/** What dock-sim keeps of a run (dock-explore --rerun too): its rows written to a trajectory (when
+ *  @c traj is set) and its located events, for summary.json. */
+typedef struct dock_run_collector {
+  dock_trajectory_writer *traj; /**< NULL: rows are not written */
+  plant_event *events;          /**< grown as events come; dock_run_collector_free releases it */
+  int n_events, cap_events;
+  dock_error err;               /**< why a row could not be written */
+} dock_run_collector;
+/** The sink of dock_run() that fills @p c. */
+dock_run_sink dock_run_collector_sink(dock_run_collector *c);
+void dock_run_collector_free(dock_run_collector *c);
+
 /** Format one row as the CSV line (with newline) into @p buf. Returns the length. */
 int dock_trajectory_format_row(const dock_row *row, char *buf, size_t len);
 

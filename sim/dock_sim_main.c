@@ -13,33 +13,6 @@
 #include "dock_run.h"
 #include "dock_version.h"
 
-typedef struct recorder {
-  dock_trajectory_writer *traj; /* NULL: rows are not written */
-  plant_event *events;
-  int n_events, cap_events;
-  dock_error err;
-} recorder;
-
-static int on_row(void *user, const dock_row *row)
-{
-  recorder *r = user;
-  return r->traj ? dock_trajectory_write(r->traj, row, &r->err) : DOCK_OK;
-}
-
-static int on_event(void *user, const plant_event *ev)
-{
-  recorder *r = user;
-  if (r->n_events == r->cap_events) {
-    int cap = r->cap_events ? 2 * r->cap_events : 64;
-    plant_event *e = realloc(r->events, sizeof *e * (size_t)cap);
-    if (e == NULL) return DOCK_ERR_IO;
-    r->events = e;
-    r->cap_events = cap;
-  }
-  r->events[r->n_events++] = *ev;
-  return DOCK_OK;
-}
-
 static void usage(FILE *out)
 {
   fprintf(out,
@@ -77,8 +50,8 @@ static int run_bench(const dock_params *prm, long runs)
   static plant pl;
   dock_error err = {{0}};
   dock_run_result res;
-  recorder rec = {0};
-  dock_run_sink sink = {&rec, NULL, on_event};
+  dock_run_collector rec = {0};
+  dock_run_sink sink = dock_run_collector_sink(&rec);
   if (dock_run(prm, &pl, &sink, &res, &err) != DOCK_OK) {
     fprintf(stderr, "dock-sim: %s\n", err.msg);
     return 1;
@@ -109,7 +82,7 @@ static int run_bench(const dock_params *prm, long runs)
   printf("%s\n", text);
   free(text);
   cJSON_Delete(o);
-  free(rec.events);
+  dock_run_collector_free(&rec);
   return 0;
 }
 
@@ -189,7 +162,7 @@ static int run(int argc, char **argv)
 
   static plant pl; /* ~20 kB of matrices: kept off the stack */
   dock_trajectory_writer traj;
-  recorder rec = {0};
+  dock_run_collector rec = {0};
   if (out_dir != NULL) {
     if (dock_trajectory_open(&traj, out_dir, &err) != DOCK_OK) {
       fprintf(stderr, "dock-sim: %s\n", err.msg);
@@ -197,14 +170,14 @@ static int run(int argc, char **argv)
     }
     rec.traj = &traj;
   }
-  dock_run_sink sink = {&rec, on_row, on_event};
+  dock_run_sink sink = dock_run_collector_sink(&rec);
   dock_run_result res;
   int rc = dock_run_designed(&run_prm, &design, &pl, &sink, &res, &err);
   if (refined) res.U_planned = true;
   if (rc != DOCK_OK) {
     if (rec.traj) dock_trajectory_abort(rec.traj);
     fprintf(stderr, "dock-sim: %s\n", rec.err.msg[0] ? rec.err.msg : err.msg);
-    free(rec.events);
+    dock_run_collector_free(&rec);
     return rc == DOCK_ERR_BAD_PARAM ? DOCK_EXIT_BAD_INPUT : 1;
   }
   int status = 0;
@@ -231,7 +204,7 @@ static int run(int argc, char **argv)
       printf("output             %s/trajectory.csv, %s/summary.json%s\n", out_dir, out_dir,
              plot ? " and *.png" : "");
   }
-  free(rec.events);
+  dock_run_collector_free(&rec);
   return status;
 }
 

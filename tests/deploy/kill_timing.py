@@ -5,7 +5,8 @@ Reads the recorder's files of a real-time run (commands.csv, truth_rx.csv, traje
 recording.json) and the kill instant the test took on CLOCK_MONOTONIC, the recorder's clock for
 arrivals. The safe-state time is between source timestamps (the middleware's stamps when the
 controller wrote its last command and when the plant wrote the first zero-force row); the
-detection time between arrivals at the recorder (the last command, the FaultReport). Prints 'safe_ms=S detect_ms=D zero_after_kill=N' and exits 1 (saying why) unless
+detection time from the kill instant to the FaultReport's arrival at the recorder. Prints
+'safe_ms=S detect_ms=D zero_after_kill=N' and exits 1 (saying why) unless
 S and D lie in the given windows and every row after the first zero-force row has F_c = 0.
 An empty or missing file is a failure, never a pass.
 Usage: kill_timing.py RUN_DIR KILL_NS SAFE_LO SAFE_HI DETECT_LO DETECT_HI
@@ -28,23 +29,30 @@ def main():
     faults = json.load(open(run + "/recording.json"))["faults"]
     if not cmds or not rx or not rows:
         sys.exit("FAIL: empty recorder files")
-    last = max((c for c in cmds if int(c["rx_ns"]) <= kill_ns + 50_000_000), key=lambda c: int(c["rx_ns"]))
+    # the newest command the recorder got: a loaded recorder takes a burst at one instant, so the
+    # step breaks the tie (by arrival alone the first of the burst was taken: 27.9 ms "safe")
+    last = max((c for c in cmds if int(c["rx_ns"]) <= kill_ns + 50_000_000), key=lambda c: (int(c["rx_ns"]), int(c["step"])))
     last_cmd, last_cmd_src = int(last["rx_ns"]), int(last["src_ns"])
     # the kill came while commands flowed: the last one reached the recorder around it (a loaded
     # recorder takes samples in bursts: 20.7 ms after the kill was seen in CI, so 50 ms either way)
     if not kill_ns - 50_000_000 <= last_cmd <= kill_ns + 50_000_000:
         sys.exit("FAIL: the last command arrived %.1f ms from the kill" % ((last_cmd - kill_ns) / 1e6))
-    first_zero = next((k for k, r in enumerate(rows) if int(r["cmd_step"]) == -1 and rx.get(k, 0) > last_cmd), None)
+    # the first zero-force row written after the last command was: both source stamps (the plant's
+    # and the controller's middleware, one real-time clock), since a loaded recorder takes the
+    # command and the rows late and in bursts (34.3 ms "safe" by arrival times, seen in CI emulation)
+    first_zero = next((k for k, r in enumerate(rows) if int(r["cmd_step"]) == -1 and src.get(k, 0) > last_cmd_src), None)
     if first_zero is None:
         sys.exit("FAIL: no zero-force row after the last command")
     bad = [k for k, r in enumerate(rows) if k > first_zero and float(r["F_c"]) != 0.0]
     if bad:
         sys.exit("FAIL: rows after the safe state with F_c != 0: %s" % bad[:5])
-    lost = [f for f in faults if f["kind"] == "COMMAND_LOST" and f["active"] and f.get("rx_ns", 0) > last_cmd]
+    lost = [f for f in faults if f["kind"] == "COMMAND_LOST" and f["active"] and f.get("rx_ns", 0) > kill_ns]
     if not lost:
         sys.exit("FAIL: no FaultReport COMMAND_LOST recorded after the last command")
     safe_ms = (src[first_zero] - last_cmd_src) / 1e6  # both source stamps: the host's one real-time clock
-    det_ms = (lost[0]["rx_ns"] - last_cmd) / 1e6
+    # detection from the kill instant (this test's own clock) to the fault's arrival: the last
+    # command's arrival is no anchor, a loaded recorder takes it late (84.2 ms "detection" seen)
+    det_ms = (lost[0]["rx_ns"] - kill_ns) / 1e6
     print("safe_ms=%.1f detect_ms=%.1f zero_after_kill=%d" % (safe_ms, det_ms, len(rows) - first_zero))
     if not safe_lo <= safe_ms <= safe_hi:
         sys.exit("FAIL: zero force %.1f ms after the last command, expected %g-%g ms" % (safe_ms, safe_lo, safe_hi))
