@@ -5,7 +5,8 @@ Reads the recorder's files of a real-time run (commands.csv, truth_rx.csv, traje
 recording.json) and the kill instant the test took on CLOCK_MONOTONIC, the recorder's clock for
 arrivals. The safe-state time is between source timestamps (the middleware's stamps when the
 controller wrote its last command and when the plant wrote the first zero-force row); the
-detection time from the kill instant to the FaultReport's arrival at the recorder. Prints
+detection time from the last command's writing (its source stamp on the recorder's clock) to the
+FaultReport's arrival at the recorder. Prints
 'safe_ms=S detect_ms=D zero_after_kill=N' and exits 1 (saying why) unless
 S and D lie in the given windows and every row after the first zero-force row has F_c = 0.
 An empty or missing file is a failure, never a pass.
@@ -46,13 +47,18 @@ def main():
     bad = [k for k, r in enumerate(rows) if k > first_zero and float(r["F_c"]) != 0.0]
     if bad:
         sys.exit("FAIL: rows after the safe state with F_c != 0: %s" % bad[:5])
-    lost = [f for f in faults if f["kind"] == "COMMAND_LOST" and f["active"] and f.get("rx_ns", 0) > kill_ns]
+    # the last command's writing on the recorder's clock: its source stamp (real time) plus the
+    # smallest arrival-minus-source of all commands (the clocks' offset and a few microseconds of
+    # delivery). Its write asserted the writer's lease last; neither its late arrival at a loaded
+    # recorder (84 ms "detection" seen) nor the kill instant (a slow controller wrote its last
+    # command 5 ms before it: 294.6 ms) is that anchor.
+    offset = min(int(c["rx_ns"]) - int(c["src_ns"]) for c in cmds)
+    last_written = last_cmd_src + offset
+    lost = [f for f in faults if f["kind"] == "COMMAND_LOST" and f["active"] and f.get("rx_ns", 0) > last_written]
     if not lost:
         sys.exit("FAIL: no FaultReport COMMAND_LOST recorded after the last command")
     safe_ms = (src[first_zero] - last_cmd_src) / 1e6  # both source stamps: the host's one real-time clock
-    # detection from the kill instant (this test's own clock) to the fault's arrival: the last
-    # command's arrival is no anchor, a loaded recorder takes it late (84.2 ms "detection" seen)
-    det_ms = (lost[0]["rx_ns"] - kill_ns) / 1e6
+    det_ms = (lost[0]["rx_ns"] - last_written) / 1e6
     print("safe_ms=%.1f detect_ms=%.1f zero_after_kill=%d" % (safe_ms, det_ms, len(rows) - first_zero))
     if not safe_lo <= safe_ms <= safe_hi:
         sys.exit("FAIL: zero force %.1f ms after the last command, expected %g-%g ms" % (safe_ms, safe_lo, safe_hi))
