@@ -1166,6 +1166,10 @@ static int run(int argc, char **argv)
     dock_version_print(PROG);
     return 0;
   }
+  /* the options first: --help and bad input end before MPI exists (Open MPI keeps allocations to
+   * the end of a process, which the sanitizer build's leak check would count) */
+  int a = parse_args(argc, argv, &c);
+  if (a != 0) return a < 0 ? 0 : a;
 #ifdef DOCK_EXPLORE_MPI
   MPI_Init(&argc, &argv);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
@@ -1174,8 +1178,6 @@ static int run(int argc, char **argv)
 #else
 #define FINISH(code) return (code)
 #endif
-  int a = parse_args(argc, argv, &c);
-  if (a != 0) FINISH(a < 0 ? 0 : a);
   c.rank = rank;
   c.nranks = nranks;
   if (c.threads == 0) {
