@@ -993,6 +993,16 @@ static int parse_simple_spelled(const char *prog, int argc, char **argv, const c
   return -1;
 }
 
+/* The spelled-out argv of dock_node_parse_simple: the options' values point into it for the life of
+ * the process, and it is freed at its exit (a store into a static that is never read again is
+ * optimised away, and LeakSanitizer then reports the argv as lost: seen in the sanitizer build). */
+static char **simple_spelled;
+static void free_simple_spelled(void)
+{
+  dock_cli_getopt_free(simple_spelled);
+  simple_spelled = NULL;
+}
+
 int dock_node_parse_simple(const char *prog, int argc, char **argv, const char *usage_text, dock_node_opts *o)
 {
   dock_node_opts_defaults(o);
@@ -1003,7 +1013,8 @@ int dock_node_parse_simple(const char *prog, int argc, char **argv, const char *
     fprintf(stderr, "%s: out of memory\n", prog);
     return DOCK_EXIT_FAILURE;
   }
-  static char **kept; /* the options' values point into it for the life of the process */
-  kept = spelled;
-  return parse_simple_spelled(prog, n, kept, usage_text, o);
+  if (simple_spelled == NULL) atexit(free_simple_spelled);
+  else dock_cli_getopt_free(simple_spelled);
+  simple_spelled = spelled;
+  return parse_simple_spelled(prog, n, simple_spelled, usage_text, o);
 }

@@ -38,10 +38,13 @@ def main():
     # recorder takes samples in bursts: 20.7 ms after the kill was seen in CI, so 50 ms either way)
     if not kill_ns - 50_000_000 <= last_cmd <= kill_ns + 50_000_000:
         sys.exit("FAIL: the last command arrived %.1f ms from the kill" % ((last_cmd - kill_ns) / 1e6))
-    # the first zero-force row written after the last command was: both source stamps (the plant's
-    # and the controller's middleware, one real-time clock), since a loaded recorder takes the
-    # command and the rows late and in bursts (34.3 ms "safe" by arrival times, seen in CI emulation)
-    first_zero = next((k for k, r in enumerate(rows) if int(r["cmd_step"]) == -1 and src.get(k, 0) > last_cmd_src), None)
+    # the safe state: the zero-force stretch that lasts to the end. A slow plant may zero a period
+    # and then apply a late-arriving last command again (sanitizer build: rows 1921 zero, 1922-1923
+    # the last command), so neither arrival times nor "the first zero row" mark it
+    applied = [k for k, r in enumerate(rows) if int(r["cmd_step"]) != -1]
+    first_zero = applied[-1] + 1 if applied and applied[-1] + 1 < len(rows) else None
+    if first_zero is not None and src.get(first_zero, 0) <= last_cmd_src:
+        first_zero = None
     if first_zero is None:
         sys.exit("FAIL: no zero-force row after the last command")
     bad = [k for k, r in enumerate(rows) if k > first_zero and float(r["F_c"]) != 0.0]
