@@ -54,6 +54,7 @@ typedef struct gaps {
 static void gaps_see(gaps *g, int64_t step)
 {
   g->received++;
+  if (step < 0 || step == INT64_MAX) return; /* no place in a sequence (a checked sample never has one) */
   if (g->next >= 0 && step > g->next) {
     g->missing += step - g->next;
     if (g->n_ranges < 16) {
@@ -401,7 +402,9 @@ static int record(rec_node *r, dock_exec *x, dock_topic_id topic, const void *sa
   clock_gettime(CLOCK_REALTIME, &now);
   h5_rx rx = {x->source_ns, (int64_t)now.tv_sec * 1000000000 + now.tv_nsec, x->taken_ns, {0}, refused != NULL};
   snprintf(rx.writer_guid, sizeof rx.writer_guid, "%s", writer_guid(r, x, topic));
-  if (stepwise(topic)) gaps_see(&r->seq[topic], ((const step_head *)sample)->step);
+  /* a refused sample is recorded (marked) but never moves the sequence: its step may be anything a
+   * hostile peer sent (INT64_MAX overflowed step + 1 in the sanitizer build) */
+  if (stepwise(topic) && refused == NULL) gaps_see(&r->seq[topic], ((const step_head *)sample)->step);
   else r->seq[topic].received++;
   dock_error err = {{0}};
   if (h5_record_add(&r->h5, topic, sample, &rx, &err) != DOCK_OK) {
