@@ -366,15 +366,15 @@ dds_qos_t *dock_node_participant_qos(const char *name, bool secure)
   return pq;
 }
 
-int dock_node_init(dock_node *n, const char *name, Docking_ComponentId component, const dock_node_opts *opt)
+int dock_node_open(dock_node *n, const char *name, Docking_ComponentId component, const dock_node_opts *opt,
+                   char *desc, size_t desc_len)
 {
   memset(n, 0, sizeof *n);
   n->name = name;
   n->component = component;
   n->opt = *opt;
   dock_mw_log_install(name); /* before the participant: the middleware's lines rate-limited from its first */
-  char desc[PATH_MAX + 64];
-  int rc = choose_config(n, desc, sizeof desc);
+  int rc = choose_config(n, desc, desc_len);
   if (rc != DOCK_OK) return rc;
   warn_credentials(n);
   dds_qos_t *pq = dock_node_participant_qos(name, n->cred.secure);
@@ -388,9 +388,23 @@ int dock_node_init(dock_node *n, const char *name, Docking_ComponentId component
   n->waitset = dds_create_waitset(n->participant);
   n->stop_gc = dds_create_guardcondition(n->participant);
   if (n->waitset > 0 && n->stop_gc > 0) (void)dds_waitset_attach(n->waitset, n->stop_gc, n->stop_gc);
+  if (n->waitset < 0 || n->stop_gc < 0) {
+    dock_node_log(n, "cannot create the waitset: %s", dds_strretcode(n->waitset < 0 ? n->waitset : n->stop_gc));
+    dds_delete(n->participant);
+    n->participant = 0;
+    return DOCK_ERR_IO;
+  }
+  return DOCK_OK;
+}
+
+int dock_node_init(dock_node *n, const char *name, Docking_ComponentId component, const dock_node_opts *opt)
+{
+  char desc[PATH_MAX + 64];
+  int rc = dock_node_open(n, name, component, opt, desc, sizeof desc);
+  if (rc != DOCK_OK) return rc;
   n->health_writer = dock_node_writer(n, DOCK_T_COMPONENT_HEALTH);
-  if (n->waitset < 0 || n->stop_gc < 0 || n->health_writer < 0) {
-    dock_node_log(n, "cannot create the waitset or the health writer");
+  if (n->health_writer < 0) {
+    dock_node_log(n, "cannot create the health writer");
     dds_delete(n->participant);
     n->participant = 0;
     return DOCK_ERR_IO;

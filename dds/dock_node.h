@@ -127,6 +127,13 @@ bool dock_node_stopping(const dock_node *n);
  * @return DOCK_OK or a negative status (message logged).
  */
 int dock_node_init(dock_node *n, const char *name, Docking_ComponentId component, const dock_node_opts *opt);
+/**
+ * dock_node_init without the health writer and the STARTING state: the configuration rule, the
+ * credentials check, the participant, the waitset and the stop guard, for a process that writes
+ * nothing (dock-console). @p desc gets the configuration used, for the caller's first line.
+ */
+int dock_node_open(dock_node *n, const char *name, Docking_ComponentId component, const dock_node_opts *opt,
+                   char *desc, size_t desc_len);
 void dock_node_fini(dock_node *n);
 
 /** A reader / writer of topic @p id with the table's QoS; readers join the node's waitset. */

@@ -4,38 +4,18 @@
 #include <string.h>
 
 #include "console_dds.h"
-#include "dock_mw_log.h"
 
 #define NAME "dock-console"
 #define TAKE_BATCH 64
 
-/* dock_node_init without its health writer: the console writes nothing. */
+/* The node's participant without its health writer: the console writes nothing. */
 static int node_init(dock_node *n, const dock_node_opts *opt)
 {
-  memset(n, 0, sizeof *n);
-  n->name = NAME;
-  n->opt = *opt;
-  dock_mw_log_install(NAME);
   char desc[PATH_MAX + 64];
-  if (dock_node_choose_config(NAME, opt, desc, sizeof desc) != DOCK_OK) return DOCK_ERR_IO;
-  char why[4200];
-  if (dock_credentials_read(getenv("CYCLONEDDS_URI"), &n->cred, why, sizeof why) != 0)
-    dock_node_log_at(n, DOCK_LOG_WARNING, "warning: %s", why);
-  dds_qos_t *pq = dock_node_participant_qos(NAME, n->cred.secure);
-  n->participant = dds_create_participant((dds_domainid_t)opt->domain, pq, NULL);
-  dds_delete_qos(pq);
-  if (n->participant < 0) {
-    dock_node_log(n, "cannot create the DDS participant on domain %d with %s: %s", opt->domain, desc,
-                  dds_strretcode(n->participant));
-    return DOCK_ERR_IO;
-  }
-  n->waitset = dds_create_waitset(n->participant);
-  if (n->waitset < 0) {
-    dock_node_log(n, "cannot create the waitset: %s", dds_strretcode(n->waitset));
-    return DOCK_ERR_IO;
-  }
-  dock_node_log(n, "domain %d, docking %u, %s, read-only", opt->domain, (unsigned)opt->docking_id, desc);
-  return DOCK_OK;
+  /* no component of the stack: the id names a health sample, and the console writes none */
+  int rc = dock_node_open(n, NAME, (Docking_ComponentId)0, opt, desc, sizeof desc);
+  if (rc == DOCK_OK) dock_node_log(n, "domain %d, docking %u, %s, read-only", opt->domain, (unsigned)opt->docking_id, desc);
+  return rc;
 }
 
 int console_dds_init(console_dds *c, const dock_node_opts *opt, console_store *store)
