@@ -23,6 +23,11 @@
 #define PACER_REJOIN_NS 3000000000LL
 /* [ns] how often a held pacing sample looks again at the matches (dock_answer_gate.h) */
 #define HOLD_POLL_NS 1000000LL
+/* [ns] a round's share for taking samples: past it, each further input gets one batch and the
+ * round goes on (its liveliness, watchdog and step keep their beat; a reader's condition wakes
+ * the next round at once for what is left). A node far behind (a recorder after a stall, a
+ * sanitized build) would otherwise drain its whole backlog in one round. */
+#define DISPATCH_BUDGET_NS 20000000LL
 
 /* ---- Signals: one thread per process takes SIGINT and SIGTERM and stops every executor ---- */
 
@@ -405,6 +410,7 @@ static int dispatch_input(dock_exec *x, dock_exec_input *e)
     dds_return_loan(e->rd, buf, got);
     if (rc != DOCK_OK) return rc;
     flood_check(x, e);
+    if (dock_now_ns() - x->now_ns > DISPATCH_BUDGET_NS) return DOCK_OK;
   }
 }
 
@@ -439,10 +445,11 @@ static bool health_sender_ok(void *ctx, const Docking_ComponentHealth *h, dds_in
   if (!ok) {
     char who[96];
     dock_node_writer_name(x->rd_health, writer, who, sizeof who);
-    x->n.rejected_inputs++;
+    /* not one of the run's rejected inputs: a restarted component's health may come before its
+     * role's endpoint has matched here, and a run must not depend on that order */
     if (x->spoofed_health++ < MAX_REFUSAL_LOGS) {
       char d[240];
-      snprintf(d, sizeof d, "ignored ComponentHealth naming %s (%s) from %s: not the participant in %s's role",
+      snprintf(d, sizeof d, "ignored ComponentHealth naming %s (%s) from %s: not (or not yet) the participant in %s's role",
                dock_component_name(h->component), h->state == Docking_FAILED ? "FAILED" : "a state",
                who, dock_component_name(h->component));
       dock_node_log(&x->n, "%s", d);

@@ -26,6 +26,11 @@ function(dds_add_test name domain timeout)
   # CYCLONEDDS_URI unset: every process gets the loopback config from its flag or its built-in one
   set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS dds
                        ENVIRONMENT "CYCLONEDDS_URI=;DOCK_TEST_DOMAIN=${domain}${DDS_SANITIZED}")
+  # A sanitized build is several times slower: a test that judges wall-clock timing (real time,
+  # the watchdog's beat) runs alone there, so a neighbour's load cannot make its 100 ms lease lapse
+  if(DOCK_SANITIZE AND name MATCHES "realtime|notify_systemd")
+    set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE)
+  endif()
 endfunction()
 
 add_test(NAME dds_topics_doc_matches_qos_table

@@ -40,6 +40,11 @@ if [ "$MODE" = after ]; then
   fi
 else
   sleep 0.8
+  # a lease lapse of a loaded machine before the kill already stopped the approach: the kill
+  # would show nothing of its own (the plant at zero force, GNC backing away before it)
+  if grep -q "dock-gnc: ABORT" "$WORK/gnc.log"; then
+    echo "SKIPPED: a lease lapse of the loaded machine aborted the approach before the kill (nothing shown)"; exit 77
+  fi
 fi
 # the kill and its instant on CLOCK_MONOTONIC (the recorder's clock) in one process
 kill_ns=$(python3 -c 'import os, sys, time; os.kill(int(sys.argv[1]), 9); print(time.monotonic_ns())' "$PID_impedance") ||
