@@ -293,11 +293,24 @@ typedef struct sample_head {
 #define FLOOD_PER_PERIOD 4
 #define FLOOD_SLACK 64
 
+/* A writer matched anew (a restarted peer, a rebuilt proxy) may bring its durable history, or
+ * answers recomputed from ours, at most a sample per step so far and the newest again: that
+ * burst is no flood. The allowance holds for the window it was granted in and the next one. */
+static void grant_history(dock_exec *x, dock_exec_input *e)
+{
+  dds_subscription_matched_status_t m;
+  if (dds_get_subscription_matched_status(e->rd, &m) != DDS_RETCODE_OK || m.total_count <= (uint32_t)e->writers_matched) return;
+  e->history_allowance += (int64_t)(m.total_count - (uint32_t)e->writers_matched) * (x->clock_step + 2);
+  e->history_windows = 2;
+  e->writers_matched = (int32_t)m.total_count;
+}
+
 static void flood_check(dock_exec *x, dock_exec_input *e)
 {
   const dock_topic_info *t = dock_topic_info_of(e->decl.topic);
+  grant_history(x, e);
   int64_t periods = x->clock_step - e->window_clock + 1;
-  int64_t allowed = FLOOD_PER_PERIOD * (periods > 0 ? periods : 1) + FLOOD_SLACK;
+  int64_t allowed = FLOOD_PER_PERIOD * (periods > 0 ? periods : 1) + FLOOD_SLACK + e->history_allowance;
   if (e->window_samples > allowed && !e->flooding) {
     e->flooding = true;
     char d[220];
@@ -315,6 +328,7 @@ static void flood_check(dock_exec *x, dock_exec_input *e)
       e->flooding = false;
       dock_node_log(&x->n, "flood on %s over", t->name);
     }
+    if (e->history_windows > 0 && --e->history_windows == 0) e->history_allowance = 0;
     e->window_ns = x->now_ns;
     e->window_samples = 0;
     e->window_clock = x->clock_step;
@@ -370,7 +384,9 @@ static int dispatch_one(dock_exec *x, dock_exec_input *e, const void *sample, co
   const unsigned flags = e->decl.flags;
   const sample_head *h = sample; /* an invalid sample (a dispose) still carries its key */
   if (!dock_node_mine(&x->n, h->docking_id)) return DOCK_OK; /* another docking on the same bus */
-  if ((flags & DOCK_IN_PACER) && info->instance_state == DDS_IST_NOT_ALIVE_DISPOSED) x->pacer_ended = true;
+  /* the instance's state, not the sample's: every sample still unread says DISPOSED once the
+   * dispose has arrived; the run is over when the last of them is taken (dispatch_input) */
+  if ((flags & DOCK_IN_PACER) && info->instance_state == DDS_IST_NOT_ALIVE_DISPOSED) x->pacer_disposed = true;
   if (!info->valid_data) return DOCK_OK;
   if (flags & (DOCK_IN_WATCH | DOCK_IN_LIVELINESS_ONLY)) e->watch.last_sample_ns = x->taken_ns;
   x->source_ns = info->source_timestamp;
@@ -402,7 +418,10 @@ static int dispatch_input(dock_exec *x, dock_exec_input *e)
   for (;;) {
     buf[0] = NULL;
     int got = dds_take(e->rd, buf, info, 16, 16);
-    if (got <= 0) return DOCK_OK;
+    if (got <= 0) {
+      if ((e->decl.flags & DOCK_IN_PACER) && x->pacer_disposed) x->pacer_ended = true; /* all taken */
+      return DOCK_OK;
+    }
     x->taken_ns = dock_now_ns();
     e->window_samples += got;
     int rc = DOCK_OK;

@@ -114,6 +114,9 @@ typedef struct dock_exec_input {
   int64_t window_samples;           /**< [-] samples taken in it */
   int64_t window_clock;             /**< [-] the node's clock step at its start */
   bool flooding;                    /**< [-] a flood is being reported (until a quiet window) */
+  int32_t writers_matched;          /**< [-] writers matched so far (total_count): a new one may replay its history */
+  int64_t history_allowance;        /**< [-] samples a newly matched writer's history may bring on top of the bound */
+  int history_windows;              /**< [-] flood windows the allowance still holds for */
   int64_t foreign;                  /**< [-] samples refused as another writer's */
   dds_instance_handle_t refused_writers[8]; /**< writers refused once: never obeyed later (a ring) */
   int n_refused_writers;
@@ -146,7 +149,8 @@ struct dock_exec {
   dds_entity_t rd_scn;              /**< the ScenarioParams reader (not the owner's): watched for a republished scenario */
   int64_t scenario_republished;     /**< [-] ScenarioParams seen again after the start, with the run's hash (a restarted dock-gnc) */
   int64_t scenario_foreign;         /**< [-] ... with another hash: ignored, logged, in the health */
-  bool pacer_started, pacer_ended;  /**< a pacing sample came; its instance was disposed (run over) */
+  bool pacer_started, pacer_ended;  /**< a pacing sample came; its instance was disposed and all of it taken (run over) */
+  bool pacer_disposed;              /**< a pacing sample said its instance disposed (pacer_ended once the reader is empty) */
   int64_t pacer_last_ns;
   int64_t pacer_step;               /**< [-] step of the newest pacing sample (-1: none) */
   int64_t pacer_gone_ns;            /**< [ns] since when the pacing writer is unmatched (0: it is not) */

@@ -289,7 +289,8 @@ static int choose_config(dock_node *n, char *desc, size_t len)
   int rc = n->opt.dds_config != NULL ? add_config_file(n, "--dds-config", n->opt.dds_config) : DOCK_OK;
   if (rc == DOCK_OK && n->opt.security_dir != NULL) {
     char file[PATH_MAX];
-    snprintf(file, sizeof file, "%s/%s/cyclonedds.xml", n->opt.security_dir, n->name);
+    const char *role = n->opt.security_role != NULL ? n->opt.security_role : n->name;
+    snprintf(file, sizeof file, "%s/%s/cyclonedds.xml", n->opt.security_dir, role);
     rc = add_config_file(n, "--security-dir", file);
   }
   if (rc != DOCK_OK) return rc;

@@ -51,7 +51,8 @@ typedef enum dock_time_mode { DOCK_TIME_LOCKSTEP = 0, DOCK_TIME_REALTIME = 1 } d
 typedef struct dock_node_opts {
   int domain;                 /**< --domain N (default 0) */
   const char *dds_config;     /**< --dds-config FILE */
-  const char *security_dir;   /**< --security-dir DIR: DIR/<program>/cyclonedds.xml added last */
+  const char *security_dir;   /**< --security-dir DIR: DIR/<role>/cyclonedds.xml added last */
+  const char *security_role;  /**< the role whose identity --security-dir gives (NULL: the program's own) */
   dock_time_mode time_mode;   /**< --time lockstep|realtime */
   uint32_t docking_id;        /**< --docking-id N (default 1) */
   double startup_timeout;     /**< [s] --startup-timeout S: discovery, scenario, matches (default 30) */

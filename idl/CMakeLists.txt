@@ -22,3 +22,7 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/dock_idl_fields.c
 add_library(dock_idl_fields STATIC ${CMAKE_CURRENT_BINARY_DIR}/dock_idl_fields.c)
 target_include_directories(dock_idl_fields PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dock_idl_fields PUBLIC dock_idl)
+
+# Any sample as JSON by that table (dock-echo; idl/dock_idl_json.h)
+add_library(dock_idl_json STATIC dock_idl_json.c)
+target_link_libraries(dock_idl_json PUBLIC dock_idl_fields PkgConfig::CJSON m)

@@ -11,6 +11,10 @@ add_executable(dock-launch dock_launch_main.c dock_compose.c dock_domain_lock.c 
 target_link_libraries(dock-launch PRIVATE dock_sim dock_plant_node dock_gnc_node dock_impedance_node
                       dock_latch_monitor_node dock_recorder_node)
 
+# dock-echo (issue 12, item 3): the samples of named topics as JSON lines, read-only.
+add_executable(dock-echo dock_echo_main.c)
+target_link_libraries(dock-echo PRIVATE dock_node dock_idl_json)
+
 # dock-doctor (issue 6): discovery, matches and mismatches explained; the conformance table.
 add_executable(dock-doctor dock_doctor.c dock_doctor_rules.c)
 target_link_libraries(dock-doctor PRIVATE dock_node)

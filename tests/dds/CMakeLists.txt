@@ -26,9 +26,9 @@ function(dds_add_test name domain timeout)
   # CYCLONEDDS_URI unset: every process gets the loopback config from its flag or its built-in one
   set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS dds
                        ENVIRONMENT "CYCLONEDDS_URI=;DOCK_TEST_DOMAIN=${domain}${DDS_SANITIZED}")
-  # A sanitized build is several times slower: a test that judges wall-clock timing (real time,
-  # the watchdog's beat) runs alone there, so a neighbour's load cannot make its 100 ms lease lapse
-  if(DOCK_SANITIZE AND name MATCHES "realtime|notify_systemd")
+  # A test that judges wall-clock timing (real time, the watchdog's beat) runs alone, so that a
+  # neighbour's load on 2 cores cannot make its 100 ms lease lapse or its 1 ms periods slip
+  if(name MATCHES "realtime|notify_systemd")
     set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE)
   endif()
 endfunction()
@@ -156,6 +156,10 @@ set_tests_properties(dds_recording_h5_every_topic_matches_trajectory PROPERTIES 
 add_test(NAME recording_python_example_plots
          COMMAND sh -c "rm -f '${DDS_WORK}/recording_h5/gap_force.png' && /usr/bin/python3 '${CMAKE_SOURCE_DIR}/tools/plot_recording.py' '${DDS_WORK}/recording_h5' && test $(stat -c %s '${DDS_WORK}/recording_h5/gap_force.png') -gt 5000")
 set_tests_properties(recording_python_example_plots PROPERTIES FIXTURES_REQUIRED recording_h5 TIMEOUT 60)
+
+# dock-echo (issue 12, item 3): a lockstep run's samples as JSON lines, as the recorder recorded them
+dds_add_test(dds_echo_prints_the_recorded_samples_json_lines 223 120
+             sh ${HERE}/echo.sh ${DDS_BIN} ${CMAKE_SOURCE_DIR} ${DDS_WORK}/echo 223)
 
 # The systemd notifications of a Type=notify unit with WatchdogSec= (issue 11 item 3,
 # dds/dock_sd.c): each node of a lockstep case F given its own NOTIFY_SOCKET and WATCHDOG_USEC;

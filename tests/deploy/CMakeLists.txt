@@ -23,10 +23,9 @@ function(deploy_add_test name timeout)
   add_test(NAME ${name} COMMAND ${ARGN})
   set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS "dds;deploy" ENVIRONMENT "${DEP_ENV}"
                        SKIP_RETURN_CODE 77)
-  # sanitized: every deploy test kills, cuts or times something in real time; each runs alone
-  if(DOCK_SANITIZE)
-    set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE)
-  endif()
+  # every deploy test kills, cuts or times something in real time (the kill tests assert the
+  # safe state's 2-12 ms from outside): each runs alone, a neighbour's load would move its figures
+  set_tests_properties(${name} PROPERTIES RUN_SERIAL TRUE)
 endfunction()
 
 deploy_add_test(deploy_four_namespace_hosts_unicast_case_F_matches_sim_no_multicast 90

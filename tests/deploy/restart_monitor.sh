@@ -39,6 +39,9 @@ grep -E "dock-latch-monitor: verdict" "$WORK/monitor2.log" || die "the new monit
 v_sim=$(sed -n 's/^verdict *\([A-Z_]*\).*/\1/p' "$WORK/sim.txt")
 v_rec=$(sed -n 's/.*"verdict":[[:space:]]*"\([A-Z_]*\)".*/\1/p' "$WORK/out/summary.json")
 echo "dock-sim: $v_sim, the restarted stack: $v_rec"
+# the new monitor's LatchStatus history (from step 0) is a newly matched writer's, no flood for
+# the plant (which would raise FaultReport INPUT_FLOOD) or GNC
+grep -h "flood on LatchStatus" "$WORK/plant.log" "$WORK/gnc.log" && die "the restarted monitor's history was taken for a flood"
 cmp "$WORK/sim/trajectory.csv" "$WORK/out/trajectory.csv" || die "trajectory.csv differs from dock-sim's"
 cmp "$WORK/sim/summary.json" "$WORK/out/summary.json" || die "summary.json differs from dock-sim's"
 echo "ok: the monitor resumed after a restart; trajectory.csv and summary.json byte-identical to dock-sim"

@@ -1,0 +1,254 @@
+/*
+ * dock-echo TOPIC...: the samples of the named topics as JSON lines, as they arrive (issue 12,
+ * item 3): the topic, the source and reception times, the writer (its name and GUID), whether the
+ * sample is data or an instance's end, and every IDL field (idl/dock_idl_json.h), for jq, a file
+ * or a plotting tool. Read-only, as dock-console: the node framework's participant (the same
+ * configuration rule, loopback-only by default), KEEP_ALL readers with the QoS table's QoS, no
+ * writer at all; with --security-dir it takes the console's read-only identity (DIR/dock-console/,
+ * deploy/security/grants.txt). Exit: 0 after --count samples or --duration, 1 a failure, 2 bad
+ * input, 3 stopped by a signal.
+ */
+#include <getopt.h>
+#include <pthread.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "dock_cli.h"
+#include "dock_exit.h"
+#include "dock_idl_json.h"
+#include "dock_node.h"
+#include "dock_version.h"
+
+#define NAME "dock-echo"
+#define TAKE_BATCH 64
+
+typedef struct echo_opts {
+  dock_node_opts node;
+  bool topic[DOCK_T_COUNT];
+  long long count;     /* [-] --count N: stop after N samples (0: never) */
+  double duration_s;   /* [s] --duration S: stop after S seconds (0: never) */
+  bool any_docking;    /* --any-docking: every docking's samples, not only --docking-id's */
+} echo_opts;
+
+static void usage(void)
+{
+  printf("usage: " NAME " [flags] TOPIC... | all\n"
+         "Prints the samples of the named topics as JSON lines as they arrive (read-only; writes nothing on DDS).\n"
+         "TOPIC is a topic of the QoS table (dock-qos-table): ");
+  for (int t = 0; t < DOCK_T_COUNT; t++) printf("%s%s", t ? ", " : "", dock_topic_info_of((dock_topic_id)t)->name);
+  printf(".\n"
+         "  --count N             stop after N samples (exit 0)\n"
+         "  --duration S          [s] stop after S seconds (exit 0)\n"
+         "  --any-docking         every docking's samples (default: --docking-id's only)\n"
+         "  with --security-dir DIR the console's read-only identity is used: DIR/dock-console/cyclonedds.xml\n"
+         "Each line: {\"topic\", \"src_ns\" (the writer's stamp, CLOCK_REALTIME), \"rx_ns\" (taken here,\n"
+         "CLOCK_REALTIME), \"writer\", \"writer_guid\", \"valid\" (false: an instance's end, \"state\" says which),\n"
+         "\"state\", \"sample\" (every IDL field)}.\n"
+         "%s",
+         dock_node_common_usage());
+}
+
+static int topic_named(const char *s)
+{
+  for (int t = 0; t < DOCK_T_COUNT; t++)
+    if (strcmp(dock_topic_info_of((dock_topic_id)t)->name, s) == 0) return t;
+  return -1;
+}
+
+static int parse_value(const char *f, const char *v, echo_opts *o)
+{
+  char *end;
+  if (strcmp(f, "--count") == 0) {
+    o->count = strtoll(v, &end, 10);
+    if (*end == '\0' && o->count >= 1) return 0;
+    fprintf(stderr, NAME ": --count '%s': expected a whole number of samples >= 1\n", v);
+    return -1;
+  }
+  o->duration_s = strtod(v, &end);
+  if (*end == '\0' && o->duration_s > 0 && o->duration_s <= 1e7) return 0;
+  fprintf(stderr, NAME ": --duration '%s': expected seconds in (0, 1e7]\n", v);
+  return -1;
+}
+
+/* @return -1 to go on, else the exit status */
+static int parse(int argc, char **argv, echo_opts *o)
+{
+  int n_topics = 0;
+  for (int i = 1; i < argc; i++) {
+    int w = dock_node_parse_common(NAME, argc, argv, i, &o->node);
+    if (w < 0) return DOCK_EXIT_BAD_INPUT;
+    if (w > 0) {
+      i += w - 1;
+      continue;
+    }
+    const char *f = argv[i];
+    if (strcmp(f, "--help") == 0 || strcmp(f, "-h") == 0) {
+      usage();
+      return DOCK_EXIT_OK;
+    }
+    if (strcmp(f, "--version") == 0) {
+      dock_version_print(NAME);
+      return DOCK_EXIT_OK;
+    }
+    if (strcmp(f, "--any-docking") == 0) {
+      o->any_docking = true;
+      continue;
+    }
+    if (strcmp(f, "--count") == 0 || strcmp(f, "--duration") == 0) {
+      if (i + 1 >= argc) {
+        fprintf(stderr, NAME ": %s: missing its value\n", f);
+        return DOCK_EXIT_BAD_INPUT;
+      }
+      if (parse_value(f, argv[++i], o) != 0) return DOCK_EXIT_BAD_INPUT;
+      continue;
+    }
+    if (f[0] == '-') {
+      fprintf(stderr, NAME ": unknown option '%s' (see --help)\n", f);
+      return DOCK_EXIT_BAD_INPUT;
+    }
+    int t = strcmp(f, "all") == 0 ? DOCK_T_COUNT : topic_named(f);
+    if (t < 0) {
+      fprintf(stderr, NAME ": '%s' is no topic of the QoS table (see --help or dock-qos-table)\n", f);
+      return DOCK_EXIT_BAD_INPUT;
+    }
+    for (int k = 0; k < DOCK_T_COUNT; k++)
+      if (k == t || t == DOCK_T_COUNT) o->topic[k] = true;
+    n_topics++;
+  }
+  if (n_topics == 0) {
+    fprintf(stderr, NAME ": name at least one topic, or all (see --help)\n");
+    return DOCK_EXIT_BAD_INPUT;
+  }
+  return -1;
+}
+
+static const char *state_name(const dds_sample_info_t *si)
+{
+  switch (si->instance_state) {
+    case DDS_IST_ALIVE: return "alive";
+    case DDS_IST_NOT_ALIVE_DISPOSED: return "disposed";
+    default: return "no_writers";
+  }
+}
+
+static void writer_guid(dds_entity_t rd, dds_instance_handle_t wr, char hex[33])
+{
+  snprintf(hex, 33, "unknown");
+  dds_builtintopic_endpoint_t *ep = dds_get_matched_publication_data(rd, wr);
+  if (ep == NULL) return;
+  for (int i = 0; i < 16; i++) snprintf(hex + 2 * i, 3, "%02x", ep->key.v[i]);
+  dds_builtintopic_free_endpoint(ep);
+}
+
+/* One JSON line. @return 0, or -1 if stdout cannot take it (a closed pipe, a full disk). */
+static int print_sample(dds_entity_t rd, int t, const void *sample, const dds_sample_info_t *si, dds_time_t rx_ns)
+{
+  const dock_topic_info *q = dock_topic_info_of((dock_topic_id)t);
+  const dock_idl_struct *st = dock_idl_struct_of(q->type_name);
+  char who[96], guid[33];
+  dock_node_writer_name(rd, si->publication_handle, who, sizeof who);
+  writer_guid(rd, si->publication_handle, guid);
+  cJSON *o = cJSON_CreateObject();
+  cJSON_AddStringToObject(o, "topic", q->name);
+  cJSON_AddItemToObject(o, "src_ns", dock_json_int64((long long)si->source_timestamp));
+  cJSON_AddItemToObject(o, "rx_ns", dock_json_int64((long long)rx_ns));
+  cJSON_AddStringToObject(o, "writer", who);
+  cJSON_AddStringToObject(o, "writer_guid", guid);
+  cJSON_AddBoolToObject(o, "valid", si->valid_data);
+  cJSON_AddStringToObject(o, "state", state_name(si));
+  if (si->valid_data && st != NULL) {
+    cJSON_AddItemToObject(o, "sample", dock_idl_to_json(st, sample));
+  } else { /* an instance's end carries its key only */
+    uint32_t id;
+    memcpy(&id, sample, sizeof id);
+    cJSON *k = cJSON_AddObjectToObject(o, "sample");
+    cJSON_AddItemToObject(k, "docking_id", dock_json_int64((long long)id));
+  }
+  char *line = cJSON_PrintUnformatted(o);
+  cJSON_Delete(o);
+  if (line == NULL) return -1;
+  int rc = puts(line) < 0 || fflush(stdout) != 0 ? -1 : 0;
+  free(line);
+  return rc;
+}
+
+typedef struct echo_run {
+  dock_node n;
+  dds_entity_t rd[DOCK_T_COUNT];
+  long long printed;
+} echo_run;
+
+/* Take what topic @p t holds. @return the samples taken (TAKE_BATCH: more may wait), -1 output failed */
+static int take_batch(echo_run *e, const echo_opts *o, int t)
+{
+  void *ptrs[TAKE_BATCH] = {NULL};
+  dds_sample_info_t si[TAKE_BATCH];
+  int got = dds_take(e->rd[t], ptrs, si, TAKE_BATCH, TAKE_BATCH);
+  dds_time_t rx = dds_time();
+  int rc = got;
+  for (int i = 0; i < got && rc >= 0; i++) {
+    uint32_t id;
+    memcpy(&id, ptrs[i], sizeof id); /* every type starts with its key docking_id */
+    if (!o->any_docking && !dock_node_mine(&e->n, id)) continue;
+    if (o->count > 0 && e->printed >= o->count) break;
+    if (print_sample(e->rd[t], t, ptrs[i], &si[i], rx) != 0) rc = -1;
+    e->printed++;
+  }
+  if (got > 0) dds_return_loan(e->rd[t], ptrs, got);
+  return rc;
+}
+
+static int echo(const echo_opts *o, const sigset_t *stop)
+{
+  static echo_run e;
+  char desc[4200];
+  if (dock_node_open(&e.n, NAME, (Docking_ComponentId)0, &o->node, desc, sizeof desc) != DOCK_OK) return DOCK_EXIT_FAILURE;
+  dock_node_log(&e.n, "domain %d, %s, read-only", o->node.domain, desc);
+  int st = -1;
+  for (int t = 0; t < DOCK_T_COUNT && st < 0; t++)
+    if (o->topic[t] && (e.rd[t] = dock_node_reader_keep_all(&e.n, (dock_topic_id)t)) < 0) st = DOCK_EXIT_FAILURE;
+  const dds_time_t end = o->duration_s > 0 ? dds_time() + (dds_duration_t)(o->duration_s * 1e9) : DDS_NEVER;
+  const struct timespec zero = {0, 0};
+  while (st < 0) {
+    if (sigtimedwait(stop, NULL, &zero) > 0) st = DOCK_EXIT_STOPPED;
+    else if (dds_time() >= end || (o->count > 0 && e.printed >= o->count)) st = DOCK_EXIT_OK;
+    if (st >= 0) break;
+    (void)dds_waitset_wait(e.n.waitset, NULL, 0, DDS_MSECS(100));
+    for (int t = 0; t < DOCK_T_COUNT && st < 0; t++) {
+      int got = 0;
+      while (o->topic[t] && (got = take_batch(&e, o, t)) == TAKE_BATCH) continue;
+      if (o->topic[t] && got < 0) {
+        fprintf(stderr, NAME ": cannot write to stdout: stopped after %lld samples\n", e.printed);
+        st = DOCK_EXIT_FAILURE;
+      }
+    }
+  }
+  dock_node_fini(&e.n);
+  return st;
+}
+
+static int run(int argc, char **argv)
+{
+  static echo_opts o;
+  dock_node_opts_defaults(&o.node);
+  o.node.security_role = "dock-console"; /* the read-only identity of deploy/security/grants.txt */
+  int st = parse(argc, argv, &o);
+  if (st >= 0) return st;
+  sigset_t stop;
+  sigemptyset(&stop);
+  sigaddset(&stop, SIGINT);
+  sigaddset(&stop, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stop, NULL); /* before DDS's threads, which inherit it */
+  return echo(&o, &stop);
+}
+
+/* getopt_long first (common/dock_cli.h), as every program: --opt=value is --opt value */
+int main(int argc, char **argv)
+{
+  static const struct option own[] = {{"count", required_argument, NULL, 0}, {"duration", required_argument, NULL, 0},
+                                      {"any-docking", no_argument, NULL, 0}, {NULL, 0, NULL, 0}};
+  const struct option *const tables[] = {own, dock_node_common_options, NULL};
+  return dock_cli_main(NAME, argc, argv, tables, run);
+}
