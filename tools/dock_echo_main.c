@@ -133,23 +133,37 @@ static const char *state_name(const dds_sample_info_t *si)
   }
 }
 
-static void writer_guid(dds_entity_t rd, dds_instance_handle_t wr, char hex[33])
+/* The writers seen, by instance handle: a sample taken after its writer left (the plant's last
+ * ones, the instances' ends) still names it. */
+#define MAX_WRITERS 64
+typedef struct writer_ids {
+  dds_instance_handle_t handle[MAX_WRITERS];
+  char name[MAX_WRITERS][96], guid[MAX_WRITERS][33];
+  int n;
+} writer_ids;
+
+static int writer_of(writer_ids *w, dds_entity_t rd, dds_instance_handle_t wr)
 {
-  snprintf(hex, 33, "unknown");
+  for (int i = 0; i < w->n; i++)
+    if (w->handle[i] == wr) return i;
   dds_builtintopic_endpoint_t *ep = dds_get_matched_publication_data(rd, wr);
-  if (ep == NULL) return;
-  for (int i = 0; i < 16; i++) snprintf(hex + 2 * i, 3, "%02x", ep->key.v[i]);
+  if (ep == NULL) return -1; /* gone before we learnt who it was */
+  int slot = w->n < MAX_WRITERS ? w->n++ : (int)(wr % MAX_WRITERS);
+  w->handle[slot] = wr;
+  for (int i = 0; i < 16; i++) snprintf(w->guid[slot] + 2 * i, 3, "%02x", ep->key.v[i]);
   dds_builtintopic_free_endpoint(ep);
+  dock_node_writer_name(rd, wr, w->name[slot], sizeof w->name[slot]);
+  return slot;
 }
 
 /* One JSON line. @return 0, or -1 if stdout cannot take it (a closed pipe, a full disk). */
-static int print_sample(dds_entity_t rd, int t, const void *sample, const dds_sample_info_t *si, dds_time_t rx_ns)
+static int print_sample(writer_ids *w, dds_entity_t rd, int t, const void *sample, const dds_sample_info_t *si,
+                        dds_time_t rx_ns)
 {
   const dock_topic_info *q = dock_topic_info_of((dock_topic_id)t);
   const dock_idl_struct *st = dock_idl_struct_of(q->type_name);
-  char who[96], guid[33];
-  dock_node_writer_name(rd, si->publication_handle, who, sizeof who);
-  writer_guid(rd, si->publication_handle, guid);
+  int k = writer_of(w, rd, si->publication_handle);
+  const char *who = k >= 0 ? w->name[k] : "a writer no longer matched", *guid = k >= 0 ? w->guid[k] : "unknown";
   cJSON *o = cJSON_CreateObject();
   cJSON_AddStringToObject(o, "topic", q->name);
   cJSON_AddItemToObject(o, "src_ns", dock_json_int64((long long)si->source_timestamp));
@@ -163,13 +177,13 @@ static int print_sample(dds_entity_t rd, int t, const void *sample, const dds_sa
   } else { /* an instance's end carries its key only */
     uint32_t id;
     memcpy(&id, sample, sizeof id);
-    cJSON *k = cJSON_AddObjectToObject(o, "sample");
-    cJSON_AddItemToObject(k, "docking_id", dock_json_int64((long long)id));
+    cJSON *key = cJSON_AddObjectToObject(o, "sample");
+    cJSON_AddItemToObject(key, "docking_id", dock_json_int64((long long)id));
   }
   char *line = cJSON_PrintUnformatted(o);
   cJSON_Delete(o);
   if (line == NULL) return -1;
-  int rc = puts(line) < 0 || fflush(stdout) != 0 ? -1 : 0;
+  int rc = puts(line) < 0 ? -1 : 0; /* flushed after each take: a line a write(2) was the slow part */
   free(line);
   return rc;
 }
@@ -177,6 +191,7 @@ static int print_sample(dds_entity_t rd, int t, const void *sample, const dds_sa
 typedef struct echo_run {
   dock_node n;
   dds_entity_t rd[DOCK_T_COUNT];
+  writer_ids writers;
   long long printed;
 } echo_run;
 
@@ -193,10 +208,11 @@ static int take_batch(echo_run *e, const echo_opts *o, int t)
     memcpy(&id, ptrs[i], sizeof id); /* every type starts with its key docking_id */
     if (!o->any_docking && !dock_node_mine(&e->n, id)) continue;
     if (o->count > 0 && e->printed >= o->count) break;
-    if (print_sample(e->rd[t], t, ptrs[i], &si[i], rx) != 0) rc = -1;
+    if (print_sample(&e->writers, e->rd[t], t, ptrs[i], &si[i], rx) != 0) rc = -1;
     e->printed++;
   }
   if (got > 0) dds_return_loan(e->rd[t], ptrs, got);
+  if (got > 0 && fflush(stdout) != 0) rc = -1;
   return rc;
 }
 

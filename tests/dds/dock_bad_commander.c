@@ -3,7 +3,7 @@
  * It answers every ProbeSensor with F_c = 0, except at the steps named by the environment:
  *   DOCK_BAD_NAN_AT=K    F_c_applied = NaN at step K
  *   DOCK_BAD_OVER_AT=K   F_c_applied = 1e9 N at step K (beyond any sane F_c_max)
- *   DOCK_BAD_STEPS_AT=K  after the answer to step K, hostile step numbers (issue 16, item 1):
+ *   DOCK_BAD_STEPS_AT=K  after the answer to step K (the first seen from K on), hostile step numbers (issue 16, item 1):
  *                        K + 1e9, K - 1e9, INT64_MAX, INT64_MIN, -1 and K + 1 (a future step),
  *                        then a duplicate of step K with 50 N: six steps the plant must never
  *                        use and one duplicate, all refused and counted
@@ -51,7 +51,7 @@ int main(int argc, char **argv)
   int rc = (rd < 0 || wr < 0) ? DOCK_ERR_IO : dock_node_wait_matched(&n, ents, 2, 0, NULL, 0);
   if (rc == DOCK_OK) dock_node_health(&n, Docking_RUNNING, 0, 0.0, "commanding F_c = 0 with injected faults");
   int64_t last = -1, t0 = dock_now_ns();
-  bool ended = false;
+  bool ended = false, steps_sent = false;
   while (rc == DOCK_OK && !ended) {
     void *buf[8] = {NULL};
     dds_sample_info_t info[8];
@@ -68,7 +68,9 @@ int main(int argc, char **argv)
         if (dds_write(wr, &c) != DDS_RETCODE_OK) rc = DOCK_ERR_IO;
         for (long long r = 0; r < flood && rc == DOCK_OK; r++)
           if (dds_write(wr, &c) != DDS_RETCODE_OK) rc = DOCK_ERR_IO;
-        if (s->step == steps_at) {
+        /* at the first step from steps_at on: in real time a loaded host may skip that very one */
+        if (steps_at >= 0 && !steps_sent && s->step >= steps_at) {
+          steps_sent = true;
           const int64_t k = s->step;
           const int64_t hostile[] = {k + 1000000000LL, k - 1000000000LL, INT64_MAX, INT64_MIN, -1, k + 1, k};
           for (size_t h = 0; h < sizeof hostile / sizeof hostile[0] && rc == DOCK_OK; h++) {
