@@ -18,4 +18,5 @@ export LSAN_OPTIONS="${LSAN_OPTIONS:-exitcode=86}"
 cmake -S . -B "$dir" -DDOCK_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build "$dir" -j2
 # Sanitized processes are slower: the DDS tests' own timeouts are generous; ctest's is a backstop.
-ctest --test-dir "$dir" -j2 --output-on-failure --timeout 900
+case $dir in /*) junit=$dir/ctest-junit.xml ;; *) junit=$PWD/$dir/ctest-junit.xml ;; esac
+ctest --test-dir "$dir" -j2 --output-on-failure --timeout 900 --output-junit "$junit"
