@@ -26,3 +26,10 @@ target_link_libraries(dock_idl_fields PUBLIC dock_idl)
 # Any sample as JSON by that table (dock-echo; idl/dock_idl_json.h)
 add_library(dock_idl_json STATIC dock_idl_json.c)
 target_link_libraries(dock_idl_json PUBLIC dock_idl_fields PkgConfig::CJSON m)
+
+# The IDL itself, for another vendor's candidate (fastddsgen, dock-conformance): build/share/idl/
+# here, share/impact_docking/idl/ installed.
+foreach(f docking.idl dock_fault_topic.idl)
+  configure_file(${f} ${CMAKE_BINARY_DIR}/share/idl/${f} COPYONLY)
+endforeach()
+install(FILES ${DOCK_IDL_FILES} DESTINATION ${DOCK_INSTALL_DATADIR}/idl COMPONENT runtime)

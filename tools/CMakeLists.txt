@@ -15,6 +15,16 @@ target_link_libraries(dock-launch PRIVATE dock_sim dock_plant_node dock_gnc_node
 add_executable(dock-echo dock_echo_main.c)
 target_link_libraries(dock-echo PRIVATE dock_node dock_idl_json)
 
+# dock-conformance (issue 14): a candidate in one role against the reference stack, a JUnit report.
+# A Python program (it only drives the others and reads their files): copied into bin/ at build.
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/bin/dock-conformance
+                   COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/dock_conformance.py
+                           ${CMAKE_BINARY_DIR}/bin/dock-conformance
+                   COMMAND chmod 755 ${CMAKE_BINARY_DIR}/bin/dock-conformance
+                   DEPENDS dock_conformance.py COMMENT "dock-conformance")
+add_custom_target(dock-conformance ALL DEPENDS ${CMAKE_BINARY_DIR}/bin/dock-conformance)
+set_target_properties(dock-conformance PROPERTIES DOCK_SCRIPT ${CMAKE_BINARY_DIR}/bin/dock-conformance)
+
 # dock-doctor (issue 6): discovery, matches and mismatches explained; the conformance table.
 add_executable(dock-doctor dock_doctor.c dock_doctor_rules.c)
 target_link_libraries(dock-doctor PRIVATE dock_node)

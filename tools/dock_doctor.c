@@ -58,6 +58,7 @@ typedef struct doctor {
   int problems;
   int guided;          /* -1 unknown, else the scenario's approach is guided */
   const char *only;    /* --only COMPONENT: expect only that component's endpoints */
+  const char *as;      /* --as NAME: the participant named NAME takes --only's role (a candidate) */
 } doctor;
 
 static bool guid_eq(const dds_guid_t *a, const dds_guid_t *b) { return memcmp(a->v, b->v, 12) == 0; }
@@ -175,6 +176,8 @@ static void collect_endpoints(doctor *d, dds_entity_t topic, bool is_writer)
     if (ud[0]) snprintf(e->who, sizeof e->who, "%s", ud);
     else if (pn) memcpy(e->who, pn, strlen(pn) + 1); /* both 64 bytes */
     else guid_text(&s->participant_key, e->who, sizeof e->who);
+    /* a candidate in the role, under its own name (dock-conformance): judged as the role */
+    if (d->as != NULL && d->only != NULL && strcmp(e->who, d->as) == 0) snprintf(e->who, sizeof e->who, "%s", d->only);
     doctor_qos_from(&e->q, s->qos, is_writer);
     learn_type(d, s);
   }
@@ -340,6 +343,8 @@ static void usage(FILE *out)
           "                        FILE wins where both set a value); neither: a built-in loopback-only one\n"
           "  --listen S            listen to discovery for S seconds (default 2)\n"
           "  --only COMPONENT      expect only the endpoints of COMPONENT (e.g. dock-impedance)\n"
+          "  --as NAME             with --only: the participant named NAME (its user data) is COMPONENT, a\n"
+          "                        candidate in that role under its own name\n"
           "  --markdown            print the conformance table (docs/conformance.md) and exit\n"
           "  --version             print the version and the git revision, and exit\n");
 }
@@ -370,9 +375,13 @@ static int run(int argc, char **argv)
       doctor_write_conformance_markdown(stdout);
       return 0;
     }
-    if ((strcmp(argv[i], "--listen") == 0 || strcmp(argv[i], "--only") == 0) && i + 1 < argc) {
+    if ((strcmp(argv[i], "--listen") == 0 || strcmp(argv[i], "--only") == 0 || strcmp(argv[i], "--as") == 0) && i + 1 < argc) {
       if (strcmp(argv[i], "--only") == 0) {
         d.only = argv[++i];
+        continue;
+      }
+      if (strcmp(argv[i], "--as") == 0) {
+        d.as = argv[++i];
         continue;
       }
       char *end;
@@ -446,7 +455,7 @@ static int run(int argc, char **argv)
 int main(int argc, char **argv)
 {
   static const struct option own[] = {
-      {"listen", required_argument, NULL, 0}, {"only", required_argument, NULL, 0},
+      {"listen", required_argument, NULL, 0}, {"only", required_argument, NULL, 0}, {"as", required_argument, NULL, 0},
       {"markdown", no_argument, NULL, 0}, {NULL, 0, NULL, 0}};
   const struct option *const tables[] = {own, dock_node_common_options, dock_cli_scenario_options, NULL};
   return dock_cli_main(NAME, argc, argv, tables, run);

@@ -13,12 +13,18 @@
  *                        the plant must detect and report
  * The plant must reject those, count them and keep holding the last valid command (0),
  * so the trajectory equals the one of a run without faults.
+ * And the negative candidates of dock-conformance (docs/conformance.md), one broken contract each:
+ *   DOCK_BAD_SKIP_AT=K   never answer step K (lockstep: the plant waits for it)
+ *   DOCK_BAD_NO_RUNNING=1  never publish ComponentHealth RUNNING (the plant's start gate waits)
+ *   DOCK_BAD_LATE_MS=N   answer each sample N ms late (past the 10 ms deadline in real time)
+ *   DOCK_BAD_QOS=best_effort  ActuatorCommand written BEST_EFFORT (the table says RELIABLE)
  */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "dock_fault.h"
 #include "dock_node.h"
@@ -29,6 +35,20 @@ static long long env_step(const char *var)
 {
   const char *v = getenv(var);
   return (v != NULL && v[0] != '\0') ? atoll(v) : -1;
+}
+
+/* A writer of @p id with the table's QoS but BEST_EFFORT: an endpoint the plant's reader refuses. */
+static dds_entity_t best_effort_writer(dock_node *n, dock_topic_id id)
+{
+  const dock_topic_info *t = dock_topic_info_of(id);
+  dds_entity_t tp = dds_create_topic(n->participant, t->desc, t->name, NULL, NULL);
+  if (tp < 0) return tp;
+  dds_qos_t *q = dock_qos_create(id, n->opt.docking_id);
+  dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
+  dds_qset_userdata(q, n->name, strlen(n->name));
+  dds_entity_t wr = dds_create_writer(n->participant, tp, q, NULL);
+  dds_delete_qos(q);
+  return wr;
 }
 
 int main(int argc, char **argv)
@@ -46,10 +66,18 @@ int main(int argc, char **argv)
   if (flood > 6) flood = 6; /* bounded: the real command must still fit the plant's history */
   dock_node_install_signals();
   if (dock_node_init(&n, NAME, Docking_IMPEDANCE, &opt) != DOCK_OK) return DOCK_EXIT_FAILURE;
-  dds_entity_t rd = dock_node_reader(&n, DOCK_T_PROBE_SENSOR), wr = dock_node_writer(&n, DOCK_T_ACTUATOR_COMMAND);
+  long long skip_at = env_step("DOCK_BAD_SKIP_AT"), late_ms = env_step("DOCK_BAD_LATE_MS");
+  const char *bad_qos = getenv("DOCK_BAD_QOS");
+  dds_entity_t rd = dock_node_reader(&n, DOCK_T_PROBE_SENSOR);
+  /* the role's other readers (the QoS table: dock-impedance reads the scenario and the plan), so
+   * that a negative candidate of dock-conformance breaks only the contract it is meant to */
+  if (dock_node_reader(&n, DOCK_T_SCENARIO_PARAMS) < 0 || dock_node_reader(&n, DOCK_T_APPROACH_PLAN) < 0) return DOCK_EXIT_FAILURE;
+  dds_entity_t wr = bad_qos != NULL && strcmp(bad_qos, "best_effort") == 0 ? best_effort_writer(&n, DOCK_T_ACTUATOR_COMMAND)
+                                                                           : dock_node_writer(&n, DOCK_T_ACTUATOR_COMMAND);
   dds_entity_t ents[] = {rd, wr};
   int rc = (rd < 0 || wr < 0) ? DOCK_ERR_IO : dock_node_wait_matched(&n, ents, 2, 0, NULL, 0);
-  if (rc == DOCK_OK) dock_node_health(&n, Docking_RUNNING, 0, 0.0, "commanding F_c = 0 with injected faults");
+  if (rc == DOCK_OK && env_step("DOCK_BAD_NO_RUNNING") != 1)
+    dock_node_health(&n, Docking_RUNNING, 0, 0.0, "commanding F_c = 0 with injected faults");
   int64_t last = -1, t0 = dock_now_ns();
   bool ended = false, steps_sent = false;
   while (rc == DOCK_OK && !ended) {
@@ -58,7 +86,13 @@ int main(int argc, char **argv)
     int got = dds_take(rd, buf, info, 8, 8);
     for (int i = 0; i < got; i++) {
       const Docking_ProbeSensor *s = buf[i];
-      if (info[i].valid_data) {
+      if (info[i].valid_data && s->step == skip_at) {
+        dock_node_log(&n, "step %lld: not answered", (long long)s->step);
+      } else if (info[i].valid_data) {
+        if (late_ms > 0) {
+          struct timespec late = {late_ms / 1000, (late_ms % 1000) * 1000000L};
+          nanosleep(&late, NULL);
+        }
         double f = f_const;
         if (s->step == nan_at) f = NAN;
         if (s->step == over_at) f = 1e9;

@@ -23,6 +23,7 @@ case_of() {
     dock-recorder) echo "|--lease-ms|1" ;;
     dock-console) echo "|--ring-mb|0" ;;
     dock-echo) echo "all|--count|0" ;;
+    dock-conformance) echo "|--time|bogus" ;;
     *) return 1 ;;
   esac
 }

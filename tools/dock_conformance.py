@@ -1,0 +1,418 @@
+#!/usr/bin/python3
+"""dock-conformance: a candidate program in one role of the docking stack, checked against the
+reference stack on this host (docs/conformance.md, "The kit").
+
+It runs the reference stack with the candidate in the role (dock-launch --replace ROLE=...),
+watches it from outside (dock-doctor during the run, dock-echo of ComponentHealth and FaultReport,
+the recorder's recording.h5, the candidate's exit status) and runs dock-sim on the same scenario.
+Each check is one JUnit test case; a failing one says what was expected and what was seen.
+Exit status: 0 every check passed, 1 a check failed, 2 bad input.
+"""
+import argparse
+import os
+import re
+import shlex
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import xml.etree.ElementTree as ET
+
+HERE = os.path.dirname(os.path.realpath(__file__))
+ROLES = ["dock-plant", "dock-gnc", "dock-impedance", "dock-latch-monitor", "dock-recorder"]
+# a run long enough for the doctor to listen while it goes on (case F, then 6 s of settling)
+DEFAULT_SCENARIO = ["--set", "settle_time=6"]
+
+
+class Check:
+    def __init__(self, name):
+        self.name, self.failure, self.skipped, self.detail, self.seconds = name, None, None, "", 0.0
+
+    def judge(self, fn, *args):
+        t0 = time.monotonic()
+        fn(self, *args)
+        self.seconds = time.monotonic() - t0
+        return self
+
+    def fail(self, expected, seen):
+        self.failure = "expected %s; seen %s" % (expected, seen)
+
+    def skip(self, why):
+        self.skipped = why
+
+
+def parse_args(argv):
+    p = argparse.ArgumentParser(prog="dock-conformance", description=__doc__.split("\n\n")[0])
+    p.add_argument("--role", required=True, choices=ROLES, help="the role the candidate takes")
+    p.add_argument("--candidate", required=True, help="the candidate program (given the role's flags, then --args)")
+    p.add_argument("--args", default="", help="extra arguments for the candidate, one shell-quoted string")
+    p.add_argument("--junit", required=True, help="the JUnit XML report to write (refused if it exists)")
+    p.add_argument("--domain", type=int, default=85, help="DDS domain of the runs (default 85)")
+    p.add_argument("--time", choices=["lockstep", "realtime"], default="lockstep", help="time mode (default lockstep)")
+    p.add_argument("--tolerance", type=float, default=None,
+                   help="compare the trajectory within this absolute tolerance instead of byte for byte "
+                        "(a candidate whose law differs from the reference law)")
+    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="scenario parameter (dock-sim --help-params)")
+    p.add_argument("--work", default=None, help="folder for the runs (default: a new one under /tmp)")
+    p.add_argument("--bin", default=HERE, help="where dock-launch, dock-sim, dock-doctor, dock-echo are (default: beside this)")
+    p.add_argument("--version", action="store_true", help="print the version and the git revision, and exit")
+    return p.parse_args(argv)
+
+
+def version(bin_dir):
+    out = subprocess.run([os.path.join(bin_dir, "dock-launch"), "--version"], capture_output=True, text=True).stdout
+    return out.replace("dock-launch", "dock-conformance", 1).strip()
+
+
+def component_ids(bin_dir):
+    """ComponentId's values, from the IDL the project installs (the one definition)."""
+    for idl in (os.path.join(bin_dir, "..", "share", "impact_docking", "idl", "docking.idl"),
+                os.path.join(bin_dir, "..", "share", "idl", "docking.idl")):
+        if os.path.exists(idl):
+            m = re.search(r"enum\s+ComponentId\s*\{([^}]*)\}", open(idl).read())
+            names = [n.strip() for n in m.group(1).split(",")]
+            return {n: i for i, n in enumerate(names)}, os.path.realpath(idl)
+    sys.exit("dock-conformance: cannot find docking.idl beside %s (share/impact_docking/idl/)" % bin_dir)
+
+
+def role_outputs(bin_dir, role):
+    """The topics the role writes and their deadlines [ms] (None: infinite), from the QoS table."""
+    table = subprocess.run([os.path.join(bin_dir, "dock-qos-table")], capture_output=True, text=True, check=True).stdout
+    head, outs = None, {}
+    for line in table.splitlines():
+        cells = [c.strip() for c in line.split("|")][1:-1]
+        if head is None and "topic" in cells:
+            head = cells
+        elif head and cells and cells[0].startswith("`") and role in cells[head.index("writer")]:
+            m = re.match(r"(\d+) ms", cells[head.index("deadline")])
+            outs[cells[0].strip("`")] = int(m.group(1)) if m else None
+    return outs
+
+
+def write_wrapper(prefix, candidate, extra):
+    """PREFIX.sh, which dock-launch starts in the role: it runs the candidate with the role's flags
+    and --args, records its pid (PREFIX.pid) and exit status (PREFIX.rc), judged from outside, and
+    passes SIGTERM and SIGINT on."""
+    path = prefix + ".sh"
+    with open(path, "w") as f:
+        f.write("#!/bin/sh\n%s %s \"$@\" &\npid=$!\necho $pid >%s\n"
+                "trap 'kill -TERM $pid' TERM INT\nwait $pid; rc=$?\n"
+                "while kill -0 $pid 2>/dev/null; do wait $pid; rc=$?; done\n"
+                "echo $rc >%s\nexit $rc\n"
+                % (shlex.quote(os.path.realpath(candidate)), " ".join(shlex.quote(x) for x in extra),
+                   shlex.quote(prefix + ".pid"), shlex.quote(prefix + ".rc")))
+    os.chmod(path, 0o755)
+    return path
+
+
+def wait_for(path, pattern, timeout_s):
+    end = time.monotonic() + timeout_s
+    while time.monotonic() < end:
+        if os.path.exists(path) and re.search(pattern, open(path, errors="replace").read(), re.M):
+            return True
+        time.sleep(0.05)
+    return False
+
+
+def read_int(path):
+    try:
+        return int(open(path).read().strip())
+    except (OSError, ValueError):
+        return None
+
+
+def candidate_name(work, role_id):
+    """The participant name (user data) of whoever publishes the role's ComponentHealth: the
+    candidate under its own name, which the doctor then judges as the role."""
+    for e in jsonl(os.path.join(work, "echo.jsonl")):
+        if e["topic"] == "ComponentHealth" and e["valid"] and e["sample"].get("component") == role_id:
+            return e["writer"]
+    return None
+
+
+def run_stack(a, work, wrapper, scenario, doctor, role_id):
+    """One run with the candidate in its role. @return (launch rc, doctor rc or None)"""
+    os.makedirs(work)
+    b = a.bin
+    echo = subprocess.Popen([os.path.join(b, "dock-echo"), "--domain", str(a.domain), "--duration", "900",
+                             "ComponentHealth", "FaultReport"], stdout=open(os.path.join(work, "echo.jsonl"), "w"),
+                            stderr=open(os.path.join(work, "echo.err"), "w"))
+    wait_for(os.path.join(work, "echo.err"), "read-only", 10)
+    cmd = [os.path.join(b, "dock-launch"), "--domain", str(a.domain), "--no-plot", "--time", a.time, "--out",
+           os.path.join(work, "run"), "--replace", "%s=%s" % (a.role, wrapper), "--startup-timeout", "15",
+           "--step-timeout", "5", "--timeout", "300"] + scenario
+    launch = subprocess.Popen(cmd, stdout=open(os.path.join(work, "launch.out"), "w"),
+                              stderr=open(os.path.join(work, "launch.err"), "w"))
+    doctor_rc = None
+    # while the run goes on; a run that does not start (an endpoint that matches nobody) is
+    # listened to after 10 s, while its processes still wait for their matches
+    if doctor:
+        wait_for(os.path.join(work, "launch.err"), r"^dock-plant: RUNNING", 10)
+        name = candidate_name(work, role_id) or a.role
+        d = subprocess.run([os.path.join(b, "dock-doctor"), "--domain", str(a.domain), "--only", a.role, "--as", name,
+                            "--listen", "1.5"], stdout=open(os.path.join(work, "doctor.out"), "w"),
+                           stderr=subprocess.STDOUT)
+        doctor_rc = d.returncode
+    return launch, echo, doctor_rc
+
+
+def finish(launch, echo, timeout_s=320):
+    try:
+        rc = launch.wait(timeout_s)
+    except subprocess.TimeoutExpired:
+        launch.kill()
+        rc = launch.wait()
+    time.sleep(0.5)  # the last health states (DONE) reach the echo
+    echo.send_signal(signal.SIGTERM)
+    echo.wait(10)
+    return rc
+
+
+def jsonl(path):
+    import json
+    out = []
+    for line in open(path):
+        try:
+            out.append(json.loads(line))
+        except ValueError:
+            pass
+    return out
+
+
+def check_discovery(c, doctor_rc, work):
+    out = open(os.path.join(work, "doctor.out")).read() if os.path.exists(os.path.join(work, "doctor.out")) else ""
+    if doctor_rc != 0:
+        probs = [l.strip() for l in out.splitlines() if "problem" in l.lower() or "missing" in l.lower()
+                 or "incompatible" in l.lower() or "differs" in l.lower()]
+        c.fail("every endpoint of the role present, with the QoS table's QoS, matched (dock-doctor exit 0)",
+               "dock-doctor exit %d: %s" % (doctor_rc, "; ".join(probs[:4]) or out[-300:]))
+    c.detail = out
+
+
+def check_answers(c, a, run, sim, outputs):
+    import h5py
+    path = os.path.join(run, "recording.h5")
+    if not os.path.exists(path):
+        return c.fail("recording.h5 of the run", "none (the run did not end: see launch.err)")
+    with h5py.File(path, "r") as h5:
+        guided = re.search(r"^approach\s*=\s*guided", h5.attrs["scenario_ini"].decode(), re.M) is not None
+        # the steps to answer: every step the plant published its sensors for (the plant's own
+        # outputs: as many as dock-sim's rows when the law is the reference one)
+        if a.role == "dock-plant":
+            rows = sum(1 for _ in open(os.path.join(sim, "trajectory.csv"))) - 1 if a.tolerance is None else \
+                sum(1 for _ in open(os.path.join(run, "trajectory.csv"))) - 1
+        else:
+            rows = len(set(int(x) for x in h5["ProbeSensor"]["step"])) if "ProbeSensor" in h5 else 0
+        for topic in outputs:
+            if topic == "ThrustCommand" and not guided:
+                continue  # GNC thrusts only in a guided approach (the QoS table's writer, when it does)
+            if topic not in h5:
+                return c.fail("a table %s in recording.h5" % topic, "none")
+            t = h5[topic][:]
+            t = t[t["refused"] == 0]
+            if "step" not in t.dtype.names or topic in ("ComponentHealth", "FaultReport"):
+                continue
+            if topic in ("ScenarioParams", "ApproachPlan"):
+                if len(t) != 1:
+                    return c.fail("one %s sample" % topic, "%d" % len(t))
+                continue
+            steps = [int(s) for s in t["step"]]
+            if a.time == "realtime":  # a step may be skipped, never answered twice or out of order
+                dup = len(steps) - len(set(steps))
+                back = sum(1 for x, y in zip(steps, steps[1:]) if y < x)
+                if dup or back:
+                    return c.fail("%s: each step at most once, in order" % topic, "%d twice, %d out of order" % (dup, back))
+                continue
+            if steps != list(range(rows)):
+                missing = sorted(set(range(rows)) - set(steps))
+                dup = len(steps) - len(set(steps))
+                return c.fail("%s: steps 0..%d, each once, in order (lockstep: step k in, step k out)" % (topic, rows - 1),
+                              "%d samples, %d missing (first %s), %d twice" %
+                              (len(steps), len(missing), missing[:1] or "-", dup))
+    c.detail = "%d steps; %s" % (rows, ", ".join(outputs))
+
+
+def check_reference(c, a, run, sim):
+    if a.time == "realtime":  # real time never repeats a run row for row: its verdict is dock-sim's
+        import json
+        try:
+            v, w = json.load(open(os.path.join(run, "summary.json")))["verdict"], json.load(open(os.path.join(sim, "summary.json")))["verdict"]
+        except (OSError, ValueError, KeyError) as e:
+            return c.fail("summary.json of the run with a verdict", str(e))
+        if v != w:
+            return c.fail("dock-sim's verdict %s" % w, v)
+        c.detail = "verdict %s, as dock-sim's" % v
+        return
+    for name in ("trajectory.csv", "summary.json"):
+        p, q = os.path.join(run, name), os.path.join(sim, name)
+        if not os.path.exists(p):
+            return c.fail("%s of the run" % name, "none")
+        if a.tolerance is None or name == "summary.json":
+            if a.tolerance is None and open(p, "rb").read() != open(q, "rb").read():
+                return c.fail("%s byte for byte dock-sim's (the reference law)" % name, "it differs (cmp %s %s)" % (p, q))
+            continue
+        rp, rq = open(p).read().splitlines(), open(q).read().splitlines()
+        if len(rp) != len(rq):
+            return c.fail("as many rows as dock-sim's (%d)" % (len(rq) - 1), "%d" % (len(rp) - 1))
+        head = rq[0].split(",")
+        for i, (x, y) in enumerate(zip(rp[1:], rq[1:])):
+            for h, u, v in zip(head, x.split(","), y.split(",")):
+                try:
+                    d = abs(float(u) - float(v))
+                except ValueError:
+                    d = 0.0 if u == v else float("inf")
+                if d > a.tolerance:
+                    return c.fail("every value within %g of dock-sim's" % a.tolerance,
+                                  "step %d, %s: %s against %s" % (i, h, u, v))
+    c.detail = "byte for byte" if a.tolerance is None else "within %g" % a.tolerance
+
+
+def check_health(c, work, role_id):
+    states = [e["sample"].get("state") for e in jsonl(os.path.join(work, "echo.jsonl"))
+              if e["topic"] == "ComponentHealth" and e["valid"] and e["sample"].get("component") == role_id]
+    names = {0: "STARTING", 1: "WAITING", 2: "RUNNING", 3: "DONE", 4: "FAILED"}
+    seen = [names.get(s, str(s)) for s in states]
+    if "RUNNING" not in seen or "DONE" not in seen or seen.index("RUNNING") > len(seen) - 1 - seen[::-1].index("DONE"):
+        return c.fail("ComponentHealth of the role: RUNNING, then DONE", "%s" % (seen or "none"))
+    if "FAILED" in seen:
+        return c.fail("no FAILED", "%s" % seen)
+    c.detail = " ".join(seen)
+
+
+def check_liveliness(c, a, work, run, role_id, outputs):
+    faults = [e for e in jsonl(os.path.join(work, "echo.jsonl"))
+              if e["topic"] == "FaultReport" and e["valid"] and e["sample"].get("active")
+              and e["sample"].get("component") == role_id]
+    if faults:
+        s = faults[0]["sample"]
+        return c.fail("no fault naming the role", "FaultReport kind %s at step %s: %s" % (s.get("kind"), s.get("step"), s.get("detail")))
+    if a.time != "realtime":
+        c.detail = "no fault; deadlines are periods of real time (lockstep: not judged)"
+        return
+    # judged on the writers' source stamps (one host, one clock): the plant's successive samples
+    # within their deadline; another role's answer within it of the sensor sample of its step
+    import h5py
+    worst = []
+    with h5py.File(os.path.join(run, "recording.h5"), "r") as h5:
+        sensor = {int(r["step"]): int(r["src_ns"]) for r in h5["ProbeSensor"][:]} if "ProbeSensor" in h5 else {}
+        for topic, deadline in outputs.items():
+            if deadline is None or topic not in h5 or "step" not in h5[topic].dtype.names:
+                continue
+            t = h5[topic][:]
+            src = [int(x) for x in t["src_ns"]]
+            gaps = [(y - x) / 1e6 for x, y in zip(src, src[1:])]
+            # the pacer's own beat; another role's gaps follow the plant's (its answers are judged below)
+            if a.role == "dock-plant" and gaps and max(gaps) > deadline:
+                return c.fail("%s: successive samples within its %d ms deadline" % (topic, deadline),
+                              "%d gaps over it, the largest %.1f ms" % (sum(1 for g in gaps if g > deadline), max(gaps)))
+            if a.role != "dock-plant" and sensor:
+                lat = [(int(r["src_ns"]) - sensor[int(r["step"])]) / 1e6 for r in t if int(r["step"]) in sensor]
+                late = [x for x in lat if x > deadline]
+                if late:
+                    return c.fail("%s: each answer within %d ms of its step's sensor sample" % (topic, deadline),
+                                  "%d later, the latest %.1f ms" % (len(late), max(late)))
+                worst.append("%s answers within %.1f ms" % (topic, max(lat) if lat else 0.0))
+    c.detail = "no fault; no gap over the deadline; " + ", ".join(worst)
+
+
+def main(argv):
+    if "--version" in argv:  # before the required options (help2man asks for it alone)
+        print(version(HERE))
+        return 0
+    a = parse_args(argv)
+    for tool in ("dock-launch", "dock-sim", "dock-doctor", "dock-echo", "dock-qos-table"):
+        if not os.access(os.path.join(a.bin, tool), os.X_OK):
+            print("dock-conformance: %s not found in %s (--bin)" % (tool, a.bin), file=sys.stderr)
+            return 2
+    if not os.access(a.candidate, os.X_OK):
+        print("dock-conformance: --candidate %s: not an executable program" % a.candidate, file=sys.stderr)
+        return 2
+    if os.path.exists(a.junit):
+        print("dock-conformance: --junit %s exists: never overwritten" % a.junit, file=sys.stderr)
+        return 2
+    work = a.work or tempfile.mkdtemp(prefix="dock-conformance.")
+    if a.work:
+        if os.path.exists(work) and os.listdir(work):
+            print("dock-conformance: --work %s is not empty: never overwritten" % work, file=sys.stderr)
+            return 2
+        os.makedirs(work, exist_ok=True)
+    ids, idl = component_ids(a.bin)
+    role_id = ids[a.role.replace("dock-", "").replace("-", "_").upper()]
+    outputs = role_outputs(a.bin, a.role)
+    scenario = [x for s in a.set for x in ("--set", s)] or DEFAULT_SCENARIO
+    extra = shlex.split(a.args)
+    checks = []
+
+    sim = subprocess.run([os.path.join(a.bin, "dock-sim")] + scenario + ["--out", os.path.join(work, "sim")],
+                         capture_output=True, text=True)
+    if sim.returncode != 0:
+        print("dock-conformance: dock-sim refused the scenario: %s" % sim.stderr.strip(), file=sys.stderr)
+        return 2
+    main_dir = os.path.join(work, "main")
+    wrapper = write_wrapper(main_dir + "-candidate", a.candidate, extra)
+    launch, echo, doctor_rc = run_stack(a, main_dir, wrapper, scenario, True, role_id)
+    launch_rc = finish(launch, echo)
+    run = os.path.join(main_dir, "run")
+
+    checks.append(Check("discovery_and_qos").judge(check_discovery, doctor_rc, main_dir))
+    checks.append(Check("lockstep_answers" if a.time == "lockstep" else "answers_in_order").judge(check_answers, a, run, os.path.join(work, "sim"), outputs))
+    checks.append(Check("run_matches_reference").judge(check_reference, a, run, os.path.join(work, "sim")))
+    checks.append(Check("health_states").judge(check_health, main_dir, role_id))
+    checks.append(Check("liveliness_and_deadline").judge(check_liveliness, a, main_dir, run, role_id, outputs))
+    c = Check("clean_end_on_dispose")
+    rc = read_int(main_dir + "-candidate.rc")
+    if rc != 0 or launch_rc != 0:
+        c.fail("the candidate ends by itself with 0 after the run (and the stack with it)",
+               "candidate exit %s, dock-launch exit %d" % (rc, launch_rc))
+    checks.append(c)
+
+    c = Check("exit_3_on_sigterm")
+    sig_dir = os.path.join(work, "sigterm")
+    wrapper = write_wrapper(sig_dir + "-candidate", a.candidate, extra)
+    launch, echo, _ = run_stack(a, sig_dir, wrapper, scenario, False, role_id)
+    if wait_for(os.path.join(sig_dir, "launch.err"), r"^dock-plant: RUNNING", 60):
+        time.sleep(0.3)
+        pid = read_int(sig_dir + "-candidate.pid")
+        if pid:
+            os.kill(pid, signal.SIGTERM)
+    finish(launch, echo)
+    rc = read_int(sig_dir + "-candidate.rc")
+    if rc != 3:
+        c.fail("exit status 3 after SIGTERM during the run", "%s" % rc)
+    checks.append(c)
+
+    write_junit(a, checks, work, idl)
+    failed = [x for x in checks if x.failure]
+    for x in checks:
+        print("%-26s %s%s" % (x.name, "FAIL: " + x.failure if x.failure else "skipped: " + x.skipped if x.skipped else "ok",
+                              "" if x.failure or not x.detail or "\n" in x.detail else " (%s)" % x.detail))
+    print("dock-conformance: %s as %s (%s): %d checks, %d failed; runs in %s; report %s" %
+          (a.candidate, a.role, a.time, len(checks), len(failed), work, a.junit))
+    return 1 if failed else 0
+
+
+def write_junit(a, checks, work, idl):
+    suite = ET.Element("testsuite", name="dock-conformance %s %s" % (a.role, a.time), tests=str(len(checks)),
+                       failures=str(sum(1 for c in checks if c.failure)),
+                       skipped=str(sum(1 for c in checks if c.skipped)))
+    props = ET.SubElement(suite, "properties")
+    for k, v in (("candidate", os.path.realpath(a.candidate)), ("role", a.role), ("time", a.time),
+                 ("work", work), ("idl", idl)):
+        ET.SubElement(props, "property", name=k, value=v)
+    for c in checks:
+        tc = ET.SubElement(suite, "testcase", classname="%s.%s" % (a.role, a.time), name=c.name,
+                           time="%.3f" % c.seconds)
+        if c.failure:
+            ET.SubElement(tc, "failure", message=c.failure).text = c.failure
+        elif c.skipped:
+            ET.SubElement(tc, "skipped", message=c.skipped)
+        if c.detail:
+            ET.SubElement(tc, "system-out").text = c.detail
+    tmp = a.junit + ".tmp"
+    ET.ElementTree(suite).write(tmp, encoding="utf-8", xml_declaration=True)
+    os.rename(tmp, a.junit)
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
