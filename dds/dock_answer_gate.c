@@ -21,6 +21,14 @@ bool dock_has_match_in(dds_entity_t e, bool e_is_reader, const dds_guid_t *parti
   return found;
 }
 
+bool dock_sender_in_role(dds_entity_t rd, dds_instance_handle_t writer, dds_entity_t witness, bool witness_is_reader)
+{
+  dds_builtintopic_endpoint_t *ep = dds_get_matched_publication_data(rd, writer);
+  bool ok = ep != NULL && dock_has_match_in(witness, witness_is_reader, &ep->participant_key);
+  if (ep) dds_builtintopic_free_endpoint(ep);
+  return ok;
+}
+
 /* The participants of the pacing topic's matched writers; returns how many. */
 static int pacer_participants(dds_entity_t pacer_rd, dds_guid_t *pp)
 {

@@ -44,6 +44,10 @@ int dock_answer_gate_init(dock_answer_gate *g, dds_entity_t pacer_rd, const dds_
 bool dock_answer_gate_open(dock_answer_gate *g);
 /** Whether @p e (a reader if @p e_is_reader, else a writer) has a match in @p participant. */
 bool dock_has_match_in(dds_entity_t e, bool e_is_reader, const dds_guid_t *participant);
+/** Whether the writer @p writer (matched with our reader @p rd) is in the participant that @p witness
+ *  (our reader if @p witness_is_reader, else our writer) is matched with: the sender speaks from the
+ *  role the witness's peer plays (ComponentHealth, docs/security.md). */
+bool dock_sender_in_role(dds_entity_t rd, dds_instance_handle_t writer, dds_entity_t witness, bool witness_is_reader);
 
 #ifdef __cplusplus
 }

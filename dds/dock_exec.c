@@ -440,8 +440,7 @@ static bool health_sender_ok(void *ctx, const Docking_ComponentHealth *h, dds_in
   bool is_reader;
   dds_entity_t witness = role_witness(x, h->component, &is_reader);
   if (witness <= 0) return true;
-  dds_builtintopic_endpoint_t *ep = dds_get_matched_publication_data(x->rd_health, writer);
-  bool ok = ep != NULL && dock_has_match_in(witness, is_reader, &ep->participant_key);
+  bool ok = dock_sender_in_role(x->rd_health, writer, witness, is_reader);
   if (!ok) {
     char who[96];
     dock_node_writer_name(x->rd_health, writer, who, sizeof who);
@@ -456,7 +455,6 @@ static bool health_sender_ok(void *ctx, const Docking_ComponentHealth *h, dds_in
       dock_node_health(&x->n, x->n.state, x->pacer_step, 0.0, d);
     }
   }
-  if (ep) dds_builtintopic_free_endpoint(ep);
   return ok;
 }
 

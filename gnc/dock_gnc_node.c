@@ -37,19 +37,26 @@ typedef struct gnc_node {
   int verdict_logged;
 } gnc_node;
 
-/* The canonical scenario text must read back to the very doubles every component will use. */
-static int canonical_scenario(gnc_node *g, dock_exec *x, dock_error *err)
+int dock_gnc_scenario_and_plan(const dock_params *prm, uint32_t docking_id, Docking_ScenarioParams *scn,
+                               Docking_ApproachPlan *plan, dock_design *d, bool *refined, dock_error *err)
 {
-  Docking_ScenarioParams *s = &g->scn;
-  memset(s, 0, sizeof *s);
-  s->docking_id = x->n.opt.docking_id;
-  int rc = dock_scenario_to_text(&x->prm, s->ini, sizeof s->ini, err);
+  memset(scn, 0, sizeof *scn);
+  scn->docking_id = docking_id;
+  int rc = dock_scenario_to_text(prm, scn->ini, sizeof scn->ini, err);
   if (rc != DOCK_OK) return rc;
+  /* the canonical scenario text must read back to the very doubles every component will use */
   dock_params back;
-  if ((rc = dock_scenario_from_text(s->ini, "canonical scenario", &back, err)) != DOCK_OK) return rc;
-  if (!dock_scenario_same_values(&x->prm, &back))
+  if ((rc = dock_scenario_from_text(scn->ini, "canonical scenario", &back, err)) != DOCK_OK) return rc;
+  if (!dock_scenario_same_values(prm, &back))
     return dock_fail(err, DOCK_ERR_STATE, "the canonical scenario text does not read back bit-exact");
-  s->hash = x->hash = dock_scenario_hash(s->ini);
+  scn->hash = dock_scenario_hash(scn->ini);
+  *refined = false;
+  if ((rc = dock_design_compute(prm, d, err)) != DOCK_OK || (rc = dock_refine_plan(prm, &d->U_planned, refined, err)) != DOCK_OK)
+    return rc;
+  memset(plan, 0, sizeof *plan);
+  plan->docking_id = docking_id;
+  plan->scenario_hash = scn->hash;
+  dock_conv_plan(d, plan);
   return DOCK_OK;
 }
 
@@ -57,17 +64,13 @@ static int publish_scenario(gnc_node *g, dock_exec *x)
 {
   dock_error err = {{0}};
   bool refined = false;
-  int rc;
-  if ((rc = canonical_scenario(g, x, &err)) != DOCK_OK || (rc = dock_design_compute(&x->prm, &g->d, &err)) != DOCK_OK ||
-      (rc = dock_refine_plan(&x->prm, &g->d.U_planned, &refined, &err)) != DOCK_OK) {
+  Docking_ApproachPlan p;
+  int rc = dock_gnc_scenario_and_plan(&x->prm, x->n.opt.docking_id, &g->scn, &p, &g->d, &refined, &err);
+  if (rc != DOCK_OK) {
     dock_node_log(&x->n, "%s", err.msg);
     return rc;
   }
-  Docking_ApproachPlan p;
-  memset(&p, 0, sizeof p);
-  p.docking_id = x->n.opt.docking_id;
-  p.scenario_hash = x->hash;
-  dock_conv_plan(&g->d, &p);
+  x->hash = g->scn.hash;
   if ((rc = dock_exec_write(x, DOCK_T_SCENARIO_PARAMS, &g->scn, 0)) != DOCK_OK ||
       (rc = dock_exec_write(x, DOCK_T_APPROACH_PLAN, &p, 0)) != DOCK_OK)
     return rc;

@@ -425,3 +425,69 @@ int h5_record_close(h5_record *h, dock_error *err)
 void h5_record_abandon(h5_record *h) { close_all(h); }
 
 int64_t h5_record_rows(const h5_record *h, dock_topic_id topic) { return h->t[topic].written; }
+
+/* ---- Reading a table back (dock-replay): the recorder's own row type, so nothing is typed twice */
+
+int h5_record_read(const char *dir, dock_topic_id topic, h5_rows *r, dock_error *err)
+{
+  memset(r, 0, sizeof *r);
+  const char *name = dock_topic_info_of(topic)->name;
+  char path[1100];
+  snprintf(path, sizeof path, "%s/recording.h5", dir);
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL); /* one line of ours, not HDF5's stack */
+  h5_table t;
+  memset(&t, 0, sizeof t);
+  int rc = table_init(&t, topic, err);
+  free(t.rows);
+  if (rc != DOCK_OK) {
+    if (t.mtype > 0) H5Tclose(t.mtype);
+    return rc;
+  }
+  hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  hid_t ds = f < 0 || H5Lexists(f, name, H5P_DEFAULT) <= 0 ? -1 : H5Dopen2(f, name, H5P_DEFAULT);
+  hid_t sp = ds < 0 ? -1 : H5Dget_space(ds);
+  hsize_t n = 0;
+  if (sp >= 0 && H5Sget_simple_extent_dims(sp, &n, NULL) != 1) n = 0;
+  r->st = t.st;
+  r->head = t.head;
+  r->row_size = t.row_size;
+  r->n = (int64_t)n;
+  r->rows = calloc(n > 0 ? (size_t)n : 1, t.row_size); /* zeroed: bytes no column fills stay 0 */
+  if (f < 0 && access(path, R_OK) != 0) rc = dock_fail(err, DOCK_ERR_IO, "%s: cannot read it: %s", path, strerror(errno));
+  else if (f < 0) rc = dock_fail(err, DOCK_ERR_IO, "%s: cannot open it as HDF5 (is it dock-recorder's recording.h5?)", path);
+  else if (ds < 0) rc = dock_fail(err, DOCK_ERR_IO, "%s: no table %s", path, name);
+  else if (r->rows == NULL) rc = dock_fail(err, DOCK_ERR_IO, "out of memory for the table %s", name);
+  else if (n > 0 && H5Dread(ds, t.mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, r->rows) < 0)
+    rc = dock_fail(err, DOCK_ERR_IO, "%s: cannot read the table %s (not the columns dock-recorder writes?)", path, name);
+  if (sp >= 0) H5Sclose(sp);
+  if (ds >= 0) H5Dclose(ds);
+  if (f >= 0) H5Fclose(f);
+  H5Tclose(t.mtype);
+  if (rc != DOCK_OK) h5_rows_free(r);
+  return rc;
+}
+
+const h5_rx *h5_rows_rx(const h5_rows *r, int64_t i) { return (const h5_rx *)(const void *)(r->rows + (size_t)i * r->row_size); }
+
+void *h5_rows_sample(h5_rows *r, int64_t i)
+{
+  unsigned char *row = r->rows + (size_t)i * r->row_size;
+  for (int k = 0; k < r->st->n_fields; k++) {
+    const dock_idl_field *f = &r->st->fields[k];
+    if (f->kind != DOCK_F_SEQ) continue;
+    any_seq s;
+    memcpy(&s, row + r->head + f->offset, sizeof s);
+    s._maximum = (uint32_t)f->count;
+    if (s._length > s._maximum) s._length = s._maximum; /* a hand-edited file: never past the bound */
+    s._buffer = row + seq_area(r->st, r->head, k);
+    s._release = false;
+    memcpy(row + r->head + f->offset, &s, sizeof s);
+  }
+  return row + r->head;
+}
+
+void h5_rows_free(h5_rows *r)
+{
+  free(r->rows);
+  memset(r, 0, sizeof *r);
+}

@@ -76,4 +76,24 @@ void h5_record_abandon(h5_record *h);
 /** [-] rows of @p topic in the file (after close). */
 int64_t h5_record_rows(const h5_record *h, dock_topic_id topic);
 
+/** One table of a recording read back whole, with the very memory type h5_record_add writes
+ *  (HDF5 converts by column name): each row is an h5_rx, then the topic's C sample (idlc's struct)
+ *  at @c head, then its sequences' elements. */
+typedef struct h5_rows {
+  const dock_idl_struct *st; /**< the topic's IDL struct */
+  size_t head, row_size;     /**< [bytes] */
+  int64_t n;                 /**< [-] rows */
+  unsigned char *rows;
+} h5_rows;
+
+/** Read the table of @p topic from DIR/recording.h5 into @p r (h5_rows_free it). @return DOCK_OK, or
+ *  DOCK_ERR_IO naming the file or the table that is missing or unreadable. */
+int h5_record_read(const char *dir, dock_topic_id topic, h5_rows *r, dock_error *err);
+/** How row @p i arrived. */
+const h5_rx *h5_rows_rx(const h5_rows *r, int64_t i);
+/** Row @p i as its C sample, ready to write on DDS: its sequences point into the row (valid while
+ *  @p r lives). */
+void *h5_rows_sample(h5_rows *r, int64_t i);
+void h5_rows_free(h5_rows *r);
+
 #endif
