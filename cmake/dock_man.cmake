@@ -17,6 +17,7 @@ set(DOCK_MAN_NAME_dock-recorder "record a docking run received over Cyclone DDS"
 set(DOCK_MAN_NAME_dock-doctor "explain the discovery and matching of the docking components")
 set(DOCK_MAN_NAME_dock-qos-table "print the QoS table of the docking topics")
 set(DOCK_MAN_NAME_dock-console "a read-only live mission console (Open MCT) of a running docking")
+set(DOCK_MAN_NAME_dock-replay "regression-test a component by replaying a recording to it over Cyclone DDS")
 set(DOCK_MAN_DIR ${PROJECT_BINARY_DIR}/man/man1)
 set(DOCK_MAN_PAGES "")
 foreach(p IN LISTS DOCK_INSTALLED_PROGRAMS)

@@ -6,7 +6,7 @@ include(CMakePackageConfigHelpers)
 
 # ---- programs: bin/, found by each other and their data relative to bin/ (common/dock_paths.h)
 set(DOCK_PROGRAMS dock-sim dock-design dock-explore dock-explore-mpi dock-launch dock-plant dock-gnc dock-impedance
-                  dock-latch-monitor dock-recorder dock-doctor dock-qos-table dock-console)
+                  dock-latch-monitor dock-recorder dock-doctor dock-qos-table dock-console dock-replay)
 set(DOCK_INSTALLED_PROGRAMS "")
 foreach(p IN LISTS DOCK_PROGRAMS)
   if(TARGET ${p})

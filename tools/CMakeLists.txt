@@ -14,3 +14,4 @@ target_link_libraries(dock-launch PRIVATE dock_sim dock_plant_node dock_gnc_node
 # dock-doctor (issue 6): discovery, matches and mismatches explained; the conformance table.
 add_executable(dock-doctor dock_doctor.c dock_doctor_rules.c)
 target_link_libraries(dock-doctor PRIVATE dock_node)
+add_subdirectory(replay)

@@ -22,6 +22,7 @@ case_of() {
     dock-plant | dock-gnc | dock-impedance | dock-latch-monitor) echo "|--domain|999" ;;
     dock-recorder) echo "|--lease-ms|1" ;;
     dock-console) echo "|--ring-mb|0" ;;
+    dock-replay) echo "|--domain|999" ;;
     *) return 1 ;;
   esac
 }
