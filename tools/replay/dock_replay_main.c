@@ -376,6 +376,25 @@ static int await_answer(replay_dds *d, const replay_role *role, replay_rec *r, i
   }
 }
 
+/* The component ended its run at the replayed step @p j, before the recording's last input. In real
+ * time the plant runs a few periods past the monitor's end, which answers none of them: if the
+ * recorded component answered none either, the replay is over; else it is a mismatch of the end. */
+static int after_the_end(replay_dds *d, const replay_role *role, replay_rec *r, int64_t j, replay_result *res)
+{
+  int64_t answered = 0;
+  for (int64_t i = j + 1; i < r->n; i++) answered += r->out_row[i] >= 0;
+  int64_t k = step_of(&r->in, r->in_row[j]);
+  if (answered == 0) {
+    dock_node_log(&d->n, "%s ended its run at step %" PRId64 ", as the recorded one did: the %" PRId64
+                  " recorded inputs after it, which it answered neither, are not replayed", role->name, k, r->n - j - 1);
+    return DOCK_OK;
+  }
+  snprintf(res->failure, sizeof res->failure, "%s ended its run at step %" PRId64 ": %" PRId64
+           " recorded steps after it not replayed (%" PRId64 " of them answered in the recording)", role->name, k,
+           r->n - j - 1, answered);
+  return DOCK_ERR_STATE;
+}
+
 /* Step by step: the input of step k out, its answer in and compared, then k + 1. */
 static int replay_steps(replay_dds *d, const replay_role *role, replay_rec *r, replay_result *res)
 {
@@ -391,11 +410,7 @@ static int replay_steps(replay_dds *d, const replay_role *role, replay_rec *r, r
     bool ends = false;
     if ((rc = await_answer(d, role, r, j, res, &ends)) != DOCK_OK) return rc;
     res->replayed++;
-    if (ends && j + 1 < r->n) {
-      snprintf(res->failure, sizeof res->failure, "%s ended its run at step %" PRId64 ": %" PRId64 " recorded steps after it not replayed",
-               role->name, step_of(&r->in, r->in_row[j]), r->n - j - 1);
-      return DOCK_ERR_STATE;
-    }
+    if (ends && j + 1 < r->n) return after_the_end(d, role, r, j, res);
   }
   return DOCK_OK;
 }
