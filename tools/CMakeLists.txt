@@ -28,3 +28,4 @@ set_target_properties(dock-conformance PROPERTIES DOCK_SCRIPT ${CMAKE_BINARY_DIR
 # dock-doctor (issue 6): discovery, matches and mismatches explained; the conformance table.
 add_executable(dock-doctor dock_doctor.c dock_doctor_rules.c)
 target_link_libraries(dock-doctor PRIVATE dock_node)
+add_subdirectory(replay)

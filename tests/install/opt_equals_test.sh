@@ -24,6 +24,7 @@ case_of() {
     dock-console) echo "|--ring-mb|0" ;;
     dock-echo) echo "all|--count|0" ;;
     dock-conformance) echo "|--time|bogus" ;;
+    dock-replay) echo "|--domain|999" ;;
     *) return 1 ;;
   esac
 }
