@@ -6,9 +6,12 @@
 #include <cJSON.h>
 #include <errno.h>
 #include <math.h>
+#include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
+#include <stdio.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 static int make_dir(const char *dir, dock_error *err)
@@ -300,3 +303,80 @@ int dock_summary_write(const char *dir, const dock_params *prm, const dock_run_r
 }
 
 int dock_make_dir(const char *dir, dock_error *err) { return make_dir(dir, err); }
+
+/* ---- Run folders: never overwritten (issue 12, item 2) ---- */
+
+static bool exists_in(const char *dir, const char *name)
+{
+  char p[1100];
+  struct stat st;
+  snprintf(p, sizeof p, "%s/%s", dir, name);
+  return stat(p, &st) == 0;
+}
+
+dock_run_dir_state dock_run_dir_check(const char *dir, char *what, size_t what_n)
+{
+  char buf[160] = "";
+  dock_run_dir_state st = DOCK_RUN_DIR_FREE;
+  bool tmp = exists_in(dir, "trajectory.csv.tmp"), run = exists_in(dir, "recording.run");
+  char p[1100];
+  snprintf(p, sizeof p, "%s/recording.json", dir);
+  FILE *f = fopen(p, "rb");
+  if (f != NULL) {
+    char *text = NULL;
+    size_t n = 0, cap = 0, got;
+    do {
+      if (n + 4096 + 1 > cap) {
+        char *t = realloc(text, cap = 2 * cap + 8192);
+        if (t == NULL) break;
+        text = t;
+      }
+      got = fread(text + n, 1, cap - n - 1, f);
+      n += got;
+    } while (got > 0);
+    fclose(f);
+    if (text != NULL) text[n] = '\0';
+    cJSON *j = text != NULL ? cJSON_Parse(text) : NULL;
+    free(text);
+    const char *end = cJSON_GetStringValue(cJSON_GetObjectItem(j, "run_end"));
+    if (end != NULL && strcmp(end, "complete") == 0 && !tmp) {
+      st = DOCK_RUN_DIR_FINISHED;
+      snprintf(buf, sizeof buf, "the recording of a run that completed (recording.json: run_end complete)");
+    } else {
+      st = DOCK_RUN_DIR_UNFINISHED;
+      snprintf(buf, sizeof buf, "the recording of a run that did not complete (recording.json: run_end %s)",
+               tmp ? "not final, trajectory.csv.tmp" : end ? end : "unreadable");
+    }
+    cJSON_Delete(j);
+  } else if (tmp) {
+    st = run ? DOCK_RUN_DIR_UNFINISHED : DOCK_RUN_DIR_FREE;
+    snprintf(buf, sizeof buf, run ? "the recording of a run whose recorder was killed (trajectory.csv.tmp, recording.run)"
+                                  : "a trajectory.csv.tmp that no recorder claims (no recording.run)");
+  } else if (exists_in(dir, "summary.json") || exists_in(dir, "trajectory.csv")) {
+    st = DOCK_RUN_DIR_FINISHED;
+    snprintf(buf, sizeof buf, "the output of a run that ended (summary.json or trajectory.csv)");
+  } else if (run) {
+    st = DOCK_RUN_DIR_UNFINISHED;
+    snprintf(buf, sizeof buf, "the recording.run of a recording begun and never written");
+  }
+  if (what != NULL && what_n > 0) snprintf(what, what_n, "%s", buf);
+  return st;
+}
+
+int dock_run_dir_name(long long utc_ns, unsigned docking_id, char *buf, size_t n)
+{
+  time_t s = (time_t)(utc_ns / 1000000000LL);
+  long ms = (long)(utc_ns % 1000000000LL / 1000000LL);
+  struct tm tm;
+  char stamp[32];
+  if (utc_ns < 0 || gmtime_r(&s, &tm) == NULL || strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%S", &tm) == 0) return DOCK_ERR_IO;
+  int k = snprintf(buf, n, "%s.%03ldZ-dock%u", stamp, ms, docking_id);
+  return k > 0 && (size_t)k < n ? DOCK_OK : DOCK_ERR_IO;
+}
+
+int dock_run_dir_create(const char *dir, dock_error *err)
+{
+  if (mkdir(dir, 0777) == 0) return DOCK_OK;
+  if (errno == EEXIST) return dock_fail(err, DOCK_ERR_STATE, "%s exists already", dir);
+  return dock_fail(err, DOCK_ERR_IO, "%s: cannot create it: %s", dir, strerror(errno));
+}

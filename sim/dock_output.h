@@ -70,6 +70,23 @@ struct cJSON *dock_summary_json(const dock_params *prm, const dock_run_result *r
 /** Render the figures from DIR/trajectory.csv (and summary.json) with gnuplot into PNG files in DIR. */
 int dock_plot_render(const char *dir, dock_error *err);
 
+/** What a run folder holds (docs/recording.md, "Where runs go"). */
+typedef enum dock_run_dir_state {
+  DOCK_RUN_DIR_FREE,       /**< no run's files (or only a trajectory.csv.tmp no recorder claims: a killed dock-sim's) */
+  DOCK_RUN_DIR_UNFINISHED, /**< a recorder's recording that did not end: recording.run, and trajectory.csv.tmp or a
+                                recording.json whose run_end is not "complete"; only a recorder of that run resumes it */
+  DOCK_RUN_DIR_FINISHED    /**< a run that ended: recording.json says "complete", or dock-sim's summary.json or
+                                trajectory.csv; never written again */
+} dock_run_dir_state;
+/** What @p dir holds; @p what (may be NULL) gets a few words naming the files that say so. */
+dock_run_dir_state dock_run_dir_check(const char *dir, char *what, size_t what_n);
+/** The name of a run's own folder: its start instant @p utc_ns (ns since the epoch, UTC, to the
+ *  millisecond) and its docking id, e.g. "20261217T012345.123Z-dock1". @return DOCK_OK or DOCK_ERR_IO. */
+int dock_run_dir_name(long long utc_ns, unsigned docking_id, char *buf, size_t n);
+/** Create @p dir exclusively (its parent must exist): DOCK_OK; DOCK_ERR_STATE if it exists already
+ *  (never reused here: the caller decides), DOCK_ERR_IO otherwise (in @p err). */
+int dock_run_dir_create(const char *dir, dock_error *err);
+
 /** Write @p text to @p path atomically (tmp + rename). */
 int dock_write_file_atomic(const char *path, const char *text, dock_error *err);
 /** Every finite number under @p node printed as the shortest text that reads back the same double

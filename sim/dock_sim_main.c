@@ -21,7 +21,8 @@ static void usage(FILE *out)
           "%s"
           "  --design FILE       configure the controllers from this scenario (the values the flight software\n"
           "                      holds) while the plant runs the one above (a study's draw: dock-explore --rerun)\n"
-          "  --out DIR           write DIR/trajectory.csv and DIR/summary.json\n"
+          "  --out DIR           write DIR/trajectory.csv and DIR/summary.json (a DIR that holds a run's files is\n"
+          "                      refused, exit 2: never overwritten)\n"
           "  --plot              also render DIR/*.png with gnuplot (needs --out)\n"
           "  --json              print summary.json to stdout instead of the text summary\n"
           "  --bench N           run N times in-process without output; print timing as JSON\n"
@@ -135,6 +136,13 @@ static int run(int argc, char **argv)
   dock_error err = {{0}};
   if (dock_cli_load_scenario(argc, argv, &prm, &err) != DOCK_OK) {
     fprintf(stderr, "dock-sim: %s\n", err.msg);
+    return DOCK_EXIT_BAD_INPUT;
+  }
+  /* never an overwritten output: a folder holding a run's files is refused before the run (a
+   * trajectory.csv.tmp alone, which a killed dock-sim leaves, is no output and is replaced) */
+  char what[200];
+  if (out_dir != NULL && dock_run_dir_check(out_dir, what, sizeof what) != DOCK_RUN_DIR_FREE) {
+    fprintf(stderr, "dock-sim: --out %s holds %s: refused, never overwritten (give a new folder)\n", out_dir, what);
     return DOCK_EXIT_BAD_INPUT;
   }
   /* plan = refine: the velocity comes from a simulation search; the run uses it as a given U,

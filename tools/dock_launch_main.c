@@ -4,6 +4,12 @@
  * deploy/cyclonedds-loopback.xml, waits for the recorder's files, renders the plots, and
  * prints the verdict. A child that fails stops the run: the launcher names it, stops the
  * others (SIGTERM, then SIGKILL) and reaps every one, on every exit path.
+ *
+ * Where the run goes (issue 12, item 2; docs/recording.md, "Where runs go"): --out DIR, which must
+ * not hold a run's files (refused before anything starts, exit 2: never overwritten), or a new
+ * folder of its own in --runs DIR (default runs/), START-dockK, made here exclusively at the launch
+ * instant and given to the recorder as its --out: this process needs the folder before any sample
+ * exists (launch.pids, the domain lock's note, then the plots and the verdict line).
  */
 #include <cJSON.h>
 #include <errno.h>
@@ -48,6 +54,8 @@ typedef struct launch {
   const char *args[MAX_ARGS]; /* the flags every child gets */
   int n_args;
   const char *out_dir;
+  const char *runs_dir;         /* --runs DIR (default runs/ when no --out): out_dir is made in it */
+  char run_dir[PATH_MAX];       /* the run's own folder in runs_dir */
   char config[PATH_MAX];
   char security_dir[PATH_MAX]; /* --security-dir DIR, absolute ("" if not given): passed to every node */
   double timeout, delay_recorder;
@@ -80,9 +88,12 @@ static double now_s(void)
 static void usage(FILE *out)
 {
   fprintf(out,
-          "usage: " NAME " --out DIR [flags]\n"
+          "usage: " NAME " [--out DIR | --runs DIR] [flags]\n"
           "Runs the five docking processes over Cyclone DDS on this machine and writes DIR/trajectory.csv,\n"
           "DIR/summary.json and the plots, as dock-sim does.\n"
+          "  --out DIR             the run's folder; one that holds a run's files is refused (exit 2): never overwritten\n"
+          "  --runs DIR            a folder of runs (the default, without --out: runs/): the run gets a new folder in it,\n"
+          "                        START-dockK, START its launch instant in UTC (20261217T012345.123Z), K the docking id\n"
           "%s"
           "  --domain N            DDS domain id (default: the first one from 0 free for this docking on this host; one run per domain and docking)\n"
           "  --dds-config FILE     Cyclone config, added after $CYCLONEDDS_URI (default: cyclonedds-loopback.xml in\n"
@@ -332,7 +343,7 @@ static int parse(launch *L, int argc, char **argv)
                        strcmp(f, "--docking-id") == 0 || strcmp(f, "--startup-timeout") == 0 ||
                        strcmp(f, "--step-timeout") == 0 || strcmp(f, "--rt-priority") == 0 || strcmp(f, "--cpu") == 0 ||
                        strcmp(f, "--lease-ms") == 0 || strcmp(f, "--deadline-ms") == 0;
-    bool valued = passthrough || strcmp(f, "--out") == 0 || strcmp(f, "--dds-config") == 0 ||
+    bool valued = passthrough || strcmp(f, "--out") == 0 || strcmp(f, "--runs") == 0 || strcmp(f, "--dds-config") == 0 ||
                   strcmp(f, "--security-dir") == 0 || strcmp(f, "--replace") == 0 ||
                   strcmp(f, "--timeout") == 0 || strcmp(f, "--delay-recorder") == 0 ||
                   strcmp(f, "--console-listen") == 0 || strcmp(f, "--console-linger") == 0;
@@ -395,8 +406,13 @@ static int parse(launch *L, int argc, char **argv)
       }
       L->args[L->n_args++] = f;
       L->args[L->n_args++] = v;
-    } else if (strcmp(f, "--out") == 0) {
-      L->out_dir = v;
+    } else if (strcmp(f, "--out") == 0 || strcmp(f, "--runs") == 0) {
+      if (L->out_dir != NULL || L->runs_dir != NULL) {
+        fprintf(stderr, NAME ": %s: one --out DIR (the run's folder) or one --runs DIR (a folder of runs), not both\n", f);
+        return DOCK_EXIT_BAD_INPUT;
+      }
+      if (strcmp(f, "--out") == 0) L->out_dir = v;
+      else L->runs_dir = v;
     } else if (strcmp(f, "--replace") == 0) {
       const char *eq = strchr(v, '=');
       int which = -1;
@@ -429,10 +445,7 @@ static int parse(launch *L, int argc, char **argv)
       else L->delay_recorder = x;
     }
   }
-  if (L->out_dir == NULL) {
-    fprintf(stderr, NAME ": --out DIR is required\n");
-    return DOCK_EXIT_BAD_INPUT;
-  }
+  if (L->out_dir == NULL && L->runs_dir == NULL) L->runs_dir = "runs"; /* in the working directory */
   if (dds_config != NULL) {
     if (realpath(dds_config, L->config) == NULL || access(L->config, R_OK) != 0) {
       fprintf(stderr, NAME ": --dds-config %s: cannot read it\n", dds_config);
@@ -469,6 +482,54 @@ static int parse(launch *L, int argc, char **argv)
   return -1;
 }
 
+/* The run's folder: --out DIR, refused if it holds a run's files; or a new one in --runs DIR, named
+ * by this instant and the docking id, made exclusively (a name taken, by a run launched in the same
+ * millisecond, is never reused: the next millisecond is). @return 0, or the exit status. */
+static int run_folder(launch *L)
+{
+  dock_error err = {{0}};
+  if (L->out_dir != NULL) {
+    char what[200];
+    if (dock_run_dir_check(L->out_dir, what, sizeof what) != DOCK_RUN_DIR_FREE) {
+      fprintf(stderr, NAME ": --out %s holds %s: refused, never overwritten (give a new folder, or --runs DIR)\n", L->out_dir,
+              what);
+      return DOCK_EXIT_BAD_INPUT;
+    }
+    if (mkdir(L->out_dir, 0777) != 0 && errno != EEXIST) {
+      fprintf(stderr, NAME ": cannot create %s: %s\n", L->out_dir, strerror(errno));
+      return DOCK_EXIT_FAILURE;
+    }
+    return 0;
+  }
+  if (dock_make_dir(L->runs_dir, &err) != DOCK_OK) {
+    fprintf(stderr, NAME ": --runs: %s\n", err.msg);
+    return DOCK_EXIT_FAILURE;
+  }
+  for (int attempt = 0; attempt < 1000; attempt++) {
+    struct timespec now;
+    clock_gettime(CLOCK_REALTIME, &now);
+    char name[64];
+    if (dock_run_dir_name((long long)now.tv_sec * 1000000000LL + now.tv_nsec, L->docking_id, name, sizeof name) != DOCK_OK ||
+        (size_t)snprintf(L->run_dir, sizeof L->run_dir, "%s/%s", L->runs_dir, name) >= sizeof L->run_dir) {
+      fprintf(stderr, NAME ": --runs %s: cannot name the run's folder in it\n", L->runs_dir);
+      return DOCK_EXIT_FAILURE;
+    }
+    int rc = dock_run_dir_create(L->run_dir, &err);
+    if (rc == DOCK_OK) {
+      L->out_dir = L->run_dir;
+      fprintf(stderr, NAME ": the run's folder: %s\n", L->out_dir);
+      return 0;
+    }
+    if (rc != DOCK_ERR_STATE) {
+      fprintf(stderr, NAME ": %s\n", err.msg);
+      return DOCK_EXIT_FAILURE;
+    }
+    nap_ms(1);
+  }
+  fprintf(stderr, NAME ": --runs %s: every name for 1 s was taken\n", L->runs_dir);
+  return DOCK_EXIT_FAILURE;
+}
+
 /* The end with --console: after a good run it serves --console-linger seconds more (a signal ends
  * that), then it is stopped. @return @p rc. */
 static int console_done(const launch *L, pid_t console, int rc)
@@ -494,10 +555,8 @@ static int run(int argc, char **argv)
     fprintf(stderr, NAME ": cannot find its own directory\n");
     return 1;
   }
-  if (mkdir(L.out_dir, 0777) != 0 && errno != EEXIST) {
-    fprintf(stderr, NAME ": cannot create %s: %s\n", L.out_dir, strerror(errno));
-    return 1;
-  }
+  int dir_rc = run_folder(&L);
+  if (dir_rc != 0) return dir_rc;
   struct sigaction sa;
   memset(&sa, 0, sizeof sa);
   if (!L.composed) {
@@ -513,6 +572,7 @@ static int run(int argc, char **argv)
   int lock_fd = dock_domain_claim(L.domain, L.docking_id, L.out_dir, &claimed, why, sizeof why);
   if (lock_fd < 0) {
     fprintf(stderr, NAME ": %s\n", why);
+    if (L.runs_dir != NULL) rmdir(L.out_dir); /* the new folder, still empty: no run was made */
     return DOCK_EXIT_FAILURE;
   }
   snprintf(L.domain_text, sizeof L.domain_text, "%d", claimed);
@@ -575,7 +635,7 @@ static int run(int argc, char **argv)
 int main(int argc, char **argv)
 {
   static const struct option own[] = {
-      {"out", required_argument, NULL, 0}, {"replace", required_argument, NULL, 0},
+      {"out", required_argument, NULL, 0}, {"runs", required_argument, NULL, 0}, {"replace", required_argument, NULL, 0},
       {"timeout", required_argument, NULL, 0}, {"delay-recorder", required_argument, NULL, 0},
       {"no-plot", no_argument, NULL, 0}, {"composed", no_argument, NULL, 0}, {"console", no_argument, NULL, 0},
       {"console-listen", required_argument, NULL, 0}, {"console-linger", required_argument, NULL, 0}, {NULL, 0, NULL, 0}};

@@ -12,6 +12,7 @@ Prints one markdown table. Usage: paper_readings.py DOCK_SIM WORK_DIR"""
 import csv
 import json
 import os
+import shutil
 import subprocess
 import sys
 
@@ -21,6 +22,7 @@ VELOCITIES = [0.5031, 0.303]
 
 def run(sim, work, name, extra, U):
     out = os.path.join(work, f"{name}_U{U}")
+    shutil.rmtree(out, ignore_errors=True)  # this script's own run folder: dock-sim never overwrites one
     # 20 s kept after the capture, so that the actuator force's settling can be seen (3 s by default)
     subprocess.run([sim, "--set", f"U={U}", "--set", "settle_time=20", "--set", "T=40", *extra, "--out", out], check=True,
                    stdout=subprocess.DEVNULL)

@@ -20,9 +20,19 @@
  * history kept, so the new recorder receives every row since step 0: those already on disk are
  * compared byte for byte with the file (a difference ends it as a recorder error, the file
  * untouched), the others appended. A row that never arrives is a gap in recording.json.
- * The files of another run are replaced, as before.
+ *
+ * Never overwritten (issue 12, item 2; docs/recording.md, "Where runs go"): an --out that holds a
+ * finished run's files is refused at the start (exit 2); one that holds the unfinished recording
+ * of another run is refused too (another scenario at configure, exit 2; another plant writer at
+ * the first row, exit 1), its files left as they are. With --runs DIR (the default: runs/) the
+ * run gets a folder of its own, DIR/START-dockK, named by the source timestamp of PlantTruth step
+ * 0 and created exclusively: a restarted recorder gets the same durable step 0 again, so finds
+ * the same folder and resumes it; a folder of that name that is not this run's unfinished
+ * recording is refused. Should the durable history it gets not begin at step 0, it resumes the
+ * unfinished folder of DIR whose recording.run names this run.
  */
 #include <cJSON.h>
+#include <dirent.h>
 #include <errno.h>
 #include <inttypes.h>
 #include <stdarg.h>
@@ -98,7 +108,9 @@ static bool stepwise(dock_topic_id t)
 typedef struct rec_node {
   dock_loads loads;          /* peak loads and strokes over the rows (summary.json, as dock-sim's) */
   dock_exec *x;
-  const char *out_dir;
+  const char *out_dir;       /* the run's folder: --out, or (--runs) dir_buf once chosen */
+  const char *runs_dir;      /* --runs DIR (or the default runs/): the run's folder is made in it */
+  char dir_buf[1024];
   dock_trajectory_writer traj;
   bool traj_open;
   int64_t next_step, rejected;
@@ -347,6 +359,70 @@ static int h5_resume(rec_node *r, dock_exec *x)
   return h5_create(r, x);
 }
 
+/* --runs: the unfinished folder of DIR (of this docking) whose recording.run names run @p id, if any. */
+static bool find_own_unfinished(rec_node *r, dock_exec *x, const char *id)
+{
+  DIR *d = opendir(r->runs_dir);
+  if (d == NULL) return false;
+  char tail[32];
+  snprintf(tail, sizeof tail, "-dock%u", (unsigned)x->n.opt.docking_id);
+  bool found = false;
+  for (struct dirent *e; !found && (e = readdir(d)) != NULL;) {
+    size_t n = strlen(e->d_name), t = strlen(tail);
+    if (n <= t || strcmp(e->d_name + n - t, tail) != 0) continue;
+    snprintf(r->dir_buf, sizeof r->dir_buf, "%s/%s", r->runs_dir, e->d_name);
+    r->out_dir = r->dir_buf;
+    if (dock_run_dir_check(r->out_dir, NULL, 0) != DOCK_RUN_DIR_UNFINISHED) continue;
+    find_previous(r);
+    found = strcmp(r->prev_run, id) == 0;
+  }
+  closedir(d);
+  if (!found) r->out_dir = NULL;
+  return found;
+}
+
+/* --runs: the run's own folder, DIR/START-dockK, START the source timestamp of PlantTruth step 0
+ * (@p src_ns; NULL: no row came, the recorder's clock now). Made exclusively; one that exists is
+ * resumed only if it is this run's unfinished recording (decide checks recording.run). */
+static int choose_run_dir_at(rec_node *r, dock_exec *x, const char *id, long long src_ns, int64_t step)
+{
+  dock_error err = {{0}};
+  char name[64];
+  /* a durable history that does not begin at step 0 (the durability service kept less): no
+   * step-0 stamp to name the folder by; the run's unfinished folder is found by its recording.run */
+  if (step > 0 && id != NULL && find_own_unfinished(r, x, id)) {
+    dock_node_log(&x->n, "PlantTruth began at step %lld here: resuming %s, the unfinished recording of this run", (long long)step,
+                  r->out_dir);
+    return DOCK_OK;
+  }
+  if (dock_run_dir_name(src_ns, (unsigned)x->n.opt.docking_id, name, sizeof name) != DOCK_OK ||
+      (size_t)snprintf(r->dir_buf, sizeof r->dir_buf, "%s/%s", r->runs_dir, name) >= sizeof r->dir_buf) {
+    dock_node_log(&x->n, "%s: cannot name the run's folder in it", r->runs_dir);
+    return DOCK_ERR_IO;
+  }
+  r->out_dir = r->dir_buf;
+  if (step > 0) dock_node_log(&x->n, "PlantTruth began at step %lld here: the folder is named by that row's stamp", (long long)step);
+  int rc = dock_run_dir_create(r->out_dir, &err);
+  r->prev_path[0] = r->prev_run[0] = '\0';
+  if (rc == DOCK_OK) return DOCK_OK;
+  if (rc != DOCK_ERR_STATE) {
+    dock_node_log(&x->n, "%s", err.msg);
+    return rc;
+  }
+  char what[200];
+  if (dock_run_dir_check(r->out_dir, what, sizeof what) == DOCK_RUN_DIR_FINISHED) {
+    dock_node_log_at(&x->n, DOCK_LOG_ERR, "%s exists and holds %s: refused, never overwritten", r->out_dir, what);
+    return DOCK_ERR_STATE;
+  }
+  find_previous(r); /* this run's unfinished recording (decide resumes it) or another's (refused there) */
+  return DOCK_OK;
+}
+
+static int choose_run_dir(rec_node *r, dock_exec *x, const char *id)
+{
+  return choose_run_dir_at(r, x, id, (long long)x->source_ns, r->first_rx);
+}
+
 /* The first row: resume the predecessor's recording of this run, or start afresh. */
 static int decide(rec_node *r, dock_exec *x)
 {
@@ -354,19 +430,25 @@ static int decide(rec_node *r, dock_exec *x)
   dock_error err = {{0}};
   r->decided = true;
   run_identity(r, x, id, sizeof id);
+  if (r->runs_dir != NULL) {
+    int rc = choose_run_dir(r, x, id);
+    if (rc != DOCK_OK) return rc;
+  }
+  if (r->prev_run[0] != '\0' && strcmp(id, r->prev_run) != 0) {
+    /* never overwritten: another run's recording stays as it is, and this recorder ends */
+    dock_node_log_at(&x->n, DOCK_LOG_ERR, "%s holds the unfinished recording of another run (%s; this one %s): refused, "
+                     "never overwritten; give another --out", r->out_dir, r->prev_run, id);
+    return DOCK_ERR_STATE;
+  }
   if (r->prev_path[0] != '\0' && strcmp(id, r->prev_run) == 0) {
+    dock_node_log(&x->n, "recording into %s (resumed)", r->out_dir);
     int rc = resume_file(r, x);
     return rc == DOCK_OK ? h5_resume(r, x) : rc;
   }
   if (r->prev_path[0] != '\0')
-    dock_node_log(&x->n, "%s is of another run (%s, this one %s): replaced", r->prev_path,
-                  r->prev_run[0] ? r->prev_run : "no recording.run", id);
-  if (dock_trajectory_open(&r->traj, r->out_dir, &err) != DOCK_OK) {
-    dock_node_log(&x->n, "%s", err.msg);
-    return DOCK_ERR_IO;
-  }
-  r->traj_open = true;
-  if (h5_create(r, x) != DOCK_OK) return DOCK_ERR_IO;
+    dock_node_log(&x->n, "%s is no recording (no recording.run: a killed dock-sim's?): replaced", r->prev_path);
+  dock_node_log(&x->n, "recording into %s", r->out_dir);
+  /* recording.run first: a folder with a trajectory is always one a restarted recorder can attribute */
   char line[160];
   snprintf(line, sizeof line, "%s\n", id);
   snprintf(path, sizeof path, "%s/recording.run", r->out_dir);
@@ -374,6 +456,12 @@ static int decide(rec_node *r, dock_exec *x)
     dock_node_log(&x->n, "%s", err.msg);
     return DOCK_ERR_IO;
   }
+  if (dock_trajectory_open(&r->traj, r->out_dir, &err) != DOCK_OK) {
+    dock_node_log(&x->n, "%s", err.msg);
+    return DOCK_ERR_IO;
+  }
+  r->traj_open = true;
+  if (h5_create(r, x) != DOCK_OK) return DOCK_ERR_IO;
   return DOCK_OK;
 }
 
@@ -439,13 +527,13 @@ static int on_truth(void *self, dock_exec *x, const void *sample, const dock_err
   if (refused != NULL) return DOCK_OK; /* counted and logged; recorded as a gap */
   if (r->have_last) return DOCK_OK;
   if (!r->decided) {
+    r->first_rx = s->step;
     rc = decide(r, x);
     if (rc != DOCK_OK) {
       end_as(r, "recorder_error", "could not resume or start the recording (see the log)");
       return rc;
     }
     r->traj_open = true;
-    r->first_rx = s->step;
     if (r->resumed && s->step > 0) {
       /* the durable history began later: rows before it are on disk, unverified, or missing */
       int64_t from = s->step <= r->disk_rows ? s->step : r->disk_rows;
@@ -587,12 +675,29 @@ static int parse_record(rec_node *r, const char *list)
 static int parse(void *self, int argc, char **argv, int i)
 {
   rec_node *r = self;
-  if (strcmp(argv[i], "--out") != 0 && strcmp(argv[i], "--record") != 0) return 0;
+  if (strcmp(argv[i], "--out") != 0 && strcmp(argv[i], "--runs") != 0 && strcmp(argv[i], "--record") != 0) return 0;
   if (i + 1 >= argc) {
     fprintf(stderr, "dock-recorder: %s: missing its value\n", argv[i]);
     return -1;
   }
   if (strcmp(argv[i], "--record") == 0) return parse_record(r, argv[i + 1]);
+  if (r->out_dir != NULL || r->runs_dir != NULL) {
+    fprintf(stderr, "dock-recorder: %s: one --out DIR (the run's folder) or one --runs DIR (a folder of runs), not both\n",
+            argv[i]);
+    return -1;
+  }
+  if (strcmp(argv[i], "--runs") == 0) {
+    r->runs_dir = argv[i + 1];
+    return 2;
+  }
+  /* a finished run is never written again: refused before the run, one line, exit 2 (an unfinished
+   * recording is resumed if it is this run's, refused at configure or the first row if not) */
+  char what[200];
+  if (dock_run_dir_check(argv[i + 1], what, sizeof what) == DOCK_RUN_DIR_FINISHED) {
+    fprintf(stderr, "dock-recorder: --out %s holds %s: refused, never overwritten (give a new folder, or --runs DIR)\n",
+            argv[i + 1], what);
+    return -1;
+  }
   r->out_dir = argv[i + 1];
   return 2;
 }
@@ -605,10 +710,7 @@ static int declare(void *self, dock_exec *x)
   r->g_status = (gaps){.topic = "LatchStatus", .next = -1};
   r->first_rx = -1;
   r->faults = cJSON_CreateArray();
-  if (r->out_dir == NULL) {
-    dock_node_log(&x->n, "--out DIR is required");
-    return DOCK_ERR_BAD_PARAM;
-  }
+  if (r->out_dir == NULL && r->runs_dir == NULL) r->runs_dir = "runs"; /* in the working directory */
   if (!r->record_given)
     for (int t = 0; t < DOCK_T_COUNT; t++) r->record[t] = true;
   /* KEEP_ALL: nothing received is lost, however far behind the recorder falls. Required (the start
@@ -653,16 +755,29 @@ static int configure(void *self, dock_exec *x)
   int rc;
   dock_node_log(&x->n, "got ScenarioParams %016llx and ApproachPlan (U = %.17g m/s)", (unsigned long long)x->hash,
                 x->plan.U_planned);
-  /* the folder must be writable before the start, as when the file was opened here */
-  if ((rc = dock_make_dir(r->out_dir, &err)) != DOCK_OK) {
+  /* the folder must be writable before the start, as when the file was opened here; with --runs
+   * the folder of runs (the run's own is made at the first row, named by its step 0) */
+  if ((rc = dock_make_dir(r->runs_dir != NULL ? r->runs_dir : r->out_dir, &err)) != DOCK_OK) {
     dock_node_log(&x->n, "%s", err.msg);
     return rc;
   }
-  /* the file is opened at the first row: a predecessor's recording of the same run is resumed */
-  find_previous(r);
-  if (r->prev_path[0] != '\0')
-    dock_node_log(&x->n, "found a recording that did not end (%s, %s): resumed at the first row if it is this run's",
-                  r->prev_path, r->prev_end);
+  if (r->runs_dir != NULL) {
+    dock_node_log(&x->n, "the run's folder will be made in %s, named by the start of the run", r->runs_dir);
+  } else {
+    /* the file is opened at the first row: a predecessor's recording of the same run is resumed */
+    find_previous(r);
+    char hash[20];
+    snprintf(hash, sizeof hash, "%016llx", (unsigned long long)x->hash);
+    const char *sp = strchr(r->prev_run, ' ');
+    if (sp != NULL && strcmp(sp + 1, hash) != 0) {
+      dock_node_log_at(&x->n, DOCK_LOG_ERR, "--out %s holds the unfinished recording of another scenario (%s, this one %s): "
+                       "refused, never overwritten; give another --out", r->out_dir, sp + 1, hash);
+      return DOCK_ERR_BAD_PARAM;
+    }
+    if (r->prev_path[0] != '\0')
+      dock_node_log(&x->n, "found a recording that did not end (%s, %s): resumed at the first row if it is this run's",
+                    r->prev_path, r->prev_end);
+  }
   snprintf(x->running_detail, sizeof x->running_detail, "recording");
   return DOCK_OK;
 }
@@ -848,7 +963,18 @@ static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)
   if (r->recording && !r->decided) {
     /* no row came: a predecessor's files stay as they are; otherwise the empty recording is written */
     dock_error err = {{0}};
-    if (r->prev_path[0] != '\0')
+    /* --runs and no row: a folder named by this instant holds the empty recording */
+    bool have_dir = r->runs_dir == NULL;
+    if (!have_dir) {
+      struct timespec now;
+      clock_gettime(CLOCK_REALTIME, &now);
+      have_dir = choose_run_dir_at(r, x, NULL, (long long)now.tv_sec * 1000000000LL + now.tv_nsec, 0) == DOCK_OK &&
+                 r->prev_path[0] == '\0' && r->prev_run[0] == '\0';
+      if (have_dir) dock_node_log(&x->n, "no row received: the empty recording goes into %s", r->out_dir);
+    }
+    if (!have_dir)
+      dock_node_log(&x->n, "no row received and no folder of its own for the recording: nothing written");
+    else if (r->prev_path[0] != '\0')
       dock_node_log(&x->n, "no row received: %s left as it was", r->prev_path);
     else if (dock_trajectory_open(&r->traj, r->out_dir, &err) == DOCK_OK) {
       r->traj_open = true;
@@ -879,8 +1005,12 @@ const dock_component dock_recorder_component = {
   .name = "dock-recorder",
   .id = Docking_RECORDER,
   .summary = "Records PlantTruth and LatchStatus into DIR/trajectory.csv and DIR/summary.json, and every sample of "
-             "every topic into DIR/recording.h5.",
-  .usage = "  --out DIR             the output folder (required)\n"
+             "every topic into DIR/recording.h5; DIR is --out, or a new folder of its own in --runs (default runs/).",
+  .usage = "  --out DIR             the run's folder: a finished run's is refused (exit 2), an unfinished one resumed\n"
+           "                        if it is this run's, refused if not (never overwritten)\n"
+           "  --runs DIR            a folder of runs (the default: runs/): the run's own folder DIR/START-dockK is made\n"
+           "                        in it, START the UTC source timestamp of PlantTruth step 0 (20261217T012345.123Z);\n"
+           "                        a restarted recorder finds it again and appends\n"
            "  --record TOPIC,...    the topics recording.h5 has a table for (default: all eleven)\n",
   .size = sizeof(rec_node),
   .needs_plan = true,

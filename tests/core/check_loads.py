@@ -5,10 +5,12 @@ stroke x2 - x1 and the drogue-link deflection x4 - x3 - l_t, and each contact's 
 Usage: check_loads.py DOCK_SIM WORK [--set NAME=VALUE]..."""
 import csv
 import json
+import shutil
 import subprocess
 import sys
 
 sim, work, sets = sys.argv[1], sys.argv[2], sys.argv[3:]
+shutil.rmtree(work, ignore_errors=True)  # dock-sim never overwrites a run: a fresh folder
 subprocess.run([sim, "--out", work, *sets], check=True, stdout=subprocess.DEVNULL)
 s = json.load(open(f"{work}/summary.json"))
 rows = list(csv.DictReader(open(f"{work}/trajectory.csv")))

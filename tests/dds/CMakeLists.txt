@@ -63,7 +63,9 @@ dds_add_test(dds_node_names_the_component_that_never_appears 63 30
              ${EXPECT_EXIT} 1 "no ScenarioParams within 1 s: dock-gnc never appeared on domain 63"
              ${DDS_BIN}/dock-impedance --domain 63 --startup-timeout 1)
 dds_add_test(dds_node_sigterm_leaves_cleanly 60 30 sh ${HERE}/sigterm_node.sh ${DDS_BIN}/dock-plant 60)
+# (its fixed folder removed first: dock-launch never overwrites a run's folder)
 dds_add_test(dds_launch_with_avionics_config_on_loopback 61 120
+             sh -c "rm -rf \"$1\" && shift && exec \"$@\"" sh ${DDS_WORK}/avionics
              env DOCK_IFADDR=127.0.0.1 DOCK_PEER_GNC=127.0.0.1 DOCK_PEER_CHASER=127.0.0.1
                  DOCK_PEER_TARGET=127.0.0.1 DOCK_PEER_SIM=127.0.0.1
              ${EXPECT_EXIT} --stdout-regex "verdict LATCHED_FIRST_IMPACT" 0 "dock-launch: starting the processes with .*cyclonedds-avionics.xml"
@@ -168,3 +170,10 @@ dds_add_test(dds_nodes_notify_systemd_ready_watchdog_stopping 219 180
 # loopback file, both applied by Cyclone. Domain 220.
 dds_add_test(dds_config_flag_adds_to_cyclonedds_uri 220 30
              sh ${HERE}/dds_config_adds.sh ${DDS_BIN}/dock-impedance ${CMAKE_SOURCE_DIR}/deploy/cyclonedds-loopback.xml 220)
+
+# Per-run folders, never overwritten (issue 12, item 2; docs/recording.md, "Where runs go"): two
+# default dock-launch runs give two folders in runs/, the first unchanged by the second; an --out
+# of a finished run is refused (exit 2, one line, files unchanged) by dock-launch, dock-recorder and
+# dock-sim; an unfinished one by dock-launch and by the recorders of other runs. Domains 209, 222.
+dds_add_test(dds_launch_run_folders_never_overwritten 209 240
+             sh ${HERE}/run_folders.sh ${DDS_BIN} ${DDS_WORK}/run_folders 209 222)

@@ -10,6 +10,7 @@ Asserted for each node, in the order of arrival:
   - STOPPING=1 comes last, and the node exits 0.
 Usage: sd_notify.py BIN_DIR WORK DOMAIN"""
 import os
+import shutil
 import socket
 import subprocess
 import sys
@@ -34,6 +35,7 @@ def fail(msg):
 
 
 os.makedirs(WORK, exist_ok=True)
+shutil.rmtree(os.path.join(WORK, "run"), ignore_errors=True)  # the recorder never overwrites a finished run
 socks, procs = {}, {}
 for name in NODES:
     path = os.path.join(WORK, name + ".notify")

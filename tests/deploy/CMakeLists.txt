@@ -75,3 +75,8 @@ deploy_add_test(deploy_restarted_recorder_sigterm_lockstep_appends_matches_sim 6
                 ${RESTART} ${DEP_WORK}/restart_rec_term_ls 215 recorder lockstep TERM ${RST_CASE_A})
 deploy_add_test(deploy_restarted_recorder_sigkill_realtime_appends_complete 60
                 ${RESTART} ${DEP_WORK}/restart_rec_kill_rt 216 recorder realtime KILL --set approach=guided --set T=8)
+# per-run folders (issue 12, item 2): the recorder in --runs mode makes the run's folder, named by
+# PlantTruth step 0's source timestamp; killed and restarted with the same --runs, it finds that
+# folder again and appends: one folder, byte-identical to dock-sim
+deploy_add_test(deploy_restarted_recorder_sigkill_runs_folder_found_again_matches_sim 60
+                ${RESTART} ${DEP_WORK}/restart_rec_runs 217 recorder-runs lockstep KILL ${RST_CASE_A})

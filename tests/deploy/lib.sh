@@ -73,7 +73,12 @@ start_stack_loopback() {
   start gnc gnc "$BIN/dock-gnc" --domain "$DOMAIN" --dds-config "$(role_cfg gnc)" $COMMON $GNC_FLAGS
   start imp impedance "$BIN/dock-impedance" --domain "$DOMAIN" --dds-config "$(role_cfg chaser)" $COMMON
   start_monitor monitor
-  start rec recorder "$BIN/dock-recorder" --domain "$DOMAIN" --dds-config "$(role_cfg sim)" $COMMON --out "$WORK/out"
+  # REC_RUNS set: the recorder makes the run's own folder in it (--runs), else it writes WORK/out
+  if [ -n "${REC_RUNS:-}" ]; then
+    start rec recorder "$BIN/dock-recorder" --domain "$DOMAIN" --dds-config "$(role_cfg sim)" $COMMON --runs "$REC_RUNS"
+  else
+    start rec recorder "$BIN/dock-recorder" --domain "$DOMAIN" --dds-config "$(role_cfg sim)" $COMMON --out "$WORK/out"
+  fi
   start plant plant "$BIN/dock-plant" --domain "$DOMAIN" --dds-config "$(role_cfg sim)" $COMMON $PLANT_FLAGS
 }
 

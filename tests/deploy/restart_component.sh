@@ -6,7 +6,9 @@
 # output, the other processes' exit statuses and logs.
 #
 # Usage: restart_component.sh SRC BIN WORK DOMAIN ROLE MODE SIGNAL [SCENARIO_FLAG]...
-#   ROLE impedance | gnc | recorder; MODE lockstep | realtime; SIGNAL KILL | TERM
+#   ROLE impedance | gnc | recorder | recorder-runs; MODE lockstep | realtime; SIGNAL KILL | TERM
+#   (recorder-runs: the recorder with --runs WORK/runs, both times: the run's own folder, named by
+#   PlantTruth step 0's source timestamp, is made by the first and found again by the second)
 # What each one must show (docs/fault-tolerance.md, "Restarts"):
 #   lockstep, any role: every process exits 0 and trajectory.csv is byte-identical to dock-sim's,
 #     summary.json too but for the count of refused duplicate answers (at most 2) (the plant waits for the answer of its step; the restarted
@@ -18,7 +20,8 @@
 #     and the plant obeys its thrust again; the run completes.
 #   recorder (both modes): the rows on disk at the kill are kept byte for byte (a prefix of the
 #     final file), every row 0..last is in trajectory.csv once, in order, and recording.json says
-#     it resumed and reports no gap.
+#     it resumed and reports no gap. recorder-runs also: one run folder in WORK/runs, the one the
+#     killed recorder made, named by step 0's source timestamp (UTC, ms) and docking 1.
 set -u
 if [ -z "${DOCK_OWN_NETNS:-}" ]; then
   export DOCK_OWN_NETNS=1
@@ -30,6 +33,15 @@ shift 7
 . "$SRC/tests/deploy/lib.sh"
 trap stop_all EXIT
 rm -rf "$WORK" && mkdir -p "$WORK" || exit 1
+OUT=$WORK/out
+REC_RUNS=""
+if [ "$ROLE" = recorder-runs ]; then
+  ROLE=recorder
+  REC_RUNS=$WORK/runs
+  OUT=""
+fi
+# --runs: the run's folder is the one the recorder made in it (none yet: "")
+find_out() { [ -n "$REC_RUNS" ] && OUT=$(ls -d "$REC_RUNS"/*-dock1 2>/dev/null | head -n 1); return 0; }
 COMMON="--time $MODE --startup-timeout 20 --step-timeout 15"
 GNC_FLAGS="$*"
 PLANT_FLAGS=""
@@ -37,7 +49,7 @@ if [ "$MODE" = lockstep ]; then
   "$BIN/dock-sim" "$@" --out "$WORK/sim" >"$WORK/sim.txt" 2>&1 || die "dock-sim failed"
 fi
 now_ms() { python3 -c 'import time; print(time.monotonic_ns() // 1000000)'; }
-rows() { f="$WORK/out/trajectory.csv.tmp"; [ -f "$f" ] || f="$WORK/out/trajectory.csv"; [ -f "$f" ] && wc -l <"$f" || echo 0; }
+rows() { find_out; [ -n "$OUT" ] || { echo 0; return; }; f="$OUT/trajectory.csv.tmp"; [ -f "$f" ] || f="$OUT/trajectory.csv"; [ -f "$f" ] && wc -l <"$f" || echo 0; }
 
 start_stack_loopback
 wait_log plant "dock-plant: RUNNING" 30 || die "the plant never started"
@@ -47,6 +59,7 @@ lim=1500
 i=0
 while [ "$(rows)" -lt $lim ] && [ $i -lt 300 ]; do sleep 0.05; i=$((i + 1)); done
 [ "$(rows)" -ge $lim ] || die "the run never reached row $lim"
+find_out # (rows runs in a subshell)
 victim=$ROLE
 old=$(pid_of "$victim")
 kill_ms=$(python3 -c 'import os, sys, time; os.kill(int(sys.argv[1]), int(sys.argv[2])); print(time.monotonic_ns() // 1000000)' \
@@ -58,7 +71,7 @@ echo "dock-$victim ended with status $WAIT_RC"
 if [ "$SIG" = TERM ]; then [ "$WAIT_RC" -eq 3 ] || die "dock-$victim exited $WAIT_RC on SIGTERM, not 3"; fi
 # what the killed recorder left on disk: must survive the restart byte for byte
 if [ "$ROLE" = recorder ]; then
-  f="$WORK/out/trajectory.csv.tmp"; [ -f "$f" ] || f="$WORK/out/trajectory.csv"
+  f="$OUT/trajectory.csv.tmp"; [ -f "$f" ] || f="$OUT/trajectory.csv"
   [ -f "$f" ] || die "the killed recorder left no trajectory"
   cp "$f" "$WORK/before.csv"
   echo "the killed recorder left $(($(wc -l <"$WORK/before.csv") - 1)) rows in $(basename "$f")"
@@ -68,7 +81,12 @@ restart_ms=$(now_ms)
 case $ROLE in
   impedance) start imp impedance2 "$BIN/dock-impedance" --domain "$DOMAIN" --dds-config "$(role_cfg chaser)" $COMMON ;;
   gnc) start gnc gnc2 "$BIN/dock-gnc" --domain "$DOMAIN" --dds-config "$(role_cfg gnc)" $COMMON $GNC_FLAGS ;;
-  recorder) start rec recorder2 "$BIN/dock-recorder" --domain "$DOMAIN" --dds-config "$(role_cfg sim)" $COMMON --out "$WORK/out" ;;
+  recorder)
+    if [ -n "$REC_RUNS" ]; then
+      start rec recorder2 "$BIN/dock-recorder" --domain "$DOMAIN" --dds-config "$(role_cfg sim)" $COMMON --runs "$REC_RUNS"
+    else
+      start rec recorder2 "$BIN/dock-recorder" --domain "$DOMAIN" --dds-config "$(role_cfg sim)" $COMMON --out "$OUT"
+    fi ;;
 esac
 echo "started a new dock-$ROLE (pid $(pid_of ${ROLE}2))"
 for c in plant monitor gnc impedance recorder; do
@@ -76,15 +94,37 @@ for c in plant monitor gnc impedance recorder; do
   wait_exit "$(pid_of $c)" 45 || die "$c did not end"
   [ "$WAIT_RC" -eq 0 ] || die "$c exited $WAIT_RC"
 done
-[ -f "$WORK/out/trajectory.csv" ] || die "no trajectory.csv"
-grep -q '"run_end":[[:space:]]*"complete"' "$WORK/out/recording.json" || die "recording.json does not say complete"
+if [ -n "$REC_RUNS" ]; then
+  # the restarted recorder found the killed one's folder again: one folder, named by step 0
+  killed_out=$OUT
+  n_dirs=$(ls "$REC_RUNS" | grep -c .)
+  [ "$n_dirs" -eq 1 ] || die "$n_dirs folders in $REC_RUNS, expected the one run's: $(ls "$REC_RUNS")"
+  find_out
+  [ "$OUT" = "$killed_out" ] || die "the run's folder is $OUT, the killed recorder's was $killed_out"
+  grep -qF "dock-recorder: recording into $OUT (resumed)" "$WORK/recorder2.log" || die "the restarted recorder did not say it resumed $OUT"
+  grep -qF "dock-recorder: recording into $OUT" "$WORK/recorder.log" || die "the first recorder did not say it records into $OUT"
+  # h5py: Debian's python3-h5py, in /usr/bin/python3 (as tests/dds/check_recording_h5.py)
+  /usr/bin/python3 - "$OUT" <<'EOF' || die "the run's folder is not named by the source timestamp of PlantTruth step 0"
+import datetime, h5py, os, sys
+out = sys.argv[1]
+with h5py.File(out + "/recording.h5", "r") as f:
+    t = f["PlantTruth"][:]
+src = int(t["src_ns"][t["step"] == 0][0])
+d = datetime.datetime.fromtimestamp(src // 10**9, datetime.timezone.utc)
+want = d.strftime("%Y%m%dT%H%M%S") + ".%03dZ-dock1" % (src % 10**9 // 10**6)
+print(f"run folder {os.path.basename(out)}; step 0 written at {src} ns: {want}")
+assert os.path.basename(out) == want
+EOF
+fi
+[ -f "$OUT/trajectory.csv" ] || die "no trajectory.csv"
+grep -q '"run_end":[[:space:]]*"complete"' "$OUT/recording.json" || die "recording.json does not say complete"
 
 # ---- the recorder: appended, never truncated, complete ----
 if [ "$ROLE" = recorder ]; then
   n=$(wc -c <"$WORK/before.csv")
-  cmp -n "$n" "$WORK/before.csv" "$WORK/out/trajectory.csv" || die "the rows the killed recorder had written were changed or truncated"
-  grep -q '"resumed"' "$WORK/out/recording.json" || die "recording.json does not say the recording was resumed"
-  python3 - "$WORK/out" "$WORK/before.csv" <<'EOF' || die "the resumed recording is not complete"
+  cmp -n "$n" "$WORK/before.csv" "$OUT/trajectory.csv" || die "the rows the killed recorder had written were changed or truncated"
+  grep -q '"resumed"' "$OUT/recording.json" || die "recording.json does not say the recording was resumed"
+  python3 - "$OUT" "$WORK/before.csv" <<'EOF' || die "the resumed recording is not complete"
 import json, sys
 out, before = sys.argv[1], sys.argv[2]
 rec = json.load(open(out + "/recording.json"))
@@ -107,13 +147,13 @@ fi
 
 # ---- lockstep: dock-sim's files, byte for byte ----
 if [ "$MODE" = lockstep ]; then
-  cmp "$WORK/sim/trajectory.csv" "$WORK/out/trajectory.csv" || die "trajectory.csv differs from dock-sim's"
+  cmp "$WORK/sim/trajectory.csv" "$OUT/trajectory.csv" || die "trajectory.csv differs from dock-sim's"
   # summary.json too, but for the count of commands the plant refused: the old process's answer to
   # the step in flight may be there already, and the new one's answer to it is then a duplicate
   # (refused: at most one per topic); the physics above is byte for byte
   strip() { sed 's/"rejected_commands":[[:space:]]*[0-9]*/"rejected_commands": N/' "$1"; }
-  [ "$(strip "$WORK/sim/summary.json")" = "$(strip "$WORK/out/summary.json")" ] || die "summary.json differs from dock-sim's"
-  nrej=$(sed -n 's/.*"rejected_commands":[[:space:]]*\([0-9]*\).*/\1/p' "$WORK/out/summary.json")
+  [ "$(strip "$WORK/sim/summary.json")" = "$(strip "$OUT/summary.json")" ] || die "summary.json differs from dock-sim's"
+  nrej=$(sed -n 's/.*"rejected_commands":[[:space:]]*\([0-9]*\).*/\1/p' "$OUT/summary.json")
   [ "${nrej:-9}" -le 2 ] || die "the plant refused $nrej commands (at most one duplicate answer per command topic)"
   grep -h "lockstep: step [0-9]* waits\|joined a run under way\|published again\|resuming the recording" "$WORK"/*.log
   echo "ok: dock-$ROLE restarted (SIG$SIG) in lockstep; trajectory.csv byte-identical to dock-sim, summary.json too but for $nrej refused duplicate(s)"
@@ -124,7 +164,7 @@ fi
 case $ROLE in
   impedance)
     grep -h "SAFE: ActuatorCommand lost\|alive again" "$WORK/plant.log"
-    python3 - "$WORK/out" "$kill_ms" "$restart_ms" "${DOCK_SANITIZED:-0}" <<'EOF' || die "the restart of the controller in real time is not as required"
+    python3 - "$OUT" "$kill_ms" "$restart_ms" "${DOCK_SANITIZED:-0}" <<'EOF' || die "the restart of the controller in real time is not as required"
 import sys
 out, kill_ms, restart_ms, sanitized = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), sys.argv[4] == "1"
 rows = open(out + "/trajectory.csv").read().splitlines()[1:]
@@ -175,5 +215,5 @@ EOF
     grep -q "published again (a restarted dock-gnc)" "$WORK/plant.log" || die "the plant did not see the republished scenario"
     ;;
 esac
-v=$(sed -n 's/.*"verdict":[[:space:]]*"\([A-Z_]*\)".*/\1/p' "$WORK/out/summary.json")
+v=$(sed -n 's/.*"verdict":[[:space:]]*"\([A-Z_]*\)".*/\1/p' "$OUT/summary.json")
 echo "ok: dock-$ROLE restarted (SIG$SIG) in real time; run complete, verdict $v (reported, not asserted)"

@@ -5,6 +5,7 @@ contact's duration equal those of dock-sim run at the drawn k_t, to the bit.
 Usage: check_mc_rows.py BIN WORK"""
 import csv
 import json
+import shutil
 import subprocess
 import sys
 
@@ -17,6 +18,7 @@ keys = ["F_contact_peak", "F_link_peak", "F_c_peak", "stroke_min", "stroke_max",
 bad = 0
 for row in csv.DictReader(open(f"{work}/mc/montecarlo.csv")):
     out = f"{work}/run{row['run']}"
+    shutil.rmtree(out, ignore_errors=True)  # dock-sim never overwrites a run: a fresh folder each time
     subprocess.run([f"{bindir}/dock-sim", "--set", "U=0.663", "--set", f"k_t={row['k_t']}", "--out", out], check=True,
                    stdout=subprocess.DEVNULL)
     s = json.load(open(f"{out}/summary.json"))

@@ -69,6 +69,7 @@ for i in (7, kept[0]):
         bad.append(f"--rerun {i}: design.ini does not hold the nominal design")
     cmd = next(l.split(": ", 1)[1] for l in out.splitlines() if l.startswith("again outside the study: "))
     argv = shlex.split(cmd)
+    shutil.rmtree(f"{d}/dock-sim", ignore_errors=True)  # dock-sim never overwrites a run's folder
     subprocess.run([f"{bindir}/{argv[0]}", *argv[1:]], check=True, stdout=subprocess.DEVNULL)
     for f in ("trajectory.csv", "summary.json"):
         if open(f"{d}/{f}", "rb").read() != open(f"{d}/dock-sim/{f}", "rb").read():

@@ -8,7 +8,7 @@
 # unit names (under the root). Then the documented semantics verify does not judge:
 #   SuccessExitStatus=3 (a node stopped by SIGTERM exits 3: systemctl stop is a success);
 #   no LimitMEMLOCK= unless the unit passes --rt-priority (dds/dock_rt.c locks memory only then);
-#   the recorder's --out is under /var/lib/dock, created by StateDirectory=dock; no unit names a
+#   the recorder's --runs (a new folder per run in it) is under /var/lib/dock, created by StateDirectory=dock; no unit names a
 #   ReadWritePaths= that nothing creates; a Restart=no unit claims no rejoin or restart settings;
 #   Type=notify with WatchdogSec= (dds/dock_sd.c notifies); User=dock, a user the installed
 #   sysusers.d file creates; real-time priority from the unit (CPUSchedulingPolicy=fifo, a
@@ -67,7 +67,7 @@ for u in $units; do
 done
 rec=$(echo "$units" | grep '/dock-recorder.service$')
 grep -qx 'StateDirectory=dock' "$rec" || { echo "FAIL: dock-recorder.service: no StateDirectory=dock"; bad=1; }
-grep -q '^ExecStart=.* --out /var/lib/dock/' "$rec" || { echo "FAIL: dock-recorder.service: --out is not under /var/lib/dock"; bad=1; }
+grep -q '^ExecStart=.* --runs /var/lib/dock/' "$rec" || { echo "FAIL: dock-recorder.service: --runs is not under /var/lib/dock"; bad=1; }
 for t in $targets; do
   for w in $(sed -n 's/^Wants=//p' "$t"); do
     echo "$units" | grep -q "/$w\$" || { echo "FAIL: $(basename "$t") wants $w, not installed"; bad=1; }

@@ -14,6 +14,7 @@ Exits 0 if every case agrees, 1 naming each disagreement, 2 if a program fails.
 """
 import json
 import os
+import shutil
 import subprocess
 import sys
 
@@ -98,6 +99,7 @@ def main():
         what, want, sets = CASES[name]
         flags = [a for s in sets for a in ("--set", s)]
         out = os.path.join(work, name)
+        shutil.rmtree(out, ignore_errors=True)  # dock-sim never overwrites a run: a fresh folder
         run([sim_bin, *flags, "--out", out], 30)
         with open(os.path.join(out, "summary.json")) as f:
             sim = json.load(f)

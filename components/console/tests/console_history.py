@@ -100,6 +100,7 @@ def check_bad_requests():
 def live():
     out = os.path.join(work, "launch.out")
     run = os.path.join(work, "run")
+    shutil.rmtree(run, ignore_errors=True)  # dock-launch never overwrites a run's folder
     launch = subprocess.Popen([os.path.join(bin_dir, "dock-launch"), "--out", run, "--domain", domain, "--no-plot",
                                "--console-listen", "127.0.0.1:" + port, "--console-linger", "60"],
                               stdout=open(out, "w"), stderr=open(os.path.join(work, "launch.err"), "w"))
