@@ -382,8 +382,8 @@ static bool find_own_unfinished(rec_node *r, dock_exec *x, const char *id)
 }
 
 /* --runs: the run's own folder, DIR/START-dockK, START the source timestamp of PlantTruth step 0
- * (@p src_ns; NULL: no row came, the recorder's clock now). Made exclusively; one that exists is
- * resumed only if it is this run's unfinished recording (decide checks recording.run). */
+ * (@p src_ns; no row came: the recorder's clock now). Made exclusively; one that exists is resumed
+ * only if it is this run's unfinished recording (here: it names a run; decide: this one). */
 static int choose_run_dir_at(rec_node *r, dock_exec *x, const char *id, long long src_ns, int64_t step)
 {
   dock_error err = {{0}};
@@ -415,6 +415,13 @@ static int choose_run_dir_at(rec_node *r, dock_exec *x, const char *id, long lon
     return DOCK_ERR_STATE;
   }
   find_previous(r); /* this run's unfinished recording (decide resumes it) or another's (refused there) */
+  if (r->prev_run[0] == '\0') {
+    /* no recording.run, which a recorder writes first of all: another recorder's folder made this
+     * very millisecond (the same name), or a stray one; never shared */
+    dock_node_log_at(&x->n, DOCK_LOG_ERR, "%s exists and names no run (no recording.run): refused, never overwritten",
+                     r->out_dir);
+    return DOCK_ERR_STATE;
+  }
   return DOCK_OK;
 }
 
