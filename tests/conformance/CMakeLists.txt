@@ -29,3 +29,31 @@ conf_add_test(conformance_deadline_miss_reported 82 60 sh ${HERE}/deadline_miss.
 conf_add_test(conformance_doctor_exits_1_when_endpoints_missing 83 20 sh ${HERE}/missing_endpoints.sh ${CONF_BIN} 83)
 conf_add_test(conformance_late_joiner_gets_documented_history_only 84 60
               sh ${HERE}/late_joiner.sh ${CONF_BIN} ${CONF_TBIN} ${CONF_WORK}/late_joiner 84)
+
+# The kit (dock-conformance, docs/conformance.md "The kit"): the reference components pass in each
+# role; each negative candidate (dock-bad-commander in dock-impedance's role, one fault each) is
+# caught by the check named for its fault. Domains 85-89; each test its own domain at a time.
+set(KIT sh ${HERE}/kit.sh ${CONF_BIN} ${CONF_TBIN})
+foreach(role dock-impedance dock-latch-monitor dock-gnc dock-recorder dock-plant)
+  conf_add_test(conformance_kit_reference_${role}_passes 85 180 ${KIT} ${CONF_WORK}/kit_${role} 85 ${role} ${role} lockstep pass -)
+  set_tests_properties(conformance_kit_reference_${role}_passes PROPERTIES RESOURCE_LOCK dds_domain_85)
+endforeach()
+conf_add_test(conformance_kit_reference_impedance_realtime_passes 86 180
+              ${KIT} ${CONF_WORK}/kit_impedance_rt 86 dock-impedance dock-impedance realtime pass -)
+set_tests_properties(conformance_kit_reference_impedance_realtime_passes PROPERTIES RUN_SERIAL TRUE)
+conf_add_test(conformance_kit_negative_wrong_law_caught 87 180 ${KIT} ${CONF_WORK}/kit_neg_law 87 dock-impedance
+              dock-bad-commander lockstep run_matches_reference "byte for byte" DOCK_BAD_CONST=50)
+conf_add_test(conformance_kit_negative_skipped_step_caught 88 180 ${KIT} ${CONF_WORK}/kit_neg_skip 88 dock-impedance
+              dock-bad-commander lockstep lockstep_answers "missing (first [300])" DOCK_BAD_SKIP_AT=300)
+conf_add_test(conformance_kit_negative_no_running_health_caught 89 180 ${KIT} ${CONF_WORK}/kit_neg_health 89
+              dock-impedance dock-bad-commander lockstep health_states "RUNNING, then DONE" DOCK_BAD_NO_RUNNING=1)
+conf_add_test(conformance_kit_negative_wrong_qos_caught 87 180 ${KIT} ${CONF_WORK}/kit_neg_qos 87 dock-impedance
+              dock-bad-commander lockstep discovery_and_qos "RELIABILITY BEST_EFFORT" DOCK_BAD_QOS=best_effort)
+conf_add_test(conformance_kit_negative_late_answer_caught 86 180 ${KIT} ${CONF_WORK}/kit_neg_late 86 dock-impedance
+              dock-bad-commander realtime liveliness_and_deadline "within 10 ms of its step" DOCK_BAD_LATE_MS=15)
+set_tests_properties(conformance_kit_negative_late_answer_caught PROPERTIES RUN_SERIAL TRUE)
+set_tests_properties(conformance_kit_negative_wrong_law_caught conformance_kit_negative_wrong_qos_caught
+                     PROPERTIES RESOURCE_LOCK dds_domain_87)
+add_test(NAME conformance_roles_doc_matches_code
+         COMMAND sh ${HERE}/check_roles_doc.sh ${CONF_BIN}/dock-conformance ${CMAKE_SOURCE_DIR}/docs/roles.md)
+set_tests_properties(conformance_roles_doc_matches_code PROPERTIES TIMEOUT 30 LABELS conformance)
