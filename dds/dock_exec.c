@@ -656,29 +656,28 @@ static int run_loop(dock_exec *x)
 
 /* ---- The program ---- */
 
+static void component_usage(void *ctx)
+{
+  const dock_component *c = ctx;
+  printf("usage: %s [flags]\n%s\n%s%s%s", c->name, c->summary, c->usage ? c->usage : "", dock_cli_scenario_usage(),
+         dock_node_common_usage());
+}
+
 static int parse_args(dock_exec *x, dock_node_opts *o)
 {
   const dock_component *c = x->c;
   dock_node_opts_defaults(o);
   for (int i = 1; i < x->argc; i++) {
-    int w = dock_node_parse_common(c->name, x->argc, x->argv, i, o);
+    int st, w = dock_node_parse_program_arg(c->name, x->argc, x->argv, i, o, component_usage, (void *)c, &st);
+    if (w < 0) return st;
     if (w == 0 && c->parse) w = c->parse(x->self, x->argc, x->argv, i);
     if (w < 0) return DOCK_EXIT_BAD_INPUT;
     if (w > 0) {
       i += w - 1;
       continue;
     }
-    if (strcmp(x->argv[i], "--version") == 0) {
-      dock_version_print(c->name);
-      return DOCK_EXIT_OK;
-    }
     if (strcmp(x->argv[i], "--help-params") == 0) {
       dock_params_write_markdown(stdout);
-      return DOCK_EXIT_OK;
-    }
-    if (strcmp(x->argv[i], "--help") == 0 || strcmp(x->argv[i], "-h") == 0) {
-      printf("usage: %s [flags]\n%s\n%s%s%s", c->name, c->summary, c->usage ? c->usage : "", dock_cli_scenario_usage(),
-             dock_node_common_usage());
       return DOCK_EXIT_OK;
     }
     fprintf(stderr, "%s: unknown option '%s' (see --help)\n", c->name, x->argv[i]);

@@ -981,25 +981,44 @@ int dock_node_finish(dock_node *n, int rc, int64_t step, double t, const char *d
   return status;
 }
 
+int dock_node_parse_program_arg(const char *prog, int argc, char **argv, int i, dock_node_opts *o,
+                                void (*usage)(void *ctx), void *ctx, int *exit_status)
+{
+  int w = dock_node_parse_common(prog, argc, argv, i, o);
+  if (w < 0) {
+    *exit_status = DOCK_EXIT_BAD_INPUT;
+    return -1;
+  }
+  if (w > 0) return w;
+  if (strcmp(argv[i], "--version") == 0) {
+    dock_version_print(prog);
+    *exit_status = DOCK_EXIT_OK;
+    return -1;
+  }
+  if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
+    usage(ctx);
+    *exit_status = DOCK_EXIT_OK;
+    return -1;
+  }
+  return 0;
+}
+
+static void simple_usage(void *ctx)
+{
+  printf("%s%s%s", (const char *)ctx, dock_cli_scenario_usage(), dock_node_common_usage());
+}
+
 static int parse_simple_spelled(const char *prog, int argc, char **argv, const char *usage_text, dock_node_opts *o)
 {
   for (int i = 1; i < argc; i++) {
-    int w = dock_node_parse_common(prog, argc, argv, i, o);
-    if (w < 0) return DOCK_EXIT_BAD_INPUT;
+    int st, w = dock_node_parse_program_arg(prog, argc, argv, i, o, simple_usage, (void *)usage_text, &st);
+    if (w < 0) return st;
     if (w > 0) {
       i += w - 1;
       continue;
     }
-    if (strcmp(argv[i], "--version") == 0) {
-      dock_version_print(prog);
-      return 0;
-    }
     if (strcmp(argv[i], "--help-params") == 0) {
       dock_params_write_markdown(stdout);
-      return 0;
-    }
-    if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
-      printf("%s%s%s", usage_text, dock_cli_scenario_usage(), dock_node_common_usage());
       return 0;
     }
     fprintf(stderr, "%s: unknown option '%s' (see --help)\n", prog, argv[i]);

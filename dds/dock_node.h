@@ -72,6 +72,15 @@ void dock_node_opts_defaults(dock_node_opts *o);
  */
 int dock_node_parse_common(const char *prog, int argc, char **argv, int i, dock_node_opts *o);
 
+/**
+ * A program's common argument at argv[i]: a common flag (dock_node_parse_common), --version, or
+ * --help / -h (@p usage(@p ctx) prints the text).
+ * @return the slots taken (1 or 2); 0 if argv[i] is none of those; -1 to exit now with
+ *         *exit_status (0 after --version or --help; 2 after a bad value, its message printed).
+ */
+int dock_node_parse_program_arg(const char *prog, int argc, char **argv, int i, dock_node_opts *o,
+                                void (*usage)(void *ctx), void *ctx, int *exit_status);
+
 /** Usage text of the common flags. */
 const char *dock_node_common_usage(void);
 

@@ -32,8 +32,9 @@ typedef struct echo_opts {
   bool any_docking;    /* --any-docking: every docking's samples, not only --docking-id's */
 } echo_opts;
 
-static void usage(void)
+static void usage(void *ctx)
 {
+  (void)ctx;
   printf("usage: " NAME " [flags] TOPIC... | all\n"
          "Prints the samples of the named topics as JSON lines as they arrive (read-only; writes nothing on DDS).\n"
          "TOPIC is a topic of the QoS table (dock-qos-table): ");
@@ -77,21 +78,13 @@ static int parse(int argc, char **argv, echo_opts *o)
 {
   int n_topics = 0;
   for (int i = 1; i < argc; i++) {
-    int w = dock_node_parse_common(NAME, argc, argv, i, &o->node);
-    if (w < 0) return DOCK_EXIT_BAD_INPUT;
+    int st, w = dock_node_parse_program_arg(NAME, argc, argv, i, &o->node, usage, NULL, &st);
+    if (w < 0) return st;
     if (w > 0) {
       i += w - 1;
       continue;
     }
     const char *f = argv[i];
-    if (strcmp(f, "--help") == 0 || strcmp(f, "-h") == 0) {
-      usage();
-      return DOCK_EXIT_OK;
-    }
-    if (strcmp(f, "--version") == 0) {
-      dock_version_print(NAME);
-      return DOCK_EXIT_OK;
-    }
     if (strcmp(f, "--any-docking") == 0) {
       o->any_docking = true;
       continue;

@@ -29,8 +29,9 @@ typedef struct console_opts {
   double ring_mb;          /* [MiB] --ring-mb: each topic's ring */
 } console_opts;
 
-static void usage(void)
+static void usage(void *ctx)
 {
+  (void)ctx;
   printf("usage: " NAME " [--listen ADDR:PORT] [--recording DIR] [--ring-mb N] [common flags]\n"
          "Serves the live mission console (Open MCT) of a docking: joins the domain read-only, reads every topic.\n"
          "  --listen ADDR:PORT    HTTP address, a numeric IPv4 one (default 127.0.0.1:8090: this host only)\n"
@@ -44,21 +45,13 @@ static void usage(void)
 static int parse(int argc, char **argv, console_opts *o)
 {
   for (int i = 1; i < argc; i++) {
-    int w = dock_node_parse_common(NAME, argc, argv, i, &o->node);
-    if (w < 0) return DOCK_EXIT_BAD_INPUT;
+    int st, w = dock_node_parse_program_arg(NAME, argc, argv, i, &o->node, usage, NULL, &st);
+    if (w < 0) return st;
     if (w > 0) {
       i += w - 1;
       continue;
     }
     const char *f = argv[i];
-    if (strcmp(f, "--help") == 0 || strcmp(f, "-h") == 0) {
-      usage();
-      return 0;
-    }
-    if (strcmp(f, "--version") == 0) {
-      dock_version_print(NAME);
-      return 0;
-    }
     bool valued = strcmp(f, "--listen") == 0 || strcmp(f, "--recording") == 0 || strcmp(f, "--ring-mb") == 0;
     if (!valued) {
       fprintf(stderr, NAME ": unknown option '%s' (see --help)\n", f);

@@ -67,8 +67,9 @@ typedef struct replay_result {
   char failure[300];             /* why it stopped early ("" : it did not) */
 } replay_result;
 
-static void usage(void)
+static void usage(void *ctx)
 {
+  (void)ctx;
   printf("usage: " NAME " RECORDING --role ROLE [--json FILE] [--scenario FILE] [--set NAME=VALUE]... [common flags]\n\n"
          "Replays the recorded inputs of one component's role in lockstep to a live component of that role (started\n"
          "with the same --domain, e.g. `dock-impedance --domain N --time lockstep`), and compares every field of each\n"
@@ -113,7 +114,8 @@ static int own_option(replay_opts *o, int argc, char **argv, int i)
 static int parse(int argc, char **argv, replay_opts *o)
 {
   for (int i = 1; i < argc; i++) {
-    int w = dock_node_parse_common(NAME, argc, argv, i, &o->node);
+    int st, w = dock_node_parse_program_arg(NAME, argc, argv, i, &o->node, usage, NULL, &st);
+    if (w < 0) return st;
     if (w == 0) w = own_option(o, argc, argv, i);
     if (w < 0) return DOCK_EXIT_BAD_INPUT;
     if (w > 0) {
@@ -121,14 +123,6 @@ static int parse(int argc, char **argv, replay_opts *o)
       continue;
     }
     const char *f = argv[i];
-    if (strcmp(f, "--help") == 0 || strcmp(f, "-h") == 0) {
-      usage();
-      return DOCK_EXIT_OK;
-    }
-    if (strcmp(f, "--version") == 0) {
-      dock_version_print(NAME);
-      return DOCK_EXIT_OK;
-    }
     if (strcmp(f, "--help-params") == 0) {
       dock_params_write_markdown(stdout);
       return DOCK_EXIT_OK;
