@@ -18,7 +18,7 @@ set(DOCK_MAN_NAME_dock-doctor "explain the discovery and matching of the docking
 set(DOCK_MAN_NAME_dock-qos-table "print the QoS table of the docking topics")
 set(DOCK_MAN_NAME_dock-console "a read-only live mission console (Open MCT) of a running docking")
 set(DOCK_MAN_NAME_dock-echo "print the samples of docking topics as JSON lines as they arrive")
-set(DOCK_MAN_NAME_dock-conformance "check a candidate program in one role of the docking stack, with a JUnit report")
+set(DOCK_MAN_NAME_dock-conformance "check a candidate in one role of the docking stack (JUnit report)")
 set(DOCK_MAN_NAME_dock-replay "regression-test a component by replaying a recording to it over Cyclone DDS")
 set(DOCK_MAN_DIR ${PROJECT_BINARY_DIR}/man/man1)
 set(DOCK_MAN_PAGES "")
@@ -29,14 +29,16 @@ foreach(p IN LISTS DOCK_INSTALLED_PROGRAMS)
   set(page ${DOCK_MAN_DIR}/${p}.1)
   get_target_property(script ${p} DOCK_SCRIPT)
   set(exe $<TARGET_FILE:${p}>)
+  set(deps ${p})
   if(script)
     set(exe ${script})
+    list(APPEND deps ${script}) # a file-level dependency: a custom target alone gives none
   endif()
   add_custom_command(OUTPUT ${page}.gz
                      COMMAND ${CMAKE_COMMAND} -E make_directory ${DOCK_MAN_DIR}
                      COMMAND ${DOCK_HELP2MAN} --no-info --name=${DOCK_MAN_NAME_${p}} --output=${page} ${exe}
                      COMMAND ${DOCK_GZIP} -9nf ${page}
-                     DEPENDS ${p} COMMENT "man page of ${p} (help2man)" VERBATIM)
+                     DEPENDS ${deps} COMMENT "man page of ${p} (help2man)" VERBATIM)
   list(APPEND DOCK_MAN_PAGES ${page}.gz)
   set(comp runtime)
   if(p STREQUAL "dock-explore-mpi")

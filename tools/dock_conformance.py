@@ -53,7 +53,8 @@ def parse_args(argv):
     p.add_argument("--tolerance", type=float, default=None,
                    help="compare the trajectory within this absolute tolerance instead of byte for byte "
                         "(a candidate whose law differs from the reference law)")
-    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="scenario parameter (dock-sim --help-params)")
+    p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="scenario parameter (see --help-params)")
+    p.add_argument("--help-params", action="store_true", help="list every parameter with unit, default and valid range")
     p.add_argument("--work", default=None, help="folder for the runs (default: a new one under /tmp)")
     p.add_argument("--bin", default=HERE, help="where dock-launch, dock-sim, dock-doctor, dock-echo are (default: beside this)")
     p.add_argument("--contract", action="store_true", help="print every role's contract (docs/roles.md) and exit")
@@ -382,6 +383,8 @@ def main(argv):
     if "--contract" in argv:
         print(contract(HERE))
         return 0
+    if "--help-params" in argv:  # what --set takes: dock-sim's parameter table
+        return subprocess.run([os.path.join(HERE, "dock-sim"), "--help-params"]).returncode
     a = parse_args(argv)
     for tool in ("dock-launch", "dock-sim", "dock-doctor", "dock-echo", "dock-qos-table"):
         if not os.access(os.path.join(a.bin, tool), os.X_OK):
