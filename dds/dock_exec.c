@@ -294,23 +294,29 @@ typedef struct sample_head {
 #define FLOOD_SLACK 64
 
 /* A writer matched anew (a restarted peer, a rebuilt proxy) may bring its durable history, or
- * answers recomputed from ours, at most a sample per step so far and the newest again: that
- * burst is no flood. The allowance holds for the window it was granted in and the next one. */
-static void grant_history(dock_exec *x, dock_exec_input *e)
+ * answers recomputed from ours, at most a sample per step so far and the newest again: those
+ * samples are no flood. They are taken off the count as they come, for HISTORY_GRACE_NS after
+ * the match (a sanitized build took 150 ms over the 1150 of a restarted monitor). */
+#define HISTORY_GRACE_NS 3000000000LL
+static int64_t history_free(dock_exec *x, dock_exec_input *e, int64_t got)
 {
   dds_subscription_matched_status_t m;
-  if (dds_get_subscription_matched_status(e->rd, &m) != DDS_RETCODE_OK || m.total_count <= (uint32_t)e->writers_matched) return;
-  e->history_allowance += (int64_t)(m.total_count - (uint32_t)e->writers_matched) * (x->clock_step + 2);
-  e->history_windows = 2;
-  e->writers_matched = (int32_t)m.total_count;
+  if (dds_get_subscription_matched_status(e->rd, &m) == DDS_RETCODE_OK && m.total_count > (uint32_t)e->writers_matched) {
+    e->history_allowance += (int64_t)(m.total_count - (uint32_t)e->writers_matched) * (x->clock_step + 2);
+    e->history_until_ns = x->taken_ns + HISTORY_GRACE_NS;
+    e->writers_matched = (int32_t)m.total_count;
+  }
+  if (x->taken_ns > e->history_until_ns) e->history_allowance = 0;
+  int64_t spared = got < e->history_allowance ? got : e->history_allowance;
+  e->history_allowance -= spared;
+  return spared;
 }
 
 static void flood_check(dock_exec *x, dock_exec_input *e)
 {
   const dock_topic_info *t = dock_topic_info_of(e->decl.topic);
-  grant_history(x, e);
   int64_t periods = x->clock_step - e->window_clock + 1;
-  int64_t allowed = FLOOD_PER_PERIOD * (periods > 0 ? periods : 1) + FLOOD_SLACK + e->history_allowance;
+  int64_t allowed = FLOOD_PER_PERIOD * (periods > 0 ? periods : 1) + FLOOD_SLACK;
   if (e->window_samples > allowed && !e->flooding) {
     e->flooding = true;
     char d[220];
@@ -328,7 +334,6 @@ static void flood_check(dock_exec *x, dock_exec_input *e)
       e->flooding = false;
       dock_node_log(&x->n, "flood on %s over", t->name);
     }
-    if (e->history_windows > 0 && --e->history_windows == 0) e->history_allowance = 0;
     e->window_ns = x->now_ns;
     e->window_samples = 0;
     e->window_clock = x->clock_step;
@@ -423,7 +428,7 @@ static int dispatch_input(dock_exec *x, dock_exec_input *e)
       return DOCK_OK;
     }
     x->taken_ns = dock_now_ns();
-    e->window_samples += got;
+    e->window_samples += got - history_free(x, e, got);
     int rc = DOCK_OK;
     for (int i = 0; i < got && rc == DOCK_OK; i++) rc = dispatch_one(x, e, buf[i], &info[i]);
     dds_return_loan(e->rd, buf, got);
@@ -534,6 +539,20 @@ static void watch_scenario(dock_exec *x)
   }
 }
 
+/* The obeyed writer's liveliness lapsed: the next writer heard is obeyed, but only one matched
+ * from now on (a restarted controller) or the old one again. A writer already matched, which was
+ * not the controller while the real one was alive, can never take over: it had joined next to the
+ * real one (a second writer) and would otherwise win the race with it after a lapse of a loaded
+ * host (seen in the sanitized build: the plant then obeyed the hostile writer and waited for it). */
+static void unpin_writer(dock_exec_input *e)
+{
+  dds_instance_handle_t ih[16];
+  dds_return_t k = dds_get_matched_publications(e->rd, ih, 16);
+  for (int i = 0; i < k && i < 16; i++)
+    if (ih[i] != e->writer && !refused_before(e, ih[i])) e->refused_writers[e->n_refused_writers++ % 8] = ih[i];
+  e->writer = 0;
+}
+
 static void poll_watches(dock_exec *x)
 {
   int64_t grace = dock_watch_grace_ns(&x->n);
@@ -545,7 +564,7 @@ static void poll_watches(dock_exec *x)
      * controller, before the old one's participant lease has run out) */
     if ((e->decl.flags & DOCK_IN_ONE_WRITER) && e->writer != 0 && e->watch.last_changed == e->writer &&
         e->watch.last_changed_died)
-      e->writer = 0;
+      unpin_writer(e);
     if (ch != 0 && x->c->on_watch) x->c->on_watch(x->self, x, e->decl.topic, ch, dock_watch_silence_ms(&e->watch));
   }
 }

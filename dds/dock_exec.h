@@ -115,8 +115,8 @@ typedef struct dock_exec_input {
   int64_t window_clock;             /**< [-] the node's clock step at its start */
   bool flooding;                    /**< [-] a flood is being reported (until a quiet window) */
   int32_t writers_matched;          /**< [-] writers matched so far (total_count): a new one may replay its history */
-  int64_t history_allowance;        /**< [-] samples a newly matched writer's history may bring on top of the bound */
-  int history_windows;              /**< [-] flood windows the allowance still holds for */
+  int64_t history_allowance;        /**< [-] samples a newly matched writer's history may still bring, not counted */
+  int64_t history_until_ns;         /**< [ns] monotonic: the allowance ends then */
   int64_t foreign;                  /**< [-] samples refused as another writer's */
   dds_instance_handle_t refused_writers[8]; /**< writers refused once: never obeyed later (a ring) */
   int n_refused_writers;

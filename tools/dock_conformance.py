@@ -199,6 +199,7 @@ def check_answers(c, a, run, sim, outputs):
     path = os.path.join(run, "recording.h5")
     if not os.path.exists(path):
         return c.fail("recording.h5 of the run", "none (the run did not end: see launch.err)")
+    histories = {r["topic"].strip("`"): r["history"] for r in qos_rows(a.bin)}
     with h5py.File(path, "r") as h5:
         guided = re.search(r"^approach\s*=\s*guided", h5.attrs["scenario_ini"].decode(), re.M) is not None
         # the steps to answer: every step the plant published its sensors for (the plant's own
@@ -222,7 +223,10 @@ def check_answers(c, a, run, sim, outputs):
                     return c.fail("one %s sample" % topic, "%d" % len(t))
                 continue
             steps = [int(s) for s in t["step"]]
-            if a.time == "realtime":  # a step may be skipped, never answered twice or out of order
+            # in real time a step may be skipped; so may the plant's KEEP_LAST sensors at a slow
+            # recorder (nobody waits for them there: the recorder's lag, not the plant's fault)
+            lossy = a.time == "realtime" or (a.role == "dock-plant" and histories.get(topic, "").startswith("KEEP_LAST"))
+            if lossy:
                 dup = len(steps) - len(set(steps))
                 back = sum(1 for x, y in zip(steps, steps[1:]) if y < x)
                 if dup or back:

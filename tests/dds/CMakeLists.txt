@@ -107,6 +107,9 @@ dds_add_test(dds_hostile_step_numbers_realtime_plant_survives 43 120
              sh ${HERE}/hostile_commands.sh steps-realtime ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/hostile_realtime 43)
 dds_add_test(dds_second_actuator_writer_refused_and_reported 44 120
              sh ${HERE}/hostile_commands.sh second-writer ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/second_writer 44)
+# the real controller's lease lapses (SIGSTOP 0.4 s) with the second writer matched: no take-over
+dds_add_test(dds_second_actuator_writer_no_takeover_after_lease_lapse 224 120
+             sh ${HERE}/hostile_commands.sh second-writer-lapse ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/second_writer_lapse 224)
 dds_add_test(dds_second_actuator_writer_refused_in_realtime 37 120
              sh ${HERE}/hostile_commands.sh second-writer-realtime ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/second_writer_rt 37)
 dds_add_test(dds_spoofed_health_ignored_and_reported 39 120

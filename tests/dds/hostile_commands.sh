@@ -14,6 +14,9 @@
 #                     real controller: its commands are refused and reported, the trajectory is
 #                     dock-sim's (lockstep)
 #   second-writer-realtime : the same in real time: refused and reported, no row applies 50 N
+#   second-writer-lapse : lockstep, the second writer matched (answering 600 ms late); then the real
+#                     controller is stopped (SIGSTOP) 1.2 s, its 100 ms lease lapses, and continued: the second writer
+#                     must not take over (the trajectory is dock-sim's, the run completes)
 # Usage: hostile_commands.sh MODE BIN_DIR TEST_BIN_DIR WORK DOMAIN
 set -u
 mode=$1 bin=$2 tbin=$3 work=$4 domain=$5
@@ -63,25 +66,39 @@ case "$mode" in
     grep -q '"INPUT_FLOOD"' "$work/bad/recording.json" || fail "no FaultReport INPUT_FLOOD reached the recorder"
     cmp "$work/clean/trajectory.csv" "$work/bad/trajectory.csv" || fail "a flooded duplicate was applied"
     echo "ok: the flood was detected, reported (FaultReport INPUT_FLOOD recorded) and its duplicates refused" ;;
-  second-writer | second-writer-realtime)
+  second-writer | second-writer-realtime | second-writer-lapse)
     time_flag=""
     [ "$mode" = second-writer-realtime ] && time_flag="--time realtime"
-    "$bin/dock-sim" --set U=0.7 --out "$work/sim" >/dev/null 2>"$work/sim.err" || fail "dock-sim"
+    scn="--set U=0.7" late=""
+    # long enough for the lapse; the second writer answers 600 ms late, so that its first answer
+    # comes after the real one's lease has lapsed (it was never refused: a take-over could happen)
+    [ "$mode" = second-writer-lapse ] && scn="$scn --set settle_time=8" late="DOCK_BAD_LATE_MS=600"
     # shellcheck disable=SC2086
-    "$bin/dock-launch" --domain "$domain" --no-plot $time_flag --set U=0.7 --out "$work/dds" >/dev/null 2>"$work/dds.err" &
+    "$bin/dock-sim" $scn --out "$work/sim" >/dev/null 2>"$work/sim.err" || fail "dock-sim"
+    # shellcheck disable=SC2086
+    "$bin/dock-launch" --domain "$domain" --no-plot $time_flag $scn --out "$work/dds" >/dev/null 2>"$work/dds.err" &
     launch=$!
     i=0
     while ! grep -q "dock-plant: RUNNING" "$work/dds.err" 2>/dev/null && [ $i -lt 300 ]; do sleep 0.1; i=$((i + 1)); done
-    DOCK_BAD_CONST=50 timeout 60 "$tbin/dock-bad-commander" --domain "$domain" --startup-timeout 20 \
+    # shellcheck disable=SC2086
+    env DOCK_BAD_CONST=50 $late timeout 60 "$tbin/dock-bad-commander" --domain "$domain" --startup-timeout 20 \
       >/dev/null 2>"$work/second.err" &
     second=$!
+    if [ "$mode" = second-writer-lapse ]; then
+      i=0
+      while ! grep -q "dock-bad-commander: RUNNING" "$work/second.err" 2>/dev/null && [ $i -lt 300 ]; do sleep 0.1; i=$((i + 1)); done
+      imp=$(sed -n 's/^dock-impedance \([0-9]*\)$/\1/p' "$work/dds/launch.pids")
+      [ -n "$imp" ] || fail "no dock-impedance pid in launch.pids"
+      kill -STOP "$imp"; sleep 1.2; kill -CONT "$imp"
+      echo "stopped dock-impedance (pid $imp) for 1.2 s, its lease lapsed, with the second writer matched and silent"
+    fi
     wait "$launch"; rc=$?
     kill "$second" 2>/dev/null; wait "$second" 2>/dev/null
     [ $rc -eq 0 ] || fail "dock-launch exited $rc"
     grep -q "dock-plant: a second writer of ActuatorCommand (dock-bad-commander) is refused" "$work/dds.err" ||
       fail "the second writer was not reported"
     no_50N_row "$work/dds" || fail "a row applied the second writer's 50 N"
-    if [ "$mode" = second-writer ]; then
+    if [ "$mode" != second-writer-realtime ]; then
       cmp "$work/sim/trajectory.csv" "$work/dds/trajectory.csv" || fail "a second writer's command was applied"
       echo "ok: the second writer was refused and reported; trajectory byte-identical to dock-sim"
     else

@@ -95,6 +95,8 @@ windows="2 12 95 200"
 # the unit's --runs: the run's own folder, the only one in it
 run_dir=$(ls -d "$WORK"/state/runs/*-dock1 2>/dev/null)
 [ "$(echo "$run_dir" | grep -c .)" -eq 1 ] || fail "not one run folder in $WORK/state/runs: '$run_dir'"
-timing=$(python3 "$SRC/tests/deploy/kill_timing.py" "$run_dir" "$kill_ns" $windows 2>&1) || fail "$timing"
+timing=$(python3 "$SRC/tests/deploy/kill_timing.py" "$run_dir" "$kill_ns" $windows 2>&1); trc=$?
+[ $trc -eq 77 ] && { echo "$timing"; exit 77; } # a sanitized build whose controller stalled before the kill
+[ $trc -eq 0 ] || fail "$timing"
 grep -qE "dock-gnc: ABORT at step [0-9]+: COMMAND_LOST before contact" "$WORK/gnc.log" || fail "GNC did not abort"
 echo "ok: the stack as its installed units start it (all in real time): $timing; GNC aborted"

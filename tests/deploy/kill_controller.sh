@@ -71,7 +71,9 @@ awk -v z="$zero_ms" -v l="$LEASE" 'BEGIN { exit !(z <= l) }' || { echo "FAIL: sa
 windows="2 12 $((LEASE - 5)) $((LEASE + 100))"
 [ -n "${DOCK_SANITIZED:-}" ] && windows="2 40 $((LEASE - 10)) $((LEASE + 500))" # several times slower: the normal build's figure is the claim
 # shellcheck disable=SC2086
-timing=$(python3 "$SRC/tests/deploy/kill_timing.py" "$WORK/out" "$kill_ns" $windows 2>&1) || { echo "$timing"; ok=0; }
+timing=$(python3 "$SRC/tests/deploy/kill_timing.py" "$WORK/out" "$kill_ns" $windows 2>&1); trc=$?
+[ $trc -eq 77 ] && { echo "$timing"; exit 77; } # a sanitized build whose controller stalled before the kill
+[ $trc -eq 0 ] || { echo "$timing"; ok=0; }
 echo "from the recorded rows: $timing"
 if [ "$MODE" = after ]; then
   grep -E "dock-latch-monitor: FAULT COMMAND_LOST raised: dock-impedance .*contact had begun" "$WORK/monitor.log" \

@@ -179,9 +179,14 @@ for l in open(out + "/commands.csv").read().splitlines()[1:]:
     cs.setdefault(int(f[0]), (int(f[3]) / 1e6, int(f[4]) / 1e6))  # arrival (monotonic), source stamp
 assert rows and rx and cs, "empty recorder files"
 old = [s for s, (t, _) in cs.items() if t <= kill_ms + 50]
-new = [s for s, (t, _) in cs.items() if t >= restart_ms]
-assert old and new, f"commands of the old ({len(old)}) and of the new controller ({len(new)}) must both be on record"
-k_old, k_new = max(old), min(new)
+assert old, "no command of the old controller on record"
+k_old = max(old)
+# the new controller's commands: any step past the old one's last (the old is dead); not by arrival
+# time, which a loaded recorder's bursts blur (a sanitized run took the new one's first commands
+# before the restart instant it had noted)
+new = [s for s in cs if s > k_old]
+assert new, "no command of the new controller on record"
+k_new = min(new)
 # the first zero-force row after the old controller's last command; the time between the source
 # stamps (when the controller wrote it, when the plant wrote the row): a loaded recorder takes
 # rows in bursts, so arrivals are not when the plant decided
