@@ -178,15 +178,16 @@ for l in open(out + "/commands.csv").read().splitlines()[1:]:
     f = l.split(",")
     cs.setdefault(int(f[0]), (int(f[3]) / 1e6, int(f[4]) / 1e6))  # arrival (monotonic), source stamp
 assert rows and rx and cs, "empty recorder files"
-old = [s for s, (t, _) in cs.items() if t <= kill_ms + 50]
+# the old controller's commands: written before the kill, by their source stamps brought onto the
+# recorder's clock (the smallest arrival-minus-source offset), not by arrival: a loaded recorder
+# took commands written before the kill 50 ms and more after it
+offset = min(t - w for t, w in cs.values())
+old = [s for s, (_, w) in cs.items() if w + offset <= kill_ms]
 assert old, "no command of the old controller on record"
 k_old = max(old)
-# the new controller's commands: any step past the old one's last (the old is dead); not by arrival
-# time, which a loaded recorder's bursts blur (a sanitized run took the new one's first commands
-# before the restart instant it had noted)
-new = [s for s in cs if s > k_old]
-assert new, "no command of the new controller on record"
-k_new = min(new)
+# the new controller's commands: any step past the old one's last (the old is dead), told by the
+# rows that applied them, not by the recorder's command log, which may lack some (KEEP_LAST: a
+# sanitized recorder missed the new controller's first 75) nor by arrival times (bursts)
 # the first zero-force row after the old controller's last command; the time between the source
 # stamps (when the controller wrote it, when the plant wrote the row): a loaded recorder takes
 # rows in bursts, so arrivals are not when the plant decided
@@ -194,9 +195,11 @@ z = next(k for k in range(k_old, len(cmd)) if cmd[k] == -1)
 safe_ms = src[z] - cs[k_old][1]
 late = [k for k in range(z, len(cmd)) if 0 <= cmd[k] <= k_old]
 stale = [k for k in range(len(cmd)) if cmd[k] >= 0 and k - cmd[k] > 5]
-fresh = [k for k in range(z, len(cmd)) if cmd[k] >= k_new]
-assert fresh, "no command of the new controller was ever applied"
-f0 = fresh[0]
+applied_after = [k for k in range(z, len(cmd)) if cmd[k] > k_old]
+assert applied_after, "no command of the new controller was ever applied"
+f0 = applied_after[0]
+k_new = cmd[f0]
+fresh = [k for k in range(f0, len(cmd)) if cmd[k] >= k_new]
 resume_ms = rx[f0] - restart_ms
 print(f"old controller's last command step {k_old}; zero force from row {z}, {safe_ms:.1f} ms after it was written; "
       f"{f0 - z} rows at zero force; the new controller's first command step {k_new}, first applied at row {f0} "
