@@ -44,9 +44,15 @@ case "$mode" in
     # refusals, and which one the recorded row of step 6 (line 8) says
     held=$(awk -F, 'NR == 8 { print ($16 == 5) ? 1 : ($16 == 6) ? 0 : "bad" }' "$work/bad/trajectory.csv")
     case "$held" in 0 | 1) ;; *) fail "row of step 6 names cmd_step '$(sed -n 8p "$work/bad/trajectory.csv" | cut -d, -f16)'" ;; esac
-    want=$((7 + held))
+    # held: the real answer to step 6 is refused too, if the commander sent it (its KEEP_LAST 1
+    # reader may already hold step 7 when it looks); the recorder's table says whether it did
+    real6=$(/usr/bin/python3 -c 'import sys, h5py
+t = h5py.File(sys.argv[1] + "/recording.h5", "r")["ActuatorCommand"][:]
+print(int(any(r["step"] == 6 and r["refused"] == 0 and r["F_c_applied"] == 0.0 for r in t)))' "$work/bad") ||
+      fail "cannot read the recorded ActuatorCommand table"
+    want=$((7 + held * real6))
     [ "$(rejected "$work/bad")" = "$want" ] || fail "rejected_commands = $(rejected "$work/bad"), expected $want (step 6 held: $held)"
-    echo "ok: 7 hostile commands refused and counted (step 6 held: $held), trajectory unchanged" ;;
+    echo "ok: 7 hostile commands refused and counted (step 6 held: $held, its real answer sent: $real6), trajectory unchanged" ;;
   steps-realtime)
     flags="--domain $domain --no-plot --time realtime --set F_c_max=100 --set T=0.5 $inject"
     # shellcheck disable=SC2086
