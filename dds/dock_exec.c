@@ -23,8 +23,10 @@
 #define PACER_REJOIN_NS 3000000000LL
 /* [ns] how often a held pacing sample looks again at the matches (dock_answer_gate.h) */
 #define HOLD_POLL_NS 1000000LL
-/* [ns] a round's share for taking samples: past it, each further input gets one batch and the
- * round goes on (its liveliness, watchdog and step keep their beat; a reader's condition wakes
+/* [ns] a round's time for taking samples, shared equally by the inputs (each gets one batch at
+ * least; the first ones must not take it all: a sanitized recorder drained PlantTruth and fell
+ * 1320 LatchSensor samples behind, lost when the plant left): past its share an input waits for
+ * the next round, and the round goes on (its liveliness, watchdog and step keep their beat; a reader's condition wakes
  * the next round at once for what is left). A node far behind (a recorder after a stall, a
  * sanitized build) would otherwise drain its whole backlog in one round. */
 #define DISPATCH_BUDGET_NS 20000000LL
@@ -420,6 +422,7 @@ static int dispatch_input(dock_exec *x, dock_exec_input *e)
   void *buf[16];
   dds_sample_info_t info[16];
   if (hold_pacer(x, e)) return DOCK_OK;
+  const int64_t t0 = dock_now_ns();
   for (;;) {
     buf[0] = NULL;
     int got = dds_take(e->rd, buf, info, 16, 16);
@@ -434,7 +437,7 @@ static int dispatch_input(dock_exec *x, dock_exec_input *e)
     dds_return_loan(e->rd, buf, got);
     if (rc != DOCK_OK) return rc;
     flood_check(x, e);
-    if (dock_now_ns() - x->now_ns > DISPATCH_BUDGET_NS) return DOCK_OK;
+    if (dock_now_ns() - t0 > DISPATCH_BUDGET_NS / x->n_in) return DOCK_OK; /* its share of the round */
   }
 }
 
