@@ -19,7 +19,7 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/dock_idl_fields.c
                            ${CMAKE_CURRENT_BINARY_DIR}/dock_idl_fields.c ${DOCK_IDL_FILES}
                    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/idl_fields.py ${DOCK_IDL_FILES}
                    COMMENT "Field table of the IDL structs (units from their comments)")
-add_library(dock_idl_fields STATIC ${CMAKE_CURRENT_BINARY_DIR}/dock_idl_fields.c)
+add_library(dock_idl_fields STATIC ${CMAKE_CURRENT_BINARY_DIR}/dock_idl_fields.c dock_idl_lookup.c)
 target_include_directories(dock_idl_fields PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dock_idl_fields PUBLIC dock_idl)
 

@@ -39,4 +39,7 @@ struct dock_idl_struct {
 /** Every struct of the IDL tree, NULL-terminated. */
 extern const dock_idl_struct *const dock_idl_structs[];
 
+/** The struct of @p type_name ("Docking::PlantTruth"), NULL if the IDL has none. */
+const dock_idl_struct *dock_idl_struct_of(const char *type_name);
+
 #endif

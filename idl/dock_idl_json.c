@@ -15,13 +15,6 @@ typedef struct any_seq {
   bool _release;
 } any_seq;
 
-const dock_idl_struct *dock_idl_struct_of(const char *type_name)
-{
-  for (int i = 0; dock_idl_structs[i] != NULL; i++)
-    if (strcmp(dock_idl_structs[i]->type_name, type_name) == 0) return dock_idl_structs[i];
-  return NULL;
-}
-
 cJSON *dock_json_int64(long long v)
 {
   char b[24];

@@ -14,9 +14,6 @@
 
 #include "dock_idl_fields.h"
 
-/** The struct of @p type_name ("Docking::PlantTruth"), NULL if the IDL has none. */
-const dock_idl_struct *dock_idl_struct_of(const char *type_name);
-
 /** @p sample (its C struct from idlc) as a JSON object; NULL if out of memory. */
 cJSON *dock_idl_to_json(const dock_idl_struct *st, const void *sample);
 

@@ -80,15 +80,11 @@ def component_ids(bin_dir):
 
 def role_outputs(bin_dir, role):
     """The topics the role writes and their deadlines [ms] (None: infinite), from the QoS table."""
-    table = subprocess.run([os.path.join(bin_dir, "dock-qos-table")], capture_output=True, text=True, check=True).stdout
-    head, outs = None, {}
-    for line in table.splitlines():
-        cells = [c.strip() for c in line.split("|")][1:-1]
-        if head is None and "topic" in cells:
-            head = cells
-        elif head and cells and cells[0].startswith("`") and role in cells[head.index("writer")]:
-            m = re.match(r"(\d+) ms", cells[head.index("deadline")])
-            outs[cells[0].strip("`")] = int(m.group(1)) if m else None
+    outs = {}
+    for r in qos_rows(bin_dir):
+        if role in r["writer"]:
+            m = re.match(r"(\d+) ms", r["deadline"])
+            outs[r["topic"].strip("`")] = int(m.group(1)) if m else None
     return outs
 
 

@@ -14,10 +14,7 @@ const char *console_topic_name(int topic)
 static const dock_idl_struct *struct_of(int topic)
 {
   if (topic == CONSOLE_TOPIC) return &console_derived_struct;
-  const char *type = dock_topic_info_of((dock_topic_id)topic)->type_name;
-  for (int i = 0; dock_idl_structs[i] != NULL; i++)
-    if (strcmp(dock_idl_structs[i]->type_name, type) == 0) return dock_idl_structs[i];
-  return NULL;
+  return dock_idl_struct_of(dock_topic_info_of((dock_topic_id)topic)->type_name);
 }
 
 /* A telemetry point: a number, a boolean, an enum, or a text short enough to show. */

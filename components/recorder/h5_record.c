@@ -25,12 +25,6 @@ static const char *const rx_docs[] = {"source timestamp (the writer's CLOCK_REAL
                                       "CLOCK_MONOTONIC when taken here", "GUID of the writer",
                                       "1: the topic's sample check refused it"};
 
-static const dock_idl_struct *struct_of(const char *type_name)
-{
-  for (int i = 0; dock_idl_structs[i] != NULL; i++)
-    if (strcmp(dock_idl_structs[i]->type_name, type_name) == 0) return dock_idl_structs[i];
-  return NULL;
-}
 
 static hid_t compound_of(const dock_idl_struct *st);
 
@@ -189,7 +183,7 @@ static void qos_text(const dock_topic_info *q, char *buf, size_t len)
 static int table_init(h5_table *t, dock_topic_id id, dock_error *err)
 {
   const dock_topic_info *q = dock_topic_info_of(id);
-  t->st = struct_of(q->type_name);
+  t->st = dock_idl_struct_of(q->type_name);
   if (t->st == NULL) return dock_fail(err, DOCK_ERR_STATE, "recording.h5: no field table for %s", q->type_name);
   t->head = (sizeof(h5_rx) + 7) / 8 * 8;
   t->row_size = seq_area(t->st, t->head, t->st->n_fields);

@@ -15,13 +15,6 @@
 
 static bool numeric(dock_field_kind k) { return k != DOCK_F_STRING && k != DOCK_F_SEQ; }
 
-static const dock_idl_struct *struct_named(const char *type)
-{
-  for (int i = 0; dock_idl_structs[i] != NULL; i++)
-    if (strcmp(dock_idl_structs[i]->type_name, type) == 0) return dock_idl_structs[i];
-  return NULL;
-}
-
 static const cJSON *topic_named(const cJSON *dict, const char *name)
 {
   const cJSON *t;
@@ -48,7 +41,7 @@ static int check_point(const cJSON *topic, const char *key, const char *unit)
 static int check_topic(const cJSON *dict, dock_topic_id id, int *points)
 {
   const dock_topic_info *q = dock_topic_info_of(id);
-  const dock_idl_struct *st = struct_named(q->type_name);
+  const dock_idl_struct *st = dock_idl_struct_of(q->type_name);
   const cJSON *t = topic_named(dict, q->name);
   if (st == NULL || t == NULL) {
     printf("MISS topic %s (%s): %s\n", q->name, q->type_name, st ? "not in the dictionary" : "no IDL struct");
