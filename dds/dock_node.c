@@ -1,5 +1,6 @@
 /* Common infrastructure of the DDS processes. */
 #include "dock_node.h"
+#include "dock_fault.h"
 
 #include <errno.h>
 #include <limits.h>
@@ -694,6 +695,16 @@ void dock_node_health(dock_node *n, Docking_HealthState state, int64_t step, dou
 
 static bool deadline_passed(int64_t t0, double seconds) { return (double)(dock_now_ns() - t0) * 1e-9 > seconds; }
 
+/* A start-up wait between two looks: the node's writers already exist (declared before the
+ * scenario, matched during the gate), so their liveliness is asserted as the loop will: a peer
+ * must not see a lease lapse in a node that only waits (a monitor took one for a lost controller
+ * at step 0 when the controller had started first). */
+static void start_wait_pause(dock_node *n, int ms)
+{
+  dock_live_assert(n);
+  dds_sleepfor(DDS_MSECS(ms));
+}
+
 int dock_node_wait_plan(dock_node *n, dds_entity_t reader, uint64_t hash, Docking_ApproachPlan *plan)
 {
   int64_t t0 = dock_now_ns();
@@ -715,7 +726,7 @@ int dock_node_wait_plan(dock_node *n, dds_entity_t reader, uint64_t hash, Dockin
                     n->opt.startup_timeout);
       return DOCK_ERR_STATE;
     }
-    dds_sleepfor(DDS_MSECS(10));
+    start_wait_pause(n, 10);
   }
 }
 
@@ -776,7 +787,7 @@ int dock_node_wait_scenario(dock_node *n, dds_entity_t reader, const dock_params
       return DOCK_ERR_STATE;
     }
     /* Not the waitset: other readers' untaken samples would make it spin. */
-    dds_sleepfor(DDS_MSECS(20));
+    start_wait_pause(n, 20);
   }
 }
 
@@ -957,7 +968,7 @@ int dock_node_wait_matched(dock_node *n, const dds_entity_t *ents, int n_ents, d
                       n->opt.startup_timeout, n->opt.domain);
       return DOCK_ERR_STATE;
     }
-    dds_sleepfor(DDS_MSECS(20));
+    start_wait_pause(n, 20);
   }
 }
 

@@ -5,7 +5,9 @@ add_executable(dock-bad-commander dock_bad_commander.c)
 target_link_libraries(dock-bad-commander PRIVATE dock_node)
 add_executable(dock-health-spoofer dock_health_spoofer.c)
 target_link_libraries(dock-health-spoofer PRIVATE dock_node)
-set_target_properties(dock-bad-commander dock-health-spoofer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+add_executable(dock-live-probe dock_live_probe.c)
+target_link_libraries(dock-live-probe PRIVATE dock_node)
+set_target_properties(dock-bad-commander dock-health-spoofer dock-live-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 
 set(DDS_BIN ${CMAKE_BINARY_DIR}/bin)
 set(DDS_TBIN ${CMAKE_BINARY_DIR}/tests)
@@ -50,6 +52,8 @@ dds_add_test(dds_lockstep_guided_case_A_backs_away_matches_sim 54 120
              ${CASE_A} --set approach=guided --set T=8)
 dds_add_test(dds_realtime_case_F_same_verdict_report_within_bounds 55 120
              sh ${HERE}/launch_vs_sim.sh verdict ${DDS_BIN} ${DDS_WORK}/realtime_F 55 --time realtime --)
+dds_add_test(dds_realtime_writers_stay_alive_through_the_start_gate 107 120
+             sh ${HERE}/start_liveliness.sh ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/start_liveliness 107)
 dds_add_test(dds_late_recorder_gets_params_and_plan 56 120
              sh ${HERE}/late_recorder.sh ${DDS_BIN} ${DDS_WORK}/late_recorder 56)
 dds_add_test(dds_killed_component_fails_launcher_and_is_named 57 90
