@@ -437,7 +437,10 @@ static int dispatch_input(dock_exec *x, dock_exec_input *e)
     dds_return_loan(e->rd, buf, got);
     if (rc != DOCK_OK) return rc;
     flood_check(x, e);
-    if (dock_now_ns() - t0 > DISPATCH_BUDGET_NS / x->n_in) return DOCK_OK; /* its share of the round */
+    if (dock_now_ns() - t0 > DISPATCH_BUDGET_NS / x->n_in) { /* its share of the round */
+      x->inputs_left = true;
+      return DOCK_OK;
+    }
   }
 }
 
@@ -660,6 +663,7 @@ static int run_loop(dock_exec *x)
       return DOCK_ERR_STATE;
     }
     int rc = DOCK_OK;
+    x->inputs_left = false;
     for (int i = 0; i < x->n_in && rc == DOCK_OK; i++) rc = dispatch_input(x, &x->in[i]);
     if (rc == DOCK_OK && x->rd_health > 0) rc = take_health(x);
     if (rc != DOCK_OK) return rc;

@@ -151,6 +151,8 @@ struct dock_exec {
   int64_t scenario_foreign;         /**< [-] ... with another hash: ignored, logged, in the health */
   bool pacer_started, pacer_ended;  /**< a pacing sample came; its instance was disposed and all of it taken (run over) */
   bool pacer_disposed;              /**< a pacing sample said its instance disposed (pacer_ended once the reader is empty) */
+  bool inputs_left;                 /**< this round left samples in an input's reader (its share of the round was used up):
+                                         a component must not end on what it has taken while more waits */
   int64_t pacer_last_ns;
   int64_t pacer_step;               /**< [-] step of the newest pacing sample (-1: none) */
   int64_t pacer_gone_ns;            /**< [ns] since when the pacing writer is unmatched (0: it is not) */

@@ -22,8 +22,16 @@ add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/bin/dock-conformance
                            ${CMAKE_BINARY_DIR}/bin/dock-conformance
                    COMMAND chmod 755 ${CMAKE_BINARY_DIR}/bin/dock-conformance
                    DEPENDS dock_conformance.py COMMENT "dock-conformance")
-add_custom_target(dock-conformance ALL DEPENDS ${CMAKE_BINARY_DIR}/bin/dock-conformance)
+# Its reading of RTPS captures (also the interop wire test's): share/python/ in the tree,
+# share/impact_docking/python/ installed, found beside the program's own place.
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/share/python/dock_wire.py
+                   COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/dock_wire.py
+                           ${CMAKE_BINARY_DIR}/share/python/dock_wire.py
+                   DEPENDS dock_wire.py COMMENT "dock_wire.py")
+add_custom_target(dock-conformance ALL DEPENDS ${CMAKE_BINARY_DIR}/bin/dock-conformance
+                  ${CMAKE_BINARY_DIR}/share/python/dock_wire.py)
 set_target_properties(dock-conformance PROPERTIES DOCK_SCRIPT ${CMAKE_BINARY_DIR}/bin/dock-conformance)
+install(FILES dock_wire.py DESTINATION ${DOCK_INSTALL_DATADIR}/python COMPONENT runtime)
 
 # dock-doctor (issue 6): discovery, matches and mismatches explained; the conformance table.
 add_executable(dock-doctor dock_doctor.c dock_doctor_rules.c)

@@ -12,6 +12,7 @@ import argparse
 import os
 import re
 import shlex
+import shutil
 import signal
 import subprocess
 import sys
@@ -20,6 +21,13 @@ import time
 import xml.etree.ElementTree as ET
 
 HERE = os.path.dirname(os.path.realpath(__file__))
+# dock_wire (the reading of RTPS captures): installed in share/impact_docking/python, in the
+# build tree in share/python, in the source tree beside this file
+for _d in ("../share/impact_docking/python", "../share/python", "."):
+    if os.path.exists(os.path.join(HERE, _d, "dock_wire.py")):
+        sys.path.insert(0, os.path.join(HERE, _d))
+        break
+import dock_wire  # noqa: E402
 ROLES = ["dock-plant", "dock-gnc", "dock-impedance", "dock-latch-monitor", "dock-recorder"]
 # a run long enough for the doctor to listen while it goes on (case F, then 6 s of settling)
 DEFAULT_SCENARIO = ["--set", "settle_time=6"]
@@ -55,6 +63,9 @@ def parse_args(argv):
                         "(a candidate whose law differs from the reference law)")
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="scenario parameter (see --help-params)")
     p.add_argument("--help-params", action="store_true", help="list every parameter with unit, default and valid range")
+    p.add_argument("--no-capture", action="store_true",
+                   help="do not capture the run with tshark (type_on_the_wire is then skipped); capturing on "
+                        "the loopback interface needs root or CAP_NET_RAW")
     p.add_argument("--work", default=None, help="folder for the runs (default: a new one under /tmp)")
     p.add_argument("--bin", default=HERE, help="where dock-launch, dock-sim, dock-doctor, dock-echo are (default: beside this)")
     p.add_argument("--contract", action="store_true", help="print every role's contract (docs/roles.md) and exit")
@@ -132,8 +143,8 @@ def candidate_name(work, role_id):
 
 
 def run_stack(a, work, wrapper, scenario, doctor, role_id):
-    """One run with the candidate in its role. @return (launch rc, doctor rc or None)"""
-    os.makedirs(work)
+    """One run with the candidate in its role, in the existing folder WORK.
+    @return (launch process, echo process, doctor rc or None)"""
     b = a.bin
     echo = subprocess.Popen([os.path.join(b, "dock-echo"), "--domain", str(a.domain), "--duration", "900",
                              "ComponentHealth", "FaultReport"], stdout=open(os.path.join(work, "echo.jsonl"), "w"),
@@ -320,6 +331,126 @@ def check_liveliness(c, a, work, run, role_id, outputs):
     c.detail = "no fault; no gap over the deadline; " + ", ".join(worst)
 
 
+# ---- The type on the wire: the candidate's announcements and payloads, from a capture ----
+
+def domain_ports(domain):
+    """The UDP ports of DOMAIN under the default port mapping (7400 + 250 d, 250 of them)."""
+    lo = 7400 + 250 * domain
+    return lo, lo + 249
+
+
+def start_capture(a, work):
+    """tshark on the loopback interface, RTPS of the kit's domain only. @return (process, None)
+    or (None, why it could not start)."""
+    if a.no_capture:
+        return None, None
+    if shutil.which("tshark") is None:
+        return None, "tshark is not installed (the Debian package tshark)"
+    lo, hi = domain_ports(a.domain)
+    err = os.path.join(work, "tshark.err")
+    proc = subprocess.Popen(["tshark", "-i", "lo", "-q", "-f", "udp portrange %d-%d and udp[8:4] == 0x52545053" % (lo, hi),
+                             "-w", os.path.join(work, "rtps.pcapng")], stdout=subprocess.DEVNULL, stderr=open(err, "w"))
+    if not wait_for(err, r"Capturing on", 15) or proc.poll() is not None:
+        proc.kill()
+        proc.wait()
+        last = open(err, errors="replace").read().strip().splitlines()
+        return None, "tshark could not capture on lo: %s" % (last[-1] if last else "no output")
+    return proc, None
+
+
+def stop_capture(proc):
+    if proc is not None:
+        time.sleep(0.3)  # the last packets
+        proc.send_signal(signal.SIGINT)
+        try:
+            proc.wait(20)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+
+
+def idl_types(idl_path):
+    """{type name: (extensibility, [key members])} of every struct of the IDL files beside IDL_PATH."""
+    types = {}
+    for f in sorted(os.listdir(os.path.dirname(idl_path))):
+        if not f.endswith(".idl"):
+            continue
+        text = re.sub(r"/\*.*?\*/|//[^\n]*", "", open(os.path.join(os.path.dirname(idl_path), f)).read(), flags=re.S)
+        module = re.search(r"module\s+(\w+)", text).group(1)
+        for ext, name, body in re.findall(r"@(final|appendable|mutable)\s+struct\s+(\w+)\s*\{(.*?)\};", text, re.S):
+            types["%s::%s" % (module, name)] = (ext, re.findall(r"@key\s+\w+\s+(\w+)", body))
+    return types
+
+
+def candidate_prefix(work, role_id):
+    """The GUID prefix (24 hex digits) of the participant that publishes the role's ComponentHealth."""
+    for e in jsonl(os.path.join(work, "echo.jsonl")):
+        if e["topic"] == "ComponentHealth" and e["valid"] and e["sample"].get("component") == role_id:
+            return e.get("writer_guid", "")[:24] or None
+    return None
+
+
+def wire_faults(ann, table, types):
+    """What is wrong with one announcement against the QoS table's type and the IDL."""
+    row = table.get(ann["topic"])
+    if row is None:
+        return ["%s %s of a topic the table does not name" % (ann["topic"], ann["kind"])]
+    faults = []
+    want = row["type"].strip("`")
+    if ann["type"] != want:
+        faults.append("%s %s: type %s, the table's is %s" % (ann["topic"], ann["kind"], ann["type"], want))
+    ext, keys = types.get(want, ("final", []))
+    if ann["keyed"] is not None and ann["keyed"] != bool(keys):
+        faults.append("%s %s: %s (entity kind), the IDL keys it on %s" %
+                      (ann["topic"], ann["kind"], "keyed" if ann["keyed"] else "no key", ", ".join(keys) or "nothing"))
+    if ext == "final" and ann["kind"] == "writer" and ann["repr"][0] != "XCDR1":
+        faults.append("%s writer offers %s: a @final type is written as XCDR1" % (ann["topic"], "/".join(ann["repr"])))
+    if ext == "final" and ann["kind"] == "reader" and "XCDR1" not in ann["repr"]:
+        faults.append("%s reader accepts only %s: a @final type comes as XCDR1" % (ann["topic"], "/".join(ann["repr"])))
+    return faults
+
+
+def check_wire(c, a, work, role_id, idl):
+    cap = os.path.join(work, "rtps.pcapng")
+    prefix = candidate_prefix(work, role_id)
+    if prefix is None:
+        return c.fail("the role's ComponentHealth writer, to find the candidate's participant on the wire", "none")
+    sedp = os.path.join(work, "sedp.pdml")
+    with open(sedp, "w") as out:
+        subprocess.run(["tshark", "-r", cap, "-Y", "rtps.sm.wrEntityId == 0x000003c2 || rtps.sm.wrEntityId == 0x000004c2",
+                        "-T", "pdml"], stdout=out, stderr=subprocess.DEVNULL)
+    mine = [x for x in dock_wire.announcements(sedp).values() if x["guid"][:24] == prefix]
+    if not mine:
+        return c.fail("the candidate's endpoints announced on the wire (participant %s)" % prefix, "none in %s" % cap)
+    table = {r["topic"].strip("`"): r for r in qos_rows(a.bin)}
+    types = idl_types(idl)
+    faults = [f for x in mine for f in wire_faults(x, table, types)]
+    # the payloads of its writers: tshark is stopped once each topic came a few times
+    written = {x["topic"] for x in mine if x["kind"] == "writer"}
+    colon = ":".join(prefix[i:i + 2] for i in range(0, 24, 2))
+    p = subprocess.Popen(["tshark", "-r", cap, "-Y", "rtps.guidPrefix.src == %s && rtps.param.serialize.encap_kind" % colon,
+                          "-T", "pdml"], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
+    enc = dock_wire.payload_encapsulations(p.stdout, written)
+    p.kill()
+    p.wait()
+    seen = {}
+    for (_, _, topic), kinds in enc.items():
+        seen.setdefault(topic, set()).update(kinds)
+    for topic, kinds in sorted(seen.items()):
+        ext = types.get(table.get(topic, {}).get("type", "").strip("`"), ("final", []))[0]
+        bad = [k for k in kinds if k not in dock_wire.XCDR1_ENCAPSULATIONS]
+        if ext == "final" and bad:
+            faults.append("%s payload %s: a @final type is XCDR1 (CDR_LE or CDR_BE)" %
+                          (topic, ", ".join(dock_wire.ENCAPSULATIONS.get(k, k) for k in bad)))
+    if faults:
+        return c.fail("each of the candidate's endpoints with the table's type name, the IDL's key and XCDR1 (@final)",
+                      "; ".join(faults[:4]))
+    c.detail = "%s (%s): %s; payloads %s" % (mine[0]["vendor"], prefix, ", ".join(sorted(
+        "%s %s %s%s %s" % (x["topic"], x["kind"], x["type"], " keyed" if x["keyed"] else "", x["repr"][0]) for x in mine)),
+        ", ".join("%s %s" % (t, "/".join(sorted(dock_wire.ENCAPSULATIONS.get(k, k) for k in ks))) for t, ks in sorted(seen.items()))
+        or "none seen")
+
+
 def id_name(role):
     """The role's ComponentId name: dock-latch-monitor is LATCH_MONITOR."""
     return role.replace("dock-", "").replace("-", "_").upper()
@@ -415,12 +546,23 @@ def main(argv):
         print("dock-conformance: dock-sim refused the scenario: %s" % sim.stderr.strip(), file=sys.stderr)
         return 2
     main_dir = os.path.join(work, "main")
+    os.makedirs(main_dir)
+    capture, capture_error = start_capture(a, main_dir)
     wrapper = write_wrapper(main_dir + "-candidate", a.candidate, extra)
     launch, echo, doctor_rc = run_stack(a, main_dir, wrapper, scenario, True, role_id)
     launch_rc = finish(launch, echo)
+    stop_capture(capture)
     run = os.path.join(main_dir, "run")
 
     checks.append(Check("discovery_and_qos").judge(check_discovery, doctor_rc, main_dir))
+    c = Check("type_on_the_wire")
+    if a.no_capture:
+        c.skip("--no-capture")
+    elif capture_error:
+        c.fail("a capture of the run (tshark on lo)", capture_error)
+    else:
+        c.judge(check_wire, a, main_dir, role_id, idl)
+    checks.append(c)
     checks.append(Check("lockstep_answers" if a.time == "lockstep" else "answers_in_order").judge(check_answers, a, run, os.path.join(work, "sim"), outputs))
     checks.append(Check("run_matches_reference").judge(check_reference, a, run, os.path.join(work, "sim")))
     checks.append(Check("health_states").judge(check_health, main_dir, role_id))
@@ -438,6 +580,7 @@ def main(argv):
         checks.append(c)
         return report(a, checks, work, idl)
     sig_dir = os.path.join(work, "sigterm")
+    os.makedirs(sig_dir)
     wrapper = write_wrapper(sig_dir + "-candidate", a.candidate, extra)
     launch, echo, _ = run_stack(a, sig_dir, wrapper, scenario, False, role_id)
     if wait_for(os.path.join(sig_dir, "launch.err"), r"^dock-plant: RUNNING", 20):

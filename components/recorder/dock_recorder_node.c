@@ -797,12 +797,14 @@ static int start(void *self, dock_exec *x)
   return DOCK_OK;
 }
 
-/* Done once the last row and the final verdict are in; the plant disposing its truth before the
- * last row is a lost run. A silent plant or monitor is the executor's pacer check. */
+/* Done once the last row and the final verdict are in and nothing is left unread (a recorder
+ * behind the run takes its backlog a share per input and round: the last row may be taken
+ * before the commands that came with it); the plant disposing its truth before the last row is
+ * a lost run. A silent plant or monitor is the executor's pacer check. */
 static int step(void *self, dock_exec *x)
 {
   rec_node *r = self;
-  if (r->have_last && r->have_final) {
+  if (r->have_last && r->have_final && !x->inputs_left) {
     end_as(r, "complete", "last row and final LatchStatus received");
     return DOCK_EXEC_DONE;
   }

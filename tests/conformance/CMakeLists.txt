@@ -56,6 +56,11 @@ conf_add_test(conformance_kit_negative_wrong_qos_caught 87 180 ${KIT} ${CONF_WOR
 conf_add_test(conformance_kit_negative_late_answer_caught 86 180 ${KIT} ${CONF_WORK}/kit_neg_late 86 dock-impedance
               dock-bad-commander realtime liveliness_and_deadline "within 10 ms of its step" DOCK_BAD_LATE_MS=15)
 set_tests_properties(conformance_kit_negative_late_answer_caught PROPERTIES RUN_SERIAL TRUE)
+# the type on the wire (the kit's capture): an @appendable ActuatorCommand, one without its key
+conf_add_test(conformance_kit_negative_wrong_extensibility_caught 109 180 ${KIT} ${CONF_WORK}/kit_neg_ext 109
+              dock-impedance dock-bad-commander lockstep type_on_the_wire "offers XCDR2" DOCK_BAD_TYPE=appendable)
+conf_add_test(conformance_kit_negative_wrong_key_caught 110 180 ${KIT} ${CONF_WORK}/kit_neg_key 110
+              dock-impedance dock-bad-commander lockstep type_on_the_wire "no key (entity kind)" DOCK_BAD_TYPE=keyless)
 set_tests_properties(conformance_kit_negative_wrong_law_caught conformance_kit_negative_wrong_qos_caught
                      PROPERTIES RESOURCE_LOCK dds_domain_87)
 add_test(NAME conformance_roles_doc_matches_code

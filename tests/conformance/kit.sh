@@ -21,8 +21,8 @@ path, rc, expect, words = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4
 suite = ET.parse(path).getroot()
 cases = {c.get("name"): c.find("failure") for c in suite.iter("testcase")}
 failed = {n: f.get("message") for n, f in cases.items() if f is not None}
-if len(cases) < 7:
-    sys.exit("FAIL: %d test cases in the report, expected 7" % len(cases))
+if len(cases) < 8:
+    sys.exit("FAIL: %d test cases in the report, expected 8" % len(cases))
 if int(suite.get("failures")) != len(failed):
     sys.exit("FAIL: the suite says %s failures, its test cases %d" % (suite.get("failures"), len(failed)))
 if expect == "pass":

@@ -1,7 +1,10 @@
 # The distributed stack over real Cyclone DDS on loopback (no mocked middleware).
 # Each test has its own DDS domain id, so parallel ctest runs never cross-talk, and a TIMEOUT.
 
-add_executable(dock-bad-commander dock_bad_commander.c)
+idlc_generate(TARGET dock_bad_types_gen FILES bad_types.idl)
+add_executable(dock-bad-commander dock_bad_commander.c ${CMAKE_CURRENT_BINARY_DIR}/bad_types.c)
+add_dependencies(dock-bad-commander dock_bad_types_gen)
+target_include_directories(dock-bad-commander PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(dock-bad-commander PRIVATE dock_node)
 add_executable(dock-health-spoofer dock_health_spoofer.c)
 target_link_libraries(dock-health-spoofer PRIVATE dock_node)

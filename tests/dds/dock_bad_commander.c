@@ -18,6 +18,9 @@
  *   DOCK_BAD_NO_RUNNING=1  never publish ComponentHealth RUNNING (the plant's start gate waits)
  *   DOCK_BAD_LATE_MS=N   answer each sample N ms late (past the 10 ms deadline in real time)
  *   DOCK_BAD_QOS=best_effort  ActuatorCommand written BEST_EFFORT (the table says RELIABLE)
+ *   DOCK_BAD_TYPE=appendable  ActuatorCommand's type @appendable (XCDR2 on the wire; the IDL says @final)
+ *   DOCK_BAD_TYPE=keyless     ActuatorCommand's type without its key (the IDL keys it on docking_id)
+ *                        both under the right type name (tests/dds/bad_types.idl)
  */
 #include <math.h>
 #include <stdint.h>
@@ -26,10 +29,15 @@
 #include <string.h>
 #include <time.h>
 
+#include "bad_types.h"
 #include "dock_fault.h"
 #include "dock_node.h"
 
 #define NAME "dock-bad-commander"
+
+/* the wrong types are written from a Docking_ActuatorCommand: the same members, the same layout */
+_Static_assert(sizeof(DockingBad_ActuatorCommandAppendable) == sizeof(Docking_ActuatorCommand), "layout");
+_Static_assert(sizeof(DockingBad_ActuatorCommandKeyless) == sizeof(Docking_ActuatorCommand), "layout");
 
 static long long env_step(const char *var)
 {
@@ -37,14 +45,21 @@ static long long env_step(const char *var)
   return (v != NULL && v[0] != '\0') ? atoll(v) : -1;
 }
 
-/* A writer of @p id with the table's QoS but BEST_EFFORT: an endpoint the plant's reader refuses. */
-static dds_entity_t best_effort_writer(dock_node *n, dock_topic_id id)
+/* A writer of @p id with the table's QoS but BEST_EFFORT (an endpoint the plant's reader refuses),
+ * or of another type @p desc announced under the table's type name. */
+static dds_entity_t odd_writer(dock_node *n, dock_topic_id id, const dds_topic_descriptor_t *desc, bool best_effort)
 {
   const dock_topic_info *t = dock_topic_info_of(id);
-  dds_entity_t tp = dds_create_topic(n->participant, t->desc, t->name, NULL, NULL);
+  /* the descriptor's members are const: a copy is initialised, not assigned */
+  const dds_topic_descriptor_t renamed = desc == NULL ? *t->desc : (dds_topic_descriptor_t){
+    .m_size = desc->m_size, .m_align = desc->m_align, .m_flagset = desc->m_flagset, .m_nkeys = desc->m_nkeys,
+    .m_typename = t->desc->m_typename, .m_keys = desc->m_keys, .m_nops = desc->m_nops, .m_ops = desc->m_ops,
+    .m_meta = desc->m_meta, .type_information = desc->type_information, .type_mapping = desc->type_mapping,
+    .restrict_data_representation = desc->restrict_data_representation};
+  dds_entity_t tp = dds_create_topic(n->participant, &renamed, t->name, NULL, NULL);
   if (tp < 0) return tp;
   dds_qos_t *q = dock_qos_create(id, n->opt.docking_id);
-  dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
+  if (best_effort) dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
   dds_qset_userdata(q, n->name, strlen(n->name));
   dds_entity_t wr = dds_create_writer(n->participant, tp, q, NULL);
   dds_delete_qos(q);
@@ -72,8 +87,13 @@ int main(int argc, char **argv)
   /* the role's other readers (the QoS table: dock-impedance reads the scenario and the plan), so
    * that a negative candidate of dock-conformance breaks only the contract it is meant to */
   if (dock_node_reader(&n, DOCK_T_SCENARIO_PARAMS) < 0 || dock_node_reader(&n, DOCK_T_APPROACH_PLAN) < 0) return DOCK_EXIT_FAILURE;
-  dds_entity_t wr = bad_qos != NULL && strcmp(bad_qos, "best_effort") == 0 ? best_effort_writer(&n, DOCK_T_ACTUATOR_COMMAND)
-                                                                           : dock_node_writer(&n, DOCK_T_ACTUATOR_COMMAND);
+  const char *bad_type = getenv("DOCK_BAD_TYPE");
+  const dds_topic_descriptor_t *odd = NULL;
+  if (bad_type != NULL && strcmp(bad_type, "appendable") == 0) odd = &DockingBad_ActuatorCommandAppendable_desc;
+  if (bad_type != NULL && strcmp(bad_type, "keyless") == 0) odd = &DockingBad_ActuatorCommandKeyless_desc;
+  bool best_effort = bad_qos != NULL && strcmp(bad_qos, "best_effort") == 0;
+  dds_entity_t wr = best_effort || odd != NULL ? odd_writer(&n, DOCK_T_ACTUATOR_COMMAND, odd, best_effort)
+                                               : dock_node_writer(&n, DOCK_T_ACTUATOR_COMMAND);
   dds_entity_t ents[] = {rd, wr};
   int rc = (rd < 0 || wr < 0) ? DOCK_ERR_IO : dock_node_wait_matched(&n, ents, 2, 0, NULL, 0);
   if (rc == DOCK_OK && env_step("DOCK_BAD_NO_RUNNING") != 1)
