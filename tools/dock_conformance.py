@@ -63,6 +63,9 @@ def parse_args(argv):
                         "(a candidate whose law differs from the reference law)")
     p.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="scenario parameter (see --help-params)")
     p.add_argument("--help-params", action="store_true", help="list every parameter with unit, default and valid range")
+    p.add_argument("--netns", action="store_true",
+                   help="run everything in a network namespace of the kit's own, with only its loopback up (a "
+                        "candidate that may send beyond loopback, e.g. Fast DDS, which multicasts); needs root")
     p.add_argument("--no-capture", action="store_true",
                    help="do not capture the run with tshark (type_on_the_wire is then skipped); capturing on "
                         "the loopback interface needs root or CAP_NET_RAW")
@@ -507,6 +510,35 @@ def contract(bin_dir):
     return "\n".join(out)
 
 
+def in_netns(argv, domain):
+    """Run this program again inside a network namespace made here, with only lo up; the
+    namespace and whatever still runs in it are removed on every way out. @return its status"""
+    if os.geteuid() != 0:
+        print("dock-conformance: --netns needs root (ip netns)", file=sys.stderr)
+        return 2
+    if shutil.which("ip") is None:
+        print("dock-conformance: --netns needs ip (iproute2)", file=sys.stderr)
+        return 2
+    ns = "dock-kit-%d-%d" % (domain, os.getpid())
+    if subprocess.run(["ip", "netns", "add", ns]).returncode != 0:
+        print("dock-conformance: cannot create the network namespace %s" % ns, file=sys.stderr)
+        return 1
+    try:
+        if subprocess.run(["ip", "netns", "exec", ns, "ip", "link", "set", "lo", "up"]).returncode != 0:
+            return 1
+        env = dict(os.environ, DOCK_IN_NETNS=ns)
+        return subprocess.run(["ip", "netns", "exec", ns, sys.executable, os.path.realpath(__file__)] + argv,
+                              env=env).returncode
+    finally:
+        pids = subprocess.run(["ip", "netns", "pids", ns], capture_output=True, text=True).stdout.split()
+        for pid in pids:
+            try:
+                os.kill(int(pid), signal.SIGKILL)
+            except (OSError, ValueError):
+                pass
+        subprocess.run(["ip", "netns", "del", ns])
+
+
 def main(argv):
     if "--version" in argv:  # before the required options (help2man asks for it alone)
         print(version(HERE))
@@ -517,6 +549,8 @@ def main(argv):
     if "--help-params" in argv:  # what --set takes: dock-sim's parameter table
         return subprocess.run([os.path.join(HERE, "dock-sim"), "--help-params"]).returncode
     a = parse_args(argv)
+    if a.netns and not os.environ.get("DOCK_IN_NETNS"):
+        return in_netns(argv, a.domain)
     for tool in ("dock-launch", "dock-sim", "dock-doctor", "dock-echo", "dock-qos-table"):
         if not os.access(os.path.join(a.bin, tool), os.X_OK):
             print("dock-conformance: %s not found in %s (--bin)" % (tool, a.bin), file=sys.stderr)

@@ -63,6 +63,16 @@ typedef struct doctor {
 
 static bool guid_eq(const dds_guid_t *a, const dds_guid_t *b) { return memcmp(a->v, b->v, 12) == 0; }
 
+/* HISTORY is optional in an RTPS announcement and not matched; Fast DDS 2.9 sends none, and
+ * what is not sent reads as the default KEEP_LAST 1. Only Cyclone (GUID prefix 01.10, the vendor
+ * id by RTPS convention) is known to announce it, so another vendor's "KEEP_LAST 1" against the
+ * table is what was not said, not a fault (the kit judges such a writer by its behaviour). */
+static bool history_unannounced(const endpoint *e, const char *why)
+{
+  bool cyclone = e->key.v[0] == 0x01 && e->key.v[1] == 0x10;
+  return e->is_writer && !cyclone && strncmp(why, "keeps HISTORY KEEP_LAST 1;", 26) == 0;
+}
+
 static void guid_text(const dds_guid_t *g, char *buf, size_t len)
 {
   snprintf(buf, len, "%02x%02x%02x%02x:%02x%02x%02x%02x:%02x%02x%02x%02x", g->v[0], g->v[1], g->v[2], g->v[3], g->v[4],
@@ -282,6 +292,9 @@ static void report_topic(doctor *d, const char *topic)
         doctor_qos_fini(&doc);
         if (fits)
           printf("    note: the reader of %s %s (it asks for less than the table offers: compatible)\n", e->who, why);
+        else if (history_unannounced(e, why))
+          printf("    note: the writer of %s announces no HISTORY (RTPS leaves it out; its vendor's GUID prefix is not "
+                 "Cyclone's): the table's %s is not judged here\n", e->who, strstr(why, "the table says ") + 15);
         else
           problem(d, "the %s of %s %s%s", e->is_writer ? "writer" : "reader", e->who, why, "");
       }

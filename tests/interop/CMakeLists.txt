@@ -28,29 +28,33 @@ else()
   list(REMOVE_ITEM iop_opts -Wstrict-prototypes)
   set_directory_properties(PROPERTIES COMPILE_OPTIONS "${iop_opts}")
   set(GEN ${CMAKE_CURRENT_BINARY_DIR}/fastdds_gen)
-  set(GEN_SRC ${GEN}/docking.cxx ${GEN}/dockingPubSubTypes.cxx)
+  set(GEN_SRC ${GEN}/docking.cxx ${GEN}/dockingPubSubTypes.cxx ${GEN}/dock_fault_topic.cxx
+              ${GEN}/dock_fault_topicPubSubTypes.cxx)
   file(MAKE_DIRECTORY ${GEN}/tmp)
   # fastddsgen leaves its preprocessed IDL in its temporary directory (default /tmp): give it one.
-  add_custom_command(OUTPUT ${GEN_SRC} ${GEN}/docking.h ${GEN}/dockingPubSubTypes.h
+  add_custom_command(OUTPUT ${GEN_SRC} ${GEN}/docking.h ${GEN}/dockingPubSubTypes.h ${GEN}/dock_fault_topic.h
+                            ${GEN}/dock_fault_topicPubSubTypes.h
                      COMMAND ${FASTDDSGEN} -replace -t ${GEN}/tmp -d ${GEN}
-                             ${PROJECT_SOURCE_DIR}/idl/docking.idl
+                             ${PROJECT_SOURCE_DIR}/idl/docking.idl ${PROJECT_SOURCE_DIR}/idl/dock_fault_topic.idl
                      # fastddsgen 2.x names the module's constants unqualified outside the module
                      # in the .cxx (bounded strings): qualify them.
                      COMMAND sed -i "s/fixed_string<MAX_/fixed_string<Docking::MAX_/g" ${GEN}/docking.cxx
-                     DEPENDS ${PROJECT_SOURCE_DIR}/idl/docking.idl WORKING_DIRECTORY ${GEN}
+                     DEPENDS ${PROJECT_SOURCE_DIR}/idl/docking.idl ${PROJECT_SOURCE_DIR}/idl/dock_fault_topic.idl
+                     WORKING_DIRECTORY ${GEN}
                      COMMENT "fastddsgen idl/docking.idl" VERBATIM)
   add_library(dock_fastdds_types STATIC ${GEN_SRC})
   target_include_directories(dock_fastdds_types PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
   target_link_libraries(dock_fastdds_types PUBLIC fastrtps fastcdr)
   target_compile_options(dock_fastdds_types PRIVATE -Wno-error -Wno-shadow -w)
   set_target_properties(dock_fastdds_types PROPERTIES CXX_STANDARD 11)
-  foreach(role sensors impedance)
+  foreach(role sensors impedance latch-monitor)
     add_executable(dock-fastdds-${role} fastdds_peer.cpp)
-    target_link_libraries(dock-fastdds-${role} PRIVATE dock_fastdds_types dock_node dock_impedance)
+    target_link_libraries(dock-fastdds-${role} PRIVATE dock_fastdds_types dock_node dock_impedance dock_latch_monitor)
     set_target_properties(dock-fastdds-${role} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests
                           CXX_STANDARD 11)
   endforeach()
   target_compile_definitions(dock-fastdds-sensors PRIVATE PEER_SENSORS)
+  target_compile_definitions(dock-fastdds-latch-monitor PRIVATE PEER_MONITOR)
 endif()
 set(TSHARK_MISSING "")
 if(NOT TSHARK)

@@ -10,10 +10,15 @@
  *       scenario from ScenarioParams, runs the project's control law (impedance_step, the same C
  *       library dock-impedance wraps) on ProbeSensor and answers ActuatorCommand, reporting its
  *       state on ComponentHealth as every component does.
+ *   dock-fastdds-latch-monitor [the components' flags]
+ *       the latch monitor in dock-latch-monitor's role: the project's latch_monitor library on
+ *       LatchSensor, LatchStatus answered for every sample, FaultReport COMMAND_LOST when the
+ *       controller's ActuatorCommand writer loses its liveliness after the run began.
  *
  * Network safety: Fast DDS multicasts by default. These programs refuse to run in the initial
  * network namespace and without FASTRTPS_DEFAULT_PROFILES_FILE (the loopback-only profile).
- * Exit: 0 clean end, 1 failure, 2 bad flags or unsafe environment.
+ * Exit: 0 clean end, 1 failure, 2 bad flags or unsafe environment, 3 stopped by SIGTERM or SIGINT
+ * (the role contract, docs/roles.md).
  */
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -27,7 +32,10 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <net/if.h>
+#include <signal.h>
 #include <unistd.h>
+
+#include <atomic>
 
 #include <chrono>
 #include <cstdio>
@@ -38,12 +46,14 @@
 #include <thread>
 
 #include "fastdds_gen/dockingPubSubTypes.h"
+#include "fastdds_gen/dock_fault_topicPubSubTypes.h"
 
 extern "C" {
 #include "dock_params.h"
 #include "dock_qos.h"
 #include "dock_scenario_text.h"
 #include "impedance.h"
+#include "latch_monitor.h"
 }
 
 using namespace eprosima::fastdds::dds;
@@ -51,9 +61,16 @@ using eprosima::fastrtps::Duration_t;
 
 #ifdef PEER_SENSORS
 static const char *const NAME = "dock-fastdds-sensors";
+#elif defined(PEER_MONITOR)
+static const char *const NAME = "dock-latch-monitor"; /* the role it plays */
 #else
 static const char *const NAME = "dock-impedance"; /* the role it plays; dock-doctor names it so */
 #endif
+
+/* SIGTERM or SIGINT: the loops end and the program exits 3, as every component does */
+static std::atomic<bool> stop_signal{false};
+static void on_stop(int) { stop_signal = true; }
+static const int EXIT_STOPPED = 3;
 
 static Duration_t ns_duration(dds_duration_t d)
 {
@@ -231,14 +248,16 @@ static int run(peer &P, uint32_t docking_id, const char *out_path, double timeou
   return ended ? 0 : 1;
 }
 #else
+/* ComponentHealth of the role this peer plays */
 struct imp_peer {
   uint32_t docking_id;
   DataWriter *wh;
+  Docking::ComponentId component = Docking::IMPEDANCE;
   void health(Docking::HealthState s, int64_t step, const char *detail)
   {
     Docking::ComponentHealth h;
     h.docking_id(docking_id);
-    h.component(Docking::IMPEDANCE);
+    h.component(component);
     h.step(step);
     h.t(0.0);
     h.state(s);
@@ -250,15 +269,200 @@ struct imp_peer {
   }
 };
 
+/* The scenario from ScenarioParams (its hash checked), asserting @p live's liveliness while waiting.
+ * @return 0, 1 (none or a bad one: said), or EXIT_STOPPED */
+static int wait_scenario(imp_peer &I, DataReader *rs, DataWriter *live, double startup_timeout, dock_params *prm)
+{
+  double t0 = now_s();
+  for (;;) {
+    Docking::ScenarioParams s;
+    SampleInfo info;
+    while (rs->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data || s.docking_id() != I.docking_id) continue;
+      dock_error err;
+      if (dock_scenario_hash(s.ini().c_str()) != s.hash() ||
+          dock_scenario_from_text(s.ini().c_str(), "ScenarioParams", prm, &err) != DOCK_OK) {
+        fprintf(stderr, "%s: bad ScenarioParams\n", NAME);
+        I.health(Docking::FAILED, 0, "bad ScenarioParams");
+        return 1;
+      }
+      return 0;
+    }
+    if (stop_signal) return EXIT_STOPPED;
+    if (now_s() - t0 > startup_timeout) {
+      fprintf(stderr, "%s: no ScenarioParams within %g s\n", NAME, startup_timeout);
+      return 1;
+    }
+    if (live) live->assert_liveliness();
+    rs->wait_for_unread_message(Duration_t(0, 10000000));
+  }
+}
+
+#ifdef PEER_MONITOR
+static void status_from_summary(const latch_summary *m, Docking::LatchStatus &st)
+{
+  st.verdict((int32_t)m->verdict);
+  st.verdict_name(latch_verdict_name(m->verdict));
+  st.latched(m->latched);
+  st.contacts(m->contacts);
+  st.contacts_before_latch(m->contacts_before_latch);
+  st.has_t_latch(m->has_t_latch);
+  st.t_latch(m->t_latch);
+  st.has_t_first_contact(m->has_t_first_contact);
+  st.t_first_contact(m->t_first_contact);
+  st.has_t_first_end(m->has_t_first_end);
+  st.t_first_end(m->t_first_end);
+  st.has_y3_peak(m->has_y3_peak);
+  st.y3_peak_after_first_impact(m->y3_peak_after_first_impact);
+  st.has_u_rel_pre(m->has_u_rel_pre);
+  st.U_rel_pre(m->U_rel_pre);
+  st.has_u_rel_post(m->has_u_rel_post);
+  st.U_rel_post_first(m->U_rel_post_first);
+  st.max_penetration(m->max_penetration);
+  st.has_t_model_limit(m->has_t_model_limit);
+  st.t_model_limit(m->t_model_limit);
+}
+
+/* FaultReport COMMAND_LOST raised or cleared, as the reference monitor reports it */
+static void report_command_lost(DataWriter *wf, uint32_t docking_id, int64_t step, double dt, bool active,
+                                const latch_summary *m)
+{
+  Docking::FaultReport f;
+  f.docking_id(docking_id);
+  f.kind(Docking::COMMAND_LOST);
+  f.step(step);
+  f.t(step >= 0 ? (double)step * dt : 0.0);
+  f.component(Docking::IMPEDANCE);
+  f.reporter(Docking::LATCH_MONITOR);
+  f.active(active);
+  f.contact_begun(m->contacts > 0);
+  f.detect_ms(0.0);
+  f.detail(active ? "no live ActuatorCommand writer (Fast DDS monitor)" : "ActuatorCommand writer alive again");
+  wf->write(&f);
+  fprintf(stderr, "%s: FAULT COMMAND_LOST %s at step %lld\n", NAME, active ? "raised" : "cleared", (long long)step);
+}
+
+static int run(peer &P, uint32_t docking_id, double startup_timeout, double step_timeout)
+{
+  imp_peer I;
+  I.docking_id = docking_id;
+  I.component = Docking::LATCH_MONITOR;
+  I.wh = P.writer(DOCK_T_COMPONENT_HEALTH, TypeSupport(new Docking::ComponentHealthPubSubType()));
+  DataReader *rs = P.reader(DOCK_T_SCENARIO_PARAMS, TypeSupport(new Docking::ScenarioParamsPubSubType()));
+  DataReader *rl = P.reader(DOCK_T_LATCH_SENSOR, TypeSupport(new Docking::LatchSensorPubSubType()));
+  /* read for its writer's liveliness only: the controller's loss is the fault this role reports */
+  DataReader *ra = P.reader(DOCK_T_ACTUATOR_COMMAND, TypeSupport(new Docking::ActuatorCommandPubSubType()));
+  DataWriter *wst = P.writer(DOCK_T_LATCH_STATUS, TypeSupport(new Docking::LatchStatusPubSubType()));
+  DataWriter *wf = P.writer(DOCK_T_FAULT_REPORT, TypeSupport(new Docking::FaultReportPubSubType()));
+  if (!I.wh || !rs || !rl || !ra || !wst || !wf) {
+    fprintf(stderr, "%s: cannot create the readers and writers\n", NAME);
+    return 1;
+  }
+  I.health(Docking::STARTING, 0, "Fast DDS 2.9 peer (tests/interop)");
+  I.health(Docking::WAITING, 0, "waiting for ScenarioParams");
+  dock_params prm;
+  int rc = wait_scenario(I, rs, wst, startup_timeout, &prm);
+  if (rc != 0) return rc;
+  latch_monitor lm;
+  dock_error err;
+  if (latch_monitor_init(&lm, prm.settle_time, &err) != DOCK_OK) {
+    fprintf(stderr, "%s: %s\n", NAME, err.msg);
+    return 1;
+  }
+  const int64_t k_last = dock_params_last_sample(&prm);
+  double t0 = now_s();
+  for (;;) { /* the start gate: the plant's LatchSensor and the status's readers matched */
+    SubscriptionMatchedStatus a;
+    PublicationMatchedStatus b;
+    rl->get_subscription_matched_status(a);
+    wst->get_publication_matched_status(b);
+    if (a.current_count > 0 && b.current_count > 0) break;
+    if (stop_signal) return EXIT_STOPPED;
+    if (now_s() - t0 > startup_timeout) {
+      fprintf(stderr, "%s: LatchSensor/LatchStatus did not match within %g s\n", NAME, startup_timeout);
+      return 1;
+    }
+    wst->assert_liveliness();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  I.health(Docking::RUNNING, 0, "observing LatchSensor (Fast DDS)");
+  int64_t last = -1;
+  bool complete = false, lost = false, ended = false;
+  double t_last_sample = 0.0, quiet_since = now_s();
+  while (!ended) {
+    Docking::LatchSensor s;
+    SampleInfo info;
+    bool any = false;
+    while (rl->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
+      any = true;
+      if (info.instance_state == NOT_ALIVE_DISPOSED_INSTANCE_STATE) ended = true;
+      if (!info.valid_data || s.docking_id() != docking_id || complete || s.step() <= last) continue;
+      for (const Docking::LatchEdge &e : s.edges()) {
+        latch_obs o = {(latch_obs_kind)e.kind(), e.t(), e.p(), e.y3(), e.u_rel()};
+        if (latch_monitor_observe(&lm, &o) != DOCK_OK) {
+          fprintf(stderr, "%s: step %lld: refused a latch observation\n", NAME, (long long)s.step());
+          return 1;
+        }
+        if (o.kind == LATCH_OBS_SAMPLE) t_last_sample = o.t;
+      }
+      last = s.step();
+      complete = last >= k_last || latch_monitor_run_complete(&lm, last, prm.dt_control);
+      if (complete) latch_monitor_finish(&lm, t_last_sample);
+      Docking::LatchStatus st;
+      st.docking_id(docking_id);
+      st.step(s.step());
+      st.t(s.t());
+      status_from_summary(latch_monitor_summary(&lm), st);
+      st.run_complete(complete);
+      if (!wst->write(&st)) {
+        fprintf(stderr, "%s: publishing LatchStatus of step %lld failed\n", NAME, (long long)s.step());
+        return 1;
+      }
+    }
+    LivelinessChangedStatus lc;
+    ra->get_liveliness_changed_status(lc);
+    if (last >= 0 && !lost && lc.alive_count == 0 && lc.not_alive_count > 0) {
+      lost = true;
+      report_command_lost(wf, docking_id, last, prm.dt_control, true, latch_monitor_summary(&lm));
+    } else if (lost && lc.alive_count > 0) {
+      lost = false;
+      report_command_lost(wf, docking_id, last, prm.dt_control, false, latch_monitor_summary(&lm));
+    }
+    if (stop_signal) {
+      fprintf(stderr, "%s: stopped by signal at step %lld\n", NAME, (long long)last);
+      return EXIT_STOPPED;
+    }
+    wst->assert_liveliness();
+    if (any) quiet_since = now_s();
+    else if (now_s() - quiet_since > (last < 0 ? startup_timeout : step_timeout)) {
+      fprintf(stderr, "%s: no LatchSensor sample for %g s\n", NAME, now_s() - quiet_since);
+      return 1;
+    }
+    else rl->wait_for_unread_message(Duration_t(0, 10000000));
+  }
+  if (!complete) {
+    fprintf(stderr, "%s: dock-plant ended the run at step %lld before the monitor's end\n", NAME, (long long)last);
+    return 1;
+  }
+  wst->wait_for_acknowledgments(Duration_t(2, 0));
+  char d[96];
+  snprintf(d, sizeof d, "verdict %s", latch_verdict_name(latch_monitor_summary(&lm)->verdict));
+  I.health(Docking::DONE, last, d);
+  I.wh->wait_for_acknowledgments(Duration_t(1, 0));
+  return 0;
+}
+#else
 static int run(peer &P, uint32_t docking_id, double startup_timeout, double step_timeout)
 {
   imp_peer I;
   I.docking_id = docking_id;
   I.wh = P.writer(DOCK_T_COMPONENT_HEALTH, TypeSupport(new Docking::ComponentHealthPubSubType()));
   DataReader *rs = P.reader(DOCK_T_SCENARIO_PARAMS, TypeSupport(new Docking::ScenarioParamsPubSubType()));
+  /* the role reads the plan too (the QoS table); the law needs only the scenario */
+  DataReader *rplan = P.reader(DOCK_T_APPROACH_PLAN, TypeSupport(new Docking::ApproachPlanPubSubType()));
   DataReader *rp = P.reader(DOCK_T_PROBE_SENSOR, TypeSupport(new Docking::ProbeSensorPubSubType()));
   DataWriter *wa = P.writer(DOCK_T_ACTUATOR_COMMAND, TypeSupport(new Docking::ActuatorCommandPubSubType()));
-  if (!I.wh || !rs || !rp || !wa) {
+  if (!I.wh || !rs || !rplan || !rp || !wa) {
     fprintf(stderr, "%s: cannot create the readers and writers\n", NAME);
     return 1;
   }
@@ -266,28 +470,8 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
   I.health(Docking::WAITING, 0, "waiting for ScenarioParams");
   double t0 = now_s();
   dock_params prm;
-  bool have = false;
-  while (!have) {
-    Docking::ScenarioParams s;
-    SampleInfo info;
-    while (!have && rs->take_next_sample(&s, &info) == ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data || s.docking_id() != docking_id) continue;
-      dock_error err;
-      if (dock_scenario_hash(s.ini().c_str()) != s.hash() ||
-          dock_scenario_from_text(s.ini().c_str(), "ScenarioParams", &prm, &err) != DOCK_OK) {
-        fprintf(stderr, "%s: bad ScenarioParams\n", NAME);
-        I.health(Docking::FAILED, 0, "bad ScenarioParams");
-        return 1;
-      }
-      have = true;
-    }
-    if (!have && now_s() - t0 > startup_timeout) {
-      fprintf(stderr, "%s: no ScenarioParams within %g s\n", NAME, startup_timeout);
-      return 1;
-    }
-    wa->assert_liveliness();
-    if (!have) rs->wait_for_unread_message(Duration_t(0, 10000000));
-  }
+  int rc = wait_scenario(I, rs, wa, startup_timeout, &prm);
+  if (rc != 0) return rc;
   impedance_config cfg;
   impedance ctl;
   dock_error err;
@@ -302,6 +486,7 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
     rp->get_subscription_matched_status(a);
     wa->get_publication_matched_status(b);
     if (a.current_count > 0 && b.current_count > 0) break;
+    if (stop_signal) return EXIT_STOPPED;
     if (now_s() - t0 > startup_timeout) {
       fprintf(stderr, "%s: the plant's ProbeSensor/ActuatorCommand did not match within %g s\n", NAME, startup_timeout);
       return 1;
@@ -340,6 +525,10 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
       last = (long long)s.step();
     }
     if (ended) break;
+    if (stop_signal) {
+      fprintf(stderr, "%s: stopped by signal at step %lld\n", NAME, last);
+      return EXIT_STOPPED;
+    }
     wa->assert_liveliness(); /* MANUAL_BY_TOPIC lease (the table's short ones): idle periods too */
     if (any) quiet_since = now_s();
     else if (now_s() - quiet_since > (last < 0 ? startup_timeout : step_timeout)) {
@@ -356,7 +545,8 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
   I.wh->wait_for_acknowledgments(Duration_t(1, 0));
   return 0;
 }
-#endif
+#endif /* PEER_MONITOR */
+#endif /* PEER_SENSORS */
 
 int main(int argc, char **argv)
 {
@@ -386,6 +576,8 @@ int main(int argc, char **argv)
     }
   }
   if (!safe_environment()) return 2;
+  signal(SIGTERM, on_stop);
+  signal(SIGINT, on_stop);
   /* a profile that does not load would leave Fast DDS on its defaults (multicast): refuse */
   if (DomainParticipantFactory::get_instance()->load_XML_profiles_file(getenv("FASTRTPS_DEFAULT_PROFILES_FILE")) !=
       ReturnCode_t::RETCODE_OK) {
