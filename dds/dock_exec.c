@@ -715,7 +715,8 @@ static int run_exec(dock_exec *x, const dock_node_opts *opt)
     fprintf(stderr, "%s: %s\n", x->c->name, why);
     return DOCK_EXIT_FAILURE;
   }
-  if (dock_node_init(&x->n, x->c->name, x->c->id, opt) != DOCK_OK) return DOCK_EXIT_FAILURE;
+  int init = dock_node_init(&x->n, x->c->name, x->c->id, opt);
+  if (init != DOCK_OK) return init == DOCK_ERR_BAD_PARAM ? DOCK_EXIT_BAD_INPUT : DOCK_EXIT_FAILURE;
   x->n.stop_requested = &x->stop_requested;
   x->pacer_step = -1;
   registry_set(x, true);

@@ -169,7 +169,7 @@ const char *dock_node_common_usage(void)
          "  --dds-config FILE     Cyclone DDS XML config, added after $CYCLONEDDS_URI (Cyclone merges the list:\n"
          "                        FILE wins where both set a value); neither: a built-in loopback-only one\n"
          "  --security-dir DIR    DDS Security: add DIR/<program>/cyclonedds.xml, this role's whole config (identity,\n"
-         "                        permissions, governance, network; deploy/security/make-test-pki.sh lays one out)\n"
+         "                        permissions, governance, network; dock-keystore host lays one out)\n"
          "  --time MODE           lockstep (default) or realtime\n"
          "  --docking-id N        docking instance key (default 1)\n"
          "  --startup-timeout S   give up if peers do not appear within S seconds (default 30)\n"
@@ -294,6 +294,15 @@ static int choose_config(dock_node *n, char *desc, size_t len)
     rc = add_config_file(n, "--security-dir", file);
   }
   if (rc != DOCK_OK) return rc;
+  /* a keystore's config (dock-keystore) names its files ${DOCK_ROLE_DIR}/...: its own folder,
+   * wherever the keystore was moved (Cyclone resolves a relative file: against the working
+   * directory, never the config's folder) */
+  char role_dir[PATH_MAX];
+  int found = dock_credentials_role_dir(getenv("CYCLONEDDS_URI"), role_dir, sizeof role_dir);
+  if (found < 0 || (found == 1 && setenv(DOCK_ROLE_DIR_VAR, role_dir, 1) != 0)) {
+    dock_node_log(n, "cannot set %s to the folder of the keystore config", DOCK_ROLE_DIR_VAR);
+    return DOCK_ERR_IO;
+  }
   snprintf(desc, len, "%s", builtin ? "built-in loopback-only config" : getenv("CYCLONEDDS_URI"));
   return DOCK_OK;
 }
@@ -378,6 +387,14 @@ int dock_node_open(dock_node *n, const char *name, Docking_ComponentId component
   int rc = choose_config(n, desc, desc_len);
   if (rc != DOCK_OK) return rc;
   warn_credentials(n);
+  /* a certificate or grant whose validity has not begun (this host's clock behind the issuing
+   * machine's): Cyclone would refuse it with "certificate is not yet valid", naming neither the
+   * file nor the clock */
+  char why[1600];
+  if (n->cred.secure && dock_credentials_started(&n->cred, time(NULL), why, sizeof why) != 0) {
+    dock_node_log(n, "%s", why);
+    return DOCK_ERR_BAD_PARAM;
+  }
   dds_qos_t *pq = dock_node_participant_qos(name, n->cred.secure);
   n->participant = dds_create_participant((dds_domainid_t)opt->domain, pq, NULL);
   dds_delete_qos(pq);

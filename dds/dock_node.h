@@ -134,7 +134,8 @@ bool dock_node_stopping(const dock_node *n);
 /**
  * Choose the Cyclone configuration (flag, else CYCLONEDDS_URI, else the built-in loopback
  * one), create the participant, the health writer, the waitset.
- * @return DOCK_OK or a negative status (message logged).
+ * @return DOCK_OK or a negative status (message logged): DOCK_ERR_BAD_PARAM for DDS Security
+ *         credentials whose validity has not begun by this host's clock (bad input: exit 2).
  */
 int dock_node_init(dock_node *n, const char *name, Docking_ComponentId component, const dock_node_opts *opt);
 /**

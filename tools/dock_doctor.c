@@ -401,6 +401,10 @@ static int run(int argc, char **argv)
   char why[4200];
   if (dock_credentials_read(getenv("CYCLONEDDS_URI"), &cred, why, sizeof why) != 0)
     fprintf(stderr, NAME ": warning: %s\n", why);
+  else if (cred.secure && dock_credentials_started(&cred, time(NULL), why, sizeof why) != 0) {
+    fprintf(stderr, NAME ": %s\n", why); /* as every node says it (dock_node_open) */
+    return DOCK_EXIT_FAILURE;
+  }
   dds_qos_t *pq = dock_node_participant_qos(NAME, cred.secure);
   d.pp = dds_create_participant((dds_domainid_t)opt.domain, pq, NULL);
   dds_delete_qos(pq);
