@@ -45,8 +45,9 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_NAME impact-docking)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_SECTION science)
-# dock-conformance is a Python program that reads recording.h5 (the libraries come from shlibdeps)
-set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS "python3, python3-h5py")
+# dock-conformance is a Python program that reads recording.h5, dock-keystore a shell one that
+# drives openssl (the libraries come from shlibdeps)
+set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS "python3, python3-h5py, openssl")
 # dock-sim --plot and dock-launch (unless --no-plot) render the figures with gnuplot
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS "gnuplot-nox | gnuplot")
 # the postinst creates the units' user dock (systemd-sysusers); 0755 in the control archive
@@ -57,7 +58,7 @@ set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "robotic impact docking: simulator, DDS 
 The in-process simulator (dock-sim), the planner (dock-design), the
 design-space explorer, the Cyclone DDS components (dock-plant, dock-gnc,
 dock-impedance, dock-latch-monitor, dock-recorder), the launcher, dock-doctor,
-dock-echo, dock-replay, dock-console, the conformance kit, the IDL, their configurations, the reference scenarios and the systemd units of the
+dock-echo, dock-replay, dock-console, the conformance kit, dock-keystore, the IDL, their configurations, the reference scenarios and the systemd units of the
 avionics deployment.")
 set(CPACK_DEBIAN_DEV_PACKAGE_NAME impact-docking-dev)
 set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)

@@ -7,7 +7,7 @@ include(CMakePackageConfigHelpers)
 # ---- programs: bin/, found by each other and their data relative to bin/ (common/dock_paths.h)
 set(DOCK_PROGRAMS dock-sim dock-design dock-explore dock-explore-mpi dock-launch dock-plant dock-gnc dock-impedance
                   dock-latch-monitor dock-recorder dock-doctor dock-qos-table dock-console
-                  dock-echo dock-conformance dock-replay)
+                  dock-echo dock-conformance dock-replay dock-keystore)
 set(DOCK_INSTALLED_PROGRAMS "")
 foreach(p IN LISTS DOCK_PROGRAMS)
   if(TARGET ${p})
@@ -33,8 +33,12 @@ include(cmake/dock_man.cmake)
 install(FILES deploy/cyclonedds-loopback.xml deploy/cyclonedds-avionics.xml deploy/cyclonedds-shm.xml deploy/iox-roudi.toml
         DESTINATION ${DOCK_INSTALL_DATADIR} COMPONENT runtime)
 file(GLOB DOCK_ROLE_CONFIGS ${PROJECT_SOURCE_DIR}/deploy/avionics/cyclonedds-*.xml)
-install(FILES ${DOCK_ROLE_CONFIGS} deploy/avionics/systemd/dock.env.example
+install(FILES ${DOCK_ROLE_CONFIGS} deploy/avionics/roles.txt deploy/avionics/systemd/dock.env.example
         DESTINATION ${DOCK_INSTALL_DATADIR}/avionics COMPONENT runtime)
+# what dock-keystore signs: the governance and the grants. Never a key or a certificate: the CA
+# and the keystores are made where they are used (test security_keystore_ca_apart_never_installed)
+install(FILES deploy/security/governance.xml deploy/security/grants.txt
+        DESTINATION ${DOCK_INSTALL_DATADIR}/security COMPONENT runtime)
 file(GLOB DOCK_SCENARIOS ${PROJECT_SOURCE_DIR}/scenarios/*.ini)
 install(FILES ${DOCK_SCENARIOS} DESTINATION ${DOCK_INSTALL_DATADIR}/scenarios COMPONENT runtime)
 

@@ -25,6 +25,23 @@ add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/bin/dock-conformance
 add_custom_target(dock-conformance ALL DEPENDS ${CMAKE_BINARY_DIR}/bin/dock-conformance)
 set_target_properties(dock-conformance PROPERTIES DOCK_SCRIPT ${CMAKE_BINARY_DIR}/bin/dock-conformance)
 
+# dock-keystore (issue 11, item 5): the DDS Security material of a deployment (a CA kept apart,
+# one keystore per host, one folder per role). A POSIX sh program (openssl does the work): copied
+# into bin/ at build, with the data it reads in bin/../share/ as installed in share/impact_docking/.
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/bin/dock-keystore
+                   COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/dock_keystore.sh
+                           ${CMAKE_BINARY_DIR}/bin/dock-keystore
+                   COMMAND chmod 755 ${CMAKE_BINARY_DIR}/bin/dock-keystore
+                   DEPENDS dock_keystore.sh COMMENT "dock-keystore")
+add_custom_target(dock-keystore ALL DEPENDS ${CMAKE_BINARY_DIR}/bin/dock-keystore)
+set_target_properties(dock-keystore PROPERTIES DOCK_SCRIPT ${CMAKE_BINARY_DIR}/bin/dock-keystore)
+# its --version is dock-launch's (help2man asks it for the man page)
+add_dependencies(dock-keystore dock-launch)
+foreach(f security/governance.xml security/grants.txt avionics/roles.txt avionics/cyclonedds-gnc.xml
+          avionics/cyclonedds-chaser.xml avionics/cyclonedds-target.xml avionics/cyclonedds-sim.xml)
+  configure_file(${PROJECT_SOURCE_DIR}/deploy/${f} ${CMAKE_BINARY_DIR}/share/${f} COPYONLY)
+endforeach()
+
 # dock-doctor (issue 6): discovery, matches and mismatches explained; the conformance table.
 add_executable(dock-doctor dock_doctor.c dock_doctor_rules.c)
 target_link_libraries(dock-doctor PRIVATE dock_node)

@@ -24,7 +24,8 @@
 #       --timeout S      give up after S seconds (default 120)
 #       --plant-flag F   one more flag for dock-plant (repeatable)
 #       --security-dir D DDS Security: component C runs with D/C/cyclonedds.xml, its own identity
-#                        (deploy/security/make-test-pki.sh --hosts D: the role configs plus <Security>)
+#                        (dock-keystore host CA D --all, or deploy/security/make-test-pki.sh --hosts D:
+#                        the role configs plus <Security>)
 #
 # Everything stays inside the namespaces: the veth pairs are created inside them (nothing is
 # added to the machine's own namespace), IPv6 is off in them (no link-local multicast), and

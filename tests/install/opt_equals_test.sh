@@ -25,6 +25,7 @@ case_of() {
     dock-echo) echo "all|--count|0" ;;
     dock-conformance) echo "|--time|bogus" ;;
     dock-replay) echo "|--domain|999" ;;
+    dock-keystore) echo "init-ca|--days|0" ;;
     *) return 1 ;;
   esac
 }

@@ -86,3 +86,15 @@ add_test(NAME security_expiring_grant_warned_and_named
                  ${CMAKE_CURRENT_BINARY_DIR}/expiry 36)
 set_tests_properties(security_expiring_grant_warned_and_named PROPERTIES TIMEOUT 90 LABELS "dds;security"
                      ENVIRONMENT "CYCLONEDDS_URI=")
+
+# dock-keystore (issue 11, item 5): a deployment's CA kept apart and one keystore per host, one
+# folder per role naming its files relative to itself (domains 103-105; ca-apart starts no DDS process).
+function(keystore_add_test name case domain timeout)
+  add_test(NAME ${name} COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/keystore.sh ${case} ${CMAKE_BINARY_DIR}/bin
+                                   ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/keystore_${case} ${domain})
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS "dds;security" ENVIRONMENT "CYCLONEDDS_URI=")
+endfunction()
+keystore_add_test(security_keystore_moved_starts_the_stack_case_F_matches_sim moved 103 200)
+keystore_add_test(security_keystore_ca_apart_never_in_keystore_or_installed ca-apart 0 120)
+keystore_add_test(security_keystore_renew_one_host_others_untouched_case_F_matches_sim renew 104 200)
+keystore_add_test(security_keystore_not_yet_valid_certificate_refused_at_start not-yet-valid 105 60)

@@ -128,11 +128,11 @@ forge_console() {
   grep -q "<publish>" "$f/permissions.xml" || fail "cannot forge the grant"
   for d in permissions governance; do
     src_xml="$f/permissions.xml"
-    [ $d = governance ] && src_xml="$pki/governance.xml"
+    [ $d = governance ] && src_xml="$src/deploy/security/governance.xml"
     openssl smime -sign -text -in "$src_xml" -out "$f/$d.p7s" -signer "$f/rogue_ca.pem" -inkey "$f/rogue_ca_key.pem" ||
       fail "cannot sign the forged $d"
   done
-  sed -e "s|file:$pki/permissions_ca.pem|file:$f/rogue_ca.pem|" -e "s|file:$pki/governance.p7s|file:$f/governance.p7s|" \
+  sed -e "s|file:$pki/dock-console/permissions_ca.pem|file:$f/rogue_ca.pem|" -e "s|file:$pki/dock-console/governance.p7s|file:$f/governance.p7s|" \
     -e "s|file:$pki/dock-console/permissions.p7s|file:$f/permissions.p7s|" "$pki/dock-console/cyclonedds.xml" >"$f/cyclonedds.xml"
   grep -q rogue_ca "$f/cyclonedds.xml" || fail "cannot make the intruder's config"
 }
@@ -148,14 +148,14 @@ case "$case_" in
         [ -s "$pki/$c/$f" ] || fail "$pki/$c/$f missing"
       done
       [ "$(stat -c %a "$pki/$c/identity_key.pem")" = 600 ] || fail "$c's private key is not mode 0600"
-      openssl verify -CAfile "$pki/identity_ca.pem" "$pki/$c/identity.pem" >/dev/null || fail "$c's certificate does not verify"
-      openssl smime -verify -in "$pki/$c/permissions.p7s" -CAfile "$pki/permissions_ca.pem" -out /dev/null 2>/dev/null ||
+      openssl verify -CAfile "$pki/$c/identity_ca.pem" "$pki/$c/identity.pem" >/dev/null || fail "$c's certificate does not verify"
+      openssl smime -verify -in "$pki/$c/permissions.p7s" -CAfile "$pki/$c/permissions_ca.pem" -out /dev/null 2>/dev/null ||
         fail "$c's permissions do not verify"
+      openssl smime -verify -in "$pki/$c/governance.p7s" -CAfile "$pki/$c/permissions_ca.pem" -out /dev/null 2>/dev/null ||
+        fail "$c's governance does not verify"
       grep -q 'NetworkInterface name="lo"' "$pki/$c/cyclonedds.xml" || fail "$c's config is not loopback-only"
       grep -q '<AllowMulticast>false</AllowMulticast>' "$pki/$c/cyclonedds.xml" || fail "$c's config allows multicast"
     done
-    openssl smime -verify -in "$pki/governance.p7s" -CAfile "$pki/permissions_ca.pem" -out /dev/null 2>/dev/null ||
-      fail "the governance does not verify"
     # least privilege, as the issue asks: only dock-impedance may write ActuatorCommand, only
     # dock-gnc the scenario, the plan and the thrust, only dock-plant the sensors
     # what the signed grants allow: one line "component publish|subscribe topic" each
@@ -339,9 +339,9 @@ case "$case_" in
     else
       # a downgrade: the signed governance edited to send the data in the clear
       sed 's|<data_protection_kind>ENCRYPT</data_protection_kind>|<data_protection_kind>NONE</data_protection_kind>|' \
-        "$pki/governance.p7s" >"$t/governance.p7s"
-      cmp -s "$pki/governance.p7s" "$t/governance.p7s" && fail "cannot tamper with the governance"
-      sed "s|file:$pki/governance.p7s|file:$t/governance.p7s|" "$pki/dock-plant/cyclonedds.xml" >"$t/cyclonedds.xml"
+        "$pki/dock-plant/governance.p7s" >"$t/governance.p7s"
+      cmp -s "$pki/dock-plant/governance.p7s" "$t/governance.p7s" && fail "cannot tamper with the governance"
+      sed "s|file:$pki/dock-plant/governance.p7s|file:$t/governance.p7s|" "$pki/dock-plant/cyclonedds.xml" >"$t/cyclonedds.xml"
     fi
     "$bin/dock-plant" --domain "$domain" --dds-config "$t/cyclonedds.xml" --startup-timeout 2 >"$work/out" 2>"$work/err"
     rc=$?
