@@ -40,68 +40,69 @@ here=$(cd "$(dirname "$0")" && pwd)
 DOCK_KEYSTORE_LIB=1 . "$here/../../tools/dock_keystore.sh"
 ks_prog=make-test-pki.sh
 ks_data=$(cd "$here/.." && pwd)
+# the tool's functions set plain global names (days, ca, base, now, ...): this script's own are t_*
 
-base="$ks_data/cyclonedds-loopback.xml" lib_dir="" days=3650 grant_seconds="" grants="$here/grants.txt" refused="" ca=""
+t_base="$ks_data/cyclonedds-loopback.xml" t_lib_dir="" t_days=3650 t_grant_seconds="" t_grants="$here/grants.txt" t_refused="" t_ca=""
 while [ $# -gt 1 ]; do
   case "$1" in
-    --avionics) base="$ks_data/cyclonedds-avionics.xml"; shift ;;
-    --hosts) base=""; shift ;;
-    --base) base=$2; shift 2 ;;
-    --lib-dir) lib_dir=$2; shift 2 ;;
-    --days) days=$2; shift 2 ;;
-    --grant-seconds) grant_seconds=$2; shift 2 ;;
-    --grants) grants=$2; shift 2 ;;
-    --refused) refused=$2; shift 2 ;;
-    --ca) ca=$2; shift 2 ;;
+    --avionics) t_base="$ks_data/cyclonedds-avionics.xml"; shift ;;
+    --hosts) t_base=""; shift ;;
+    --base) t_base=$2; shift 2 ;;
+    --lib-dir) t_lib_dir=$2; shift 2 ;;
+    --days) t_days=$2; shift 2 ;;
+    --grant-seconds) t_grant_seconds=$2; shift 2 ;;
+    --grants) t_grants=$2; shift 2 ;;
+    --refused) t_refused=$2; shift 2 ;;
+    --ca) t_ca=$2; shift 2 ;;
     *) ks_bad "unknown option '$1'" ;;
   esac
 done
 [ $# -eq 1 ] || ks_bad "usage: make-test-pki.sh [--avionics | --hosts | --base FILE] [--lib-dir DIR] [--days N] [--grant-seconds S] [--grants FILE] [--refused COMPONENT] [--ca DIR] OUT_DIR"
-out=$(ks_abs "$1")
-ca=$(ks_abs "${ca:-$out.ca}")
-if [ -n "$refused" ]; then
-  ks_grants=$grants
-  case " $(ks_roles_of_grants) " in *" $refused "*) ;; *) ks_bad "--refused $refused: not a component of $grants" ;; esac
+t_out=$(ks_abs "$1")
+t_ca=$(ks_abs "${t_ca:-$t_out.ca}")
+if [ -n "$t_refused" ]; then
+  ks_grants=$t_grants
+  case " $(ks_roles_of_grants) " in *" $t_refused "*) ;; *) ks_bad "--refused $t_refused: not a component of $t_grants" ;; esac
 fi
 
-rm -rf "$out" "$ca"
+rm -rf "$t_out" "$t_ca"
 # the CA outlives the certificates it signs by a day: they are not cut short to its end
-ks_main init-ca --org "Impact Docking Test" --days $((days + 1)) "$ca" >/dev/null
-ks_main host --days "$days" ${grant_seconds:+--grant-seconds "$grant_seconds"} ${base:+--base "$base"} \
-  --grants "$grants" ${lib_dir:+--lib-dir "$lib_dir"} "$ca" "$out" --all >/dev/null
+ks_main init-ca --org "Impact Docking Test" --days $((t_days + 1)) "$t_ca" >/dev/null
+ks_main host --days "$t_days" ${t_grant_seconds:+--grant-seconds "$t_grant_seconds"} ${t_base:+--base "$t_base"} \
+  --grants "$t_grants" ${t_lib_dir:+--lib-dir "$t_lib_dir"} "$t_ca" "$t_out" --all >/dev/null
 
 # --refused COMPONENT: the genuine role folder, with the identity swapped (security_test.sh refused-identity)
-if [ -n "$refused" ]; then
+if [ -n "$t_refused" ]; then
   ks_work=$(mktemp -d)
   trap ks_cleanup EXIT
   ks_log="$ks_work/openssl.log"
-  ks_read_ca "$ca"
-  r="$out/refused"
-  now=$(ks_now)
-  mkdir -p "$r"
-  for k in expired foreign-ca rogue-ca wrong-subject; do cp -rp "$out/$refused" "$r/$k"; done
+  ks_read_ca "$t_ca"
+  t_r="$t_out/refused"
+  t_now=$(ks_now)
+  mkdir -p "$t_r"
+  for t_k in expired foreign-ca rogue-ca wrong-subject; do cp -rp "$t_out/$t_refused" "$t_r/$t_k"; done
   # expired: the identity CA signs a certificate valid from two days ago until yesterday
-  ks_ec_key "$r/expired/identity_key.pem"
-  ks_issue "$ca" identity_ca "$r/expired/identity_key.pem" "$(ks_subject "$refused")" $((now - 172800)) $((now - 86400)) \
-    "$r/expired/identity.pem"
+  ks_ec_key "$t_r/expired/identity_key.pem"
+  ks_issue "$t_ca" identity_ca "$t_r/expired/identity_key.pem" "$(ks_subject "$t_refused")" $((t_now - 172800)) $((t_now - 86400)) \
+    "$t_r/expired/identity.pem"
   # foreign-ca and rogue-ca: another CA, with the identity CA's very name, signs the right subject
-  ks_new_ca_dir "$ks_work/foreign" "$ks_ca_org" "$ks_ca_country" $((now - 86400)) $((now + days * 86400))
-  ks_ec_key "$r/foreign-ca/identity_key.pem"
-  ks_issue "$ks_work/foreign" identity_ca "$r/foreign-ca/identity_key.pem" "$(ks_subject "$refused")" $((now - 86400)) \
-    $((now + days * 86400)) "$r/foreign-ca/identity.pem"
-  cp -p "$r/foreign-ca/identity.pem" "$r/foreign-ca/identity_key.pem" "$r/rogue-ca/"
-  cp "$ks_work/foreign/identity_ca.pem" "$r/rogue-ca/identity_ca.pem"
+  ks_new_ca_dir "$ks_work/foreign" "$ks_ca_org" "$ks_ca_country" $((t_now - 86400)) $((t_now + t_days * 86400))
+  ks_ec_key "$t_r/foreign-ca/identity_key.pem"
+  ks_issue "$ks_work/foreign" identity_ca "$t_r/foreign-ca/identity_key.pem" "$(ks_subject "$t_refused")" $((t_now - 86400)) \
+    $((t_now + t_days * 86400)) "$t_r/foreign-ca/identity.pem"
+  cp -p "$t_r/foreign-ca/identity.pem" "$t_r/foreign-ca/identity_key.pem" "$t_r/rogue-ca/"
+  cp "$ks_work/foreign/identity_ca.pem" "$t_r/rogue-ca/identity_ca.pem"
   # wrong-subject: a genuine certificate, for another subject than the grant's
-  ks_ec_key "$r/wrong-subject/identity_key.pem"
-  ks_issue "$ca" identity_ca "$r/wrong-subject/identity_key.pem" "$(ks_subject dock-impostor)" $((now - 86400)) \
-    $((now + days * 86400)) "$r/wrong-subject/identity.pem"
+  ks_ec_key "$t_r/wrong-subject/identity_key.pem"
+  ks_issue "$t_ca" identity_ca "$t_r/wrong-subject/identity_key.pem" "$(ks_subject dock-impostor)" $((t_now - 86400)) \
+    $((t_now + t_days * 86400)) "$t_r/wrong-subject/identity.pem"
 fi
 
 # pin every config's files to its folder as made (the tests copy and edit these configs)
-for c in "$out"/*/cyclonedds.xml "$out"/refused/*/cyclonedds.xml; do
-  [ -f "$c" ] || continue
-  d=$(dirname "$c")
-  sed -i -e "s|file:\${DOCK_ROLE_DIR}/|file:$d/|" \
-    -e "s|^<CycloneDDS |<!-- make-test-pki.sh: the file: paths pinned to $d (a test set-up) -->\n&|" "$c"
+for t_c in "$t_out"/*/cyclonedds.xml "$t_out"/refused/*/cyclonedds.xml; do
+  [ -f "$t_c" ] || continue
+  t_d=$(dirname "$t_c")
+  sed -i -e "s|file:\${DOCK_ROLE_DIR}/|file:$t_d/|" \
+    -e "s|^<CycloneDDS |<!-- make-test-pki.sh: the file: paths pinned to $t_d (a test set-up) -->\n&|" "$t_c"
 done
-echo "make-test-pki.sh: made $out (CA apart in $ca; $(ls -d "$out"/*/ | grep -vc '/refused/$') identities)"
+echo "make-test-pki.sh: made $t_out (CA apart in $t_ca; $(ls -d "$t_out"/*/ | grep -vc '/refused/$') identities)"
