@@ -36,6 +36,7 @@ DEFAULT_SCENARIO = ["--set", "settle_time=6"]
 class Check:
     def __init__(self, name):
         self.name, self.failure, self.skipped, self.detail, self.seconds = name, None, None, "", 0.0
+        self.vendor = None
 
     def judge(self, fn, *args):
         t0 = time.monotonic()
@@ -72,6 +73,8 @@ def parse_args(argv):
     p.add_argument("--work", default=None, help="folder for the runs (default: a new one under /tmp)")
     p.add_argument("--bin", default=HERE, help="where dock-launch, dock-sim, dock-doctor, dock-echo are (default: beside this)")
     p.add_argument("--contract", action="store_true", help="print every role's contract (docs/roles.md) and exit")
+    p.add_argument("--matrix", nargs="+", metavar="JUNIT",
+                   help="print the vendor-by-role matrix (docs/conformance.md) of these reports and exit")
     p.add_argument("--version", action="store_true", help="print the version and the git revision, and exit")
     return p.parse_args(argv)
 
@@ -425,6 +428,7 @@ def check_wire(c, a, work, role_id, idl):
     mine = [x for x in dock_wire.announcements(sedp).values() if x["guid"][:24] == prefix]
     if not mine:
         return c.fail("the candidate's endpoints announced on the wire (participant %s)" % prefix, "none in %s" % cap)
+    c.vendor = mine[0]["vendor"]  # the matrix's vendor column (RTPS vendor id)
     table = {r["topic"].strip("`"): r for r in qos_rows(a.bin)}
     types = idl_types(idl)
     faults = [f for x in mine for f in wire_faults(x, table, types)]
@@ -546,6 +550,8 @@ def main(argv):
     if "--contract" in argv:
         print(contract(HERE))
         return 0
+    if "--matrix" in argv:
+        return matrix(argv[argv.index("--matrix") + 1:])
     if "--help-params" in argv:  # what --set takes: dock-sim's parameter table
         return subprocess.run([os.path.join(HERE, "dock-sim"), "--help-params"]).returncode
     a = parse_args(argv)
@@ -641,13 +647,41 @@ def report(a, checks, work, idl):
     return 1 if failed else 0
 
 
+def matrix(paths):
+    """The vendor x role x mode table of the kit's JUnit reports, one row per report."""
+    rows = []
+    for path in paths:
+        try:
+            suite = ET.parse(path).getroot()
+        except (OSError, ET.ParseError) as e:
+            print("dock-conformance: --matrix %s: %s" % (path, e), file=sys.stderr)
+            return 2
+        props = {p.get("name"): p.get("value") for p in suite.iter("property")}
+        cases = list(suite.iter("testcase"))
+        failed = [c.get("name") for c in cases if c.find("failure") is not None]
+        skipped = [c.get("name") for c in cases if c.find("skipped") is not None]
+        mode = props.get("time", "?") + (", guided" if "approach=guided" in props.get("scenario", "") else "")
+        result = "conforms" if not failed else "fails: " + ", ".join(failed)
+        if skipped:
+            result += " (not judged: %s)" % ", ".join(skipped)
+        rows.append((props.get("vendor", "?"), props.get("role", "?"), mode,
+                     "%d of %d" % (len(cases) - len(failed) - len(skipped), len(cases)), result))
+    print("| vendor | role | mode | checks passed | result |")
+    print("|---|---|---|---|---|")
+    for r in sorted(rows):
+        print("| %s |" % " | ".join(r))
+    return 0
+
+
 def write_junit(a, checks, work, idl):
     suite = ET.Element("testsuite", name="dock-conformance %s %s" % (a.role, a.time), tests=str(len(checks)),
                        failures=str(sum(1 for c in checks if c.failure)),
                        skipped=str(sum(1 for c in checks if c.skipped)))
     props = ET.SubElement(suite, "properties")
+    vendor = next((c.vendor for c in checks if c.vendor), "not captured")
+    scenario = " ".join("--set " + x for x in a.set)
     for k, v in (("candidate", os.path.realpath(a.candidate)), ("role", a.role), ("time", a.time),
-                 ("work", work), ("idl", idl)):
+                 ("vendor", vendor), ("scenario", scenario), ("work", work), ("idl", idl)):
         ET.SubElement(props, "property", name=k, value=v)
     for c in checks:
         tc = ET.SubElement(suite, "testcase", classname="%s.%s" % (a.role, a.time), name=c.name,

@@ -36,14 +36,22 @@ conf_add_test(conformance_late_joiner_gets_documented_history_only 84 60
 set(KIT sh ${HERE}/kit.sh ${CONF_BIN} ${CONF_TBIN})
 foreach(role dock-impedance dock-latch-monitor dock-gnc dock-recorder dock-plant)
   conf_add_test(conformance_kit_reference_${role}_passes 85 180 ${KIT} ${CONF_WORK}/kit_${role} 85 ${role} ${role} lockstep pass -)
-  set_tests_properties(conformance_kit_reference_${role}_passes PROPERTIES RESOURCE_LOCK dds_domain_85)
+  set_tests_properties(conformance_kit_reference_${role}_passes PROPERTIES RESOURCE_LOCK dds_domain_85
+                       FIXTURES_SETUP conformance_matrix)
 endforeach()
+# GNC guided (it thrusts): the second mode of the GNC role
+conf_add_test(conformance_kit_reference_dock-gnc_guided_passes 115 180 ${KIT} ${CONF_WORK}/kit_gnc_guided 115 dock-gnc
+              dock-gnc lockstep pass -)
+set_tests_properties(conformance_kit_reference_dock-gnc_guided_passes PROPERTIES FIXTURES_SETUP conformance_matrix)
+set_property(TEST conformance_kit_reference_dock-gnc_guided_passes APPEND PROPERTY ENVIRONMENT
+             "KIT_FLAGS=--set approach=guided --set settle_time=6")
 # not in the sanitized build: five sanitized processes at 1 kHz saturate 2 cores, and the
 # controller's 100 ms lease lapsed at step 0 (a fault the check rightly names); docs/testing.md
 if(NOT DOCK_SANITIZE)
   conf_add_test(conformance_kit_reference_impedance_realtime_passes 86 180
                 ${KIT} ${CONF_WORK}/kit_impedance_rt 86 dock-impedance dock-impedance realtime pass -)
-  set_tests_properties(conformance_kit_reference_impedance_realtime_passes PROPERTIES RUN_SERIAL TRUE)
+  set_tests_properties(conformance_kit_reference_impedance_realtime_passes PROPERTIES RUN_SERIAL TRUE
+                       FIXTURES_SETUP conformance_matrix)
 endif()
 conf_add_test(conformance_kit_negative_wrong_law_caught 87 180 ${KIT} ${CONF_WORK}/kit_neg_law 87 dock-impedance
               dock-bad-commander lockstep run_matches_reference "byte for byte" DOCK_BAD_CONST=50)

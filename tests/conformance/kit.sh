@@ -3,15 +3,19 @@
 # EXPECT "pass" wants every check passed and exit 0; EXPECT CHECK wants exit 1 with CHECK among the
 # failed test cases and its message containing WORDS (the fault named). Environment variables
 # given as NAME=VALUE before the candidate's role select a negative candidate's fault.
+# $KIT_FLAGS: more flags for dock-conformance (--netns for a Fast DDS candidate, --set ...).
+# $IOP_MISSING (the interop tests): Fast DDS is not installed, and the test fails saying so.
 # Usage: kit.sh BIN TBIN WORK DOMAIN ROLE CANDIDATE TIME EXPECT WORDS [NAME=VALUE...]
 set -u
 bin=$1 tbin=$2 work=$3 domain=$4 role=$5 cand=$6 mode=$7 expect=$8 words=$9
 shift 9
+[ -n "${IOP_MISSING:-}" ] && { echo "FAIL: $IOP_MISSING"; exit 1; }
 rm -rf "$work" "$work.xml" && mkdir -p "$(dirname "$work")" || exit 1
 case $cand in /*) ;; *) cand=$tbin/$cand ;; esac
 [ -x "$cand" ] || cand=$bin/$(basename "$cand")
+# shellcheck disable=SC2086
 env "$@" "$bin/dock-conformance" --role "$role" --candidate "$cand" --time "$mode" --domain "$domain" \
-  --work "$work" --junit "$work.xml" >"$work.out" 2>&1
+  --work "$work" --junit "$work.xml" ${KIT_FLAGS:-} >"$work.out" 2>&1
 rc=$?
 cat "$work.out"
 /usr/bin/python3 - "$work.xml" "$rc" "$expect" "$words" <<'PY'

@@ -83,3 +83,35 @@ iop_add_test(interop_fastdds_impedance_latches_case_F 101 120
              sh ${HERE}/fastdds_impedance.sh ${IOP_BIN} ${IOP_TBIN} ${IOP_WORK}/impedance 101 ${IOP_PROFILE})
 iop_add_test(interop_rtps_wire_matches_docs 102 90
              sh ${HERE}/wire_check.sh ${IOP_BIN} ${IOP_WORK}/wire 102 ${HERE})
+
+# The kit (docs/conformance.md, "The kit") with the Fast DDS candidates: in their own network
+# namespace (dock-conformance --netns), the loopback-only profile. They and the reference runs
+# make the vendor-by-role matrix of docs/conformance.md (drift test below).
+set(KIT sh ${PROJECT_SOURCE_DIR}/tests/conformance/kit.sh ${IOP_BIN} ${IOP_TBIN})
+set(IOP_FASTDDS FASTRTPS_DEFAULT_PROFILES_FILE=${IOP_PROFILE})
+iop_add_test(conformance_kit_fastdds_impedance_passes 112 240 ${KIT} ${IOP_WORK}/kit_fastdds_impedance 112
+             dock-impedance dock-fastdds-impedance lockstep pass - ${IOP_FASTDDS})
+iop_add_test(conformance_kit_fastdds_impedance_realtime_passes 113 240 ${KIT} ${IOP_WORK}/kit_fastdds_impedance_rt 113
+             dock-impedance dock-fastdds-impedance realtime pass - ${IOP_FASTDDS})
+iop_add_test(conformance_kit_fastdds_latch_monitor_passes 114 240 ${KIT} ${IOP_WORK}/kit_fastdds_monitor 114
+             dock-latch-monitor dock-fastdds-latch-monitor lockstep pass - ${IOP_FASTDDS})
+foreach(t conformance_kit_fastdds_impedance_passes conformance_kit_fastdds_impedance_realtime_passes
+          conformance_kit_fastdds_latch_monitor_passes)
+  set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "KIT_FLAGS=--netns")
+  set_property(TEST ${t} APPEND PROPERTY LABELS conformance)
+  set_tests_properties(${t} PROPERTIES FIXTURES_SETUP conformance_matrix)
+endforeach()
+set_tests_properties(conformance_kit_fastdds_impedance_realtime_passes PROPERTIES RUN_SERIAL TRUE)
+# not in the sanitized build, whose suite has no real-time reference run (tests/conformance)
+if(NOT DOCK_SANITIZE)
+  set(CONF_W ${CMAKE_BINARY_DIR}/tests/conformance)
+  add_test(NAME conformance_matrix_doc_matches_the_reports
+           COMMAND sh ${PROJECT_SOURCE_DIR}/tests/conformance/check_matrix_doc.sh ${IOP_BIN}/dock-conformance
+                   ${PROJECT_SOURCE_DIR}/docs/conformance.md
+                   ${CONF_W}/kit_dock-impedance.xml ${CONF_W}/kit_dock-latch-monitor.xml ${CONF_W}/kit_dock-gnc.xml
+                   ${CONF_W}/kit_gnc_guided.xml ${CONF_W}/kit_dock-recorder.xml ${CONF_W}/kit_dock-plant.xml
+                   ${CONF_W}/kit_impedance_rt.xml ${IOP_WORK}/kit_fastdds_impedance.xml
+                   ${IOP_WORK}/kit_fastdds_impedance_rt.xml ${IOP_WORK}/kit_fastdds_monitor.xml)
+  set_tests_properties(conformance_matrix_doc_matches_the_reports PROPERTIES TIMEOUT 30 LABELS conformance
+                       FIXTURES_REQUIRED conformance_matrix)
+endif()
