@@ -47,14 +47,16 @@ else()
   target_link_libraries(dock_fastdds_types PUBLIC fastrtps fastcdr)
   target_compile_options(dock_fastdds_types PRIVATE -Wno-error -Wno-shadow -w)
   set_target_properties(dock_fastdds_types PROPERTIES CXX_STANDARD 11)
-  foreach(role sensors impedance latch-monitor)
+  foreach(role sensors impedance latch-monitor gnc)
     add_executable(dock-fastdds-${role} fastdds_peer.cpp)
-    target_link_libraries(dock-fastdds-${role} PRIVATE dock_fastdds_types dock_node dock_impedance dock_latch_monitor)
+    target_link_libraries(dock-fastdds-${role} PRIVATE dock_fastdds_types dock_node dock_impedance dock_latch_monitor
+                          dock_gnc_node)
     set_target_properties(dock-fastdds-${role} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests
                           CXX_STANDARD 11)
   endforeach()
   target_compile_definitions(dock-fastdds-sensors PRIVATE PEER_SENSORS)
   target_compile_definitions(dock-fastdds-latch-monitor PRIVATE PEER_MONITOR)
+  target_compile_definitions(dock-fastdds-gnc PRIVATE PEER_GNC)
 endif()
 set(TSHARK_MISSING "")
 if(NOT TSHARK)
@@ -95,9 +97,19 @@ iop_add_test(conformance_kit_fastdds_impedance_realtime_passes 113 240 ${KIT} ${
              dock-impedance dock-fastdds-impedance realtime pass - ${IOP_FASTDDS})
 iop_add_test(conformance_kit_fastdds_latch_monitor_passes 114 240 ${KIT} ${IOP_WORK}/kit_fastdds_monitor 114
              dock-latch-monitor dock-fastdds-latch-monitor lockstep pass - ${IOP_FASTDDS})
+iop_add_test(conformance_kit_fastdds_gnc_passes 116 240 ${KIT} ${IOP_WORK}/kit_fastdds_gnc 116
+             dock-gnc dock-fastdds-gnc lockstep pass - ${IOP_FASTDDS})
+iop_add_test(conformance_kit_fastdds_gnc_guided_passes 117 240 ${KIT} ${IOP_WORK}/kit_fastdds_gnc_guided 117
+             dock-gnc dock-fastdds-gnc lockstep pass - ${IOP_FASTDDS})
+set_property(TEST conformance_kit_fastdds_gnc_guided_passes APPEND PROPERTY ENVIRONMENT
+             "KIT_FLAGS=--netns --set approach=guided --set settle_time=6")
 foreach(t conformance_kit_fastdds_impedance_passes conformance_kit_fastdds_impedance_realtime_passes
-          conformance_kit_fastdds_latch_monitor_passes)
+          conformance_kit_fastdds_latch_monitor_passes conformance_kit_fastdds_gnc_passes)
   set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "KIT_FLAGS=--netns")
+endforeach()
+foreach(t conformance_kit_fastdds_impedance_passes conformance_kit_fastdds_impedance_realtime_passes
+          conformance_kit_fastdds_latch_monitor_passes conformance_kit_fastdds_gnc_passes
+          conformance_kit_fastdds_gnc_guided_passes)
   set_property(TEST ${t} APPEND PROPERTY LABELS conformance)
   set_tests_properties(${t} PROPERTIES FIXTURES_SETUP conformance_matrix)
 endforeach()
@@ -111,7 +123,8 @@ if(NOT DOCK_SANITIZE)
                    ${CONF_W}/kit_dock-impedance.xml ${CONF_W}/kit_dock-latch-monitor.xml ${CONF_W}/kit_dock-gnc.xml
                    ${CONF_W}/kit_gnc_guided.xml ${CONF_W}/kit_dock-recorder.xml ${CONF_W}/kit_dock-plant.xml
                    ${CONF_W}/kit_impedance_rt.xml ${IOP_WORK}/kit_fastdds_impedance.xml
-                   ${IOP_WORK}/kit_fastdds_impedance_rt.xml ${IOP_WORK}/kit_fastdds_monitor.xml)
+                   ${IOP_WORK}/kit_fastdds_impedance_rt.xml ${IOP_WORK}/kit_fastdds_monitor.xml
+                   ${IOP_WORK}/kit_fastdds_gnc.xml ${IOP_WORK}/kit_fastdds_gnc_guided.xml)
   set_tests_properties(conformance_matrix_doc_matches_the_reports PROPERTIES TIMEOUT 30 LABELS conformance
                        FIXTURES_REQUIRED conformance_matrix)
 endif()

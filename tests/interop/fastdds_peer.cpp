@@ -10,6 +10,11 @@
  *       scenario from ScenarioParams, runs the project's control law (impedance_step, the same C
  *       library dock-impedance wraps) on ProbeSensor and answers ActuatorCommand, reporting its
  *       state on ComponentHealth as every component does.
+ *   dock-fastdds-gnc [the components' flags, the scenario's]
+ *       GNC in dock-gnc's role: owns the scenario (the project's parser and planner,
+ *       dock_gnc_scenario_and_plan), publishes ScenarioParams and ApproachPlan, reads RelNavSensor,
+ *       LatchStatus and FaultReport, and in a guided approach answers every RelNavSensor step
+ *       with ThrustCommand (guidance_step).
  *   dock-fastdds-latch-monitor [the components' flags]
  *       the latch monitor in dock-latch-monitor's role: the project's latch_monitor library on
  *       LatchSensor, LatchStatus answered for every sample, FaultReport COMMAND_LOST when the
@@ -52,6 +57,9 @@ extern "C" {
 #include "dock_params.h"
 #include "dock_qos.h"
 #include "dock_scenario_text.h"
+#include "approach_guidance.h"
+#include "dock_cli.h"
+#include "dock_gnc_node.h"
 #include "impedance.h"
 #include "latch_monitor.h"
 }
@@ -63,6 +71,8 @@ using eprosima::fastrtps::Duration_t;
 static const char *const NAME = "dock-fastdds-sensors";
 #elif defined(PEER_MONITOR)
 static const char *const NAME = "dock-latch-monitor"; /* the role it plays */
+#elif defined(PEER_GNC)
+static const char *const NAME = "dock-gnc"; /* the role it plays */
 #else
 static const char *const NAME = "dock-impedance"; /* the role it plays; dock-doctor names it so */
 #endif
@@ -161,6 +171,9 @@ struct peer {
     DataWriterQos q = DATAWRITER_QOS_DEFAULT;
     table_qos(q, id);
     q.writer_data_lifecycle().autodispose_unregistered_instances = false;
+    /* Fast DDS heartbeats every 3 s by default: a late joiner (dock-doctor, a restarted node)
+     * would wait that long for a TRANSIENT_LOCAL history; Cyclone's writers announce every 100 ms */
+    q.reliable_writer_qos().times.heartbeatPeriod = Duration_t(0, 100000000);
     return tp ? pub->create_datawriter(tp, q) : nullptr;
   }
   ~peer()
@@ -271,6 +284,7 @@ struct imp_peer {
 
 /* The scenario from ScenarioParams (its hash checked), asserting @p live's liveliness while waiting.
  * @return 0, 1 (none or a bad one: said), or EXIT_STOPPED */
+__attribute__((unused)) /* the GNC owns the scenario: it does not wait for one */
 static int wait_scenario(imp_peer &I, DataReader *rs, DataWriter *live, double startup_timeout, dock_params *prm)
 {
   double t0 = now_s();
@@ -298,7 +312,177 @@ static int wait_scenario(imp_peer &I, DataReader *rs, DataWriter *live, double s
   }
 }
 
-#ifdef PEER_MONITOR
+#ifdef PEER_GNC
+static void plan_to_sample(const Docking_ApproachPlan &c, Docking::ApproachPlan &p)
+{
+  p.docking_id(c.docking_id);
+  p.step(c.step);
+  p.t(c.t);
+  p.scenario_hash(c.scenario_hash);
+  p.mu_i(c.mu_i);
+  p.mu_c(c.mu_c);
+  p.mu_t(c.mu_t);
+  p.m_i_ef(c.m_i_ef);
+  p.e_I(c.e_I);
+  p.U_post_ratio(c.U_post_ratio);
+  p.t_imp(c.t_imp);
+  p.K_i(c.K_i);
+  p.U_min(c.U_min);
+  p.U_min_anchored(c.U_min_anchored);
+  p.U_cmd(c.U_cmd);
+  p.U_planned(c.U_planned);
+  p.k_p(c.k_p);
+  p.k_d(c.k_d);
+  p.omega_cl(c.omega_cl);
+  p.t_settle(c.t_settle);
+  p.m2_for_e_I(c.m2_for_e_I);
+  p.req1_ok(c.req1_ok);
+  p.req2_ok(c.req2_ok);
+}
+
+/* The thrust of step k from RelNavSensor k and the newest LatchStatus (of step k, or the final
+ * one), as dock-gnc's command_thrust. */
+static double thrust_of(guidance &gd, const Docking::RelNavSensor &nav, const Docking::LatchStatus &st, bool abort)
+{
+  guidance_input in = {nav.gap(), nav.u_rel(),
+                       guidance_latch_from_summary(st.latched(), st.has_u_rel_post(), st.U_rel_post_first())};
+  if (abort && in.latch == GUIDANCE_LATCH_PENDING) in.latch = GUIDANCE_LATCH_FAILED; /* back away */
+  double F_thr = 0.0;
+  if (guidance_step(&gd, &in, &F_thr) != DOCK_OK) F_thr = 0.0; /* NaN navigation: thrust cut */
+  return F_thr;
+}
+
+static int run(peer &P, uint32_t docking_id, double startup_timeout, double step_timeout, bool realtime,
+               const dock_params &prm)
+{
+  imp_peer I;
+  I.docking_id = docking_id;
+  I.component = Docking::GNC;
+  I.wh = P.writer(DOCK_T_COMPONENT_HEALTH, TypeSupport(new Docking::ComponentHealthPubSubType()));
+  DataWriter *wscn = P.writer(DOCK_T_SCENARIO_PARAMS, TypeSupport(new Docking::ScenarioParamsPubSubType()));
+  DataWriter *wplan = P.writer(DOCK_T_APPROACH_PLAN, TypeSupport(new Docking::ApproachPlanPubSubType()));
+  const bool guided = prm.approach == DOCK_APPROACH_GUIDED;
+  DataWriter *wthr = guided ? P.writer(DOCK_T_THRUST_COMMAND, TypeSupport(new Docking::ThrustCommandPubSubType())) : nullptr;
+  DataReader *rnav = P.reader(DOCK_T_RELNAV_SENSOR, TypeSupport(new Docking::RelNavSensorPubSubType()));
+  DataReader *rst = P.reader(DOCK_T_LATCH_STATUS, TypeSupport(new Docking::LatchStatusPubSubType()));
+  DataReader *rf = P.reader(DOCK_T_FAULT_REPORT, TypeSupport(new Docking::FaultReportPubSubType()));
+  if (!I.wh || !wscn || !wplan || (guided && !wthr) || !rnav || !rst || !rf) {
+    fprintf(stderr, "%s: cannot create the readers and writers\n", NAME);
+    return 1;
+  }
+  I.health(Docking::STARTING, 0, "Fast DDS 2.9 peer (tests/interop)");
+  static Docking_ScenarioParams scn; /* 8 kB of text: not on the stack */
+  Docking_ApproachPlan cplan;
+  dock_design d;
+  bool refined = false;
+  dock_error err;
+  if (dock_gnc_scenario_and_plan(&prm, docking_id, &scn, &cplan, &d, &refined, &err) != DOCK_OK) {
+    fprintf(stderr, "%s: %s\n", NAME, err.msg);
+    I.health(Docking::FAILED, 0, "no plan");
+    return 1;
+  }
+  guidance gd;
+  guidance_config gcfg;
+  if (guided && (guidance_config_from_params(&prm, d.U_planned, &gcfg, &err) != DOCK_OK ||
+                 guidance_init(&gd, &gcfg, &err) != DOCK_OK)) {
+    fprintf(stderr, "%s: %s\n", NAME, err.msg);
+    return 1;
+  }
+  if (guided) guidance_reset(&gd);
+  Docking::ScenarioParams s;
+  s.docking_id(docking_id);
+  s.step(0);
+  s.t(0.0);
+  s.ini(scn.ini);
+  s.hash(scn.hash);
+  Docking::ApproachPlan p;
+  plan_to_sample(cplan, p);
+  if (!wscn->write(&s) || !wplan->write(&p)) {
+    fprintf(stderr, "%s: publishing the scenario and the plan failed\n", NAME);
+    return 1;
+  }
+  fprintf(stderr, "%s: scenario %016llx published; plan: U = %.17g m/s\n", NAME, (unsigned long long)scn.hash, d.U_planned);
+  I.health(Docking::WAITING, 0, "waiting for dock-plant");
+  double t0 = now_s();
+  for (;;) { /* the start gate: the plant's RelNavSensor, the monitor's LatchStatus, the plant reading thrust */
+    SubscriptionMatchedStatus a, b;
+    PublicationMatchedStatus c;
+    rnav->get_subscription_matched_status(a);
+    rst->get_subscription_matched_status(b);
+    if (wthr) wthr->get_publication_matched_status(c);
+    if (a.current_count > 0 && b.current_count > 0 && (!wthr || c.current_count > 0)) break;
+    if (stop_signal) return EXIT_STOPPED;
+    if (now_s() - t0 > startup_timeout) {
+      fprintf(stderr, "%s: RelNavSensor/LatchStatus/ThrustCommand did not match within %g s\n", NAME, startup_timeout);
+      return 1;
+    }
+    if (wthr) wthr->assert_liveliness();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  I.health(Docking::RUNNING, 0, "plan published (Fast DDS)");
+  Docking::RelNavSensor nav;
+  Docking::LatchStatus st;
+  bool have_nav = false, have_status = false, abort = false, ended = false;
+  long long thrust_step = -1, last = -1;
+  double quiet_since = now_s();
+  while (!ended) {
+    SampleInfo info;
+    bool any = false;
+    Docking::LatchStatus ls;
+    while (rst->take_next_sample(&ls, &info) == ReturnCode_t::RETCODE_OK)
+      if (info.valid_data && ls.docking_id() == docking_id && (!have_status || ls.step() >= st.step())) {
+        st = ls;
+        have_status = true;
+      }
+    Docking::FaultReport f;
+    while (rf->take_next_sample(&f, &info) == ReturnCode_t::RETCODE_OK)
+      if (info.valid_data && f.docking_id() == docking_id && f.active() && realtime && !abort &&
+          (f.kind() == Docking::COMMAND_LOST || f.kind() == Docking::SENSOR_LOST) &&
+          !(f.contact_begun() || (have_status && st.contacts() > 0))) {
+        abort = true; /* before contact in real time: back away (lockstep waits instead) */
+        fprintf(stderr, "%s: ABORT at step %lld: fault before contact\n", NAME, (long long)f.step());
+      }
+    Docking::RelNavSensor n;
+    while (rnav->take_next_sample(&n, &info) == ReturnCode_t::RETCODE_OK) {
+      any = true;
+      if (info.instance_state == NOT_ALIVE_DISPOSED_INSTANCE_STATE) ended = true;
+      if (!info.valid_data || n.docking_id() != docking_id) continue;
+      nav = n;
+      have_nav = true;
+      last = (long long)n.step();
+    }
+    if (any) quiet_since = now_s();
+    /* guided: the thrust of step k once RelNavSensor k and LatchStatus k (or the final one) are in */
+    if (wthr && have_nav && nav.step() > thrust_step && have_status && (st.step() >= nav.step() || st.run_complete())) {
+      Docking::ThrustCommand c;
+      c.docking_id(docking_id);
+      c.step(nav.step());
+      c.t(nav.t());
+      c.F_thr(thrust_of(gd, nav, st, abort));
+      thrust_step = (long long)nav.step();
+      if (!wthr->write(&c)) {
+        fprintf(stderr, "%s: publishing ThrustCommand of step %lld failed\n", NAME, thrust_step);
+        return 1;
+      }
+      continue; /* the next status may already be here */
+    }
+    if (stop_signal) {
+      fprintf(stderr, "%s: stopped by signal at step %lld\n", NAME, last);
+      return EXIT_STOPPED;
+    }
+    if (wthr) wthr->assert_liveliness();
+    if (!any && now_s() - quiet_since > (last < 0 ? startup_timeout : step_timeout)) {
+      fprintf(stderr, "%s: no RelNavSensor sample for %g s\n", NAME, now_s() - quiet_since);
+      return 1;
+    }
+    if (!any) rnav->wait_for_unread_message(Duration_t(0, 1000000));
+  }
+  if (wthr) wthr->wait_for_acknowledgments(Duration_t(2, 0));
+  I.health(Docking::DONE, last, "run over");
+  I.wh->wait_for_acknowledgments(Duration_t(1, 0));
+  return 0;
+}
+#elif defined(PEER_MONITOR)
 static void status_from_summary(const latch_summary *m, Docking::LatchStatus &st)
 {
   st.verdict((int32_t)m->verdict);
@@ -545,7 +729,7 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
   I.wh->wait_for_acknowledgments(Duration_t(1, 0));
   return 0;
 }
-#endif /* PEER_MONITOR */
+#endif /* PEER_GNC, PEER_MONITOR */
 #endif /* PEER_SENSORS */
 
 int main(int argc, char **argv)
@@ -554,8 +738,10 @@ int main(int argc, char **argv)
   uint32_t docking_id = 1;
   double startup_timeout = 30, step_timeout = 10, timeout = 60;
   const char *out = nullptr;
-  /* the components' flags: --domain and the timeouts are used; --dds-config (Cyclone's),
-   * --time and the scenario flags are accepted and ignored (the scenario comes from dock-gnc) */
+  bool realtime = false;
+  /* the components' flags: --domain, --time and the timeouts are used; --dds-config (Cyclone's)
+   * is accepted and ignored; the scenario flags are read by the GNC (the scenario's owner) and
+   * ignored by the others (the scenario comes from dock-gnc) */
   for (int i = 1; i < argc; i++) {
     std::string f = argv[i];
     if (i + 1 >= argc) {
@@ -569,12 +755,23 @@ int main(int argc, char **argv)
     else if (f == "--step-timeout") step_timeout = atof(v);
     else if (f == "--timeout") timeout = atof(v);
     else if (f == "--out") out = v;
-    else if (f == "--dds-config" || f == "--time" || f == "--set" || f == "--scenario") continue;
+    else if (f == "--time") realtime = strcmp(v, "realtime") == 0;
+    else if (f == "--dds-config" || f == "--set" || f == "--scenario") continue;
     else {
       fprintf(stderr, "%s: unknown option '%s'\n", NAME, f.c_str());
       return 2;
     }
   }
+#ifdef PEER_GNC
+  dock_params prm;
+  dock_error err;
+  if (dock_cli_load_scenario(argc, argv, &prm, &err) != DOCK_OK) {
+    fprintf(stderr, "%s: %s\n", NAME, err.msg);
+    return 2;
+  }
+#else
+  (void)realtime;
+#endif
   if (!safe_environment()) return 2;
   signal(SIGTERM, on_stop);
   signal(SIGINT, on_stop);
@@ -611,6 +808,10 @@ int main(int argc, char **argv)
     return 2;
   }
   return run(P, docking_id, out, timeout);
+#elif defined(PEER_GNC)
+  (void)timeout;
+  (void)out;
+  return run(P, docking_id, startup_timeout, step_timeout, realtime, prm);
 #else
   (void)timeout;
   (void)out;
