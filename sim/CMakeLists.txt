@@ -8,10 +8,10 @@ add_library(dock_output STATIC dock_output.c)
 target_link_libraries(dock_output PUBLIC dock_run PkgConfig::CJSON)
 dock_export_library(dock_output output dock_output.h)
 
-add_library(dock_sim STATIC dock_plot.c)
+add_library(dock_sim STATIC dock_plot.c dock_gnuplot.c)
 target_link_libraries(dock_sim PUBLIC dock_output)
 # ImpactDocking::sim: the in-process run with its files and figures (what dock-sim is made of)
-dock_export_library(dock_sim sim)
+dock_export_library(dock_sim sim dock_gnuplot.h)
 
 add_executable(dock-sim dock_sim_main.c)
 target_link_libraries(dock-sim PRIVATE dock_sim dock_gnc_refine)

@@ -1,25 +1,17 @@
 /**
  * @file dock_plot.c
- * @brief The run's figures (paper figs. 5, 8, 9), rendered from DIR/trajectory.csv by gnuplot.
- *
- * gnuplot runs as a child process (fork/execvp, never a shell) with DIR as its working
- * directory, so the script names only fixed relative file names and no path ever needs
- * quoting. Each figure is drawn to NAME.png.tmp and renamed to NAME.png only after gnuplot
- * exited 0 and every figure is non-empty; otherwise the temporaries are removed, so a
- * reader never sees a half-drawn figure.
+ * @brief The run's figures (paper figs. 5, 8, 9), rendered from DIR/trajectory.csv by gnuplot
+ *        through the one runner (dock_gnuplot.h): each figure is published whole or not at all.
  */
 #include "dock_output.h"
 
+#include "dock_gnuplot.h"
+
 #include <errno.h>
-#include <fcntl.h>
 #include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <sys/types.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 /** Figures written, as NAME.png. */
 static const char *const FIGURES[] = {"positions", "relative", "impact_force", "actuator_force"};
@@ -131,12 +123,8 @@ static void write_script(FILE *fp, const plot_scan *scan)
 
   fputs("set datafile separator ','\n"
         "data = 'trajectory.csv'\n"
-        /* pngcairo draws antialiased lines and scalable fonts; the plain gd png is the fallback. */
-        "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
-        "  term = \"pngcairo enhanced font 'sans,11' linewidth 1.5\"\n"
-        "} else {\n"
-        "  term = 'png enhanced'\n"
-        "}\n"
+        /* enhanced text: the labels below write subscripts as x_2 and F_{ix} */
+        DOCK_GNUPLOT_TERM
         "set grid\n"
         /* Below the plot the legend never hides a curve; the fixed bottom margin keeps it clear of the
            t label, which gnuplot 5.4's automatic margin does not. xfix ends the t axis at the run's end. */
@@ -205,183 +193,31 @@ static void write_script(FILE *fp, const plot_scan *scan)
           contact_key, contact_key);
 }
 
-/** Where the child failed before gnuplot ran, sent back through a close-on-exec pipe. */
-typedef struct child_failure {
-  int in_chdir;  /**< 1: entering DIR failed, 0: execvp failed */
-  int errnum;
-} child_failure;
-
-/** Copy the @p n bytes of @p src to @p dst (of @p len bytes), truncated and terminated. */
-static void keep_line(char *dst, size_t len, const char *src, size_t n)
-{
-  if (n >= len)
-    n = len - 1;
-  memcpy(dst, src, n);
-  dst[n] = '\0';
-}
-
-/** Read @p fd to end of file, keeping the last line that is not blank (gnuplot's error comes last). */
-static void read_last_line(int fd, char *last, size_t len)
-{
-  char buf[512], cur[320];
-  size_t n_cur = 0;
-  ssize_t n;
-  last[0] = '\0';
-  while ((n = read(fd, buf, sizeof buf)) != 0) {
-    if (n < 0) {
-      if (errno == EINTR)
-        continue;
-      break;
-    }
-    for (ssize_t i = 0; i < n; i++) {
-      if (buf[i] == '\n') {
-        if (n_cur > 0)
-          keep_line(last, len, cur, n_cur);
-        n_cur = 0;
-      } else if (n_cur < sizeof cur && (n_cur > 0 || buf[i] != ' ')) {
-        cur[n_cur++] = buf[i];
-      }
-    }
-  }
-  if (n_cur > 0)
-    keep_line(last, len, cur, n_cur);
-}
-
-/** Run `gnuplot SCRIPT` in @p dir; its output is captured so that a failure can quote it. */
-static int run_gnuplot(const char *dir, const char *script, dock_error *err)
-{
-  int out[2], report[2];
-  if (pipe(out) != 0)
-    return dock_fail(err, DOCK_ERR_IO, "cannot run gnuplot: pipe: %s", strerror(errno));
-  if (pipe(report) != 0) {
-    int e = errno;
-    close(out[0]);
-    close(out[1]);
-    return dock_fail(err, DOCK_ERR_IO, "cannot run gnuplot: pipe: %s", strerror(e));
-  }
-  /* Closed by a successful exec, so the parent reads end of file exactly when gnuplot started. */
-  fcntl(report[1], F_SETFD, FD_CLOEXEC);
-
-  pid_t pid = fork();
-  if (pid < 0) {
-    int e = errno;
-    close(out[0]);
-    close(out[1]);
-    close(report[0]);
-    close(report[1]);
-    return dock_fail(err, DOCK_ERR_IO, "cannot run gnuplot: fork: %s", strerror(e));
-  }
-  if (pid == 0) {
-    /* Child: only async-signal-safe calls until exec. stdin is /dev/null so gnuplot never waits on a terminal. */
-    child_failure f = {1, 0};
-    int devnull = open("/dev/null", O_RDONLY);
-    if (devnull >= 0)
-      dup2(devnull, STDIN_FILENO);
-    dup2(out[1], STDOUT_FILENO);
-    dup2(out[1], STDERR_FILENO);
-    if (chdir(dir) == 0) {
-      char *argv[] = {(char *)"gnuplot", (char *)script, NULL};
-      f.in_chdir = 0;
-      execvp(argv[0], argv);
-    }
-    f.errnum = errno;
-    ssize_t w = write(report[1], &f, sizeof f);
-    (void)w;
-    _exit(127);
-  }
-
-  close(out[1]);
-  close(report[1]);
-  child_failure f;
-  ssize_t n;
-  while ((n = read(report[0], &f, sizeof f)) < 0 && errno == EINTR) {
-  }
-  close(report[0]);
-  char last[240];
-  read_last_line(out[0], last, sizeof last);
-  close(out[0]);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR)
-      return dock_fail(err, DOCK_ERR_IO, "cannot run gnuplot: waitpid: %s", strerror(errno));
-  }
-
-  if (n == (ssize_t)sizeof f) {
-    if (f.in_chdir)
-      return dock_fail(err, DOCK_ERR_IO, "cannot enter %s: %s", dir, strerror(f.errnum));
-    if (f.errnum == ENOENT)
-      return dock_fail(err, DOCK_ERR_IO, "gnuplot not found: install gnuplot-nox");
-    return dock_fail(err, DOCK_ERR_IO, "cannot run gnuplot: %s", strerror(f.errnum));
-  }
-  if (WIFSIGNALED(status))
-    return dock_fail(err, DOCK_ERR_IO, "gnuplot killed by signal %d rendering %s", WTERMSIG(status), dir);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    return dock_fail(err, DOCK_ERR_IO, "gnuplot failed (exit %d) rendering %s: %s", WEXITSTATUS(status), dir,
-                     last[0] != '\0' ? last : "no message");
-  return DOCK_OK;
-}
-
 int dock_plot_render(const char *dir, dock_error *err)
 {
-  char path[1100], script[1100], tmp[N_FIGURES][1100];
-  plot_scan scan;
-  int rc;
-
   if (dir == NULL || dir[0] == '\0')
     return dock_fail(err, DOCK_ERR_BAD_PARAM, "plot: no output directory given");
-  if (strlen(dir) > 1000) /* leaves room in the buffers below for every file name */
+  if (strlen(dir) > 1000) /* leaves room in the buffer below for the file name */
     return dock_fail(err, DOCK_ERR_BAD_PARAM, "plot: directory path too long: %.200s...", dir);
+  char path[1100];
   snprintf(path, sizeof path, "%s/trajectory.csv", dir);
-  snprintf(script, sizeof script, "%s/.dock_plot_XXXXXX", dir);
-  for (int i = 0; i < N_FIGURES; i++)
-    snprintf(tmp[i], sizeof tmp[i], "%s/%s.png.tmp", dir, FIGURES[i]);
-
-  rc = scan_trajectory(path, &scan, err);
+  plot_scan scan;
+  int rc = scan_trajectory(path, &scan, err);
   if (rc != DOCK_OK)
     return rc;
 
-  /* The script lives in DIR beside the data; mkstemp gives it a name no concurrent run shares. */
-  int fd = mkstemp(script);
-  if (fd < 0)
-    return dock_fail(err, DOCK_ERR_IO, "cannot create the gnuplot script in %s: %s", dir, strerror(errno));
-  FILE *fp = fdopen(fd, "w");
-  if (fp == NULL) {
-    rc = dock_fail(err, DOCK_ERR_IO, "cannot write %s: %s", script, strerror(errno));
-    close(fd);
-    goto out;
-  }
+  char *script = NULL;
+  size_t len = 0;
+  FILE *fp = open_memstream(&script, &len);
+  if (fp == NULL)
+    return dock_fail(err, DOCK_ERR_IO, "plot: out of memory");
   write_script(fp, &scan);
   bool bad = ferror(fp) != 0;
   if (fclose(fp) != 0 || bad) {
-    rc = dock_fail(err, DOCK_ERR_IO, "cannot write %s: %s", script, strerror(errno));
-    goto out;
+    free(script);
+    return dock_fail(err, DOCK_ERR_IO, "plot: out of memory building the gnuplot script");
   }
-
-  rc = run_gnuplot(dir, strrchr(script, '/') + 1, err);
-  if (rc != DOCK_OK)
-    goto out;
-
-  /* Check every figure before publishing any, so a failure does not leave a mix of old and new. */
-  for (int i = 0; i < N_FIGURES; i++) {
-    struct stat st;
-    if (stat(tmp[i], &st) != 0 || !S_ISREG(st.st_mode) || st.st_size == 0) {
-      rc = dock_fail(err, DOCK_ERR_IO, "gnuplot left %s missing or empty", tmp[i]);
-      goto out;
-    }
-  }
-  for (int i = 0; i < N_FIGURES; i++) {
-    char final_path[1100];
-    snprintf(final_path, sizeof final_path, "%s/%s.png", dir, FIGURES[i]);
-    if (rename(tmp[i], final_path) != 0) {
-      rc = dock_fail(err, DOCK_ERR_IO, "cannot rename %s to %s: %s", tmp[i], final_path, strerror(errno));
-      goto out;
-    }
-  }
-
-out:
-  unlink(script);
-  if (rc != DOCK_OK)
-    for (int i = 0; i < N_FIGURES; i++)
-      unlink(tmp[i]);
+  rc = dock_gnuplot_render(dir, script, FIGURES, N_FIGURES, err);
+  free(script);
   return rc;
 }

@@ -5,6 +5,10 @@ dock_add_cunit_test(test_components test_components.c)
 target_link_libraries(test_components PRIVATE dock_impedance dock_latch_monitor dock_gnc dock_common)
 dock_add_cunit_test(test_paper test_paper.c)
 target_link_libraries(test_paper PRIVATE dock_sim)
+# The one gnuplot runner (dock-sim's and dock-explore's figures), against a fake gnuplot
+dock_add_cunit_test(test_gnuplot test_gnuplot.c)
+target_link_libraries(test_gnuplot PRIVATE dock_sim)
+target_compile_definitions(test_gnuplot PRIVATE WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/work")
 
 # dock-sim, as a user runs it.
 set(SIM $<TARGET_FILE:dock-sim>)
