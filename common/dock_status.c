@@ -23,6 +23,7 @@ const char *dock_status_name(int status)
     case DOCK_ERR_NUMERIC: return "numerical failure";
     case DOCK_ERR_STATE: return "wrong state";
     case DOCK_ERR_BAD_INPUT: return "bad input sample";
+    case DOCK_STOPPED: return "stopped";
     default: return "unknown status";
   }
 }

@@ -5,6 +5,8 @@
  * Functions return DOCK_OK (0) on success and a negative code on failure, as
  * Cyclone DDS's own API does. A function that fails also fills a dock_error
  * (when it takes one) with one human-readable line naming what was wrong.
+ * DOCK_STOPPED is no failure: the work was stopped on request (a signal) before its end,
+ * and what it finished is valid (a study writes it; dock-explore exits 130).
  */
 #ifndef DOCK_STATUS_H
 #define DOCK_STATUS_H
@@ -19,7 +21,8 @@ typedef enum dock_status {
   DOCK_ERR_IO = -2,           /**< a file could not be opened, read or written */
   DOCK_ERR_NUMERIC = -3,      /**< a numerical procedure failed (singular matrix, no root) */
   DOCK_ERR_STATE = -4,        /**< a call made in the wrong state (e.g. step after the run ended) */
-  DOCK_ERR_BAD_INPUT = -5     /**< an input sample is NaN, infinite or out of range */
+  DOCK_ERR_BAD_INPUT = -5,    /**< an input sample is NaN, infinite or out of range */
+  DOCK_STOPPED = -6           /**< stopped on request before the end; the finished part is valid */
 } dock_status;
 
 /** One line of diagnostic text that travels with a failing status. */

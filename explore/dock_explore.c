@@ -225,9 +225,6 @@ void dock_wilson(long k, long n, double z, double *lo, double *hi)
   *hi = k == n ? 1.0 : fmin(1.0, c + h);
 }
 
-/* ---------- first-impact latch ---------- */
-
-/* A status no library returns: the sink stopped the run because the answer is known. */
 /* ---------- parallel map ---------- */
 
 typedef struct pool {

@@ -1,14 +1,11 @@
 #include "explore_util.h"
 
 #include <errno.h>
-#include <fcntl.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <sys/types.h>
-#include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -65,84 +62,14 @@ int explore_make_dir(const char *dir, dock_error *err)
   return DOCK_OK;
 }
 
-int explore_gnuplot(const char *dir, const char *name, const char *script, dock_error *err)
+int explore_parse_long(const char *s, long lo, long hi, long *v)
 {
-  char sp[1100], tmp[1100], fin[1100];
-  snprintf(sp, sizeof sp, "%s/.%s.gp", dir, name);
-  snprintf(tmp, sizeof tmp, "%s/%s.png.tmp", dir, name);
-  snprintf(fin, sizeof fin, "%s/%s.png", dir, name);
-  FILE *fp = fopen(sp, "w");
-  if (fp == NULL) return dock_fail(err, DOCK_ERR_IO, "cannot write %s: %s", sp, strerror(errno));
-  fputs(script, fp);
-  if (fclose(fp) != 0) {
-    unlink(sp);
-    return dock_fail(err, DOCK_ERR_IO, "cannot write %s", sp);
-  }
-  int out[2];
-  if (pipe(out) != 0) {
-    unlink(sp);
-    return dock_fail(err, DOCK_ERR_IO, "pipe: %s", strerror(errno));
-  }
-  pid_t pid = fork();
-  if (pid < 0) {
-    close(out[0]);
-    close(out[1]);
-    unlink(sp);
-    return dock_fail(err, DOCK_ERR_IO, "fork: %s", strerror(errno));
-  }
-  if (pid == 0) {
-    int devnull = open("/dev/null", O_RDONLY);
-    if (devnull >= 0) dup2(devnull, STDIN_FILENO);
-    dup2(out[1], STDOUT_FILENO);
-    dup2(out[1], STDERR_FILENO);
-    close(out[0]);
-    if (chdir(dir) == 0) {
-      char arg[1100];
-      snprintf(arg, sizeof arg, ".%s.gp", name);
-      char *argv[] = {(char *)"gnuplot", arg, NULL};
-      execvp(argv[0], argv);
-    }
-    _exit(127);
-  }
-  close(out[1]);
-  char buf[512], last[240] = "";
-  ssize_t n;
-  size_t cur = 0;
-  char line[240];
-  while ((n = read(out[0], buf, sizeof buf)) != 0) {
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      break;
-    }
-    for (ssize_t i = 0; i < n; i++) {
-      if (buf[i] == '\n') {
-        if (cur > 0) {
-          line[cur] = '\0';
-          memcpy(last, line, cur + 1);
-        }
-        cur = 0;
-      } else if (cur + 1 < sizeof line) {
-        line[cur++] = buf[i];
-      }
-    }
-  }
-  close(out[0]);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  unlink(sp);
-  struct stat st;
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || stat(tmp, &st) != 0 || st.st_size == 0) {
-    unlink(tmp);
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
-      return dock_fail(err, DOCK_ERR_IO, "gnuplot not found: install gnuplot-nox");
-    return dock_fail(err, DOCK_ERR_IO, "gnuplot failed rendering %s: %s", fin, last[0] ? last : "no message");
-  }
-  if (rename(tmp, fin) != 0) {
-    unlink(tmp);
-    return dock_fail(err, DOCK_ERR_IO, "cannot rename %s: %s", tmp, strerror(errno));
-  }
-  return DOCK_OK;
+  char *e;
+  errno = 0;
+  long x = strtol(s, &e, 10);
+  if (*s == '\0' || *e != '\0' || errno != 0 || x < lo || x > hi) return -1;
+  *v = x;
+  return 0;
 }
 
 double explore_now(void)

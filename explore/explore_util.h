@@ -1,4 +1,5 @@
-/* Helpers of the dock-explore program: a growing text buffer, directories, gnuplot, progress. */
+/* Helpers of the dock-explore program: a growing text buffer, directories, numbers, progress.
+ * Figures go through the one gnuplot runner, sim/dock_gnuplot.h. */
 #ifndef EXPLORE_UTIL_H
 #define EXPLORE_UTIL_H
 
@@ -23,12 +24,8 @@ void sb_free(sbuf *b);
 /** mkdir -p */
 int explore_make_dir(const char *dir, dock_error *err);
 
-/**
- * Render DIR/NAME.png: @p script (gnuplot commands that set output to 'NAME.png.tmp') runs
- * with DIR as the working directory; the figure is renamed into place only if gnuplot exits 0
- * and left a non-empty file.
- */
-int explore_gnuplot(const char *dir, const char *name, const char *script, dock_error *err);
+/** A whole number from @p lo to @p hi in @p s. @return 0, or -1 if it is not one. */
+int explore_parse_long(const char *s, long lo, long hi, long *v);
 
 typedef struct progress {
   const char *label;

@@ -118,7 +118,8 @@ set(bad_inputs
     "zero_threads|--threads '0'|map^--threads^0"
     "empty_kt|range '400:300:3' is empty|fig4^--kt^400:300:3"
     "value_out_of_range|m1 = -5: out of range|map^--x^m1=-5:10:3"
-    "unknown_option|unknown option '--bogus'|map^--bogus^1")
+    "unknown_option|unknown option '--bogus'|map^--bogus^1"
+    "another_studys_option|--runs is an option of montecarlo, not of fig4|fig4^--runs^5")
 foreach(entry ${bad_inputs})
   string(REPLACE "^" ";" entry "${entry}")
   string(REPLACE "|" ";" parts "${entry}")
