@@ -37,6 +37,8 @@ static const row table[DP_COUNT] = {
   R(x2_0, "chaser", "m", -INF, true, INF, true, "-0.3", "initial probe tip position (coast approach)"),
   R(x1_0, "chaser", "m", -INF, true, INF, true, "x2_0 - L0 (every spring at rest)",
     "initial base position (coast approach); the paper's literal reading d = x2 - x1, x1(0) = 0 is x2_0 - L0 + 0.3 = -0.5"),
+  R(stroke_max, "chaser", "m", 0, true, INF, true, "none (no limit)",
+    "user limit on the arm's travel from its rest, abs(x2 - x1 - L0), either way; checked OK or FAILS on each run"),
   R(m3, "target", "kg", 0, true, INF, true, "20", "drogue (with latch) mass"),
   R(m4, "target", "kg", 0, true, INF, true, "2000", "Target base mass"),
   R(k_t, "target", "N/m", 0, true, INF, true, "360", "drogue-base link stiffness"),
@@ -58,7 +60,7 @@ static const row table[DP_COUNT] = {
   R(b_f, "impedance", "N s/m", 0, false, INF, true, "2 sqrt(m_f k_f) (eq. 29)", "impedance damping"),
   R(dt_control, "impedance", "s", 0, true, 1, false, "1e-3", "control period (zero-order hold)"),
   I(control_delay_steps, "impedance", 0, 1000, "0", "command applied this many periods late"),
-  R(F_c_max, "impedance", "N", 0, true, 1e9, false, "10000", "actuator force limit |F_c| (always finite: the plant refuses any command beyond it)"),
+  R(F_c_max, "impedance", "N", 0, true, 1e9, false, "10000", "actuator force limit on abs(F_c) (always finite: the plant refuses any command beyond it); the law saturates there, and a run that reaches it FAILS the limit"),
   E(load_cell, "impedance", load_cell_choices, "none",
     "probe load cell: none (the law has no force term, so m_f must be m2) or ideal (its reading feeds eq. 5)"),
   R(load_cell_bias, "impedance", "N", -INF, true, INF, true, "0", "load cell bias, added to the true contact force it measures"),
@@ -66,6 +68,8 @@ static const row table[DP_COUNT] = {
   E(plan, "approach", plan_choices, "eq28",
     "U when not given: eq28 (U_margin x eq. 28) or refine (U_margin x the simulated lowest first-impact latch)"),
   R(U, "approach", "m/s", 0, true, 100, false, "the planner's U_cmd", "approach velocity"),
+  R(U_max, "approach", "m/s", 0, true, INF, true, "none (no limit)",
+    "user limit on the approach velocity U (given or planned); checked OK or FAILS"),
   R(U_margin, "approach", "-", 1, false, 10, false, "1.1", "U_cmd = max(U_min, U_min_anchored) * U_margin"),
   R(e_I_wanted, "approach", "-", 0, true, 1, true, "0.02", "wanted e_I for the probe-mass design (inverse eq. 23)"),
   R(standoff, "approach", "m", 0, true, INF, true, "1.5", "guided: initial gap x3 - x2"),
@@ -100,13 +104,13 @@ static int *int_field(dock_params *p, dock_param_id id)
 void dock_params_defaults(dock_params *p)
 {
   memset(p, 0, sizeof *p);
-  p->m1 = 1500; p->m2 = 40; p->L0 = 0.5; p->x2_0 = -0.3; p->x1_0 = NAN;
+  p->m1 = 1500; p->m2 = 40; p->L0 = 0.5; p->x2_0 = -0.3; p->x1_0 = NAN; p->stroke_max = INF;
   p->m3 = 20; p->m4 = 2000; p->k_t = 360; p->b_t = 0; p->l_t = 0.5;
   p->k_ty = 100; p->b_ty = 0; p->r2y = 0.3; p->r3x = 0.1; p->theta_deg = 45; p->x3_0 = 0.3;
   p->contact = DOCK_CONTACT_KV; p->K_i = 1e4; p->t_imp = NAN; p->e_star = 1; p->hc_exponent = 1.5;
   p->m_f = NAN; p->k_f = 513.3; p->b_f = NAN; p->dt_control = 1e-3;
   p->control_delay_steps = 0; p->F_c_max = 1e4; p->load_cell = DOCK_LOAD_CELL_NONE; p->load_cell_bias = 0;
-  p->approach = DOCK_APPROACH_COAST; p->plan = DOCK_PLAN_EQ28; p->U = NAN; p->U_margin = 1.1; p->e_I_wanted = 0.02;
+  p->approach = DOCK_APPROACH_COAST; p->plan = DOCK_PLAN_EQ28; p->U = NAN; p->U_max = INF; p->U_margin = 1.1; p->e_I_wanted = 0.02;
   p->standoff = 1.5; p->thrust_max = 300; p->thrust_cutoff = 0.05; p->v_gain = 2;
   p->T = 20; p->settle_time = 3;
 }

@@ -45,11 +45,11 @@ typedef enum dock_approach {
 
 /** Parameter identifiers, in table order. */
 typedef enum dock_param_id {
-  DP_m1, DP_m2, DP_L0, DP_x2_0, DP_x1_0,
+  DP_m1, DP_m2, DP_L0, DP_x2_0, DP_x1_0, DP_stroke_max,
   DP_m3, DP_m4, DP_k_t, DP_b_t, DP_l_t, DP_k_ty, DP_b_ty, DP_r2y, DP_r3x, DP_theta_deg, DP_x3_0,
   DP_contact, DP_K_i, DP_t_imp, DP_e_star, DP_hc_exponent,
   DP_m_f, DP_k_f, DP_b_f, DP_dt_control, DP_control_delay_steps, DP_F_c_max, DP_load_cell, DP_load_cell_bias,
-  DP_approach, DP_plan, DP_U, DP_U_margin, DP_e_I_wanted, DP_standoff, DP_thrust_max, DP_thrust_cutoff, DP_v_gain,
+  DP_approach, DP_plan, DP_U, DP_U_max, DP_U_margin, DP_e_I_wanted, DP_standoff, DP_thrust_max, DP_thrust_cutoff, DP_v_gain,
   DP_T, DP_settle_time,
   DP_COUNT
 } dock_param_id;
@@ -62,6 +62,7 @@ typedef struct dock_params {
   double L0;          /**< [m] probe rest offset x2 - x1 */
   double x2_0;        /**< [m] initial probe tip position (coast approach) */
   double x1_0;        /**< [m] initial base position (coast approach; default x2_0 - L0: every spring at rest) */
+  double stroke_max;  /**< [m] user limit on the arm's travel |x2 - x1 - L0| (default +inf: none) */
   /* [target] */
   double m3;          /**< [kg] drogue with latch */
   double m4;          /**< [kg] Target base */
@@ -93,6 +94,7 @@ typedef struct dock_params {
   int approach;       /**< [-] dock_approach */
   int plan;           /**< [-] dock_plan: how U is planned when not given */
   double U;           /**< [m/s] approach velocity (default: the planner's U_cmd) */
+  double U_max;       /**< [m/s] user limit on the approach velocity (default +inf: none) */
   double U_margin;    /**< [-] U_cmd = max(U_min, U_min_anchored) * U_margin */
   double e_I_wanted;  /**< [-] wanted e_I for the probe-mass design (inverse of eq. 23) */
   double standoff;    /**< [m] guided approach: initial gap x3 - x2 */

@@ -1,8 +1,8 @@
 # The in-process run (the lockstep contract the DDS stack reproduces), its files, its figures.
-add_library(dock_run STATIC dock_run.c dock_warnings.c)
+add_library(dock_run STATIC dock_run.c dock_warnings.c dock_limits.c)
 target_include_directories(dock_run PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(dock_run PUBLIC dock_plant_sensors dock_impedance dock_latch_monitor dock_gnc)
-dock_export_library(dock_run run dock_run.h dock_warnings.h)
+dock_export_library(dock_run run dock_run.h dock_warnings.h dock_limits.h)
 
 add_library(dock_output STATIC dock_output.c)
 target_link_libraries(dock_output PUBLIC dock_run PkgConfig::CJSON)

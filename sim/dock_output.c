@@ -209,6 +209,20 @@ static void add_loads(cJSON *o, const dock_loads *l, const plant_event *events, 
   }
 }
 
+cJSON *dock_limits_json(const dock_limit l[DOCK_N_LIMITS])
+{
+  cJSON *j = cJSON_CreateObject();
+  for (int i = 0; i < DOCK_N_LIMITS; i++) {
+    cJSON *e = cJSON_AddObjectToObject(j, l[i].name);
+    cJSON_AddStringToObject(e, "quantity", l[i].quantity);
+    cJSON_AddStringToObject(e, "unit", l[i].unit);
+    add_exact(e, "value", l[i].value);
+    add_exact(e, "limit", l[i].limit); /* null: no limit */
+    cJSON_AddStringToObject(e, "verdict", dock_limit_state_name(l[i].state));
+  }
+  return j;
+}
+
 cJSON *dock_summary_json(const dock_params *prm, const dock_run_result *res, const plant_event *events,
                          int n_events)
 {
@@ -233,6 +247,10 @@ cJSON *dock_summary_json(const dock_params *prm, const dock_run_result *res, con
   cJSON_AddNumberToObject(o, "rejected_commands", (double)res->rejected_commands);
   add_loads(o, &res->loads, events, n_events);
   if (prm != NULL) {
+    dock_limit lim[DOCK_N_LIMITS];
+    dock_limits_check(prm, res->U, &res->loads, lim);
+    cJSON_AddItemToObject(o, "limits", dock_limits_json(lim));
+    cJSON_AddBoolToObject(o, "limits_ok", dock_limits_ok(lim));
     dock_warning w[DOCK_MAX_WARNINGS];
     int nw = dock_warnings(prm, &res->loads, w);
     cJSON *wj = cJSON_AddArrayToObject(o, "warnings");

@@ -11,6 +11,7 @@
 
 #include <stdio.h>
 
+#include "dock_limits.h"
 #include "dock_run.h"
 
 #ifdef __cplusplus
@@ -62,6 +63,9 @@ int dock_trajectory_format_row(const dock_row *row, char *buf, size_t len);
 struct cJSON;
 int dock_summary_write(const char *dir, const dock_params *prm, const dock_run_result *res,
                        const plant_event *events, int n_events, const struct cJSON *extra, dock_error *err);
+
+/** The user's limits as {"U_max": {quantity, unit, value, limit, verdict}, ...} (caller deletes it). */
+struct cJSON *dock_limits_json(const dock_limit l[DOCK_N_LIMITS]);
 
 /** Build the summary JSON object (caller deletes it). */
 struct cJSON *dock_summary_json(const dock_params *prm, const dock_run_result *res, const plant_event *events,

@@ -7,6 +7,7 @@
 #include <time.h>
 
 #include "dock_cli.h"
+#include "dock_limits.h"
 #include "dock_output.h"
 #include "dock_warnings.h"
 #include "dock_refine.h"
@@ -44,6 +45,18 @@ static void print_text_summary(const dock_run_result *res)
   printf("max_penetration    %.6g m\n", s->max_penetration);
   if (s->has_t_model_limit) printf("model limit at     %.9f s (penetration reached r3x)\n", s->t_model_limit);
   printf("samples            %lld (t_end %.3f s)\n", (long long)res->samples, res->t_end);
+}
+
+/* The user's limits, one line each: OK, FAILS or no limit given. */
+static void print_limits(const dock_params *prm, const dock_run_result *res)
+{
+  dock_limit lim[DOCK_N_LIMITS];
+  dock_limits_check(prm, res->U, &res->loads, lim);
+  for (int i = 0; i < DOCK_N_LIMITS; i++) {
+    char line[200];
+    dock_limit_format(&lim[i], line, sizeof line);
+    printf("limit %-12s %s\n", lim[i].name, line);
+  }
 }
 
 static int run_bench(const dock_params *prm, long runs)
@@ -205,6 +218,7 @@ static int run(int argc, char **argv)
     cJSON_Delete(o);
   } else {
     print_text_summary(&res);
+    print_limits(&prm, &res);
     dock_warning w[DOCK_MAX_WARNINGS];
     int nw = dock_warnings(&prm, &res.loads, w);
     for (int i = 0; i < nw; i++) fprintf(stderr, "dock-sim: warning: %s\n", w[i].text);

@@ -49,6 +49,9 @@ add_test(NAME sim_given_mission_parameters_not_called_defaults
 # summary.json's peak loads, strokes and contact durations against the rows and events (issue 15)
 add_test(NAME sim_summary_loads_match_the_rows
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_loads.py ${SIM} ${CMAKE_CURRENT_BINARY_DIR}/loads --set U=0.303)
+# The user's limits U_max, stroke_max and F_c_max: OK and FAILS as the rows say (issue 15, item 5)
+add_test(NAME sim_limits_judged_from_the_rows
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_limits.py ${SIM} ${CMAKE_CURRENT_BINARY_DIR}/limits)
 add_test(NAME sim_writes_identical_trajectories_twice
          COMMAND ${CMAKE_COMMAND} -DSIM=${SIM} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/determinism
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_determinism.cmake)
