@@ -106,10 +106,20 @@ int dock_dispersion_parse(const char *text, dock_dispersion *d, dock_error *err)
 void dock_dispersion_format(const dock_dispersion *d, char *buf, size_t len)
 {
   const char *kind = d->kind == DOCK_DISP_NORMAL ? "normal" : "uniform";
+  const dock_param_info *in = dock_param_info_of(d->id);
   if (d->relative)
-    snprintf(buf, len, "%s=%s:%.10g%%", dock_param_info_of(d->id)->name, kind, d->amount * 100.0);
-  else
-    snprintf(buf, len, "%s=%s:%.10g", dock_param_info_of(d->id)->name, kind, d->amount);
+    snprintf(buf, len, "%s=%s:%.10g%%", in->name, kind, d->amount * 100.0);
+  else if (strcmp(in->unit, "-") == 0)
+    snprintf(buf, len, "%s=%s:%.10g (absolute)", in->name, kind, d->amount);
+  else /* no %: an amount in the parameter's unit, which the text says (k_t=10 is not 10 %) */
+    snprintf(buf, len, "%s=%s:%.10g %s (absolute)", in->name, kind, d->amount, in->unit);
+}
+
+bool dock_dispersions_any(const dock_dispersion *d, int n)
+{
+  for (int i = 0; i < n; i++)
+    if (d[i].amount > 0) return true;
+  return false;
 }
 
 /* ---------- PRNG ---------- */
@@ -190,13 +200,36 @@ int dock_dispersion_check(const dock_params *nominal, const dock_dispersion *d, 
   return DOCK_OK;
 }
 
+/* 64-bit FNV-1a of a parameter's name: its stream's key, stable when the table is reordered. */
+static uint64_t name_key(const char *name)
+{
+  uint64_t h = 1469598103934665603ull;
+  for (const unsigned char *c = (const unsigned char *)name; *c; c++) {
+    h ^= *c;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+void dock_disperse_stream(dock_rng *g, uint64_t seed, uint64_t run, dock_param_id id)
+{
+  uint64_t k = name_key(dock_param_info_of(id)->name);
+  dock_rng_seed(g, seed ^ dock_splitmix64(&k), run);
+}
+
+uint64_t dock_robust_draws_seed(uint64_t seed)
+{
+  uint64_t x = seed ^ 0x526f627573742121ull; /* "Robust!!": a domain of its own */
+  return dock_splitmix64(&x) >> 11;          /* 53 bits: exact as a JSON number */
+}
+
 int dock_disperse(const dock_params *nominal, const dock_dispersion *d, int n_disp, uint64_t seed, uint64_t run,
                   dock_params *out, double *values, dock_error *err)
 {
-  dock_rng g;
-  dock_rng_seed(&g, seed, run);
   *out = *nominal;
   for (int i = 0; i < n_disp; i++) {
+    dock_rng g; /* each parameter its own stream: the draws do not depend on the options' order */
+    dock_disperse_stream(&g, seed, run, d[i].id);
     double v0 = dock_params_get(nominal, d[i].id);
     double w = d[i].amount * (d[i].relative ? fabs(v0) : 1.0);
     double z = d[i].kind == DOCK_DISP_NORMAL ? dock_rng_normal(&g) : 2.0 * dock_rng_uniform(&g) - 1.0;

@@ -58,12 +58,18 @@ typedef struct dock_dispersion {
 #define DOCK_MAX_DISPERSIONS 16
 
 int dock_dispersion_parse(const char *text, dock_dispersion *d, dock_error *err);
-/** Text of a dispersion, e.g. "k_t=uniform:10%" (for the JSON). */
+/**
+ * Text of a dispersion, e.g. "k_t=uniform:10%", or for an amount in the parameter's own unit
+ * "k_t=uniform:10 N/m (absolute)" (for the JSON and the reports: `k_t=10` is not 10 %).
+ */
 void dock_dispersion_format(const dock_dispersion *d, char *buf, size_t len);
+/** Whether any of @p d disperses anything (an amount above 0): if not, every run is the nominal one. */
+bool dock_dispersions_any(const dock_dispersion *d, int n);
 
 /**
- * xoshiro256** (Blackman and Vigna), state seeded by splitmix64. Run i of a study seeded S
- * uses the stream dock_rng_seed(S, i): a function of (S, i) alone, whatever thread runs it.
+ * xoshiro256** (Blackman and Vigna), state seeded by splitmix64. Run i of a study seeded S draws
+ * each parameter from a stream of (S, i, the parameter) alone (dock_disperse_stream), whatever
+ * thread runs it.
  */
 typedef struct dock_rng {
   uint64_t s[4];
@@ -78,8 +84,24 @@ double dock_rng_uniform(dock_rng *g);
 double dock_rng_normal(dock_rng *g);
 
 /**
- * Draw run @p run of a Monte Carlo study: @p nominal (finalized) with each dispersion applied in
- * order, re-finalized. The drawn values go to @p values[i] (the parameter's value).
+ * The stream parameter @p id draws from in run @p run of a study seeded @p seed: xoshiro256**
+ * seeded by dock_rng_seed(seed ^ splitmix64(FNV-1a of the parameter's name), run). One stream per
+ * parameter, so that a run's draws do not depend on the order of the --disperse options, and
+ * adding a dispersion leaves the other parameters' draws as they were.
+ */
+void dock_disperse_stream(dock_rng *g, uint64_t seed, uint64_t run, dock_param_id id);
+
+/**
+ * The seed of the draws a `dock-design --robust` search with --seed @p seed makes (a domain of
+ * its own, 53 bits): `dock-explore montecarlo --seed dock_robust_draws_seed(S)` repeats them,
+ * and any other seed, S itself included, checks the search's answer on draws it did not see.
+ */
+uint64_t dock_robust_draws_seed(uint64_t seed);
+
+/**
+ * Draw run @p run of a Monte Carlo study: @p nominal (finalized) with each dispersion applied
+ * (each from its own stream, dock_disperse_stream), re-finalized. The drawn values go to
+ * @p values[i] (the parameter's value).
  * @return DOCK_OK or DOCK_ERR_BAD_PARAM if a drawn value leaves the parameter's valid range.
  */
 int dock_disperse(const dock_params *nominal, const dock_dispersion *d, int n_disp, uint64_t seed, uint64_t run,

@@ -5,9 +5,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "dock_design.h"
+
 typedef struct mc_ctx {
   dock_params nominal;
   const dock_refine_opts *o;
+  uint64_t seed;          /* the draws' seed: dock_robust_draws_seed(o->seed) */
 } mc_ctx;
 
 typedef struct mc_slot {
@@ -18,7 +21,7 @@ static int mc_work(void *ctx, long i, void *slot, plant *pl, dock_error *err)
 {
   mc_ctx *c = ctx;
   dock_params p;
-  int rc = dock_disperse(&c->nominal, c->o->disp, c->o->n_disp, c->o->seed, (uint64_t)i, &p, NULL, err);
+  int rc = dock_disperse(&c->nominal, c->o->disp, c->o->n_disp, c->seed, (uint64_t)i, &p, NULL, err);
   if (rc != DOCK_OK) return rc;
   bool first = false;
   rc = dock_refine_latches_first(&p, &c->nominal, pl, true, &first, err);
@@ -28,16 +31,13 @@ static int mc_work(void *ctx, long i, void *slot, plant *pl, dock_error *err)
   return rc == DOCK_ERR_BAD_PARAM ? rc : DOCK_OK;
 }
 
-/* --robust: P(first-impact latch) over o->runs dispersed runs (the same seeds at every velocity:
- * common random numbers) is at least o->P. */
-static int robust_judge(void *ctx, const dock_params *p, bool *pass, double *P, long *runs, long *errors,
-                        dock_error *err)
+int dock_robust_probability(const dock_params *p, const dock_refine_opts *o, double *P, long *errors, dock_error *err)
 {
-  const dock_refine_opts *o = ctx;
   mc_ctx c;
   c.nominal = *p;
   dock_explore_hold_design(&c.nominal);
   c.o = o;
+  c.seed = dock_robust_draws_seed(o->seed);
   long n = o->runs;
   mc_slot *slots = calloc((size_t)n, sizeof *slots);
   unsigned char *done = calloc((size_t)n, 1);
@@ -55,9 +55,41 @@ static int robust_judge(void *ctx, const dock_params *p, bool *pass, double *P, 
   }
   free(slots);
   free(done);
-  *runs += n;
   *P = (double)k / (double)n;
+  return rc;
+}
+
+/* --robust: P(first-impact latch) over o->runs dispersed runs (the same draws at every velocity:
+ * common random numbers) is at least o->P. */
+static int robust_judge(void *ctx, const dock_params *p, bool *pass, double *P, long *runs, long *errors,
+                        dock_error *err)
+{
+  const dock_refine_opts *o = ctx;
+  int rc = dock_robust_probability(p, o, P, errors, err);
+  *runs += o->runs;
   *pass = *P >= o->P;
+  return rc;
+}
+
+/* Every dispersion inside its parameter's range: U's at both ends of the velocity scan (the
+ * scenario's own U is not the nominal one: the search sets it). */
+static int check_dispersions(const dock_params *prm, const dock_refine_opts *o, dock_error *err)
+{
+  dock_design d;
+  int rc = dock_design_compute(prm, &d, err);
+  if (rc != DOCK_OK) return rc;
+  double U_req = dock_design_U_required(&d);
+  for (int i = 0; i < o->n_disp && rc == DOCK_OK; i++) {
+    if (o->disp[i].id != DP_U) {
+      rc = dock_dispersion_check(prm, &o->disp[i], err);
+      continue;
+    }
+    dock_params at = *prm;
+    at.U = U_req * o->scan_lo;
+    rc = dock_dispersion_check(&at, &o->disp[i], err);
+    at.U = U_req * o->scan_hi;
+    if (rc == DOCK_OK) rc = dock_dispersion_check(&at, &o->disp[i], err);
+  }
   return rc;
 }
 
@@ -65,11 +97,8 @@ int dock_refine_robust(const dock_params *prm, const dock_refine_opts *o, dock_r
 {
   if (!(o->P > 0 && o->P <= 1)) return dock_fail(err, DOCK_ERR_BAD_PARAM, "--robust P = %g must be in (0, 1]", o->P);
   if (o->runs < 1) return dock_fail(err, DOCK_ERR_BAD_PARAM, "--runs must be at least 1");
-  for (int i = 0; i < o->n_disp; i++) {
-    int rc = dock_dispersion_check(prm, &o->disp[i], err);
-    if (rc != DOCK_OK) return rc;
-  }
-  /* With no dispersion the runs are all the same: still a valid (if wasteful) estimate. */
+  int rc = check_dispersions(prm, o, err);
+  if (rc != DOCK_OK) return rc;
+  /* With nothing dispersed the runs are all the same: the answer is --refine's (the caller says so). */
   return dock_refine_search(prm, o, robust_judge, (void *)o, r, err);
 }
-

@@ -8,7 +8,7 @@ add_library(dock_gnc_refine STATIC dock_refine.c)
 target_link_libraries(dock_gnc_refine PUBLIC dock_gnc dock_run)
 
 # The planner's analysis as a report: table or --json.
-add_executable(dock-design dock_design_main.c)
+add_executable(dock-design dock_design_main.c dock_design_report.c)
 # --robust (explore/dock_robust.c) runs Monte Carlo on the explorer: only this tool links it.
 target_link_libraries(dock-design PRIVATE dock_gnc dock_explore PkgConfig::CJSON)
 

@@ -174,3 +174,9 @@ int dock_design_compute(const dock_params *prm, dock_design *d, dock_error *err)
 double dock_design_settling_constant(void) { return settling_constant_2pct(); }
 
 double dock_design_U_required(const dock_design *d) { return fmax(d->U_min, d->U_min_anchored); }
+
+void dock_design_plan_at(dock_design *d, double U)
+{
+  d->U_planned = U;
+  d->req2_ok = U >= dock_design_U_required(d);
+}

@@ -64,6 +64,12 @@ double dock_design_settling_constant(void);
 /** [m/s] The velocity the 2nd requirement asks for: max(U_min, U_min_anchored). */
 double dock_design_U_required(const dock_design *d);
 
+/**
+ * Plan the approach at @p U [m/s] instead (a simulation search's U_cmd, dock-design --refine or
+ * --robust, when the scenario gives no U): U_planned and the 2nd requirement follow it.
+ */
+void dock_design_plan_at(dock_design *d, double U);
+
 #ifdef __cplusplus
 }
 #endif
