@@ -20,7 +20,8 @@ const char *study_verdict_name(int v)
 
 const char *study_verdict_colour(int v) { return VERDICT_COLOURS[v >= 0 && v <= STUDY_N_VERDICTS ? v : 0]; }
 
-const char STUDY_PLOT_SETUP[] = DOCK_GNUPLOT_TERM "set datafile separator ','\nset grid\n";
+/* no enhanced text: a label prints as written, so k_ty and e_star read as the names the user typed */
+const char STUDY_PLOT_SETUP[] = DOCK_GNUPLOT_TERM_PLAIN "set datafile separator ','\nset grid\n";
 
 void study_csv_num(sbuf *b, double v)
 {
@@ -84,9 +85,10 @@ cJSON *study_json_base(const study_out *o, const char *study, const dock_params 
     char buf[64];
     dock_params_format(prm, (dock_param_id)i, buf, sizeof buf);
     const dock_param_info *in = dock_param_info_of((dock_param_id)i);
+    double v = dock_params_get(prm, (dock_param_id)i);
     if (in->kind == DOCK_PARAM_ENUM) cJSON_AddStringToObject(sc, in->name, buf);
-    else if (isfinite(dock_params_get(prm, (dock_param_id)i))) cJSON_AddNumberToObject(sc, in->name, dock_params_get(prm, (dock_param_id)i));
-    else cJSON_AddStringToObject(sc, in->name, buf);
+    else if (isfinite(v)) cJSON_AddNumberToObject(sc, in->name, v);
+    else cJSON_AddNullToObject(sc, in->name); /* as in every JSON: U to be planned, a limit not given */
   }
   return root;
 }

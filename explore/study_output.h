@@ -24,7 +24,8 @@ const char *study_verdict_name(int v);
 /** Colour of verdict code @p v in every figure ("#rrggbb"; 0 is white). */
 const char *study_verdict_colour(int v);
 
-/** gnuplot's first lines in every study figure: the terminal (as `term`), CSV input, a grid. */
+/** gnuplot's first lines in every study figure: the terminal (as `term`, without enhanced text:
+ *  labels print as written), CSV input, a grid. Every axis label ends with its unit in brackets. */
 extern const char STUDY_PLOT_SETUP[];
 
 /** Append ",v" (%.17g: reads back the same double), or "," for NaN (an empty CSV cell). */

@@ -37,6 +37,9 @@ typedef struct fig4_study {
   f4_curve *cv;
   f4_point *pts;
   unsigned char *dc, *dp;
+  bool case_F;               /* the scenario's mission is case F's: the paper's point applies */
+  char not_case_F[160];      /* otherwise, the parameters that differ */
+  double *pair_eq28, *pair_anch; /* [m/s] eq. 28 (as printed, anchored) per mass pair (m2 slow, m3 fast) */
   bool paper_done;           /* the paper's point was searched */
   dock_refine_result paper;  /* at k_t = 360, k_f = 513.3 with the scenario's masses */
   dock_params paper_prm;
@@ -210,7 +213,46 @@ static int check_axes(const fig4_study *s, dock_error *err)
   return DOCK_OK;
 }
 
-/* The paper's point: k_t = 360, k_f = 513.3 with the scenario's masses (not fatal: left out). */
+/* The physical parameters of the paper's figure 4 besides k_t and k_f: its point k_f = 513.3 at
+ * k_t = 360 belongs to case F's mission, and means nothing on another one. */
+static const dock_param_id CASE_F_MISSION[] = {DP_m1, DP_m2, DP_m3, DP_m4, DP_b_t, DP_l_t, DP_k_ty, DP_b_ty,
+                                               DP_r2y, DP_theta_deg, DP_contact, DP_K_i, DP_e_star};
+
+static void check_case_F(fig4_study *s)
+{
+  dock_params f;
+  dock_params_defaults(&f);
+  s->case_F = true;
+  s->not_case_F[0] = '\0';
+  for (size_t i = 0; i < sizeof CASE_F_MISSION / sizeof CASE_F_MISSION[0]; i++) {
+    dock_param_id id = CASE_F_MISSION[i];
+    if (dock_params_get(&s->base, id) == dock_params_get(&f, id)) continue;
+    size_t n = strlen(s->not_case_F);
+    snprintf(s->not_case_F + n, sizeof s->not_case_F - n, "%s%s", s->case_F ? "" : ", ", dock_param_info_of(id)->name);
+    s->case_F = false;
+  }
+}
+
+/* eq. 28 for each mass pair: it does not depend on k_t or k_f, so one line per pair. */
+static int pair_lines(fig4_study *s, dock_error *err)
+{
+  int n = s->m2.n * s->m3.n;
+  s->pair_eq28 = calloc((size_t)n, sizeof *s->pair_eq28);
+  s->pair_anch = calloc((size_t)n, sizeof *s->pair_anch);
+  if (s->pair_eq28 == NULL || s->pair_anch == NULL) return dock_fail(err, DOCK_ERR_IO, "out of memory");
+  for (int i = 0; i < n; i++) {
+    dock_params p;
+    dock_design d;
+    point_params(s, (long)i * s->kt.n, &p, err); /* point pidx has pair pidx / kt.n, k_t first */
+    int rc = dock_design_compute(&p, &d, err);
+    if (rc != DOCK_OK) return rc;
+    s->pair_eq28[i] = d.U_min;
+    s->pair_anch[i] = d.U_min_anchored;
+  }
+  return DOCK_OK;
+}
+
+/* The paper's point: k_t = 360, k_f = 513.3 with case F's masses (not fatal: left out). */
 static void paper_point(fig4_study *s)
 {
   dock_error e;
@@ -244,8 +286,9 @@ static int fig4_run(void *st, const study_run_env *env, dock_error *err)
     rc = dock_parallel_for(s->np, sizeof *s->pts, s->pts, s->dp, point_work, s, &env->par, err);
     if (env->phase) env->phase(env->phase_user, NULL);
   }
-  if (rc != DOCK_OK) return rc;
-  paper_point(s);
+  if (rc != DOCK_OK || (rc = pair_lines(s, err)) != DOCK_OK) return rc;
+  check_case_F(s);
+  if (s->case_F) paper_point(s);
   return study_count_done(s->dp, s->np) < s->np ? DOCK_STOPPED : DOCK_OK;
 }
 
@@ -331,43 +374,100 @@ static int write_json(const fig4_study *s, const study_out *o, long runs, dock_e
   cJSON_AddNumberToObject(sr, "tol", s->ro.tol);
   cJSON_AddNumberToObject(sr, "golden_steps", s->golden);
   cJSON_AddNumberToObject(root, "simulations", (double)runs);
-  if (s->paper_done) add_paper_point(root, s);
+  if (s->paper_done) {
+    add_paper_point(root, s);
+  } else if (!s->case_F) { /* the paper's point is case F's: on another mission it is not shown */
+    char t[240];
+    snprintf(t, sizeof t, "not case F (%s %s): the paper's k_f = 513.3 at k_t = 360 does not apply", s->not_case_F,
+             strchr(s->not_case_F, ',') ? "differ" : "differs");
+    cJSON_AddNullToObject(root, "paper_point");
+    cJSON_AddStringToObject(root, "paper_point_note", t);
+  }
   int rc = study_write_json(o->dir, "fig4", root, err);
   cJSON_Delete(root);
   return rc;
 }
 
-static int write_plot(const fig4_study *s, const char *dir, dock_error *err)
+/* Panel 1: the best k_f / k_t against k_t, one curve per mass pair (and the paper's point on case F). */
+static void plot_best_ratio(const fig4_study *s, sbuf *g)
 {
-  sbuf g = {0};
-  sb_printf(&g, "%sset terminal @term size 1100,900\nset output 'fig4.png.tmp'\n"
-                "set multiplot layout 2,1 title 'Figure 4 by simulation search: k_f with the lowest first-impact latch velocity'\n"
-                "set key outside right\nset xlabel 'k_t [N/m]'\nset ylabel 'k_f / k_t'\nset yrange [0:*]\n"
-                "set title 'best k_f / k_t (grid %g..%g, %d values, then %d golden-section steps)'\nplot ",
-            STUDY_PLOT_SETUP, s->kfr.lo, s->kfr.hi, s->kfr.n, s->golden);
+  sb_printf(g, "set title 'best k_f/k_t against k_t (grid %g..%g x %d, %d golden steps)'\n"
+               "set xlabel 'k_t [N/m]'\nset ylabel 'k_f/k_t [-]'\nset yrange [0:*]\nplot ",
+            s->kfr.lo, s->kfr.hi, s->kfr.n, s->golden);
   for (int i2 = 0; i2 < s->m2.n; i2++)
     for (int i3 = 0; i3 < s->m3.n; i3++) {
       double m2 = dock_range_value(&s->m2, i2), m3 = dock_range_value(&s->m3, i3);
-      sb_printf(&g, "'fig4.csv' skip 1 using (($1==%.17g && $2==%.17g) ? $3 : NaN):5 with linespoints linewidth 2 "
-                    "pointtype 7 title 'm_2 = %g, m_3 = %g', ",
+      sb_printf(g, "'fig4.csv' skip 1 using (($1==%.17g && $2==%.17g) ? $3 : NaN):5 with linespoints linewidth 2 "
+                   "pointtype 7 title 'm2 = %g kg, m3 = %g kg', ",
                 m2, m3, m2, m3);
     }
-  sb_printf(&g, "'fig4.csv' skip 1 using 3:($12 == 1 ? $5 : NaN) with points pointtype 6 pointsize 2.5 linecolor rgb 'black' "
-                "title 'U at scan floor', "
-                "'+' using (360):(513.3/360) every ::0::0 with points pointtype 3 pointsize 2.5 linecolor rgb 'black' "
-                "title \"paper: k_f = 513.3 at k_t = 360\"\n"
-                "set title 'lowest first-impact latch velocity found (solid) and eq. 28 as printed (dashed)'\n"
-                "set ylabel 'U [m/s]'\nset yrange [*:*]\nplot ");
+  sb_printf(g, "'fig4.csv' skip 1 using 3:($12 == 1 ? $5 : NaN) with points pointtype 6 pointsize 2.5 linecolor rgb 'black' "
+               "title 'U at scan floor'");
+  if (s->case_F)
+    sb_printf(g, ", '+' using (360):(513.3/360) every ::0::0 with points pointtype 3 pointsize 2.5 linecolor rgb 'black' "
+                 "title 'paper (case F): k_f = 513.3 N/m at k_t = 360 N/m'");
+  sb_printf(g, "\n");
+}
+
+/* Panel 2: the lowest first-impact latch velocity found per k_t (at its best k_f), and eq. 28. */
+static void plot_best_U(const fig4_study *s, sbuf *g)
+{
+  sb_printf(g, "set title 'lowest first-impact latch velocity at the best k_f (solid), eq. 28 as printed (dashed)'\n"
+               "set xlabel 'k_t [N/m]'\nset ylabel 'U [m/s]'\nset yrange [*:*]\nplot ");
   int lt = 1;
   for (int i2 = 0; i2 < s->m2.n; i2++)
     for (int i3 = 0; i3 < s->m3.n; i3++, lt++) {
       double m2 = dock_range_value(&s->m2, i2), m3 = dock_range_value(&s->m3, i3);
-      sb_printf(&g, "%s'fig4.csv' skip 1 using (($1==%.17g && $2==%.17g) ? $3 : NaN):6 with linespoints linewidth 2 "
-                    "pointtype 7 linecolor %d title 'm_2 = %g, m_3 = %g', "
-                    "'fig4.csv' skip 1 using (($1==%.17g && $2==%.17g) ? $3 : NaN):8 with lines dashtype 2 linecolor %d notitle",
+      sb_printf(g, "%s'fig4.csv' skip 1 using (($1==%.17g && $2==%.17g) ? $3 : NaN):6 with linespoints linewidth 2 "
+                   "pointtype 7 linecolor %d title 'm2 = %g kg, m3 = %g kg', "
+                   "'fig4.csv' skip 1 using (($1==%.17g && $2==%.17g) ? $3 : NaN):8 with lines dashtype 2 linecolor %d notitle",
                 lt > 1 ? ", " : "", m2, m3, lt, m2, m3, m2, m3, lt);
     }
-  sb_printf(&g, "\nunset multiplot\nunset output\n");
+  sb_printf(g, "\n");
+}
+
+/* One colour per k_t curve (then the colours again, dashed). */
+static const char *const CURVE_COLOURS[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
+                                            "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+#define N_CURVE_COLOURS ((int)(sizeof CURVE_COLOURS / sizeof CURVE_COLOURS[0]))
+
+/* Panel per mass pair: the lowest first-impact latch velocity against k_f, one curve per k_t, the
+ * best k_f of each k_t, and eq. 28 (which does not depend on k_f or k_t). */
+static void plot_pair(const fig4_study *s, int i2, int i3, sbuf *g)
+{
+  double m2 = dock_range_value(&s->m2, i2), m3 = dock_range_value(&s->m3, i3);
+  int pair = i2 * s->m3.n + i3;
+  sb_printf(g, "set title 'lowest first-impact latch velocity against k_f, m2 = %g kg, m3 = %g kg'\n"
+               "set xlabel 'k_f [N/m]'\nset ylabel 'U [m/s]'\nset yrange [*:*]\nplot ",
+            m2, m3);
+  for (int ik = 0; ik < s->kt.n; ik++) {
+    double kt = dock_range_value(&s->kt, ik);
+    sb_printf(g, "'fig4_curves.csv' skip 1 using (($1==%.17g && $2==%.17g && $3==%.17g) ? $5 : NaN):6 with linespoints "
+                 "linewidth 2 pointtype 7 pointsize 0.6 linecolor rgb '%s' dashtype %d title 'k_t = %g N/m', ",
+              m2, m3, kt, CURVE_COLOURS[ik % N_CURVE_COLOURS], 1 + ik / N_CURVE_COLOURS, kt);
+  }
+  sb_printf(g, "'fig4.csv' skip 1 using (($1==%.17g && $2==%.17g) ? $4 : NaN):6 with points pointtype 4 pointsize 2 "
+               "linecolor rgb 'black' title 'best k_f per k_t', "
+               "%.17g with lines dashtype 2 linewidth 2 linecolor rgb 'black' title 'eq. 28 as printed (%.4g m/s)', "
+               "%.17g with lines dashtype 3 linewidth 2 linecolor rgb 'black' title 'eq. 28 anchored (%.4g m/s)'\n",
+            m2, m3, s->pair_eq28[pair], s->pair_eq28[pair], s->pair_anch[pair], s->pair_anch[pair]);
+}
+
+/* fig4.png: the best k_f / k_t and the lowest velocity per k_t, then one panel per mass pair of
+ * the velocity against k_f. */
+static int write_plot(const fig4_study *s, const char *dir, dock_error *err)
+{
+  int panels = 2 + s->m2.n * s->m3.n, cols = 2, rows = (panels + cols - 1) / cols;
+  sbuf g = {0};
+  sb_printf(&g, "%sset terminal @term size %d,%d\nset output 'fig4.png.tmp'\n"
+                "set multiplot layout %d,%d title 'Figure 4 by simulation search: the k_f with the lowest first-impact latch velocity'\n"
+                "set key outside right\n",
+            STUDY_PLOT_SETUP, 1800, 60 + 420 * rows, rows, cols);
+  plot_best_ratio(s, &g);
+  plot_best_U(s, &g);
+  for (int i2 = 0; i2 < s->m2.n; i2++)
+    for (int i3 = 0; i3 < s->m3.n; i3++) plot_pair(s, i2, i3, &g);
+  sb_printf(&g, "unset multiplot\nunset output\n");
   int rc = study_plot(dir, "fig4", &g, err);
   sb_free(&g);
   return rc;
@@ -393,6 +493,8 @@ static int fig4_write(const void *st, const study_out *o, bool stopped, dock_err
 static void fig4_release(void *st)
 {
   fig4_study *s = st;
+  free(s->pair_eq28);
+  free(s->pair_anch);
   free(s->cv);
   free(s->pts);
   free(s->dc);

@@ -121,12 +121,12 @@ static int write_plot(const fig6_study *s, const char *dir, dock_error *err)
   const dock_params *prm = &s->prm;
   sbuf g = {0};
   sb_printf(&g, "%sset terminal @term size 1000,650\nset output 'fig6.png.tmp'\n"
-                "set title \"Figure 6: coefficient of effective masses (eq. 23), m_1 = %g kg, m_3 = %g kg\"\n"
-                "set logscale x\nset xlabel 'Target mass ratio m_4/m_3'\nset ylabel 'e_I'\nset yrange [0:1.05]\n"
+                "set title \"Figure 6: coefficient of effective masses e_I (eq. 23), m1 = %g kg, m3 = %g kg\"\n"
+                "set logscale x\nset xlabel 'Target mass ratio m4/m3 [-]'\nset ylabel 'e_I [-]'\nset yrange [0:1.05]\n"
                 "set key outside right\nplot ",
             STUDY_PLOT_SETUP, prm->m1, prm->m3);
   for (int j = 0; j < s->n_cr; j++)
-    sb_printf(&g, "'fig6.csv' skip 1 using 1:%d with lines linewidth 2 title 'm_1/m_2 = %g', ", j + 2, s->cr[j]);
+    sb_printf(&g, "'fig6.csv' skip 1 using 1:%d with lines linewidth 2 title 'm1/m2 = %g', ", j + 2, s->cr[j]);
   sb_printf(&g, "0.5 with lines dashtype 2 linecolor rgb 'black' title 'e_I = 1/2', "
                 "'+' using (%.17g):(%.17g) every ::0::0 with points pointtype 7 pointsize 1.5 linecolor rgb 'red' title 'scenario'\n"
                 "unset output\n",

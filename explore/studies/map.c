@@ -210,8 +210,8 @@ static int write_plot(const map_study *s, const char *dir, dock_error *err)
   double dx = x->n > 1 ? (x->hi - x->lo) / (x->n - 1) : 1, dy = y->n > 1 ? (y->hi - y->lo) / (y->n - 1) : 1;
   sbuf g = {0};
   sb_printf(&g, "%sset terminal @term size 1000,700\nset output 'map.png.tmp'\n"
-                "set title 'Latch map: verdict over %s and %s (%dx%d runs)' noenhanced\n"
-                "set xlabel '%s [%s]' noenhanced\nset ylabel '%s [%s]' noenhanced\nset xrange [%.17g:%.17g]\nset yrange [%.17g:%.17g]\n"
+                "set title 'Latch map: verdict over %s and %s (%dx%d runs)'\n"
+                "set xlabel '%s [%s]'\nset ylabel '%s [%s]'\nset xrange [%.17g:%.17g]\nset yrange [%.17g:%.17g]\n"
                 "set cbrange [0.5:6.5]\nunset colorbox\nset key outside right\n"
                 "set palette defined (1 '%s', 2 '%s', 3 '%s', 4 '%s', 5 '%s', 6 '%s')\nset palette maxcolors 6\n"
                 "plot 'map.csv' skip 1 using 3:4:6 with image notitle",
@@ -220,7 +220,7 @@ static int write_plot(const map_study *s, const char *dir, dock_error *err)
             study_verdict_colour(1), study_verdict_colour(2), study_verdict_colour(3), study_verdict_colour(4),
             study_verdict_colour(5), study_verdict_colour(6));
   for (int k = 1; k <= STUDY_N_VERDICTS; k++)
-    sb_printf(&g, ", keyentry with boxes fillcolor rgb '%s' fillstyle solid title '%s' noenhanced", study_verdict_colour(k),
+    sb_printf(&g, ", keyentry with boxes fillcolor rgb '%s' fillstyle solid title '%s'", study_verdict_colour(k),
               study_verdict_name(k));
   if (x->id == DP_U)
     sb_printf(&g, ", 'map_eq28.csv' skip 1 using 2:1 with lines linewidth 2 linecolor rgb 'black' title 'eq. 28 as printed', "

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "dock_limits.h"
 #include "dock_output.h"
 #include "dock_run.h"
 #include "study.h"
@@ -18,12 +19,25 @@
 /** worst runs listed in the JSON (and kept by --keep-runs worst) */
 #define N_WORST 10
 
+/* The outcome columns of montecarlo.csv after run, the dispersed values, verdict and code, in their
+ * order (write_rows writes them so), with their units: the axes a figure can take. */
+typedef struct mc_column {
+  const char *name, *unit;
+} mc_column;
+static const mc_column OUTCOMES[] = {
+    {"contacts", "-"}, {"U_rel_post_first", "m/s"}, {"y3_peak_after_first_impact", "m"}, {"t_latch", "s"},
+    {"max_penetration", "m"}, {"F_contact_peak", "N"}, {"F_link_peak", "N"}, {"F_c_peak", "N"},
+    {"stroke_min", "m"}, {"stroke_max", "m"}, {"link_deflection_min", "m"}, {"link_deflection_max", "m"},
+    {"contact1_duration", "s"}};
+#define N_OUTCOMES ((int)(sizeof OUTCOMES / sizeof OUTCOMES[0]))
+
 typedef struct mc_run {
   double v[DOCK_MAX_DISPERSIONS];
   int verdict, contacts;
   double U_post, y3_peak, t_latch, max_pen;
   double t_contact1;  /* [s] duration of the first contact (NaN: none ended) */
   dock_loads loads;   /* peak loads and strokes: what a review asks of the worst runs */
+  unsigned char limit[DOCK_N_LIMITS]; /* dock_limit_state of U_max, stroke_max, F_c_max in this run */
 } mc_run;
 
 typedef struct mc_study {
@@ -33,6 +47,7 @@ typedef struct mc_study {
   int n_disp;
   long rerun;             /* --rerun I: run I again, in full (-1: the study) */
   long keep_n;            /* --keep-runs: the worst N runs kept in full (0: none; -1: all) */
+  char axis[2][48];       /* --plot-x, --plot-y: columns of montecarlo.csv ("": the default) */
   /* results */
   dock_params nominal;    /* the scenario at its nominal U, the design held */
   mc_run *r;
@@ -40,6 +55,8 @@ typedef struct mc_study {
   long n_done;
   long *order;            /* the n_done finished runs, worst first */
   long counts[STUDY_N_VERDICTS + 1];
+  long limit_fails[DOCK_N_LIMITS]; /* runs that FAIL each user limit */
+  dock_limit limits[DOCK_N_LIMITS]; /* the nominal's limits (their values and names) */
 } mc_study;
 
 static void mc_defaults(void *st)
@@ -59,6 +76,9 @@ static int parse_disperse(mc_study *s, const char *v, dock_error *err)
   for (int k = 0; k < s->n_disp; k++)
     if (s->disp[k].id == s->disp[s->n_disp].id)
       return dock_fail(err, DOCK_ERR_BAD_PARAM, "--disperse '%s': parameter dispersed twice", v);
+  dock_param_id id = s->disp[s->n_disp].id;
+  if (id == DP_U_max || id == DP_stroke_max || id == DP_F_c_max)
+    return dock_fail(err, DOCK_ERR_BAD_PARAM, "--disperse '%s': a user limit is a requirement, not a dispersed property", v);
   s->n_disp++;
   return DOCK_OK;
 }
@@ -80,6 +100,10 @@ static int mc_parse(void *st, const char *opt, const char *v, dock_error *err)
     s->seed = (uint64_t)x;
   } else if (strcmp(opt, "disperse") == 0) {
     return parse_disperse(s, v, err);
+  } else if (strcmp(opt, "plot-x") == 0 || strcmp(opt, "plot-y") == 0) {
+    char *a = s->axis[opt[5] == 'y'];
+    if (strlen(v) >= sizeof s->axis[0]) return dock_fail(err, DOCK_ERR_BAD_PARAM, "--%s '%.60s': too long", opt, v);
+    snprintf(a, sizeof s->axis[0], "%s", v);
   } else if (strcmp(opt, "rerun") == 0) {
     if (explore_parse_long(v, 0, 100000000 - 1, &n))
       return dock_fail(err, DOCK_ERR_BAD_PARAM, "--rerun '%s': expected a run index from 0", v);
@@ -94,11 +118,33 @@ static int mc_parse(void *st, const char *opt, const char *v, dock_error *err)
   return DOCK_OK;
 }
 
+/* The 1-based column of montecarlo.csv called @p name, with its unit; 0 if there is none. */
+static int column_of(const mc_study *s, const char *name, const char **unit)
+{
+  if (strcmp(name, "run") == 0) return *unit = "-", 1;
+  for (int k = 0; k < s->n_disp; k++)
+    if (strcmp(name, dock_param_info_of(s->disp[k].id)->name) == 0) return *unit = dock_param_info_of(s->disp[k].id)->unit, 2 + k;
+  for (int k = 0; k < N_OUTCOMES; k++)
+    if (strcmp(name, OUTCOMES[k].name) == 0) return *unit = OUTCOMES[k].unit, s->n_disp + 4 + k;
+  return 0;
+}
+
 static int mc_check(void *st, dock_error *err)
 {
   mc_study *s = st;
   if (s->rerun >= s->runs)
     return dock_fail(err, DOCK_ERR_BAD_PARAM, "--rerun %ld: beyond --runs (the runs are 0 to runs - 1)", s->rerun);
+  /* the default axes: the first two dispersed parameters, or the run index */
+  for (int a = 0; a < 2; a++)
+    if (s->axis[a][0] == '\0')
+      snprintf(s->axis[a], sizeof s->axis[a], "%s", s->n_disp > a ? dock_param_info_of(s->disp[a].id)->name : "run");
+  const char *unit;
+  for (int a = 0; a < 2; a++)
+    if (column_of(s, s->axis[a], &unit) == 0)
+      return dock_fail(err, DOCK_ERR_BAD_PARAM,
+                       "--plot-%c '%s': not a column of montecarlo.csv (run, a dispersed parameter, or an outcome: "
+                       "contacts, U_rel_post_first, y3_peak_after_first_impact, t_latch, max_penetration, F_*_peak, "
+                       "stroke_min/max, link_deflection_min/max, contact1_duration)", a ? 'y' : 'x', s->axis[a]);
   return DOCK_OK;
 }
 
@@ -110,14 +156,19 @@ static int mc_work(void *ctx, long i, void *slot, plant *pl, dock_error *err)
   int rc = dock_disperse(&m->nominal, m->disp, m->n_disp, m->seed, (uint64_t)i, &p, r->v, err);
   if (rc != DOCK_OK) return rc;
   dock_run_result res;
+  dock_limit lim[DOCK_N_LIMITS];
   if ((rc = dock_run_designed(&p, &m->nominal, pl, NULL, &res, err)) != DOCK_OK) {
     if (rc == DOCK_ERR_BAD_PARAM) return rc;
+    dock_limits_check(&p, p.U, NULL, lim);
+    for (int k = 0; k < DOCK_N_LIMITS; k++) r->limit[k] = (unsigned char)lim[k].state;
     r->verdict = STUDY_VERDICT_RUN_ERROR;
     r->contacts = 0;
     r->U_post = r->y3_peak = r->t_latch = r->max_pen = r->t_contact1 = NAN;
     return DOCK_OK;
   }
   const latch_summary *s = &res.summary;
+  dock_limits_check(&p, res.U, &res.loads, lim);
+  for (int k = 0; k < DOCK_N_LIMITS; k++) r->limit[k] = (unsigned char)lim[k].state;
   r->verdict = (int)s->verdict;
   r->contacts = s->contacts;
   r->loads = res.loads;
@@ -205,10 +256,12 @@ static int mc_run_study(void *st, const study_run_env *env, dock_error *err)
   rc = dock_parallel_for(n, sizeof *s->r, s->r, s->done, mc_work, s, &env->par, err);
   if (env->phase) env->phase(env->phase_user, NULL);
   if (rc != DOCK_OK) return rc;
+  dock_limits_check(&s->nominal, s->nominal.U, NULL, s->limits);
   for (long i = 0; i < n; i++)
     if (s->done[i]) {
       s->n_done++;
       s->counts[s->r[i].verdict]++;
+      for (int k = 0; k < DOCK_N_LIMITS; k++) s->limit_fails[k] += s->r[i].limit[k] == DOCK_LIMIT_FAILS;
     }
   if ((rc = order_worst_first(s, err)) != DOCK_OK) return rc;
   return s->n_done < n ? DOCK_STOPPED : DOCK_OK;
@@ -262,15 +315,15 @@ static int write_rows(const mc_study *s, const char *dir, dock_error *err)
   sbuf b = {0};
   sb_printf(&b, "run");
   for (int k = 0; k < s->n_disp; k++) sb_printf(&b, ",%s", dock_param_info_of(s->disp[k].id)->name);
-  sb_printf(&b, ",verdict,code,contacts,U_rel_post_first,y3_peak_after_first_impact,t_latch,max_penetration,"
-                "F_contact_peak,F_link_peak,F_c_peak,stroke_min,stroke_max,link_deflection_min,link_deflection_max,"
-                "contact1_duration\n");
+  sb_printf(&b, ",verdict,code");
+  for (int k = 0; k < N_OUTCOMES; k++) sb_printf(&b, ",%s", OUTCOMES[k].name);
+  sb_printf(&b, ",limits_failed\n");
   for (long i = 0; i < s->runs; i++) {
     if (!s->done[i]) continue;
     const mc_run *r = &s->r[i];
     sb_printf(&b, "%ld", i);
     for (int k = 0; k < s->n_disp; k++) study_csv_num(&b, r->v[k]);
-    sb_printf(&b, ",%s,%d,%d", study_verdict_name(r->verdict), r->verdict, r->contacts);
+    sb_printf(&b, ",%s,%d,%d", study_verdict_name(r->verdict), r->verdict, r->contacts); /* OUTCOMES' order */
     study_csv_num(&b, r->U_post);
     study_csv_num(&b, r->y3_peak);
     study_csv_num(&b, r->t_latch);
@@ -285,15 +338,22 @@ static int write_rows(const mc_study *s, const char *dir, dock_error *err)
     study_csv_num(&b, l->any ? l->link_defl_min : no);
     study_csv_num(&b, l->any ? l->link_defl_max : no);
     study_csv_num(&b, r->t_contact1);
-    sb_printf(&b, "\n");
+    int nf = 0;
+    for (int k = 0; k < DOCK_N_LIMITS; k++)
+      if (r->limit[k] == DOCK_LIMIT_FAILS) sb_printf(&b, "%s%s", nf++ ? "+" : ",", s->limits[k].name);
+    sb_printf(&b, "%s\n", nf ? "" : ",none");
   }
   int rc = study_write_text(dir, "montecarlo.csv", &b, err);
   sb_free(&b);
   return rc;
 }
 
+/* Per verdict: the count, p and its Wilson 95 % interval; with nothing dispersed every run is the
+ * nominal one, p is 0 or 1 and no interval is given (null): there is nothing to estimate. */
 static void add_probabilities(cJSON *root, const mc_study *s)
 {
+  bool dispersed = dock_dispersions_any(s->disp, s->n_disp);
+  cJSON_AddBoolToObject(root, "dispersed", dispersed);
   cJSON *pj = cJSON_AddObjectToObject(root, "probability");
   long nd = s->n_done;
   for (int k = 1; k <= STUDY_N_VERDICTS; k++) {
@@ -302,6 +362,36 @@ static void add_probabilities(cJSON *root, const mc_study *s)
     cJSON *o = cJSON_AddObjectToObject(pj, study_verdict_name(k));
     cJSON_AddNumberToObject(o, "count", (double)s->counts[k]);
     cJSON_AddNumberToObject(o, "p", nd ? (double)s->counts[k] / (double)nd : 0);
+    if (!dispersed) {
+      cJSON_AddNullToObject(o, "ci95_wilson");
+      continue;
+    }
+    cJSON *ci = cJSON_AddArrayToObject(o, "ci95_wilson");
+    cJSON_AddItemToArray(ci, cJSON_CreateNumber(lo));
+    cJSON_AddItemToArray(ci, cJSON_CreateNumber(hi));
+  }
+}
+
+/* Per user limit: its value (null: none given) and the runs that FAIL it, with p and its interval. */
+static void add_limits(cJSON *root, const mc_study *s)
+{
+  cJSON *lj = cJSON_AddObjectToObject(root, "limits");
+  bool dispersed = dock_dispersions_any(s->disp, s->n_disp);
+  for (int k = 0; k < DOCK_N_LIMITS; k++) {
+    const dock_limit *l = &s->limits[k];
+    cJSON *o = cJSON_AddObjectToObject(lj, l->name);
+    cJSON_AddStringToObject(o, "quantity", l->quantity);
+    cJSON_AddStringToObject(o, "unit", l->unit);
+    if (isinf(l->limit)) cJSON_AddNullToObject(o, "limit");
+    else cJSON_AddNumberToObject(o, "limit", l->limit);
+    cJSON_AddNumberToObject(o, "runs_failing", (double)s->limit_fails[k]);
+    cJSON_AddNumberToObject(o, "p_fails", s->n_done ? (double)s->limit_fails[k] / (double)s->n_done : 0);
+    double lo, hi;
+    dock_wilson(s->limit_fails[k], s->n_done, Z95, &lo, &hi);
+    if (!dispersed || isinf(l->limit)) {
+      cJSON_AddNullToObject(o, "ci95_wilson");
+      continue;
+    }
     cJSON *ci = cJSON_AddArrayToObject(o, "ci95_wilson");
     cJSON_AddItemToArray(ci, cJSON_CreateNumber(lo));
     cJSON_AddItemToArray(ci, cJSON_CreateNumber(hi));
@@ -331,7 +421,7 @@ static int write_json(const mc_study *s, const study_out *o, dock_error *err)
   cJSON *root = study_json_base(o, "montecarlo", &s->nominal, s->n_done < s->runs, s->n_done, s->runs);
   cJSON_AddNumberToObject(root, "runs", (double)s->n_done);
   cJSON_AddNumberToObject(root, "seed", (double)s->seed);
-  cJSON_AddStringToObject(root, "prng", "xoshiro256** seeded per run by splitmix64(seed, run index)");
+  cJSON_AddStringToObject(root, "prng", "xoshiro256**, one stream per run and dispersed parameter: splitmix64 of (seed ^ splitmix64(FNV-1a of its name), run index)");
   cJSON_AddStringToObject(root, "design_held", "the controller holds the nominal design (m_f, k_f, b_f and the gains of the nominal masses, no load cell term unless declared); the plant runs the dispersed values");
   cJSON *dj = cJSON_AddArrayToObject(root, "dispersions");
   for (int k = 0; k < s->n_disp; k++) {
@@ -340,6 +430,7 @@ static int write_json(const mc_study *s, const study_out *o, dock_error *err)
     cJSON_AddItemToArray(dj, cJSON_CreateString(t));
   }
   add_probabilities(root, s);
+  add_limits(root, s);
   add_worst(root, s);
   int rc = DOCK_OK;
   if (s->keep_n != 0) rc = keep_runs(s, o->dir, s->keep_n < 0 || s->keep_n > s->n_done ? s->n_done : s->keep_n, root, err);
@@ -348,26 +439,35 @@ static int write_json(const mc_study *s, const study_out *o, dock_error *err)
   return rc;
 }
 
+/* The verdict every run has when nothing is dispersed (the first done run's). */
+static int nominal_verdict(const mc_study *s) { return s->n_done > 0 ? s->r[s->order[0]].verdict : 0; }
+
 static int write_plot(const mc_study *s, const char *dir, dock_error *err)
 {
   double lo1, hi1;
   dock_wilson(s->counts[1], s->n_done, Z95, &lo1, &hi1);
   double p_first = s->n_done ? (double)s->counts[1] / (double)s->n_done : 0;
-  const char *xn = s->n_disp >= 1 ? dock_param_info_of(s->disp[0].id)->name : "run";
-  const char *yn = s->n_disp >= 2 ? dock_param_info_of(s->disp[1].id)->name : "run";
-  int xc = s->n_disp >= 1 ? 2 : 1, yc = s->n_disp >= 2 ? 3 : 1;
+  const char *xu, *yu;
+  int xc = column_of(s, s->axis[0], &xu), yc = column_of(s, s->axis[1], &yu);
+  char title[200];
+  if (dock_dispersions_any(s->disp, s->n_disp))
+    snprintf(title, sizeof title, "Monte Carlo, %ld runs (U = %.4g m/s): P(first-impact latch) = %.3f, 95%% CI [%.3f, %.3f]",
+             s->n_done, s->nominal.U, p_first, lo1, hi1);
+  else
+    snprintf(title, sizeof title, "Monte Carlo, %ld runs (U = %.4g m/s): nothing dispersed, every run %s", s->n_done,
+             s->nominal.U, study_verdict_name(nominal_verdict(s)));
   sbuf g = {0};
   sb_printf(&g, "%sset terminal @term size 1000,700\nset output 'montecarlo.png.tmp'\n"
-                "set title \"Monte Carlo, %ld runs (U = %.4g m/s): P(first-impact latch) = %.3f, 95%% CI [%.3f, %.3f]\"\n"
-                "set xlabel '%s'\nset ylabel '%s'\nset key outside right\n"
+                "set title \"%s\"\n"
+                "set xlabel '%s [%s]'\nset ylabel '%s [%s]'\nset key outside right\n"
                 "set cbrange [0.5:6.5]\nunset colorbox\nset palette defined (1 '%s', 2 '%s', 3 '%s', 4 '%s', 5 '%s', 6 '%s')\n"
                 "set palette maxcolors 6\n"
                 "plot 'montecarlo.csv' skip 1 using %d:%d:%d with points pointtype 7 pointsize 0.8 palette notitle",
-            STUDY_PLOT_SETUP, s->n_done, s->nominal.U, p_first, lo1, hi1, xn, yn, study_verdict_colour(1),
+            STUDY_PLOT_SETUP, title, s->axis[0], xu, s->axis[1], yu, study_verdict_colour(1),
             study_verdict_colour(2), study_verdict_colour(3), study_verdict_colour(4), study_verdict_colour(5),
             study_verdict_colour(6), xc, yc, s->n_disp + 3);
   for (int k = 1; k <= STUDY_N_VERDICTS; k++)
-    sb_printf(&g, ", keyentry with points pointtype 7 linecolor rgb '%s' title '%s %ld' noenhanced", study_verdict_colour(k),
+    sb_printf(&g, ", keyentry with points pointtype 7 linecolor rgb '%s' title '%s %ld'", study_verdict_colour(k),
               study_verdict_name(k), s->counts[k]);
   sb_printf(&g, "\nunset output\n");
   int rc = study_plot(dir, "montecarlo", &g, err);
@@ -379,11 +479,26 @@ static void print_report(const mc_study *s, const study_out *o)
 {
   long nd = s->n_done;
   printf("montecarlo: %ld of %ld runs at U = %.6g m/s, seed %llu\n", nd, s->runs, s->nominal.U, (unsigned long long)s->seed);
-  for (int k = 1; k <= STUDY_N_VERDICTS; k++) {
-    double lo, hi;
-    dock_wilson(s->counts[k], nd, Z95, &lo, &hi);
-    printf("  %-26s %6ld  p = %.4f  95%% CI [%.4f, %.4f]\n", study_verdict_name(k), s->counts[k],
-           nd ? (double)s->counts[k] / (double)nd : 0.0, lo, hi);
+  for (int k = 0; k < s->n_disp; k++) {
+    char t[96];
+    dock_dispersion_format(&s->disp[k], t, sizeof t);
+    printf("  dispersed %s\n", t);
+  }
+  if (!dock_dispersions_any(s->disp, s->n_disp))
+    printf("  nothing dispersed: every run is the nominal run, %s; there is no probability to estimate\n",
+           study_verdict_name(nominal_verdict(s)));
+  else
+    for (int k = 1; k <= STUDY_N_VERDICTS; k++) {
+      double lo, hi;
+      dock_wilson(s->counts[k], nd, Z95, &lo, &hi);
+      printf("  %-26s %6ld  p = %.4f  95%% CI [%.4f, %.4f]\n", study_verdict_name(k), s->counts[k],
+             nd ? (double)s->counts[k] / (double)nd : 0.0, lo, hi);
+    }
+  for (int k = 0; k < DOCK_N_LIMITS; k++) {
+    const dock_limit *l = &s->limits[k];
+    if (isinf(l->limit)) printf("  limit %-10s no limit given\n", l->name);
+    else if (s->limit_fails[k] == 0) printf("  limit %-10s OK in every run (%s, %.6g %s)\n", l->name, l->quantity, l->limit, l->unit);
+    else printf("  limit %-10s FAILS in %ld of %ld runs (%s, %.6g %s)\n", l->name, s->limit_fails[k], nd, l->quantity, l->limit, l->unit);
   }
   printf("  -> %s/montecarlo.{csv,png,json}\n", o->dir);
   fprintf(stderr, "%s: montecarlo: %ld runs in %.3f s\n", o->prog, s->runs, o->wall_s);
@@ -412,11 +527,14 @@ static void mc_release(void *st)
 static const struct option mc_options[] = {
     {"runs", required_argument, NULL, 0},  {"seed", required_argument, NULL, 0},
     {"disperse", required_argument, NULL, 0}, {"rerun", required_argument, NULL, 0},
-    {"keep-runs", required_argument, NULL, 0}, {NULL, 0, NULL, 0}};
+    {"keep-runs", required_argument, NULL, 0}, {"plot-x", required_argument, NULL, 0},
+    {"plot-y", required_argument, NULL, 0}, {NULL, 0, NULL, 0}};
 
 const dock_study study_montecarlo = {
     "montecarlo",
     "  montecarlo  --runs N (1000) --seed S (1) --disperse NAME=10%|NAME=0.01|NAME=normal:5% (repeatable)\n"
     "              --rerun I (run I again in full: DIR/run_I with its scenario, design, trajectory, summary)\n"
-    "              --keep-runs N|worst|all (keep the N worst runs, the 10 worst, or every run in DIR/runs/)\n",
+    "              --keep-runs N|worst|all (keep the N worst runs, the 10 worst, or every run in DIR/runs/)\n"
+    "              --plot-x NAME --plot-y NAME (the figure's axes: run, a dispersed parameter or an outcome\n"
+    "              column such as F_c_peak or stroke_min; default the first two dispersed)\n",
     mc_options, sizeof(mc_study), mc_defaults, mc_parse, mc_check, mc_run_study, mc_write, mc_release};

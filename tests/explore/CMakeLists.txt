@@ -103,6 +103,37 @@ add_test(NAME design_robust_plans_above_refine
                  --disperse k_t=10% --disperse m3=5% --threads 2)
 set_tests_properties(design_robust_plans_above_refine PROPERTIES TIMEOUT 120)
 
+# The planner's verdict follows its own simulation (issue 15, item 5): after --refine it flies the
+# search's U_cmd, and a given U the search rejects is NOT feasible; the user's limits OK or FAILS
+add_test(NAME design_refine_plans_the_refined_velocity
+         COMMAND ${EXPECT_EXIT} --stdout-regex [=[2nd .*OK +U_planned = 0\.729452]=] 0 "" ${DESIGN} --refine)
+add_test(NAME design_refine_rejects_a_velocity_its_search_rejects
+         COMMAND ${EXPECT_EXIT} --stdout-regex [=[^Verdict: NOT feasible$]=] 1 "" ${DESIGN} --refine --strict --set U=0.6)
+add_test(NAME design_robust_not_found_is_not_feasible
+         COMMAND ${EXPECT_EXIT} --stdout-regex [=[^Verdict: NOT feasible$]=] 1 "" ${DESIGN} --robust 1 --runs 20
+                 --disperse U=90% --strict --threads 2)
+add_test(NAME design_limit_U_max_fails
+         COMMAND ${EXPECT_EXIT} --stdout-regex [=[U_max +FAILS: approach velocity U = 0\.556187 m/s > 0\.5 m/s]=] 1 ""
+                 ${DESIGN} --strict --set U_max=0.5)
+add_test(NAME design_limit_stroke_max_fails
+         COMMAND ${EXPECT_EXIT} --stdout-regex [=[stroke_max +FAILS: arm travel]=] 1 "" ${DESIGN} --strict --set stroke_max=0.3)
+add_test(NAME design_limit_F_c_max_saturates
+         COMMAND ${EXPECT_EXIT} --stdout-regex [=["limits_ok":[[:space:]]+false]=] 0 "" ${DESIGN} --json --set F_c_max=100)
+add_test(NAME design_limits_ok_when_inside
+         COMMAND ${EXPECT_EXIT} --stdout-regex [=[^Verdict: feasible$]=] 0 "" ${DESIGN} --strict --set U_max=0.6
+                 --set stroke_max=0.45)
+# The study fixes (issue 15, item 5): --robust with a U dispersion, nothing dispersed, absolute
+# dispersions, the robust search's own draws, draws independent of the options' order, null for
+# inf and NaN in every JSON, the Monte Carlo limits
+add_test(NAME explore_study_fixes
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_study_fixes.py ${CMAKE_BINARY_DIR}/bin ${WORK}/fixes)
+set_tests_properties(explore_study_fixes PROPERTIES TIMEOUT 300)
+# The figures, from the scripts a fake gnuplot keeps: no enhanced text, units on every axis, the
+# user's Monte Carlo axes, fig4 against k_f with eq. 28 and the paper's point on case F only
+add_test(NAME explore_plots_label_units_and_names
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_plots.py ${EXPLORE} ${WORK}/plots)
+set_tests_properties(explore_plots_label_units_and_names PROPERTIES TIMEOUT 120)
+
 # Bad input: one line, exit 2.
 set(bad_inputs
     "unknown_study|unknown study 'fig5'|fig5"
