@@ -90,6 +90,87 @@ static int check_plan(const dock_params *prm, dock_design *d, const refine_repor
   return DOCK_OK;
 }
 
+/* One search option with its value (--robust, --disperse, --runs, --seed, --threads) into @p rr.
+ * @return 0, or the exit status of bad input (its line printed). */
+static int parse_search_option(const char *o, const char *v, refine_report *rr)
+{
+  char *end;
+  errno = 0;
+  if (strcmp(o, "--robust") == 0) {
+    rr->asked = rr->robust = true;
+    rr->o.P = strtod(v, &end);
+    if (*v == '\0' || *end != '\0' || !(rr->o.P > 0 && rr->o.P <= 1)) {
+      fprintf(stderr, PROG ": --robust '%s': expected a probability in (0, 1]\n", v);
+      return DOCK_EXIT_BAD_INPUT;
+    }
+  } else if (strcmp(o, "--disperse") == 0) {
+    dock_error e;
+    if (rr->o.n_disp == DOCK_MAX_DISPERSIONS || dock_dispersion_parse(v, &rr->disp[rr->o.n_disp], &e) != DOCK_OK) {
+      fprintf(stderr, PROG ": --disperse: %s\n", rr->o.n_disp == DOCK_MAX_DISPERSIONS ? "at most 16" : e.msg);
+      return DOCK_EXIT_BAD_INPUT;
+    }
+    rr->o.n_disp++;
+  } else {
+    long n = strtol(v, &end, 10);
+    long hi = strcmp(o, "--threads") == 0 ? 1024 : 100000000L;
+    bool seed = strcmp(o, "--seed") == 0;
+    if (*v == '\0' || *end != '\0' || errno != 0 || n < (seed ? 0 : 1) || n > (seed ? 0x7fffffffL : hi)) {
+      fprintf(stderr, PROG ": %s '%s': expected a whole number from %d to %ld\n", o, v, seed ? 0 : 1,
+              seed ? 0x7fffffffL : hi);
+      return DOCK_EXIT_BAD_INPUT;
+    }
+    if (strcmp(o, "--runs") == 0) rr->o.runs = n;
+    else if (seed) rr->o.seed = (uint64_t)n;
+    else rr->o.threads = (int)n;
+  }
+  return 0;
+}
+
+static bool is_search_option(const char *o)
+{
+  return strcmp(o, "--robust") == 0 || strcmp(o, "--runs") == 0 || strcmp(o, "--seed") == 0 ||
+         strcmp(o, "--threads") == 0 || strcmp(o, "--disperse") == 0;
+}
+
+/* The options (the scenario flags are dock_cli's). @return 0 to go on, -1 done (--help, --version),
+ * or the exit status of bad input. */
+static int parse_args(int argc, char **argv, bool *json, bool *strict, refine_report *rr)
+{
+  for (int i = 1; i < argc; i++) {
+    int w = dock_cli_scenario_flag_width(argc, argv, i);
+    if (w > 0) { /* a missing value (w == 1) is reported by dock_cli_load_scenario */
+      i += w - 1;
+      continue;
+    }
+    if (strcmp(argv[i], "--json") == 0) *json = true;
+    else if (strcmp(argv[i], "--refine") == 0) rr->asked = true;
+    else if (is_search_option(argv[i])) {
+      if (i + 1 >= argc) {
+        fprintf(stderr, PROG ": %s: missing its value\n", argv[i]);
+        return DOCK_EXIT_BAD_INPUT;
+      }
+      int rc = parse_search_option(argv[i], argv[i + 1], rr);
+      i++;
+      if (rc != 0) return rc;
+    } else if (strcmp(argv[i], "--strict") == 0) *strict = true;
+    else if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
+      usage(stdout);
+      return -1;
+    } else if (strcmp(argv[i], "--version") == 0) {
+      dock_version_print(PROG);
+      return -1;
+    } else if (strcmp(argv[i], "--help-params") == 0) {
+      dock_params_write_markdown(stdout);
+      return -1;
+    } else {
+      fprintf(stderr, PROG ": %s '%s' (see --help)\n", argv[i][0] == '-' ? "unknown option" : "unexpected argument",
+              argv[i]);
+      return DOCK_EXIT_BAD_INPUT;
+    }
+  }
+  return 0;
+}
+
 static int run(int argc, char **argv)
 {
   bool json = false, strict = false;
@@ -97,67 +178,8 @@ static int run(int argc, char **argv)
   memset(&rr, 0, sizeof rr);
   dock_refine_opts_defaults(&rr.o);
   rr.o.threads = dock_explore_cores();
-  for (int i = 1; i < argc; i++) {
-    int w = dock_cli_scenario_flag_width(argc, argv, i);
-    if (w > 0) { /* a missing value (w == 1) is reported by dock_cli_load_scenario */
-      i += w - 1;
-      continue;
-    }
-    if (strcmp(argv[i], "--json") == 0) json = true;
-    else if (strcmp(argv[i], "--refine") == 0) rr.asked = true;
-    else if ((strcmp(argv[i], "--robust") == 0 || strcmp(argv[i], "--runs") == 0 || strcmp(argv[i], "--seed") == 0 ||
-              strcmp(argv[i], "--threads") == 0 || strcmp(argv[i], "--disperse") == 0)) {
-      if (i + 1 >= argc) {
-        fprintf(stderr, PROG ": %s: missing its value\n", argv[i]);
-        return DOCK_EXIT_BAD_INPUT;
-      }
-      const char *o = argv[i], *v = argv[++i];
-      char *end;
-      errno = 0;
-      if (strcmp(o, "--robust") == 0) {
-        rr.asked = rr.robust = true;
-        rr.o.P = strtod(v, &end);
-        if (*v == '\0' || *end != '\0' || !(rr.o.P > 0 && rr.o.P <= 1)) {
-          fprintf(stderr, PROG ": --robust '%s': expected a probability in (0, 1]\n", v);
-          return DOCK_EXIT_BAD_INPUT;
-        }
-      } else if (strcmp(o, "--disperse") == 0) {
-        dock_error e;
-        if (rr.o.n_disp == DOCK_MAX_DISPERSIONS || dock_dispersion_parse(v, &rr.disp[rr.o.n_disp], &e) != DOCK_OK) {
-          fprintf(stderr, PROG ": --disperse: %s\n", rr.o.n_disp == DOCK_MAX_DISPERSIONS ? "at most 16" : e.msg);
-          return DOCK_EXIT_BAD_INPUT;
-        }
-        rr.o.n_disp++;
-      } else {
-        long n = strtol(v, &end, 10);
-        long hi = strcmp(o, "--threads") == 0 ? 1024 : 100000000L;
-        bool seed = strcmp(o, "--seed") == 0;
-        if (*v == '\0' || *end != '\0' || errno != 0 || n < (seed ? 0 : 1) || n > (seed ? 0x7fffffffL : hi)) {
-          fprintf(stderr, PROG ": %s '%s': expected a whole number from %d to %ld\n", o, v, seed ? 0 : 1,
-                  seed ? 0x7fffffffL : hi);
-          return DOCK_EXIT_BAD_INPUT;
-        }
-        if (strcmp(o, "--runs") == 0) rr.o.runs = n;
-        else if (seed) rr.o.seed = (uint64_t)n;
-        else rr.o.threads = (int)n;
-      }
-    }
-    else if (strcmp(argv[i], "--strict") == 0) strict = true;
-    else if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
-      usage(stdout);
-      return 0;
-    } else if (strcmp(argv[i], "--version") == 0) {
-      dock_version_print(PROG);
-      return 0;
-    } else if (strcmp(argv[i], "--help-params") == 0) {
-      dock_params_write_markdown(stdout);
-      return 0;
-    } else {
-      fprintf(stderr, PROG ": %s '%s' (see --help)\n", argv[i][0] == '-' ? "unknown option" : "unexpected argument",
-              argv[i]);
-      return DOCK_EXIT_BAD_INPUT;
-    }
-  }
+  int a = parse_args(argc, argv, &json, &strict, &rr);
+  if (a != 0) return a < 0 ? 0 : a;
 
   dock_params prm;
   dock_error err = {{0}};
