@@ -1,6 +1,6 @@
 # Install and export of the pure libraries (issue 11): an outside project does
 #   find_package(ImpactDocking CONFIG REQUIRED)  and links ImpactDocking::plant, ::sim, ...
-# and writes #include <impact_docking/plant.h>. The libraries are static: the -dev package
+# and writes #include <impact_docking/dock_plant.h>. The libraries are static: the -dev package
 # carries them, and no runtime library package (with its soname policy) is needed.
 include(GNUInstallDirs)
 set(DOCK_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/impact_docking)

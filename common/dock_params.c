@@ -19,18 +19,18 @@ typedef struct row {
 
 #define INF HUGE_VAL
 #define R(name, sec, unit, lo, lo_open, hi, hi_open, def, desc) \
-  [DP_##name] = {{#name, sec, DOCK_PARAM_REAL, unit, lo, hi, lo_open, hi_open, NULL, def, desc}, \
+  [DOCK_DP_##name] = {{#name, sec, DOCK_PARAM_REAL, unit, lo, hi, lo_open, hi_open, NULL, def, desc}, \
                  offsetof(dock_params, name)}
 #define I(name, sec, lo, hi, def, desc) \
-  [DP_##name] = {{#name, sec, DOCK_PARAM_INT, "-", lo, hi, false, false, NULL, def, desc}, \
+  [DOCK_DP_##name] = {{#name, sec, DOCK_PARAM_INT, "-", lo, hi, false, false, NULL, def, desc}, \
                  offsetof(dock_params, name)}
 #define E(name, sec, choices, def, desc) \
-  [DP_##name] = {{#name, sec, DOCK_PARAM_ENUM, "-", 0, 0, false, false, choices, def, desc}, \
+  [DOCK_DP_##name] = {{#name, sec, DOCK_PARAM_ENUM, "-", 0, 0, false, false, choices, def, desc}, \
                  offsetof(dock_params, name)}
 
 /* Ranges are physical validity, not design advice: a mass must be positive, an angle must
  * leave tan(theta) finite and positive, e* = 0 would make B_i infinite. */
-static const row table[DP_COUNT] = {
+static const row table[DOCK_DP_COUNT] = {
   R(m1, "chaser", "kg", 0, true, INF, true, "1500", "Chaser base mass (bus and lumped arm links)"),
   R(m2, "chaser", "kg", 0, true, INF, true, "40", "probe mass"),
   R(L0, "chaser", "m", 0, true, INF, true, "0.5", "probe rest offset x2 - x1"),
@@ -82,14 +82,14 @@ static const row table[DP_COUNT] = {
 
 const dock_param_info *dock_param_info_of(dock_param_id id)
 {
-  return (id >= 0 && id < DP_COUNT) ? &table[id].info : NULL;
+  return (id >= 0 && id < DOCK_DP_COUNT) ? &table[id].info : NULL;
 }
 
 dock_param_id dock_param_find(const char *name)
 {
-  for (int i = 0; i < DP_COUNT; i++)
+  for (int i = 0; i < DOCK_DP_COUNT; i++)
     if (strcmp(table[i].info.name, name) == 0) return (dock_param_id)i;
-  return DP_COUNT;
+  return DOCK_DP_COUNT;
 }
 
 static double *real_field(dock_params *p, dock_param_id id)
@@ -134,7 +134,7 @@ int dock_params_set_text(dock_params *p, const char *name, const char *value, co
                          dock_error *err)
 {
   dock_param_id id = dock_param_find(name);
-  if (id == DP_COUNT)
+  if (id == DOCK_DP_COUNT)
     return dock_fail(err, DOCK_ERR_BAD_PARAM, "%s: unknown parameter '%s' (see --help-params)", where, name);
   const dock_param_info *in = &table[id].info;
   char range[80];
@@ -205,7 +205,7 @@ double dock_contact_damping(const dock_params *p)
 
 int dock_params_finalize(dock_params *p, dock_error *err)
 {
-  if (p->given[DP_K_i] && p->given[DP_t_imp])
+  if (p->given[DOCK_DP_K_i] && p->given[DOCK_DP_t_imp])
     return dock_fail(err, DOCK_ERR_BAD_PARAM, "K_i and t_imp both given: give one (t_imp sets K_i by eq. 10)");
   if (!(p->x3_0 > p->x2_0))
     return dock_fail(err, DOCK_ERR_BAD_PARAM, "x3_0 = %g must be greater than x2_0 = %g (the probe starts short of the latch)",
@@ -214,13 +214,13 @@ int dock_params_finalize(dock_params *p, dock_error *err)
     return dock_fail(err, DOCK_ERR_BAD_PARAM, "standoff = %g must be greater than thrust_cutoff = %g", p->standoff,
                      p->thrust_cutoff);
   double mu_i = dock_mu_i(p);
-  if (p->given[DP_t_imp])
+  if (p->given[DOCK_DP_t_imp])
     p->K_i = mu_i * M_PI * M_PI / (p->t_imp * p->t_imp);
   else
     p->t_imp = M_PI * sqrt(mu_i / p->K_i);
-  if (!p->given[DP_x1_0]) p->x1_0 = p->x2_0 - p->L0;
-  if (!p->given[DP_m_f]) p->m_f = p->m2;
-  if (!p->given[DP_b_f]) p->b_f = 2.0 * sqrt(p->m_f * p->k_f);
+  if (!p->given[DOCK_DP_x1_0]) p->x1_0 = p->x2_0 - p->L0;
+  if (!p->given[DOCK_DP_m_f]) p->m_f = p->m2;
+  if (!p->given[DOCK_DP_b_f]) p->b_f = 2.0 * sqrt(p->m_f * p->k_f);
   if (!isfinite(p->K_i) || !(p->K_i > 0))
     return dock_fail(err, DOCK_ERR_BAD_PARAM, "t_imp = %g gives a contact stiffness K_i that is not finite", p->t_imp);
   p->finalized = true;
@@ -247,7 +247,7 @@ void dock_params_format(const dock_params *p, dock_param_id id, char *buf, size_
 void dock_params_write_markdown(FILE *out)
 {
   fprintf(out, "| name | section | unit | default | valid | description |\n|---|---|---|---|---|---|\n");
-  for (int i = 0; i < DP_COUNT; i++) {
+  for (int i = 0; i < DOCK_DP_COUNT; i++) {
     const dock_param_info *in = &table[i].info;
     char valid[128] = "";
     if (in->kind == DOCK_PARAM_ENUM) {

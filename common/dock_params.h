@@ -45,13 +45,13 @@ typedef enum dock_approach {
 
 /** Parameter identifiers, in table order. */
 typedef enum dock_param_id {
-  DP_m1, DP_m2, DP_L0, DP_x2_0, DP_x1_0, DP_stroke_max,
-  DP_m3, DP_m4, DP_k_t, DP_b_t, DP_l_t, DP_k_ty, DP_b_ty, DP_r2y, DP_r3x, DP_theta_deg, DP_x3_0,
-  DP_contact, DP_K_i, DP_t_imp, DP_e_star, DP_hc_exponent,
-  DP_m_f, DP_k_f, DP_b_f, DP_dt_control, DP_control_delay_steps, DP_F_c_max, DP_load_cell, DP_load_cell_bias,
-  DP_approach, DP_plan, DP_U, DP_U_max, DP_U_margin, DP_e_I_wanted, DP_standoff, DP_thrust_max, DP_thrust_cutoff, DP_v_gain,
-  DP_T, DP_settle_time,
-  DP_COUNT
+  DOCK_DP_m1, DOCK_DP_m2, DOCK_DP_L0, DOCK_DP_x2_0, DOCK_DP_x1_0, DOCK_DP_stroke_max,
+  DOCK_DP_m3, DOCK_DP_m4, DOCK_DP_k_t, DOCK_DP_b_t, DOCK_DP_l_t, DOCK_DP_k_ty, DOCK_DP_b_ty, DOCK_DP_r2y, DOCK_DP_r3x, DOCK_DP_theta_deg, DOCK_DP_x3_0,
+  DOCK_DP_contact, DOCK_DP_K_i, DOCK_DP_t_imp, DOCK_DP_e_star, DOCK_DP_hc_exponent,
+  DOCK_DP_m_f, DOCK_DP_k_f, DOCK_DP_b_f, DOCK_DP_dt_control, DOCK_DP_control_delay_steps, DOCK_DP_F_c_max, DOCK_DP_load_cell, DOCK_DP_load_cell_bias,
+  DOCK_DP_approach, DOCK_DP_plan, DOCK_DP_U, DOCK_DP_U_max, DOCK_DP_U_margin, DOCK_DP_e_I_wanted, DOCK_DP_standoff, DOCK_DP_thrust_max, DOCK_DP_thrust_cutoff, DOCK_DP_v_gain,
+  DOCK_DP_T, DOCK_DP_settle_time,
+  DOCK_DP_COUNT
 } dock_param_id;
 
 /** The whole scenario. SI units; the unit of each field is in brackets. */
@@ -105,8 +105,8 @@ typedef struct dock_params {
   double T;           /**< [s] end time */
   double settle_time; /**< [s] time kept after capture */
 
-  bool given[DP_COUNT]; /**< set by the file or --set, not defaulted */
-  bool finalized;       /**< dock_params_finalize() succeeded */
+  bool given[DOCK_DP_COUNT]; /**< set by the file or --set, not defaulted */
+  bool finalized;            /**< dock_params_finalize() succeeded */
 } dock_params;
 
 typedef enum dock_param_kind { DOCK_PARAM_REAL, DOCK_PARAM_INT, DOCK_PARAM_ENUM } dock_param_kind;
@@ -126,7 +126,7 @@ typedef struct dock_param_info {
 
 /** The table row of @p id. */
 const dock_param_info *dock_param_info_of(dock_param_id id);
-/** Look a parameter up by flat name; returns DP_COUNT if unknown. */
+/** Look a parameter up by flat name; returns DOCK_DP_COUNT if unknown. */
 dock_param_id dock_param_find(const char *name);
 
 /** Case F defaults; nothing given. */

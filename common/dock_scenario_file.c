@@ -12,7 +12,7 @@ typedef struct file_ctx {
   int line;          /* line the reader has just handed to inih */
   int status;
   dock_error *err;
-  bool seen[DP_COUNT];
+  bool seen[DOCK_DP_COUNT];
 } file_ctx;
 
 /* inih (as Debian builds it) does not pass line numbers to the handler; counting the lines
@@ -41,7 +41,7 @@ static int on_entry(void *user, const char *section, const char *name, const cha
   char where[300];
   snprintf(where, sizeof where, "%s:%d", c->path, c->line);
   dock_param_id id = dock_param_find(name);
-  if (id == DP_COUNT) {
+  if (id == DOCK_DP_COUNT) {
     c->status = dock_fail(c->err, DOCK_ERR_BAD_PARAM, "%s: unknown parameter '%s' (see --help-params)", where, name);
     return 0;
   }

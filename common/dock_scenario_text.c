@@ -26,7 +26,7 @@ int dock_scenario_to_text(const dock_params *p, char *buf, size_t len, dock_erro
   const char *section = "";
   int w = snprintf(buf, len, "; canonical scenario (dock-gnc), values bit-exact\n");
   n += (size_t)w;
-  for (int i = 0; i < DP_COUNT && n < len; i++) {
+  for (int i = 0; i < DOCK_DP_COUNT && n < len; i++) {
     const dock_param_info *in = dock_param_info_of((dock_param_id)i);
     if (left_out(p, &def, (dock_param_id)i)) continue;
     if (strcmp(section, in->section) != 0) {
@@ -73,7 +73,7 @@ int dock_scenario_from_text(const char *text, const char *what, dock_params *p, 
 
 int dock_scenario_same_values(const dock_params *a, const dock_params *b)
 {
-  for (int i = 0; i < DP_COUNT; i++) {
+  for (int i = 0; i < DOCK_DP_COUNT; i++) {
     double va = dock_params_get(a, (dock_param_id)i), vb = dock_params_get(b, (dock_param_id)i);
     if (memcmp(&va, &vb, sizeof va) != 0) return 0;
   }

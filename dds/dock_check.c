@@ -8,8 +8,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "latch_monitor.h"
-#include "plant.h"
+#include "dock_latch_monitor.h"
+#include "dock_plant.h"
 
 /* ---- Checks of received samples ------------------------------------------------------------ */
 
@@ -220,14 +220,14 @@ int dock_check_relnav_sensor(const Docking_RelNavSensor *s, const dock_sample_li
   return real_abs(&c, "v_chaser", "m/s", s->v_chaser);
 }
 
-static const char *const state_names[PLANT_NX] = {"x1", "v1", "x2", "v2", "x3", "v3", "x4", "v4", "y3", "vy3"};
+static const char *const state_names[DOCK_PLANT_NX] = {"x1", "v1", "x2", "v2", "x3", "v3", "x4", "v4", "y3", "vy3"};
 
 int dock_check_plant_truth(const Docking_PlantTruth *s, const dock_sample_limits *l, dock_error *err)
 {
   chk c = {"PlantTruth", (long long)s->step, l, err};
   TRY(header(&c, s->docking_id, s->step, s->t, true));
   char name[40];
-  for (int i = 0; i < PLANT_NX; i++) {
+  for (int i = 0; i < DOCK_PLANT_NX; i++) {
     snprintf(name, sizeof name, "x[%d] (%s)", i, state_names[i]);
     TRY(real_abs(&c, name, "SI", s->x[i]));
   }
@@ -236,8 +236,8 @@ int dock_check_plant_truth(const Docking_PlantTruth *s, const dock_sample_limits
   TRY(real_abs(&c, "F_c", "N", s->F_c));
   TRY(real_abs(&c, "F_thr", "N", s->F_thr));
   TRY(real_abs(&c, "F_c_applied", "N", s->F_c_applied));
-  if (s->mode != (int32_t)PLANT_FREE && s->mode != (int32_t)PLANT_CAPTURED)
-    return refuse(&c, "mode = %d: not a plant_mode", (int)s->mode);
+  if (s->mode != (int32_t)DOCK_PLANT_FREE && s->mode != (int32_t)DOCK_PLANT_CAPTURED)
+    return refuse(&c, "mode = %d: not a dock_plant_mode", (int)s->mode);
   if (s->cmd_step < -1 || s->cmd_step > s->step)
     return refuse(&c, "cmd_step = %lld: out of range [-1, step]", (long long)s->cmd_step);
   /* not bounded by the step: hostile peers can send many commands per period, all refused */
@@ -248,12 +248,12 @@ int dock_check_plant_truth(const Docking_PlantTruth *s, const dock_sample_limits
   double prev = s->t - 1e-9 * fmax(1.0, s->t);
   for (uint32_t i = 0; i < s->events._length; i++) {
     const Docking_PlantEvent *e = &s->events._buffer[i];
-    if (e->kind < 0 || e->kind >= (int32_t)PLANT_EV_KIND_COUNT)
-      return refuse(&c, "events[%u].kind = %d: not a plant_event_kind", (unsigned)i, (int)e->kind);
+    if (e->kind < 0 || e->kind >= (int32_t)DOCK_PLANT_EV_KIND_COUNT)
+      return refuse(&c, "events[%u].kind = %d: not a dock_plant_event_kind", (unsigned)i, (int)e->kind);
     snprintf(name, sizeof name, "events[%u].t", (unsigned)i);
     TRY(real_in(&c, name, "s", e->t, prev, t_hi));
     prev = e->t;
-    for (int j = 0; j < PLANT_NX; j++) {
+    for (int j = 0; j < DOCK_PLANT_NX; j++) {
       snprintf(name, sizeof name, "events[%u].x[%d] (%s)", (unsigned)i, j, state_names[j]);
       TRY(real_abs(&c, name, "SI", e->x[j]));
     }
@@ -265,18 +265,18 @@ int dock_check_latch_status(const Docking_LatchStatus *s, const dock_sample_limi
 {
   chk c = {"LatchStatus", (long long)s->step, l, err};
   TRY(header(&c, s->docking_id, s->step, s->t, true));
-  if (s->verdict < (int32_t)LATCH_VERDICT_PENDING || s->verdict > (int32_t)LATCH_VERDICT_MODEL_LIMIT)
-    return refuse(&c, "verdict = %d: not a latch_verdict", (int)s->verdict);
+  if (s->verdict < (int32_t)DOCK_LATCH_VERDICT_PENDING || s->verdict > (int32_t)DOCK_LATCH_VERDICT_MODEL_LIMIT)
+    return refuse(&c, "verdict = %d: not a dock_latch_verdict", (int)s->verdict);
   TRY(string_in(&c, "verdict_name", s->verdict_name, sizeof s->verdict_name));
-  if (strcmp(s->verdict_name, latch_verdict_name((latch_verdict)s->verdict)) != 0)
+  if (strcmp(s->verdict_name, dock_latch_verdict_name((dock_latch_verdict)s->verdict)) != 0)
     return refuse(&c, "verdict_name '%s' is not the name of verdict %d (%s)", s->verdict_name, (int)s->verdict,
-                  latch_verdict_name((latch_verdict)s->verdict));
+                  dock_latch_verdict_name((dock_latch_verdict)s->verdict));
   if (s->contacts < 0 || s->contacts > s->step + 1) return refuse(&c, "contacts = %d: out of range", (int)s->contacts);
   if (s->contacts_before_latch < 0 || s->contacts_before_latch > s->contacts)
     return refuse(&c, "contacts_before_latch = %d: out of range [0, contacts = %d]", (int)s->contacts_before_latch,
                   (int)s->contacts);
-  bool latched_verdict = s->verdict == (int32_t)LATCH_VERDICT_LATCHED_FIRST_IMPACT ||
-                         s->verdict == (int32_t)LATCH_VERDICT_LATCHED_MULTIPLE_IMPACTS;
+  bool latched_verdict = s->verdict == (int32_t)DOCK_LATCH_VERDICT_LATCHED_FIRST_IMPACT ||
+                         s->verdict == (int32_t)DOCK_LATCH_VERDICT_LATCHED_MULTIPLE_IMPACTS;
   if (latched_verdict && !s->latched) return refuse(&c, "verdict %s but latched is false", s->verdict_name);
   if (s->latched && !s->has_t_latch) return refuse(&c, "latched but no t_latch");
   const struct { const char *name; bool has; double v; } times[] = {

@@ -53,21 +53,21 @@ void dock_conv_plan(const dock_design *d, Docking_ApproachPlan *s)
     (DST)->t_model_limit = (SRC)->t_model_limit;                 \
   } while (0)
 
-void dock_conv_status_from_summary(const latch_summary *sum, Docking_LatchStatus *s)
+void dock_conv_status_from_summary(const dock_latch_summary *sum, Docking_LatchStatus *s)
 {
   s->verdict = (int32_t)sum->verdict;
-  snprintf(s->verdict_name, sizeof s->verdict_name, "%s", latch_verdict_name(sum->verdict));
+  snprintf(s->verdict_name, sizeof s->verdict_name, "%s", dock_latch_verdict_name(sum->verdict));
   COPY_SUMMARY(s, sum);
 }
 
-void dock_conv_summary_from_status(const Docking_LatchStatus *s, latch_summary *sum)
+void dock_conv_summary_from_status(const Docking_LatchStatus *s, dock_latch_summary *sum)
 {
   memset(sum, 0, sizeof *sum);
-  sum->verdict = (latch_verdict)s->verdict;
+  sum->verdict = (dock_latch_verdict)s->verdict;
   COPY_SUMMARY(sum, s);
 }
 
-void dock_conv_edge_from_obs(const latch_obs *o, Docking_LatchEdge *e)
+void dock_conv_edge_from_obs(const dock_latch_obs *o, Docking_LatchEdge *e)
 {
   e->kind = (Docking_LatchEdgeKind)o->kind;
   e->t = o->t;
@@ -76,9 +76,9 @@ void dock_conv_edge_from_obs(const latch_obs *o, Docking_LatchEdge *e)
   e->u_rel = o->u_rel;
 }
 
-void dock_conv_obs_from_edge(const Docking_LatchEdge *e, latch_obs *o)
+void dock_conv_obs_from_edge(const Docking_LatchEdge *e, dock_latch_obs *o)
 {
-  o->kind = (latch_obs_kind)e->kind;
+  o->kind = (dock_latch_obs_kind)e->kind;
   o->t = e->t;
   o->p = e->p;
   o->y3 = e->y3;
@@ -109,20 +109,20 @@ void dock_conv_row_from_truth(const Docking_PlantTruth *s, dock_row *row)
   row->F_c = s->F_c;
   row->F_thr = s->F_thr;
   row->F_c_applied = s->F_c_applied;
-  row->mode = (plant_mode)s->mode;
+  row->mode = (dock_plant_mode)s->mode;
   row->cmd_step = s->cmd_step;
 }
 
-void dock_conv_event_to_sample(const plant_event *ev, Docking_PlantEvent *s)
+void dock_conv_event_to_sample(const dock_plant_event *ev, Docking_PlantEvent *s)
 {
   s->kind = (int32_t)ev->kind;
   s->t = ev->t;
   memcpy(s->x, ev->x, sizeof s->x);
 }
 
-void dock_conv_event_from_sample(const Docking_PlantEvent *s, plant_event *ev)
+void dock_conv_event_from_sample(const Docking_PlantEvent *s, dock_plant_event *ev)
 {
-  ev->kind = (plant_event_kind)s->kind;
+  ev->kind = (dock_plant_event_kind)s->kind;
   ev->t = s->t;
   memcpy(ev->x, s->x, sizeof ev->x);
 }

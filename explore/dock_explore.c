@@ -34,7 +34,7 @@ static int real_param(const char *name, size_t len, dock_param_id *id, dock_erro
   memcpy(buf, name, len);
   buf[len] = '\0';
   *id = dock_param_find(buf);
-  if (*id == DP_COUNT) return dock_fail(err, DOCK_ERR_BAD_PARAM, "unknown parameter '%s'", buf);
+  if (*id == DOCK_DP_COUNT) return dock_fail(err, DOCK_ERR_BAD_PARAM, "unknown parameter '%s'", buf);
   if (dock_param_info_of(*id)->kind != DOCK_PARAM_REAL)
     return dock_fail(err, DOCK_ERR_BAD_PARAM, "parameter '%s' is not a real number: it cannot be varied", buf);
   return DOCK_OK;
@@ -52,7 +52,7 @@ int dock_range_parse(const char *text, const char *bare_name, dock_range *r, doc
     snprintf(r->name, sizeof r->name, "%s", dock_param_info_of(r->id)->name);
     spec = eq + 1;
   } else {
-    r->id = DP_COUNT;
+    r->id = DOCK_DP_COUNT;
     snprintf(r->name, sizeof r->name, "%s", bare_name);
   }
   const char *c1 = strchr(spec, ':'), *c2 = c1 ? strchr(c1 + 1, ':') : NULL;
@@ -173,9 +173,9 @@ double dock_rng_normal(dock_rng *g)
 
 void dock_explore_hold_design(dock_params *p)
 {
-  p->given[DP_m_f] = true;
-  p->given[DP_k_f] = true;
-  p->given[DP_b_f] = true;
+  p->given[DOCK_DP_m_f] = true;
+  p->given[DOCK_DP_k_f] = true;
+  p->given[DOCK_DP_b_f] = true;
 }
 
 static double disp_halfwidth(const dock_params *nominal, const dock_dispersion *d)
@@ -280,7 +280,7 @@ typedef struct pool {
 static void *worker(void *arg)
 {
   pool *P = arg;
-  plant *pl = malloc(sizeof *pl);
+  dock_plant *pl = malloc(sizeof *pl);
   if (pl == NULL) {
     pthread_mutex_lock(&P->lock);
     if (P->fail_rc == DOCK_OK) {

@@ -26,7 +26,7 @@ extern "C" {
 
 /** `NAME=LO:HI:N`: N values of a real parameter from LO to HI inclusive, evenly spaced. */
 typedef struct dock_range {
-  dock_param_id id;   /**< DP_COUNT for a pseudo-parameter (a study's own axis) */
+  dock_param_id id;   /**< DOCK_DP_COUNT for a pseudo-parameter (a study's own axis) */
   char name[40];
   double lo, hi;      /**< [unit of the parameter] */
   int n;              /**< [-] >= 1; n == 1 means the single value lo (lo must equal hi) */
@@ -121,7 +121,7 @@ void dock_wilson(long k, long n, double z, double *lo, double *hi);
 
 
 /** The work of one index: fill @p slot (slot_size bytes). @p pl is the worker's own plant. */
-typedef int (*dock_work_fn)(void *ctx, long index, void *slot, plant *pl, dock_error *err);
+typedef int (*dock_work_fn)(void *ctx, long index, void *slot, dock_plant *pl, dock_error *err);
 
 /**
  * Share the results of every rank: on return every rank's @p slots and @p done hold every

@@ -17,7 +17,7 @@ typedef struct mc_slot {
   int first, error;
 } mc_slot;
 
-static int mc_work(void *ctx, long i, void *slot, plant *pl, dock_error *err)
+static int mc_work(void *ctx, long i, void *slot, dock_plant *pl, dock_error *err)
 {
   mc_ctx *c = ctx;
   dock_params p;
@@ -80,7 +80,7 @@ static int check_dispersions(const dock_params *prm, const dock_refine_opts *o, 
   if (rc != DOCK_OK) return rc;
   double U_req = dock_design_U_required(&d);
   for (int i = 0; i < o->n_disp && rc == DOCK_OK; i++) {
-    if (o->disp[i].id != DP_U) {
+    if (o->disp[i].id != DOCK_DP_U) {
       rc = dock_dispersion_check(prm, &o->disp[i], err);
       continue;
     }

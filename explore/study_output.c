@@ -7,15 +7,15 @@
 #include <stdlib.h>
 
 #include "dock_gnuplot.h"
+#include "dock_latch_monitor.h"
 #include "dock_output.h"
 #include "dock_version.h"
-#include "latch_monitor.h"
 
 static const char *const VERDICT_COLOURS[] = {"#ffffff", "#2e9e44", "#f2c12e", "#d1495b", "#8aa1b1", "#5b2a86", "#000000"};
 
 const char *study_verdict_name(int v)
 {
-  return v == STUDY_VERDICT_RUN_ERROR ? "RUN_ERROR" : latch_verdict_name((latch_verdict)v);
+  return v == STUDY_VERDICT_RUN_ERROR ? "RUN_ERROR" : dock_latch_verdict_name((dock_latch_verdict)v);
 }
 
 const char *study_verdict_colour(int v) { return VERDICT_COLOURS[v >= 0 && v <= STUDY_N_VERDICTS ? v : 0]; }
@@ -81,7 +81,7 @@ cJSON *study_json_base(const study_out *o, const char *study, const dock_params 
   cJSON *cl = cJSON_AddArrayToObject(root, "command_line");
   for (int i = 0; i < o->argc; i++) cJSON_AddItemToArray(cl, cJSON_CreateString(o->argv[i]));
   cJSON *sc = cJSON_AddObjectToObject(root, "scenario");
-  for (int i = 0; i < DP_COUNT; i++) {
+  for (int i = 0; i < DOCK_DP_COUNT; i++) {
     char buf[64];
     dock_params_format(prm, (dock_param_id)i, buf, sizeof buf);
     const dock_param_info *in = dock_param_info_of((dock_param_id)i);

@@ -16,10 +16,10 @@ struct cJSON;
 
 /** A run the core libraries refused mid-way (a plant or monitor error): kept as a row, not fatal. */
 #define STUDY_VERDICT_RUN_ERROR 6
-/** Verdict codes 1..STUDY_N_VERDICTS: latch_verdict's five, then RUN_ERROR. */
+/** Verdict codes 1..STUDY_N_VERDICTS: dock_latch_verdict's five, then RUN_ERROR. */
 #define STUDY_N_VERDICTS 6
 
-/** Name of verdict code @p v (latch_verdict_name, or "RUN_ERROR"). */
+/** Name of verdict code @p v (dock_latch_verdict_name, or "RUN_ERROR"). */
 const char *study_verdict_name(int v);
 /** Colour of verdict code @p v in every figure ("#rrggbb"; 0 is white). */
 const char *study_verdict_colour(int v);

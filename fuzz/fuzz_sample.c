@@ -8,7 +8,7 @@
  * check accepts, the conversion and the library call the node makes. Properties checked (abort
  * on violation, which libFuzzer reports as a crash):
  *   - no crash, no sanitizer report, no leak, in any of this;
- *   - an ActuatorCommand or ThrustCommand the check accepts is also accepted by plant_step;
+ *   - an ActuatorCommand or ThrustCommand the check accepts is also accepted by dock_plant_step;
  *   - a ProbeSensor / RelNavSensor the check accepts gives a finite command.
  *
  * `TARGET --write-seed FILE` writes a valid sample of the topic (the corpus' seed) and exits.
@@ -22,14 +22,14 @@
 #include <dds/dds.h>
 #include <dds/ddsi/ddsi_cdrstream.h>
 
-#include "approach_guidance.h"
 #include "dock_convert.h"
+#include "dock_guidance.h"
+#include "dock_impedance.h"
+#include "dock_latch_monitor.h"
+#include "dock_plant.h"
 #include "dock_qos.h"
 #include "dock_run.h"
 #include "dock_scenario_text.h"
-#include "impedance.h"
-#include "latch_monitor.h"
-#include "plant.h"
 
 #ifndef FUZZ_TOPIC
 #error "compile with -DFUZZ_TOPIC=DOCK_T_..."
@@ -39,9 +39,9 @@
 
 static dock_params prm;       /* case F with F_c_max = 100 N, guided (thrust and guidance in force) */
 static dock_sample_limits lim;
-static plant pl0;             /* the plant at its initial state: every step starts from a copy */
-static impedance ctl0;
-static guidance gd0;
+static dock_plant pl0;        /* the plant at its initial state: every step starts from a copy */
+static dock_impedance ctl0;
+static dock_guidance gd0;
 
 int LLVMFuzzerInitialize(int *argc, char ***argv);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
@@ -105,7 +105,7 @@ static void seed_sample(void *s)
       p->docking_id = 1;
       p->step = 100;
       p->t = 0.1;
-      events[0].kind = PLANT_EV_CONTACT_BEGIN;
+      events[0].kind = DOCK_PLANT_EV_CONTACT_BEGIN;
       events[0].t = 0.1005;
       p->events._buffer = events;
       p->events._length = p->events._maximum = 1;
@@ -113,9 +113,9 @@ static void seed_sample(void *s)
     }
     case DOCK_T_LATCH_STATUS: {
       Docking_LatchStatus *p = s;
-      latch_summary sum;
+      dock_latch_summary sum;
       memset(&sum, 0, sizeof sum);
-      sum.verdict = LATCH_VERDICT_REBOUND;
+      sum.verdict = DOCK_LATCH_VERDICT_REBOUND;
       sum.contacts = 1;
       dock_conv_status_from_summary(&sum, p);
       p->docking_id = 1;
@@ -144,16 +144,16 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
     if (dock_params_set_assignment(&prm, sets[i], &err) != DOCK_OK) die("scenario", err.msg);
   if (dock_params_finalize(&prm, &err) != DOCK_OK) die("scenario", err.msg);
   dock_sample_limits_from_params(&prm, 1, &lim);
-  double x0[PLANT_NX];
-  plant_initial_state_guided(&prm, x0);
-  if (plant_init(&pl0, &prm, &err) != DOCK_OK || plant_reset(&pl0, x0, &err) != DOCK_OK) die("plant", err.msg);
-  impedance_config icfg;
-  if (impedance_config_from_params(&prm, &icfg, &err) != DOCK_OK || impedance_init(&ctl0, &icfg, &err) != DOCK_OK)
+  double x0[DOCK_PLANT_NX];
+  dock_plant_initial_state_guided(&prm, x0);
+  if (dock_plant_init(&pl0, &prm, &err) != DOCK_OK || dock_plant_reset(&pl0, x0, &err) != DOCK_OK) die("plant", err.msg);
+  dock_impedance_config icfg;
+  if (dock_impedance_config_from_params(&prm, &icfg, &err) != DOCK_OK || dock_impedance_init(&ctl0, &icfg, &err) != DOCK_OK)
     die("impedance", err.msg);
-  guidance_config gcfg;
-  if (guidance_config_from_params(&prm, 0.55, &gcfg, &err) != DOCK_OK || guidance_init(&gd0, &gcfg, &err) != DOCK_OK)
+  dock_guidance_config gcfg;
+  if (dock_guidance_config_from_params(&prm, 0.55, &gcfg, &err) != DOCK_OK || dock_guidance_init(&gd0, &gcfg, &err) != DOCK_OK)
     die("guidance", err.msg);
-  guidance_reset(&gd0);
+  dock_guidance_reset(&gd0);
   for (int i = 1; i + 1 < *argc; i++) {
     if (strcmp((*argv)[i], "--write-seed") == 0) {
       const dds_topic_descriptor_t *desc = dock_topic_info_of(FUZZ_TOPIC)->desc;
@@ -180,56 +180,56 @@ static void handle(const void *sample)
     }
     case DOCK_T_APPROACH_PLAN: {
       const Docking_ApproachPlan *s = sample;
-      static plant pl;
-      double x0[PLANT_NX];
-      plant_initial_state_coast(&prm, s->U_planned, x0);
+      static dock_plant pl;
+      double x0[DOCK_PLANT_NX];
+      dock_plant_initial_state_coast(&prm, s->U_planned, x0);
       pl = pl0;
-      if (plant_reset(&pl, x0, &err) != DOCK_OK) die("plant_reset refused an accepted ApproachPlan", err.msg);
+      if (dock_plant_reset(&pl, x0, &err) != DOCK_OK) die("dock_plant_reset refused an accepted ApproachPlan", err.msg);
       break;
     }
     case DOCK_T_THRUST_COMMAND:
     case DOCK_T_ACTUATOR_COMMAND: {
-      static plant pl;
-      plant_input in = {0.0, 0.0};
+      static dock_plant pl;
+      dock_plant_input in = {0.0, 0.0};
       if (FUZZ_TOPIC == DOCK_T_ACTUATOR_COMMAND)
         in.F_c = ((const Docking_ActuatorCommand *)sample)->F_c_applied;
       else
         in.F_thr = ((const Docking_ThrustCommand *)sample)->F_thr;
       pl = pl0;
-      plant_step_report rep;
-      if (plant_step(&pl, &in, &rep, &err) != DOCK_OK) die("plant_step refused an accepted command", err.msg);
+      dock_plant_step_report rep;
+      if (dock_plant_step(&pl, &in, &rep, &err) != DOCK_OK) die("dock_plant_step refused an accepted command", err.msg);
       break;
     }
     case DOCK_T_PROBE_SENSOR: {
       const Docking_ProbeSensor *s = sample;
-      impedance c = ctl0;
-      impedance_input x = {s->extension, s->extension_rate, s->F_ix};
+      dock_impedance c = ctl0;
+      dock_impedance_input x = {s->extension, s->extension_rate, s->F_ix};
       double issued, applied;
-      if (impedance_step(&c, &x, &issued, &applied) != DOCK_OK) die("impedance_step", "refused an accepted ProbeSensor");
-      if (!isfinite(issued) || !isfinite(applied)) die("impedance_step", "non-finite command from an accepted sample");
+      if (dock_impedance_step(&c, &x, &issued, &applied) != DOCK_OK) die("dock_impedance_step", "refused an accepted ProbeSensor");
+      if (!isfinite(issued) || !isfinite(applied)) die("dock_impedance_step", "non-finite command from an accepted sample");
       break;
     }
     case DOCK_T_LATCH_SENSOR: {
       const Docking_LatchSensor *s = sample;
-      latch_monitor m;
-      if (latch_monitor_init(&m, prm.settle_time, &err) != DOCK_OK) die("latch_monitor_init", err.msg);
+      dock_latch_monitor m;
+      if (dock_latch_monitor_init(&m, prm.settle_time, &err) != DOCK_OK) die("dock_latch_monitor_init", err.msg);
       for (uint32_t i = 0; i < s->edges._length; i++) {
-        latch_obs o;
+        dock_latch_obs o;
         dock_conv_obs_from_edge(&s->edges._buffer[i], &o);
-        if (latch_monitor_observe(&m, &o) != DOCK_OK) break; /* the node stops at a refused edge */
+        if (dock_latch_monitor_observe(&m, &o) != DOCK_OK) break; /* the node stops at a refused edge */
       }
-      (void)latch_monitor_run_complete(&m, s->step, prm.dt_control);
-      latch_monitor_finish(&m, s->t);
-      (void)latch_verdict_name(latch_monitor_summary(&m)->verdict);
+      (void)dock_latch_monitor_run_complete(&m, s->step, prm.dt_control);
+      dock_latch_monitor_finish(&m, s->t);
+      (void)dock_latch_verdict_name(dock_latch_monitor_summary(&m)->verdict);
       break;
     }
     case DOCK_T_RELNAV_SENSOR: {
       const Docking_RelNavSensor *s = sample;
-      guidance g = gd0;
-      guidance_input in = {s->gap, s->u_rel, GUIDANCE_LATCH_PENDING};
+      dock_guidance g = gd0;
+      dock_guidance_input in = {s->gap, s->u_rel, DOCK_GUIDANCE_LATCH_PENDING};
       double F = 0;
-      if (guidance_step(&g, &in, &F) == DOCK_OK && !(fabs(F) <= prm.thrust_max))
-        die("guidance_step", "thrust beyond thrust_max from an accepted sample");
+      if (dock_guidance_step(&g, &in, &F) == DOCK_OK && !(fabs(F) <= prm.thrust_max))
+        die("dock_guidance_step", "thrust beyond thrust_max from an accepted sample");
       break;
     }
     case DOCK_T_PLANT_TRUTH: {
@@ -237,18 +237,18 @@ static void handle(const void *sample)
       dock_row row;
       dock_conv_row_from_truth(s, &row);
       for (uint32_t i = 0; i < s->events._length; i++) {
-        plant_event ev;
+        dock_plant_event ev;
         dock_conv_event_from_sample(&s->events._buffer[i], &ev);
-        (void)plant_event_name(ev.kind);
+        (void)dock_plant_event_name(ev.kind);
       }
       break;
     }
     case DOCK_T_LATCH_STATUS: {
       const Docking_LatchStatus *s = sample;
-      latch_summary sum;
+      dock_latch_summary sum;
       dock_conv_summary_from_status(s, &sum);
-      (void)guidance_latch_from_summary(sum.latched, sum.has_u_rel_post, sum.U_rel_post_first);
-      (void)latch_verdict_name(sum.verdict);
+      (void)dock_guidance_latch_from_summary(sum.latched, sum.has_u_rel_post, sum.U_rel_post_first);
+      (void)dock_latch_verdict_name(sum.verdict);
       break;
     }
     default: break;

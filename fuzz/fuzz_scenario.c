@@ -52,7 +52,7 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
 
 static void check_accepted(const dock_params *p)
 {
-  for (int i = 0; i < DP_COUNT; i++) {
+  for (int i = 0; i < DOCK_DP_COUNT; i++) {
     const dock_param_info *in = dock_param_info_of((dock_param_id)i);
     double v = dock_params_get(p, (dock_param_id)i);
     if (in->kind == DOCK_PARAM_ENUM) continue;

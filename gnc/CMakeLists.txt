@@ -1,7 +1,7 @@
-add_library(dock_gnc STATIC dock_design.c approach_guidance.c)
+add_library(dock_gnc STATIC dock_design.c dock_guidance.c)
 target_include_directories(dock_gnc PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(dock_gnc PUBLIC dock_common m)
-dock_export_library(dock_gnc gnc dock_design.h approach_guidance.h)
+dock_export_library(dock_gnc gnc dock_design.h dock_guidance.h)
 
 # plan = refine: the simulation-verified velocity (the in-process run, not the explorer).
 add_library(dock_gnc_refine STATIC dock_refine.c)

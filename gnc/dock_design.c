@@ -148,7 +148,7 @@ int dock_design_compute(const dock_params *prm, dock_design *d, dock_error *err)
   r.U_min_anchored = U_scale * sqrt(prm->k_ty / prm->m3);
   double U_required = fmax(r.U_min, r.U_min_anchored);
   r.U_cmd = U_required * prm->U_margin;
-  r.U_planned = prm->given[DP_U] ? prm->U : r.U_cmd;
+  r.U_planned = prm->given[DOCK_DP_U] ? prm->U : r.U_cmd;
 
   r.m_f = prm->m_f;
   r.k_f = prm->k_f;

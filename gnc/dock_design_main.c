@@ -56,14 +56,14 @@ static void simulate_plan(const dock_params *prm, const dock_design *d, plan_che
 {
   dock_params p = *prm;
   dock_error e = {{0}};
-  plant *pl = malloc(sizeof *pl); /* ~20 kB: off the stack */
+  dock_plant *pl = malloc(sizeof *pl); /* ~20 kB: off the stack */
   dock_run_result res;
-  int rc = pl ? dock_params_set_number(&p, DP_U, d->U_planned, &e) : dock_fail(&e, DOCK_ERR_IO, "out of memory");
+  int rc = pl ? dock_params_set_number(&p, DOCK_DP_U, d->U_planned, &e) : dock_fail(&e, DOCK_ERR_IO, "out of memory");
   if (rc == DOCK_OK) rc = dock_run(&p, pl, NULL, &res, &e);
   free(pl);
   pc->simulated = rc == DOCK_OK;
   if (!pc->simulated) snprintf(pc->why_not, sizeof pc->why_not, "%s", e.msg);
-  pc->verdict = pc->simulated ? res.summary.verdict : LATCH_VERDICT_NO_CAPTURE;
+  pc->verdict = pc->simulated ? res.summary.verdict : DOCK_LATCH_VERDICT_NO_CAPTURE;
   pc->contacts = pc->simulated ? res.summary.contacts : 0;
   dock_limits_check(prm, d->U_planned, pc->simulated ? &res.loads : NULL, pc->lim);
 }
@@ -74,17 +74,17 @@ static int check_plan(const dock_params *prm, dock_design *d, const refine_repor
 {
   memset(pc, 0, sizeof *pc);
   pc->P_at_U_planned = NAN;
-  if (rr->asked && rr->r.found && !prm->given[DP_U]) dock_design_plan_at(d, rr->r.U_cmd);
+  if (rr->asked && rr->r.found && !prm->given[DOCK_DP_U]) dock_design_plan_at(d, rr->r.U_cmd);
   simulate_plan(prm, d, pc);
   if (rr->asked && rr->r.found && rr->robust) {
     dock_params p = *prm;
     long errors = 0;
-    int rc = dock_params_set_number(&p, DP_U, d->U_planned, err);
+    int rc = dock_params_set_number(&p, DOCK_DP_U, d->U_planned, err);
     if (rc == DOCK_OK) rc = dock_robust_probability(&p, &rr->o, &pc->P_at_U_planned, &errors, err);
     if (rc != DOCK_OK) return rc;
     pc->req3_ok = pc->P_at_U_planned >= rr->o.P;
   } else if (rr->asked && rr->r.found) {
-    pc->req3_ok = pc->simulated && pc->verdict == LATCH_VERDICT_LATCHED_FIRST_IMPACT;
+    pc->req3_ok = pc->simulated && pc->verdict == DOCK_LATCH_VERDICT_LATCHED_FIRST_IMPACT;
   }
   pc->feasible = d->req1_ok && d->req2_ok && (!rr->asked || pc->req3_ok) && dock_limits_ok(pc->lim);
   return DOCK_OK;
@@ -202,7 +202,7 @@ static int run(int argc, char **argv)
     if (rr.robust) {
       rc = dock_refine_robust(&prm, &rr.o, &rr.r, &err);
     } else {
-      plant *pl = malloc(sizeof *pl); /* ~20 kB: off the stack */
+      dock_plant *pl = malloc(sizeof *pl); /* ~20 kB: off the stack */
       rc = pl ? dock_refine_first_latch(&prm, &rr.o, pl, &rr.r, &err) : dock_fail(&err, DOCK_ERR_IO, "out of memory");
       free(pl);
     }

@@ -65,7 +65,7 @@ static bool add_req3_json(cJSON *reqs, const dock_design *d, const refine_report
   bool ok = r3 != NULL && cJSON_AddBoolToObject(r3, "ok", pc->req3_ok) && add_number(r3, "U_planned", d->U_planned) &&
             add_number(r3, "U_first_latch", rr->r.U_first);
   if (ok && rr->robust) ok = add_number(r3, "P", pc->P_at_U_planned) && add_number(r3, "P_wanted", rr->o.P);
-  else if (ok) ok = cJSON_AddStringToObject(r3, "verdict", pc->simulated ? latch_verdict_name(pc->verdict) : "not simulated");
+  else if (ok) ok = cJSON_AddStringToObject(r3, "verdict", pc->simulated ? dock_latch_verdict_name(pc->verdict) : "not simulated");
   return ok;
 }
 
@@ -83,7 +83,7 @@ int design_print_json(const dock_params *prm, const dock_design *d, const refine
     {"m2_for_e_I", d->m2_for_e_I},
   };
   for (size_t i = 0; ok && i < sizeof q / sizeof q[0]; i++) ok = add_number(root, q[i].key, q[i].v);
-  const char *source = prm->given[DP_U] ? "given" : rr->asked && rr->r.found ? "refined U_cmd" : "U_cmd";
+  const char *source = prm->given[DOCK_DP_U] ? "given" : rr->asked && rr->r.found ? "refined U_cmd" : "U_cmd";
   if (ok) ok = cJSON_AddStringToObject(root, "U_source", source) != NULL;
   dock_error why;
   if (ok && isnan(d->m2_for_e_I))
@@ -142,10 +142,10 @@ static void print_quantities(const dock_params *prm, const dock_design *d, const
   row("U_min_anchored", d->U_min_anchored, "m/s", "25 + 2", "pawl anchored to the base, sqrt(k_ty / m3)");
   row("U_cmd", d->U_cmd, "m/s", "-", "max(U_min, U_min_anchored) * U_margin");
   row("U_planned", d->U_planned, "m/s", "-",
-      prm->given[DP_U] ? "U (given)" : rr->asked && rr->r.found ? "the search's U_cmd (U not given)" : "U_cmd (U not given)");
-  row("m_f", d->m_f, "kg", "3", prm->given[DP_m_f] ? "impedance mass (given)" : "impedance mass = m2");
+      prm->given[DOCK_DP_U] ? "U (given)" : rr->asked && rr->r.found ? "the search's U_cmd (U not given)" : "U_cmd (U not given)");
+  row("m_f", d->m_f, "kg", "3", prm->given[DOCK_DP_m_f] ? "impedance mass (given)" : "impedance mass = m2");
   row("k_f", d->k_f, "N/m", "3", "impedance stiffness");
-  row("b_f", d->b_f, "N s/m", "29", prm->given[DP_b_f] ? "impedance damping (given)" : "2 sqrt(m_f k_f), critical");
+  row("b_f", d->b_f, "N s/m", "29", prm->given[DOCK_DP_b_f] ? "impedance damping (given)" : "2 sqrt(m_f k_f), critical");
   row("k_p", d->k_p, "N/m", "7", "k_f mu_c / m_f");
   row("k_d", d->k_d, "N s/m", "7", "b_f mu_c / m_f");
   row("omega_cl", d->omega_cl, "rad/s", "29", "sqrt(k_f / m_f)");
@@ -210,7 +210,7 @@ static void print_req3(const dock_design *d, const refine_report *rr, const plan
     else if (!pc->req3_ok)
       snprintf(why, sizeof why, ": the first-impact window closed again above %.6g m/s", rr->r.U_first);
     printf("  3rd  first-impact latch %s  the run at U_planned = %.6g m/s: %s (%d contact%s)%s\n", v, d->U_planned,
-           latch_verdict_name(pc->verdict), pc->contacts, pc->contacts == 1 ? "" : "s", why);
+           dock_latch_verdict_name(pc->verdict), pc->contacts, pc->contacts == 1 ? "" : "s", why);
   }
 }
 
@@ -243,10 +243,10 @@ static void print_limits(const dock_design *d, const refine_report *rr, const pl
     dock_limit_format(&pc->lim[i], line, sizeof line);
     printf("  %-12s %s\n", pc->lim[i].name, line);
   }
-  if (!rr->asked && pc->simulated && pc->verdict != LATCH_VERDICT_LATCHED_FIRST_IMPACT)
+  if (!rr->asked && pc->simulated && pc->verdict != DOCK_LATCH_VERDICT_LATCHED_FIRST_IMPACT)
     printf("  note: that run ends %s after %d contacts; the analytic plan does not promise a first-impact\n"
            "  latch (--refine plans one by simulation)\n",
-           latch_verdict_name(pc->verdict), pc->contacts);
+           dock_latch_verdict_name(pc->verdict), pc->contacts);
 }
 
 void design_print_table(const dock_params *prm, const dock_design *d, const refine_report *rr, const plan_check *pc)

@@ -6,9 +6,9 @@
 
 #include "dock_design.h"
 #include "dock_explore.h"
+#include "dock_latch_monitor.h"
 #include "dock_limits.h"
 #include "dock_refine.h"
-#include "latch_monitor.h"
 
 #define PROG "dock-design"
 
@@ -25,7 +25,7 @@ typedef struct refine_report {
 typedef struct plan_check {
   bool simulated;              /* the run at U_planned was made */
   char why_not[320];           /* why it was not (the simulator refused the scenario) */
-  latch_verdict verdict;       /* of that run */
+  dock_latch_verdict verdict;  /* of that run */
   int contacts;
   dock_limit lim[DOCK_N_LIMITS];
   bool req3_ok;                /* --refine: that run latches at impact 1; --robust: P there >= P wanted */

@@ -2,9 +2,9 @@
  * dock-gnc: the approach planner (dock_design_compute) on DDS. It owns the scenario: it
  * publishes the canonical ScenarioParams and the ApproachPlan (both TRANSIENT_LOCAL, so a
  * late joiner gets them), reads RelNavSensor and the latch monitor's status, and in a guided
- * approach commands the thrust on body 1 with the guidance law (guidance_step): one
+ * approach commands the thrust on body 1 with the guidance law (dock_guidance_step): one
  * ThrustCommand for sample k once it has RelNavSensor k and LatchStatus k, the inputs
- * dock_run gives guidance_step at that sample.
+ * dock_run gives dock_guidance_step at that sample.
  *
  * Faults (docs/fault-tolerance.md): on the latch monitor's FaultReport COMMAND_LOST (the
  * impedance controller is gone, the plant commands zero force) before contact has begun,
@@ -17,9 +17,9 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "approach_guidance.h"
 #include "dock_convert.h"
 #include "dock_design.h"
+#include "dock_guidance.h"
 #include "dock_refine.h"
 #include "dock_scenario_text.h"
 
@@ -28,8 +28,8 @@ typedef struct gnc_node {
   Docking_ScenarioParams scn;   /* the canonical scenario it publishes (8 kB of text: not on the stack) */
   bool abort_approach;          /* a fault before contact: back away */
   bool guided;
-  guidance gd;
-  guidance_mode mode_logged;
+  dock_guidance gd;
+  dock_guidance_mode mode_logged;
   bool have_nav, have_status;
   Docking_RelNavSensor nav;     /* newest navigation sample */
   Docking_LatchStatus status;   /* newest latch status */
@@ -76,7 +76,7 @@ static int publish_scenario(gnc_node *g, dock_exec *x)
     return rc;
   dock_node_log(&x->n, "scenario %016llx published; plan: e_I = %.4g, U_cmd = %.6g m/s, U = %.17g m/s (%s)",
                 (unsigned long long)x->hash, g->d.e_I, g->d.U_cmd, g->d.U_planned,
-                x->prm.given[DP_U] ? "scenario" : refined ? "planner, refined by simulation" : "planner");
+                x->prm.given[DOCK_DP_U] ? "scenario" : refined ? "planner, refined by simulation" : "planner");
   return DOCK_OK;
 }
 
@@ -86,8 +86,8 @@ static void log_verdict(gnc_node *g, dock_exec *x, const Docking_LatchStatus *s)
   if (!s->run_complete || g->verdict_logged) return;
   g->verdict_logged = 1;
   const char *action = "hold";
-  if (s->verdict == LATCH_VERDICT_REBOUND || s->verdict == LATCH_VERDICT_NO_CAPTURE) action = "back away";
-  if (s->verdict == LATCH_VERDICT_MODEL_LIMIT) action = "abort";
+  if (s->verdict == DOCK_LATCH_VERDICT_REBOUND || s->verdict == DOCK_LATCH_VERDICT_NO_CAPTURE) action = "back away";
+  if (s->verdict == DOCK_LATCH_VERDICT_MODEL_LIMIT) action = "abort";
   dock_node_log(&x->n, "verdict %s at step %lld: %s%s", s->verdict_name, (long long)s->step, action,
                 g->guided ? "" : " (coast approach: no thrust to command)");
 }
@@ -109,7 +109,7 @@ static int on_nav(void *self, dock_exec *x, const void *sample, const dock_error
 {
   gnc_node *g = self;
   g->nav = *(const Docking_RelNavSensor *)sample;
-  /* out of range or wrong step: navigation is lost for this period; guidance_step refuses a
+  /* out of range or wrong step: navigation is lost for this period; dock_guidance_step refuses a
    * NaN gap and commands zero thrust */
   if (refused != NULL) g->nav.gap = NAN;
   g->have_nav = true;
@@ -149,20 +149,20 @@ static int command_thrust(gnc_node *g, dock_exec *x)
 {
   if (!g->guided || !g->have_nav || g->nav.step <= g->thrust_step) return DOCK_OK;
   if (!g->have_status || (g->status.step < g->nav.step && !g->status.run_complete)) return DOCK_OK;
-  latch_summary seen;
+  dock_latch_summary seen;
   memset(&seen, 0, sizeof seen);
   dock_conv_summary_from_status(&g->status, &seen);
-  guidance_input in = {g->nav.gap, g->nav.u_rel, guidance_latch_from_summary(seen.latched, seen.has_u_rel_post, seen.U_rel_post_first)};
-  if (g->abort_approach && in.latch == GUIDANCE_LATCH_PENDING) in.latch = GUIDANCE_LATCH_FAILED; /* back away */
+  dock_guidance_input in = {g->nav.gap, g->nav.u_rel, dock_guidance_latch_from_summary(seen.latched, seen.has_u_rel_post, seen.U_rel_post_first)};
+  if (g->abort_approach && in.latch == DOCK_GUIDANCE_LATCH_PENDING) in.latch = DOCK_GUIDANCE_LATCH_FAILED; /* back away */
   double F_thr = 0.0;
-  if (guidance_step(&g->gd, &in, &F_thr) != DOCK_OK) {
+  if (dock_guidance_step(&g->gd, &in, &F_thr) != DOCK_OK) {
     x->n.rejected_inputs++;
     dock_node_log(&x->n, "step %lld: refused a RelNavSensor sample (NaN or infinite); thrust cut", (long long)g->nav.step);
     F_thr = 0.0;
   }
   if (g->gd.mode != g->mode_logged) {
-    dock_node_log(&x->n, "guidance %s -> %s at step %lld (gap %.4f m, u_rel %.4f m/s)", guidance_mode_name(g->mode_logged),
-                  guidance_mode_name(g->gd.mode), (long long)g->nav.step, g->nav.gap, g->nav.u_rel);
+    dock_node_log(&x->n, "guidance %s -> %s at step %lld (gap %.4f m, u_rel %.4f m/s)", dock_guidance_mode_name(g->mode_logged),
+                  dock_guidance_mode_name(g->gd.mode), (long long)g->nav.step, g->nav.gap, g->nav.u_rel);
     g->mode_logged = g->gd.mode;
   }
   Docking_ThrustCommand c = {.docking_id = x->n.opt.docking_id, .step = g->nav.step, .t = g->nav.t, .F_thr = F_thr};
@@ -190,13 +190,13 @@ static int configure(void *self, dock_exec *x)
   if ((rc = publish_scenario(g, x)) != DOCK_OK) return rc;
   if (g->guided) {
     dock_error err = {{0}};
-    guidance_config cfg;
-    if ((rc = guidance_config_from_params(&x->prm, g->d.U_planned, &cfg, &err)) != DOCK_OK ||
-        (rc = guidance_init(&g->gd, &cfg, &err)) != DOCK_OK) {
+    dock_guidance_config cfg;
+    if ((rc = dock_guidance_config_from_params(&x->prm, g->d.U_planned, &cfg, &err)) != DOCK_OK ||
+        (rc = dock_guidance_init(&g->gd, &cfg, &err)) != DOCK_OK) {
       dock_node_log(&x->n, "%s", err.msg);
       return rc;
     }
-    guidance_reset(&g->gd);
+    dock_guidance_reset(&g->gd);
     g->mode_logged = g->gd.mode;
   }
   dock_node_health(&x->n, Docking_WAITING, 0, 0.0, "waiting for dock-plant");

@@ -34,21 +34,21 @@ typedef struct judge_state {
 static int judge_U(judge_state *J, double U, bool *pass, dock_error *err)
 {
   dock_params p = *J->prm;
-  int rc = dock_params_set_number(&p, DP_U, U, err);
+  int rc = dock_params_set_number(&p, DOCK_DP_U, U, err);
   if (rc != DOCK_OK) return rc;
   return J->judge(J->ctx, &p, pass, &J->last_P, &J->runs, &J->errors, err);
 }
 
 #define STOP_DECIDED 7
 
-static int on_event_first(void *user, const plant_event *ev)
+static int on_event_first(void *user, const dock_plant_event *ev)
 {
   int *contact_begins = user;
-  if (ev->kind == PLANT_EV_CONTACT_BEGIN && ++*contact_begins >= 2) return STOP_DECIDED;
+  if (ev->kind == DOCK_PLANT_EV_CONTACT_BEGIN && ++*contact_begins >= 2) return STOP_DECIDED;
   return DOCK_OK;
 }
 
-int dock_refine_latches_first(const dock_params *prm, const dock_params *design, plant *pl, bool early_stop,
+int dock_refine_latches_first(const dock_params *prm, const dock_params *design, dock_plant *pl, bool early_stop,
                               bool *first_latch, dock_error *err)
 {
   int contact_begins = 0;
@@ -61,7 +61,7 @@ int dock_refine_latches_first(const dock_params *prm, const dock_params *design,
     return DOCK_OK;
   }
   if (rc != DOCK_OK) return rc;
-  *first_latch = res.summary.verdict == LATCH_VERDICT_LATCHED_FIRST_IMPACT;
+  *first_latch = res.summary.verdict == DOCK_LATCH_VERDICT_LATCHED_FIRST_IMPACT;
   return DOCK_OK;
 }
 
@@ -133,7 +133,7 @@ int dock_refine_search(const dock_params *prm, const dock_refine_opts *o, dock_r
   return DOCK_OK;
 }
 
-int dock_refine_first_latch(const dock_params *prm, const dock_refine_opts *o, plant *pl, dock_refine_result *r,
+int dock_refine_first_latch(const dock_params *prm, const dock_refine_opts *o, dock_plant *pl, dock_refine_result *r,
                             dock_error *err)
 {
   dock_refine_opts oo = *o;
@@ -145,8 +145,8 @@ int dock_refine_first_latch(const dock_params *prm, const dock_refine_opts *o, p
 int dock_refine_plan(const dock_params *prm, double *U, bool *refined, dock_error *err)
 {
   *refined = false;
-  if (prm->plan != DOCK_PLAN_REFINE || prm->given[DP_U]) return DOCK_OK;
-  plant *pl = malloc(sizeof *pl);
+  if (prm->plan != DOCK_PLAN_REFINE || prm->given[DOCK_DP_U]) return DOCK_OK;
+  dock_plant *pl = malloc(sizeof *pl);
   if (pl == NULL) return dock_fail(err, DOCK_ERR_IO, "plan = refine: out of memory");
   dock_refine_opts o;
   dock_refine_opts_defaults(&o);

@@ -21,8 +21,8 @@
 #include <stdint.h>
 
 #include "dock_params.h"
+#include "dock_plant.h"
 #include "dock_status.h"
-#include "plant.h"
 
 struct dock_dispersion; /* explore/dock_explore.h: only --robust (explore/dock_robust.h) reads it */
 
@@ -61,7 +61,7 @@ typedef struct dock_refine_result {
 /**
  * Lowest first-impact latch velocity of @p prm (finalized; its U is ignored). @p pl: scratch plant.
  */
-int dock_refine_first_latch(const dock_params *prm, const dock_refine_opts *o, plant *pl, dock_refine_result *r,
+int dock_refine_first_latch(const dock_params *prm, const dock_refine_opts *o, dock_plant *pl, dock_refine_result *r,
                             dock_error *err);
 
 /** Does the scenario @p p (U set) pass? @p P receives its latch probability (NAN if none). */
@@ -76,7 +76,7 @@ int dock_refine_search(const dock_params *prm, const dock_refine_opts *o, dock_r
  * Whether @p prm latches at the first impact (a run stopped as soon as impact 2 begins), its
  * controller configured from @p design (NULL: from @p prm; see dock_run_designed).
  */
-int dock_refine_latches_first(const dock_params *prm, const dock_params *design, plant *pl, bool early_stop,
+int dock_refine_latches_first(const dock_params *prm, const dock_params *design, dock_plant *pl, bool early_stop,
                               bool *first_latch, dock_error *err);
 
 /**

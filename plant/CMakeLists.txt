@@ -1,7 +1,7 @@
-add_library(dock_plant STATIC plant.c plant_linalg.c)
+add_library(dock_plant STATIC dock_plant.c dock_plant_linalg.c)
 target_include_directories(dock_plant PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(dock_plant PUBLIC dock_common m)
-dock_export_library(dock_plant plant plant.h)
+dock_export_library(dock_plant plant dock_plant.h)
 
 # The sensor models and the trajectory row: the in-process run and the plant node share them.
 add_library(dock_plant_sensors STATIC dock_sensors.c dock_loads.c)

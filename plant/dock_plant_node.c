@@ -1,11 +1,11 @@
 /*
- * dock-plant: the plant library (plant_step) as a component. It publishes what the sensors
+ * dock-plant: the plant library (dock_plant_step) as a component. It publishes what the sensors
  * measure (ProbeSensor, LatchSensor, RelNavSensor) and the truth for the recorder (PlantTruth),
  * and integrates each control period with what the command guard (components/command-guard)
  * lets the actuator apply. The node only drains, selects, steps and publishes.
  *
  * Lockstep: the order of a period is dock_run.h's, so the trajectory is dock-sim's bit for bit:
- *   sensors(k) -> [impedance: F_c(k)], [monitor: status(k)] -> end test -> plant_step -> truth(k)
+ *   sensors(k) -> [impedance: F_c(k)], [monitor: status(k)] -> end test -> dock_plant_step -> truth(k)
  * Real time, like the hardware it stands for: at each period boundary t_k (wall clock) the
  * plant publishes the sensors of x(t_k), and integrates [t_k, t_k+1] with the command the
  * actuator holds at that instant (zero-order hold): the newest one the guard accepts, which
@@ -32,17 +32,17 @@ typedef struct plant_node {
   bool need_recorder;     /* wait for dock-recorder before step 0 */
   int max_age;            /* [periods] a command older than this is never applied */
   bool guided, realtime;
-  plant pl;
+  dock_plant pl;
   int64_t k, k_last;      /* [-] the period to integrate next; the run's last sample */
   int64_t k_pub;          /* [-] the newest sample whose sensors are out (-1: none) */
   command_guard act, thr; /* the actuator's and the thrusters' command guards */
   bool act_lost, thr_lost;
   bool have_status;
   Docking_LatchStatus status; /* the monitor's newest */
-  int64_t dt_ns;          /* [ns] control period */
-  int64_t t0_ns;          /* [ns] real time: the wall-clock start of period 0 */
-  int64_t wait_since_ns;  /* [ns] lockstep: since when period k waits for its inputs */
-  plant_step_report rep;  /* the period that ended at sample k */
+  int64_t dt_ns;              /* [ns] control period */
+  int64_t t0_ns;              /* [ns] real time: the wall-clock start of period 0 */
+  int64_t wait_since_ns;      /* [ns] lockstep: since when period k waits for its inputs */
+  dock_plant_step_report rep; /* the period that ended at sample k */
   bool have_rep;
   /* what the report gives (real time), and the safe state's timing */
   dock_rt_stats latency;  /* [ns] sensor publication -> command arrival, per accepted command */
@@ -163,7 +163,7 @@ static void on_watch(void *self, dock_exec *x, dock_topic_id topic, int change, 
              (long long)pn->safe_step);
     dock_node_log_at(&x->n, DOCK_LOG_WARNING, "%s; zero force %.1f ms after the last command, loss detected after %.1f ms", d,
                   pn->safe_after_ms, silence_ms);
-    dock_node_health(&x->n, Docking_RUNNING, pn->k, plant_time(&pn->pl), d);
+    dock_node_health(&x->n, Docking_RUNNING, pn->k, dock_plant_time(&pn->pl), d);
   } else if (thr && !pn->thr_lost) {
     pn->thr_lost = true;
     command_guard_writer_lost(&pn->thr);
@@ -181,20 +181,20 @@ static void on_watch(void *self, dock_exec *x, dock_topic_id topic, int change, 
  * @p with_sample false when the plant stopped at the model limit inside that period. */
 static int publish_sensors(plant_node *pn, dock_exec *x, bool with_sample)
 {
-  const plant *pl = &pn->pl;
+  const dock_plant *pl = &pn->pl;
   const int64_t k = pn->k;
   uint32_t id = x->n.opt.docking_id;
-  double t = plant_time(pl);
+  double t = dock_plant_time(pl);
   Docking_LatchEdge edges[Docking_MAX_OBS];
   uint32_t ne = 0;
-  latch_obs obs;
+  dock_latch_obs obs;
   for (int i = 0; pn->have_rep && i < pn->rep.n_events && ne < Docking_MAX_OBS - 1; i++)
     if (dock_sensor_latch_edge(pl, &pn->rep.events[i], &obs)) dock_conv_edge_from_obs(&obs, &edges[ne++]);
   if (with_sample) {
     dock_sensor_latch_sample(pl, &obs);
     dock_conv_edge_from_obs(&obs, &edges[ne++]);
   }
-  Docking_LatchSensor ls = {.docking_id = id, .step = k, .t = t, .y3 = pl->x[PY3], .p = pl->x[PX2] - pl->x[PX3]};
+  Docking_LatchSensor ls = {.docking_id = id, .step = k, .t = t, .y3 = pl->x[DOCK_PY3], .p = pl->x[DOCK_PX2] - pl->x[DOCK_PX3]};
   ls.edges = (dds_sequence_Docking_LatchEdge){._maximum = Docking_MAX_OBS, ._length = ne, ._buffer = edges, ._release = false};
   /* the guards time every command from the publication of the sample it answers */
   int64_t now = pn->realtime ? dock_now_ns() : k * pn->dt_ns;
@@ -210,15 +210,15 @@ static int publish_sensors(plant_node *pn, dock_exec *x, bool with_sample)
   if (rc == DOCK_OK) rc = dock_exec_write(x, DOCK_T_LATCH_SENSOR, &ls, k);
   if (rc == DOCK_OK && with_sample) { /* relative navigation: gap, CoM relative velocity, Chaser CoM velocity */
     Docking_RelNavSensor rn = {.docking_id = id, .step = k, .t = t};
-    rn.gap = pl->x[PX3] - pl->x[PX2];
-    rn.u_rel = plant_u_rel(pl, pl->x);
-    rn.v_chaser = (x->prm.m1 * pl->x[PV1] + x->prm.m2 * pl->x[PV2]) / (x->prm.m1 + x->prm.m2);
+    rn.gap = pl->x[DOCK_PX3] - pl->x[DOCK_PX2];
+    rn.u_rel = dock_plant_u_rel(pl, pl->x);
+    rn.v_chaser = (x->prm.m1 * pl->x[DOCK_PV1] + x->prm.m2 * pl->x[DOCK_PV2]) / (x->prm.m1 + x->prm.m2);
     rc = dock_exec_write(x, DOCK_T_RELNAV_SENSOR, &rn, k);
   }
   return rc;
 }
 
-static int publish_truth(plant_node *pn, dock_exec *x, const dock_row *row, const plant_step_report *rep, bool last)
+static int publish_truth(plant_node *pn, dock_exec *x, const dock_row *row, const dock_plant_step_report *rep, bool last)
 {
   Docking_PlantTruth tr;
   memset(&tr, 0, sizeof tr);
@@ -268,7 +268,7 @@ static bool is_last(const plant_node *pn)
 
 #define PERIOD_MODEL_LIMIT 2 /* run_period: the plant stopped at the model limit inside the period */
 
-/* Row k, the end test, plant_step over period k, truth(k); then k is k + 1.
+/* Row k, the end test, dock_plant_step over period k, truth(k); then k is k + 1.
  * @return DOCK_OK, DOCK_EXEC_DONE (row k was the last), PERIOD_MODEL_LIMIT, or a failure. */
 static int run_period(plant_node *pn, dock_exec *x, int64_t now)
 {
@@ -278,11 +278,11 @@ static int run_period(plant_node *pn, dock_exec *x, int64_t now)
   dock_row_from_plant(&pn->pl, pn->k, a.issued, a.applied, t.applied, &row);
   row.cmd_step = a.source == COMMAND_GUARD_ZERO ? -1 : pn->act.held_step;
   if (is_last(pn)) return publish_truth(pn, x, &row, NULL, true) == DOCK_OK ? DOCK_EXEC_DONE : DOCK_ERR_IO;
-  plant_input in = {a.applied, t.applied};
+  dock_plant_input in = {a.applied, t.applied};
   dock_error err = {{0}};
-  int rc = plant_step(&pn->pl, &in, &pn->rep, &err);
+  int rc = dock_plant_step(&pn->pl, &in, &pn->rep, &err);
   if (rc != DOCK_OK) {
-    dock_node_log(&x->n, "plant_step at step %lld failed: %s", (long long)pn->k, err.msg);
+    dock_node_log(&x->n, "dock_plant_step at step %lld failed: %s", (long long)pn->k, err.msg);
     return rc;
   }
   pn->have_rep = true;
@@ -415,13 +415,13 @@ static int init_guards(plant_node *pn, dock_exec *x)
 static int init_plant(plant_node *pn, dock_exec *x)
 {
   dock_error err = {{0}};
-  int rc = plant_init(&pn->pl, &x->prm, &err);
-  double x0[PLANT_NX];
+  int rc = dock_plant_init(&pn->pl, &x->prm, &err);
+  double x0[DOCK_PLANT_NX];
   if (pn->guided)
-    plant_initial_state_guided(&x->prm, x0);
+    dock_plant_initial_state_guided(&x->prm, x0);
   else
-    plant_initial_state_coast(&x->prm, x->plan.U_planned, x0);
-  if (rc == DOCK_OK) rc = plant_reset(&pn->pl, x0, &err);
+    dock_plant_initial_state_coast(&x->prm, x->plan.U_planned, x0);
+  if (rc == DOCK_OK) rc = dock_plant_reset(&pn->pl, x0, &err);
   if (rc != DOCK_OK) dock_node_log(&x->n, "%s", err.msg);
   return rc;
 }

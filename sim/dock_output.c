@@ -73,8 +73,8 @@ int dock_trajectory_format_row(const dock_row *r, char *buf, size_t len)
   /* %.17g: every double prints as the shortest text that reads back to the same bits or longer */
   return snprintf(buf, len,
                   "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%lld,%.17g,%.17g\n",
-                  r->t, x[PX1], x[PV1], x[PX2], x[PV2], x[PX3], x[PV3], x[PX4], x[PV4], x[PY3], x[PVY3], r->F_ix, r->F_iy,
-                  r->F_c, r->mode == PLANT_CAPTURED ? "CAPTURED" : "FREE", (long long)r->cmd_step, r->F_thr, r->F_c_applied);
+                  r->t, x[DOCK_PX1], x[DOCK_PV1], x[DOCK_PX2], x[DOCK_PV2], x[DOCK_PX3], x[DOCK_PV3], x[DOCK_PX4], x[DOCK_PV4], x[DOCK_PY3], x[DOCK_PVY3], r->F_ix, r->F_iy,
+                  r->F_c, r->mode == DOCK_PLANT_CAPTURED ? "CAPTURED" : "FREE", (long long)r->cmd_step, r->F_thr, r->F_c_applied);
 }
 
 int dock_trajectory_write(dock_trajectory_writer *w, const dock_row *row, dock_error *err)
@@ -107,12 +107,12 @@ static int collect_row(void *user, const dock_row *row)
   return c->traj ? dock_trajectory_write(c->traj, row, &c->err) : DOCK_OK;
 }
 
-static int collect_event(void *user, const plant_event *ev)
+static int collect_event(void *user, const dock_plant_event *ev)
 {
   dock_run_collector *c = user;
   if (c->n_events == c->cap_events) {
     int cap = c->cap_events ? 2 * c->cap_events : 64;
-    plant_event *e = realloc(c->events, sizeof *e * (size_t)cap);
+    dock_plant_event *e = realloc(c->events, sizeof *e * (size_t)cap);
     if (e == NULL) return DOCK_ERR_IO;
     c->events = e;
     c->cap_events = cap;
@@ -183,7 +183,7 @@ static void add_opt(cJSON *o, const char *key, bool has, double v)
 
 /* The review quantities: peak loads, strokes, and each contact's duration (from its begin to its
  * end, or to the capture that ends it). */
-static void add_loads(cJSON *o, const dock_loads *l, const plant_event *events, int n_events)
+static void add_loads(cJSON *o, const dock_loads *l, const dock_plant_event *events, int n_events)
 {
   cJSON *j = cJSON_AddObjectToObject(o, "loads");
   add_opt(j, "F_contact_peak", l->any, l->F_contact_peak);
@@ -196,13 +196,13 @@ static void add_loads(cJSON *o, const dock_loads *l, const plant_event *events, 
   cJSON *d = cJSON_AddArrayToObject(j, "contact_durations");
   double begun = NAN;
   for (int i = 0; i < n_events; i++) {
-    plant_event_kind k = events[i].kind;
-    if (k == PLANT_EV_CONTACT_BEGIN) begun = events[i].t;
-    if ((k == PLANT_EV_CONTACT_END || k == PLANT_EV_CAPTURE) && !isnan(begun)) {
+    dock_plant_event_kind k = events[i].kind;
+    if (k == DOCK_PLANT_EV_CONTACT_BEGIN) begun = events[i].t;
+    if ((k == DOCK_PLANT_EV_CONTACT_END || k == DOCK_PLANT_EV_CAPTURE) && !isnan(begun)) {
       cJSON *v = cJSON_CreateObject();
       add_exact(v, "t", begun);
       add_exact(v, "duration", events[i].t - begun);
-      cJSON_AddStringToObject(v, "ended_by", k == PLANT_EV_CAPTURE ? "capture" : "separation");
+      cJSON_AddStringToObject(v, "ended_by", k == DOCK_PLANT_EV_CAPTURE ? "capture" : "separation");
       cJSON_AddItemToArray(d, v);
       begun = NAN;
     }
@@ -223,12 +223,12 @@ cJSON *dock_limits_json(const dock_limit l[DOCK_N_LIMITS])
   return j;
 }
 
-cJSON *dock_summary_json(const dock_params *prm, const dock_run_result *res, const plant_event *events,
+cJSON *dock_summary_json(const dock_params *prm, const dock_run_result *res, const dock_plant_event *events,
                          int n_events)
 {
-  const latch_summary *s = &res->summary;
+  const dock_latch_summary *s = &res->summary;
   cJSON *o = cJSON_CreateObject();
-  cJSON_AddStringToObject(o, "verdict", latch_verdict_name(s->verdict));
+  cJSON_AddStringToObject(o, "verdict", dock_latch_verdict_name(s->verdict));
   cJSON_AddBoolToObject(o, "latched", s->latched);
   cJSON_AddNumberToObject(o, "contacts", s->contacts);
   cJSON_AddNumberToObject(o, "contacts_before_latch", s->contacts_before_latch);
@@ -264,10 +264,10 @@ cJSON *dock_summary_json(const dock_params *prm, const dock_run_result *res, con
   cJSON *ev = cJSON_AddArrayToObject(o, "events");
   for (int i = 0; i < n_events; i++) {
     cJSON *e = cJSON_CreateObject();
-    cJSON_AddStringToObject(e, "kind", plant_event_name(events[i].kind));
+    cJSON_AddStringToObject(e, "kind", dock_plant_event_name(events[i].kind));
     add_exact(e, "t", events[i].t);
-    add_exact(e, "p", events[i].x[PX2] - events[i].x[PX3]);
-    add_exact(e, "y3", events[i].x[PY3]);
+    add_exact(e, "p", events[i].x[DOCK_PX2] - events[i].x[DOCK_PX3]);
+    add_exact(e, "y3", events[i].x[DOCK_PY3]);
     cJSON_AddItemToArray(ev, e);
   }
   /* which build wrote it: a result file names the exact sources (dock-sim and the recorder alike) */
@@ -276,7 +276,7 @@ cJSON *dock_summary_json(const dock_params *prm, const dock_run_result *res, con
   cJSON_AddStringToObject(sw, "git_revision", dock_git_revision());
   if (prm != NULL) {
     cJSON *pj = cJSON_AddObjectToObject(o, "parameters");
-    for (int id = 0; id < DP_COUNT; id++) {
+    for (int id = 0; id < DOCK_DP_COUNT; id++) {
       const dock_param_info *in = dock_param_info_of((dock_param_id)id);
       if (in->kind == DOCK_PARAM_ENUM) {
         char buf[64];
@@ -292,7 +292,7 @@ cJSON *dock_summary_json(const dock_params *prm, const dock_run_result *res, con
 }
 
 int dock_summary_write(const char *dir, const dock_params *prm, const dock_run_result *res,
-                       const plant_event *events, int n_events, const cJSON *extra, dock_error *err)
+                       const dock_plant_event *events, int n_events, const cJSON *extra, dock_error *err)
 {
   int rc = make_dir(dir, err);
   if (rc != DOCK_OK) return rc;

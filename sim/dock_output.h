@@ -45,7 +45,7 @@ void dock_trajectory_abort(dock_trajectory_writer *w);
  *  @c traj is set) and its located events, for summary.json. */
 typedef struct dock_run_collector {
   dock_trajectory_writer *traj; /**< NULL: rows are not written */
-  plant_event *events;          /**< grown as events come; dock_run_collector_free releases it */
+  dock_plant_event *events;     /**< grown as events come; dock_run_collector_free releases it */
   int n_events, cap_events;
   dock_error err;               /**< why a row could not be written */
 } dock_run_collector;
@@ -62,13 +62,13 @@ int dock_trajectory_format_row(const dock_row *row, char *buf, size_t len);
  */
 struct cJSON;
 int dock_summary_write(const char *dir, const dock_params *prm, const dock_run_result *res,
-                       const plant_event *events, int n_events, const struct cJSON *extra, dock_error *err);
+                       const dock_plant_event *events, int n_events, const struct cJSON *extra, dock_error *err);
 
 /** The user's limits as {"U_max": {quantity, unit, value, limit, verdict}, ...} (caller deletes it). */
 struct cJSON *dock_limits_json(const dock_limit l[DOCK_N_LIMITS]);
 
 /** Build the summary JSON object (caller deletes it). */
-struct cJSON *dock_summary_json(const dock_params *prm, const dock_run_result *res, const plant_event *events,
+struct cJSON *dock_summary_json(const dock_params *prm, const dock_run_result *res, const dock_plant_event *events,
                                 int n_events);
 
 /** Render the figures from DIR/trajectory.csv (and summary.json) with gnuplot into PNG files in DIR. */

@@ -18,10 +18,10 @@
 #include <stdint.h>
 
 #include "dock_params.h"
-#include "latch_monitor.h"
+#include "dock_latch_monitor.h"
 #include "dock_loads.h"
 #include "dock_sensors.h"
-#include "plant.h"
+#include "dock_plant.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -31,11 +31,11 @@ extern "C" {
 typedef struct dock_run_sink {
   void *user;
   int (*on_row)(void *user, const dock_row *row);
-  int (*on_event)(void *user, const plant_event *ev);
+  int (*on_event)(void *user, const dock_plant_event *ev);
 } dock_run_sink;
 
 typedef struct dock_run_result {
-  latch_summary summary;
+  dock_latch_summary summary;
   double U;              /**< [m/s] approach velocity used */
   bool U_planned;        /**< U came from the planner, not the scenario */
   int64_t samples;       /**< [-] rows emitted */
@@ -52,14 +52,14 @@ int dock_run_approach_velocity(const dock_params *prm, double *U, bool *planned,
  * Run @p prm (finalized) to its end. The scratch memory is the caller's (@p pl, about 20 kB).
  * @return DOCK_OK or the first failing status, with @p err set.
  */
-int dock_run(const dock_params *prm, plant *pl, const dock_run_sink *sink, dock_run_result *res,
+int dock_run(const dock_params *prm, dock_plant *pl, const dock_run_sink *sink, dock_run_result *res,
              dock_error *err);
 /**
  * The same run, its controllers (impedance, guidance) configured from @p design, the values the
  * flight software holds, while the plant runs the truth @p prm (a study's dispersed draw). Both
  * finalized; dock_run is this with design = prm.
  */
-int dock_run_designed(const dock_params *prm, const dock_params *design, plant *pl, const dock_run_sink *sink,
+int dock_run_designed(const dock_params *prm, const dock_params *design, dock_plant *pl, const dock_run_sink *sink,
                       dock_run_result *res, dock_error *err);
 
 #ifdef __cplusplus

@@ -33,8 +33,8 @@ static void usage(FILE *out)
 
 static void print_text_summary(const dock_run_result *res)
 {
-  const latch_summary *s = &res->summary;
-  printf("verdict            %s\n", latch_verdict_name(s->verdict));
+  const dock_latch_summary *s = &res->summary;
+  printf("verdict            %s\n", dock_latch_verdict_name(s->verdict));
   printf("U                  %.6g m/s (%s)\n", res->U, res->U_planned ? "planner's U_cmd" : "scenario");
   printf("contacts           %d (before latch: %d)\n", s->contacts, s->contacts_before_latch);
   if (s->has_t_first_contact) printf("t_first_contact    %.9f s\n", s->t_first_contact);
@@ -61,7 +61,7 @@ static void print_limits(const dock_params *prm, const dock_run_result *res)
 
 static int run_bench(const dock_params *prm, long runs)
 {
-  static plant pl;
+  static dock_plant pl;
   dock_error err = {{0}};
   dock_run_result res;
   dock_run_collector rec = {0};
@@ -84,11 +84,11 @@ static int run_bench(const dock_params *prm, long runs)
   cJSON_AddNumberToObject(o, "runs", (double)runs);
   cJSON_AddNumberToObject(o, "seconds_per_run", sec / (double)runs);
   cJSON_AddNumberToObject(o, "samples", (double)res.samples);
-  cJSON_AddStringToObject(o, "verdict", latch_verdict_name(res.summary.verdict));
+  cJSON_AddStringToObject(o, "verdict", dock_latch_verdict_name(res.summary.verdict));
   cJSON *ev = cJSON_AddArrayToObject(o, "events");
   for (int i = 0; i < rec.n_events; i++) {
     cJSON *e = cJSON_CreateObject();
-    cJSON_AddStringToObject(e, "kind", plant_event_name(rec.events[i].kind));
+    cJSON_AddStringToObject(e, "kind", dock_plant_event_name(rec.events[i].kind));
     cJSON_AddNumberToObject(e, "t", rec.events[i].t);
     cJSON_AddItemToArray(ev, e);
   }
@@ -169,7 +169,7 @@ static int run(int argc, char **argv)
   }
   if (refined) {
     run_prm.U = U_refined;
-    run_prm.given[DP_U] = true;
+    run_prm.given[DOCK_DP_U] = true;
   }
   if (bench_runs > 0) return run_bench(&run_prm, bench_runs);
   dock_params design = run_prm;
@@ -181,7 +181,7 @@ static int run(int argc, char **argv)
     }
   }
 
-  static plant pl; /* ~20 kB of matrices: kept off the stack */
+  static dock_plant pl; /* ~20 kB of matrices: kept off the stack */
   dock_trajectory_writer traj;
   dock_run_collector rec = {0};
   if (out_dir != NULL) {

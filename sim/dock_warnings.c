@@ -20,8 +20,8 @@ static void add(dock_warning *w, int *n, const char *code, const char *fmt, ...)
 }
 
 /* The physical parameters a mission of one's own must give; left out, they are case F's. */
-static const dock_param_id MISSION[] = {DP_m1, DP_m2, DP_m3, DP_m4, DP_k_t, DP_b_t, DP_k_ty, DP_b_ty,
-                                        DP_r2y, DP_theta_deg, DP_K_i, DP_e_star};
+static const dock_param_id MISSION[] = {DOCK_DP_m1, DOCK_DP_m2, DOCK_DP_m3, DOCK_DP_m4, DOCK_DP_k_t, DOCK_DP_b_t, DOCK_DP_k_ty, DOCK_DP_b_ty,
+                                        DOCK_DP_r2y, DOCK_DP_theta_deg, DOCK_DP_K_i, DOCK_DP_e_star};
 
 /* By value, not by the `given` flags: the recorder's scenario comes as canonical text, in which
  * every value is written, so only the values tell the same story on both sides. */
@@ -48,7 +48,7 @@ int dock_warnings(const dock_params *p, const dock_loads *l, dock_warning *w)
   defaults_left(p, w, &n);
   if (p->theta_deg < 5)
     add(w, &n, "theta_deg_small", "theta_deg = %g: a cone angle below 5 degrees (radians given for degrees?)", p->theta_deg);
-  if (p->given[DP_U] && p->U > 5)
+  if (p->given[DOCK_DP_U] && p->U > 5)
     add(w, &n, "U_large", "U = %g m/s: above 5 m/s (mm/s or cm/s meant?)", p->U);
   if (l == NULL || !l->any) return n;
   if (l->stroke_min < 0)

@@ -24,7 +24,7 @@ typedef struct console_derived {
   int64_t step;
   double t;                          /**< [s] */
   double sensor_to_command_latency;  /**< [ms] ActuatorCommand of step k minus ProbeSensor of step k, source stamps */
-  double pawl_open_line;             /**< [m] the pawl is open at y3 >= 0 (latch_monitor.h) */
+  double pawl_open_line;             /**< [m] the pawl is open at y3 >= 0 (dock_latch_monitor.h) */
   double U_planned;                  /**< [m/s] ApproachPlan.U_planned, repeated to draw a line */
   int32_t health[CONSOLE_N_COMPONENTS]; /**< [-] HealthState (STARTING 0 .. FAILED 4), -1: never heard */
   int32_t alive[CONSOLE_N_COMPONENTS];  /**< [-] 1: its ComponentHealth writer is alive, 0: not (or never seen) */

@@ -1,7 +1,7 @@
-add_library(dock_impedance STATIC impedance.c)
+add_library(dock_impedance STATIC dock_impedance.c)
 target_include_directories(dock_impedance PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(dock_impedance PUBLIC dock_common m)
-dock_export_library(dock_impedance impedance impedance.h)
+dock_export_library(dock_impedance impedance dock_impedance.h)
 
 # The node (unit tests of the law: tests/core/test_components.c; of the node: tests/dds).
 if(DOCK_WITH_DDS)

@@ -1,5 +1,5 @@
 /*
- * dock-impedance: the impedance controller library (impedance_step) as a component.
+ * dock-impedance: the impedance controller library (dock_impedance_step) as a component.
  * ProbeSensor (joint encoder, load cell) in, ActuatorCommand out, one per sample; the run is
  * over when the plant disposes its sensors.
  */
@@ -8,10 +8,10 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "impedance.h"
+#include "dock_impedance.h"
 
 typedef struct imp_node {
-  impedance ctl;
+  dock_impedance ctl;
   int64_t last_step;                /* [-] step of the last command */
   double last_issued, last_applied; /* [N] held when a sensor sample is refused */
 } imp_node;
@@ -30,8 +30,8 @@ static int on_probe(void *self, dock_exec *x, const void *sample, const dock_err
                   "next %d commands apply 0 N (an uninterrupted controller would apply its earlier ones)",
                   (long long)s->step, in->ctl.cfg.delay_steps, in->ctl.cfg.delay_steps);
   if (refused == NULL) { /* a refused one was logged and counted by the executor */
-    impedance_input u = {s->extension, s->extension_rate, s->F_ix};
-    if (impedance_step(&in->ctl, &u, &issued, &applied) != DOCK_OK) {
+    dock_impedance_input u = {s->extension, s->extension_rate, s->F_ix};
+    if (dock_impedance_step(&in->ctl, &u, &issued, &applied) != DOCK_OK) {
       x->n.rejected_inputs++;
       dock_node_log(&x->n, "step %lld: the controller refused its sample; repeating the last command", (long long)s->step);
       issued = in->last_issued;
@@ -59,10 +59,10 @@ static int configure(void *self, dock_exec *x)
 {
   imp_node *in = self;
   dock_error err = {{0}};
-  impedance_config cfg;
+  dock_impedance_config cfg;
   int rc;
-  if ((rc = impedance_config_from_params(&x->prm, &cfg, &err)) != DOCK_OK ||
-      (rc = impedance_init(&in->ctl, &cfg, &err)) != DOCK_OK) {
+  if ((rc = dock_impedance_config_from_params(&x->prm, &cfg, &err)) != DOCK_OK ||
+      (rc = dock_impedance_init(&in->ctl, &cfg, &err)) != DOCK_OK) {
     dock_node_log(&x->n, "%s", err.msg);
     return rc;
   }

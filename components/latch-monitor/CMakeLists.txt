@@ -1,7 +1,7 @@
-add_library(dock_latch_monitor STATIC latch_monitor.c)
+add_library(dock_latch_monitor STATIC dock_latch_monitor.c)
 target_include_directories(dock_latch_monitor PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(dock_latch_monitor PUBLIC dock_common m)
-dock_export_library(dock_latch_monitor latch_monitor latch_monitor.h)
+dock_export_library(dock_latch_monitor latch_monitor dock_latch_monitor.h)
 
 # The node (unit tests of the monitor: tests/core/test_components.c; of the node: tests/dds, tests/deploy).
 if(DOCK_WITH_DDS)

@@ -1,5 +1,5 @@
 /*
- * dock-latch-monitor: the latch monitor library (latch_monitor_observe) as a component.
+ * dock-latch-monitor: the latch monitor library (dock_latch_monitor_observe) as a component.
  * LatchSensor (time-tagged edges, then the sample) in; LatchStatus (verdict, summary, and
  * whether the sample is the run's last) out, one per sample.
  *
@@ -14,10 +14,10 @@
 #include <string.h>
 
 #include "dock_convert.h"
-#include "latch_monitor.h"
+#include "dock_latch_monitor.h"
 
 typedef struct mon_node {
-  latch_monitor lm;
+  dock_latch_monitor lm;
   int64_t k_last;
   double t_last_sample;   /* [s] the last regular sample observed: the run's end time */
   int64_t last_step;
@@ -32,7 +32,7 @@ static void report_controller(mon_node *m, dock_exec *x, int change, double sile
 
 static void log_changes(mon_node *m, dock_exec *x)
 {
-  const latch_summary *s = latch_monitor_summary(&m->lm);
+  const dock_latch_summary *s = dock_latch_monitor_summary(&m->lm);
   if (s->contacts > m->contacts_logged) {
     m->contacts_logged = s->contacts;
     dock_node_log(&x->n, "impact %d begins", s->contacts);
@@ -46,16 +46,16 @@ static void log_changes(mon_node *m, dock_exec *x)
 static int observe_edges(mon_node *m, dock_exec *x, const Docking_LatchSensor *s)
 {
   for (uint32_t i = 0; i < s->edges._length; i++) {
-    latch_obs o;
+    dock_latch_obs o;
     dock_conv_obs_from_edge(&s->edges._buffer[i], &o);
-    int rc = latch_monitor_observe(&m->lm, &o);
+    int rc = dock_latch_monitor_observe(&m->lm, &o);
     if (rc != DOCK_OK) {
       x->n.rejected_inputs++;
       dock_node_log(&x->n, "step %lld: refused latch observation %u (kind %d, t = %.9f s): %s", (long long)s->step, i,
                     (int)o.kind, o.t, dock_status_name(rc));
       return rc;
     }
-    if (o.kind == LATCH_OBS_SAMPLE) m->t_last_sample = o.t;
+    if (o.kind == DOCK_LATCH_OBS_SAMPLE) m->t_last_sample = o.t;
   }
   return DOCK_OK;
 }
@@ -68,7 +68,7 @@ static int write_status(mon_node *m, dock_exec *x, const Docking_LatchSensor *s)
   st.docking_id = x->n.opt.docking_id;
   st.step = s->step;
   st.t = s->t;
-  dock_conv_status_from_summary(latch_monitor_summary(&m->lm), &st);
+  dock_conv_status_from_summary(dock_latch_monitor_summary(&m->lm), &st);
   st.run_complete = m->complete;
   return dock_exec_write(x, DOCK_T_LATCH_STATUS, &st, s->step);
 }
@@ -97,10 +97,10 @@ static int on_latch(void *self, dock_exec *x, const void *sample, const dock_err
   dock_watch *w = dock_exec_watch(x, DOCK_T_ACTUATOR_COMMAND);
   if (first && m->pending_change > 0 && w != NULL && w->lost) report_controller(m, x, 1, dock_watch_silence_ms(w));
   /* dock_run's end test, on the monitor's own state after the sample */
-  m->complete = s->step >= m->k_last || latch_monitor_run_complete(&m->lm, s->step, x->prm.dt_control);
+  m->complete = s->step >= m->k_last || dock_latch_monitor_run_complete(&m->lm, s->step, x->prm.dt_control);
   if (m->complete) {
-    latch_monitor_finish(&m->lm, m->t_last_sample);
-    dock_node_log(&x->n, "verdict %s at step %lld", latch_verdict_name(latch_monitor_summary(&m->lm)->verdict),
+    dock_latch_monitor_finish(&m->lm, m->t_last_sample);
+    dock_node_log(&x->n, "verdict %s at step %lld", dock_latch_verdict_name(dock_latch_monitor_summary(&m->lm)->verdict),
                   (long long)s->step);
   }
   return write_status(m, x, s);
@@ -121,7 +121,7 @@ static void on_watch(void *self, dock_exec *x, dock_topic_id topic, int change, 
 
 static void report_controller(mon_node *m, dock_exec *x, int change, double silence_ms)
 {
-  const latch_summary *s = latch_monitor_summary(&m->lm);
+  const dock_latch_summary *s = dock_latch_monitor_summary(&m->lm);
   char d[200];
   bool lockstep = x->n.opt.time_mode == DOCK_TIME_LOCKSTEP;
   if (change > 0 && lockstep)
@@ -154,7 +154,7 @@ static int configure(void *self, dock_exec *x)
 {
   mon_node *m = self;
   dock_error err = {{0}};
-  int rc = latch_monitor_init(&m->lm, x->prm.settle_time, &err);
+  int rc = dock_latch_monitor_init(&m->lm, x->prm.settle_time, &err);
   if (rc != DOCK_OK) {
     dock_node_log(&x->n, "%s", err.msg);
     return rc;
@@ -180,7 +180,7 @@ static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)
 {
   mon_node *m = self;
   if (rc == DOCK_OK) (void)dds_wait_for_acks(x->out[DOCK_T_LATCH_STATUS], DDS_SECS(2));
-  snprintf(detail, len, "verdict %s", latch_verdict_name(latch_monitor_summary(&m->lm)->verdict));
+  snprintf(detail, len, "verdict %s", dock_latch_verdict_name(dock_latch_monitor_summary(&m->lm)->verdict));
   return rc;
 }
 

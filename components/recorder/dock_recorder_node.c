@@ -121,7 +121,7 @@ typedef struct rec_node {
   double t_end;
   bool have_last, have_final, plant_ended;
   Docking_LatchStatus final;
-  plant_event *events;
+  dock_plant_event *events;
   int n_events, cap_events;
   /* how the run ended, what never arrived, which faults were reported */
   const char *run_end;       /* "complete", "plant_lost", "monitor_lost", "stopped_by_signal", ... */
@@ -155,11 +155,11 @@ typedef struct rec_node {
   int n_guids;
 } rec_node;
 
-static int add_event(rec_node *r, const plant_event *ev)
+static int add_event(rec_node *r, const dock_plant_event *ev)
 {
   if (r->n_events == r->cap_events) {
     int cap = r->cap_events ? 2 * r->cap_events : 64;
-    plant_event *e = realloc(r->events, sizeof *e * (size_t)cap);
+    dock_plant_event *e = realloc(r->events, sizeof *e * (size_t)cap);
     if (e == NULL) return DOCK_ERR_IO;
     r->events = e;
     r->cap_events = cap;
@@ -583,7 +583,7 @@ static int on_truth(void *self, dock_exec *x, const void *sample, const dock_err
     return DOCK_ERR_IO;
   }
   for (uint32_t i = 0; i < s->events._length; i++) {
-    plant_event ev;
+    dock_plant_event ev;
     dock_conv_event_from_sample(&s->events._buffer[i], &ev);
     if (add_event(r, &ev) != DOCK_OK) {
       dock_node_log(&r->x->n, "out of memory");
@@ -921,7 +921,7 @@ static int write_files(rec_node *r)
   else if (r->have_status)
     dock_conv_summary_from_status(&r->newest, &res.summary);
   res.U = r->x->plan.U_planned;
-  res.U_planned = !r->x->prm.given[DP_U];
+  res.U_planned = !r->x->prm.given[DOCK_DP_U];
   res.samples = r->next_step;
   res.t_end = r->t_end;
   res.rejected_commands = r->rejected;
@@ -958,7 +958,7 @@ static int write_files(rec_node *r)
   cJSON_Delete(extra);
   if (rc != DOCK_OK) return rc;
   dock_node_log(&r->x->n, "wrote %s/trajectory.csv (%lld rows%s), summary.json and recording.json: %s, run end %s%s%s",
-                r->out_dir, (long long)(r->disk_rows + r->appended), r->resumed ? ", resumed" : "", latch_verdict_name(res.summary.verdict), r->run_end,
+                r->out_dir, (long long)(r->disk_rows + r->appended), r->resumed ? ", resumed" : "", dock_latch_verdict_name(res.summary.verdict), r->run_end,
                 r->have_final ? "" : " (verdict not final)",
                 r->g_truth.missing || r->g_status.missing ? ", with gaps" : "");
   return DOCK_OK;

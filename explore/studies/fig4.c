@@ -96,22 +96,22 @@ static void point_params(const fig4_study *s, long pidx, dock_params *p, dock_er
 {
   int ikt = (int)(pidx % s->kt.n), im3 = (int)(pidx / s->kt.n % s->m3.n), im2 = (int)(pidx / s->kt.n / s->m3.n);
   *p = s->base;
-  dock_params_set_number(p, DP_k_t, dock_range_value(&s->kt, ikt), err);
-  dock_params_set_number(p, DP_m2, dock_range_value(&s->m2, im2), err);
-  dock_params_set_number(p, DP_m3, dock_range_value(&s->m3, im3), err);
+  dock_params_set_number(p, DOCK_DP_k_t, dock_range_value(&s->kt, ikt), err);
+  dock_params_set_number(p, DOCK_DP_m2, dock_range_value(&s->m2, im2), err);
+  dock_params_set_number(p, DOCK_DP_m3, dock_range_value(&s->m3, im3), err);
 }
 
-static int eval_at(const fig4_study *s, long pidx, double ratio, plant *pl, dock_refine_result *r, dock_error *err)
+static int eval_at(const fig4_study *s, long pidx, double ratio, dock_plant *pl, dock_refine_result *r, dock_error *err)
 {
   dock_params p;
   point_params(s, pidx, &p, err);
-  int rc = dock_params_set_number(&p, DP_k_f, ratio * p.k_t, err);
+  int rc = dock_params_set_number(&p, DOCK_DP_k_f, ratio * p.k_t, err);
   if (rc != DOCK_OK) return rc;
   return dock_refine_first_latch(&p, &s->ro, pl, r, err);
 }
 
 /* Phase 1: item i is (point i / kfr.n, k_f grid value i % kfr.n). */
-static int curve_work(void *ctx, long i, void *slot, plant *pl, dock_error *err)
+static int curve_work(void *ctx, long i, void *slot, dock_plant *pl, dock_error *err)
 {
   const fig4_study *s = ctx;
   f4_curve *cv = slot;
@@ -134,7 +134,7 @@ static void take(f4_point *pt, double ratio, const dock_refine_result *r)
 }
 
 /* Golden-section refinement of @p pt between the neighbours of grid value @p best. */
-static int golden_refine(const fig4_study *s, long pidx, int best, plant *pl, f4_point *pt, long *runs, dock_error *err)
+static int golden_refine(const fig4_study *s, long pidx, int best, dock_plant *pl, f4_point *pt, long *runs, dock_error *err)
 {
   double a = dock_range_value(&s->kfr, best > 0 ? best - 1 : 0);
   double b = dock_range_value(&s->kfr, best < s->kfr.n - 1 ? best + 1 : s->kfr.n - 1);
@@ -163,7 +163,7 @@ static int golden_refine(const fig4_study *s, long pidx, int best, plant *pl, f4
 }
 
 /* Phase 2: item pidx is a point; it reads phase 1's curves. */
-static int point_work(void *ctx, long pidx, void *slot, plant *pl, dock_error *err)
+static int point_work(void *ctx, long pidx, void *slot, dock_plant *pl, dock_error *err)
 {
   const fig4_study *s = ctx;
   f4_point *pt = slot;
@@ -201,22 +201,22 @@ static int check_axes(const fig4_study *s, dock_error *err)
 {
   dock_params probe = s->base;
   const dock_range *ax[] = {&s->kt, &s->m2, &s->m3};
-  const dock_param_id ids[] = {DP_k_t, DP_m2, DP_m3};
+  const dock_param_id ids[] = {DOCK_DP_k_t, DOCK_DP_m2, DOCK_DP_m3};
   int rc;
   for (int k = 0; k < 3; k++)
     if ((rc = dock_params_set_number(&probe, ids[k], ax[k]->lo, err)) != DOCK_OK ||
         (rc = dock_params_set_number(&probe, ids[k], ax[k]->hi, err)) != DOCK_OK)
       return rc;
-  if ((rc = dock_params_set_number(&probe, DP_k_f, s->kfr.lo * s->kt.lo, err)) != DOCK_OK ||
-      (rc = dock_params_set_number(&probe, DP_k_f, s->kfr.hi * s->kt.hi, err)) != DOCK_OK)
+  if ((rc = dock_params_set_number(&probe, DOCK_DP_k_f, s->kfr.lo * s->kt.lo, err)) != DOCK_OK ||
+      (rc = dock_params_set_number(&probe, DOCK_DP_k_f, s->kfr.hi * s->kt.hi, err)) != DOCK_OK)
     return rc;
   return DOCK_OK;
 }
 
 /* The physical parameters of the paper's figure 4 besides k_t and k_f: its point k_f = 513.3 at
  * k_t = 360 belongs to case F's mission, and means nothing on another one. */
-static const dock_param_id CASE_F_MISSION[] = {DP_m1, DP_m2, DP_m3, DP_m4, DP_b_t, DP_l_t, DP_k_ty, DP_b_ty,
-                                               DP_r2y, DP_theta_deg, DP_contact, DP_K_i, DP_e_star};
+static const dock_param_id CASE_F_MISSION[] = {DOCK_DP_m1, DOCK_DP_m2, DOCK_DP_m3, DOCK_DP_m4, DOCK_DP_b_t, DOCK_DP_l_t, DOCK_DP_k_ty, DOCK_DP_b_ty,
+                                               DOCK_DP_r2y, DOCK_DP_theta_deg, DOCK_DP_contact, DOCK_DP_K_i, DOCK_DP_e_star};
 
 static void check_case_F(fig4_study *s)
 {
@@ -257,9 +257,9 @@ static void paper_point(fig4_study *s)
 {
   dock_error e;
   s->paper_prm = s->base;
-  plant *pl = malloc(sizeof *pl);
-  s->paper_done = pl && dock_params_set_number(&s->paper_prm, DP_k_t, 360, &e) == DOCK_OK &&
-                  dock_params_set_number(&s->paper_prm, DP_k_f, 513.3, &e) == DOCK_OK &&
+  dock_plant *pl = malloc(sizeof *pl);
+  s->paper_done = pl && dock_params_set_number(&s->paper_prm, DOCK_DP_k_t, 360, &e) == DOCK_OK &&
+                  dock_params_set_number(&s->paper_prm, DOCK_DP_k_f, 513.3, &e) == DOCK_OK &&
                   dock_refine_first_latch(&s->paper_prm, &s->ro, pl, &s->paper, &e) == DOCK_OK;
   free(pl);
 }

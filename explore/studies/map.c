@@ -57,7 +57,7 @@ static int cell_params(const dock_params *base, const dock_range *x, const dock_
   return rc;
 }
 
-static int map_work(void *ctx, long i, void *slot, plant *pl, dock_error *err)
+static int map_work(void *ctx, long i, void *slot, dock_plant *pl, dock_error *err)
 {
   const map_study *m = ctx;
   map_cell *cell = slot;
@@ -75,7 +75,7 @@ static int map_work(void *ctx, long i, void *slot, plant *pl, dock_error *err)
     cell->U_post = cell->y3_peak = cell->t_latch = cell->max_pen = NAN;
     return DOCK_OK;
   }
-  const latch_summary *s = &res.summary;
+  const dock_latch_summary *s = &res.summary;
   cell->verdict = (int)s->verdict;
   cell->contacts = s->contacts;
   cell->contacts_before_latch = s->contacts_before_latch;
@@ -87,7 +87,7 @@ static int map_work(void *ctx, long i, void *slot, plant *pl, dock_error *err)
   return DOCK_OK;
 }
 
-static const dock_range *other_axis(const map_study *s) { return s->x.id == DP_U ? &s->y : &s->x; }
+static const dock_range *other_axis(const map_study *s) { return s->x.id == DOCK_DP_U ? &s->y : &s->x; }
 
 /* eq. 28 along the axis that is not U (when one is). */
 static int eq28_line(map_study *s, dock_error *err)
@@ -127,7 +127,7 @@ static int map_run(void *st, const study_run_env *env, dock_error *err)
   int rc = dock_parallel_for(s->n, sizeof *s->cells, s->cells, s->done, map_work, s, &env->par, err);
   if (env->phase) env->phase(env->phase_user, NULL);
   if (rc != DOCK_OK) return rc;
-  s->has_U = s->x.id == DP_U || s->y.id == DP_U;
+  s->has_U = s->x.id == DOCK_DP_U || s->y.id == DOCK_DP_U;
   if (s->has_U && (rc = eq28_line(s, err)) != DOCK_OK) return rc;
   dock_design_compute(&s->base, &s->d0, err);
   return study_count_done(s->done, s->n) < s->n ? DOCK_STOPPED : DOCK_OK;
@@ -167,7 +167,7 @@ static int write_cells(const map_study *s, const char *dir, long *counts, dock_e
 /* Per value of the other axis, the lowest U on the grid that latches at impact 1 (null: none). */
 static void add_lowest_U(cJSON *root, const map_study *s)
 {
-  bool x_is_U = s->x.id == DP_U;
+  bool x_is_U = s->x.id == DOCK_DP_U;
   const dock_range *other = other_axis(s);
   cJSON *lo = cJSON_AddArrayToObject(root, "lowest_first_impact_U_on_grid");
   for (int i = 0; i < other->n; i++) {
@@ -175,7 +175,7 @@ static void add_lowest_U(cJSON *root, const map_study *s)
     int nU = x_is_U ? s->x.n : s->y.n;
     for (int j = 0; j < nU; j++) {
       long idx = x_is_U ? (long)i * s->x.n + j : (long)j * s->x.n + i;
-      if (s->done[idx] && s->cells[idx].verdict == LATCH_VERDICT_LATCHED_FIRST_IMPACT) {
+      if (s->done[idx] && s->cells[idx].verdict == DOCK_LATCH_VERDICT_LATCHED_FIRST_IMPACT) {
         best = x_is_U ? s->cells[idx].x : s->cells[idx].y;
         break;
       }
@@ -222,10 +222,10 @@ static int write_plot(const map_study *s, const char *dir, dock_error *err)
   for (int k = 1; k <= STUDY_N_VERDICTS; k++)
     sb_printf(&g, ", keyentry with boxes fillcolor rgb '%s' fillstyle solid title '%s'", study_verdict_colour(k),
               study_verdict_name(k));
-  if (x->id == DP_U)
+  if (x->id == DOCK_DP_U)
     sb_printf(&g, ", 'map_eq28.csv' skip 1 using 2:1 with lines linewidth 2 linecolor rgb 'black' title 'eq. 28 as printed', "
                   "'map_eq28.csv' skip 1 using 3:1 with lines linewidth 2 dashtype 2 linecolor rgb 'black' title 'eq. 28 anchored'");
-  else if (y->id == DP_U)
+  else if (y->id == DOCK_DP_U)
     sb_printf(&g, ", 'map_eq28.csv' skip 1 using 1:2 with lines linewidth 2 linecolor rgb 'black' title 'eq. 28 as printed', "
                   "'map_eq28.csv' skip 1 using 1:3 with lines linewidth 2 dashtype 2 linecolor rgb 'black' title 'eq. 28 anchored'");
   sb_printf(&g, "\nunset output\n");

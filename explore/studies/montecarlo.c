@@ -77,7 +77,7 @@ static int parse_disperse(mc_study *s, const char *v, dock_error *err)
     if (s->disp[k].id == s->disp[s->n_disp].id)
       return dock_fail(err, DOCK_ERR_BAD_PARAM, "--disperse '%s': parameter dispersed twice", v);
   dock_param_id id = s->disp[s->n_disp].id;
-  if (id == DP_U_max || id == DP_stroke_max || id == DP_F_c_max)
+  if (id == DOCK_DP_U_max || id == DOCK_DP_stroke_max || id == DOCK_DP_F_c_max)
     return dock_fail(err, DOCK_ERR_BAD_PARAM, "--disperse '%s': a user limit is a requirement, not a dispersed property", v);
   s->n_disp++;
   return DOCK_OK;
@@ -148,7 +148,7 @@ static int mc_check(void *st, dock_error *err)
   return DOCK_OK;
 }
 
-static int mc_work(void *ctx, long i, void *slot, plant *pl, dock_error *err)
+static int mc_work(void *ctx, long i, void *slot, dock_plant *pl, dock_error *err)
 {
   const mc_study *m = ctx;
   mc_run *r = slot;
@@ -166,7 +166,7 @@ static int mc_work(void *ctx, long i, void *slot, plant *pl, dock_error *err)
     r->U_post = r->y3_peak = r->t_latch = r->max_pen = r->t_contact1 = NAN;
     return DOCK_OK;
   }
-  const latch_summary *s = &res.summary;
+  const dock_latch_summary *s = &res.summary;
   dock_limits_check(&p, res.U, &res.loads, lim);
   for (int k = 0; k < DOCK_N_LIMITS; k++) r->limit[k] = (unsigned char)lim[k].state;
   r->verdict = (int)s->verdict;
@@ -184,10 +184,10 @@ static int severity(int v)
 {
   switch (v) {
     case STUDY_VERDICT_RUN_ERROR: return 5;
-    case LATCH_VERDICT_MODEL_LIMIT: return 4;
-    case LATCH_VERDICT_REBOUND: return 3;
-    case LATCH_VERDICT_NO_CAPTURE: return 2;
-    case LATCH_VERDICT_LATCHED_MULTIPLE_IMPACTS: return 1;
+    case DOCK_LATCH_VERDICT_MODEL_LIMIT: return 4;
+    case DOCK_LATCH_VERDICT_REBOUND: return 3;
+    case DOCK_LATCH_VERDICT_NO_CAPTURE: return 2;
+    case DOCK_LATCH_VERDICT_LATCHED_MULTIPLE_IMPACTS: return 1;
     default: return 0;
   }
 }
@@ -231,11 +231,11 @@ static int nominal_of(mc_study *s, const dock_params *prm, dock_error *err)
   s->nominal = *prm;
   dock_explore_hold_design(&s->nominal);
   int rc;
-  if (!s->nominal.given[DP_U]) {
+  if (!s->nominal.given[DOCK_DP_U]) {
     double U;
     bool planned;
     if ((rc = dock_run_approach_velocity(prm, &U, &planned, err)) != DOCK_OK) return rc;
-    if ((rc = dock_params_set_number(&s->nominal, DP_U, U, err)) != DOCK_OK) return rc;
+    if ((rc = dock_params_set_number(&s->nominal, DOCK_DP_U, U, err)) != DOCK_OK) return rc;
   }
   for (int i = 0; i < s->n_disp; i++)
     if ((rc = dock_dispersion_check(&s->nominal, &s->disp[i], err)) != DOCK_OK) return rc;
@@ -273,7 +273,7 @@ static int rerun_one(const mc_study *s, const char *out, dock_error *err)
   char dir[1100], cmd[3400];
   snprintf(dir, sizeof dir, "%s/run_%ld", out, s->rerun);
   dock_study_draws d = {&s->nominal, s->disp, s->n_disp, s->seed};
-  plant *pl = malloc(sizeof *pl);
+  dock_plant *pl = malloc(sizeof *pl);
   if (pl == NULL) return dock_fail(err, DOCK_ERR_IO, "out of memory");
   dock_run_result res;
   int rc = dock_study_keep_run(&d, s->rerun, dir, pl, &res, cmd, sizeof cmd, err);
@@ -281,7 +281,7 @@ static int rerun_one(const mc_study *s, const char *out, dock_error *err)
   if (rc != DOCK_OK) return rc;
   printf("montecarlo run %ld (seed %llu): %s, %d contacts -> %s/{scenario.ini,design.ini,trajectory.csv,summary.json}\n"
          "again outside the study: %s\n",
-         s->rerun, (unsigned long long)s->seed, latch_verdict_name(res.summary.verdict), res.summary.contacts, dir, cmd);
+         s->rerun, (unsigned long long)s->seed, dock_latch_verdict_name(res.summary.verdict), res.summary.contacts, dir, cmd);
   return DOCK_OK;
 }
 
@@ -293,7 +293,7 @@ static int keep_runs(const mc_study *s, const char *out, long n, cJSON *root, do
   dock_study_draws d = {&s->nominal, s->disp, s->n_disp, s->seed};
   snprintf(dir, sizeof dir, "%s/runs", out);
   int rc = dock_make_dir(dir, err);
-  plant *pl = rc == DOCK_OK ? malloc(sizeof *pl) : NULL;
+  dock_plant *pl = rc == DOCK_OK ? malloc(sizeof *pl) : NULL;
   if (rc == DOCK_OK && pl == NULL) rc = dock_fail(err, DOCK_ERR_IO, "out of memory");
   cJSON *kj = cJSON_AddArrayToObject(root, "kept_runs");
   for (long q = 0; q < n && rc == DOCK_OK; q++) {
@@ -303,7 +303,7 @@ static int keep_runs(const mc_study *s, const char *out, long n, cJSON *root, do
     rc = dock_study_keep_run(&d, i, dir, pl, &res, cmd, sizeof cmd, err);
     if (rc == DOCK_OK && (int)res.summary.verdict != s->r[i].verdict)
       rc = dock_fail(err, DOCK_ERR_STATE, "run %ld kept gives %s, its study row %s", i,
-                     latch_verdict_name(res.summary.verdict), study_verdict_name(s->r[i].verdict));
+                     dock_latch_verdict_name(res.summary.verdict), study_verdict_name(s->r[i].verdict));
     cJSON_AddItemToArray(kj, cJSON_CreateNumber((double)i));
   }
   free(pl);

@@ -4,9 +4,9 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "approach_guidance.h"
-#include "impedance.h"
-#include "latch_monitor.h"
+#include "dock_guidance.h"
+#include "dock_impedance.h"
+#include "dock_latch_monitor.h"
 #include "test_util.h"
 
 /* ---- impedance ---- */
@@ -14,9 +14,9 @@
 static void test_gains_follow_eq_7(void)
 {
   dock_params p = scenario_with(NULL, NULL);
-  impedance_config c;
+  dock_impedance_config c;
   dock_error err;
-  CU_ASSERT_FATAL(impedance_config_from_params(&p, &c, &err) == DOCK_OK);
+  CU_ASSERT_FATAL(dock_impedance_config_from_params(&p, &c, &err) == DOCK_OK);
   double mu_c = 1500.0 * 40.0 / 1540.0;
   CU_ASSERT_DOUBLE_EQUAL(c.k_p, 513.3 * mu_c / 40.0, 1e-12);
   CU_ASSERT_DOUBLE_EQUAL(c.k_d, 2.0 * sqrt(40.0 * 513.3) * mu_c / 40.0, 1e-12);
@@ -27,24 +27,24 @@ static void test_gains_follow_eq_7(void)
 static void test_m_f_without_load_cell_is_refused(void)
 {
   dock_params p = scenario_with("m_f=60", NULL);
-  impedance_config c;
+  dock_impedance_config c;
   dock_error err = {{0}};
-  CU_ASSERT_EQUAL(impedance_config_from_params(&p, &c, &err), DOCK_ERR_BAD_PARAM);
+  CU_ASSERT_EQUAL(dock_impedance_config_from_params(&p, &c, &err), DOCK_ERR_BAD_PARAM);
   CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, "load_cell=ideal"));
 }
 
 static void test_control_law_signs_and_force_term(void)
 {
   dock_params p = scenario_with("m_f=60", "load_cell=ideal", NULL);
-  impedance_config c;
-  impedance ctl;
+  dock_impedance_config c;
+  dock_impedance ctl;
   dock_error err;
-  CU_ASSERT_FATAL(impedance_config_from_params(&p, &c, &err) == DOCK_OK);
-  CU_ASSERT_FATAL(impedance_init(&ctl, &c, &err) == DOCK_OK);
+  CU_ASSERT_FATAL(dock_impedance_config_from_params(&p, &c, &err) == DOCK_OK);
+  CU_ASSERT_FATAL(dock_impedance_init(&ctl, &c, &err) == DOCK_OK);
   double issued, applied;
   /* probe pushed in by 1 cm, closing at 0.1 m/s, 50 N on the load cell */
-  impedance_input in = {p.L0 - 0.01, -0.1, 50.0};
-  CU_ASSERT_FATAL(impedance_step(&ctl, &in, &issued, &applied) == DOCK_OK);
+  dock_impedance_input in = {p.L0 - 0.01, -0.1, 50.0};
+  CU_ASSERT_FATAL(dock_impedance_step(&ctl, &in, &issued, &applied) == DOCK_OK);
   double mu_c = dock_mu_c(&p);
   double expect = c.k_p * 0.01 + c.k_d * 0.1 + mu_c * (1.0 / 40.0 - 1.0 / 60.0) * 50.0;
   CU_ASSERT_DOUBLE_EQUAL(issued, expect, 1e-12);
@@ -55,15 +55,15 @@ static void test_control_law_signs_and_force_term(void)
 static void test_delay_applies_commands_late_and_zero_before(void)
 {
   dock_params p = scenario_with("control_delay_steps=3", NULL);
-  impedance_config c;
-  impedance ctl;
+  dock_impedance_config c;
+  dock_impedance ctl;
   dock_error err;
-  CU_ASSERT_FATAL(impedance_config_from_params(&p, &c, &err) == DOCK_OK);
-  CU_ASSERT_FATAL(impedance_init(&ctl, &c, &err) == DOCK_OK);
+  CU_ASSERT_FATAL(dock_impedance_config_from_params(&p, &c, &err) == DOCK_OK);
+  CU_ASSERT_FATAL(dock_impedance_init(&ctl, &c, &err) == DOCK_OK);
   double issued[8], applied[8];
   for (int k = 0; k < 8; k++) {
-    impedance_input in = {p.L0 + 0.001 * k, 0.0, 0.0};
-    CU_ASSERT_FATAL(impedance_step(&ctl, &in, &issued[k], &applied[k]) == DOCK_OK);
+    dock_impedance_input in = {p.L0 + 0.001 * k, 0.0, 0.0};
+    CU_ASSERT_FATAL(dock_impedance_step(&ctl, &in, &issued[k], &applied[k]) == DOCK_OK);
   }
   for (int k = 0; k < 3; k++) CU_ASSERT_EQUAL(applied[k], 0.0);
   for (int k = 3; k < 8; k++) CU_ASSERT_EQUAL(applied[k], issued[k - 3]);
@@ -72,67 +72,67 @@ static void test_delay_applies_commands_late_and_zero_before(void)
 static void test_command_is_limited_to_F_c_max(void)
 {
   dock_params p = scenario_with("F_c_max=20", NULL);
-  impedance_config c;
-  impedance ctl;
+  dock_impedance_config c;
+  dock_impedance ctl;
   dock_error err;
-  CU_ASSERT_FATAL(impedance_config_from_params(&p, &c, &err) == DOCK_OK);
-  CU_ASSERT_FATAL(impedance_init(&ctl, &c, &err) == DOCK_OK);
+  CU_ASSERT_FATAL(dock_impedance_config_from_params(&p, &c, &err) == DOCK_OK);
+  CU_ASSERT_FATAL(dock_impedance_init(&ctl, &c, &err) == DOCK_OK);
   double issued, applied;
-  impedance_input far = {p.L0 + 1.0, 0.0, 0.0}, near = {p.L0 - 1.0, 0.0, 0.0};
-  CU_ASSERT_FATAL(impedance_step(&ctl, &far, &issued, &applied) == DOCK_OK);
+  dock_impedance_input far = {p.L0 + 1.0, 0.0, 0.0}, near = {p.L0 - 1.0, 0.0, 0.0};
+  CU_ASSERT_FATAL(dock_impedance_step(&ctl, &far, &issued, &applied) == DOCK_OK);
   CU_ASSERT_EQUAL(issued, -20.0);
-  CU_ASSERT_FATAL(impedance_step(&ctl, &near, &issued, &applied) == DOCK_OK);
+  CU_ASSERT_FATAL(dock_impedance_step(&ctl, &near, &issued, &applied) == DOCK_OK);
   CU_ASSERT_EQUAL(issued, 20.0);
 }
 
 static void test_impedance_rejects_nan_sample_and_bad_config(void)
 {
   dock_params p = scenario_with(NULL, NULL);
-  impedance_config c;
-  impedance ctl;
+  dock_impedance_config c;
+  dock_impedance ctl;
   dock_error err;
-  CU_ASSERT_FATAL(impedance_config_from_params(&p, &c, &err) == DOCK_OK);
-  CU_ASSERT_FATAL(impedance_init(&ctl, &c, &err) == DOCK_OK);
+  CU_ASSERT_FATAL(dock_impedance_config_from_params(&p, &c, &err) == DOCK_OK);
+  CU_ASSERT_FATAL(dock_impedance_init(&ctl, &c, &err) == DOCK_OK);
   double issued = 7, applied = 7;
-  impedance_input bad = {NAN, 0.0, 0.0};
-  CU_ASSERT_EQUAL(impedance_step(&ctl, &bad, &issued, &applied), DOCK_ERR_BAD_INPUT);
+  dock_impedance_input bad = {NAN, 0.0, 0.0};
+  CU_ASSERT_EQUAL(dock_impedance_step(&ctl, &bad, &issued, &applied), DOCK_ERR_BAD_INPUT);
   CU_ASSERT_EQUAL(ctl.step, 0);
-  impedance_config neg = c;
+  dock_impedance_config neg = c;
   neg.delay_steps = -1;
-  CU_ASSERT_EQUAL(impedance_init(&ctl, &neg, &err), DOCK_ERR_BAD_PARAM);
+  CU_ASSERT_EQUAL(dock_impedance_init(&ctl, &neg, &err), DOCK_ERR_BAD_PARAM);
   dock_params raw;
   dock_params_defaults(&raw);
-  CU_ASSERT_EQUAL(impedance_config_from_params(&raw, &c, &err), DOCK_ERR_BAD_PARAM);
+  CU_ASSERT_EQUAL(dock_impedance_config_from_params(&raw, &c, &err), DOCK_ERR_BAD_PARAM);
 }
 
 /* ---- latch monitor ---- */
 
-static latch_monitor lm_run(const latch_obs *obs, int n)
+static dock_latch_monitor lm_run(const dock_latch_obs *obs, int n)
 {
-  latch_monitor m;
+  dock_latch_monitor m;
   dock_error err;
-  CU_ASSERT_FATAL(latch_monitor_init(&m, 3.0, &err) == DOCK_OK);
-  for (int i = 0; i < n; i++) CU_ASSERT_FATAL(latch_monitor_observe(&m, &obs[i]) == DOCK_OK);
-  latch_monitor_finish(&m, obs[n - 1].t);
+  CU_ASSERT_FATAL(dock_latch_monitor_init(&m, 3.0, &err) == DOCK_OK);
+  for (int i = 0; i < n; i++) CU_ASSERT_FATAL(dock_latch_monitor_observe(&m, &obs[i]) == DOCK_OK);
+  dock_latch_monitor_finish(&m, obs[n - 1].t);
   return m;
 }
 
 static void test_capture_after_first_impact_is_first_impact_latch(void)
 {
-  latch_obs o[] = {{LATCH_OBS_SAMPLE, 0.0, -0.6, -0.3, 0.7},      {LATCH_OBS_CONTACT_BEGIN, 0.8, 0.0, -0.3, 0.7},
-                   {LATCH_OBS_P_MAX, 0.85, 0.03, -0.29, 0.69},   {LATCH_OBS_CONTACT_END, 0.9, 0.0, -0.2, 0.68},
-                   {LATCH_OBS_Y3_MAX, 1.5, -0.1, 0.12, 0.68},    {LATCH_OBS_CAPTURE, 1.2, 0.0, 0.05, 0.68}};
+  dock_latch_obs o[] = {{DOCK_LATCH_OBS_SAMPLE, 0.0, -0.6, -0.3, 0.7},      {DOCK_LATCH_OBS_CONTACT_BEGIN, 0.8, 0.0, -0.3, 0.7},
+                   {DOCK_LATCH_OBS_P_MAX, 0.85, 0.03, -0.29, 0.69},   {DOCK_LATCH_OBS_CONTACT_END, 0.9, 0.0, -0.2, 0.68},
+                   {DOCK_LATCH_OBS_Y3_MAX, 1.5, -0.1, 0.12, 0.68},    {DOCK_LATCH_OBS_CAPTURE, 1.2, 0.0, 0.05, 0.68}};
   /* the capture observation is out of order on purpose: the monitor refuses it */
-  latch_monitor m;
+  dock_latch_monitor m;
   dock_error err;
-  CU_ASSERT_FATAL(latch_monitor_init(&m, 3.0, &err) == DOCK_OK);
-  for (int i = 0; i < 5; i++) CU_ASSERT_FATAL(latch_monitor_observe(&m, &o[i]) == DOCK_OK);
-  CU_ASSERT_EQUAL(latch_monitor_observe(&m, &o[5]), DOCK_ERR_BAD_INPUT);
+  CU_ASSERT_FATAL(dock_latch_monitor_init(&m, 3.0, &err) == DOCK_OK);
+  for (int i = 0; i < 5; i++) CU_ASSERT_FATAL(dock_latch_monitor_observe(&m, &o[i]) == DOCK_OK);
+  CU_ASSERT_EQUAL(dock_latch_monitor_observe(&m, &o[5]), DOCK_ERR_BAD_INPUT);
   o[5].t = 1.6;
-  CU_ASSERT_FATAL(latch_monitor_observe(&m, &o[5]) == DOCK_OK);
-  latch_monitor_finish(&m, 4.6);
-  const latch_summary *s = latch_monitor_summary(&m);
-  CU_ASSERT_EQUAL(s->verdict, LATCH_VERDICT_LATCHED_FIRST_IMPACT);
+  CU_ASSERT_FATAL(dock_latch_monitor_observe(&m, &o[5]) == DOCK_OK);
+  dock_latch_monitor_finish(&m, 4.6);
+  const dock_latch_summary *s = dock_latch_monitor_summary(&m);
+  CU_ASSERT_EQUAL(s->verdict, DOCK_LATCH_VERDICT_LATCHED_FIRST_IMPACT);
   CU_ASSERT_EQUAL(s->contacts_before_latch, 1);
   CU_ASSERT_EQUAL(s->t_first_contact, 0.8);
   CU_ASSERT_EQUAL(s->t_latch, 1.6);
@@ -144,12 +144,12 @@ static void test_capture_after_first_impact_is_first_impact_latch(void)
 
 static void test_capture_after_second_impact_is_multiple(void)
 {
-  latch_obs o[] = {{LATCH_OBS_CONTACT_BEGIN, 1.0, 0.0, -0.3, 0.3}, {LATCH_OBS_CONTACT_END, 1.1, 0.0, -0.25, 0.29},
-                   {LATCH_OBS_Y3_MAX, 1.5, -0.05, -0.16, 0.29},    {LATCH_OBS_CONTACT_BEGIN, 2.0, 0.0, -0.2, 0.29},
-                   {LATCH_OBS_Y3_MAX, 2.5, 0.01, 0.1, 0.28},       {LATCH_OBS_CAPTURE, 2.6, 0.01, 0.0, 0.28}};
-  latch_monitor m = lm_run(o, 6);
-  const latch_summary *s = latch_monitor_summary(&m);
-  CU_ASSERT_EQUAL(s->verdict, LATCH_VERDICT_LATCHED_MULTIPLE_IMPACTS);
+  dock_latch_obs o[] = {{DOCK_LATCH_OBS_CONTACT_BEGIN, 1.0, 0.0, -0.3, 0.3}, {DOCK_LATCH_OBS_CONTACT_END, 1.1, 0.0, -0.25, 0.29},
+                   {DOCK_LATCH_OBS_Y3_MAX, 1.5, -0.05, -0.16, 0.29},    {DOCK_LATCH_OBS_CONTACT_BEGIN, 2.0, 0.0, -0.2, 0.29},
+                   {DOCK_LATCH_OBS_Y3_MAX, 2.5, 0.01, 0.1, 0.28},       {DOCK_LATCH_OBS_CAPTURE, 2.6, 0.01, 0.0, 0.28}};
+  dock_latch_monitor m = lm_run(o, 6);
+  const dock_latch_summary *s = dock_latch_monitor_summary(&m);
+  CU_ASSERT_EQUAL(s->verdict, DOCK_LATCH_VERDICT_LATCHED_MULTIPLE_IMPACTS);
   CU_ASSERT_EQUAL(s->contacts_before_latch, 2);
   /* the pawl peak window closes when impact 2 begins */
   CU_ASSERT_EQUAL(s->y3_peak_after_first_impact, -0.16);
@@ -157,41 +157,41 @@ static void test_capture_after_second_impact_is_multiple(void)
 
 static void test_reversed_chaser_is_rebound_else_no_capture(void)
 {
-  latch_obs back[] = {{LATCH_OBS_CONTACT_BEGIN, 1.0, 0.0, -0.3, 0.05}, {LATCH_OBS_CONTACT_END, 1.1, 0.0, -0.29, -0.04}};
-  latch_monitor m = lm_run(back, 2);
-  CU_ASSERT_EQUAL(latch_monitor_summary(&m)->verdict, LATCH_VERDICT_REBOUND);
-  latch_obs on[] = {{LATCH_OBS_CONTACT_BEGIN, 1.0, 0.0, -0.3, 0.05}, {LATCH_OBS_CONTACT_END, 1.1, 0.0, -0.29, 0.04}};
+  dock_latch_obs back[] = {{DOCK_LATCH_OBS_CONTACT_BEGIN, 1.0, 0.0, -0.3, 0.05}, {DOCK_LATCH_OBS_CONTACT_END, 1.1, 0.0, -0.29, -0.04}};
+  dock_latch_monitor m = lm_run(back, 2);
+  CU_ASSERT_EQUAL(dock_latch_monitor_summary(&m)->verdict, DOCK_LATCH_VERDICT_REBOUND);
+  dock_latch_obs on[] = {{DOCK_LATCH_OBS_CONTACT_BEGIN, 1.0, 0.0, -0.3, 0.05}, {DOCK_LATCH_OBS_CONTACT_END, 1.1, 0.0, -0.29, 0.04}};
   m = lm_run(on, 2);
-  CU_ASSERT_EQUAL(latch_monitor_summary(&m)->verdict, LATCH_VERDICT_NO_CAPTURE);
-  latch_obs lim[] = {{LATCH_OBS_CONTACT_BEGIN, 1.0, 0.0, -0.3, 1.0}, {LATCH_OBS_MODEL_LIMIT, 1.1, 0.1, -0.1, 0.9}};
+  CU_ASSERT_EQUAL(dock_latch_monitor_summary(&m)->verdict, DOCK_LATCH_VERDICT_NO_CAPTURE);
+  dock_latch_obs lim[] = {{DOCK_LATCH_OBS_CONTACT_BEGIN, 1.0, 0.0, -0.3, 1.0}, {DOCK_LATCH_OBS_MODEL_LIMIT, 1.1, 0.1, -0.1, 0.9}};
   m = lm_run(lim, 2);
-  CU_ASSERT_EQUAL(latch_monitor_summary(&m)->verdict, LATCH_VERDICT_MODEL_LIMIT);
-  CU_ASSERT(latch_monitor_run_complete(&m, 1100, 1e-3));
+  CU_ASSERT_EQUAL(dock_latch_monitor_summary(&m)->verdict, DOCK_LATCH_VERDICT_MODEL_LIMIT);
+  CU_ASSERT(dock_latch_monitor_run_complete(&m, 1100, 1e-3));
 }
 
 static void test_run_completes_at_last_sample_before_settle(void)
 {
-  latch_obs o[] = {{LATCH_OBS_CONTACT_BEGIN, 1.0, 0.0, -0.3, 0.7}, {LATCH_OBS_CAPTURE, 1.0505, 0.01, 0.0, 0.7}};
-  latch_monitor m;
+  dock_latch_obs o[] = {{DOCK_LATCH_OBS_CONTACT_BEGIN, 1.0, 0.0, -0.3, 0.7}, {DOCK_LATCH_OBS_CAPTURE, 1.0505, 0.01, 0.0, 0.7}};
+  dock_latch_monitor m;
   dock_error err;
-  CU_ASSERT_FATAL(latch_monitor_init(&m, 3.0, &err) == DOCK_OK);
-  for (int i = 0; i < 2; i++) CU_ASSERT_FATAL(latch_monitor_observe(&m, &o[i]) == DOCK_OK);
-  CU_ASSERT(!latch_monitor_run_complete(&m, 4049, 1e-3));
-  CU_ASSERT(latch_monitor_run_complete(&m, 4050, 1e-3)); /* 4.050 <= 4.0505 < 4.051 */
+  CU_ASSERT_FATAL(dock_latch_monitor_init(&m, 3.0, &err) == DOCK_OK);
+  for (int i = 0; i < 2; i++) CU_ASSERT_FATAL(dock_latch_monitor_observe(&m, &o[i]) == DOCK_OK);
+  CU_ASSERT(!dock_latch_monitor_run_complete(&m, 4049, 1e-3));
+  CU_ASSERT(dock_latch_monitor_run_complete(&m, 4050, 1e-3)); /* 4.050 <= 4.0505 < 4.051 */
 }
 
 static void test_monitor_rejects_nan_and_bad_settle_time(void)
 {
-  latch_monitor m;
+  dock_latch_monitor m;
   dock_error err;
-  CU_ASSERT_EQUAL(latch_monitor_init(&m, -1.0, &err), DOCK_ERR_BAD_PARAM);
-  CU_ASSERT_EQUAL(latch_monitor_init(&m, NAN, &err), DOCK_ERR_BAD_PARAM);
-  CU_ASSERT_FATAL(latch_monitor_init(&m, 1.0, &err) == DOCK_OK);
-  latch_obs bad = {LATCH_OBS_SAMPLE, 0.1, NAN, -0.3, 0.0};
-  CU_ASSERT_EQUAL(latch_monitor_observe(&m, &bad), DOCK_ERR_BAD_INPUT);
-  latch_monitor_finish(&m, 0.1);
-  latch_obs late = {LATCH_OBS_SAMPLE, 0.2, -0.1, -0.3, 0.0};
-  CU_ASSERT_EQUAL(latch_monitor_observe(&m, &late), DOCK_ERR_STATE);
+  CU_ASSERT_EQUAL(dock_latch_monitor_init(&m, -1.0, &err), DOCK_ERR_BAD_PARAM);
+  CU_ASSERT_EQUAL(dock_latch_monitor_init(&m, NAN, &err), DOCK_ERR_BAD_PARAM);
+  CU_ASSERT_FATAL(dock_latch_monitor_init(&m, 1.0, &err) == DOCK_OK);
+  dock_latch_obs bad = {DOCK_LATCH_OBS_SAMPLE, 0.1, NAN, -0.3, 0.0};
+  CU_ASSERT_EQUAL(dock_latch_monitor_observe(&m, &bad), DOCK_ERR_BAD_INPUT);
+  dock_latch_monitor_finish(&m, 0.1);
+  dock_latch_obs late = {DOCK_LATCH_OBS_SAMPLE, 0.2, -0.1, -0.3, 0.0};
+  CU_ASSERT_EQUAL(dock_latch_monitor_observe(&m, &late), DOCK_ERR_STATE);
 }
 
 /* ---- guidance ---- */
@@ -199,38 +199,38 @@ static void test_monitor_rejects_nan_and_bad_settle_time(void)
 static void test_guidance_modes_follow_gap_and_latch_state(void)
 {
   dock_params p = scenario_with("approach=guided", "thrust_max=100", NULL);
-  guidance_config c;
-  guidance g;
+  dock_guidance_config c;
+  dock_guidance g;
   dock_error err;
-  CU_ASSERT_FATAL(guidance_config_from_params(&p, 0.5, &c, &err) == DOCK_OK);
-  CU_ASSERT_FATAL(guidance_init(&g, &c, &err) == DOCK_OK);
-  guidance_reset(&g);
+  CU_ASSERT_FATAL(dock_guidance_config_from_params(&p, 0.5, &c, &err) == DOCK_OK);
+  CU_ASSERT_FATAL(dock_guidance_init(&g, &c, &err) == DOCK_OK);
+  dock_guidance_reset(&g);
   double f;
-  guidance_input far = {1.0, 0.0, GUIDANCE_LATCH_PENDING};
-  CU_ASSERT_FATAL(guidance_step(&g, &far, &f) == DOCK_OK);
+  dock_guidance_input far = {1.0, 0.0, DOCK_GUIDANCE_LATCH_PENDING};
+  CU_ASSERT_FATAL(dock_guidance_step(&g, &far, &f) == DOCK_OK);
   CU_ASSERT_EQUAL(f, 100.0); /* limited */
-  guidance_input close = {0.04, 0.45, GUIDANCE_LATCH_PENDING};
-  CU_ASSERT_FATAL(guidance_step(&g, &close, &f) == DOCK_OK);
-  CU_ASSERT_EQUAL(g.mode, GUIDANCE_COAST);
+  dock_guidance_input close = {0.04, 0.45, DOCK_GUIDANCE_LATCH_PENDING};
+  CU_ASSERT_FATAL(dock_guidance_step(&g, &close, &f) == DOCK_OK);
+  CU_ASSERT_EQUAL(g.mode, DOCK_GUIDANCE_COAST);
   CU_ASSERT_EQUAL(f, 0.0);
-  guidance_input failed = {-0.01, -0.1, GUIDANCE_LATCH_FAILED};
-  CU_ASSERT_FATAL(guidance_step(&g, &failed, &f) == DOCK_OK);
-  CU_ASSERT_EQUAL(g.mode, GUIDANCE_BACK_AWAY);
+  dock_guidance_input failed = {-0.01, -0.1, DOCK_GUIDANCE_LATCH_FAILED};
+  CU_ASSERT_FATAL(dock_guidance_step(&g, &failed, &f) == DOCK_OK);
+  CU_ASSERT_EQUAL(g.mode, DOCK_GUIDANCE_BACK_AWAY);
   CU_ASSERT(f < 0.0); /* retreating slower than U_cmd / 2: thrust away */
-  guidance_input back = {2.0, -0.25, GUIDANCE_LATCH_FAILED};
-  CU_ASSERT_FATAL(guidance_step(&g, &back, &f) == DOCK_OK);
-  CU_ASSERT_EQUAL(g.mode, GUIDANCE_STATION_KEEP);
+  dock_guidance_input back = {2.0, -0.25, DOCK_GUIDANCE_LATCH_FAILED};
+  CU_ASSERT_FATAL(dock_guidance_step(&g, &back, &f) == DOCK_OK);
+  CU_ASSERT_EQUAL(g.mode, DOCK_GUIDANCE_STATION_KEEP);
   CU_ASSERT(f > 0.0); /* nulls the retreat velocity */
-  guidance_input nan = {NAN, 0.0, GUIDANCE_LATCH_PENDING};
-  CU_ASSERT_EQUAL(guidance_step(&g, &nan, &f), DOCK_ERR_BAD_INPUT);
-  guidance_reset(&g);
-  guidance_input latched = {0.0, 0.0, GUIDANCE_LATCH_LATCHED};
-  CU_ASSERT_FATAL(guidance_step(&g, &latched, &f) == DOCK_OK);
-  CU_ASSERT_EQUAL(g.mode, GUIDANCE_HOLD);
+  dock_guidance_input nan = {NAN, 0.0, DOCK_GUIDANCE_LATCH_PENDING};
+  CU_ASSERT_EQUAL(dock_guidance_step(&g, &nan, &f), DOCK_ERR_BAD_INPUT);
+  dock_guidance_reset(&g);
+  dock_guidance_input latched = {0.0, 0.0, DOCK_GUIDANCE_LATCH_LATCHED};
+  CU_ASSERT_FATAL(dock_guidance_step(&g, &latched, &f) == DOCK_OK);
+  CU_ASSERT_EQUAL(g.mode, DOCK_GUIDANCE_HOLD);
   CU_ASSERT_EQUAL(f, 0.0);
-  guidance_config bad = c;
+  dock_guidance_config bad = c;
   bad.U_cmd = 0.0;
-  CU_ASSERT_EQUAL(guidance_init(&g, &bad, &err), DOCK_ERR_BAD_PARAM);
+  CU_ASSERT_EQUAL(dock_guidance_init(&g, &bad, &err), DOCK_ERR_BAD_PARAM);
 }
 
 /* ---- scenario parser ---- */
@@ -270,7 +270,7 @@ static void test_file_sets_values_in_their_sections(void)
                         DOCK_OK);
   CU_ASSERT_EQUAL(p.m1, 40.0);
   CU_ASSERT_EQUAL(p.contact, DOCK_CONTACT_HC);
-  CU_ASSERT(p.given[DP_m1] && !p.given[DP_m2]);
+  CU_ASSERT(p.given[DOCK_DP_m1] && !p.given[DOCK_DP_m2]);
 }
 
 static void test_file_errors_name_line_and_parameter(void)

@@ -8,7 +8,7 @@
 #include "dock_run.h"
 #include "test_util.h"
 
-static plant pl;
+static dock_plant pl;
 
 static dock_run_result run(const dock_params *p)
 {
@@ -55,7 +55,7 @@ static void test_case_A_rebounds(void)
 {
   dock_params p = scenario_with("m1=40", "m2=1500", "m3=2000", "m4=20", "U=0.05", NULL);
   dock_run_result r = run(&p);
-  CU_ASSERT_EQUAL(r.summary.verdict, LATCH_VERDICT_REBOUND);
+  CU_ASSERT_EQUAL(r.summary.verdict, DOCK_LATCH_VERDICT_REBOUND);
   CU_ASSERT(r.summary.U_rel_post_first < 0.0);
   CU_ASSERT(!r.summary.latched);
 }
@@ -64,19 +64,19 @@ static void test_case_F_at_0_303_is_not_latched_by_impact_1(void)
 {
   dock_params p = scenario_with("U=0.303", NULL);
   dock_run_result r = run(&p);
-  CU_ASSERT(r.summary.verdict != LATCH_VERDICT_LATCHED_FIRST_IMPACT);
+  CU_ASSERT(r.summary.verdict != DOCK_LATCH_VERDICT_LATCHED_FIRST_IMPACT);
   CU_ASSERT(r.summary.contacts >= 2);
   CU_ASSERT_FATAL(r.summary.has_y3_peak);
   CU_ASSERT(r.summary.y3_peak_after_first_impact < 0.0);
   /* the paper's figure 7b: with further impacts allowed, it latches all the same */
-  CU_ASSERT_EQUAL(r.summary.verdict, LATCH_VERDICT_LATCHED_MULTIPLE_IMPACTS);
+  CU_ASSERT_EQUAL(r.summary.verdict, DOCK_LATCH_VERDICT_LATCHED_MULTIPLE_IMPACTS);
 }
 
 static void test_case_F_at_0_7_latches_at_first_impact(void)
 {
   dock_params p = scenario_with("U=0.7", NULL);
   dock_run_result r = run(&p);
-  CU_ASSERT_EQUAL(r.summary.verdict, LATCH_VERDICT_LATCHED_FIRST_IMPACT);
+  CU_ASSERT_EQUAL(r.summary.verdict, DOCK_LATCH_VERDICT_LATCHED_FIRST_IMPACT);
   CU_ASSERT_EQUAL(r.summary.contacts_before_latch, 1);
   CU_ASSERT(r.summary.t_latch > r.summary.t_first_contact);
   CU_ASSERT_DOUBLE_EQUAL(r.summary.t_first_contact, 0.6 / 0.7, 1e-12);
@@ -90,7 +90,7 @@ static void test_case_F_at_paper_U_min_latches_at_impact_2(void)
   /* plant-model.md section 6: eq. 28 is necessary, not sufficient */
   dock_params p = scenario_with("U=0.5031", NULL);
   dock_run_result r = run(&p);
-  CU_ASSERT_EQUAL(r.summary.verdict, LATCH_VERDICT_LATCHED_MULTIPLE_IMPACTS);
+  CU_ASSERT_EQUAL(r.summary.verdict, DOCK_LATCH_VERDICT_LATCHED_MULTIPLE_IMPACTS);
   CU_ASSERT_EQUAL(r.summary.contacts_before_latch, 2);
 }
 
@@ -108,7 +108,7 @@ static void test_run_ends_at_T_and_rows_include_both_ends(void)
   dock_run_result r = run(&p);
   CU_ASSERT_EQUAL(r.samples, 2001);
   CU_ASSERT_DOUBLE_EQUAL(r.t_end, 2.0, 1e-12);
-  CU_ASSERT_EQUAL(r.summary.verdict, LATCH_VERDICT_NO_CAPTURE);
+  CU_ASSERT_EQUAL(r.summary.verdict, DOCK_LATCH_VERDICT_NO_CAPTURE);
   CU_ASSERT(!r.summary.has_u_rel_post);
 }
 
@@ -116,21 +116,21 @@ static void test_heavy_case_A_fast_ends_model_limit(void)
 {
   dock_params p = scenario_with("m1=40", "m2=1500", "m3=2000", "m4=20", "U=1", NULL);
   dock_run_result r = run(&p);
-  CU_ASSERT_EQUAL(r.summary.verdict, LATCH_VERDICT_MODEL_LIMIT);
+  CU_ASSERT_EQUAL(r.summary.verdict, DOCK_LATCH_VERDICT_MODEL_LIMIT);
   CU_ASSERT_DOUBLE_EQUAL(r.summary.max_penetration, p.r3x, 1e-12);
 }
 
 typedef struct thrust_probe {
   double F_thr_last_free;   /* [N] thrust at the last sample before contact */
   int rows_thrusting;
-  const plant *pl;
+  const dock_plant *pl;
 } thrust_probe;
 
 static int watch_thrust(void *user, const dock_row *row)
 {
   thrust_probe *t = user;
   if (row->F_thr != 0.0) t->rows_thrusting++;
-  if (row->x[PX3] - row->x[PX2] > 0.0) t->F_thr_last_free = row->F_thr;
+  if (row->x[DOCK_PX3] - row->x[DOCK_PX2] > 0.0) t->F_thr_last_free = row->F_thr;
   return DOCK_OK;
 }
 
@@ -144,7 +144,7 @@ static void test_guided_approach_cuts_thrust_before_contact_and_latches(void)
   CU_ASSERT_FATAL(dock_run(&p, &pl, &sink, &r, &err) == DOCK_OK);
   CU_ASSERT(t.rows_thrusting > 1000);   /* it did accelerate from rest */
   CU_ASSERT_EQUAL(t.F_thr_last_free, 0.0); /* and the impact is free-floating */
-  CU_ASSERT_EQUAL(r.summary.verdict, LATCH_VERDICT_LATCHED_FIRST_IMPACT);
+  CU_ASSERT_EQUAL(r.summary.verdict, DOCK_LATCH_VERDICT_LATCHED_FIRST_IMPACT);
   CU_ASSERT_DOUBLE_EQUAL(r.summary.U_rel_pre, 0.7, 0.05);
 }
 
@@ -161,7 +161,7 @@ static int order_row(void *user, const dock_row *row)
   return DOCK_OK;
 }
 
-static int order_event(void *user, const plant_event *ev)
+static int order_event(void *user, const dock_plant_event *ev)
 {
   order_probe *o = user;
   if (ev->t < o->t_last_row) o->late++;

@@ -32,12 +32,12 @@ static dock_params scenario(const char *const *sets)
   return p;
 }
 
-static latch_verdict verdict_at(const dock_params *base, double U)
+static dock_latch_verdict verdict_at(const dock_params *base, double U)
 {
   dock_params p = *base;
   dock_error e = {{0}};
-  CU_ASSERT_EQUAL_FATAL(dock_params_set_number(&p, DP_U, U, &e), DOCK_OK);
-  plant *pl = malloc(sizeof *pl);
+  CU_ASSERT_EQUAL_FATAL(dock_params_set_number(&p, DOCK_DP_U, U, &e), DOCK_OK);
+  dock_plant *pl = malloc(sizeof *pl);
   dock_run_result r;
   CU_ASSERT_EQUAL_FATAL(dock_run(&p, pl, NULL, &r, &e), DOCK_OK);
   free(pl);
@@ -55,7 +55,7 @@ typedef struct gain_check {
 static int check_row_gains(void *user, const dock_row *r)
 {
   gain_check *g = user;
-  double d = r->x[PX2] - r->x[PX1] - g->L0, rate = r->x[PV2] - r->x[PV1];
+  double d = r->x[DOCK_PX2] - r->x[DOCK_PX1] - g->L0, rate = r->x[DOCK_PV2] - r->x[DOCK_PV1];
   double nominal = -g->k_p * d - g->k_d * rate, truth = -g->k_p_true * d - g->k_d_true * rate;
   g->rows++;
   if (fabs(r->F_c - nominal) > 1e-12 * (1.0 + fabs(nominal))) g->off++;
@@ -72,13 +72,13 @@ static void test_dispersed_m2_leaves_the_controller_at_nominal_gains(void)
   dock_explore_hold_design(&design);
   dock_params truth = design;
   dock_error e = {{0}};
-  CU_ASSERT_EQUAL_FATAL(dock_params_set_number(&truth, DP_m2, 1.2 * design.m2, &e), DOCK_OK);
+  CU_ASSERT_EQUAL_FATAL(dock_params_set_number(&truth, DOCK_DP_m2, 1.2 * design.m2, &e), DOCK_OK);
   CU_ASSERT_EQUAL(truth.m_f, design.m_f); /* held at the design value, not following m2 */
   gain_check g = {0};
   dock_impedance_gains(&design, &g.k_p, &g.k_d);
   dock_impedance_gains(&truth, &g.k_p_true, &g.k_d_true);
   g.L0 = design.L0;
-  plant *pl = malloc(sizeof *pl);
+  dock_plant *pl = malloc(sizeof *pl);
   dock_run_sink sink = {&g, check_row_gains, NULL};
   dock_run_result r;
   CU_ASSERT_EQUAL_FATAL(dock_run_designed(&truth, &design, pl, &sink, &r, &e), DOCK_OK);
@@ -239,7 +239,7 @@ static void test_refined_velocity_brackets_the_first_impact_latch(void)
   dock_refine_opts_defaults(&o);
   dock_refine_result r;
   dock_error e = {{0}};
-  plant *pl = malloc(sizeof *pl);
+  dock_plant *pl = malloc(sizeof *pl);
   CU_ASSERT_EQUAL_FATAL(dock_refine_first_latch(&p, &o, pl, &r, &e), DOCK_OK);
   free(pl);
   dock_design d;
@@ -250,10 +250,10 @@ static void test_refined_velocity_brackets_the_first_impact_latch(void)
   CU_ASSERT(r.U_first >= d.U_min_anchored);
   CU_ASSERT(r.U_first - r.U_below <= o.tol);
   CU_ASSERT(r.U_first > r.U_below);
-  CU_ASSERT_EQUAL(verdict_at(&p, r.U_first), LATCH_VERDICT_LATCHED_FIRST_IMPACT);
-  CU_ASSERT_NOT_EQUAL(verdict_at(&p, r.U_below), LATCH_VERDICT_LATCHED_FIRST_IMPACT);
+  CU_ASSERT_EQUAL(verdict_at(&p, r.U_first), DOCK_LATCH_VERDICT_LATCHED_FIRST_IMPACT);
+  CU_ASSERT_NOT_EQUAL(verdict_at(&p, r.U_below), DOCK_LATCH_VERDICT_LATCHED_FIRST_IMPACT);
   /* Just above (by the bracket) still latches at impact 1. */
-  CU_ASSERT_EQUAL(verdict_at(&p, r.U_first + o.tol), LATCH_VERDICT_LATCHED_FIRST_IMPACT);
+  CU_ASSERT_EQUAL(verdict_at(&p, r.U_first + o.tol), DOCK_LATCH_VERDICT_LATCHED_FIRST_IMPACT);
   CU_ASSERT_DOUBLE_EQUAL(r.U_cmd, r.U_first * p.U_margin, 1e-15);
   printf("\n  case F: lowest first-impact latch U = %.6f m/s (eq. 28 %.6f), %ld runs\n", r.U_first, d.U_min, r.runs);
 }
@@ -262,18 +262,18 @@ static void test_early_stop_agrees_with_the_full_run(void)
 {
   const double Us[] = {0.3, 0.5031, 0.6, 0.663, 0.7, 1.0, 1.5};
   const double kfs[] = {100, 513.3, 2000};
-  plant *pl = malloc(sizeof *pl);
+  dock_plant *pl = malloc(sizeof *pl);
   for (int i = 0; i < 7; i++)
     for (int k = 0; k < 3; k++) {
       dock_params p = scenario(NULL);
       dock_error e = {{0}};
-      CU_ASSERT_EQUAL_FATAL(dock_params_set_number(&p, DP_U, Us[i], &e), DOCK_OK);
-      CU_ASSERT_EQUAL_FATAL(dock_params_set_number(&p, DP_k_f, kfs[k], &e), DOCK_OK);
+      CU_ASSERT_EQUAL_FATAL(dock_params_set_number(&p, DOCK_DP_U, Us[i], &e), DOCK_OK);
+      CU_ASSERT_EQUAL_FATAL(dock_params_set_number(&p, DOCK_DP_k_f, kfs[k], &e), DOCK_OK);
       bool early, full;
       CU_ASSERT_EQUAL(dock_refine_latches_first(&p, NULL, pl, true, &early, &e), DOCK_OK);
       CU_ASSERT_EQUAL(dock_refine_latches_first(&p, NULL, pl, false, &full, &e), DOCK_OK);
       CU_ASSERT_EQUAL(early, full);
-      CU_ASSERT_EQUAL(full, verdict_at(&p, Us[i]) == LATCH_VERDICT_LATCHED_FIRST_IMPACT);
+      CU_ASSERT_EQUAL(full, verdict_at(&p, Us[i]) == DOCK_LATCH_VERDICT_LATCHED_FIRST_IMPACT);
     }
   free(pl);
 }
@@ -344,7 +344,7 @@ static void test_ranges_and_dispersions_parse_and_reject(void)
   dock_dispersion d;
   dock_error e;
   CU_ASSERT_EQUAL(dock_range_parse("k_f=100:2000:39", NULL, &r, &e), DOCK_OK);
-  CU_ASSERT_EQUAL(r.id, DP_k_f);
+  CU_ASSERT_EQUAL(r.id, DOCK_DP_k_f);
   CU_ASSERT_EQUAL(dock_range_value(&r, 0), 100);
   CU_ASSERT_EQUAL(dock_range_value(&r, 38), 2000);
   CU_ASSERT_EQUAL(dock_range_value(&r, 1), 150);
@@ -376,7 +376,7 @@ typedef struct ctx {
   dock_dispersion d[3];
 } ctx;
 
-static int work(void *c, long i, void *s, plant *pl, dock_error *err)
+static int work(void *c, long i, void *s, dock_plant *pl, dock_error *err)
 {
   ctx *x = c;
   slot *o = s;
@@ -413,7 +413,7 @@ static void test_parallel_results_do_not_depend_on_thread_count(void)
     free(s);
   }
   int first = 0;
-  for (int i = 0; i < N; i++) first += ref[i].verdict == LATCH_VERDICT_LATCHED_FIRST_IMPACT;
+  for (int i = 0; i < N; i++) first += ref[i].verdict == DOCK_LATCH_VERDICT_LATCHED_FIRST_IMPACT;
   CU_ASSERT(first > 0 && first < N); /* near the boundary: the dispersion matters */
   free(ref);
 }

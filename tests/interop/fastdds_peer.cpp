@@ -7,14 +7,14 @@
  *       writes every sample it gets (%.17g) to FILE; ends when the plant disposes ProbeSensor.
  *   dock-fastdds-impedance [the components' flags]
  *       the impedance controller in dock-impedance's role (dock-launch --replace): reads the
- *       scenario from ScenarioParams, runs the project's control law (impedance_step, the same C
+ *       scenario from ScenarioParams, runs the project's control law (dock_impedance_step, the same C
  *       library dock-impedance wraps) on ProbeSensor and answers ActuatorCommand, reporting its
  *       state on ComponentHealth as every component does.
  *   dock-fastdds-gnc [the components' flags, the scenario's]
  *       GNC in dock-gnc's role: owns the scenario (the project's parser and planner,
  *       dock_gnc_scenario_and_plan), publishes ScenarioParams and ApproachPlan, reads RelNavSensor,
  *       LatchStatus and FaultReport, and in a guided approach answers every RelNavSensor step
- *       with ThrustCommand (guidance_step).
+ *       with ThrustCommand (dock_guidance_step).
  *   dock-fastdds-latch-monitor [the components' flags]
  *       the latch monitor in dock-latch-monitor's role: the project's latch_monitor library on
  *       LatchSensor, LatchStatus answered for every sample, FaultReport COMMAND_LOST when the
@@ -57,11 +57,11 @@ extern "C" {
 #include "dock_params.h"
 #include "dock_qos.h"
 #include "dock_scenario_text.h"
-#include "approach_guidance.h"
+#include "dock_guidance.h"
 #include "dock_cli.h"
 #include "dock_gnc_node.h"
-#include "impedance.h"
-#include "latch_monitor.h"
+#include "dock_impedance.h"
+#include "dock_latch_monitor.h"
 }
 
 using namespace eprosima::fastdds::dds;
@@ -342,13 +342,13 @@ static void plan_to_sample(const Docking_ApproachPlan &c, Docking::ApproachPlan 
 
 /* The thrust of step k from RelNavSensor k and the newest LatchStatus (of step k, or the final
  * one), as dock-gnc's command_thrust. */
-static double thrust_of(guidance &gd, const Docking::RelNavSensor &nav, const Docking::LatchStatus &st, bool abort)
+static double thrust_of(dock_guidance &gd, const Docking::RelNavSensor &nav, const Docking::LatchStatus &st, bool abort)
 {
-  guidance_input in = {nav.gap(), nav.u_rel(),
-                       guidance_latch_from_summary(st.latched(), st.has_u_rel_post(), st.U_rel_post_first())};
-  if (abort && in.latch == GUIDANCE_LATCH_PENDING) in.latch = GUIDANCE_LATCH_FAILED; /* back away */
+  dock_guidance_input in = {nav.gap(), nav.u_rel(),
+                       dock_guidance_latch_from_summary(st.latched(), st.has_u_rel_post(), st.U_rel_post_first())};
+  if (abort && in.latch == DOCK_GUIDANCE_LATCH_PENDING) in.latch = DOCK_GUIDANCE_LATCH_FAILED; /* back away */
   double F_thr = 0.0;
-  if (guidance_step(&gd, &in, &F_thr) != DOCK_OK) F_thr = 0.0; /* NaN navigation: thrust cut */
+  if (dock_guidance_step(&gd, &in, &F_thr) != DOCK_OK) F_thr = 0.0; /* NaN navigation: thrust cut */
   return F_thr;
 }
 
@@ -381,14 +381,14 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
     I.health(Docking::FAILED, 0, "no plan");
     return 1;
   }
-  guidance gd;
-  guidance_config gcfg;
-  if (guided && (guidance_config_from_params(&prm, d.U_planned, &gcfg, &err) != DOCK_OK ||
-                 guidance_init(&gd, &gcfg, &err) != DOCK_OK)) {
+  dock_guidance gd;
+  dock_guidance_config gcfg;
+  if (guided && (dock_guidance_config_from_params(&prm, d.U_planned, &gcfg, &err) != DOCK_OK ||
+                 dock_guidance_init(&gd, &gcfg, &err) != DOCK_OK)) {
     fprintf(stderr, "%s: %s\n", NAME, err.msg);
     return 1;
   }
-  if (guided) guidance_reset(&gd);
+  if (guided) dock_guidance_reset(&gd);
   Docking::ScenarioParams s;
   s.docking_id(docking_id);
   s.step(0);
@@ -483,10 +483,10 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
   return 0;
 }
 #elif defined(PEER_MONITOR)
-static void status_from_summary(const latch_summary *m, Docking::LatchStatus &st)
+static void status_from_summary(const dock_latch_summary *m, Docking::LatchStatus &st)
 {
   st.verdict((int32_t)m->verdict);
-  st.verdict_name(latch_verdict_name(m->verdict));
+  st.verdict_name(dock_latch_verdict_name(m->verdict));
   st.latched(m->latched);
   st.contacts(m->contacts);
   st.contacts_before_latch(m->contacts_before_latch);
@@ -509,7 +509,7 @@ static void status_from_summary(const latch_summary *m, Docking::LatchStatus &st
 
 /* FaultReport COMMAND_LOST raised or cleared, as the reference monitor reports it */
 static void report_command_lost(DataWriter *wf, uint32_t docking_id, int64_t step, double dt, bool active,
-                                const latch_summary *m)
+                                const dock_latch_summary *m)
 {
   Docking::FaultReport f;
   f.docking_id(docking_id);
@@ -547,9 +547,9 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
   dock_params prm;
   int rc = wait_scenario(I, rs, wst, startup_timeout, &prm);
   if (rc != 0) return rc;
-  latch_monitor lm;
+  dock_latch_monitor lm;
   dock_error err;
-  if (latch_monitor_init(&lm, prm.settle_time, &err) != DOCK_OK) {
+  if (dock_latch_monitor_init(&lm, prm.settle_time, &err) != DOCK_OK) {
     fprintf(stderr, "%s: %s\n", NAME, err.msg);
     return 1;
   }
@@ -582,21 +582,21 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
       if (info.instance_state == NOT_ALIVE_DISPOSED_INSTANCE_STATE) ended = true;
       if (!info.valid_data || s.docking_id() != docking_id || complete || s.step() <= last) continue;
       for (const Docking::LatchEdge &e : s.edges()) {
-        latch_obs o = {(latch_obs_kind)e.kind(), e.t(), e.p(), e.y3(), e.u_rel()};
-        if (latch_monitor_observe(&lm, &o) != DOCK_OK) {
+        dock_latch_obs o = {(dock_latch_obs_kind)e.kind(), e.t(), e.p(), e.y3(), e.u_rel()};
+        if (dock_latch_monitor_observe(&lm, &o) != DOCK_OK) {
           fprintf(stderr, "%s: step %lld: refused a latch observation\n", NAME, (long long)s.step());
           return 1;
         }
-        if (o.kind == LATCH_OBS_SAMPLE) t_last_sample = o.t;
+        if (o.kind == DOCK_LATCH_OBS_SAMPLE) t_last_sample = o.t;
       }
       last = s.step();
-      complete = last >= k_last || latch_monitor_run_complete(&lm, last, prm.dt_control);
-      if (complete) latch_monitor_finish(&lm, t_last_sample);
+      complete = last >= k_last || dock_latch_monitor_run_complete(&lm, last, prm.dt_control);
+      if (complete) dock_latch_monitor_finish(&lm, t_last_sample);
       Docking::LatchStatus st;
       st.docking_id(docking_id);
       st.step(s.step());
       st.t(s.t());
-      status_from_summary(latch_monitor_summary(&lm), st);
+      status_from_summary(dock_latch_monitor_summary(&lm), st);
       st.run_complete(complete);
       if (!wst->write(&st)) {
         fprintf(stderr, "%s: publishing LatchStatus of step %lld failed\n", NAME, (long long)s.step());
@@ -607,10 +607,10 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
     ra->get_liveliness_changed_status(lc);
     if (last >= 0 && !lost && lc.alive_count == 0 && lc.not_alive_count > 0) {
       lost = true;
-      report_command_lost(wf, docking_id, last, prm.dt_control, true, latch_monitor_summary(&lm));
+      report_command_lost(wf, docking_id, last, prm.dt_control, true, dock_latch_monitor_summary(&lm));
     } else if (lost && lc.alive_count > 0) {
       lost = false;
-      report_command_lost(wf, docking_id, last, prm.dt_control, false, latch_monitor_summary(&lm));
+      report_command_lost(wf, docking_id, last, prm.dt_control, false, dock_latch_monitor_summary(&lm));
     }
     if (stop_signal) {
       fprintf(stderr, "%s: stopped by signal at step %lld\n", NAME, (long long)last);
@@ -630,7 +630,7 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
   }
   wst->wait_for_acknowledgments(Duration_t(2, 0));
   char d[96];
-  snprintf(d, sizeof d, "verdict %s", latch_verdict_name(latch_monitor_summary(&lm)->verdict));
+  snprintf(d, sizeof d, "verdict %s", dock_latch_verdict_name(dock_latch_monitor_summary(&lm)->verdict));
   I.health(Docking::DONE, last, d);
   I.wh->wait_for_acknowledgments(Duration_t(1, 0));
   return 0;
@@ -656,10 +656,10 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
   dock_params prm;
   int rc = wait_scenario(I, rs, wa, startup_timeout, &prm);
   if (rc != 0) return rc;
-  impedance_config cfg;
-  impedance ctl;
+  dock_impedance_config cfg;
+  dock_impedance ctl;
   dock_error err;
-  if (impedance_config_from_params(&prm, &cfg, &err) != DOCK_OK || impedance_init(&ctl, &cfg, &err) != DOCK_OK) {
+  if (dock_impedance_config_from_params(&prm, &cfg, &err) != DOCK_OK || dock_impedance_init(&ctl, &cfg, &err) != DOCK_OK) {
     fprintf(stderr, "%s: %s\n", NAME, err.msg);
     return 1;
   }
@@ -690,9 +690,9 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
       any = true;
       if (info.instance_state == NOT_ALIVE_DISPOSED_INSTANCE_STATE) ended = true;
       if (!info.valid_data || s.docking_id() != docking_id) continue;
-      impedance_input x = {s.extension(), s.extension_rate(), s.F_ix()};
+      dock_impedance_input x = {s.extension(), s.extension_rate(), s.F_ix()};
       double issued = 0, applied = 0;
-      if (impedance_step(&ctl, &x, &issued, &applied) != DOCK_OK) {
+      if (dock_impedance_step(&ctl, &x, &issued, &applied) != DOCK_OK) {
         fprintf(stderr, "%s: step %lld: refused a ProbeSensor sample\n", NAME, (long long)s.step());
         return 1;
       }

@@ -12,7 +12,7 @@
 
 typedef struct rec {
   dock_trajectory_writer w;
-  plant_event ev[256];
+  dock_plant_event ev[256];
   int n_ev;
   dock_error err;
 } rec;
@@ -23,7 +23,7 @@ static int on_row(void *u, const dock_row *row)
   return dock_trajectory_write(&r->w, row, &r->err);
 }
 
-static int on_event(void *u, const plant_event *ev)
+static int on_event(void *u, const dock_plant_event *ev)
 {
   rec *r = u;
   if (r->n_ev < 256) r->ev[r->n_ev++] = *ev;
@@ -37,7 +37,7 @@ int main(int argc, char **argv)
     return 2;
   }
   static dock_params prm;
-  static plant pl;
+  static dock_plant pl;
   static rec r;
   dock_error err = {{0}};
   dock_params_defaults(&prm);
@@ -62,7 +62,7 @@ int main(int argc, char **argv)
     return 1;
   }
   printf("library %s (git %s)\n", dock_version(), dock_git_revision());
-  printf("verdict %s contacts %d U %.17g U_required %.17g\n", latch_verdict_name(res.summary.verdict),
+  printf("verdict %s contacts %d U %.17g U_required %.17g\n", dock_latch_verdict_name(res.summary.verdict),
          res.summary.contacts, res.U, dock_design_U_required(&d));
   return 0;
 }

@@ -1,10 +1,10 @@
 /**
- * @file plant.h
+ * @file dock_plant.h
  * @brief The impact-docking plant: four bodies on the docking axis, the latch pawl, the
  *        gated contact, capture and the model-validity limit (plant-model.md sections 1-3, 5).
  *
- * Lifecycle: plant_init() (validate the parameters, precompute the per-phase transition
- * matrices) -> plant_reset() (initial state of the run) -> plant_step() once per control
+ * Lifecycle: dock_plant_init() (validate the parameters, precompute the per-phase transition
+ * matrices) -> dock_plant_reset() (initial state of the run) -> dock_plant_step() once per control
  * period with the held actuator and thrust commands.
  *
  * Integration. Between switching instants the Kelvin-Voigt plant is linear and
@@ -19,8 +19,8 @@
  *
  * No globals, no I/O, no allocation: the caller owns the plant struct.
  */
-#ifndef PLANT_H
-#define PLANT_H
+#ifndef DOCK_PLANT_H
+#define DOCK_PLANT_H
 
 #include <stdbool.h>
 #include <stdint.h>
@@ -33,61 +33,61 @@ extern "C" {
 #endif
 
 /** State vector indices. */
-enum { PX1, PV1, PX2, PV2, PX3, PV3, PX4, PV4, PY3, PVY3, PLANT_NX };
+enum { DOCK_PX1, DOCK_PV1, DOCK_PX2, DOCK_PV2, DOCK_PX3, DOCK_PV3, DOCK_PX4, DOCK_PV4, DOCK_PY3, DOCK_PVY3, DOCK_PLANT_NX };
 /** Augmented state: the state, the two held inputs and the constant 1. */
-enum { PZ_FC = PLANT_NX, PZ_FTHR, PZ_ONE, PLANT_NZ };
+enum { DOCK_PZ_FC = DOCK_PLANT_NX, DOCK_PZ_FTHR, DOCK_PZ_ONE, DOCK_PLANT_NZ };
 
-typedef enum plant_mode { PLANT_FREE = 0, PLANT_CAPTURED = 1 } plant_mode;
+typedef enum dock_plant_mode { DOCK_PLANT_FREE = 0, DOCK_PLANT_CAPTURED = 1 } dock_plant_mode;
 
 /** Phase: which right-hand side is in force. */
-typedef enum plant_phase {
-  PLANT_PHASE_APART = 0,   /**< FREE, no contact force (p <= 0, or pawl open and p < 0) */
-  PLANT_PHASE_CONTACT = 1, /**< FREE, inside an episode (p > 0, y3 < 0), contact force > 0 */
-  PLANT_PHASE_SLACK = 2,   /**< FREE, inside an episode but the damped force has reached zero */
-  PLANT_PHASE_CAPTURED = 3,/**< CAPTURED, bilateral link */
-  PLANT_PHASE_COUNT = 4
-} plant_phase;
+typedef enum dock_plant_phase {
+  DOCK_PLANT_PHASE_APART = 0,    /**< FREE, no contact force (p <= 0, or pawl open and p < 0) */
+  DOCK_PLANT_PHASE_CONTACT = 1,  /**< FREE, inside an episode (p > 0, y3 < 0), contact force > 0 */
+  DOCK_PLANT_PHASE_SLACK = 2,    /**< FREE, inside an episode but the damped force has reached zero */
+  DOCK_PLANT_PHASE_CAPTURED = 3, /**< CAPTURED, bilateral link */
+  DOCK_PLANT_PHASE_COUNT = 4
+} dock_plant_phase;
 
-typedef enum plant_event_kind {
-  PLANT_EV_CONTACT_BEGIN = 0, /**< p rises through 0 with the pawl closed: an impact begins */
-  PLANT_EV_CONTACT_END,       /**< p falls through 0: the impact ends */
-  PLANT_EV_FORCE_ZERO,        /**< the damped contact force reaches 0 inside an episode */
-  PLANT_EV_FORCE_RESUME,      /**< ... and becomes positive again */
-  PLANT_EV_CAPTURE,           /**< p >= 0 and y3 >= 0 in FREE: the probe is held */
-  PLANT_EV_MODEL_LIMIT,       /**< p reaches r3x: the run ends */
-  PLANT_EV_P_MAX,             /**< a local maximum of p (located, for max_penetration) */
-  PLANT_EV_Y3_MAX,            /**< a local maximum of y3 (located, for the pawl peak) */
-  PLANT_EV_KIND_COUNT
-} plant_event_kind;
+typedef enum dock_plant_event_kind {
+  DOCK_PLANT_EV_CONTACT_BEGIN = 0, /**< p rises through 0 with the pawl closed: an impact begins */
+  DOCK_PLANT_EV_CONTACT_END,       /**< p falls through 0: the impact ends */
+  DOCK_PLANT_EV_FORCE_ZERO,        /**< the damped contact force reaches 0 inside an episode */
+  DOCK_PLANT_EV_FORCE_RESUME,      /**< ... and becomes positive again */
+  DOCK_PLANT_EV_CAPTURE,           /**< p >= 0 and y3 >= 0 in FREE: the probe is held */
+  DOCK_PLANT_EV_MODEL_LIMIT,       /**< p reaches r3x: the run ends */
+  DOCK_PLANT_EV_P_MAX,             /**< a local maximum of p (located, for max_penetration) */
+  DOCK_PLANT_EV_Y3_MAX,            /**< a local maximum of y3 (located, for the pawl peak) */
+  DOCK_PLANT_EV_KIND_COUNT
+} dock_plant_event_kind;
 
 /** Name of an event kind ("CONTACT_BEGIN", ...). */
-const char *plant_event_name(plant_event_kind kind);
+const char *dock_plant_event_name(dock_plant_event_kind kind);
 
 /** One located instant and the state there. */
-typedef struct plant_event {
-  plant_event_kind kind;
-  double t;              /**< [s] time of the event */
-  double x[PLANT_NX];    /**< [SI] state at the event */
-} plant_event;
+typedef struct dock_plant_event {
+  dock_plant_event_kind kind;
+  double t;                /**< [s] time of the event */
+  double x[DOCK_PLANT_NX]; /**< [SI] state at the event */
+} dock_plant_event;
 
-#define PLANT_MAX_EVENTS 32
+#define DOCK_PLANT_MAX_EVENTS 32
 
-/** What happened during one plant_step(), in time order. */
-typedef struct plant_step_report {
+/** What happened during one dock_plant_step(), in time order. */
+typedef struct dock_plant_step_report {
   int n_events;
-  plant_event events[PLANT_MAX_EVENTS];
+  dock_plant_event events[DOCK_PLANT_MAX_EVENTS];
   bool ended;            /**< MODEL_LIMIT reached: the state stays at the limit instant */
   double t_end;          /**< [s] end of the period, (k+1) dt: no event is later */
-} plant_step_report;
+} dock_plant_step_report;
 
 /** The inputs held over one control period. */
-typedef struct plant_input {
+typedef struct dock_plant_input {
   double F_c;            /**< [N] actuator force, + on the probe, - on the base */
   double F_thr;          /**< [N] GNC thrust on the base (body 1) */
-} plant_input;
+} dock_plant_input;
 
-/** The plant. All fields are private to plant.c but laid out here so callers own the memory. */
-typedef struct plant {
+/** The plant. All fields are private to dock_plant.c but laid out here so callers own the memory. */
+typedef struct dock_plant {
   /* configuration (from dock_params at init) */
   double m[5];           /**< [kg] m1 m2 m3 m4 and m3 again (pawl) */
   double K_i;            /**< [N/m] contact stiffness */
@@ -102,38 +102,38 @@ typedef struct plant {
   double F_c_max;        /**< [N] commands beyond it are rejected */
   double load_cell_bias; /**< [N] the probe load cell's bias (its reading: the contact force plus this) */
   /* per-phase matrices: M (derivative), D (balancing scale), Phi over one sub-step */
-  double M[PLANT_PHASE_COUNT][PLANT_NZ][PLANT_NZ];
-  double Mbal[PLANT_PHASE_COUNT][PLANT_NZ][PLANT_NZ];
-  double scale[PLANT_PHASE_COUNT][PLANT_NZ];
-  double Phi[PLANT_PHASE_COUNT][PLANT_NZ][PLANT_NZ];
+  double M[DOCK_PLANT_PHASE_COUNT][DOCK_PLANT_NZ][DOCK_PLANT_NZ];
+  double Mbal[DOCK_PLANT_PHASE_COUNT][DOCK_PLANT_NZ][DOCK_PLANT_NZ];
+  double scale[DOCK_PLANT_PHASE_COUNT][DOCK_PLANT_NZ];
+  double Phi[DOCK_PLANT_PHASE_COUNT][DOCK_PLANT_NZ][DOCK_PLANT_NZ];
   /* Phi's state rows stored by column, so one period is 13 vectorisable axpy over 10 rows */
-  double phi_cols[PLANT_PHASE_COUNT][PLANT_NZ][PLANT_NX];
-  int nsub[PLANT_PHASE_COUNT];     /**< sub-steps per control period */
-  double hsub[PLANT_PHASE_COUNT];  /**< [s] sub-step, dt / nsub */
+  double phi_cols[DOCK_PLANT_PHASE_COUNT][DOCK_PLANT_NZ][DOCK_PLANT_NX];
+  int nsub[DOCK_PLANT_PHASE_COUNT];    /**< sub-steps per control period */
+  double hsub[DOCK_PLANT_PHASE_COUNT]; /**< [s] sub-step, dt / nsub */
   double h_hc;           /**< [s] RK4 step for Hunt-Crossley contact */
   /* state */
-  double x[PLANT_NX];    /**< [SI] x1 v1 x2 v2 x3 v3 x4 v4 y3 vy3 */
-  plant_phase phase;
+  double x[DOCK_PLANT_NX]; /**< [SI] x1 v1 x2 v2 x3 v3 x4 v4 y3 vy3 */
+  dock_plant_phase phase;
   double v_in;           /**< [m/s] approach rate at the onset of the current episode (HC) */
   int64_t step;          /**< index k of the sample the state belongs to: t = k dt */
   bool ended;
   bool initialized;
   int64_t rejected_inputs; /**< [-] commands refused (NaN, infinite, beyond F_c_max) */
-} plant;
+} dock_plant;
 
 /**
  * Validate @p prm (finalized) and precompute.
  * @return DOCK_OK, DOCK_ERR_BAD_PARAM (not finalized), DOCK_ERR_NUMERIC.
  */
-int plant_init(plant *pl, const dock_params *prm, dock_error *err);
+int dock_plant_init(dock_plant *pl, const dock_params *prm, dock_error *err);
 
 /** Initial state of a coast approach (plant-model.md section 5), t = 0, phase APART. */
-void plant_initial_state_coast(const dock_params *prm, double U, double x[PLANT_NX]);
+void dock_plant_initial_state_coast(const dock_params *prm, double U, double x[DOCK_PLANT_NX]);
 /** Initial state of a guided approach: at rest, gap x3 - x2 = standoff. */
-void plant_initial_state_guided(const dock_params *prm, double x[PLANT_NX]);
+void dock_plant_initial_state_guided(const dock_params *prm, double x[DOCK_PLANT_NX]);
 
 /** Start a run from state @p x0 at sample 0. The pawl must start closed (y3 < 0). */
-int plant_reset(plant *pl, const double x0[PLANT_NX], dock_error *err);
+int dock_plant_reset(dock_plant *pl, const double x0[DOCK_PLANT_NX], dock_error *err);
 
 /**
  * Advance one control period [k dt, (k+1) dt] with @p in held.
@@ -141,22 +141,22 @@ int plant_reset(plant *pl, const double x0[PLANT_NX], dock_error *err);
  *         not taken, rejected_inputs is counted); DOCK_ERR_STATE after the run ended;
  *         DOCK_ERR_NUMERIC if event location failed.
  */
-int plant_step(plant *pl, const plant_input *in, plant_step_report *rep, dock_error *err);
+int dock_plant_step(dock_plant *pl, const dock_plant_input *in, dock_plant_step_report *rep, dock_error *err);
 
 /** [s] time of the current state. */
-double plant_time(const plant *pl);
-plant_mode plant_mode_of(const plant *pl);
+double dock_plant_time(const dock_plant *pl);
+dock_plant_mode dock_plant_mode_of(const dock_plant *pl);
 
 /** Contact forces acting at the current state, as the load cell reads them [N]. */
-void plant_contact_force(const plant *pl, double *F_ix, double *F_iy);
+void dock_plant_contact_force(const dock_plant *pl, double *F_ix, double *F_iy);
 /** Same, at an arbitrary state in a given phase. */
-void plant_contact_force_at(const plant *pl, plant_phase phase, const double x[PLANT_NX], double *F_ix,
+void dock_plant_contact_force_at(const dock_plant *pl, dock_plant_phase phase, const double x[DOCK_PLANT_NX], double *F_ix,
                             double *F_iy);
 
 /** [m/s] Chaser minus Target centre-of-mass velocity at state @p x. */
-double plant_u_rel(const plant *pl, const double x[PLANT_NX]);
+double dock_plant_u_rel(const dock_plant *pl, const double x[DOCK_PLANT_NX]);
 /** [J] x-axis mechanical energy (bodies, drogue link, contact spring) at state @p x in @p phase. */
-double plant_energy_x(const plant *pl, plant_phase phase, const double x[PLANT_NX]);
+double dock_plant_energy_x(const dock_plant *pl, dock_plant_phase phase, const double x[DOCK_PLANT_NX]);
 
 #ifdef __cplusplus
 }

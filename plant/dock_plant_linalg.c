@@ -1,15 +1,15 @@
-#include "plant_linalg.h"
+#include "dock_plant_linalg.h"
 
 #include <math.h>
 #include <string.h>
 
-enum { N = PLANT_NZ };
+enum { N = DOCK_PLANT_NZ };
 
 /* Terms beyond this are below the last bit of the sum for arguments of norm <= 1/2. */
 #define TAYLOR_MAX_TERMS 40
 #define TAYLOR_PIECE_NORM 0.5
 
-double plant_norm_inf(const double A[N][N])
+double dock_plant_norm_inf(const double A[N][N])
 {
   double best = 0.0;
   for (int i = 0; i < N; i++) {
@@ -32,14 +32,14 @@ static void matmul(const double A[N][N], const double B[N][N], double C[N][N])
   memcpy(C, T, sizeof T);
 }
 
-void plant_expm(const double Mbal[N][N], const double scale[N], double tau, double out[N][N])
+void dock_plant_expm(const double Mbal[N][N], const double scale[N], double tau, double out[N][N])
 {
   double A[N][N];
   for (int i = 0; i < N; i++)
     for (int j = 0; j < N; j++) A[i][j] = Mbal[i][j] * tau;
   /* Scaling and squaring: exp(A) = exp(A / 2^s)^(2^s). */
   int s = 0;
-  double nrm = plant_norm_inf(A);
+  double nrm = dock_plant_norm_inf(A);
   while (nrm > TAYLOR_PIECE_NORM) {
     nrm *= 0.5;
     s++;
@@ -67,12 +67,12 @@ void plant_expm(const double Mbal[N][N], const double scale[N], double tau, doub
     for (int j = 0; j < N; j++) out[i][j] = E[i][j] * scale[i] / scale[j];
 }
 
-void plant_expm_action(const double Mbal[N][N], const double scale[N], double tau, const double z0[N],
+void dock_plant_expm_action(const double Mbal[N][N], const double scale[N], double tau, const double z0[N],
                        double z[N])
 {
   double w[N];
   for (int i = 0; i < N; i++) w[i] = z0[i] / scale[i];
-  double nrm = plant_norm_inf(Mbal) * tau;
+  double nrm = dock_plant_norm_inf(Mbal) * tau;
   int pieces = 1;
   while (nrm / pieces > TAYLOR_PIECE_NORM) pieces *= 2;
   double h = tau / pieces;

@@ -1,10 +1,10 @@
 /* Discrete impedance controller (plant-model.md section 4). */
-#include "impedance.h"
+#include "dock_impedance.h"
 
 #include <math.h>
 #include <string.h>
 
-int impedance_config_from_params(const dock_params *prm, impedance_config *cfg, dock_error *err)
+int dock_impedance_config_from_params(const dock_params *prm, dock_impedance_config *cfg, dock_error *err)
 {
   if (prm == NULL || !prm->finalized)
     return dock_fail(err, DOCK_ERR_BAD_PARAM, "impedance: parameters not finalized");
@@ -22,13 +22,13 @@ int impedance_config_from_params(const dock_params *prm, impedance_config *cfg, 
   return DOCK_OK;
 }
 
-int impedance_init(impedance *c, const impedance_config *cfg, dock_error *err)
+int dock_impedance_init(dock_impedance *c, const dock_impedance_config *cfg, dock_error *err)
 {
   if (!isfinite(cfg->k_p) || !isfinite(cfg->k_d) || !isfinite(cfg->k_force) || !isfinite(cfg->L0))
     return dock_fail(err, DOCK_ERR_BAD_PARAM, "impedance: gains must be finite");
-  if (cfg->delay_steps < 0 || cfg->delay_steps > IMPEDANCE_MAX_DELAY)
+  if (cfg->delay_steps < 0 || cfg->delay_steps > DOCK_IMPEDANCE_MAX_DELAY)
     return dock_fail(err, DOCK_ERR_BAD_PARAM, "impedance: control_delay_steps = %d outside [0, %d]",
-                     cfg->delay_steps, IMPEDANCE_MAX_DELAY);
+                     cfg->delay_steps, DOCK_IMPEDANCE_MAX_DELAY);
   if (!(cfg->F_c_max > 0.0))
     return dock_fail(err, DOCK_ERR_BAD_PARAM, "impedance: F_c_max = %g must be > 0", cfg->F_c_max);
   memset(c, 0, sizeof *c);
@@ -36,16 +36,16 @@ int impedance_init(impedance *c, const impedance_config *cfg, dock_error *err)
   return DOCK_OK;
 }
 
-void impedance_reset(impedance *c)
+void dock_impedance_reset(dock_impedance *c)
 {
   memset(c->pending, 0, sizeof c->pending);
   c->step = 0;
 }
 
-int impedance_step(impedance *c, const impedance_input *in, double *F_c_issued, double *F_c_applied)
+int dock_impedance_step(dock_impedance *c, const dock_impedance_input *in, double *F_c_issued, double *F_c_applied)
 {
   if (!isfinite(in->extension) || !isfinite(in->extension_rate) || !isfinite(in->F_ix)) return DOCK_ERR_BAD_INPUT;
-  const impedance_config *g = &c->cfg;
+  const dock_impedance_config *g = &c->cfg;
   double d = in->extension - g->L0;
   double f = -g->k_p * d - g->k_d * in->extension_rate + g->k_force * in->F_ix;
   if (f > g->F_c_max) f = g->F_c_max;

@@ -1,33 +1,33 @@
 /* Latch monitor: episodes, capture, verdict and summary (plant-model.md section 5). */
-#include "latch_monitor.h"
+#include "dock_latch_monitor.h"
 
 #include <math.h>
 #include <string.h>
 
-const char *latch_verdict_name(latch_verdict v)
+const char *dock_latch_verdict_name(dock_latch_verdict v)
 {
   switch (v) {
-    case LATCH_VERDICT_PENDING: return "PENDING";
-    case LATCH_VERDICT_LATCHED_FIRST_IMPACT: return "LATCHED_FIRST_IMPACT";
-    case LATCH_VERDICT_LATCHED_MULTIPLE_IMPACTS: return "LATCHED_MULTIPLE_IMPACTS";
-    case LATCH_VERDICT_REBOUND: return "REBOUND";
-    case LATCH_VERDICT_NO_CAPTURE: return "NO_CAPTURE";
-    case LATCH_VERDICT_MODEL_LIMIT: return "MODEL_LIMIT";
+    case DOCK_LATCH_VERDICT_PENDING: return "PENDING";
+    case DOCK_LATCH_VERDICT_LATCHED_FIRST_IMPACT: return "LATCHED_FIRST_IMPACT";
+    case DOCK_LATCH_VERDICT_LATCHED_MULTIPLE_IMPACTS: return "LATCHED_MULTIPLE_IMPACTS";
+    case DOCK_LATCH_VERDICT_REBOUND: return "REBOUND";
+    case DOCK_LATCH_VERDICT_NO_CAPTURE: return "NO_CAPTURE";
+    case DOCK_LATCH_VERDICT_MODEL_LIMIT: return "MODEL_LIMIT";
     default: return "UNKNOWN";
   }
 }
 
-int latch_monitor_init(latch_monitor *m, double settle_time, dock_error *err)
+int dock_latch_monitor_init(dock_latch_monitor *m, double settle_time, dock_error *err)
 {
   if (!(settle_time >= 0.0) || !isfinite(settle_time))
     return dock_fail(err, DOCK_ERR_BAD_PARAM, "latch monitor: settle_time = %g must be finite and >= 0", settle_time);
   memset(m, 0, sizeof *m);
   m->settle_time = settle_time;
-  latch_monitor_reset(m);
+  dock_latch_monitor_reset(m);
   return DOCK_OK;
 }
 
-void latch_monitor_reset(latch_monitor *m)
+void dock_latch_monitor_reset(dock_latch_monitor *m)
 {
   double settle = m->settle_time;
   memset(m, 0, sizeof *m);
@@ -36,9 +36,9 @@ void latch_monitor_reset(latch_monitor *m)
 }
 
 /* The pawl-peak window: from the end of impact 1 to the start of impact 2 (or the run end). */
-static void pawl_window(latch_monitor *m, double y3)
+static void pawl_window(dock_latch_monitor *m, double y3)
 {
-  latch_summary *s = &m->s;
+  dock_latch_summary *s = &m->s;
   if (!s->has_t_first_end || s->contacts != 1) return;
   if (!s->has_y3_peak || y3 > s->y3_peak_after_first_impact) {
     s->y3_peak_after_first_impact = y3;
@@ -46,9 +46,9 @@ static void pawl_window(latch_monitor *m, double y3)
   }
 }
 
-static void end_first_impact(latch_monitor *m, const latch_obs *o)
+static void end_first_impact(dock_latch_monitor *m, const dock_latch_obs *o)
 {
-  latch_summary *s = &m->s;
+  dock_latch_summary *s = &m->s;
   if (s->contacts != 1 || s->has_t_first_end) return;
   s->has_t_first_end = true;
   s->t_first_end = o->t;
@@ -56,17 +56,17 @@ static void end_first_impact(latch_monitor *m, const latch_obs *o)
   s->U_rel_post_first = o->u_rel;
 }
 
-int latch_monitor_observe(latch_monitor *m, const latch_obs *o)
+int dock_latch_monitor_observe(dock_latch_monitor *m, const dock_latch_obs *o)
 {
   if (m->ended) return DOCK_ERR_STATE;
   if (!isfinite(o->t) || !isfinite(o->p) || !isfinite(o->y3) || !isfinite(o->u_rel)) return DOCK_ERR_BAD_INPUT;
   if (o->t < m->t_last) return DOCK_ERR_BAD_INPUT;
   m->t_last = o->t;
-  latch_summary *s = &m->s;
+  dock_latch_summary *s = &m->s;
   if (o->p > s->max_penetration) s->max_penetration = o->p;
   pawl_window(m, o->y3);
   switch (o->kind) {
-    case LATCH_OBS_CONTACT_BEGIN:
+    case DOCK_LATCH_OBS_CONTACT_BEGIN:
       if (s->latched) return DOCK_ERR_BAD_INPUT; /* no impacts once captured */
       s->contacts++;
       m->in_contact = true;
@@ -77,12 +77,12 @@ int latch_monitor_observe(latch_monitor *m, const latch_obs *o)
         s->U_rel_pre = o->u_rel;
       }
       break;
-    case LATCH_OBS_CONTACT_END:
+    case DOCK_LATCH_OBS_CONTACT_END:
       m->in_contact = false;
       end_first_impact(m, o);
       pawl_window(m, o->y3);
       break;
-    case LATCH_OBS_CAPTURE:
+    case DOCK_LATCH_OBS_CAPTURE:
       if (s->latched) return DOCK_ERR_BAD_INPUT;
       s->latched = true;
       s->has_t_latch = true;
@@ -94,7 +94,7 @@ int latch_monitor_observe(latch_monitor *m, const latch_obs *o)
       }
       m->in_contact = false;
       break;
-    case LATCH_OBS_MODEL_LIMIT:
+    case DOCK_LATCH_OBS_MODEL_LIMIT:
       s->has_t_model_limit = true;
       s->t_model_limit = o->t;
       break;
@@ -104,27 +104,27 @@ int latch_monitor_observe(latch_monitor *m, const latch_obs *o)
   return DOCK_OK;
 }
 
-bool latch_monitor_run_complete(const latch_monitor *m, int64_t k, double dt)
+bool dock_latch_monitor_run_complete(const dock_latch_monitor *m, int64_t k, double dt)
 {
   if (m->s.has_t_model_limit) return true;
   if (!m->s.latched) return false;
   return (double)(k + 1) * dt > m->s.t_latch + m->settle_time;
 }
 
-void latch_monitor_finish(latch_monitor *m, double t_end)
+void dock_latch_monitor_finish(dock_latch_monitor *m, double t_end)
 {
   (void)t_end;
-  latch_summary *s = &m->s;
+  dock_latch_summary *s = &m->s;
   if (s->has_t_model_limit)
-    s->verdict = LATCH_VERDICT_MODEL_LIMIT;
+    s->verdict = DOCK_LATCH_VERDICT_MODEL_LIMIT;
   else if (s->latched)
-    s->verdict = s->contacts_before_latch <= 1 ? LATCH_VERDICT_LATCHED_FIRST_IMPACT
-                                                : LATCH_VERDICT_LATCHED_MULTIPLE_IMPACTS;
+    s->verdict = s->contacts_before_latch <= 1 ? DOCK_LATCH_VERDICT_LATCHED_FIRST_IMPACT
+                                                : DOCK_LATCH_VERDICT_LATCHED_MULTIPLE_IMPACTS;
   else if (s->has_u_rel_post && s->U_rel_post_first < 0.0)
-    s->verdict = LATCH_VERDICT_REBOUND;
+    s->verdict = DOCK_LATCH_VERDICT_REBOUND;
   else
-    s->verdict = LATCH_VERDICT_NO_CAPTURE;
+    s->verdict = DOCK_LATCH_VERDICT_NO_CAPTURE;
   m->ended = true;
 }
 
-const latch_summary *latch_monitor_summary(const latch_monitor *m) { return &m->s; }
+const dock_latch_summary *dock_latch_monitor_summary(const dock_latch_monitor *m) { return &m->s; }
