@@ -25,6 +25,12 @@ set_tests_properties(install_man_page_per_program_renders PROPERTIES TIMEOUT 60 
 if(DOCK_SANITIZE)
   return()
 endif()
+# One prefix (issue 11): the installed headers are dock_*.h, every global symbol of the static
+# libraries and every name their headers declare starts with dock_/DOCK_ (Docking_: the IDL's
+# types), and each header compiles on its own. The dev component only, in a temporary prefix.
+add_test(NAME install_public_names_carry_dock_prefix
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_prefix.py --install ${PROJECT_BINARY_DIR})
+set_tests_properties(install_public_names_carry_dock_prefix PROPERTIES TIMEOUT 60 LABELS install)
 add_test(NAME install_relocated_consumer_and_case_F
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} 165)
 # CYCLONEDDS_URI unset: dock-launch must find its loopback config itself

@@ -6,7 +6,9 @@
 #include <stdlib.h>
 
 #include <impact_docking/dock_design.h>
+#include <impact_docking/dock_latch_monitor.h> /* dock_latch_verdict_name */
 #include <impact_docking/dock_output.h>
+#include <impact_docking/dock_plant.h> /* dock_plant, dock_plant_event */
 #include <impact_docking/dock_run.h>
 #include <impact_docking/dock_version.h>
 
