@@ -10,6 +10,7 @@ add_subdirectory(core)
 add_subdirectory(design)
 add_subdirectory(explore)
 add_subdirectory(reference) # dock-sim against the independent SciPy model (bench/scipy_peer.py)
+add_subdirectory(docs)      # the shipped docs stand alone; the README's quick start runs as written
 if(DOCK_WITH_DDS)
   add_subdirectory(dds)
   add_subdirectory(deploy)
