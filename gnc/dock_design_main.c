@@ -27,7 +27,7 @@ static void usage(FILE *out)
           "Usage: " PROG " [--scenario FILE] [--set NAME=VALUE]... [--json] [--strict] [--help] [--help-params] [--version]\n"
           "       [--refine | --robust P [--disperse SPEC]... [--runs N] [--seed S] [--threads N]]\n"
           "\n"
-          "The approach planner's analysis (plant-model.md section 6, paper section III): effective\n"
+          "The approach planner's analysis (docs/model.md, section 8; the paper's section III): effective\n"
           "masses, e_I (eq. 23), the post-impact velocity ratio (eq. 21), the minimum latching velocity\n"
           "(eq. 28, as printed and with the pawl anchored), the commanded velocity, the impedance gains\n"
           "(eq. 7, 29) and the probe mass for a wanted e_I; then a verdict per requirement, and the user's\n"

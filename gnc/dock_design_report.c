@@ -126,7 +126,7 @@ static void row(const char *name, double v, const char *unit, const char *eq, co
 
 static void print_quantities(const dock_params *prm, const dock_design *d, const refine_report *rr)
 {
-  printf(PROG ": approach planner analysis (plant-model.md section 6)\n\n");
+  printf(PROG ": approach planner analysis (docs/model.md, section 8)\n\n");
   printf("  %-15s %12s  %-7s %-10s %s\n", "quantity", "value", "unit", "eq.", "meaning");
   row("mu_i", d->mu_i, "kg", "11", "m2 m3 / (m2 + m3), masses under impact");
   row("mu_c", d->mu_c, "kg", "5", "m1 m2 / (m1 + m2), Chaser");
