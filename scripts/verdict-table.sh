@@ -3,7 +3,7 @@
 set -eu
 cd "$(dirname "$0")/.."
 sim=./build/bin/dock-sim
-echo "| case | U [m/s] | verdict | contacts | U_rel_pre [m/s] | U_rel_post_first [m/s] | y3 peak after #1 [m] |"
+echo "| case | U [m/s] | verdict | contacts | U_rel_pre [m/s] | U_rel_post_first [m/s] | y3 peak after impact 1 [m] |"
 echo "|---|---|---|---|---|---|---|"
 for c in A B C D E F; do
   $sim --scenario scenarios/case_$c.ini "$@" | awk -v c="$c" '
