@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
-"""The shipped docs stand alone: nothing in README.md, docs/, deploy/ or scenarios/ points to what a
-clone does not have. Fails on
+"""The shipped docs stand alone: nothing in docs/, deploy/, scenarios/ or a README.md points to what
+a clone does not have. Fails on
   - the session's shared folder (`../shared`) or its model file (plant-model.md), which do not ship;
   - issue references: "issue 12", "issues 16 and 10", "Issue 5, item 5", "item 4", a bare "#12"
-    (an upstream project's "owner/repo#N" is a reference to something public, and passes);
+    (an upstream project's "owner/repo#N" is a reference to something public, and passes; so does
+    a longer number such as a quoted sequence number, "DATA #16777216");
   - a relative link that leaves the repository;
   - the same in the --help of the programs given (program output is documentation too).
 Usage: check_stand_alone.py SRC [PROGRAM...]"""
@@ -13,17 +14,21 @@ import subprocess
 import sys
 
 SHARED = re.compile(r"\.\./shared|plant-model\.md")
-ISSUE = re.compile(r"\b[Ii]ssues?\s+#?\d+|\b[Ii]tems?\s+\d+\b|(?<![\w/.#&-])#\d+\b")
+ISSUE = re.compile(r"\b[Ii]ssues?\s+#?\d+|\b[Ii]tems?\s+\d+\b|(?<![\w/.#&-])#\d{1,4}\b")
 LINK = re.compile(r"\]\(([^)\s]+)\)")
 
 
 def shipped(src):
-    yield os.path.join(src, "README.md")
     for top, exts in (("docs", (".md",)), ("deploy", None), ("scenarios", (".ini",))):
         for d, _, files in os.walk(os.path.join(src, top)):
             for f in sorted(files):
                 if exts is None or f.endswith(exts):
                     yield os.path.join(d, f)
+    for d, dirs, files in os.walk(src):  # every other README.md, build trees and npm's left out
+        dirs[:] = sorted(x for x in dirs if x not in ("docs", "deploy", ".git", "node_modules")
+                         and not os.path.exists(os.path.join(d, x, "CMakeCache.txt")))
+        if "README.md" in files:
+            yield os.path.join(d, "README.md")
 
 
 def offences(text, where, base=None, root=None):
