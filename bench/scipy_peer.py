@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Independent SciPy peer of dock-sim's sampled plant (benchmark and cross-check, issue 2).
 
-Implements docs/plant-model.md (the project's model contract) from scratch, with no
+Implements docs/model.md (the project's model contract) from scratch, with no
 code shared with the C simulator:
 
   state   x1 v1 x2 v2 x3 v3 x4 v4 y3 vy3

@@ -4,7 +4,7 @@
  *
  * One table (dock_params.c) is the single definition of each parameter: the INI parser,
  * the `--set NAME=VALUE` overrides, the validation, `--help-params` and docs/parameters.md
- * all read it. Defaults are the paper's case F (plant-model.md section 7).
+ * all read it. Defaults are the paper's case F (docs/model.md, section 9).
  *
  * Lifecycle: dock_params_defaults() -> dock_params_load_file() / dock_params_set() any
  * number of times -> dock_params_finalize() (cross-checks and derived values). Only a

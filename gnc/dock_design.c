@@ -1,4 +1,4 @@
-/* The approach planner's analysis: plant-model.md section 6, paper section III. */
+/* The approach planner's analysis: docs/model.md, section 8; paper section III. */
 #include "dock_design.h"
 
 #include <float.h>

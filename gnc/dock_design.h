@@ -1,6 +1,6 @@
 /**
  * @file dock_design.h
- * @brief The approach planner's analysis: the design quantities of plant-model.md section 6
+ * @brief The approach planner's analysis: the design quantities of docs/model.md, section 8
  *        (paper section III) and the commanded approach velocity.
  *
  * Pure functions of a finalized dock_params: no I/O, no globals.

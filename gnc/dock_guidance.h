@@ -1,6 +1,6 @@
 /**
  * @file dock_guidance.h
- * @brief The guided approach (plant-model.md section 5): GNC thrusts the Chaser base from a
+ * @brief The guided approach (docs/model.md, section 6): GNC thrusts the Chaser base from a
  *        standoff up to the commanded approach velocity, cuts thrust before contact so the
  *        impact is free-floating, holds after a latch and backs away after a rebound.
  *

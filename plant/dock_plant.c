@@ -1,4 +1,4 @@
-/* The impact-docking plant (plant-model.md sections 1-3 and 5). See dock_plant.h for the method. */
+/* The impact-docking plant (docs/model.md, sections 1-4 and 6). See dock_plant.h for the method. */
 #include "dock_plant.h"
 
 #include <math.h>

@@ -1,7 +1,7 @@
 /**
  * @file dock_plant.h
  * @brief The impact-docking plant: four bodies on the docking axis, the latch pawl, the
- *        gated contact, capture and the model-validity limit (plant-model.md sections 1-3, 5).
+ *        gated contact, capture and the model-validity limit (docs/model.md, sections 1-4, 6).
  *
  * Lifecycle: dock_plant_init() (validate the parameters, precompute the per-phase transition
  * matrices) -> dock_plant_reset() (initial state of the run) -> dock_plant_step() once per control
@@ -127,7 +127,7 @@ typedef struct dock_plant {
  */
 int dock_plant_init(dock_plant *pl, const dock_params *prm, dock_error *err);
 
-/** Initial state of a coast approach (plant-model.md section 5), t = 0, phase APART. */
+/** Initial state of a coast approach (docs/model.md, section 6), t = 0, phase APART. */
 void dock_plant_initial_state_coast(const dock_params *prm, double U, double x[DOCK_PLANT_NX]);
 /** Initial state of a guided approach: at rest, gap x3 - x2 = standoff. */
 void dock_plant_initial_state_guided(const dock_params *prm, double x[DOCK_PLANT_NX]);

@@ -81,7 +81,7 @@ static int scan_trajectory(const char *path, plot_scan *scan, dock_error *err)
     }
     t_prev = t;
     t = v[0];
-    /* The contact gate of plant-model.md section 3: tip past A (x2 > x3) while the pawl blocks (y3 < 0). */
+    /* The contact gate of docs/model.md, section 3: tip past A (x2 > x3) while the pawl blocks (y3 < 0). */
     bool contact = free_mode && v[3] > v[5] && v[9] < 0.0;
     /* From the last sample before to the first after: the shading covers the located episode. */
     if (contact && !in_contact) {

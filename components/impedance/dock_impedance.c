@@ -1,4 +1,4 @@
-/* Discrete impedance controller (plant-model.md section 4). */
+/* Discrete impedance controller (docs/model.md, section 5). */
 #include "dock_impedance.h"
 
 #include <math.h>

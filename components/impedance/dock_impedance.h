@@ -1,6 +1,6 @@
 /**
  * @file dock_impedance.h
- * @brief The discrete impedance controller (plant-model.md section 4, paper eq. 3-7).
+ * @brief The discrete impedance controller (docs/model.md, section 5; paper eq. 3-7).
  *
  * F_c = -k_p d - k_d (v2 - v1) + mu_c (1/m2 - 1/m_f) F_ix_measured,  d = x2 - x1 - L0,
  * k_p = k_f mu_c / m_f, k_d = b_f mu_c / m_f. The command is limited to |F_c| <= F_c_max,

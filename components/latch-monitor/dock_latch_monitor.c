@@ -1,4 +1,4 @@
-/* Latch monitor: episodes, capture, verdict and summary (plant-model.md section 5). */
+/* Latch monitor: episodes, capture, verdict and summary (docs/model.md, section 6). */
 #include "dock_latch_monitor.h"
 
 #include <math.h>

@@ -1,6 +1,6 @@
 /**
  * @file dock_latch_monitor.h
- * @brief The latch monitor: contact episodes, capture and the verdict (plant-model.md section 5).
+ * @brief The latch monitor: contact episodes, capture and the verdict (docs/model.md, section 6).
  *
  * It sees only what the Target's latch sensors and the relative-navigation sensor report:
  * time-tagged edges (contact begin/end, capture, model limit), the penetration p, the pawl

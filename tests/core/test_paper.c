@@ -87,7 +87,7 @@ static void test_case_F_at_0_7_latches_at_first_impact(void)
 
 static void test_case_F_at_paper_U_min_latches_at_impact_2(void)
 {
-  /* plant-model.md section 6: eq. 28 is necessary, not sufficient */
+  /* docs/model.md, section 8: eq. 28 is necessary, not sufficient */
   dock_params p = scenario_with("U=0.5031", NULL);
   dock_run_result r = run(&p);
   CU_ASSERT_EQUAL(r.summary.verdict, DOCK_LATCH_VERDICT_LATCHED_MULTIPLE_IMPACTS);

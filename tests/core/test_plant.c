@@ -124,7 +124,7 @@ static void test_brief_double_crossing_inside_one_period_is_found(void)
 static void test_elastic_impact_conserves_x_energy(void)
 {
   /* x-axis energy plus the work of the held actuator force is constant; the pawl is driven by
-   * F_iy without a reaction on the x-axis (plant-model.md section 2), so it is left out. */
+   * F_iy without a reaction on the x-axis (docs/model.md, section 3), so it is left out. */
   dock_params p = scenario_with("U=0.7", NULL);
   dock_error err;
   CU_ASSERT_FATAL(dock_plant_init(&pl, &p, &err) == DOCK_OK);

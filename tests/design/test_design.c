@@ -1,4 +1,4 @@
-/* The planner's design quantities against the numbers the paper prints (plant-model.md section 7). */
+/* The planner's design quantities against the numbers the paper prints (docs/model.md, section 9). */
 #include <CUnit/Basic.h>
 #include <math.h>
 #include <stdio.h>
@@ -85,7 +85,7 @@ static void test_case_F_gains_k_p_500_k_d_279(void)
 
 static void test_paper_b_f_282_8_is_2_sqrt_40_times_500_and_misses_k_d_279(void)
 {
-  /* The paper's printed b_f = 282.8 does not give its printed k_d = 279 (plant-model.md 7).
+  /* The paper's printed b_f = 282.8 does not give its printed k_d = 279 (docs/model.md, last section).
    * The planner itself, given the k_f = 500 that 282.8 implies, must print b_f = 282.8 (eq. 29)
    * and a k_d (eq. 7) that is not 279: the paper's two numbers come from different k_f. */
   dock_params p;

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """dock-sim against an independent reference: bench/scipy_peer.py, a SciPy solve_ivp model written
-from the contract (plant-model.md) that shares no code with the C simulator.
+from the contract (docs/model.md) that shares no code with the C simulator.
 
 Usage: scipy_reference.py DOCK_SIM SCIPY_PEER WORK [CASE]...   (run with an interpreter that has
 SciPy: Debian's /usr/bin/python3 with python3-scipy)
