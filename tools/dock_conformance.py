@@ -215,13 +215,19 @@ def check_answers(c, a, run, sim, outputs):
     histories = {r["topic"].strip("`"): r["history"] for r in qos_rows(a.bin)}
     with h5py.File(path, "r") as h5:
         guided = re.search(r"^approach\s*=\s*guided", h5.attrs["scenario_ini"].decode(), re.M) is not None
-        # the steps to answer: every step the plant published its sensors for (the plant's own
-        # outputs: as many as dock-sim's rows when the law is the reference one)
+        # the steps to answer: every step the plant published its sensors for, one per row of
+        # its truth (the plant's own outputs: as many as dock-sim's rows when the law is the
+        # reference one)
         if a.role == "dock-plant":
             rows = sum(1 for _ in open(os.path.join(sim, "trajectory.csv"))) - 1 if a.tolerance is None else \
                 sum(1 for _ in open(os.path.join(run, "trajectory.csv"))) - 1
         else:
-            rows = len(set(int(x) for x in h5["ProbeSensor"]["step"])) if "ProbeSensor" in h5 else 0
+            # the rows of PlantTruth (its writer keeps all: the recorder gets every one) and the
+            # sensors (a step asked and never answered has no row; the plant's KEEP_LAST sensors
+            # may lose a sample at a slow recorder: a sanitized run lost 8 ProbeSensor)
+            asked = set(int(x) for x in h5["PlantTruth"]["step"]) if "PlantTruth" in h5 else set()
+            asked |= set(int(x) for x in h5["ProbeSensor"]["step"]) if "ProbeSensor" in h5 else set()
+            rows = max(asked) + 1 if asked else 0
         for topic in outputs:
             if topic == "ThrustCommand" and not guided:
                 continue  # GNC thrusts only in a guided approach (the QoS table's writer, when it does)

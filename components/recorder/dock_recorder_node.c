@@ -120,6 +120,7 @@ typedef struct rec_node {
   rx_log truth_rx;           /* truth_rx.csv: when each PlantTruth row arrived */
   double t_end;
   bool have_last, have_final, plant_ended;
+  int64_t final_ns;          /* when the last row and the final verdict were both in (0: not yet) */
   Docking_LatchStatus final;
   dock_plant_event *events;
   int n_events, cap_events;
@@ -797,14 +798,37 @@ static int start(void *self, dock_exec *x)
   return DOCK_OK;
 }
 
-/* Done once the last row and the final verdict are in and nothing is left unread (a recorder
- * behind the run takes its backlog a share per input and round: the last row may be taken
- * before the commands that came with it); the plant disposing its truth before the last row is
- * a lost run. A silent plant or monitor is the executor's pacer check. */
+/* [ns] how long a complete run waits for the commands that answer its last step */
+#define LAST_ANSWER_WAIT_NS 2000000000LL
+
+/* The commands answering the last row's step are still to come: the final verdict and the last
+ * command answer the same step, from two writers, and a recorder behind the run may have lost
+ * the command's first transmission (a full socket buffer: it comes again after a heartbeat, once
+ * the final verdict is in). Not waited for once their writer has left, nor past
+ * LAST_ANSWER_WAIT_NS (the step then shows as missing in recording.json). */
+static bool last_answers_pending(rec_node *r, dock_exec *x)
+{
+  static const dock_topic_id answers[] = {DOCK_T_ACTUATOR_COMMAND, DOCK_T_THRUST_COMMAND};
+  if (r->final_ns == 0) r->final_ns = dock_now_ns();
+  if (dock_now_ns() - r->final_ns > LAST_ANSWER_WAIT_NS) return false;
+  for (size_t i = 0; i < sizeof answers / sizeof answers[0]; i++) {
+    dock_topic_id t = answers[i];
+    dds_entity_t rd = dock_exec_reader(x, t);
+    dds_subscription_matched_status_t m;
+    if (!r->record[t] || r->seq[t].received == 0 || r->seq[t].next > r->next_step - 1 || rd <= 0) continue;
+    if (dds_get_subscription_matched_status(rd, &m) == DDS_RETCODE_OK && m.current_count > 0) return true;
+  }
+  return false;
+}
+
+/* Done once the last row, the final verdict and the last step's commands are in and nothing is
+ * left unread (a recorder behind the run takes its backlog a share per input and round: the last
+ * row may be taken before the commands that came with it); the plant disposing its truth before
+ * the last row is a lost run. A silent plant or monitor is the executor's pacer check. */
 static int step(void *self, dock_exec *x)
 {
   rec_node *r = self;
-  if (r->have_last && r->have_final && !x->inputs_left) {
+  if (r->have_last && r->have_final && !x->inputs_left && !last_answers_pending(r, x)) {
     end_as(r, "complete", "last row and final LatchStatus received");
     return DOCK_EXEC_DONE;
   }
