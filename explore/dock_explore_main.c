@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "dock_cli.h"
 #include "dock_version.h"
@@ -104,6 +105,24 @@ static int parse_option(cli *c, const char *o, const char *v)
   return 0;
 }
 
+/* A study that names its outputs never overwrites them: a folder holding one is refused before
+ * the run (as dock-sim refuses a folder holding a run's files), so a long study's results are
+ * never replaced by a second one given the same --out by mistake. */
+static int refuse_used_folder(const cli *c)
+{
+  for (const char *const *f = c->study->outputs; f != NULL && *f != NULL; f++) {
+    char path[1100];
+    struct stat st;
+    snprintf(path, sizeof path, "%s/%s", c->out, *f);
+    if (stat(path, &st) == 0) {
+      fprintf(stderr, "%s: --out %s holds %s, the output of a %s study: refused, never overwritten (give a new folder)\n",
+              EXPLORE_PROG, c->out, *f, c->study->name);
+      return DOCK_EXIT_BAD_INPUT;
+    }
+  }
+  return 0;
+}
+
 /* 0: go on; -1: done (--help); otherwise the exit status. */
 static int parse_args(int argc, char **argv, cli *c)
 {
@@ -147,7 +166,7 @@ static int parse_args(int argc, char **argv, cli *c)
   }
   dock_error e;
   if (c->study->check && c->study->check(c->st, &e) != DOCK_OK) return bad("%s", e.msg);
-  return 0;
+  return refuse_used_folder(c);
 }
 
 static progress g_prog; /* the program's one progress line (main thread only) */

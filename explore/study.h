@@ -61,6 +61,10 @@ typedef struct dock_study {
   int (*write)(const void *st, const study_out *out, bool stopped, dock_error *err);
   /** Free what run allocated (may be NULL). */
   void (*release)(void *st);
+  /** The files it writes into --out, NULL-terminated: a folder that holds any of them is refused
+   *  before anything runs (exit 2: a study's output is never overwritten, as dock-sim's run folders
+   *  are not). NULL: the files are replaced, each whole (the studies before this rule). */
+  const char *const *outputs;
 } dock_study;
 
 /** The studies, NULL-terminated (study_table.c). */

@@ -11,6 +11,7 @@
 #include "dock_refine.h"
 #include "study.h"
 #include "study_output.h"
+#include "study_parse.h"
 
 /** [-] golden-section ratio (sqrt(5) - 1) / 2 */
 #define GOLDEN 0.6180339887498949
@@ -64,21 +65,8 @@ static int fig4_parse(void *st, const char *opt, const char *v, dock_error *err)
   if (strcmp(opt, "golden") == 0) {
     if (explore_parse_long(v, 0, 50, &n)) return dock_fail(err, DOCK_ERR_BAD_PARAM, "--golden '%s': expected 0 to 50", v);
     s->golden = (int)n;
-  } else if (strcmp(opt, "tol") == 0) {
-    char *end;
-    double t = strtod(v, &end);
-    if (*end != '\0' || !(t > 0) || !isfinite(t))
-      return dock_fail(err, DOCK_ERR_BAD_PARAM, "--tol '%s': expected a positive velocity", v);
-    s->ro.tol = t;
-  } else if (strcmp(opt, "scan") == 0) {
-    dock_range r;
-    dock_error e;
-    if (dock_range_parse(v, "scan", &r, &e) != DOCK_OK) return dock_fail(err, DOCK_ERR_BAD_PARAM, "--scan: %s", e.msg);
-    if (r.n < 2 || !(r.lo > 0))
-      return dock_fail(err, DOCK_ERR_BAD_PARAM, "--scan '%s': needs 0 < LO < HI and N >= 2", v);
-    s->ro.scan_lo = r.lo;
-    s->ro.scan_hi = r.hi;
-    s->ro.n_scan = r.n;
+  } else if (strcmp(opt, "tol") == 0 || strcmp(opt, "scan") == 0) {
+    return study_parse_search(opt, v, &s->ro, err);
   } else if (strcmp(opt, "kt") == 0) {
     return study_parse_axis(opt, v, "k_t", &s->kt, err);
   } else if (strcmp(opt, "m2") == 0) {
@@ -512,4 +500,4 @@ const dock_study study_fig4 = {
     "              --kt LO:HI:N (300:700:9)  --m2 LO:HI:N (20:40:2)  --m3 LO:HI:N (20:40:2)\n"
     "              --kf-ratio LO:HI:N (k_f/k_t grid, 0.25:4:16)  --golden N (refinement steps, 4)\n"
     "              --scan LO:HI:N (factors of eq. 28's U, 0.1:4:40)  --tol DU (1e-4 m/s)\n",
-    fig4_options, sizeof(fig4_study), fig4_defaults, fig4_parse, NULL, fig4_run, fig4_write, fig4_release};
+    fig4_options, sizeof(fig4_study), fig4_defaults, fig4_parse, NULL, fig4_run, fig4_write, fig4_release, NULL};

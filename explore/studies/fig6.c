@@ -166,4 +166,4 @@ const dock_study study_fig6 = {
     "fig6",
     "  fig6        e_I (eq. 23) against m4/m3 for several m1/m2 (analytic)\n"
     "              --ratio LO:HI:N (m4/m3, log-spaced; 0.01:1000:101)  --chaser-ratios R,R,... (0.03,0.3,1,3,10,37.5,100)\n",
-    fig6_options, sizeof(fig6_study), fig6_defaults, fig6_parse, NULL, fig6_run, fig6_write, fig6_release};
+    fig6_options, sizeof(fig6_study), fig6_defaults, fig6_parse, NULL, fig6_run, fig6_write, fig6_release, NULL};

@@ -267,4 +267,4 @@ const dock_study study_map = {
     "map",
     "  map         the verdict over a grid of two parameters\n"
     "              --x NAME=LO:HI:N (U=0.4:1.2:41)  --y NAME=LO:HI:N (k_f=100:2000:39)\n",
-    map_options, sizeof(map_study), map_defaults, map_parse, map_check, map_run, map_write, map_release};
+    map_options, sizeof(map_study), map_defaults, map_parse, map_check, map_run, map_write, map_release, NULL};

@@ -1,7 +1,6 @@
 /* montecarlo: dispersed runs of the scenario at its nominal velocity, the controller holding the
  * nominal design; probabilities with Wilson intervals, the worst runs, --rerun and --keep-runs. */
 #include <cJSON.h>
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -12,6 +11,7 @@
 #include "dock_run.h"
 #include "study.h"
 #include "study_output.h"
+#include "study_parse.h"
 #include "study_runs.h"
 
 /** [-] the normal quantile of a two-sided 95 % interval */
@@ -67,39 +67,16 @@ static void mc_defaults(void *st)
   s->rerun = -1;
 }
 
-static int parse_disperse(mc_study *s, const char *v, dock_error *err)
-{
-  if (s->n_disp == DOCK_MAX_DISPERSIONS) return dock_fail(err, DOCK_ERR_BAD_PARAM, "--disperse: at most 16 (%s)", v);
-  dock_error e;
-  if (dock_dispersion_parse(v, &s->disp[s->n_disp], &e) != DOCK_OK)
-    return dock_fail(err, DOCK_ERR_BAD_PARAM, "--disperse: %s", e.msg);
-  for (int k = 0; k < s->n_disp; k++)
-    if (s->disp[k].id == s->disp[s->n_disp].id)
-      return dock_fail(err, DOCK_ERR_BAD_PARAM, "--disperse '%s': parameter dispersed twice", v);
-  dock_param_id id = s->disp[s->n_disp].id;
-  if (id == DOCK_DP_U_max || id == DOCK_DP_stroke_max || id == DOCK_DP_F_c_max)
-    return dock_fail(err, DOCK_ERR_BAD_PARAM, "--disperse '%s': a user limit is a requirement, not a dispersed property", v);
-  s->n_disp++;
-  return DOCK_OK;
-}
-
 static int mc_parse(void *st, const char *opt, const char *v, dock_error *err)
 {
   mc_study *s = st;
   long n;
   if (strcmp(opt, "runs") == 0) {
-    if (explore_parse_long(v, 1, 100000000, &n))
-      return dock_fail(err, DOCK_ERR_BAD_PARAM, "--runs '%s': expected a count from 1 to 1e8", v);
-    s->runs = n;
+    return study_parse_runs(v, &s->runs, err);
   } else if (strcmp(opt, "seed") == 0) {
-    char *end;
-    errno = 0;
-    unsigned long long x = strtoull(v, &end, 0);
-    if (*v == '\0' || *end != '\0' || errno != 0 || v[0] == '-')
-      return dock_fail(err, DOCK_ERR_BAD_PARAM, "--seed '%s': expected an unsigned integer", v);
-    s->seed = (uint64_t)x;
+    return study_parse_seed(v, &s->seed, err);
   } else if (strcmp(opt, "disperse") == 0) {
-    return parse_disperse(s, v, err);
+    return study_parse_disperse(v, s->disp, &s->n_disp, err);
   } else if (strcmp(opt, "plot-x") == 0 || strcmp(opt, "plot-y") == 0) {
     char *a = s->axis[opt[5] == 'y'];
     if (strlen(v) >= sizeof s->axis[0]) return dock_fail(err, DOCK_ERR_BAD_PARAM, "--%s '%.60s': too long", opt, v);
@@ -537,4 +514,4 @@ const dock_study study_montecarlo = {
     "              --keep-runs N|worst|all (keep the N worst runs, the 10 worst, or every run in DIR/runs/)\n"
     "              --plot-x NAME --plot-y NAME (the figure's axes: run, a dispersed parameter or an outcome\n"
     "              column such as F_c_peak or stroke_min; default the first two dispersed)\n",
-    mc_options, sizeof(mc_study), mc_defaults, mc_parse, mc_check, mc_run_study, mc_write, mc_release};
+    mc_options, sizeof(mc_study), mc_defaults, mc_parse, mc_check, mc_run_study, mc_write, mc_release, NULL};
