@@ -82,7 +82,7 @@ static int parse_vary(sens_study *s, const char *v, dock_error *err)
   if (id == DOCK_DP_COUNT) return dock_fail(err, DOCK_ERR_BAD_PARAM, "--vary: unknown parameter '%s'", name);
   const dock_param_info *in = dock_param_info_of(id);
   if (in->kind == DOCK_PARAM_ENUM)
-    return dock_fail(err, DOCK_ERR_BAD_PARAM, "--vary %s: a choice (%s), not a number: it has no step", name, in->default_text);
+    return dock_fail(err, DOCK_ERR_BAD_PARAM, "--vary %s: a choice, not a number: it has no step", name);
   if (id == DOCK_DP_U) return dock_fail(err, DOCK_ERR_BAD_PARAM, "--vary U: U is what the threshold is; it cannot be varied");
   if (s->n_par == SENS_MAX) return dock_fail(err, DOCK_ERR_BAD_PARAM, "--vary: at most %d parameters (%s)", SENS_MAX, v);
   for (int k = 0; k < s->n_par; k++)
@@ -114,14 +114,18 @@ static int sens_check(void *st, dock_error *err)
   return DOCK_OK;
 }
 
-/* [unit] The value of parameter @p p in direction @p dir (-1, 0, +1) from the nominal @p v0: an
- * integer moves by 1 (the next integer) unless given a step of its own. */
+/* [unit] The value of parameter @p p in direction @p dir (-1, 0, +1) from the nominal @p v0. An
+ * integer (the delay) moves by its relative step rounded up to a whole number, at least 1 (the
+ * next integer) unless the step is 0; an absolute step is its own. */
 static double moved(const sens_study *s, const sens_param *p, double v0, int dir)
 {
   bool is_int = dock_param_info_of(p->id)->kind == DOCK_PARAM_INT;
-  if (is_int && !(p->own_step && !p->relative)) return v0 + dir;
   double step = p->own_step ? p->step : s->step;
-  return (p->own_step && !p->relative) ? v0 + dir * step : v0 * (1.0 + dir * step);
+  bool relative = !p->own_step || p->relative;
+  if (!relative) return v0 + dir * step;
+  if (!is_int) return v0 * (1.0 + dir * step);
+  double k = step > 0 ? fmax(1.0, ceil(step * fabs(v0) - 1e-9)) : 0.0;
+  return v0 + dir * k;
 }
 
 /* Item i: 0 the nominal; 1 + 2k and 2 + 2k parameter k down and up. */
@@ -363,6 +367,6 @@ const dock_study study_sensitivity = {
     "sensitivity",
     "  sensitivity the first-impact latch threshold, one parameter at a time, down and up\n"
     "              --vary NAME[=STEP] (repeatable; default K_i, e_star, b_t, control_delay_steps, dt_control)\n"
-    "              --step X% (10%; an integer moves to the next one)  --tol DU (1e-6 m/s)  --scan LO:HI:N (0.1:4:40)\n",
+    "              --step X% (10%; an integer by at least 1)  --tol DU (1e-6 m/s)  --scan LO:HI:N (0.1:4:40)\n",
     sens_options, sizeof(sens_study), sens_defaults, sens_parse, sens_check, sens_run, sens_write, sens_release,
     sens_outputs};

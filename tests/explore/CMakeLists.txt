@@ -134,6 +134,12 @@ add_test(NAME explore_plots_label_units_and_names
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_plots.py ${EXPLORE} ${WORK}/plots)
 set_tests_properties(explore_plots_label_units_and_names PROPERTIES TIMEOUT 120)
 
+# The studies a design review had scripted by hand (issue 15, item 5), each against an independent
+# computation: sensitivity's entries are dock-design --refine --set NAME=VALUE's thresholds
+add_test(NAME explore_sensitivity_entries_are_refine_thresholds
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_sensitivity.py ${CMAKE_BINARY_DIR}/bin ${WORK}/sensitivity)
+set_tests_properties(explore_sensitivity_entries_are_refine_thresholds PROPERTIES TIMEOUT 120)
+
 # Bad input: one line, exit 2.
 set(bad_inputs
     "unknown_study|unknown study 'fig5'|fig5"
@@ -150,7 +156,15 @@ set(bad_inputs
     "empty_kt|range '400:300:3' is empty|fig4^--kt^400:300:3"
     "value_out_of_range|m1 = -5: out of range|map^--x^m1=-5:10:3"
     "unknown_option|unknown option '--bogus'|map^--bogus^1"
-    "another_studys_option|--runs is an option of montecarlo, not of fig4|fig4^--runs^5")
+    "another_studys_option|--runs is an option of montecarlo, not of fig4|fig4^--runs^5"
+    "sens_unknown_vary|--vary: unknown parameter 'q'|sensitivity^--vary^q"
+    "sens_vary_U|--vary U: U is what the threshold is|sensitivity^--vary^U"
+    "sens_vary_choice|--vary contact: a choice, not a number|sensitivity^--vary^contact"
+    "sens_vary_twice|--vary K_i: given twice|sensitivity^--vary^K_i^--vary^K_i"
+    "sens_step_not_percent|--step '10': expected a percentage|sensitivity^--step^10"
+    "sens_integer_step|it is an integer|sensitivity^--vary^control_delay_steps=1.5"
+    "sens_bad_tol|--tol '0': expected a positive velocity|sensitivity^--tol^0"
+    "sens_K_i_with_t_imp|--vary K_i: K_i and t_imp both given|sensitivity^--set^t_imp=0.1^--vary^K_i")
 foreach(entry ${bad_inputs})
   string(REPLACE "^" ";" entry "${entry}")
   string(REPLACE "|" ";" parts "${entry}")
