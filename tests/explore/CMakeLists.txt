@@ -139,6 +139,11 @@ set_tests_properties(explore_plots_label_units_and_names PROPERTIES TIMEOUT 120)
 add_test(NAME explore_sensitivity_entries_are_refine_thresholds
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_sensitivity.py ${CMAKE_BINARY_DIR}/bin ${WORK}/sensitivity)
 set_tests_properties(explore_sensitivity_entries_are_refine_thresholds PROPERTIES TIMEOUT 120)
+# delay: its thresholds are dock-design --refine's, impact 1 starts with 1/2 (m1 + m2) U^2, the energy
+# balance closes (undamped) or dissipates (damped), and delay 0's energy change is dock-sim's rows'
+add_test(NAME explore_delay_thresholds_and_energy_balance
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_delay.py ${CMAKE_BINARY_DIR}/bin ${WORK}/delay)
+set_tests_properties(explore_delay_thresholds_and_energy_balance PROPERTIES TIMEOUT 120)
 
 # Bad input: one line, exit 2.
 set(bad_inputs
