@@ -13,7 +13,7 @@ target_link_libraries(dock_explore_util PUBLIC dock_common)
 # The table of studies (study.h): one file per study in studies/, each a pure run and a write;
 # adding a study is its file there and its row in study_table.c.
 file(GLOB DOCK_STUDY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/studies/*.c)
-add_library(dock_explore_studies STATIC study_table.c study_output.c study_parse.c study_compute.c ${DOCK_STUDY_SOURCES})
+add_library(dock_explore_studies STATIC study_table.c study_output.c study_parse.c study_compute.c study_prob.c ${DOCK_STUDY_SOURCES})
 target_link_libraries(dock_explore_studies PUBLIC dock_explore dock_explore_util PkgConfig::CJSON)
 
 add_executable(dock-explore dock_explore_main.c explore_solo.c)

@@ -144,6 +144,11 @@ set_tests_properties(explore_sensitivity_entries_are_refine_thresholds PROPERTIE
 add_test(NAME explore_delay_thresholds_and_energy_balance
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_delay.py ${CMAKE_BINARY_DIR}/bin ${WORK}/delay)
 set_tests_properties(explore_delay_thresholds_and_energy_balance PROPERTIES TIMEOUT 120)
+# prob-u: P(U) known from the threshold with U dispersed, run by run montecarlo's verdicts on the same
+# draws, Wilson's intervals; with nothing dispersed P is the threshold's step and says so (about 10 s)
+add_test(NAME explore_prob_u_matches_the_threshold_and_montecarlo
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_prob_u.py ${CMAKE_BINARY_DIR}/bin ${WORK}/prob_u)
+set_tests_properties(explore_prob_u_matches_the_threshold_and_montecarlo PROPERTIES TIMEOUT 300)
 
 # Bad input: one line, exit 2.
 set(bad_inputs
@@ -169,7 +174,13 @@ set(bad_inputs
     "sens_step_not_percent|--step '10': expected a percentage|sensitivity^--step^10"
     "sens_integer_step|it is an integer|sensitivity^--vary^control_delay_steps=1.5"
     "sens_bad_tol|--tol '0': expected a positive velocity|sensitivity^--tol^0"
-    "sens_K_i_with_t_imp|--vary K_i: K_i and t_imp both given|sensitivity^--set^t_imp=0.1^--vary^K_i")
+    "sens_K_i_with_t_imp|--vary K_i: K_i and t_imp both given|sensitivity^--set^t_imp=0.1^--vary^K_i"
+    "prob_u_zero_U|--U: values must be positive|prob-u^--U^0:1:3"
+    "prob_u_empty_U|is empty: HI < LO|prob-u^--U^0.8:0.6:3"
+    "prob_u_zero_runs|--runs '0'|prob-u^--runs^0"
+    "prob_u_limit_dispersed|a user limit is a requirement|prob-u^--disperse^U_max=10%"
+    "prob_u_U_out_of_range|U = 150: out of range|prob-u^--U^50:150:3"
+    "prob_u_dispersion_out_of_range|outside the valid range of U|prob-u^--U^0.1:0.5:3^--disperse^U=0.2")
 foreach(entry ${bad_inputs})
   string(REPLACE "^" ";" entry "${entry}")
   string(REPLACE "|" ";" parts "${entry}")
