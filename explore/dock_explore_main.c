@@ -199,7 +199,7 @@ static int exit_status(int rc, const explore_ranks *r, const dock_error *err)
 static int run_study(cli *c, const explore_ranks *r, const dock_params *prm, int argc, char **argv, dock_error *err)
 {
   study_run_env env = {prm, {c->threads, r->rank, r->nranks, explore_ranks_exchange(), NULL, &g_stop, progress_update, &g_prog},
-                       on_phase, c};
+                       on_phase, c, argc, argv};
   if (r->rank != 0 || c->quiet) env.par.progress = NULL;
   double t0 = explore_now();
   int rc = c->study->run(c->st, &env, err);

@@ -33,6 +33,10 @@ typedef struct study_run_env {
   /** A phase begins (label) or ends (NULL): the driver's progress line. May be NULL. */
   void (*phase)(void *user, const char *label);
   void *phase_user;
+  /** The command line (spelled out: "--set" "NAME=VALUE"), for a study that reads scenarios of its
+   *  own and applies the same --set overrides to each (compare). */
+  int argc;
+  char *const *argv;
 } study_run_env;
 
 /** What a study's write gets from the driver (rank 0 only). */

@@ -149,6 +149,12 @@ set_tests_properties(explore_delay_thresholds_and_energy_balance PROPERTIES TIME
 add_test(NAME explore_prob_u_matches_the_threshold_and_montecarlo
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_prob_u.py ${CMAKE_BINARY_DIR}/bin ${WORK}/prob_u)
 set_tests_properties(explore_prob_u_matches_the_threshold_and_montecarlo PROPERTIES TIMEOUT 300)
+# compare: a file beside itself gives identical rows; each of scenarios/ gives dock-design's and
+# dock-sim's numbers alone, with a --set applied to every case and with plan = refine
+add_test(NAME explore_compare_rows_equal_the_programs_alone
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_compare.py ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR}/scenarios
+                 ${WORK}/compare)
+set_tests_properties(explore_compare_rows_equal_the_programs_alone PROPERTIES TIMEOUT 120)
 
 # Bad input: one line, exit 2.
 set(bad_inputs
@@ -180,7 +186,9 @@ set(bad_inputs
     "prob_u_zero_runs|--runs '0'|prob-u^--runs^0"
     "prob_u_limit_dispersed|a user limit is a requirement|prob-u^--disperse^U_max=10%"
     "prob_u_U_out_of_range|U = 150: out of range|prob-u^--U^50:150:3"
-    "prob_u_dispersion_out_of_range|outside the valid range of U|prob-u^--U^0.1:0.5:3^--disperse^U=0.2")
+    "prob_u_dispersion_out_of_range|outside the valid range of U|prob-u^--U^0.1:0.5:3^--disperse^U=0.2"
+    "compare_no_case|compare needs at least one --case FILE|compare"
+    "compare_csv_name|cannot be a CSV cell|compare^--case^a,b.ini")
 foreach(entry ${bad_inputs})
   string(REPLACE "^" ";" entry "${entry}")
   string(REPLACE "|" ";" parts "${entry}")
