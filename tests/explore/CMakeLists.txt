@@ -155,6 +155,10 @@ add_test(NAME explore_compare_rows_equal_the_programs_alone
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_compare.py ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR}/scenarios
                  ${WORK}/compare)
 set_tests_properties(explore_compare_rows_equal_the_programs_alone PROPERTIES TIMEOUT 120)
+# prob-map: each row is prob-u with its parameter set, each cell's P the one its threshold implies
+add_test(NAME explore_prob_map_rows_are_prob_u
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_prob_map.py ${CMAKE_BINARY_DIR}/bin ${WORK}/prob_map)
+set_tests_properties(explore_prob_map_rows_are_prob_u PROPERTIES TIMEOUT 300)
 
 # Bad input: one line, exit 2.
 set(bad_inputs
@@ -188,7 +192,10 @@ set(bad_inputs
     "prob_u_U_out_of_range|U = 150: out of range|prob-u^--U^50:150:3"
     "prob_u_dispersion_out_of_range|outside the valid range of U|prob-u^--U^0.1:0.5:3^--disperse^U=0.2"
     "compare_no_case|compare needs at least one --case FILE|compare"
-    "compare_csv_name|cannot be a CSV cell|compare^--case^a,b.ini")
+    "compare_csv_name|cannot be a CSV cell|compare^--case^a,b.ini"
+    "prob_map_y_is_U|--y U: U is the map's other axis|prob-map^--y^U=0.5:0.7:3"
+    "prob_map_y_integer|'control_delay_steps' is not a real number|prob-map^--y^control_delay_steps=0:4:5"
+    "prob_map_y_out_of_range|k_f = -5: out of range|prob-map^--y^k_f=-5:100:3")
 foreach(entry ${bad_inputs})
   string(REPLACE "^" ";" entry "${entry}")
   string(REPLACE "|" ";" parts "${entry}")
