@@ -159,6 +159,10 @@ set_tests_properties(explore_compare_rows_equal_the_programs_alone PROPERTIES TI
 add_test(NAME explore_prob_map_rows_are_prob_u
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_prob_map.py ${CMAKE_BINARY_DIR}/bin ${WORK}/prob_map)
 set_tests_properties(explore_prob_map_rows_are_prob_u PROPERTIES TIMEOUT 300)
+# robust-kf: each row is dock-design --robust P --set k_f=K; nothing dispersed gives the threshold
+add_test(NAME explore_robust_kf_rows_are_design_robust
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_robust_kf.py ${CMAKE_BINARY_DIR}/bin ${WORK}/robust_kf)
+set_tests_properties(explore_robust_kf_rows_are_design_robust PROPERTIES TIMEOUT 300)
 
 # Bad input: one line, exit 2.
 set(bad_inputs
