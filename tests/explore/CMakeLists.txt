@@ -163,6 +163,11 @@ set_tests_properties(explore_prob_map_rows_are_prob_u PROPERTIES TIMEOUT 300)
 add_test(NAME explore_robust_kf_rows_are_design_robust
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_robust_kf.py ${CMAKE_BINARY_DIR}/bin ${WORK}/robust_kf)
 set_tests_properties(explore_robust_kf_rows_are_design_robust PROPERTIES TIMEOUT 300)
+# the new studies' figures (no enhanced text, a unit on every axis, each curve on its CSV column) and
+# STUDY.json (null for what is not a finite number, provenance)
+add_test(NAME explore_new_studies_figures_and_json
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_study_plots.py ${EXPLORE} ${CMAKE_SOURCE_DIR}/scenarios ${WORK}/study_plots)
+set_tests_properties(explore_new_studies_figures_and_json PROPERTIES TIMEOUT 120)
 
 # Bad input: one line, exit 2.
 set(bad_inputs
