@@ -83,6 +83,20 @@ if(TARGET dock-explore-mpi AND MPIRUN)
            COMMAND ${IDENT} ${WORK}/mc_mpi_thr ${MC_FILES} -- ${EXPLORE} ${MC_ARGS}
                    -- ${MPI_RUN} -np 2 $<TARGET_FILE:dock-explore-mpi> ${MC_ARGS})
   set_tests_properties(explore_mc_mpi_equals_threads PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}")
+  # The studies added for issue 15 item 5: 2 ranks give the threads' bytes (their slots hold only
+  # numbers, so the exchange of bytes between ranks is sound)
+  set(NEW_sensitivity sensitivity --tol 1e-4)
+  set(NEW_delay delay --max-delay 2 --tol 1e-4)
+  set(NEW_prob-u prob-u --U 0.6:0.7:3 --runs 20 --disperse k_t=10%)
+  set(NEW_compare compare --case ${CMAKE_SOURCE_DIR}/scenarios/case_F.ini --case ${CMAKE_SOURCE_DIR}/scenarios/case_B.ini)
+  set(NEW_prob-map prob-map --U 0.6:0.7:2 --y k_f=300:500:2 --runs 10 --disperse m3=5%)
+  set(NEW_robust-kf robust-kf --kf 300:500:2 --runs 10 --disperse k_t=10%)
+  foreach(s sensitivity delay prob-u compare prob-map robust-kf)
+    add_test(NAME explore_${s}_mpi_equals_threads
+             COMMAND ${IDENT} ${WORK}/${s}_mpi "${s}.csv ${s}.json" -- ${EXPLORE} ${NEW_${s}} --threads 2
+                     -- ${MPI_RUN} -np 2 $<TARGET_FILE:dock-explore-mpi> ${NEW_${s}})
+    set_tests_properties(explore_${s}_mpi_equals_threads PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}")
+  endforeach()
 else()
   # without MPI the claim "byte-identical for any rank count" is untested: that fails, it is no skip
   add_test(NAME explore_mpi_1_vs_2_ranks_identical
