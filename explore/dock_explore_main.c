@@ -44,7 +44,7 @@ static int bad(const char *fmt, const char *a)
 static void usage(FILE *out)
 {
   fprintf(out, "usage: %s STUDY [--scenario FILE] [--set NAME=VALUE]... [--threads N] [--out DIR] [--quiet] [options]\n"
-               "Studies (docs/explore.md):\n", EXPLORE_PROG);
+               "Studies (docs/explore.md, docs/studies.md):\n", EXPLORE_PROG);
   for (int i = 0; dock_studies[i] != NULL; i++) fputs(dock_studies[i]->usage, out);
   fprintf(out,
           "%s"
