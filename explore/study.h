@@ -33,6 +33,10 @@ typedef struct study_run_env {
   /** A phase begins (label) or ends (NULL): the driver's progress line. May be NULL. */
   void (*phase)(void *user, const char *label);
   void *phase_user;
+  /** The command line (spelled out: "--set" "NAME=VALUE"), for a study that reads scenarios of its
+   *  own and applies the same --set overrides to each (compare). */
+  int argc;
+  char *const *argv;
 } study_run_env;
 
 /** What a study's write gets from the driver (rank 0 only). */
@@ -61,6 +65,10 @@ typedef struct dock_study {
   int (*write)(const void *st, const study_out *out, bool stopped, dock_error *err);
   /** Free what run allocated (may be NULL). */
   void (*release)(void *st);
+  /** The files it writes into --out, NULL-terminated: a folder that holds any of them is refused
+   *  before anything runs (exit 2: a study's output is never overwritten, as dock-sim's run folders
+   *  are not). NULL: the files are replaced, each whole (the studies before this rule). */
+  const char *const *outputs;
 } dock_study;
 
 /** The studies, NULL-terminated (study_table.c). */

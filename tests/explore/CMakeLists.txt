@@ -83,6 +83,20 @@ if(TARGET dock-explore-mpi AND MPIRUN)
            COMMAND ${IDENT} ${WORK}/mc_mpi_thr ${MC_FILES} -- ${EXPLORE} ${MC_ARGS}
                    -- ${MPI_RUN} -np 2 $<TARGET_FILE:dock-explore-mpi> ${MC_ARGS})
   set_tests_properties(explore_mc_mpi_equals_threads PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}")
+  # The studies added for issue 15 item 5: 2 ranks give the threads' bytes (their slots hold only
+  # numbers, so the exchange of bytes between ranks is sound)
+  set(NEW_sensitivity sensitivity --tol 1e-4)
+  set(NEW_delay delay --max-delay 2 --tol 1e-4)
+  set(NEW_prob-u prob-u --U 0.6:0.7:3 --runs 20 --disperse k_t=10%)
+  set(NEW_compare compare --case ${CMAKE_SOURCE_DIR}/scenarios/case_F.ini --case ${CMAKE_SOURCE_DIR}/scenarios/case_B.ini)
+  set(NEW_prob-map prob-map --U 0.6:0.7:2 --y k_f=300:500:2 --runs 10 --disperse m3=5%)
+  set(NEW_robust-kf robust-kf --kf 300:500:2 --runs 10 --disperse k_t=10%)
+  foreach(s sensitivity delay prob-u compare prob-map robust-kf)
+    add_test(NAME explore_${s}_mpi_equals_threads
+             COMMAND ${IDENT} ${WORK}/${s}_mpi "${s}.csv ${s}.json" -- ${EXPLORE} ${NEW_${s}} --threads 2
+                     -- ${MPI_RUN} -np 2 $<TARGET_FILE:dock-explore-mpi> ${NEW_${s}})
+    set_tests_properties(explore_${s}_mpi_equals_threads PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}")
+  endforeach()
 else()
   # without MPI the claim "byte-identical for any rank count" is untested: that fails, it is no skip
   add_test(NAME explore_mpi_1_vs_2_ranks_identical
@@ -134,6 +148,41 @@ add_test(NAME explore_plots_label_units_and_names
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_plots.py ${EXPLORE} ${WORK}/plots)
 set_tests_properties(explore_plots_label_units_and_names PROPERTIES TIMEOUT 120)
 
+# The studies a design review had scripted by hand (issue 15, item 5), each against an independent
+# computation: sensitivity's entries are dock-design --refine --set NAME=VALUE's thresholds
+add_test(NAME explore_sensitivity_entries_are_refine_thresholds
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_sensitivity.py ${CMAKE_BINARY_DIR}/bin ${WORK}/sensitivity)
+set_tests_properties(explore_sensitivity_entries_are_refine_thresholds PROPERTIES TIMEOUT 120)
+# delay: its thresholds are dock-design --refine's, impact 1 starts with 1/2 (m1 + m2) U^2, the energy
+# balance closes (undamped) or dissipates (damped), and delay 0's energy change is dock-sim's rows'
+add_test(NAME explore_delay_thresholds_and_energy_balance
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_delay.py ${CMAKE_BINARY_DIR}/bin ${WORK}/delay)
+set_tests_properties(explore_delay_thresholds_and_energy_balance PROPERTIES TIMEOUT 120)
+# prob-u: P(U) known from the threshold with U dispersed, run by run montecarlo's verdicts on the same
+# draws, Wilson's intervals; with nothing dispersed P is the threshold's step and says so (about 10 s)
+add_test(NAME explore_prob_u_matches_the_threshold_and_montecarlo
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_prob_u.py ${CMAKE_BINARY_DIR}/bin ${WORK}/prob_u)
+set_tests_properties(explore_prob_u_matches_the_threshold_and_montecarlo PROPERTIES TIMEOUT 300)
+# compare: a file beside itself gives identical rows; each of scenarios/ gives dock-design's and
+# dock-sim's numbers alone, with a --set applied to every case and with plan = refine
+add_test(NAME explore_compare_rows_equal_the_programs_alone
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_compare.py ${CMAKE_BINARY_DIR}/bin ${CMAKE_SOURCE_DIR}/scenarios
+                 ${WORK}/compare)
+set_tests_properties(explore_compare_rows_equal_the_programs_alone PROPERTIES TIMEOUT 120)
+# prob-map: each row is prob-u with its parameter set, each cell's P the one its threshold implies
+add_test(NAME explore_prob_map_rows_are_prob_u
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_prob_map.py ${CMAKE_BINARY_DIR}/bin ${WORK}/prob_map)
+set_tests_properties(explore_prob_map_rows_are_prob_u PROPERTIES TIMEOUT 300)
+# robust-kf: each row is dock-design --robust P --set k_f=K; nothing dispersed gives the threshold
+add_test(NAME explore_robust_kf_rows_are_design_robust
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_robust_kf.py ${CMAKE_BINARY_DIR}/bin ${WORK}/robust_kf)
+set_tests_properties(explore_robust_kf_rows_are_design_robust PROPERTIES TIMEOUT 300)
+# the new studies' figures (no enhanced text, a unit on every axis, each curve on its CSV column) and
+# STUDY.json (null for what is not a finite number, provenance)
+add_test(NAME explore_new_studies_figures_and_json
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_study_plots.py ${EXPLORE} ${CMAKE_SOURCE_DIR}/scenarios ${WORK}/study_plots)
+set_tests_properties(explore_new_studies_figures_and_json PROPERTIES TIMEOUT 120)
+
 # Bad input: one line, exit 2.
 set(bad_inputs
     "unknown_study|unknown study 'fig5'|fig5"
@@ -150,7 +199,26 @@ set(bad_inputs
     "empty_kt|range '400:300:3' is empty|fig4^--kt^400:300:3"
     "value_out_of_range|m1 = -5: out of range|map^--x^m1=-5:10:3"
     "unknown_option|unknown option '--bogus'|map^--bogus^1"
-    "another_studys_option|--runs is an option of montecarlo, not of fig4|fig4^--runs^5")
+    "another_studys_option|--runs is an option of montecarlo, not of fig4|fig4^--runs^5"
+    "sens_unknown_vary|--vary: unknown parameter 'q'|sensitivity^--vary^q"
+    "sens_vary_U|--vary U: U is what the threshold is|sensitivity^--vary^U"
+    "sens_vary_choice|--vary contact: a choice, not a number|sensitivity^--vary^contact"
+    "sens_vary_twice|--vary K_i: given twice|sensitivity^--vary^K_i^--vary^K_i"
+    "sens_step_not_percent|--step '10': expected a percentage|sensitivity^--step^10"
+    "sens_integer_step|it is an integer|sensitivity^--vary^control_delay_steps=1.5"
+    "sens_bad_tol|--tol '0': expected a positive velocity|sensitivity^--tol^0"
+    "sens_K_i_with_t_imp|--vary K_i: K_i and t_imp both given|sensitivity^--set^t_imp=0.1^--vary^K_i"
+    "prob_u_zero_U|--U: values must be positive|prob-u^--U^0:1:3"
+    "prob_u_empty_U|is empty: HI < LO|prob-u^--U^0.8:0.6:3"
+    "prob_u_zero_runs|--runs '0'|prob-u^--runs^0"
+    "prob_u_limit_dispersed|a user limit is a requirement|prob-u^--disperse^U_max=10%"
+    "prob_u_U_out_of_range|U = 150: out of range|prob-u^--U^50:150:3"
+    "prob_u_dispersion_out_of_range|outside the valid range of U|prob-u^--U^0.1:0.5:3^--disperse^U=0.2"
+    "compare_no_case|compare needs at least one --case FILE|compare"
+    "compare_csv_name|cannot be a CSV cell|compare^--case^a,b.ini"
+    "prob_map_y_is_U|--y U: U is the map's other axis|prob-map^--y^U=0.5:0.7:3"
+    "prob_map_y_integer|'control_delay_steps' is not a real number|prob-map^--y^control_delay_steps=0:4:5"
+    "prob_map_y_out_of_range|k_f = -5: out of range|prob-map^--y^k_f=-5:100:3")
 foreach(entry ${bad_inputs})
   string(REPLACE "^" ";" entry "${entry}")
   string(REPLACE "|" ";" parts "${entry}")
