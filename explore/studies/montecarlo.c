@@ -10,6 +10,7 @@
 #include "dock_output.h"
 #include "dock_run.h"
 #include "study.h"
+#include "study_compute.h"
 #include "study_output.h"
 #include "study_parse.h"
 #include "study_runs.h"
@@ -201,8 +202,9 @@ static int order_worst_first(mc_study *s, dock_error *err)
   return DOCK_OK;
 }
 
-/* The nominal scenario: its velocity fixed (the scenario's U, or the planner's U_cmd, given
- * explicitly) and the controller's design held; every dispersion inside its parameter's range. */
+/* The nominal scenario: its velocity fixed (the scenario's U, or the one dock-sim flies: the
+ * planner's U_cmd, or with plan = refine the refined one, given explicitly) and the controller's
+ * design held; every dispersion inside its parameter's range. */
 static int nominal_of(mc_study *s, const dock_params *prm, dock_error *err)
 {
   s->nominal = *prm;
@@ -210,8 +212,8 @@ static int nominal_of(mc_study *s, const dock_params *prm, dock_error *err)
   int rc;
   if (!s->nominal.given[DOCK_DP_U]) {
     double U;
-    bool planned;
-    if ((rc = dock_run_approach_velocity(prm, &U, &planned, err)) != DOCK_OK) return rc;
+    bool refined;
+    if ((rc = study_flown_velocity(prm, &U, &refined, err)) != DOCK_OK) return rc;
     if ((rc = dock_params_set_number(&s->nominal, DOCK_DP_U, U, err)) != DOCK_OK) return rc;
   }
   for (int i = 0; i < s->n_disp; i++)

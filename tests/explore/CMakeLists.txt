@@ -142,6 +142,10 @@ add_test(NAME design_limits_ok_when_inside
 add_test(NAME explore_study_fixes
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_study_fixes.py ${CMAKE_BINARY_DIR}/bin ${WORK}/fixes)
 set_tests_properties(explore_study_fixes PROPERTIES TIMEOUT 300)
+# montecarlo's nominal U is the one dock-sim flies (plan = refine: the refined U, not eq. 28's)
+add_test(NAME explore_montecarlo_flies_dock_sims_velocity
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_mc_flown_u.py ${CMAKE_BINARY_DIR}/bin ${WORK}/mc_flown_u)
+set_tests_properties(explore_montecarlo_flies_dock_sims_velocity PROPERTIES TIMEOUT 120)
 # The figures, from the scripts a fake gnuplot keeps: no enhanced text, units on every axis, the
 # user's Monte Carlo axes, fig4 against k_f with eq. 28 and the paper's point on case F only
 add_test(NAME explore_plots_label_units_and_names

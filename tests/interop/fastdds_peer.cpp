@@ -207,9 +207,11 @@ static int run(peer &P, uint32_t docking_id, const char *out_path, double timeou
   }
   fprintf(stderr, "%s: subscribed to ProbeSensor, LatchSensor, RelNavSensor\n", NAME);
   long n[3] = {0, 0, 0};
-  bool ended = false, matched_logged = false;
+  /* the run is over once the plant has disposed all three: the samples of one topic may still be
+   * on their way when another's dispose has come (CI lost LatchSensor's last 13 steps) */
+  bool disposed[3] = {false, false, false}, matched_logged = false;
   double t0 = now_s();
-  while (!ended && now_s() - t0 < timeout) {
+  while (!(disposed[0] && disposed[1] && disposed[2]) && now_s() - t0 < timeout) {
     SampleInfo info;
     bool any = false;
     Docking::ProbeSensor ps;
@@ -220,7 +222,7 @@ static int run(peer &P, uint32_t docking_id, const char *out_path, double timeou
                 ps.extension_rate(), ps.F_ix());
         n[0]++;
       }
-      if (info.instance_state == NOT_ALIVE_DISPOSED_INSTANCE_STATE) ended = true;
+      if (info.instance_state == NOT_ALIVE_DISPOSED_INSTANCE_STATE) disposed[0] = true;
       if (info.instance_state == NOT_ALIVE_NO_WRITERS_INSTANCE_STATE) {
         fprintf(stderr, "%s: the plant left without ending the run\n", NAME);
         fclose(out);
@@ -230,6 +232,7 @@ static int run(peer &P, uint32_t docking_id, const char *out_path, double timeou
     Docking::LatchSensor ls;
     while (rl->take_next_sample(&ls, &info) == ReturnCode_t::RETCODE_OK) {
       any = true;
+      if (info.instance_state == NOT_ALIVE_DISPOSED_INSTANCE_STATE) disposed[1] = true;
       if (info.valid_data && ls.docking_id() == docking_id) {
         fprintf(out, "LatchSensor,%lld,%.17g,%.17g,%.17g,%zu\n", (long long)ls.step(), ls.t(), ls.y3(), ls.p(),
                 ls.edges().size());
@@ -239,6 +242,7 @@ static int run(peer &P, uint32_t docking_id, const char *out_path, double timeou
     Docking::RelNavSensor rs;
     while (rn->take_next_sample(&rs, &info) == ReturnCode_t::RETCODE_OK) {
       any = true;
+      if (info.instance_state == NOT_ALIVE_DISPOSED_INSTANCE_STATE) disposed[2] = true;
       if (info.valid_data && rs.docking_id() == docking_id) {
         fprintf(out, "RelNavSensor,%lld,%.17g,%.17g,%.17g,%.17g\n", (long long)rs.step(), rs.t(), rs.gap(), rs.u_rel(),
                 rs.v_chaser());
@@ -256,8 +260,9 @@ static int run(peer &P, uint32_t docking_id, const char *out_path, double timeou
     if (!any) rp->wait_for_unread_message(Duration_t(0, 20000000));
   }
   fclose(out);
+  bool ended = disposed[0] && disposed[1] && disposed[2];
   fprintf(stderr, "%s: %s; %ld ProbeSensor, %ld LatchSensor, %ld RelNavSensor samples\n", NAME,
-          ended ? "the plant disposed ProbeSensor (run over)" : "timed out", n[0], n[1], n[2]);
+          ended ? "the plant disposed its sensors (run over)" : "timed out", n[0], n[1], n[2]);
   return ended ? 0 : 1;
 }
 #else
