@@ -109,3 +109,13 @@ int study_parse_axis(const char *opt, const char *value, const char *bare, dock_
   if (bare && !(r->lo > 0)) return dock_fail(err, DOCK_ERR_BAD_PARAM, "--%s: values must be positive", opt);
   return DOCK_OK;
 }
+
+void study_json_dispersions(cJSON *o, const dock_dispersion *d, int n)
+{
+  cJSON *dj = cJSON_AddArrayToObject(o, "dispersions");
+  for (int k = 0; k < n; k++) {
+    char t[96];
+    dock_dispersion_format(&d[k], t, sizeof t);
+    cJSON_AddItemToArray(dj, cJSON_CreateString(t));
+  }
+}

@@ -402,12 +402,7 @@ static int write_json(const mc_study *s, const study_out *o, dock_error *err)
   cJSON_AddNumberToObject(root, "seed", (double)s->seed);
   cJSON_AddStringToObject(root, "prng", "xoshiro256**, one stream per run and dispersed parameter: splitmix64 of (seed ^ splitmix64(FNV-1a of its name), run index)");
   cJSON_AddStringToObject(root, "design_held", "the controller holds the nominal design (m_f, k_f, b_f and the gains of the nominal masses, no load cell term unless declared); the plant runs the dispersed values");
-  cJSON *dj = cJSON_AddArrayToObject(root, "dispersions");
-  for (int k = 0; k < s->n_disp; k++) {
-    char t[96];
-    dock_dispersion_format(&s->disp[k], t, sizeof t);
-    cJSON_AddItemToArray(dj, cJSON_CreateString(t));
-  }
+  study_json_dispersions(root, s->disp, s->n_disp);
   add_probabilities(root, s);
   add_limits(root, s);
   add_worst(root, s);

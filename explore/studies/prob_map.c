@@ -106,12 +106,7 @@ static int write_json(const pm_study *s, const study_out *o, dock_error *err)
   cJSON_AddStringToObject(root, "prng", "as montecarlo: run r draws in every cell what montecarlo --set U=.. --set Y=.. --seed S draws in run r");
   cJSON_AddStringToObject(root, "design_held", "the controller holds each cell's design (its own k_f, b_f derived from it unless given); the plant runs the dispersed values");
   cJSON_AddBoolToObject(root, "dispersed", study_prob_dispersed(g));
-  cJSON *dj = cJSON_AddArrayToObject(root, "dispersions");
-  for (int k = 0; k < g->n_disp; k++) {
-    char t[96];
-    dock_dispersion_format(&g->disp[k], t, sizeof t);
-    cJSON_AddItemToArray(dj, cJSON_CreateString(t));
-  }
+  study_json_dispersions(root, g->disp, g->n_disp);
   add_lowest(root, g);
   int rc = study_write_json(o->dir, "prob-map", root, err);
   cJSON_Delete(root);

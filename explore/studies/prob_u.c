@@ -105,12 +105,7 @@ static void add_dispersions(cJSON *root, const study_prob *g)
   cJSON_AddStringToObject(root, "prng", "as montecarlo: run r draws at every U what montecarlo --set U=.. --seed S draws in run r");
   cJSON_AddStringToObject(root, "design_held", "the controller holds the nominal design at each U; the plant runs the dispersed values");
   cJSON_AddBoolToObject(root, "dispersed", study_prob_dispersed(g));
-  cJSON *dj = cJSON_AddArrayToObject(root, "dispersions");
-  for (int k = 0; k < g->n_disp; k++) {
-    char t[96];
-    dock_dispersion_format(&g->disp[k], t, sizeof t);
-    cJSON_AddItemToArray(dj, cJSON_CreateString(t));
-  }
+  study_json_dispersions(root, g->disp, g->n_disp);
 }
 
 static cJSON *json_point(const study_prob *g, long c)

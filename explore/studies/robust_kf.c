@@ -137,12 +137,7 @@ static void add_search(cJSON *root, const rk_study *s)
   cJSON_AddNumberToObject(root, "draws_seed", (double)dock_robust_draws_seed(s->ro.seed));
   cJSON_AddNumberToObject(root, "tol", s->ro.tol);
   cJSON_AddBoolToObject(root, "dispersed", dock_dispersions_any(s->disp, s->ro.n_disp));
-  cJSON *dj = cJSON_AddArrayToObject(root, "dispersions");
-  for (int k = 0; k < s->ro.n_disp; k++) {
-    char t[96];
-    dock_dispersion_format(&s->disp[k], t, sizeof t);
-    cJSON_AddItemToArray(dj, cJSON_CreateString(t));
-  }
+  study_json_dispersions(root, s->disp, s->ro.n_disp);
 }
 
 static int write_json(const rk_study *s, const study_out *o, dock_error *err)
