@@ -15,18 +15,11 @@ import os
 import shutil
 import subprocess
 import sys
+from study_checks import bad, run  # noqa: E402
 
 bindir, scen, work = sys.argv[1:4]
 shutil.rmtree(work, ignore_errors=True)
 EXPLORE, DESIGN, SIM = f"{bindir}/dock-explore", f"{bindir}/dock-design", f"{bindir}/dock-sim"
-bad = []
-
-
-def run(*args, status=0):
-    r = subprocess.run(args, capture_output=True, text=True, timeout=300)
-    if r.returncode != status:
-        bad.append(f"{' '.join(args[:4])}... exited {r.returncode}, expected {status}: {r.stderr.strip()[:300]}")
-    return r
 
 
 def compare(name, cases, *sets):

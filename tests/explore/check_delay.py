@@ -20,30 +20,18 @@ import math
 import shutil
 import subprocess
 import sys
+from study_checks import bad, refine, run  # noqa: E402
 
 bindir, work = sys.argv[1], sys.argv[2]
 shutil.rmtree(work, ignore_errors=True)
 EXPLORE, DESIGN, SIM = f"{bindir}/dock-explore", f"{bindir}/dock-design", f"{bindir}/dock-sim"
-bad = []
 M1, M2, M3, M4, K_T, L_T = 1500, 40, 20, 2000, 360, 0.5  # case F
-
-
-def run(*args, status=0):
-    r = subprocess.run(args, capture_output=True, text=True, timeout=300)
-    if r.returncode != status:
-        bad.append(f"{' '.join(args[:4])}... exited {r.returncode}, expected {status}: {r.stderr.strip()[:300]}")
-    return r
 
 
 def delay(name, *args):
     out = f"{work}/{name}"
     run(EXPLORE, "delay", "--out", out, "--quiet", *args)
     return list(csv.DictReader(open(f"{out}/delay.csv"))), json.load(open(f"{out}/delay.json"))
-
-
-def refine(*sets):
-    j = json.loads(run(DESIGN, "--refine", "--json", *sets).stdout)["refined"]
-    return j["U_first_latch"], j["U_below"]
 
 
 def near(a, b, ulps=2):
@@ -53,7 +41,7 @@ def near(a, b, ulps=2):
 # 1. thresholds
 rows, js = delay("coarse", "--tol", "1e-4", "--dt", "0.001,0.002", "--max-delay", "3")
 for r in rows:
-    want = refine("--set", f"dt_control={r['dt_control']}", "--set", f"control_delay_steps={r['control_delay_steps']}")
+    want = refine(DESIGN, "--set", f"dt_control={r['dt_control']}", "--set", f"control_delay_steps={r['control_delay_steps']}")
     got = (float(r["U_first_latch"]), float(r["U_below"]))
     if not all(near(g, w) for g, w in zip(got, want)):
         bad.append(f"dt {r['dt_control']} delay {r['control_delay_steps']}: the study has {got}, dock-design --refine {want}")

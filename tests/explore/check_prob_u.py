@@ -19,25 +19,11 @@ import math
 import shutil
 import subprocess
 import sys
+from study_checks import bad, run, wilson  # noqa: E402
 
 bindir, work = sys.argv[1], sys.argv[2]
 shutil.rmtree(work, ignore_errors=True)
 EXPLORE, DESIGN = f"{bindir}/dock-explore", f"{bindir}/dock-design"
-bad = []
-
-
-def run(*args):
-    r = subprocess.run(args, capture_output=True, text=True, timeout=300)
-    if r.returncode != 0:
-        bad.append(f"{' '.join(args[:4])}... exited {r.returncode}: {r.stderr.strip()[:300]}")
-    return r
-
-
-def wilson(k, n, z):
-    p, z2 = k / n, z * z
-    c = (p + z2 / (2 * n)) / (1 + z2 / n)
-    h = z * math.sqrt(p * (1 - p) / n + z2 / (4 * n * n)) / (1 + z2 / n)
-    return (0.0 if k == 0 else max(0.0, c - h)), (1.0 if k == n else min(1.0, c + h))
 
 
 j = json.loads(run(DESIGN, "--refine", "--json").stdout)["refined"]

@@ -13,18 +13,11 @@ import math
 import shutil
 import subprocess
 import sys
+from study_checks import bad, run  # noqa: E402
 
 bindir, work = sys.argv[1], sys.argv[2]
 shutil.rmtree(work, ignore_errors=True)
 EXPLORE, DESIGN = f"{bindir}/dock-explore", f"{bindir}/dock-design"
-bad = []
-
-
-def run(*args, status=0):
-    r = subprocess.run(args, capture_output=True, text=True, timeout=300)
-    if r.returncode != status:
-        bad.append(f"{' '.join(args[:4])}... exited {r.returncode}, expected {status}: {r.stderr.strip()[:300]}")
-    return r
 
 
 def near(a, b):

@@ -17,18 +17,11 @@ import math
 import shutil
 import subprocess
 import sys
+from study_checks import bad, refine, run  # noqa: E402
 
 bindir, work = sys.argv[1], sys.argv[2]
 shutil.rmtree(work, ignore_errors=True)
 EXPLORE, DESIGN = f"{bindir}/dock-explore", f"{bindir}/dock-design"
-bad = []
-
-
-def run(*args, status=0):
-    r = subprocess.run(args, capture_output=True, text=True, timeout=300)
-    if r.returncode != status:
-        bad.append(f"{' '.join(args[:4])}... exited {r.returncode}, expected {status}: {r.stderr.strip()[:300]}")
-    return r
 
 
 def sensitivity(name, *args):
@@ -36,11 +29,6 @@ def sensitivity(name, *args):
     run(EXPLORE, "sensitivity", "--out", out, "--quiet", *args)
     rows = list(csv.DictReader(open(f"{out}/sensitivity.csv")))
     return out, rows, json.load(open(f"{out}/sensitivity.json"))
-
-
-def refine(*sets):
-    j = json.loads(run(DESIGN, "--refine", "--json", *sets).stdout)["refined"]
-    return j["U_first_latch"], j["U_below"]
 
 
 # 1. every entry is dock-design --refine's threshold for its value (the same search, the same tol)
@@ -54,7 +42,7 @@ for r in rows:
         if r["found"] != "1":
             continue
         sets += ["--set", f"{r['parameter']}={r['value']}"]
-    want = refine(*sets)
+    want = refine(DESIGN, *sets)
     got = (float(r["U_first_latch"]), float(r["U_below"]))
     checked += 1
     if any(abs(g - w) > 2 * math.ulp(w) for g, w in zip(got, want)):
@@ -64,7 +52,7 @@ for r in rows:
 print(f"1. {checked} entries equal dock-design --refine --set NAME=VALUE (to 2 ulp)")
 
 # 2. the fine bracket nests in the coarse one
-u_first_c, u_below_c = refine()
+u_first_c, u_below_c = refine(DESIGN)
 out_fine, rows, js = sensitivity("fine")
 fine = (js["nominal"]["U_first_latch"], js["nominal"]["U_below"])
 if not (u_below_c <= fine[1] < fine[0] <= u_first_c and fine[0] - fine[1] <= 1e-6):
