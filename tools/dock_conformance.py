@@ -47,6 +47,10 @@ class Check:
     def fail(self, expected, seen):
         self.failure = "expected %s; seen %s" % (expected, seen)
 
+    def fail_all(self, findings):
+        """Fail with every (expected, seen) finding, in the order found."""
+        self.failure = " | ".join("expected %s; seen %s" % f for f in findings)
+
     def skip(self, why):
         self.skipped = why
 
@@ -308,13 +312,19 @@ def check_health(c, work, role_id):
 
 
 def check_liveliness(c, a, work, run, role_id, outputs):
+    """Every finding, not the first: a candidate that both lapses and answers late is told both
+    (and a negative candidate's own fault is named even when a lapse also showed)."""
+    findings = []
     faults = [e for e in jsonl(os.path.join(work, "echo.jsonl"))
               if e["topic"] == "FaultReport" and e["valid"] and e["sample"].get("active")
               and e["sample"].get("component") == role_id]
     if faults:
         s = faults[0]["sample"]
-        return c.fail("no fault naming the role", "FaultReport kind %s at step %s: %s" % (s.get("kind"), s.get("step"), s.get("detail")))
+        findings.append(("no fault naming the role", "%d FaultReport(s), the first kind %s at step %s: %s"
+                         % (len(faults), s.get("kind"), s.get("step"), s.get("detail"))))
     if a.time != "realtime":
+        if findings:
+            return c.fail_all(findings)
         c.detail = "no fault; deadlines are periods of real time (lockstep: not judged)"
         return
     # judged on the writers' source stamps (one host, one clock): the plant's successive samples
@@ -331,15 +341,17 @@ def check_liveliness(c, a, work, run, role_id, outputs):
             gaps = [(y - x) / 1e6 for x, y in zip(src, src[1:])]
             # the pacer's own beat; another role's gaps follow the plant's (its answers are judged below)
             if a.role == "dock-plant" and gaps and max(gaps) > deadline:
-                return c.fail("%s: successive samples within its %d ms deadline" % (topic, deadline),
-                              "%d gaps over it, the largest %.1f ms" % (sum(1 for g in gaps if g > deadline), max(gaps)))
+                findings.append(("%s: successive samples within its %d ms deadline" % (topic, deadline),
+                                 "%d gaps over it, the largest %.1f ms" % (sum(1 for g in gaps if g > deadline), max(gaps))))
             if a.role != "dock-plant" and sensor:
                 lat = [(int(r["src_ns"]) - sensor[int(r["step"])]) / 1e6 for r in t if int(r["step"]) in sensor]
                 late = [x for x in lat if x > deadline]
                 if late:
-                    return c.fail("%s: each answer within %d ms of its step's sensor sample" % (topic, deadline),
-                                  "%d later, the latest %.1f ms" % (len(late), max(late)))
+                    findings.append(("%s: each answer within %d ms of its step's sensor sample" % (topic, deadline),
+                                     "%d later, the latest %.1f ms" % (len(late), max(late))))
                 worst.append("%s answers within %.1f ms" % (topic, max(lat) if lat else 0.0))
+    if findings:
+        return c.fail_all(findings)
     c.detail = "no fault; no gap over the deadline; " + ", ".join(worst)
 
 
