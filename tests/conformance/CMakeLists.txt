@@ -53,24 +53,29 @@ if(NOT DOCK_SANITIZE)
   set_tests_properties(conformance_kit_reference_impedance_realtime_passes PROPERTIES RUN_SERIAL TRUE
                        FIXTURES_SETUP conformance_matrix)
 endif()
-conf_add_test(conformance_kit_negative_wrong_law_caught 87 180 ${KIT} ${CONF_WORK}/kit_neg_law 87 dock-impedance
-              dock-bad-commander lockstep run_matches_reference "byte for byte" DOCK_BAD_CONST=50)
-conf_add_test(conformance_kit_negative_skipped_step_caught 88 180 ${KIT} ${CONF_WORK}/kit_neg_skip 88 dock-impedance
-              dock-bad-commander lockstep lockstep_answers "missing (first [300])" DOCK_BAD_SKIP_AT=300)
-conf_add_test(conformance_kit_negative_no_running_health_caught 89 180 ${KIT} ${CONF_WORK}/kit_neg_health 89
-              dock-impedance dock-bad-commander lockstep health_states "RUNNING, then DONE" DOCK_BAD_NO_RUNNING=1)
-conf_add_test(conformance_kit_negative_wrong_qos_caught 87 180 ${KIT} ${CONF_WORK}/kit_neg_qos 87 dock-impedance
-              dock-bad-commander lockstep discovery_and_qos "RELIABILITY BEST_EFFORT" DOCK_BAD_QOS=best_effort)
-conf_add_test(conformance_kit_negative_late_answer_caught 86 180 ${KIT} ${CONF_WORK}/kit_neg_late 86 dock-impedance
-              dock-bad-commander realtime liveliness_and_deadline "within 10 ms of its step" DOCK_BAD_LATE_MS=15)
-set_tests_properties(conformance_kit_negative_late_answer_caught PROPERTIES RUN_SERIAL TRUE)
-# the type on the wire (the kit's capture): an @appendable ActuatorCommand, one without its key
-conf_add_test(conformance_kit_negative_wrong_extensibility_caught 109 180 ${KIT} ${CONF_WORK}/kit_neg_ext 109
-              dock-impedance dock-bad-commander lockstep type_on_the_wire "offers XCDR2" DOCK_BAD_TYPE=appendable)
-conf_add_test(conformance_kit_negative_wrong_key_caught 110 180 ${KIT} ${CONF_WORK}/kit_neg_key 110
-              dock-impedance dock-bad-commander lockstep type_on_the_wire "no key (entity kind)" DOCK_BAD_TYPE=keyless)
-set_tests_properties(conformance_kit_negative_wrong_law_caught conformance_kit_negative_wrong_qos_caught
-                     PROPERTIES RESOURCE_LOCK dds_domain_87)
+# The negatives test the kit's checks (Python), which a sanitizer does not see; the bad commander
+# and the reference nodes are sanitized in tests/dds (hostile_commands.sh). Only in the normal build:
+# seven more runs of five sanitized processes took minutes of CI's limit for no new coverage.
+if(NOT DOCK_SANITIZE)
+  conf_add_test(conformance_kit_negative_wrong_law_caught 87 180 ${KIT} ${CONF_WORK}/kit_neg_law 87 dock-impedance
+                dock-bad-commander lockstep run_matches_reference "byte for byte" DOCK_BAD_CONST=50)
+  conf_add_test(conformance_kit_negative_skipped_step_caught 88 180 ${KIT} ${CONF_WORK}/kit_neg_skip 88 dock-impedance
+                dock-bad-commander lockstep lockstep_answers "missing (first [300])" DOCK_BAD_SKIP_AT=300)
+  conf_add_test(conformance_kit_negative_no_running_health_caught 89 180 ${KIT} ${CONF_WORK}/kit_neg_health 89
+                dock-impedance dock-bad-commander lockstep health_states "RUNNING, then DONE" DOCK_BAD_NO_RUNNING=1)
+  conf_add_test(conformance_kit_negative_wrong_qos_caught 87 180 ${KIT} ${CONF_WORK}/kit_neg_qos 87 dock-impedance
+                dock-bad-commander lockstep discovery_and_qos "RELIABILITY BEST_EFFORT" DOCK_BAD_QOS=best_effort)
+  conf_add_test(conformance_kit_negative_late_answer_caught 86 180 ${KIT} ${CONF_WORK}/kit_neg_late 86 dock-impedance
+                dock-bad-commander realtime liveliness_and_deadline "within 10 ms of its step" DOCK_BAD_LATE_MS=15)
+  set_tests_properties(conformance_kit_negative_late_answer_caught PROPERTIES RUN_SERIAL TRUE)
+  # the type on the wire (the kit's capture): an @appendable ActuatorCommand, one without its key
+  conf_add_test(conformance_kit_negative_wrong_extensibility_caught 109 180 ${KIT} ${CONF_WORK}/kit_neg_ext 109
+                dock-impedance dock-bad-commander lockstep type_on_the_wire "offers XCDR2" DOCK_BAD_TYPE=appendable)
+  conf_add_test(conformance_kit_negative_wrong_key_caught 110 180 ${KIT} ${CONF_WORK}/kit_neg_key 110
+                dock-impedance dock-bad-commander lockstep type_on_the_wire "no key (entity kind)" DOCK_BAD_TYPE=keyless)
+  set_tests_properties(conformance_kit_negative_wrong_law_caught conformance_kit_negative_wrong_qos_caught
+                       PROPERTIES RESOURCE_LOCK dds_domain_87)
+endif()
 add_test(NAME conformance_roles_doc_matches_code
          COMMAND sh ${HERE}/check_roles_doc.sh ${CONF_BIN}/dock-conformance ${CMAKE_SOURCE_DIR}/docs/roles.md)
 set_tests_properties(conformance_roles_doc_matches_code PROPERTIES TIMEOUT 30 LABELS conformance)

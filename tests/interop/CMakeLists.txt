@@ -93,8 +93,6 @@ set(KIT sh ${PROJECT_SOURCE_DIR}/tests/conformance/kit.sh ${IOP_BIN} ${IOP_TBIN}
 set(IOP_FASTDDS FASTRTPS_DEFAULT_PROFILES_FILE=${IOP_PROFILE})
 iop_add_test(conformance_kit_fastdds_impedance_passes 112 240 ${KIT} ${IOP_WORK}/kit_fastdds_impedance 112
              dock-impedance dock-fastdds-impedance lockstep pass - ${IOP_FASTDDS})
-iop_add_test(conformance_kit_fastdds_impedance_realtime_passes 113 240 ${KIT} ${IOP_WORK}/kit_fastdds_impedance_rt 113
-             dock-impedance dock-fastdds-impedance realtime pass - ${IOP_FASTDDS})
 iop_add_test(conformance_kit_fastdds_latch_monitor_passes 114 240 ${KIT} ${IOP_WORK}/kit_fastdds_monitor 114
              dock-latch-monitor dock-fastdds-latch-monitor lockstep pass - ${IOP_FASTDDS})
 iop_add_test(conformance_kit_fastdds_gnc_passes 116 240 ${KIT} ${IOP_WORK}/kit_fastdds_gnc 116
@@ -103,17 +101,22 @@ iop_add_test(conformance_kit_fastdds_gnc_guided_passes 117 240 ${KIT} ${IOP_WORK
              dock-gnc dock-fastdds-gnc lockstep pass - ${IOP_FASTDDS})
 set_property(TEST conformance_kit_fastdds_gnc_guided_passes APPEND PROPERTY ENVIRONMENT
              "KIT_FLAGS=--netns --set approach=guided --set settle_time=6")
-foreach(t conformance_kit_fastdds_impedance_passes conformance_kit_fastdds_impedance_realtime_passes
-          conformance_kit_fastdds_latch_monitor_passes conformance_kit_fastdds_gnc_passes)
+# real time: not in the sanitized build, as the reference real-time run (tests/conformance)
+set(IOP_KIT_TESTS conformance_kit_fastdds_impedance_passes conformance_kit_fastdds_latch_monitor_passes
+    conformance_kit_fastdds_gnc_passes)
+if(NOT DOCK_SANITIZE)
+  iop_add_test(conformance_kit_fastdds_impedance_realtime_passes 113 240 ${KIT} ${IOP_WORK}/kit_fastdds_impedance_rt 113
+               dock-impedance dock-fastdds-impedance realtime pass - ${IOP_FASTDDS})
+  set_tests_properties(conformance_kit_fastdds_impedance_realtime_passes PROPERTIES RUN_SERIAL TRUE)
+  list(APPEND IOP_KIT_TESTS conformance_kit_fastdds_impedance_realtime_passes)
+endif()
+foreach(t ${IOP_KIT_TESTS})
   set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "KIT_FLAGS=--netns")
 endforeach()
-foreach(t conformance_kit_fastdds_impedance_passes conformance_kit_fastdds_impedance_realtime_passes
-          conformance_kit_fastdds_latch_monitor_passes conformance_kit_fastdds_gnc_passes
-          conformance_kit_fastdds_gnc_guided_passes)
+foreach(t ${IOP_KIT_TESTS} conformance_kit_fastdds_gnc_guided_passes)
   set_property(TEST ${t} APPEND PROPERTY LABELS conformance)
   set_tests_properties(${t} PROPERTIES FIXTURES_SETUP conformance_matrix)
 endforeach()
-set_tests_properties(conformance_kit_fastdds_impedance_realtime_passes PROPERTIES RUN_SERIAL TRUE)
 # not in the sanitized build, whose suite has no real-time reference run (tests/conformance)
 if(NOT DOCK_SANITIZE)
   set(CONF_W ${CMAKE_BINARY_DIR}/tests/conformance)
