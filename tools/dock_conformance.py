@@ -532,6 +532,17 @@ def contract(bin_dir):
     return "\n".join(out)
 
 
+def reap_stale_netns():
+    """Delete the kit's namespaces left by a kit killed outright (its finally never ran): named
+    dock-kit-DOMAIN-PID, stale when no process PID is left. A live kit's are never touched."""
+    listed = subprocess.run(["ip", "netns", "list"], capture_output=True, text=True).stdout.split("\n")
+    for name in (line.split(" ")[0] for line in listed):
+        m = re.fullmatch(r"dock-kit-\d+-(\d+)", name)
+        if m and not os.path.exists("/proc/%s" % m.group(1)):
+            print("dock-conformance: removing the stale namespace %s (its kit is gone)" % name, file=sys.stderr)
+            subprocess.run(["ip", "netns", "del", name])
+
+
 def in_netns(argv, domain):
     """Run this program again inside a network namespace made here, with only lo up; the
     namespace and whatever still runs in it are removed on every way out. @return its status"""
@@ -542,6 +553,7 @@ def in_netns(argv, domain):
         print("dock-conformance: --netns needs ip (iproute2)", file=sys.stderr)
         return 2
     ns = "dock-kit-%d-%d" % (domain, os.getpid())
+    reap_stale_netns()
     if subprocess.run(["ip", "netns", "add", ns]).returncode != 0:
         print("dock-conformance: cannot create the network namespace %s" % ns, file=sys.stderr)
         return 1

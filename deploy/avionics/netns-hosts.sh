@@ -46,8 +46,24 @@ down() {
   return 0
 }
 
+# Namespaces left by a run that was killed outright (SIGKILL: no trap ran): a prefix is a tag and
+# its owner's pid (dk$$, dkun$$), so a namespace of the same tag whose owner is gone is stale. A
+# live owner's are never touched; a recycled pid only keeps a stale one for longer.
+reap_stale() {
+  tag=$(printf '%s' "$1" | sed 's/[0-9]*$//')
+  [ -n "$tag" ] || return 0
+  ip netns list 2>/dev/null | sed -n "s/^\($tag\([0-9][0-9]*\)\)-sw\( .*\)\{0,1\}$/\1 \2/p" |
+    while read -r stale owner; do
+      [ "$stale" = "$1" ] && continue
+      kill -0 "$owner" 2>/dev/null && continue
+      echo "netns-hosts.sh: removing the namespaces of $stale (its run, pid $owner, is gone)" >&2
+      down "$stale"
+    done
+}
+
 up() {
   p=$1
+  reap_stale "$p"
   ip netns add "$p-sw" || return 1
   ip netns exec "$p-sw" sysctl -qw net.ipv6.conf.all.disable_ipv6=1 net.ipv6.conf.default.disable_ipv6=1
   # the switch: a bridge without an address, snooping or multicast of its own (it would send

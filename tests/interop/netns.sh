@@ -7,6 +7,10 @@ in_netns() {
   [ "$(id -u)" -eq 0 ] || { echo "SKIP: network namespaces need root"; exit 77; }
   command -v ip >/dev/null || { echo "FAIL: ip (iproute2) is not installed (scripts/packages/interop.txt)"; exit 1; }
   ns="dock-iop-${domain}-$$"
+  # a namespace of a test killed outright (no trap ran) whose owner pid is gone: stale
+  for old in $(ip netns list 2>/dev/null | cut -d' ' -f1 | grep '^dock-iop-[0-9]*-[0-9]*$'); do
+    kill -0 "${old##*-}" 2>/dev/null || ip netns del "$old" 2>/dev/null
+  done
   ip netns add "$ns" || { echo "FAIL: cannot create network namespace $ns"; exit 1; }
   trap 'for p in $(ip netns pids "$ns" 2>/dev/null); do kill -9 "$p" 2>/dev/null; done; ip netns del "$ns" 2>/dev/null' EXIT
   trap 'exit 1' HUP INT TERM
