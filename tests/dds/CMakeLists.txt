@@ -57,6 +57,8 @@ dds_add_test(dds_realtime_case_F_same_verdict_report_within_bounds 55 120
              sh ${HERE}/launch_vs_sim.sh verdict ${DDS_BIN} ${DDS_WORK}/realtime_F 55 --time realtime --)
 dds_add_test(dds_realtime_writers_stay_alive_through_the_start_gate 107 120
              sh ${HERE}/start_liveliness.sh ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/start_liveliness 107)
+dds_add_test(dds_realtime_recorder_waits_for_the_last_steps_late_command 118 120
+             sh ${HERE}/last_answer.sh ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/last_answer 118)
 dds_add_test(dds_late_recorder_gets_params_and_plan 56 120
              sh ${HERE}/late_recorder.sh ${DDS_BIN} ${DDS_WORK}/late_recorder 56)
 dds_add_test(dds_killed_component_fails_launcher_and_is_named 57 90

@@ -17,6 +17,8 @@
  *   DOCK_BAD_SKIP_AT=K   never answer step K (lockstep: the plant waits for it)
  *   DOCK_BAD_NO_RUNNING=1  never publish ComponentHealth RUNNING (the plant's start gate waits)
  *   DOCK_BAD_LATE_MS=N   answer each sample N ms late (past the 10 ms deadline in real time)
+ *   DOCK_BAD_LATE_FROM=K  with DOCK_BAD_LATE_MS: only the answers from step K on are late (the
+ *                        last step's: a recorder must wait for it)
  *   DOCK_BAD_QOS=best_effort  ActuatorCommand written BEST_EFFORT (the table says RELIABLE)
  *   DOCK_BAD_TYPE=appendable  ActuatorCommand's type @appendable (XCDR2 on the wire; the IDL says @final)
  *   DOCK_BAD_TYPE=keyless     ActuatorCommand's type without its key (the IDL keys it on docking_id)
@@ -82,6 +84,7 @@ int main(int argc, char **argv)
   dock_node_install_signals();
   if (dock_node_init(&n, NAME, Docking_IMPEDANCE, &opt) != DOCK_OK) return DOCK_EXIT_FAILURE;
   long long skip_at = env_step("DOCK_BAD_SKIP_AT"), late_ms = env_step("DOCK_BAD_LATE_MS");
+  long long late_from = env_step("DOCK_BAD_LATE_FROM");
   const char *bad_qos = getenv("DOCK_BAD_QOS");
   dds_entity_t rd = dock_node_reader(&n, DOCK_T_PROBE_SENSOR);
   /* the role's other readers (the QoS table: dock-impedance reads the scenario and the plan), so
@@ -109,7 +112,7 @@ int main(int argc, char **argv)
       if (info[i].valid_data && s->step == skip_at) {
         dock_node_log(&n, "step %lld: not answered", (long long)s->step);
       } else if (info[i].valid_data) {
-        if (late_ms > 0) {
+        if (late_ms > 0 && s->step >= late_from) {
           struct timespec late = {late_ms / 1000, (late_ms % 1000) * 1000000L};
           nanosleep(&late, NULL);
         }
