@@ -83,6 +83,9 @@ iop_add_test(interop_fastdds_reads_plant_sensors_as_recorded 100 90
              sh ${HERE}/fastdds_sensors.sh ${IOP_BIN} ${IOP_TBIN} ${IOP_WORK}/sensors 100 ${IOP_PROFILE})
 iop_add_test(interop_fastdds_impedance_latches_case_F 101 120
              sh ${HERE}/fastdds_impedance.sh ${IOP_BIN} ${IOP_TBIN} ${IOP_WORK}/impedance 101 ${IOP_PROFILE})
+# DDS Security across the vendors: what Debian 12's Fast DDS 2.9.1 and Cyclone 0.10.2 do (docs/conformance.md)
+iop_add_test(interop_fastdds_secured_is_not_authenticated_as_reported 119 120
+             sh ${HERE}/fastdds_secure.sh ${IOP_BIN} ${IOP_TBIN} ${IOP_WORK}/secure 119 ${IOP_PROFILE})
 iop_add_test(interop_rtps_wire_matches_docs 102 90
              sh ${HERE}/wire_check.sh ${IOP_BIN} ${IOP_WORK}/wire 102 ${HERE})
 

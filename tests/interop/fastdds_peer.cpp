@@ -146,6 +146,37 @@ static bool safe_environment()
   return true;
 }
 
+/* DDS Security from a role folder of dock-keystore (DOCK_FASTDDS_SECURITY_DIR): the same identity,
+ * permissions and governance files the Cyclone node of that role loads, as Fast DDS's builtin
+ * plugins name them. Unset: no security. @return false if a file is missing (said in one line) */
+static bool add_security(DomainParticipantQos &pq)
+{
+  const char *dir = getenv("DOCK_FASTDDS_SECURITY_DIR");
+  if (dir == nullptr || dir[0] == '\0') return true;
+  static const char *const files[][2] = {
+    {"dds.sec.auth.builtin.PKI-DH.identity_ca", "identity_ca.pem"},
+    {"dds.sec.auth.builtin.PKI-DH.identity_certificate", "identity.pem"},
+    {"dds.sec.auth.builtin.PKI-DH.private_key", "identity_key.pem"},
+    {"dds.sec.access.builtin.Access-Permissions.permissions_ca", "permissions_ca.pem"},
+    {"dds.sec.access.builtin.Access-Permissions.governance", "governance.p7s"},
+    {"dds.sec.access.builtin.Access-Permissions.permissions", "permissions.p7s"},
+  };
+  auto &props = pq.properties().properties();
+  props.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+  props.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+  props.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+  for (const auto &f : files) {
+    std::string path = std::string(dir) + "/" + f[1];
+    if (access(path.c_str(), R_OK) != 0) {
+      fprintf(stderr, "%s: DOCK_FASTDDS_SECURITY_DIR: cannot read %s\n", NAME, path.c_str());
+      return false;
+    }
+    props.emplace_back(f[0], "file://" + path); /* Fast DDS wants the // */
+  }
+  fprintf(stderr, "%s: DDS Security with the files of %s\n", NAME, dir);
+  return true;
+}
+
 struct peer {
   DomainParticipant *pp = nullptr;
   Publisher *pub = nullptr;
@@ -790,6 +821,7 @@ int main(int argc, char **argv)
   DomainParticipantQos pq = PARTICIPANT_QOS_DEFAULT;
   DomainParticipantFactory::get_instance()->get_default_participant_qos(pq); /* the profile's */
   pq.name(NAME);
+  if (!add_security(pq)) return 2;
   pq.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(NAME, NAME + strlen(NAME)));
   P.pp = DomainParticipantFactory::get_instance()->create_participant(domain, pq);
   if (!P.pp) {
