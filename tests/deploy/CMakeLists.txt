@@ -56,7 +56,9 @@ deploy_add_test(deploy_lockstep_chaser_link_cut_1500ms_plant_waits_matches_sim 1
 deploy_add_test(deploy_netns_hosts_torn_down_on_failure_and_sigterm 90
                 sh ${DEP}/netns_teardown.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/teardown 76)
 add_test(NAME deploy_netns_hosts_reap_a_killed_runs_namespaces COMMAND sh ${DEP}/netns_reap.sh ${SRC})
-set_tests_properties(deploy_netns_hosts_reap_a_killed_runs_namespaces PROPERTIES TIMEOUT 30 LABELS deploy SKIP_RETURN_CODE 77)
+# alone, as every deploy_* test (docs/testing.md): it makes and deletes namespaces beside the runs
+set_tests_properties(deploy_netns_hosts_reap_a_killed_runs_namespaces PROPERTIES TIMEOUT 30 LABELS deploy
+                     SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 # Restart and resume of every component (issue 10): kill one mid-run (SIGKILL; the recorder also
 # SIGTERM), start a new one with the same arguments; judged from the recorder's files, dock-sim's
 # and the other processes' exit statuses (tests/deploy/restart_component.sh). Domains 210-219.
