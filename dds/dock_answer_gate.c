@@ -58,28 +58,9 @@ static uint64_t match_counts(const dock_answer_gate *g)
   return sig;
 }
 
-int dock_answer_gate_init(dock_answer_gate *g, dds_entity_t pacer_rd, const dds_entity_t *outs, int n)
+/* Whether some pacer writer's participant hears every answer now. */
+static bool compute_open(const dock_answer_gate *g)
 {
-  memset(g, 0, sizeof *g);
-  g->pacer_rd = pacer_rd;
-  dds_guid_t pp[MAX_PEERS];
-  int npp = pacer_participants(pacer_rd, pp);
-  for (int i = 0; i < n && g->n_answers < DOCK_T_COUNT; i++) {
-    bool heard = false;
-    for (int j = 0; j < npp && !heard && outs[i] > 0; j++) heard = dock_has_match_in(outs[i], false, &pp[j]);
-    if (heard) g->answers[g->n_answers++] = outs[i];
-  }
-  g->open = true;
-  g->seen_matches = match_counts(g);
-  return g->n_answers;
-}
-
-bool dock_answer_gate_open(dock_answer_gate *g)
-{
-  if (g->n_answers == 0) return true;
-  uint64_t now = match_counts(g);
-  if (now == g->seen_matches) return g->open;
-  g->seen_matches = now;
   dds_guid_t pp[MAX_PEERS];
   int npp = pacer_participants(g->pacer_rd, pp);
   /* no pacing writer matched: nothing is in flight to answer (or it is already in the cache) */
@@ -89,6 +70,33 @@ bool dock_answer_gate_open(dock_answer_gate *g)
     for (int i = 0; i < g->n_answers && all; i++) all = dock_has_match_in(g->answers[i], false, &pp[j]);
     open = all;
   }
-  g->open = open;
   return open;
+}
+
+int dock_answer_gate_init(dock_answer_gate *g, dds_entity_t pacer_rd, const dds_entity_t *outs, const bool *expected,
+                          int n)
+{
+  memset(g, 0, sizeof *g);
+  g->pacer_rd = pacer_rd;
+  dds_guid_t pp[MAX_PEERS];
+  int npp = pacer_participants(pacer_rd, pp);
+  for (int i = 0; i < n && g->n_answers < DOCK_T_COUNT; i++) {
+    if (outs[i] <= 0) continue;
+    bool heard = expected != NULL && expected[i];
+    for (int j = 0; j < npp && !heard; j++) heard = dock_has_match_in(outs[i], false, &pp[j]);
+    if (heard) g->answers[g->n_answers++] = outs[i];
+  }
+  g->seen_matches = match_counts(g);
+  g->open = g->n_answers == 0 || compute_open(g);
+  return g->n_answers;
+}
+
+bool dock_answer_gate_open(dock_answer_gate *g)
+{
+  if (g->n_answers == 0) return true;
+  uint64_t now = match_counts(g);
+  if (now == g->seen_matches) return g->open;
+  g->seen_matches = now;
+  g->open = compute_open(g);
+  return g->open;
 }

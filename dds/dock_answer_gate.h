@@ -9,9 +9,15 @@
  * our writer with the plant's reader. An answer written then by a VOLATILE writer reaches no one,
  * and the plant waits for it until its step timeout (seen in CI under load: the run lost).
  *
- * The gate: the outputs that a pacer writer's participant read at the start are the answers.
- * A pacing sample is dispatched only while some participant that writes the pacing topic to us
- * is matched by every answer. The matches are read again only when their counts change.
+ * The same happens at the start: our gate needs each writer matched once, with anyone (the
+ * recorder), so the plant may start while our writer has not matched its reader yet (seen in CI:
+ * the plant waited 10 s for the answer to step 0, which the recorder had).
+ *
+ * The gate: the answers are the outputs that a pacer writer's participant reads at the start, and
+ * those the QoS table says it reads that are VOLATILE (@p expected of the init: a TRANSIENT_LOCAL
+ * one reaches a late reader anyway). A pacing sample is dispatched only while some participant
+ * that writes the pacing topic to us is matched by every answer. The matches are read again only
+ * when their counts change.
  */
 #ifndef DOCK_ANSWER_GATE_H
 #define DOCK_ANSWER_GATE_H
@@ -35,11 +41,13 @@ typedef struct dock_answer_gate {
 } dock_answer_gate;
 
 /**
- * Records which of @p outs (our writers, @p n of them, entries <= 0 skipped) are matched with a
- * reader in the participant of a matched writer of @p pacer_rd now, at the start.
+ * Records which of @p outs (our writers, @p n of them, entries <= 0 skipped) are answers: those
+ * with @p expected[i] set (NULL: none), and those matched now with a reader in the participant of
+ * a matched writer of @p pacer_rd. The gate is then open only if every answer is matched there.
  * @return the number of answers (0: the gate is always open).
  */
-int dock_answer_gate_init(dock_answer_gate *g, dds_entity_t pacer_rd, const dds_entity_t *outs, int n);
+int dock_answer_gate_init(dock_answer_gate *g, dds_entity_t pacer_rd, const dds_entity_t *outs, const bool *expected,
+                          int n);
 /** Whether a pacing sample may be answered now. */
 bool dock_answer_gate_open(dock_answer_gate *g);
 /** Whether @p e (a reader if @p e_is_reader, else a writer) has a match in @p participant. */

@@ -218,15 +218,26 @@ static int start_gate(dock_exec *x)
 static dock_exec_input *pacer_of(dock_exec *x);
 
 /* The answers to the pacing input are the required outputs that its writer's participant reads
- * (dock_answer_gate.h): known once the start gate has matched them. */
+ * (dock_answer_gate.h): those the start gate has matched with it, and the VOLATILE ones whose
+ * readers in the QoS table include the pacing topic's writer, matched or not yet. */
 static void init_answer_gate(dock_exec *x)
 {
   dock_exec_input *p = pacer_of(x);
   dds_entity_t outs[DOCK_T_COUNT];
+  bool expected[DOCK_T_COUNT];
   int n = 0;
-  for (int t = 0; t < DOCK_T_COUNT; t++)
-    if (x->out_required[t] && x->out[t] > 0) outs[n++] = x->out[t];
-  x->gate_on = p != NULL && dock_answer_gate_init(&x->gate, p->rd, outs, n) > 0;
+  if (p == NULL) {
+    x->gate_on = false;
+    return;
+  }
+  const char *asker = dock_topic_info_of(p->decl.topic)->writers;
+  for (int t = 0; t < DOCK_T_COUNT; t++) {
+    if (!x->out_required[t] || x->out[t] <= 0) continue;
+    const dock_topic_info *o = dock_topic_info_of((dock_topic_id)t);
+    expected[n] = !o->transient_local && strstr(o->readers, asker) != NULL;
+    outs[n++] = x->out[t];
+  }
+  x->gate_on = dock_answer_gate_init(&x->gate, p->rd, outs, expected, n) > 0;
 }
 
 /* A pacing sample is left in the reader's cache while the participant that sent it cannot hear
@@ -245,8 +256,8 @@ static bool hold_pacer(dock_exec *x, const dock_exec_input *e)
   if (x->held_since_ns == 0) {
     x->held_since_ns = x->now_ns;
     x->pacer_held++;
-    dock_node_log_at(&x->n, DOCK_LOG_NOTICE, "holding %s: %s does not read our answers yet (rejoining)", t->name,
-                     t->writers);
+    dock_node_log_at(&x->n, DOCK_LOG_NOTICE, "holding %s: %s does not read our answers yet (starting or rejoining)",
+                     t->name, t->writers);
   } else if (x->now_ns - x->held_since_ns > PACER_REJOIN_NS) {
     dock_node_log(&x->n, "%s still does not read our answers after %.0f s: answering its %s anyway", t->writers,
                   PACER_REJOIN_NS * 1e-9, t->name);
