@@ -441,7 +441,7 @@ def check_wire(c, a, work, role_id, idl):
         return c.fail("the role's ComponentHealth writer, to find the candidate's participant on the wire", "none")
     sedp = os.path.join(work, "sedp.pdml")
     with open(sedp, "w") as out:
-        subprocess.run(["tshark", "-r", cap, "-Y", "rtps.sm.wrEntityId == 0x000003c2 || rtps.sm.wrEntityId == 0x000004c2",
+        subprocess.run(["tshark", "-r", cap] + dock_wire.TSHARK_READ + ["-Y", "rtps.sm.wrEntityId == 0x000003c2 || rtps.sm.wrEntityId == 0x000004c2",
                         "-T", "pdml"], stdout=out, stderr=subprocess.DEVNULL)
     mine = [x for x in dock_wire.announcements(sedp).values() if x["guid"][:24] == prefix]
     if not mine:
@@ -453,7 +453,7 @@ def check_wire(c, a, work, role_id, idl):
     # the payloads of its writers: tshark is stopped once each topic came a few times
     written = {x["topic"] for x in mine if x["kind"] == "writer"}
     colon = ":".join(prefix[i:i + 2] for i in range(0, 24, 2))
-    p = subprocess.Popen(["tshark", "-r", cap, "-Y", "rtps.guidPrefix.src == %s && rtps.param.serialize.encap_kind" % colon,
+    p = subprocess.Popen(["tshark", "-r", cap] + dock_wire.TSHARK_READ + ["-Y", "rtps.guidPrefix.src == %s && rtps.param.serialize.encap_kind" % colon,
                           "-T", "pdml"], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
     enc = dock_wire.payload_encapsulations(p.stdout, written)
     p.kill()

@@ -10,6 +10,11 @@ representations offered, first first: "XCDR1", "XCDR2").
 import xml.etree.ElementTree as ET
 
 SEDP_WRITERS = {"0x000003c2": "writer", "0x000004c2": "reader"}  # publications, subscriptions
+# How every capture is read: RTPS by its magic before any port's dissector. A participant's
+# sending socket has an ephemeral source port, and Wireshark gives some of them to other protocols
+# (a sanitized CI run's GNC sent from 41170, MANOLITO's): its RTPS then went undissected, and the
+# kit found none of its announcements.
+TSHARK_READ = ["-o", "udp.try_heuristic_first:TRUE"]
 VENDORS = {"0x0110": "Eclipse Cyclone DDS", "0x010f": "eProsima Fast DDS"}
 ENCAPSULATIONS = {"0x0000": "CDR_BE (XCDR1)", "0x0001": "CDR_LE (XCDR1)", "0x0006": "CDR2_BE", "0x0007": "CDR2_LE",
                   "0x0008": "D_CDR2_BE", "0x0009": "D_CDR2_LE", "0x000a": "PL_CDR2_BE", "0x000b": "PL_CDR2_LE"}

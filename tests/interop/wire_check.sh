@@ -29,9 +29,9 @@ sleep 0.3
 kill -INT $tp 2>/dev/null; wait $tp
 [ $rc -eq 0 ] || { echo "FAIL: dock-launch exited $rc"; cat "$work/launch.err"; exit 1; }
 tail -1 "$work/tshark.err"
-tshark -r "$work/rtps.pcapng" -Y 'rtps.sm.wrEntityId == 0x000003c2' -T pdml >"$work/sedp.pdml" 2>/dev/null || exit 1
+tshark -o udp.try_heuristic_first:TRUE -r "$work/rtps.pcapng" -Y 'rtps.sm.wrEntityId == 0x000003c2' -T pdml >"$work/sedp.pdml" 2>/dev/null || exit 1
 # payloads: the start (every topic's first samples) and the last periods; PDML is verbose
-tshark -r "$work/rtps.pcapng" -Y 'rtps.param.serialize.encap_kind && (frame.number <= 800 || frame.number > 5800)' -T pdml >"$work/user.pdml" 2>/dev/null || exit 1
+tshark -o udp.try_heuristic_first:TRUE -r "$work/rtps.pcapng" -Y 'rtps.param.serialize.encap_kind && (frame.number <= 800 || frame.number > 5800)' -T pdml >"$work/user.pdml" 2>/dev/null || exit 1
 python3 "$here/wire_check.py" "$work/sedp.pdml" "$work/user.pdml" "$here/../../docs/conformance.md" \
   --optional ThrustCommand --writer ActuatorCommand=0x010f --writer ProbeSensor=0x0110 || exit 1
 echo "ok: every writer on the wire announces the documented names and QoS; payloads are XCDR1"

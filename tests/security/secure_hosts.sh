@@ -75,7 +75,7 @@ for h in gnc chaser target sim; do
   # is SPDP, the handshake, Cyclone's participant messages and, on 0.10.2, the deletion of an
   # endpoint on the non-secure SEDP writer (its GUID only; docs/security.md). A share of protected
   # packets would depend on how long discovery took on a loaded machine.
-  clear=$(tshark -r "$WORK/hosts/capture-$h.pcap" -n -T fields -E separator=/t -e rtps.sm.id -e rtps.sm.wrEntityId \
+  clear=$(tshark -o udp.try_heuristic_first:TRUE -r "$WORK/hosts/capture-$h.pcap" -n -T fields -E separator=/t -e rtps.sm.id -e rtps.sm.wrEntityId \
             -e rtps.param.topicName 2>/dev/null |
     awk -F'\t' '$1 !~ /0x33/ && $1 ~ /0x15/ { n = split($2, w, ","); u = $3 != ""
                    for (i = 1; i <= n; i++) if (w[i] ~ /0[23]$/) u = 1

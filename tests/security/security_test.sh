@@ -98,7 +98,7 @@ topic_names="ActuatorCommand|ProbeSensor|LatchSensor|RelNavSensor|ThrustCommand|
 # One dissector pass over a capture: FILE.fields gets, per RTPS packet, its submessage ids and
 # the topic and type names the dissector finds in discovery (SEDP) messages.
 dissect() { # FILE
-  tshark -r "$1" -n -T fields -E separator=/t -e rtps.sm.id -e rtps.param.topicName -e rtps.param.typeName \
+  tshark -o udp.try_heuristic_first:TRUE -r "$1" -n -T fields -E separator=/t -e rtps.sm.id -e rtps.param.topicName -e rtps.param.typeName \
     >"$1.fields" 2>/dev/null || fail "tshark could not read $1"
 }
 dissected_names() { cut -f2- "$1.fields" | tr '\t,' '\n\n' | grep -v '^$' | sort -u; }
@@ -112,7 +112,7 @@ raw_names_outside_grants() { # FILE
 # what the participant announcements (SPDP, clear by design) say about who and where: entity
 # names, user data that spells a component (hex of "dock-"), and Cyclone's location properties
 who_and_where() { # FILE
-  tshark -r "$1" -n -T fields -E separator=/t -e rtps.param.entityName -e rtps.param.userData -e rtps.property_name \
+  tshark -o udp.try_heuristic_first:TRUE -r "$1" -n -T fields -E separator=/t -e rtps.param.entityName -e rtps.param.userData -e rtps.property_name \
     2>/dev/null | tr '\t,' '\n\n' | grep -E '^(dock-|646f636b2d|__Hostname|__ProcessName|__Pid)' | sort -u
 }
 # forge_console DIR: the console's genuine identity with a grant to publish and subscribe every
@@ -246,7 +246,7 @@ case "$case_" in
     # Cyclone 0.10.2 asserts in the clear on the participant-message writer 0x000200c2 (about 300
     # per second per node). What is left there is Cyclone's own, at start and end: under 10 per
     # second per component over the run, counted in the capture.
-    pmd=$(tshark -r "$work/secure.pcap" -n -T fields -E separator=/t -e frame.time_relative -e rtps.sm.id -e rtps.sm.wrEntityId \
+    pmd=$(tshark -o udp.try_heuristic_first:TRUE -r "$work/secure.pcap" -n -T fields -E separator=/t -e frame.time_relative -e rtps.sm.id -e rtps.sm.wrEntityId \
       2>/dev/null | awk -F'\t' 'NR == 1 { t0 = $1 } { t = $1 } $2 !~ /0x33/ && $3 ~ /0x000200c2/ && $2 ~ /0x15/ { n++ }
                               END { printf "%d %.3f\n", n, t - t0 }')
     n_pmd=${pmd% *} s_pmd=${pmd#* }
