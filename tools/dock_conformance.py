@@ -45,7 +45,7 @@ class Check:
         return self
 
     def fail(self, expected, seen):
-        self.failure = "expected %s; seen %s" % (expected, seen)
+        self.fail_all([(expected, seen)])
 
     def fail_all(self, findings):
         """Fail with every (expected, seen) finding, in the order found."""

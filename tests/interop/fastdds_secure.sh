@@ -22,11 +22,7 @@ fail() { echo "FAIL: $*"; tail -n 5 "$work/fastdds.err"; grep -v "deadline misse
 FASTRTPS_DEFAULT_PROFILES_FILE=$profile DOCK_FASTDDS_SECURITY_DIR=$work/ks/dock-console \
   "$tbin/dock-fastdds-sensors" --domain "$domain" --out "$work/fastdds.csv" --timeout 15 2>"$work/fastdds.err" &
 peer=$!
-for _ in $(seq 1 300); do
-  grep -q "subscribed" "$work/fastdds.err" 2>/dev/null && break
-  kill -0 $peer 2>/dev/null || break
-  sleep 0.1
-done
+wait_peer_subscribed "$work/fastdds.err" $peer
 grep -q "DDS Security with the files of" "$work/fastdds.err" || fail "the Fast DDS peer did not start secured"
 timeout 120 "$bin/dock-launch" --security-dir "$work/ks" --domain "$domain" --no-plot --delay-recorder 3 \
   --startup-timeout 20 --out "$work/run" >"$work/launch.out" 2>"$work/launch.err"

@@ -17,13 +17,8 @@ rm -rf "$work" && mkdir -p "$work" || exit 1
 export FASTRTPS_DEFAULT_PROFILES_FILE=$profile
 "$tbin/dock-fastdds-sensors" --domain "$domain" --out "$work/fastdds.csv" --timeout 60 2>"$work/fastdds.err" &
 peer=$!
-# The plant does not wait for this peer: start the stack only once the peer's readers exist (a
-# sanitized peer takes seconds to start), then the recorder's delay leaves it time to match.
-for _ in $(seq 1 300); do
-  grep -q "subscribed" "$work/fastdds.err" 2>/dev/null && break
-  kill -0 $peer 2>/dev/null || break
-  sleep 0.1
-done
+# then the recorder's delay leaves the peer time to match
+wait_peer_subscribed "$work/fastdds.err" $peer
 "$bin/dock-launch" --domain "$domain" --no-plot --delay-recorder 3 --out "$work/run" >"$work/launch.out" 2>"$work/launch.err"
 rc=$?
 [ $rc -eq 0 ] || kill $peer 2>/dev/null

@@ -20,3 +20,14 @@ in_netns() {
   DOCK_IN_NETNS=$ns ip netns exec "$ns" sh "$script" "$@"
   exit $?
 }
+
+# Wait (at most 30 s) until the Fast DDS peer PID has logged "subscribed" into ERR, or has ended:
+# the plant does not wait for a peer, so the stack starts only once the peer's readers exist (a
+# sanitized peer takes seconds to start).  Usage: wait_peer_subscribed ERR PID
+wait_peer_subscribed() {
+  for _ in $(seq 1 300); do
+    grep -q "subscribed" "$1" 2>/dev/null && return 0
+    kill -0 "$2" 2>/dev/null || return 0
+    sleep 0.1
+  done
+}
