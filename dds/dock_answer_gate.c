@@ -3,6 +3,8 @@
 
 #include <string.h>
 
+#include "dock_node.h"
+
 #define MAX_PEERS 16
 
 bool dock_has_match_in(dds_entity_t e, bool e_is_reader, const dds_guid_t *participant)
@@ -99,4 +101,52 @@ bool dock_answer_gate_open(dock_answer_gate *g)
   g->seen_matches = now;
   g->open = compute_open(g);
   return g->open;
+}
+
+/* ---- Who has been heard from (dock_answer_gate.h) ---- */
+
+static bool heard_from(const dock_heard *h, const dds_guid_t *participant)
+{
+  for (int i = 0; i < h->n; i++)
+    if (memcmp(&h->participant[i], participant, sizeof *participant) == 0) return true;
+  return false;
+}
+
+void dock_heard_note(dock_heard *h, dds_entity_t rd, dds_instance_handle_t writer)
+{
+  dds_builtintopic_endpoint_t *ep = dds_get_matched_publication_data(rd, writer);
+  if (ep == NULL) return;
+  if (!heard_from(h, &ep->participant_key) && h->n < (int)(sizeof h->participant / sizeof h->participant[0]))
+    h->participant[h->n++] = ep->participant_key;
+  dds_builtintopic_free_endpoint(ep);
+}
+
+/* A RELIABLE VOLATILE reader: what its writers write before they match it is lost to it. */
+static bool loses_before_match(dds_entity_t rd)
+{
+  dds_qos_t *q = dds_create_qos();
+  dds_reliability_kind_t rel = DDS_RELIABILITY_BEST_EFFORT;
+  dds_durability_kind_t dur = DDS_DURABILITY_TRANSIENT_LOCAL;
+  bool ok = dds_get_qos(rd, q) == DDS_RETCODE_OK && dds_qget_reliability(q, &rel, NULL) && dds_qget_durability(q, &dur);
+  dds_delete_qos(q);
+  return ok && rel == DDS_RELIABILITY_RELIABLE && dur == DDS_DURABILITY_VOLATILE;
+}
+
+bool dock_heard_vouches(const dock_heard *h, dds_entity_t e, char *who, size_t len)
+{
+  dds_subscription_matched_status_t st;
+  if (dds_get_subscription_matched_status(e, &st) != DDS_RETCODE_OK || !loses_before_match(e)) return true;
+  dds_instance_handle_t ih[MAX_PEERS];
+  dds_return_t k = dds_get_matched_publications(e, ih, MAX_PEERS);
+  for (int i = 0; i < k && i < MAX_PEERS; i++) {
+    dds_builtintopic_endpoint_t *ep = dds_get_matched_publication_data(e, ih[i]);
+    if (ep == NULL) continue;
+    bool heard = heard_from(h, &ep->participant_key);
+    dds_builtintopic_free_endpoint(ep);
+    if (!heard) {
+      dock_node_writer_name(e, ih[i], who, len);
+      return false;
+    }
+  }
+  return true;
 }

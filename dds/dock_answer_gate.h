@@ -23,6 +23,7 @@
 #define DOCK_ANSWER_GATE_H
 
 #include <stdbool.h>
+#include <stddef.h>
 #include <stdint.h>
 
 #include "dds/dds.h"
@@ -56,6 +57,28 @@ bool dock_has_match_in(dds_entity_t e, bool e_is_reader, const dds_guid_t *parti
  *  (our reader if @p witness_is_reader, else our writer) is matched with: the sender speaks from the
  *  role the witness's peer plays (ComponentHealth, docs/security.md). */
 bool dock_sender_in_role(dds_entity_t rd, dds_instance_handle_t writer, dds_entity_t witness, bool witness_is_reader);
+
+/**
+ * Who has been heard from on ComponentHealth: the participants whose health writer has delivered a
+ * sample to us. Without multicast (every configuration of the project) a writer sends only to the
+ * readers it has matched, and a TRANSIENT_LOCAL one sends its history as it matches a new reader.
+ * So a sample heard proves that the writer's participant has processed our health reader's
+ * discovery, and therefore (DCPSSubscription is reliable, in order) that of every reader we
+ * created before it. That is the proof a reader of a VOLATILE topic needs before the run starts:
+ * the writer has matched it too, and writes nothing that is lost to it (seen in CI: the recorder
+ * RUNNING, matched with the controller's writer on its side only, lost ActuatorCommand 0..24).
+ * The health reader must therefore be created after the readers it vouches for.
+ */
+typedef struct dock_heard {
+  dds_guid_t participant[16];
+  int n;
+} dock_heard;
+
+/** Notes the participant of @p writer (matched with our health reader @p rd). */
+void dock_heard_note(dock_heard *h, dds_entity_t rd, dds_instance_handle_t writer);
+/** Whether every writer matched with @p e is vouched for by @p h; true unless @p e is a RELIABLE
+ *  VOLATILE reader. Else the first writer not heard from is named in @p who. */
+bool dock_heard_vouches(const dock_heard *h, dds_entity_t e, char *who, size_t len);
 
 #ifdef __cplusplus
 }

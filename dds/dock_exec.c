@@ -169,7 +169,7 @@ int dock_exec_write(dock_exec *x, dock_topic_id topic, const void *sample, int64
 
 /* ---- Start-up: scenario, plan, configure, start gate ---- */
 
-static bool health_sender_ok(void *ctx, const Docking_ComponentHealth *h, dds_instance_handle_t writer);
+static bool health_sender_ok(void *ctx, const Docking_ComponentHealth *h, dds_instance_handle_t writer, bool say);
 
 static int load_local(dock_exec *x, dock_params *p)
 {
@@ -204,6 +204,24 @@ static int get_scenario(dock_exec *x)
   return rc;
 }
 
+/* The ComponentHealth reader that the start reads: the peers' states (watch_peer_health), and who
+ * has been heard from (dock_heard), which a required reader of a VOLATILE topic waits for. Every
+ * process publishes its health, and every reader is created before this one (declare, configure):
+ * the recorder's input, the watcher's, or one made here. */
+static dds_entity_t start_health_reader(dock_exec *x)
+{
+  if (x->rd_health > 0) return x->rd_health;
+  dds_entity_t rd = dock_exec_reader(x, DOCK_T_COMPONENT_HEALTH);
+  if (rd > 0) return rd;
+  for (int i = 0; i < x->n_in; i++) {
+    const dock_topic_info *t = dock_topic_info_of(x->in[i].decl.topic);
+    const unsigned f = x->in[i].decl.flags;
+    if ((f & DOCK_IN_REQUIRED) && !(f & DOCK_IN_LIVELINESS_ONLY) && t->reliable && !t->transient_local)
+      return dock_node_reader_unattached(&x->n, DOCK_T_COMPONENT_HEALTH);
+  }
+  return 0;
+}
+
 static int start_gate(dock_exec *x)
 {
   dds_entity_t ents[DOCK_EXEC_MAX_INPUTS + DOCK_T_COUNT];
@@ -212,7 +230,9 @@ static int start_gate(dock_exec *x)
     if (x->in[i].decl.flags & DOCK_IN_REQUIRED) ents[ne++] = x->in[i].rd;
   for (int t = 0; t < DOCK_T_COUNT; t++)
     if (x->out_required[t] && x->out[t] > 0) ents[ne++] = x->out[t];
-  return dock_node_wait_matched(&x->n, ents, ne, x->rd_health, x->start_peers, x->n_start_peers);
+  dds_entity_t health = start_health_reader(x);
+  if (health < 0) return DOCK_ERR_IO;
+  return dock_node_wait_matched(&x->n, ents, ne, health, x->start_peers, x->n_start_peers);
 }
 
 static dock_exec_input *pacer_of(dock_exec *x);
@@ -475,14 +495,14 @@ static dds_entity_t role_witness(const dock_exec *x, Docking_ComponentId c, bool
   }
 }
 
-static bool health_sender_ok(void *ctx, const Docking_ComponentHealth *h, dds_instance_handle_t writer)
+static bool health_sender_ok(void *ctx, const Docking_ComponentHealth *h, dds_instance_handle_t writer, bool say)
 {
   dock_exec *x = ctx;
   bool is_reader;
   dds_entity_t witness = role_witness(x, h->component, &is_reader);
   if (witness <= 0) return true;
   bool ok = dock_sender_in_role(x->rd_health, writer, witness, is_reader);
-  if (!ok) {
+  if (!ok && say) {
     char who[96];
     dock_node_writer_name(x->rd_health, writer, who, sizeof who);
     /* not one of the run's rejected inputs: a restarted component's health may come before its
@@ -512,7 +532,7 @@ static int take_health(dock_exec *x)
       const Docking_ComponentHealth *h = buf[i];
       if (!info[i].valid_data || !dock_node_mine(&x->n, h->docking_id) || h->component == x->c->id) continue;
       if (dock_check_component_health(h, &x->lim, NULL) != DOCK_OK) continue;
-      if (!health_sender_ok(x, h, info[i].publication_handle)) continue;
+      if (!health_sender_ok(x, h, info[i].publication_handle, true)) continue;
       if (h->state == Docking_FAILED && x->c->watch_peer_health && rc == DOCK_OK) {
         dock_node_log(&x->n, "%s reports FAILED: %s", dock_component_name(h->component), h->detail);
         rc = DOCK_ERR_STATE;

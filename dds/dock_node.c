@@ -13,6 +13,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "dock_answer_gate.h"
 #include "dock_cli.h"
 #include "dock_mw_log.h"
 #include "dock_version.h"
@@ -916,6 +917,59 @@ double dock_node_match_warn_after(const dock_node *n)
   return w > 5.0 ? 5.0 : w;
 }
 
+/* The start's reading of ComponentHealth: read, never taken (the loop or the recorder takes them
+ * later), so that a sample judged before its sender's role endpoint had matched is judged again
+ * once it has (a console matched by the plant's PlantTruth writer before the recorder was: the
+ * recorder's RUNNING was refused once and never sent again). Notes who was heard from, and which
+ * peers are RUNNING; a FAILED one ends the wait. */
+/* [-] health samples read at once: 8 kept per component, and a few components more than ours */
+#define START_HEALTH_MAX 64
+
+static int read_start_health(dock_node *n, dds_entity_t health_reader, bool judge, bool running[8], dock_heard *heard)
+{
+  /* Into our own samples (flat: no strings to free), not a loan: Cyclone 0.10.2 keeps one loan per
+   * reader, sized by its largest read, and a later loaned read fills that many pointers into the
+   * caller's smaller array (dds_read.c, m_loan_size): the executor takes this reader 8 at a time. */
+  Docking_ComponentHealth samples[START_HEALTH_MAX];
+  void *buf[START_HEALTH_MAX];
+  dds_sample_info_t info[START_HEALTH_MAX];
+  memset(samples, 0, sizeof samples);
+  for (int i = 0; i < START_HEALTH_MAX; i++) buf[i] = &samples[i];
+  int got = dds_read(health_reader, buf, info, START_HEALTH_MAX, START_HEALTH_MAX);
+  int rc = DOCK_OK;
+  for (int i = 0; i < got && rc == DOCK_OK; i++) {
+    const Docking_ComponentHealth *h = buf[i];
+    if (!info[i].valid_data || !dock_node_mine(n, h->docking_id)) continue;
+    dock_heard_note(heard, health_reader, info[i].publication_handle);
+    if (!judge || (int)h->component >= 8) continue;
+    /* said once per sample (its first reading), judged again quietly while the matches grow */
+    bool say = info[i].sample_state == DDS_SST_NOT_READ;
+    if (n->health_sender_ok != NULL && !n->health_sender_ok(n->health_ctx, h, info[i].publication_handle, say)) continue;
+    if (h->state == Docking_RUNNING) running[h->component] = true;
+    if (h->state == Docking_FAILED) {
+      dock_node_log(n, "%s failed before the start: %s", dock_component_name(h->component), h->detail);
+      rc = DOCK_ERR_STATE;
+    }
+  }
+  return rc;
+}
+
+/* The first of @p ents that has no match yet (-1: none). */
+static int first_unmatched(const dds_entity_t *ents, int n_ents, bool *is_reader)
+{
+  for (int i = 0; i < n_ents; i++)
+    if (match_count(ents[i], is_reader) < 1) return i;
+  return -1;
+}
+
+/* The first reader of @p ents with a writer not yet vouched for by @p heard (-1: none). */
+static int first_unheard(const dds_entity_t *ents, int n_ents, const dock_heard *heard, char *who, size_t len)
+{
+  for (int i = 0; i < n_ents; i++)
+    if (!dock_heard_vouches(heard, ents[i], who, len)) return i;
+  return -1;
+}
+
 int dock_node_wait_matched(dock_node *n, const dds_entity_t *ents, int n_ents, dds_entity_t health_reader,
                            const Docking_ComponentId *peers, int n_peers)
 {
@@ -924,46 +978,29 @@ int dock_node_wait_matched(dock_node *n, const dds_entity_t *ents, int n_ents, d
   bool warned = false;
   for (;;) {
     if (dock_node_stopping(n)) return DOCK_ERR_STATE;
-    int missing = -1;
     bool missing_is_reader = false;
-    for (int i = 0; i < n_ents && missing < 0; i++) {
-      bool is_reader = false;
-      if (match_count(ents[i], &is_reader) < 1) {
-        missing = i;
-        missing_is_reader = is_reader;
-      }
-    }
+    int missing = first_unmatched(ents, n_ents, &missing_is_reader);
+    int unheard = -1;
+    char who[96] = "";
     /* health only once every endpoint is matched: a RUNNING sample counts only from a sender
-     * already seen in its role (health_sender_ok), so it is not taken before */
+     * already seen in its role (health_sender_ok) */
     if (health_reader > 0 && missing < 0) {
-      void *buf[16] = {NULL};
-      dds_sample_info_t info[16];
-      int got = dds_take(health_reader, buf, info, 16, 16);
-      for (int i = 0; i < got; i++) {
-        const Docking_ComponentHealth *h = buf[i];
-        if (info[i].valid_data && dock_node_mine(n, h->docking_id) && (int)h->component < 8 &&
-            (n->health_sender_ok == NULL || n->health_sender_ok(n->health_ctx, h, info[i].publication_handle))) {
-          if (h->state == Docking_RUNNING) running[h->component] = true;
-          if (h->state == Docking_FAILED) {
-            dock_node_log(n, "%s failed before the start: %s", dock_component_name(h->component), h->detail);
-            dds_return_loan(health_reader, buf, got);
-            return DOCK_ERR_STATE;
-          }
-        }
-      }
-      if (got > 0) dds_return_loan(health_reader, buf, got);
+      dock_heard heard = {.n = 0};
+      if (read_start_health(n, health_reader, n_peers > 0, running, &heard) != DOCK_OK) return DOCK_ERR_STATE;
+      unheard = first_unheard(ents, n_ents, &heard, who, sizeof who);
     }
     int missing_peer = -1;
-    for (int i = 0; i < n_peers && missing < 0 && missing_peer < 0; i++)
+    for (int i = 0; i < n_peers && missing < 0 && unheard < 0 && missing_peer < 0; i++)
       if (!running[peers[i]]) missing_peer = i;
-    if (missing < 0 && missing_peer < 0) {
+    if (missing < 0 && unheard < 0 && missing_peer < 0) {
       dock_node_log_matched(n, ents, n_ents);
       return DOCK_OK;
     }
+    char tn[64];
+    if (unheard >= 0) entity_topic_name(ents[unheard], tn, sizeof tn);
     if (!warned && deadline_passed(t0, dock_node_match_warn_after(n))) {
       /* Once: the usual cause of silent non-communication is a peer that exists but does not
        * match (QoS, type, partition, security, domain): say so long before the timeout. */
-      char tn[64];
       warned = true;
       if (missing >= 0)
         dock_node_log_at(n, DOCK_LOG_WARNING, "warning: after %g s the %s of %s has matched no %s (expected: %s); still waiting up to %g s "
@@ -971,15 +1008,21 @@ int dock_node_wait_matched(dock_node *n, const dds_entity_t *ents, int n_ents, d
                       dock_node_match_warn_after(n), missing_is_reader ? "reader" : "writer",
                       entity_topic_name(ents[missing], tn, sizeof tn), missing_is_reader ? "writer" : "reader",
                       expected_peer(ents[missing], missing_is_reader), n->opt.startup_timeout, n->opt.domain);
+      else if (unheard >= 0)
+        dock_node_log_at(n, DOCK_LOG_WARNING, "warning: after %g s %s, the writer of %s, has sent no ComponentHealth here, so it may not "
+                         "have matched our reader yet; still waiting up to %g s", dock_node_match_warn_after(n), who, tn,
+                         n->opt.startup_timeout);
       else
         dock_node_log_at(n, DOCK_LOG_WARNING, "warning: after %g s %s has not reported RUNNING; still waiting up to %g s",
                       dock_node_match_warn_after(n), dock_component_name(peers[missing_peer]), n->opt.startup_timeout);
     }
     if (deadline_passed(t0, n->opt.startup_timeout)) {
-      char tn[64];
       if (missing >= 0)
         dock_node_log(n, "no %s of %s appeared within %g s on domain %d", missing_is_reader ? "writer" : "reader",
                       entity_topic_name(ents[missing], tn, sizeof tn), n->opt.startup_timeout, n->opt.domain);
+      else if (unheard >= 0)
+        dock_node_log(n, "%s, the writer of %s, sent no ComponentHealth here within %g s on domain %d: it may never have "
+                      "matched our reader", who, tn, n->opt.startup_timeout, n->opt.domain);
       else
         dock_node_log(n, "%s never became ready within %g s on domain %d", dock_component_name(peers[missing_peer]),
                       n->opt.startup_timeout, n->opt.domain);

@@ -116,8 +116,9 @@ typedef struct dock_node {
   dock_qos_event_ctx qos_ctx[DOCK_NODE_MAX_ENDPOINTS];
   int n_qos_ctx;
   /** When set, a ComponentHealth sample counts only if this says its writer may speak for the
-   *  component it names (the executor's binding of the field to the sender, docs/security.md). */
-  bool (*health_sender_ok)(void *ctx, const Docking_ComponentHealth *h, dds_instance_handle_t writer);
+   *  component it names (the executor's binding of the field to the sender, docs/security.md);
+   *  @p say: log a refusal (false when a sample already judged once is judged again). */
+  bool (*health_sender_ok)(void *ctx, const Docking_ComponentHealth *h, dds_instance_handle_t writer, bool say);
   void *health_ctx;
   dock_credentials cred;            /**< the DDS Security validity ends of this node (0: none) */
 } dock_node;
@@ -207,8 +208,11 @@ int dock_node_wait_scenario(dock_node *n, dds_entity_t reader, const dock_params
 int dock_node_wait_plan(dock_node *n, dds_entity_t reader, uint64_t hash, Docking_ApproachPlan *plan);
 
 /**
- * Wait until each of @p ents (readers or writers) has at least one match, and then until each
- * component in @p peers reports RUNNING on ComponentHealth (@p health_reader, may be 0 with no peers).
+ * Wait until each of @p ents (readers or writers) has at least one match; then, with a
+ * @p health_reader (0: none), until every writer matched with a RELIABLE VOLATILE reader of
+ * @p ents is heard from on ComponentHealth (dock_heard: it has matched that reader too; the
+ * health reader must be created after those readers), and each component in @p peers reports
+ * RUNNING there. The health samples are read, not taken.
  * @return DOCK_OK, or a negative status naming what never appeared.
  */
 int dock_node_wait_matched(dock_node *n, const dds_entity_t *ents, int n_ents, dds_entity_t health_reader,

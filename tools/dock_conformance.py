@@ -511,6 +511,12 @@ def contract(bin_dir):
            "- **ComponentHealth**: publish the role's instance (`component` = its ComponentId) in the states "
            "%s: %s before the run can start (the plant's start gate waits for every role's), %s at a clean "
            "end, %s on a failure." % (", ".join(states), states[2], states[3], states[4]),
+           "- **Health from the writer's participant**: ComponentHealth is written from the participant that "
+           "writes the role's outputs, from its first state on. A reader of a RELIABLE VOLATILE topic (%s) "
+           "does not start until its writer's participant has delivered a ComponentHealth sample to it: without "
+           "multicast, that proves the writer has matched the reader too, so nothing written from step 0 on is "
+           "lost to it (`dds/dock_answer_gate.h`)." % ", ".join(
+               r["topic"] for r in rows if r["reliability"] == "RELIABLE" and r["durability"] == "VOLATILE"),
            "- **Lockstep**: each sample of step k of the topic the role answers is answered by its outputs of "
            "step k, once, in order; the plant waits for the answer before step k + 1. In real time each answer "
            "comes within the topic's deadline of its step's sensor sample.",

@@ -786,6 +786,10 @@ static int configure(void *self, dock_exec *x)
       dock_node_log(&x->n, "found a recording that did not end (%s, %s): resumed at the first row if it is this run's",
                     r->prev_path, r->prev_end);
   }
+  /* a guided approach has a ThrustCommand writer from step 0: matched (and heard from) before the
+   * start like the other commands, or its first commands are lost to a VOLATILE reader */
+  if (x->prm.approach == DOCK_APPROACH_GUIDED && r->record[DOCK_T_THRUST_COMMAND])
+    dock_exec_require_input(x, DOCK_T_THRUST_COMMAND);
   snprintf(x->running_detail, sizeof x->running_detail, "recording");
   return DOCK_OK;
 }

@@ -123,6 +123,9 @@ dds_add_test(dds_second_actuator_writer_refused_in_realtime 37 120
              sh ${HERE}/hostile_commands.sh second-writer-realtime ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/second_writer_rt 37)
 dds_add_test(dds_spoofed_health_ignored_and_reported 39 120
              sh ${HERE}/spoofed_health.sh ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/spoofed_health 39)
+# a commands' writer whose participant publishes no health: the recorder cannot know it hears it
+dds_add_test(dds_recorder_waits_to_hear_the_commands_writer 121 120
+             sh ${HERE}/split_commander.sh ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/split_commander 121)
 dds_add_test(dds_flood_detected_and_reported 38 120
              sh ${HERE}/hostile_commands.sh flood ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/flood 38)
 # Concurrent default runs (issue 10): no --domain, so they claim domains 0-31 of this host.

@@ -23,6 +23,9 @@
  *   DOCK_BAD_TYPE=appendable  ActuatorCommand's type @appendable (XCDR2 on the wire; the IDL says @final)
  *   DOCK_BAD_TYPE=keyless     ActuatorCommand's type without its key (the IDL keys it on docking_id)
  *                        both under the right type name (tests/dds/bad_types.idl)
+ *   DOCK_BAD_SPLIT=1     ActuatorCommand written from a second participant, which publishes no
+ *                        ComponentHealth: no reader of the commands can know that this writer
+ *                        has matched it (docs/roles.md), so the recorder must not start
  */
 #include <math.h>
 #include <stdint.h>
@@ -68,6 +71,24 @@ static dds_entity_t odd_writer(dock_node *n, dock_topic_id id, const dds_topic_d
   return wr;
 }
 
+/* The commands' writer in a participant of its own (DOCK_BAD_SPLIT), with the table's QoS and
+ * the component's name on it: health comes only from the node's participant. */
+static dds_entity_t split_writer(dock_node *n)
+{
+  dds_qos_t *pq = dock_node_participant_qos(n->name, false);
+  dds_entity_t pp = dds_create_participant((dds_domainid_t)n->opt.domain, pq, NULL);
+  dds_delete_qos(pq);
+  if (pp < 0) return pp;
+  const dock_topic_info *t = dock_topic_info_of(DOCK_T_ACTUATOR_COMMAND);
+  dds_entity_t tp = dds_create_topic(pp, t->desc, t->name, NULL, NULL);
+  if (tp < 0) return tp;
+  dds_qos_t *q = dock_qos_create(DOCK_T_ACTUATOR_COMMAND, n->opt.docking_id);
+  dds_qset_userdata(q, n->name, strlen(n->name));
+  dds_entity_t wr = dds_create_writer(pp, tp, q, NULL);
+  dds_delete_qos(q);
+  return wr;
+}
+
 int main(int argc, char **argv)
 {
   static dock_node n;
@@ -95,8 +116,10 @@ int main(int argc, char **argv)
   if (bad_type != NULL && strcmp(bad_type, "appendable") == 0) odd = &DockingBad_ActuatorCommandAppendable_desc;
   if (bad_type != NULL && strcmp(bad_type, "keyless") == 0) odd = &DockingBad_ActuatorCommandKeyless_desc;
   bool best_effort = bad_qos != NULL && strcmp(bad_qos, "best_effort") == 0;
-  dds_entity_t wr = best_effort || odd != NULL ? odd_writer(&n, DOCK_T_ACTUATOR_COMMAND, odd, best_effort)
-                                               : dock_node_writer(&n, DOCK_T_ACTUATOR_COMMAND);
+  const bool split = env_step("DOCK_BAD_SPLIT") == 1;
+  dds_entity_t wr = split ? split_writer(&n)
+                    : best_effort || odd != NULL ? odd_writer(&n, DOCK_T_ACTUATOR_COMMAND, odd, best_effort)
+                                                 : dock_node_writer(&n, DOCK_T_ACTUATOR_COMMAND);
   dds_entity_t ents[] = {rd, wr};
   int rc = (rd < 0 || wr < 0) ? DOCK_ERR_IO : dock_node_wait_matched(&n, ents, 2, 0, NULL, 0);
   if (rc == DOCK_OK && env_step("DOCK_BAD_NO_RUNNING") != 1)
@@ -148,6 +171,7 @@ int main(int argc, char **argv)
     /* asserts its idle writer as a node's loop does: a lapse of its lease while the plant is slow
      * would be a fault of this injector, not one of the faults it injects */
     dock_live_assert(&n);
+    if (split) (void)dds_assert_liveliness(wr); /* not one of the node's writers */
     if (got <= 0 && rc == DOCK_OK && !ended) dock_node_wait(&n, dock_live_tick_ns(&n));
   }
   if (rc == DOCK_OK) (void)dds_wait_for_acks(wr, DDS_SECS(2));

@@ -256,10 +256,11 @@ typedef struct replay_dds {
 
 /* A ComponentHealth sample counts only from the participant whose writer answers us (the
  * executor's rule, dds/dock_exec.c: the sender must be in the role it names). */
-static bool health_from_role(void *ctx, const Docking_ComponentHealth *h, dds_instance_handle_t writer)
+static bool health_from_role(void *ctx, const Docking_ComponentHealth *h, dds_instance_handle_t writer, bool say)
 {
   const replay_dds *d = ctx;
   (void)h;
+  (void)say;
   return dock_sender_in_role(d->rd_health, writer, d->rd_out, true);
 }
 
@@ -302,7 +303,7 @@ static bool role_failed(replay_dds *d, const replay_role *role, replay_result *r
     for (int i = 0; i < got && !failed; i++) {
       const Docking_ComponentHealth *h = buf[i];
       if (!info[i].valid_data || !dock_node_mine(&d->n, h->docking_id) || h->component != role->id ||
-          h->state != Docking_FAILED || !health_from_role(d, h, info[i].publication_handle))
+          h->state != Docking_FAILED || !health_from_role(d, h, info[i].publication_handle, true))
         continue;
       snprintf(res->failure, sizeof res->failure, "%s reports FAILED at step %" PRId64 ": %s", role->name, h->step, h->detail);
       failed = true;
