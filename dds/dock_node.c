@@ -917,14 +917,14 @@ double dock_node_match_warn_after(const dock_node *n)
   return w > 5.0 ? 5.0 : w;
 }
 
+/* [-] health samples read at once: 8 kept per component, and a few components more than ours */
+#define START_HEALTH_MAX 64
+
 /* The start's reading of ComponentHealth: read, never taken (the loop or the recorder takes them
  * later), so that a sample judged before its sender's role endpoint had matched is judged again
  * once it has (a console matched by the plant's PlantTruth writer before the recorder was: the
  * recorder's RUNNING was refused once and never sent again). Notes who was heard from, and which
  * peers are RUNNING; a FAILED one ends the wait. */
-/* [-] health samples read at once: 8 kept per component, and a few components more than ours */
-#define START_HEALTH_MAX 64
-
 static int read_start_health(dock_node *n, dds_entity_t health_reader, bool judge, bool running[8], dock_heard *heard)
 {
   /* Into our own samples (flat: no strings to free), not a loan: Cyclone 0.10.2 keeps one loan per
@@ -962,70 +962,81 @@ static int first_unmatched(const dds_entity_t *ents, int n_ents, bool *is_reader
   return -1;
 }
 
-/* The first reader of @p ents with a writer not yet vouched for by @p heard (-1: none). */
-static int first_unheard(const dds_entity_t *ents, int n_ents, const dock_heard *heard, char *who, size_t len)
+/* Whether every writer matched with a RELIABLE VOLATILE reader of @p ents has been heard from
+ * (dock_heard). One that stays unheard for the warning time (since @p *since_ns, its first sight)
+ * publishes no health, which every role does (docs/roles.md): a stranger or a hostile peer must not
+ * hold the start, so the start goes on without the proof, said once (@p *waived). */
+static bool heard_enough(dock_node *n, const dds_entity_t *ents, int n_ents, const dock_heard *heard, int64_t *since_ns,
+                         bool *waived)
 {
-  for (int i = 0; i < n_ents; i++)
-    if (!dock_heard_vouches(heard, ents[i], who, len)) return i;
-  return -1;
+  char who[96] = "", tn[64];
+  int i = -1;
+  for (int k = 0; k < n_ents && i < 0 && !*waived; k++)
+    if (!dock_heard_vouches(heard, ents[k], who, sizeof who)) i = k;
+  if (i < 0) {
+    *since_ns = 0;
+    return true;
+  }
+  if (*since_ns == 0) *since_ns = dock_now_ns();
+  if (!deadline_passed(*since_ns, dock_node_match_warn_after(n))) return false;
+  dock_node_log_at(n, DOCK_LOG_WARNING, "warning: after %g s %s, the writer of %s, has sent no ComponentHealth here: starting "
+                   "without knowing that it has matched our reader (what it writes before then is lost to us; every role "
+                   "publishes its health, docs/roles.md)", dock_node_match_warn_after(n), who,
+                   entity_topic_name(ents[i], tn, sizeof tn));
+  *waived = true;
+  return true;
 }
 
 int dock_node_wait_matched(dock_node *n, const dds_entity_t *ents, int n_ents, dds_entity_t health_reader,
                            const Docking_ComponentId *peers, int n_peers)
 {
-  int64_t t0 = dock_now_ns();
+  int64_t t0 = dock_now_ns(), unheard_since_ns = 0;
   bool running[8] = {false};
-  bool warned = false;
+  bool warned = false, waived = false;
   for (;;) {
     if (dock_node_stopping(n)) return DOCK_ERR_STATE;
     bool missing_is_reader = false;
     int missing = first_unmatched(ents, n_ents, &missing_is_reader);
-    int unheard = -1;
-    char who[96] = "";
+    bool heard = true;
     /* health only once every endpoint is matched: a RUNNING sample counts only from a sender
      * already seen in its role (health_sender_ok) */
     if (health_reader > 0 && missing < 0) {
-      dock_heard heard = {.n = 0};
-      if (read_start_health(n, health_reader, n_peers > 0, running, &heard) != DOCK_OK) return DOCK_ERR_STATE;
-      unheard = first_unheard(ents, n_ents, &heard, who, sizeof who);
+      dock_heard h = {.n = 0};
+      if (read_start_health(n, health_reader, n_peers > 0, running, &h) != DOCK_OK) return DOCK_ERR_STATE;
+      heard = heard_enough(n, ents, n_ents, &h, &unheard_since_ns, &waived);
     }
     int missing_peer = -1;
-    for (int i = 0; i < n_peers && missing < 0 && unheard < 0 && missing_peer < 0; i++)
+    for (int i = 0; i < n_peers && missing < 0 && heard && missing_peer < 0; i++)
       if (!running[peers[i]]) missing_peer = i;
-    if (missing < 0 && unheard < 0 && missing_peer < 0) {
+    if (missing < 0 && heard && missing_peer < 0) {
       dock_node_log_matched(n, ents, n_ents);
       return DOCK_OK;
     }
     char tn[64];
-    if (unheard >= 0) entity_topic_name(ents[unheard], tn, sizeof tn);
-    if (!warned && deadline_passed(t0, dock_node_match_warn_after(n))) {
+    if (missing_peer >= 0 && !warned && deadline_passed(t0, dock_node_match_warn_after(n))) {
+      warned = true;
+      dock_node_log_at(n, DOCK_LOG_WARNING, "warning: after %g s %s has not reported RUNNING; still waiting up to %g s",
+                       dock_node_match_warn_after(n), dock_component_name(peers[missing_peer]), n->opt.startup_timeout);
+    } else if (missing >= 0 && !warned && deadline_passed(t0, dock_node_match_warn_after(n))) {
       /* Once: the usual cause of silent non-communication is a peer that exists but does not
        * match (QoS, type, partition, security, domain): say so long before the timeout. */
       warned = true;
-      if (missing >= 0)
-        dock_node_log_at(n, DOCK_LOG_WARNING, "warning: after %g s the %s of %s has matched no %s (expected: %s); still waiting up to %g s "
-                         "(dock-doctor --domain %d explains why)",
-                      dock_node_match_warn_after(n), missing_is_reader ? "reader" : "writer",
-                      entity_topic_name(ents[missing], tn, sizeof tn), missing_is_reader ? "writer" : "reader",
-                      expected_peer(ents[missing], missing_is_reader), n->opt.startup_timeout, n->opt.domain);
-      else if (unheard >= 0)
-        dock_node_log_at(n, DOCK_LOG_WARNING, "warning: after %g s %s, the writer of %s, has sent no ComponentHealth here, so it may not "
-                         "have matched our reader yet; still waiting up to %g s", dock_node_match_warn_after(n), who, tn,
-                         n->opt.startup_timeout);
-      else
-        dock_node_log_at(n, DOCK_LOG_WARNING, "warning: after %g s %s has not reported RUNNING; still waiting up to %g s",
-                      dock_node_match_warn_after(n), dock_component_name(peers[missing_peer]), n->opt.startup_timeout);
+      dock_node_log_at(n, DOCK_LOG_WARNING, "warning: after %g s the %s of %s has matched no %s (expected: %s); still waiting up to %g s "
+                       "(dock-doctor --domain %d explains why)",
+                       dock_node_match_warn_after(n), missing_is_reader ? "reader" : "writer",
+                       entity_topic_name(ents[missing], tn, sizeof tn), missing_is_reader ? "writer" : "reader",
+                       expected_peer(ents[missing], missing_is_reader), n->opt.startup_timeout, n->opt.domain);
     }
     if (deadline_passed(t0, n->opt.startup_timeout)) {
       if (missing >= 0)
         dock_node_log(n, "no %s of %s appeared within %g s on domain %d", missing_is_reader ? "writer" : "reader",
                       entity_topic_name(ents[missing], tn, sizeof tn), n->opt.startup_timeout, n->opt.domain);
-      else if (unheard >= 0)
-        dock_node_log(n, "%s, the writer of %s, sent no ComponentHealth here within %g s on domain %d: it may never have "
-                      "matched our reader", who, tn, n->opt.startup_timeout, n->opt.domain);
-      else
+      else if (missing_peer >= 0)
         dock_node_log(n, "%s never became ready within %g s on domain %d", dock_component_name(peers[missing_peer]),
                       n->opt.startup_timeout, n->opt.domain);
+      else
+        dock_node_log(n, "the writers of our readers were not heard from within %g s on domain %d", n->opt.startup_timeout,
+                      n->opt.domain);
       return DOCK_ERR_STATE;
     }
     start_wait_pause(n, 20);

@@ -515,7 +515,9 @@ def contract(bin_dir):
            "writes the role's outputs, from its first state on. A reader of a RELIABLE VOLATILE topic (%s) "
            "does not start until its writer's participant has delivered a ComponentHealth sample to it: without "
            "multicast, that proves the writer has matched the reader too, so nothing written from step 0 on is "
-           "lost to it (`dds/dock_answer_gate.h`)." % ", ".join(
+           "lost to it (`dds/dock_answer_gate.h`). A writer not heard from within min(5 s, half the start-up "
+           "timeout) holds the start no longer; it is named in a warning, and what it writes before its match "
+           "is lost." % ", ".join(
                r["topic"] for r in rows if r["reliability"] == "RELIABLE" and r["durability"] == "VOLATILE"),
            "- **Lockstep**: each sample of step k of the topic the role answers is answered by its outputs of "
            "step k, once, in order; the plant waits for the answer before step k + 1. In real time each answer "

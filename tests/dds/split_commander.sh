@@ -1,9 +1,10 @@
 #!/bin/sh
 # A controller whose ActuatorCommand writer is in a participant that publishes no ComponentHealth
 # (dock-bad-commander, DOCK_BAD_SPLIT=1): the recorder cannot know that this writer has matched
-# its VOLATILE reader (docs/roles.md, "Health from the writer's participant"), so it does not start
-# and says why; the run ends without a verdict (the plant refuses that health as well: it is not
-# from the participant in the impedance role). Judged from the log lines and the run's files.
+# its VOLATILE reader (docs/roles.md, "Health from the writer's participant"), so it waits the
+# warning time (2 s with a 4 s start-up timeout) before it starts, and names the writer. The run
+# ends without a verdict (the plant refuses that health: it is not from the participant in the
+# impedance role). Judged from the log lines, in their order, and the run's files.
 # Usage: split_commander.sh BIN_DIR TEST_BIN_DIR WORK DOMAIN
 set -u
 bin=$1 tbin=$2 work=$3 domain=$4
@@ -12,10 +13,13 @@ fail() { echo "FAIL: $*"; tail -n 30 "$work/dds.err"; exit 1; }
 DOCK_BAD_SPLIT=1 timeout 60 "$bin/dock-launch" --domain "$domain" --no-plot --set T=0.5 --startup-timeout 4 \
   --replace "dock-impedance=$tbin/dock-bad-commander" --out "$work/dds" >/dev/null 2>"$work/dds.err"
 rc=$?
-[ $rc -ne 0 ] || fail "dock-launch exited 0: the recorder started without hearing from the commands' writer"
+[ $rc -ne 0 ] || fail "dock-launch exited 0: the plant obeyed a controller whose health is not from its role"
 [ $rc -ne 124 ] || fail "dock-launch did not end within 60 s"
-grep -q "dock-recorder: warning: after 2 s dock-bad-commander, the writer of ActuatorCommand, has sent no ComponentHealth here" "$work/dds.err" ||
-  fail "the recorder did not name the writer it never heard from"
-! grep -q "dock-recorder: RUNNING" "$work/dds.err" || fail "the recorder reported RUNNING"
-[ ! -e "$work/dds/trajectory.csv" ] || fail "a trajectory was written: the run started"
-echo "ok: the recorder refused to start (dock-launch exit $rc) and named the unheard writer"
+w=$(grep -n "dock-recorder: warning: after 2 s dock-bad-commander, the writer of ActuatorCommand, has sent no ComponentHealth here: starting without" \
+  "$work/dds.err" | head -n 1 | cut -d: -f1)
+[ -n "$w" ] || fail "the recorder did not name the writer it never heard from"
+r=$(grep -n "dock-recorder: RUNNING" "$work/dds.err" | head -n 1 | cut -d: -f1)
+[ -z "$r" ] || [ "$r" -gt "$w" ] || fail "the recorder reported RUNNING (line $r) before it gave up waiting (line $w)"
+rows=$(($(cat "$work/dds/trajectory.csv" 2>/dev/null | wc -l) - 1))
+[ "$rows" -le 0 ] || fail "trajectory.csv has $rows rows: the run started"
+echo "ok: the recorder waited 2 s for the writer it never heard from, named it, and only then started (dock-launch exit $rc)"
