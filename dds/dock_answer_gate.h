@@ -66,7 +66,7 @@ bool dock_sender_in_role(dds_entity_t rd, dds_instance_handle_t writer, dds_enti
  * discovery, and therefore (DCPSSubscription is reliable, in order) that of every reader we
  * created before it. That is the proof a reader of a VOLATILE topic needs before the run starts:
  * the writer has matched it too, and writes nothing that is lost to it (seen in CI: the recorder
- * RUNNING, matched with the controller's writer on its side only, lost ActuatorCommand 0..24).
+ * RUNNING, matched with the controller's writer on its side only, lost the first ActuatorCommands).
  * The health reader must therefore be created after the readers it vouches for.
  */
 typedef struct dock_heard {

@@ -38,7 +38,7 @@ static const dock_topic_info table[DOCK_T_COUNT] = {
                           "every row recorded; the plant waits for a slow recorder; a restarted recorder gets every row since step 0", false},
   [DOCK_T_LATCH_STATUS] = {"LatchStatus", &Docking_LatchStatus_desc, "Docking::LatchStatus", true, true, 64, DL, LEASE,
                            "dock-latch-monitor", "dock-plant, dock-gnc, dock-recorder",
-                           "the recorder records every verdict: 64 deep, a reliable writer never overwrites one a slow reader lacks (KEEP_ALL costs a quarter of lockstep's speed)", true},
+                           "64 deep: the verdicts of 64 steps wait for a reader that has not acknowledged them; one stalled longer loses the oldest (the recorder reports the gap). KEEP_ALL costs a quarter of lockstep's speed", true},
   [DOCK_T_COMPONENT_HEALTH] = {"ComponentHealth", &Docking_ComponentHealth_desc, "Docking::ComponentHealth", true,
                                true, 8, 0, 2000, "every process", "dock-plant, dock-launch, dock-recorder",
                                "the latest states of each component, also for a late joiner; 8 deep so that a spoofed sample cannot overwrite a real one", false},

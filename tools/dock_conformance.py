@@ -17,6 +17,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import xml.etree.ElementTree as ET
 
@@ -74,6 +75,10 @@ def parse_args(argv):
     p.add_argument("--no-capture", action="store_true",
                    help="do not capture the run with tshark (type_on_the_wire is then skipped); capturing on "
                         "the loopback interface needs root or CAP_NET_RAW")
+    p.add_argument("--stall-recorder", type=float, default=0.0, metavar="S",
+                   help="stop the reference dock-recorder (SIGSTOP) for S seconds once the plant runs, then "
+                        "continue it: what a stalled recorder loses must not be blamed on the candidate (a test "
+                        "of the kit itself)")
     p.add_argument("--work", default=None, help="folder for the runs (default: a new one under /tmp)")
     p.add_argument("--bin", default=HERE, help="where dock-launch, dock-sim, dock-doctor, dock-echo are (default: beside this)")
     p.add_argument("--contract", action="store_true", help="print every role's contract (docs/roles.md) and exit")
@@ -152,6 +157,22 @@ def candidate_name(work, role_id):
     return None
 
 
+def stall_recorder(work, seconds):
+    """--stall-recorder: the run's dock-recorder stopped for SECONDS once the plant runs."""
+    if not wait_for(os.path.join(work, "launch.err"), r"^dock-plant: RUNNING", 30):
+        return
+    pids = os.path.join(work, "run", "launch.pids")
+    wait_for(pids, r"^dock-recorder \d+$", 5)
+    m = re.search(r"^dock-recorder (\d+)$", open(pids).read(), re.M) if os.path.exists(pids) else None
+    if m is None:
+        return
+    os.kill(int(m.group(1)), signal.SIGSTOP)
+    time.sleep(seconds)
+    os.kill(int(m.group(1)), signal.SIGCONT)
+    with open(os.path.join(work, "stall.txt"), "w") as f:
+        f.write("dock-recorder (pid %s) stopped for %g s\n" % (m.group(1), seconds))
+
+
 def run_stack(a, work, wrapper, scenario, doctor, role_id):
     """One run with the candidate in its role, in the existing folder WORK.
     @return (launch process, echo process, doctor rc or None)"""
@@ -165,6 +186,8 @@ def run_stack(a, work, wrapper, scenario, doctor, role_id):
            "--step-timeout", "5", "--timeout", "300"] + scenario
     launch = subprocess.Popen(cmd, stdout=open(os.path.join(work, "launch.out"), "w"),
                               stderr=open(os.path.join(work, "launch.err"), "w"))
+    if doctor and a.stall_recorder > 0:
+        threading.Thread(target=stall_recorder, args=(work, a.stall_recorder), daemon=True).start()
     doctor_rc = None
     # while the run goes on; a run that does not start (an endpoint that matches nobody) is
     # listened to after 10 s, while its processes still wait for their matches
@@ -211,6 +234,27 @@ def check_discovery(c, doctor_rc, work):
     c.detail = out
 
 
+def recorder_lost(run, topic, history, missing):
+    """Whether the steps @missing of the candidate's @topic were lost to the recorder, not left
+    unanswered: a lockstep plant runs period k only once the answers to sample k are in
+    (ActuatorCommand, ThrustCommand, LatchStatus), so a complete run had every answer; a KEEP_LAST
+    writer replaces what a recorder that stalls has not acknowledged (every writer of that history
+    does, the reference components' too: a sanitized CI run lost the same 460 steps of
+    ActuatorCommand, ProbeSensor and RelNavSensor), and the recorder reports those gaps."""
+    import json
+    try:
+        rec = json.load(open(os.path.join(run, "recording.json")))
+    except (OSError, ValueError):
+        return False
+    if rec.get("run_end") != "complete" or not history.startswith("KEEP_LAST"):
+        return False
+    gaps = rec.get("missing_samples", {}).get(topic) or rec.get("recording_h5", {}).get("topics", {}).get(topic, {})
+    ranges = gaps.get("ranges", [])
+    if gaps.get("ranges_truncated", True) or gaps.get("missing") != len(missing):
+        return False
+    return all(any(lo <= k <= hi for lo, hi in ranges) for k in missing)
+
+
 def check_answers(c, a, run, sim, outputs):
     import h5py
     path = os.path.join(run, "recording.h5")
@@ -232,6 +276,7 @@ def check_answers(c, a, run, sim, outputs):
             asked = set(int(x) for x in h5["PlantTruth"]["step"]) if "PlantTruth" in h5 else set()
             asked |= set(int(x) for x in h5["ProbeSensor"]["step"]) if "ProbeSensor" in h5 else set()
             rows = max(asked) + 1 if asked else 0
+        lost = []
         for topic in outputs:
             if topic == "ThrustCommand" and not guided:
                 continue  # GNC thrusts only in a guided approach (the QoS table's writer, when it does)
@@ -258,10 +303,17 @@ def check_answers(c, a, run, sim, outputs):
             if steps != list(range(rows)):
                 missing = sorted(set(range(rows)) - set(steps))
                 dup = len(steps) - len(set(steps))
+                back = sum(1 for x, y in zip(steps, steps[1:]) if y < x)
+                if not dup and not back and recorder_lost(run, topic, histories.get(topic, ""), missing):
+                    lost.append("%s %d" % (topic, len(missing)))
+                    continue
                 return c.fail("%s: steps 0..%d, each once, in order (lockstep: step k in, step k out)" % (topic, rows - 1),
                               "%d samples, %d missing (first %s), %d twice" %
                               (len(steps), len(missing), missing[:1] or "-", dup))
     c.detail = "%d steps; %s" % (rows, ", ".join(outputs))
+    if lost:
+        c.detail += "; lost to a recorder that fell behind, answered all the same (the lockstep plant ran every " \
+                    "row, and it waits for each answer; recording.json reports the gaps): " + ", ".join(lost)
 
 
 def check_reference(c, a, run, sim):

@@ -1,6 +1,7 @@
 #!/bin/sh
 # dock-conformance on one candidate (issue 14, items 2 and 4), judged from its JUnit report:
-# EXPECT "pass" wants every check passed and exit 0; EXPECT CHECK wants exit 1 with CHECK among the
+# EXPECT "pass" wants every check passed and exit 0 (and WORDS in the report, unless -); EXPECT
+# CHECK wants exit 1 with CHECK among the
 # failed test cases and its message containing WORDS (the fault named). Environment variables
 # given as NAME=VALUE before the candidate's role select a negative candidate's fault.
 # $KIT_FLAGS: more flags for dock-conformance (--netns for a Fast DDS candidate, --set ...).
@@ -32,6 +33,8 @@ if int(suite.get("failures")) != len(failed):
 if expect == "pass":
     if rc != 0 or failed:
         sys.exit("FAIL: exit %d, failed %s: the reference candidate must pass every check" % (rc, sorted(failed)))
+    if words != "-" and words not in open(path).read():
+        sys.exit("FAIL: every check passed, but the report does not say '%s'" % words)
     print("ok: every check passed (%d)" % len(cases))
 else:
     if rc != 1 or expect not in failed or words not in failed[expect]:
