@@ -736,7 +736,8 @@ static int declare(void *self, dock_exec *x)
     {DOCK_T_PROBE_SENSOR, all, on_probe},
     {DOCK_T_LATCH_SENSOR, all, on_latch_sensor},
     {DOCK_T_RELNAV_SENSOR, all, on_relnav},
-    {DOCK_T_COMPONENT_HEALTH, all, on_health},
+    {DOCK_T_COMPONENT_HEALTH, all, on_health}, /* last: at the start it vouches for the readers made
+                                                  before it (dock_heard, dds/dock_answer_gate.h) */
   };
   int rc;
   for (size_t i = 0; i < sizeof in / sizeof in[0]; i++) {
