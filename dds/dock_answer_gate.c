@@ -31,15 +31,17 @@ bool dock_sender_in_role(dds_entity_t rd, dds_instance_handle_t writer, dds_enti
   return ok;
 }
 
-/* The participants of the pacing topic's matched writers; returns how many. */
-static int pacer_participants(dds_entity_t pacer_rd, dds_guid_t *pp)
+/* The participants of @p rd's matched writers, and those writers (@p wr, may be NULL); returns
+ * how many. */
+static int writer_participants(dds_entity_t rd, dds_guid_t *pp, dds_instance_handle_t *wr)
 {
   dds_instance_handle_t ih[MAX_PEERS];
-  dds_return_t k = dds_get_matched_publications(pacer_rd, ih, MAX_PEERS);
+  dds_return_t k = dds_get_matched_publications(rd, ih, MAX_PEERS);
   int n = 0;
   for (int i = 0; i < k && i < MAX_PEERS; i++) {
-    dds_builtintopic_endpoint_t *ep = dds_get_matched_publication_data(pacer_rd, ih[i]);
+    dds_builtintopic_endpoint_t *ep = dds_get_matched_publication_data(rd, ih[i]);
     if (ep == NULL) continue;
+    if (wr != NULL) wr[n] = ih[i];
     pp[n++] = ep->participant_key;
     dds_builtintopic_free_endpoint(ep);
   }
@@ -64,7 +66,7 @@ static uint64_t match_counts(const dock_answer_gate *g)
 static bool compute_open(const dock_answer_gate *g)
 {
   dds_guid_t pp[MAX_PEERS];
-  int npp = pacer_participants(g->pacer_rd, pp);
+  int npp = writer_participants(g->pacer_rd, pp, NULL);
   /* no pacing writer matched: nothing is in flight to answer (or it is already in the cache) */
   bool open = npp == 0;
   for (int j = 0; j < npp && !open; j++) {
@@ -81,7 +83,7 @@ int dock_answer_gate_init(dock_answer_gate *g, dds_entity_t pacer_rd, const dds_
   memset(g, 0, sizeof *g);
   g->pacer_rd = pacer_rd;
   dds_guid_t pp[MAX_PEERS];
-  int npp = pacer_participants(pacer_rd, pp);
+  int npp = writer_participants(pacer_rd, pp, NULL);
   for (int i = 0; i < n && g->n_answers < DOCK_T_COUNT; i++) {
     if (outs[i] <= 0) continue;
     bool heard = expected != NULL && expected[i];
@@ -121,9 +123,10 @@ void dock_heard_note(dock_heard *h, dds_entity_t rd, dds_instance_handle_t write
   dds_builtintopic_free_endpoint(ep);
 }
 
-/* A RELIABLE VOLATILE reader: what its writers write before they match it is lost to it. */
-static bool loses_before_match(dds_entity_t rd)
+bool dock_reader_loses_before_match(dds_entity_t rd)
 {
+  dds_subscription_matched_status_t st;
+  if (dds_get_subscription_matched_status(rd, &st) != DDS_RETCODE_OK) return false; /* not a reader */
   dds_qos_t *q = dds_create_qos();
   dds_reliability_kind_t rel = DDS_RELIABILITY_BEST_EFFORT;
   dds_durability_kind_t dur = DDS_DURABILITY_TRANSIENT_LOCAL;
@@ -134,19 +137,14 @@ static bool loses_before_match(dds_entity_t rd)
 
 bool dock_heard_vouches(const dock_heard *h, dds_entity_t e, char *who, size_t len)
 {
-  dds_subscription_matched_status_t st;
-  if (dds_get_subscription_matched_status(e, &st) != DDS_RETCODE_OK || !loses_before_match(e)) return true;
-  dds_instance_handle_t ih[MAX_PEERS];
-  dds_return_t k = dds_get_matched_publications(e, ih, MAX_PEERS);
-  for (int i = 0; i < k && i < MAX_PEERS; i++) {
-    dds_builtintopic_endpoint_t *ep = dds_get_matched_publication_data(e, ih[i]);
-    if (ep == NULL) continue;
-    bool heard = heard_from(h, &ep->participant_key);
-    dds_builtintopic_free_endpoint(ep);
-    if (!heard) {
-      dock_node_writer_name(e, ih[i], who, len);
+  if (!dock_reader_loses_before_match(e)) return true;
+  dds_guid_t pp[MAX_PEERS];
+  dds_instance_handle_t wr[MAX_PEERS];
+  int n = writer_participants(e, pp, wr);
+  for (int i = 0; i < n; i++)
+    if (!heard_from(h, &pp[i])) {
+      dock_node_writer_name(e, wr[i], who, len);
       return false;
     }
-  }
   return true;
 }

@@ -76,6 +76,9 @@ typedef struct dock_heard {
 
 /** Notes the participant of @p writer (matched with our health reader @p rd). */
 void dock_heard_note(dock_heard *h, dds_entity_t rd, dds_instance_handle_t writer);
+/** Whether @p rd is a RELIABLE VOLATILE reader: what its writers write before they match it is
+ *  lost to it (false for a writer). */
+bool dock_reader_loses_before_match(dds_entity_t rd);
 /** Whether every writer matched with @p e is vouched for by @p h; true unless @p e is a RELIABLE
  *  VOLATILE reader. Else the first writer not heard from is named in @p who. */
 bool dock_heard_vouches(const dock_heard *h, dds_entity_t e, char *who, size_t len);

@@ -213,12 +213,9 @@ static dds_entity_t start_health_reader(dock_exec *x)
   if (x->rd_health > 0) return x->rd_health;
   dds_entity_t rd = dock_exec_reader(x, DOCK_T_COMPONENT_HEALTH);
   if (rd > 0) return rd;
-  for (int i = 0; i < x->n_in; i++) {
-    const dock_topic_info *t = dock_topic_info_of(x->in[i].decl.topic);
-    const unsigned f = x->in[i].decl.flags;
-    if ((f & DOCK_IN_REQUIRED) && !(f & DOCK_IN_LIVELINESS_ONLY) && t->reliable && !t->transient_local)
+  for (int i = 0; i < x->n_in; i++)
+    if ((x->in[i].decl.flags & DOCK_IN_REQUIRED) && dock_reader_loses_before_match(x->in[i].rd))
       return dock_node_reader_unattached(&x->n, DOCK_T_COMPONENT_HEALTH);
-  }
   return 0;
 }
 

@@ -1013,11 +1013,12 @@ int dock_node_wait_matched(dock_node *n, const dds_entity_t *ents, int n_ents, d
       return DOCK_OK;
     }
     char tn[64];
-    if (missing_peer >= 0 && !warned && deadline_passed(t0, dock_node_match_warn_after(n))) {
+    const bool warn_now = !warned && deadline_passed(t0, dock_node_match_warn_after(n));
+    if (warn_now && missing_peer >= 0) {
       warned = true;
       dock_node_log_at(n, DOCK_LOG_WARNING, "warning: after %g s %s has not reported RUNNING; still waiting up to %g s",
                        dock_node_match_warn_after(n), dock_component_name(peers[missing_peer]), n->opt.startup_timeout);
-    } else if (missing >= 0 && !warned && deadline_passed(t0, dock_node_match_warn_after(n))) {
+    } else if (warn_now && missing >= 0) {
       /* Once: the usual cause of silent non-communication is a peer that exists but does not
        * match (QoS, type, partition, security, domain): say so long before the timeout. */
       warned = true;

@@ -239,8 +239,8 @@ def recorder_lost(run, topic, history, missing):
     unanswered: a lockstep plant runs period k only once the answers to sample k are in
     (ActuatorCommand, ThrustCommand, LatchStatus), so a complete run had every answer; a KEEP_LAST
     writer replaces what a recorder that stalls has not acknowledged (every writer of that history
-    does, the reference components' too: a sanitized CI run lost the same 460 steps of
-    ActuatorCommand, ProbeSensor and RelNavSensor), and the recorder reports those gaps."""
+    does, the reference components' too: in a sanitized CI run the recorder lost ActuatorCommand,
+    ProbeSensor and RelNavSensor over the same steps), and the recorder reports those gaps."""
     import json
     try:
         rec = json.load(open(os.path.join(run, "recording.json")))
@@ -291,19 +291,17 @@ def check_answers(c, a, run, sim, outputs):
                     return c.fail("one %s sample" % topic, "%d" % len(t))
                 continue
             steps = [int(s) for s in t["step"]]
+            dup = len(steps) - len(set(steps))
+            back = sum(1 for x, y in zip(steps, steps[1:]) if y < x)
             # in real time a step may be skipped; so may the plant's KEEP_LAST sensors at a slow
             # recorder (nobody waits for them there: the recorder's lag, not the plant's fault)
             lossy = a.time == "realtime" or (a.role == "dock-plant" and histories.get(topic, "").startswith("KEEP_LAST"))
             if lossy:
-                dup = len(steps) - len(set(steps))
-                back = sum(1 for x, y in zip(steps, steps[1:]) if y < x)
                 if dup or back:
                     return c.fail("%s: each step at most once, in order" % topic, "%d twice, %d out of order" % (dup, back))
                 continue
             if steps != list(range(rows)):
                 missing = sorted(set(range(rows)) - set(steps))
-                dup = len(steps) - len(set(steps))
-                back = sum(1 for x, y in zip(steps, steps[1:]) if y < x)
                 if not dup and not back and recorder_lost(run, topic, histories.get(topic, ""), missing):
                     lost.append("%s %d" % (topic, len(missing)))
                     continue

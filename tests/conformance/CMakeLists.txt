@@ -45,14 +45,14 @@ conf_add_test(conformance_kit_reference_dock-gnc_guided_passes 115 180 ${KIT} ${
 set_tests_properties(conformance_kit_reference_dock-gnc_guided_passes PROPERTIES FIXTURES_SETUP conformance_matrix)
 set_property(TEST conformance_kit_reference_dock-gnc_guided_passes APPEND PROPERTY ENVIRONMENT
              "KIT_FLAGS=--set approach=guided --set settle_time=6")
-# not in the sanitized build: five sanitized processes at 1 kHz saturate 2 cores, and the
-# controller's 100 ms lease lapsed at step 0 (a fault the check rightly names); docs/testing.md
 # a recorder stalled 1.5 s mid-run loses KEEP_LAST samples (the writers replace what it has not
 # acknowledged): the kit says so and does not blame the candidate, which answered every step
 conf_add_test(conformance_kit_stalled_recorder_not_blamed_on_the_candidate 124 180 ${KIT} ${CONF_WORK}/kit_stalled 124
               dock-latch-monitor dock-latch-monitor lockstep pass "lost to a recorder that fell behind")
 set_property(TEST conformance_kit_stalled_recorder_not_blamed_on_the_candidate APPEND PROPERTY ENVIRONMENT
              "KIT_FLAGS=--stall-recorder 1.5")
+# not in the sanitized build: five sanitized processes at 1 kHz saturate 2 cores, and the
+# controller's 100 ms lease lapsed at step 0 (a fault the check rightly names); docs/testing.md
 if(NOT DOCK_SANITIZE)
   conf_add_test(conformance_kit_reference_impedance_realtime_passes 86 180
                 ${KIT} ${CONF_WORK}/kit_impedance_rt 86 dock-impedance dock-impedance realtime pass -)

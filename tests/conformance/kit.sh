@@ -1,8 +1,8 @@
 #!/bin/sh
 # dock-conformance on one candidate (issue 14, items 2 and 4), judged from its JUnit report:
 # EXPECT "pass" wants every check passed and exit 0 (and WORDS in the report, unless -); EXPECT
-# CHECK wants exit 1 with CHECK among the
-# failed test cases and its message containing WORDS (the fault named). Environment variables
+# CHECK wants exit 1 with CHECK among the failed test cases and its message containing WORDS (the
+# fault named). Environment variables
 # given as NAME=VALUE before the candidate's role select a negative candidate's fault.
 # $KIT_FLAGS: more flags for dock-conformance (--netns for a Fast DDS candidate, --set ...).
 # $IOP_MISSING (the interop tests): Fast DDS is not installed, and the test fails saying so.
