@@ -6,8 +6,17 @@ find_package(Threads REQUIRED)
 find_package(OpenSSL REQUIRED) # the identity certificate's validity (dock_credentials.c)
 # sd_notify: READY, WATCHDOG and STOPPING to systemd in Type=notify units (dock_sd.c)
 pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+# The executor's decisions: pure C, no DDS (dock_exec_core.h)
+add_library(dock_exec_core STATIC dock_exec_core.c)
+target_include_directories(dock_exec_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(dock_node STATIC dock_answer_gate.c dock_qos.c dock_check.c dock_node.c dock_mw_log.c dock_exec.c dock_convert.c
                              dock_fault.c dock_rt_stats.c dock_rt.c dock_credentials.c dock_sd.c)
 target_include_directories(dock_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dock_node PUBLIC dock_idl dock_common dock_plant_sensors dock_latch_monitor dock_gnc
+target_link_libraries(dock_node PUBLIC dock_exec_core dock_idl dock_common dock_plant_sensors dock_latch_monitor dock_gnc
                       CycloneDDS::ddsc Threads::Threads OpenSSL::Crypto PkgConfig::SYSTEMD)
+
+# The executor's decisions, tested without DDS (dock_exec_core.h)
+add_executable(test_dock_exec_core test_dock_exec_core.c)
+target_link_libraries(test_dock_exec_core PRIVATE dock_exec_core dock_common PkgConfig::CUNIT)
+target_include_directories(test_dock_exec_core PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
+add_test(NAME exec_core_unit COMMAND test_dock_exec_core)

@@ -314,14 +314,8 @@ typedef struct sample_head {
   int64_t step;
 } sample_head;
 
-/* ---- Floods: more samples on an input than the control periods that passed warrant ----
- * In a window of FLOOD_WINDOW_NS an input may bring FLOOD_PER_PERIOD samples per control period
- * of the node (its pacer's steps, or the plant's own) plus FLOOD_SLACK; lockstep may run far
- * faster than real time, so the bound counts periods, not seconds. A flood is logged, put in the
- * health and, where the node writes FaultReport, reported as INPUT_FLOOD; once per episode. */
-#define FLOOD_WINDOW_NS 100000000LL
-#define FLOOD_PER_PERIOD 4
-#define FLOOD_SLACK 64
+/* ---- Floods (dock_exec_core.h): logged, put in the health and, where the node writes
+ * FaultReport, reported as INPUT_FLOOD; once per episode. */
 
 /* A writer matched anew (a restarted peer, a rebuilt proxy) may bring its durable history, or
  * answers recomputed from ours, at most a sample per step so far and the newest again: those
@@ -342,31 +336,60 @@ static int64_t history_free(dock_exec *x, dock_exec_input *e, int64_t got)
   return spared;
 }
 
-static void flood_check(dock_exec *x, dock_exec_input *e)
+static void report_flood(dock_exec *x, const char *d)
+{
+  dock_node_log_at(&x->n, DOCK_LOG_WARNING, "%s", d);
+  dock_node_health(&x->n, x->n.state, x->clock_step, 0.0, d);
+  if (x->out[DOCK_T_FAULT_REPORT] > 0)
+    (void)dock_fault_publish(&x->n, x->out[DOCK_T_FAULT_REPORT], Docking_INPUT_FLOOD, x->c->id, x->clock_step,
+                             (double)x->clock_step * x->prm.dt_control, true, false, 0.0, d);
+}
+
+static void flood_check(dock_exec *x, dock_exec_input *e, int64_t samples)
 {
   const dock_topic_info *t = dock_topic_info_of(e->decl.topic);
-  int64_t periods = x->clock_step - e->window_clock + 1;
-  int64_t allowed = FLOOD_PER_PERIOD * (periods > 0 ? periods : 1) + FLOOD_SLACK;
-  if (e->window_samples > allowed && !e->flooding) {
-    e->flooding = true;
+  /* the window judged: a zeroed one opens now (dock_flood_judge) */
+  int64_t start_ns = e->flood.start_ns ? e->flood.start_ns : x->now_ns;
+  int64_t allowed, start_clock = e->flood.start_ns ? e->flood.start_clock : x->clock_step;
+  int64_t in_window = e->flood.samples + samples;
+  dock_flood_verdict v = dock_flood_judge(&e->flood, samples, x->now_ns, x->clock_step, DOCK_FLOOD_PER_PERIOD, &allowed);
+  if (v == DOCK_FLOOD_BEGINS) {
     char d[220];
     snprintf(d, sizeof d, "flood on %s: %lld samples in %lld ms for %lld control periods (at most %lld expected)", t->name,
-             (long long)e->window_samples, (long long)((x->now_ns - e->window_ns) / 1000000), (long long)periods,
+             (long long)in_window, (long long)((x->now_ns - start_ns) / 1000000), (long long)(x->clock_step - start_clock + 1),
              (long long)allowed);
-    dock_node_log(&x->n, "%s", d);
-    dock_node_health(&x->n, x->n.state, x->clock_step, 0.0, d);
-    if (x->out[DOCK_T_FAULT_REPORT] > 0)
-      (void)dock_fault_publish(&x->n, x->out[DOCK_T_FAULT_REPORT], Docking_INPUT_FLOOD, x->c->id, x->clock_step,
-                               (double)x->clock_step * x->prm.dt_control, true, false, 0.0, d);
+    report_flood(x, d);
+  } else if (v == DOCK_FLOOD_ENDS) {
+    dock_node_log(&x->n, "flood on %s over", t->name);
   }
-  if (x->now_ns - e->window_ns >= FLOOD_WINDOW_NS) {
-    if (e->flooding && e->window_samples <= allowed) {
-      e->flooding = false;
-      dock_node_log(&x->n, "flood on %s over", t->name);
+}
+
+/* Another docking's samples, left out by the topics' docking filter before any reader's history
+ * (dock_node.h): the first is named once, a flood of them is reported as one of our own. */
+static void foreign_check(dock_exec *x)
+{
+  for (int id = 0; id < DOCK_T_COUNT; id++) {
+    if (x->n.topics[id] <= 0) continue;
+    uint32_t last_id;
+    uint64_t total = dock_node_foreign_samples(&x->n, (dock_topic_id)id, &last_id);
+    int64_t fresh = (int64_t)(total - x->foreign_seen[id]);
+    if (fresh == 0 && x->foreign_flood[id].samples == 0 && !x->foreign_flood[id].flooding) continue;
+    const char *name = dock_topic_info_of((dock_topic_id)id)->name;
+    if (x->foreign_seen[id] == 0 && fresh > 0)
+      dock_node_log_at(&x->n, DOCK_LOG_WARNING, "%s samples of another docking (newest: docking %u) in docking %u's partition: left out",
+                       name, (unsigned)last_id, (unsigned)x->n.opt.docking_id);
+    x->foreign_seen[id] = total;
+    int64_t start_ns = x->foreign_flood[id].start_ns ? x->foreign_flood[id].start_ns : x->now_ns;
+    int64_t in_window = x->foreign_flood[id].samples + fresh;
+    dock_flood_verdict v = dock_flood_judge(&x->foreign_flood[id], fresh, x->now_ns, x->clock_step, 0, NULL);
+    if (v == DOCK_FLOOD_BEGINS) {
+      char d[220];
+      snprintf(d, sizeof d, "flood on %s of other dockings: %lld samples in %lld ms (newest: docking %u), none expected", name,
+               (long long)in_window, (long long)((x->now_ns - start_ns) / 1000000), (unsigned)last_id);
+      report_flood(x, d);
+    } else if (v == DOCK_FLOOD_ENDS) {
+      dock_node_log(&x->n, "flood on %s of other dockings over", name);
     }
-    e->window_ns = x->now_ns;
-    e->window_samples = 0;
-    e->window_clock = x->clock_step;
   }
 }
 
@@ -459,12 +482,12 @@ static int dispatch_input(dock_exec *x, dock_exec_input *e)
       return DOCK_OK;
     }
     x->taken_ns = dock_now_ns();
-    e->window_samples += got - history_free(x, e, got);
+    int64_t counted = got - history_free(x, e, got);
     int rc = DOCK_OK;
     for (int i = 0; i < got && rc == DOCK_OK; i++) rc = dispatch_one(x, e, buf[i], &info[i]);
     dds_return_loan(e->rd, buf, got);
     if (rc != DOCK_OK) return rc;
-    flood_check(x, e);
+    flood_check(x, e, counted);
     if (dock_now_ns() - t0 > DISPATCH_BUDGET_NS / x->n_in) { /* its share of the round */
       x->inputs_left = true;
       return DOCK_OK;
@@ -697,6 +720,7 @@ static int run_loop(dock_exec *x)
     if (rc != DOCK_OK) return rc;
     poll_watches(x);
     watch_scenario(x);
+    foreign_check(x);
     x->now_ns = dock_now_ns();
     rc = x->c->step(x->self, x);
     if (rc == DOCK_EXEC_DONE) {

@@ -27,6 +27,7 @@
 
 #include "dock_answer_gate.h"
 #include "dock_check.h"
+#include "dock_exec_core.h"
 #include "dock_fault.h"
 #include "dock_node.h"
 
@@ -110,10 +111,7 @@ typedef struct dock_exec_input {
   dock_watch watch;
   int64_t refused;                  /**< [-] samples its check refused */
   dds_instance_handle_t writer;     /**< DOCK_IN_ONE_WRITER: the writer obeyed (0: none yet) */
-  int64_t window_ns;                /**< [ns] start of the flood check's window */
-  int64_t window_samples;           /**< [-] samples taken in it */
-  int64_t window_clock;             /**< [-] the node's clock step at its start */
-  bool flooding;                    /**< [-] a flood is being reported (until a quiet window) */
+  dock_flood_window flood;          /**< the flood check's window (dock_exec_core.h) */
   int32_t writers_matched;          /**< [-] writers matched so far (total_count): a new one may replay its history */
   int64_t history_allowance;        /**< [-] samples a newly matched writer's history may still bring, not counted */
   int64_t history_until_ns;         /**< [ns] monotonic: the allowance ends then */
@@ -161,6 +159,8 @@ struct dock_exec {
   bool gate_on;                     /**< [-] the gate has answers to check (and has not given up) */
   int64_t held_since_ns;            /**< [ns] monotonic: a pacing sample is held since (0: none is) */
   int64_t pacer_held;               /**< [-] times a pacing sample was held (a rejoin) */
+  uint64_t foreign_seen[DOCK_T_COUNT]; /**< [-] another docking's samples of each topic judged so far */
+  dock_flood_window foreign_flood[DOCK_T_COUNT]; /**< their flood check */
   dock_end end;
   char running_detail[192];         /**< the RUNNING health detail (configure may set it) */
   volatile int stop_requested;      /**< dock_exec_request_stop */

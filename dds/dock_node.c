@@ -614,12 +614,44 @@ static dds_listener_t *qos_event_listener(dock_node *n, dock_topic_id id, bool i
   return l;
 }
 
+/* Runs in Cyclone's receive thread (and on our own writes): no lock, no log, two relaxed stores. */
+static bool docking_filter_accepts(const void *sample, void *arg)
+{
+  dock_docking_filter *f = arg;
+  uint32_t docking_id;
+  memcpy(&docking_id, sample, sizeof docking_id); /* every type's first member: @key uint32 docking_id */
+  if (docking_id == f->docking_id) return true;
+  __atomic_fetch_add(&f->foreign, 1, __ATOMIC_RELAXED);
+  __atomic_store_n(&f->last_foreign_id, docking_id, __ATOMIC_RELAXED);
+  return false;
+}
+
+uint64_t dock_node_foreign_samples(const dock_node *n, dock_topic_id id, uint32_t *last_id)
+{
+  const dock_docking_filter *f = &n->filters[id];
+  if (last_id) *last_id = __atomic_load_n(&f->last_foreign_id, __ATOMIC_RELAXED);
+  return __atomic_load_n(&f->foreign, __ATOMIC_RELAXED);
+}
+
 static dds_entity_t topic_of(dock_node *n, dock_topic_id id)
 {
   if (n->topics[id] <= 0) {
     const dock_topic_info *t = dock_topic_info_of(id);
     n->topics[id] = dds_create_topic(n->participant, t->desc, t->name, NULL, NULL);
-    if (n->topics[id] < 0) dock_node_log(n, "cannot create topic %s: %s", t->name, dds_strretcode(n->topics[id]));
+    if (n->topics[id] < 0) {
+      dock_node_log(n, "cannot create topic %s: %s", t->name, dds_strretcode(n->topics[id]));
+      return n->topics[id];
+    }
+    dock_docking_filter *f = &n->filters[id];
+    f->docking_id = n->opt.docking_id;
+    f->foreign = 0;
+    f->last_foreign_id = 0;
+    struct dds_topic_filter filter = {.mode = DDS_TOPIC_FILTER_SAMPLE_ARG, .f = {.sample_arg = docking_filter_accepts}, .arg = f};
+    dds_return_t rc = dds_set_topic_filter_extended(n->topics[id], &filter);
+    if (rc != DDS_RETCODE_OK) {
+      dock_node_log(n, "cannot set the docking filter of topic %s: %s", t->name, dds_strretcode(rc));
+      return rc;
+    }
   }
   return n->topics[id];
 }

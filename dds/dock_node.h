@@ -87,7 +87,23 @@ const char *dock_node_common_usage(void);
 #define DOCK_NODE_MAX_READERS 12
 #define DOCK_NODE_MAX_ENDPOINTS 24
 
+/** The docking filter of one topic (dds_set_topic_filter_extended): its readers keep only samples
+ * of this docking, and the others are counted here. Cyclone 0.10.2 runs it in the receive thread
+ * before a sample reaches a reader's history (before the instance is made), so another docking's
+ * keys never take memory there, and a reliable sample left out counts as delivered (it is
+ * acknowledged, never retried). Every type of the IDL starts with its key docking_id. */
+typedef struct dock_docking_filter {
+  uint32_t docking_id;                  /**< the run's */
+  /* written by the receive thread, read by the node's: __atomic builtins (this header is C++'s too) */
+  uint64_t foreign;                     /**< [-] samples of another docking left out */
+  uint32_t last_foreign_id;             /**< [-] the docking id of the newest one */
+} dock_docking_filter;
+
 struct dock_node;
+/** Samples of topic @p id left out as another docking's so far (the filter's count); @p last_id
+ * (may be NULL) gets the newest one's docking id. */
+uint64_t dock_node_foreign_samples(const struct dock_node *n, dock_topic_id id, uint32_t *last_id);
+
 /** What a QoS-event listener knows of its endpoint (one per endpoint, inside its node). */
 typedef struct dock_qos_event_ctx {
   struct dock_node *n;
@@ -121,6 +137,7 @@ typedef struct dock_node {
   bool (*health_sender_ok)(void *ctx, const Docking_ComponentHealth *h, dds_instance_handle_t writer, bool say);
   void *health_ctx;
   dock_credentials cred;            /**< the DDS Security validity ends of this node (0: none) */
+  dock_docking_filter filters[DOCK_T_COUNT]; /**< the docking filter of each topic made (topics[id]) */
 } dock_node;
 
 /** Install SIGINT/SIGTERM handlers that only set the stop flag. */

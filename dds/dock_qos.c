@@ -75,10 +75,12 @@ dds_qos_t *dock_qos_create(dock_topic_id id, uint32_t docking_id)
     dds_qset_durability_service(q, 0, t->history_depth > 0 ? DDS_HISTORY_KEEP_LAST : DDS_HISTORY_KEEP_ALL,
                                 t->history_depth > 0 ? t->history_depth : DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED,
                                 DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
-  /* Bounded reader resources: a flood of new keys (docking ids) must not grow memory without end;
-   * the depth per key is the history's. (A per-instance sample limit as well would throttle a
-   * reliable writer on any reader that keeps more history than the table, e.g. a KEEP_ALL probe.) */
-  dds_qset_resource_limits(q, DDS_LENGTH_UNLIMITED, DOCK_QOS_MAX_INSTANCES, DDS_LENGTH_UNLIMITED);
+  /* No resource limit: Cyclone 0.10.2 enforces a reader's limit on a reliable sample by retrying the
+   * store in its receive thread for as long as the writer lives, which stops every reader of the
+   * process (issue 28, item 1; docs/security.md). A reader's memory is bounded instead by the
+   * docking filter (dock_node.c: another docking's samples never make an instance) and by the keys
+   * of one docking, which are enums (ComponentHealth's component, FaultReport's kind). */
+  dds_qset_resource_limits(q, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
   if (t->deadline_ms == 0) dds_qset_deadline(q, DDS_INFINITY);
   /* The short leases are MANUAL_BY_TOPIC: each write asserts its writer, and the node's loop
    * asserts the idle ones (dock_live_assert), so a hung loop is a lost writer too. Cyclone renews

@@ -49,10 +49,6 @@ typedef struct dock_topic_info {
   bool lease_manual;                 /**< liveliness MANUAL_BY_TOPIC (each write, and the node's loop when idle, assert it), else AUTOMATIC */
 } dock_topic_info;
 
-/** [-] instances a reader keeps at most: 16 dockings on one domain, each with up to 8 keys
- * (components of ComponentHealth, kinds of FaultReport). The readers' resource limit. */
-#define DOCK_QOS_MAX_INSTANCES 128
-
 /** [ms] how long a KEEP_ALL writer may block on a slow reader before write() fails. */
 #define DOCK_QOS_MAX_BLOCKING_MS 10000
 

@@ -8,9 +8,11 @@ target_include_directories(dock-bad-commander PRIVATE ${CMAKE_CURRENT_BINARY_DIR
 target_link_libraries(dock-bad-commander PRIVATE dock_node)
 add_executable(dock-health-spoofer dock_health_spoofer.c)
 target_link_libraries(dock-health-spoofer PRIVATE dock_node)
+add_executable(dock-foreign-flood dock_foreign_flood.c)
+target_link_libraries(dock-foreign-flood PRIVATE dock_node)
 add_executable(dock-live-probe dock_live_probe.c)
 target_link_libraries(dock-live-probe PRIVATE dock_node)
-set_target_properties(dock-bad-commander dock-health-spoofer dock-live-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+set_target_properties(dock-bad-commander dock-health-spoofer dock-foreign-flood dock-live-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 
 set(DDS_BIN ${CMAKE_BINARY_DIR}/bin)
 set(DDS_TBIN ${CMAKE_BINARY_DIR}/tests)
