@@ -9,10 +9,11 @@ pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 # The executor's decisions: pure C, no DDS (dock_exec_core.h)
 add_library(dock_exec_core STATIC dock_exec_core.c)
 target_include_directories(dock_exec_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-add_library(dock_node STATIC dock_answer_gate.c dock_qos.c dock_check.c dock_node.c dock_mw_log.c dock_exec.c dock_convert.c
-                             dock_fault.c dock_rt_stats.c dock_rt.c dock_credentials.c dock_sd.c)
+add_library(dock_node STATIC dock_log.c dock_mw_log.c dock_qos.c dock_options.c dock_credentials.c dock_participant.c
+                             dock_endpoints.c dock_health.c dock_answer_gate.c dock_gates.c dock_check.c dock_exec.c
+                             dock_fault.c dock_rt_stats.c dock_rt.c dock_sd.c)
 target_include_directories(dock_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dock_node PUBLIC dock_exec_core dock_idl dock_common dock_plant_sensors dock_latch_monitor dock_gnc
+target_link_libraries(dock_node PUBLIC dock_exec_core dock_idl dock_common
                       CycloneDDS::ddsc Threads::Threads OpenSSL::Crypto PkgConfig::SYSTEMD)
 
 # The executor's decisions, tested without DDS (dock_exec_core.h)

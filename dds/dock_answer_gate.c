@@ -3,7 +3,7 @@
 
 #include <string.h>
 
-#include "dock_node.h"
+#include "dock_endpoints.h"
 
 #define MAX_PEERS 16
 

@@ -26,7 +26,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "dds/dds.h"
+#include <dds/dds.h>
 #include "dock_qos.h"
 
 #ifdef __cplusplus

@@ -452,7 +452,8 @@ static int dispatch_one(dock_exec *x, dock_exec_input *e, const void *sample, co
   if (flags & DOCK_IN_LIVELINESS_ONLY) return DOCK_OK;
   if ((flags & DOCK_IN_ONE_WRITER) && !from_pinned_writer(x, e, info->publication_handle)) return DOCK_OK;
   dock_error why = {{0}};
-  bool refused = dock_sample_checks[e->decl.topic](sample, &x->lim, &why) != DOCK_OK;
+  dock_sample_check_fn check = e->decl.check ? e->decl.check : dock_sample_checks[e->decl.topic];
+  bool refused = check(sample, &x->lim, &why) != DOCK_OK;
   if (refused) log_refusal(x, e, &why);
   if (flags & DOCK_IN_PACER) {
     /* a first sample past step 0: this process joined a run under way (a restart); the pacing

@@ -29,7 +29,9 @@
 #include "dock_check.h"
 #include "dock_exec_core.h"
 #include "dock_fault.h"
-#include "dock_node.h"
+#include "dock_endpoints.h"
+#include "dock_gates.h"
+#include "dock_health.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -65,6 +67,10 @@ typedef struct dock_input {
   dock_topic_id topic;
   unsigned flags;
   dock_input_fn on_sample;      /**< may be NULL for DOCK_IN_LIVELINESS_ONLY */
+  /** The check of each sample before @p on_sample: NULL for the framework's (dock_sample_checks:
+   *  every IDL field); a component names its topic owner's domain check here (the plant's
+   *  dock_plant_check_truth_any, the monitor's dock_latch_check_status_any), which includes it. */
+  dock_sample_check_fn check;
 } dock_input;
 
 /** Why a run ended (dock_exec.end), for the component's finish. */

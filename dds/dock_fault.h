@@ -14,7 +14,7 @@
 #include <stdint.h>
 
 #include "dock_fault_topic.h"
-#include "dock_node.h"
+#include "dock_participant.h"
 
 typedef struct dock_watch {
   dds_entity_t rd;

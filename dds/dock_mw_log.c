@@ -9,7 +9,7 @@
 #include <dds/dds.h>
 #include <dds/ddsrt/log.h>
 
-#include "dock_node.h"
+#include "dock_log.h"
 
 typedef struct mw_limiter {
   pthread_mutex_t lock;

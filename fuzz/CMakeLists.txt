@@ -28,7 +28,7 @@ foreach(topic SCENARIO_PARAMS APPROACH_PLAN THRUST_COMMAND ACTUATOR_COMMAND PROB
   target_compile_definitions(dock-fuzz-${lower} PRIVATE FUZZ_TOPIC=DOCK_T_${topic})
   # ddsi_cdrstream.h (Cyclone's CDR validation) pulls in ddsrt atomics, which use GNU asm
   set_target_properties(dock-fuzz-${lower} PROPERTIES C_EXTENSIONS ON)
-  target_link_libraries(dock-fuzz-${lower} PRIVATE dock_node dock_run)
+  target_link_libraries(dock-fuzz-${lower} PRIVATE dock_node dock_run dock_plant_msg dock_latch_msg dock_gnc_msg)
   target_compile_options(dock-fuzz-${lower} PRIVATE ${DOCK_FUZZ_FLAGS})
   target_link_options(dock-fuzz-${lower} PRIVATE ${DOCK_FUZZ_FLAGS})
   list(APPEND DOCK_FUZZ_TARGETS dock-fuzz-${lower})

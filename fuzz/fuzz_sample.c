@@ -22,7 +22,9 @@
 #include <dds/dds.h>
 #include <dds/ddsi/ddsi_cdrstream.h>
 
-#include "dock_convert.h"
+#include "dock_gnc_msg.h"
+#include "dock_latch_msg.h"
+#include "dock_plant_msg.h"
 #include "dock_guidance.h"
 #include "dock_impedance.h"
 #include "dock_latch_monitor.h"
@@ -274,7 +276,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     dock_error err = {{0}};
     int rc;
     /* the very check the executor runs at dispatch: the topic's row */
-    rc = dock_sample_checks[FUZZ_TOPIC](sample, &lim, &err);
+    /* the full check a reader of the topic runs: its owner's domain check where it has one */
+    dock_sample_check_fn check = FUZZ_TOPIC == DOCK_T_PLANT_TRUTH    ? dock_plant_check_truth_any
+                                 : FUZZ_TOPIC == DOCK_T_LATCH_STATUS ? dock_latch_check_status_any
+                                                                     : dock_sample_checks[FUZZ_TOPIC];
+    rc = check(sample, &lim, &err);
     if (rc == DOCK_OK)
       handle(sample);
     else if (err.msg[0] == '\0')

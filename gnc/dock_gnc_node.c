@@ -17,7 +17,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "dock_convert.h"
+#include "dock_gnc_msg.h"
+#include "dock_latch_msg.h"
 #include "dock_design.h"
 #include "dock_guidance.h"
 #include "dock_refine.h"
@@ -178,9 +179,9 @@ static int configure(void *self, dock_exec *x)
   (void)dock_exec_output(x, DOCK_T_SCENARIO_PARAMS, false);
   (void)dock_exec_output(x, DOCK_T_APPROACH_PLAN, false);
   if (g->guided) (void)dock_exec_output(x, DOCK_T_THRUST_COMMAND, true);
-  const dock_input nav = {DOCK_T_RELNAV_SENSOR, DOCK_IN_PACER | DOCK_IN_REQUIRED, on_nav};
-  const dock_input status = {DOCK_T_LATCH_STATUS, DOCK_IN_REQUIRED, on_status};
-  const dock_input fault = {DOCK_T_FAULT_REPORT, 0, on_fault};
+  const dock_input nav = {DOCK_T_RELNAV_SENSOR, DOCK_IN_PACER | DOCK_IN_REQUIRED, on_nav, NULL};
+  const dock_input status = {DOCK_T_LATCH_STATUS, DOCK_IN_REQUIRED, on_status, dock_latch_check_status_any};
+  const dock_input fault = {DOCK_T_FAULT_REPORT, 0, on_fault, NULL};
   int rc;
   if ((rc = dock_exec_input_add(x, &nav)) != DOCK_OK || (rc = dock_exec_input_add(x, &status)) != DOCK_OK ||
       (rc = dock_exec_input_add(x, &fault)) != DOCK_OK)

@@ -10,9 +10,13 @@ dock_export_library(dock_plant_sensors plant_sensors dock_sensors.h dock_loads.h
 
 # The plant node (unit tests: tests/core/test_plant.c; the node's: tests/dds, tests/deploy).
 if(DOCK_WITH_DDS)
+  # the plant's messages: PlantTruth <-> rows and events, and PlantTruth's domain check
+  add_library(dock_plant_msg STATIC dock_plant_msg.c)
+  target_include_directories(dock_plant_msg PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(dock_plant_msg PUBLIC dock_node dock_plant_sensors)
   add_library(dock_plant_node STATIC dock_plant_node.c)
   target_include_directories(dock_plant_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dock_plant_node PUBLIC dock_node dock_command_guard)
+  target_link_libraries(dock_plant_node PUBLIC dock_node dock_command_guard dock_plant_msg dock_latch_msg)
   add_executable(dock-plant dock_plant_main.c)
   target_link_libraries(dock-plant PRIVATE dock_plant_node)
 endif()

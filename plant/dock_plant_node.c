@@ -1,7 +1,7 @@
 /*
  * dock-plant: the plant library (dock_plant_step) as a component. It publishes what the sensors
  * measure (ProbeSensor, LatchSensor, RelNavSensor) and the truth for the recorder (PlantTruth),
- * and integrates each control period with what the command guard (components/command-guard)
+ * and integrates each control period with what the command guard (plant/command-guard)
  * lets the actuator apply. The node only drains, selects, steps and publishes.
  *
  * Lockstep: the order of a period is dock_run.h's, so the trajectory is dock-sim's bit for bit:
@@ -21,7 +21,8 @@
 #include <time.h>
 
 #include "command_guard.h"
-#include "dock_convert.h"
+#include "dock_latch_msg.h"
+#include "dock_plant_msg.h"
 #include "dock_rt_stats.h"
 
 #define MAX_LOGS 10
@@ -430,10 +431,10 @@ static int declare(void *self, dock_exec *x)
 {
   plant_node *pn = self;
   const unsigned cmd = DOCK_IN_REQUIRED | DOCK_IN_WATCH | DOCK_IN_ONE_WRITER;
-  const dock_input act = {DOCK_T_ACTUATOR_COMMAND, cmd, on_act};
-  const dock_input thr = {DOCK_T_THRUST_COMMAND, DOCK_IN_WATCH | DOCK_IN_ONE_WRITER, on_thr};
+  const dock_input act = {DOCK_T_ACTUATOR_COMMAND, cmd, on_act, NULL};
+  const dock_input thr = {DOCK_T_THRUST_COMMAND, DOCK_IN_WATCH | DOCK_IN_ONE_WRITER, on_thr, NULL};
   /* the status is not pinned: a restarted monitor replays the run and takes over at once */
-  const dock_input st = {DOCK_T_LATCH_STATUS, DOCK_IN_REQUIRED | DOCK_IN_WATCH, on_status};
+  const dock_input st = {DOCK_T_LATCH_STATUS, DOCK_IN_REQUIRED | DOCK_IN_WATCH, on_status, dock_latch_check_status_any};
   int rc;
   if ((rc = dock_exec_input_add(x, &act)) != DOCK_OK || (rc = dock_exec_input_add(x, &thr)) != DOCK_OK ||
       (rc = dock_exec_input_add(x, &st)) != DOCK_OK)

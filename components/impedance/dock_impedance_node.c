@@ -49,7 +49,7 @@ static int on_probe(void *self, dock_exec *x, const void *sample, const dock_err
 static int declare(void *self, dock_exec *x)
 {
   (void)self;
-  const dock_input probe = {DOCK_T_PROBE_SENSOR, DOCK_IN_PACER | DOCK_IN_REQUIRED, on_probe};
+  const dock_input probe = {DOCK_T_PROBE_SENSOR, DOCK_IN_PACER | DOCK_IN_REQUIRED, on_probe, NULL};
   int rc = dock_exec_input_add(x, &probe);
   (void)dock_exec_output(x, DOCK_T_ACTUATOR_COMMAND, true);
   return rc;

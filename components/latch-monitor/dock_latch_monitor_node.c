@@ -13,7 +13,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "dock_convert.h"
+#include "dock_latch_msg.h"
 #include "dock_latch_monitor.h"
 
 typedef struct mon_node {
@@ -141,8 +141,8 @@ static void report_controller(mon_node *m, dock_exec *x, int change, double sile
 static int declare(void *self, dock_exec *x)
 {
   (void)self;
-  const dock_input latch = {DOCK_T_LATCH_SENSOR, DOCK_IN_PACER | DOCK_IN_REQUIRED, on_latch};
-  const dock_input act = {DOCK_T_ACTUATOR_COMMAND, DOCK_IN_LIVELINESS_ONLY, NULL};
+  const dock_input latch = {DOCK_T_LATCH_SENSOR, DOCK_IN_PACER | DOCK_IN_REQUIRED, on_latch, NULL};
+  const dock_input act = {DOCK_T_ACTUATOR_COMMAND, DOCK_IN_LIVELINESS_ONLY, NULL, NULL};
   int rc;
   if ((rc = dock_exec_input_add(x, &latch)) != DOCK_OK || (rc = dock_exec_input_add(x, &act)) != DOCK_OK) return rc;
   (void)dock_exec_output(x, DOCK_T_LATCH_STATUS, true);

@@ -10,6 +10,6 @@ target_link_libraries(dock_h5_record PUBLIC dock_node dock_idl_fields ${HDF5_HL_
 add_library(dock_recorder_node STATIC dock_recorder_node.c rx_log.c)
 target_include_directories(dock_recorder_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(dock_recorder_node PRIVATE ${HDF5_DEFINITIONS})
-target_link_libraries(dock_recorder_node PUBLIC dock_h5_record dock_node dock_output)
+target_link_libraries(dock_recorder_node PUBLIC dock_h5_record dock_node dock_output dock_plant_msg dock_latch_msg)
 add_executable(dock-recorder dock_recorder_main.c)
 target_link_libraries(dock-recorder PRIVATE dock_recorder_node)

@@ -45,7 +45,9 @@
 
 #include "dock_recorder_node.h"
 
-#include "dock_convert.h"
+#include "dock_gnc_msg.h"
+#include "dock_latch_msg.h"
+#include "dock_plant_msg.h"
 #include "dock_output.h"
 #include "dock_scenario_text.h"
 #include "h5_record.h"
@@ -726,17 +728,17 @@ static int declare(void *self, dock_exec *x)
    * recorded; ThrustCommand's writer exists only in a guided approach. */
   const unsigned all = DOCK_IN_KEEP_ALL | DOCK_IN_REQUIRED;
   const dock_input in[] = {
-    {DOCK_T_PLANT_TRUTH, DOCK_IN_PACER | all, on_truth},
-    {DOCK_T_LATCH_STATUS, all, on_status},
-    {DOCK_T_FAULT_REPORT, all, on_fault},
-    {DOCK_T_ACTUATOR_COMMAND, all, on_command}, /* every command the plant may apply is logged */
-    {DOCK_T_SCENARIO_PARAMS, all, on_scenario},
-    {DOCK_T_APPROACH_PLAN, all, on_plan},
-    {DOCK_T_THRUST_COMMAND, DOCK_IN_KEEP_ALL, on_thrust},
-    {DOCK_T_PROBE_SENSOR, all, on_probe},
-    {DOCK_T_LATCH_SENSOR, all, on_latch_sensor},
-    {DOCK_T_RELNAV_SENSOR, all, on_relnav},
-    {DOCK_T_COMPONENT_HEALTH, all, on_health}, /* last: at the start it vouches for the readers made
+    {DOCK_T_PLANT_TRUTH, DOCK_IN_PACER | all, on_truth, dock_plant_check_truth_any},
+    {DOCK_T_LATCH_STATUS, all, on_status, dock_latch_check_status_any},
+    {DOCK_T_FAULT_REPORT, all, on_fault, NULL},
+    {DOCK_T_ACTUATOR_COMMAND, all, on_command, NULL}, /* every command the plant may apply is logged */
+    {DOCK_T_SCENARIO_PARAMS, all, on_scenario, NULL},
+    {DOCK_T_APPROACH_PLAN, all, on_plan, NULL},
+    {DOCK_T_THRUST_COMMAND, DOCK_IN_KEEP_ALL, on_thrust, NULL},
+    {DOCK_T_PROBE_SENSOR, all, on_probe, NULL},
+    {DOCK_T_LATCH_SENSOR, all, on_latch_sensor, NULL},
+    {DOCK_T_RELNAV_SENSOR, all, on_relnav, NULL},
+    {DOCK_T_COMPONENT_HEALTH, all, on_health, NULL}, /* last: at the start it vouches for the readers made
                                                   before it (dock_heard, dds/dock_answer_gate.h) */
   };
   int rc;

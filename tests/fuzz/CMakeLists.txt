@@ -4,13 +4,13 @@
 
 # The sample checks: what each kind of bad sample is refused for.
 dock_add_cunit_test(test_sample_checks test_sample_checks.c)
-target_link_libraries(test_sample_checks PRIVATE dock_node dock_gnc)
+target_link_libraries(test_sample_checks PRIVATE dock_node dock_gnc dock_plant_msg dock_latch_msg dock_gnc_msg)
 target_compile_definitions(test_sample_checks PRIVATE DOCK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_tests_properties(test_sample_checks PROPERTIES TIMEOUT 30 LABELS hardening)
 
 # ... and that they refuse nothing a correct stack sends (coast and guided approaches).
 add_executable(dock-sample-audit dock_sample_audit.c)
-target_link_libraries(dock-sample-audit PRIVATE dock_node)
+target_link_libraries(dock-sample-audit PRIVATE dock_node dock_plant_msg dock_latch_msg dock_gnc_msg)
 set_target_properties(dock-sample-audit PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 foreach(run "coast;95" "guided;96")
   list(GET run 0 kind)

@@ -18,7 +18,9 @@
 
 #include <dds/dds.h>
 
-#include "dock_convert.h"
+#include "dock_gnc_msg.h"
+#include "dock_latch_msg.h"
+#include "dock_plant_msg.h"
 #include "dock_qos.h"
 #include "dock_scenario_text.h"
 
@@ -34,8 +36,8 @@ WRAP(dock_check_actuator_command, Docking_ActuatorCommand)
 WRAP(dock_check_probe_sensor, Docking_ProbeSensor)
 WRAP(dock_check_latch_sensor, Docking_LatchSensor)
 WRAP(dock_check_relnav_sensor, Docking_RelNavSensor)
-WRAP(dock_check_plant_truth, Docking_PlantTruth)
-WRAP(dock_check_latch_status, Docking_LatchStatus)
+WRAP(dock_plant_check_truth, Docking_PlantTruth)
+WRAP(dock_latch_check_status, Docking_LatchStatus)
 WRAP(dock_check_component_health, Docking_ComponentHealth)
 
 static const struct {
@@ -45,8 +47,8 @@ static const struct {
   {DOCK_T_SCENARIO_PARAMS, w_dock_check_scenario_params}, {DOCK_T_APPROACH_PLAN, w_dock_check_approach_plan},
   {DOCK_T_THRUST_COMMAND, w_dock_check_thrust_command},   {DOCK_T_ACTUATOR_COMMAND, w_dock_check_actuator_command},
   {DOCK_T_PROBE_SENSOR, w_dock_check_probe_sensor},       {DOCK_T_LATCH_SENSOR, w_dock_check_latch_sensor},
-  {DOCK_T_RELNAV_SENSOR, w_dock_check_relnav_sensor},     {DOCK_T_PLANT_TRUTH, w_dock_check_plant_truth},
-  {DOCK_T_LATCH_STATUS, w_dock_check_latch_status},       {DOCK_T_COMPONENT_HEALTH, w_dock_check_component_health},
+  {DOCK_T_RELNAV_SENSOR, w_dock_check_relnav_sensor},     {DOCK_T_PLANT_TRUTH, w_dock_plant_check_truth},
+  {DOCK_T_LATCH_STATUS, w_dock_latch_check_status},       {DOCK_T_COMPONENT_HEALTH, w_dock_check_component_health},
 };
 #define N_AUDITED (sizeof audited / sizeof audited[0])
 

@@ -5,7 +5,9 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "dock_convert.h"
+#include "dock_gnc_msg.h"
+#include "dock_latch_msg.h"
+#include "dock_plant_msg.h"
 #include "dock_design.h"
 
 static dock_sample_limits lim;
@@ -148,22 +150,22 @@ static void test_plant_truth_and_status(void)
   s.events._buffer = ev;
   s.events._length = 1;
   s.events._maximum = 2;
-  ACCEPTED(dock_check_plant_truth(&s, &lim, &err));
+  ACCEPTED(dock_plant_check_truth(&s, &lim, &err));
   Docking_PlantTruth b = s;
   b.x[DOCK_PY3] = NAN;
-  REFUSED(dock_check_plant_truth(&b, &lim, &err), "x[8] (y3) = nan");
+  REFUSED(dock_plant_check_truth(&b, &lim, &err), "x[8] = nan");
   b = s;
   b.mode = 5;
-  REFUSED(dock_check_plant_truth(&b, &lim, &err), "mode = 5");
+  REFUSED(dock_plant_check_truth(&b, &lim, &err), "mode = 5");
   b = s;
   ev[0].kind = DOCK_PLANT_EV_KIND_COUNT;
-  REFUSED(dock_check_plant_truth(&b, &lim, &err), "events[0].kind");
+  REFUSED(dock_plant_check_truth(&b, &lim, &err), "events[0].kind");
   ev[0].kind = DOCK_PLANT_EV_CONTACT_BEGIN;
   ev[0].t = 0.2;
-  REFUSED(dock_check_plant_truth(&b, &lim, &err), "events[0].t");
+  REFUSED(dock_plant_check_truth(&b, &lim, &err), "events[0].t");
   ev[0].t = 0.1004;
   b.rejected_commands = -1;
-  REFUSED(dock_check_plant_truth(&b, &lim, &err), "rejected_commands");
+  REFUSED(dock_plant_check_truth(&b, &lim, &err), "rejected_commands");
 
   Docking_LatchStatus st;
   memset(&st, 0, sizeof st);
@@ -179,25 +181,25 @@ static void test_plant_truth_and_status(void)
   sum.has_t_latch = true;
   sum.t_latch = 1.5583;
   dock_conv_status_from_summary(&sum, &st);
-  ACCEPTED(dock_check_latch_status(&st, &lim, &err));
+  ACCEPTED(dock_latch_check_status(&st, &lim, &err));
   Docking_LatchStatus c = st;
   c.verdict = 9;
-  REFUSED(dock_check_latch_status(&c, &lim, &err), "verdict = 9");
+  REFUSED(dock_latch_check_status(&c, &lim, &err), "verdict = 9");
   c = st;
   snprintf(c.verdict_name, sizeof c.verdict_name, "REBOUND");
-  REFUSED(dock_check_latch_status(&c, &lim, &err), "verdict_name 'REBOUND'");
+  REFUSED(dock_latch_check_status(&c, &lim, &err), "verdict_name 'REBOUND'");
   c = st;
   memset(c.verdict_name, 'A', sizeof c.verdict_name);
-  REFUSED(dock_check_latch_status(&c, &lim, &err), "verdict_name: not terminated");
+  REFUSED(dock_latch_check_status(&c, &lim, &err), "verdict_name: not terminated");
   c = st;
   c.t_latch = INFINITY;
-  REFUSED(dock_check_latch_status(&c, &lim, &err), "t_latch = inf");
+  REFUSED(dock_latch_check_status(&c, &lim, &err), "t_latch = inf");
   c = st;
   c.latched = false;
-  REFUSED(dock_check_latch_status(&c, &lim, &err), "latched is false");
+  REFUSED(dock_latch_check_status(&c, &lim, &err), "latched is false");
   c = st;
   c.contacts_before_latch = 3;
-  REFUSED(dock_check_latch_status(&c, &lim, &err), "contacts_before_latch");
+  REFUSED(dock_latch_check_status(&c, &lim, &err), "contacts_before_latch");
 }
 
 static void test_scenario_health_plan(void)

@@ -1,35 +1,8 @@
-/* Library structs <-> IDL samples. */
-#include "dock_convert.h"
+/* The latch monitor's messages (dock_latch_msg.h). */
+#include "dock_latch_msg.h"
 
-#include <float.h>
-#include <math.h>
-#include <stdarg.h>
-#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
-
-void dock_conv_plan(const dock_design *d, Docking_ApproachPlan *s)
-{
-  s->mu_i = d->mu_i;
-  s->mu_c = d->mu_c;
-  s->mu_t = d->mu_t;
-  s->m_i_ef = d->m_i_ef;
-  s->e_I = d->e_I;
-  s->U_post_ratio = d->U_post_ratio;
-  s->t_imp = d->t_imp;
-  s->K_i = d->K_i;
-  s->U_min = d->U_min;
-  s->U_min_anchored = d->U_min_anchored;
-  s->U_cmd = d->U_cmd;
-  s->U_planned = d->U_planned;
-  s->k_p = d->k_p;
-  s->k_d = d->k_d;
-  s->omega_cl = d->omega_cl;
-  s->t_settle = d->t_settle;
-  s->m2_for_e_I = d->m2_for_e_I;
-  s->req1_ok = d->req1_ok;
-  s->req2_ok = d->req2_ok;
-}
 
 #define COPY_SUMMARY(DST, SRC)                                   \
   do {                                                           \
@@ -85,45 +58,22 @@ void dock_conv_obs_from_edge(const Docking_LatchEdge *e, dock_latch_obs *o)
   o->u_rel = e->u_rel;
 }
 
-void dock_conv_truth_from_row(const dock_row *row, Docking_PlantTruth *s)
+int dock_latch_check_status(const Docking_LatchStatus *s, const dock_sample_limits *l, dock_error *err)
 {
-  s->step = row->k;
-  s->t = row->t;
-  memcpy(s->x, row->x, sizeof s->x);
-  s->F_ix = row->F_ix;
-  s->F_iy = row->F_iy;
-  s->F_c = row->F_c;
-  s->F_thr = row->F_thr;
-  s->F_c_applied = row->F_c_applied;
-  s->mode = (int32_t)row->mode;
-  s->cmd_step = row->cmd_step;
+  DOCK_CHK_TRY(dock_check_latch_status_fields(s, l, err));
+  dock_chk c = {"LatchStatus", (long long)s->step, l, err};
+  if (s->verdict < (int32_t)DOCK_LATCH_VERDICT_PENDING || s->verdict > (int32_t)DOCK_LATCH_VERDICT_MODEL_LIMIT)
+    return dock_chk_refuse(&c, "verdict = %d: not a dock_latch_verdict", (int)s->verdict);
+  const char *name = dock_latch_verdict_name((dock_latch_verdict)s->verdict);
+  if (strcmp(s->verdict_name, name) != 0)
+    return dock_chk_refuse(&c, "verdict_name '%s' is not the name of verdict %d (%s)", s->verdict_name, (int)s->verdict, name);
+  bool latched_verdict = s->verdict == (int32_t)DOCK_LATCH_VERDICT_LATCHED_FIRST_IMPACT ||
+                         s->verdict == (int32_t)DOCK_LATCH_VERDICT_LATCHED_MULTIPLE_IMPACTS;
+  if (latched_verdict && !s->latched) return dock_chk_refuse(&c, "verdict %s but latched is false", s->verdict_name);
+  return DOCK_OK;
 }
 
-void dock_conv_row_from_truth(const Docking_PlantTruth *s, dock_row *row)
+int dock_latch_check_status_any(const void *s, const dock_sample_limits *l, dock_error *err)
 {
-  row->k = s->step;
-  row->t = s->t;
-  memcpy(row->x, s->x, sizeof row->x);
-  row->F_ix = s->F_ix;
-  row->F_iy = s->F_iy;
-  row->F_c = s->F_c;
-  row->F_thr = s->F_thr;
-  row->F_c_applied = s->F_c_applied;
-  row->mode = (dock_plant_mode)s->mode;
-  row->cmd_step = s->cmd_step;
+  return dock_latch_check_status((const Docking_LatchStatus *)s, l, err);
 }
-
-void dock_conv_event_to_sample(const dock_plant_event *ev, Docking_PlantEvent *s)
-{
-  s->kind = (int32_t)ev->kind;
-  s->t = ev->t;
-  memcpy(s->x, ev->x, sizeof s->x);
-}
-
-void dock_conv_event_from_sample(const Docking_PlantEvent *s, dock_plant_event *ev)
-{
-  ev->kind = (dock_plant_event_kind)s->kind;
-  ev->t = s->t;
-  memcpy(ev->x, s->x, sizeof ev->x);
-}
-
