@@ -11,7 +11,13 @@ code shared with the C simulator:
           v_in the approach rate at the episode's onset (floored at 1e-12 m/s)
   gate    FREE: contact acts only while p > 0 and y3 < 0; capture at the first instant
           with p >= 0 and y3 >= 0; CAPTURED: bilateral link, F_iy = 0; MODEL_LIMIT at p = r3x
-  control impedance law sampled every dt_control and held (zero-order hold)
+  control impedance law sampled every dt_control and held (zero-order hold), limited to
+          |F_c| <= F_c_max; the load-cell term only with load_cell=ideal (reading + load_cell_bias)
+  start   coast: x1 = x1_0 (default x2_0 - L0, every spring at rest; the paper's literal reading
+          is x1_0 = -L0), everything moving at U; guided: at rest, the tip standoff short of A,
+          GNC thrusting body 1 with (m1 + m2) v_gain (U_cmd - U_rel) within thrust_max, sampled
+          and held like the controller, cut at the gap thrust_cutoff, off once captured, backing
+          away at -U/2 after a rebound and keeping station at the standoff
 
 Every period [t_k, t_k+1] is integrated with solve_ivp (DOP853, rtol 1e-12, atol 1e-14)
 using terminal events for each switching condition of the current phase, restarting
@@ -23,6 +29,8 @@ the solver's dense output and restart from there.
 
 Usage:
   /usr/bin/python3 bench/scipy_peer.py [--set NAME=VALUE ...] [--runs N] [--method DOP853|Radau]
+  /usr/bin/python3 bench/scipy_peer.py --params    (JSON: the names it accepts, and those of
+                                                   dock-sim --help-params it leaves out, with why)
 
 Prints one JSON object on stdout (see bench/README.md). Needs SciPy (Debian's
 /usr/bin/python3 has python3-scipy).
@@ -42,7 +50,7 @@ from scipy.optimize import brentq
 
 DEFAULTS = {
     # chaser
-    "m1": 1500.0, "m2": 40.0, "L0": 0.5, "x2_0": -0.3,
+    "m1": 1500.0, "m2": 40.0, "L0": 0.5, "x2_0": -0.3, "x1_0": None,
     # target
     "m3": 20.0, "m4": 2000.0, "k_t": 360.0, "b_t": 0.0, "l_t": 0.5,
     "k_ty": 100.0, "b_ty": 0.0, "r2y": 0.3, "r3x": 0.1, "theta_deg": 45.0, "x3_0": 0.3,
@@ -50,40 +58,70 @@ DEFAULTS = {
     "K_i": None, "t_imp": None, "e_star": 1.0, "hc_exponent": 1.5,
     # impedance controller
     "m_f": None, "k_f": 513.3, "b_f": None, "dt_control": 1e-3,
-    "control_delay_steps": 0, "F_c_max": None,
-    # approach and run
-    "U": 0.7, "T": 20.0, "settle_time": 3.0,
+    "control_delay_steps": 0, "F_c_max": 10000.0, "load_cell_bias": 0.0,
+    # approach (guided: GNC from the standoff) and run
+    "U": 0.7, "standoff": 1.5, "thrust_max": 300.0, "thrust_cutoff": 0.05, "v_gain": 2.0,
+    "T": 20.0, "settle_time": 3.0,
+}
+# the parameters that take a word, with the words this peer implements (all that dock-sim lists)
+CHOICES = {"contact": ("kv", "hc"), "approach": ("coast", "guided"), "load_cell": ("none", "ideal")}
+# dock-sim --help-params names this peer leaves out on purpose: none changes the plant or the
+# controller of a run given its U. tests/reference/check_peer_params.py fails on a name of
+# --help-params that is neither here nor accepted, so a new parameter cannot slip past the peer.
+ABSENT = {
+    "stroke_max": "a limit judged after the run (OK or FAILS); it changes neither the plant nor the controller",
+    "U_max": "a limit judged after the run (OK or FAILS); it changes neither the plant nor the controller",
+    "plan": "chooses U when none is given; the peer is always given U (its default 0.7 m/s is no plan)",
+    "U_margin": "scales the planned U when none is given; the peer is always given U",
+    "e_I_wanted": "the probe-mass design of dock-design (inverse eq. 23); no run uses it",
 }
 ALIASES = {"theta": "theta_deg", "e*": "e_star", "estar": "e_star", "dt": "dt_control"}
 K_I_DEFAULT = 1e4
 
 
+def fail(msg):
+    """Bad input: one line naming what was wrong, exit 2 (common/dock_exit.h's DOCK_EXIT_USAGE)."""
+    sys.stderr.write(f"scipy_peer: {msg}\n")
+    sys.exit(2)
+
+
 def parse_sets(assignments):
     vals = dict(DEFAULTS)
-    vals["contact"] = "kv"
+    vals.update({name: words[0] for name, words in CHOICES.items()})
     for a in assignments:
         if "=" not in a:
-            sys.exit(f"scipy_peer: --set '{a}': expected NAME=VALUE")
+            fail(f"--set '{a}': expected NAME=VALUE")
         name, text = a.split("=", 1)
         name = ALIASES.get(name.strip(), name.strip())
-        if name in ("contact", "approach"):
-            if text.strip() not in ("kv", "hc", "coast"):
-                sys.exit(f"scipy_peer: {name} = {text}: this peer implements only contact=kv|hc, approach=coast")
-            if name == "contact":
-                vals["contact"] = text.strip()
+        if name in ABSENT:
+            fail(f"{name} is left out of this peer on purpose: {ABSENT[name]}")
+        if name in CHOICES:
+            if text.strip() not in CHOICES[name]:
+                fail(f"{name} = '{text}': expected one of {', '.join(CHOICES[name])}")
+            vals[name] = text.strip()
             continue
-        if name not in vals or name == "contact":
-            sys.exit(f"scipy_peer: unknown parameter '{name}' (known: {', '.join(sorted(vals))})")
+        if name not in vals:
+            fail(f"unknown parameter '{name}' (known: {', '.join(sorted(vals))})")
         try:
             v = float(text)
         except ValueError:
-            sys.exit(f"scipy_peer: {name} = '{text}': not a number")
+            fail(f"{name} = '{text}': not a number")
         if not math.isfinite(v):
-            sys.exit(f"scipy_peer: {name} = '{text}': must be finite")
+            fail(f"{name} = '{text}': must be finite")
         vals[name] = int(v) if name == "control_delay_steps" else v
     if vals["K_i"] is not None and vals["t_imp"] is not None:
-        sys.exit("scipy_peer: K_i and t_imp both given: give one")
+        fail("K_i and t_imp both given: give one")
+    m_f = vals["m2"] if vals["m_f"] is None else vals["m_f"]
+    if vals["load_cell"] == "none" and m_f != vals["m2"]:
+        # without a load cell the law has no force term (eq. 5 needs it unless m_f = m2), as in dock-sim
+        fail(f"m_f = {m_f:g} differs from m2 = {vals['m2']:g}, which needs load_cell=ideal")
     return vals
+
+
+def params_json():
+    """What the drift test compares with dock-sim --help-params."""
+    accepted = sorted(set(DEFAULTS) | set(CHOICES))
+    return {"accepted": accepted, "absent": dict(sorted(ABSENT.items()))}
 
 
 class Plant:
@@ -102,7 +140,7 @@ class Plant:
             self.K_i = K_I_DEFAULT if v["K_i"] is None else v["K_i"]
         e = v["e_star"]
         if not (0.0 < e <= 1.0):
-            sys.exit("scipy_peer: e_star must be in (0, 1]")
+            fail("e_star must be in (0, 1]")
         le = math.log(e)
         self.zeta = (0.0 - le) / math.sqrt(math.pi ** 2 + le ** 2)   # 0 (not -0) for e_star = 1
         self.B_i = 2.0 * self.zeta * math.sqrt(self.K_i * self.mu_i)
@@ -126,11 +164,19 @@ class Plant:
         self.dt = v["dt_control"]
         self.delay = int(v["control_delay_steps"])
         self.F_c_max = v["F_c_max"]
+        self.load_cell = v["load_cell"] == "ideal"     # else the law has no force term (m_f = m2)
+        self.bias = v["load_cell_bias"]
+        self.guided = v["approach"] == "guided"
 
     def initial_state(self):
         v = self.v
-        x2, x3, U = v["x2_0"], v["x3_0"], v["U"]
-        return np.array([x2 - self.L0, U, x2, U, x3, 0.0, x3 + self.l_t, 0.0, -self.r2y, 0.0])
+        x3 = v["x3_0"]
+        if self.guided:                              # at rest, the tip standoff short of A
+            x2 = x3 - v["standoff"]
+            return np.array([x2 - self.L0, 0.0, x2, 0.0, x3, 0.0, x3 + self.l_t, 0.0, -self.r2y, 0.0])
+        x2, U = v["x2_0"], v["U"]
+        x1 = x2 - self.L0 if v["x1_0"] is None else v["x1_0"]
+        return np.array([x1, U, x2, U, x3, 0.0, x3 + self.l_t, 0.0, -self.r2y, 0.0])
 
     # contact force for a phase (NOCONTACT, CONTACT, CONTACT_CLAMPED, CAPTURED)
     def contact_force(self, phase, s):
@@ -148,7 +194,7 @@ class Plant:
     def hc_force(self, p, dp):
         return self.K_i * max(p, 0.0) ** self.n * (1.0 + self.hc_c * dp / self.v_in)
 
-    def rhs(self, phase, F_c):
+    def rhs(self, phase, F_c, F_thr=0.0):
         m1, m2, m3, m4 = self.m1, self.m2, self.m3, self.m4
         k_t, b_t, l_t = self.k_t, self.b_t, self.l_t
         k_ty, b_ty, r2y = self.k_ty, self.b_ty, self.r2y
@@ -171,7 +217,7 @@ class Plant:
             else:
                 F_ix = 0.0
                 F_iy = 0.0
-            return [v1, -F_c / m1,
+            return [v1, (F_thr - F_c) / m1,
                     v2, (F_c - F_ix) / m2,
                     v3, (F_ix - F_t) / m3,
                     v4, F_t / m4,
@@ -256,12 +302,12 @@ def phase_switches(pl, phase, rhs):
     return sw
 
 
-def integrate_piece(pl, phase, F_c, t0, t1, s0, method):
+def integrate_piece(pl, phase, F_c, F_thr, t0, t1, s0, method):
     """Integrate in one phase from t0 towards t1; stop at the first switch.
 
     Returns (t_end, s_end, switch_name or None, extremum samples [(t, s)]).
     """
-    rhs = pl.rhs(phase, F_c)
+    rhs = pl.rhs(phase, F_c, F_thr)
     sw = phase_switches(pl, phase, rhs)
     events = []
     for _, g, d, _dg in sw:
@@ -323,6 +369,42 @@ def integrate_piece(pl, phase, F_c, t0, t1, s0, method):
     return t_end, s_end, which, extrema
 
 
+# ----------------------------------------------------------------------------- guidance
+
+class Guidance:
+    """The guided approach of docs/model.md (section 6), one sample at a time.
+
+    Modes: accelerate (velocity loop to U), coast (thrust cut once the gap x3 - x2 is down to
+    thrust_cutoff, so the impact is free-floating), hold (captured: no thrust), back away
+    (rebound seen: velocity loop to -U/2) and station keep (back at the standoff: loop to 0).
+    """
+
+    def __init__(self, pl):
+        v = pl.v
+        self.pl, self.U = pl, v["U"]
+        self.m_c = pl.m1 + pl.m2
+        self.v_gain, self.thrust_max = v["v_gain"], v["thrust_max"]
+        self.cutoff, self.standoff = v["thrust_cutoff"], v["standoff"]
+        self.mode = "accelerate"
+
+    def loop(self, v_target, u_rel):
+        f = self.m_c * self.v_gain * (v_target - u_rel)
+        return max(-self.thrust_max, min(self.thrust_max, f))
+
+    def step(self, s, captured, rebound_seen):
+        gap, u_rel = s[4] - s[2], chaser_minus_target_com_velocity(self.pl, s)
+        if captured:
+            self.mode = "hold"
+        elif rebound_seen and self.mode != "station_keep":
+            self.mode = "back_away"
+        if self.mode == "accelerate" and gap <= self.cutoff:
+            self.mode = "coast"
+        if self.mode == "back_away" and gap >= self.standoff:
+            self.mode = "station_keep"
+        target = {"accelerate": self.U, "back_away": -0.5 * self.U, "station_keep": 0.0}.get(self.mode)
+        return 0.0 if target is None else self.loop(target, u_rel)
+
+
 # ----------------------------------------------------------------------------- run
 
 def simulate(pl, method="DOP853"):
@@ -343,6 +425,7 @@ def simulate(pl, method="DOP853"):
     y3_peak_after_first = None        # tracked between end of impact 1 and start of impact 2
     tracking_y3 = False
     queue = [0.0] * pl.delay          # control_delay_steps: commands in flight
+    gnc = Guidance(pl) if pl.guided else None
     k = 0
     t = 0.0
 
@@ -354,11 +437,15 @@ def simulate(pl, method="DOP853"):
     while k < k_last:
         t_k = k * dt
         t_next = (k + 1) * dt
-        # controller sample at t_k: impedance law with the load-cell force
-        F_meas, _ = pl.contact_force(phase, s)
-        cmd = (-pl.k_p * (s[2] - s[0] - pl.L0) - pl.k_d * (s[3] - s[1]) + pl.k_fs * F_meas)
-        if pl.F_c_max is not None:
-            cmd = max(-pl.F_c_max, min(pl.F_c_max, cmd))
+        # controller sample at t_k: impedance law, with the load-cell force if there is a load cell
+        cmd = -pl.k_p * (s[2] - s[0] - pl.L0) - pl.k_d * (s[3] - s[1])
+        if pl.load_cell:
+            F_meas, _ = pl.contact_force(phase, s)
+            cmd += pl.k_fs * (F_meas + pl.bias)
+        cmd = max(-pl.F_c_max, min(pl.F_c_max, cmd))
+        # GNC sample at t_k: what it knows of the latch is what the run has seen so far
+        F_thr = gnc.step(s, t_latch is not None,
+                         U_rel_post_first is not None and U_rel_post_first < 0.0) if gnc else 0.0
         if pl.delay:
             queue.append(cmd)
             F_c = queue.pop(0)
@@ -370,7 +457,7 @@ def simulate(pl, method="DOP853"):
             pieces += 1
             if pieces > 1000:
                 raise RuntimeError(f"more than 1000 switches in the period starting at t={t_k}")
-            t_end, s_new, which, extrema = integrate_piece(pl, phase, F_c, t, t_next, s, method)
+            t_end, s_new, which, extrema = integrate_piece(pl, phase, F_c, F_thr, t, t_next, s, method)
             for te, ye in extrema:
                 max_pen = max(max_pen, p_of(ye))
                 note_y3(ye[8])
@@ -450,14 +537,20 @@ def simulate(pl, method="DOP853"):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description="SciPy solve_ivp peer of dock-sim (coast approach, Kelvin-Voigt or Hunt-Crossley)")
+    ap = argparse.ArgumentParser(description="SciPy solve_ivp peer of dock-sim (coast or guided approach, Kelvin-Voigt or Hunt-Crossley)")
     ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
                     help="override a parameter (names as in dock-sim --help-params)")
     ap.add_argument("--runs", type=int, default=1, help="repeat the simulation N times (timing)")
     ap.add_argument("--method", default="DOP853", choices=["DOP853", "Radau"])
+    ap.add_argument("--params", action="store_true",
+                    help="print the parameters accepted and those deliberately left out (JSON), and exit")
     a = ap.parse_args(argv)
+    if a.params:
+        json.dump(params_json(), sys.stdout, indent=1)
+        sys.stdout.write("\n")
+        return 0
     if a.runs < 1:
-        sys.exit("scipy_peer: --runs must be >= 1")
+        fail("--runs must be >= 1")
     pl = Plant(parse_sets(a.set))
     res = None
     t0 = time.perf_counter()
