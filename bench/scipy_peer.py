@@ -121,7 +121,10 @@ def parse_sets(assignments):
 def params_json():
     """What the drift test compares with dock-sim --help-params."""
     accepted = sorted(set(DEFAULTS) | set(CHOICES))
-    return {"accepted": accepted, "absent": dict(sorted(ABSENT.items()))}
+    defaults = {n: v for n, v in DEFAULTS.items() if v is not None}    # None: derived, as in dock-sim
+    defaults["K_i"] = K_I_DEFAULT
+    defaults.update({name: words[0] for name, words in CHOICES.items()})
+    return {"accepted": accepted, "absent": dict(sorted(ABSENT.items())), "defaults": dict(sorted(defaults.items()))}
 
 
 class Plant:
