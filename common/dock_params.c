@@ -36,7 +36,7 @@ static const row table[DOCK_DP_COUNT] = {
   R(L0, "chaser", "m", 0, true, INF, true, "0.5", "probe rest offset x2 - x1"),
   R(x2_0, "chaser", "m", -INF, true, INF, true, "-0.3", "initial probe tip position (coast approach)"),
   R(x1_0, "chaser", "m", -INF, true, INF, true, "x2_0 - L0 (every spring at rest)",
-    "initial base position (coast approach); the paper's literal reading d = x2 - x1, x1(0) = 0 is x2_0 - L0 + 0.3 = -0.5"),
+    "initial base position (coast approach); the paper's literal reading d = x2 - x1, x1(0) = 0 is x1_0 = -L0 (-0.5 for case F)"),
   R(stroke_max, "chaser", "m", 0, true, INF, true, "none (no limit)",
     "user limit on the arm's travel from its rest, abs(x2 - x1 - L0), either way; checked OK or FAILS on each run"),
   R(m3, "target", "kg", 0, true, INF, true, "20", "drogue (with latch) mass"),
