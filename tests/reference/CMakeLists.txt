@@ -1,7 +1,7 @@
 # An independent reference in CI (issue 10, item 8): dock-sim against bench/scipy_peer.py, a SciPy
-# model written from the contract with no code in common, on 18 cases (16 s idle, 62 s seen on a machine loaded 14x): the plant's features,
-# the guided approach, and the paper's case F under both readings of its initial conditions (the
-# contract's and the literal x1_0 = -L0, issue 29). The interpreter
+# model written from the contract with no code in common, on 18 cases (16 s idle, 62 s seen on a
+# machine loaded 14x): the plant's features, the guided approach, and the paper's case F under both
+# readings of its initial conditions (the contract's and the literal x1_0 = -L0, issue 29). The interpreter
 # must have SciPy: Debian's /usr/bin/python3 with python3-scipy (scripts/packages/core.txt); a
 # python3 first on PATH may not (pyenv). A missing SciPy fails the test: it is no reason to skip.
 set(DOCK_SCIPY_PYTHON /usr/bin/python3 CACHE FILEPATH "Python interpreter with SciPy for the reference test")
