@@ -30,6 +30,21 @@ set -eu
 cd "$(dirname "$0")/.."
 root=$PWD
 
+# Every DDS process of the bench runs in a network namespace of its own, benchwt-PID, which also
+# makes its /proc/net/snmp count only the bench's datagrams. nsenter joins only the network
+# namespace (ip netns exec would remount /sys and hide the cgroup mounts of part 5).
+if [ -z "${DOCK_BENCH_NS:-}" ]; then
+  ns=benchwt-$$
+  command -v nsenter >/dev/null 2>&1 && command -v ip >/dev/null 2>&1 || { echo "bench_dds: needs ip and nsenter"; exit 3; }
+  ip netns add "$ns" || { echo "bench_dds: cannot create the network namespace $ns (needs root)"; exit 3; }
+  trap 'ip netns del "$ns" 2>/dev/null' EXIT
+  trap 'exit 3' INT TERM
+  ip -n "$ns" link set lo up
+  rc=0
+  nsenter --net="/var/run/netns/$ns" env DOCK_BENCH_NS="$ns" sh "$0" "$@" || rc=$?
+  exit $rc
+fi
+
 die() { echo "bench_dds: $*"; exit 3; }
 need() { command -v "$1" >/dev/null 2>&1 || die "$1 not found (apt-get install $2; see scripts/packages/bench.txt)"; }
 need cyclictest rt-tests
@@ -103,69 +118,77 @@ part_cyclictest() {
 
 # ---- 2. ddsperf ---------------------------------------------------------------------------------
 
-part_ddsperf() {
-  echo "== 2. ddsperf ping/pong on loopback (domain $domain, 6 s)"
-  CYCLONEDDS_URI="file://$config" timeout 20 /usr/bin/time -f "$time_fmt" -o "$work/pong.time" \
-    ddsperf -i "$domain" -D 7 pong waitset > "$work/pong.txt" 2>&1 &
-  pong=$!; bg="$bg $pong"
-  sleep 0.5
-  CYCLONEDDS_URI="file://$config" timeout 20 /usr/bin/time -f "$time_fmt" -o "$work/ping.time" \
-    ddsperf -i "$domain" -D 6 ping waitset > "$work/ping.txt" 2>&1 || { cat "$work/ping.txt"; die "ddsperf ping failed"; }
-  wait "$pong" || { cat "$work/pong.txt"; die "ddsperf pong failed"; }
-  bg=$(echo "$bg" | sed "s/ $pong//")
-  # "[pid] t  host:peer size S mean .. 50% Xus .. cnt N" per second and peer; ddsperf prints half the
-  # round trip. Median of the per-second medians without the first report; round trips = sum of cnt.
+udp_out() { awk '/^Udp:/ && ++n == 2 {print $5}' /proc/net/snmp; }   # OutDatagrams of this namespace
+poller="/usr/bin/python3 $root/bench/thread_cpu.py"
+
+# ddsperf_run MODE D: ping for D s against a pong, in MODE (listener: the answer is written from
+# Cyclone's receive thread; waitset: from ddsperf's own thread, a second wake-up per hop). Puts
+# dp_MODE_D_{rts,udp} and the thread file $work/dp-MODE-D.threads; the median of the
+# per-second medians (without the first report) in $work/dp-MODE-D.rtt.
+ddsperf_run() {
+  m=$1 D=$2 f="$work/dp-$1-$2"
+  u0=$(udp_out)
+  CYCLONEDDS_URI="file://$config" sh -c "timeout 30 ddsperf -i $domain -D $((D + 1)) pong $m > $f.pong 2>&1 & sleep 0.3
+    timeout 30 ddsperf -i $domain -D $D ping $m > $f.ping 2>&1; s=\$?; wait; exit \$s" &
+  pair=$!; bg="$bg $pair"
+  $poller poll "$pair" "$f.threads" 0.1 &
+  pp=$!
+  wait "$pair" || { cat "$f.ping"; die "ddsperf ping $m failed"; }
+  wait "$pp" || die "thread_cpu.py failed on ddsperf"
+  bg=$(echo "$bg" | sed "s/ $pair//")
+  put "dp_${m}_${D}_udp" $(( $(udp_out) - u0 ))
+  # "[pid] t  host:peer size S mean .. 50% Xus .. cnt N" per second; ddsperf prints half the round trip
   awk '/ 50% / && / cnt / {
       for (i = 1; i <= NF; i++) { if ($i == "cnt") c = $(i + 1); if ($i == "50%") h = $(i + 1) }
-      sub(/us/, "", h); print ++n, 2 * h, c }' "$work/ping.txt" > "$work/rt.txt"
-  med=$(awk '$1 > 1 {print $2}' "$work/rt.txt" | sort -n | awk '{v[NR] = $1} END {if (NR) print v[int((NR + 1) / 2)]}')
-  rts=$(awk '{s += $3} END {print s + 0}' "$work/rt.txt")
-  [ -n "$med" ] && [ "$rts" -gt 0 ] || { cat "$work/ping.txt"; die "ddsperf printed no latency"; }
-  read -r _ pu ps pw pc <<EOF
-$(last_line "$work/ping.time")
-EOF
-  read -r _ qu qs qw qc <<EOF
-$(last_line "$work/pong.time")
-EOF
-  put dp_rtt "$(calc %.1f "$med")"
-  put dp_rate "$(calc %.0f "1e6 / $med")"
-  put dp_rts "$rts"
-  put dp_cpu "$(calc %.1f "($pu + $ps + $qu + $qs) * 1e6 / $rts")"
-  put dp_cs "$(calc %.2f "($pw + $pc + $qw + $qc) / $rts")"
-  echo "median round trip $(get dp_rtt) us -> $(get dp_rate) round trips/s; $rts round trips counted;" \
-       "CPU $(get dp_cpu) us and $(get dp_cs) context switches per round trip (ping + pong)"
+      sub(/us/, "", h); print ++n, 2 * h, c }' "$f.ping" > "$f.rt"
+  put "dp_${m}_${D}_rts" "$(awk '{s += $3} END {print s + 0}' "$f.rt")"
+  awk '$1 > 1 {print $2}' "$f.rt" | sort -n | awk '{v[NR] = $1} END {if (NR) print v[int((NR + 1) / 2)]}' > "$f.rtt"
+}
+
+# ddsperf_mode MODE: a 7 s and a 3 s run, differenced (discovery and the end cancel out)
+ddsperf_mode() {
+  m=$1
+  ddsperf_run "$m" 7; ddsperf_run "$m" 3
+  rts=$(( $(get "dp_${m}_7_rts") - $(get "dp_${m}_3_rts") ))
+  med=$(cat "$work/dp-$m-7.rtt")
+  [ -n "$med" ] && [ "$rts" -gt 1000 ] || { cat "$work/dp-$m-7.ping"; die "ddsperf $m printed no latency"; }
+  put "dp_${m}_rtt" "$(calc %.1f "$med")"
+  put "dp_${m}_rate" "$(calc %.0f "1e6 / $med")"
+  put "dp_${m}_udp" "$(calc %.2f "($(get "dp_${m}_7_udp") - $(get "dp_${m}_3_udp")) / $rts")"
+  $poller diff "$work/dp-$m-7.threads" "$work/dp-$m-3.threads" "$rts" "dp_$m" > "$work/dp-$m.table" 2>> "$work/results" ||
+    die "thread_cpu.py diff failed on ddsperf $m"
+  put "dp_${m}_cpu" "$(get "dp_${m}_all_cpu")"
+  put "dp_${m}_cs" "$(calc %.2f "$(get "dp_${m}_all_vcs") + $(get "dp_${m}_all_ics")")"
+  echo "ddsperf $m: median round trip $(get "dp_${m}_rtt") us -> $(get "dp_${m}_rate") round trips/s; $rts round trips" \
+       "differenced; per round trip: CPU $(get "dp_${m}_cpu") us, $(get "dp_${m}_cs") context switches," \
+       "$(get "dp_${m}_udp") UDP datagrams (ping + pong)"
+  cat "$work/dp-$m.table"
+}
+
+part_ddsperf() {
+  echo "== 2. ddsperf ping/pong on loopback (domain $domain), listener (default) and waitset: 7 s minus 3 s each"
+  ddsperf_mode listener
+  ddsperf_mode waitset
+  # the floor of a request/response step: the faster mode (issue 21)
+  for k in rtt rate cpu cs udp; do put "dp_$k" "$(get "dp_listener_$k")"; done
 }
 
 # ---- 3. lockstep --------------------------------------------------------------------------------
 
-# children_cpu_poll PIDFILE OUT: while dock-launch runs, the children's utime + stime (ticks) at the
-# last poll, each child's last value kept (a lower bound of what they spent)
-children_cpu_poll() {
-  while [ ! -s "$1" ]; do sleep 0.05; [ -e "$work/lockstep.done" ] || [ ! -d "$work" ] && return 0; done
-  while [ ! -e "$work/lockstep.done" ] && [ -d "$work" ]; do
-    { while read -r name pid; do   # launch.pids goes away at the end: errors to /dev/null
-        # fields 14 and 15 (comm has no spaces for our programs)
-        read -r _ _ _ _ _ _ _ _ _ _ _ _ _ ut st _ < "/proc/$pid/stat" || continue
-        echo "$name $((ut + st))" >> "$2"
-      done < "$1"; } 2>/dev/null
-    sleep 0.1
-  done
-}
-
-# lockstep_run LABEL T [FLAGS]: puts LABEL_T_{wall,cpu,cs,step}
+# lockstep_run LABEL T [FLAGS]: puts LABEL_T_{wall,cpu,cs,step,udp}; the threads in $work/ls-LABEL-T.threads
 lockstep_run() {
   label=$1 T=$2; shift 2
   d="$work/ls-$label-$T"; mkdir -p "$d"
-  rm -f "$work/lockstep.done"
-  poll=""
-  if [ "$label" = multi ] && [ "$T" = 20 ]; then
-    children_cpu_poll "$d/out/launch.pids" "$d/poll.txt" & poll=$!; bg="$bg $poll"
-  fi
+  u0=$(udp_out)
   timeout 300 /usr/bin/time -f "$time_fmt" -o "$d/time" "$launch" --domain "$domain" --dds-config "$config" \
-    --time lockstep "$@" --set U=0.7 --set T="$T" --set settle_time="$T" --no-plot --out "$d/out" > "$d/log" 2>&1 ||
-    { touch "$work/lockstep.done"; tail -5 "$d/log"; die "dock-launch lockstep $label T=$T failed"; }
-  touch "$work/lockstep.done"
-  [ -n "$poll" ] && { wait "$poll" || true; bg=$(echo "$bg" | sed "s/ $poll//"); }
+    --time lockstep "$@" --set U=0.7 --set T="$T" --set settle_time="$T" --no-plot --out "$d/out" > "$d/log" 2>&1 &
+  run=$!; bg="$bg $run"
+  $poller poll "$run" "$work/ls-$label-$T.threads" 0.1 &
+  pp=$!
+  wait "$run" || { tail -5 "$d/log"; die "dock-launch lockstep $label T=$T failed"; }
+  bg=$(echo "$bg" | sed "s/ $run//")
+  wait "$pp" || die "thread_cpu.py failed on lockstep $label T=$T"
+  put "${label}_${T}_udp" $(( $(udp_out) - u0 ))
   read -r wall u s w c <<EOF
 $(last_line "$d/time")
 EOF
@@ -173,14 +196,13 @@ EOF
   put "${label}_${T}_wall" "$wall"; put "${label}_${T}_cpu" "$(calc %.3f "$u + $s")"; put "${label}_${T}_cs" $((w + c))
   put "${label}_${T}_step" "${step:-none}"
   verdict=$(grep -o '"verdict"[^,]*' "$d/out/summary.json" 2>/dev/null | head -1 | sed 's/.*: *//' | tr -d '"\t ')
-  echo "$label T=$T: wall $wall s, CPU $(calc %.2f "$u + $s") s, $((w + c)) context switches (all processes), last step ${step:-?}, verdict ${verdict:-?}"
-  if [ -n "$poll" ]; then
-    seen=$(awk -v hz="$hz" '{v[$1] = $2} END {for (k in v) s += v[k]; printf "%.2f", s / hz}' "$d/poll.txt" 2>/dev/null || echo 0)
-    tot=$(calc %.2f "$u + $s")
-    echo "rusage check: the children had used $seen s of CPU at the last poll; /usr/bin/time on dock-launch reports $tot s"
-    awk -v a="$seen" -v b="$tot" 'BEGIN {exit !(a > 0.5 && b >= 0.95 * a)}' ||
-      die "/usr/bin/time on dock-launch ($tot s) does not include its children ($seen s seen in /proc)"
-  fi
+  # the poller sees each thread until it ends: its sum must be most of what rusage says
+  seen=$(awk -F '\t' '{s += $6} END {printf "%.2f", s / 1e9}' "$work/ls-$label-$T.threads")
+  tot=$(calc %.2f "$u + $s")
+  echo "$label T=$T: wall $wall s, CPU $tot s ($seen s seen per thread in /proc), $((w + c)) context switches" \
+       "(all processes), $(get "${label}_${T}_udp") UDP datagrams, last step ${step:-?}, verdict ${verdict:-?}"
+  awk -v a="$seen" -v b="$tot" 'BEGIN {exit !(a > 0.2 && a <= 1.05 * b && a >= 0.8 * b)}' ||
+    die "lockstep $label T=$T: the threads seen in /proc ($seen s) do not add up to rusage's $tot s"
 }
 
 # lockstep_pair LABEL [FLAGS]: T = 20 and T = 2, differenced
@@ -189,14 +211,20 @@ lockstep_pair() {
   lockstep_run "$label" 20 "$@"
   lockstep_run "$label" 2 "$@"
   s20=$(get "${label}_20_step"); s2=$(get "${label}_2_step")
-  if [ "$s20" != none ] && [ "$s2" != none ]; then steps=$((s20 - s2)); else steps=18000; fi
+  [ "$s20" != none ] && [ "$s2" != none ] || die "lockstep $label: the plant printed no 'run over at step N'"
+  steps=$((s20 - s2))
   dw=$(calc %.4f "$(get "${label}_20_wall") - $(get "${label}_2_wall")")
   awk -v d="$dw" 'BEGIN {exit !(d > 0)}' || die "lockstep $label: T=20 took no longer than T=2"
   put "${label}_rate" "$(calc %.0f "$steps / $dw")"
   put "${label}_cpu" "$(calc %.1f "($(get "${label}_20_cpu") - $(get "${label}_2_cpu")) * 1e6 / $steps")"
   put "${label}_cs" "$(calc %.2f "($(get "${label}_20_cs") - $(get "${label}_2_cs")) / $steps")"
-  echo "$label: $steps steps in $dw s -> $(get "${label}_rate") steps/s; CPU $(get "${label}_cpu") us and" \
-       "$(get "${label}_cs") context switches per step (all processes)"
+  put "${label}_udp" "$(calc %.2f "($(get "${label}_20_udp") - $(get "${label}_2_udp")) / $steps")"
+  $poller diff "$work/ls-$label-20.threads" "$work/ls-$label-2.threads" "$steps" "$label" > "$work/ls-$label.table" \
+    2>> "$work/results" || die "thread_cpu.py diff failed on lockstep $label"
+  echo "$label: $steps steps in $dw s -> $(get "${label}_rate") steps/s; per step: CPU $(get "${label}_cpu") us," \
+       "$(get "${label}_cs") context switches ($(get "${label}_all_vcs") voluntary + $(get "${label}_all_ics") involuntary" \
+       "in /proc), $(get "${label}_udp") UDP datagrams (all processes)"
+  cat "$work/ls-$label.table"
 }
 
 part_lockstep() {
