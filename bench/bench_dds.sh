@@ -56,6 +56,16 @@ launch=${DOCK_LAUNCH:-$root/build/bin/dock-launch}
 domain=${DOCK_BENCH_DOMAIN:-78}
 config=${DOCK_BENCH_CONFIG:-$root/deploy/cyclonedds-loopback.xml}
 parts=${DOCK_BENCH_PARTS:-1 2 3 4}
+for a in "$@"; do
+  case $a in
+    --quick) parts="2 3" ;;
+    --cgroup) parts="$parts 5" ;;
+    --load) parts="$parts 6" ;;
+    --levers) parts="$parts 7" ;;
+    --all) parts="1 2 3 4 5 6 7" ;;
+    *) echo "bench_dds: unknown option $a (--quick, --cgroup, --load, --levers, --all)"; exit 3 ;;
+  esac
+done
 rt_cpus=${DOCK_BENCH_RT_CPUS:-}
 work=$(mktemp -d)
 bg=""
@@ -121,12 +131,12 @@ part_cyclictest() {
 udp_out() { awk '/^Udp:/ && ++n == 2 {print $5}' /proc/net/snmp; }   # OutDatagrams of this namespace
 poller="/usr/bin/python3 $root/bench/thread_cpu.py"
 
-# ddsperf_run MODE D: ping for D s against a pong, in MODE (listener: the answer is written from
+# ddsperf_run MODE D [TAG]: ping for D s against a pong, in MODE (listener: the answer is written from
 # Cyclone's receive thread; waitset: from ddsperf's own thread, a second wake-up per hop). Puts
-# dp_MODE_D_{rts,udp} and the thread file $work/dp-MODE-D.threads; the median of the
-# per-second medians (without the first report) in $work/dp-MODE-D.rtt.
+# dp_MODETAG_D_{rts,udp} and the thread file $work/dp-MODETAG-D.threads; the median of the
+# per-second medians (without the first report) in $work/dp-MODETAG-D.rtt.
 ddsperf_run() {
-  m=$1 D=$2 f="$work/dp-$1-$2"
+  m=$1 D=$2 t=${3:-} f="$work/dp-$1${3:-}-$2"
   u0=$(udp_out)
   CYCLONEDDS_URI="file://$config" sh -c "timeout 30 ddsperf -i $domain -D $((D + 1)) pong $m > $f.pong 2>&1 & sleep 0.3
     timeout 30 ddsperf -i $domain -D $D ping $m > $f.ping 2>&1; s=\$?; wait; exit \$s" &
@@ -136,22 +146,25 @@ ddsperf_run() {
   wait "$pair" || { cat "$f.ping"; die "ddsperf ping $m failed"; }
   wait "$pp" || die "thread_cpu.py failed on ddsperf"
   bg=$(echo "$bg" | sed "s/ $pair//")
-  put "dp_${m}_${D}_udp" $(( $(udp_out) - u0 ))
+  put "dp_${m}${t}_${D}_udp" $(( $(udp_out) - u0 ))
   # "[pid] t  host:peer size S mean .. 50% Xus .. cnt N" per second; ddsperf prints half the round trip
   awk '/ 50% / && / cnt / {
       for (i = 1; i <= NF; i++) { if ($i == "cnt") c = $(i + 1); if ($i == "50%") h = $(i + 1) }
       sub(/us/, "", h); print ++n, 2 * h, c }' "$f.ping" > "$f.rt"
-  put "dp_${m}_${D}_rts" "$(awk '{s += $3} END {print s + 0}' "$f.rt")"
+  put "dp_${m}${t}_${D}_rts" "$(awk '{s += $3} END {print s + 0}' "$f.rt")"
   awk '$1 > 1 {print $2}' "$f.rt" | sort -n | awk '{v[NR] = $1} END {if (NR) print v[int((NR + 1) / 2)]}' > "$f.rtt"
 }
 
-# ddsperf_mode MODE: a 7 s and a 3 s run, differenced (discovery and the end cancel out)
+# ddsperf_mode MODE [TAG]: a 7 s and a 3 s run, differenced (discovery and the end cancel out);
+# puts dp_MODETAG_{rtt,rate,tput,udp,cpu,cs}: rate from the median round trip, tput counted
 ddsperf_mode() {
-  m=$1
-  ddsperf_run "$m" 7; ddsperf_run "$m" 3
+  m0=$1 t=${2:-}
+  ddsperf_run "$m0" 7 "$t"; ddsperf_run "$m0" 3 "$t"
+  m=$m0$t
   rts=$(( $(get "dp_${m}_7_rts") - $(get "dp_${m}_3_rts") ))
   med=$(cat "$work/dp-$m-7.rtt")
   [ -n "$med" ] && [ "$rts" -gt 1000 ] || { cat "$work/dp-$m-7.ping"; die "ddsperf $m printed no latency"; }
+  put "dp_${m}_tput" "$(calc %.0f "$rts / 4")"
   put "dp_${m}_rtt" "$(calc %.1f "$med")"
   put "dp_${m}_rate" "$(calc %.0f "1e6 / $med")"
   put "dp_${m}_udp" "$(calc %.2f "($(get "dp_${m}_7_udp") - $(get "dp_${m}_3_udp")) / $rts")"
@@ -160,7 +173,7 @@ ddsperf_mode() {
   put "dp_${m}_cpu" "$(get "dp_${m}_all_cpu")"
   put "dp_${m}_cs" "$(calc %.2f "$(get "dp_${m}_all_vcs") + $(get "dp_${m}_all_ics")")"
   echo "ddsperf $m: median round trip $(get "dp_${m}_rtt") us -> $(get "dp_${m}_rate") round trips/s; $rts round trips" \
-       "differenced; per round trip: CPU $(get "dp_${m}_cpu") us, $(get "dp_${m}_cs") context switches," \
+       "differenced ($(get "dp_${m}_tput")/s); per round trip: CPU $(get "dp_${m}_cpu") us, $(get "dp_${m}_cs") context switches," \
        "$(get "dp_${m}_udp") UDP datagrams (ping + pong)"
   cat "$work/dp-$m.table"
 }
@@ -276,6 +289,8 @@ realtime_run() {
   timeout 120 "$launch" --domain "$domain" --dds-config "$config" --time realtime "$@" \
     --set U=0.7 --set T=20 --set settle_time=20 --no-plot --out "$d/out" > "$d/log" 2>&1 &
   lp=$!; bg="$bg $lp"
+  $poller poll "$lp" "$d/threads" 0.2 &
+  rpp=$!
   i=0
   until grep -q 'dock-plant: RUNNING' "$d/log" 2>/dev/null; do
     kill -0 "$lp" 2>/dev/null || { wait "$lp" || true; tail -5 "$d/log"; die "dock-launch realtime $label ended before the run began"; }
@@ -285,6 +300,8 @@ realtime_run() {
   cyclictest_run "$d/ct.txt"
   wait "$lp" || { tail -5 "$d/log"; die "dock-launch realtime $label failed"; }
   bg=$(echo "$bg" | sed "s/ $lp//")
+  wait "$rpp" || die "thread_cpu.py failed on realtime $label"
+  $poller share "$d/threads" 20 "$label" >> "$work/results"   # each role's CPU, % of one core over the 20 s
   cyclictest_stats "$d/ct.txt" "ct_$label"
   parse_rt "$d/log" "$label"
   echo "$label: $(grep 'dock-plant: realtime:' "$d/log" | tail -n 1 | sed 's/^dock-plant: //')"
@@ -302,13 +319,18 @@ part_realtime() {
   realtime_run fifo80 --rt-priority 80 $cpu_flags
 }
 
+. "$root/bench/bench_dds_more.sh"   # parts 5 (cgroup budgets), 6 (under load), 7 (levers)
+
 for p in $parts; do
   case $p in
     1) part_cyclictest ;;
     2) part_ddsperf ;;
     3) part_lockstep ;;
     4) part_realtime ;;
-    *) die "DOCK_BENCH_PARTS: unknown part $p (1 2 3 4)" ;;
+    5) part_cgroup ;;
+    6) part_load ;;
+    7) part_levers ;;
+    *) die "unknown part $p (1 2 3 4 5 6 7)" ;;
   esac
 done
 
@@ -332,7 +354,8 @@ if has_part 1; then
 else row "cyclictest (machine alone)" "$nr" "" ""; fi
 if has_part 2; then
   row "ddsperf median round trip" "$(get dp_rtt) us ($(get dp_rate) round trips/s)" "the DDS floor" "-"
-  row "ddsperf CPU / context switches per round trip (ping + pong)" "$(get dp_cpu) us / $(get dp_cs)" "the DDS floor" "-"
+  row "ddsperf CPU / context switches / UDP datagrams per round trip (ping + pong), listener" "$(get dp_cpu) us / $(get dp_cs) / $(get dp_udp)" "the DDS floor" "-"
+  row "ddsperf waitset: round trip; CPU / switches / datagrams per round trip" "$(get dp_waitset_rtt) us; $(get dp_waitset_cpu) us / $(get dp_waitset_cs) / $(get dp_waitset_udp)" "a second wake-up per hop" "-"
 else row "ddsperf ping/pong" "$nr" "" ""; fi
 if has_part 3; then
   for m in multi composed; do
@@ -342,7 +365,9 @@ if has_part 3; then
       r=$(get dp_rate); c=$(get dp_cpu)
       verdict "$rate >= 0.5 * $r"; row "$name: steps/s" "$rate = $(calc %.0f "100 * $rate / $r") % of ddsperf's $r round trips/s" ">= 50 %" "$v"
       verdict "$cpu <= 3 * $c"; row "$name: CPU per step (all processes)" "$cpu us = $(calc %.1f "$cpu / $c")x ddsperf's $c us" "<= 3x" "$v"
-      row "$name: context switches per step" "$cs" "ddsperf: $(get dp_cs) per round trip" "-"
+      row "$name: context switches per step (voluntary + involuntary)" "$cs ($(get ${m}_all_vcs) + $(get ${m}_all_ics))" "ddsperf: $(get dp_cs) per round trip" "-"
+      row "$name: UDP datagrams per step" "$(get ${m}_udp)" "ddsperf: $(get dp_udp) per round trip; floor 4 (docs/lockstep.md)" "-"
+      row "$name: CPU per step in receive / tev / component threads" "$(get ${m}_all_recv_cpu || echo 0) / $(get ${m}_all_tev_cpu || echo 0) / $(get ${m}_all_own_cpu || echo 0) us" "per role: the table above" "-"
     else
       row "$name: steps/s, CPU, context switches per step" "$rate, $cpu us, $cs" "ddsperf $nr" ""
     fi
@@ -363,4 +388,18 @@ if has_part 4; then
     row "$name: period-start jitter p50 / p99 / max" "$(get ${m}_jit_p50) / $(get ${m}_jit_p99) / $(get ${m}_jit_max) us" "cyclictest alongside: $(get ct_${m}_p50) / $(get ct_${m}_p99) / $(get ct_${m}_max) us" "-"
   done
 else row "realtime case F" "$nr" "" ""; fi
+if has_part 5; then
+  for r in $cg_roles; do
+    row "budget: $r (SCHED_FIFO 50, cpu.rt_period_us 1000)" "fits in $(get cg_${r}_fit) % of one core (uses $(get cg_${r}_use) %)" "no deadline miss beyond the unrestricted run's $(get cg_excess) over cyclictest" "-"
+  done
+fi
+if has_part 6; then
+  verdict "$(get load_ls) >= $(get load_dp)"
+  row "under stress-ng --cpu 2: rate kept (loaded / alone)" "lockstep $(get load_ls), ddsperf $(get load_dp)" "lockstep slows no more than ddsperf" "$v"
+fi
+if has_part 7; then
+  for l in base no_recorder one_recv_thread hb_1s hb_10ms base_again; do
+    row "lever $l: steps/s; CPU, datagrams per step" "$(get lv_${l}_rate); $(get lv_${l}_cpu) us, $(get lv_${l}_udp)" "base, first and last" "-"
+  done
+fi
 exit $status

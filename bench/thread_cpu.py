@@ -18,7 +18,8 @@
 The role is the program's name (argv[0]'s basename; ddsperf-ping, ddsperf-pong); /usr/bin/time, timeout and the shells are
 left out. Thread kinds: recv (Cyclone's recvUC / recv / recvMC: the receive threads), tev (timed
 events: heartbeats, acks, lease), dq (delivery queues dq.*), own (the process's main thread, and in
-a composed process the threads that carry the process's own name: the components), other (named).
+a composed process the threads that carry the process's own name: dock-launch/COMPONENT, the
+components, in the order tools/dock_compose.c makes them), other (named: gc).
 Exit status: 0; 2 bad arguments; 3 a file missing or unreadable.
 """
 import os
@@ -98,6 +99,22 @@ def sample(pids, seen):
                                    int(f["voluntary_ctxt_switches"]), int(f["nonvoluntary_ctxt_switches"]))
 
 
+COMPOSED = ("signals", "dock-gnc", "dock-impedance", "dock-latch-monitor", "dock-plant", "dock-recorder")
+
+
+def name_composed(seen):
+    """dock-launch --composed: its unnamed threads are, in the order they are made (tools/dock_compose.c),
+    the signal thread and the components; each gets the role dock-launch/COMPONENT. Cyclone's threads,
+    one set for the process, keep the role dock-launch. Any other count of unnamed threads: no roles."""
+    for pid in {p for (p, _), v in seen.items() if v[0] == "dock-launch"}:
+        tids = sorted(t for (p, t), v in seen.items() if p == pid and t != pid and v[1] == "dock-launch")
+        if len(tids) != len(COMPOSED):
+            continue
+        for t, name in zip(tids, COMPOSED):
+            v = seen[(pid, t)]
+            seen[(pid, t)] = ("dock-launch/" + name,) + v[1:]
+
+
 def poll(root, out, interval):
     seen, pids, last_scan = {}, [], 0.0
     while os.path.exists("/proc/%d" % root):
@@ -106,6 +123,7 @@ def poll(root, out, interval):
             pids, last_scan = children_of(root), now
         sample(pids, seen)
         time.sleep(interval)
+    name_composed(seen)
     tmp = out + ".tmp"
     with open(tmp, "w") as f:
         for (pid, tid), (role, comm, kind, ns, vcs, ics) in sorted(seen.items()):
