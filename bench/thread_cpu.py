@@ -144,8 +144,8 @@ def load(path):
     return agg, names
 
 
-def z(x):
-    return 0.0 if abs(x) < 0.005 else x
+def z(x, res=0.005):
+    return 0.0 if abs(x) < res else x
 
 
 def diff(long_path, short_path, steps, prefix):
@@ -155,7 +155,7 @@ def diff(long_path, short_path, steps, prefix):
     for key, l in la.items():
         s = sa.get(key, [0, 0, 0, 0])
         # a difference below the print resolution is 0 (no "-0.00")
-        per[key] = [z((l[0] - s[0]) / 1e3 / steps), z((l[1] - s[1]) / steps), z((l[2] - s[2]) / steps), l[3]]
+        per[key] = [z((l[0] - s[0]) / 1e3 / steps, 0.05), z((l[1] - s[1]) / steps), z((l[2] - s[2]) / steps), l[3]]
     for (role, kind), v in list(per.items()):
         a = per.setdefault(("all", kind), [0.0, 0.0, 0.0, 0])
         for i in range(4):
