@@ -60,11 +60,11 @@ part_cgroup() {
        "a budget passes with at most $ex misses beyond its own cyclictest's"
   for r in $cg_roles; do
     use=$(get "cgbase_${r}_pct" || echo 0)
-    n=0; found=""
+    n=0; found=""; tried=none
     for q in $cg_ladder; do
       awk -v q="$q" -v u="$use" 'BEGIN {exit !(q >= u)}' || continue   # below its mean use it cannot keep up
       [ $n -lt "$cg_tries" ] || break
-      n=$((n + 1))
+      n=$((n + 1)); tried=$q
       w=$(cg_role "$r" "$q")
       realtime_run "cg-$r-$q" --rt-priority 50 --replace "$r=$w"
       put "cgtry_${r}_$q" "$(get "cg-$r-${q}_misses")/$(get "ct_cg-$r-${q}_late500")"
@@ -72,8 +72,8 @@ part_cgroup() {
     done
     put "cg_${r}_use" "$use"
     put "cg_${r}_fit" "${found:-none}"
-    put "cg_${r}_last" "${q:-none}"
-    echo "$r: uses $use % of one core unrestricted; fits in ${found:-(none of the $n budgets tried, up to $q)} %"
+    put "cg_${r}_last" "$tried"
+    echo "$r: uses $use % of one core unrestricted; fits in ${found:-(none of the $n budgets tried, up to $tried)} %"
   done
   cg_cleanup
 }
