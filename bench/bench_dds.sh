@@ -18,6 +18,10 @@
 #     Targets: misses <= that cyclictest's wake-ups later than half a period (500 us);
 #     latency p99 <= that cyclictest's p99 + 2 x ddsperf's median round trip.
 # A Markdown table of every figure with its baseline or target and met / not met ends the output.
+# Per step and per round trip also: UDP datagrams (this bench's own network namespace benchwt-PID),
+# context switches and CPU per role and thread kind (bench/thread_cpu.py), ddsperf in listener and
+# waitset modes. Options: --quick (parts 2 3), --cgroup (5: CPU budget per role, bench_dds_more.sh),
+# --load (6: beside stress-ng --cpu 2), --levers (7: Cyclone settings, no recorder), --all.
 #
 # Every DDS process uses deploy/cyclonedds-loopback.xml (DOCK_BENCH_CONFIG to change); every step
 # is bounded by timeout; about 100 s in all. Environment: DOCK_BENCH_DOMAIN (78), DOCK_BENCH_PARTS
