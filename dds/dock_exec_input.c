@@ -1,0 +1,341 @@
+/* The executor's inputs (dock_exec_impl.h): take, check, obey one writer, floods, health, scenario. */
+#include "dock_exec_impl.h"
+
+#include <errno.h>
+#include <pthread.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "dock_cli.h"
+#include "dock_version.h"
+#include "dock_rt.h"
+#include "dock_sd.h"
+#include "dock_scenario_text.h"
+
+/* ---- The inputs: take, check, dispatch ---- */
+
+/* Every sample type of the IDL starts with its key docking_id; the sensors and commands with
+ * docking_id, step. */
+typedef struct sample_head {
+  uint32_t docking_id;
+  int64_t step;
+} sample_head;
+
+/* A pacing sample is left in the reader's cache while the participant that sent it cannot hear
+ * the answer yet; after PACER_REJOIN_NS it is answered anyway (the asker then times out, named). */
+static bool hold_pacer(dock_exec *x, const dock_exec_input *e)
+{
+  if (!(e->decl.flags & DOCK_IN_PACER) || !x->gate_on) return false;
+  const dock_topic_info *t = dock_topic_info_of(e->decl.topic);
+  if (dock_answer_gate_open(&x->gate)) {
+    if (x->held_since_ns != 0)
+      dock_node_log_at(&x->n, DOCK_LOG_NOTICE, "%s can hear our answers again after %.1f ms: answering its %s",
+                       t->writers, (double)(x->now_ns - x->held_since_ns) * 1e-6, t->name);
+    x->held_since_ns = 0;
+    return false;
+  }
+  if (x->held_since_ns == 0) {
+    x->held_since_ns = x->now_ns;
+    x->pacer_held++;
+    dock_node_log_at(&x->n, DOCK_LOG_NOTICE, "holding %s: %s does not read our answers yet (starting or rejoining)",
+                     t->name, t->writers);
+  } else if (x->now_ns - x->held_since_ns > PACER_REJOIN_NS) {
+    dock_node_log(&x->n, "%s still does not read our answers after %.0f s: answering its %s anyway", t->writers,
+                  PACER_REJOIN_NS * 1e-9, t->name);
+    x->gate_on = false;
+    return false;
+  }
+  return true;
+}
+
+/* ---- Floods (dock_exec_core.h): logged, put in the health and, where the node writes
+ * FaultReport, reported as INPUT_FLOOD; once per episode. */
+
+/* A writer matched anew (a restarted peer, a rebuilt proxy) may bring its durable history, or
+ * answers recomputed from ours, at most a sample per step so far and the newest again: those
+ * samples are no flood. They are taken off the count as they come, for HISTORY_GRACE_NS after
+ * the match (a sanitized build took 150 ms over the 1150 of a restarted monitor). */
+#define HISTORY_GRACE_NS 3000000000LL
+static int64_t history_free(dock_exec *x, dock_exec_input *e, int64_t got)
+{
+  dds_subscription_matched_status_t m;
+  if (dds_get_subscription_matched_status(e->rd, &m) == DDS_RETCODE_OK && m.total_count > (uint32_t)e->writers_matched) {
+    e->history_allowance += (int64_t)(m.total_count - (uint32_t)e->writers_matched) * (x->clock_step + 2);
+    e->history_until_ns = x->taken_ns + HISTORY_GRACE_NS;
+    e->writers_matched = (int32_t)m.total_count;
+  }
+  if (x->taken_ns > e->history_until_ns) e->history_allowance = 0;
+  int64_t spared = got < e->history_allowance ? got : e->history_allowance;
+  e->history_allowance -= spared;
+  return spared;
+}
+
+static void report_flood(dock_exec *x, const char *d)
+{
+  dock_node_log_at(&x->n, DOCK_LOG_WARNING, "%s", d);
+  dock_node_health(&x->n, x->n.state, x->clock_step, 0.0, d);
+  if (x->out[DOCK_T_FAULT_REPORT] > 0)
+    (void)dock_fault_publish(&x->n, x->out[DOCK_T_FAULT_REPORT], Docking_INPUT_FLOOD, x->c->id, x->clock_step,
+                             (double)x->clock_step * x->prm.dt_control, true, false, 0.0, d);
+}
+
+static void flood_check(dock_exec *x, dock_exec_input *e, int64_t samples)
+{
+  const dock_topic_info *t = dock_topic_info_of(e->decl.topic);
+  /* the window judged: a zeroed one opens now (dock_flood_judge) */
+  int64_t start_ns = e->flood.start_ns ? e->flood.start_ns : x->now_ns;
+  int64_t allowed, start_clock = e->flood.start_ns ? e->flood.start_clock : x->clock_step;
+  int64_t in_window = e->flood.samples + samples;
+  dock_flood_verdict v = dock_flood_judge(&e->flood, samples, x->now_ns, x->clock_step, DOCK_FLOOD_PER_PERIOD, &allowed);
+  if (v == DOCK_FLOOD_BEGINS) {
+    char d[220];
+    snprintf(d, sizeof d, "flood on %s: %lld samples in %lld ms for %lld control periods (at most %lld expected)", t->name,
+             (long long)in_window, (long long)((x->now_ns - start_ns) / 1000000), (long long)(x->clock_step - start_clock + 1),
+             (long long)allowed);
+    report_flood(x, d);
+  } else if (v == DOCK_FLOOD_ENDS) {
+    dock_node_log(&x->n, "flood on %s over", t->name);
+  }
+}
+
+/* Another docking's samples, left out by the topics' docking filter before any reader's history
+ * (dock_node.h): the first is named once, a flood of them is reported as one of our own. */
+void dock_x_foreign_check(dock_exec *x)
+{
+  for (int id = 0; id < DOCK_T_COUNT; id++) {
+    if (x->n.topics[id] <= 0) continue;
+    uint32_t last_id;
+    uint64_t total = dock_node_foreign_samples(&x->n, (dock_topic_id)id, &last_id);
+    int64_t fresh = (int64_t)(total - x->foreign_seen[id]);
+    if (fresh == 0 && x->foreign_flood[id].samples == 0 && !x->foreign_flood[id].flooding) continue;
+    const char *name = dock_topic_info_of((dock_topic_id)id)->name;
+    if (x->foreign_seen[id] == 0 && fresh > 0)
+      dock_node_log_at(&x->n, DOCK_LOG_WARNING, "%s samples of another docking (newest: docking %u) in docking %u's partition: left out",
+                       name, (unsigned)last_id, (unsigned)x->n.opt.docking_id);
+    x->foreign_seen[id] = total;
+    int64_t start_ns = x->foreign_flood[id].start_ns ? x->foreign_flood[id].start_ns : x->now_ns;
+    int64_t in_window = x->foreign_flood[id].samples + fresh;
+    dock_flood_verdict v = dock_flood_judge(&x->foreign_flood[id], fresh, x->now_ns, x->clock_step, 0, NULL);
+    if (v == DOCK_FLOOD_BEGINS) {
+      char d[220];
+      snprintf(d, sizeof d, "flood on %s of other dockings: %lld samples in %lld ms (newest: docking %u), none expected", name,
+               (long long)in_window, (long long)((x->now_ns - start_ns) / 1000000), (unsigned)last_id);
+      report_flood(x, d);
+    } else if (v == DOCK_FLOOD_ENDS) {
+      dock_node_log(&x->n, "flood on %s of other dockings over", name);
+    }
+  }
+}
+
+static void log_refusal(dock_exec *x, dock_exec_input *e, const dock_error *why)
+{
+  x->n.rejected_inputs++;
+  e->refused++;
+  if (e->refused <= MAX_REFUSAL_LOGS)
+    dock_node_log(&x->n, "%s%s", why->msg, e->refused == MAX_REFUSAL_LOGS ? " (further refusals only counted)" : "");
+}
+
+bool dock_x_refused_before(const dock_exec_input *e, dds_instance_handle_t w)
+{
+  for (int i = 0; i < e->n_refused_writers && i < 8; i++)
+    if (e->refused_writers[i] == w) return true;
+  return false;
+}
+
+/* DOCK_IN_ONE_WRITER: is this sample from the writer obeyed? The first writer heard is pinned
+ * until it is no longer matched or not alive (a restarted controller is a new writer); a writer
+ * refused once is never obeyed later, so a second writer cannot take over when the real one's
+ * lease lapses on a loaded machine. */
+static bool from_pinned_writer(dock_exec *x, dock_exec_input *e, dds_instance_handle_t from)
+{
+  const dock_topic_info *t = dock_topic_info_of(e->decl.topic);
+  char who[96];
+  if (e->writer == from) return true;
+  dds_builtintopic_endpoint_t *old = e->writer ? dds_get_matched_publication_data(e->rd, e->writer) : NULL;
+  if (old == NULL && !dock_x_refused_before(e, from)) {
+    e->writer = from;
+    dock_node_writer_name(e->rd, from, who, sizeof who);
+    dock_node_log(&x->n, "%s: obeying the writer of %s", t->name, who);
+    return true;
+  }
+  if (old != NULL) dds_builtintopic_free_endpoint(old);
+  if (!dock_x_refused_before(e, from)) e->refused_writers[e->n_refused_writers++ % 8] = from;
+  x->n.rejected_inputs++;
+  if (e->foreign++ == 0) {
+    char d[200];
+    dock_node_writer_name(e->rd, from, who, sizeof who);
+    snprintf(d, sizeof d, "a second writer of %s (%s) is refused: only one writer is obeyed", t->name, who);
+    dock_node_log(&x->n, "%s (further samples only counted)", d);
+    dock_node_health(&x->n, x->n.state, x->pacer_step, 0.0, d);
+  }
+  return false;
+}
+
+static int dispatch_one(dock_exec *x, dock_exec_input *e, const void *sample, const dds_sample_info_t *info)
+{
+  const unsigned flags = e->decl.flags;
+  const sample_head *h = sample; /* an invalid sample (a dispose) still carries its key */
+  if (!dock_node_mine(&x->n, h->docking_id)) return DOCK_OK; /* another docking on the same bus */
+  /* the instance's state, not the sample's: every sample still unread says DISPOSED once the
+   * dispose has arrived; the run is over when the last of them is taken (dispatch_input) */
+  if ((flags & DOCK_IN_PACER) && info->instance_state == DDS_IST_NOT_ALIVE_DISPOSED) x->pacer_disposed = true;
+  if (!info->valid_data) return DOCK_OK;
+  if (flags & (DOCK_IN_WATCH | DOCK_IN_LIVELINESS_ONLY)) e->watch.last_sample_ns = x->taken_ns;
+  x->source_ns = info->source_timestamp;
+  x->publication = info->publication_handle;
+  if (flags & DOCK_IN_LIVELINESS_ONLY) return DOCK_OK;
+  if ((flags & DOCK_IN_ONE_WRITER) && !from_pinned_writer(x, e, info->publication_handle)) return DOCK_OK;
+  dock_error why = {{0}};
+  dock_sample_check_fn check = e->decl.check ? e->decl.check : dock_sample_checks[e->decl.topic];
+  bool refused = check(sample, &x->lim, &why) != DOCK_OK;
+  if (refused) log_refusal(x, e, &why);
+  if (flags & DOCK_IN_PACER) {
+    /* a first sample past step 0: this process joined a run under way (a restart); the pacing
+     * topic's durable history brought it (docs/fault-tolerance.md, "Restarts") */
+    int64_t joined = x->n.opt.time_mode == DOCK_TIME_LOCKSTEP ? 0 : 10; /* real time may miss the first few */
+    if (!x->pacer_started && h->step > joined)
+      dock_node_log(&x->n, "joined a run under way: first %s of step %lld (a restart)", dock_topic_info_of(e->decl.topic)->name,
+                    (long long)h->step);
+    x->pacer_started = true;
+    x->pacer_last_ns = x->taken_ns;
+    if (!refused) x->pacer_step = x->clock_step = h->step;
+  }
+  return e->decl.on_sample ? e->decl.on_sample(x->self, x, sample, refused ? &why : NULL) : DOCK_OK;
+}
+
+int dock_x_dispatch_input(dock_exec *x, dock_exec_input *e)
+{
+  void *buf[16];
+  dds_sample_info_t info[16];
+  if (hold_pacer(x, e)) return DOCK_OK;
+  const int64_t t0 = dock_now_ns();
+  for (;;) {
+    buf[0] = NULL;
+    int got = dds_take(e->rd, buf, info, 16, 16);
+    if (got <= 0) {
+      if ((e->decl.flags & DOCK_IN_PACER) && x->pacer_disposed) x->pacer_ended = true; /* all taken */
+      return DOCK_OK;
+    }
+    x->taken_ns = dock_now_ns();
+    int64_t counted = got - history_free(x, e, got);
+    int rc = DOCK_OK;
+    for (int i = 0; i < got && rc == DOCK_OK; i++) rc = dispatch_one(x, e, buf[i], &info[i]);
+    dds_return_loan(e->rd, buf, got);
+    if (rc != DOCK_OK) return rc;
+    flood_check(x, e, counted);
+    if (dock_now_ns() - t0 > DISPATCH_BUDGET_NS / x->n_in) { /* its share of the round */
+      x->inputs_left = true;
+      return DOCK_OK;
+    }
+  }
+}
+
+/* ---- Who may speak for a component on ComponentHealth ----
+ * Any participant granted ComponentHealth can fill in any `component`. A sample counts only if its
+ * writer's participant is the one this node sees in that component's role: the writer of the
+ * commands it reads (dock-impedance: ActuatorCommand), of the status (dock-latch-monitor:
+ * LatchStatus), of the plan (dock-gnc: ApproachPlan), or the reader of its truth (dock-recorder:
+ * PlantTruth). Under DDS Security those endpoints are granted to one identity each. */
+
+/* The endpoint of ours matched with component @p c's role (0 if we have none: then unbound). */
+static dds_entity_t role_witness(const dock_exec *x, Docking_ComponentId c, bool *is_reader)
+{
+  *is_reader = true;
+  switch (c) {
+    case Docking_IMPEDANCE: return dock_exec_reader(x, DOCK_T_ACTUATOR_COMMAND);
+    case Docking_LATCH_MONITOR: return dock_exec_reader(x, DOCK_T_LATCH_STATUS);
+    case Docking_GNC: return x->rd_plan;
+    case Docking_RECORDER: *is_reader = false; return x->out[DOCK_T_PLANT_TRUTH];
+    default: return 0;
+  }
+}
+
+bool dock_x_health_sender_ok(void *ctx, const Docking_ComponentHealth *h, dds_instance_handle_t writer, bool say)
+{
+  dock_exec *x = ctx;
+  bool is_reader;
+  dds_entity_t witness = role_witness(x, h->component, &is_reader);
+  if (witness <= 0) return true;
+  bool ok = dock_sender_in_role(x->rd_health, writer, witness, is_reader);
+  if (!ok && say) {
+    char who[96];
+    dock_node_writer_name(x->rd_health, writer, who, sizeof who);
+    /* not one of the run's rejected inputs: a restarted component's health may come before its
+     * role's endpoint has matched here, and a run must not depend on that order */
+    if (x->spoofed_health++ < MAX_REFUSAL_LOGS) {
+      char d[240];
+      snprintf(d, sizeof d, "ignored ComponentHealth naming %s (%s) from %s: not (or not yet) the participant in %s's role",
+               dock_component_name(h->component), h->state == Docking_FAILED ? "FAILED" : "a state",
+               who, dock_component_name(h->component));
+      dock_node_log(&x->n, "%s", d);
+      dock_node_health(&x->n, x->n.state, x->pacer_step, 0.0, d);
+    }
+  }
+  return ok;
+}
+
+/* A peer that reports FAILED ends the run at once (watch_peer_health). */
+int dock_x_take_health(dock_exec *x)
+{
+  void *buf[8];
+  dds_sample_info_t info[8];
+  int rc = DOCK_OK, got;
+  do {
+    buf[0] = NULL;
+    got = dds_take(x->rd_health, buf, info, 8, 8);
+    for (int i = 0; i < got; i++) {
+      const Docking_ComponentHealth *h = buf[i];
+      if (!info[i].valid_data || !dock_node_mine(&x->n, h->docking_id) || h->component == x->c->id) continue;
+      if (dock_check_component_health(h, &x->lim, NULL) != DOCK_OK) continue;
+      if (!dock_x_health_sender_ok(x, h, info[i].publication_handle, true)) continue;
+      if (h->state == Docking_FAILED && x->c->watch_peer_health && rc == DOCK_OK) {
+        dock_node_log(&x->n, "%s reports FAILED: %s", dock_component_name(h->component), h->detail);
+        rc = DOCK_ERR_STATE;
+      }
+    }
+    if (got > 0) dds_return_loan(x->rd_health, buf, got);
+  } while (got == 8);
+  return rc;
+}
+
+/* A restarted dock-gnc publishes ScenarioParams again. With the run's hash (the same flags give
+ * the same canonical text) it is the same scenario: counted and logged once. With another hash
+ * it is ignored: a run never changes its scenario midway (logged, in the health). Cheap: a take
+ * of a reader that holds nothing. */
+void dock_x_watch_scenario(dock_exec *x)
+{
+  if (x->rd_scn <= 0) return;
+  void *buf[1];
+  dds_sample_info_t info;
+  for (;;) {
+    buf[0] = NULL;
+    int got = dds_take(x->rd_scn, buf, &info, 1, 1);
+    if (got <= 0) return;
+    const Docking_ScenarioParams *s = buf[0];
+    if (info.valid_data && dock_node_mine(&x->n, s->docking_id)) {
+      uint64_t h = dock_scenario_hash(s->ini);
+      if (h == x->hash && s->hash == h) {
+        if (x->scenario_republished++ == 0)
+          dock_node_log(&x->n, "ScenarioParams %016llx published again (a restarted dock-gnc): the run's scenario, going on",
+                        (unsigned long long)h);
+      } else if (x->scenario_foreign++ < MAX_REFUSAL_LOGS) {
+        char d[200];
+        snprintf(d, sizeof d, "ignored ScenarioParams %016llx published during the run: the run keeps its scenario %016llx",
+                 (unsigned long long)h, (unsigned long long)x->hash);
+        dock_node_log(&x->n, "%s", d);
+        x->n.rejected_inputs++;
+        dock_node_health(&x->n, x->n.state, x->pacer_step, 0.0, d);
+      }
+    }
+    dds_return_loan(x->rd_scn, buf, got);
+  }
+}
+
+/* The obeyed writer's liveliness lapsed: the next writer heard is obeyed, but only one matched
+ * from now on (a restarted controller) or the old one again. A writer already matched, which was
+ * not the controller while the real one was alive, can never take over: it had joined next to the
+ * real one (a second writer) and would otherwise win the race with it after a lapse of a loaded
+ * host (seen in the sanitized build: the plant then obeyed the hostile writer and waited for it). */

@@ -1,0 +1,147 @@
+/* The executor's round (dock_exec_impl.h): wait, dispatch, watches, pacer, step. */
+#include "dock_exec_impl.h"
+
+#include <errno.h>
+#include <pthread.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "dock_cli.h"
+#include "dock_version.h"
+#include "dock_rt.h"
+#include "dock_sd.h"
+#include "dock_scenario_text.h"
+
+static void unpin_writer(dock_exec_input *e)
+{
+  dds_instance_handle_t ih[16];
+  dds_return_t k = dds_get_matched_publications(e->rd, ih, 16);
+  for (int i = 0; i < k && i < 16; i++)
+    if (ih[i] != e->writer && !dock_x_refused_before(e, ih[i])) e->refused_writers[e->n_refused_writers++ % 8] = ih[i];
+  e->writer = 0;
+}
+
+static void poll_watches(dock_exec *x)
+{
+  int64_t grace = dock_watch_grace_ns(&x->n);
+  for (int i = 0; i < x->n_in; i++) {
+    dock_exec_input *e = &x->in[i];
+    if (!(e->decl.flags & (DOCK_IN_WATCH | DOCK_IN_LIVELINESS_ONLY))) continue;
+    int ch = dock_watch_poll(&e->watch, grace);
+    /* the writer obeyed is not alive any more: the next one heard is obeyed (a restarted
+     * controller, before the old one's participant lease has run out) */
+    if ((e->decl.flags & DOCK_IN_ONE_WRITER) && e->writer != 0 && e->watch.last_changed == e->writer &&
+        e->watch.last_changed_died)
+      unpin_writer(e);
+    if (ch != 0 && x->c->on_watch) x->c->on_watch(x->self, x, e->decl.topic, ch, dock_watch_silence_ms(&e->watch));
+  }
+}
+
+dock_exec_input *dock_x_pacer_of(dock_exec *x)
+{
+  for (int i = 0; i < x->n_in; i++)
+    if (x->in[i].decl.flags & DOCK_IN_PACER) return &x->in[i];
+  return NULL;
+}
+
+/* The pacing input's writer left, or fell silent: the run is lost. */
+static int check_pacer(dock_exec *x)
+{
+  dock_exec_input *p = dock_x_pacer_of(x);
+  if (p == NULL) return DOCK_OK;
+  const dock_topic_info *t = dock_topic_info_of(p->decl.topic);
+  int64_t gone_since = 0;
+  /* Once the run is over (the instance disposed) the writer may leave. Before, a writer that
+   * vanishes may come back (its proxy deleted by a forged participant message is rebuilt by its
+   * next SPDP announcement): it has PACER_REJOIN_NS to do so. */
+  bool gone = x->pacer_started && !x->pacer_ended && dock_writer_gone(p->rd, &gone_since);
+  if (!gone && x->pacer_gone_ns != 0) {
+    dock_node_log(&x->n, "%s is back after %.2f s", t->writers, (double)(x->now_ns - x->pacer_gone_ns) * 1e-9);
+    x->pacer_gone_ns = 0;
+  } else if (gone && x->pacer_gone_ns == 0) {
+    x->pacer_gone_ns = x->now_ns;
+    dock_node_log(&x->n, "%s vanished after step %lld; waiting up to %.0f s for it to come back", t->writers,
+                  (long long)x->pacer_step, PACER_REJOIN_NS * 1e-9);
+  } else if (gone && x->now_ns - x->pacer_gone_ns > PACER_REJOIN_NS) {
+    dock_node_log(&x->n, "%s left before the end of the run (after step %lld)", t->writers, (long long)x->pacer_step);
+    x->end = DOCK_END_PACER_GONE;
+    return DOCK_ERR_STATE;
+  }
+  if (x->pacer_gone_ns != 0) return DOCK_OK; /* silence while it is away is the absence, not a stall */
+  double quiet = (double)(x->now_ns - x->pacer_last_ns) * 1e-9;
+  double limit = x->pacer_started ? x->n.opt.step_timeout : x->n.opt.startup_timeout;
+  if (quiet > limit) {
+    char who[256];
+    bool matched = dock_node_describe_matches(p->rd, who, sizeof who) > 0;
+    /* a writer still matched but silent to us may have dropped this participant: a forged
+     * participant message deletes proxies on Cyclone 0.10.2 (docs/security.md) */
+    dock_node_log(&x->n, "no %s sample for %g s: %s %s", t->name, limit, t->writers,
+                  matched && x->pacer_started ? "is still matched but sends nothing to us (it may have dropped this participant)"
+                                              : "stopped publishing");
+    x->end = DOCK_END_PACER_SILENT;
+    return DOCK_ERR_STATE;
+  }
+  return DOCK_OK;
+}
+
+static void sleep_until_ns(int64_t t_ns)
+{
+  struct timespec ts = {.tv_sec = t_ns / 1000000000, .tv_nsec = t_ns % 1000000000};
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL) == EINTR) {
+  }
+}
+
+/* Until a sample, a watch change, the stop guard, the component's wake time or the next
+ * liveliness tick, whichever comes first; the last stretch before a wake time is slept
+ * precisely, so a period starts on time. */
+static void wait_round(dock_exec *x)
+{
+  if (x->held_since_ns != 0) { /* a held sample keeps the waitset triggered: poll the matches */
+    sleep_until_ns(dock_now_ns() + HOLD_POLL_NS);
+    return;
+  }
+  int64_t now = dock_now_ns();
+  int64_t until = now + dock_live_tick_ns(&x->n);
+  bool timer = x->wake_ns > 0 && x->wake_ns < until;
+  if (timer) until = x->wake_ns;
+  int64_t left = until - now;
+  if (left <= 0) return;
+  if (timer && left <= PRECISE_SLEEP_NS) {
+    sleep_until_ns(until);
+    return;
+  }
+  (void)dds_waitset_wait(x->n.waitset, NULL, 0, timer ? left - PRECISE_SLEEP_NS : left);
+}
+
+int dock_x_run_loop(dock_exec *x)
+{
+  x->pacer_last_ns = dock_now_ns();
+  for (;;) {
+    x->now_ns = dock_now_ns();
+    dock_live_assert(&x->n);
+    dock_sd_watchdog(x->now_ns); /* a hung loop stops both: peers lose its writers, systemd restarts it */
+    if (dock_node_stopping(&x->n)) {
+      x->end = DOCK_END_STOPPED;
+      return DOCK_ERR_STATE;
+    }
+    int rc = DOCK_OK;
+    x->inputs_left = false;
+    for (int i = 0; i < x->n_in && rc == DOCK_OK; i++) rc = dock_x_dispatch_input(x, &x->in[i]);
+    if (rc == DOCK_OK && x->rd_health > 0) rc = dock_x_take_health(x);
+    if (rc != DOCK_OK) return rc;
+    poll_watches(x);
+    dock_x_watch_scenario(x);
+    dock_x_foreign_check(x);
+    x->now_ns = dock_now_ns();
+    rc = x->c->step(x->self, x);
+    if (rc == DOCK_EXEC_DONE) {
+      x->end = DOCK_END_DONE;
+      return DOCK_OK;
+    }
+    if (rc != DOCK_OK || (rc = check_pacer(x)) != DOCK_OK) return rc;
+    wait_round(x);
+  }
+}
