@@ -116,14 +116,10 @@ typedef struct dock_exec_input {
   dds_entity_t rd;
   dock_watch watch;
   int64_t refused;                  /**< [-] samples its check refused */
-  dds_instance_handle_t writer;     /**< DOCK_IN_ONE_WRITER: the writer obeyed (0: none yet) */
+  dock_pin pin;                     /**< DOCK_IN_ONE_WRITER: the writer obeyed and those refused (dock_exec_core.h) */
   dock_flood_window flood;          /**< the flood check's window (dock_exec_core.h) */
-  int32_t writers_matched;          /**< [-] writers matched so far (total_count): a new one may replay its history */
-  int64_t history_allowance;        /**< [-] samples a newly matched writer's history may still bring, not counted */
-  int64_t history_until_ns;         /**< [ns] monotonic: the allowance ends then */
+  dock_history_allowance history;   /**< what a newly matched writer's history may bring, not counted as a flood */
   int64_t foreign;                  /**< [-] samples refused as another writer's */
-  dds_instance_handle_t refused_writers[8]; /**< writers refused once: never obeyed later (a ring) */
-  int n_refused_writers;
 } dock_exec_input;
 
 struct dock_exec {
@@ -153,13 +149,11 @@ struct dock_exec {
   dds_entity_t rd_scn;              /**< the ScenarioParams reader (not the owner's): watched for a republished scenario */
   int64_t scenario_republished;     /**< [-] ScenarioParams seen again after the start, with the run's hash (a restarted dock-gnc) */
   int64_t scenario_foreign;         /**< [-] ... with another hash: ignored, logged, in the health */
-  bool pacer_started, pacer_ended;  /**< a pacing sample came; its instance was disposed and all of it taken (run over) */
+  dock_pacer_watch pacer;           /**< the pacing input's first and newest sample, its writer's absence, the end */
   bool pacer_disposed;              /**< a pacing sample said its instance disposed (pacer_ended once the reader is empty) */
   bool inputs_left;                 /**< this round left samples in an input's reader (its share of the round was used up):
                                          a component must not end on what it has taken while more waits */
-  int64_t pacer_last_ns;
   int64_t pacer_step;               /**< [-] step of the newest pacing sample (-1: none) */
-  int64_t pacer_gone_ns;            /**< [ns] since when the pacing writer is unmatched (0: it is not) */
   int64_t clock_step;               /**< [-] the node's control period: the pacer's step, or the plant's own */
   dock_answer_gate gate;            /**< the pacing sample is answered only when its sender can hear us */
   bool gate_on;                     /**< [-] the gate has answers to check (and has not given up) */
@@ -189,6 +183,11 @@ dds_entity_t dock_exec_reader(const dock_exec *x, dock_topic_id topic);
 dock_watch *dock_exec_watch(dock_exec *x, dock_topic_id topic);
 /** Write @p sample on the declared output @p topic; a failure is logged. @return DOCK_OK or DOCK_ERR_IO. */
 int dock_exec_write(dock_exec *x, dock_topic_id topic, const void *sample, int64_t step);
+
+/** The run is over for this component: the pacing instance was disposed and all of it taken. */
+static inline bool dock_exec_run_over(const dock_exec *x) { return x->pacer.ended; }
+/** [ns] monotonic: since when the pacing input's writer is away (0: it is not). */
+static inline int64_t dock_exec_pacer_away_since_ns(const dock_exec *x) { return x->pacer.gone_ns; }
 
 /** Ask a running executor to stop at its next round (from another thread of a composed process). */
 void dock_exec_request_stop(dock_exec *x);

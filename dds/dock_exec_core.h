@@ -8,6 +8,7 @@
 #define DOCK_EXEC_CORE_H
 
 #include <stdbool.h>
+#include <stddef.h>
 #include <stdint.h>
 
 #ifdef __cplusplus
@@ -48,6 +49,90 @@ int64_t dock_flood_allowed(const dock_flood_window *w, int64_t clock_step, int p
  */
 dock_flood_verdict dock_flood_judge(dock_flood_window *w, int64_t samples, int64_t now_ns, int64_t clock_step,
                                     int per_period, int64_t *allowed);
+
+/* ---- One writer per topic (DOCK_IN_ONE_WRITER) ----
+ * The first writer heard is obeyed until it is no longer matched or not alive (a restarted
+ * controller is a new writer). Every writer refused once, and every writer matched when the
+ * obeyed one was lost, is never obeyed later: a second writer cannot take over when the real
+ * one's lease lapses on a loaded machine. The memory of refused writers has no bound but the
+ * process's memory; when it cannot grow, no writer is obeyed anew (fail closed). */
+typedef uint64_t dock_writer_id; /**< a writer's instance handle (dds_instance_handle_t); 0: none */
+
+typedef struct dock_pin {
+  dock_writer_id obeyed;    /**< 0: none yet, or lost */
+  dock_writer_id *refused;  /**< writers never to be obeyed (malloc'ed; dock_pin_fini frees it) */
+  size_t n_refused, cap;
+  bool full;                /**< the memory could not grow: nothing is obeyed anew */
+} dock_pin;
+
+typedef enum dock_pin_verdict {
+  DOCK_PIN_OBEY = 0,        /**< the writer obeyed */
+  DOCK_PIN_OBEY_NEW,        /**< no writer was obeyed: this one is from now on (say so) */
+  DOCK_PIN_REFUSE_NEW,      /**< refused, for the first time (say so) */
+  DOCK_PIN_REFUSE           /**< refused again */
+} dock_pin_verdict;
+
+/** A sample from @p from; @p obeyed_matched: the obeyed writer is still matched (ignored when
+ * none is obeyed). */
+dock_pin_verdict dock_pin_judge(dock_pin *p, dock_writer_id from, bool obeyed_matched);
+/** The obeyed writer is lost (not alive): each of the @p n writers matched now, other than it, is
+ * refused for good, and the pin is free for the next writer heard that was never refused. */
+void dock_pin_lost(dock_pin *p, const dock_writer_id *matched, int n);
+/** True if @p w was refused (or written off) before. */
+bool dock_pin_refused(const dock_pin *p, dock_writer_id w);
+void dock_pin_fini(dock_pin *p);
+
+/* ---- The pacing input: its writer gone, back, or silent ---- */
+typedef struct dock_pacer_watch {
+  bool started;     /**< a pacing sample came */
+  bool ended;       /**< its instance was disposed and all of it taken: the run is over */
+  int64_t last_ns;  /**< [ns] monotonic: its newest sample */
+  int64_t gone_ns;  /**< [ns] monotonic: its writer unmatched since (0: it is not) */
+} dock_pacer_watch;
+
+typedef enum dock_pacer_verdict {
+  DOCK_PACER_OK = 0,
+  DOCK_PACER_BACK,      /**< its writer is back after vanishing (say so) */
+  DOCK_PACER_VANISHED,  /**< its writer just vanished: it has the rejoin time to come back (say so) */
+  DOCK_PACER_LEFT,      /**< gone for longer than the rejoin time: the run is lost */
+  DOCK_PACER_SILENT     /**< no sample for longer than the timeout: the run is lost */
+} dock_pacer_verdict;
+
+/** Judge the pacer at @p now_ns: @p writer_gone (its writer is unmatched now; ignored before the
+ * first sample and after the end), the timeouts [s] before and after its first sample, the time
+ * [ns] a vanished writer has to come back. While the writer is away, silence is its absence. */
+dock_pacer_verdict dock_pacer_judge(dock_pacer_watch *w, bool writer_gone, int64_t now_ns, double startup_timeout_s,
+                                    double step_timeout_s, int64_t rejoin_ns);
+
+/* ---- Holding a pacing sample until its sender can hear our answers (dock_answer_gate.h) ---- */
+typedef enum dock_hold_verdict {
+  DOCK_HOLD_ANSWER = 0,   /**< answer it */
+  DOCK_HOLD_RELEASED,     /**< answer it: the sender hears us again after a hold (say so) */
+  DOCK_HOLD_BEGINS,       /**< hold it: the first round of a hold (say so) */
+  DOCK_HOLD_GOES_ON,      /**< hold it */
+  DOCK_HOLD_GIVES_UP      /**< answer it anyway: held longer than the rejoin time; stop holding */
+} dock_hold_verdict;
+
+/** @p held_since_ns: 0, or when the hold began (updated); @p gate_open: the sender reads every answer. */
+dock_hold_verdict dock_hold_judge(int64_t *held_since_ns, bool gate_open, int64_t now_ns, int64_t rejoin_ns);
+
+/* ---- A newly matched writer's history is no flood ----
+ * A writer matched anew (a restarted peer, a rebuilt proxy) may bring its durable history, at most
+ * a sample per step so far and the newest again: those samples are spared the flood count for
+ * DOCK_HISTORY_GRACE_NS after the match (a sanitized build took 150 ms over the 1150 of a
+ * restarted monitor). */
+#define DOCK_HISTORY_GRACE_NS 3000000000LL /**< [ns] */
+
+typedef struct dock_history_allowance {
+  int64_t writers_matched; /**< [-] writers matched so far (total_count) */
+  int64_t samples;         /**< [-] samples a newly matched writer's history may still bring */
+  int64_t until_ns;        /**< [ns] monotonic: the allowance ends then */
+} dock_history_allowance;
+
+/** @p got samples were taken at @p now_ns, control period @p clock_step, with @p matched_total
+ * writers matched so far: @return how many of them are a new writer's history (not counted). */
+int64_t dock_history_spare(dock_history_allowance *a, int64_t matched_total, int64_t clock_step, int64_t now_ns,
+                           int64_t got);
 
 #ifdef __cplusplus
 }

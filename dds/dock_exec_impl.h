@@ -40,7 +40,6 @@ int dock_x_dispatch_input(dock_exec *x, dock_exec_input *e);
 int dock_x_take_health(dock_exec *x);
 void dock_x_watch_scenario(dock_exec *x);
 void dock_x_foreign_check(dock_exec *x);
-bool dock_x_refused_before(const dock_exec_input *e, dds_instance_handle_t w);
 bool dock_x_health_sender_ok(void *ctx, const Docking_ComponentHealth *h, dds_instance_handle_t writer, bool say);
 
 #endif

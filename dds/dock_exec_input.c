@@ -30,25 +30,26 @@ static bool hold_pacer(dock_exec *x, const dock_exec_input *e)
 {
   if (!(e->decl.flags & DOCK_IN_PACER) || !x->gate_on) return false;
   const dock_topic_info *t = dock_topic_info_of(e->decl.topic);
-  if (dock_answer_gate_open(&x->gate)) {
-    if (x->held_since_ns != 0)
+  int64_t since = x->held_since_ns;
+  switch (dock_hold_judge(&x->held_since_ns, dock_answer_gate_open(&x->gate), x->now_ns, PACER_REJOIN_NS)) {
+    case DOCK_HOLD_ANSWER: return false;
+    case DOCK_HOLD_RELEASED:
       dock_node_log_at(&x->n, DOCK_LOG_NOTICE, "%s can hear our answers again after %.1f ms: answering its %s",
-                       t->writers, (double)(x->now_ns - x->held_since_ns) * 1e-6, t->name);
-    x->held_since_ns = 0;
-    return false;
+                       t->writers, (double)(x->now_ns - since) * 1e-6, t->name);
+      return false;
+    case DOCK_HOLD_BEGINS:
+      x->pacer_held++;
+      dock_node_log_at(&x->n, DOCK_LOG_NOTICE, "holding %s: %s does not read our answers yet (starting or rejoining)",
+                       t->name, t->writers);
+      return true;
+    case DOCK_HOLD_GOES_ON: return true;
+    case DOCK_HOLD_GIVES_UP:
+      dock_node_log(&x->n, "%s still does not read our answers after %.0f s: answering its %s anyway", t->writers,
+                    PACER_REJOIN_NS * 1e-9, t->name);
+      x->gate_on = false;
+      return false;
   }
-  if (x->held_since_ns == 0) {
-    x->held_since_ns = x->now_ns;
-    x->pacer_held++;
-    dock_node_log_at(&x->n, DOCK_LOG_NOTICE, "holding %s: %s does not read our answers yet (starting or rejoining)",
-                     t->name, t->writers);
-  } else if (x->now_ns - x->held_since_ns > PACER_REJOIN_NS) {
-    dock_node_log(&x->n, "%s still does not read our answers after %.0f s: answering its %s anyway", t->writers,
-                  PACER_REJOIN_NS * 1e-9, t->name);
-    x->gate_on = false;
-    return false;
-  }
-  return true;
+  return false;
 }
 
 /* ---- Floods (dock_exec_core.h): logged, put in the health and, where the node writes
@@ -62,15 +63,9 @@ static bool hold_pacer(dock_exec *x, const dock_exec_input *e)
 static int64_t history_free(dock_exec *x, dock_exec_input *e, int64_t got)
 {
   dds_subscription_matched_status_t m;
-  if (dds_get_subscription_matched_status(e->rd, &m) == DDS_RETCODE_OK && m.total_count > (uint32_t)e->writers_matched) {
-    e->history_allowance += (int64_t)(m.total_count - (uint32_t)e->writers_matched) * (x->clock_step + 2);
-    e->history_until_ns = x->taken_ns + HISTORY_GRACE_NS;
-    e->writers_matched = (int32_t)m.total_count;
-  }
-  if (x->taken_ns > e->history_until_ns) e->history_allowance = 0;
-  int64_t spared = got < e->history_allowance ? got : e->history_allowance;
-  e->history_allowance -= spared;
-  return spared;
+  int64_t matched = e->history.writers_matched;
+  if (dds_get_subscription_matched_status(e->rd, &m) == DDS_RETCODE_OK) matched = (int64_t)m.total_count;
+  return dock_history_spare(&e->history, matched, x->clock_step, x->taken_ns, got);
 }
 
 static void report_flood(dock_exec *x, const char *d)
@@ -138,12 +133,6 @@ static void log_refusal(dock_exec *x, dock_exec_input *e, const dock_error *why)
     dock_node_log(&x->n, "%s%s", why->msg, e->refused == MAX_REFUSAL_LOGS ? " (further refusals only counted)" : "");
 }
 
-bool dock_x_refused_before(const dock_exec_input *e, dds_instance_handle_t w)
-{
-  for (int i = 0; i < e->n_refused_writers && i < 8; i++)
-    if (e->refused_writers[i] == w) return true;
-  return false;
-}
 
 /* DOCK_IN_ONE_WRITER: is this sample from the writer obeyed? The first writer heard is pinned
  * until it is no longer matched or not alive (a restarted controller is a new writer); a writer
@@ -153,16 +142,15 @@ static bool from_pinned_writer(dock_exec *x, dock_exec_input *e, dds_instance_ha
 {
   const dock_topic_info *t = dock_topic_info_of(e->decl.topic);
   char who[96];
-  if (e->writer == from) return true;
-  dds_builtintopic_endpoint_t *old = e->writer ? dds_get_matched_publication_data(e->rd, e->writer) : NULL;
-  if (old == NULL && !dock_x_refused_before(e, from)) {
-    e->writer = from;
+  dds_builtintopic_endpoint_t *old = e->pin.obeyed ? dds_get_matched_publication_data(e->rd, e->pin.obeyed) : NULL;
+  if (old != NULL) dds_builtintopic_free_endpoint(old);
+  dock_pin_verdict v = dock_pin_judge(&e->pin, from, old != NULL);
+  if (v == DOCK_PIN_OBEY) return true;
+  if (v == DOCK_PIN_OBEY_NEW) {
     dock_node_writer_name(e->rd, from, who, sizeof who);
     dock_node_log(&x->n, "%s: obeying the writer of %s", t->name, who);
     return true;
   }
-  if (old != NULL) dds_builtintopic_free_endpoint(old);
-  if (!dock_x_refused_before(e, from)) e->refused_writers[e->n_refused_writers++ % 8] = from;
   x->n.rejected_inputs++;
   if (e->foreign++ == 0) {
     char d[200];
@@ -196,11 +184,11 @@ static int dispatch_one(dock_exec *x, dock_exec_input *e, const void *sample, co
     /* a first sample past step 0: this process joined a run under way (a restart); the pacing
      * topic's durable history brought it (docs/fault-tolerance.md, "Restarts") */
     int64_t joined = x->n.opt.time_mode == DOCK_TIME_LOCKSTEP ? 0 : 10; /* real time may miss the first few */
-    if (!x->pacer_started && h->step > joined)
+    if (!x->pacer.started && h->step > joined)
       dock_node_log(&x->n, "joined a run under way: first %s of step %lld (a restart)", dock_topic_info_of(e->decl.topic)->name,
                     (long long)h->step);
-    x->pacer_started = true;
-    x->pacer_last_ns = x->taken_ns;
+    x->pacer.started = true;
+    x->pacer.last_ns = x->taken_ns;
     if (!refused) x->pacer_step = x->clock_step = h->step;
   }
   return e->decl.on_sample ? e->decl.on_sample(x->self, x, sample, refused ? &why : NULL) : DOCK_OK;
@@ -216,7 +204,7 @@ int dock_x_dispatch_input(dock_exec *x, dock_exec_input *e)
     buf[0] = NULL;
     int got = dds_take(e->rd, buf, info, 16, 16);
     if (got <= 0) {
-      if ((e->decl.flags & DOCK_IN_PACER) && x->pacer_disposed) x->pacer_ended = true; /* all taken */
+      if ((e->decl.flags & DOCK_IN_PACER) && x->pacer_disposed) x->pacer.ended = true; /* all taken */
       return DOCK_OK;
     }
     x->taken_ns = dock_now_ns();

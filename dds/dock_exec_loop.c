@@ -17,11 +17,9 @@
 
 static void unpin_writer(dock_exec_input *e)
 {
-  dds_instance_handle_t ih[16];
-  dds_return_t k = dds_get_matched_publications(e->rd, ih, 16);
-  for (int i = 0; i < k && i < 16; i++)
-    if (ih[i] != e->writer && !dock_x_refused_before(e, ih[i])) e->refused_writers[e->n_refused_writers++ % 8] = ih[i];
-  e->writer = 0;
+  dds_instance_handle_t ih[64];
+  dds_return_t k = dds_get_matched_publications(e->rd, ih, 64);
+  dock_pin_lost(&e->pin, ih, k < 0 ? 0 : k > 64 ? 64 : (int)k);
 }
 
 static void poll_watches(dock_exec *x)
@@ -33,7 +31,7 @@ static void poll_watches(dock_exec *x)
     int ch = dock_watch_poll(&e->watch, grace);
     /* the writer obeyed is not alive any more: the next one heard is obeyed (a restarted
      * controller, before the old one's participant lease has run out) */
-    if ((e->decl.flags & DOCK_IN_ONE_WRITER) && e->writer != 0 && e->watch.last_changed == e->writer &&
+    if ((e->decl.flags & DOCK_IN_ONE_WRITER) && e->pin.obeyed != 0 && e->watch.last_changed == e->pin.obeyed &&
         e->watch.last_changed_died)
       unpin_writer(e);
     if (ch != 0 && x->c->on_watch) x->c->on_watch(x->self, x, e->decl.topic, ch, dock_watch_silence_ms(&e->watch));
@@ -53,33 +51,30 @@ static int check_pacer(dock_exec *x)
   dock_exec_input *p = dock_x_pacer_of(x);
   if (p == NULL) return DOCK_OK;
   const dock_topic_info *t = dock_topic_info_of(p->decl.topic);
-  int64_t gone_since = 0;
-  /* Once the run is over (the instance disposed) the writer may leave. Before, a writer that
-   * vanishes may come back (its proxy deleted by a forged participant message is rebuilt by its
-   * next SPDP announcement): it has PACER_REJOIN_NS to do so. */
-  bool gone = x->pacer_started && !x->pacer_ended && dock_writer_gone(p->rd, &gone_since);
-  if (!gone && x->pacer_gone_ns != 0) {
-    dock_node_log(&x->n, "%s is back after %.2f s", t->writers, (double)(x->now_ns - x->pacer_gone_ns) * 1e-9);
-    x->pacer_gone_ns = 0;
-  } else if (gone && x->pacer_gone_ns == 0) {
-    x->pacer_gone_ns = x->now_ns;
+  int64_t gone_since = 0, away_since = x->pacer.gone_ns;
+  /* Once the run is over the writer may leave. Before, a writer that vanishes may come back (its
+   * proxy deleted by a forged participant message is rebuilt by its next SPDP announcement). */
+  bool gone = x->pacer.started && !x->pacer.ended && dock_writer_gone(p->rd, &gone_since);
+  const double up_s = x->n.opt.startup_timeout, step_s = x->n.opt.step_timeout;
+  dock_pacer_verdict v = dock_pacer_judge(&x->pacer, gone, x->now_ns, up_s, step_s, PACER_REJOIN_NS);
+  if (v == DOCK_PACER_BACK) {
+    dock_node_log(&x->n, "%s is back after %.2f s", t->writers, (double)(x->now_ns - away_since) * 1e-9);
+    v = dock_pacer_judge(&x->pacer, gone, x->now_ns, up_s, step_s, PACER_REJOIN_NS); /* and not silent */
+  }
+  if (v == DOCK_PACER_VANISHED) {
     dock_node_log(&x->n, "%s vanished after step %lld; waiting up to %.0f s for it to come back", t->writers,
                   (long long)x->pacer_step, PACER_REJOIN_NS * 1e-9);
-  } else if (gone && x->now_ns - x->pacer_gone_ns > PACER_REJOIN_NS) {
+  } else if (v == DOCK_PACER_LEFT) {
     dock_node_log(&x->n, "%s left before the end of the run (after step %lld)", t->writers, (long long)x->pacer_step);
     x->end = DOCK_END_PACER_GONE;
     return DOCK_ERR_STATE;
-  }
-  if (x->pacer_gone_ns != 0) return DOCK_OK; /* silence while it is away is the absence, not a stall */
-  double quiet = (double)(x->now_ns - x->pacer_last_ns) * 1e-9;
-  double limit = x->pacer_started ? x->n.opt.step_timeout : x->n.opt.startup_timeout;
-  if (quiet > limit) {
+  } else if (v == DOCK_PACER_SILENT) {
     char who[256];
     bool matched = dock_node_describe_matches(p->rd, who, sizeof who) > 0;
     /* a writer still matched but silent to us may have dropped this participant: a forged
      * participant message deletes proxies on Cyclone 0.10.2 (docs/security.md) */
-    dock_node_log(&x->n, "no %s sample for %g s: %s %s", t->name, limit, t->writers,
-                  matched && x->pacer_started ? "is still matched but sends nothing to us (it may have dropped this participant)"
+    dock_node_log(&x->n, "no %s sample for %g s: %s %s", t->name, x->pacer.started ? step_s : up_s, t->writers,
+                  matched && x->pacer.started ? "is still matched but sends nothing to us (it may have dropped this participant)"
                                               : "stopped publishing");
     x->end = DOCK_END_PACER_SILENT;
     return DOCK_ERR_STATE;
@@ -118,7 +113,7 @@ static void wait_round(dock_exec *x)
 
 int dock_x_run_loop(dock_exec *x)
 {
-  x->pacer_last_ns = dock_now_ns();
+  x->pacer.last_ns = dock_now_ns();
   for (;;) {
     x->now_ns = dock_now_ns();
     dock_live_assert(&x->n);

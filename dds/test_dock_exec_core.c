@@ -87,6 +87,133 @@ static void test_flood_foreign_has_only_the_slack(void)
   CU_ASSERT_EQUAL(dock_flood_judge(&w, 1, t0 + 2 * MS, 900, 0, NULL), DOCK_FLOOD_BEGINS);
 }
 
+/* ---- One writer ---- */
+
+/* The first writer heard is obeyed; a second is refused, said once, then only counted. */
+static void test_pin_first_writer_obeyed_second_refused(void)
+{
+  dock_pin p = {0};
+  CU_ASSERT_EQUAL(dock_pin_judge(&p, 11, false), DOCK_PIN_OBEY_NEW);
+  CU_ASSERT_EQUAL(dock_pin_judge(&p, 11, true), DOCK_PIN_OBEY);
+  CU_ASSERT_EQUAL(dock_pin_judge(&p, 22, true), DOCK_PIN_REFUSE_NEW);
+  CU_ASSERT_EQUAL(dock_pin_judge(&p, 22, true), DOCK_PIN_REFUSE);
+  CU_ASSERT_TRUE(dock_pin_refused(&p, 22));
+  dock_pin_fini(&p);
+}
+
+/* A writer refused once is never obeyed, even when the obeyed one is no longer matched. */
+static void test_pin_refused_writer_never_obeyed_later(void)
+{
+  dock_pin p = {0};
+  (void)dock_pin_judge(&p, 11, false);
+  CU_ASSERT_EQUAL(dock_pin_judge(&p, 22, true), DOCK_PIN_REFUSE_NEW);
+  CU_ASSERT_EQUAL(dock_pin_judge(&p, 22, false), DOCK_PIN_REFUSE); /* 11 unmatched: 22 still refused */
+  CU_ASSERT_EQUAL(dock_pin_judge(&p, 33, false), DOCK_PIN_OBEY_NEW); /* a new writer (a restart) */
+  dock_pin_fini(&p);
+}
+
+/* Losing the obeyed writer writes off every other writer matched then: none of them takes over. */
+static void test_pin_lost_writes_off_the_others(void)
+{
+  dock_pin p = {0};
+  (void)dock_pin_judge(&p, 11, false);
+  const dock_writer_id matched[] = {11, 44, 55};
+  dock_pin_lost(&p, matched, 3);
+  CU_ASSERT_EQUAL(p.obeyed, 0);
+  CU_ASSERT_EQUAL(dock_pin_judge(&p, 44, false), DOCK_PIN_REFUSE);
+  CU_ASSERT_EQUAL(dock_pin_judge(&p, 55, false), DOCK_PIN_REFUSE);
+  CU_ASSERT_EQUAL(dock_pin_judge(&p, 66, false), DOCK_PIN_OBEY_NEW);
+  dock_pin_fini(&p);
+}
+
+/* The memory of refused writers has no bound: 1000 hostile writers, none obeyed after a loss
+ * (the ring of 8 it replaces forgot the ninth). */
+static void test_pin_memory_is_unbounded(void)
+{
+  dock_pin p = {0};
+  (void)dock_pin_judge(&p, 1, false);
+  for (dock_writer_id w = 100; w < 1100; w++) CU_ASSERT_EQUAL(dock_pin_judge(&p, w, true), DOCK_PIN_REFUSE_NEW);
+  const dock_writer_id gone[] = {1};
+  dock_pin_lost(&p, gone, 1);
+  for (dock_writer_id w = 100; w < 1100; w++) CU_ASSERT_EQUAL(dock_pin_judge(&p, w, false), DOCK_PIN_REFUSE);
+  CU_ASSERT_EQUAL(p.n_refused, 1000);
+  dock_pin_fini(&p);
+}
+
+/* ---- The pacer ---- */
+
+#define S 1000000000LL /* [ns] */
+
+static void test_pacer_silent_after_its_timeouts(void)
+{
+  dock_pacer_watch w = {.last_ns = 0};
+  /* before the first sample: the start-up timeout (30 s) */
+  CU_ASSERT_EQUAL(dock_pacer_judge(&w, false, 29 * S, 30, 10, 3 * S), DOCK_PACER_OK);
+  CU_ASSERT_EQUAL(dock_pacer_judge(&w, false, 31 * S, 30, 10, 3 * S), DOCK_PACER_SILENT);
+  /* after it: the step timeout (10 s) */
+  w = (dock_pacer_watch){.started = true, .last_ns = 100 * S};
+  CU_ASSERT_EQUAL(dock_pacer_judge(&w, false, 109 * S, 30, 10, 3 * S), DOCK_PACER_OK);
+  CU_ASSERT_EQUAL(dock_pacer_judge(&w, false, 111 * S, 30, 10, 3 * S), DOCK_PACER_SILENT);
+}
+
+/* A writer that vanishes has the rejoin time to come back; silence meanwhile is its absence. */
+static void test_pacer_vanished_back_or_left(void)
+{
+  dock_pacer_watch w = {.started = true, .last_ns = 0};
+  CU_ASSERT_EQUAL(dock_pacer_judge(&w, true, 1 * S, 30, 10, 3 * S), DOCK_PACER_VANISHED);
+  CU_ASSERT_EQUAL(dock_pacer_judge(&w, true, 3 * S, 30, 10, 3 * S), DOCK_PACER_OK);
+  CU_ASSERT_EQUAL(dock_pacer_judge(&w, false, 3 * S + 1, 30, 10, 3 * S), DOCK_PACER_BACK);
+  CU_ASSERT_EQUAL(w.gone_ns, 0);
+  CU_ASSERT_EQUAL(dock_pacer_judge(&w, true, 5 * S, 30, 10, 3 * S), DOCK_PACER_VANISHED);
+  CU_ASSERT_EQUAL(dock_pacer_judge(&w, true, 8 * S + 1, 30, 10, 3 * S), DOCK_PACER_LEFT);
+  /* away longer than the step timeout yet not silent: its absence is judged, not its silence */
+  dock_pacer_watch a = {.started = true, .last_ns = 0, .gone_ns = 1};
+  CU_ASSERT_EQUAL(dock_pacer_judge(&a, true, 2 * S, 30, 1, 3 * S), DOCK_PACER_OK);
+}
+
+/* Before the first sample and after the end, a writer that is not there is no loss. */
+static void test_pacer_gone_ignored_before_start_and_after_end(void)
+{
+  dock_pacer_watch w = {.last_ns = 0};
+  CU_ASSERT_EQUAL(dock_pacer_judge(&w, true, 1 * S, 30, 10, 3 * S), DOCK_PACER_OK);
+  w = (dock_pacer_watch){.started = true, .ended = true, .last_ns = 0};
+  CU_ASSERT_EQUAL(dock_pacer_judge(&w, true, 5 * S, 30, 10, 3 * S), DOCK_PACER_OK);
+}
+
+/* ---- Holding the pacer ---- */
+
+static void test_hold_begins_goes_on_releases_gives_up(void)
+{
+  int64_t since = 0;
+  CU_ASSERT_EQUAL(dock_hold_judge(&since, true, 1 * S, 3 * S), DOCK_HOLD_ANSWER);
+  CU_ASSERT_EQUAL(dock_hold_judge(&since, false, 2 * S, 3 * S), DOCK_HOLD_BEGINS);
+  CU_ASSERT_EQUAL(since, 2 * S);
+  CU_ASSERT_EQUAL(dock_hold_judge(&since, false, 5 * S, 3 * S), DOCK_HOLD_GOES_ON);
+  CU_ASSERT_EQUAL(dock_hold_judge(&since, true, 5 * S + 1, 3 * S), DOCK_HOLD_RELEASED);
+  CU_ASSERT_EQUAL(since, 0);
+  CU_ASSERT_EQUAL(dock_hold_judge(&since, false, 6 * S, 3 * S), DOCK_HOLD_BEGINS);
+  CU_ASSERT_EQUAL(dock_hold_judge(&since, false, 9 * S + 1, 3 * S), DOCK_HOLD_GIVES_UP);
+}
+
+/* ---- History allowance ---- */
+
+/* A writer matched at step 100 may bring 102 samples of history within the grace, no more. */
+static void test_history_of_a_new_writer_is_spared(void)
+{
+  dock_history_allowance a = {.writers_matched = 1};
+  CU_ASSERT_EQUAL(dock_history_spare(&a, 1, 100, 1 * S, 5), 0); /* no new writer */
+  CU_ASSERT_EQUAL(dock_history_spare(&a, 2, 100, 2 * S, 60), 60);
+  CU_ASSERT_EQUAL(dock_history_spare(&a, 2, 101, 2 * S, 60), 42);
+  CU_ASSERT_EQUAL(dock_history_spare(&a, 2, 102, 2 * S, 10), 0);
+}
+
+static void test_history_allowance_ends_after_the_grace(void)
+{
+  dock_history_allowance a = {.writers_matched = 0};
+  CU_ASSERT_EQUAL(dock_history_spare(&a, 1, 10, 1 * S, 3), 3);
+  CU_ASSERT_EQUAL(dock_history_spare(&a, 1, 10, 1 * S + DOCK_HISTORY_GRACE_NS + 1, 3), 0);
+}
+
 int main(void)
 {
   static const test_entry tests[] = {
@@ -96,6 +223,16 @@ int main(void)
       {"flood ends after a quiet window", test_flood_ends_after_a_quiet_window},
       {"fast lockstep is no flood", test_flood_fast_lockstep_is_no_flood},
       {"another docking has only the slack", test_flood_foreign_has_only_the_slack},
+      {"first writer obeyed, second refused", test_pin_first_writer_obeyed_second_refused},
+      {"refused writer never obeyed later", test_pin_refused_writer_never_obeyed_later},
+      {"lost writer writes off the others", test_pin_lost_writes_off_the_others},
+      {"refusal memory is unbounded", test_pin_memory_is_unbounded},
+      {"pacer silent after its timeouts", test_pacer_silent_after_its_timeouts},
+      {"pacer vanished, back or left", test_pacer_vanished_back_or_left},
+      {"pacer gone ignored before start, after end", test_pacer_gone_ignored_before_start_and_after_end},
+      {"hold begins, goes on, releases, gives up", test_hold_begins_goes_on_releases_gives_up},
+      {"new writer's history spared", test_history_of_a_new_writer_is_spared},
+      {"history allowance ends after the grace", test_history_allowance_ends_after_the_grace},
       {NULL, NULL},
   };
   return run_suite("executor core", tests);

@@ -209,7 +209,7 @@ static int step(void *self, dock_exec *x)
 {
   int rc = command_thrust(self, x);
   if (rc != DOCK_OK) return rc;
-  return x->pacer_ended ? DOCK_EXEC_DONE : DOCK_OK;
+  return dock_exec_run_over(x) ? DOCK_EXEC_DONE : DOCK_OK;
 }
 
 static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)

@@ -80,7 +80,7 @@ static int configure(void *self, dock_exec *x)
 static int step(void *self, dock_exec *x)
 {
   (void)self;
-  return x->pacer_ended ? DOCK_EXEC_DONE : DOCK_OK;
+  return dock_exec_run_over(x) ? DOCK_EXEC_DONE : DOCK_OK;
 }
 
 static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)

@@ -168,7 +168,7 @@ static int configure(void *self, dock_exec *x)
 static int step(void *self, dock_exec *x)
 {
   mon_node *m = self;
-  if (!x->pacer_ended) return DOCK_OK;
+  if (!dock_exec_run_over(x)) return DOCK_OK;
   if (!m->complete) {
     dock_node_log(&x->n, "dock-plant ended the run at step %lld before the monitor's end", (long long)m->last_step);
     return DOCK_ERR_STATE;

@@ -839,7 +839,7 @@ static int step(void *self, dock_exec *x)
     end_as(r, "complete", "last row and final LatchStatus received");
     return DOCK_EXEC_DONE;
   }
-  if (x->pacer_ended && !r->have_last) {
+  if (dock_exec_run_over(x) && !r->have_last) {
     dock_node_log(&x->n, "dock-plant left before the last row (after step %lld)", (long long)r->next_step - 1);
     end_as(r, "plant_lost", "dock-plant left before the last row (after step %lld)", (long long)r->next_step - 1);
     return DOCK_ERR_STATE;
@@ -856,9 +856,9 @@ static void end_reason(rec_node *r, dock_exec *x)
     case DOCK_END_STOPPED:
       /* stopped while the plant was already away (a dock-launch stopping the run because the plant
        * ended): say so, the signal alone would hide why the run is short */
-      if (x->pacer_gone_ns != 0)
+      if (dock_exec_pacer_away_since_ns(x) != 0)
         end_as(r, "stopped_by_signal", "dock-recorder stopped by signal %d after step %lld; dock-plant had left %.3f s before",
-               dock_node_stop_signal(), last, (double)(dock_now_ns() - x->pacer_gone_ns) * 1e-9);
+               dock_node_stop_signal(), last, (double)(dock_now_ns() - dock_exec_pacer_away_since_ns(x)) * 1e-9);
       else
         end_as(r, "stopped_by_signal", "dock-recorder stopped by signal %d after step %lld", dock_node_stop_signal(), last);
       break;
