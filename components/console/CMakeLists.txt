@@ -6,11 +6,19 @@ pkg_check_modules(MHD REQUIRED IMPORTED_TARGET libmicrohttpd)
 find_package(Threads REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 
+# The admission rules against web attackers (issue 28, item 6): a pure library, unit-tested beside it.
+add_library(dock_console_guard STATIC console_guard.c)
+target_include_directories(dock_console_guard PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_executable(test_console_guard test_console_guard.c)
+target_link_libraries(test_console_guard PRIVATE dock_console_guard dock_common PkgConfig::CUNIT)
+target_include_directories(test_console_guard PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
+add_test(NAME console_guard_unit COMMAND test_console_guard)
+
 add_library(dock_console STATIC console_dict.c console_derived.c console_store.c console_http.c console_dds.c
             console_h5.c)
 target_include_directories(dock_console PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(dock_console PRIVATE ${HDF5_DEFINITIONS})
-target_link_libraries(dock_console PUBLIC dock_node dock_idl_fields PkgConfig::MHD PkgConfig::CJSON ${HDF5_C_LIBRARIES}
+target_link_libraries(dock_console PUBLIC dock_console_guard dock_node dock_idl_fields PkgConfig::MHD PkgConfig::CJSON ${HDF5_C_LIBRARIES}
                       Threads::Threads m)
 add_executable(dock-console dock_console_main.c)
 target_link_libraries(dock-console PRIVATE dock_console)

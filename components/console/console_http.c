@@ -7,6 +7,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <stdint.h>
+#include <sys/socket.h>
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
@@ -15,6 +17,26 @@
 
 /* ---- answers */
 
+/* What a page of another origin may do with an answer: nothing. No framing (clickjacking), no
+ * sniffing a JSON answer into a script, no script or connection but this console's own (the page
+ * is Open MCT's bundle and the plugin, both files of web/; Vue sets inline styles). */
+#define CONSOLE_CSP                                                                                                      \
+  "default-src 'none'; script-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:; "            \
+  "font-src 'self' data:; connect-src 'self'; worker-src 'self' blob:; manifest-src 'self'; base-uri 'none'; "       \
+  "form-action 'none'; frame-ancestors 'none'"
+
+/* Every answer carries them: files, JSON, refusals and the stream. */
+static void harden(struct MHD_Response *r, const char *type)
+{
+  MHD_add_response_header(r, "Content-Type", type);
+  MHD_add_response_header(r, "X-Content-Type-Options", "nosniff");
+  MHD_add_response_header(r, "Content-Security-Policy", CONSOLE_CSP);
+  MHD_add_response_header(r, "X-Frame-Options", "DENY");
+  MHD_add_response_header(r, "Referrer-Policy", "no-referrer");
+  MHD_add_response_header(r, "Cross-Origin-Resource-Policy", "same-origin");
+  MHD_add_response_header(r, "Cross-Origin-Opener-Policy", "same-origin");
+}
+
 static enum MHD_Result answer(struct MHD_Connection *c, unsigned status, const char *type, char *body)
 {
   struct MHD_Response *r = MHD_create_response_from_buffer(strlen(body), body, MHD_RESPMEM_MUST_FREE);
@@ -22,7 +44,7 @@ static enum MHD_Result answer(struct MHD_Connection *c, unsigned status, const c
     free(body);
     return MHD_NO;
   }
-  MHD_add_response_header(r, "Content-Type", type);
+  harden(r, type);
   MHD_add_response_header(r, "Cache-Control", "no-store");
   enum MHD_Result ok = MHD_queue_response(c, status, r);
   MHD_destroy_response(r);
@@ -42,6 +64,102 @@ static enum MHD_Result refuse(struct MHD_Connection *c, unsigned status, const c
   cJSON *j = cJSON_CreateObject();
   cJSON_AddStringToObject(j, "error", why);
   return answer_json(c, status, j);
+}
+
+/* ---- the guard (console_guard.h): the connection table, kept by MHD's callbacks */
+
+static int64_t mono_ns(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (int64_t)ts.tv_sec * 1000000000 + ts.tv_nsec;
+}
+
+/* The table slot of @p c, -1 if none (stored + 1 in its socket context: NULL is "none"). */
+static int slot_of(struct MHD_Connection *c)
+{
+  const union MHD_ConnectionInfo *i = MHD_get_connection_info(c, MHD_CONNECTION_INFO_SOCKET_CONTEXT);
+  return i != NULL && i->socket_context != NULL ? (int)(intptr_t)i->socket_context - 1 : -1;
+}
+
+/* Close slot @p i's connection, under h->mu: its socket is shut down, MHD's thread of it sees the
+ * end and closes it. The slot is freed in MHD_CONNECTION_NOTIFY_CLOSED, which MHD calls before it
+ * closes the descriptor: the one shut down here is never another connection's. */
+static void shut(console_http *h, int i)
+{
+  if (i >= 0) shutdown(h->conns.c[i].fd, SHUT_RDWR);
+}
+
+static void set_state(console_http *h, struct MHD_Connection *c, console_conn_state st)
+{
+  pthread_mutex_lock(&h->mu);
+  console_conns_set(&h->conns, slot_of(c), st, mono_ns());
+  pthread_mutex_unlock(&h->mu);
+}
+
+/* A new connection (the listening thread, before MHD_CONNECTION_NOTIFY_STARTED of it). */
+static enum MHD_Result on_accept(void *cls, const struct sockaddr *addr, socklen_t len)
+{
+  console_http *h = cls;
+  uint32_t client = 0;
+  if (addr->sa_family == AF_INET && len >= (socklen_t)sizeof(struct sockaddr_in))
+    client = ((const struct sockaddr_in *)(const void *)addr)->sin_addr.s_addr;
+  int ev = -1;
+  pthread_mutex_lock(&h->mu);
+  bool ok = !h->stopping && console_conns_admit(&h->conns, client, mono_ns(), &ev);
+  shut(h, ev);
+  h->counts.displaced += ev >= 0;
+  h->counts.refused += !ok;
+  pthread_mutex_unlock(&h->mu);
+  return ok ? MHD_YES : MHD_NO;
+}
+
+static void on_connection(void *cls, struct MHD_Connection *c, void **socket_context, enum MHD_ConnectionNotificationCode code)
+{
+  console_http *h = cls;
+  if (code == MHD_CONNECTION_NOTIFY_CLOSED) {
+    pthread_mutex_lock(&h->mu);
+    console_conns_remove(&h->conns, (int)(intptr_t)*socket_context - 1);
+    *socket_context = NULL; /* a late callback of this connection finds no slot */
+    pthread_mutex_unlock(&h->mu);
+    return;
+  }
+  const union MHD_ConnectionInfo *fd = MHD_get_connection_info(c, MHD_CONNECTION_INFO_CONNECTION_FD);
+  const union MHD_ConnectionInfo *from = MHD_get_connection_info(c, MHD_CONNECTION_INFO_CLIENT_ADDRESS);
+  uint32_t client = 0;
+  if (from != NULL && from->client_addr->sa_family == AF_INET)
+    client = ((const struct sockaddr_in *)(const void *)from->client_addr)->sin_addr.s_addr;
+  pthread_mutex_lock(&h->mu);
+  int i = fd != NULL ? console_conns_add(&h->conns, client, fd->connect_fd, mono_ns()) : -1;
+  pthread_mutex_unlock(&h->mu);
+  *socket_context = (void *)(intptr_t)(i + 1);
+  if (i < 0 && fd != NULL) shutdown(fd->connect_fd, SHUT_RDWR); /* never a connection the guard does not see */
+}
+
+/* A request answered: the connection waits for the next one (kept alive), on the request clock again. */
+static void on_completed(void *cls, struct MHD_Connection *c, void **con_cls, enum MHD_RequestTerminationCode code)
+{
+  (void)con_cls;
+  (void)code;
+  set_state(cls, c, CONSOLE_CONN_WAITING);
+}
+
+/* Every 100 ms: the connections that have waited too long for their request are closed. */
+static void *reap(void *arg)
+{
+  console_http *h = arg;
+  const struct timespec nap = {0, 100000000L};
+  for (;;) {
+    int out[CONSOLE_CONN_SLOTS];
+    pthread_mutex_lock(&h->mu);
+    bool stop = h->stopping;
+    int n = stop ? 0 : console_conns_expired(&h->conns, mono_ns(), out, CONSOLE_CONN_SLOTS);
+    for (int k = 0; k < n; k++) shut(h, out[k]);
+    h->counts.timed_out += n;
+    pthread_mutex_unlock(&h->mu);
+    if (stop) return NULL;
+    nanosleep(&nap, NULL);
+  }
 }
 
 /* ---- the web files */
@@ -89,7 +207,7 @@ static enum MHD_Result serve_file(console_http *h, struct MHD_Connection *c, con
     close(fd);
     return MHD_NO;
   }
-  MHD_add_response_header(r, "Content-Type", content_type(path));
+  harden(r, content_type(path));
   enum MHD_Result ok = MHD_queue_response(c, MHD_HTTP_OK, r);
   MHD_destroy_response(r);
   return ok;
@@ -193,6 +311,17 @@ static enum MHD_Result serve_status(console_http *h, struct MHD_Connection *c)
   pthread_mutex_unlock(&h->store->mu);
   cJSON_AddNumberToObject(o, "utc_first", (double)first * 1e-6);
   cJSON_AddNumberToObject(o, "utc_last", (double)last * 1e-6);
+  cJSON *k = cJSON_AddObjectToObject(o, "connections");
+  pthread_mutex_lock(&h->mu);
+  console_http_counts n_ = h->counts;
+  int open_ = console_conns_count(&h->conns, false, 0);
+  pthread_mutex_unlock(&h->mu);
+  cJSON_AddNumberToObject(k, "open", open_);
+  cJSON_AddNumberToObject(k, "displaced", (double)n_.displaced);
+  cJSON_AddNumberToObject(k, "timed_out", (double)n_.timed_out);
+  cJSON_AddNumberToObject(k, "streams_displaced", (double)n_.streams_displaced);
+  cJSON_AddNumberToObject(k, "refused", (double)n_.refused);
+  cJSON_AddNumberToObject(k, "foreign_host", (double)n_.foreign_host);
   return answer_json(c, MHD_HTTP_OK, o);
 }
 
@@ -282,6 +411,11 @@ static enum MHD_Result serve_events(console_http *h, struct MHD_Connection *c)
   stream *s = calloc(1, sizeof *s);
   if (s == NULL) return MHD_NO;
   s->h = h;
+  pthread_mutex_lock(&h->mu); /* CONSOLE_MAX_STREAMS at most: the oldest beyond them ends */
+  int ev = console_conns_stream(&h->conns, slot_of(c), mono_ns());
+  shut(h, ev);
+  h->counts.streams_displaced += ev >= 0;
+  pthread_mutex_unlock(&h->mu);
   pthread_mutex_lock(&h->store->mu);
   for (int t = 0; t < CONSOLE_N_TOPICS; t++) s->next[t] = h->store->r[t].total; /* from now: the past is history's */
   pthread_mutex_unlock(&h->store->mu);
@@ -290,7 +424,7 @@ static enum MHD_Result serve_events(console_http *h, struct MHD_Connection *c)
     free(s);
     return MHD_NO;
   }
-  MHD_add_response_header(r, "Content-Type", "text/event-stream");
+  harden(r, "text/event-stream");
   MHD_add_response_header(r, "Cache-Control", "no-store");
   enum MHD_Result ok = MHD_queue_response(c, MHD_HTTP_OK, r);
   MHD_destroy_response(r);
@@ -309,14 +443,24 @@ static enum MHD_Result on_request(void *cls, struct MHD_Connection *c, const cha
   console_http *h = cls;
   (void)version;
   (void)upload;
-  if (*con_cls == NULL) {
+  if (*con_cls == NULL) { /* the headers are in: no request clock any more */
     *con_cls = &request_marker;
+    set_state(h, c, CONSOLE_CONN_BUSY);
     return MHD_YES;
   }
   if (*upload_size != 0) {
     *upload_size = 0;
     *con_cls = &request_had_body;
     return MHD_YES;
+  }
+  /* a page of another origin that rebinds its name to 127.0.0.1 still sends its own name */
+  if (!console_host_allowed(MHD_lookup_connection_value(c, MHD_HEADER_KIND, MHD_HTTP_HEADER_HOST), h->listen_addr,
+                            h->listen_port)) {
+    pthread_mutex_lock(&h->mu);
+    h->counts.foreign_host++;
+    pthread_mutex_unlock(&h->mu);
+    return refuse(c, MHD_HTTP_MISDIRECTED_REQUEST, "the Host header does not name this console (127.0.0.1:PORT, "
+                                                   "localhost:PORT, [::1]:PORT or its --listen address)");
   }
   if (strcmp(method, "GET") != 0 && strcmp(method, "HEAD") != 0)
     return refuse(c, MHD_HTTP_METHOD_NOT_ALLOWED, "the console is read-only: GET only");
@@ -351,21 +495,38 @@ int console_parse_listen(const char *text, struct sockaddr_in *sa, dock_error *e
 
 int console_http_start(console_http *h, const struct sockaddr_in *sa, dock_error *err)
 {
+  pthread_mutex_init(&h->mu, NULL);
+  console_conns_init(&h->conns);
+  h->listen_addr = sa->sin_addr.s_addr;
+  h->listen_port = ntohs(sa->sin_port);
+  /* MHD's own limit is the table's: a connection displaced but still closing keeps its slot */
   h->daemon = MHD_start_daemon(MHD_USE_THREAD_PER_CONNECTION | MHD_USE_INTERNAL_POLLING_THREAD | MHD_USE_ERROR_LOG,
-                               ntohs(sa->sin_port), NULL, NULL, on_request, h, MHD_OPTION_SOCK_ADDR, sa,
-                               MHD_OPTION_CONNECTION_LIMIT, (unsigned)64, MHD_OPTION_CONNECTION_TIMEOUT, (unsigned)30,
-                               MHD_OPTION_CONNECTION_MEMORY_LIMIT, (size_t)(32 * 1024), MHD_OPTION_END);
-  if (h->daemon == NULL) {
-    char a[INET_ADDRSTRLEN];
-    inet_ntop(AF_INET, &sa->sin_addr, a, sizeof a);
+                               ntohs(sa->sin_port), on_accept, h, on_request, h, MHD_OPTION_SOCK_ADDR, sa,
+                               MHD_OPTION_CONNECTION_LIMIT, (unsigned)CONSOLE_CONN_SLOTS, MHD_OPTION_CONNECTION_TIMEOUT,
+                               (unsigned)CONSOLE_IDLE_TIMEOUT_S, MHD_OPTION_CONNECTION_MEMORY_LIMIT, (size_t)(32 * 1024),
+                               MHD_OPTION_NOTIFY_CONNECTION, on_connection, h, MHD_OPTION_NOTIFY_COMPLETED, on_completed,
+                               h, MHD_OPTION_END);
+  char a[INET_ADDRSTRLEN];
+  inet_ntop(AF_INET, &sa->sin_addr, a, sizeof a);
+  if (h->daemon == NULL)
     return dock_fail(err, DOCK_ERR_IO, "cannot listen on %s:%u (in use, or not an address of this host)", a,
                      (unsigned)ntohs(sa->sin_port));
+  if (pthread_create(&h->reaper, NULL, reap, h) != 0) {
+    MHD_stop_daemon(h->daemon);
+    h->daemon = NULL;
+    return dock_fail(err, DOCK_ERR_IO, "cannot start the connection reaper of %s:%u", a, (unsigned)ntohs(sa->sin_port));
   }
+  h->reaper_running = true;
   return DOCK_OK;
 }
 
 void console_http_stop(console_http *h)
 {
+  pthread_mutex_lock(&h->mu);
+  h->stopping = true;
+  pthread_mutex_unlock(&h->mu);
+  if (h->reaper_running) pthread_join(h->reaper, NULL);
+  h->reaper_running = false;
   console_store_close(h->store);
   if (h->daemon != NULL) MHD_stop_daemon(h->daemon);
   h->daemon = NULL;
