@@ -26,3 +26,6 @@ console_add_test(console_browser_shows_the_lockstep_run_live 240
                  sh ${HERE}/console_browser.sh ${CONSOLE_BIN} ${CONSOLE_WORK}/browser_lockstep 221 18099 lockstep)
 console_add_test(console_secure_reads_the_secured_stack 240
                  sh ${HERE}/console_secure.sh ${CMAKE_SOURCE_DIR} ${CONSOLE_BIN} ${CONSOLE_WORK}/secure 225 18098)
+# issue 28, item 6: the Host check, the security headers, held connections (domain 136, port 18136)
+console_add_test(console_refuses_foreign_host_serves_new_client_past_held_connections 120
+                 /usr/bin/python3 ${HERE}/console_hardened.py ${CONSOLE_BIN} ${CONSOLE_WORK}/hardened 136 18136)
