@@ -18,12 +18,14 @@
 /* ---- answers */
 
 /* What a page of another origin may do with an answer: nothing. No framing (clickjacking), no
- * sniffing a JSON answer into a script, no script or connection but this console's own (the page
- * is Open MCT's bundle and the plugin, both files of web/; Vue sets inline styles). */
-#define CONSOLE_CSP                                                                                                      \
-  "default-src 'none'; script-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:; "            \
-  "font-src 'self' data:; connect-src 'self'; worker-src 'self' blob:; manifest-src 'self'; base-uri 'none'; "       \
-  "form-action 'none'; frame-ancestors 'none'"
+ * sniffing a JSON answer into a script, no script or connection but this console's own: the page
+ * is Open MCT's bundle and the plugin, files of web/, no inline script. Open MCT's bundle compiles
+ * its Vue templates at run time (new Function: 'unsafe-eval', seen refused in headless Chromium)
+ * and Vue sets inline styles ('unsafe-inline' for styles only). */
+#define CONSOLE_CSP                                                                                        \
+  "default-src 'none'; script-src 'self' 'unsafe-eval'; style-src 'self' 'unsafe-inline'; "            \
+  "img-src 'self' data: blob:; font-src 'self' data:; connect-src 'self'; worker-src 'self' blob:; "   \
+  "manifest-src 'self'; base-uri 'none'; form-action 'none'; frame-ancestors 'none'"
 
 /* Every answer carries them: files, JSON, refusals and the stream. */
 static void harden(struct MHD_Response *r, const char *type)

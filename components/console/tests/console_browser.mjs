@@ -1,7 +1,8 @@
 // The console in a real browser (issue 13): headless Debian chromium driven by playwright-core
 // opens dock-console's page while a real-time run goes on, and asserts from the page itself that
 // the dictionary lists every topic with units, that the gap p = x2 - x3 arrives live and closes
-// toward contact, that the verdict shown is the run's, and that the default display opened.
+// toward contact, that the verdict shown is the run's, and that the default display opened; and
+// that it did all this under the console's Content-Security-Policy: no violation was reported.
 // The run starts once the page is up (a loaded machine may take seconds to start chromium).
 // usage: node console_browser.mjs URL SCREENSHOT.png SUMMARY.json TIMEOUT_S LAUNCH-COMMAND...
 import { chromium } from 'playwright-core';
@@ -25,9 +26,18 @@ const browser = await chromium.launchPersistentContext(profile, {
 try {
   const page = await browser.newPage();
   page.on('pageerror', (e) => console.error('page error: ' + e.message));
+  // the console's Content-Security-Policy must let the page work: every violation is recorded
+  await page.addInitScript(() => {
+    window.cspViolations = [];
+    document.addEventListener('securitypolicyviolation', (e) =>
+      window.cspViolations.push(`${e.violatedDirective} blocked ${e.blockedURI || '(inline)'} at ${e.sourceFile}:${e.lineNumber}`));
+  });
   const t0 = Date.now();
   const at = () => ((Date.now() - t0) / 1000).toFixed(1) + ' s: ';
-  await page.goto(url);
+  const answer = await page.goto(url);
+  const csp = answer.headers()['content-security-policy'] || '';
+  if (!csp.includes("frame-ancestors 'none'") || answer.headers()['x-content-type-options'] !== 'nosniff')
+    fail(`the page came without its security headers: CSP '${csp}'`);
   await page.waitForFunction(() => window.DockConsole && window.DockConsole.dictionary && window.DockConsole.status,
                              null, { timeout: 30000 });
 
@@ -92,6 +102,9 @@ try {
   if (!(await page.waitForSelector('text=' + want, { timeout: 10000 }).catch(() => null)))
     fail('the verdict is not on the display');
   console.log(at() + 'verdict on the display: ' + want);
+  const violations = await page.evaluate(() => window.cspViolations);
+  if (violations.length) fail(`${violations.length} Content-Security-Policy violations: ${violations.slice(0, 5).join('; ')}`);
+  console.log(at() + 'no Content-Security-Policy violation (' + csp.split(';').length + ' directives)');
   await sleep(1500); // the plots draw their last points
   await page.screenshot({ path: shot });
   console.log('screenshot ' + shot);
