@@ -21,6 +21,8 @@
 #include <time.h>
 
 #include "command_guard.h"
+#include "dock_check.h"
+#include "dock_cli.h"
 #include "dock_convert.h"
 #include "dock_rt_stats.h"
 
@@ -31,6 +33,7 @@
 typedef struct plant_node {
   bool need_recorder;     /* wait for dock-recorder before step 0 */
   int max_age;            /* [periods] a command older than this is never applied */
+  double actuator_limit;  /* [N] --actuator-limit (NAN: not given): this host's actuator limit */
   bool guided, realtime;
   dock_plant pl;
   int64_t k, k_last;      /* [-] the period to integrate next; the run's last sample */
@@ -385,6 +388,16 @@ static int parse(void *self, int argc, char **argv, int i)
     pn->need_recorder = false;
     return 1;
   }
+  if (strcmp(argv[i], "--actuator-limit") == 0) {
+    char *end = NULL;
+    double v = i + 1 < argc ? strtod(argv[i + 1], &end) : NAN;
+    if (i + 1 >= argc || end == argv[i + 1] || *end != '\0' || !(v > 0.0 && v <= DOCK_SAMPLE_MAX_ABS)) {
+      fprintf(stderr, "dock-plant: --actuator-limit '%s': expected newtons in (0, 1e9]\n", i + 1 < argc ? argv[i + 1] : "");
+      return -1;
+    }
+    pn->actuator_limit = v;
+    return 2;
+  }
   if (strcmp(argv[i], "--max-command-age") != 0) return 0;
   char *end = NULL;
   long v = i + 1 < argc ? strtol(argv[i + 1], &end, 10) : -1;
@@ -395,6 +408,55 @@ static int parse(void *self, int argc, char **argv, int i)
   }
   pn->max_age = (int)v;
   return 2;
+}
+
+/* The actuator's limit is this host's (issue 28, item 7): --actuator-limit, else the F_c_max of
+ * this process's own --scenario/--set, else the parameter table's default (10 kN). Never the
+ * network's: ScenarioParams comes from dock-gnc's identity, which must not be able to raise it. */
+static int own_limit(const plant_node *pn, dock_exec *x, double *lim, const char **from)
+{
+  dock_params p;
+  dock_error err = {{0}};
+  if (isfinite(pn->actuator_limit)) {
+    *lim = pn->actuator_limit;
+    *from = "--actuator-limit";
+    return DOCK_OK;
+  }
+  if (!x->n.opt.scenario_given) {
+    dock_params_defaults(&p);
+    *lim = p.F_c_max;
+    *from = "the parameter table's default";
+    return DOCK_OK;
+  }
+  if (dock_cli_load_scenario(x->argc, x->argv, &p, &err) != DOCK_OK) {
+    dock_node_log(&x->n, "%s", err.msg);
+    return DOCK_ERR_BAD_PARAM;
+  }
+  *lim = p.F_c_max;
+  *from = "its own --scenario/--set";
+  return DOCK_OK;
+}
+
+/* The run's F_c_max: the scenario's when it is this host's limit or lower (it may lower it for the
+ * run), this host's limit when the scenario asks more. Before the plant and the guards are made
+ * from x->prm, and the sample checks' bound follows. */
+static int limit_actuator(plant_node *pn, dock_exec *x)
+{
+  double own = 0.0;
+  const char *from = NULL;
+  int rc = own_limit(pn, x, &own, &from);
+  if (rc != DOCK_OK) return rc;
+  if (!(x->prm.F_c_max > own)) {
+    if (x->prm.F_c_max < own)
+      dock_node_log(&x->n, "actuator limit %.17g N for this run (ScenarioParams lowers this plant's %.17g N, from %s)",
+                    x->prm.F_c_max, own, from);
+    return DOCK_OK;
+  }
+  dock_node_log_at(&x->n, DOCK_LOG_WARNING, "warning: ScenarioParams asks F_c_max = %.17g N, above this plant's actuator limit "
+                   "%.17g N (from %s): the plant keeps its own, and refuses every command beyond it", x->prm.F_c_max, own, from);
+  x->prm.F_c_max = own;
+  dock_sample_limits_from_params(&x->prm, x->n.opt.docking_id, &x->lim);
+  return DOCK_OK;
 }
 
 static int init_guards(plant_node *pn, dock_exec *x)
@@ -459,7 +521,8 @@ static int configure(void *self, dock_exec *x)
   pn->k_last = dock_params_last_sample(&x->prm);
   pn->k_pub = -1;
   int rc;
-  if ((rc = init_plant(pn, x)) != DOCK_OK || (rc = init_guards(pn, x)) != DOCK_OK) return rc;
+  if ((rc = limit_actuator(pn, x)) != DOCK_OK || (rc = init_plant(pn, x)) != DOCK_OK || (rc = init_guards(pn, x)) != DOCK_OK)
+    return rc;
   if (pn->guided) { /* a guided approach needs GNC's thrust and gives it navigation */
     dock_exec_require_input(x, DOCK_T_THRUST_COMMAND);
     (void)dock_exec_output(x, DOCK_T_RELNAV_SENSOR, true);
@@ -536,6 +599,7 @@ static void defaults(void *self)
   plant_node *pn = self;
   pn->need_recorder = true;
   pn->max_age = 5;
+  pn->actuator_limit = NAN;
 }
 
 const dock_component dock_plant_component = {
@@ -543,6 +607,8 @@ const dock_component dock_plant_component = {
   .id = Docking_PLANT,
   .summary = "The docking plant on DDS: publishes the sensors, integrates each control period with the commands.",
   .usage = "  --no-recorder         do not wait for dock-recorder before step 0\n"
+           "  --actuator-limit N    [N] this host's actuator limit (default: F_c_max of its own --scenario/--set,\n"
+           "                        else 10000); a scenario may lower it for the run, never raise it\n"
            "  --max-command-age N   [periods] never apply a command older than N control periods (default 5):\n"
            "                        zero force instead (docs/fault-tolerance.md)\n",
   .size = sizeof(plant_node),
