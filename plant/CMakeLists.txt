@@ -19,4 +19,11 @@ if(DOCK_WITH_DDS)
   target_link_libraries(dock_plant_node PUBLIC dock_node dock_command_guard dock_plant_msg dock_latch_msg)
   add_executable(dock-plant dock_plant_main.c)
   target_link_libraries(dock-plant PRIVATE dock_plant_node)
+  # issue 28, item 7: the actuator limit is the plant host's; a hostile GNC's F_c_max = 1e9 cannot
+  # raise it (domain 137; dock-bad-commander from tests/dds)
+  add_test(NAME plant_actuator_limit_is_the_hosts_gnc_cannot_raise_it
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/actuator_limit.sh ${CMAKE_BINARY_DIR}/bin ${CMAKE_BINARY_DIR}/tests
+                   ${CMAKE_CURRENT_BINARY_DIR}/actuator_limit 137)
+  set_tests_properties(plant_actuator_limit_is_the_hosts_gnc_cannot_raise_it PROPERTIES TIMEOUT 240 LABELS dds
+                       ENVIRONMENT "CYCLONEDDS_URI=;DOCK_TEST_DOMAIN=137")
 endif()
