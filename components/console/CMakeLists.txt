@@ -10,7 +10,7 @@ add_library(dock_console STATIC console_dict.c console_derived.c console_store.c
             console_h5.c)
 target_include_directories(dock_console PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(dock_console PRIVATE ${HDF5_DEFINITIONS})
-target_link_libraries(dock_console PUBLIC dock_node dock_idl_fields PkgConfig::MHD PkgConfig::CJSON ${HDF5_C_LIBRARIES}
+target_link_libraries(dock_console PUBLIC dock_node dock_idl_fields dock_h5_types PkgConfig::MHD PkgConfig::CJSON ${HDF5_C_LIBRARIES}
                       Threads::Threads m)
 add_executable(dock-console dock_console_main.c)
 target_link_libraries(dock-console PRIVATE dock_console)

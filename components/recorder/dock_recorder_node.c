@@ -343,7 +343,13 @@ static int h5_create(rec_node *r, dock_exec *x)
 static int h5_resume(rec_node *r, dock_exec *x)
 {
   dock_error err = {{0}};
-  if (h5_record_reopen(&r->h5, r->out_dir, &err) == DOCK_OK) {
+  int rc = h5_record_reopen(&r->h5, r->out_dir, &err);
+  if (rc == DOCK_ERR_BAD_INPUT) {
+    /* a table that is not the type map's is no kill's damage: refused, never overwritten */
+    dock_node_log_at(&x->n, DOCK_LOG_ERR, "%s: not resumed, left as it is", err.msg);
+    return DOCK_ERR_BAD_PARAM;
+  }
+  if (rc == DOCK_OK) {
     r->h5_attached = true;
     snprintf(r->h5_note, sizeof r->h5_note, "appended to the predecessor's recording.h5");
     for (int t = 0; t < DOCK_T_COUNT; t++)
@@ -775,6 +781,12 @@ static int configure(void *self, dock_exec *x)
   } else {
     /* the file is opened at the first row: a predecessor's recording of the same run is resumed */
     find_previous(r);
+    /* a recording that would be resumed (it names a run) whose recording.h5 has a table that is not
+     * the type map's (rank, columns) is never appended to: refused before the run (exit 2) */
+    if (r->prev_run[0] != '\0' && h5_record_check(r->out_dir, r->record, &err) != DOCK_OK) {
+      dock_node_log_at(&x->n, DOCK_LOG_ERR, "%s: refused, never overwritten; give another --out", err.msg);
+      return DOCK_ERR_BAD_PARAM;
+    }
     char hash[20];
     snprintf(hash, sizeof hash, "%016llx", (unsigned long long)x->hash);
     const char *sp = strchr(r->prev_run, ' ');

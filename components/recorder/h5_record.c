@@ -11,13 +11,8 @@
 #include <hdf5_hl.h>
 
 #include "dock_version.h"
+#include "h5_types.h"
 
-/* Cyclone's C mapping of every bounded sequence (idlc's dds_sequence_*): one layout for all. */
-typedef struct any_seq {
-  uint32_t _maximum, _length;
-  void *_buffer;
-  bool _release;
-} any_seq;
 
 static const char *const rx_names[] = {"src_ns", "rx_ns", "rx_mono_ns", "writer_guid", "refused"};
 static const char *const rx_units[] = {"ns", "ns", "ns", "-", "-"};
@@ -25,82 +20,6 @@ static const char *const rx_docs[] = {"source timestamp (the writer's CLOCK_REAL
                                       "CLOCK_MONOTONIC when taken here", "GUID of the writer",
                                       "1: the topic's sample check refused it"};
 
-
-static hid_t compound_of(const dock_idl_struct *st);
-
-static hid_t scalar_type(const dock_idl_field *f)
-{
-  switch (f->kind) {
-    case DOCK_F_U32: return H5Tcopy(H5T_NATIVE_UINT32);
-    case DOCK_F_I32: return H5Tcopy(H5T_NATIVE_INT32);
-    case DOCK_F_I64: return H5Tcopy(H5T_NATIVE_INT64);
-    case DOCK_F_U64: return H5Tcopy(H5T_NATIVE_UINT64);
-    case DOCK_F_F64: return H5Tcopy(H5T_NATIVE_DOUBLE);
-    case DOCK_F_BOOL: return sizeof(bool) == 1 ? H5Tcopy(H5T_NATIVE_UINT8) : -1;
-    case DOCK_F_ENUM: return f->size == sizeof(int) ? H5Tcopy(H5T_NATIVE_INT) : -1;
-    case DOCK_F_STRING: {
-      hid_t s = H5Tcopy(H5T_C_S1);
-      H5Tset_size(s, f->size);
-      H5Tset_strpad(s, H5T_STR_NULLTERM);
-      return s;
-    }
-    case DOCK_F_SEQ: return compound_of(f->elem); /* an array of its bound, after the struct (seq_area) */
-  }
-  return -1;
-}
-
-static hid_t field_type(const dock_idl_field *f)
-{
-  hid_t s = scalar_type(f);
-  if (s < 0 || f->count == 1) return s;
-  hsize_t n = (hsize_t)f->count;
-  hid_t a = H5Tarray_create2(s, 1, &n);
-  H5Tclose(s);
-  return a;
-}
-
-/* [bytes] where a row keeps the elements of sequence field @p k of @p st (sample at @p base): after
- * the struct, each sequence as an array of its bound (h5py and MATLAB read fixed arrays simply;
- * the chunks' deflate takes the unused elements). */
-static size_t seq_area(const dock_idl_struct *st, size_t base, int k)
-{
-  size_t off = base + (st->size + 7) / 8 * 8;
-  for (int i = 0; i < k; i++)
-    if (st->fields[i].kind == DOCK_F_SEQ) off += (size_t)st->fields[i].count * st->fields[i].elem->size;
-  return off;
-}
-
-/* The members of @p st into compound @p ct at @p base (the C struct's own offsets); a sequence as
- * NAME_length (the C struct's _length) and NAME, the array of its bound. */
-static int insert_fields(hid_t ct, const dock_idl_struct *st, size_t base)
-{
-  for (int i = 0; i < st->n_fields; i++) {
-    const dock_idl_field *f = &st->fields[i];
-    size_t at = base + f->offset;
-    if (f->kind == DOCK_F_SEQ) {
-      char len_name[80];
-      snprintf(len_name, sizeof len_name, "%s_length", f->name);
-      if (H5Tinsert(ct, len_name, at + offsetof(any_seq, _length), H5T_NATIVE_UINT32) < 0) return -1;
-      at = seq_area(st, base, i);
-    }
-    hid_t ft = field_type(f);
-    if (ft < 0) return -1;
-    herr_t e = H5Tinsert(ct, f->name, at, ft);
-    H5Tclose(ft);
-    if (e < 0) return -1;
-  }
-  return 0;
-}
-
-static hid_t compound_of(const dock_idl_struct *st)
-{
-  hid_t ct = H5Tcreate(H5T_COMPOUND, st->size);
-  if (ct >= 0 && insert_fields(ct, st, 0) < 0) {
-    H5Tclose(ct);
-    return -1;
-  }
-  return ct;
-}
 
 /* The memory type of a row: h5_rx's columns, then the sample at @p head. */
 static hid_t row_type(const dock_idl_struct *st, size_t head, size_t row_size)
@@ -112,61 +31,13 @@ static hid_t row_type(const dock_idl_struct *st, size_t head, size_t row_size)
             H5Tinsert(ct, "rx_ns", offsetof(h5_rx, rx_ns), H5T_NATIVE_INT64) >= 0 &&
             H5Tinsert(ct, "rx_mono_ns", offsetof(h5_rx, rx_mono_ns), H5T_NATIVE_INT64) >= 0 &&
             H5Tinsert(ct, "writer_guid", offsetof(h5_rx, writer_guid), guid) >= 0 &&
-            H5Tinsert(ct, "refused", offsetof(h5_rx, refused), H5T_NATIVE_UINT8) >= 0 && insert_fields(ct, st, head) >= 0;
+            H5Tinsert(ct, "refused", offsetof(h5_rx, refused), H5T_NATIVE_UINT8) >= 0 && h5_types_insert_fields(ct, st, head) >= 0;
   H5Tclose(guid);
   if (!ok) {
     H5Tclose(ct);
     return -1;
   }
   return ct;
-}
-
-static int attr_strings(hid_t obj, const char *name, const char *const *v, size_t n)
-{
-  hid_t t = H5Tcopy(H5T_C_S1);
-  H5Tset_size(t, H5T_VARIABLE);
-  hsize_t dims = n;
-  hid_t sp = H5Screate_simple(1, &dims, NULL);
-  hid_t a = H5Acreate2(obj, name, t, sp, H5P_DEFAULT, H5P_DEFAULT);
-  int rc = a >= 0 && H5Awrite(a, t, v) >= 0 ? 0 : -1;
-  if (a >= 0) H5Aclose(a);
-  H5Sclose(sp);
-  H5Tclose(t);
-  return rc;
-}
-
-/* Every column's name, unit and comment, in the order of the compound (a sequence's element
- * fields follow it as "edges.t"). */
-static int attr_columns(hid_t ds, const dock_idl_struct *st)
-{
-  const char *names[96], *units[96], *docs[96];
-  char owned[96][64];
-  size_t n = 0;
-  for (size_t i = 0; i < sizeof rx_names / sizeof rx_names[0]; i++, n++) {
-    names[n] = rx_names[i];
-    units[n] = rx_units[i];
-    docs[n] = rx_docs[i];
-  }
-  for (int i = 0; i < st->n_fields && n < 96; i++) {
-    const dock_idl_field *f = &st->fields[i];
-    if (f->kind == DOCK_F_SEQ && n < 95) {
-      snprintf(owned[n], sizeof owned[n], "%s_length", f->name);
-      names[n] = owned[n];
-      units[n] = "-";
-      docs[n++] = "elements used";
-    }
-    names[n] = f->name;
-    units[n] = f->unit;
-    docs[n++] = f->doc;
-    for (int j = 0; f->kind == DOCK_F_SEQ && j < f->elem->n_fields && n < 96; j++, n++) {
-      snprintf(owned[n], sizeof owned[n], "%s.%s", f->name, f->elem->fields[j].name);
-      names[n] = owned[n];
-      units[n] = f->elem->fields[j].unit;
-      docs[n] = f->elem->fields[j].doc;
-    }
-  }
-  return attr_strings(ds, "field_names", names, n) | attr_strings(ds, "field_units", units, n) |
-         attr_strings(ds, "field_docs", docs, n);
 }
 
 /* The topic's row of the QoS table, in the words of docs/dds-topics.md. */
@@ -186,7 +57,7 @@ static int table_init(h5_table *t, dock_topic_id id, dock_error *err)
   t->st = dock_idl_struct_of(q->type_name);
   if (t->st == NULL) return dock_fail(err, DOCK_ERR_STATE, "recording.h5: no field table for %s", q->type_name);
   t->head = (sizeof(h5_rx) + 7) / 8 * 8;
-  t->row_size = seq_area(t->st, t->head, t->st->n_fields);
+  t->row_size = h5_types_seq_area(t->st, t->head, t->st->n_fields);
   t->mtype = row_type(t->st, t->head, t->row_size);
   t->cap = H5_RECORD_CHUNK_ROWS;
   t->rows = calloc((size_t)t->cap, t->row_size);
@@ -218,7 +89,8 @@ static int table_create(h5_record *h, dock_topic_id id, dock_error *err)
   char qos[600];
   qos_text(q, qos, sizeof qos);
   const char *one[1] = {qos};
-  if (attr_columns(t->ds, t->st) != 0 || attr_strings(t->ds, "qos", one, 1) != 0 ||
+  if (h5_types_attr_columns(t->ds, t->st, rx_names, rx_units, rx_docs, sizeof rx_names / sizeof rx_names[0]) != 0 ||
+      h5_types_attr_strings(t->ds, "qos", one, 1) != 0 ||
       H5LTset_attribute_string(h->file, q->name, "type", q->type_name) < 0)
     return dock_fail(err, DOCK_ERR_IO, "%s: cannot write the attributes of %s", h->tmp_path, q->name);
   return DOCK_OK;
@@ -314,19 +186,49 @@ int h5_record_reopen(h5_record *h, const char *dir, dock_error *err)
   for (int i = 0; i < DOCK_T_COUNT; i++) {
     if (!h->on[i]) continue;
     h5_table *t = &h->t[i];
-    t->ds = H5Dopen2(h->file, dock_topic_info_of((dock_topic_id)i)->name, H5P_DEFAULT);
-    hid_t sp = t->ds < 0 ? -1 : H5Dget_space(t->ds);
-    hsize_t n = 0;
-    if (sp < 0 || H5Sget_simple_extent_dims(sp, &n, NULL) != 1) {
-      if (sp >= 0) H5Sclose(sp);
-      return detach(h, dock_fail(err, DOCK_ERR_IO, "%s: no table %s to append to", h->tmp_path,
-                                 dock_topic_info_of((dock_topic_id)i)->name));
-    }
-    H5Sclose(sp);
-    t->written = (int64_t)n;
+    const char *name = dock_topic_info_of((dock_topic_id)i)->name;
+    t->ds = H5Lexists(h->file, name, H5P_DEFAULT) > 0 ? H5Dopen2(h->file, name, H5P_DEFAULT) : -1;
+    if (t->ds < 0) return detach(h, dock_fail(err, DOCK_ERR_IO, "%s: no table %s to append to", h->tmp_path, name));
+    /* a table that is not the map's is no damage a kill leaves: refused, the file left as it is */
+    int rc = h5_types_check(t->ds, t->mtype, h->tmp_path, name, err);
+    if (rc == DOCK_OK) rc = h5_types_rows(t->ds, h->tmp_path, name, &t->written, err);
+    if (rc != DOCK_OK) return detach(h, rc);
     t->last_step = last_step_of(t);
   }
   return DOCK_OK;
+}
+
+/* The tables of @p on in file @p f (named @p path) checked against the map. */
+static int check_tables(hid_t f, const char *path, const bool on[DOCK_T_COUNT], dock_error *err)
+{
+  int rc = DOCK_OK;
+  for (int i = 0; i < DOCK_T_COUNT && rc == DOCK_OK; i++) {
+    const char *name = dock_topic_info_of((dock_topic_id)i)->name;
+    if (!on[i] || H5Lexists(f, name, H5P_DEFAULT) <= 0) continue;
+    h5_table t;
+    memset(&t, 0, sizeof t);
+    rc = table_init(&t, (dock_topic_id)i, err);
+    free(t.rows);
+    hid_t ds = rc == DOCK_OK ? H5Dopen2(f, name, H5P_DEFAULT) : -1;
+    if (ds >= 0) rc = h5_types_check(ds, t.mtype, path, name, err);
+    if (ds >= 0) H5Dclose(ds);
+    if (t.mtype > 0) H5Tclose(t.mtype);
+  }
+  return rc;
+}
+
+int h5_record_check(const char *dir, const bool on[DOCK_T_COUNT], dock_error *err)
+{
+  char path[1100], tmp[1110];
+  snprintf(path, sizeof path, "%s/recording.h5", dir);
+  snprintf(tmp, sizeof tmp, "%s.tmp", path);
+  const char *p = access(tmp, F_OK) == 0 ? tmp : path;
+  H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+  hid_t f = access(p, F_OK) == 0 ? H5Fopen(p, H5F_ACC_RDONLY, H5P_DEFAULT) : -1;
+  if (f < 0) return DOCK_OK; /* none, or one a kill damaged: h5_record_reopen decides */
+  int rc = check_tables(f, p, on, err);
+  H5Fclose(f);
+  return rc;
 }
 
 /* A resumed file: the rows of steps it has were the predecessor's (the history replayed). */
@@ -380,12 +282,12 @@ int h5_record_add(h5_record *h, dock_topic_id topic, const void *sample, const h
   for (int i = 0; i < t->st->n_fields; i++) {
     const dock_idl_field *f = &t->st->fields[i];
     if (f->kind != DOCK_F_SEQ) continue;
-    any_seq s;
+    h5_seq s;
     memcpy(&s, (const unsigned char *)sample + f->offset, sizeof s);
     if (s._length > (uint32_t)f->count) /* the sample check refuses it, but it is recorded: as much as fits */
       s._length = (uint32_t)f->count;
     memcpy(row + t->head + f->offset, &s, sizeof s);
-    if (s._length > 0) memcpy(row + seq_area(t->st, t->head, i), s._buffer, s._length * f->elem->size);
+    if (s._length > 0) memcpy(row + h5_types_seq_area(t->st, t->head, i), s._buffer, s._length * f->elem->size);
   }
   t->n_buf++;
   return h->file > 0 && t->n_buf >= H5_RECORD_CHUNK_ROWS ? table_append(h, t, err) : DOCK_OK;
@@ -439,21 +341,18 @@ int h5_record_read(const char *dir, dock_topic_id topic, h5_rows *r, dock_error 
   }
   hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
   hid_t ds = f < 0 || H5Lexists(f, name, H5P_DEFAULT) <= 0 ? -1 : H5Dopen2(f, name, H5P_DEFAULT);
-  hid_t sp = ds < 0 ? -1 : H5Dget_space(ds);
-  hsize_t n = 0;
-  if (sp >= 0 && H5Sget_simple_extent_dims(sp, &n, NULL) != 1) n = 0;
   r->st = t.st;
   r->head = t.head;
   r->row_size = t.row_size;
-  r->n = (int64_t)n;
-  r->rows = calloc(n > 0 ? (size_t)n : 1, t.row_size); /* zeroed: bytes no column fills stay 0 */
   if (f < 0 && access(path, R_OK) != 0) rc = dock_fail(err, DOCK_ERR_IO, "%s: cannot read it: %s", path, strerror(errno));
   else if (f < 0) rc = dock_fail(err, DOCK_ERR_IO, "%s: cannot open it as HDF5 (is it dock-recorder's recording.h5?)", path);
   else if (ds < 0) rc = dock_fail(err, DOCK_ERR_IO, "%s: no table %s", path, name);
-  else if (r->rows == NULL) rc = dock_fail(err, DOCK_ERR_IO, "out of memory for the table %s", name);
-  else if (n > 0 && H5Dread(ds, t.mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, r->rows) < 0)
+  else if ((rc = h5_types_check(ds, t.mtype, path, name, err)) == DOCK_OK) /* rank and columns before a read */
+    rc = h5_types_rows(ds, path, name, &r->n, err);
+  if (rc == DOCK_OK && (r->rows = calloc(r->n > 0 ? (size_t)r->n : 1, t.row_size)) == NULL) /* zeroed: bytes no column fills stay 0 */
+    rc = dock_fail(err, DOCK_ERR_IO, "out of memory for the table %s", name);
+  else if (rc == DOCK_OK && r->n > 0 && H5Dread(ds, t.mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, r->rows) < 0)
     rc = dock_fail(err, DOCK_ERR_IO, "%s: cannot read the table %s (not the columns dock-recorder writes?)", path, name);
-  if (sp >= 0) H5Sclose(sp);
   if (ds >= 0) H5Dclose(ds);
   if (f >= 0) H5Fclose(f);
   H5Tclose(t.mtype);
@@ -469,11 +368,11 @@ void *h5_rows_sample(h5_rows *r, int64_t i)
   for (int k = 0; k < r->st->n_fields; k++) {
     const dock_idl_field *f = &r->st->fields[k];
     if (f->kind != DOCK_F_SEQ) continue;
-    any_seq s;
+    h5_seq s;
     memcpy(&s, row + r->head + f->offset, sizeof s);
     s._maximum = (uint32_t)f->count;
     if (s._length > s._maximum) s._length = s._maximum; /* a hand-edited file: never past the bound */
-    s._buffer = row + seq_area(r->st, r->head, k);
+    s._buffer = row + h5_types_seq_area(r->st, r->head, k);
     s._release = false;
     memcpy(row + r->head + f->offset, &s, sizeof s);
   }

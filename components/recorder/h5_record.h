@@ -65,8 +65,13 @@ int h5_record_create(h5_record *h, const char *dir, const h5_run_info *info, doc
 /** Attach a predecessor's DIR/recording.h5.tmp (or DIR/recording.h5, a clean stop) to append to it:
  *  every table must be there; rows of steps it already has are not appended again (a durable
  *  topic's history replayed to the new reader), except ComponentHealth and FaultReport rows, whose
- *  step is no sequence. Fails, the file left as it is, if it cannot be opened. */
+ *  step is no sequence. Fails, the file left as it is, if it cannot be opened (DOCK_ERR_IO) or a
+ *  table is not the type map's (DOCK_ERR_BAD_INPUT: rank or columns, h5_types_check). */
 int h5_record_reopen(h5_record *h, const char *dir, dock_error *err);
+/** Before a resume: every table of @p on that DIR/recording.h5.tmp (or DIR/recording.h5) has must be
+ *  the type map's (h5_types_check). DOCK_OK (also for no file, or one HDF5 cannot open: the kill's
+ *  damage, which h5_record_reopen handles), else DOCK_ERR_BAD_INPUT naming the file and the table. */
+int h5_record_check(const char *dir, const bool on[DOCK_T_COUNT], dock_error *err);
 /** One sample of @p topic (its C struct from idlc) with how it arrived; appended when the buffer is full. */
 int h5_record_add(h5_record *h, dock_topic_id topic, const void *sample, const h5_rx *rx, dock_error *err);
 /** Append what is buffered, close, rename into DIR/recording.h5. */
@@ -86,8 +91,9 @@ typedef struct h5_rows {
   unsigned char *rows;
 } h5_rows;
 
-/** Read the table of @p topic from DIR/recording.h5 into @p r (h5_rows_free it). @return DOCK_OK, or
- *  DOCK_ERR_IO naming the file or the table that is missing or unreadable. */
+/** Read the table of @p topic from DIR/recording.h5 into @p r (h5_rows_free it). @return DOCK_OK,
+ *  DOCK_ERR_IO naming the file or the table that is missing or unreadable, or DOCK_ERR_BAD_INPUT
+ *  naming a table whose rank is not 1 or whose columns are not the type map's (checked first). */
 int h5_record_read(const char *dir, dock_topic_id topic, h5_rows *r, dock_error *err);
 /** How row @p i arrived. */
 const h5_rx *h5_rows_rx(const h5_rows *r, int64_t i);

@@ -26,3 +26,11 @@ console_add_test(console_browser_shows_the_lockstep_run_live 240
                  sh ${HERE}/console_browser.sh ${CONSOLE_BIN} ${CONSOLE_WORK}/browser_lockstep 221 18099 lockstep)
 console_add_test(console_secure_reads_the_secured_stack 240
                  sh ${HERE}/console_secure.sh ${CMAKE_SOURCE_DIR} ${CONSOLE_BIN} ${CONSOLE_WORK}/secure 225 18098)
+# --recording with a table of rank 2 (components/recorder/h5_types.h checks it before the read): one
+# line naming the file, the table and its rank, exit 2; it joins no domain, listens nowhere
+add_test(NAME console_recording_rank2_table_exits_2
+         COMMAND sh ${CMAKE_SOURCE_DIR}/components/recorder/tests/bad_table_exit.sh ${CMAKE_SOURCE_DIR}/tests/expect_exit.sh
+                 ${CONSOLE_WORK}/rank2 PlantTruth rank2
+                 "dock-console: --recording: .*/rank2/recording.h5: the table PlantTruth has rank 2, not 1"
+                 $<TARGET_FILE:dock-console> --recording ${CONSOLE_WORK}/rank2 --listen 127.0.0.1:18091)
+set_tests_properties(console_recording_rank2_table_exits_2 PROPERTIES TIMEOUT 30 LABELS console ENVIRONMENT "CYCLONEDDS_URI=")

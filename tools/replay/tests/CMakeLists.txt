@@ -28,3 +28,16 @@ add_test(NAME replay_recording_without_the_role_table_exits_2
 set_tests_properties(replay_missing_recording_exits_2 replay_unknown_role_exits_2
                      replay_recording_without_the_role_table_exits_2 PROPERTIES TIMEOUT 20 LABELS replay
                      ENVIRONMENT "CYCLONEDDS_URI=")
+# a table that is not the type map's (components/recorder/h5_types.h): one line naming the file, the
+# table and what differs, exit 2, before any read (rank 2: its extent was read into one integer)
+set(BAD_TABLE sh ${CMAKE_SOURCE_DIR}/components/recorder/tests/bad_table_exit.sh ${CMAKE_SOURCE_DIR}/tests/expect_exit.sh)
+add_test(NAME replay_rank2_table_exits_2
+         COMMAND ${BAD_TABLE} ${REPLAY_WORK}/rank2 ProbeSensor rank2
+                 "dock-replay: .*/rank2/recording.h5: the table ProbeSensor has rank 2, not 1"
+                 $<TARGET_FILE:dock-replay> ${REPLAY_WORK}/rank2 --role dock-impedance)
+add_test(NAME replay_float_stamp_column_exits_2
+         COMMAND ${BAD_TABLE} ${REPLAY_WORK}/float_src_ns ProbeSensor float_src_ns
+                 "dock-replay: .*/recording.h5: the table ProbeSensor is not the type map's: column src_ns is a float, the map says an integer$"
+                 $<TARGET_FILE:dock-replay> ${REPLAY_WORK}/float_src_ns --role dock-impedance)
+set_tests_properties(replay_rank2_table_exits_2 replay_float_stamp_column_exits_2 PROPERTIES TIMEOUT 30 LABELS replay
+                     ENVIRONMENT "CYCLONEDDS_URI=")
