@@ -49,48 +49,8 @@
 #include "dock_output.h"
 #include "dock_scenario_text.h"
 #include "h5_record.h"
+#include "rec_policy.h"
 #include "rx_log.h"
-
-/* Sequence gaps of one topic: the steps that never arrived, as ranges. */
-typedef struct gaps {
-  const char *topic;
-  int64_t next;        /* the step due next (-1: none seen yet) */
-  int64_t missing;     /* [-] samples missing */
-  int64_t ranges[16][2];
-  int n_ranges;        /* the first 16 ranges are listed */
-  int64_t received;
-} gaps;
-
-static void gaps_see(gaps *g, int64_t step)
-{
-  g->received++;
-  if (step < 0 || step == INT64_MAX) return; /* no place in a sequence (a checked sample never has one) */
-  if (g->next >= 0 && step > g->next) {
-    g->missing += step - g->next;
-    if (g->n_ranges < 16) {
-      g->ranges[g->n_ranges][0] = g->next;
-      g->ranges[g->n_ranges][1] = step - 1;
-      g->n_ranges++;
-    }
-  }
-  if (step >= g->next) g->next = step + 1;
-}
-
-static cJSON *gaps_json(const gaps *g)
-{
-  cJSON *o = cJSON_CreateObject();
-  cJSON_AddNumberToObject(o, "received", (double)g->received);
-  cJSON_AddNumberToObject(o, "missing", (double)g->missing);
-  cJSON *r = cJSON_AddArrayToObject(o, "ranges");
-  for (int i = 0; i < g->n_ranges; i++) {
-    cJSON *pair = cJSON_CreateArray();
-    cJSON_AddItemToArray(pair, cJSON_CreateNumber((double)g->ranges[i][0]));
-    cJSON_AddItemToArray(pair, cJSON_CreateNumber((double)g->ranges[i][1]));
-    cJSON_AddItemToArray(r, pair);
-  }
-  cJSON_AddBoolToObject(o, "ranges_truncated", g->missing > 0 && g->n_ranges == 16);
-  return o;
-}
 
 /* Every stepwise topic's type starts with docking_id, step (as dock_exec.c's sample_head). */
 typedef struct step_head {
@@ -125,24 +85,18 @@ typedef struct rec_node {
   dock_plant_event *events;
   int n_events, cap_events;
   /* how the run ended, what never arrived, which faults were reported */
-  const char *run_end;       /* "complete", "plant_lost", "monitor_lost", "stopped_by_signal", ... */
-  char end_detail[256];
-  gaps g_truth, g_status;
+  rec_end end;               /* "complete", "plant_lost", "monitor_lost", "stopped_by_signal", ... */
+  rec_gaps g_truth, g_status;
   bool have_status;
   Docking_LatchStatus newest; /* the newest status: the summary of a run that never completed */
   cJSON *faults;
   bool recording;            /* past the start gate: whatever the end, the files are written */
   /* a predecessor's recording (a restart): found at configure, resumed at the first row */
-  char prev_path[1100];      /* its trajectory (.csv.tmp after SIGKILL, .csv after a clean stop); "" if none */
-  char prev_end[32];         /* "killed" (no recording.json end), or its run_end */
-  char prev_run[128];        /* its recording.run: "PLANT-WRITER-GUID SCENARIO-HASH" ("" if none) */
+  rec_prev prev;             /* its trajectory (.csv.tmp after SIGKILL, .csv after a clean stop), end and recording.run */
   bool decided;              /* the first row has come: fresh or resumed */
   bool resumed;
-  char *disk;                /* resumed: the file's text (header and whole rows) */
-  size_t *line_off;          /* offset of row i's line in disk */
-  int64_t disk_rows;         /* rows on disk when resumed */
+  rec_disk disk;             /* resumed: the file's header and whole rows */
   int64_t verified, unverified, appended;
-  long long cut_bytes;       /* an unfinished last line cut off */
   int64_t first_rx;          /* step of the first row received (-1: none) */
   /* recording.h5: every sample of every recorded topic */
   bool record[DOCK_T_COUNT]; /* the topics recorded (--record; default all) */
@@ -150,7 +104,7 @@ typedef struct rec_node {
   h5_record h5;
   bool h5_attached, h5_written;
   char h5_note[600];         /* what became of a predecessor's recording.h5 ("" if none) */
-  gaps seq[DOCK_T_COUNT];    /* per recorded topic: samples received, steps missing (where steps are a sequence) */
+  rec_gaps seq[DOCK_T_COUNT];    /* per recorded topic: samples received, steps missing (where steps are a sequence) */
   dds_instance_handle_t guid_of[16]; /* the writers seen: their handles and GUIDs (a cache) */
   char guid_hex[16][33];
   int n_guids;
@@ -169,44 +123,6 @@ static int add_event(rec_node *r, const dock_plant_event *ev)
   return DOCK_OK;
 }
 
-static void end_as(rec_node *r, const char *how, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 3, 4)))
-#endif
-    ;
-
-static int read_text(const char *path, char **text, size_t *len)
-{
-  FILE *f = fopen(path, "rb");
-  if (f == NULL) return DOCK_ERR_IO;
-  size_t cap = 1 << 16, n = 0;
-  char *b = malloc(cap + 1);
-  size_t got;
-  while (b != NULL && (got = fread(b + n, 1, cap - n, f)) > 0) {
-    n += got;
-    if (n == cap) {
-      char *nb = realloc(b, 2 * cap + 1);
-      if (nb == NULL) {
-        free(b);
-        b = NULL;
-        break;
-      }
-      b = nb;
-      cap *= 2;
-    }
-  }
-  bool bad = ferror(f) != 0;
-  fclose(f);
-  if (b == NULL || bad) {
-    free(b);
-    return DOCK_ERR_IO;
-  }
-  b[n] = '\0';
-  *text = b;
-  *len = n;
-  return DOCK_OK;
-}
-
 /* The run this recording is of: the plant's PlantTruth writer and the scenario. */
 static void run_identity(rec_node *r, dock_exec *x, char *buf, size_t len)
 {
@@ -220,44 +136,6 @@ static void run_identity(rec_node *r, dock_exec *x, char *buf, size_t len)
   (void)r;
 }
 
-/* configure: is there a predecessor's recording in --out? */
-static void find_previous(rec_node *r)
-{
-  char p[1100];
-  struct stat st;
-  r->prev_path[0] = '\0';
-  snprintf(p, sizeof p, "%s/trajectory.csv.tmp", r->out_dir);
-  if (stat(p, &st) == 0) {
-    snprintf(r->prev_path, sizeof r->prev_path, "%s", p);
-    snprintf(r->prev_end, sizeof r->prev_end, "killed");
-  } else {
-    char *text = NULL;
-    size_t n = 0;
-    snprintf(p, sizeof p, "%s/recording.json", r->out_dir);
-    if (read_text(p, &text, &n) == DOCK_OK) {
-      cJSON *j = cJSON_Parse(text);
-      const char *end = cJSON_GetStringValue(cJSON_GetObjectItem(j, "run_end"));
-      snprintf(p, sizeof p, "%s/trajectory.csv", r->out_dir);
-      if (end != NULL && strcmp(end, "complete") != 0 && stat(p, &st) == 0) {
-        snprintf(r->prev_path, sizeof r->prev_path, "%s", p);
-        snprintf(r->prev_end, sizeof r->prev_end, "%s", end);
-      }
-      cJSON_Delete(j);
-      free(text);
-    }
-  }
-  r->prev_run[0] = '\0';
-  char *text = NULL;
-  size_t n = 0;
-  snprintf(p, sizeof p, "%s/recording.run", r->out_dir);
-  if (read_text(p, &text, &n) == DOCK_OK) {
-    snprintf(r->prev_run, sizeof r->prev_run, "%s", text);
-    char *nl = strchr(r->prev_run, '\n');
-    if (nl) *nl = '\0';
-    free(text);
-  }
-}
-
 /* Take over the predecessor's file: whole rows kept, an unfinished last line cut, appended to. */
 static int resume_file(rec_node *r, dock_exec *x)
 {
@@ -266,41 +144,15 @@ static int resume_file(rec_node *r, dock_exec *x)
   snprintf(w->path, sizeof w->path, "%s/trajectory.csv", r->out_dir);
   snprintf(w->tmp_path, sizeof w->tmp_path, "%s.tmp", w->path);
   /* a clean stop renamed it into place: it becomes the file being written again */
-  if (strcmp(r->prev_path, w->tmp_path) != 0 && rename(r->prev_path, w->tmp_path) != 0) {
-    dock_node_log(&x->n, "%s: cannot resume it: %s", r->prev_path, strerror(errno));
+  if (strcmp(r->prev.path, w->tmp_path) != 0 && rename(r->prev.path, w->tmp_path) != 0) {
+    dock_node_log(&x->n, "%s: cannot resume it: %s", r->prev.path, strerror(errno));
     return DOCK_ERR_IO;
   }
-  size_t n = 0;
-  if (read_text(w->tmp_path, &r->disk, &n) != DOCK_OK) {
-    dock_node_log(&x->n, "%s: cannot read it to resume", w->tmp_path);
-    return DOCK_ERR_IO;
-  }
-  const size_t hl = strlen(DOCK_TRAJECTORY_HEADER "\n");
-  if (n < hl || memcmp(r->disk, DOCK_TRAJECTORY_HEADER "\n", hl) != 0) {
-    dock_node_log(&x->n, "%s: not a trajectory (its header differs): not resumed, left as it is", w->tmp_path);
-    return DOCK_ERR_STATE;
-  }
-  size_t whole = hl, cap = 1024;
-  r->line_off = malloc(sizeof *r->line_off * cap);
-  if (r->line_off == NULL) return DOCK_ERR_IO;
-  for (size_t i = hl; i < n; i++) {
-    if (r->disk[i] != '\n') continue;
-    if ((size_t)r->disk_rows == cap) {
-      size_t *nl = realloc(r->line_off, sizeof *nl * cap * 2);
-      if (nl == NULL) return DOCK_ERR_IO;
-      r->line_off = nl;
-      cap *= 2;
-    }
-    r->line_off[r->disk_rows++] = whole;
-    whole = i + 1;
-  }
-  if (whole < n) {
-    r->cut_bytes = (long long)(n - whole);
-    if (truncate(w->tmp_path, (off_t)whole) != 0) {
-      dock_node_log(&x->n, "%s: cannot cut its unfinished last line: %s", w->tmp_path, strerror(errno));
-      return DOCK_ERR_IO;
-    }
-    r->disk[whole] = '\0';
+  dock_error err = {{0}};
+  int rc = rec_disk_load(&r->disk, w->tmp_path, DOCK_TRAJECTORY_HEADER, &err);
+  if (rc != DOCK_OK) {
+    dock_node_log(&x->n, "%s", err.msg);
+    return rc;
   }
   w->fp = fopen(w->tmp_path, "a");
   if (w->fp == NULL) {
@@ -314,8 +166,8 @@ static int resume_file(rec_node *r, dock_exec *x)
   if (rx_log_load(&r->commands, lp) != DOCK_OK) return DOCK_ERR_IO;
   snprintf(lp, sizeof lp, "%s/truth_rx.csv", r->out_dir);
   if (rx_log_load(&r->truth_rx, lp) != DOCK_OK) return DOCK_ERR_IO;
-  dock_node_log(&x->n, "resuming the recording of this run (its predecessor %s): %lld rows on disk kept%s", r->prev_end,
-                (long long)r->disk_rows, r->cut_bytes ? ", an unfinished last line cut" : "");
+  dock_node_log(&x->n, "resuming the recording of this run (its predecessor %s): %lld rows on disk kept%s", r->prev.end,
+                (long long)r->disk.rows, r->disk.cut ? ", an unfinished last line cut" : "");
   return DOCK_OK;
 }
 
@@ -380,8 +232,8 @@ static bool find_own_unfinished(rec_node *r, dock_exec *x, const char *id)
     snprintf(r->dir_buf, sizeof r->dir_buf, "%s/%s", r->runs_dir, e->d_name);
     r->out_dir = r->dir_buf;
     if (dock_run_dir_check(r->out_dir, NULL, 0) != DOCK_RUN_DIR_UNFINISHED) continue;
-    find_previous(r);
-    found = strcmp(r->prev_run, id) == 0;
+    rec_prev_find(r->out_dir, &r->prev);
+    found = strcmp(r->prev.run, id) == 0;
   }
   closedir(d);
   if (!found) r->out_dir = NULL;
@@ -410,7 +262,7 @@ static int choose_run_dir_at(rec_node *r, dock_exec *x, const char *id, long lon
   r->out_dir = r->dir_buf;
   if (step > 0) dock_node_log(&x->n, "PlantTruth began at step %lld here: the folder is named by that row's stamp", (long long)step);
   int rc = dock_run_dir_create(r->out_dir, &err);
-  r->prev_path[0] = r->prev_run[0] = '\0';
+  r->prev.path[0] = r->prev.run[0] = '\0';
   if (rc == DOCK_OK) return DOCK_OK;
   if (rc != DOCK_ERR_STATE) {
     dock_node_log(&x->n, "%s", err.msg);
@@ -421,8 +273,8 @@ static int choose_run_dir_at(rec_node *r, dock_exec *x, const char *id, long lon
     dock_node_log_at(&x->n, DOCK_LOG_ERR, "%s exists and holds %s: refused, never overwritten", r->out_dir, what);
     return DOCK_ERR_STATE;
   }
-  find_previous(r); /* this run's unfinished recording (decide resumes it) or another's (refused there) */
-  if (r->prev_run[0] == '\0') {
+  rec_prev_find(r->out_dir, &r->prev); /* this run's unfinished recording (decide resumes it) or another's (refused there) */
+  if (r->prev.run[0] == '\0') {
     /* no recording.run, which a recorder writes first of all: another recorder's folder made this
      * very millisecond (the same name), or a stray one; never shared */
     dock_node_log_at(&x->n, DOCK_LOG_ERR, "%s exists and names no run (no recording.run): refused, never overwritten",
@@ -448,19 +300,20 @@ static int decide(rec_node *r, dock_exec *x)
     int rc = choose_run_dir(r, x, id);
     if (rc != DOCK_OK) return rc;
   }
-  if (r->prev_run[0] != '\0' && strcmp(id, r->prev_run) != 0) {
+  rec_decision d = rec_decide(&r->prev, id);
+  if (d == REC_REFUSE) {
     /* never overwritten: another run's recording stays as it is, and this recorder ends */
     dock_node_log_at(&x->n, DOCK_LOG_ERR, "%s holds the unfinished recording of another run (%s; this one %s): refused, "
-                     "never overwritten; give another --out", r->out_dir, r->prev_run, id);
+                     "never overwritten; give another --out", r->out_dir, r->prev.run, id);
     return DOCK_ERR_STATE;
   }
-  if (r->prev_path[0] != '\0' && strcmp(id, r->prev_run) == 0) {
+  if (d == REC_RESUME) {
     dock_node_log(&x->n, "recording into %s (resumed)", r->out_dir);
     int rc = resume_file(r, x);
     return rc == DOCK_OK ? h5_resume(r, x) : rc;
   }
-  if (r->prev_path[0] != '\0')
-    dock_node_log(&x->n, "%s is no recording (no recording.run: a killed dock-sim's?): replaced", r->prev_path);
+  if (d == REC_FRESH_REPLACED)
+    dock_node_log(&x->n, "%s is no recording (no recording.run: a killed dock-sim's?): replaced", r->prev.path);
   dock_node_log(&x->n, "recording into %s", r->out_dir);
   /* recording.run first: a folder with a trajectory is always one a restarted recorder can attribute */
   char line[160];
@@ -506,12 +359,12 @@ static int record(rec_node *r, dock_exec *x, dock_topic_id topic, const void *sa
   snprintf(rx.writer_guid, sizeof rx.writer_guid, "%s", writer_guid(r, x, topic));
   /* a refused sample is recorded (marked) but never moves the sequence: its step may be anything a
    * hostile peer sent (INT64_MAX overflowed step + 1 in the sanitizer build) */
-  if (stepwise(topic) && refused == NULL) gaps_see(&r->seq[topic], ((const step_head *)sample)->step);
+  if (stepwise(topic) && refused == NULL) rec_gaps_see(&r->seq[topic], ((const step_head *)sample)->step);
   else r->seq[topic].received++;
   dock_error err = {{0}};
   if (h5_record_add(&r->h5, topic, sample, &rx, &err) != DOCK_OK) {
     dock_node_log(&x->n, "%s", err.msg);
-    end_as(r, "recorder_error", "%s", err.msg);
+    rec_end_as(&r->end, "recorder_error", "%s", err.msg);
     return DOCK_ERR_IO;
   }
   return DOCK_OK;
@@ -544,13 +397,13 @@ static int on_truth(void *self, dock_exec *x, const void *sample, const dock_err
     r->first_rx = s->step;
     rc = decide(r, x);
     if (rc != DOCK_OK) {
-      end_as(r, "recorder_error", "could not resume or start the recording (see the log)");
+      rec_end_as(&r->end, "recorder_error", "could not resume or start the recording (see the log)");
       return rc;
     }
     r->traj_open = true;
     if (r->resumed && s->step > 0) {
       /* the durable history began later: rows before it are on disk, unverified, or missing */
-      int64_t from = s->step <= r->disk_rows ? s->step : r->disk_rows;
+      int64_t from = rec_resume_from(r->disk.rows, s->step);
       r->unverified = from;
       r->next_step = from;
       r->g_truth.next = from;
@@ -560,21 +413,19 @@ static int on_truth(void *self, dock_exec *x, const void *sample, const dock_err
   if (s->step != r->next_step)
     dock_node_log(&r->x->n, "PlantTruth of step %lld arrived where step %lld was due: %lld rows missing, recorded as a gap",
                   (long long)s->step, (long long)r->next_step, (long long)(s->step - r->next_step));
-  gaps_see(&r->g_truth, s->step);
+  rec_gaps_see(&r->g_truth, s->step);
   dock_row row;
   dock_conv_row_from_truth(s, &row);
   dock_loads_add(&r->loads, &row, x->prm.l_t); /* from every row, the predecessor's too (replayed) */
-  bool on_disk = r->resumed && s->step < r->disk_rows;
+  bool on_disk = r->resumed && s->step < r->disk.rows;
   if (on_disk) {
     /* already written by the predecessor: the same run must give the same bytes */
     char line[512];
     int n = dock_trajectory_format_row(&row, line, sizeof line);
-    size_t off = r->line_off[s->step];
-    size_t end = s->step + 1 < r->disk_rows ? r->line_off[s->step + 1] : strlen(r->disk);
-    if (n < 0 || (size_t)n != end - off || memcmp(r->disk + off, line, (size_t)n) != 0) {
+    if (n < 0 || rec_disk_verify(&r->disk, s->step, line, (size_t)n) != DOCK_OK) {
       dock_node_log(&x->n, "row %lld on disk differs from the PlantTruth received: not this run's file; left as it is",
                     (long long)s->step);
-      end_as(r, "recorder_error", "row %lld on disk differs from the PlantTruth received", (long long)s->step);
+      rec_end_as(&r->end, "recorder_error", "row %lld on disk differs from the PlantTruth received", (long long)s->step);
       return DOCK_ERR_STATE;
     }
     r->verified++;
@@ -602,16 +453,6 @@ static int on_truth(void *self, dock_exec *x, const void *sample, const dock_err
   r->rejected = s->rejected_commands;
   r->have_last = s->last;
   return DOCK_OK;
-}
-
-static void end_as(rec_node *r, const char *how, const char *fmt, ...)
-{
-  if (r->run_end != NULL) return;
-  r->run_end = how;
-  va_list ap;
-  va_start(ap, fmt);
-  vsnprintf(r->end_detail, sizeof r->end_detail, fmt, ap);
-  va_end(ap);
 }
 
 /* FaultReport: every one received goes into recording.json. */
@@ -656,7 +497,7 @@ static int on_status(void *self, dock_exec *x, const void *sample, const dock_er
   int rc = record(r, x, DOCK_T_LATCH_STATUS, sample, refused);
   if (rc != DOCK_OK || refused != NULL) return rc;
   if (!r->have_status || s->step >= r->newest.step) {
-    if (!r->have_status || s->step > r->newest.step) gaps_see(&r->g_status, s->step);
+    if (!r->have_status || s->step > r->newest.step) rec_gaps_see(&r->g_status, s->step);
     r->newest = *s;
     r->have_status = true;
   }
@@ -720,8 +561,8 @@ static int declare(void *self, dock_exec *x)
 {
   rec_node *r = self;
   r->x = x;
-  r->g_truth = (gaps){.topic = "PlantTruth", .next = 0};
-  r->g_status = (gaps){.topic = "LatchStatus", .next = -1};
+  r->g_truth = rec_gaps_start("PlantTruth", 0);
+  r->g_status = rec_gaps_start("LatchStatus", -1);
   r->first_rx = -1;
   r->faults = cJSON_CreateArray();
   if (r->out_dir == NULL && r->runs_dir == NULL) r->runs_dir = "runs"; /* in the working directory */
@@ -750,7 +591,7 @@ static int declare(void *self, dock_exec *x)
     /* the first four make trajectory.csv and summary.json; the others only recording.h5 */
     if (i >= 4 && !r->record[in[i].topic]) continue;
     if ((rc = dock_exec_input_add(x, &in[i])) != DOCK_OK) return rc;
-    r->seq[in[i].topic] = (gaps){.topic = dock_topic_info_of(in[i].topic)->name, .next = in[i].topic == DOCK_T_LATCH_STATUS ? -1 : 0};
+    r->seq[in[i].topic] = rec_gaps_start(dock_topic_info_of(in[i].topic)->name, in[i].topic == DOCK_T_LATCH_STATUS ? -1 : 0);
   }
   dock_error err = {{0}};
   if (h5_record_init(&r->h5, r->record, &err) != DOCK_OK) {
@@ -780,24 +621,23 @@ static int configure(void *self, dock_exec *x)
     dock_node_log(&x->n, "the run's folder will be made in %s, named by the start of the run", r->runs_dir);
   } else {
     /* the file is opened at the first row: a predecessor's recording of the same run is resumed */
-    find_previous(r);
+    rec_prev_find(r->out_dir, &r->prev);
     /* a recording that would be resumed (it names a run) whose recording.h5 has a table that is not
      * the type map's (rank, columns) is never appended to: refused before the run (exit 2) */
-    if (r->prev_run[0] != '\0' && h5_record_check(r->out_dir, r->record, &err) != DOCK_OK) {
+    if (r->prev.run[0] != '\0' && h5_record_check(r->out_dir, r->record, &err) != DOCK_OK) {
       dock_node_log_at(&x->n, DOCK_LOG_ERR, "%s: refused, never overwritten; give another --out", err.msg);
       return DOCK_ERR_BAD_PARAM;
     }
     char hash[20];
     snprintf(hash, sizeof hash, "%016llx", (unsigned long long)x->hash);
-    const char *sp = strchr(r->prev_run, ' ');
-    if (sp != NULL && strcmp(sp + 1, hash) != 0) {
+    if (rec_prev_other_scenario(&r->prev, hash)) {
       dock_node_log_at(&x->n, DOCK_LOG_ERR, "--out %s holds the unfinished recording of another scenario (%s, this one %s): "
-                       "refused, never overwritten; give another --out", r->out_dir, sp + 1, hash);
+                       "refused, never overwritten; give another --out", r->out_dir, strchr(r->prev.run, ' ') + 1, hash);
       return DOCK_ERR_BAD_PARAM;
     }
-    if (r->prev_path[0] != '\0')
+    if (r->prev.path[0] != '\0')
       dock_node_log(&x->n, "found a recording that did not end (%s, %s): resumed at the first row if it is this run's",
-                    r->prev_path, r->prev_end);
+                    r->prev.path, r->prev.end);
   }
   /* a guided approach has a ThrustCommand writer from step 0: matched (and heard from) before the
    * start like the other commands, or its first commands are lost to a VOLATILE reader */
@@ -846,12 +686,12 @@ static int step(void *self, dock_exec *x)
 {
   rec_node *r = self;
   if (r->have_last && r->have_final && !x->inputs_left && !last_answers_pending(r, x)) {
-    end_as(r, "complete", "last row and final LatchStatus received");
+    rec_end_as(&r->end, "complete", "last row and final LatchStatus received");
     return DOCK_EXEC_DONE;
   }
   if (x->pacer_ended && !r->have_last) {
     dock_node_log(&x->n, "dock-plant left before the last row (after step %lld)", (long long)r->next_step - 1);
-    end_as(r, "plant_lost", "dock-plant left before the last row (after step %lld)", (long long)r->next_step - 1);
+    rec_end_as(&r->end, "plant_lost", "dock-plant left before the last row (after step %lld)", (long long)r->next_step - 1);
     return DOCK_ERR_STATE;
   }
   return DOCK_OK;
@@ -862,23 +702,23 @@ static void end_reason(rec_node *r, dock_exec *x)
 {
   long long last = (long long)r->next_step - 1;
   switch (x->end) {
-    case DOCK_END_PACER_GONE: end_as(r, "plant_lost", "dock-plant left before the last row (after step %lld)", last); break;
+    case DOCK_END_PACER_GONE: rec_end_as(&r->end, "plant_lost", "dock-plant left before the last row (after step %lld)", last); break;
     case DOCK_END_STOPPED:
       /* stopped while the plant was already away (a dock-launch stopping the run because the plant
        * ended): say so, the signal alone would hide why the run is short */
       if (x->pacer_gone_ns != 0)
-        end_as(r, "stopped_by_signal", "dock-recorder stopped by signal %d after step %lld; dock-plant had left %.3f s before",
+        rec_end_as(&r->end, "stopped_by_signal", "dock-recorder stopped by signal %d after step %lld; dock-plant had left %.3f s before",
                dock_node_stop_signal(), last, (double)(dock_now_ns() - x->pacer_gone_ns) * 1e-9);
       else
-        end_as(r, "stopped_by_signal", "dock-recorder stopped by signal %d after step %lld", dock_node_stop_signal(), last);
+        rec_end_as(&r->end, "stopped_by_signal", "dock-recorder stopped by signal %d after step %lld", dock_node_stop_signal(), last);
       break;
     case DOCK_END_PACER_SILENT:
       if (r->have_last)
-        end_as(r, "monitor_lost", "the last row came but no final LatchStatus within %g s", x->n.opt.step_timeout);
+        rec_end_as(&r->end, "monitor_lost", "the last row came but no final LatchStatus within %g s", x->n.opt.step_timeout);
       else
-        end_as(r, "plant_silent", "no PlantTruth for %g s after step %lld", x->n.opt.step_timeout, last);
+        rec_end_as(&r->end, "plant_silent", "no PlantTruth for %g s after step %lld", x->n.opt.step_timeout, last);
       break;
-    default: end_as(r, "recorder_error", "the recorder could not go on"); break;
+    default: rec_end_as(&r->end, "recorder_error", "the recorder could not go on"); break;
   }
 }
 
@@ -903,7 +743,7 @@ static cJSON *topics_json(rec_node *r)
     const dock_topic_info *q = dock_topic_info_of((dock_topic_id)t);
     char buf[300];
     const char *why = loss_why((dock_topic_id)t, buf, sizeof buf);
-    cJSON *e = stepwise((dock_topic_id)t) ? gaps_json(&r->seq[t]) : cJSON_CreateObject();
+    cJSON *e = stepwise((dock_topic_id)t) ? rec_gaps_json(&r->seq[t]) : cJSON_CreateObject();
     if (!stepwise((dock_topic_id)t)) {
       cJSON_AddNumberToObject(e, "received", (double)r->seq[t].received);
       cJSON_AddStringToObject(e, "gaps", "not detectable (its steps are no sequence)");
@@ -921,15 +761,15 @@ static cJSON *topics_json(rec_node *r)
 static cJSON *recording_json(rec_node *r, bool complete)
 {
   cJSON *o = cJSON_CreateObject();
-  cJSON_AddStringToObject(o, "run_end", r->run_end);
-  cJSON_AddStringToObject(o, "detail", r->end_detail);
+  cJSON_AddStringToObject(o, "run_end", r->end.how);
+  cJSON_AddStringToObject(o, "detail", r->end.detail);
   cJSON_AddBoolToObject(o, "verdict_final", r->have_final);
-  cJSON_AddNumberToObject(o, "rows", (double)(r->disk_rows + r->appended));
+  cJSON_AddNumberToObject(o, "rows", (double)(r->disk.rows + r->appended));
   cJSON_AddNumberToObject(o, "last_step", (double)(r->next_step - 1));
   cJSON_AddBoolToObject(o, "last_row_received", r->have_last);
   cJSON *m = cJSON_AddObjectToObject(o, "missing_samples");
-  cJSON_AddItemToObject(m, "PlantTruth", gaps_json(&r->g_truth));
-  cJSON_AddItemToObject(m, "LatchStatus", gaps_json(&r->g_status));
+  cJSON_AddItemToObject(m, "PlantTruth", rec_gaps_json(&r->g_truth));
+  cJSON_AddItemToObject(m, "LatchStatus", rec_gaps_json(&r->g_status));
   cJSON *h = cJSON_AddObjectToObject(o, "recording_h5");
   cJSON_AddBoolToObject(h, "written", r->h5_written);
   if (r->h5_note[0]) cJSON_AddStringToObject(h, "restart", r->h5_note);
@@ -937,13 +777,13 @@ static cJSON *recording_json(rec_node *r, bool complete)
   if (r->resumed) {
     /* a restart: what the predecessor left and what became of it */
     cJSON *z = cJSON_AddObjectToObject(o, "resumed");
-    cJSON_AddStringToObject(z, "predecessor_end", r->prev_end);
-    cJSON_AddNumberToObject(z, "rows_on_disk", (double)r->disk_rows);
+    cJSON_AddStringToObject(z, "predecessor_end", r->prev.end);
+    cJSON_AddNumberToObject(z, "rows_on_disk", (double)r->disk.rows);
     cJSON_AddNumberToObject(z, "rows_verified", (double)r->verified);
     cJSON_AddNumberToObject(z, "rows_unverified", (double)r->unverified);
     cJSON_AddNumberToObject(z, "rows_appended", (double)r->appended);
     cJSON_AddNumberToObject(z, "first_step_received", (double)r->first_rx);
-    cJSON_AddNumberToObject(z, "unfinished_line_bytes_cut", (double)r->cut_bytes);
+    cJSON_AddNumberToObject(z, "unfinished_line_bytes_cut", (double)r->disk.cut);
   }
   (void)complete;
   return o;
@@ -954,8 +794,8 @@ static int write_files(rec_node *r)
   dock_error err = {{0}};
   dock_run_result res;
   memset(&res, 0, sizeof res);
-  if (r->run_end == NULL) end_as(r, "unknown", "-");
-  bool complete = strcmp(r->run_end, "complete") == 0;
+  if (r->end.how == NULL) rec_end_as(&r->end, "unknown", "-");
+  bool complete = rec_end_complete(&r->end);
   /* a run that never completed: the newest summary the monitor gave */
   if (r->have_final)
     dock_conv_summary_from_status(&r->final, &res.summary);
@@ -966,7 +806,7 @@ static int write_files(rec_node *r)
   res.samples = r->next_step;
   res.t_end = r->t_end;
   res.rejected_commands = r->rejected;
-  res.samples = r->disk_rows + r->appended; /* the rows in trajectory.csv */
+  res.samples = r->disk.rows + r->appended; /* the rows in trajectory.csv */
   res.loads = r->loads;
   r->traj_open = false;
   int rc = DOCK_OK;
@@ -976,14 +816,8 @@ static int write_files(rec_node *r)
   cJSON *rec = recording_json(r, complete);
   cJSON_AddItemToObject(rec, "faults", r->faults);
   r->faults = NULL;
-  cJSON *extra = NULL;
-  if (!complete) {
-    extra = cJSON_CreateObject();
-    cJSON_AddStringToObject(extra, "run_end", r->run_end);
-    cJSON_AddStringToObject(extra, "run_end_detail", r->end_detail);
-    cJSON_AddBoolToObject(extra, "verdict_final", r->have_final);
-    cJSON_AddItemToObject(extra, "missing_samples", cJSON_Duplicate(cJSON_GetObjectItem(rec, "missing_samples"), 1));
-  }
+  /* a complete run's summary.json is dock-sim's, byte for byte: no addition */
+  cJSON *extra = rec_end_summary_extra(&r->end, r->have_final, cJSON_GetObjectItem(rec, "missing_samples"));
   char path[1100];
   snprintf(path, sizeof path, "%s/recording.json", r->out_dir);
   char *text = cJSON_Print(rec);
@@ -999,7 +833,7 @@ static int write_files(rec_node *r)
   cJSON_Delete(extra);
   if (rc != DOCK_OK) return rc;
   dock_node_log(&r->x->n, "wrote %s/trajectory.csv (%lld rows%s), summary.json and recording.json: %s, run end %s%s%s",
-                r->out_dir, (long long)(r->disk_rows + r->appended), r->resumed ? ", resumed" : "", dock_latch_verdict_name(res.summary.verdict), r->run_end,
+                r->out_dir, (long long)(r->disk.rows + r->appended), r->resumed ? ", resumed" : "", dock_latch_verdict_name(res.summary.verdict), r->end.how,
                 r->have_final ? "" : " (verdict not final)",
                 r->g_truth.missing || r->g_status.missing ? ", with gaps" : "");
   return DOCK_OK;
@@ -1009,7 +843,7 @@ static int write_files(rec_node *r)
 static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)
 {
   rec_node *r = self;
-  if (r->run_end == NULL && rc != DOCK_OK) end_reason(r, x);
+  if (r->end.how == NULL && rc != DOCK_OK) end_reason(r, x);
   if (r->recording && !r->decided) {
     /* no row came: a predecessor's files stay as they are; otherwise the empty recording is written */
     dock_error err = {{0}};
@@ -1019,13 +853,13 @@ static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)
       struct timespec now;
       clock_gettime(CLOCK_REALTIME, &now);
       have_dir = choose_run_dir_at(r, x, NULL, (long long)now.tv_sec * 1000000000LL + now.tv_nsec, 0) == DOCK_OK &&
-                 r->prev_path[0] == '\0' && r->prev_run[0] == '\0';
+                 r->prev.path[0] == '\0' && r->prev.run[0] == '\0';
       if (have_dir) dock_node_log(&x->n, "no row received: the empty recording goes into %s", r->out_dir);
     }
     if (!have_dir)
       dock_node_log(&x->n, "no row received and no folder of its own for the recording: nothing written");
-    else if (r->prev_path[0] != '\0')
-      dock_node_log(&x->n, "no row received: %s left as it was", r->prev_path);
+    else if (r->prev.path[0] != '\0')
+      dock_node_log(&x->n, "no row received: %s left as it was", r->prev.path);
     else if (dock_trajectory_open(&r->traj, r->out_dir, &err) == DOCK_OK) {
       r->traj_open = true;
       if (h5_create(r, x) != DOCK_OK && rc == DOCK_OK) rc = DOCK_ERR_IO; /* logged */
@@ -1041,8 +875,7 @@ static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)
   else if (r->traj_open) dock_trajectory_abort(&r->traj);
   /* not closed by write_files: a predecessor's file, or one that could not be finished, stays as it is */
   h5_record_abandon(&r->h5);
-  free(r->disk);
-  free(r->line_off);
+  rec_disk_free(&r->disk);
   cJSON_Delete(r->faults);
   free(r->events);
   rx_log_fini(&r->commands);
