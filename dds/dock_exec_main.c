@@ -143,6 +143,7 @@ dock_watch *dock_exec_watch(dock_exec *x, dock_topic_id topic)
 int dock_exec_write(dock_exec *x, dock_topic_id topic, const void *sample, int64_t step)
 {
   int rc = dds_write(x->out[topic], sample);
+  if (rc == DDS_RETCODE_OK && dock_topic_info_of(topic)->lease_manual) dock_live_written(&x->n, x->out[topic], x->now_ns);
   if (rc != DDS_RETCODE_OK) {
     dock_node_log(&x->n, "publishing %s of step %lld failed: %s", dock_topic_info_of(topic)->name, (long long)step,
                   dds_strretcode(rc));

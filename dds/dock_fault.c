@@ -74,7 +74,16 @@ void dock_live_assert(dock_node *n)
   int64_t now = dock_now_ns();
   if (now - n->live_asserted_ns < dock_live_tick_ns(n)) return;
   n->live_asserted_ns = now;
-  for (int i = 0; i < n->n_manual_writers; i++) (void)dds_assert_liveliness(n->manual_writers[i]);
+  /* a writer that wrote since the last tick asserted itself: each assertion is a heartbeat
+   * datagram to each of its readers (at 1 kHz every writer writes each period, so none is sent) */
+  for (int i = 0; i < n->n_manual_writers; i++)
+    if (now - n->manual_written_ns[i] >= dock_live_tick_ns(n)) (void)dds_assert_liveliness(n->manual_writers[i]);
+}
+
+void dock_live_written(dock_node *n, dds_entity_t wr, int64_t now_ns)
+{
+  for (int i = 0; i < n->n_manual_writers; i++)
+    if (n->manual_writers[i] == wr) n->manual_written_ns[i] = now_ns;
 }
 
 const char *dock_fault_kind_name(Docking_FaultKind k)

@@ -76,5 +76,8 @@ int64_t dock_live_tick_ns(const dock_node *n);
 /** Assert the liveliness of the node's MANUAL_BY_TOPIC writers, at most every
  * dock_live_tick_ns(); call it from every turn of the node's loop. */
 void dock_live_assert(dock_node *n);
+/** @p wr (one of the node's MANUAL_BY_TOPIC writers, else ignored) wrote at @p now_ns: a write asserts
+ * its liveliness, so dock_live_assert leaves it out until it has been idle for a tick. */
+void dock_live_written(dock_node *n, dds_entity_t wr, int64_t now_ns);
 
 #endif

@@ -87,6 +87,7 @@ typedef struct dock_node {
   int64_t live_asserted_ns;         /**< [ns] last dds_assert_liveliness */
   bool partition_said;              /**< a peer in another partition was reported (once: usually another docking) */
   dds_entity_t manual_writers[DOCK_T_COUNT]; /**< the writers with a MANUAL_BY_TOPIC lease, asserted by the loop */
+  int64_t manual_written_ns[DOCK_T_COUNT];   /**< [ns] monotonic: each one's last write (a write asserts it too) */
   int n_manual_writers;
   dock_qos_event_ctx qos_ctx[DOCK_NODE_MAX_ENDPOINTS];
   int n_qos_ctx;
