@@ -11,12 +11,39 @@
 #include <getopt.h>
 
 #include "dock_exit.h"
+#include "dock_opt.h"
 #include "dock_params.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
+/* ---- The scenario flags as a dock_opt table (common/dock_opt.h): what every program uses. */
+
+#define DOCK_CLI_MAX_SETS 128
+
+/** What the scenario flags gave, filled by dock_opt_parse() with dock_cli_scenario_opts. */
+typedef struct dock_cli_scenario {
+  const char *file;                     /**< --scenario FILE (NULL: the defaults, case F) */
+  int n_sets;                           /**< [-] how many --set */
+  const char *sets[DOCK_CLI_MAX_SETS];  /**< --set NAME=VALUE, in command-line order */
+} dock_cli_scenario;
+
+/** --scenario FILE, --set NAME=VALUE (repeatable), --help-params; base: a dock_cli_scenario. */
+extern const dock_opt dock_cli_scenario_opts[];
+
+/** Did the command line give a scenario (a --scenario or a --set)? */
+int dock_cli_scenario_given(const dock_cli_scenario *s);
+
+/**
+ * The scenario @p s names: defaults (case F), the file, every --set in order, then
+ * dock_params_finalize(): so an override always wins whatever its position.
+ * @return DOCK_OK or a negative status with @p err set.
+ */
+int dock_cli_scenario_load(const dock_cli_scenario *s, dock_params *p, dock_error *err);
+
+/* ---- The argv scanners below are the getopt front end the dds/ side still uses (dock_node.c):
+ * they go once it declares its flags in dock_opt tables (docs/framework.md, "Options"). */
 
 /**
  * How many argv slots the scenario flag at argv[i] takes (2), or 0 if argv[i] is not one.
