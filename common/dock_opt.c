@@ -291,8 +291,8 @@ int dock_opt_was_given(const dock_opt_result *res, const char *name)
   return 0;
 }
 
-/* The help column: option names left, text from column 24, as GNU programs (help2man reads it). */
-#define HELP_COL 24
+/* The help column: option names left, text from column 28, as GNU programs (help2man reads it). */
+#define HELP_COL 28
 
 static void help_line(const dock_opt *o, FILE *out)
 {

@@ -189,12 +189,12 @@ static void test_help_output(void)
   CU_ASSERT_EQUAL(PARSE("--help"), DOCK_EXIT_OK);
   CU_ASSERT_STRING_EQUAL(err, "");
   CU_ASSERT(strncmp(out, "Usage: prog [flags] ARG...\nDoes things.\n\nOptions:\n", 48) == 0);
-  CU_ASSERT(strstr(out, "\n  -h, --help            print this help and exit\n") != NULL);
-  CU_ASSERT(strstr(out, "\n      --version         print the version") != NULL);
-  CU_ASSERT(strstr(out, "\n      --count N         a count\n                        its second line\n") != NULL);
-  CU_ASSERT(strstr(out, "\n      --scenario FILE   INI scenario") != NULL);
+  CU_ASSERT(strstr(out, "\n  -h, --help                print this help and exit\n") != NULL);
+  CU_ASSERT(strstr(out, "\n      --version             print the version") != NULL);
+  CU_ASSERT(strstr(out, "\n      --count N             a count\n                            its second line\n") != NULL);
+  CU_ASSERT(strstr(out, "\n      --scenario FILE       INI scenario") != NULL);
   /* a name too long for the column: the text on the next line */
-  CU_ASSERT(strstr(out, "\n      --docking-identifier-long NUMBER\n                        a long name\n") != NULL);
+  CU_ASSERT(strstr(out, "\n      --docking-identifier-long NUMBER\n                            a long name\n") != NULL);
   CU_ASSERT(strstr(out, "\nExit status: 0 or 2.\n") != NULL);
   CU_ASSERT_EQUAL(PARSE("-h"), DOCK_EXIT_OK);
   CU_ASSERT(strncmp(out, "Usage: prog", 11) == 0);

@@ -9,14 +9,16 @@
  * Exit: 0 every documented endpoint is present, as documented and matched; 1 one is missing,
  * differs from the table or matches nobody; 2 bad flags.
  */
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "dock_cli.h"
-#include "dock_version.h"
 #include "dock_doctor.h"
+#include "dock_exit.h"
 #include "dock_node.h"
+#include "dock_node_flags.h"
+#include "dock_opt.h"
 #include "dock_scenario_text.h"
 
 #define NAME "dock-doctor"
@@ -230,13 +232,9 @@ static int topic_list(const doctor *d, const char **names, int max)
 
 static bool expected_here(const doctor *d, const char *component) { return d->only == NULL || strcmp(d->only, component) == 0; }
 
-static void report_topic(doctor *d, const char *topic)
+/* The topic's line, and whether its discovered type agrees with the IDL. */
+static void report_type(doctor *d, const char *topic, const dock_topic_info *t)
 {
-  dock_topic_id tid = DOCK_T_COUNT;
-  const dock_topic_info *t = documented(topic, &tid);
-  int nw = 0, nr = 0;
-  for (int i = 0; i < d->n_e; i++)
-    if (strcmp(d->e[i].topic, topic) == 0) (*(d->e[i].is_writer ? &nw : &nr))++;
   const topic_types *ty = types_of(d, topic);
   printf("\n%s", topic);
   if (t) printf("  (documented: %s)", t->type_name);
@@ -250,81 +248,115 @@ static void report_topic(doctor *d, const char *topic)
     if (strcmp(ty->ext, doctor_extensibility(t->desc)) != 0)
       problem(d, "the discovered type is %s; the IDL says %s%s%s", ty->ext, doctor_extensibility(t->desc), "", "");
   }
-  /* the endpoints, each with its QoS and its matches */
-  for (int i = 0; i < d->n_e; i++) {
-    endpoint *e = &d->e[i];
-    if (strcmp(e->topic, topic) != 0) continue;
-    char qt[160], why[400];
-    doctor_qos_text(&e->q, e->is_writer, qt, sizeof qt);
-    int matched = 0;
-    char names[400] = "";
-    size_t used = 0;
-    for (int k = 0; k < d->n_e; k++) {
-      endpoint *o = &d->e[k];
-      if (o->is_writer == e->is_writer || strcmp(o->topic, topic) != 0) continue;
-      const endpoint *w = e->is_writer ? e : o, *r = e->is_writer ? o : e;
-      if (doctor_explain_match(w->who, w->type, &w->q, r->who, r->type, &r->q, why, sizeof why)) {
-        matched++;
-        int len = snprintf(names + used, sizeof names - used, "%s%s", used ? ", " : "", o->who);
-        if (len > 0 && (size_t)len < sizeof names - used) used += (size_t)len;
-      } else {
-        /* each mismatched pair once: from the writer's line */
-        if (e->is_writer) printf("    no match: %s\n", why);
-      }
+}
+
+/* Endpoint @p e's counterparts that match it, named in @p names; each mismatched pair printed once
+ * (from the writer's line). @return how many match. */
+static int count_matches(const doctor *d, const endpoint *e, char *names, size_t len)
+{
+  int matched = 0;
+  size_t used = 0;
+  char why[400];
+  names[0] = '\0';
+  for (int k = 0; k < d->n_e; k++) {
+    const endpoint *o = &d->e[k];
+    if (o->is_writer == e->is_writer || strcmp(o->topic, e->topic) != 0) continue;
+    const endpoint *w = e->is_writer ? e : o, *r = e->is_writer ? o : e;
+    if (doctor_explain_match(w->who, w->type, &w->q, r->who, r->type, &r->q, why, sizeof why)) {
+      matched++;
+      int n = snprintf(names + used, len - used, "%s%s", used ? ", " : "", o->who);
+      if (n > 0 && (size_t)n < len - used) used += (size_t)n;
+    } else if (e->is_writer) {
+      printf("    no match: %s\n", why);
     }
-    e->matched = matched > 0;
-    printf("  %s %-19s %-26s %s; matched with %d%s%s%s\n", e->is_writer ? "writer" : "reader", e->who, e->type, qt,
-           matched, matched ? " (" : "", names, matched ? ")" : "");
-    if (t) {
-      if (strcmp(e->type, t->type_name) != 0)
-        problem(d, "the %s of %s has type %s; the table says %s", e->is_writer ? "writer" : "reader", e->who, e->type,
-                t->type_name);
-      else if (!doctor_check_documented(tid, &e->q, e->is_writer, why, sizeof why)) {
-        /* The table documents what the writer offers; a reader may ask for less (the monitor's
-         * liveliness-only BEST_EFFORT reader): that is a note, unless it cannot match the table. */
-        char why2[400];
-        dds_qos_t *tq = dock_qos_create(tid, 1);
-        doctor_qos doc;
-        doctor_qos_from(&doc, tq, true);
-        dds_delete_qos(tq);
-        bool fits = !e->is_writer && doctor_explain_match("the table", t->type_name, &doc, e->who, e->type, &e->q,
-                                                          why2, sizeof why2);
-        doctor_qos_fini(&doc);
-        if (fits)
-          printf("    note: the reader of %s %s (it asks for less than the table offers: compatible)\n", e->who, why);
-        else if (history_unannounced(e, why))
-          printf("    note: the writer of %s announces no HISTORY (RTPS leaves it out; its vendor's GUID prefix is not "
-                 "Cyclone's): the table's %s is not judged here\n", e->who, strstr(why, "the table says ") + 15);
-        else
-          problem(d, "the %s of %s %s%s", e->is_writer ? "writer" : "reader", e->who, why, "");
-      }
-    }
-    if (!e->matched && (e->is_writer ? nr : nw) > 0)
-      problem(d, "the %s of %s matches none of the %s%s (see 'no match' above)", e->is_writer ? "writer" : "reader",
-              e->who, e->is_writer ? "readers" : "writers", "");
   }
-  if (t == NULL) return;
-  /* the documented endpoints that are missing */
+  return matched;
+}
+
+/* An endpoint whose QoS differs from the table's row @p tid: a problem, or a note when it is
+ * compatible anyway. */
+static void judge_documented(doctor *d, const endpoint *e, dock_topic_id tid, const dock_topic_info *t)
+{
+  char why[400];
+  if (strcmp(e->type, t->type_name) != 0) {
+    problem(d, "the %s of %s has type %s; the table says %s", e->is_writer ? "writer" : "reader", e->who, e->type,
+            t->type_name);
+    return;
+  }
+  if (doctor_check_documented(tid, &e->q, e->is_writer, why, sizeof why)) return;
+  /* The table documents what the writer offers; a reader may ask for less (the monitor's
+   * liveliness-only BEST_EFFORT reader): that is a note, unless it cannot match the table. */
+  char why2[400];
+  dds_qos_t *tq = dock_qos_create(tid, 1);
+  doctor_qos doc;
+  doctor_qos_from(&doc, tq, true);
+  dds_delete_qos(tq);
+  bool fits = !e->is_writer && doctor_explain_match("the table", t->type_name, &doc, e->who, e->type, &e->q, why2,
+                                                    sizeof why2);
+  doctor_qos_fini(&doc);
+  if (fits)
+    printf("    note: the reader of %s %s (it asks for less than the table offers: compatible)\n", e->who, why);
+  else if (history_unannounced(e, why))
+    printf("    note: the writer of %s announces no HISTORY (RTPS leaves it out; its vendor's GUID prefix is not "
+           "Cyclone's): the table's %s is not judged here\n", e->who, strstr(why, "the table says ") + 15);
+  else
+    problem(d, "the %s of %s %s%s", e->is_writer ? "writer" : "reader", e->who, why, "");
+}
+
+/* One endpoint's line: its QoS, its matches, and what the table says of it. */
+static void report_endpoint(doctor *d, endpoint *e, dock_topic_id tid, const dock_topic_info *t, int nw, int nr)
+{
+  char qt[160], names[400];
+  doctor_qos_text(&e->q, e->is_writer, qt, sizeof qt);
+  int matched = count_matches(d, e, names, sizeof names);
+  e->matched = matched > 0;
+  printf("  %s %-19s %-26s %s; matched with %d%s%s%s\n", e->is_writer ? "writer" : "reader", e->who, e->type, qt,
+         matched, matched ? " (" : "", names, matched ? ")" : "");
+  if (t) judge_documented(d, e, tid, t);
+  if (!e->matched && (e->is_writer ? nr : nw) > 0)
+    problem(d, "the %s of %s matches none of the %s%s (see 'no match' above)", e->is_writer ? "writer" : "reader",
+            e->who, e->is_writer ? "readers" : "writers", "");
+}
+
+static bool has_endpoint(const doctor *d, bool is_writer, const char *topic, const char *who)
+{
+  for (int i = 0; i < d->n_e; i++)
+    if (d->e[i].is_writer == is_writer && strcmp(d->e[i].topic, topic) == 0 && strcmp(d->e[i].who, who) == 0) return true;
+  return false;
+}
+
+/* The documented endpoints of topic @p t that are missing. */
+static void report_missing(doctor *d, const dock_topic_info *t)
+{
   const char *want[8];
   int nwant = doctor_components_in(t->writers, NULL, want, 8);
   for (int k = 0; k < nwant; k++) {
     if (!expected_here(d, want[k])) continue;
     if (strcmp(t->name, "ThrustCommand") == 0 && d->guided == 0) continue; /* gnc thrusts only in a guided approach */
-    bool found = false;
-    for (int i = 0; i < d->n_e; i++)
-      found = found || (d->e[i].is_writer && strcmp(d->e[i].topic, topic) == 0 && strcmp(d->e[i].who, want[k]) == 0);
-    if (!found) problem(d, "MISSING: no writer of %s from %s (the table says %s writes it)", topic, want[k], t->writers, "");
+    if (!has_endpoint(d, true, t->name, want[k]))
+      problem(d, "MISSING: no writer of %s from %s (the table says %s writes it)", t->name, want[k], t->writers, "");
   }
   const char *writer1[1];
   int nwr = doctor_components_in(t->writers, NULL, writer1, 1);
   nwant = doctor_components_in(t->readers, nwr == 1 && strcmp(t->readers, "all") == 0 ? writer1[0] : NULL, want, 8);
   for (int k = 0; k < nwant; k++) {
-    if (!expected_here(d, want[k])) continue;
-    bool found = false;
-    for (int i = 0; i < d->n_e; i++)
-      found = found || (!d->e[i].is_writer && strcmp(d->e[i].topic, topic) == 0 && strcmp(d->e[i].who, want[k]) == 0);
-    if (!found) problem(d, "MISSING: no reader of %s in %s (the table says it is read by %s)", topic, want[k], t->readers, "");
+    if (expected_here(d, want[k]) && !has_endpoint(d, false, t->name, want[k]))
+      problem(d, "MISSING: no reader of %s in %s (the table says it is read by %s)", t->name, want[k], t->readers, "");
   }
+}
+
+static void report_topic(doctor *d, const char *topic)
+{
+  dock_topic_id tid = DOCK_T_COUNT;
+  const dock_topic_info *t = documented(topic, &tid);
+  int nw = 0, nr = 0;
+  for (int i = 0; i < d->n_e; i++)
+    if (strcmp(d->e[i].topic, topic) == 0) (*(d->e[i].is_writer ? &nw : &nr))++;
+  report_type(d, topic, t);
+  /* the endpoints, each with its QoS and its matches */
+  for (int i = 0; i < d->n_e; i++)
+    if (strcmp(d->e[i].topic, topic) == 0) report_endpoint(d, &d->e[i], tid, t, nw, nr);
+  if (t != NULL) report_missing(d, t);
 }
 
 /* The scenario (TRANSIENT_LOCAL) says whether the approach is guided, i.e. whether dock-gnc
@@ -344,72 +376,38 @@ static void learn_approach(doctor *d, dds_entity_t rd)
   if (n > 0) dds_return_loan(rd, buf, n);
 }
 
-static void usage(FILE *out)
-{
-  fprintf(out,
-          "usage: " NAME " [flags]\n"
-          "Joins the domain, listens to discovery and explains who talks to whom and, when two endpoints\n"
-          "do not match, why. Exits 1 when a documented endpoint (dds/dock_qos.c) is missing, differs from\n"
-          "the table or matches nobody.\n"
-          "  --domain N            DDS domain id (default 0)\n"
-          "  --dds-config FILE     Cyclone DDS XML config, added after $CYCLONEDDS_URI (Cyclone merges the list:\n"
-          "                        FILE wins where both set a value); neither: a built-in loopback-only one\n"
-          "  --listen S            listen to discovery for S seconds (default 2)\n"
-          "  --only COMPONENT      expect only the endpoints of COMPONENT (e.g. dock-impedance)\n"
-          "  --as NAME             with --only: the participant named NAME (its user data) is COMPONENT, a\n"
-          "                        candidate in that role under its own name\n"
-          "  --markdown            print the conformance table (docs/conformance.md) and exit\n"
-          "  --version             print the version and the git revision, and exit\n");
-}
+/* What the flags give besides the node's. */
+typedef struct doctor_flags {
+  double listen;       /* [s] --listen S */
+  const char *only, *as;
+} doctor_flags;
 
-static int run(int argc, char **argv)
+static const dock_opt doctor_flag_opts[] = {
+    {.name = "listen", .kind = DOCK_OPT_REAL, .arg = "S", .offset = offsetof(doctor_flags, listen), .min = 0, .max = 600,
+     .flags = DOCK_OPT_MIN_OPEN, .what = "seconds", .help = "listen to discovery for S seconds (default 2)"},
+    {.name = "only", .kind = DOCK_OPT_STRING, .arg = "COMPONENT", .offset = offsetof(doctor_flags, only),
+     .help = "expect only the endpoints of COMPONENT (e.g. dock-impedance)"},
+    {.name = "as", .kind = DOCK_OPT_STRING, .arg = "NAME", .offset = offsetof(doctor_flags, as),
+     .help = "with --only: the participant named NAME (its user data) is COMPONENT, a\n"
+             "candidate in that role under its own name"},
+    {.name = "markdown", .kind = DOCK_OPT_ACTION, .action = doctor_write_conformance_markdown,
+     .help = "print the conformance table (docs/conformance.md) and exit"},
+    {0}};
+
+static const dock_opt_program doctor_prog = {
+    .name = NAME,
+    .synopsis = "[flags]",
+    .intro = "Joins the domain, listens to discovery and explains who talks to whom and, when two endpoints\n"
+             "do not match, why. Exits 1 when a documented endpoint (dds/dock_qos.c) is missing, differs from\n"
+             "the table or matches nobody.\n",
+    .epilog = "Exit status: 0 every documented endpoint is present, as documented and matched; 1 one is missing,\n"
+              "differs from the table or matches nobody; 2 bad flags.\n"};
+
+/* The participant, after the configuration rule of every node; a secure one only when its
+ * credentials have started. @return DOCK_OK or the exit status. */
+static int open_participant(doctor *d, const dock_node_opts *opt, char *desc, size_t len)
 {
-  static doctor d;
-  dock_node_opts opt;
-  dock_node_opts_defaults(&opt);
-  double listen = 2.0;
-  d.guided = -1;
-  for (int i = 1; i < argc; i++) {
-    int w = dock_node_parse_common(NAME, argc, argv, i, &opt);
-    if (w < 0) return DOCK_EXIT_BAD_INPUT;
-    if (w > 0) {
-      i += w - 1;
-      continue;
-    }
-    if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
-      usage(stdout);
-      return 0;
-    }
-    if (strcmp(argv[i], "--version") == 0) {
-      dock_version_print(NAME);
-      return 0;
-    }
-    if (strcmp(argv[i], "--markdown") == 0) {
-      doctor_write_conformance_markdown(stdout);
-      return 0;
-    }
-    if ((strcmp(argv[i], "--listen") == 0 || strcmp(argv[i], "--only") == 0 || strcmp(argv[i], "--as") == 0) && i + 1 < argc) {
-      if (strcmp(argv[i], "--only") == 0) {
-        d.only = argv[++i];
-        continue;
-      }
-      if (strcmp(argv[i], "--as") == 0) {
-        d.as = argv[++i];
-        continue;
-      }
-      char *end;
-      listen = strtod(argv[++i], &end);
-      if (*end != '\0' || !(listen > 0) || listen > 600) {
-        fprintf(stderr, NAME ": --listen '%s': expected seconds in (0, 600]\n", argv[i]);
-        return DOCK_EXIT_BAD_INPUT;
-      }
-      continue;
-    }
-    fprintf(stderr, NAME ": unknown option '%s' (see --help)\n", argv[i]);
-    return DOCK_EXIT_BAD_INPUT;
-  }
-  char desc[4200];
-  if (dock_node_choose_config(NAME, &opt, desc, sizeof desc) != DOCK_OK) return DOCK_EXIT_FAILURE;
+  if (dock_node_choose_config(NAME, opt, desc, len) != DOCK_OK) return DOCK_EXIT_FAILURE;
   dock_credentials cred;
   char why[4200];
   if (dock_credentials_read(getenv("CYCLONEDDS_URI"), &cred, why, sizeof why) != 0)
@@ -419,38 +417,64 @@ static int run(int argc, char **argv)
     return DOCK_EXIT_FAILURE;
   }
   dds_qos_t *pq = dock_node_participant_qos(NAME, cred.secure);
-  d.pp = dds_create_participant((dds_domainid_t)opt.domain, pq, NULL);
+  d->pp = dds_create_participant((dds_domainid_t)opt->domain, pq, NULL);
   dds_delete_qos(pq);
-  if (d.pp < 0) {
-    fprintf(stderr, NAME ": cannot create the DDS participant on domain %d with %s: %s\n", opt.domain, desc,
-            dds_strretcode(d.pp));
+  if (d->pp < 0) {
+    fprintf(stderr, NAME ": cannot create the DDS participant on domain %d with %s: %s\n", opt->domain, desc,
+            dds_strretcode(d->pp));
     return DOCK_EXIT_FAILURE;
   }
-  dds_get_guid(d.pp, &d.self);
+  dds_get_guid(d->pp, &d->self);
+  return DOCK_OK;
+}
+
+/* Listen for @p listen seconds, then read what discovery (and the scenario) says. */
+static void listen_and_collect(doctor *d, uint32_t docking_id, double listen)
+{
   const dock_topic_info *sp = dock_topic_info_of(DOCK_T_SCENARIO_PARAMS);
-  dds_entity_t tp = dds_create_topic(d.pp, sp->desc, sp->name, NULL, NULL);
-  dds_qos_t *q = dock_qos_create(DOCK_T_SCENARIO_PARAMS, opt.docking_id);
-  dds_entity_t rd_scn = dds_create_reader(d.pp, tp, q, NULL);
+  dds_entity_t tp = dds_create_topic(d->pp, sp->desc, sp->name, NULL, NULL);
+  dds_qos_t *q = dock_qos_create(DOCK_T_SCENARIO_PARAMS, docking_id);
+  dds_entity_t rd_scn = dds_create_reader(d->pp, tp, q, NULL);
   dds_delete_qos(q);
   dds_sleepfor((dds_duration_t)(listen * 1e9));
-
-  learn_approach(&d, rd_scn);
+  learn_approach(d, rd_scn);
   dds_delete(rd_scn);
-  collect_participants(&d);
-  collect_endpoints(&d, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, true);
-  collect_endpoints(&d, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, false);
-  name_participants_by_endpoints(&d);
+  collect_participants(d);
+  collect_endpoints(d, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, true);
+  collect_endpoints(d, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, false);
+  name_participants_by_endpoints(d);
+}
 
-  printf("dock-doctor: domain %d, %s, listened %g s\n", opt.domain, desc, listen);
-  printf("participants (%d):\n", d.n_p);
-  for (int i = 0; i < d.n_p; i++) {
+static void print_participants(const doctor *d)
+{
+  printf("participants (%d):\n", d->n_p);
+  for (int i = 0; i < d->n_p; i++) {
     char g[40];
     int nw = 0, nr = 0;
-    guid_text(&d.p[i].key, g, sizeof g);
-    for (int k = 0; k < d.n_e; k++)
-      if (guid_eq(&d.e[k].pp, &d.p[i].key)) (*(d.e[k].is_writer ? &nw : &nr))++;
-    printf("  %-19s %s  %d writers, %d readers\n", d.p[i].name, g, nw, nr);
+    guid_text(&d->p[i].key, g, sizeof g);
+    for (int k = 0; k < d->n_e; k++)
+      if (guid_eq(&d->e[k].pp, &d->p[i].key)) (*(d->e[k].is_writer ? &nw : &nr))++;
+    printf("  %-19s %s  %d writers, %d readers\n", d->p[i].name, g, nw, nr);
   }
+}
+
+int main(int argc, char **argv)
+{
+  static doctor d;
+  dock_node_opts opt;
+  dock_node_opts_defaults(&opt);
+  doctor_flags f = {.listen = 2.0};
+  const dock_opt_table tables[] = {{dock_node_flag_opts, &opt}, {doctor_flag_opts, &f}, {dock_opt_standard, NULL}};
+  int st = dock_opt_parse(&doctor_prog, tables, 3, argc, argv, NULL);
+  if (st != DOCK_OPT_GO) return st;
+  d.guided = -1;
+  d.only = f.only;
+  d.as = f.as;
+  char desc[4200];
+  if ((st = open_participant(&d, &opt, desc, sizeof desc)) != DOCK_OK) return st;
+  listen_and_collect(&d, opt.docking_id, f.listen);
+  printf("dock-doctor: domain %d, %s, listened %g s\n", opt.domain, desc, f.listen);
+  print_participants(&d);
   const char *names[MAX_EP];
   int nt = topic_list(&d, names, MAX_EP);
   printf("topics (%d documented; approach %s):", DOCK_T_COUNT,
@@ -465,15 +489,5 @@ static int run(int argc, char **argv)
          d.problems == 1 ? "" : "s");
   for (int i = 0; i < d.n_e; i++) doctor_qos_fini(&d.e[i].q);
   dds_delete(d.pp);
-  return d.problems || d.n_p == 0 ? DOCK_EXIT_FAILURE : 0;
-}
-
-/* getopt_long first (common/dock_cli.h): --opt=value is --opt value */
-int main(int argc, char **argv)
-{
-  static const struct option own[] = {
-      {"listen", required_argument, NULL, 0}, {"only", required_argument, NULL, 0}, {"as", required_argument, NULL, 0},
-      {"markdown", no_argument, NULL, 0}, {NULL, 0, NULL, 0}};
-  const struct option *const tables[] = {own, dock_node_common_options, dock_cli_scenario_options, NULL};
-  return dock_cli_main(NAME, argc, argv, tables, run);
+  return d.problems || d.n_p == 0 ? DOCK_EXIT_FAILURE : DOCK_EXIT_OK;
 }

@@ -1,34 +1,18 @@
 /* dock-qos-table: print the QoS table as Markdown (docs/dds-topics.md is checked against it). */
 #include <stdio.h>
-#include <string.h>
 
-#include "dock_cli.h"
+#include "dock_opt.h"
 #include "dock_qos.h"
 #include "dock_version.h"
 
-static int run(int argc, char **argv)
-{
-  if (argc > 1 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0)) {
-    printf("usage: dock-qos-table [--version]\nPrint the QoS of every docking topic as Markdown.\n");
-    return 0;
-  }
-  if (argc == 2 && strcmp(argv[1], "--version") == 0) {
-    dock_version_print("dock-qos-table");
-    return 0;
-  }
-  if (argc > 1) {
-    fprintf(stderr, "dock-qos-table: unexpected argument '%s'\n", argv[1]);
-    return 2;
-  }
-  dock_qos_write_markdown(stdout);
-  return ferror(stdout) ? 1 : 0;
-}
+static const dock_opt_program prog = {.name = "dock-qos-table", .synopsis = "[--version]",
+                                      .intro = "Print the QoS of every docking topic as Markdown.\n"};
 
-/* getopt_long first (common/dock_cli.h): --opt=value is --opt value */
 int main(int argc, char **argv)
 {
-  static const struct option own[] = {
-      {"help", no_argument, NULL, 0}, {"version", no_argument, NULL, 0}, {NULL, 0, NULL, 0}};
-  const struct option *const tables[] = {own, NULL};
-  return dock_cli_main("dock-qos-table", argc, argv, tables, run);
+  const dock_opt_table tables[] = {{dock_opt_standard, NULL}};
+  int st = dock_opt_parse(&prog, tables, 1, argc, argv, NULL);
+  if (st != DOCK_OPT_GO) return st;
+  dock_qos_write_markdown(stdout);
+  return ferror(stdout) ? DOCK_EXIT_FAILURE : DOCK_EXIT_OK;
 }

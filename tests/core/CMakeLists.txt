@@ -78,7 +78,7 @@ set(bad_inputs
     "file_nan|bad_nan.ini:3: m1 = 'NaN': must be a finite number|--scenario^${CMAKE_CURRENT_SOURCE_DIR}/bad_nan.ini"
     "both_K_i_and_t_imp|K_i and t_imp both given|--set^K_i=1e4^--set^t_imp=0.1"
     "set_without_value|--set: missing its value|--set"
-    "unknown_option|unknown or incomplete option '--frobnicate'|--frobnicate"
+    "unknown_option|unknown option '--frobnicate'|--frobnicate"
     "plot_without_out|--plot needs --out|--plot")
 foreach(entry ${bad_inputs})
   string(REPLACE "^" ";" entry "${entry}")  # "^" separates arguments, "|" fields
