@@ -102,7 +102,7 @@ static int parse_real(const dock_opt *o, const char *v, double *x, char *why, si
   *x = strtod(v, &end);
   bool low_ok = (o->flags & DOCK_OPT_MIN_OPEN) ? *x > o->min : *x >= o->min;
   if (end == v || *end != '\0' || !isfinite(*x) || !low_ok || !(*x <= o->max)) {
-    snprintf(why, len, "expected %s in %c%g, %g]", o->what ? o->what : "a number",
+    snprintf(why, len, "expected %s in %c%.15g, %.15g]", o->what ? o->what : "a number",
              (o->flags & DOCK_OPT_MIN_OPEN) ? '(' : '[', o->min, o->max);
     return -1;
   }

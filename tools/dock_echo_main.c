@@ -8,18 +8,18 @@
  * deploy/security/grants.txt). Exit: 0 after --count samples or --duration, 1 a failure, 2 bad
  * input, 3 stopped by a signal.
  */
-#include <getopt.h>
 #include <pthread.h>
 #include <signal.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "dock_cli.h"
 #include "dock_exit.h"
 #include "dock_idl_json.h"
 #include "dock_node.h"
-#include "dock_version.h"
+#include "dock_node_flags.h"
+#include "dock_opt.h"
 
 #define NAME "dock-echo"
 #define TAKE_BATCH 64
@@ -32,24 +32,32 @@ typedef struct echo_opts {
   bool any_docking;    /* --any-docking: every docking's samples, not only --docking-id's */
 } echo_opts;
 
-static void usage(void *ctx)
+static void topics_text(FILE *out)
 {
-  (void)ctx;
-  printf("usage: " NAME " [flags] TOPIC... | all\n"
-         "Prints the samples of the named topics as JSON lines as they arrive (read-only; writes nothing on DDS).\n"
-         "TOPIC is a topic of the QoS table (dock-qos-table): ");
-  for (int t = 0; t < DOCK_T_COUNT; t++) printf("%s%s", t ? ", " : "", dock_topic_info_of((dock_topic_id)t)->name);
-  printf(".\n"
-         "  --count N             stop after N samples (exit 0)\n"
-         "  --duration S          [s] stop after S seconds (exit 0)\n"
-         "  --any-docking         every docking's samples (default: --docking-id's only)\n"
-         "  with --security-dir DIR the console's read-only identity is used: DIR/dock-console/cyclonedds.xml\n"
-         "Each line: {\"topic\", \"src_ns\" (the writer's stamp, CLOCK_REALTIME), \"rx_ns\" (taken here,\n"
-         "CLOCK_REALTIME), \"writer\", \"writer_guid\", \"valid\" (false: an instance's end, \"state\" says which),\n"
-         "\"state\", \"sample\" (every IDL field)}.\n"
-         "%s",
-         dock_node_common_usage());
+  fprintf(out, "TOPIC is a topic of the QoS table (dock-qos-table): ");
+  for (int t = 0; t < DOCK_T_COUNT; t++) fprintf(out, "%s%s", t ? ", " : "", dock_topic_info_of((dock_topic_id)t)->name);
+  fprintf(out, ".\n");
 }
+
+static const dock_opt echo_flag_opts[] = {
+    {.name = "count", .kind = DOCK_OPT_LLONG, .arg = "N", .offset = offsetof(echo_opts, count), .min = 1, .max = 1e18,
+     .what = "a whole number of samples", .help = "stop after N samples (exit 0)"},
+    {.name = "duration", .kind = DOCK_OPT_REAL, .arg = "S", .offset = offsetof(echo_opts, duration_s), .min = 0,
+     .max = 1e7, .flags = DOCK_OPT_MIN_OPEN, .what = "seconds", .help = "[s] stop after S seconds (exit 0)"},
+    {.name = "any-docking", .kind = DOCK_OPT_FLAG, .offset = offsetof(echo_opts, any_docking),
+     .help = "every docking's samples (default: --docking-id's only)"},
+    {0}};
+
+static const dock_opt_program echo_prog = {
+    .name = NAME,
+    .synopsis = "[flags] TOPIC... | all",
+    .intro = "Prints the samples of the named topics as JSON lines as they arrive (read-only; writes nothing on DDS).\n",
+    .intro_fn = topics_text,
+    .epilog = "With --security-dir DIR the console's read-only identity is used: DIR/dock-console/cyclonedds.xml.\n"
+              "Each line: {\"topic\", \"src_ns\" (the writer's stamp, CLOCK_REALTIME), \"rx_ns\" (taken here,\n"
+              "CLOCK_REALTIME), \"writer\", \"writer_guid\", \"valid\" (false: an instance's end, \"state\" says which),\n"
+              "\"state\", \"sample\" (every IDL field)}.\n",
+    .max_args = -1};
 
 static int topic_named(const char *s)
 {
@@ -58,49 +66,15 @@ static int topic_named(const char *s)
   return -1;
 }
 
-static int parse_value(const char *f, const char *v, echo_opts *o)
-{
-  char *end;
-  if (strcmp(f, "--count") == 0) {
-    o->count = strtoll(v, &end, 10);
-    if (*end == '\0' && o->count >= 1) return 0;
-    fprintf(stderr, NAME ": --count '%s': expected a whole number of samples >= 1\n", v);
-    return -1;
-  }
-  o->duration_s = strtod(v, &end);
-  if (*end == '\0' && o->duration_s > 0 && o->duration_s <= 1e7) return 0;
-  fprintf(stderr, NAME ": --duration '%s': expected seconds in (0, 1e7]\n", v);
-  return -1;
-}
-
-/* @return -1 to go on, else the exit status */
+/* @return DOCK_OPT_GO to go on, else the exit status */
 static int parse(int argc, char **argv, echo_opts *o)
 {
-  int n_topics = 0;
-  for (int i = 1; i < argc; i++) {
-    int st, w = dock_node_parse_program_arg(NAME, argc, argv, i, &o->node, usage, NULL, &st);
-    if (w < 0) return st;
-    if (w > 0) {
-      i += w - 1;
-      continue;
-    }
-    const char *f = argv[i];
-    if (strcmp(f, "--any-docking") == 0) {
-      o->any_docking = true;
-      continue;
-    }
-    if (strcmp(f, "--count") == 0 || strcmp(f, "--duration") == 0) {
-      if (i + 1 >= argc) {
-        fprintf(stderr, NAME ": %s: missing its value\n", f);
-        return DOCK_EXIT_BAD_INPUT;
-      }
-      if (parse_value(f, argv[++i], o) != 0) return DOCK_EXIT_BAD_INPUT;
-      continue;
-    }
-    if (f[0] == '-') {
-      fprintf(stderr, NAME ": unknown option '%s' (see --help)\n", f);
-      return DOCK_EXIT_BAD_INPUT;
-    }
+  static dock_opt_result res; /* 6 kB */
+  const dock_opt_table tables[] = {{echo_flag_opts, o}, {dock_node_flag_opts, &o->node}, {dock_opt_standard, NULL}};
+  int st = dock_opt_parse(&echo_prog, tables, 3, argc, argv, &res);
+  if (st != DOCK_OPT_GO) return st;
+  for (int i = 0; i < res.n_args; i++) {
+    const char *f = res.args[i];
     int t = strcmp(f, "all") == 0 ? DOCK_T_COUNT : topic_named(f);
     if (t < 0) {
       fprintf(stderr, NAME ": '%s' is no topic of the QoS table (see --help or dock-qos-table)\n", f);
@@ -108,13 +82,12 @@ static int parse(int argc, char **argv, echo_opts *o)
     }
     for (int k = 0; k < DOCK_T_COUNT; k++)
       if (k == t || t == DOCK_T_COUNT) o->topic[k] = true;
-    n_topics++;
   }
-  if (n_topics == 0) {
+  if (res.n_args == 0) {
     fprintf(stderr, NAME ": name at least one topic, or all (see --help)\n");
     return DOCK_EXIT_BAD_INPUT;
   }
-  return -1;
+  return DOCK_OPT_GO;
 }
 
 static const char *state_name(const dds_sample_info_t *si)
@@ -238,26 +211,17 @@ static int echo(const echo_opts *o, const sigset_t *stop)
   return st;
 }
 
-static int run(int argc, char **argv)
+int main(int argc, char **argv)
 {
   static echo_opts o;
   dock_node_opts_defaults(&o.node);
   o.node.security_role = "dock-console"; /* the read-only identity of deploy/security/grants.txt */
   int st = parse(argc, argv, &o);
-  if (st >= 0) return st;
+  if (st != DOCK_OPT_GO) return st;
   sigset_t stop;
   sigemptyset(&stop);
   sigaddset(&stop, SIGINT);
   sigaddset(&stop, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &stop, NULL); /* before DDS's threads, which inherit it */
   return echo(&o, &stop);
-}
-
-/* getopt_long first (common/dock_cli.h), as every program: --opt=value is --opt value */
-int main(int argc, char **argv)
-{
-  static const struct option own[] = {{"count", required_argument, NULL, 0}, {"duration", required_argument, NULL, 0},
-                                      {"any-docking", no_argument, NULL, 0}, {NULL, 0, NULL, 0}};
-  const struct option *const tables[] = {own, dock_node_common_options, NULL};
-  return dock_cli_main(NAME, argc, argv, tables, run);
 }

@@ -14,6 +14,7 @@
 #include <cJSON.h>
 #include <errno.h>
 #include <limits.h>
+#include <stddef.h>
 #include <signal.h>
 #include <stdbool.h>
 #include <stdio.h>
@@ -26,13 +27,15 @@
 #include <unistd.h>
 
 #include "dock_cli.h"
+#include "dock_exit.h"
 #include "dock_compose.h"
 #include "dock_domain_lock.h"
 #include "dock_launch_console.h"
 #include "dock_node.h"
+#include "dock_node_flags.h"
+#include "dock_opt.h"
 #include "dock_output.h"
 #include "dock_paths.h"
-#include "dock_version.h"
 
 #define NAME "dock-launch"
 #define MAX_ARGS 256
@@ -53,18 +56,19 @@ typedef struct launch {
   char bin_dir[PATH_MAX];
   const char *args[MAX_ARGS]; /* the flags every child gets */
   int n_args;
+  dock_node_opts node;          /* the node flags (tools/dock_node_flags.h): passed on to every process */
+  dock_cli_scenario scenario;   /* --scenario, --set: checked here, passed on */
   const char *out_dir;
   const char *runs_dir;         /* --runs DIR (default runs/ when no --out): out_dir is made in it */
   char run_dir[PATH_MAX];       /* the run's own folder in runs_dir */
   char config[PATH_MAX];
   char security_dir[PATH_MAX]; /* --security-dir DIR, absolute ("" if not given): passed to every node */
-  double timeout, delay_recorder;
-  bool plot;
+  double timeout, delay_recorder; /* [s] --timeout S, --delay-recorder S */
+  bool no_plot;                 /* --no-plot */
   bool composed;                /* --composed: the components as threads of this process */
-  int domain;                   /* --domain N (-1: the first free one on this host) */
-  unsigned docking_id;          /* --docking-id K (default 1): the domain lock is per docking */
   char domain_text[16];
   const char *replace[C_COUNT]; /* --replace NAME=PATH: another program in that role */
+  bool console_flag;            /* --console */
   const char *console;          /* --console / --console-listen ADDR:PORT: dock-console beside the stack (NULL: none) */
   double console_linger;        /* [s] --console-linger S: it serves the finished run this long */
 } launch;
@@ -85,45 +89,62 @@ static double now_s(void)
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static void usage(FILE *out)
+/* --replace NAME=PATH: the role NAME taken by another program */
+static int check_replace(const char *v, void *dest, char *why, size_t len)
 {
-  fprintf(out,
-          "usage: " NAME " [--out DIR | --runs DIR] [flags]\n"
-          "Runs the five docking processes over Cyclone DDS on this machine and writes DIR/trajectory.csv,\n"
-          "DIR/summary.json and the plots, as dock-sim does.\n"
-          "  --out DIR             the run's folder; one that holds a run's files is refused (exit 2): never overwritten\n"
-          "  --runs DIR            a folder of runs (the default, without --out: runs/): the run gets a new folder in it,\n"
-          "                        START-dockK, START its launch instant in UTC (20261217T012345.123Z), K the docking id\n"
-          "%s"
-          "  --domain N            DDS domain id (default: the first one from 0 free for this docking on this host; one run per domain and docking)\n"
-          "  --dds-config FILE     Cyclone config, added after $CYCLONEDDS_URI (default: cyclonedds-loopback.xml in\n"
-          "                        ../share/impact_docking/ of this program)\n"
-          "  --security-dir DIR    DDS Security: each process adds DIR/<its program>/cyclonedds.xml, its role's whole\n"
-          "                        config (identity, permissions, governance, network), instead of the default above\n"
-          "  --time MODE           lockstep (default) or realtime\n"
-          "  --docking-id N        docking instance key (default 1)\n"
-          "  --startup-timeout S   passed to the processes (default 30)\n"
-          "  --step-timeout S      passed to the processes (default 10)\n"
-          "  --timeout S           give up on the whole run after S seconds (default 600)\n"
-          "  --delay-recorder S    start dock-recorder S seconds after the others (a late joiner)\n"
-          "  --no-plot             do not render the plots\n"
-          "  --replace NAME=PATH   run PATH in the role of NAME (e.g. dock-impedance=./fault-injector)\n"
-          "  --console             also start dock-console (the live mission console, docs/console.md) at 127.0.0.1:8090\n"
-          "  --console-listen A:P  ... at this address instead (implies --console)\n"
-          "  --console-linger S    the console serves the finished run S seconds more (default 0; Ctrl-C ends it)\n"
-          "  --composed            run the five components as threads of this one process (same topics, QoS, executor)\n"
-          "  --rt-priority N       passed to the components: SCHED_FIFO priority N, memory locked\n"
-          "  --cpu LIST            passed to the components: their CPU affinity, e.g. 1 or 0,1\n"
-          "  --lease-ms N          passed to the components: the liveliness lease (default 100)\n"
-          "  --deadline-ms N       passed to the components: the periodic topics' deadline (default 10)\n"
-          "  --version             print the version and the git revision, and exit\n"
-          "The processes' pids are written to DIR/launch.pids while they run.\n"
-          "Exit status: 0 the run completed; 1 a process failed or the run timed out (named on stderr); 2 bad\n"
-          "input; 3 stopped by SIGINT or SIGTERM: every process is stopped and reaped first, and DIR holds either\n"
-          "no run files or whole ones whose recording.json and summary.json say \"run_end\": \"stopped_by_signal\"\n"
-          "(or \"complete\" if the run had ended before the signal).\n",
-          dock_cli_scenario_usage());
+  const char **replace = dest;
+  const char *eq = strchr(v, '=');
+  int which = -1;
+  for (int k = 0; eq != NULL && k < C_COUNT; k++)
+    if (strlen(child_names[k]) == (size_t)(eq - v) && strncmp(child_names[k], v, (size_t)(eq - v)) == 0) which = k;
+  if (which < 0 || eq[1] == '\0') {
+    snprintf(why, len, "expected NAME=PATH with NAME one of dock-gnc, dock-impedance, dock-latch-monitor, dock-plant, "
+                       "dock-recorder");
+    return -1;
+  }
+  replace[which] = eq + 1;
+  return 0;
 }
+
+#define L_(field) .offset = offsetof(launch, field)
+#define SECONDS .kind = DOCK_OPT_REAL, .arg = "S", .min = 0, .max = 1e6, .what = "seconds"
+static const dock_opt launch_flag_opts[] = {
+    {.name = "out", .kind = DOCK_OPT_STRING, .arg = "DIR", L_(out_dir),
+     .help = "the run's folder; one that holds a run's files is refused (exit 2): never overwritten"},
+    {.name = "runs", .kind = DOCK_OPT_STRING, .arg = "DIR", L_(runs_dir),
+     .help = "a folder of runs (the default, without --out: runs/): the run gets a new folder in it,\n"
+             "START-dockK, START its launch instant in UTC (20261217T012345.123Z), K the docking id"},
+    {.name = "timeout", SECONDS, L_(timeout), .help = "give up on the whole run after S seconds (default 600)"},
+    {.name = "delay-recorder", SECONDS, L_(delay_recorder),
+     .help = "start dock-recorder S seconds after the others (a late joiner)"},
+    {.name = "no-plot", .kind = DOCK_OPT_FLAG, L_(no_plot), .help = "do not render the plots"},
+    {.name = "replace", .kind = DOCK_OPT_CALL, .arg = "NAME=PATH", L_(replace), .check = check_replace,
+     .flags = DOCK_OPT_REPEAT, .help = "run PATH in the role of NAME (e.g. dock-impedance=./fault-injector)"},
+    {.name = "console", .kind = DOCK_OPT_FLAG, L_(console_flag),
+     .help = "also start dock-console (the live mission console, docs/console.md) at 127.0.0.1:8090"},
+    {.name = "console-listen", .kind = DOCK_OPT_STRING, .arg = "A:P", L_(console),
+     .help = "... at this address instead (implies --console)"},
+    {.name = "console-linger", SECONDS, L_(console_linger),
+     .help = "the console serves the finished run S seconds more (default 0; Ctrl-C ends it)"},
+    {.name = "composed", .kind = DOCK_OPT_FLAG, L_(composed),
+     .help = "run the five components as threads of this one process (same topics, QoS, executor)"},
+    {0}};
+
+static const dock_opt_program launch_prog = {
+    .name = NAME,
+    .synopsis = "[--out DIR | --runs DIR] [flags]",
+    .intro = "Runs the five docking processes over Cyclone DDS on this machine and writes DIR/trajectory.csv,\n"
+             "DIR/summary.json and the plots, as dock-sim does.\n",
+    .epilog = "The scenario and node flags are checked here and passed to every process, except:\n"
+              "--domain N (default here: the first one from 0 free for this docking on this host; one run per\n"
+              "domain and docking), --dds-config FILE (default: cyclonedds-loopback.xml in\n"
+              "../share/impact_docking/ of this program) and --security-dir DIR (each process adds\n"
+              "DIR/<its program>/cyclonedds.xml, its role's whole config, instead of the default above).\n"
+              "The processes' pids are written to DIR/launch.pids while they run.\n"
+              "Exit status: 0 the run completed; 1 a process failed or the run timed out (named on stderr); 2 bad\n"
+              "input; 3 stopped by SIGINT or SIGTERM: every process is stopped and reaped first, and DIR holds either\n"
+              "no run files or whole ones whose recording.json and summary.json say \"run_end\": \"stopped_by_signal\"\n"
+              "(or \"complete\" if the run had ended before the signal).\n"};
 
 static const char *describe(int status, char *buf, size_t len)
 {
@@ -271,7 +292,7 @@ static int print_verdict(const launch *L)
   }
   printf("verdict %s (%d contact%s)\n", v->valuestring, cJSON_IsNumber(c) ? c->valueint : 0,
          cJSON_IsNumber(c) && c->valueint == 1 ? "" : "s");
-  printf("output  %s/trajectory.csv, %s/summary.json%s\n", L->out_dir, L->out_dir, L->plot ? ", plots *.png" : "");
+  printf("output  %s/trajectory.csv, %s/summary.json%s\n", L->out_dir, L->out_dir, !L->no_plot ? ", plots *.png" : "");
   cJSON_Delete(o);
   return 0;
 }
@@ -281,14 +302,14 @@ static int supervise(launch *L)
 {
   int order[] = {C_GNC, C_IMPEDANCE, C_MONITOR, C_PLANT};
   for (size_t i = 0; i < sizeof order / sizeof order[0]; i++)
-    if (start_child(L, order[i]) != 0) return 1;
+    if (start_child(L, order[i]) != 0) return DOCK_EXIT_FAILURE;
   write_pids(L);
   double t0 = now_s();
   bool recorder_started = false, recorder_done = false;
   double done_at = 0;
   for (;;) {
     if (!recorder_started && now_s() - t0 >= L->delay_recorder) {
-      if (start_child(L, C_RECORDER) != 0) return 1;
+      if (start_child(L, C_RECORDER) != 0) return DOCK_EXIT_FAILURE;
       recorder_started = true;
       write_pids(L);
     }
@@ -299,7 +320,7 @@ static int supervise(launch *L)
       if (!ok) {
         char d[96];
         fprintf(stderr, NAME ": %s %s; stopping the others\n", child_names[i], describe(st, d, sizeof d));
-        return 1;
+        return DOCK_EXIT_FAILURE;
       }
       if (i == C_RECORDER) {
         recorder_done = true;
@@ -307,7 +328,7 @@ static int supervise(launch *L)
       }
       continue;
     }
-    if (recorder_done && n_running(L) == 0) return 0;
+    if (recorder_done && n_running(L) == 0) return DOCK_EXIT_OK;
     if (stop_signal) {
       fprintf(stderr, NAME ": stopped by signal %d; stopping the processes\n", (int)stop_signal);
       return DOCK_EXIT_STOPPED;
@@ -316,14 +337,14 @@ static int supervise(launch *L)
       for (int k = 0; k < C_COUNT; k++)
         if (L->c[k].running)
           fprintf(stderr, NAME ": %s did not end within 10 s of the recorder's files; stopping it\n", child_names[k]);
-      return 1;
+      return DOCK_EXIT_FAILURE;
     }
     if (now_s() - t0 > L->timeout) {
       fprintf(stderr, NAME ": no verdict within %g s; still running:", L->timeout);
       for (int k = 0; k < C_COUNT; k++)
         if (L->c[k].running) fprintf(stderr, " %s", child_names[k]);
       fprintf(stderr, "\n");
-      return 1;
+      return DOCK_EXIT_FAILURE;
     }
     nap_ms(10);
   }
@@ -333,122 +354,39 @@ static int supervise(launch *L)
  * components' signal thread. */
 static int signal_seen(const launch *L) { return L->composed ? dock_node_stop_signal() : (int)stop_signal; }
 
-static int parse(launch *L, int argc, char **argv)
+/* The flags every child gets: the scenario and node flags as given, in order, but for those this
+ * process settles (--domain, once claimed; --dds-config and --security-dir, made absolute). */
+static int pass_on(launch *L, const dock_opt_result *res, int node_table, int scenario_table)
 {
-  const char *dds_config = NULL;
-  for (int i = 1; i < argc; i++) {
-    const char *f = argv[i];
-    int w = dock_cli_scenario_flag_width(argc, argv, i);
-    bool passthrough = w == 2 || strcmp(f, "--domain") == 0 || strcmp(f, "--time") == 0 ||
-                       strcmp(f, "--docking-id") == 0 || strcmp(f, "--startup-timeout") == 0 ||
-                       strcmp(f, "--step-timeout") == 0 || strcmp(f, "--rt-priority") == 0 || strcmp(f, "--cpu") == 0 ||
-                       strcmp(f, "--lease-ms") == 0 || strcmp(f, "--deadline-ms") == 0;
-    bool valued = passthrough || strcmp(f, "--out") == 0 || strcmp(f, "--runs") == 0 || strcmp(f, "--dds-config") == 0 ||
-                  strcmp(f, "--security-dir") == 0 || strcmp(f, "--replace") == 0 ||
-                  strcmp(f, "--timeout") == 0 || strcmp(f, "--delay-recorder") == 0 ||
-                  strcmp(f, "--console-listen") == 0 || strcmp(f, "--console-linger") == 0;
-    if (strcmp(f, "--help") == 0 || strcmp(f, "-h") == 0) {
-      usage(stdout);
-      return 0;
-    }
-    if (strcmp(f, "--version") == 0) {
-      dock_version_print(NAME);
-      return 0;
-    }
-    if (strcmp(f, "--help-params") == 0) {
-      dock_params_write_markdown(stdout);
-      return 0;
-    }
-    if (strcmp(f, "--no-plot") == 0) {
-      L->plot = false;
+  for (int i = 0; i < res->n_given; i++) {
+    const dock_opt_given *g = &res->given[i];
+    const char *n = g->opt->name;
+    if ((g->table != node_table && g->table != scenario_table) || strcmp(n, "domain") == 0 ||
+        strcmp(n, "dds-config") == 0 || strcmp(n, "security-dir") == 0)
       continue;
-    }
-    if (strcmp(f, "--composed") == 0) {
-      L->composed = true;
-      continue;
-    }
-    if (strcmp(f, "--console") == 0) {
-      if (L->console == NULL) L->console = "127.0.0.1:8090";
-      continue;
-    }
-    if (!valued) {
-      fprintf(stderr, NAME ": unknown option '%s' (see --help)\n", f);
+    if (L->n_args + 2 > MAX_ARGS - 8) {
+      fprintf(stderr, NAME ": too many flags\n");
       return DOCK_EXIT_BAD_INPUT;
     }
-    if (i + 1 >= argc) {
-      fprintf(stderr, NAME ": %s: missing its value\n", f);
-      return DOCK_EXIT_BAD_INPUT;
-    }
-    const char *v = argv[++i];
-    if (strcmp(f, "--domain") == 0) {
-      char *end = NULL;
-      long d = strtol(v, &end, 10);
-      if (end == v || *end != '\0' || d < 0 || d > 232) {
-        fprintf(stderr, NAME ": --domain '%s': expected an integer in [0, 232]\n", v);
-        return DOCK_EXIT_BAD_INPUT;
-      }
-      L->domain = (int)d;
-      continue; /* passed on once claimed (main) */
-    }
-    if (strcmp(f, "--docking-id") == 0) {
-      char *end = NULL;
-      unsigned long k = strtoul(v, &end, 10);
-      if (end == v || *end != '\0' || v[0] == '-' || k > 0xffffffffUL) {
-        fprintf(stderr, NAME ": --docking-id '%s': expected an unsigned 32-bit integer\n", v);
-        return DOCK_EXIT_BAD_INPUT;
-      }
-      L->docking_id = (unsigned)k; /* and passed on to the components below */
-    }
-    if (passthrough) {
-      if (L->n_args + 2 > MAX_ARGS - 4) {
-        fprintf(stderr, NAME ": too many flags\n");
-        return DOCK_EXIT_BAD_INPUT;
-      }
-      L->args[L->n_args++] = f;
-      L->args[L->n_args++] = v;
-    } else if (strcmp(f, "--out") == 0 || strcmp(f, "--runs") == 0) {
-      if (L->out_dir != NULL || L->runs_dir != NULL) {
-        fprintf(stderr, NAME ": %s: one --out DIR (the run's folder) or one --runs DIR (a folder of runs), not both\n", f);
-        return DOCK_EXIT_BAD_INPUT;
-      }
-      if (strcmp(f, "--out") == 0) L->out_dir = v;
-      else L->runs_dir = v;
-    } else if (strcmp(f, "--replace") == 0) {
-      const char *eq = strchr(v, '=');
-      int which = -1;
-      for (int k = 0; eq != NULL && k < C_COUNT; k++)
-        if (strlen(child_names[k]) == (size_t)(eq - v) && strncmp(child_names[k], v, (size_t)(eq - v)) == 0) which = k;
-      if (which < 0 || eq[1] == '\0') {
-        fprintf(stderr, NAME ": --replace '%s': expected NAME=PATH with NAME one of dock-gnc, dock-impedance, "
-                        "dock-latch-monitor, dock-plant, dock-recorder\n", v);
-        return DOCK_EXIT_BAD_INPUT;
-      }
-      L->replace[which] = eq + 1;
-    } else if (strcmp(f, "--dds-config") == 0) {
-      dds_config = v;
-    } else if (strcmp(f, "--security-dir") == 0) {
-      if (realpath(v, L->security_dir) == NULL) {
-        fprintf(stderr, NAME ": --security-dir %s: no such folder\n", v);
-        return DOCK_EXIT_BAD_INPUT;
-      }
-    } else if (strcmp(f, "--console-listen") == 0) {
-      L->console = v; /* dock-console checks it, and refuses a bad one at its start */
-    } else {
-      char *end;
-      double x = strtod(v, &end);
-      if (end == v || *end != '\0' || !(x >= 0) || x > 1e6) {
-        fprintf(stderr, NAME ": %s '%s': expected seconds\n", f, v);
-        return DOCK_EXIT_BAD_INPUT;
-      }
-      if (strcmp(f, "--timeout") == 0) L->timeout = x;
-      else if (strcmp(f, "--console-linger") == 0) L->console_linger = x;
-      else L->delay_recorder = x;
-    }
+    char *flag = malloc(strlen(n) + 3);
+    if (flag == NULL) return DOCK_EXIT_FAILURE;
+    sprintf(flag, "--%s", n); /* lives as long as the process: the children's argv */
+    L->args[L->n_args++] = flag;
+    L->args[L->n_args++] = g->value;
   }
-  if (L->out_dir == NULL && L->runs_dir == NULL) L->runs_dir = "runs"; /* in the working directory */
-  if (dds_config != NULL) {
-    if (realpath(dds_config, L->config) == NULL || access(L->config, R_OK) != 0) {
-      fprintf(stderr, NAME ": --dds-config %s: cannot read it\n", dds_config);
+  return DOCK_OPT_GO;
+}
+
+/* --dds-config (or the default one), --security-dir, and what cannot be --composed. */
+static int settle_config(launch *L)
+{
+  if (L->node.security_dir != NULL && realpath(L->node.security_dir, L->security_dir) == NULL) {
+    fprintf(stderr, NAME ": --security-dir %s: no such folder\n", L->node.security_dir);
+    return DOCK_EXIT_BAD_INPUT;
+  }
+  if (L->node.dds_config != NULL) {
+    if (realpath(L->node.dds_config, L->config) == NULL || access(L->config, R_OK) != 0) {
+      fprintf(stderr, NAME ": --dds-config %s: cannot read it\n", L->node.dds_config);
       return DOCK_EXIT_BAD_INPUT;
     }
   } else if (L->security_dir[0] == '\0' && default_config(L) != 0) {
@@ -459,27 +397,44 @@ static int parse(launch *L, int argc, char **argv)
       fprintf(stderr, NAME ": --replace runs another program: it cannot be composed into this process\n");
       return DOCK_EXIT_BAD_INPUT;
     }
+  if (L->security_dir[0] != '\0' && L->composed) { /* one process, one CYCLONEDDS_URI: the roles' identities cannot differ */
+    fprintf(stderr, NAME ": --security-dir gives each process its own identity: it cannot be --composed\n");
+    return DOCK_EXIT_BAD_INPUT;
+  }
   /* composed: one CYCLONEDDS_URI, set before any thread exists (setenv is not thread-safe) */
   if (!L->composed && L->config[0] != '\0') { /* with --security-dir alone, each role's file is its whole config */
     L->args[L->n_args++] = "--dds-config";
     L->args[L->n_args++] = L->config;
   }
   if (L->security_dir[0] != '\0') {
-    if (L->composed) { /* one process, one CYCLONEDDS_URI: the roles' identities cannot differ */
-      fprintf(stderr, NAME ": --security-dir gives each process its own identity: it cannot be --composed\n");
-      return DOCK_EXIT_BAD_INPUT;
-    }
     L->args[L->n_args++] = "--security-dir";
     L->args[L->n_args++] = L->security_dir;
   }
+  return DOCK_OPT_GO;
+}
+
+static int parse(launch *L, int argc, char **argv)
+{
+  static dock_opt_result res; /* 6 kB */
+  const dock_opt_table tables[] = {{launch_flag_opts, L}, {dock_cli_scenario_opts, &L->scenario},
+                                   {dock_node_flag_opts, &L->node}, {dock_opt_standard, NULL}};
+  int st = dock_opt_parse(&launch_prog, tables, 4, argc, argv, &res);
+  if (st != DOCK_OPT_GO) return st;
+  if (L->out_dir != NULL && L->runs_dir != NULL) {
+    fprintf(stderr, NAME ": one --out DIR (the run's folder) or one --runs DIR (a folder of runs), not both\n");
+    return DOCK_EXIT_BAD_INPUT;
+  }
+  if (L->out_dir == NULL && L->runs_dir == NULL) L->runs_dir = "runs"; /* in the working directory */
+  if (L->console_flag && L->console == NULL) L->console = "127.0.0.1:8090";
+  if ((st = pass_on(L, &res, 2, 1)) != DOCK_OPT_GO || (st = settle_config(L)) != DOCK_OPT_GO) return st;
   /* The scenario is checked here first, so that a typo gives one message, not five. */
   dock_params prm;
   dock_error err = {{0}};
-  if (dock_cli_load_scenario(argc, argv, &prm, &err) != DOCK_OK) {
+  if (dock_cli_scenario_load(&L->scenario, &prm, &err) != DOCK_OK) {
     fprintf(stderr, NAME ": %s\n", err.msg);
     return DOCK_EXIT_BAD_INPUT;
   }
-  return -1;
+  return DOCK_OPT_GO;
 }
 
 /* The run's folder: --out DIR, refused if it holds a run's files; or a new one in --runs DIR, named
@@ -509,7 +464,7 @@ static int run_folder(launch *L)
     struct timespec now;
     clock_gettime(CLOCK_REALTIME, &now);
     char name[64];
-    if (dock_run_dir_name((long long)now.tv_sec * 1000000000LL + now.tv_nsec, L->docking_id, name, sizeof name) != DOCK_OK ||
+    if (dock_run_dir_name((long long)now.tv_sec * 1000000000LL + now.tv_nsec, L->node.docking_id, name, sizeof name) != DOCK_OK ||
         (size_t)snprintf(L->run_dir, sizeof L->run_dir, "%s/%s", L->runs_dir, name) >= sizeof L->run_dir) {
       fprintf(stderr, NAME ": --runs %s: cannot name the run's folder in it\n", L->runs_dir);
       return DOCK_EXIT_FAILURE;
@@ -541,104 +496,115 @@ static int console_done(const launch *L, pid_t console, int rc)
   return rc;
 }
 
-static int run(int argc, char **argv)
+/* One run per domain and docking on this host: two studies at once never see each other's
+ * samples. The domain claimed is passed on to every process. @return DOCK_OPT_GO or the exit status. */
+static int claim_domain(launch *L)
 {
-  static launch L;
-  L.domain = -1;
-  L.docking_id = 1;
-  L.timeout = 600;
-  L.plot = true;
-  int st = parse(&L, argc, argv);
-  if (st >= 0) return st;
-  /* the components are this program's siblings, wherever the install was moved */
-  if (dock_self_dir(L.bin_dir, sizeof L.bin_dir) != 0) {
-    fprintf(stderr, NAME ": cannot find its own directory\n");
-    return 1;
-  }
-  int dir_rc = run_folder(&L);
-  if (dir_rc != 0) return dir_rc;
-  struct sigaction sa;
-  memset(&sa, 0, sizeof sa);
-  if (!L.composed) {
-  sa.sa_handler = on_signal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, NULL);
-  sigaction(SIGTERM, &sa, NULL);
-  }
-
-  /* one run per domain and docking on this host: two studies at once never see each other's samples */
   char why[PATH_MAX + 128];
   int claimed = -1;
-  int lock_fd = dock_domain_claim(L.domain, L.docking_id, L.out_dir, &claimed, why, sizeof why);
+  int lock_fd = dock_domain_claim(L->node.domain, L->node.docking_id, L->out_dir, &claimed, why, sizeof why);
   if (lock_fd < 0) {
     fprintf(stderr, NAME ": %s\n", why);
-    if (L.runs_dir != NULL) rmdir(L.out_dir); /* the new folder, still empty: no run was made */
+    if (L->runs_dir != NULL) rmdir(L->out_dir); /* the new folder, still empty: no run was made */
     return DOCK_EXIT_FAILURE;
   }
-  snprintf(L.domain_text, sizeof L.domain_text, "%d", claimed);
-  L.args[L.n_args++] = "--domain";
-  L.args[L.n_args++] = L.domain_text;
-  if (L.domain < 0) fprintf(stderr, NAME ": domain %d (the first free one on this host)\n", claimed);
-  int status;
-  /* the console gets the stack's flags (domain, docking, timing, config) and reads the whole run */
+  snprintf(L->domain_text, sizeof L->domain_text, "%d", claimed);
+  L->args[L->n_args++] = "--domain";
+  L->args[L->n_args++] = L->domain_text;
+  if (L->node.domain < 0) fprintf(stderr, NAME ": domain %d (the first free one on this host)\n", claimed);
+  return DOCK_OPT_GO;
+}
+
+/* The console gets the stack's flags (domain, docking, timing, config) and reads the whole run.
+ * @return its pid, 0 without --console, or the (negative) exit status. */
+static pid_t start_console(const launch *L)
+{
+  if (L->console == NULL) return 0;
   const char *cargs[MAX_ARGS];
   int nc = 0;
-  for (int i = 0; i < L.n_args; i++) cargs[nc++] = L.args[i];
-  if (L.composed) {
+  for (int i = 0; i < L->n_args; i++) cargs[nc++] = L->args[i];
+  if (L->composed) {
     cargs[nc++] = "--dds-config";
-    cargs[nc++] = L.config;
+    cargs[nc++] = L->config;
   }
-  pid_t console = L.console ? dock_launch_console_start(L.bin_dir, L.console, cargs, nc) : 0;
-  if (console < 0) return console == DOCK_CONSOLE_BAD_INPUT ? DOCK_EXIT_BAD_INPUT : DOCK_EXIT_FAILURE;
-  if (L.composed) {
-    char *uri = dock_node_config_uri(L.config); /* added to CYCLONEDDS_URI, as each node does */
+  pid_t console = dock_launch_console_start(L->bin_dir, L->console, cargs, nc);
+  if (console < 0) return console == DOCK_CONSOLE_BAD_INPUT ? -DOCK_EXIT_BAD_INPUT : -DOCK_EXIT_FAILURE;
+  return console;
+}
+
+/* The five components, as threads of this process or as processes. @return the exit status. */
+static int run_stack(launch *L)
+{
+  if (L->composed) {
+    char *uri = dock_node_config_uri(L->config); /* added to CYCLONEDDS_URI, as each node does */
     if (uri == NULL || setenv("CYCLONEDDS_URI", uri, 1) != 0) {
       fprintf(stderr, NAME ": cannot set CYCLONEDDS_URI\n");
       return DOCK_EXIT_FAILURE;
     }
     free(uri);
-    fprintf(stderr, NAME ": starting the components as threads of this process with %s\n", L.config);
-    status = dock_compose_run(L.args, L.n_args, L.out_dir, L.delay_recorder, L.timeout);
-  } else {
-    fprintf(stderr, NAME ": starting the processes with %s%s%s\n", L.config, L.config[0] && L.security_dir[0] ? " and " : "",
-            L.security_dir[0] ? "each role's config in --security-dir" : "");
-    status = supervise(&L);
-    stop_all(&L, 5.0);
+    fprintf(stderr, NAME ": starting the components as threads of this process with %s\n", L->config);
+    return dock_compose_run(L->args, L->n_args, L->out_dir, L->delay_recorder, L->timeout);
   }
+  fprintf(stderr, NAME ": starting the processes with %s%s%s\n", L->config, L->config[0] && L->security_dir[0] ? " and " : "",
+          L->security_dir[0] ? "each role's config in --security-dir" : "");
+  int status = supervise(L);
+  stop_all(L, 5.0);
+  return status;
+}
+
+/* After a complete run: the plots and the verdict. A signal that came once the recorder had
+ * written a complete run: the files are whole and say so (recording.json run_end complete); the
+ * plots are not rendered (or not all), and the exit status is still the signal's, so that a
+ * script that interrupted the run sees it. @return the exit status. */
+static int finish_run(const launch *L)
+{
+  if (signal_seen(L)) {
+    fprintf(stderr, NAME ": stopped by signal %d after the run had completed; no plots\n", signal_seen(L));
+    return DOCK_EXIT_STOPPED;
+  }
+  if (!L->no_plot) {
+    dock_error err = {{0}};
+    if (dock_plot_render(L->out_dir, &err) != DOCK_OK) {
+      fprintf(stderr, NAME ": %s\n", err.msg);
+      return DOCK_EXIT_FAILURE;
+    }
+  }
+  int v = print_verdict(L) == 0 ? DOCK_EXIT_OK : DOCK_EXIT_FAILURE;
+  if (signal_seen(L) && v == DOCK_EXIT_OK) {
+    fprintf(stderr, NAME ": stopped by signal %d while rendering the plots (the run had completed)\n", signal_seen(L));
+    return DOCK_EXIT_STOPPED;
+  }
+  return v;
+}
+
+int main(int argc, char **argv)
+{
+  static launch L;
+  dock_node_opts_defaults(&L.node);
+  L.node.domain = -1; /* the first free one on this host */
+  L.timeout = 600;
+  int st = parse(&L, argc, argv);
+  if (st != DOCK_OPT_GO) return st;
+  /* the components are this program's siblings, wherever the install was moved */
+  if (dock_self_dir(L.bin_dir, sizeof L.bin_dir) != 0) {
+    fprintf(stderr, NAME ": cannot find its own directory\n");
+    return DOCK_EXIT_FAILURE;
+  }
+  if ((st = run_folder(&L)) != 0) return st;
+  if (!L.composed) {
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+  }
+  if ((st = claim_domain(&L)) != DOCK_OPT_GO) return st;
+  pid_t console = start_console(&L);
+  if (console < 0) return (int)-console;
+  int status = run_stack(&L);
   char pids[PATH_MAX + 16];
   snprintf(pids, sizeof pids, "%s/launch.pids", L.out_dir);
   unlink(pids);
-  if (status != 0) return console_done(&L, console, status);
-  /* A signal that came once the recorder had written a complete run: the files are whole and say
-   * so (recording.json run_end complete); the plots are not rendered (or not all), and the exit
-   * status is still the signal's, so that a script that interrupted the run sees it. */
-  if (signal_seen(&L)) {
-    fprintf(stderr, NAME ": stopped by signal %d after the run had completed; no plots\n", signal_seen(&L));
-    return console_done(&L, console, DOCK_EXIT_STOPPED);
-  }
-  if (L.plot) {
-    dock_error err = {{0}};
-    if (dock_plot_render(L.out_dir, &err) != DOCK_OK) {
-      fprintf(stderr, NAME ": %s\n", err.msg);
-      return console_done(&L, console, 1);
-    }
-  }
-  int v = print_verdict(&L) == 0 ? 0 : 1;
-  if (signal_seen(&L) && v == 0) {
-    fprintf(stderr, NAME ": stopped by signal %d while rendering the plots (the run had completed)\n", signal_seen(&L));
-    return console_done(&L, console, DOCK_EXIT_STOPPED);
-  }
-  return console_done(&L, console, v);
-}
-
-/* getopt_long first (common/dock_cli.h): --opt=value is --opt value */
-int main(int argc, char **argv)
-{
-  static const struct option own[] = {
-      {"out", required_argument, NULL, 0}, {"runs", required_argument, NULL, 0}, {"replace", required_argument, NULL, 0},
-      {"timeout", required_argument, NULL, 0}, {"delay-recorder", required_argument, NULL, 0},
-      {"no-plot", no_argument, NULL, 0}, {"composed", no_argument, NULL, 0}, {"console", no_argument, NULL, 0},
-      {"console-listen", required_argument, NULL, 0}, {"console-linger", required_argument, NULL, 0}, {NULL, 0, NULL, 0}};
-  const struct option *const tables[] = {own, dock_node_common_options, dock_cli_scenario_options, NULL};
-  return dock_cli_main(NAME, argc, argv, tables, run);
+  return console_done(&L, console, status != 0 ? status : finish_run(&L));
 }
