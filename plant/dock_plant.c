@@ -533,6 +533,53 @@ static double hc_substep(const dock_plant *pl, double v_in)
   return fmin(pl->dt, period / 1200.0);
 }
 
+/* The first switching event of the watches within this substep of length @p s (none: *first < 0,
+ * *t_first == s); @p t_at, the substep's start, names it in a failure. @return DOCK_OK or the failure. */
+static int first_crossing(const segment *sg, const watch *ws, int nw, double s, const double z1[DOCK_PLANT_NZ],
+                          quantity just_crossed, double t_at, double *t_first, int *first, dock_error *err)
+{
+  *t_first = s;
+  *first = -1;
+  for (int i = 0; i < nw; i++) {
+    double te;
+    bool found;
+    int rc = find_crossing(sg, &ws[i], s, z1, ws[i].q == just_crossed, &te, &found);
+    if (rc != DOCK_OK)
+      return dock_fail(err, rc, "dock_plant_step: could not locate %s near t = %.9f s", dock_plant_event_name(ws[i].kind),
+                       t_at);
+    if (found && (*first < 0 || te < *t_first)) {
+      *first = i;
+      *t_first = te;
+    }
+  }
+  return DOCK_OK;
+}
+
+/* The phase after a switching event of @p kind in state @p ze. @return true when the run ended
+ * there (the model limit): the state is kept as the plant's. */
+static bool switch_phase(dock_plant *pl, dock_plant_event_kind kind, const double ze[DOCK_PLANT_NZ],
+                         quantity *just_crossed, dock_plant_step_report *rep)
+{
+  switch (kind) {
+    case DOCK_PLANT_EV_CONTACT_BEGIN:
+      pl->phase = DOCK_PLANT_PHASE_CONTACT;
+      pl->v_in = ze[DOCK_PV2] - ze[DOCK_PV3];
+      if (!(pl->v_in > 0.0)) pl->v_in = 1e-12; /* grazing onset: HC damping factor stays bounded */
+      break;
+    case DOCK_PLANT_EV_CONTACT_END: pl->phase = DOCK_PLANT_PHASE_APART; break;
+    case DOCK_PLANT_EV_FORCE_ZERO: pl->phase = DOCK_PLANT_PHASE_SLACK; break;
+    case DOCK_PLANT_EV_FORCE_RESUME: pl->phase = DOCK_PLANT_PHASE_CONTACT; break;
+    case DOCK_PLANT_EV_CAPTURE: pl->phase = DOCK_PLANT_PHASE_CAPTURED; *just_crossed = Q_COUNT; break;
+    case DOCK_PLANT_EV_MODEL_LIMIT:
+      memcpy(pl->x, ze, sizeof pl->x);
+      pl->ended = true;
+      rep->ended = true;
+      return true;
+    default: break;
+  }
+  return false;
+}
+
 int dock_plant_step(dock_plant *pl, const dock_plant_input *in, dock_plant_step_report *rep, dock_error *err)
 {
   rep->n_events = 0;
@@ -568,21 +615,10 @@ int dock_plant_step(dock_plant *pl, const dock_plant_input *in, dock_plant_step_
     segment sg = {pl, ph, z};
     const watch *ws;
     int nw = switching_watches(pl, ph, &ws);
-    double t_first = s;
-    int first = -1;
-    for (int i = 0; i < nw; i++) {
-      double te;
-      bool found;
-      int rc = find_crossing(&sg, &ws[i], s, z1, ws[i].q == just_crossed, &te, &found);
-      if (rc != DOCK_OK)
-        return dock_fail(err, rc, "dock_plant_step: could not locate %s near t = %.9f s", dock_plant_event_name(ws[i].kind),
-                         t_start + tau);
-      if (found && (first < 0 || te < t_first)) {
-        first = i;
-        t_first = te;
-      }
-    }
-    int rc;
+    double t_first;
+    int first;
+    int rc = first_crossing(&sg, ws, nw, s, z1, just_crossed, t_start + tau, &t_first, &first, err);
+    if (rc != DOCK_OK) return rc;
     if (first < 0) {
       if ((rc = report_maxima(&sg, s, z1, t_start + tau, rep, err)) != DOCK_OK) return rc;
       memcpy(z, z1, sizeof z);
@@ -602,23 +638,7 @@ int dock_plant_step(dock_plant *pl, const dock_plant_input *in, dock_plant_step_
     if ((rc = push_event(rep, kind, t_ev, ze, err)) != DOCK_OK) return rc;
     memcpy(z, ze, sizeof z);
     just_crossed = ws[first].q;
-    switch (kind) {
-      case DOCK_PLANT_EV_CONTACT_BEGIN:
-        pl->phase = DOCK_PLANT_PHASE_CONTACT;
-        pl->v_in = ze[DOCK_PV2] - ze[DOCK_PV3];
-        if (!(pl->v_in > 0.0)) pl->v_in = 1e-12; /* grazing onset: HC damping factor stays bounded */
-        break;
-      case DOCK_PLANT_EV_CONTACT_END: pl->phase = DOCK_PLANT_PHASE_APART; break;
-      case DOCK_PLANT_EV_FORCE_ZERO: pl->phase = DOCK_PLANT_PHASE_SLACK; break;
-      case DOCK_PLANT_EV_FORCE_RESUME: pl->phase = DOCK_PLANT_PHASE_CONTACT; break;
-      case DOCK_PLANT_EV_CAPTURE: pl->phase = DOCK_PLANT_PHASE_CAPTURED; just_crossed = Q_COUNT; break;
-      case DOCK_PLANT_EV_MODEL_LIMIT:
-        memcpy(pl->x, ze, sizeof pl->x);
-        pl->ended = true;
-        rep->ended = true;
-        return DOCK_OK;
-      default: break;
-    }
+    if (switch_phase(pl, kind, ze, &just_crossed, rep)) return DOCK_OK;
   }
   memcpy(pl->x, z, sizeof pl->x);
   pl->step++;
