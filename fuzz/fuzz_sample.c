@@ -167,6 +167,38 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
   return 0;
 }
 
+/* The plant's step with an accepted ThrustCommand or ActuatorCommand. */
+static void handle_command(const void *sample)
+{
+  static dock_plant pl;
+  dock_error err = {{0}};
+  dock_plant_input in = {0.0, 0.0};
+  if (FUZZ_TOPIC == DOCK_T_ACTUATOR_COMMAND)
+    in.F_c = ((const Docking_ActuatorCommand *)sample)->F_c_applied;
+  else
+    in.F_thr = ((const Docking_ThrustCommand *)sample)->F_thr;
+  pl = pl0;
+  dock_plant_step_report rep;
+  if (dock_plant_step(&pl, &in, &rep, &err) != DOCK_OK) die("dock_plant_step refused an accepted command", err.msg);
+}
+
+/* The latch monitor with an accepted LatchSensor's edges. */
+static void handle_latch_sensor(const void *sample)
+{
+  const Docking_LatchSensor *s = sample;
+  dock_error err = {{0}};
+  dock_latch_monitor m;
+  if (dock_latch_monitor_init(&m, prm.settle_time, &err) != DOCK_OK) die("dock_latch_monitor_init", err.msg);
+  for (uint32_t i = 0; i < s->edges._length; i++) {
+    dock_latch_obs o;
+    dock_conv_obs_from_edge(&s->edges._buffer[i], &o);
+    if (dock_latch_monitor_observe(&m, &o) != DOCK_OK) break; /* the node stops at a refused edge */
+  }
+  (void)dock_latch_monitor_run_complete(&m, s->step, prm.dt_control);
+  dock_latch_monitor_finish(&m, s->t);
+  (void)dock_latch_verdict_name(dock_latch_monitor_summary(&m)->verdict);
+}
+
 /* What the node does with a sample the check accepted. */
 static void handle(const void *sample)
 {
@@ -188,18 +220,7 @@ static void handle(const void *sample)
       break;
     }
     case DOCK_T_THRUST_COMMAND:
-    case DOCK_T_ACTUATOR_COMMAND: {
-      static dock_plant pl;
-      dock_plant_input in = {0.0, 0.0};
-      if (FUZZ_TOPIC == DOCK_T_ACTUATOR_COMMAND)
-        in.F_c = ((const Docking_ActuatorCommand *)sample)->F_c_applied;
-      else
-        in.F_thr = ((const Docking_ThrustCommand *)sample)->F_thr;
-      pl = pl0;
-      dock_plant_step_report rep;
-      if (dock_plant_step(&pl, &in, &rep, &err) != DOCK_OK) die("dock_plant_step refused an accepted command", err.msg);
-      break;
-    }
+    case DOCK_T_ACTUATOR_COMMAND: handle_command(sample); break;
     case DOCK_T_PROBE_SENSOR: {
       const Docking_ProbeSensor *s = sample;
       dock_impedance c = ctl0;
@@ -209,20 +230,7 @@ static void handle(const void *sample)
       if (!isfinite(issued) || !isfinite(applied)) die("dock_impedance_step", "non-finite command from an accepted sample");
       break;
     }
-    case DOCK_T_LATCH_SENSOR: {
-      const Docking_LatchSensor *s = sample;
-      dock_latch_monitor m;
-      if (dock_latch_monitor_init(&m, prm.settle_time, &err) != DOCK_OK) die("dock_latch_monitor_init", err.msg);
-      for (uint32_t i = 0; i < s->edges._length; i++) {
-        dock_latch_obs o;
-        dock_conv_obs_from_edge(&s->edges._buffer[i], &o);
-        if (dock_latch_monitor_observe(&m, &o) != DOCK_OK) break; /* the node stops at a refused edge */
-      }
-      (void)dock_latch_monitor_run_complete(&m, s->step, prm.dt_control);
-      dock_latch_monitor_finish(&m, s->t);
-      (void)dock_latch_verdict_name(dock_latch_monitor_summary(&m)->verdict);
-      break;
-    }
+    case DOCK_T_LATCH_SENSOR: handle_latch_sensor(sample); break;
     case DOCK_T_RELNAV_SENSOR: {
       const Docking_RelNavSensor *s = sample;
       dock_guidance g = gd0;
