@@ -16,6 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "dock_exit.h"
 #include "dock_node.h"
 
 #define NAME "dock-late-joiner"
@@ -39,50 +40,52 @@ static int instance_slot(topic_count *c, dds_instance_handle_t ih)
   return c->n_inst++;
 }
 
-int main(int argc, char **argv)
+/* One topic's counts against the QoS table. @return the failures printed. */
+static int judge_topic(const topic_count *ct, dock_topic_id id, const char *const *optional, int n_opt)
 {
-  dock_node_opts opt;
-  dock_node_opts_defaults(&opt);
-  double listen = 1.5;
-  const char *optional[8];
-  int n_opt = 0;
-  for (int i = 1; i < argc; i++) {
-    int w = dock_node_parse_common(NAME, argc, argv, i, &opt);
-    if (w < 0) return 2;
-    if (w > 0) i += w - 1;
-    else if (strcmp(argv[i], "--listen") == 0 && i + 1 < argc) listen = atof(argv[++i]);
-    else if (strcmp(argv[i], "--optional") == 0 && i + 1 < argc && n_opt < 8) optional[n_opt++] = argv[++i];
-    else {
-      fprintf(stderr, NAME ": unknown option '%s'\n", argv[i]);
-      return 2;
+  const dock_topic_info *t = dock_topic_info_of(id);
+  int bad = 0;
+  dds_subscription_matched_status_t ss;
+  dds_get_subscription_matched_status(ct->rd, &ss);
+  bool opt_topic = false;
+  for (int k = 0; k < n_opt; k++) opt_topic = opt_topic || strcmp(optional[k], t->name) == 0;
+  int hist_total = 0, hist_max = 0;
+  for (int k = 0; k < ct->n_inst; k++) {
+    hist_total += ct->historical[k];
+    if (ct->historical[k] > hist_max) hist_max = ct->historical[k];
+  }
+  printf("%-16s %-15s %-11s writers %u, instances %d, written before joining: %d (max %d per instance), live: %ld\n",
+         t->name, t->transient_local ? "TRANSIENT_LOCAL" : "VOLATILE",
+         t->history_depth > 0 ? (t->history_depth == 1 ? "KEEP_LAST 1" : "KEEP_LAST n") : "KEEP_ALL",
+         (unsigned)ss.total_count, ct->n_inst, hist_total, hist_max, ct->live);
+  if (ss.total_count == 0) {
+    if (!opt_topic) {
+      printf("FAIL: %s: no writer matched the late joiner\n", t->name);
+      bad++;
     }
+    return bad;
   }
-  char desc[4200];
-  if (dock_node_choose_config(NAME, &opt, desc, sizeof desc) != DOCK_OK) return 1;
-  dds_qos_t *pq = dds_create_qos();
-  dds_qset_entity_name(pq, NAME);
-  dds_qset_userdata(pq, NAME, strlen(NAME));
-  dds_entity_t pp = dds_create_participant((dds_domainid_t)opt.domain, pq, NULL);
-  dds_delete_qos(pq);
-  if (pp < 0) {
-    fprintf(stderr, NAME ": cannot create the participant with %s: %s\n", desc, dds_strretcode(pp));
-    return 1;
+  if (!t->transient_local && hist_total > 0) {
+    printf("FAIL: %s is VOLATILE but the late joiner got %d sample(s) written before it joined\n", t->name, hist_total);
+    bad++;
   }
-  static topic_count c[DOCK_T_COUNT];
-  dds_time_t created = dds_time();
-  for (int i = 0; i < DOCK_T_COUNT; i++) {
-    const dock_topic_info *t = dock_topic_info_of((dock_topic_id)i);
-    dds_entity_t tp = dds_create_topic(pp, t->desc, t->name, NULL, NULL);
-    dds_qos_t *q = dock_qos_create((dock_topic_id)i, opt.docking_id);
-    /* the reader's own history is not matched with the writer's: KEEP_ALL to count every sample */
-    dds_qset_history(q, DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
-    c[i].rd = dds_create_reader(pp, tp, q, NULL);
-    dds_delete_qos(q);
-    if (c[i].rd < 0) {
-      fprintf(stderr, NAME ": cannot create a reader of %s\n", t->name);
-      return 1;
-    }
+  /* A topic written all the time may deliver its newest sample, written after we joined, as
+   * the history: only a topic that is silent now must have delivered an older one. */
+  if (t->transient_local && hist_total == 0 && ct->live == 0 && !opt_topic) {
+    printf("FAIL: %s is TRANSIENT_LOCAL but the late joiner got nothing written before it joined\n", t->name);
+    bad++;
   }
+  if (t->transient_local && t->history_depth > 0 && hist_max > t->history_depth) {
+    printf("FAIL: %s keeps KEEP_LAST %d but the late joiner got %d old samples of one instance\n", t->name,
+           t->history_depth, hist_max);
+    bad++;
+  }
+  return bad;
+}
+
+/* Take every sample for @p listen seconds: those written before @p created are the history. */
+static void collect(topic_count *c, double listen, dds_time_t created)
+{
   dds_time_t end = dds_time() + (dds_duration_t)(listen * 1e9);
   while (dds_time() < end) {
     bool any = false;
@@ -102,46 +105,56 @@ int main(int argc, char **argv)
     }
     if (!any) dds_sleepfor(DDS_MSECS(1));
   }
-  int bad = 0;
-  for (int i = 0; i < DOCK_T_COUNT; i++) {
-    const dock_topic_info *t = dock_topic_info_of((dock_topic_id)i);
-    dds_subscription_matched_status_t ss;
-    dds_get_subscription_matched_status(c[i].rd, &ss);
-    bool opt_topic = false;
-    for (int k = 0; k < n_opt; k++) opt_topic = opt_topic || strcmp(optional[k], t->name) == 0;
-    int hist_total = 0, hist_max = 0;
-    for (int k = 0; k < c[i].n_inst; k++) {
-      hist_total += c[i].historical[k];
-      if (c[i].historical[k] > hist_max) hist_max = c[i].historical[k];
-    }
-    printf("%-16s %-15s %-11s writers %u, instances %d, written before joining: %d (max %d per instance), live: %ld\n",
-           t->name, t->transient_local ? "TRANSIENT_LOCAL" : "VOLATILE",
-           t->history_depth > 0 ? (t->history_depth == 1 ? "KEEP_LAST 1" : "KEEP_LAST n") : "KEEP_ALL",
-           (unsigned)ss.total_count, c[i].n_inst, hist_total, hist_max, c[i].live);
-    if (ss.total_count == 0) {
-      if (!opt_topic) {
-        printf("FAIL: %s: no writer matched the late joiner\n", t->name);
-        bad++;
-      }
-      continue;
-    }
-    if (!t->transient_local && hist_total > 0) {
-      printf("FAIL: %s is VOLATILE but the late joiner got %d sample(s) written before it joined\n", t->name, hist_total);
-      bad++;
-    }
-    /* A topic written all the time may deliver its newest sample, written after we joined, as
-     * the history: only a topic that is silent now must have delivered an older one. */
-    if (t->transient_local && hist_total == 0 && c[i].live == 0 && !opt_topic) {
-      printf("FAIL: %s is TRANSIENT_LOCAL but the late joiner got nothing written before it joined\n", t->name);
-      bad++;
-    }
-    if (t->transient_local && t->history_depth > 0 && hist_max > t->history_depth) {
-      printf("FAIL: %s keeps KEEP_LAST %d but the late joiner got %d old samples of one instance\n", t->name,
-             t->history_depth, hist_max);
-      bad++;
+}
+
+int main(int argc, char **argv)
+{
+  dock_node_opts opt;
+  dock_node_opts_defaults(&opt);
+  double listen = 1.5;
+  const char *optional[8];
+  int n_opt = 0;
+  for (int i = 1; i < argc; i++) {
+    int w = dock_node_parse_common(NAME, argc, argv, i, &opt);
+    if (w < 0) return DOCK_EXIT_BAD_INPUT;
+    if (w > 0) i += w - 1;
+    else if (strcmp(argv[i], "--listen") == 0 && i + 1 < argc) listen = atof(argv[++i]);
+    else if (strcmp(argv[i], "--optional") == 0 && i + 1 < argc && n_opt < 8) optional[n_opt++] = argv[++i];
+    else {
+      fprintf(stderr, NAME ": unknown option '%s'\n", argv[i]);
+      return DOCK_EXIT_BAD_INPUT;
     }
   }
+  char desc[4200];
+  if (dock_node_choose_config(NAME, &opt, desc, sizeof desc) != DOCK_OK) return DOCK_EXIT_FAILURE;
+  dds_qos_t *pq = dds_create_qos();
+  dds_qset_entity_name(pq, NAME);
+  dds_qset_userdata(pq, NAME, strlen(NAME));
+  dds_entity_t pp = dds_create_participant((dds_domainid_t)opt.domain, pq, NULL);
+  dds_delete_qos(pq);
+  if (pp < 0) {
+    fprintf(stderr, NAME ": cannot create the participant with %s: %s\n", desc, dds_strretcode(pp));
+    return DOCK_EXIT_FAILURE;
+  }
+  static topic_count c[DOCK_T_COUNT];
+  dds_time_t created = dds_time();
+  for (int i = 0; i < DOCK_T_COUNT; i++) {
+    const dock_topic_info *t = dock_topic_info_of((dock_topic_id)i);
+    dds_entity_t tp = dds_create_topic(pp, t->desc, t->name, NULL, NULL);
+    dds_qos_t *q = dock_qos_create((dock_topic_id)i, opt.docking_id);
+    /* the reader's own history is not matched with the writer's: KEEP_ALL to count every sample */
+    dds_qset_history(q, DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
+    c[i].rd = dds_create_reader(pp, tp, q, NULL);
+    dds_delete_qos(q);
+    if (c[i].rd < 0) {
+      fprintf(stderr, NAME ": cannot create a reader of %s\n", t->name);
+      return DOCK_EXIT_FAILURE;
+    }
+  }
+  collect(c, listen, created);
+  int bad = 0;
+  for (int i = 0; i < DOCK_T_COUNT; i++) bad += judge_topic(&c[i], (dock_topic_id)i, optional, n_opt);
   dds_delete(pp);
   printf("%s\n", bad ? "late joiner: NOT as documented" : "late joiner: as documented");
-  return bad ? 1 : 0;
+  return bad ? DOCK_EXIT_FAILURE : DOCK_EXIT_OK;
 }

@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "dock_exit.h"
 #include "dock_node.h"
 
 #define NAME "dock-qos-offender"
@@ -24,6 +25,19 @@ static int topic_id(const char *name)
   return -1;
 }
 
+/* One sample with docking_id 1 and zeros (every docking type starts with docking_id), on the
+ * command and sensor topics. */
+static void write_one(dds_entity_t wr, const dds_topic_descriptor_t *td)
+{
+  static uint64_t sample[2048];
+  memset(sample, 0, sizeof sample);
+  const uint32_t one = 1;
+  memcpy(sample, &one, sizeof one);
+  if (td == dock_topic_info_of(DOCK_T_PROBE_SENSOR)->desc || td == dock_topic_info_of(DOCK_T_ACTUATOR_COMMAND)->desc ||
+      td == dock_topic_info_of(DOCK_T_THRUST_COMMAND)->desc)
+    (void)dds_write(wr, sample);
+}
+
 int main(int argc, char **argv)
 {
   dock_node_opts opt;
@@ -32,14 +46,14 @@ int main(int argc, char **argv)
   /* first pass: the common flags, so the participant exists before the endpoints */
   for (int i = 1; i < argc; i++) {
     int w = dock_node_parse_common(NAME, argc, argv, i, &opt);
-    if (w < 0) return 2;
+    if (w < 0) return DOCK_EXIT_BAD_INPUT;
     if (w > 0) i += w - 1;
     else if (strcmp(argv[i], "--duration") == 0 && i + 1 < argc) duration = atof(argv[++i]);
     else if (strcmp(argv[i], "--best-effort") == 0 || strcmp(argv[i], "--volatile") == 0) continue;
     else if (i + 1 < argc) i++;
   }
   char desc[4200];
-  if (dock_node_choose_config(NAME, &opt, desc, sizeof desc) != DOCK_OK) return 1;
+  if (dock_node_choose_config(NAME, &opt, desc, sizeof desc) != DOCK_OK) return DOCK_EXIT_FAILURE;
   dds_qos_t *pq = dds_create_qos();
   dds_qset_entity_name(pq, NAME);
   dds_qset_userdata(pq, NAME, strlen(NAME));
@@ -47,7 +61,7 @@ int main(int argc, char **argv)
   dds_delete_qos(pq);
   if (pp < 0) {
     fprintf(stderr, NAME ": cannot create the participant with %s: %s\n", desc, dds_strretcode(pp));
-    return 1;
+    return DOCK_EXIT_FAILURE;
   }
   bool best_effort = false, is_volatile = false;
   int deadline_ms = -1, type_of = -1;
@@ -59,11 +73,11 @@ int main(int argc, char **argv)
     else if (strcmp(f, "--deadline-ms") == 0 && i + 1 < argc) deadline_ms = atoi(argv[++i]);
     else if (strcmp(f, "--partition") == 0 && i + 1 < argc) partition = argv[++i];
     else if (strcmp(f, "--type-of") == 0 && i + 1 < argc) {
-      if ((type_of = topic_id(argv[++i])) < 0) return 2;
+      if ((type_of = topic_id(argv[++i])) < 0) return DOCK_EXIT_BAD_INPUT;
     } else if ((strcmp(f, "--writer") == 0 || strcmp(f, "--reader") == 0) && i + 1 < argc) {
       bool is_writer = f[2] == 'w';
       int id = topic_id(argv[++i]);
-      if (id < 0) return 2;
+      if (id < 0) return DOCK_EXIT_BAD_INPUT;
       const dock_topic_info *t = dock_topic_info_of((dock_topic_id)id);
       const dds_topic_descriptor_t *td = type_of >= 0 ? dock_topic_info_of((dock_topic_id)type_of)->desc : t->desc;
       dds_entity_t tp = dds_create_topic(pp, td, t->name, NULL, NULL);
@@ -83,18 +97,9 @@ int main(int argc, char **argv)
       if (e < 0) {
         fprintf(stderr, NAME ": cannot create the %s of %s: %s\n", is_writer ? "writer" : "reader", t->name,
                 dds_strretcode(e));
-        return 1;
+        return DOCK_EXIT_FAILURE;
       }
-      if (is_writer) {
-        /* one sample with docking_id 1 and zeros: every docking type starts with docking_id */
-        static uint64_t sample[2048];
-        memset(sample, 0, sizeof sample);
-        const uint32_t one = 1;
-        memcpy(sample, &one, sizeof one);
-        if (td == dock_topic_info_of(DOCK_T_PROBE_SENSOR)->desc || td == dock_topic_info_of(DOCK_T_ACTUATOR_COMMAND)->desc ||
-            td == dock_topic_info_of(DOCK_T_THRUST_COMMAND)->desc)
-          (void)dds_write(e, sample);
-      }
+      if (is_writer) write_one(e, td);
       fprintf(stderr, NAME ": %s of %s (type %s)%s%s%s%s\n", is_writer ? "writer" : "reader", t->name, td->m_typename,
               best_effort ? ", BEST_EFFORT" : "", is_volatile ? ", VOLATILE" : "", deadline_ms > 0 ? ", short deadline" : "",
               partition ? ", own partition" : "");
@@ -105,5 +110,5 @@ int main(int argc, char **argv)
   }
   dds_sleepfor((dds_duration_t)(duration * 1e9));
   dds_delete(pp);
-  return 0;
+  return DOCK_EXIT_OK;
 }

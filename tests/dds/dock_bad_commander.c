@@ -89,6 +89,36 @@ static dds_entity_t split_writer(dock_node *n)
   return wr;
 }
 
+/* Commands for hostile steps (far ahead, far behind, the extremes, -1, the next, the same), once.
+ * @return DOCK_OK or DOCK_ERR_IO. */
+static int send_hostile_steps(dock_node *n, dds_entity_t wr, const Docking_ActuatorCommand *c)
+{
+  const int64_t k = c->step;
+  const int64_t hostile[] = {k + 1000000000LL, k - 1000000000LL, INT64_MAX, INT64_MIN, -1, k + 1, k};
+  for (size_t h = 0; h < sizeof hostile / sizeof hostile[0]; h++) {
+    Docking_ActuatorCommand b = *c;
+    b.step = hostile[h];
+    b.F_c_issued = b.F_c_applied = 50.0;
+    dock_node_log(n, "step %lld: injecting a command for step %lld", (long long)k, (long long)b.step);
+    if (dds_write(wr, &b) != DDS_RETCODE_OK) return DOCK_ERR_IO;
+  }
+  return DOCK_OK;
+}
+
+/* The ActuatorCommand writer: split (DOCK_BAD_SPLIT), of an odd type (DOCK_BAD_TYPE) or QoS
+ * (DOCK_BAD_QOS=best_effort), or the node's own. */
+static dds_entity_t command_writer(dock_node *n, bool split, const char *bad_qos)
+{
+  const char *bad_type = getenv("DOCK_BAD_TYPE");
+  const dds_topic_descriptor_t *odd = NULL;
+  if (bad_type != NULL && strcmp(bad_type, "appendable") == 0) odd = &DockingBad_ActuatorCommandAppendable_desc;
+  if (bad_type != NULL && strcmp(bad_type, "keyless") == 0) odd = &DockingBad_ActuatorCommandKeyless_desc;
+  bool best_effort = bad_qos != NULL && strcmp(bad_qos, "best_effort") == 0;
+  if (split) return split_writer(n);
+  if (best_effort || odd != NULL) return odd_writer(n, DOCK_T_ACTUATOR_COMMAND, odd, best_effort);
+  return dock_node_writer(n, DOCK_T_ACTUATOR_COMMAND);
+}
+
 int main(int argc, char **argv)
 {
   static dock_node n;
@@ -111,15 +141,8 @@ int main(int argc, char **argv)
   /* the role's other readers (the QoS table: dock-impedance reads the scenario and the plan), so
    * that a negative candidate of dock-conformance breaks only the contract it is meant to */
   if (dock_node_reader(&n, DOCK_T_SCENARIO_PARAMS) < 0 || dock_node_reader(&n, DOCK_T_APPROACH_PLAN) < 0) return DOCK_EXIT_FAILURE;
-  const char *bad_type = getenv("DOCK_BAD_TYPE");
-  const dds_topic_descriptor_t *odd = NULL;
-  if (bad_type != NULL && strcmp(bad_type, "appendable") == 0) odd = &DockingBad_ActuatorCommandAppendable_desc;
-  if (bad_type != NULL && strcmp(bad_type, "keyless") == 0) odd = &DockingBad_ActuatorCommandKeyless_desc;
-  bool best_effort = bad_qos != NULL && strcmp(bad_qos, "best_effort") == 0;
   const bool split = env_step("DOCK_BAD_SPLIT") == 1;
-  dds_entity_t wr = split ? split_writer(&n)
-                    : best_effort || odd != NULL ? odd_writer(&n, DOCK_T_ACTUATOR_COMMAND, odd, best_effort)
-                                                 : dock_node_writer(&n, DOCK_T_ACTUATOR_COMMAND);
+  dds_entity_t wr = command_writer(&n, split, bad_qos);
   dds_entity_t ents[] = {rd, wr};
   int rc = (rd < 0 || wr < 0) ? DOCK_ERR_IO : dock_node_wait_matched(&n, ents, 2, 0, NULL, 0);
   if (rc == DOCK_OK && env_step("DOCK_BAD_NO_RUNNING") != 1)
@@ -151,15 +174,7 @@ int main(int argc, char **argv)
         /* at the first step from steps_at on: in real time a loaded host may skip that very one */
         if (steps_at >= 0 && !steps_sent && s->step >= steps_at) {
           steps_sent = true;
-          const int64_t k = s->step;
-          const int64_t hostile[] = {k + 1000000000LL, k - 1000000000LL, INT64_MAX, INT64_MIN, -1, k + 1, k};
-          for (size_t h = 0; h < sizeof hostile / sizeof hostile[0] && rc == DOCK_OK; h++) {
-            Docking_ActuatorCommand b = c;
-            b.step = hostile[h];
-            b.F_c_issued = b.F_c_applied = 50.0;
-            dock_node_log(&n, "step %lld: injecting a command for step %lld", (long long)k, (long long)b.step);
-            if (dds_write(wr, &b) != DDS_RETCODE_OK) rc = DOCK_ERR_IO;
-          }
+          rc = send_hostile_steps(&n, wr, &c);
         }
         last = s->step;
         t0 = dock_now_ns();

@@ -18,6 +18,7 @@
 
 #include <dds/dds.h>
 
+#include "dock_exit.h"
 #include "dock_convert.h"
 #include "dock_qos.h"
 #include "dock_scenario_text.h"
@@ -50,35 +51,22 @@ static const struct {
 };
 #define N_AUDITED (sizeof audited / sizeof audited[0])
 
-int main(int argc, char **argv)
+/* --dds-config FILE --domain N --duration S, in pairs. @return 0, or -1 bad usage. */
+static int parse_args(int argc, char **argv, const char **config, long *domain, double *duration)
 {
-  const char *config = NULL;
-  long domain = -1;
-  double duration = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
-    if (strcmp(argv[i], "--dds-config") == 0) config = argv[i + 1];
-    else if (strcmp(argv[i], "--domain") == 0) domain = strtol(argv[i + 1], NULL, 10);
-    else if (strcmp(argv[i], "--duration") == 0) duration = strtod(argv[i + 1], NULL);
+    if (strcmp(argv[i], "--dds-config") == 0) *config = argv[i + 1];
+    else if (strcmp(argv[i], "--domain") == 0) *domain = strtol(argv[i + 1], NULL, 10);
+    else if (strcmp(argv[i], "--duration") == 0) *duration = strtod(argv[i + 1], NULL);
     else break;
   }
-  if (argc % 2 == 0 || config == NULL || domain < 0 || domain > 232 || !(duration > 0 && duration < 600)) {
-    fprintf(stderr, "usage: " NAME " --dds-config FILE --domain N --duration S\n");
-    return 2;
-  }
-  char abs[PATH_MAX], uri[PATH_MAX + 16];
-  if (realpath(config, abs) == NULL) {
-    fprintf(stderr, NAME ": --dds-config %s: cannot read it\n", config);
-    return 2;
-  }
-  snprintf(uri, sizeof uri, "file://%s", abs); /* the loopback-only file the test gives */
-  setenv("CYCLONEDDS_URI", uri, 1);
-  dds_entity_t pp = dds_create_participant((dds_domainid_t)domain, NULL, NULL);
-  if (pp < 0) {
-    fprintf(stderr, NAME ": cannot create the participant with %s: %s\n", uri, dds_strretcode(pp));
-    return 1;
-  }
-  dds_entity_t rd[N_AUDITED];
-  long accepted[N_AUDITED] = {0}, refused[N_AUDITED] = {0};
+  bool ok = argc % 2 == 1 && *config != NULL && *domain >= 0 && *domain <= 232 && *duration > 0 && *duration < 600;
+  return ok ? 0 : -1;
+}
+
+/* A reader of each audited topic, with the QoS table's QoS. @return 0, or -1 (printed). */
+static int make_readers(dds_entity_t pp, dds_entity_t *rd)
+{
   for (size_t i = 0; i < N_AUDITED; i++) {
     const dock_topic_info *t = dock_topic_info_of(audited[i].id);
     dds_entity_t tp = dds_create_topic(pp, t->desc, t->name, NULL, NULL);
@@ -87,9 +75,36 @@ int main(int argc, char **argv)
     dds_delete_qos(q);
     if (rd[i] < 0) {
       fprintf(stderr, NAME ": cannot read %s: %s\n", t->name, dds_strretcode(rd[i]));
-      return 1;
+      return -1;
     }
   }
+  return 0;
+}
+
+int main(int argc, char **argv)
+{
+  const char *config = NULL;
+  long domain = -1;
+  double duration = 0;
+  if (parse_args(argc, argv, &config, &domain, &duration) != 0) {
+    fprintf(stderr, "usage: " NAME " --dds-config FILE --domain N --duration S\n");
+    return DOCK_EXIT_BAD_INPUT;
+  }
+  char abs[PATH_MAX], uri[PATH_MAX + 16];
+  if (realpath(config, abs) == NULL) {
+    fprintf(stderr, NAME ": --dds-config %s: cannot read it\n", config);
+    return DOCK_EXIT_BAD_INPUT;
+  }
+  snprintf(uri, sizeof uri, "file://%s", abs); /* the loopback-only file the test gives */
+  setenv("CYCLONEDDS_URI", uri, 1);
+  dds_entity_t pp = dds_create_participant((dds_domainid_t)domain, NULL, NULL);
+  if (pp < 0) {
+    fprintf(stderr, NAME ": cannot create the participant with %s: %s\n", uri, dds_strretcode(pp));
+    return DOCK_EXIT_FAILURE;
+  }
+  dds_entity_t rd[N_AUDITED];
+  long accepted[N_AUDITED] = {0}, refused[N_AUDITED] = {0};
+  if (make_readers(pp, rd) != 0) return DOCK_EXIT_FAILURE;
   dock_sample_limits lim;
   dock_sample_limits_default(1, &lim);
   bool have_scenario = false, saw_last = false;
@@ -115,7 +130,7 @@ int main(int argc, char **argv)
           dock_params prm;
           if (dock_scenario_from_text(((const Docking_ScenarioParams *)buf[k])->ini, "ScenarioParams", &prm, &err) != DOCK_OK) {
             fprintf(stderr, NAME ": %s\n", err.msg);
-            return 1;
+            return DOCK_EXIT_FAILURE;
           }
           dock_sample_limits_from_params(&prm, 1, &lim);
           have_scenario = true;
@@ -136,5 +151,5 @@ int main(int argc, char **argv)
   }
   dds_delete(pp);
   if (!saw_last) fprintf(stderr, NAME ": the run's last PlantTruth was not seen within %g s\n", duration);
-  return total_refused == 0 && saw_last ? 0 : 1;
+  return total_refused == 0 && saw_last ? DOCK_EXIT_OK : DOCK_EXIT_FAILURE;
 }

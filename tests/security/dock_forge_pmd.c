@@ -189,6 +189,23 @@ static void build(msg *m, const prefix *src, const prefix *dst, const prefix *ab
   end_sub(m, at);
 }
 
+/* A UDP socket bound to 127.0.0.1 (never another address). @return it, or -1 (printed). */
+static int loopback_socket(void)
+{
+  int s = socket(AF_INET, SOCK_DGRAM, 0);
+  if (s < 0) {
+    fprintf(stderr, NAME ": socket: %s\n", strerror(errno));
+    return -1;
+  }
+  struct sockaddr_in self = loopback_to(0);
+  if (bind(s, (const struct sockaddr *)&self, sizeof self) != 0) {
+    fprintf(stderr, NAME ": bind to 127.0.0.1: %s\n", strerror(errno));
+    close(s);
+    return -1;
+  }
+  return s;
+}
+
 int main(int argc, char **argv)
 {
   long domain = -1, count = 1, interval_ms = 100;
@@ -229,17 +246,8 @@ int main(int argc, char **argv)
   if (!have_dst) return bad("--dst", "", "missing (a participant's GUID prefix, or all)");
   if (!have_about) about = src;
 
-  int s = socket(AF_INET, SOCK_DGRAM, 0);
-  if (s < 0) {
-    fprintf(stderr, NAME ": socket: %s\n", strerror(errno));
-    return 1;
-  }
-  struct sockaddr_in self = loopback_to(0);
-  if (bind(s, (const struct sockaddr *)&self, sizeof self) != 0) {
-    fprintf(stderr, NAME ": bind to 127.0.0.1: %s\n", strerror(errno));
-    close(s);
-    return 1;
-  }
+  int s = loopback_socket();
+  if (s < 0) return 1;
   const uint16_t port0 = (uint16_t)(7400 + 250 * domain + 10);
   char src_t[40], dst_t[40], about_t[40];
   prefix_text(&src, src_t, sizeof src_t);

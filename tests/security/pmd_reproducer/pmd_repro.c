@@ -17,6 +17,7 @@
  */
 #include <errno.h>
 #include <signal.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <sys/select.h>
@@ -92,28 +93,8 @@ static int usage(void)
   return 2;
 }
 
-int main(int argc, char **argv)
+static void set_loopback_config(const char *spdp)
 {
-  if (argc < 2 || argv[1][0] == '-') return usage();
-  const char *forge = argv[1];
-  int domain = 47;
-  const char *spdp = NULL;
-  double forge_after = 5.0, watch = 12.0;
-  for (int i = 2; i < argc; i++) {
-    if (i + 1 >= argc) return usage();
-    const char *f = argv[i], *v = argv[++i];
-    if (strcmp(f, "--domain") == 0) domain = atoi(v);
-    else if (strcmp(f, "--spdp-interval") == 0) spdp = v;
-    else if (strcmp(f, "--forge-after") == 0) forge_after = atof(v);
-    else if (strcmp(f, "--watch") == 0) watch = atof(v);
-    else return usage();
-  }
-  if (domain < 0 || domain > 232 || forge_after < 0 || forge_after > 60 || watch <= 0 || watch > 120) return usage();
-  if (access(forge, X_OK) != 0) {
-    fprintf(stderr, "pmd-repro: %s: %s\n", forge, strerror(errno));
-    return 2;
-  }
-  /* loopback only, unicast discovery: no packet leaves this host */
   static char uri[1024];
   snprintf(uri, sizeof uri,
            "<General><Interfaces><NetworkInterface name=\"lo\"/></Interfaces><AllowMulticast>false</AllowMulticast>"
@@ -121,6 +102,106 @@ int main(int argc, char **argv)
            "</MaxAutoParticipantIndex><Peers><Peer address=\"127.0.0.1\"/></Peers>%s%s%s</Discovery>",
            spdp ? "<SPDPInterval>" : "", spdp ? spdp : "", spdp ? "</SPDPInterval>" : "");
   setenv("CYCLONEDDS_URI", uri, 1);
+}
+
+/* W matched with R, within 10 s. @return 0, or -1 (printed). */
+static int wait_match(dds_entity_t wr, dds_publication_matched_status_t *m, double forge_after)
+{
+  double t0 = now_s();
+  while (now_s() - t0 < 10 && (dds_get_publication_matched_status(wr, m) != DDS_RETCODE_OK || m->current_count == 0))
+    dds_sleepfor(DDS_MSECS(10));
+  if (m->current_count == 0) {
+    fprintf(stderr, "pmd-repro: W and R did not match within 10 s\n");
+    return -1;
+  }
+  printf("pmd-repro: matched after %.3f s; forging in %g s\n", now_s() - t0, forge_after);
+  return 0;
+}
+
+/* The forging tool, from R's GUID prefix to W's. @return 0 when it succeeded. */
+static int run_forge(const char *forge, int domain, const char *r_prefix, const char *w_prefix)
+{
+  char dom[16];
+  snprintf(dom, sizeof dom, "%d", domain);
+  pid_t f = fork();
+  if (f == 0) {
+    execl(forge, forge, "--domain", dom, "--src", r_prefix, "--dst", w_prefix, (char *)NULL);
+    _exit(127);
+  }
+  int fst = 0;
+  if (f < 0 || waitpid(f, &fst, 0) != f || !WIFEXITED(fst) || WEXITSTATUS(fst) != 0) {
+    fprintf(stderr, "pmd-repro: %s failed\n", forge);
+    return -1;
+  }
+  return 0;
+}
+
+typedef struct repro_args {
+  const char *forge, *spdp;
+  int domain;
+  double forge_after, watch; /* [s] */
+} repro_args;
+
+/* FORGE_TOOL [--domain N] [--spdp-interval D] [--forge-after S] [--watch S]. @return 0, or -1 bad usage. */
+static int parse_args(int argc, char **argv, repro_args *a)
+{
+  *a = (repro_args){.domain = 47, .forge_after = 5.0, .watch = 12.0};
+  if (argc < 2 || argv[1][0] == '-') return -1;
+  a->forge = argv[1];
+  for (int i = 2; i < argc; i++) {
+    if (i + 1 >= argc) return -1;
+    const char *f = argv[i], *v = argv[++i];
+    if (strcmp(f, "--domain") == 0) a->domain = atoi(v);
+    else if (strcmp(f, "--spdp-interval") == 0) a->spdp = v;
+    else if (strcmp(f, "--forge-after") == 0) a->forge_after = atof(v);
+    else if (strcmp(f, "--watch") == 0) a->watch = atof(v);
+    else return -1;
+  }
+  bool ok = a->domain >= 0 && a->domain <= 232 && a->forge_after >= 0 && a->forge_after <= 60 && a->watch > 0 &&
+            a->watch <= 120;
+  return ok ? 0 : -1;
+}
+
+/* W's matched count for @p watch seconds after the forgery at @p t_forge. @return 0 reproduced (W lost R), 1 not. */
+static int watch_writer(dds_entity_t wr, int last, double t_forge, double watch)
+{
+  dds_publication_matched_status_t m = {0};
+  double t_lost = -1, t_back = -1;
+  printf("writer W: t=+0.000 s publication matched current_count=%d (before the forgery)\n", last);
+  while (now_s() - t_forge < watch) {
+    if (dds_get_publication_matched_status(wr, &m) == DDS_RETCODE_OK && (int)m.current_count != last) {
+      last = (int)m.current_count;
+      double t = now_s() - t_forge;
+      printf("writer W: t=+%.3f s publication matched current_count=%d\n", t, last);
+      fflush(stdout);
+      if (last == 0 && t_lost < 0) t_lost = t;
+      if (last > 0 && t_lost >= 0 && t_back < 0) t_back = t;
+    }
+    dds_sleepfor(DDS_MSECS(1));
+  }
+  if (t_lost < 0) {
+    printf("pmd-repro: NOT reproduced: W kept R for %g s after the forgery\n", watch);
+    return 1;
+  }
+  printf("pmd-repro: REPRODUCED: W deleted its proxy of R %.3f s after the forgery; ", t_lost);
+  if (t_back >= 0) printf("R was rediscovered (next SPDP) %.3f s after the forgery\n", t_back);
+  else printf("not rediscovered within %g s\n", watch);
+  return 0;
+}
+
+int main(int argc, char **argv)
+{
+  repro_args a;
+  if (parse_args(argc, argv, &a) != 0) return usage();
+  const char *forge = a.forge, *spdp = a.spdp;
+  int domain = a.domain;
+  double forge_after = a.forge_after, watch = a.watch;
+  if (access(forge, X_OK) != 0) {
+    fprintf(stderr, "pmd-repro: %s: %s\n", forge, strerror(errno));
+    return 2;
+  }
+  /* loopback only, unicast discovery: no packet leaves this host */
+  set_loopback_config(spdp);
   printf("pmd-repro: Cyclone DDS %s, domain %d, loopback only, SPDPInterval %s\n", DDS_VERSION, domain,
          spdp ? spdp : "default");
 
@@ -161,53 +242,14 @@ int main(int argc, char **argv)
   dds_entity_t wr = dds_create_writer(pp, make_topic(pp), q, NULL);
   dds_delete_qos(q);
 
-  double t0 = now_s();
   dds_publication_matched_status_t m = {0};
-  while (now_s() - t0 < 10 && (dds_get_publication_matched_status(wr, &m) != DDS_RETCODE_OK || m.current_count == 0))
-    dds_sleepfor(DDS_MSECS(10));
-  if (m.current_count == 0) {
-    fprintf(stderr, "pmd-repro: W and R did not match within 10 s\n");
-    goto out_pp;
-  }
-  printf("pmd-repro: matched after %.3f s; forging in %g s\n", now_s() - t0, forge_after);
+  if (wait_match(wr, &m, forge_after) != 0) goto out_pp;
   fflush(stdout);
   dds_sleepfor((dds_duration_t)(forge_after * 1e9));
 
-  char dom[16];
-  snprintf(dom, sizeof dom, "%d", domain);
   double t_forge = now_s();
-  pid_t f = fork();
-  if (f == 0) {
-    execl(forge, forge, "--domain", dom, "--src", r_prefix, "--dst", w_prefix, (char *)NULL);
-    _exit(127);
-  }
-  int fst = 0;
-  if (f < 0 || waitpid(f, &fst, 0) != f || !WIFEXITED(fst) || WEXITSTATUS(fst) != 0) {
-    fprintf(stderr, "pmd-repro: %s failed\n", forge);
-    goto out_pp;
-  }
-  int last = (int)m.current_count;
-  double t_lost = -1, t_back = -1;
-  printf("writer W: t=+0.000 s publication matched current_count=%d (before the forgery)\n", last);
-  while (now_s() - t_forge < watch) {
-    if (dds_get_publication_matched_status(wr, &m) == DDS_RETCODE_OK && (int)m.current_count != last) {
-      last = (int)m.current_count;
-      double t = now_s() - t_forge;
-      printf("writer W: t=+%.3f s publication matched current_count=%d\n", t, last);
-      fflush(stdout);
-      if (last == 0 && t_lost < 0) t_lost = t;
-      if (last > 0 && t_lost >= 0 && t_back < 0) t_back = t;
-    }
-    dds_sleepfor(DDS_MSECS(1));
-  }
-  if (t_lost < 0) {
-    printf("pmd-repro: NOT reproduced: W kept R for %g s after the forgery\n", watch);
-  } else {
-    printf("pmd-repro: REPRODUCED: W deleted its proxy of R %.3f s after the forgery; ", t_lost);
-    if (t_back >= 0) printf("R was rediscovered (next SPDP) %.3f s after the forgery\n", t_back);
-    else printf("not rediscovered within %g s\n", watch);
-    status = 0;
-  }
+  if (run_forge(forge, domain, r_prefix, w_prefix) != 0) goto out_pp;
+  status = watch_writer(wr, (int)m.current_count, t_forge, watch);
 out_pp:
   fflush(stdout);
   close(to_child[1]); /* the child ends first: it reports nothing about W's own deletion */
