@@ -1,4 +1,4 @@
-/* The checks of received samples (dds/dock_convert.h): what a correct sample passes and what
+/* The checks of received samples (dds/dock_check.h): what a correct sample passes and what
  * each kind of bad one is refused for, with a message naming the topic and the field. */
 #include <CUnit/Basic.h>
 #include <math.h>
