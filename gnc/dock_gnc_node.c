@@ -180,7 +180,9 @@ static int configure(void *self, dock_exec *x)
   (void)dock_exec_output(x, DOCK_T_APPROACH_PLAN, false);
   if (g->guided) (void)dock_exec_output(x, DOCK_T_THRUST_COMMAND, true);
   const dock_input nav = {DOCK_T_RELNAV_SENSOR, DOCK_IN_PACER | DOCK_IN_REQUIRED, on_nav, NULL};
-  const dock_input status = {DOCK_T_LATCH_STATUS, DOCK_IN_REQUIRED, on_status, dock_latch_check_status_any};
+  /* the monitor's status: never pushed out by another writer's copies (not pinned: the GNC
+   * watches no writer's liveliness, so a pin could not follow a restarted monitor) */
+  const dock_input status = {DOCK_T_LATCH_STATUS, DOCK_IN_REQUIRED | DOCK_IN_KEEP_ALL, on_status, dock_latch_check_status_any};
   const dock_input fault = {DOCK_T_FAULT_REPORT, 0, on_fault, NULL};
   int rc;
   if ((rc = dock_exec_input_add(x, &nav)) != DOCK_OK || (rc = dock_exec_input_add(x, &status)) != DOCK_OK ||

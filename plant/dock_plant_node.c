@@ -42,6 +42,9 @@ typedef struct plant_node {
   command_guard act, thr; /* the actuator's and the thrusters' command guards */
   bool act_lost, thr_lost;
   bool have_status;
+  double t_capture;       /* [s] the plant's own capture event (NAN: none yet) */
+  bool model_limit;       /* the plant reached the model limit */
+  int status_refusals;    /* [-] statuses its own history contradicts */
   Docking_LatchStatus status; /* the monitor's newest */
   int64_t dt_ns;              /* [ns] control period */
   int64_t t0_ns;              /* [ns] real time: the wall-clock start of period 0 */
@@ -110,12 +113,34 @@ static int on_thr(void *self, dock_exec *x, const void *sample, const dock_error
   return DOCK_OK;
 }
 
+/* A status the plant's own history contradicts: latched without a capture, a model limit the plant
+ * never reached, or a run complete before its end (the last sample, the model limit, or the
+ * capture's settle time over). The monitor judges what the plant's sensors told it, so a true
+ * status never contradicts the plant. @return why not, or NULL. */
+static const char *status_contradicts_plant(const plant_node *pn, const dock_exec *x, const Docking_LatchStatus *s)
+{
+  const bool captured = !isnan(pn->t_capture);
+  if (s->latched && !captured) return "latched, but the plant has no capture";
+  if (s->has_t_model_limit && !pn->model_limit) return "a model limit the plant never reached";
+  if (!s->run_complete || s->step >= pn->k_last || pn->model_limit) return NULL;
+  const double dt = x->prm.dt_control, tol = 1e-9 * fmax(1.0, (double)s->step * dt);
+  if (captured && (double)(s->step + 1) * dt > pn->t_capture + x->prm.settle_time - tol) return NULL;
+  return "the run complete before its end";
+}
+
 static int on_status(void *self, dock_exec *x, const void *sample, const dock_error *refused)
 {
   plant_node *pn = self;
   const Docking_LatchStatus *s = sample;
-  (void)x;
   if (refused != NULL || s->step > pn->k_pub) return DOCK_OK; /* a status can only follow its sample */
+  const char *why = status_contradicts_plant(pn, x, s);
+  if (why != NULL) {
+    x->n.rejected_inputs++;
+    if (pn->status_refusals++ < MAX_LOGS)
+      dock_node_log_at(&x->n, DOCK_LOG_WARNING, "LatchStatus of step %lld refused: %s (%s)", (long long)s->step, why,
+                       s->verdict_name);
+    return DOCK_OK;
+  }
   if (!pn->have_status || s->step >= pn->status.step) {
     pn->status = *s;
     pn->have_status = true;
@@ -290,6 +315,9 @@ static int run_period(plant_node *pn, dock_exec *x, int64_t now)
     return rc;
   }
   pn->have_rep = true;
+  for (int i = 0; i < pn->rep.n_events; i++)
+    if (pn->rep.events[i].kind == DOCK_PLANT_EV_CAPTURE && isnan(pn->t_capture)) pn->t_capture = pn->rep.events[i].t;
+  if (pn->rep.ended) pn->model_limit = true;
   if ((rc = publish_truth(pn, x, &row, &pn->rep, pn->rep.ended)) != DOCK_OK) return rc;
   pn->k++;
   return pn->rep.ended ? PERIOD_MODEL_LIMIT : DOCK_OK;
@@ -492,11 +520,14 @@ static int init_plant(plant_node *pn, dock_exec *x)
 static int declare(void *self, dock_exec *x)
 {
   plant_node *pn = self;
-  const unsigned cmd = DOCK_IN_REQUIRED | DOCK_IN_WATCH | DOCK_IN_ONE_WRITER;
-  const dock_input act = {DOCK_T_ACTUATOR_COMMAND, cmd, on_act, NULL};
-  const dock_input thr = {DOCK_T_THRUST_COMMAND, DOCK_IN_WATCH | DOCK_IN_ONE_WRITER, on_thr, NULL};
-  /* the status is not pinned: a restarted monitor replays the run and takes over at once */
-  const dock_input st = {DOCK_T_LATCH_STATUS, DOCK_IN_REQUIRED | DOCK_IN_WATCH, on_status, dock_latch_check_status_any};
+  /* One writer obeyed per topic, and a history with no depth: a refused writer's copies can never
+   * push the obeyed writer's sample out before it is taken (a KEEP_LAST 8 reader lost the genuine
+   * answer to nine copies a step; every sample is taken each round, so memory stays bounded). A
+   * restarted monitor is a new writer, obeyed once the old one is lost, as a restarted controller. */
+  const unsigned one = DOCK_IN_WATCH | DOCK_IN_ONE_WRITER | DOCK_IN_KEEP_ALL;
+  const dock_input act = {DOCK_T_ACTUATOR_COMMAND, DOCK_IN_REQUIRED | one, on_act, NULL};
+  const dock_input thr = {DOCK_T_THRUST_COMMAND, one, on_thr, NULL};
+  const dock_input st = {DOCK_T_LATCH_STATUS, DOCK_IN_REQUIRED | one, on_status, dock_latch_check_status_any};
   int rc;
   if ((rc = dock_exec_input_add(x, &act)) != DOCK_OK || (rc = dock_exec_input_add(x, &thr)) != DOCK_OK ||
       (rc = dock_exec_input_add(x, &st)) != DOCK_OK)
@@ -601,6 +632,7 @@ static void defaults(void *self)
   pn->need_recorder = true;
   pn->max_age = 5;
   pn->actuator_limit = NAN;
+  pn->t_capture = NAN;
 }
 
 const dock_component dock_plant_component = {

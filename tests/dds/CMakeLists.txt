@@ -10,9 +10,11 @@ add_executable(dock-health-spoofer dock_health_spoofer.c)
 target_link_libraries(dock-health-spoofer PRIVATE dock_node)
 add_executable(dock-foreign-flood dock_foreign_flood.c)
 target_link_libraries(dock-foreign-flood PRIVATE dock_node)
+add_executable(dock-forged-status dock_forged_status.c)
+target_link_libraries(dock-forged-status PRIVATE dock_node)
 add_executable(dock-live-probe dock_live_probe.c)
 target_link_libraries(dock-live-probe PRIVATE dock_node)
-set_target_properties(dock-bad-commander dock-health-spoofer dock-foreign-flood dock-live-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+set_target_properties(dock-bad-commander dock-health-spoofer dock-foreign-flood dock-forged-status dock-live-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 
 set(DDS_BIN ${CMAKE_BINARY_DIR}/bin)
 set(DDS_TBIN ${CMAKE_BINARY_DIR}/tests)
@@ -123,6 +125,12 @@ dds_add_test(dds_second_actuator_writer_no_takeover_after_lease_lapse 224 120
              sh ${HERE}/hostile_commands.sh second-writer-lapse ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/second_writer_lapse 224)
 dds_add_test(dds_second_actuator_writer_refused_in_realtime 37 120
              sh ${HERE}/hostile_commands.sh second-writer-realtime ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/second_writer_rt 37)
+# issue 28, items 3 and 5: 17 copies a step from a refused command writer; a forged LatchStatus
+# writer's run_complete (domains 171, 172)
+dds_add_test(dds_refused_writer_copies_never_push_the_real_command_out 171 150
+             sh ${HERE}/hostile_commands.sh second-writer-copies ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/second_writer_copies 171)
+dds_add_test(dds_forged_latch_status_never_ends_the_run 172 150
+             sh ${HERE}/hostile_commands.sh forged-status ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/forged_status 172)
 dds_add_test(dds_spoofed_health_ignored_and_reported 39 120
              sh ${HERE}/spoofed_health.sh ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/spoofed_health 39)
 # a commands' writer whose participant publishes no health: the recorder cannot know it hears it

@@ -9,7 +9,7 @@
  *                        use and one duplicate, all refused and counted
  *   DOCK_BAD_CONST=F     answer every sample with F newtons: as a second writer next to the real
  *                        controller (issue 16, item 3), whose commands the plant must refuse
- *   DOCK_BAD_FLOOD=N     write every command N + 1 times (N <= 6; issue 16, item 5): a flood
+ *   DOCK_BAD_FLOOD=N     write every command N + 1 times (N <= 16; issue 16, item 5): a flood
  *                        the plant must detect and report
  * The plant must reject those, count them and keep holding the last valid command (0),
  * so the trajectory equals the one of a run without faults.
@@ -131,7 +131,7 @@ int main(int argc, char **argv)
   double f_const = (cst != NULL && cst[0] != '\0') ? atof(cst) : 0.0;
   long long flood = env_step("DOCK_BAD_FLOOD");
   if (flood < 0) flood = 0;
-  if (flood > 6) flood = 6; /* bounded: the real command must still fit the plant's history */
+  if (flood > 16) flood = 16; /* bounded */
   dock_node_install_signals();
   if (dock_node_init(&n, NAME, Docking_IMPEDANCE, &opt) != DOCK_OK) return DOCK_EXIT_FAILURE;
   long long skip_at = env_step("DOCK_BAD_SKIP_AT"), late_ms = env_step("DOCK_BAD_LATE_MS");

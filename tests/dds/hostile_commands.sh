@@ -110,6 +110,48 @@ print(int(any(r["step"] == 6 and r["refused"] == 0 and r["F_c_applied"] == 0.0 f
     else
       echo "ok: the second writer was refused and reported; no row applied its 50 N (real time)"
     fi ;;
+  second-writer-copies)
+    # a refused second ActuatorCommand writer answering each step with 17 copies of 50 N: the
+    # plant's command reader keeps every sample (KEEP_ALL), so none pushes the real answer out
+    scn="--set U=0.7"
+    # shellcheck disable=SC2086
+    "$bin/dock-sim" $scn --out "$work/sim" >/dev/null 2>"$work/sim.err" || fail "dock-sim"
+    # shellcheck disable=SC2086
+    timeout 100 "$bin/dock-launch" --domain "$domain" --no-plot $scn --out "$work/dds" >/dev/null 2>"$work/dds.err" &
+    launch=$!
+    i=0
+    while ! grep -q "dock-plant: RUNNING" "$work/dds.err" 2>/dev/null && [ $i -lt 300 ]; do sleep 0.1; i=$((i + 1)); done
+    env DOCK_BAD_CONST=50 DOCK_BAD_FLOOD=16 timeout 60 "$tbin/dock-bad-commander" --domain "$domain" --startup-timeout 20 \
+      >/dev/null 2>"$work/second.err" &
+    second=$!
+    wait "$launch"; rc=$?
+    kill "$second" 2>/dev/null; wait "$second" 2>/dev/null
+    [ $rc -eq 0 ] || fail "dock-launch exited $rc beside 17 copies a step from a refused writer"
+    grep -q "dock-plant: a second writer of ActuatorCommand (dock-bad-commander) is refused" "$work/dds.err" ||
+      fail "the second writer was not reported"
+    cmp "$work/sim/trajectory.csv" "$work/dds/trajectory.csv" || fail "trajectory differs from dock-sim"
+    echo "ok: 17 copies a step from a refused writer: trajectory byte-identical to dock-sim" ;;
+  forged-status)
+    # a second LatchStatus writer forges run_complete LATCHED_FIRST_IMPACT from step 300, before
+    # any contact: the plant obeys the monitor it heard first and runs to dock-sim's end
+    scn="--set U=0.7"
+    # shellcheck disable=SC2086
+    "$bin/dock-sim" $scn --out "$work/sim" >/dev/null 2>"$work/sim.err" || fail "dock-sim"
+    v_sim=$(sed -n 's/.*"verdict":[[:space:]]*"\([A-Z_]*\)".*/\1/p' "$work/sim/summary.json" | head -1)
+    timeout 60 "$tbin/dock-forged-status" --domain "$domain" --from-step 300 --startup-timeout 40 >/dev/null 2>"$work/forger.err" &
+    forger=$!
+    # shellcheck disable=SC2086
+    timeout 100 "$bin/dock-launch" --domain "$domain" --no-plot $scn --out "$work/dds" >/dev/null 2>"$work/dds.err"
+    rc=$?
+    wait "$forger"; frc=$?
+    [ $frc -eq 0 ] || fail "the forger wrote nothing (exit $frc)"
+    [ $rc -eq 0 ] || fail "dock-launch exited $rc"
+    grep -q "dock-plant: a second writer of LatchStatus (dock-forged-status) is refused" "$work/dds.err" ||
+      fail "the forged status writer was not refused"
+    cmp "$work/sim/trajectory.csv" "$work/dds/trajectory.csv" || fail "the forged status changed the run (trajectory differs from dock-sim)"
+    v_rec=$(sed -n 's/.*"verdict":[[:space:]]*"\([A-Z_]*\)".*/\1/p' "$work/dds/summary.json" | head -1)
+    [ "$v_rec" = "$v_sim" ] || fail "the recorded verdict is $v_rec, dock-sim's $v_sim"
+    echo "ok: the forged run_complete was refused; trajectory byte-identical to dock-sim, verdict $v_rec" ;;
   *) echo "hostile_commands.sh: unknown mode $mode"; exit 2 ;;
 esac
 exit 0
