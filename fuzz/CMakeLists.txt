@@ -19,9 +19,20 @@ target_compile_options(dock-fuzz-scenario PRIVATE ${DOCK_FUZZ_FLAGS})
 target_link_options(dock-fuzz-scenario PRIVATE ${DOCK_FUZZ_FLAGS})
 set(DOCK_FUZZ_TARGETS dock-fuzz-scenario)
 
-# One target per topic: the same source, the topic chosen at compile time.
-foreach(topic SCENARIO_PARAMS APPROACH_PLAN THRUST_COMMAND ACTUATOR_COMMAND PROBE_SENSOR LATCH_SENSOR RELNAV_SENSOR
-              PLANT_TRUTH LATCH_STATUS COMPONENT_HEALTH FAULT_REPORT)
+# One target per topic of the QoS table (dds/dock_qos.h's dock_topic_id: a topic added there gets a
+# target, and fuzz_sample.c's switches fail -Wswitch until it has its cases): the same source, the
+# topic chosen at compile time.
+file(STRINGS ${PROJECT_SOURCE_DIR}/dds/dock_qos.h DOCK_TOPIC_LINES REGEX "^  DOCK_T_[A-Z_]+,")
+set(DOCK_TOPICS "")
+foreach(line ${DOCK_TOPIC_LINES})
+  string(REGEX REPLACE "^  DOCK_T_([A-Z_]+),.*" "\\1" t "${line}")
+  list(APPEND DOCK_TOPICS ${t})
+endforeach()
+list(LENGTH DOCK_TOPICS n_topics)
+if(n_topics LESS 11)
+  message(FATAL_ERROR "fuzz: found ${n_topics} topics in dds/dock_qos.h, expected every dock_topic_id")
+endif()
+foreach(topic ${DOCK_TOPICS})
   string(TOLOWER ${topic} lower)
   string(REPLACE "_" "-" lower ${lower})
   add_executable(dock-fuzz-${lower} fuzz_sample.c)

@@ -71,7 +71,7 @@ static void seed_sample(void *s)
 {
   static Docking_LatchEdge edges[2];
   static Docking_PlantEvent events[1];
-  switch (FUZZ_TOPIC) {
+  switch ((dock_topic_id)FUZZ_TOPIC) { /* every topic has its case: a new one fails -Wswitch */
     case DOCK_T_SCENARIO_PARAMS: {
       Docking_ScenarioParams *p = s;
       p->docking_id = 1;
@@ -133,7 +133,12 @@ static void seed_sample(void *s)
       snprintf(p->detail, sizeof p->detail, "answering ProbeSensor with ActuatorCommand");
       break;
     }
-    default: break;
+    case DOCK_T_FAULT_REPORT:
+      *(Docking_FaultReport *)s = (Docking_FaultReport){.docking_id = 1, .kind = Docking_COMMAND_LOST, .step = 5, .t = 5e-3,
+                                                         .component = Docking_IMPEDANCE, .reporter = Docking_PLANT, .active = true,
+                                                         .detect_ms = 6.0};
+      break;
+    case DOCK_T_COUNT: break;
   }
 }
 
@@ -205,7 +210,7 @@ static void handle_latch_sensor(const void *sample)
 static void handle(const void *sample)
 {
   dock_error err = {{0}};
-  switch (FUZZ_TOPIC) {
+  switch ((dock_topic_id)FUZZ_TOPIC) { /* every topic has its case: a new one fails -Wswitch */
     case DOCK_T_SCENARIO_PARAMS: {
       const Docking_ScenarioParams *s = sample;
       static dock_params p;
@@ -261,7 +266,9 @@ static void handle(const void *sample)
       (void)dock_latch_verdict_name(sum.verdict);
       break;
     }
-    default: break;
+    case DOCK_T_COMPONENT_HEALTH: /* read by the executor only: its check is the whole of it */
+    case DOCK_T_FAULT_REPORT:     /* read by GNC's and the recorder's handlers: numbers passed on */
+    case DOCK_T_COUNT: break;
   }
 }
 

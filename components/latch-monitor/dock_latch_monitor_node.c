@@ -24,7 +24,7 @@ typedef struct mon_node {
   bool complete;
   int contacts_logged;
   bool latch_logged;
-  int pending_change;     /* a watch change before the run's first sample: judged at that sample */
+  int pending_change;     /* a watch change before the run's first sample or command: judged once both came */
   int64_t replayed;       /* LatchSensor samples of steps already observed, in the current replay */
 } mon_node;
 
@@ -73,6 +73,13 @@ static int write_status(mon_node *m, dock_exec *x, const Docking_LatchSensor *s)
   return dock_exec_write(x, DOCK_T_LATCH_STATUS, &st, s->step);
 }
 
+/* The controller has commanded: a sample of ActuatorCommand reached the liveliness reader. */
+static bool commanded(dock_exec *x)
+{
+  const dock_watch *w = dock_exec_watch(x, DOCK_T_ACTUATOR_COMMAND);
+  return w != NULL && w->last_sample_ns != 0;
+}
+
 static int on_latch(void *self, dock_exec *x, const void *sample, const dock_error *refused)
 {
   mon_node *m = self;
@@ -92,10 +99,12 @@ static int on_latch(void *self, dock_exec *x, const void *sample, const dock_err
   int rc = observe_edges(m, x, s);
   if (rc != DOCK_OK) return rc;
   log_changes(m, x);
-  bool first = m->last_step < 0;
   m->last_step = s->step;
   dock_watch *w = dock_exec_watch(x, DOCK_T_ACTUATOR_COMMAND);
-  if (first && m->pending_change > 0 && w != NULL && w->lost) report_controller(m, x, 1, dock_watch_silence_ms(w));
+  if (m->pending_change > 0 && commanded(x)) {
+    m->pending_change = 0;
+    if (w->lost) report_controller(m, x, 1, dock_watch_silence_ms(w));
+  }
   /* dock_run's end test, on the monitor's own state after the sample */
   m->complete = s->step >= m->k_last || dock_latch_monitor_run_complete(&m->lm, s->step, x->prm.dt_control);
   if (m->complete) {
@@ -107,12 +116,14 @@ static int on_latch(void *self, dock_exec *x, const void *sample, const dock_err
 }
 
 /* The controller's commands are read only for their writer's liveliness: that is the fault.
- * Before the run's first sample a lapse (a slow start) is no fault yet: it is judged then. */
+ * Before the run's first sample, and before the controller's first command, a lapse (a slow start
+ * on a loaded host: its loop starved for a lease while it had nothing to say) is no fault yet: it
+ * is judged once both have come, so a start-up lapse that is over by then raises nothing. */
 static void on_watch(void *self, dock_exec *x, dock_topic_id topic, int change, double silence_ms)
 {
   mon_node *m = self;
   (void)topic;
-  if (m->last_step < 0) {
+  if (m->last_step < 0 || !commanded(x)) {
     m->pending_change = change > 0 ? 1 : 0;
     return;
   }

@@ -589,6 +589,15 @@ static int declare(void *self, dock_exec *x)
                                                   before it (dock_heard, dds/dock_answer_gate.h) */
   };
   int rc;
+  /* every topic of the QoS table is recorded: a topic added there without its input here stops
+   * the recorder at once, naming it */
+  bool listed[DOCK_T_COUNT] = {false};
+  for (size_t i = 0; i < sizeof in / sizeof in[0]; i++) listed[in[i].topic] = true;
+  for (int t = 0; t < DOCK_T_COUNT; t++)
+    if (!listed[t]) {
+      dock_node_log_at(&x->n, DOCK_LOG_ERR, "topic %s of the QoS table has no input in the recorder", dock_topic_info_of((dock_topic_id)t)->name);
+      return DOCK_ERR_STATE;
+    }
   for (size_t i = 0; i < sizeof in / sizeof in[0]; i++) {
     /* the first four make trajectory.csv and summary.json; the others only recording.h5 */
     if (i >= 4 && !r->record[in[i].topic]) continue;

@@ -40,16 +40,24 @@ WRAP(dock_check_relnav_sensor, Docking_RelNavSensor)
 WRAP(dock_plant_check_truth, Docking_PlantTruth)
 WRAP(dock_latch_check_status, Docking_LatchStatus)
 WRAP(dock_check_component_health, Docking_ComponentHealth)
+WRAP(dock_check_fault_report, Docking_FaultReport)
 
+/* By topic: a topic of the QoS table without its check here makes the audit refuse to run. */
 static const struct {
   dock_topic_id id;
   check_fn check;
-} audited[] = {
-  {DOCK_T_SCENARIO_PARAMS, w_dock_check_scenario_params}, {DOCK_T_APPROACH_PLAN, w_dock_check_approach_plan},
-  {DOCK_T_THRUST_COMMAND, w_dock_check_thrust_command},   {DOCK_T_ACTUATOR_COMMAND, w_dock_check_actuator_command},
-  {DOCK_T_PROBE_SENSOR, w_dock_check_probe_sensor},       {DOCK_T_LATCH_SENSOR, w_dock_check_latch_sensor},
-  {DOCK_T_RELNAV_SENSOR, w_dock_check_relnav_sensor},     {DOCK_T_PLANT_TRUTH, w_dock_plant_check_truth},
-  {DOCK_T_LATCH_STATUS, w_dock_latch_check_status},       {DOCK_T_COMPONENT_HEALTH, w_dock_check_component_health},
+} audited[DOCK_T_COUNT] = {
+  [DOCK_T_SCENARIO_PARAMS] = {DOCK_T_SCENARIO_PARAMS, w_dock_check_scenario_params},
+  [DOCK_T_APPROACH_PLAN] = {DOCK_T_APPROACH_PLAN, w_dock_check_approach_plan},
+  [DOCK_T_THRUST_COMMAND] = {DOCK_T_THRUST_COMMAND, w_dock_check_thrust_command},
+  [DOCK_T_ACTUATOR_COMMAND] = {DOCK_T_ACTUATOR_COMMAND, w_dock_check_actuator_command},
+  [DOCK_T_PROBE_SENSOR] = {DOCK_T_PROBE_SENSOR, w_dock_check_probe_sensor},
+  [DOCK_T_LATCH_SENSOR] = {DOCK_T_LATCH_SENSOR, w_dock_check_latch_sensor},
+  [DOCK_T_RELNAV_SENSOR] = {DOCK_T_RELNAV_SENSOR, w_dock_check_relnav_sensor},
+  [DOCK_T_PLANT_TRUTH] = {DOCK_T_PLANT_TRUTH, w_dock_plant_check_truth},
+  [DOCK_T_LATCH_STATUS] = {DOCK_T_LATCH_STATUS, w_dock_latch_check_status},
+  [DOCK_T_COMPONENT_HEALTH] = {DOCK_T_COMPONENT_HEALTH, w_dock_check_component_health},
+  [DOCK_T_FAULT_REPORT] = {DOCK_T_FAULT_REPORT, w_dock_check_fault_report},
 };
 #define N_AUDITED (sizeof audited / sizeof audited[0])
 
@@ -92,6 +100,11 @@ int main(int argc, char **argv)
     fprintf(stderr, "usage: " NAME " --dds-config FILE --domain N --duration S\n");
     return DOCK_EXIT_BAD_INPUT;
   }
+  for (int t = 0; t < DOCK_T_COUNT; t++)
+    if (audited[t].check == NULL) {
+      fprintf(stderr, NAME ": topic %s has no check in the audit\n", dock_topic_info_of((dock_topic_id)t)->name);
+      return DOCK_EXIT_FAILURE;
+    }
   char abs[PATH_MAX], uri[PATH_MAX + 16];
   if (realpath(config, abs) == NULL) {
     fprintf(stderr, NAME ": --dds-config %s: cannot read it\n", config);
