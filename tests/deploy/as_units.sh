@@ -5,7 +5,7 @@
 # contact. The documented response, judged from outside the processes (the kill instant and the
 # recorder's rows and arrival times, tests/deploy/kill_timing.py): zero force 2-12 ms after the
 # last command, the FaultReport at the recorder within 95-200 ms (one 100 ms lease: every unit
-# runs in real time), GNC aborts.
+# runs in real time), GNC backs away (from the recorded rows: tests/deploy/check_backs_away.py).
 # Usage: as_units.sh SRC BUILD_DIR WORK DOMAIN
 set -u
 SRC=$1 BUILD=$2 WORK=$3 DOMAIN=$4
@@ -98,5 +98,6 @@ run_dir=$(ls -d "$WORK"/state/runs/*-dock1 2>/dev/null)
 timing=$(python3 "$SRC/tests/deploy/kill_timing.py" "$run_dir" "$kill_ns" $windows 2>&1); trc=$?
 [ $trc -eq 77 ] && { echo "$timing"; exit 77; } # a sanitized build whose controller stalled before the kill
 [ $trc -eq 0 ] || fail "$timing"
-grep -qE "dock-gnc: ABORT at step [0-9]+: COMMAND_LOST before contact" "$WORK/gnc.log" || fail "GNC did not abort"
-echo "ok: the stack as its installed units start it (all in real time): $timing; GNC aborted"
+# GNC backs away, from the recorded rows (its ThrustCommand samples, the Chaser's closing velocity)
+away=$(/usr/bin/python3 "$SRC/tests/deploy/check_backs_away.py" "$run_dir" 2>&1) || fail "GNC did not back away: $away"
+echo "ok: the stack as its installed units start it (all in real time): $timing; GNC backed away: $away"

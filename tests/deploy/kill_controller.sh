@@ -8,8 +8,10 @@
 #    row after it at zero force;
 #  - FaultReport COMMAND_LOST at the recorder LEASE-5 to LEASE+100 ms after the last command (one
 #    lease, given to every node as --lease-ms LEASE, plus the monitor's and the recorder's delivery);
-#  - before contact: GNC aborts (backs away); the verdict is reported (the unpowered probe still
-#    drifts into the drogue: a rebound or even a capture);
+#  - before contact: GNC aborts and backs away, from the recorded rows (tests/deploy/check_backs_away.py:
+#    its ThrustCommand samples point away from the Target, the Chaser's closing velocity falls);
+#    the verdict is reported (the unpowered probe still drifts into the drogue: a rebound or even
+#    a capture);
 #    after contact: GNC does not abort;
 #  - every other process ends by itself, the recorder writes its files.
 # Usage: kill_controller.sh SRC BIN WORK DOMAIN LEASE_MS [before|after]
@@ -84,8 +86,9 @@ if [ "$MODE" = after ]; then
 else
   grep -E "dock-latch-monitor: FAULT COMMAND_LOST raised: dock-impedance .*before contact" "$WORK/monitor.log" \
     || { echo "FAIL: the latch monitor reported no fault"; ok=0; }
-  grep -E "dock-gnc: ABORT at step [0-9]+: COMMAND_LOST before contact; guidance backs away" "$WORK/gnc.log" \
-    || { echo "FAIL: GNC did not abort"; ok=0; }
+  # GNC backs away, judged from the recorded rows (its ThrustCommand samples on the bus and the
+  # Chaser's closing velocity), not from its own log line
+  /usr/bin/python3 "$SRC/tests/deploy/check_backs_away.py" "$WORK/out" || { echo "FAIL: GNC did not back away"; ok=0; }
   # The recorded outcome is reported, not asserted: the base backs away, but the probe, unpowered
   # on its joint, keeps its velocity and still reaches the drogue, where it rebounds or is even
   # captured, depending on the kill instant (both seen; docs/decisions.md). Without the kill:
