@@ -9,6 +9,7 @@
 # Usage: as_units.sh SRC BUILD_DIR WORK DOMAIN
 set -u
 SRC=$1 BUILD=$2 WORK=$3 DOMAIN=$4
+. "$SRC/tests/skip.sh"
 PREFIX="dkun$$"
 NETNS="$SRC/deploy/avionics/netns-hosts.sh"
 rm -rf "$WORK" && mkdir -p "$WORK/state" || exit 1
@@ -96,7 +97,7 @@ windows="2 12 95 200"
 run_dir=$(ls -d "$WORK"/state/runs/*-dock1 2>/dev/null)
 [ "$(echo "$run_dir" | grep -c .)" -eq 1 ] || fail "not one run folder in $WORK/state/runs: '$run_dir'"
 timing=$(python3 "$SRC/tests/deploy/kill_timing.py" "$run_dir" "$kill_ns" $windows 2>&1); trc=$?
-[ $trc -eq 77 ] && { echo "$timing"; exit 77; } # a sanitized build whose controller stalled before the kill
+[ $trc -eq 77 ] && { echo "$timing"; dock_skip "the controller had stopped before the kill"; } # a sanitized build whose controller stalled
 [ $trc -eq 0 ] || fail "$timing"
 # GNC backs away, from the recorded rows (its ThrustCommand samples, the Chaser's closing velocity)
 away=$(/usr/bin/python3 "$SRC/tests/deploy/check_backs_away.py" "$run_dir" 2>&1) || fail "GNC did not back away: $away"

@@ -25,6 +25,7 @@ fi
 ip link set lo up || { echo "FAIL: cannot bring up lo in the test's namespace"; exit 1; }
 SRC=$1 BIN=$2 WORK=$3 DOMAIN=$4 LEASE=$5 MODE=${6:-before}
 . "$SRC/tests/deploy/lib.sh"
+. "$SRC/tests/skip.sh"
 trap stop_all EXIT
 rm -rf "$WORK" && mkdir -p "$WORK" || exit 1
 COMMON="--time realtime --startup-timeout 20 --step-timeout 5 --lease-ms $LEASE"
@@ -36,7 +37,7 @@ if [ "$MODE" = after ]; then
   if ! wait_log monitor "dock-latch-monitor: impact 1 begins" 20; then
     # nothing was killed yet: an abort means a lease lapse of the loaded machine stopped the approach
     if grep -q "dock-gnc: ABORT" "$WORK/gnc.log"; then
-      echo "SKIPPED: a lease lapse of the loaded machine aborted the approach before contact (nothing shown)"; exit 77
+      dock_skip "a lease lapse of the loaded machine aborted the approach before contact (nothing shown; the start-up lease lapse is an open bug of the latch monitor)"
     fi
     die "contact never began"
   fi
@@ -45,7 +46,7 @@ else
   # a lease lapse of a loaded machine before the kill already stopped the approach: the kill
   # would show nothing of its own (the plant at zero force, GNC backing away before it)
   if grep -q "dock-gnc: ABORT" "$WORK/gnc.log"; then
-    echo "SKIPPED: a lease lapse of the loaded machine aborted the approach before the kill (nothing shown)"; exit 77
+    dock_skip "a lease lapse of the loaded machine aborted the approach before the kill (nothing shown; the start-up lease lapse is an open bug of the latch monitor)"
   fi
 fi
 # the kill and its instant on CLOCK_MONOTONIC (the recorder's clock) in one process
@@ -74,7 +75,7 @@ windows="2 12 $((LEASE - 5)) $((LEASE + 100))"
 [ -n "${DOCK_SANITIZED:-}" ] && windows="2 40 $((LEASE - 10)) $((LEASE + 500))" # several times slower: the normal build's figure is the claim
 # shellcheck disable=SC2086
 timing=$(python3 "$SRC/tests/deploy/kill_timing.py" "$WORK/out" "$kill_ns" $windows 2>&1); trc=$?
-[ $trc -eq 77 ] && { echo "$timing"; exit 77; } # a sanitized build whose controller stalled before the kill
+[ $trc -eq 77 ] && { echo "$timing"; dock_skip "the controller had stopped before the kill"; } # a sanitized build whose controller stalled
 [ $trc -eq 0 ] || { echo "$timing"; ok=0; }
 echo "from the recorded rows: $timing"
 if [ "$MODE" = after ]; then

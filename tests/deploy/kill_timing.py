@@ -42,8 +42,8 @@ def main():
         # a sanitized build stalls a controller on 2 cores: its commands stopped before the kill,
         # which then shows nothing of its own (its safety checks ran in the normal build)
         if sanitized:
-            print("SKIPPED: the controller had stopped %.1f ms before the kill (sanitized build)" % ((kill_ns - last_cmd) / 1e6))
-            sys.exit(77)
+            print("the controller had stopped %.1f ms before the kill (sanitized build)" % ((kill_ns - last_cmd) / 1e6))
+            sys.exit(77)  # the caller's dock_skip: a failure under CI (tests/skip.sh)
         sys.exit("FAIL: the last command arrived %.1f ms from the kill" % ((last_cmd - kill_ns) / 1e6))
     # the safe state: the zero-force stretch that lasts to the end. A slow plant may zero a period
     # and then apply a late-arriving last command again (sanitizer build: rows 1921 zero, 1922-1923

@@ -5,11 +5,12 @@
 # Usage: netns_reap.sh SRC
 set -u
 NS="$1/deploy/avionics/netns-hosts.sh"
-[ "$(id -u)" -eq 0 ] || { echo "SKIP: network namespaces need root"; exit 77; }
+. "$1/tests/skip.sh"
+[ "$(id -u)" -eq 0 ] || dock_skip "network namespaces need root"
 err=$(mktemp) || exit 1
 sh -c 'exit 0' & dead=$!
 wait "$dead"
-kill -0 "$dead" 2>/dev/null && { echo "SKIP: pid $dead was reused at once"; exit 77; }
+kill -0 "$dead" 2>/dev/null && dock_skip "pid $dead was reused at once"
 sleep 600 & live=$!
 stale="dkrp$dead" kept="dkrp$live" other="dkrq$dead" mine="dkrp$$"
 trap 'rm -f "$err"; kill "$live" 2>/dev/null; for p in $stale $kept $other $mine; do sh "$NS" down "$p"; done' EXIT

@@ -4,7 +4,8 @@
 # Usage (at the top of a script, after setting $domain):  . "$here/netns.sh"; in_netns "$0" "$@"
 in_netns() {
   [ -n "${DOCK_IN_NETNS:-}" ] && return 0
-  [ "$(id -u)" -eq 0 ] || { echo "SKIP: network namespaces need root"; exit 77; }
+  . "$here/../skip.sh"
+  [ "$(id -u)" -eq 0 ] || dock_skip "network namespaces need root"
   command -v ip >/dev/null || { echo "FAIL: ip (iproute2) is not installed (scripts/packages/interop.txt)"; exit 1; }
   ns="dock-iop-${domain}-$$"
   # a namespace of a test killed outright (no trap ran) whose owner pid is gone: stale

@@ -12,7 +12,8 @@ SRC=$1 BIN=$2 WORK=$3 DOMAIN=$4
 NS="$SRC/deploy/avionics/netns-hosts.sh"
 PREFIX="dksh$$"
 roles="dock-gnc dock-impedance dock-latch-monitor dock-plant dock-recorder"
-[ "$(id -u)" -eq 0 ] || { echo "SKIP: network namespaces need root"; exit 77; }
+. "$SRC/tests/skip.sh"
+[ "$(id -u)" -eq 0 ] || dock_skip "network namespaces need root"
 for t in ip tcpdump openssl; do
   command -v $t >/dev/null || { echo "FAIL: $t is not installed (scripts/packages/deploy.txt, security.txt)"; exit 1; }
 done
