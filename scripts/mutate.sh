@@ -63,7 +63,7 @@ fi
 if [ ! -f "$bld/CMakeCache.txt" ]; then
   cmake -S "$tree" -B "$bld" >"$dir/configure.log" 2>&1 || { echo "mutate.sh: configuring $bld failed (see $dir/configure.log)" >&2; exit 1; }
 fi
-echo "mutate.sh: HEAD $(git rev-parse --short HEAD), building the unmutated tree once" >&2
+echo "mutate.sh: HEAD $(git rev-parse --short "$head"), building the unmutated tree once" >&2
 cmake --build "$bld" -j2 >"$dir/build.log" 2>&1 || { echo "mutate.sh: HEAD itself does not build (see $dir/build.log)" >&2; exit 1; }
 
 # field FILE KEY: the value of "KEY: value" (the first such line).
@@ -147,5 +147,5 @@ echo
 echo "mutant                                       result     time  detail"
 cat "$table"
 k=$(grep -c ' killed ' "$table" || true)
-echo "$k of $(wc -l <"$list" | tr -d ' ') mutants killed (HEAD $(git rev-parse --short HEAD))"
+echo "$k of $(wc -l <"$list" | tr -d ' ') mutants killed (HEAD $(git rev-parse --short "$head"))"
 exit $bad

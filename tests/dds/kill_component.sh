@@ -25,7 +25,8 @@ wait "$launcher"
 rc=$?
 echo "dock-launch exited $rc"
 ok=1
-[ $rc -ne 0 ] || { echo "FAIL: dock-launch succeeded"; ok=0; }
+# exactly 1 (DOCK_EXIT_FAILURE, a component failed): not 0, nor a crash or a sanitizer's 86
+[ $rc -eq 1 ] || { echo "FAIL: dock-launch exited $rc, expected 1"; ok=0; }
 grep -E "^dock-launch: $name was killed by signal 9" "$work/err" || { echo "FAIL: the launcher did not name $name"; ok=0; }
 while read -r n p; do
   if kill -0 "$p" 2>/dev/null; then echo "FAIL: $n (pid $p) is still running"; kill -9 "$p"; ok=0; fi

@@ -21,6 +21,8 @@ DOCK_BAD_SPLIT=1 timeout 60 "$bin/dock-launch" --domain "$domain" --no-plot --se
 rc=$?
 [ $rc -ne 0 ] || fail "dock-launch exited 0: the plant obeyed a controller whose health is not from its role"
 [ $rc -ne 124 ] || fail "dock-launch did not end within 60 s"
+# exactly 1 (a component failed, common/dock_exit.h): not a crash, nor a sanitizer's 86
+[ $rc -eq 1 ] || fail "dock-launch exited $rc, expected 1"
 w=$(grep -n "dock-recorder: warning: after 2 s dock-bad-commander, the writer of ActuatorCommand, has sent no ComponentHealth here: starting without" \
   "$work/dds.err" | head -n 1 | cut -d: -f1)
 [ -n "$w" ] || fail "the recorder did not name the writer it never heard from"

@@ -12,7 +12,7 @@ ok=1
 sh "$NS" run --bin /nonexistent --prefix "$P1" --domain "$DOMAIN" --out "$WORK/fail" --timeout 20 >"$WORK/fail.txt" 2>&1
 rc=$?
 echo "run with missing programs exited $rc"
-[ $rc -ne 0 ] || { echo "FAIL: it succeeded"; ok=0; }
+[ $rc -eq 1 ] || { echo "FAIL: it exited $rc, expected 1 (a failed run)"; ok=0; }
 [ -z "$(ip netns list | grep "^$P1-")" ] || { echo "FAIL: namespaces left after a failed run"; ok=0; }
 # a real-time run of 20 s, stopped 1 s after it started
 sh "$NS" run --bin "$BIN" --prefix "$P2" --domain "$DOMAIN" --out "$WORK/kill" --time realtime --timeout 60 \

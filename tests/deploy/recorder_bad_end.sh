@@ -37,7 +37,10 @@ else
 fi
 wait_exit "$PID_recorder" 15 || die "the recorder did not end"
 echo "dock-recorder exited $WAIT_RC"
-[ "$WAIT_RC" -ne 0 ] || die "the recorder claimed a clean end"
+# exactly its documented status (common/dock_exit.h): 3 stopped by a signal, 1 the plant lost; any
+# other non-zero status (a crash, a sanitizer's 86) is not the end this test provokes
+want_rc=1; [ "$MODE" = sigterm ] && want_rc=3
+[ "$WAIT_RC" -eq "$want_rc" ] || die "the recorder exited $WAIT_RC, expected $want_rc"
 grep "dock-recorder: wrote" "$WORK/recorder.log" || die "the recorder wrote no files"
 out=$WORK/out
 for f in trajectory.csv summary.json recording.json; do [ -s "$out/$f" ] || die "no $out/$f"; done

@@ -259,6 +259,8 @@ run_case() {
     echo "$r: $st${what:+; $what}; last: ${last#"$r": }"
   done
   [ -n "$stopped" ] && echo "stopped in order by dock-launch after the failure above (SIGTERM, exit 3):$stopped"
+  # a forgery that did nothing shows nothing: riding through it proves nothing (issue 23, item 6)
+  [ -n "$t_safe" ] || fail "the forgery had no effect: the plant never lost dock-impedance (nothing shown)"
   if has "did not stop within .* of SIGTERM; killing it" "$err"; then fail "dock-launch had to SIGKILL: $(grep 'killing it' "$err" | head -1)"; fi
   if has "no verdict within" "$err" || [ "$rc_launch" -eq 124 ] || [ "$rc_launch" -eq 137 ]; then fail "the run hung until the timeout"; fi
   said=$(grep -E '^dock-launch: .*(stopping|no verdict|killing)' "$err" | head -1 | cut -c1-160)

@@ -25,6 +25,7 @@ rc=$?
 mkdir -p "$WORK/partial" && cp -r "$PKI/dock-gnc" "$WORK/partial/"
 timeout 60 "$BIN/dock-plant" --security-dir "$WORK/partial" --domain "$DOMAIN" --startup-timeout 1 >/dev/null 2>"$WORK/partial.err"
 rc=$?
-[ $rc -ne 0 ] && grep -q "^dock-plant: --security-dir: .*/dock-plant/cyclonedds.xml: cannot read it" "$WORK/partial.err" ||
+# exactly 1 (the node cannot start: common/dock_exit.h), not a crash nor a sanitizer's 86
+[ $rc -eq 1 ] && grep -q "^dock-plant: --security-dir: .*/dock-plant/cyclonedds.xml: cannot read it" "$WORK/partial.err" ||
   fail "a role missing from the folder: exit $rc, $(cat "$WORK/partial.err")"
 echo "ok: every process started with its own role's config from --security-dir; run byte-identical to dock-sim"
