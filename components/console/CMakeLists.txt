@@ -41,3 +41,9 @@ install(DIRECTORY ${DOCK_CONSOLE_OPENMCT}/ DESTINATION ${DOCK_INSTALL_DATADIR}/c
         PATTERN "*.map" EXCLUDE)
 
 add_subdirectory(tests)
+
+# The ring store's ranges, to the nanosecond (test_console_store.c)
+add_executable(test_console_store test_console_store.c)
+target_link_libraries(test_console_store PRIVATE dock_console PkgConfig::CUNIT)
+target_include_directories(test_console_store PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
+add_test(NAME console_store_unit COMMAND test_console_store)

@@ -67,6 +67,7 @@ int64_t console_store_visit(console_store *s, int topic, int64_t from, int64_t m
 int64_t console_store_range(console_store *s, int topic, int64_t from_ns, int64_t to_ns, int64_t max, console_row_fn fn,
                             void *ctx)
 {
+  if (max <= 0) return 0; /* nothing asked (and no division by it below) */
   const console_ring *r = &s->r[topic];
   int64_t oldest = r->total > r->cap ? r->total - r->cap : 0, n = 0;
   for (int64_t i = oldest; i < r->total; i++) n += stamp_at(r, i) >= from_ns && stamp_at(r, i) <= to_ns;
