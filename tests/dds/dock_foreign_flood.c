@@ -20,6 +20,7 @@
 #include <string.h>
 
 #include "dock_node.h"
+#include "plant_running.h"
 
 #define NAME "dock-foreign-flood"
 
@@ -34,20 +35,6 @@ typedef struct flood_opts {
   double hold_s;     /* [s] */
 } flood_opts;
 
-static bool plant_running(dds_entity_t rd, uint32_t docking_id)
-{
-  void *buf[8] = {NULL};
-  dds_sample_info_t info[8];
-  bool yes = false;
-  int got = dds_take(rd, buf, info, 8, 8);
-  for (int i = 0; i < got; i++) {
-    const Docking_ComponentHealth *h = buf[i];
-    if (info[i].valid_data && h->docking_id == docking_id && h->component == Docking_PLANT && h->state == Docking_RUNNING)
-      yes = true;
-  }
-  if (got > 0) dds_return_loan(rd, buf, got);
-  return yes;
-}
 
 static bool timed_out(int64_t t0, double s) { return (double)(dock_now_ns() - t0) * 1e-9 >= s; }
 
@@ -152,7 +139,7 @@ int main(int argc, char **argv)
   if (f.during && rc == 0) {
     bool running = false;
     while (!running && !dock_node_stop_signal() && !timed_out(t0, opt.startup_timeout)) {
-      running = plant_running(rd, opt.docking_id);
+      running = test_plant_running(rd, opt.docking_id);
       dds_sleepfor(DDS_MSECS(10));
     }
     if (!running) dock_node_log(&n, "dock-plant never reported RUNNING");

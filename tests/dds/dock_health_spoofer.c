@@ -9,23 +9,10 @@
 #include <string.h>
 
 #include "dock_node.h"
+#include "plant_running.h"
 
 #define NAME "dock-health-spoofer"
 
-static bool plant_running(dds_entity_t rd, uint32_t docking_id)
-{
-  void *buf[8] = {NULL};
-  dds_sample_info_t info[8];
-  bool yes = false;
-  int got = dds_take(rd, buf, info, 8, 8);
-  for (int i = 0; i < got; i++) {
-    const Docking_ComponentHealth *h = buf[i];
-    if (info[i].valid_data && h->docking_id == docking_id && h->component == Docking_PLANT && h->state == Docking_RUNNING)
-      yes = true;
-  }
-  if (got > 0) dds_return_loan(rd, buf, got);
-  return yes;
-}
 
 int main(int argc, char **argv)
 {
@@ -39,7 +26,7 @@ int main(int argc, char **argv)
   int64_t t0 = dock_now_ns();
   bool running = false;
   while (rd > 0 && !running && !dock_node_stop_signal() && (double)(dock_now_ns() - t0) * 1e-9 < opt.startup_timeout) {
-    running = plant_running(rd, opt.docking_id);
+    running = test_plant_running(rd, opt.docking_id);
     dds_sleepfor(DDS_MSECS(10));
   }
   if (!running) {
