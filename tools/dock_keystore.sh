@@ -509,6 +509,18 @@ ks_check_role() {
   return 0
 }
 
+# ks_check_modes DIR: the folder and everything in it is neither group- nor world-writable and
+# belongs to root or to the keystore's own owner (the units' user, `chown -R dock:dock`); prints
+# each breach, returns 1 if there is one
+ks_check_modes() {
+  owner=$(stat -c %u "$1")
+  breaches=$(find "$1" \( -type d -o -type f \) \( -perm /022 -o \( ! -uid 0 ! -uid "$owner" \) \) \
+    -printf '%p (mode %m, owner %u)\n' 2>/dev/null)
+  [ -z "$breaches" ] && return 0
+  echo "$breaches" | sed 's/^/writable by others or not ours: /'
+  return 1
+}
+
 ks_cmd_check() {
   warn_days=0
   n=$# i=0
@@ -535,6 +547,8 @@ ks_cmd_check() {
   [ -n "$roles" ] || roles=$(for c in "$ksd"/*/cyclonedds.xml; do [ -f "$c" ] && basename "$(dirname "$c")"; done | tr '\n' ' ')
   [ -n "$roles" ] || ks_bad "$ksd: no role folder (ROLE/cyclonedds.xml) in it"
   bad=0
+  # a keystore anyone else may write to is not a keystore: a swapped certificate or grant
+  ks_check_modes "$ksd" || bad=1
   # no private key in the keystore but the roles' own: a CA key must never reach a host
   keys=$(grep -rlE -- "-----BEGIN ([A-Z]+ )?PRIVATE KEY-----" "$ksd" 2>/dev/null | grep -v '/identity_key\.pem$' || true)
   if [ -n "$keys" ]; then
@@ -556,6 +570,9 @@ ks_cmd_check() {
 # ---- main
 
 ks_main() {
+  # the tool's own umask, whatever the caller's: nothing it makes is writable by group or others
+  # (private keys are made 0600 with umask 077 of their own)
+  umask 022
   # --opt=value is --opt value, as every program of the project takes it
   n=$#
   for a in "$@"; do

@@ -98,6 +98,7 @@ keystore_add_test(security_keystore_moved_starts_the_stack_case_F_matches_sim mo
 keystore_add_test(security_keystore_ca_apart_never_in_keystore_or_installed ca-apart 0 120)
 keystore_add_test(security_keystore_renew_one_host_others_untouched_case_F_matches_sim renew 104 200)
 keystore_add_test(security_keystore_not_yet_valid_certificate_refused_at_start not-yet-valid 105 60)
+keystore_add_test(security_keystore_modes_and_owners_checked_umask_its_own modes 0 60)
 # Issue 28, item 1: 300 + 300 ComponentHealth samples of other dockings, before and during a secured
 # run, from the recorder's identity: lockstep byte-identical, real-time verdict unchanged, flood
 # recorded (domain 221)

@@ -62,6 +62,25 @@ snapshot() { # KEYSTORE SKIP_ROLE
 }
 
 case "$case_" in
+  modes)
+    # the keystore made under umask 000 is not writable by others (the tool sets its own umask);
+    # check refuses a role folder made group- or world-writable, and one given to another owner
+    (umask 000 && make_keystore "$work/ks" dock-plant)
+    perm=$(stat -c %a "$work/ks")
+    [ "$perm" = 755 ] || fail "the keystore root made under umask 000 is mode $perm, not 755"
+    "$ks" check "$work/ks" >"$work/check-ok.txt" 2>&1 || fail "check of a fresh keystore failed: $(cat "$work/check-ok.txt")"
+    chmod 0777 "$work/ks/dock-plant"
+    "$ks" check "$work/ks" >"$work/check-777.txt" 2>&1 && fail "check passed a world-writable role folder"
+    grep -q "writable by others or not ours: $work/ks/dock-plant (mode 777" "$work/check-777.txt" ||
+      fail "check did not name the world-writable folder: $(cat "$work/check-777.txt")"
+    chmod 0755 "$work/ks/dock-plant"
+    chmod g+w "$work/ks/dock-plant/identity.pem"
+    "$ks" check "$work/ks" >"$work/check-gw.txt" 2>&1 && fail "check passed a group-writable certificate"
+    chmod g-w "$work/ks/dock-plant/identity.pem"
+    chown nobody "$work/ks/dock-plant/permissions.p7s" 2>/dev/null || fail "cannot chown to nobody (run as root)"
+    "$ks" check "$work/ks" >"$work/check-owner.txt" 2>&1 && fail "check passed a file another user owns"
+    grep -q "owner nobody" "$work/check-owner.txt" || fail "check did not name the foreign owner: $(cat "$work/check-owner.txt")"
+    echo "ok: umask 000 gave a 755 keystore; check refused a 777 folder, a group-writable certificate and a foreign owner" ;;
   moved)
     make_keystore "$work/made/keystore"
     grep -l 'file:/' "$work"/made/keystore/*/cyclonedds.xml && fail "a config names an absolute path (above)"
