@@ -209,6 +209,7 @@ static int run_exec(dock_exec *x, const dock_node_opts *opt)
   snprintf(detail, sizeof detail, "run over");
   if (x->c->finish) rc = x->c->finish(x->self, x, rc, detail, sizeof detail);
   registry_set(x, false);
+  for (int i = 0; i < x->n_in; i++) dock_pin_fini(&x->in[i].pin); /* the refused writers' memory */
   return dock_node_finish(&x->n, rc, x->pacer_step, 0.0, detail);
 }
 

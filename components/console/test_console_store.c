@@ -49,6 +49,7 @@ static void test_range_is_inclusive_at_both_ends(void)
   CU_ASSERT_EQUAL(console_store_range(&store, DOCK_T_LATCH_SENSOR, 0, 9000, 0, count_row, &n), 0);
   CU_ASSERT_EQUAL(n, 0);
   console_store_free(&store);
+  console_dict_free(&dict);
 }
 
 int main(void)
