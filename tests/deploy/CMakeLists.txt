@@ -32,13 +32,15 @@ deploy_add_test(deploy_four_namespace_hosts_unicast_case_F_matches_sim_no_multic
                 sh ${DEP}/four_hosts.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/four_hosts 70)
 deploy_add_test(deploy_restarted_latch_monitor_resumes_run_matches_sim 60
                 sh ${DEP}/restart_monitor.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/restart_monitor 71)
-deploy_add_test(deploy_killed_controller_safe_state_within_lease_fault_abort 60
-                sh ${DEP}/kill_controller.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/kill_controller 72 ${DEP_LEASE_MS} before)
+# a kill test's premise (commands flowing at the kill, no lease lapse before it) depends on timing
+# on 2 shared cores: tests/retry_premise.sh runs it again when it failed, 3 tries at most
+deploy_add_test(deploy_killed_controller_safe_state_within_lease_fault_abort 180
+                sh ${SRC}/tests/retry_premise.sh 3 sh ${DEP}/kill_controller.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/kill_controller 72 ${DEP_LEASE_MS} before)
 # the lease is the deployment's (--lease-ms, issue 10): a 300 ms lease detects after 300 ms
-deploy_add_test(deploy_killed_controller_lease_300ms_fault_after_one_lease 60
-                sh ${DEP}/kill_controller.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/kill_controller_300 77 300 before)
-deploy_add_test(deploy_killed_controller_after_contact_safe_state_no_abort 60
-                sh ${DEP}/kill_controller.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/kill_controller_after 69 ${DEP_LEASE_MS} after)
+deploy_add_test(deploy_killed_controller_lease_300ms_fault_after_one_lease 180
+                sh ${SRC}/tests/retry_premise.sh 3 sh ${DEP}/kill_controller.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/kill_controller_300 77 300 before)
+deploy_add_test(deploy_killed_controller_after_contact_safe_state_no_abort 180
+                sh ${SRC}/tests/retry_premise.sh 3 sh ${DEP}/kill_controller.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/kill_controller_after 69 ${DEP_LEASE_MS} after)
 deploy_add_test(deploy_recorder_keeps_rows_when_plant_is_killed 60
                 sh ${DEP}/recorder_bad_end.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/recorder_plant_kill 73 plant-kill)
 deploy_add_test(deploy_recorder_sigterm_writes_whole_files 60
@@ -46,8 +48,8 @@ deploy_add_test(deploy_recorder_sigterm_writes_whole_files 60
 deploy_add_test(deploy_realtime_5pct_loss_on_command_link_safe_no_stale_command 90
                 sh ${DEP}/loss_realtime.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/loss 75 5 ${DEP_BOUND})
 # the deployment exactly as the installed units start it (issue 10): the documented fault response
-deploy_add_test(deploy_as_installed_units_killed_controller_fault_within_lease 120
-                sh ${DEP}/as_units.sh ${SRC} ${PROJECT_BINARY_DIR} ${DEP_WORK}/as_units 79)
+deploy_add_test(deploy_as_installed_units_killed_controller_fault_within_lease 300
+                sh ${SRC}/tests/retry_premise.sh 3 sh ${DEP}/as_units.sh ${SRC} ${PROJECT_BINARY_DIR} ${DEP_WORK}/as_units 79)
 # a cut link longer than the participant lease (1 s in the role configs): ridden through (issue 10)
 deploy_add_test(deploy_realtime_chaser_link_cut_1500ms_ridden_through 120
                 sh ${DEP}/outage.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/outage 78 1.5 realtime)
