@@ -68,9 +68,12 @@ static int64_t history_free(dock_exec *x, dock_exec_input *e, int64_t got)
   return dock_history_spare(&e->history, matched, x->clock_step, x->taken_ns, got);
 }
 
-static void report_flood(dock_exec *x, const char *d)
+/* @p level: an own-docking flood is logged at info (a recorder catching up after a stall drains a
+ * burst that looks like one: its FaultReport, where the node writes one, is the signal); another
+ * docking's at warning (legitimate traffic of another docking never enters our partition). */
+static void report_flood(dock_exec *x, dock_log_level level, const char *d)
 {
-  dock_node_log_at(&x->n, DOCK_LOG_WARNING, "%s", d);
+  dock_node_log_at(&x->n, level, "%s", d);
   dock_node_health(&x->n, x->n.state, x->clock_step, 0.0, d);
   if (x->out[DOCK_T_FAULT_REPORT] > 0)
     (void)dock_fault_publish(&x->n, x->out[DOCK_T_FAULT_REPORT], Docking_INPUT_FLOOD, x->c->id, x->clock_step,
@@ -90,7 +93,7 @@ static void flood_check(dock_exec *x, dock_exec_input *e, int64_t samples)
     snprintf(d, sizeof d, "flood on %s: %lld samples in %lld ms for %lld control periods (at most %lld expected)", t->name,
              (long long)in_window, (long long)((x->now_ns - start_ns) / 1000000), (long long)(x->clock_step - start_clock + 1),
              (long long)allowed);
-    report_flood(x, d);
+    report_flood(x, DOCK_LOG_INFO, d);
   } else if (v == DOCK_FLOOD_ENDS) {
     dock_node_log(&x->n, "flood on %s over", t->name);
   }
@@ -118,7 +121,7 @@ void dock_x_foreign_check(dock_exec *x)
       char d[220];
       snprintf(d, sizeof d, "flood on %s of other dockings: %lld samples in %lld ms (newest: docking %u), none expected", name,
                (long long)in_window, (long long)((x->now_ns - start_ns) / 1000000), (unsigned)last_id);
-      report_flood(x, d);
+      report_flood(x, DOCK_LOG_WARNING, d);
     } else if (v == DOCK_FLOOD_ENDS) {
       dock_node_log(&x->n, "flood on %s of other dockings over", name);
     }
