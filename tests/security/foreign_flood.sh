@@ -4,7 +4,8 @@
 # a reader's 128-instance limit rejected, in its receive thread, for as long as the writer lived:
 # every process froze. Now the docking filter leaves them out before the readers' histories.
 # Judged from outside the stack: lockstep byte-identical to dock-sim; the flood reported by the
-# plant as a recorded FaultReport INPUT_FLOOD naming other dockings; in real time the verdict and
+# plant as a recorded FaultReport INPUT_FLOOD naming other dockings (of the start's flood or the
+# later one: the topic keeps the newest report of a kind); in real time the verdict and
 # contacts are dock-sim's; the flooder wrote every batch (it exits 0 only then).
 # Usage: foreign_flood.sh BIN TBIN PKI WORK DOMAIN [SAMPLES]
 set -u
@@ -31,13 +32,14 @@ flooded() {
   [ "$(grep -c "wrote $SAMPLES ComponentHealth samples of other dockings" "$WORK/flood-$mode.err")" -eq 2 ] ||
     fail "$mode: the flooder wrote fewer than two batches"
   # the plant's own FaultReport, as the recorder received it
-  "$PY" - "$WORK/$mode/recording.h5" "$SAMPLES" <<'PYEOF' || fail "$mode: no INPUT_FLOOD naming other dockings recorded at the start and during the run"
+  "$PY" - "$WORK/$mode/recording.h5" "$SAMPLES" <<'PYEOF' || fail "$mode: no INPUT_FLOOD naming other dockings recorded"
 import sys, h5py
 rows = h5py.File(sys.argv[1], "r")["FaultReport"][:]
 floods = [r for r in rows if r["kind"] == 4 and r["reporter"] == 0 and b"of other dockings" in r["detail"]]
-if not any(r["step"] == 0 for r in floods) or not any(r["step"] > 0 for r in floods):
-    sys.exit("no flood both at the start and during the run; FaultReport rows: %r"
-             % [(int(r["step"]), bytes(r["detail"])) for r in rows])
+# FaultReport keeps the newest report of each kind (KEEP_LAST 1): a recorder that lags (a
+# sanitized build) may receive only the newer of the two floods' reports, so one is asked for
+if not floods:
+    sys.exit("no flood of other dockings recorded; FaultReport rows: %r" % [(int(r["step"]), bytes(r["detail"])) for r in rows])
 for r in floods:
     print("recorded at step %d:" % r["step"], r["detail"].decode())
 PYEOF
