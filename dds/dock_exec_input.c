@@ -55,11 +55,7 @@ static bool hold_pacer(dock_exec *x, const dock_exec_input *e)
 /* ---- Floods (dock_exec_core.h): logged, put in the health and, where the node writes
  * FaultReport, reported as INPUT_FLOOD; once per episode. */
 
-/* A writer matched anew (a restarted peer, a rebuilt proxy) may bring its durable history, or
- * answers recomputed from ours, at most a sample per step so far and the newest again: those
- * samples are no flood. They are taken off the count as they come, for HISTORY_GRACE_NS after
- * the match (a sanitized build took 150 ms over the 1150 of a restarted monitor). */
-#define HISTORY_GRACE_NS 3000000000LL
+/* A newly matched writer's history is no flood (dock_history_spare, dock_exec_core.h). */
 static int64_t history_free(dock_exec *x, dock_exec_input *e, int64_t got)
 {
   dds_subscription_matched_status_t m;
@@ -145,6 +141,7 @@ static bool from_pinned_writer(dock_exec *x, dock_exec_input *e, dds_instance_ha
 {
   const dock_topic_info *t = dock_topic_info_of(e->decl.topic);
   char who[96];
+  if (e->pin.obeyed != 0 && e->pin.obeyed == from) return true; /* the hot path: no DDS call */
   dds_builtintopic_endpoint_t *old = e->pin.obeyed ? dds_get_matched_publication_data(e->rd, e->pin.obeyed) : NULL;
   if (old != NULL) dds_builtintopic_free_endpoint(old);
   dock_pin_verdict v = dock_pin_judge(&e->pin, from, old != NULL);
