@@ -57,8 +57,9 @@ enum {
   DOCK_IN_REQUIRED = 2u,        /**< matched before the start */
   DOCK_IN_WATCH = 4u,           /**< the writer's liveliness is watched (dock_component.on_watch) */
   DOCK_IN_LIVELINESS_ONLY = 8u, /**< BEST_EFFORT, VOLATILE: only its writer's liveliness matters */
-  DOCK_IN_ONE_WRITER = 16u,     /**< obey one writer: the first one heard, until it is unmatched; a
-                                     second writer's samples are refused, counted and reported */
+  DOCK_IN_ONE_WRITER = 16u,     /**< obey the writers of one participant only: the one proven in the
+                                     topic's role by its RUNNING health (dock_exec_core.h, dock_pin);
+                                     any other writer's samples are refused, counted and reported */
   DOCK_IN_KEEP_ALL = 32u        /**< a KEEP_ALL reader whatever the table's depth: the recorder loses
                                      none it has received, however far behind it falls */
 };
@@ -111,15 +112,27 @@ typedef struct dock_component {
   int (*finish)(void *self, dock_exec *x, int rc, char *detail, size_t len);
 } dock_component;
 
+/** A role-bound sample kept until its participant may be proven (dock_exec_bind.c). */
+typedef struct dock_exec_pending {
+  void *sample;                     /**< a copy (malloc'ed) */
+  uint64_t writer;                  /**< its writer's instance handle */
+  dock_participant_id participant;
+  int64_t source_ns;                /**< [ns] its source timestamp */
+} dock_exec_pending;
+#define DOCK_EXEC_MAX_PENDING 16    /**< [-] samples kept per input: a restarted writer's first answers */
+
 typedef struct dock_exec_input {
   dock_input decl;
   dds_entity_t rd;
   dock_watch watch;
   int64_t refused;                  /**< [-] samples its check refused */
-  dock_pin pin;                     /**< DOCK_IN_ONE_WRITER: the writer obeyed and those refused (dock_exec_core.h) */
+  dock_pin pin;                     /**< DOCK_IN_ONE_WRITER: the participant bound, the writers heard (dock_exec_core.h) */
   dock_flood_window flood;          /**< the flood check's window (dock_exec_core.h) */
   dock_history_allowance history;   /**< what a newly matched writer's history may bring, not counted as a flood */
   int64_t foreign;                  /**< [-] samples refused as another writer's */
+  dock_exec_pending pending[DOCK_EXEC_MAX_PENDING]; /**< kept while a successor may be proven */
+  int n_pending;
+  bool replay;                      /**< a participant was bound: hand the kept samples on next round */
 } dock_exec_input;
 
 struct dock_exec {

@@ -2,6 +2,7 @@
 #include "dock_exec_core.h"
 
 #include <stdlib.h>
+#include <string.h>
 
 int64_t dock_flood_allowed(const dock_flood_window *w, int64_t clock_step, int per_period)
 {
@@ -38,56 +39,98 @@ dock_flood_verdict dock_flood_judge(dock_flood_window *w, int64_t samples, int64
 
 /* ---- One writer ---- */
 
-bool dock_pin_refused(const dock_pin *p, dock_writer_id w)
+static bool same_participant(const dock_participant_id *a, const dock_participant_id *b)
 {
-  for (size_t i = 0; i < p->n_refused; i++)
-    if (p->refused[i] == w) return true;
+  return memcmp(a->v, b->v, sizeof a->v) == 0;
+}
+
+bool dock_pin_lookup(const dock_pin *p, dock_writer_id w, dock_participant_id *participant)
+{
+  for (size_t i = 0; i < p->n_seen; i++)
+    if (p->seen[i].writer == w) {
+      *participant = p->seen[i].participant;
+      return true;
+    }
   return false;
 }
 
-/* Remember @p w as refused for good; false if the memory cannot grow (then nothing is obeyed anew). */
-static bool remember(dock_pin *p, dock_writer_id w)
+/* Grow @p *arr (elements of @p size) to hold one more; false (and @p *full) if it cannot. */
+static bool grow(void **arr, size_t *cap, size_t n, size_t size, bool *full)
 {
-  if (w == 0 || dock_pin_refused(p, w)) return true;
-  if (p->n_refused == p->cap) {
-    size_t cap = p->cap ? 2 * p->cap : 8;
-    dock_writer_id *r = realloc(p->refused, cap * sizeof *r);
-    if (r == NULL) {
-      p->full = true;
-      return false;
-    }
-    p->refused = r;
-    p->cap = cap;
+  if (n < *cap) return true;
+  size_t c = *cap ? 2 * *cap : 8;
+  void *r = realloc(*arr, c * size);
+  if (r == NULL) {
+    *full = true;
+    return false;
   }
-  p->refused[p->n_refused++] = w;
+  *arr = r;
+  *cap = c;
   return true;
 }
 
-dock_pin_verdict dock_pin_judge(dock_pin *p, dock_writer_id from, bool obeyed_matched)
+dock_pin_verdict dock_pin_judge(dock_pin *p, dock_writer_id from, const dock_participant_id *participant)
 {
   if (p->obeyed != 0 && p->obeyed == from) return DOCK_PIN_OBEY;
-  bool free_pin = p->obeyed == 0 || !obeyed_matched;
-  if (free_pin && !p->full && !dock_pin_refused(p, from)) {
+  if (!p->bound) return DOCK_PIN_UNBOUND; /* not remembered: its participant may be proven next */
+  dock_participant_id known;
+  bool heard = dock_pin_lookup(p, from, &known);
+  if (!heard && grow((void **)&p->seen, &p->cap_seen, p->n_seen, sizeof *p->seen, &p->full))
+    p->seen[p->n_seen++] = (dock_pin_seen){.writer = from, .participant = *participant};
+  if (!heard && p->full) return DOCK_PIN_REFUSE_NEW; /* fail closed */
+  if (same_participant(participant, &p->participant)) {
     p->obeyed = from;
-    return DOCK_PIN_OBEY_NEW;
+    p->lapsed = false; /* back (a lease lapse of a stopped host, a rediscovered proxy): no successor now */
+    return heard ? DOCK_PIN_OBEY : DOCK_PIN_OBEY_NEW;
   }
-  if (dock_pin_refused(p, from)) return DOCK_PIN_REFUSE;
-  (void)remember(p, from);
-  return DOCK_PIN_REFUSE_NEW;
+  return heard ? DOCK_PIN_REFUSE : DOCK_PIN_REFUSE_NEW;
 }
 
-void dock_pin_lost(dock_pin *p, const dock_writer_id *matched, int n)
+static bool written_off(const dock_pin *p, const dock_participant_id *participant)
 {
-  for (int i = 0; i < n; i++)
-    if (matched[i] != p->obeyed) (void)remember(p, matched[i]);
+  for (size_t i = 0; i < p->n_off; i++)
+    if (same_participant(&p->written_off[i], participant)) return true;
+  return false;
+}
+
+dock_bind_verdict dock_pin_offer(dock_pin *p, const dock_participant_id *participant, bool bound_in_role)
+{
+  if (p->bound && same_participant(participant, &p->participant)) return DOCK_BIND_SAME;
+  if (p->full || written_off(p, participant)) return DOCK_BIND_WRITTEN_OFF;
+  if (p->bound && bound_in_role && !p->lapsed) return DOCK_BIND_CONFLICT;
+  dock_bind_verdict v = p->bound ? DOCK_BIND_SUCCESSOR : DOCK_BIND_FIRST;
+  p->bound = true;
+  p->participant = *participant;
+  p->lapsed = false;
   p->obeyed = 0;
+  return v;
+}
+
+bool dock_pin_may_bind(const dock_pin *p, const dock_participant_id *participant)
+{
+  if (p->full || written_off(p, participant)) return false;
+  return !p->bound || (p->lapsed && !same_participant(participant, &p->participant));
+}
+
+void dock_pin_lapsed(dock_pin *p, const dock_participant_id *in_role, int n)
+{
+  if (!p->bound) return;
+  p->lapsed = true;
+  p->obeyed = 0; /* its writer is judged again, by its participant, when it speaks */
+  for (int i = 0; i < n; i++) {
+    if (same_participant(&in_role[i], &p->participant) || written_off(p, &in_role[i])) continue;
+    if (grow((void **)&p->written_off, &p->cap_off, p->n_off, sizeof *p->written_off, &p->full))
+      p->written_off[p->n_off++] = in_role[i];
+  }
 }
 
 void dock_pin_fini(dock_pin *p)
 {
-  free(p->refused);
-  p->refused = NULL;
-  p->n_refused = p->cap = 0;
+  free(p->seen);
+  free(p->written_off);
+  p->seen = NULL;
+  p->written_off = NULL;
+  p->n_seen = p->cap_seen = p->n_off = p->cap_off = 0;
 }
 
 /* ---- The pacer ---- */

@@ -50,36 +50,70 @@ int64_t dock_flood_allowed(const dock_flood_window *w, int64_t clock_step, int p
 dock_flood_verdict dock_flood_judge(dock_flood_window *w, int64_t samples, int64_t now_ns, int64_t clock_step,
                                     int per_period, int64_t *allowed);
 
-/* ---- One writer per topic (DOCK_IN_ONE_WRITER) ----
- * The first writer heard is obeyed until it is no longer matched or not alive (a restarted
- * controller is a new writer). Every writer refused once, and every writer matched when the
- * obeyed one was lost, is never obeyed later: a second writer cannot take over when the real
- * one's lease lapses on a loaded machine. The memory of refused writers has no bound but the
- * process's memory; when it cannot grow, no writer is obeyed anew (fail closed). */
+/* ---- One writer per topic (DOCK_IN_ONE_WRITER), bound to the participant proven in its role ----
+ * A command or status topic obeys only the writers of one participant: the one whose ComponentHealth
+ * said RUNNING in the role that writes the topic while it had that role's endpoint matched (the
+ * start gate's proof; under DDS Security the role's identity). Never the first writer heard: a
+ * writer present before the run, or one that joins after a lapse, is refused however early it
+ * speaks. The binding moves only to a participant that proves itself in the role after the bound
+ * one left the role or its writer lapsed (a restarted component, re-proven through the same
+ * gate), and never to a participant that was in the role beside the bound one when it lapsed.
+ * Every writer heard is remembered with its participant (no bound but the process's memory; when
+ * the memory cannot grow, no writer is obeyed anew: fail closed), so a writer is looked up once. */
 typedef uint64_t dock_writer_id; /**< a writer's instance handle (dds_instance_handle_t); 0: none */
+/** A participant's GUID (dds_guid_t's 16 bytes, kept here without the DDS header). */
+typedef struct dock_participant_id {
+  unsigned char v[16];
+} dock_participant_id;
+
+typedef struct dock_pin_seen {
+  dock_writer_id writer;
+  dock_participant_id participant;
+} dock_pin_seen;
 
 typedef struct dock_pin {
-  dock_writer_id obeyed;    /**< 0: none yet, or lost */
-  dock_writer_id *refused;  /**< writers never to be obeyed (malloc'ed; dock_pin_fini frees it) */
-  size_t n_refused, cap;
-  bool full;                /**< the memory could not grow: nothing is obeyed anew */
+  bool bound;                       /**< a participant was proven in the role */
+  dock_participant_id participant;  /**< that participant */
+  bool lapsed;                      /**< its obeyed writer lapsed since it was bound (a successor may be proven) */
+  dock_writer_id obeyed;            /**< the bound participant's writer last obeyed: the hot path's test (0: none) */
+  dock_pin_seen *seen;              /**< every writer heard, with its participant (malloc'ed; dock_pin_fini frees it) */
+  size_t n_seen, cap_seen;
+  dock_participant_id *written_off; /**< participants in the role beside the bound one when it lapsed: never bound */
+  size_t n_off, cap_off;
+  bool full;                        /**< a memory could not grow: nothing is obeyed or bound anew */
 } dock_pin;
 
 typedef enum dock_pin_verdict {
   DOCK_PIN_OBEY = 0,        /**< the writer obeyed */
-  DOCK_PIN_OBEY_NEW,        /**< no writer was obeyed: this one is from now on (say so) */
+  DOCK_PIN_OBEY_NEW,        /**< a writer of the bound participant heard for the first time (say so) */
   DOCK_PIN_REFUSE_NEW,      /**< refused, for the first time (say so) */
-  DOCK_PIN_REFUSE           /**< refused again */
+  DOCK_PIN_REFUSE,          /**< refused again */
+  DOCK_PIN_UNBOUND,         /**< refused: no participant is proven in the role yet (the caller may look for the proof) */
+  DOCK_PIN_KEPT             /**< never from dock_pin_judge: the caller kept the sample until a proof may come */
 } dock_pin_verdict;
 
-/** A sample from @p from; @p obeyed_matched: the obeyed writer is still matched (ignored when
- * none is obeyed). */
-dock_pin_verdict dock_pin_judge(dock_pin *p, dock_writer_id from, bool obeyed_matched);
-/** The obeyed writer is lost (not alive): each of the @p n writers matched now, other than it, is
- * refused for good, and the pin is free for the next writer heard that was never refused. */
-void dock_pin_lost(dock_pin *p, const dock_writer_id *matched, int n);
-/** True if @p w was refused (or written off) before. */
-bool dock_pin_refused(const dock_pin *p, dock_writer_id w);
+/** The participant of @p w if it was heard before (no DDS call needed). */
+bool dock_pin_lookup(const dock_pin *p, dock_writer_id w, dock_participant_id *participant);
+/** A sample from writer @p from of participant @p participant. */
+dock_pin_verdict dock_pin_judge(dock_pin *p, dock_writer_id from, const dock_participant_id *participant);
+
+typedef enum dock_bind_verdict {
+  DOCK_BIND_SAME = 0,       /**< the bound participant again */
+  DOCK_BIND_FIRST,          /**< the first proof: bound (say so) */
+  DOCK_BIND_SUCCESSOR,      /**< the bound one left the role or lapsed: the new one is bound (a restart; say so) */
+  DOCK_BIND_CONFLICT,       /**< another participant while the bound one holds the role: refused (say so) */
+  DOCK_BIND_WRITTEN_OFF     /**< a participant written off at a lapse, or the memory is full: refused */
+} dock_bind_verdict;
+
+/** A participant proved itself in the role (RUNNING from it while in the role); @p bound_in_role:
+ * the bound participant still has an endpoint in the role (ignored when none is bound). */
+dock_bind_verdict dock_pin_offer(dock_pin *p, const dock_participant_id *participant, bool bound_in_role);
+/** True if @p participant could still be bound: none is bound or the bound one lapsed, and it
+ * was not written off (a sample of its may be kept for the proof). */
+bool dock_pin_may_bind(const dock_pin *p, const dock_participant_id *participant);
+/** The obeyed writer lapsed (not alive, or gone): each of the @p n participants in the role now,
+ * other than the bound one, is written off; the binding stays (its writer may come back). */
+void dock_pin_lapsed(dock_pin *p, const dock_participant_id *in_role, int n);
 void dock_pin_fini(dock_pin *p);
 
 /* ---- The pacing input: its writer gone, back, or silent ---- */

@@ -40,6 +40,16 @@ int dock_x_dispatch_input(dock_exec *x, dock_exec_input *e);
 int dock_x_take_health(dock_exec *x);
 void dock_x_watch_scenario(dock_exec *x);
 void dock_x_foreign_check(dock_exec *x);
+/** Check a sample of @p e and hand it to the component (after the pin). */
+int dock_x_deliver(dock_exec *x, dock_exec_input *e, const void *sample);
+/** DOCK_IN_ONE_WRITER: obey this sample? (logs, counts, may keep it for a proof to come) */
+bool dock_x_from_bound_writer(dock_exec *x, dock_exec_input *e, const void *sample, dds_instance_handle_t from);
+/** Hand on the samples kept for a participant now bound; drop the others. */
+int dock_x_replay_pending(dock_exec *x, dock_exec_input *e);
+void dock_x_pending_free(dock_exec_input *e);
+/** Every role a DOCK_IN_ONE_WRITER input is bound to becomes a start peer: its RUNNING, read by
+ * the start gate while its endpoint is matched, binds the input before the first sample. */
+void dock_x_gate_on_bound_roles(dock_exec *x);
 bool dock_x_health_sender_ok(void *ctx, const Docking_ComponentHealth *h, dds_instance_handle_t writer, bool say);
 
 #endif

@@ -133,35 +133,6 @@ static void log_refusal(dock_exec *x, dock_exec_input *e, const dock_error *why)
 }
 
 
-/* DOCK_IN_ONE_WRITER: is this sample from the writer obeyed? The first writer heard is pinned
- * until it is no longer matched or not alive (a restarted controller is a new writer); a writer
- * refused once is never obeyed later, so a second writer cannot take over when the real one's
- * lease lapses on a loaded machine. */
-static bool from_pinned_writer(dock_exec *x, dock_exec_input *e, dds_instance_handle_t from)
-{
-  const dock_topic_info *t = dock_topic_info_of(e->decl.topic);
-  char who[96];
-  if (e->pin.obeyed != 0 && e->pin.obeyed == from) return true; /* the hot path: no DDS call */
-  dds_builtintopic_endpoint_t *old = e->pin.obeyed ? dds_get_matched_publication_data(e->rd, e->pin.obeyed) : NULL;
-  if (old != NULL) dds_builtintopic_free_endpoint(old);
-  dock_pin_verdict v = dock_pin_judge(&e->pin, from, old != NULL);
-  if (v == DOCK_PIN_OBEY) return true;
-  if (v == DOCK_PIN_OBEY_NEW) {
-    dock_node_writer_name(e->rd, from, who, sizeof who);
-    dock_node_log(&x->n, "%s: obeying the writer of %s", t->name, who);
-    return true;
-  }
-  x->n.rejected_inputs++;
-  if (e->foreign++ == 0) {
-    char d[200];
-    dock_node_writer_name(e->rd, from, who, sizeof who);
-    snprintf(d, sizeof d, "a second writer of %s (%s) is refused: only one writer is obeyed", t->name, who);
-    dock_node_log(&x->n, "%s (further samples only counted)", d);
-    dock_node_health(&x->n, x->n.state, x->pacer_step, 0.0, d);
-  }
-  return false;
-}
-
 static int dispatch_one(dock_exec *x, dock_exec_input *e, const void *sample, const dds_sample_info_t *info)
 {
   const unsigned flags = e->decl.flags;
@@ -175,7 +146,14 @@ static int dispatch_one(dock_exec *x, dock_exec_input *e, const void *sample, co
   x->source_ns = info->source_timestamp;
   x->publication = info->publication_handle;
   if (flags & DOCK_IN_LIVELINESS_ONLY) return DOCK_OK;
-  if ((flags & DOCK_IN_ONE_WRITER) && !from_pinned_writer(x, e, info->publication_handle)) return DOCK_OK;
+  if ((flags & DOCK_IN_ONE_WRITER) && !dock_x_from_bound_writer(x, e, sample, info->publication_handle)) return DOCK_OK;
+  return dock_x_deliver(x, e, sample);
+}
+
+int dock_x_deliver(dock_exec *x, dock_exec_input *e, const void *sample)
+{
+  const unsigned flags = e->decl.flags;
+  const sample_head *h = sample;
   dock_error why = {{0}};
   dock_sample_check_fn check = e->decl.check ? e->decl.check : dock_sample_checks[e->decl.topic];
   bool refused = check(sample, &x->lim, &why) != DOCK_OK;
@@ -199,6 +177,10 @@ int dock_x_dispatch_input(dock_exec *x, dock_exec_input *e)
   void *buf[16];
   dds_sample_info_t info[16];
   if (hold_pacer(x, e)) return DOCK_OK;
+  if (e->replay) {
+    int rc = dock_x_replay_pending(x, e);
+    if (rc != DOCK_OK) return rc;
+  }
   const int64_t t0 = dock_now_ns();
   for (;;) {
     buf[0] = NULL;
@@ -219,50 +201,6 @@ int dock_x_dispatch_input(dock_exec *x, dock_exec_input *e)
       return DOCK_OK;
     }
   }
-}
-
-/* ---- Who may speak for a component on ComponentHealth ----
- * Any participant granted ComponentHealth can fill in any `component`. A sample counts only if its
- * writer's participant is the one this node sees in that component's role: the writer of the
- * commands it reads (dock-impedance: ActuatorCommand), of the status (dock-latch-monitor:
- * LatchStatus), of the plan (dock-gnc: ApproachPlan), or the reader of its truth (dock-recorder:
- * PlantTruth). Under DDS Security those endpoints are granted to one identity each. */
-
-/* The endpoint of ours matched with component @p c's role (0 if we have none: then unbound). */
-static dds_entity_t role_witness(const dock_exec *x, Docking_ComponentId c, bool *is_reader)
-{
-  *is_reader = true;
-  switch (c) {
-    case Docking_IMPEDANCE: return dock_exec_reader(x, DOCK_T_ACTUATOR_COMMAND);
-    case Docking_LATCH_MONITOR: return dock_exec_reader(x, DOCK_T_LATCH_STATUS);
-    case Docking_GNC: return x->rd_plan;
-    case Docking_RECORDER: *is_reader = false; return x->out[DOCK_T_PLANT_TRUTH];
-    default: return 0;
-  }
-}
-
-bool dock_x_health_sender_ok(void *ctx, const Docking_ComponentHealth *h, dds_instance_handle_t writer, bool say)
-{
-  dock_exec *x = ctx;
-  bool is_reader;
-  dds_entity_t witness = role_witness(x, h->component, &is_reader);
-  if (witness <= 0) return true;
-  bool ok = dock_sender_in_role(x->rd_health, writer, witness, is_reader);
-  if (!ok && say) {
-    char who[96];
-    dock_node_writer_name(x->rd_health, writer, who, sizeof who);
-    /* not one of the run's rejected inputs: a restarted component's health may come before its
-     * role's endpoint has matched here, and a run must not depend on that order */
-    if (x->spoofed_health++ < MAX_REFUSAL_LOGS) {
-      char d[240];
-      snprintf(d, sizeof d, "ignored ComponentHealth naming %s (%s) from %s: not (or not yet) the participant in %s's role",
-               dock_component_name(h->component), h->state == Docking_FAILED ? "FAILED" : "a state",
-               who, dock_component_name(h->component));
-      dock_node_log(&x->n, "%s", d);
-      dock_node_health(&x->n, x->n.state, x->pacer_step, 0.0, d);
-    }
-  }
-  return ok;
 }
 
 /* A peer that reports FAILED ends the run at once (watch_peer_health). */

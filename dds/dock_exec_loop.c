@@ -15,11 +15,21 @@
 #include "dock_sd.h"
 #include "dock_scenario_text.h"
 
-static void unpin_writer(dock_exec_input *e)
+/* The bound participant's writer lapsed: every other participant with a writer of the topic
+ * now is written off (it was there beside the bound one, so it is no restart of it). */
+static void lapse_binding(dock_exec_input *e)
 {
   dds_instance_handle_t ih[64];
+  dock_participant_id in_role[64];
   dds_return_t k = dds_get_matched_publications(e->rd, ih, 64);
-  dock_pin_lost(&e->pin, ih, k < 0 ? 0 : k > 64 ? 64 : (int)k);
+  int n = 0;
+  for (int i = 0; i < k && i < 64; i++) {
+    dds_builtintopic_endpoint_t *ep = dds_get_matched_publication_data(e->rd, ih[i]);
+    if (ep == NULL) continue;
+    memcpy(in_role[n++].v, ep->participant_key.v, sizeof in_role[0].v);
+    dds_builtintopic_free_endpoint(ep);
+  }
+  dock_pin_lapsed(&e->pin, in_role, n);
 }
 
 static void poll_watches(dock_exec *x)
@@ -29,11 +39,11 @@ static void poll_watches(dock_exec *x)
     dock_exec_input *e = &x->in[i];
     if (!(e->decl.flags & (DOCK_IN_WATCH | DOCK_IN_LIVELINESS_ONLY))) continue;
     int ch = dock_watch_poll(&e->watch, grace);
-    /* the writer obeyed is not alive any more: the next one heard is obeyed (a restarted
-     * controller, before the old one's participant lease has run out) */
+    /* the writer obeyed is not alive any more: a participant proven in its role after this (a
+     * restarted controller, before the old one's participant lease has run out) may be bound */
     if ((e->decl.flags & DOCK_IN_ONE_WRITER) && e->pin.obeyed != 0 && e->watch.last_changed == e->pin.obeyed &&
         e->watch.last_changed_died)
-      unpin_writer(e);
+      lapse_binding(e);
     if (ch != 0 && x->c->on_watch) x->c->on_watch(x->self, x, e->decl.topic, ch, dock_watch_silence_ms(&e->watch));
   }
 }

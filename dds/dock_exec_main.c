@@ -209,7 +209,10 @@ static int run_exec(dock_exec *x, const dock_node_opts *opt)
   snprintf(detail, sizeof detail, "run over");
   if (x->c->finish) rc = x->c->finish(x->self, x, rc, detail, sizeof detail);
   registry_set(x, false);
-  for (int i = 0; i < x->n_in; i++) dock_pin_fini(&x->in[i].pin); /* the refused writers' memory */
+  for (int i = 0; i < x->n_in; i++) { /* the writers' memory, the samples kept */
+    dock_pin_fini(&x->in[i].pin);
+    dock_x_pending_free(&x->in[i]);
+  }
   return dock_node_finish(&x->n, rc, x->pacer_step, 0.0, detail);
 }
 

@@ -111,13 +111,18 @@ int dock_x_setup(dock_exec *x)
   if (rc == DOCK_OK && !x->c->owns_scenario) rc = get_scenario(x);
   if (rc != DOCK_OK) return rc;
   dock_sample_limits_from_params(&x->prm, x->n.opt.docking_id, &x->lim);
-  if (x->c->watch_peer_health) {
+  if ((rc = x->c->configure(x->self, x)) != DOCK_OK) return rc;
+  /* after configure, which may declare inputs: the health reader is made after every input's
+   * reader, so that a health sample vouches for them (dock_heard) */
+  bool bound_inputs = false; /* a DOCK_IN_ONE_WRITER input is bound by the health of its role */
+  for (int i = 0; i < x->n_in; i++) bound_inputs |= (x->in[i].decl.flags & DOCK_IN_ONE_WRITER) != 0;
+  if (x->c->watch_peer_health || bound_inputs) {
     x->rd_health = dock_node_reader(&x->n, DOCK_T_COMPONENT_HEALTH);
     if (x->rd_health < 0) return DOCK_ERR_IO;
     x->n.health_sender_ok = dock_x_health_sender_ok;
     x->n.health_ctx = x;
   }
-  if ((rc = x->c->configure(x->self, x)) != DOCK_OK) return rc;
+  dock_x_gate_on_bound_roles(x);
   for (int t = 0; t < DOCK_T_COUNT; t++)
     if (x->out[t] < 0) return DOCK_ERR_IO;
   if ((rc = start_gate(x)) != DOCK_OK) return rc;

@@ -37,7 +37,8 @@ int dock_watch_poll(dock_watch *w, int64_t grace_ns)
   if (dds_get_subscription_matched_status(w->rd, &m) != DDS_RETCODE_OK) return 0;
   if (l.alive_count_change != 0 || l.not_alive_count_change != 0) {
     w->last_changed = l.last_publication_handle;
-    w->last_changed_died = l.not_alive_count_change > 0;
+    /* to not alive, or unmatched while alive (its proxy removed): either way it stopped speaking */
+    w->last_changed_died = l.not_alive_count_change > 0 || l.alive_count_change < 0;
   }
   bool alive = m.current_count > 0 && (grace_ns > 0 || l.alive_count > 0);
   if (alive) {

@@ -27,7 +27,7 @@ typedef struct dock_watch {
   int64_t notalive_ns;        /**< [ns] since when the writer has been seen not alive (0: alive) */
   int losses;                 /**< [-] times declared lost */
   dds_instance_handle_t last_changed; /**< the writer whose liveliness changed last (0: none) */
-  bool last_changed_died;     /**< [-] and that change was to not alive */
+  bool last_changed_died;     /**< [-] and that change was to not alive, or an alive writer unmatched */
 } dock_watch;
 
 /** Watch @p rd (already a node reader); its liveliness and match changes wake @p n's waitset. */

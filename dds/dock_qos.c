@@ -40,7 +40,7 @@ static const dock_topic_info table[DOCK_T_COUNT] = {
                            "dock-latch-monitor", "dock-plant, dock-gnc, dock-recorder",
                            "64 deep: the verdicts of 64 steps wait for a reader that has not acknowledged them; one stalled longer loses the oldest (the recorder reports the gap). KEEP_ALL costs a quarter of lockstep's speed", true},
   [DOCK_T_COMPONENT_HEALTH] = {"ComponentHealth", &Docking_ComponentHealth_desc, "Docking::ComponentHealth", true,
-                               true, 8, 0, 2000, "every process", "dock-plant, dock-launch, dock-recorder",
+                               true, 8, 0, 2000, "every process", "dock-plant, dock-gnc, dock-launch, dock-recorder",
                                "the latest states of each component, also for a late joiner; 8 deep so that a spoofed sample cannot overwrite a real one", false},
   [DOCK_T_FAULT_REPORT] = {"FaultReport", &Docking_FaultReport_desc, "Docking::FaultReport", true, true, 1, 0, 0,
                            "dock-latch-monitor, dock-plant", "dock-gnc, dock-recorder",

@@ -89,54 +89,89 @@ static void test_flood_foreign_has_only_the_slack(void)
 
 /* ---- One writer ---- */
 
-/* The first writer heard is obeyed; a second is refused, said once, then only counted. */
-static void test_pin_first_writer_obeyed_second_refused(void)
+static dock_participant_id pp(unsigned char b)
+{
+  dock_participant_id id = {{0}};
+  id.v[15] = b;
+  return id;
+}
+
+/* No writer is obeyed before a participant is proven in the role, however early it speaks. */
+static void test_pin_unbound_obeys_no_writer(void)
 {
   dock_pin p = {0};
-  CU_ASSERT_EQUAL(dock_pin_judge(&p, 11, false), DOCK_PIN_OBEY_NEW);
-  CU_ASSERT_EQUAL(dock_pin_judge(&p, 11, true), DOCK_PIN_OBEY);
-  CU_ASSERT_EQUAL(dock_pin_judge(&p, 22, true), DOCK_PIN_REFUSE_NEW);
-  CU_ASSERT_EQUAL(dock_pin_judge(&p, 22, true), DOCK_PIN_REFUSE);
-  CU_ASSERT_TRUE(dock_pin_refused(&p, 22));
+  const dock_participant_id a = pp(1);
+  CU_ASSERT_EQUAL(dock_pin_judge(&p, 11, &a), DOCK_PIN_UNBOUND);
+  CU_ASSERT_EQUAL(dock_pin_offer(&p, &a, true), DOCK_BIND_FIRST);
+  CU_ASSERT_EQUAL(dock_pin_judge(&p, 11, &a), DOCK_PIN_OBEY_NEW);
+  CU_ASSERT_EQUAL(dock_pin_judge(&p, 11, &a), DOCK_PIN_OBEY);
   dock_pin_fini(&p);
 }
 
-/* A writer refused once is never obeyed, even when the obeyed one is no longer matched. */
-static void test_pin_refused_writer_never_obeyed_later(void)
+/* A writer of another participant is refused whether it spoke first or later; the bound
+ * participant's new writer (its proxy rebuilt after a forged dispose) is obeyed. */
+static void test_pin_only_the_bound_participant_is_obeyed(void)
 {
   dock_pin p = {0};
-  (void)dock_pin_judge(&p, 11, false);
-  CU_ASSERT_EQUAL(dock_pin_judge(&p, 22, true), DOCK_PIN_REFUSE_NEW);
-  CU_ASSERT_EQUAL(dock_pin_judge(&p, 22, false), DOCK_PIN_REFUSE); /* 11 unmatched: 22 still refused */
-  CU_ASSERT_EQUAL(dock_pin_judge(&p, 33, false), DOCK_PIN_OBEY_NEW); /* a new writer (a restart) */
+  const dock_participant_id a = pp(1), b = pp(2);
+  (void)dock_pin_offer(&p, &a, true);
+  CU_ASSERT_EQUAL(dock_pin_judge(&p, 22, &b), DOCK_PIN_REFUSE_NEW); /* a pre-start writer */
+  CU_ASSERT_EQUAL(dock_pin_judge(&p, 11, &a), DOCK_PIN_OBEY_NEW);
+  CU_ASSERT_EQUAL(dock_pin_judge(&p, 22, &b), DOCK_PIN_REFUSE);
+  dock_participant_id got;
+  CU_ASSERT_TRUE(dock_pin_lookup(&p, 22, &got) && memcmp(&got, &b, sizeof b) == 0);
+  CU_ASSERT_EQUAL(dock_pin_judge(&p, 33, &a), DOCK_PIN_OBEY_NEW); /* the same participant, rediscovered */
   dock_pin_fini(&p);
 }
 
-/* Losing the obeyed writer writes off every other writer matched then: none of them takes over. */
-static void test_pin_lost_writes_off_the_others(void)
+/* Another participant proving itself while the bound one holds the role is refused; once the
+ * bound one left the role, a successor (a restart) is bound, and its writer obeyed. */
+static void test_pin_successor_only_after_the_bound_left(void)
 {
   dock_pin p = {0};
-  (void)dock_pin_judge(&p, 11, false);
-  const dock_writer_id matched[] = {11, 44, 55};
-  dock_pin_lost(&p, matched, 3);
+  const dock_participant_id a = pp(1), c = pp(3);
+  (void)dock_pin_offer(&p, &a, true);
+  CU_ASSERT_EQUAL(dock_pin_offer(&p, &a, true), DOCK_BIND_SAME);
+  CU_ASSERT_EQUAL(dock_pin_offer(&p, &c, true), DOCK_BIND_CONFLICT);
+  CU_ASSERT_EQUAL(dock_pin_judge(&p, 44, &c), DOCK_PIN_REFUSE_NEW);
+  CU_ASSERT_EQUAL(dock_pin_offer(&p, &c, false), DOCK_BIND_SUCCESSOR);
+  CU_ASSERT_EQUAL(dock_pin_judge(&p, 44, &c), DOCK_PIN_OBEY);
+  CU_ASSERT_EQUAL(dock_pin_judge(&p, 11, &a), DOCK_PIN_REFUSE_NEW);
+  dock_pin_fini(&p);
+}
+
+/* A lapse writes off every other participant in the role then: none of them is ever bound;
+ * one that comes later may be (a restart); the bound one coming back ends the lapse. */
+static void test_pin_lapse_writes_off_the_others(void)
+{
+  dock_pin p = {0};
+  const dock_participant_id a = pp(1), b = pp(2), c = pp(3), d = pp(4);
+  (void)dock_pin_offer(&p, &a, true);
+  (void)dock_pin_judge(&p, 11, &a);
+  const dock_participant_id in_role[] = {a, b};
+  dock_pin_lapsed(&p, in_role, 2);
   CU_ASSERT_EQUAL(p.obeyed, 0);
-  CU_ASSERT_EQUAL(dock_pin_judge(&p, 44, false), DOCK_PIN_REFUSE);
-  CU_ASSERT_EQUAL(dock_pin_judge(&p, 55, false), DOCK_PIN_REFUSE);
-  CU_ASSERT_EQUAL(dock_pin_judge(&p, 66, false), DOCK_PIN_OBEY_NEW);
+  CU_ASSERT_EQUAL(dock_pin_offer(&p, &b, true), DOCK_BIND_WRITTEN_OFF);
+  CU_ASSERT_EQUAL(dock_pin_judge(&p, 11, &a), DOCK_PIN_OBEY); /* back: the lapse is over */
+  CU_ASSERT_EQUAL(dock_pin_offer(&p, &c, true), DOCK_BIND_CONFLICT);
+  dock_pin_lapsed(&p, in_role, 1);
+  CU_ASSERT_EQUAL(dock_pin_offer(&p, &d, true), DOCK_BIND_SUCCESSOR);
   dock_pin_fini(&p);
 }
 
-/* The memory of refused writers has no bound: 1000 hostile writers, none obeyed after a loss
- * (the ring of 8 it replaces forgot the ninth). */
+/* The memory of writers has no bound: 1000 hostile writers, each refused, none obeyed after a
+ * lapse (a ring of 8 forgot the ninth). */
 static void test_pin_memory_is_unbounded(void)
 {
   dock_pin p = {0};
-  (void)dock_pin_judge(&p, 1, false);
-  for (dock_writer_id w = 100; w < 1100; w++) CU_ASSERT_EQUAL(dock_pin_judge(&p, w, true), DOCK_PIN_REFUSE_NEW);
-  const dock_writer_id gone[] = {1};
-  dock_pin_lost(&p, gone, 1);
-  for (dock_writer_id w = 100; w < 1100; w++) CU_ASSERT_EQUAL(dock_pin_judge(&p, w, false), DOCK_PIN_REFUSE);
-  CU_ASSERT_EQUAL(p.n_refused, 1000);
+  const dock_participant_id a = pp(1), h = pp(9);
+  (void)dock_pin_offer(&p, &a, true);
+  for (dock_writer_id w = 100; w < 1100; w++) CU_ASSERT_EQUAL(dock_pin_judge(&p, w, &h), DOCK_PIN_REFUSE_NEW);
+  const dock_participant_id in_role[] = {a, h};
+  dock_pin_lapsed(&p, in_role, 2);
+  for (dock_writer_id w = 100; w < 1100; w++) CU_ASSERT_EQUAL(dock_pin_judge(&p, w, &h), DOCK_PIN_REFUSE);
+  CU_ASSERT_EQUAL(dock_pin_offer(&p, &h, false), DOCK_BIND_WRITTEN_OFF);
+  CU_ASSERT_EQUAL(p.n_seen, 1000);
   dock_pin_fini(&p);
 }
 
@@ -223,10 +258,11 @@ int main(void)
       {"flood ends after a quiet window", test_flood_ends_after_a_quiet_window},
       {"fast lockstep is no flood", test_flood_fast_lockstep_is_no_flood},
       {"another docking has only the slack", test_flood_foreign_has_only_the_slack},
-      {"first writer obeyed, second refused", test_pin_first_writer_obeyed_second_refused},
-      {"refused writer never obeyed later", test_pin_refused_writer_never_obeyed_later},
-      {"lost writer writes off the others", test_pin_lost_writes_off_the_others},
-      {"refusal memory is unbounded", test_pin_memory_is_unbounded},
+      {"no writer obeyed before a participant is proven", test_pin_unbound_obeys_no_writer},
+      {"only the bound participant's writers obeyed", test_pin_only_the_bound_participant_is_obeyed},
+      {"a successor bound only after the bound one left", test_pin_successor_only_after_the_bound_left},
+      {"a lapse writes off the others in the role", test_pin_lapse_writes_off_the_others},
+      {"writer memory is unbounded", test_pin_memory_is_unbounded},
       {"pacer silent after its timeouts", test_pacer_silent_after_its_timeouts},
       {"pacer vanished, back or left", test_pacer_vanished_back_or_left},
       {"pacer gone ignored before start, after end", test_pacer_gone_ignored_before_start_and_after_end},

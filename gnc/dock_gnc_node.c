@@ -180,9 +180,11 @@ static int configure(void *self, dock_exec *x)
   (void)dock_exec_output(x, DOCK_T_APPROACH_PLAN, false);
   if (g->guided) (void)dock_exec_output(x, DOCK_T_THRUST_COMMAND, true);
   const dock_input nav = {DOCK_T_RELNAV_SENSOR, DOCK_IN_PACER | DOCK_IN_REQUIRED, on_nav, NULL};
-  /* the monitor's status: never pushed out by another writer's copies (not pinned: the GNC
-   * watches no writer's liveliness, so a pin could not follow a restarted monitor) */
-  const dock_input status = {DOCK_T_LATCH_STATUS, DOCK_IN_REQUIRED | DOCK_IN_KEEP_ALL, on_status, dock_latch_check_status_any};
+  /* the monitor's status: only the participant proven as the monitor is obeyed, and no other
+   * writer's copies push its samples out; watched, so that a restarted monitor is bound once the
+   * old one's writer lapsed */
+  const unsigned status_flags = DOCK_IN_REQUIRED | DOCK_IN_KEEP_ALL | DOCK_IN_ONE_WRITER | DOCK_IN_WATCH;
+  const dock_input status = {DOCK_T_LATCH_STATUS, status_flags, on_status, dock_latch_check_status_any};
   const dock_input fault = {DOCK_T_FAULT_REPORT, 0, on_fault, NULL};
   int rc;
   if ((rc = dock_exec_input_add(x, &nav)) != DOCK_OK || (rc = dock_exec_input_add(x, &status)) != DOCK_OK ||

@@ -522,8 +522,9 @@ static int declare(void *self, dock_exec *x)
   plant_node *pn = self;
   /* One writer obeyed per topic, and a history with no depth: a refused writer's copies can never
    * push the obeyed writer's sample out before it is taken (a KEEP_LAST 8 reader lost the genuine
-   * answer to nine copies a step; every sample is taken each round, so memory stays bounded). A
-   * restarted monitor is a new writer, obeyed once the old one is lost, as a restarted controller. */
+   * answer to nine copies a step; every sample is taken each round, so memory stays bounded). The
+   * writers obeyed are those of the participant proven in the role (its RUNNING at the start gate);
+   * a restarted monitor or controller is bound once the old one's writer lapsed and it proved itself. */
   const unsigned one = DOCK_IN_WATCH | DOCK_IN_ONE_WRITER | DOCK_IN_KEEP_ALL;
   const dock_input act = {DOCK_T_ACTUATOR_COMMAND, DOCK_IN_REQUIRED | one, on_act, NULL};
   const dock_input thr = {DOCK_T_THRUST_COMMAND, one, on_thr, NULL};

@@ -576,7 +576,8 @@ static int declare(void *self, dock_exec *x)
   const unsigned all = DOCK_IN_KEEP_ALL | DOCK_IN_REQUIRED;
   const dock_input in[] = {
     {DOCK_T_PLANT_TRUTH, DOCK_IN_PACER | all, on_truth, dock_plant_check_truth_any},
-    {DOCK_T_LATCH_STATUS, all, on_status, dock_latch_check_status_any},
+    /* the verdict is the proven monitor's: another writer's statuses are refused, counted, reported */
+    {DOCK_T_LATCH_STATUS, all | DOCK_IN_ONE_WRITER | DOCK_IN_WATCH, on_status, dock_latch_check_status_any},
     {DOCK_T_FAULT_REPORT, all, on_fault, NULL},
     {DOCK_T_ACTUATOR_COMMAND, all, on_command, NULL}, /* every command the plant may apply is logged */
     {DOCK_T_SCENARIO_PARAMS, all, on_scenario, NULL},

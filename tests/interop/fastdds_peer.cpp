@@ -185,6 +185,8 @@ struct peer {
   Topic *topic(dock_topic_id id, TypeSupport ts)
   {
     const dock_topic_info *t = dock_topic_info_of(id);
+    /* one topic per name in a participant: a role that reads and writes it (ComponentHealth) reuses it */
+    if (TopicDescription *d = pp->lookup_topicdescription(t->name)) return dynamic_cast<Topic *>(d);
     ts.register_type(pp, t->type_name); /* the IDL's scoped name, "Docking::ProbeSensor" */
     return pp->create_topic(t->name, t->type_name, TOPIC_QOS_DEFAULT);
   }
@@ -402,7 +404,10 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
   DataReader *rnav = P.reader(DOCK_T_RELNAV_SENSOR, TypeSupport(new Docking::RelNavSensorPubSubType()));
   DataReader *rst = P.reader(DOCK_T_LATCH_STATUS, TypeSupport(new Docking::LatchStatusPubSubType()));
   DataReader *rf = P.reader(DOCK_T_FAULT_REPORT, TypeSupport(new Docking::FaultReportPubSubType()));
-  if (!I.wh || !wscn || !wplan || (guided && !wthr) || !rnav || !rst || !rf) {
+  /* the role's ComponentHealth reader (docs/roles.md): dock-gnc binds LatchStatus to the monitor
+   * proven there; this peer only holds the reader (KEEP_LAST: bounded) and obeys any monitor */
+  DataReader *rh = P.reader(DOCK_T_COMPONENT_HEALTH, TypeSupport(new Docking::ComponentHealthPubSubType()));
+  if (!I.wh || !wscn || !wplan || (guided && !wthr) || !rnav || !rst || !rf || !rh) {
     fprintf(stderr, "%s: cannot create the readers and writers\n", NAME);
     return 1;
   }
