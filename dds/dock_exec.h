@@ -25,9 +25,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 
-#include "dock_answer_gate.h"
 #include "dock_check.h"
-#include "dock_exec_core.h"
 #include "dock_fault.h"
 #include "dock_endpoints.h"
 #include "dock_gates.h"
@@ -41,12 +39,15 @@ extern "C" {
 #define DOCK_EXEC_DONE 1
 
 #define DOCK_EXEC_MAX_INPUTS DOCK_T_COUNT /* the recorder reads every topic */
+#define DOCK_EXEC_MAX_START_PEERS 8
 
+/** The executor of one component: opaque to it (its state is the framework's, dock_exec_impl.h);
+ * a component asks it through the calls below. */
 typedef struct dock_exec dock_exec;
 
 /**
  * A sample of one input, of this docking. @p refused is NULL when the sample passed its check;
- * otherwise it names why not (the framework has already counted it in rejected_inputs and
+ * otherwise it names why not (the framework has already counted it, dock_exec_rejected_inputs, and
  * logged it) and the handler decides what the refusal means (hold, repeat, cut).
  * @return DOCK_OK, or a failure status that ends the run.
  */
@@ -73,7 +74,7 @@ typedef struct dock_input {
   dock_sample_check_fn check;
 } dock_input;
 
-/** Why a run ended (dock_exec.end), for the component's finish. */
+/** Why a run ended (dock_exec_end), for the component's finish. */
 typedef enum dock_end {
   DOCK_END_NONE = 0,
   DOCK_END_DONE,          /**< the step said DOCK_EXEC_DONE */
@@ -91,7 +92,7 @@ typedef struct dock_component {
   size_t size;                      /**< [bytes] of its state, zeroed by the framework */
   bool owns_scenario;               /**< it publishes ScenarioParams (dock-gnc); the others wait for it */
   bool needs_plan;                  /**< it waits for the ApproachPlan of the scenario too */
-  bool watch_peer_health;           /**< a peer reporting FAILED ends its run; configure may name start peers */
+  bool watch_peer_health;           /**< a peer reporting FAILED ends its run; it may name start peers (dock_exec_set_start_peers) */
   /** Its state's defaults, before its flags are parsed. May be NULL (all zero). */
   void (*defaults)(void *self);
   /** Its own flag at argv[i]: slots consumed, 0 if not one of its own, -1 if bad (printed). May be NULL. */
@@ -107,64 +108,9 @@ typedef struct dock_component {
   int (*step)(void *self, dock_exec *x);
   /** A watched input's writer is lost (+1) or alive again (-1). May be NULL. */
   void (*on_watch)(void *self, dock_exec *x, dock_topic_id topic, int change, double silence_ms);
-  /** The end (dock_exec.end says which); may change @p rc; writes the DONE detail. May be NULL. */
+  /** The end (dock_exec_end says which); may change @p rc; writes the DONE detail. May be NULL. */
   int (*finish)(void *self, dock_exec *x, int rc, char *detail, size_t len);
 } dock_component;
-
-typedef struct dock_exec_input {
-  dock_input decl;
-  dds_entity_t rd;
-  dock_watch watch;
-  int64_t refused;                  /**< [-] samples its check refused */
-  dock_pin pin;                     /**< DOCK_IN_ONE_WRITER: the writer obeyed and those refused (dock_exec_core.h) */
-  dock_flood_window flood;          /**< the flood check's window (dock_exec_core.h) */
-  dock_history_allowance history;   /**< what a newly matched writer's history may bring, not counted as a flood */
-  int64_t foreign;                  /**< [-] samples refused as another writer's */
-} dock_exec_input;
-
-struct dock_exec {
-  dock_node n;
-  const dock_component *c;
-  void *self;
-  int argc;
-  char **argv;
-  dock_params prm;                  /**< the run's scenario, finalized */
-  uint64_t hash;                    /**< its ScenarioParams hash */
-  Docking_ApproachPlan plan;        /**< when needs_plan */
-  dock_sample_limits lim;           /**< what every received sample is checked against */
-  dock_exec_input in[DOCK_EXEC_MAX_INPUTS];
-  int n_in;
-  dds_entity_t out[DOCK_T_COUNT];   /**< writers, by topic */
-  bool out_required[DOCK_T_COUNT];
-  dds_entity_t rd_health;
-  dds_entity_t rd_plan;             /**< the ApproachPlan's reader (when needs_plan): GNC's witness */
-  int64_t spoofed_health;           /**< [-] ComponentHealth samples whose sender may not speak for their component */
-  Docking_ComponentId start_peers[8]; /**< peers that must report RUNNING before its start (configure) */
-  int n_start_peers;
-  int64_t wake_ns;                  /**< [ns] monotonic: the component wants its step by then (0: none) */
-  int64_t now_ns;                   /**< [ns] monotonic time of this round's start */
-  int64_t taken_ns;                 /**< [ns] monotonic time the sample being handled was taken */
-  int64_t source_ns;                /**< [ns] its source timestamp: the writer's middleware stamped it when written */
-  dds_instance_handle_t publication;/**< its writer (dds_get_matched_publication_data of its reader) */
-  dds_entity_t rd_scn;              /**< the ScenarioParams reader (not the owner's): watched for a republished scenario */
-  int64_t scenario_republished;     /**< [-] ScenarioParams seen again after the start, with the run's hash (a restarted dock-gnc) */
-  int64_t scenario_foreign;         /**< [-] ... with another hash: ignored, logged, in the health */
-  dock_pacer_watch pacer;           /**< the pacing input's first and newest sample, its writer's absence, the end */
-  bool pacer_disposed;              /**< a pacing sample said its instance disposed (pacer_ended once the reader is empty) */
-  bool inputs_left;                 /**< this round left samples in an input's reader (its share of the round was used up):
-                                         a component must not end on what it has taken while more waits */
-  int64_t pacer_step;               /**< [-] step of the newest pacing sample (-1: none) */
-  int64_t clock_step;               /**< [-] the node's control period: the pacer's step, or the plant's own */
-  dock_answer_gate gate;            /**< the pacing sample is answered only when its sender can hear us */
-  bool gate_on;                     /**< [-] the gate has answers to check (and has not given up) */
-  int64_t held_since_ns;            /**< [ns] monotonic: a pacing sample is held since (0: none is) */
-  int64_t pacer_held;               /**< [-] times a pacing sample was held (a rejoin) */
-  uint64_t foreign_seen[DOCK_T_COUNT]; /**< [-] another docking's samples of each topic judged so far */
-  dock_flood_window foreign_flood[DOCK_T_COUNT]; /**< their flood check */
-  dock_end end;
-  char running_detail[192];         /**< the RUNNING health detail (configure may set it) */
-  volatile int stop_requested;      /**< dock_exec_request_stop */
-};
 
 /** Parse argv, run @p c to its end, return the exit status (dock_exit.h). Blocks SIGINT and
  * SIGTERM in the calling thread and starts the process's signal thread once. */
@@ -184,10 +130,75 @@ dock_watch *dock_exec_watch(dock_exec *x, dock_topic_id topic);
 /** Write @p sample on the declared output @p topic; a failure is logged. @return DOCK_OK or DOCK_ERR_IO. */
 int dock_exec_write(dock_exec *x, dock_topic_id topic, const void *sample, int64_t step);
 
+/** The writer of a declared output (0 if none): to dispose its instance, wait for its acknowledgements. */
+dds_entity_t dock_exec_writer(const dock_exec *x, dock_topic_id topic);
+/** Publish one FaultReport on the declared FaultReport output (logged). @return DOCK_OK or DOCK_ERR_IO. */
+int dock_exec_publish_fault(dock_exec *x, Docking_FaultKind kind, Docking_ComponentId component, int64_t step, double t_s,
+                            bool active, bool contact_begun, double detect_ms, const char *detail);
+
+/* ---- What a component asks of its executor. The executor's state is its own (dock_exec_impl.h);
+ * these are plain calls, none of them a DDS call or an allocation, so the control step costs what
+ * it did when the nodes read the fields. ---- */
+
+/** The run's scenario, finalized (units: dock_params.h): its owner's flags, or ScenarioParams. */
+const dock_params *dock_exec_params(const dock_exec *x);
+/** [-] The ScenarioParams hash of the run. */
+uint64_t dock_exec_scenario_hash(const dock_exec *x);
+/** The scenario's owner (owns_scenario): the hash of the ScenarioParams it publishes, in configure. */
+void dock_exec_set_scenario_hash(dock_exec *x, uint64_t hash);
+/** The run's ApproachPlan (needs_plan; all zero otherwise). */
+const Docking_ApproachPlan *dock_exec_plan(const dock_exec *x);
+/** The common flags (dock_options.h): the docking id, the time mode, the timeouts [s], whether a
+ * --scenario or --set was given. */
+const dock_node_opts *dock_exec_options(const dock_exec *x);
+/** The scenario of this process's own --scenario/--set flags (the defaults without any), not the
+ * network's. @return DOCK_OK or a failure, @p err says why. */
+int dock_exec_own_scenario(const dock_exec *x, dock_params *p, dock_error *err);
+/** [N] This host's actuator limit, below the scenario's F_c_max (the plant, in configure): the
+ * run's parameters and the sample checks' bound on the commands take it, for this node only. */
+void dock_exec_lower_actuator_limit(dock_exec *x, double F_c_max_N);
+
+/** [ns] monotonic: when the sample being handled (in a dock_input_fn) was taken. */
+int64_t dock_exec_taken_ns(const dock_exec *x);
+/** [ns] its source timestamp: when the writer's middleware stamped it, written. */
+int64_t dock_exec_source_ns(const dock_exec *x);
+/** Its writer (for dds_get_matched_publication_data of its reader). */
+dds_instance_handle_t dock_exec_publication(const dock_exec *x);
+/** An input the component refused (the framework counts those its checks refuse): published with its health. */
+void dock_exec_count_rejected(dock_exec *x);
+/** [-] Inputs refused so far, by the framework's checks and the component. */
+int64_t dock_exec_rejected_inputs(const dock_exec *x);
+
+/** [ns] monotonic: the start of this round's step. */
+int64_t dock_exec_now_ns(const dock_exec *x);
+/** [ns] monotonic: the component wants its next step by then (0: no wake time). */
+void dock_exec_wake_at_ns(dock_exec *x, int64_t t_ns);
+/** [-] A component that is its own clock (no pacing input: the plant): the control period it is at;
+ * the flood checks count periods by it, and its last one is the step its end reports. */
+void dock_exec_set_clock_step(dock_exec *x, int64_t step);
+/** This round left samples in an input's reader (its share of the round was used up): a component
+ * must not end on what it has taken while more waits. */
+bool dock_exec_inputs_left(const dock_exec *x);
 /** The run is over for this component: the pacing instance was disposed and all of it taken. */
-static inline bool dock_exec_run_over(const dock_exec *x) { return x->pacer.ended; }
+bool dock_exec_run_over(const dock_exec *x);
 /** [ns] monotonic: since when the pacing input's writer is away (0: it is not). */
-static inline int64_t dock_exec_pacer_away_since_ns(const dock_exec *x) { return x->pacer.gone_ns; }
+int64_t dock_exec_pacer_away_since_ns(const dock_exec *x);
+/** This executor is to stop (a signal, or the composed process asked it). */
+bool dock_exec_stopping(const dock_exec *x);
+/** Why the run ended (in finish). */
+dock_end dock_exec_end(const dock_exec *x);
+
+/** The peers that must report RUNNING before its start (in declare or configure; watch_peer_health).
+ * @return DOCK_OK, or DOCK_ERR_BAD_PARAM for more than DOCK_EXEC_MAX_START_PEERS (none set). */
+int dock_exec_set_start_peers(dock_exec *x, const Docking_ComponentId *peers, int n);
+/** The detail of its RUNNING health (in configure), printf-style. */
+void dock_exec_set_running_detail(dock_exec *x, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/** One line of the node's log ("NAME: TEXT", dock_node_log), at info. */
+void dock_exec_log(const dock_exec *x, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/** One line of the node's log at @p level (dock_node_log_at). */
+void dock_exec_log_at(const dock_exec *x, dock_log_level level, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+/** Publish its health now (logged when the state changes): @p step [-], @p t_s [s]. */
+void dock_exec_health(dock_exec *x, Docking_HealthState state, int64_t step, double t_s, const char *detail);
 
 /** Ask a running executor to stop at its next round (from another thread of a composed process). */
 void dock_exec_request_stop(dock_exec *x);

@@ -1,16 +1,19 @@
 /**
  * @file dock_exec_impl.h
- * @brief Inside the executor (never included by a node): what its files share. The executor's life
- *        reads forward through them: dock_exec.c (the program: flags, signals, declarations, the
- *        run), dock_exec_start.c (scenario, plan, configure, start gate), dock_exec_loop.c (the
- *        round: wait, dispatch, watches, step), dock_exec_input.c (one input's samples: take,
- *        check, obey one writer, floods, health, scenario), and the pure decisions of
- *        dock_exec_core.h.
+ * @brief Inside the executor (no file outside dds/ includes it: scripts/check_framework.py): what
+ *        its files share. The executor's life reads forward through them: dock_exec_main.c (the
+ *        program: flags, signals, declarations, the run), dock_exec_access.c (what a component
+ *        asks of its executor), dock_exec_start.c (scenario, plan, configure, start gate),
+ *        dock_exec_loop.c (the round: wait, dispatch, watches, step), dock_exec_input.c (one
+ *        input's samples: take, check, obey one writer, floods, health, scenario), and the pure
+ *        decisions of dock_exec_core.h.
  */
 #ifndef DOCK_EXEC_IMPL_H
 #define DOCK_EXEC_IMPL_H
 
+#include "dock_answer_gate.h"
 #include "dock_exec.h"
+#include "dock_exec_core.h"
 
 
 #define MAX_REFUSAL_LOGS 10
@@ -29,6 +32,63 @@
  * sanitized build) would otherwise drain its whole backlog in one round. */
 #define DISPATCH_BUDGET_NS 20000000LL
 
+/* One declared input: its reader and what the executor keeps of it. */
+typedef struct dock_exec_input {
+  dock_input decl;
+  dds_entity_t rd;
+  dock_watch watch;
+  int64_t refused;                  /**< [-] samples its check refused */
+  dock_pin pin;                     /**< DOCK_IN_ONE_WRITER: the writer obeyed and those refused (dock_exec_core.h) */
+  dock_flood_window flood;          /**< the flood check's window (dock_exec_core.h) */
+  dock_history_allowance history;   /**< what a newly matched writer's history may bring, not counted as a flood */
+  int64_t foreign;                  /**< [-] samples refused as another writer's */
+} dock_exec_input;
+
+/* The executor's state, behind the calls of dock_exec.h (dock_exec_access.c): a component never
+ * reads it, so what the executor keeps can change without touching a node. */
+struct dock_exec {
+  dock_node n;
+  const dock_component *c;
+  void *self;
+  int argc;
+  char **argv;
+  dock_params prm;                  /**< the run's scenario, finalized */
+  uint64_t hash;                    /**< its ScenarioParams hash */
+  Docking_ApproachPlan plan;        /**< when needs_plan */
+  dock_sample_limits lim;           /**< what every received sample is checked against */
+  dock_exec_input in[DOCK_EXEC_MAX_INPUTS];
+  int n_in;
+  dds_entity_t out[DOCK_T_COUNT];   /**< writers, by topic */
+  bool out_required[DOCK_T_COUNT];
+  dds_entity_t rd_health;
+  dds_entity_t rd_plan;             /**< the ApproachPlan's reader (when needs_plan): GNC's witness */
+  int64_t spoofed_health;           /**< [-] ComponentHealth samples whose sender may not speak for their component */
+  Docking_ComponentId start_peers[DOCK_EXEC_MAX_START_PEERS]; /**< peers that must report RUNNING before its start */
+  int n_start_peers;
+  int64_t wake_ns;                  /**< [ns] monotonic: the component wants its step by then (0: none) */
+  int64_t now_ns;                   /**< [ns] monotonic time of this round's start */
+  int64_t taken_ns;                 /**< [ns] monotonic time the sample being handled was taken */
+  int64_t source_ns;                /**< [ns] its source timestamp: the writer's middleware stamped it when written */
+  dds_instance_handle_t publication;/**< its writer (dds_get_matched_publication_data of its reader) */
+  dds_entity_t rd_scn;              /**< the ScenarioParams reader (not the owner's): watched for a republished scenario */
+  int64_t scenario_republished;     /**< [-] ScenarioParams seen again after the start, with the run's hash (a restarted dock-gnc) */
+  int64_t scenario_foreign;         /**< [-] ... with another hash: ignored, logged, in the health */
+  dock_pacer_watch pacer;           /**< the pacing input's first and newest sample, its writer's absence, the end */
+  bool pacer_disposed;              /**< a pacing sample said its instance disposed (pacer_ended once the reader is empty) */
+  bool inputs_left;                 /**< this round left samples in an input's reader (its share of the round was used up):
+                                         a component must not end on what it has taken while more waits */
+  int64_t pacer_step;               /**< [-] step of the newest pacing sample (-1: none) */
+  int64_t clock_step;               /**< [-] the node's control period: the pacer's step, or the plant's own */
+  dock_answer_gate gate;            /**< the pacing sample is answered only when its sender can hear us */
+  bool gate_on;                     /**< [-] the gate has answers to check (and has not given up) */
+  int64_t held_since_ns;            /**< [ns] monotonic: a pacing sample is held since (0: none is) */
+  int64_t pacer_held;               /**< [-] times a pacing sample was held (a rejoin) */
+  uint64_t foreign_seen[DOCK_T_COUNT]; /**< [-] another docking's samples of each topic judged so far */
+  dock_flood_window foreign_flood[DOCK_T_COUNT]; /**< their flood check */
+  dock_end end;
+  char running_detail[192];         /**< the RUNNING health detail (configure may set it) */
+  volatile int stop_requested;      /**< dock_exec_request_stop */
+};
 
 /* dock_exec_start.c */
 int dock_x_setup(dock_exec *x);

@@ -210,7 +210,8 @@ static int run_exec(dock_exec *x, const dock_node_opts *opt)
   if (x->c->finish) rc = x->c->finish(x->self, x, rc, detail, sizeof detail);
   registry_set(x, false);
   for (int i = 0; i < x->n_in; i++) dock_pin_fini(&x->in[i].pin); /* the refused writers' memory */
-  return dock_node_finish(&x->n, rc, x->pacer_step, 0.0, detail);
+  /* the step its end reports: the newest pacing sample's, or the own clock's of a node without one (the plant) */
+  return dock_node_finish(&x->n, rc, dock_x_pacer_of(x) != NULL ? x->pacer_step : x->clock_step, 0.0, detail);
 }
 
 int dock_exec_main(const dock_component *c, int argc, char **argv)

@@ -66,18 +66,18 @@ static int publish_scenario(gnc_node *g, dock_exec *x)
   dock_error err = {{0}};
   bool refined = false;
   Docking_ApproachPlan p;
-  int rc = dock_gnc_scenario_and_plan(&x->prm, x->n.opt.docking_id, &g->scn, &p, &g->d, &refined, &err);
+  int rc = dock_gnc_scenario_and_plan(dock_exec_params(x), dock_exec_options(x)->docking_id, &g->scn, &p, &g->d, &refined, &err);
   if (rc != DOCK_OK) {
-    dock_node_log(&x->n, "%s", err.msg);
+    dock_exec_log(x, "%s", err.msg);
     return rc;
   }
-  x->hash = g->scn.hash;
+  dock_exec_set_scenario_hash(x, g->scn.hash);
   if ((rc = dock_exec_write(x, DOCK_T_SCENARIO_PARAMS, &g->scn, 0)) != DOCK_OK ||
       (rc = dock_exec_write(x, DOCK_T_APPROACH_PLAN, &p, 0)) != DOCK_OK)
     return rc;
-  dock_node_log(&x->n, "scenario %016llx published; plan: e_I = %.4g, U_cmd = %.6g m/s, U = %.17g m/s (%s)",
-                (unsigned long long)x->hash, g->d.e_I, g->d.U_cmd, g->d.U_planned,
-                x->prm.given[DOCK_DP_U] ? "scenario" : refined ? "planner, refined by simulation" : "planner");
+  dock_exec_log(x, "scenario %016llx published; plan: e_I = %.4g, U_cmd = %.6g m/s, U = %.17g m/s (%s)",
+                (unsigned long long)dock_exec_scenario_hash(x), g->d.e_I, g->d.U_cmd, g->d.U_planned,
+                dock_exec_params(x)->given[DOCK_DP_U] ? "scenario" : refined ? "planner, refined by simulation" : "planner");
   return DOCK_OK;
 }
 
@@ -89,7 +89,7 @@ static void log_verdict(gnc_node *g, dock_exec *x, const Docking_LatchStatus *s)
   const char *action = "hold";
   if (s->verdict == DOCK_LATCH_VERDICT_REBOUND || s->verdict == DOCK_LATCH_VERDICT_NO_CAPTURE) action = "back away";
   if (s->verdict == DOCK_LATCH_VERDICT_MODEL_LIMIT) action = "abort";
-  dock_node_log(&x->n, "verdict %s at step %lld: %s%s", s->verdict_name, (long long)s->step, action,
+  dock_exec_log(x, "verdict %s at step %lld: %s%s", s->verdict_name, (long long)s->step, action,
                 g->guided ? "" : " (coast approach: no thrust to command)");
 }
 
@@ -126,17 +126,17 @@ static int on_fault(void *self, dock_exec *x, const void *sample, const dock_err
   if (refused != NULL || !f->active) return DOCK_OK;
   if (f->kind != Docking_COMMAND_LOST && f->kind != Docking_SENSOR_LOST) return DOCK_OK;
   bool contact = f->contact_begun || (g->have_status && g->status.contacts > 0);
-  if (x->n.opt.time_mode == DOCK_TIME_LOCKSTEP) {
+  if (dock_exec_options(x)->time_mode == DOCK_TIME_LOCKSTEP) {
     /* lockstep: no period runs without its command, so simulated time stands still while the
      * controller is gone; there is nothing to abort from (a restarted one resumes the run) */
-    dock_node_log_at(&x->n, DOCK_LOG_WARNING, "fault %s at step %lld in lockstep: the plant waits for its answer; no abort",
+    dock_exec_log_at(x, DOCK_LOG_WARNING, "fault %s at step %lld in lockstep: the plant waits for its answer; no abort",
                   dock_fault_kind_name(f->kind), (long long)f->step);
   } else if (contact) {
-    dock_node_log_at(&x->n, DOCK_LOG_WARNING, "fault %s at step %lld after contact began: no abort (%s)", dock_fault_kind_name(f->kind),
+    dock_exec_log_at(x, DOCK_LOG_WARNING, "fault %s at step %lld after contact began: no abort (%s)", dock_fault_kind_name(f->kind),
                   (long long)f->step, g->guided ? "guidance goes on" : "coast approach");
   } else if (!g->abort_approach) {
     g->abort_approach = true;
-    dock_node_log_at(&x->n, DOCK_LOG_WARNING, "ABORT at step %lld: %s before contact; %s", (long long)(g->have_nav ? g->nav.step : f->step),
+    dock_exec_log_at(x, DOCK_LOG_WARNING, "ABORT at step %lld: %s before contact; %s", (long long)(g->have_nav ? g->nav.step : f->step),
                   dock_fault_kind_name(f->kind),
                   g->guided ? "guidance backs away (thrust away from the Target), then keeps station"
                             : "coast approach: no thrust to command, the Chaser drifts on with the probe unpowered");
@@ -157,16 +157,16 @@ static int command_thrust(gnc_node *g, dock_exec *x)
   if (g->abort_approach && in.latch == DOCK_GUIDANCE_LATCH_PENDING) in.latch = DOCK_GUIDANCE_LATCH_FAILED; /* back away */
   double F_thr = 0.0;
   if (dock_guidance_step(&g->gd, &in, &F_thr) != DOCK_OK) {
-    x->n.rejected_inputs++;
-    dock_node_log(&x->n, "step %lld: refused a RelNavSensor sample (NaN or infinite); thrust cut", (long long)g->nav.step);
+    dock_exec_count_rejected(x);
+    dock_exec_log(x, "step %lld: refused a RelNavSensor sample (NaN or infinite); thrust cut", (long long)g->nav.step);
     F_thr = 0.0;
   }
   if (g->gd.mode != g->mode_logged) {
-    dock_node_log(&x->n, "guidance %s -> %s at step %lld (gap %.4f m, u_rel %.4f m/s)", dock_guidance_mode_name(g->mode_logged),
+    dock_exec_log(x, "guidance %s -> %s at step %lld (gap %.4f m, u_rel %.4f m/s)", dock_guidance_mode_name(g->mode_logged),
                   dock_guidance_mode_name(g->gd.mode), (long long)g->nav.step, g->nav.gap, g->nav.u_rel);
     g->mode_logged = g->gd.mode;
   }
-  Docking_ThrustCommand c = {.docking_id = x->n.opt.docking_id, .step = g->nav.step, .t = g->nav.t, .F_thr = F_thr};
+  Docking_ThrustCommand c = {.docking_id = dock_exec_options(x)->docking_id, .step = g->nav.step, .t = g->nav.t, .F_thr = F_thr};
   g->thrust_step = g->nav.step;
   return dock_exec_write(x, DOCK_T_THRUST_COMMAND, &c, c.step);
 }
@@ -175,7 +175,7 @@ static int configure(void *self, dock_exec *x)
 {
   gnc_node *g = self;
   g->thrust_step = -1;
-  g->guided = x->prm.approach == DOCK_APPROACH_GUIDED;
+  g->guided = dock_exec_params(x)->approach == DOCK_APPROACH_GUIDED;
   (void)dock_exec_output(x, DOCK_T_SCENARIO_PARAMS, false);
   (void)dock_exec_output(x, DOCK_T_APPROACH_PLAN, false);
   if (g->guided) (void)dock_exec_output(x, DOCK_T_THRUST_COMMAND, true);
@@ -189,21 +189,21 @@ static int configure(void *self, dock_exec *x)
       (rc = dock_exec_input_add(x, &fault)) != DOCK_OK)
     return rc;
   for (int t = 0; t < DOCK_T_COUNT; t++)
-    if (x->out[t] < 0) return DOCK_ERR_IO;
+    if (dock_exec_writer(x, t) < 0) return DOCK_ERR_IO;
   if ((rc = publish_scenario(g, x)) != DOCK_OK) return rc;
   if (g->guided) {
     dock_error err = {{0}};
     dock_guidance_config cfg;
-    if ((rc = dock_guidance_config_from_params(&x->prm, g->d.U_planned, &cfg, &err)) != DOCK_OK ||
+    if ((rc = dock_guidance_config_from_params(dock_exec_params(x), g->d.U_planned, &cfg, &err)) != DOCK_OK ||
         (rc = dock_guidance_init(&g->gd, &cfg, &err)) != DOCK_OK) {
-      dock_node_log(&x->n, "%s", err.msg);
+      dock_exec_log(x, "%s", err.msg);
       return rc;
     }
     dock_guidance_reset(&g->gd);
     g->mode_logged = g->gd.mode;
   }
-  dock_node_health(&x->n, Docking_WAITING, 0, 0.0, "waiting for dock-plant");
-  snprintf(x->running_detail, sizeof x->running_detail, "plan published");
+  dock_exec_health(x, Docking_WAITING, 0, 0.0, "waiting for dock-plant");
+  dock_exec_set_running_detail(x, "plan published");
   return DOCK_OK;
 }
 

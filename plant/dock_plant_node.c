@@ -22,7 +22,6 @@
 
 #include "command_guard.h"
 #include "dock_check.h"
-#include "dock_cli.h"
 #include "dock_latch_msg.h"
 #include "dock_plant_msg.h"
 #include "dock_rt_stats.h"
@@ -77,11 +76,13 @@ static int64_t total_refused(const plant_node *pn)
 
 /* A command the guard refused; one its check refused was counted already by the executor. */
 static void log_refused(plant_node *pn, dock_exec *x, const char *topic, int64_t step, command_guard_verdict v,
-                        const dock_error *why, double held)
+                        const dock_error *why, const command_guard *g)
 {
-  if (why == NULL) x->n.rejected_inputs++;
+  if (why == NULL) dock_exec_count_rejected(x);
   if (pn->refusal_logs++ >= MAX_LOGS) return;
-  dock_node_log(&x->n, "step %lld: %s of step %lld rejected (%s%s%s); holding the last valid command, %g N%s",
+  double held = 0.0;
+  (void)command_guard_held(g, NULL, &held);
+  dock_exec_log(x, "step %lld: %s of step %lld rejected (%s%s%s); holding the last valid command, %g N%s",
                 (long long)pn->k, topic, (long long)step, command_guard_verdict_name(v), why ? ": " : "",
                 why ? why->msg : "", held, pn->refusal_logs == MAX_LOGS ? " (further ones only counted)" : "");
 }
@@ -94,12 +95,12 @@ static int on_act(void *self, dock_exec *x, const void *sample, const dock_error
   double applied = refused ? NAN : c->F_c_applied, issued = refused ? NAN : c->F_c_issued;
   command_guard_verdict v = command_guard_offer(&pn->act, pn->k_pub, c->step, applied, issued);
   if (v != COMMAND_GUARD_ACCEPTED) {
-    log_refused(pn, x, "ActuatorCommand", c->step, v, refused, pn->act.held_applied);
+    log_refused(pn, x, "ActuatorCommand", c->step, v, refused, &pn->act);
     return DOCK_OK;
   }
-  pn->last_act_ns = x->taken_ns;
+  pn->last_act_ns = dock_exec_taken_ns(x);
   int64_t pub = 0;
-  if (pn->realtime && command_guard_published_at(&pn->act, c->step, &pub)) dock_rt_stats_add_age(&pn->latency, x->taken_ns - pub);
+  if (pn->realtime && command_guard_published_at(&pn->act, c->step, &pub)) dock_rt_stats_add_age(&pn->latency, pn->last_act_ns - pub);
   return DOCK_OK;
 }
 
@@ -109,7 +110,7 @@ static int on_thr(void *self, dock_exec *x, const void *sample, const dock_error
   const Docking_ThrustCommand *c = sample;
   double f = refused ? NAN : c->F_thr;
   command_guard_verdict v = command_guard_offer(&pn->thr, pn->k_pub, c->step, f, f);
-  if (v != COMMAND_GUARD_ACCEPTED) log_refused(pn, x, "ThrustCommand", c->step, v, refused, pn->thr.held_applied);
+  if (v != COMMAND_GUARD_ACCEPTED) log_refused(pn, x, "ThrustCommand", c->step, v, refused, &pn->thr);
   return DOCK_OK;
 }
 
@@ -123,8 +124,9 @@ static const char *status_contradicts_plant(const plant_node *pn, const dock_exe
   if (s->latched && !captured) return "latched, but the plant has no capture";
   if (s->has_t_model_limit && !pn->model_limit) return "a model limit the plant never reached";
   if (!s->run_complete || s->step >= pn->k_last || pn->model_limit) return NULL;
-  const double dt = x->prm.dt_control, tol = 1e-9 * fmax(1.0, (double)s->step * dt);
-  if (captured && (double)(s->step + 1) * dt > pn->t_capture + x->prm.settle_time - tol) return NULL;
+  const dock_params *prm = dock_exec_params(x);
+  const double dt = prm->dt_control, tol = 1e-9 * fmax(1.0, (double)s->step * dt);
+  if (captured && (double)(s->step + 1) * dt > pn->t_capture + prm->settle_time - tol) return NULL;
   return "the run complete before its end";
 }
 
@@ -135,9 +137,9 @@ static int on_status(void *self, dock_exec *x, const void *sample, const dock_er
   if (refused != NULL || s->step > pn->k_pub) return DOCK_OK; /* a status can only follow its sample */
   const char *why = status_contradicts_plant(pn, x, s);
   if (why != NULL) {
-    x->n.rejected_inputs++;
+    dock_exec_count_rejected(x);
     if (pn->status_refusals++ < MAX_LOGS)
-      dock_node_log_at(&x->n, DOCK_LOG_WARNING, "LatchStatus of step %lld refused: %s (%s)", (long long)s->step, why,
+      dock_exec_log_at(x, DOCK_LOG_WARNING, "LatchStatus of step %lld refused: %s (%s)", (long long)s->step, why,
                        s->verdict_name);
     return DOCK_OK;
   }
@@ -163,16 +165,16 @@ static void on_watch(void *self, dock_exec *x, dock_topic_id topic, int change, 
   const dock_topic_info *t = dock_topic_info_of(topic);
   if (!pn->realtime && (act || thr)) {
     if (change > 0)
-      dock_node_log_at(&x->n, DOCK_LOG_WARNING, "%s lost at step %lld (%s not alive, %.1f ms after its last sample); lockstep: step %lld "
+      dock_exec_log_at(x, DOCK_LOG_WARNING, "%s lost at step %lld (%s not alive, %.1f ms after its last sample); lockstep: step %lld "
                     "waits for a restarted %s to answer it", t->name, (long long)pn->k, t->writers, silence_ms,
                     (long long)pn->k, t->writers);
     else
-      dock_node_log(&x->n, "%s from %s alive again at step %lld", t->name, t->writers, (long long)pn->k);
+      dock_exec_log(x, "%s from %s alive again at step %lld", t->name, t->writers, (long long)pn->k);
     return;
   }
   if (change < 0) {
     bool resume = pn->realtime && ((act && pn->act_lost) || (thr && pn->thr_lost));
-    dock_node_log(&x->n, "%s from %s alive again at step %lld%s", t->name, t->writers, (long long)pn->k,
+    dock_exec_log(x, "%s from %s alive again at step %lld%s", t->name, t->writers, (long long)pn->k,
                   resume ? ": fresh commands are applied again" : "");
     if (act) command_guard_writer_alive(&pn->act);
     if (thr) command_guard_writer_alive(&pn->thr);
@@ -190,16 +192,16 @@ static void on_watch(void *self, dock_exec *x, dock_topic_id topic, int change, 
     char d[200];
     snprintf(d, sizeof d, "SAFE: %s lost (%s not alive); zero actuator force from step %lld", t->name, t->writers,
              (long long)pn->safe_step);
-    dock_node_log_at(&x->n, DOCK_LOG_WARNING, "%s; zero force %.1f ms after the last command, loss detected after %.1f ms", d,
+    dock_exec_log_at(x, DOCK_LOG_WARNING, "%s; zero force %.1f ms after the last command, loss detected after %.1f ms", d,
                   pn->safe_after_ms, silence_ms);
-    dock_node_health(&x->n, Docking_RUNNING, pn->k, dock_plant_time(&pn->pl), d);
+    dock_exec_health(x, Docking_RUNNING, pn->k, dock_plant_time(&pn->pl), d);
   } else if (thr && !pn->thr_lost) {
     pn->thr_lost = true;
     command_guard_writer_lost(&pn->thr);
-    dock_node_log_at(&x->n, DOCK_LOG_WARNING, "SAFE: %s lost (%s not alive, %.1f ms after its last sample); zero thrust from step %lld",
+    dock_exec_log_at(x, DOCK_LOG_WARNING, "SAFE: %s lost (%s not alive, %.1f ms after its last sample); zero thrust from step %lld",
                   t->name, t->writers, silence_ms, (long long)pn->k);
   } else if (topic == DOCK_T_LATCH_STATUS) {
-    dock_node_log(&x->n, "%s lost at step %lld (%s not alive, %.1f ms after its last sample); %s", t->name,
+    dock_exec_log(x, "%s lost at step %lld (%s not alive, %.1f ms after its last sample); %s", t->name,
                   (long long)pn->k, t->writers, silence_ms, pn->realtime ? "running on" : "waiting for it to rejoin");
   }
 }
@@ -212,7 +214,7 @@ static int publish_sensors(plant_node *pn, dock_exec *x, bool with_sample)
 {
   const dock_plant *pl = &pn->pl;
   const int64_t k = pn->k;
-  uint32_t id = x->n.opt.docking_id;
+  uint32_t id = dock_exec_options(x)->docking_id;
   double t = dock_plant_time(pl);
   Docking_LatchEdge edges[Docking_MAX_OBS];
   uint32_t ne = 0;
@@ -241,7 +243,8 @@ static int publish_sensors(plant_node *pn, dock_exec *x, bool with_sample)
     Docking_RelNavSensor rn = {.docking_id = id, .step = k, .t = t};
     rn.gap = pl->x[DOCK_PX3] - pl->x[DOCK_PX2];
     rn.u_rel = dock_plant_u_rel(pl, pl->x);
-    rn.v_chaser = (x->prm.m1 * pl->x[DOCK_PV1] + x->prm.m2 * pl->x[DOCK_PV2]) / (x->prm.m1 + x->prm.m2);
+    const dock_params *prm = dock_exec_params(x);
+    rn.v_chaser = (prm->m1 * pl->x[DOCK_PV1] + prm->m2 * pl->x[DOCK_PV2]) / (prm->m1 + prm->m2);
     rc = dock_exec_write(x, DOCK_T_RELNAV_SENSOR, &rn, k);
   }
   return rc;
@@ -252,13 +255,13 @@ static int publish_truth(plant_node *pn, dock_exec *x, const dock_row *row, cons
   Docking_PlantTruth tr;
   memset(&tr, 0, sizeof tr);
   Docking_PlantEvent evs[Docking_MAX_EDGES];
-  tr.docking_id = x->n.opt.docking_id;
+  tr.docking_id = dock_exec_options(x)->docking_id;
   dock_conv_truth_from_row(row, &tr);
   uint32_t ne = 0;
   for (int i = 0; rep != NULL && i < rep->n_events && ne < Docking_MAX_EDGES; i++)
     dock_conv_event_to_sample(&rep->events[i], &evs[ne++]);
   tr.events = (dds_sequence_Docking_PlantEvent){._maximum = Docking_MAX_EDGES, ._length = ne, ._buffer = evs, ._release = false};
-  tr.rejected_commands = x->n.rejected_inputs + pn->pl.rejected_inputs; /* every input the plant refused */
+  tr.rejected_commands = dock_exec_rejected_inputs(x) + pn->pl.rejected_inputs; /* every input the plant refused */
   tr.last = last;
   return dock_exec_write(x, DOCK_T_PLANT_TRUTH, &tr, row->k);
 }
@@ -273,20 +276,22 @@ static void select_commands(plant_node *pn, dock_exec *x, int64_t now, command_g
   if (!pn->guided) *t = (command_guard_output){0};
   if (!pn->realtime) return;
   /* sample k-1 unanswered, whatever the reason (a lost controller too): the rows count the same */
-  if (pn->act.answered < pn->k - 1) pn->deadline_misses++;
+  if (pn->k > 0 && !command_guard_answered(&pn->act, pn->k - 1)) pn->deadline_misses++;
   if (a->source != COMMAND_GUARD_ZERO) {
     if (a->age_periods >= 2) pn->late_applied++;
     pn->zeroing = false;
     return;
   }
-  if (!pn->act_lost && pn->act.have_held) pn->zero_held++;
-  if (pn->zeroing || pn->act_lost || !pn->act.have_held) return;
+  int64_t held_step = -1;
+  const bool held = command_guard_held(&pn->act, &held_step, NULL);
+  if (!pn->act_lost && held) pn->zero_held++;
+  if (pn->zeroing || pn->act_lost || !held) return;
   pn->zeroing = true;
   pn->safe_step = pn->k;
   pn->safe_after_ms = (double)(now - pn->last_act_ns) * 1e-6;
   if (pn->zero_logs++ < MAX_LOGS)
-    dock_node_log_at(&x->n, DOCK_LOG_NOTICE, "step %lld: newest ActuatorCommand is of step %lld (%.1f ms old), beyond the bound of %d "
-                  "periods: refused, zero force (%.1f ms after it arrived)%s", (long long)pn->k, (long long)pn->act.held_step,
+    dock_exec_log_at(x, DOCK_LOG_NOTICE, "step %lld: newest ActuatorCommand is of step %lld (%.1f ms old), beyond the bound of %d "
+                  "periods: refused, zero force (%.1f ms after it arrived)%s", (long long)pn->k, (long long)held_step,
                   (double)a->age_ns * 1e-6, pn->max_age, pn->safe_after_ms, pn->zero_logs == MAX_LOGS ? " (further ones only counted)" : "");
 }
 
@@ -305,13 +310,15 @@ static int run_period(plant_node *pn, dock_exec *x, int64_t now)
   select_commands(pn, x, now, &a, &t);
   dock_row row;
   dock_row_from_plant(&pn->pl, pn->k, a.issued, a.applied, t.applied, &row);
-  row.cmd_step = a.source == COMMAND_GUARD_ZERO ? -1 : pn->act.held_step;
+  int64_t held_step = -1;
+  (void)command_guard_held(&pn->act, &held_step, NULL);
+  row.cmd_step = a.source == COMMAND_GUARD_ZERO ? -1 : held_step;
   if (is_last(pn)) return publish_truth(pn, x, &row, NULL, true) == DOCK_OK ? DOCK_EXEC_DONE : DOCK_ERR_IO;
   dock_plant_input in = {a.applied, t.applied};
   dock_error err = {{0}};
   int rc = dock_plant_step(&pn->pl, &in, &pn->rep, &err);
   if (rc != DOCK_OK) {
-    dock_node_log(&x->n, "dock_plant_step at step %lld failed: %s", (long long)pn->k, err.msg);
+    dock_exec_log(x, "dock_plant_step at step %lld failed: %s", (long long)pn->k, err.msg);
     return rc;
   }
   pn->have_rep = true;
@@ -346,8 +353,8 @@ static int step_lockstep(plant_node *pn, dock_exec *x)
   dock_topic_id topic;
   const char *missing = missing_input(pn, &topic);
   if (missing == NULL) {
-    pn->wait_since_ns = x->now_ns;
-    if (dock_node_stopping(&x->n)) return DOCK_ERR_STATE;
+    pn->wait_since_ns = dock_exec_now_ns(x);
+    if (dock_exec_stopping(x)) return DOCK_ERR_STATE;
     int rc = after_period(pn, x, run_period(pn, x, pn->k * pn->dt_ns));
     return rc == DOCK_OK ? publish_sensors(pn, x, true) : rc;
   }
@@ -356,12 +363,12 @@ static int step_lockstep(plant_node *pn, dock_exec *x)
   int64_t since = 0;
   /* a controller or GNC lost while running is waited for (on_watch: a restarted one answers); one that never came is a failure */
   if (topic != DOCK_T_LATCH_STATUS && w && !w->seen_alive && dock_writer_gone(dock_exec_reader(x, topic), &since)) {
-    dock_node_log(&x->n, "%s left before step %lld (no %s writer any more)", t->writers, (long long)pn->k, missing);
+    dock_exec_log(x, "%s left before step %lld (no %s writer any more)", t->writers, (long long)pn->k, missing);
     return DOCK_ERR_STATE;
   }
-  if ((double)(x->now_ns - pn->wait_since_ns) * 1e-9 > x->n.opt.step_timeout) {
-    dock_node_log(&x->n, "no %s for step %lld within %g s: %s stopped answering", missing, (long long)pn->k,
-                  x->n.opt.step_timeout, t->writers);
+  if ((double)(dock_exec_now_ns(x) - pn->wait_since_ns) * 1e-9 > dock_exec_options(x)->step_timeout) {
+    dock_exec_log(x, "no %s for step %lld within %g s: %s stopped answering", missing, (long long)pn->k,
+                  dock_exec_options(x)->step_timeout, t->writers);
     return DOCK_ERR_STATE;
   }
   return DOCK_OK;
@@ -381,7 +388,7 @@ static int step_realtime(plant_node *pn, dock_exec *x)
     now = dock_now_ns();
   }
   if (now < start) {
-    x->wake_ns = start - PRECISE_START_NS / 2;
+    dock_exec_wake_at_ns(x, start - PRECISE_START_NS / 2);
     return DOCK_OK;
   }
   /* More than a period late (the machine stalled us): the schedule slips instead of running the
@@ -397,14 +404,14 @@ static int step_realtime(plant_node *pn, dock_exec *x)
   int rc = publish_sensors(pn, x, true);
   if (rc != DOCK_OK) return rc;
   rc = after_period(pn, x, run_period(pn, x, dock_now_ns()));
-  x->wake_ns = pn->t0_ns + pn->k * pn->dt_ns;
+  dock_exec_wake_at_ns(x, pn->t0_ns + pn->k * pn->dt_ns);
   return rc;
 }
 
 static int step(void *self, dock_exec *x)
 {
   plant_node *pn = self;
-  x->clock_step = pn->k;
+  dock_exec_set_clock_step(x, pn->k);
   return pn->realtime ? step_realtime(pn, x) : step_lockstep(pn, x);
 }
 
@@ -451,14 +458,14 @@ static int own_limit(const plant_node *pn, dock_exec *x, double *lim, const char
     *from = "--actuator-limit";
     return DOCK_OK;
   }
-  if (!x->n.opt.scenario_given) {
+  if (!dock_exec_options(x)->scenario_given) {
     dock_params_defaults(&p);
     *lim = p.F_c_max;
     *from = "the parameter table's default";
     return DOCK_OK;
   }
-  if (dock_cli_load_scenario(x->argc, x->argv, &p, &err) != DOCK_OK) {
-    dock_node_log(&x->n, "%s", err.msg);
+  if (dock_exec_own_scenario(x, &p, &err) != DOCK_OK) {
+    dock_exec_log(x, "%s", err.msg);
     return DOCK_ERR_BAD_PARAM;
   }
   *lim = p.F_c_max;
@@ -468,23 +475,23 @@ static int own_limit(const plant_node *pn, dock_exec *x, double *lim, const char
 
 /* The run's F_c_max: the scenario's when it is this host's limit or lower (it may lower it for the
  * run), this host's limit when the scenario asks more. Before the plant and the guards are made
- * from x->prm, and the sample checks' bound follows. */
+ * from the run's parameters, and the sample checks' bound follows. */
 static int limit_actuator(plant_node *pn, dock_exec *x)
 {
   double own = 0.0;
   const char *from = NULL;
   int rc = own_limit(pn, x, &own, &from);
   if (rc != DOCK_OK) return rc;
-  if (!(x->prm.F_c_max > own)) {
-    if (x->prm.F_c_max < own)
-      dock_node_log(&x->n, "actuator limit %.17g N for this run (ScenarioParams lowers this plant's %.17g N, from %s)",
-                    x->prm.F_c_max, own, from);
+  const double asked = dock_exec_params(x)->F_c_max;
+  if (!(asked > own)) {
+    if (asked < own)
+      dock_exec_log(x, "actuator limit %.17g N for this run (ScenarioParams lowers this plant's %.17g N, from %s)", asked,
+                    own, from);
     return DOCK_OK;
   }
-  dock_node_log_at(&x->n, DOCK_LOG_WARNING, "warning: ScenarioParams asks F_c_max = %.17g N, above this plant's actuator limit "
-                   "%.17g N (from %s): the plant keeps its own, and refuses every command beyond it", x->prm.F_c_max, own, from);
-  x->prm.F_c_max = own;
-  dock_sample_limits_from_params(&x->prm, x->n.opt.docking_id, &x->lim);
+  dock_exec_log_at(x, DOCK_LOG_WARNING, "warning: ScenarioParams asks F_c_max = %.17g N, above this plant's actuator limit "
+                   "%.17g N (from %s): the plant keeps its own, and refuses every command beyond it", asked, own, from);
+  dock_exec_lower_actuator_limit(x, own);
   return DOCK_OK;
 }
 
@@ -493,27 +500,29 @@ static int init_guards(plant_node *pn, dock_exec *x)
   dock_error err = {{0}};
   /* the sample checks already bound every command by the scenario's limits; the guard's own
    * bound is the same, finite even when the scenario leaves F_c_max unlimited */
-  double f_lim = isfinite(x->prm.F_c_max) ? x->prm.F_c_max : DOCK_SAMPLE_MAX_ABS;
-  double t_lim = isfinite(x->prm.thrust_max) ? x->prm.thrust_max : DOCK_SAMPLE_MAX_ABS;
+  const dock_params *prm = dock_exec_params(x);
+  double f_lim = isfinite(prm->F_c_max) ? prm->F_c_max : DOCK_SAMPLE_MAX_ABS;
+  double t_lim = isfinite(prm->thrust_max) ? prm->thrust_max : DOCK_SAMPLE_MAX_ABS;
   command_guard_config a = {pn->max_age, pn->dt_ns, f_lim, pn->realtime};
   command_guard_config t = {pn->max_age, pn->dt_ns, t_lim, pn->realtime};
   int rc;
   if ((rc = command_guard_init(&pn->act, &a, &err)) != DOCK_OK || (rc = command_guard_init(&pn->thr, &t, &err)) != DOCK_OK)
-    dock_node_log(&x->n, "command guard: %s", err.msg);
+    dock_exec_log(x, "command guard: %s", err.msg);
   return rc;
 }
 
 static int init_plant(plant_node *pn, dock_exec *x)
 {
   dock_error err = {{0}};
-  int rc = dock_plant_init(&pn->pl, &x->prm, &err);
+  const dock_params *prm = dock_exec_params(x);
+  int rc = dock_plant_init(&pn->pl, prm, &err);
   double x0[DOCK_PLANT_NX];
   if (pn->guided)
-    dock_plant_initial_state_guided(&x->prm, x0);
+    dock_plant_initial_state_guided(prm, x0);
   else
-    dock_plant_initial_state_coast(&x->prm, x->plan.U_planned, x0);
+    dock_plant_initial_state_coast(prm, dock_exec_plan(x)->U_planned, x0);
   if (rc == DOCK_OK) rc = dock_plant_reset(&pn->pl, x0, &err);
-  if (rc != DOCK_OK) dock_node_log(&x->n, "%s", err.msg);
+  if (rc != DOCK_OK) dock_exec_log(x, "%s", err.msg);
   return rc;
 }
 
@@ -539,18 +548,17 @@ static int declare(void *self, dock_exec *x)
   (void)dock_exec_output(x, DOCK_T_FAULT_REPORT, false); /* INPUT_FLOOD */
   /* the start gate: every component RUNNING before step 0 */
   const Docking_ComponentId peers[] = {Docking_IMPEDANCE, Docking_LATCH_MONITOR, Docking_GNC, Docking_RECORDER};
-  x->n_start_peers = pn->need_recorder ? 4 : 3;
-  memcpy(x->start_peers, peers, sizeof peers);
-  return DOCK_OK;
+  return dock_exec_set_start_peers(x, peers, pn->need_recorder ? 4 : 3);
 }
 
 static int configure(void *self, dock_exec *x)
 {
   plant_node *pn = self;
-  pn->guided = x->prm.approach == DOCK_APPROACH_GUIDED;
-  pn->realtime = x->n.opt.time_mode == DOCK_TIME_REALTIME;
-  pn->dt_ns = (int64_t)llround(x->prm.dt_control * 1e9);
-  pn->k_last = dock_params_last_sample(&x->prm);
+  const dock_params *prm = dock_exec_params(x);
+  pn->guided = prm->approach == DOCK_APPROACH_GUIDED;
+  pn->realtime = dock_exec_options(x)->time_mode == DOCK_TIME_REALTIME;
+  pn->dt_ns = (int64_t)llround(prm->dt_control * 1e9);
+  pn->k_last = dock_params_last_sample(prm);
   pn->k_pub = -1;
   int rc;
   if ((rc = limit_actuator(pn, x)) != DOCK_OK || (rc = init_plant(pn, x)) != DOCK_OK || (rc = init_guards(pn, x)) != DOCK_OK)
@@ -560,11 +568,11 @@ static int configure(void *self, dock_exec *x)
     (void)dock_exec_output(x, DOCK_T_RELNAV_SENSOR, true);
   }
   if (dock_rt_stats_init(&pn->latency, pn->k_last + 2) != 0 || dock_rt_stats_init(&pn->jitter, pn->k_last + 2) != 0) {
-    dock_node_log(&x->n, "out of memory");
+    dock_exec_log(x, "out of memory");
     return DOCK_ERR_IO;
   }
-  snprintf(x->running_detail, sizeof x->running_detail, "%s, U = %.17g m/s, up to %lld steps of %g s",
-           pn->realtime ? "realtime" : "lockstep", x->plan.U_planned, (long long)pn->k_last, x->prm.dt_control);
+  dock_exec_set_running_detail(x, "%s, U = %.17g m/s, up to %lld steps of %g s", pn->realtime ? "realtime" : "lockstep",
+                               dock_exec_plan(x)->U_planned, (long long)pn->k_last, prm->dt_control);
   return DOCK_OK;
 }
 
@@ -574,7 +582,7 @@ static int start(void *self, dock_exec *x)
   pn->wait_since_ns = dock_now_ns();
   if (pn->realtime) {
     pn->t0_ns = dock_now_ns() + DDS_MSECS(20);
-    x->wake_ns = pn->t0_ns;
+    dock_exec_wake_at_ns(x, pn->t0_ns);
     return DOCK_OK;
   }
   return publish_sensors(pn, x, true);
@@ -584,10 +592,10 @@ static int start(void *self, dock_exec *x)
  * and wait until the readers have acknowledged everything. */
 static void end_run(dock_exec *x)
 {
-  Docking_ProbeSensor key = {.docking_id = x->n.opt.docking_id};
+  Docking_ProbeSensor key = {.docking_id = dock_exec_options(x)->docking_id};
   const dock_topic_id ts[] = {DOCK_T_PLANT_TRUTH, DOCK_T_LATCH_SENSOR, DOCK_T_PROBE_SENSOR, DOCK_T_RELNAV_SENSOR};
-  for (size_t i = 0; i < sizeof ts / sizeof ts[0]; i++) (void)dds_dispose(x->out[ts[i]], &key);
-  for (size_t i = 0; i < sizeof ts / sizeof ts[0]; i++) (void)dds_wait_for_acks(x->out[ts[i]], DDS_SECS(5));
+  for (size_t i = 0; i < sizeof ts / sizeof ts[0]; i++) (void)dds_dispose(dock_exec_writer(x, ts[i]), &key);
+  for (size_t i = 0; i < sizeof ts / sizeof ts[0]; i++) (void)dds_wait_for_acks(dock_exec_writer(x, ts[i]), DDS_SECS(5));
 }
 
 static double q_us(const dock_rt_stats *s, double q) { return (double)dock_rt_stats_age_quantile(s, q) * 1e-3; }
@@ -595,18 +603,18 @@ static double q_us(const dock_rt_stats *s, double q) { return (double)dock_rt_st
 static void report_realtime(const plant_node *pn, dock_exec *x)
 {
   const command_guard_counts *a = command_guard_counts_of(&pn->act);
-  dock_node_log(&x->n, "realtime: %lld periods of %g ms; latency sensor-to-command p50 %.1f us p99 %.1f us p99.9 %.1f us "
+  dock_exec_log(x, "realtime: %lld periods of %g ms; latency sensor-to-command p50 %.1f us p99 %.1f us p99.9 %.1f us "
                 "max %.1f us; deadline misses %lld; period-start jitter p50 %.1f us p99 %.1f us max %.1f us; "
                 "overruns %lld (schedule slipped %.1f ms)",
-                (long long)pn->k, x->prm.dt_control * 1e3, q_us(&pn->latency, 0.5), q_us(&pn->latency, 0.99),
+                (long long)pn->k, dock_exec_params(x)->dt_control * 1e3, q_us(&pn->latency, 0.5), q_us(&pn->latency, 0.99),
                 q_us(&pn->latency, 0.999), q_us(&pn->latency, 1.0), (long long)pn->deadline_misses, q_us(&pn->jitter, 0.5),
                 q_us(&pn->jitter, 0.99), q_us(&pn->jitter, 1.0), (long long)pn->overruns, (double)pn->slip_ns * 1e-6);
-  dock_node_log(&x->n, "commands: bound %d periods; %lld applied late within the bound, %lld refused as older than the "
+  dock_exec_log(x, "commands: bound %d periods; %lld applied late within the bound, %lld refused as older than the "
                 "bound, %lld periods at zero force for want of a fresh command, oldest applied %lld periods (%.3f ms, "
                 "bound %.3f ms); %lld refused on arrival (%lld value, %lld future, %lld duplicate, %lld stale)",
                 pn->max_age, (long long)pn->late_applied, (long long)pn->zero_held, (long long)a->periods_zero,
                 (long long)a->max_age_applied_periods, (double)a->max_age_applied_ns * 1e-6,
-                (pn->max_age + 1) * x->prm.dt_control * 1e3, (long long)total_refused(pn), (long long)a->refused_value,
+                (pn->max_age + 1) * dock_exec_params(x)->dt_control * 1e3, (long long)total_refused(pn), (long long)a->refused_value,
                 (long long)a->refused_future, (long long)a->refused_duplicate, (long long)a->refused_stale);
 }
 
@@ -618,11 +626,11 @@ static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)
     if (pn->realtime) report_realtime(pn, x);
   }
   snprintf(detail, len, "run over at step %lld (t = %.6f s), %lld rejected commands%s", (long long)pn->k,
-           (double)pn->k * x->prm.dt_control, (long long)(x->n.rejected_inputs + pn->pl.rejected_inputs),
+           (double)pn->k * dock_exec_params(x)->dt_control, (long long)(dock_exec_rejected_inputs(x) + pn->pl.rejected_inputs),
            pn->act_lost ? ", SAFE (zero force) since the controller was lost" : "");
   dock_rt_stats_fini(&pn->latency);
   dock_rt_stats_fini(&pn->jitter);
-  x->pacer_step = pn->k; /* the plant is its own clock: the step it ended at */
+  dock_exec_set_clock_step(x, pn->k); /* the plant is its own clock: the step it ended at */
   return rc;
 }
 

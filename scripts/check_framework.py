@@ -2,7 +2,9 @@
 """The framework (dds/) knows no component (issue 22): it includes only its own headers, common/'s,
 the IDL's and the system's; its CMake targets link only the IDL, common/, its own core and the
 middleware's libraries; no include circle among its modules (x.c and x.h are one module); no file
-over 600 lines. Prints each breach on one line; exit 1 if any.
+over 600 lines. And the executor's state is its own: no file outside dds/ includes its private
+headers (PRIVATE), a node asks the executor through dock_exec.h. Prints each breach on one line;
+exit 1 if any.
 Usage: check_framework.py SOURCE_DIR"""
 import os
 import re
@@ -12,10 +14,31 @@ ALLOWED_LINKS = {"dock_exec_core", "dock_idl", "dock_common", "CycloneDDS::ddsc"
                  "OpenSSL::Crypto", "PkgConfig::SYSTEMD", "PkgConfig::CUNIT", "PUBLIC", "PRIVATE", "INTERFACE"}
 GENERATED = {"docking.h", "dock_fault_topic.h"}  # idlc's output of idl/*.idl
 MAX_LINES = 600
+PRIVATE = {"dock_exec_impl.h"}  # the executor's own: what a node may ask is in dock_exec.h
+SOURCES = (".c", ".h", ".cc", ".cpp", ".hpp")
 
 
 def headers_in(folder):
     return {f for f in os.listdir(folder) if f.endswith(".h")} if os.path.isdir(folder) else set()
+
+
+def private_includes(src):
+    """Every file outside dds/ that includes one of the framework's private headers."""
+    bad = []
+    for root, dirs, files in os.walk(src):
+        # not dds/ itself; build trees and hidden folders hold no source of the project
+        top = os.path.abspath(root) == os.path.abspath(src)
+        dirs[:] = [d for d in dirs if not d.startswith((".", "build")) and not (top and d == "dds")]
+        for f in sorted(files):
+            if not f.endswith(SOURCES):
+                continue
+            path = os.path.join(root, f)
+            with open(path, encoding="utf-8", errors="replace") as h:
+                for inc in re.findall(r'^\s*#\s*include\s+[<"]([^">]+)[">]', h.read(), re.M):
+                    if os.path.basename(inc) in PRIVATE:
+                        bad.append("%s includes \"%s\": the executor's private header (a node uses dock_exec.h)"
+                                   % (os.path.relpath(path, src), inc))
+    return bad
 
 
 def main(src):
@@ -60,6 +83,7 @@ def main(src):
     for m in sorted(deps):
         if m not in state:
             visit(m, [m])
+    bad += private_includes(src)
     for b in bad:
         print(b)
     print("framework check: %d breach%s" % (len(bad), "" if len(bad) == 1 else "es"))

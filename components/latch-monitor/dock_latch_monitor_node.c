@@ -35,11 +35,11 @@ static void log_changes(mon_node *m, dock_exec *x)
   const dock_latch_summary *s = dock_latch_monitor_summary(&m->lm);
   if (s->contacts > m->contacts_logged) {
     m->contacts_logged = s->contacts;
-    dock_node_log(&x->n, "impact %d begins", s->contacts);
+    dock_exec_log(x, "impact %d begins", s->contacts);
   }
   if (s->latched && !m->latch_logged) {
     m->latch_logged = true;
-    dock_node_log(&x->n, "captured at t = %.9f s after %d impact(s)", s->t_latch, s->contacts_before_latch);
+    dock_exec_log(x, "captured at t = %.9f s after %d impact(s)", s->t_latch, s->contacts_before_latch);
   }
 }
 
@@ -50,8 +50,8 @@ static int observe_edges(mon_node *m, dock_exec *x, const Docking_LatchSensor *s
     dock_conv_obs_from_edge(&s->edges._buffer[i], &o);
     int rc = dock_latch_monitor_observe(&m->lm, &o);
     if (rc != DOCK_OK) {
-      x->n.rejected_inputs++;
-      dock_node_log(&x->n, "step %lld: refused latch observation %u (kind %d, t = %.9f s): %s", (long long)s->step, i,
+      dock_exec_count_rejected(x);
+      dock_exec_log(x, "step %lld: refused latch observation %u (kind %d, t = %.9f s): %s", (long long)s->step, i,
                     (int)o.kind, o.t, dock_status_name(rc));
       return rc;
     }
@@ -65,7 +65,7 @@ static int write_status(mon_node *m, dock_exec *x, const Docking_LatchSensor *s)
 {
   Docking_LatchStatus st;
   memset(&st, 0, sizeof st);
-  st.docking_id = x->n.opt.docking_id;
+  st.docking_id = dock_exec_options(x)->docking_id;
   st.step = s->step;
   st.t = s->t;
   dock_conv_status_from_summary(dock_latch_monitor_summary(&m->lm), &st);
@@ -91,7 +91,7 @@ static int on_latch(void *self, dock_exec *x, const void *sample, const dock_err
    * one's status is written again, in case the answer was lost with the match. */
   if (m->last_step >= 0 && s->step <= m->last_step) {
     if (m->replayed++ == 0)
-      dock_node_log_at(&x->n, DOCK_LOG_NOTICE, "LatchSensor of step %lld again (the plant's history replayed after a rematch): "
+      dock_exec_log_at(x, DOCK_LOG_NOTICE, "LatchSensor of step %lld again (the plant's history replayed after a rematch): "
                        "already observed, skipped", (long long)s->step);
     return s->step == m->last_step ? write_status(m, x, s) : DOCK_OK;
   }
@@ -106,10 +106,10 @@ static int on_latch(void *self, dock_exec *x, const void *sample, const dock_err
     if (w->lost) report_controller(m, x, 1, dock_watch_silence_ms(w));
   }
   /* dock_run's end test, on the monitor's own state after the sample */
-  m->complete = s->step >= m->k_last || dock_latch_monitor_run_complete(&m->lm, s->step, x->prm.dt_control);
+  m->complete = s->step >= m->k_last || dock_latch_monitor_run_complete(&m->lm, s->step, dock_exec_params(x)->dt_control);
   if (m->complete) {
     dock_latch_monitor_finish(&m->lm, m->t_last_sample);
-    dock_node_log(&x->n, "verdict %s at step %lld", dock_latch_verdict_name(dock_latch_monitor_summary(&m->lm)->verdict),
+    dock_exec_log(x, "verdict %s at step %lld", dock_latch_verdict_name(dock_latch_monitor_summary(&m->lm)->verdict),
                   (long long)s->step);
   }
   return write_status(m, x, s);
@@ -134,7 +134,7 @@ static void report_controller(mon_node *m, dock_exec *x, int change, double sile
 {
   const dock_latch_summary *s = dock_latch_monitor_summary(&m->lm);
   char d[200];
-  bool lockstep = x->n.opt.time_mode == DOCK_TIME_LOCKSTEP;
+  bool lockstep = dock_exec_options(x)->time_mode == DOCK_TIME_LOCKSTEP;
   if (change > 0 && lockstep)
     snprintf(d, sizeof d, "no live ActuatorCommand writer: lockstep, the plant waits for a restarted controller to "
                           "answer its step (simulated time stands still); GNC does not abort");
@@ -144,9 +144,9 @@ static void report_controller(mon_node *m, dock_exec *x, int change, double sile
   else
     snprintf(d, sizeof d, "ActuatorCommand writer alive again (%s)",
              lockstep ? "lockstep: it answers the step the plant waits for" : "real time: the plant obeys its fresh commands again");
-  (void)dock_fault_publish(&x->n, x->out[DOCK_T_FAULT_REPORT], Docking_COMMAND_LOST, Docking_IMPEDANCE, m->last_step,
-                           m->last_step >= 0 ? (double)m->last_step * x->prm.dt_control : 0.0, change > 0,
-                           s->contacts > 0, silence_ms, d);
+  (void)dock_exec_publish_fault(x, Docking_COMMAND_LOST, Docking_IMPEDANCE, m->last_step,
+                                m->last_step >= 0 ? (double)m->last_step * dock_exec_params(x)->dt_control : 0.0, change > 0,
+                                s->contacts > 0, silence_ms, d);
 }
 
 static int declare(void *self, dock_exec *x)
@@ -165,14 +165,14 @@ static int configure(void *self, dock_exec *x)
 {
   mon_node *m = self;
   dock_error err = {{0}};
-  int rc = dock_latch_monitor_init(&m->lm, x->prm.settle_time, &err);
+  int rc = dock_latch_monitor_init(&m->lm, dock_exec_params(x)->settle_time, &err);
   if (rc != DOCK_OK) {
-    dock_node_log(&x->n, "%s", err.msg);
+    dock_exec_log(x, "%s", err.msg);
     return rc;
   }
   m->last_step = -1;
-  m->k_last = dock_params_last_sample(&x->prm);
-  snprintf(x->running_detail, sizeof x->running_detail, "observing LatchSensor");
+  m->k_last = dock_params_last_sample(dock_exec_params(x));
+  dock_exec_set_running_detail(x, "observing LatchSensor");
   return DOCK_OK;
 }
 
@@ -181,7 +181,7 @@ static int step(void *self, dock_exec *x)
   mon_node *m = self;
   if (!dock_exec_run_over(x)) return DOCK_OK;
   if (!m->complete) {
-    dock_node_log(&x->n, "dock-plant ended the run at step %lld before the monitor's end", (long long)m->last_step);
+    dock_exec_log(x, "dock-plant ended the run at step %lld before the monitor's end", (long long)m->last_step);
     return DOCK_ERR_STATE;
   }
   return DOCK_EXEC_DONE;
@@ -190,7 +190,7 @@ static int step(void *self, dock_exec *x)
 static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)
 {
   mon_node *m = self;
-  if (rc == DOCK_OK) (void)dds_wait_for_acks(x->out[DOCK_T_LATCH_STATUS], DDS_SECS(2));
+  if (rc == DOCK_OK) (void)dds_wait_for_acks(dock_exec_writer(x, DOCK_T_LATCH_STATUS), DDS_SECS(2));
   snprintf(detail, len, "verdict %s", dock_latch_verdict_name(dock_latch_monitor_summary(&m->lm)->verdict));
   return rc;
 }

@@ -128,13 +128,13 @@ static int add_event(rec_node *r, const dock_plant_event *ev)
 /* The run this recording is of: the plant's PlantTruth writer and the scenario. */
 static void run_identity(rec_node *r, dock_exec *x, char *buf, size_t len)
 {
-  dds_builtintopic_endpoint_t *ep = dds_get_matched_publication_data(dock_exec_reader(x, DOCK_T_PLANT_TRUTH), x->publication);
+  dds_builtintopic_endpoint_t *ep = dds_get_matched_publication_data(dock_exec_reader(x, DOCK_T_PLANT_TRUTH), dock_exec_publication(x));
   char g[40] = "unknown";
   if (ep != NULL) {
     for (int i = 0; i < 16; i++) snprintf(g + 2 * i, 3, "%02x", ep->key.v[i]);
     dds_builtintopic_free_endpoint(ep);
   }
-  snprintf(buf, len, "%s %016llx", g, (unsigned long long)x->hash);
+  snprintf(buf, len, "%s %016llx", g, (unsigned long long)dock_exec_scenario_hash(x));
   (void)r;
 }
 
@@ -147,18 +147,18 @@ static int resume_file(rec_node *r, dock_exec *x)
   snprintf(w->tmp_path, sizeof w->tmp_path, "%s.tmp", w->path);
   /* a clean stop renamed it into place: it becomes the file being written again */
   if (strcmp(r->prev.path, w->tmp_path) != 0 && rename(r->prev.path, w->tmp_path) != 0) {
-    dock_node_log(&x->n, "%s: cannot resume it: %s", r->prev.path, strerror(errno));
+    dock_exec_log(x, "%s: cannot resume it: %s", r->prev.path, strerror(errno));
     return DOCK_ERR_IO;
   }
   dock_error err = {{0}};
   int rc = rec_disk_load(&r->disk, w->tmp_path, DOCK_TRAJECTORY_HEADER, &err);
   if (rc != DOCK_OK) {
-    dock_node_log(&x->n, "%s", err.msg);
+    dock_exec_log(x, "%s", err.msg);
     return rc;
   }
   w->fp = fopen(w->tmp_path, "a");
   if (w->fp == NULL) {
-    dock_node_log(&x->n, "%s: cannot append: %s", w->tmp_path, strerror(errno));
+    dock_exec_log(x, "%s: cannot append: %s", w->tmp_path, strerror(errno));
     return DOCK_ERR_IO;
   }
   r->resumed = true;
@@ -168,7 +168,7 @@ static int resume_file(rec_node *r, dock_exec *x)
   if (rx_log_load(&r->commands, lp) != DOCK_OK) return DOCK_ERR_IO;
   snprintf(lp, sizeof lp, "%s/truth_rx.csv", r->out_dir);
   if (rx_log_load(&r->truth_rx, lp) != DOCK_OK) return DOCK_ERR_IO;
-  dock_node_log(&x->n, "resuming the recording of this run (its predecessor %s): %lld rows on disk kept%s", r->prev.end,
+  dock_exec_log(x, "resuming the recording of this run (its predecessor %s): %lld rows on disk kept%s", r->prev.end,
                 (long long)r->disk.rows, r->disk.cut ? ", an unfinished last line cut" : "");
   return DOCK_OK;
 }
@@ -179,12 +179,12 @@ static int h5_create(rec_node *r, dock_exec *x)
   dock_error err = {{0}};
   static const size_t ini_len = sizeof ((Docking_ScenarioParams *)0)->ini;
   char *ini = malloc(ini_len);
-  int rc = ini != NULL ? dock_scenario_to_text(&x->prm, ini, ini_len, &err) : DOCK_ERR_IO;
-  h5_run_info info = {ini, x->hash, x->n.opt.docking_id};
+  int rc = ini != NULL ? dock_scenario_to_text(dock_exec_params(x), ini, ini_len, &err) : DOCK_ERR_IO;
+  h5_run_info info = {ini, dock_exec_scenario_hash(x), dock_exec_options(x)->docking_id};
   if (rc == DOCK_OK) rc = h5_record_create(&r->h5, r->out_dir, &info, &err);
   free(ini);
   if (rc != DOCK_OK) {
-    dock_node_log(&x->n, "%s", err.msg[0] ? err.msg : "out of memory");
+    dock_exec_log(x, "%s", err.msg[0] ? err.msg : "out of memory");
     return rc;
   }
   r->h5_attached = true;
@@ -200,7 +200,7 @@ static int h5_resume(rec_node *r, dock_exec *x)
   int rc = h5_record_reopen(&r->h5, r->out_dir, &err);
   if (rc == DOCK_ERR_BAD_INPUT) {
     /* a table that is not the type map's is no kill's damage: refused, never overwritten */
-    dock_node_log_at(&x->n, DOCK_LOG_ERR, "%s: not resumed, left as it is", err.msg);
+    dock_exec_log_at(x, DOCK_LOG_ERR, "%s: not resumed, left as it is", err.msg);
     return DOCK_ERR_BAD_PARAM;
   }
   if (rc == DOCK_OK) {
@@ -216,7 +216,7 @@ static int h5_resume(rec_node *r, dock_exec *x)
   bool kept = rename(from, to) == 0;
   snprintf(r->h5_note, sizeof r->h5_note, "the predecessor's recording.h5 could not be reopened (%s)%s; a new one begun: "
            "it has what the durable topics replayed and what came since", err.msg, kept ? ", kept as recording.h5.damaged" : "");
-  dock_node_log(&x->n, "%s", r->h5_note);
+  dock_exec_log(x, "%s", r->h5_note);
   return h5_create(r, x);
 }
 
@@ -226,7 +226,7 @@ static bool find_own_unfinished(rec_node *r, dock_exec *x, const char *id)
   DIR *d = opendir(r->runs_dir);
   if (d == NULL) return false;
   char tail[32];
-  snprintf(tail, sizeof tail, "-dock%u", (unsigned)x->n.opt.docking_id);
+  snprintf(tail, sizeof tail, "-dock%u", (unsigned)dock_exec_options(x)->docking_id);
   bool found = false;
   for (struct dirent *e; !found && (e = readdir(d)) != NULL;) {
     size_t n = strlen(e->d_name), t = strlen(tail);
@@ -252,34 +252,34 @@ static int choose_run_dir_at(rec_node *r, dock_exec *x, const char *id, long lon
   /* a durable history that does not begin at step 0 (the durability service kept less): no
    * step-0 stamp to name the folder by; the run's unfinished folder is found by its recording.run */
   if (step > 0 && id != NULL && find_own_unfinished(r, x, id)) {
-    dock_node_log(&x->n, "PlantTruth began at step %lld here: resuming %s, the unfinished recording of this run", (long long)step,
+    dock_exec_log(x, "PlantTruth began at step %lld here: resuming %s, the unfinished recording of this run", (long long)step,
                   r->out_dir);
     return DOCK_OK;
   }
-  if (dock_run_dir_name(src_ns, (unsigned)x->n.opt.docking_id, name, sizeof name) != DOCK_OK ||
+  if (dock_run_dir_name(src_ns, (unsigned)dock_exec_options(x)->docking_id, name, sizeof name) != DOCK_OK ||
       (size_t)snprintf(r->dir_buf, sizeof r->dir_buf, "%s/%s", r->runs_dir, name) >= sizeof r->dir_buf) {
-    dock_node_log(&x->n, "%s: cannot name the run's folder in it", r->runs_dir);
+    dock_exec_log(x, "%s: cannot name the run's folder in it", r->runs_dir);
     return DOCK_ERR_IO;
   }
   r->out_dir = r->dir_buf;
-  if (step > 0) dock_node_log(&x->n, "PlantTruth began at step %lld here: the folder is named by that row's stamp", (long long)step);
+  if (step > 0) dock_exec_log(x, "PlantTruth began at step %lld here: the folder is named by that row's stamp", (long long)step);
   int rc = dock_run_dir_create(r->out_dir, &err);
   r->prev.path[0] = r->prev.run[0] = '\0';
   if (rc == DOCK_OK) return DOCK_OK;
   if (rc != DOCK_ERR_STATE) {
-    dock_node_log(&x->n, "%s", err.msg);
+    dock_exec_log(x, "%s", err.msg);
     return rc;
   }
   char what[200];
   if (dock_run_dir_check(r->out_dir, what, sizeof what) == DOCK_RUN_DIR_FINISHED) {
-    dock_node_log_at(&x->n, DOCK_LOG_ERR, "%s exists and holds %s: refused, never overwritten", r->out_dir, what);
+    dock_exec_log_at(x, DOCK_LOG_ERR, "%s exists and holds %s: refused, never overwritten", r->out_dir, what);
     return DOCK_ERR_STATE;
   }
   rec_prev_find(r->out_dir, &r->prev); /* this run's unfinished recording (decide resumes it) or another's (refused there) */
   if (r->prev.run[0] == '\0') {
     /* no recording.run, which a recorder writes first of all: another recorder's folder made this
      * very millisecond (the same name), or a stray one; never shared */
-    dock_node_log_at(&x->n, DOCK_LOG_ERR, "%s exists and names no run (no recording.run): refused, never overwritten",
+    dock_exec_log_at(x, DOCK_LOG_ERR, "%s exists and names no run (no recording.run): refused, never overwritten",
                      r->out_dir);
     return DOCK_ERR_STATE;
   }
@@ -288,7 +288,7 @@ static int choose_run_dir_at(rec_node *r, dock_exec *x, const char *id, long lon
 
 static int choose_run_dir(rec_node *r, dock_exec *x, const char *id)
 {
-  return choose_run_dir_at(r, x, id, (long long)x->source_ns, r->first_rx);
+  return choose_run_dir_at(r, x, id, (long long)dock_exec_source_ns(x), r->first_rx);
 }
 
 /* The first row: resume the predecessor's recording of this run, or start afresh. */
@@ -305,28 +305,28 @@ static int decide(rec_node *r, dock_exec *x)
   rec_decision d = rec_decide(&r->prev, id);
   if (d == REC_REFUSE) {
     /* never overwritten: another run's recording stays as it is, and this recorder ends */
-    dock_node_log_at(&x->n, DOCK_LOG_ERR, "%s holds the unfinished recording of another run (%s; this one %s): refused, "
+    dock_exec_log_at(x, DOCK_LOG_ERR, "%s holds the unfinished recording of another run (%s; this one %s): refused, "
                      "never overwritten; give another --out", r->out_dir, r->prev.run, id);
     return DOCK_ERR_STATE;
   }
   if (d == REC_RESUME) {
-    dock_node_log(&x->n, "recording into %s (resumed)", r->out_dir);
+    dock_exec_log(x, "recording into %s (resumed)", r->out_dir);
     int rc = resume_file(r, x);
     return rc == DOCK_OK ? h5_resume(r, x) : rc;
   }
   if (d == REC_FRESH_REPLACED)
-    dock_node_log(&x->n, "%s is no recording (no recording.run: a killed dock-sim's?): replaced", r->prev.path);
-  dock_node_log(&x->n, "recording into %s", r->out_dir);
+    dock_exec_log(x, "%s is no recording (no recording.run: a killed dock-sim's?): replaced", r->prev.path);
+  dock_exec_log(x, "recording into %s", r->out_dir);
   /* recording.run first: a folder with a trajectory is always one a restarted recorder can attribute */
   char line[160];
   snprintf(line, sizeof line, "%s\n", id);
   snprintf(path, sizeof path, "%s/recording.run", r->out_dir);
   if (dock_write_file_atomic(path, line, &err) != DOCK_OK) {
-    dock_node_log(&x->n, "%s", err.msg);
+    dock_exec_log(x, "%s", err.msg);
     return DOCK_ERR_IO;
   }
   if (dock_trajectory_open(&r->traj, r->out_dir, &err) != DOCK_OK) {
-    dock_node_log(&x->n, "%s", err.msg);
+    dock_exec_log(x, "%s", err.msg);
     return DOCK_ERR_IO;
   }
   r->traj_open = true;
@@ -337,16 +337,17 @@ static int decide(rec_node *r, dock_exec *x)
 /* The GUID of the writer of the sample being handled, as 32 hex digits (looked up once per writer). */
 static const char *writer_guid(rec_node *r, dock_exec *x, dock_topic_id topic)
 {
+  const dds_instance_handle_t wr = dock_exec_publication(x);
   for (int i = 0; i < r->n_guids; i++)
-    if (r->guid_of[i] == x->publication) return r->guid_hex[i];
-  int slot = r->n_guids < 16 ? r->n_guids++ : (int)(x->publication % 16);
+    if (r->guid_of[i] == wr) return r->guid_hex[i];
+  int slot = r->n_guids < 16 ? r->n_guids++ : (int)(wr % 16);
   char *g = r->guid_hex[slot];
   snprintf(g, 33, "unknown");
-  dds_builtintopic_endpoint_t *ep = dds_get_matched_publication_data(dock_exec_reader(x, topic), x->publication);
+  dds_builtintopic_endpoint_t *ep = dds_get_matched_publication_data(dock_exec_reader(x, topic), wr);
   if (ep != NULL) {
     for (int i = 0; i < 16; i++) snprintf(g + 2 * i, 3, "%02x", ep->key.v[i]);
     dds_builtintopic_free_endpoint(ep);
-    r->guid_of[slot] = x->publication; /* an unknown writer is looked up again */
+    r->guid_of[slot] = wr; /* an unknown writer is looked up again */
   }
   return g;
 }
@@ -357,7 +358,7 @@ static int record(rec_node *r, dock_exec *x, dock_topic_id topic, const void *sa
   if (!r->record[topic]) return DOCK_OK;
   struct timespec now;
   clock_gettime(CLOCK_REALTIME, &now);
-  h5_rx rx = {x->source_ns, (int64_t)now.tv_sec * 1000000000 + now.tv_nsec, x->taken_ns, {0}, refused != NULL};
+  h5_rx rx = {dock_exec_source_ns(x), (int64_t)now.tv_sec * 1000000000 + now.tv_nsec, dock_exec_taken_ns(x), {0}, refused != NULL};
   snprintf(rx.writer_guid, sizeof rx.writer_guid, "%s", writer_guid(r, x, topic));
   /* a refused sample is recorded (marked) but never moves the sequence: its step may be anything a
    * hostile peer sent (INT64_MAX overflowed step + 1 in the sanitizer build) */
@@ -365,7 +366,7 @@ static int record(rec_node *r, dock_exec *x, dock_topic_id topic, const void *sa
   else r->seq[topic].received++;
   dock_error err = {{0}};
   if (h5_record_add(&r->h5, topic, sample, &rx, &err) != DOCK_OK) {
-    dock_node_log(&x->n, "%s", err.msg);
+    dock_exec_log(x, "%s", err.msg);
     rec_end_as(&r->end, "recorder_error", "%s", err.msg);
     return DOCK_ERR_IO;
   }
@@ -413,40 +414,40 @@ static int on_truth(void *self, dock_exec *x, const void *sample, const dock_err
   }
   if (s->step < r->next_step) return DOCK_OK; /* a duplicate */
   if (s->step != r->next_step)
-    dock_node_log(&r->x->n, "PlantTruth of step %lld arrived where step %lld was due: %lld rows missing, recorded as a gap",
+    dock_exec_log(r->x, "PlantTruth of step %lld arrived where step %lld was due: %lld rows missing, recorded as a gap",
                   (long long)s->step, (long long)r->next_step, (long long)(s->step - r->next_step));
   rec_gaps_see(&r->g_truth, s->step);
   dock_row row;
   dock_conv_row_from_truth(s, &row);
-  dock_loads_add(&r->loads, &row, x->prm.l_t); /* from every row, the predecessor's too (replayed) */
+  dock_loads_add(&r->loads, &row, dock_exec_params(x)->l_t); /* from every row, the predecessor's too (replayed) */
   bool on_disk = r->resumed && s->step < r->disk.rows;
   if (on_disk) {
     /* already written by the predecessor: the same run must give the same bytes */
     char line[512];
     int n = dock_trajectory_format_row(&row, line, sizeof line);
     if (n < 0 || rec_disk_verify(&r->disk, s->step, line, (size_t)n) != DOCK_OK) {
-      dock_node_log(&x->n, "row %lld on disk differs from the PlantTruth received: not this run's file; left as it is",
+      dock_exec_log(x, "row %lld on disk differs from the PlantTruth received: not this run's file; left as it is",
                     (long long)s->step);
       rec_end_as(&r->end, "recorder_error", "row %lld on disk differs from the PlantTruth received", (long long)s->step);
       return DOCK_ERR_STATE;
     }
     r->verified++;
   } else {
-    if (rx_log_add(&r->truth_rx, "%lld,%lld,%lld", (long long)s->step, (long long)r->x->taken_ns,
-                   (long long)r->x->source_ns) != DOCK_OK)
+    if (rx_log_add(&r->truth_rx, "%lld,%lld,%lld", (long long)s->step, (long long)dock_exec_taken_ns(r->x),
+                   (long long)dock_exec_source_ns(r->x)) != DOCK_OK)
       return DOCK_ERR_IO;
     r->appended++;
   }
   /* flushed as it comes: a crash of anything, this process included, loses no received row */
   if (!on_disk && (dock_trajectory_write(&r->traj, &row, &err) != DOCK_OK || fflush(r->traj.fp) != 0)) {
-    dock_node_log(&r->x->n, "%s", err.msg[0] ? err.msg : "trajectory.csv.tmp: write failed");
+    dock_exec_log(r->x, "%s", err.msg[0] ? err.msg : "trajectory.csv.tmp: write failed");
     return DOCK_ERR_IO;
   }
   for (uint32_t i = 0; i < s->events._length; i++) {
     dock_plant_event ev;
     dock_conv_event_from_sample(&s->events._buffer[i], &ev);
     if (add_event(r, &ev) != DOCK_OK) {
-      dock_node_log(&r->x->n, "out of memory");
+      dock_exec_log(r->x, "out of memory");
       return DOCK_ERR_IO;
     }
   }
@@ -474,9 +475,9 @@ static int on_fault(void *self, dock_exec *x, const void *sample, const dock_err
   cJSON_AddBoolToObject(o, "contact_begun", f->contact_begun);
   cJSON_AddNumberToObject(o, "detect_ms", f->detect_ms);
   cJSON_AddStringToObject(o, "detail", f->detail);
-  cJSON_AddNumberToObject(o, "rx_ns", (double)x->taken_ns); /* [ns] CLOCK_MONOTONIC, when it arrived here */
+  cJSON_AddNumberToObject(o, "rx_ns", (double)dock_exec_taken_ns(x)); /* [ns] CLOCK_MONOTONIC, when it arrived here */
   cJSON_AddItemToArray(r->faults, o);
-  dock_node_log(&x->n, "recorded fault %s %s (%s)", dock_fault_kind_name(f->kind), f->active ? "raised" : "cleared",
+  dock_exec_log(x, "recorded fault %s %s (%s)", dock_fault_kind_name(f->kind), f->active ? "raised" : "cleared",
                 dock_component_name((Docking_ComponentId)f->component));
   return DOCK_OK;
 }
@@ -489,7 +490,7 @@ static int on_command(void *self, dock_exec *x, const void *sample, const dock_e
   int rc = record(r, x, DOCK_T_ACTUATOR_COMMAND, sample, refused);
   if (rc != DOCK_OK || refused != NULL) return rc;
   return rx_log_add(&r->commands, "%lld,%.17g,%.17g,%lld,%lld", (long long)c->step, c->F_c_issued, c->F_c_applied,
-                    (long long)x->taken_ns, (long long)x->source_ns);
+                    (long long)dock_exec_taken_ns(x), (long long)dock_exec_source_ns(x));
 }
 
 static int on_status(void *self, dock_exec *x, const void *sample, const dock_error *refused)
@@ -595,7 +596,7 @@ static int declare(void *self, dock_exec *x)
   for (size_t i = 0; i < sizeof in / sizeof in[0]; i++) listed[in[i].topic] = true;
   for (int t = 0; t < DOCK_T_COUNT; t++)
     if (!listed[t]) {
-      dock_node_log_at(&x->n, DOCK_LOG_ERR, "topic %s of the QoS table has no input in the recorder", dock_topic_info_of((dock_topic_id)t)->name);
+      dock_exec_log_at(x, DOCK_LOG_ERR, "topic %s of the QoS table has no input in the recorder", dock_topic_info_of((dock_topic_id)t)->name);
       return DOCK_ERR_STATE;
     }
   for (size_t i = 0; i < sizeof in / sizeof in[0]; i++) {
@@ -606,7 +607,7 @@ static int declare(void *self, dock_exec *x)
   }
   dock_error err = {{0}};
   if (h5_record_init(&r->h5, r->record, &err) != DOCK_OK) {
-    dock_node_log(&x->n, "%s", err.msg);
+    dock_exec_log(x, "%s", err.msg);
     return DOCK_ERR_IO;
   }
   if (rx_log_init(&r->commands, "step,F_c_issued,F_c_applied,rx_ns,src_ns") != DOCK_OK ||
@@ -620,41 +621,41 @@ static int configure(void *self, dock_exec *x)
   rec_node *r = self;
   dock_error err = {{0}};
   int rc;
-  dock_node_log(&x->n, "got ScenarioParams %016llx and ApproachPlan (U = %.17g m/s)", (unsigned long long)x->hash,
-                x->plan.U_planned);
+  dock_exec_log(x, "got ScenarioParams %016llx and ApproachPlan (U = %.17g m/s)", (unsigned long long)dock_exec_scenario_hash(x),
+                dock_exec_plan(x)->U_planned);
   /* the folder must be writable before the start, as when the file was opened here; with --runs
    * the folder of runs (the run's own is made at the first row, named by its step 0) */
   if ((rc = dock_make_dir(r->runs_dir != NULL ? r->runs_dir : r->out_dir, &err)) != DOCK_OK) {
-    dock_node_log(&x->n, "%s", err.msg);
+    dock_exec_log(x, "%s", err.msg);
     return rc;
   }
   if (r->runs_dir != NULL) {
-    dock_node_log(&x->n, "the run's folder will be made in %s, named by the start of the run", r->runs_dir);
+    dock_exec_log(x, "the run's folder will be made in %s, named by the start of the run", r->runs_dir);
   } else {
     /* the file is opened at the first row: a predecessor's recording of the same run is resumed */
     rec_prev_find(r->out_dir, &r->prev);
     /* a recording that would be resumed (it names a run) whose recording.h5 has a table that is not
      * the type map's (rank, columns) is never appended to: refused before the run (exit 2) */
     if (r->prev.run[0] != '\0' && h5_record_check(r->out_dir, r->record, &err) != DOCK_OK) {
-      dock_node_log_at(&x->n, DOCK_LOG_ERR, "%s: refused, never overwritten; give another --out", err.msg);
+      dock_exec_log_at(x, DOCK_LOG_ERR, "%s: refused, never overwritten; give another --out", err.msg);
       return DOCK_ERR_BAD_PARAM;
     }
     char hash[20];
-    snprintf(hash, sizeof hash, "%016llx", (unsigned long long)x->hash);
+    snprintf(hash, sizeof hash, "%016llx", (unsigned long long)dock_exec_scenario_hash(x));
     if (rec_prev_other_scenario(&r->prev, hash)) {
-      dock_node_log_at(&x->n, DOCK_LOG_ERR, "--out %s holds the unfinished recording of another scenario (%s, this one %s): "
+      dock_exec_log_at(x, DOCK_LOG_ERR, "--out %s holds the unfinished recording of another scenario (%s, this one %s): "
                        "refused, never overwritten; give another --out", r->out_dir, strchr(r->prev.run, ' ') + 1, hash);
       return DOCK_ERR_BAD_PARAM;
     }
     if (r->prev.path[0] != '\0')
-      dock_node_log(&x->n, "found a recording that did not end (%s, %s): resumed at the first row if it is this run's",
+      dock_exec_log(x, "found a recording that did not end (%s, %s): resumed at the first row if it is this run's",
                     r->prev.path, r->prev.end);
   }
   /* a guided approach has a ThrustCommand writer from step 0: matched (and heard from) before the
    * start like the other commands, or its first commands are lost to a VOLATILE reader */
-  if (x->prm.approach == DOCK_APPROACH_GUIDED && r->record[DOCK_T_THRUST_COMMAND])
+  if (dock_exec_params(x)->approach == DOCK_APPROACH_GUIDED && r->record[DOCK_T_THRUST_COMMAND])
     dock_exec_require_input(x, DOCK_T_THRUST_COMMAND);
-  snprintf(x->running_detail, sizeof x->running_detail, "recording");
+  dock_exec_set_running_detail(x, "recording");
   return DOCK_OK;
 }
 
@@ -696,12 +697,12 @@ static bool last_answers_pending(rec_node *r, dock_exec *x)
 static int step(void *self, dock_exec *x)
 {
   rec_node *r = self;
-  if (r->have_last && r->have_final && !x->inputs_left && !last_answers_pending(r, x)) {
+  if (r->have_last && r->have_final && !dock_exec_inputs_left(x) && !last_answers_pending(r, x)) {
     rec_end_as(&r->end, "complete", "last row and final LatchStatus received");
     return DOCK_EXEC_DONE;
   }
   if (dock_exec_run_over(x) && !r->have_last) {
-    dock_node_log(&x->n, "dock-plant left before the last row (after step %lld)", (long long)r->next_step - 1);
+    dock_exec_log(x, "dock-plant left before the last row (after step %lld)", (long long)r->next_step - 1);
     rec_end_as(&r->end, "plant_lost", "dock-plant left before the last row (after step %lld)", (long long)r->next_step - 1);
     return DOCK_ERR_STATE;
   }
@@ -712,7 +713,7 @@ static int step(void *self, dock_exec *x)
 static void end_reason(rec_node *r, dock_exec *x)
 {
   long long last = (long long)r->next_step - 1;
-  switch (x->end) {
+  switch (dock_exec_end(x)) {
     case DOCK_END_PACER_GONE: rec_end_as(&r->end, "plant_lost", "dock-plant left before the last row (after step %lld)", last); break;
     case DOCK_END_STOPPED:
       /* stopped while the plant was already away (a dock-launch stopping the run because the plant
@@ -725,9 +726,9 @@ static void end_reason(rec_node *r, dock_exec *x)
       break;
     case DOCK_END_PACER_SILENT:
       if (r->have_last)
-        rec_end_as(&r->end, "monitor_lost", "the last row came but no final LatchStatus within %g s", x->n.opt.step_timeout);
+        rec_end_as(&r->end, "monitor_lost", "the last row came but no final LatchStatus within %g s", dock_exec_options(x)->step_timeout);
       else
-        rec_end_as(&r->end, "plant_silent", "no PlantTruth for %g s after step %lld", x->n.opt.step_timeout, last);
+        rec_end_as(&r->end, "plant_silent", "no PlantTruth for %g s after step %lld", dock_exec_options(x)->step_timeout, last);
       break;
     default: rec_end_as(&r->end, "recorder_error", "the recorder could not go on"); break;
   }
@@ -812,8 +813,8 @@ static int write_files(rec_node *r)
     dock_conv_summary_from_status(&r->final, &res.summary);
   else if (r->have_status)
     dock_conv_summary_from_status(&r->newest, &res.summary);
-  res.U = r->x->plan.U_planned;
-  res.U_planned = !r->x->prm.given[DOCK_DP_U];
+  res.U = dock_exec_plan(r->x)->U_planned;
+  res.U_planned = !dock_exec_params(r->x)->given[DOCK_DP_U];
   res.samples = r->next_step;
   res.t_end = r->t_end;
   res.rejected_commands = r->rejected;
@@ -821,7 +822,7 @@ static int write_files(rec_node *r)
   res.loads = r->loads;
   r->traj_open = false;
   int rc = DOCK_OK;
-  if (r->h5_attached && (rc = h5_record_close(&r->h5, &err)) != DOCK_OK) dock_node_log(&r->x->n, "%s", err.msg);
+  if (r->h5_attached && (rc = h5_record_close(&r->h5, &err)) != DOCK_OK) dock_exec_log(r->x, "%s", err.msg);
   r->h5_written = r->h5_attached && rc == DOCK_OK;
   r->h5_attached = false;
   cJSON *rec = recording_json(r, complete);
@@ -834,16 +835,16 @@ static int write_files(rec_node *r)
   char *text = cJSON_Print(rec);
   if (dock_trajectory_close(&r->traj, &err) != DOCK_OK || rx_log_write(&r->commands, r->out_dir, "commands.csv", &err) != DOCK_OK ||
       rx_log_write(&r->truth_rx, r->out_dir, "truth_rx.csv", &err) != DOCK_OK ||
-      dock_summary_write(r->out_dir, &r->x->prm, &res, r->events, r->n_events, extra, &err) != DOCK_OK ||
+      dock_summary_write(r->out_dir, dock_exec_params(r->x), &res, r->events, r->n_events, extra, &err) != DOCK_OK ||
       text == NULL || dock_write_file_atomic(path, text, &err) != DOCK_OK) {
-    dock_node_log(&r->x->n, "%s", err.msg[0] ? err.msg : "out of memory");
+    dock_exec_log(r->x, "%s", err.msg[0] ? err.msg : "out of memory");
     rc = DOCK_ERR_IO;
   }
   free(text);
   cJSON_Delete(rec);
   cJSON_Delete(extra);
   if (rc != DOCK_OK) return rc;
-  dock_node_log(&r->x->n, "wrote %s/trajectory.csv (%lld rows%s), summary.json and recording.json: %s, run end %s%s%s",
+  dock_exec_log(r->x, "wrote %s/trajectory.csv (%lld rows%s), summary.json and recording.json: %s, run end %s%s%s",
                 r->out_dir, (long long)(r->disk.rows + r->appended), r->resumed ? ", resumed" : "", dock_latch_verdict_name(res.summary.verdict), r->end.how,
                 r->have_final ? "" : " (verdict not final)",
                 r->g_truth.missing || r->g_status.missing ? ", with gaps" : "");
@@ -865,17 +866,17 @@ static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)
       clock_gettime(CLOCK_REALTIME, &now);
       have_dir = choose_run_dir_at(r, x, NULL, (long long)now.tv_sec * 1000000000LL + now.tv_nsec, 0) == DOCK_OK &&
                  r->prev.path[0] == '\0' && r->prev.run[0] == '\0';
-      if (have_dir) dock_node_log(&x->n, "no row received: the empty recording goes into %s", r->out_dir);
+      if (have_dir) dock_exec_log(x, "no row received: the empty recording goes into %s", r->out_dir);
     }
     if (!have_dir)
-      dock_node_log(&x->n, "no row received and no folder of its own for the recording: nothing written");
+      dock_exec_log(x, "no row received and no folder of its own for the recording: nothing written");
     else if (r->prev.path[0] != '\0')
-      dock_node_log(&x->n, "no row received: %s left as it was", r->prev.path);
+      dock_exec_log(x, "no row received: %s left as it was", r->prev.path);
     else if (dock_trajectory_open(&r->traj, r->out_dir, &err) == DOCK_OK) {
       r->traj_open = true;
       if (h5_create(r, x) != DOCK_OK && rc == DOCK_OK) rc = DOCK_ERR_IO; /* logged */
     } else
-      dock_node_log(&x->n, "%s", err.msg);
+      dock_exec_log(x, "%s", err.msg);
   }
   if (r->traj_open && r->recording) {
     int wr = write_files(r);

@@ -174,6 +174,13 @@ bool command_guard_safe(const command_guard *g)
   return g->safe;
 }
 
+bool command_guard_held(const command_guard *g, int64_t *step, double *applied)
+{
+  if (step != NULL) *step = g->held_step;
+  if (applied != NULL) *applied = g->held_applied;
+  return g->have_held;
+}
+
 const command_guard_counts *command_guard_counts_of(const command_guard *g)
 {
   return &g->counts;

@@ -142,6 +142,12 @@ void command_guard_writer_alive(command_guard *g);
 /** The publication time of sensor sample @p step, if it is still in the ring (any int64 step is safe). */
 bool command_guard_published_at(const command_guard *g, int64_t step, int64_t *pub_ns);
 bool command_guard_safe(const command_guard *g);
+/**
+ * The valid command held (the newest accepted, until writer_alive() drops it after a loss), applied
+ * or not: @p step gets its step [-] and @p applied its applied value [N], -1 and 0 when none is
+ * held; either may be NULL. @return whether one is held.
+ */
+bool command_guard_held(const command_guard *g, int64_t *step, double *applied);
 const command_guard_counts *command_guard_counts_of(const command_guard *g);
 const char *command_guard_verdict_name(command_guard_verdict v);
 const char *command_guard_source_name(command_guard_source s);

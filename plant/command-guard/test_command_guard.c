@@ -327,6 +327,30 @@ static void test_accepted_replaces_held(void)
   CU_ASSERT_EQUAL(o.issued, 21.0);
 }
 
+/* What the plant reads of the held command (its log, its rows' cmd_step): the newest accepted one,
+ * its applied value (not the issued one), kept through a VALUE refusal, none after a loss in real time. */
+static void test_held_is_the_newest_accepted(void)
+{
+  command_guard g;
+  make(&g, true);
+  int64_t step = 99;
+  double applied = 99.0;
+  CU_ASSERT_FALSE(command_guard_held(&g, &step, &applied));
+  CU_ASSERT_EQUAL(step, -1);
+  CU_ASSERT_EQUAL(applied, 0.0);
+  sense_up_to(&g, 3);
+  CU_ASSERT_FATAL(command_guard_offer(&g, 3, 2, 10.0, 11.0) == COMMAND_GUARD_ACCEPTED);
+  CU_ASSERT_EQUAL(command_guard_offer(&g, 3, 3, 1e9, 1e9), COMMAND_GUARD_REFUSED_VALUE);
+  CU_ASSERT(command_guard_held(&g, &step, &applied));
+  CU_ASSERT_EQUAL(step, 2);
+  CU_ASSERT_EQUAL(applied, 10.0);
+  CU_ASSERT(command_guard_held(&g, NULL, NULL));
+  command_guard_writer_lost(&g);
+  command_guard_writer_alive(&g);
+  CU_ASSERT_FALSE(command_guard_held(&g, &step, NULL));
+  CU_ASSERT_EQUAL(step, -1);
+}
+
 /* Rule 5: refusals between two periods change nothing applied. */
 static void test_refusals_change_nothing_applied(void)
 {
@@ -740,6 +764,7 @@ int main(void)
                                      T(test_non_finite_refused),
                                      T(test_value_refusal_answers_and_holds_last_valid),
                                      T(test_accepted_replaces_held),
+                                     T(test_held_is_the_newest_accepted),
                                      T(test_refusals_change_nothing_applied),
                                      T(test_answered_means_step_or_later),
                                      T(test_age_exactly_max_age_applied),

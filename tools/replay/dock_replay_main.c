@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "dock_answer_gate.h"
 #include "dock_cli.h"
 #include "dock_fault.h"
 #include "dock_gnc_node.h"
