@@ -39,7 +39,7 @@ extern "C" {
 #define DOCK_EXEC_DONE 1
 
 #define DOCK_EXEC_MAX_INPUTS DOCK_T_COUNT /* the recorder reads every topic */
-#define DOCK_EXEC_MAX_START_PEERS 8
+#define DOCK_EXEC_MAX_START_PEERS 8 /* [-] the stack's other components, with room to spare */
 
 /** The executor of one component: opaque to it (its state is the framework's, dock_exec_impl.h);
  * a component asks it through the calls below. */
