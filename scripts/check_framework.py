@@ -26,9 +26,9 @@ def private_includes(src):
     """Every file outside dds/ that includes one of the framework's private headers."""
     bad = []
     for root, dirs, files in os.walk(src):
-        # not dds/ itself; build trees and hidden folders hold no source of the project
+        # not dds/ itself; build trees, hidden folders and fetched packages hold no source of the project
         top = os.path.abspath(root) == os.path.abspath(src)
-        dirs[:] = [d for d in dirs if not d.startswith((".", "build")) and not (top and d == "dds")]
+        dirs[:] = [d for d in dirs if not d.startswith((".", "build")) and d != "node_modules" and not (top and d == "dds")]
         for f in sorted(files):
             if not f.endswith(SOURCES):
                 continue
