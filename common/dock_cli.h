@@ -8,8 +8,6 @@
 #ifndef DOCK_CLI_H
 #define DOCK_CLI_H
 
-#include <getopt.h>
-
 #include "dock_exit.h"
 #include "dock_opt.h"
 #include "dock_params.h"
@@ -41,47 +39,6 @@ int dock_cli_scenario_given(const dock_cli_scenario *s);
  * @return DOCK_OK or a negative status with @p err set.
  */
 int dock_cli_scenario_load(const dock_cli_scenario *s, dock_params *p, dock_error *err);
-
-/* ---- The argv scanners below are the getopt front end the dds/ side still uses (dock_node.c):
- * they go once it declares its flags in dock_opt tables (docs/framework.md, "Options"). */
-
-/**
- * How many argv slots the scenario flag at argv[i] takes (2), or 0 if argv[i] is not one.
- * Programs call this in their own option loop to skip scenario flags.
- */
-int dock_cli_scenario_flag_width(int argc, char **argv, int i);
-
-/**
- * Build the scenario from argv: defaults (case F), the --scenario file, the --set overrides,
- * then dock_params_finalize().
- * @return DOCK_OK or a negative status with @p err set.
- */
-int dock_cli_load_scenario(int argc, char **argv, dock_params *p, dock_error *err);
-
-/** The options of dock_cli_scenario_usage() and --help, --version, for dock_cli_getopt(). */
-extern const struct option dock_cli_scenario_options[];
-
-/**
- * argv through getopt_long(3), spelled out for the program's own loop: every option the tables
- * name as "--name" or "--name" "value", whatever way it was written (`--opt=value`, `--opt value`,
- * an unambiguous abbreviation), in order, the other arguments in place. What getopt_long refuses
- * (an unknown option, a value missing) is kept as written (an unknown --name=value split at '='),
- * so that the program's loop prints its own message and exits 2 as before.
- * Not thread-safe (getopt_long's state is global): threads serialize their calls.
- * @param tables NULL-terminated list of option tables, each ending with a zero entry (only
- *        name and has_arg are read).
- * @param spelled the new argv (NULL-terminated), freed with dock_cli_getopt_free().
- * @return its argc, or -1 out of memory.
- */
-int dock_cli_getopt(int argc, char **argv, const struct option *const *tables, char ***spelled);
-void dock_cli_getopt_free(char **spelled);
-
-/** A program's main through getopt_long: @p run on the spelled-out argv (dock_cli_getopt), which
- *  lives until it returns. @return @p run's status (1 out of memory). */
-int dock_cli_main(const char *prog, int argc, char **argv, const struct option *const *tables, int (*run)(int, char **));
-
-/** Text for `--help` listing the scenario flags. */
-const char *dock_cli_scenario_usage(void);
 
 #ifdef __cplusplus
 }

@@ -17,6 +17,8 @@ const dock_opt dock_opt_standard[] = {
     {.name = "version", .kind = DOCK_OPT_VERSION, .help = "print the version and the git revision, and exit"},
     {0}};
 
+const dock_opt dock_opt_none[] = {{0}};
+
 /* getopt_long's code for option i of the merged list: distinct codes above every short option,
  * because glibc takes an abbreviation that fits several options of the same code for the first
  * of them (--s: --scenario) instead of refusing it as ambiguous */
@@ -246,6 +248,7 @@ static int refused(parse_state *s, int c, const char *arg)
   int len = eq ? (int)(eq - arg) : (int)strlen(arg);
   char name[128];
   snprintf(name, sizeof name, "%.*s", len, arg);
+  if (p->unknown != NULL && p->unknown(name)) return DOCK_EXIT_BAD_INPUT;
   return bad(p, "unknown option '%s' (see --help)%s%s", name, "", "");
 }
 

@@ -74,6 +74,10 @@ typedef struct dock_opt_program {
   const char *epilog;      /**< lines after the options (exit statuses, ...; may be NULL) */
   int max_args;            /**< how many operands (not options) it takes: 0 none, -1 any number */
   void (*intro_fn)(FILE *out); /**< printed after intro, when a part of the text is computed (may be NULL) */
+  /** An option no table has (@p name as given, "--runs", without its =value): print a line of the
+   *  program's own on stderr and return nonzero (e.g. "an option of another study"), or return 0
+   *  for the usual "unknown option" line. May be NULL. */
+  int (*unknown)(const char *name);
 } dock_opt_program;
 
 #define DOCK_OPT_MAX_GIVEN 256
@@ -116,6 +120,9 @@ int dock_opt_was_given(const dock_opt_result *res, const char *name);
 
 /** --help (-h) and --version: every program's first table (base NULL). */
 extern const dock_opt dock_opt_standard[];
+
+/** A table of no option (its end only): the place of a program's own table when it has none. */
+extern const dock_opt dock_opt_none[];
 
 #ifdef __cplusplus
 }

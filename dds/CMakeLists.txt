@@ -12,8 +12,8 @@ add_library(dock_exec_core STATIC dock_exec_core.c)
 target_include_directories(dock_exec_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # in the order of a node's life: log and options, participant, endpoints, health, gates, checks,
 # the executor (program, start, loop, inputs), fault watches, real time, systemd
-add_library(dock_node STATIC dock_log.c dock_mw_log.c dock_qos.c dock_options.c dock_credentials.c dock_participant.c
-                             dock_endpoints.c dock_health.c dock_answer_gate.c dock_gates.c dock_check.c
+add_library(dock_node STATIC dock_log.c dock_mw_log.c dock_qos.c dock_options.c dock_node_flags.c dock_credentials.c
+                             dock_participant.c dock_endpoints.c dock_health.c dock_answer_gate.c dock_gates.c dock_check.c
                              dock_exec_main.c dock_exec_start.c dock_exec_loop.c dock_exec_input.c
                              dock_fault.c dock_rt_stats.c dock_rt.c dock_sd.c)
 target_include_directories(dock_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -32,6 +32,7 @@
 #include "dock_endpoints.h"
 #include "dock_gates.h"
 #include "dock_health.h"
+#include "dock_opt.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -87,15 +88,15 @@ typedef struct dock_component {
   const char *name;                 /**< "dock-plant": the program and the log prefix */
   Docking_ComponentId id;
   const char *summary;              /**< one line for --help */
-  const char *usage;                /**< its own flags for --help ("" if none) */
+  /** Its own flags (dock_opt.h), their offsets into its state; NULL if none. Parsed after
+   *  defaults, with the scenario and node flags (dock_node_parse_flags). */
+  const dock_opt *opts;
   size_t size;                      /**< [bytes] of its state, zeroed by the framework */
   bool owns_scenario;               /**< it publishes ScenarioParams (dock-gnc); the others wait for it */
   bool needs_plan;                  /**< it waits for the ApproachPlan of the scenario too */
   bool watch_peer_health;           /**< a peer reporting FAILED ends its run; configure may name start peers */
   /** Its state's defaults, before its flags are parsed. May be NULL (all zero). */
   void (*defaults)(void *self);
-  /** Its own flag at argv[i]: slots consumed, 0 if not one of its own, -1 if bad (printed). May be NULL. */
-  int (*parse)(void *self, int argc, char **argv, int i);
   /** Before the scenario: declare inputs and outputs, so that discovery shows them and a QoS
    * mismatch is reported while the component still waits. May be NULL. */
   int (*declare)(void *self, dock_exec *x);
@@ -169,6 +170,10 @@ struct dock_exec {
 /** Parse argv, run @p c to its end, return the exit status (dock_exit.h). Blocks SIGINT and
  * SIGTERM in the calling thread and starts the process's signal thread once. */
 int dock_exec_main(const dock_component *c, int argc, char **argv);
+
+/** The scenario of this process's own --scenario and --set (the defaults if none), finalized.
+ *  @return DOCK_OK, or DOCK_ERR_BAD_PARAM with @p err set. */
+int dock_exec_own_scenario(const dock_exec *x, dock_params *p, dock_error *err);
 
 /** Declare an input (in configure). @return DOCK_OK or DOCK_ERR_IO (logged). */
 int dock_exec_input_add(dock_exec *x, const dock_input *in);

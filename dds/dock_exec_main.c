@@ -9,7 +9,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "dock_cli.h"
+#include "dock_node_flags.h"
 #include "dock_version.h"
 #include "dock_rt.h"
 #include "dock_sd.h"
@@ -155,34 +155,19 @@ int dock_exec_write(dock_exec *x, dock_topic_id topic, const void *sample, int64
 
 /* ---- The program ---- */
 
-static void component_usage(void *ctx)
-{
-  const dock_component *c = ctx;
-  printf("usage: %s [flags]\n%s\n%s%s%s", c->name, c->summary, c->usage ? c->usage : "", dock_cli_scenario_usage(),
-         dock_node_common_usage());
-}
-
+/* The component's flags, the scenario's, the node's: one table each (dock_node_parse_flags). */
 static int parse_args(dock_exec *x, dock_node_opts *o)
 {
   const dock_component *c = x->c;
-  dock_node_opts_defaults(o);
-  for (int i = 1; i < x->argc; i++) {
-    int st, w = dock_node_parse_program_arg(c->name, x->argc, x->argv, i, o, component_usage, (void *)c, &st);
-    if (w < 0) return st;
-    if (w == 0 && c->parse) w = c->parse(x->self, x->argc, x->argv, i);
-    if (w < 0) return DOCK_EXIT_BAD_INPUT;
-    if (w > 0) {
-      i += w - 1;
-      continue;
-    }
-    if (strcmp(x->argv[i], "--help-params") == 0) {
-      dock_params_write_markdown(stdout);
-      return DOCK_EXIT_OK;
-    }
-    fprintf(stderr, "%s: unknown option '%s' (see --help)\n", c->name, x->argv[i]);
-    return DOCK_EXIT_BAD_INPUT;
-  }
-  return -1;
+  char intro[1024];
+  snprintf(intro, sizeof intro, "%s\n", c->summary);
+  const dock_opt_program p = {.name = c->name, .synopsis = "[flags]", .intro = intro};
+  /* dock_opt_parse (getopt_long) is not thread-safe: the composed process's executors parse in turn */
+  static pthread_mutex_t getopt_lock = PTHREAD_MUTEX_INITIALIZER;
+  pthread_mutex_lock(&getopt_lock);
+  int st = dock_node_parse_flags(&p, c->opts, x->self, x->argc, x->argv, o, NULL);
+  pthread_mutex_unlock(&getopt_lock);
+  return st;
 }
 
 static int run_exec(dock_exec *x, const dock_node_opts *opt)
@@ -226,21 +211,12 @@ int dock_exec_main(const dock_component *c, int argc, char **argv)
   }
   x->c = c;
   x->self = self;
-  /* getopt_long: --opt=value as --opt value (a component's own --name=value is split at '=');
-   * the composed process parses in several threads, one at a time */
-  static pthread_mutex_t getopt_lock = PTHREAD_MUTEX_INITIALIZER;
-  const struct option *tables[] = {dock_node_common_options, dock_cli_scenario_options, NULL};
-  pthread_mutex_lock(&getopt_lock);
-  char **spelled = NULL;
-  x->argc = dock_cli_getopt(argc, argv, tables, &spelled);
-  pthread_mutex_unlock(&getopt_lock);
-  x->argv = spelled;
-  int status = DOCK_EXIT_FAILURE;
-  if (x->argc < 0) fprintf(stderr, "%s: out of memory\n", c->name);
-  if (x->argc >= 0 && c->defaults) c->defaults(self);
+  x->argc = argc;
+  x->argv = argv;
+  if (c->defaults) c->defaults(self);
   dock_node_opts opt;
-  if (x->argc >= 0 && (status = parse_args(x, &opt)) < 0) status = run_exec(x, &opt);
-  dock_cli_getopt_free(spelled);
+  int status = parse_args(x, &opt);
+  if (status == DOCK_OPT_GO) status = run_exec(x, &opt);
   free(self);
   free(x);
   return status;

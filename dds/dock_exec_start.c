@@ -18,10 +18,15 @@
 /* ---- Start-up: scenario, plan, configure, start gate ---- */
 
 
+int dock_exec_own_scenario(const dock_exec *x, dock_params *p, dock_error *err)
+{
+  return dock_cli_scenario_load(&x->n.opt.scenario, p, err);
+}
+
 static int load_local(dock_exec *x, dock_params *p)
 {
   dock_error err = {{0}};
-  if (dock_cli_load_scenario(x->argc, x->argv, p, &err) != DOCK_OK) {
+  if (dock_exec_own_scenario(x, p, &err) != DOCK_OK) {
     dock_node_log(&x->n, "%s", err.msg);
     return DOCK_ERR_BAD_PARAM;
   }

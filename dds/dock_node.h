@@ -17,6 +17,7 @@
 #include "dock_gates.h"
 #include "dock_health.h"
 #include "dock_log.h"
+#include "dock_node_flags.h"
 #include "dock_options.h"
 #include "dock_participant.h"
 

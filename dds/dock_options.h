@@ -1,13 +1,15 @@
 /**
  * @file dock_options.h
- * @brief The flags every process of the stack takes: their defaults, parser and usage text.
+ * @brief The flags every process of the stack takes and their defaults (their table and parser:
+ *        dock_node_flags.h).
  */
 #ifndef DOCK_OPTIONS_H
 #define DOCK_OPTIONS_H
 
-#include <getopt.h>
 #include <stdbool.h>
 #include <stdint.h>
+
+#include "dock_cli.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -26,6 +28,7 @@ typedef struct dock_node_opts {
   double startup_timeout;     /**< [s] --startup-timeout S: discovery, scenario, matches (default 30) */
   double step_timeout;        /**< [s] --step-timeout S: silence during the run (default 10) */
   bool scenario_given;        /**< a --scenario or --set was given */
+  dock_cli_scenario scenario; /**< --scenario FILE and every --set, as given (they point into argv) */
   int rt_priority;            /**< --rt-priority N: SCHED_FIFO priority 1-99 (0: the default scheduler) */
   const char *cpu_list;       /**< --cpu LIST: CPU affinity, e.g. "1" or "0,1" (NULL: any) */
   int lease_ms;               /**< [ms] --lease-ms N: liveliness lease of the short-lease topics (default DOCK_QOS_LEASE_MS) */
@@ -33,31 +36,6 @@ typedef struct dock_node_opts {
 } dock_node_opts;
 
 void dock_node_opts_defaults(dock_node_opts *o);
-
-/**
- * Parse argv[i] if it is a common or scenario flag.
- * @return slots consumed (1 or 2), 0 if not one, -1 on a bad value (message printed).
- */
-int dock_node_parse_common(const char *prog, int argc, char **argv, int i, dock_node_opts *o);
-
-/**
- * A program's common argument at argv[i]: a common flag (dock_node_parse_common), --version, or
- * --help / -h (@p usage(@p ctx) prints the text).
- * @return the slots taken (1 or 2); 0 if argv[i] is none of those; -1 to exit now with
- *         *exit_status (0 after --version or --help; 2 after a bad value, its message printed).
- */
-int dock_node_parse_program_arg(const char *prog, int argc, char **argv, int i, dock_node_opts *o,
-                                void (*usage)(void *ctx), void *ctx, int *exit_status);
-
-/** Usage text of the common flags. */
-const char *dock_node_common_usage(void);
-
-/** Parse argv with the common flags only (no options of its own besides --help, which prints
- * @p usage_text). @return -1 to go on, else the exit status. */
-int dock_node_parse_simple(const char *prog, int argc, char **argv, const char *usage_text, dock_node_opts *o);
-
-/** The options dock_node_parse_common() takes, for dock_cli_getopt(). */
-extern const struct option dock_node_common_options[];
 
 #ifdef __cplusplus
 }

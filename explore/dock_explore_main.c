@@ -20,18 +20,24 @@ static void on_sigint(int sig)
   g_stop = 1;
 }
 
-/* The driver's own options, besides the scenario flags and the study's. */
-static const struct option DRIVER_OPTIONS[] = {
-    {"threads", required_argument, NULL, 0}, {"out", required_argument, NULL, 0}, {"quiet", no_argument, NULL, 0},
-    {NULL, 0, NULL, 0}};
-
 typedef struct cli {
   const dock_study *study;
   void *st;               /* the study's state: its options, then its results */
   const char *out;
   int threads;            /* 0: the default of explore_ranks_default_threads */
   bool quiet;
+  dock_cli_scenario sc;   /* --scenario, --set */
+  const char *study_value; /* where the parse puts the study's values: the study reads them from the record, in order */
 } cli;
+
+/* The driver's own options, besides the scenario flags and the study's. */
+static const dock_opt driver_opts[] = {
+    {.name = "threads", .kind = DOCK_OPT_INT, .arg = "N", .offset = offsetof(cli, threads), .min = 1, .max = 1024,
+     .what = "a count", .help = "worker threads (default: all cores; 1 per rank under MPI)"},
+    {.name = "out", .kind = DOCK_OPT_STRING, .arg = "DIR", .offset = offsetof(cli, out),
+     .help = "where STUDY.csv, STUDY.png, STUDY.json go (default out/explore)"},
+    {.name = "quiet", .kind = DOCK_OPT_FLAG, .offset = offsetof(cli, quiet), .help = "no progress on stderr"},
+    {0}};
 
 static int bad(const char *fmt, const char *a)
 {
@@ -41,19 +47,10 @@ static int bad(const char *fmt, const char *a)
   return DOCK_EXIT_BAD_INPUT;
 }
 
-static void usage(FILE *out)
+static void studies_text(FILE *out)
 {
-  fprintf(out, "usage: %s STUDY [--scenario FILE] [--set NAME=VALUE]... [--threads N] [--out DIR] [--quiet] [options]\n"
-               "Studies (docs/explore.md, docs/studies.md):\n", EXPLORE_PROG);
+  fprintf(out, "Studies (docs/explore.md, docs/studies.md):\n");
   for (int i = 0; dock_studies[i] != NULL; i++) fputs(dock_studies[i]->usage, out);
-  fprintf(out,
-          "%s"
-          "  --threads N         worker threads (default: all cores%s)\n"
-          "  --out DIR           where STUDY.csv, STUDY.png, STUDY.json go (default out/explore)\n"
-          "  --quiet             no progress on stderr\n"
-          "  --version           (alone) print the version and the git revision, and exit\n"
-          "Exit: 0 done; 1 failure; 2 bad input; 130 interrupted (the finished rows are written).\n",
-          dock_cli_scenario_usage(), explore_ranks_exchange() != NULL ? "; 1 per rank under MPI" : "");
 }
 
 static bool has_option(const struct option *t, const char *name)
@@ -71,6 +68,17 @@ static const dock_study *owner_of(const char *name)
   return NULL;
 }
 
+static const dock_study *g_parsed; /* the study whose options are parsed (main thread, for another_studys) */
+
+/* "--runs is an option of montecarlo, not of fig4": an unknown option another study takes. */
+static int another_studys(const char *name)
+{
+  const dock_study *o = strncmp(name, "--", 2) == 0 ? owner_of(name + 2) : NULL;
+  if (o == NULL || g_parsed == NULL) return 0;
+  fprintf(stderr, "%s: %s is an option of %s, not of %s (see --help)\n", EXPLORE_PROG, name, o->name, g_parsed->name);
+  return 1;
+}
+
 /* "unknown study 'X' (fig6, fig4, ...)" */
 static int unknown_study(const char *name)
 {
@@ -83,25 +91,34 @@ static int unknown_study(const char *name)
   return DOCK_EXIT_BAD_INPUT;
 }
 
-/* One option with its value: the driver's, or the study's. */
-static int parse_option(cli *c, const char *o, const char *v)
+/* The study's options as a dock_opt table (caller frees): each takes a value, may be repeated (the
+ * study's parse refuses what it must), and lands in cli.study_value; the record gives them in order. */
+static dock_opt *study_opts(const dock_study *s)
+{
+  int n = 0;
+  for (const struct option *o = s ? s->options : NULL; o != NULL && o->name != NULL; o++) n++;
+  dock_opt *t = calloc((size_t)n + 1, sizeof *t);
+  for (int i = 0; t != NULL && i < n; i++)
+    t[i] = (dock_opt){.name = s->options[i].name, .kind = DOCK_OPT_STRING, .arg = "VALUE",
+                      .offset = offsetof(cli, study_value), .flags = DOCK_OPT_REPEAT, .help = "the study's (above)"};
+  return t;
+}
+
+static const dock_opt_program explore_prog = {
+    .name = EXPLORE_PROG,
+    .synopsis = "STUDY [--scenario FILE] [--set NAME=VALUE]... [--threads N] [--out DIR] [--quiet] [options]",
+    .intro_fn = studies_text,
+    .epilog = "Exit: 0 done; 1 failure; 2 bad input; 130 interrupted (the finished rows are written).\n",
+    .max_args = 1,
+    .unknown = another_studys};
+
+/* The study's options, in command-line order, through its parse. */
+static int study_options(cli *c, const dock_opt_result *res, int table)
 {
   dock_error e;
-  long n;
-  if (strcmp(o, "--threads") == 0) {
-    if (explore_parse_long(v, 1, 1024, &n)) return bad("--threads '%s': expected a count from 1 to 1024", v);
-    c->threads = (int)n;
-  } else if (strcmp(o, "--out") == 0) {
-    c->out = v;
-  } else if (strncmp(o, "--", 2) == 0 && has_option(c->study->options, o + 2)) {
-    if (c->study->parse(c->st, o + 2, v, &e) != DOCK_OK) return bad("%s", e.msg);
-  } else if (strncmp(o, "--", 2) == 0 && owner_of(o + 2) != NULL) {
-    fprintf(stderr, "%s: %s is an option of %s, not of %s (see --help)\n", EXPLORE_PROG, o, owner_of(o + 2)->name,
-            c->study->name);
-    return DOCK_EXIT_BAD_INPUT;
-  } else {
-    return bad("unknown option '%s' (see --help)", o);
-  }
+  for (int i = 0; i < res->n_given; i++)
+    if (res->given[i].table == table && c->study->parse(c->st, res->given[i].opt->name, res->given[i].value, &e) != DOCK_OK)
+      return bad("%s", e.msg);
   return 0;
 }
 
@@ -123,47 +140,29 @@ static int refuse_used_folder(const cli *c)
   return 0;
 }
 
-/* 0: go on; -1: done (--help); otherwise the exit status. */
+/* 0: go on; -1: done (--help, --version, --help-params); otherwise the exit status. */
 static int parse_args(int argc, char **argv, cli *c)
 {
+  static dock_opt_result res; /* 6 kB */
   memset(c, 0, sizeof *c);
   c->out = "out/explore";
-  if (argc < 2) {
-    usage(stderr);
-    return DOCK_EXIT_BAD_INPUT;
+  /* the study comes first: its options are known only once it is */
+  c->study = argc > 1 ? dock_study_find(argv[1]) : NULL;
+  if (argc > 1 && argv[1][0] != '-' && c->study == NULL) return unknown_study(argv[1]);
+  dock_opt *own = study_opts(c->study);
+  if (own == NULL || (c->study && (c->st = calloc(1, c->study->size)) == NULL)) {
+    free(own);
+    return bad("%s", "out of memory");
   }
-  if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
-    usage(stdout);
-    return -1;
-  }
-  if (strcmp(argv[1], "--help-params") == 0) { /* as --help, with or without a study */
-    dock_params_write_markdown(stdout);
-    return -1;
-  }
-  if ((c->study = dock_study_find(argv[1])) == NULL) return unknown_study(argv[1]);
-  if ((c->st = calloc(1, c->study->size)) == NULL) return bad("%s", "out of memory");
-  c->study->defaults(c->st);
-  for (int i = 2; i < argc; i++) {
-    int w = dock_cli_scenario_flag_width(argc, argv, i);
-    if (w > 0) {
-      i += w - 1;
-      continue;
-    }
-    const char *o = argv[i];
-    if (strcmp(o, "--help") == 0) {
-      usage(stdout);
-      return -1;
-    } else if (strcmp(o, "--help-params") == 0) {
-      dock_params_write_markdown(stdout);
-      return -1;
-    } else if (strcmp(o, "--quiet") == 0) {
-      c->quiet = true;
-      continue;
-    }
-    if (i + 1 >= argc) return bad("%s: missing its value", o);
-    int rc = parse_option(c, o, argv[++i]);
-    if (rc != 0) return rc;
-  }
+  if (c->study) c->study->defaults(c->st);
+  g_parsed = c->study;
+  const dock_opt_table t[] = {{dock_cli_scenario_opts, &c->sc}, {driver_opts, c}, {own, c}, {dock_opt_standard, NULL}};
+  int st = dock_opt_parse(&explore_prog, t, 4, argc, argv, &res);
+  if (st == DOCK_OPT_GO && c->study == NULL)
+    st = bad("name the study first: %s STUDY [options] (see --help)", EXPLORE_PROG);
+  if (st == DOCK_OPT_GO) st = study_options(c, &res, 2);
+  free(own);
+  if (st != DOCK_OPT_GO) return st == DOCK_EXIT_OK ? -1 : st;
   dock_error e;
   if (c->study->check && c->study->check(c->st, &e) != DOCK_OK) return bad("%s", e.msg);
   return refuse_used_folder(c);
@@ -199,7 +198,7 @@ static int exit_status(int rc, const explore_ranks *r, const dock_error *err)
 static int run_study(cli *c, const explore_ranks *r, const dock_params *prm, int argc, char **argv, dock_error *err)
 {
   study_run_env env = {prm, {c->threads, r->rank, r->nranks, explore_ranks_exchange(), NULL, &g_stop, progress_update, &g_prog},
-                       on_phase, c, argc, argv};
+                       on_phase, c, &c->sc};
   if (r->rank != 0 || c->quiet) env.par.progress = NULL;
   double t0 = explore_now();
   int rc = c->study->run(c->st, &env, err);
@@ -211,13 +210,9 @@ static int run_study(cli *c, const explore_ranks *r, const dock_params *prm, int
   return rc;
 }
 
-static int run(int argc, char **argv)
+int main(int argc, char **argv)
 {
-  cli c;
-  if (argc == 2 && strcmp(argv[1], "--version") == 0) {
-    dock_version_print(EXPLORE_PROG);
-    return 0;
-  }
+  static cli c;
   /* the options first: --help and bad input end before MPI exists */
   int a = parse_args(argc, argv, &c);
   if (a != 0) {
@@ -231,8 +226,7 @@ static int run(int argc, char **argv)
   dock_params prm;
   dock_error err = {{0}};
   int status;
-  /* dock_cli reads argv[1..]: the study name is not a scenario flag, so it is skipped. */
-  if (dock_cli_load_scenario(argc, argv, &prm, &err) != DOCK_OK) {
+  if (dock_cli_scenario_load(&c.sc, &prm, &err) != DOCK_OK) {
     if (r.rank == 0) fprintf(stderr, "%s: %s\n", EXPLORE_PROG, err.msg);
     status = DOCK_EXIT_BAD_INPUT;
   } else if (r.rank == 0 && explore_make_dir(c.out, &err) != DOCK_OK) {
@@ -253,13 +247,4 @@ static int run(int argc, char **argv)
   free(c.st);
   explore_ranks_finish();
   return status;
-}
-
-/* getopt_long first (common/dock_cli.h): --opt=value is --opt value. The study's own options are
- * spelled out with the driver's (an unknown study's are not: it is refused by name). */
-int main(int argc, char **argv)
-{
-  const dock_study *s = argc > 1 ? dock_study_find(argv[1]) : NULL;
-  const struct option *const tables[] = {DRIVER_OPTIONS, dock_cli_scenario_options, s ? s->options : NULL, NULL};
-  return dock_cli_main(EXPLORE_PROG, argc, argv, tables, run);
 }

@@ -18,6 +18,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "dock_cli.h"
 #include "dock_explore.h"
 #include "dock_params.h"
 #include "dock_status.h"
@@ -33,10 +34,9 @@ typedef struct study_run_env {
   /** A phase begins (label) or ends (NULL): the driver's progress line. May be NULL. */
   void (*phase)(void *user, const char *label);
   void *phase_user;
-  /** The command line (spelled out: "--set" "NAME=VALUE"), for a study that reads scenarios of its
-   *  own and applies the same --set overrides to each (compare). */
-  int argc;
-  char *const *argv;
+  /** The scenario flags as given (--scenario FILE, every --set in order), for a study that reads
+   *  scenarios of its own and applies the same --set overrides to each (compare). */
+  const dock_cli_scenario *flags;
 } study_run_env;
 
 /** What a study's write gets from the driver (rank 0 only). */

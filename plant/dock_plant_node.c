@@ -22,7 +22,6 @@
 
 #include "command_guard.h"
 #include "dock_check.h"
-#include "dock_cli.h"
 #include "dock_latch_msg.h"
 #include "dock_plant_msg.h"
 #include "dock_rt_stats.h"
@@ -410,34 +409,26 @@ static int step(void *self, dock_exec *x)
 
 /* ---- Life cycle ---- */
 
-static int parse(void *self, int argc, char **argv, int i)
+/* --no-recorder: a flag that clears need_recorder (a CALL of no value: the value is NULL) */
+static int clear_bool(const char *value, void *dest, char *why, size_t len)
 {
-  plant_node *pn = self;
-  if (strcmp(argv[i], "--no-recorder") == 0) {
-    pn->need_recorder = false;
-    return 1;
-  }
-  if (strcmp(argv[i], "--actuator-limit") == 0) {
-    char *end = NULL;
-    double v = i + 1 < argc ? strtod(argv[i + 1], &end) : NAN;
-    if (i + 1 >= argc || end == argv[i + 1] || *end != '\0' || !(v > 0.0 && v <= DOCK_SAMPLE_MAX_ABS)) {
-      fprintf(stderr, "dock-plant: --actuator-limit '%s': expected newtons in (0, 1e9]\n", i + 1 < argc ? argv[i + 1] : "");
-      return -1;
-    }
-    pn->actuator_limit = v;
-    return 2;
-  }
-  if (strcmp(argv[i], "--max-command-age") != 0) return 0;
-  char *end = NULL;
-  long v = i + 1 < argc ? strtol(argv[i + 1], &end, 10) : -1;
-  if (i + 1 >= argc || end == argv[i + 1] || *end != '\0' || v < 0 || v > COMMAND_GUARD_RING - 2) {
-    fprintf(stderr, "dock-plant: --max-command-age '%s': expected an integer in [0, %d]\n", i + 1 < argc ? argv[i + 1] : "",
-            COMMAND_GUARD_RING - 2);
-    return -1;
-  }
-  pn->max_age = (int)v;
-  return 2;
+  (void)value, (void)why, (void)len;
+  *(bool *)dest = false;
+  return 0;
 }
+
+#define PLANT(field) .offset = offsetof(plant_node, field)
+static const dock_opt plant_opts[] = {
+    {.name = "no-recorder", .kind = DOCK_OPT_CALL, PLANT(need_recorder), .check = clear_bool,
+     .help = "do not wait for dock-recorder before step 0"},
+    {.name = "actuator-limit", .kind = DOCK_OPT_REAL, .arg = "N", PLANT(actuator_limit), .min = 0,
+     .max = DOCK_SAMPLE_MAX_ABS, .flags = DOCK_OPT_MIN_OPEN, .what = "newtons",
+     .help = "[N] this host's actuator limit (default: F_c_max of its own --scenario/--set,\n"
+             "else 10000); a scenario may lower it for the run, never raise it"},
+    {.name = "max-command-age", .kind = DOCK_OPT_INT, .arg = "N", PLANT(max_age), .min = 0, .max = COMMAND_GUARD_RING - 2,
+     .help = "[periods] never apply a command older than N control periods (default 5):\n"
+             "zero force instead (docs/fault-tolerance.md)"},
+    {0}};
 
 /* The actuator's limit is this host's (issue 28, item 7): --actuator-limit, else the F_c_max of
  * this process's own --scenario/--set, else the parameter table's default (10 kN). Never the
@@ -457,7 +448,7 @@ static int own_limit(const plant_node *pn, dock_exec *x, double *lim, const char
     *from = "the parameter table's default";
     return DOCK_OK;
   }
-  if (dock_cli_load_scenario(x->argc, x->argv, &p, &err) != DOCK_OK) {
+  if (dock_exec_own_scenario(x, &p, &err) != DOCK_OK) {
     dock_node_log(&x->n, "%s", err.msg);
     return DOCK_ERR_BAD_PARAM;
   }
@@ -639,16 +630,11 @@ const dock_component dock_plant_component = {
   .name = "dock-plant",
   .id = Docking_PLANT,
   .summary = "The docking plant on DDS: publishes the sensors, integrates each control period with the commands.",
-  .usage = "  --no-recorder         do not wait for dock-recorder before step 0\n"
-           "  --actuator-limit N    [N] this host's actuator limit (default: F_c_max of its own --scenario/--set,\n"
-           "                        else 10000); a scenario may lower it for the run, never raise it\n"
-           "  --max-command-age N   [periods] never apply a command older than N control periods (default 5):\n"
-           "                        zero force instead (docs/fault-tolerance.md)\n",
+  .opts = plant_opts,
   .size = sizeof(plant_node),
   .needs_plan = true,
   .watch_peer_health = true,
   .defaults = defaults,
-  .parse = parse,
   .declare = declare,
   .configure = configure,
   .start = start,

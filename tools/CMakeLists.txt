@@ -1,8 +1,4 @@
 # Tools of the distributed stack, not components: the launcher, the doctor, the QoS table.
-# The flags every DDS process takes, as a dock_opt table (common/dock_opt.h) for the tools.
-add_library(dock_node_flags STATIC dock_node_flags.c)
-target_include_directories(dock_node_flags PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dock_node_flags PUBLIC dock_node)
 add_executable(dock-qos-table dock_qos_table_main.c)
 target_link_libraries(dock-qos-table PRIVATE dock_node)
 
@@ -12,12 +8,12 @@ configure_file(${PROJECT_SOURCE_DIR}/deploy/cyclonedds-loopback.xml ${CMAKE_BINA
                COPYONLY)
 add_executable(dock-launch dock_launch_main.c dock_compose.c dock_domain_lock.c dock_launch_console.c)
 # --composed runs the very components as threads of this process
-target_link_libraries(dock-launch PRIVATE dock_node_flags dock_sim dock_plant_node dock_gnc_node dock_impedance_node
+target_link_libraries(dock-launch PRIVATE dock_node dock_sim dock_plant_node dock_gnc_node dock_impedance_node
                       dock_latch_monitor_node dock_recorder_node)
 
 # dock-echo (issue 12, item 3): the samples of named topics as JSON lines, read-only.
 add_executable(dock-echo dock_echo_main.c)
-target_link_libraries(dock-echo PRIVATE dock_node_flags dock_idl_json)
+target_link_libraries(dock-echo PRIVATE dock_node dock_idl_json)
 
 # dock-conformance (issue 14): a candidate in one role against the reference stack, a JUnit report.
 # A Python program (it only drives the others and reads their files): copied into bin/ at build.
@@ -56,5 +52,5 @@ endforeach()
 
 # dock-doctor (issue 6): discovery, matches and mismatches explained; the conformance table.
 add_executable(dock-doctor dock_doctor.c dock_doctor_rules.c)
-target_link_libraries(dock-doctor PRIVATE dock_node_flags)
+target_link_libraries(dock-doctor PRIVATE dock_node)
 add_subdirectory(replay)

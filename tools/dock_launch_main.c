@@ -56,7 +56,7 @@ typedef struct launch {
   char bin_dir[PATH_MAX];
   const char *args[MAX_ARGS]; /* the flags every child gets */
   int n_args;
-  dock_node_opts node;          /* the node flags (tools/dock_node_flags.h): passed on to every process */
+  dock_node_opts node;          /* the node flags (dds/dock_node_flags.h): passed on to every process */
   dock_cli_scenario scenario;   /* --scenario, --set: checked here, passed on */
   const char *out_dir;
   const char *runs_dir;         /* --runs DIR (default runs/ when no --out): out_dir is made in it */

@@ -16,7 +16,7 @@
 #include "console_dds.h"
 #include "console_h5.h"
 #include "console_http.h"
-#include "dock_cli.h"
+#include "dock_node_flags.h"
 #include "dock_paths.h"
 #include "dock_version.h"
 
@@ -29,52 +29,20 @@ typedef struct console_opts {
   double ring_mb;          /* [MiB] --ring-mb: each topic's ring */
 } console_opts;
 
-static void usage(void *ctx)
-{
-  (void)ctx;
-  printf("usage: " NAME " [--listen ADDR:PORT] [--recording DIR] [--ring-mb N] [common flags]\n"
-         "Serves the live mission console (Open MCT) of a docking: joins the domain read-only, reads every topic.\n"
-         "  --listen ADDR:PORT    HTTP address, a numeric IPv4 one (default 127.0.0.1:8090: this host only)\n"
-         "  --recording DIR       serve the finished run in DIR/recording.h5 instead of a live domain\n"
-         "  --ring-mb N           [MiB] history kept per topic of the live run (default 8, the newest kept)\n"
-         "%s",
-         dock_node_common_usage());
-}
+#define CON(field) .offset = offsetof(console_opts, field)
+static const dock_opt console_flag_opts[] = {
+    {.name = "listen", .kind = DOCK_OPT_STRING, .arg = "ADDR:PORT", CON(listen),
+     .help = "HTTP address, a numeric IPv4 one (default 127.0.0.1:8090: this host only)"},
+    {.name = "recording", .kind = DOCK_OPT_STRING, .arg = "DIR", CON(recording),
+     .help = "serve the finished run in DIR/recording.h5 instead of a live domain"},
+    {.name = "ring-mb", .kind = DOCK_OPT_REAL, .arg = "N", CON(ring_mb), .min = 0.01, .max = 4096, .what = "MiB",
+     .help = "[MiB] history kept per topic of the live run (default 8, the newest kept)"},
+    {0}};
 
-/* @return -1 to go on, else the exit status */
-static int parse(int argc, char **argv, console_opts *o)
-{
-  for (int i = 1; i < argc; i++) {
-    int st, w = dock_node_parse_program_arg(NAME, argc, argv, i, &o->node, usage, NULL, &st);
-    if (w < 0) return st;
-    if (w > 0) {
-      i += w - 1;
-      continue;
-    }
-    const char *f = argv[i];
-    bool valued = strcmp(f, "--listen") == 0 || strcmp(f, "--recording") == 0 || strcmp(f, "--ring-mb") == 0;
-    if (!valued) {
-      fprintf(stderr, NAME ": unknown option '%s' (see --help)\n", f);
-      return DOCK_EXIT_BAD_INPUT;
-    }
-    if (i + 1 >= argc) {
-      fprintf(stderr, NAME ": %s: missing its value\n", f);
-      return DOCK_EXIT_BAD_INPUT;
-    }
-    const char *v = argv[++i];
-    if (strcmp(f, "--listen") == 0) o->listen = v;
-    else if (strcmp(f, "--recording") == 0) o->recording = v;
-    else {
-      char *end;
-      o->ring_mb = strtod(v, &end);
-      if (*end != '\0' || !(o->ring_mb >= 0.01 && o->ring_mb <= 4096)) {
-        fprintf(stderr, NAME ": --ring-mb '%s': expected MiB in [0.01, 4096]\n", v);
-        return DOCK_EXIT_BAD_INPUT;
-      }
-    }
-  }
-  return -1;
-}
+static const dock_opt_program console_prog = {
+    .name = NAME,
+    .synopsis = "[--listen ADDR:PORT] [--recording DIR] [--ring-mb N] [common flags]",
+    .intro = "Serves the live mission console (Open MCT) of a docking: joins the domain read-only, reads every topic.\n"};
 
 /* The web files: DATA/console/ (index.html, the plugin, Open MCT's bundle fetched by npm ci). */
 static int find_web_root(char *root, size_t len)
@@ -119,13 +87,12 @@ static int serve(const console_opts *o, console_dds *dds, sigset_t *stop)
   }
 }
 
-static int run(int argc, char **argv)
+int main(int argc, char **argv)
 {
   static console_opts o;
-  dock_node_opts_defaults(&o.node);
   o.listen = "127.0.0.1:8090";
   o.ring_mb = CONSOLE_RING_BYTES_DEFAULT / 1048576.0;
-  int st = parse(argc, argv, &o);
+  int st = dock_node_parse_flags(&console_prog, console_flag_opts, &o, argc, argv, &o.node, NULL);
   if (st >= 0) return st;
   static console_http h;
   dock_error err = {{0}};
@@ -169,13 +136,4 @@ static int run(int argc, char **argv)
   console_store_free(&s);
   console_dict_free(&d);
   return st;
-}
-
-/* getopt_long first (common/dock_cli.h), as every program: --opt=value is --opt value */
-int main(int argc, char **argv)
-{
-  static const struct option own[] = {{"listen", required_argument, NULL, 0}, {"recording", required_argument, NULL, 0},
-                                      {"ring-mb", required_argument, NULL, 0}, {NULL, 0, NULL, 0}};
-  const struct option *const tables[] = {own, dock_node_common_options, NULL};
-  return dock_cli_main(NAME, argc, argv, tables, run);
 }

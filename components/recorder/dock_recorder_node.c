@@ -510,9 +510,11 @@ static int on_status(void *self, dock_exec *x, const void *sample, const dock_er
   return DOCK_OK;
 }
 
-/* --record TOPIC,...: the topics recorded.h5 gets tables for (their names in the QoS table). */
-static int parse_record(rec_node *r, const char *list)
+/* --record TOPIC,...: the topics recorded.h5 gets tables for (their names in the QoS table); the
+ * last one given counts. dest: the rec_node (offset 0). */
+static int parse_record(const char *list, void *dest, char *why, size_t len)
 {
+  rec_node *r = dest;
   char buf[512];
   snprintf(buf, sizeof buf, "%s", list);
   memset(r->record, 0, sizeof r->record);
@@ -520,44 +522,58 @@ static int parse_record(rec_node *r, const char *list)
     int t = 0;
     while (t < DOCK_T_COUNT && strcmp(dock_topic_info_of((dock_topic_id)t)->name, name) != 0) t++;
     if (t == DOCK_T_COUNT) {
-      fprintf(stderr, "dock-recorder: --record: no topic %s (dock-qos-table lists them)\n", name);
+      snprintf(why, len, "no topic %s (dock-qos-table lists them)", name);
       return -1;
     }
     r->record[t] = true;
   }
   r->record_given = true;
-  return 2;
+  return 0;
 }
 
-static int parse(void *self, int argc, char **argv, int i)
+static int one_folder(const rec_node *r, char *why, size_t len)
 {
-  rec_node *r = self;
-  if (strcmp(argv[i], "--out") != 0 && strcmp(argv[i], "--runs") != 0 && strcmp(argv[i], "--record") != 0) return 0;
-  if (i + 1 >= argc) {
-    fprintf(stderr, "dock-recorder: %s: missing its value\n", argv[i]);
-    return -1;
-  }
-  if (strcmp(argv[i], "--record") == 0) return parse_record(r, argv[i + 1]);
-  if (r->out_dir != NULL || r->runs_dir != NULL) {
-    fprintf(stderr, "dock-recorder: %s: one --out DIR (the run's folder) or one --runs DIR (a folder of runs), not both\n",
-            argv[i]);
-    return -1;
-  }
-  if (strcmp(argv[i], "--runs") == 0) {
-    r->runs_dir = argv[i + 1];
-    return 2;
-  }
-  /* a finished run is never written again: refused before the run, one line, exit 2 (an unfinished
-   * recording is resumed if it is this run's, refused at configure or the first row if not) */
-  char what[200];
-  if (dock_run_dir_check(argv[i + 1], what, sizeof what) == DOCK_RUN_DIR_FINISHED) {
-    fprintf(stderr, "dock-recorder: --out %s holds %s: refused, never overwritten (give a new folder, or --runs DIR)\n",
-            argv[i + 1], what);
-    return -1;
-  }
-  r->out_dir = argv[i + 1];
-  return 2;
+  if (r->out_dir == NULL && r->runs_dir == NULL) return 0;
+  snprintf(why, len, "one --out DIR (the run's folder) or one --runs DIR (a folder of runs), not both");
+  return -1;
 }
+
+/* --runs DIR. dest: the rec_node (offset 0). */
+static int parse_runs(const char *dir, void *dest, char *why, size_t len)
+{
+  rec_node *r = dest;
+  if (one_folder(r, why, len) != 0) return -1;
+  r->runs_dir = dir;
+  return 0;
+}
+
+/* --out DIR: a finished run is never written again: refused before the run, one line, exit 2 (an
+ * unfinished recording is resumed if it is this run's, refused at configure or the first row if
+ * not). dest: the rec_node (offset 0). */
+static int parse_out(const char *dir, void *dest, char *why, size_t len)
+{
+  rec_node *r = dest;
+  char what[200];
+  if (one_folder(r, why, len) != 0) return -1;
+  if (dock_run_dir_check(dir, what, sizeof what) == DOCK_RUN_DIR_FINISHED) {
+    snprintf(why, len, "holds %s: refused, never overwritten (give a new folder, or --runs DIR)", what);
+    return -1;
+  }
+  r->out_dir = dir;
+  return 0;
+}
+
+static const dock_opt recorder_opts[] = {
+    {.name = "out", .kind = DOCK_OPT_CALL, .arg = "DIR", .check = parse_out,
+     .help = "the run's folder: a finished run's is refused (exit 2), an unfinished one resumed\n"
+             "if it is this run's, refused if not (never overwritten)"},
+    {.name = "runs", .kind = DOCK_OPT_CALL, .arg = "DIR", .check = parse_runs,
+     .help = "a folder of runs (the default: runs/): the run's own folder DIR/START-dockK is made\n"
+             "in it, START the UTC source timestamp of PlantTruth step 0 (20261217T012345.123Z);\n"
+             "a restarted recorder finds it again and appends"},
+    {.name = "record", .kind = DOCK_OPT_CALL, .arg = "TOPIC,...", .flags = DOCK_OPT_REPEAT, .check = parse_record,
+     .help = "the topics recording.h5 has a table for (default: all eleven)"},
+    {0}};
 
 static int declare(void *self, dock_exec *x)
 {
@@ -900,15 +916,9 @@ const dock_component dock_recorder_component = {
   .id = Docking_RECORDER,
   .summary = "Records PlantTruth and LatchStatus into DIR/trajectory.csv and DIR/summary.json, and every sample of "
              "every topic into DIR/recording.h5; DIR is --out, or a new folder of its own in --runs (default runs/).",
-  .usage = "  --out DIR             the run's folder: a finished run's is refused (exit 2), an unfinished one resumed\n"
-           "                        if it is this run's, refused if not (never overwritten)\n"
-           "  --runs DIR            a folder of runs (the default: runs/): the run's own folder DIR/START-dockK is made\n"
-           "                        in it, START the UTC source timestamp of PlantTruth step 0 (20261217T012345.123Z);\n"
-           "                        a restarted recorder finds it again and appends\n"
-           "  --record TOPIC,...    the topics recording.h5 has a table for (default: all eleven)\n",
+  .opts = recorder_opts,
   .size = sizeof(rec_node),
   .needs_plan = true,
-  .parse = parse,
   .declare = declare,
   .configure = configure,
   .start = start,

@@ -61,26 +61,14 @@ static int cmp_check(void *st, dock_error *err)
  * driver's own --scenario is not a case (one row per --case, none implied). */
 static int load_case(const cmp_study *s, int k, const study_run_env *env, dock_params *p, dock_error *err)
 {
-  char **av = calloc((size_t)env->argc + 3, sizeof *av);
-  if (av == NULL) return dock_fail(err, DOCK_ERR_IO, "out of memory");
-  int n = 0;
-  av[n++] = "compare";
-  av[n++] = "--scenario";
-  av[n++] = (char *)s->file[k];
-  int rc = DOCK_OK;
-  for (int i = 1; i < env->argc && rc == DOCK_OK; i++) {
-    if (strcmp(env->argv[i], "--scenario") == 0)
-      rc = dock_fail(err, DOCK_ERR_BAD_PARAM, "compare: give every design as --case FILE (--scenario is none of them)");
-    else if (strcmp(env->argv[i], "--set") == 0 && i + 1 < env->argc) {
-      av[n++] = env->argv[i];
-      av[n++] = env->argv[++i];
-    }
-  }
+  if (env->flags->file != NULL)
+    return dock_fail(err, DOCK_ERR_BAD_PARAM, "compare: give every design as --case FILE (--scenario is none of them)");
+  dock_cli_scenario c = *env->flags;
+  c.file = s->file[k];
   dock_error e;
-  if (rc == DOCK_OK && dock_cli_load_scenario(n, av, p, &e) != DOCK_OK)
-    rc = dock_fail(err, DOCK_ERR_BAD_PARAM, "--case %s: %s", s->file[k], e.msg);
-  free(av);
-  return rc;
+  if (dock_cli_scenario_load(&c, p, &e) != DOCK_OK)
+    return dock_fail(err, DOCK_ERR_BAD_PARAM, "--case %s: %s", s->file[k], e.msg);
+  return DOCK_OK;
 }
 
 /* The run at the velocity dock-sim flies: the scenario's U, eq. 28's plan, or plan = refine's

@@ -107,24 +107,39 @@ static void collect(topic_count *c, double listen, dds_time_t created)
   }
 }
 
+typedef struct joiner_opts {
+  double listen;           /* [s] --listen S */
+  const char *optional[8]; /* --optional TOPIC... */
+  int n_opt;
+} joiner_opts;
+
+/* --optional TOPIC, at most 8. dest: the joiner_opts (offset 0). */
+static int add_optional(const char *topic, void *dest, char *why, size_t len)
+{
+  joiner_opts *j = dest;
+  if (j->n_opt >= 8) {
+    snprintf(why, len, "at most 8 of them");
+    return -1;
+  }
+  j->optional[j->n_opt++] = topic;
+  return 0;
+}
+
+static const dock_opt joiner_flag_opts[] = {
+    {.name = "listen", .kind = DOCK_OPT_REAL, .arg = "S", .offset = offsetof(joiner_opts, listen), .min = 0, .max = 600,
+     .flags = DOCK_OPT_MIN_OPEN, .what = "seconds", .help = "[s] how long it listens (default 1.5)"},
+    {.name = "optional", .kind = DOCK_OPT_CALL, .arg = "TOPIC", .flags = DOCK_OPT_REPEAT, .check = add_optional,
+     .help = "a topic that may have no writer or history (repeatable)"},
+    {0}};
+
 int main(int argc, char **argv)
 {
   dock_node_opts opt;
-  dock_node_opts_defaults(&opt);
-  double listen = 1.5;
-  const char *optional[8];
-  int n_opt = 0;
-  for (int i = 1; i < argc; i++) {
-    int w = dock_node_parse_common(NAME, argc, argv, i, &opt);
-    if (w < 0) return DOCK_EXIT_BAD_INPUT;
-    if (w > 0) i += w - 1;
-    else if (strcmp(argv[i], "--listen") == 0 && i + 1 < argc) listen = atof(argv[++i]);
-    else if (strcmp(argv[i], "--optional") == 0 && i + 1 < argc && n_opt < 8) optional[n_opt++] = argv[++i];
-    else {
-      fprintf(stderr, NAME ": unknown option '%s'\n", argv[i]);
-      return DOCK_EXIT_BAD_INPUT;
-    }
-  }
+  joiner_opts j = {.listen = 1.5};
+  const dock_opt_program prog = {.name = NAME, .synopsis = "[flags]",
+                                 .intro = "Joins a running docking late; checks durability and history against the QoS table.\n"};
+  int st = dock_node_parse_flags(&prog, joiner_flag_opts, &j, argc, argv, &opt, NULL);
+  if (st != DOCK_OPT_GO) return st;
   char desc[4200];
   if (dock_node_choose_config(NAME, &opt, desc, sizeof desc) != DOCK_OK) return DOCK_EXIT_FAILURE;
   dds_qos_t *pq = dds_create_qos();
@@ -151,9 +166,9 @@ int main(int argc, char **argv)
       return DOCK_EXIT_FAILURE;
     }
   }
-  collect(c, listen, created);
+  collect(c, j.listen, created);
   int bad = 0;
-  for (int i = 0; i < DOCK_T_COUNT; i++) bad += judge_topic(&c[i], (dock_topic_id)i, optional, n_opt);
+  for (int i = 0; i < DOCK_T_COUNT; i++) bad += judge_topic(&c[i], (dock_topic_id)i, j.optional, j.n_opt);
   dds_delete(pp);
   printf("%s\n", bad ? "late joiner: NOT as documented" : "late joiner: as documented");
   return bad ? DOCK_EXIT_FAILURE : DOCK_EXIT_OK;

@@ -38,20 +38,47 @@ static void write_one(dds_entity_t wr, const dds_topic_descriptor_t *td)
     (void)dds_write(wr, sample);
 }
 
+/* The flags: the modifiers and endpoints are taken in command-line order from the parse's record. */
+typedef struct offender_opts {
+  dock_node_opts node;
+  double duration;       /* [s] --duration S */
+  bool flag;             /* --best-effort, --volatile (their order is read from the record) */
+  int deadline_ms;       /* [ms] --deadline-ms N (the next endpoint's) */
+  const char *value;     /* --partition, --type-of, --writer, --reader (idem) */
+} offender_opts;
+
+#define OFF(field) .offset = offsetof(offender_opts, field)
+static const dock_opt offender_flag_opts[] = {
+    {.name = "domain", .kind = DOCK_OPT_INT, .arg = "N", OFF(node.domain), .min = 0, .max = 232, .help = "DDS domain id (default 0)"},
+    {.name = "dds-config", .kind = DOCK_OPT_FILE, .arg = "FILE", OFF(node.dds_config), .help = "Cyclone DDS XML config"},
+    {.name = "duration", .kind = DOCK_OPT_REAL, .arg = "S", OFF(duration), .min = 0, .max = 600, .help = "[s] stay S seconds (default 5)"},
+    {.name = "best-effort", .kind = DOCK_OPT_FLAG, OFF(flag), .flags = DOCK_OPT_REPEAT, .help = "the next endpoint is BEST_EFFORT"},
+    {.name = "volatile", .kind = DOCK_OPT_FLAG, OFF(flag), .flags = DOCK_OPT_REPEAT, .help = "the next endpoint is VOLATILE"},
+    {.name = "deadline-ms", .kind = DOCK_OPT_INT, .arg = "N", OFF(deadline_ms), .min = 1, .max = 1e6, .flags = DOCK_OPT_REPEAT,
+     .help = "[ms] the next endpoint's deadline"},
+    {.name = "partition", .kind = DOCK_OPT_STRING, .arg = "P", OFF(value), .flags = DOCK_OPT_REPEAT,
+     .help = "the next endpoint's own partition"},
+    {.name = "type-of", .kind = DOCK_OPT_STRING, .arg = "T2", OFF(value), .flags = DOCK_OPT_REPEAT,
+     .help = "the next endpoint has the type of topic T2"},
+    {.name = "writer", .kind = DOCK_OPT_STRING, .arg = "TOPIC", OFF(value), .flags = DOCK_OPT_REPEAT, .help = "a writer of TOPIC"},
+    {.name = "reader", .kind = DOCK_OPT_STRING, .arg = "TOPIC", OFF(value), .flags = DOCK_OPT_REPEAT, .help = "a reader of TOPIC"},
+    {0}};
+
+static const dock_opt_program offender_prog = {
+    .name = NAME, .synopsis = "[--domain N] [--dds-config F] [--duration S] { [modifiers] (--writer TOPIC | --reader TOPIC) }...",
+    .intro = "A participant whose endpoints break the docking contract; the modifiers apply to the next endpoint only.\n"};
+
 int main(int argc, char **argv)
 {
-  dock_node_opts opt;
-  dock_node_opts_defaults(&opt);
-  double duration = 5;
-  /* first pass: the common flags, so the participant exists before the endpoints */
-  for (int i = 1; i < argc; i++) {
-    int w = dock_node_parse_common(NAME, argc, argv, i, &opt);
-    if (w < 0) return DOCK_EXIT_BAD_INPUT;
-    if (w > 0) i += w - 1;
-    else if (strcmp(argv[i], "--duration") == 0 && i + 1 < argc) duration = atof(argv[++i]);
-    else if (strcmp(argv[i], "--best-effort") == 0 || strcmp(argv[i], "--volatile") == 0) continue;
-    else if (i + 1 < argc) i++;
-  }
+  static offender_opts oo;
+  static dock_opt_result res; /* 6 kB */
+  dock_node_opts_defaults(&oo.node);
+  oo.duration = 5;
+  const dock_opt_table tables[] = {{offender_flag_opts, &oo}, {dock_opt_standard, NULL}};
+  int st = dock_opt_parse(&offender_prog, tables, 2, argc, argv, &res);
+  if (st != DOCK_OPT_GO) return st;
+  const dock_node_opts opt = oo.node;
+  double duration = oo.duration;
   char desc[4200];
   if (dock_node_choose_config(NAME, &opt, desc, sizeof desc) != DOCK_OK) return DOCK_EXIT_FAILURE;
   dds_qos_t *pq = dds_create_qos();
@@ -66,17 +93,17 @@ int main(int argc, char **argv)
   bool best_effort = false, is_volatile = false;
   int deadline_ms = -1, type_of = -1;
   const char *partition = NULL;
-  for (int i = 1; i < argc; i++) {
-    const char *f = argv[i];
-    if (strcmp(f, "--best-effort") == 0) best_effort = true;
-    else if (strcmp(f, "--volatile") == 0) is_volatile = true;
-    else if (strcmp(f, "--deadline-ms") == 0 && i + 1 < argc) deadline_ms = atoi(argv[++i]);
-    else if (strcmp(f, "--partition") == 0 && i + 1 < argc) partition = argv[++i];
-    else if (strcmp(f, "--type-of") == 0 && i + 1 < argc) {
-      if ((type_of = topic_id(argv[++i])) < 0) return DOCK_EXIT_BAD_INPUT;
-    } else if ((strcmp(f, "--writer") == 0 || strcmp(f, "--reader") == 0) && i + 1 < argc) {
-      bool is_writer = f[2] == 'w';
-      int id = topic_id(argv[++i]);
+  for (int i = 0; i < res.n_given; i++) {
+    const char *f = res.given[i].opt->name, *v = res.given[i].value;
+    if (strcmp(f, "best-effort") == 0) best_effort = true;
+    else if (strcmp(f, "volatile") == 0) is_volatile = true;
+    else if (strcmp(f, "deadline-ms") == 0) deadline_ms = atoi(v);
+    else if (strcmp(f, "partition") == 0) partition = v;
+    else if (strcmp(f, "type-of") == 0) {
+      if ((type_of = topic_id(v)) < 0) return DOCK_EXIT_BAD_INPUT;
+    } else if (strcmp(f, "writer") == 0 || strcmp(f, "reader") == 0) {
+      bool is_writer = f[0] == 'w';
+      int id = topic_id(v);
       if (id < 0) return DOCK_EXIT_BAD_INPUT;
       const dock_topic_info *t = dock_topic_info_of((dock_topic_id)id);
       const dds_topic_descriptor_t *td = type_of >= 0 ? dock_topic_info_of((dock_topic_id)type_of)->desc : t->desc;

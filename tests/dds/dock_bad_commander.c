@@ -123,7 +123,8 @@ int main(int argc, char **argv)
 {
   static dock_node n;
   dock_node_opts opt;
-  int st = dock_node_parse_simple(NAME, argc, argv, "usage: " NAME " [flags]\nA fault injector (see the source).\n", &opt);
+  const dock_opt_program prog = {.name = NAME, .synopsis = "[flags]", .intro = "A fault injector (see the source).\n"};
+  int st = dock_node_parse_flags(&prog, NULL, NULL, argc, argv, &opt, NULL);
   if (st >= 0) return st;
   long long nan_at = env_step("DOCK_BAD_NAN_AT"), over_at = env_step("DOCK_BAD_OVER_AT");
   long long steps_at = env_step("DOCK_BAD_STEPS_AT");

@@ -24,12 +24,8 @@
 
 #define NAME "dock-foreign-flood"
 
-static const char usage_text[] =
-    "usage: " NAME " [flags] [--samples N] [--when before|during|both] [--after S] [--hold S]\n"
-    "Writes ComponentHealth for N other docking ids in the run's partition.\n";
-
 typedef struct flood_opts {
-  long samples;      /* [-] per batch */
+  int samples;       /* [-] per batch */
   bool before, during;
   double after_s;    /* [s] after the plant's RUNNING */
   double hold_s;     /* [s] */
@@ -62,45 +58,37 @@ static int write_batch(dock_node *n, dds_entity_t wr, uint32_t first_id, long sa
   return 0;
 }
 
+/* --when before|during|both. dest: the flood_opts (offset 0). */
+static int parse_when(const char *w, void *dest, char *why, size_t len)
+{
+  flood_opts *f = dest;
+  f->before = strcmp(w, "before") == 0 || strcmp(w, "both") == 0;
+  f->during = strcmp(w, "during") == 0 || strcmp(w, "both") == 0;
+  if (f->before || f->during) return 0;
+  snprintf(why, len, "not before, during or both");
+  return -1;
+}
+
+static const dock_opt flood_flag_opts[] = {
+    {.name = "samples", .kind = DOCK_OPT_INT, .arg = "N", .offset = offsetof(flood_opts, samples), .min = 1, .max = 100000,
+     .help = "ComponentHealth samples per batch (default 300)"},
+    {.name = "when", .kind = DOCK_OPT_CALL, .arg = "WHEN", .check = parse_when,
+     .help = "before, during or both (default): before the plant's RUNNING, after it, or both"},
+    {.name = "after", .kind = DOCK_OPT_REAL, .arg = "S", .offset = offsetof(flood_opts, after_s), .min = 0, .max = 1e6,
+     .help = "[s] the second batch this long after the plant's RUNNING (default 0.5)"},
+    {.name = "hold", .kind = DOCK_OPT_REAL, .arg = "S", .offset = offsetof(flood_opts, hold_s), .min = 0, .max = 1e6,
+     .help = "[s] stay this long (default 120)"},
+    {0}};
+
 static int parse_flood(int argc, char **argv, flood_opts *f, dock_node_opts *o)
 {
   f->samples = 300;
   f->before = f->during = true;
   f->after_s = 0.5;
   f->hold_s = 120;
-  /* the tool's own flags first, then the common ones */
-  char **rest = calloc((size_t)argc + 1, sizeof *rest);
-  int nrest = 0;
-  if (rest == NULL) return 1;
-  rest[nrest++] = argv[0];
-  for (int i = 1; i < argc; i++) {
-    if (strcmp(argv[i], "--samples") == 0 && i + 1 < argc) {
-      f->samples = strtol(argv[++i], NULL, 10);
-    } else if (strcmp(argv[i], "--when") == 0 && i + 1 < argc) {
-      const char *w = argv[++i];
-      f->before = strcmp(w, "before") == 0 || strcmp(w, "both") == 0;
-      f->during = strcmp(w, "during") == 0 || strcmp(w, "both") == 0;
-      if (!f->before && !f->during) {
-        fprintf(stderr, NAME ": --when: '%s' is not before, during or both\n", w);
-        free(rest);
-        return DOCK_EXIT_BAD_INPUT;
-      }
-    } else if (strcmp(argv[i], "--after") == 0 && i + 1 < argc) {
-      f->after_s = strtod(argv[++i], NULL);
-    } else if (strcmp(argv[i], "--hold") == 0 && i + 1 < argc) {
-      f->hold_s = strtod(argv[++i], NULL);
-    } else {
-      rest[nrest++] = argv[i];
-    }
-  }
-  if (f->samples < 1 || f->samples > 100000) {
-    fprintf(stderr, NAME ": --samples: 1 to 100000\n");
-    free(rest);
-    return DOCK_EXIT_BAD_INPUT;
-  }
-  int st = dock_node_parse_simple(NAME, nrest, rest, usage_text, o);
-  free(rest);
-  return st;
+  const dock_opt_program prog = {.name = NAME, .synopsis = "[flags]",
+                                 .intro = "Writes ComponentHealth for N other docking ids in the run's partition.\n"};
+  return dock_node_parse_flags(&prog, flood_flag_opts, f, argc, argv, o, NULL);
 }
 
 int main(int argc, char **argv)

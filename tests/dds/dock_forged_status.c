@@ -32,33 +32,26 @@ static void forge(const Docking_LatchSensor *ls, Docking_LatchStatus *st)
   st->t_first_contact = ls->t;
 }
 
-static int take_args(int argc, char **argv, long long *from, long *count, char **rest, int *nrest)
-{
-  for (int i = 1; i < argc; i++) {
-    if (strcmp(argv[i], "--from-step") == 0 && i + 1 < argc) *from = atoll(argv[++i]);
-    else if (strcmp(argv[i], "--count") == 0 && i + 1 < argc) *count = atol(argv[++i]);
-    else rest[(*nrest)++] = argv[i];
-  }
-  return (*from >= 0 && *count > 0) ? 0 : DOCK_EXIT_BAD_INPUT;
-}
+typedef struct forge_opts {
+  long long from; /* [-] --from-step K: the first step forged */
+  int count;      /* [-] --count N: statuses forged */
+} forge_opts;
+
+static const dock_opt forge_flag_opts[] = {
+    {.name = "from-step", .kind = DOCK_OPT_LLONG, .arg = "K", .offset = offsetof(forge_opts, from), .min = 0, .max = 1e15,
+     .help = "forge from LatchSensor step K on (default 300)"},
+    {.name = "count", .kind = DOCK_OPT_INT, .arg = "N", .offset = offsetof(forge_opts, count), .min = 1, .max = 1e9,
+     .help = "forge N statuses (default 20)"},
+    {0}};
 
 int main(int argc, char **argv)
 {
   static dock_node n;
   dock_node_opts opt;
-  long long from = 300;
-  long count = 20;
-  char **rest = calloc((size_t)argc + 1, sizeof *rest);
-  int nrest = 1;
-  if (rest == NULL) return DOCK_EXIT_FAILURE;
-  rest[0] = argv[0];
-  if (take_args(argc, argv, &from, &count, rest, &nrest) != 0) {
-    fprintf(stderr, NAME ": --from-step K >= 0, --count N > 0\n");
-    free(rest);
-    return DOCK_EXIT_BAD_INPUT;
-  }
-  int st = dock_node_parse_simple(NAME, nrest, rest, "usage: " NAME " [flags] [--from-step K] [--count N]\n", &opt);
-  free(rest);
+  forge_opts f = {.from = 300, .count = 20};
+  const dock_opt_program prog = {.name = NAME, .synopsis = "[flags]",
+                                 .intro = "Forges LatchStatus run_complete LATCHED_FIRST_IMPACT (a hostile writer).\n"};
+  int st = dock_node_parse_flags(&prog, forge_flag_opts, &f, argc, argv, &opt, NULL);
   if (st >= 0) return st;
   dock_node_install_signals();
   if (dock_node_init(&n, NAME, Docking_LATCH_MONITOR, &opt) != DOCK_OK) return DOCK_EXIT_FAILURE;
@@ -66,14 +59,14 @@ int main(int argc, char **argv)
   dds_entity_t wr = dock_node_writer(&n, DOCK_T_LATCH_STATUS);
   long forged = 0;
   int64_t t0 = dock_now_ns();
-  while (rd > 0 && wr > 0 && forged < count && !dock_node_stop_signal() &&
+  while (rd > 0 && wr > 0 && forged < f.count && !dock_node_stop_signal() &&
          (double)(dock_now_ns() - t0) * 1e-9 < opt.startup_timeout) {
     void *buf[8] = {NULL};
     dds_sample_info_t info[8];
     int got = dds_take(rd, buf, info, 8, 8);
-    for (int i = 0; i < got && forged < count; i++) {
+    for (int i = 0; i < got && forged < f.count; i++) {
       const Docking_LatchSensor *ls = buf[i];
-      if (!info[i].valid_data || ls->step < from) continue;
+      if (!info[i].valid_data || ls->step < f.from) continue;
       Docking_LatchStatus s;
       forge(ls, &s);
       if (dds_write(wr, &s) == DDS_RETCODE_OK && forged++ == 0)

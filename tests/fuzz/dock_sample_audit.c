@@ -21,6 +21,7 @@
 #include "dock_exit.h"
 #include "dock_gnc_msg.h"
 #include "dock_latch_msg.h"
+#include "dock_opt.h"
 #include "dock_plant_msg.h"
 #include "dock_qos.h"
 #include "dock_scenario_text.h"
@@ -61,17 +62,32 @@ static const struct {
 };
 #define N_AUDITED (sizeof audited / sizeof audited[0])
 
-/* --dds-config FILE --domain N --duration S, in pairs. @return 0, or -1 bad usage. */
-static int parse_args(int argc, char **argv, const char **config, long *domain, double *duration)
+typedef struct audit_opts {
+  const char *config;  /* --dds-config FILE (required) */
+  int domain;          /* --domain N (required) */
+  double duration;     /* [s] --duration S (required) */
+} audit_opts;
+
+static const dock_opt audit_flag_opts[] = {
+    {.name = "dds-config", .kind = DOCK_OPT_FILE, .arg = "FILE", .offset = offsetof(audit_opts, config),
+     .help = "the loopback-only Cyclone config"},
+    {.name = "domain", .kind = DOCK_OPT_INT, .arg = "N", .offset = offsetof(audit_opts, domain), .min = 0, .max = 232,
+     .help = "DDS domain id"},
+    {.name = "duration", .kind = DOCK_OPT_REAL, .arg = "S", .offset = offsetof(audit_opts, duration), .min = 0, .max = 600,
+     .flags = DOCK_OPT_MIN_OPEN, .what = "seconds", .help = "[s] how long it audits"},
+    {0}};
+
+/* @return DOCK_OPT_GO to go on, else the exit status */
+static int parse_args(int argc, char **argv, audit_opts *o)
 {
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (strcmp(argv[i], "--dds-config") == 0) *config = argv[i + 1];
-    else if (strcmp(argv[i], "--domain") == 0) *domain = strtol(argv[i + 1], NULL, 10);
-    else if (strcmp(argv[i], "--duration") == 0) *duration = strtod(argv[i + 1], NULL);
-    else break;
+  const dock_opt_program prog = {.name = NAME, .synopsis = "--dds-config FILE --domain N --duration S"};
+  const dock_opt_table tables[] = {{audit_flag_opts, o}, {dock_opt_standard, NULL}};
+  int st = dock_opt_parse(&prog, tables, 2, argc, argv, NULL);
+  if (st == DOCK_OPT_GO && (o->config == NULL || o->domain < 0 || !(o->duration > 0))) {
+    fprintf(stderr, NAME ": --dds-config, --domain and --duration are all needed (see --help)\n");
+    return DOCK_EXIT_BAD_INPUT;
   }
-  bool ok = argc % 2 == 1 && *config != NULL && *domain >= 0 && *domain <= 232 && *duration > 0 && *duration < 600;
-  return ok ? 0 : -1;
+  return st;
 }
 
 /* A reader of each audited topic, with the QoS table's QoS. @return 0, or -1 (printed). */
@@ -93,13 +109,12 @@ static int make_readers(dds_entity_t pp, dds_entity_t *rd)
 
 int main(int argc, char **argv)
 {
-  const char *config = NULL;
-  long domain = -1;
-  double duration = 0;
-  if (parse_args(argc, argv, &config, &domain, &duration) != 0) {
-    fprintf(stderr, "usage: " NAME " --dds-config FILE --domain N --duration S\n");
-    return DOCK_EXIT_BAD_INPUT;
-  }
+  audit_opts o = {.domain = -1};
+  int st = parse_args(argc, argv, &o);
+  if (st != DOCK_OPT_GO) return st;
+  const char *config = o.config;
+  long domain = o.domain;
+  double duration = o.duration;
   for (int t = 0; t < DOCK_T_COUNT; t++)
     if (audited[t].check == NULL) {
       fprintf(stderr, NAME ": topic %s has no check in the audit\n", dock_topic_info_of((dock_topic_id)t)->name);

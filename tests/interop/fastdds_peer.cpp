@@ -59,6 +59,7 @@ extern "C" {
 #include "dock_scenario_text.h"
 #include "dock_guidance.h"
 #include "dock_cli.h"
+#include "dock_node_flags.h"
 #include "dock_gnc_node.h"
 #include "dock_impedance.h"
 #include "dock_latch_monitor.h"
@@ -768,40 +769,40 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
 #endif /* PEER_GNC, PEER_MONITOR */
 #endif /* PEER_SENSORS */
 
+/* The peer's own flags beside the components' (dock_node_parse_flags): --dds-config (Cyclone's) is
+ * accepted and not used; the scenario flags are read by the GNC (the scenario's owner) and not used
+ * by the others (the scenario comes from dock-gnc). No designated initializers: C++11. */
+struct peer_opts {
+  double timeout;   /* [s] --timeout S */
+  const char *out;  /* --out FILE */
+};
+
+static const dock_opt peer_flag_opts[] = {
+    {"timeout", 0, DOCK_OPT_REAL, "S", "[s] stop after S seconds (dock-fastdds-sensors; default 60)",
+     offsetof(peer_opts, timeout), 0, 1e6, DOCK_OPT_MIN_OPEN, "seconds", nullptr, nullptr, nullptr},
+    {"out", 0, DOCK_OPT_STRING, "FILE", "write every sample it gets to FILE (dock-fastdds-sensors)",
+     offsetof(peer_opts, out), 0, 0, 0, nullptr, nullptr, nullptr, nullptr},
+    {}};
+
 int main(int argc, char **argv)
 {
-  int domain = 0;
-  uint32_t docking_id = 1;
-  double startup_timeout = 30, step_timeout = 10, timeout = 60;
-  const char *out = nullptr;
-  bool realtime = false;
-  /* the components' flags: --domain, --time and the timeouts are used; --dds-config (Cyclone's)
-   * is accepted and ignored; the scenario flags are read by the GNC (the scenario's owner) and
-   * ignored by the others (the scenario comes from dock-gnc) */
-  for (int i = 1; i < argc; i++) {
-    std::string f = argv[i];
-    if (i + 1 >= argc) {
-      fprintf(stderr, "%s: unknown or incomplete option '%s'\n", NAME, argv[i]);
-      return 2;
-    }
-    const char *v = argv[++i];
-    if (f == "--domain") domain = atoi(v);
-    else if (f == "--docking-id") docking_id = (uint32_t)strtoul(v, nullptr, 10);
-    else if (f == "--startup-timeout") startup_timeout = atof(v);
-    else if (f == "--step-timeout") step_timeout = atof(v);
-    else if (f == "--timeout") timeout = atof(v);
-    else if (f == "--out") out = v;
-    else if (f == "--time") realtime = strcmp(v, "realtime") == 0;
-    else if (f == "--dds-config" || f == "--set" || f == "--scenario") continue;
-    else {
-      fprintf(stderr, "%s: unknown option '%s'\n", NAME, f.c_str());
-      return 2;
-    }
-  }
+  peer_opts po = {60, nullptr};
+  dock_node_opts no;
+  dock_opt_program prog = {};
+  prog.name = NAME;
+  prog.synopsis = "[flags]";
+  prog.intro = "A Fast DDS peer on the docking topics (tests/interop).\n";
+  int st = dock_node_parse_flags(&prog, peer_flag_opts, &po, argc, argv, &no, nullptr);
+  if (st != DOCK_OPT_GO) return st;
+  int domain = no.domain;
+  uint32_t docking_id = no.docking_id;
+  double startup_timeout = no.startup_timeout, step_timeout = no.step_timeout, timeout = po.timeout;
+  const char *out = po.out;
+  bool realtime = no.time_mode == DOCK_TIME_REALTIME;
 #ifdef PEER_GNC
   dock_params prm;
   dock_error err;
-  if (dock_cli_load_scenario(argc, argv, &prm, &err) != DOCK_OK) {
+  if (dock_cli_scenario_load(&no.scenario, &prm, &err) != DOCK_OK) {
     fprintf(stderr, "%s: %s\n", NAME, err.msg);
     return 2;
   }

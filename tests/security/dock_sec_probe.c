@@ -38,16 +38,35 @@
 
 #include <dds/dds.h>
 
+#include "dock_exit.h"
+#include "dock_opt.h"
 #include "dock_qos.h"
 #include "docking.h"
 
 #define NAME "dock-sec-probe"
 
-static int usage(void)
-{
-  fprintf(stderr, "usage: " NAME " --dds-config FILE --domain N --mode discover|write-actuator|matrix --duration S\n");
-  return 2;
-}
+typedef struct probe_opts {
+  const char *config;  /* --dds-config FILE (required) */
+  int domain;          /* --domain N (required) */
+  int mode;            /* --mode: MODE_DISCOVER, ... */
+  double duration;     /* [s] --duration S (required) */
+} probe_opts;
+
+enum { MODE_DISCOVER, MODE_WRITE_ACTUATOR, MODE_MATRIX };
+static const char *const mode_words[] = {"discover", "write-actuator", "matrix", NULL};
+
+#define PROBE(field) .offset = offsetof(probe_opts, field)
+static const dock_opt probe_flag_opts[] = {
+    {.name = "dds-config", .kind = DOCK_OPT_FILE, .arg = "FILE", PROBE(config), .help = "the loopback-only Cyclone config"},
+    {.name = "domain", .kind = DOCK_OPT_INT, .arg = "N", PROBE(domain), .min = 0, .max = 230, .help = "DDS domain id"},
+    {.name = "mode", .kind = DOCK_OPT_ENUM, .arg = "MODE", PROBE(mode), .words = mode_words,
+     .help = "discover, write-actuator or matrix"},
+    {.name = "duration", .kind = DOCK_OPT_REAL, .arg = "S", PROBE(duration), .min = 0, .max = 600,
+     .flags = DOCK_OPT_MIN_OPEN, .what = "seconds", .help = "[s] how long it runs"},
+    {0}};
+
+static const dock_opt_program probe_prog = {
+    .name = NAME, .synopsis = "--dds-config FILE --domain N --mode discover|write-actuator|matrix --duration S"};
 
 static bool same_guid(const dds_guid_t *a, const dds_guid_t *b) { return memcmp(a->v, b->v, sizeof a->v) == 0; }
 
@@ -225,23 +244,17 @@ static int matrix(dds_entity_t pp, double duration)
 
 int main(int argc, char **argv)
 {
-  const char *config = NULL, *mode = NULL;
-  long domain = -1;
-  double duration = 0;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (strcmp(argv[i], "--dds-config") == 0)
-      config = argv[i + 1];
-    else if (strcmp(argv[i], "--domain") == 0)
-      domain = strtol(argv[i + 1], NULL, 10);
-    else if (strcmp(argv[i], "--mode") == 0)
-      mode = argv[i + 1];
-    else if (strcmp(argv[i], "--duration") == 0)
-      duration = strtod(argv[i + 1], NULL);
-    else
-      return usage();
+  probe_opts o = {.domain = -1, .mode = -1};
+  const dock_opt_table tables[] = {{probe_flag_opts, &o}, {dock_opt_standard, NULL}};
+  int st = dock_opt_parse(&probe_prog, tables, 2, argc, argv, NULL);
+  if (st != DOCK_OPT_GO) return st;
+  if (o.config == NULL || o.domain < 0 || o.mode < 0 || !(o.duration > 0)) {
+    fprintf(stderr, NAME ": --dds-config, --domain, --mode and --duration are all needed (see --help)\n");
+    return DOCK_EXIT_BAD_INPUT;
   }
-  if (argc % 2 == 0 || config == NULL || mode == NULL || domain < 0 || domain > 230 || !(duration > 0 && duration < 600))
-    return usage();
+  const char *config = o.config;
+  long domain = o.domain;
+  double duration = o.duration;
   char abs[PATH_MAX], uri[PATH_MAX + 16];
   if (realpath(config, abs) == NULL) {
     fprintf(stderr, NAME ": --dds-config %s: cannot read it\n", config);
@@ -256,15 +269,9 @@ int main(int argc, char **argv)
             dds_strretcode(pp));
     return 1;
   }
-  int rc;
-  if (strcmp(mode, "discover") == 0)
-    rc = discover(pp, duration);
-  else if (strcmp(mode, "write-actuator") == 0)
-    rc = write_actuator(pp, duration);
-  else if (strcmp(mode, "matrix") == 0)
-    rc = matrix(pp, duration);
-  else
-    rc = usage();
+  int rc = o.mode == MODE_DISCOVER ? discover(pp, duration)
+           : o.mode == MODE_WRITE_ACTUATOR ? write_actuator(pp, duration)
+                                           : matrix(pp, duration);
   fflush(stdout);
   dds_delete(pp);
   return rc;

@@ -46,8 +46,6 @@ typedef struct replay_opts {
   const char *recording;
   const replay_role *role;
   const char *json;
-  int argc;
-  char **argv;
 } replay_opts;
 
 /* The recording, in the order it is replayed. */
@@ -67,82 +65,53 @@ typedef struct replay_result {
   char failure[300];             /* why it stopped early ("" : it did not) */
 } replay_result;
 
-static void usage(void *ctx)
+static int parse_role(const char *value, void *dest, char *why, size_t len)
 {
-  (void)ctx;
-  printf("usage: " NAME " RECORDING --role ROLE [--json FILE] [--scenario FILE] [--set NAME=VALUE]... [common flags]\n\n"
-         "Replays the recorded inputs of one component's role in lockstep to a live component of that role (started\n"
-         "with the same --domain, e.g. `dock-impedance --domain N --time lockstep`), and compares every field of each\n"
-         "of its answers with the recorded one, bit for bit. RECORDING is a run folder with dock-recorder's\n"
-         "recording.h5 (dock-launch --out DIR). Prints one line: the steps replayed, the first mismatch (step, topic,\n"
-         "field, both values) and the number of mismatching steps. Exit 0: no mismatch; 1: mismatches, or the\n"
-         "component did not answer; 2: bad input; 3: stopped.\n"
-         "  --role ROLE           dock-impedance (ProbeSensor in, ActuatorCommand compared) or dock-latch-monitor\n"
-         "                        (LatchSensor in, LatchStatus compared)\n"
-         "  --json FILE           also write the result as one JSON object\n"
-         "  --scenario, --set     give the component this scenario instead of the recording's (built as every\n"
-         "                        program builds it: case F defaults, the file, the overrides), with the plan\n"
-         "                        dock-gnc computes for it: a gain change regression-tested on recorded inputs\n"
-         "  --help-params         list every parameter with unit, default and valid range\n"
-         "%s",
-         dock_node_common_usage());
-}
-
-static int own_option(replay_opts *o, int argc, char **argv, int i)
-{
-  const char *f = argv[i];
-  if (strcmp(f, "--role") != 0 && strcmp(f, "--json") != 0) return 0;
-  if (i + 1 >= argc) {
-    fprintf(stderr, NAME ": %s: missing its value\n", f);
-    return -1;
-  }
-  const char *v = argv[i + 1];
-  if (strcmp(f, "--json") == 0) {
-    o->json = v;
-    return 2;
-  }
   for (size_t r = 0; r < N_ROLES; r++)
-    if (strcmp(v, roles[r].name) == 0) o->role = &roles[r];
-  if (o->role == NULL) {
-    fprintf(stderr, NAME ": --role '%s': unknown role (dock-impedance or dock-latch-monitor)\n", v);
-    return -1;
-  }
-  return 2;
+    if (strcmp(value, roles[r].name) == 0) {
+      *(const replay_role **)dest = &roles[r];
+      return 0;
+    }
+  snprintf(why, len, "unknown role (dock-impedance or dock-latch-monitor)");
+  return -1;
 }
 
-/* @return -1 to go on, else the exit status */
+static const dock_opt replay_flag_opts[] = {
+    {.name = "role", .kind = DOCK_OPT_CALL, .arg = "ROLE", .offset = offsetof(replay_opts, role), .check = parse_role,
+     .help = "dock-impedance (ProbeSensor in, ActuatorCommand compared) or dock-latch-monitor\n"
+             "(LatchSensor in, LatchStatus compared)"},
+    {.name = "json", .kind = DOCK_OPT_STRING, .arg = "FILE", .offset = offsetof(replay_opts, json),
+     .help = "also write the result as one JSON object"},
+    {0}};
+
+static const dock_opt_program replay_prog = {
+    .name = NAME,
+    .synopsis = "RECORDING --role ROLE [--json FILE] [--scenario FILE] [--set NAME=VALUE]... [common flags]",
+    .intro = "\n"
+             "Replays the recorded inputs of one component's role in lockstep to a live component of that role (started\n"
+             "with the same --domain, e.g. `dock-impedance --domain N --time lockstep`), and compares every field of each\n"
+             "of its answers with the recorded one, bit for bit. RECORDING is a run folder with dock-recorder's\n"
+             "recording.h5 (dock-launch --out DIR). Prints one line: the steps replayed, the first mismatch (step, topic,\n"
+             "field, both values) and the number of mismatching steps. Exit 0: no mismatch; 1: mismatches, or the\n"
+             "component did not answer; 2: bad input; 3: stopped.\n",
+    .epilog = "--scenario and --set give the component this scenario instead of the recording's (built as every\n"
+              "program builds it: case F defaults, the file, the overrides), with the plan dock-gnc computes for it:\n"
+              "a gain change regression-tested on recorded inputs.\n",
+    .max_args = 1};
+
+/* @return DOCK_OPT_GO to go on, else the exit status */
 static int parse(int argc, char **argv, replay_opts *o)
 {
-  for (int i = 1; i < argc; i++) {
-    int st, w = dock_node_parse_program_arg(NAME, argc, argv, i, &o->node, usage, NULL, &st);
-    if (w < 0) return st;
-    if (w == 0) w = own_option(o, argc, argv, i);
-    if (w < 0) return DOCK_EXIT_BAD_INPUT;
-    if (w > 0) {
-      i += w - 1;
-      continue;
-    }
-    const char *f = argv[i];
-    if (strcmp(f, "--help-params") == 0) {
-      dock_params_write_markdown(stdout);
-      return DOCK_EXIT_OK;
-    }
-    if (f[0] == '-' && f[1] != '\0') {
-      fprintf(stderr, NAME ": unknown option '%s' (see --help)\n", f);
-      return DOCK_EXIT_BAD_INPUT;
-    }
-    if (o->recording != NULL) {
-      fprintf(stderr, NAME ": one RECORDING only ('%s' and '%s')\n", o->recording, f);
-      return DOCK_EXIT_BAD_INPUT;
-    }
-    o->recording = f;
-  }
+  static dock_opt_result res; /* 6 kB */
+  int st = dock_node_parse_flags(&replay_prog, replay_flag_opts, o, argc, argv, &o->node, &res);
+  if (st != DOCK_OPT_GO) return st;
+  if (res.n_args == 1) o->recording = res.args[0];
   if (o->recording == NULL || o->role == NULL) {
     fprintf(stderr, NAME ": %s missing (usage: " NAME " RECORDING --role ROLE; see --help)\n",
             o->recording == NULL ? "RECORDING" : "--role");
     return DOCK_EXIT_BAD_INPUT;
   }
-  return -1;
+  return DOCK_OPT_GO;
 }
 
 /* ---- The recording ---- */
@@ -212,7 +181,7 @@ static int changed_scenario(replay_rec *r, const replay_opts *o, dock_error *err
   dock_params prm;
   dock_design d;
   bool refined;
-  int rc = dock_cli_load_scenario(o->argc, o->argv, &prm, err);
+  int rc = dock_cli_scenario_load(&o->node.scenario, &prm, err);
   if (rc != DOCK_OK) return rc;
   r->changed_scenario = true;
   return dock_gnc_scenario_and_plan(&prm, o->node.docking_id, r->scenario, &r->plan_sample, &d, &refined, err);
@@ -500,12 +469,9 @@ static int replay(const replay_opts *o, replay_rec *r)
   return st == DOCK_EXIT_OK && res.mismatches > 0 ? DOCK_EXIT_FAILURE : st;
 }
 
-static int run(int argc, char **argv)
+int main(int argc, char **argv)
 {
   static replay_opts o;
-  dock_node_opts_defaults(&o.node);
-  o.argc = argc;
-  o.argv = argv;
   int st = parse(argc, argv, &o);
   if (st >= 0) return st;
   static replay_rec r;
@@ -519,13 +485,4 @@ static int run(int argc, char **argv)
   st = replay(&o, &r);
   rec_free(&r);
   return st;
-}
-
-/* getopt_long first (common/dock_cli.h), as every program: --opt=value is --opt value */
-int main(int argc, char **argv)
-{
-  static const struct option own[] = {{"role", required_argument, NULL, 0}, {"json", required_argument, NULL, 0},
-                                      {NULL, 0, NULL, 0}};
-  const struct option *const tables[] = {own, dock_node_common_options, dock_cli_scenario_options, NULL};
-  return dock_cli_main(NAME, argc, argv, tables, run);
 }

@@ -1,3 +1,4 @@
+/* The node flags as a dock_opt table, and the one parse of a node's command line (dock_node_flags.h). */
 #include "dock_node_flags.h"
 
 #include <stddef.h>
@@ -53,3 +54,14 @@ const dock_opt dock_node_flag_opts[] = {
     {.name = "deadline-ms", .kind = DOCK_OPT_INT, .arg = "N", NODE(deadline_ms), .min = 1, .max = DOCK_QOS_LEASE_MAX_MS,
      .help = "deadline of the periodic topics, a diagnostic (default 10; the same on every node)"},
     {0}};
+
+int dock_node_parse_flags(const dock_opt_program *prog, const dock_opt *own, void *own_base, int argc, char **argv,
+                          dock_node_opts *o, dock_opt_result *res)
+{
+  dock_node_opts_defaults(o);
+  const dock_opt_table t[] = {{own ? own : dock_opt_none, own_base}, {dock_cli_scenario_opts, &o->scenario},
+                              {dock_node_flag_opts, o}, {dock_opt_standard, NULL}};
+  int st = dock_opt_parse(prog, t, 4, argc, argv, res);
+  o->scenario_given = dock_cli_scenario_given(&o->scenario);
+  return st;
+}
