@@ -22,6 +22,9 @@ add_executable(test_dock_opt test_dock_opt.c)
 target_link_libraries(test_dock_opt PRIVATE dock_common PkgConfig::CUNIT)
 target_include_directories(test_dock_opt PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 add_test(NAME cli_option_library_unit COMMAND test_dock_opt)
+# ... and every program uses it: no hand-written option loop left anywhere (tests/check_option_loops.py)
+add_test(NAME cli_no_hand_written_option_loop COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_option_loops.py
+                                                      ${PROJECT_SOURCE_DIR})
 
 # No function of the tree over 80 lines (dds/ and components/ excluded until their split lands).
 add_test(NAME code_no_function_over_80_lines COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/function_lengths.py
