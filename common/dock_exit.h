@@ -16,5 +16,8 @@
 #define DOCK_EXIT_BAD_INPUT 2
 #define DOCK_EXIT_STOPPED 3
 #define DOCK_EXIT_STUDY_INTERRUPTED 130
+/* A forked child whose exec failed (the shell's 127 for a program it cannot run): its parent
+ * reports the program it could not start. */
+#define DOCK_EXIT_EXEC_FAILED 127
 
 #endif

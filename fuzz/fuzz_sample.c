@@ -22,6 +22,7 @@
 #include <dds/dds.h>
 #include <dds/ddsi/ddsi_cdrstream.h>
 
+#include "dock_exit.h"
 #include "dock_gnc_msg.h"
 #include "dock_latch_msg.h"
 #include "dock_plant_msg.h"
@@ -168,7 +169,7 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
       seed_sample(s);
       write_seed((*argv)[i + 1], s, desc);
       free(s);
-      exit(0);
+      exit(DOCK_EXIT_OK);
     }
   }
   return 0;

@@ -15,6 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "dock_exit.h"
 #include "dock_params.h"
 #include "dock_scenario_text.h"
 
@@ -44,7 +45,7 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
       fputs("# a scenario\n", f);
       fputs(text, f);
       fclose(f);
-      exit(0);
+      exit(DOCK_EXIT_OK);
     }
   }
   return 0;

@@ -12,6 +12,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "dock_exit.h"
+
 /** Longest folder path: leaves room in the fixed buffers below for every file name. */
 #define MAX_DIR_LEN 1000
 #define PATH_LEN 1100
@@ -75,7 +77,7 @@ static void exec_gnuplot(const char *dir, const char *script, int out, int repor
   f.errnum = errno;
   ssize_t w = write(report, &f, sizeof f);
   (void)w;
-  _exit(127);
+  _exit(DOCK_EXIT_EXEC_FAILED);
 }
 
 /** Why the child's run failed, from its report, its exit status and its last line of output. */

@@ -9,6 +9,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "dock_exit.h"
 #include "dock_launch_console.h"
 
 #define MAX_ARGS 300
@@ -40,13 +41,13 @@ pid_t dock_launch_console_start(const char *bin_dir, const char *listen, const c
   }
   if (pid == 0) {
     prctl(PR_SET_PDEATHSIG, SIGTERM); /* never outlives the launcher */
-    if (getppid() != parent) _exit(127);
+    if (getppid() != parent) _exit(DOCK_EXIT_EXEC_FAILED);
     setpgid(0, 0);
     signal(SIGINT, SIG_DFL);
     signal(SIGTERM, SIG_DFL);
     execv(path, (char *const *)argv);
     fprintf(stderr, "dock-launch: cannot run %s: %s\n", path, strerror(errno));
-    _exit(127);
+    _exit(DOCK_EXIT_EXEC_FAILED);
   }
   for (int ms = 0; ms < CONSOLE_START_S * 1000; ms += 50) {
     int st;

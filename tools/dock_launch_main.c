@@ -182,13 +182,13 @@ static int start_child(launch *L, int which)
   if (pid == 0) {
     /* the launcher's death (even SIGKILL) must not leave this process behind */
     prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (getppid() != parent) _exit(127);
+    if (getppid() != parent) _exit(DOCK_EXIT_EXEC_FAILED);
     if (setpgid(0, L->pgid) != 0) setpgid(0, 0);
     signal(SIGINT, SIG_DFL);
     signal(SIGTERM, SIG_DFL);
     execv(path, (char *const *)argv);
     fprintf(stderr, NAME ": cannot run %s: %s\n", path, strerror(errno));
-    _exit(127);
+    _exit(DOCK_EXIT_EXEC_FAILED);
   }
   if (L->pgid == 0) L->pgid = pid;
   (void)setpgid(pid, L->pgid); /* also from here: no race with the child's own call */

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "rec_policy.h"
+#include "dock_exit.h"
 #include "test_util.h" /* tests/core: run_suite */
 
 #define HEADER "t,x1"
@@ -273,7 +274,7 @@ int main(int argc, char **argv)
 {
   if (argc != 2) {
     fprintf(stderr, "usage: test_rec_policy WORK_DIR\n");
-    return 2;
+    return DOCK_EXIT_BAD_INPUT;
   }
   snprintf(work, sizeof work, "%s", argv[1]);
 #define T(f) {#f, f}

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "dock_gnuplot.h"
+#include "dock_exit.h"
 
 #ifndef WORK_DIR
 #error "WORK_DIR must be defined"
@@ -137,11 +138,11 @@ int main(void)
   snprintf(g_out, sizeof g_out, "%s/gnuplot_out", WORK_DIR);
   char cmd[2600];
   snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s' && mkdir -p '%s' '%s'", g_bin, g_out, g_bin, g_out);
-  if (system(cmd) != 0) return 1;
+  if (system(cmd) != 0) return DOCK_EXIT_FAILURE;
   char fake[700];
   snprintf(fake, sizeof fake, "%s/gnuplot", g_bin);
   FILE *fp = fopen(fake, "w");
-  if (fp == NULL) return 1;
+  if (fp == NULL) return DOCK_EXIT_FAILURE;
   fputs(FAKE, fp);
   fclose(fp);
   chmod(fake, 0755);
@@ -149,7 +150,7 @@ int main(void)
   snprintf(path, sizeof path, "%s:%s", g_bin, getenv("PATH") ? getenv("PATH") : "/usr/bin:/bin");
   setenv("PATH", path, 1);
 
-  if (CU_initialize_registry() != CUE_SUCCESS) return 1;
+  if (CU_initialize_registry() != CUE_SUCCESS) return DOCK_EXIT_FAILURE;
   CU_pSuite s = CU_add_suite("gnuplot runner", NULL, NULL);
   CU_add_test(s, "figures published when gnuplot succeeds", test_published_when_gnuplot_succeeds);
   CU_add_test(s, "a failed exit status publishes nothing", test_failed_exit_status_publishes_nothing);
@@ -160,5 +161,5 @@ int main(void)
   CU_basic_run_tests();
   unsigned failed = CU_get_number_of_failures();
   CU_cleanup_registry();
-  return failed ? 1 : 0;
+  return failed ? DOCK_EXIT_FAILURE : DOCK_EXIT_OK;
 }

@@ -10,6 +10,7 @@
 
 #include "dock_node.h"
 #include "plant_running.h"
+#include "dock_exit.h"
 
 #define NAME "dock-health-spoofer"
 
@@ -50,5 +51,5 @@ int main(int argc, char **argv)
   }
   (void)dds_wait_for_acks(n.health_writer, DDS_SECS(2));
   dock_node_fini(&n);
-  return 0;
+  return DOCK_EXIT_OK;
 }

@@ -7,6 +7,7 @@
 
 #include "dock_design.h"
 #include "dock_params.h"
+#include "dock_exit.h"
 
 /* The value as the paper prints it: rounded to @p decimals. */
 static double printed(double x, int decimals)
@@ -339,5 +340,5 @@ int main(void)
   CU_basic_run_tests();
   unsigned failed = CU_get_number_of_failures() + CU_get_number_of_tests_failed();
   CU_cleanup_registry();
-  return failed ? 1 : 0;
+  return failed ? DOCK_EXIT_FAILURE : DOCK_EXIT_OK;
 }

@@ -10,6 +10,7 @@
 #include "dock_explore.h"
 #include "dock_refine.h"
 #include "dock_run.h"
+#include "dock_exit.h"
 
 #ifndef EXPLORE_PROG
 #error "EXPLORE_PROG (path of dock-explore) must be defined"
@@ -420,7 +421,7 @@ static void test_parallel_results_do_not_depend_on_thread_count(void)
 
 int main(void)
 {
-  if (CU_initialize_registry() != CUE_SUCCESS) return 1;
+  if (CU_initialize_registry() != CUE_SUCCESS) return DOCK_EXIT_FAILURE;
   CU_pSuite s = CU_add_suite("explore", NULL, NULL);
   CU_add_test(s, "fig6 values match eq. 23", test_fig6_values_match_eq_23);
   CU_add_test(s, "a dispersed m2 leaves the controller at nominal gains", test_dispersed_m2_leaves_the_controller_at_nominal_gains);
@@ -437,5 +438,5 @@ int main(void)
   unsigned failed = CU_get_number_of_failures() + CU_get_number_of_tests_failed();
   unsigned ran = CU_get_number_of_tests_run();
   CU_cleanup_registry();
-  return (failed == 0 && ran > 0) ? 0 : 1;
+  return (failed == 0 && ran > 0) ? DOCK_EXIT_OK : DOCK_EXIT_FAILURE;
 }

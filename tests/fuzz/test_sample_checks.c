@@ -9,6 +9,7 @@
 #include "dock_latch_msg.h"
 #include "dock_plant_msg.h"
 #include "dock_design.h"
+#include "dock_exit.h"
 
 static dock_sample_limits lim;
 static dock_error err;
@@ -299,7 +300,7 @@ static void test_fault_report(void)
 
 int main(void)
 {
-  if (CU_initialize_registry() != CUE_SUCCESS) return 1;
+  if (CU_initialize_registry() != CUE_SUCCESS) return DOCK_EXIT_FAILURE;
   CU_pSuite s = CU_add_suite("sample_checks", NULL, NULL);
   CU_add_test(s, "probe sensor: NaN, inf, range, key, step, time", test_probe_sensor);
   CU_add_test(s, "every topic of the QoS table has its check", test_every_topic_has_a_check);
@@ -312,5 +313,5 @@ int main(void)
   CU_basic_run_tests();
   unsigned failed = CU_get_number_of_failures();
   CU_cleanup_registry();
-  return failed == 0 ? 0 : 1;
+  return failed == 0 ? DOCK_EXIT_OK : DOCK_EXIT_FAILURE;
 }

@@ -59,6 +59,7 @@ extern "C" {
 #include "dock_scenario_text.h"
 #include "dock_guidance.h"
 #include "dock_cli.h"
+#include "dock_exit.h"
 #include "dock_node_flags.h"
 #include "dock_gnc_node.h"
 #include "dock_impedance.h"
@@ -804,30 +805,30 @@ int main(int argc, char **argv)
   dock_error err;
   if (dock_cli_scenario_load(&no.scenario, &prm, &err) != DOCK_OK) {
     fprintf(stderr, "%s: %s\n", NAME, err.msg);
-    return 2;
+    return DOCK_EXIT_BAD_INPUT;
   }
 #else
   (void)realtime;
 #endif
-  if (!safe_environment()) return 2;
+  if (!safe_environment()) return DOCK_EXIT_BAD_INPUT;
   signal(SIGTERM, on_stop);
   signal(SIGINT, on_stop);
   /* a profile that does not load would leave Fast DDS on its defaults (multicast): refuse */
   if (DomainParticipantFactory::get_instance()->load_XML_profiles_file(getenv("FASTRTPS_DEFAULT_PROFILES_FILE")) !=
       ReturnCode_t::RETCODE_OK) {
     fprintf(stderr, "%s: cannot load the Fast DDS profile %s\n", NAME, getenv("FASTRTPS_DEFAULT_PROFILES_FILE"));
-    return 2;
+    return DOCK_EXIT_BAD_INPUT;
   }
   peer P;
   DomainParticipantQos pq = PARTICIPANT_QOS_DEFAULT;
   DomainParticipantFactory::get_instance()->get_default_participant_qos(pq); /* the profile's */
   pq.name(NAME);
-  if (!add_security(pq)) return 2;
+  if (!add_security(pq)) return DOCK_EXIT_BAD_INPUT;
   pq.user_data().data_vec(std::vector<eprosima::fastrtps::rtps::octet>(NAME, NAME + strlen(NAME)));
   P.pp = DomainParticipantFactory::get_instance()->create_participant(domain, pq);
   if (!P.pp) {
     fprintf(stderr, "%s: cannot create the Fast DDS participant on domain %d\n", NAME, domain);
-    return 1;
+    return DOCK_EXIT_FAILURE;
   }
   /* the docking's partition, as every Cyclone node's endpoints (dock_qos_partition) */
   char partition[32];
@@ -843,7 +844,7 @@ int main(int argc, char **argv)
   (void)step_timeout;
   if (!out) {
     fprintf(stderr, "%s: --out FILE is required\n", NAME);
-    return 2;
+    return DOCK_EXIT_BAD_INPUT;
   }
   return run(P, docking_id, out, timeout);
 #elif defined(PEER_GNC)

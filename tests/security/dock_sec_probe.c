@@ -96,7 +96,7 @@ static int count_endpoints(dds_entity_t rd, const dds_guid_t *own, char *names, 
 static int discover(dds_entity_t pp, double duration)
 {
   dds_guid_t own;
-  if (dds_get_guid(pp, &own) != DDS_RETCODE_OK) return 1;
+  if (dds_get_guid(pp, &own) != DDS_RETCODE_OK) return DOCK_EXIT_FAILURE;
   dds_entity_t rd_pp = dds_create_reader(pp, DDS_BUILTIN_TOPIC_DCPSPARTICIPANT, NULL, NULL);
   dds_entity_t rd_pub = dds_create_reader(pp, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, NULL, NULL);
   dds_entity_t rd_sub = dds_create_reader(pp, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, NULL, NULL);
@@ -110,7 +110,7 @@ static int discover(dds_entity_t pp, double duration)
   }
   if (rd_pp < 0 || rd_pub < 0 || rd_sub < 0 || rd_act < 0) {
     fprintf(stderr, NAME ": cannot create the readers: %s\n", dds_strretcode(rd_act < 0 ? rd_act : rd_pp));
-    return 1;
+    return DOCK_EXIT_FAILURE;
   }
   if (tp < 0) fprintf(stderr, NAME ": cannot create topic ActuatorCommand: %s (not reading it)\n", dds_strretcode(tp));
   int participants = 0, endpoints = 0, samples = 0, matched_max = 0;
@@ -205,7 +205,7 @@ static int remote_matches(dds_entity_t ep, bool is_writer, const dds_guid_t *own
 static int matrix(dds_entity_t pp, double duration)
 {
   dds_guid_t own;
-  if (dds_get_guid(pp, &own) != DDS_RETCODE_OK) return 1;
+  if (dds_get_guid(pp, &own) != DDS_RETCODE_OK) return DOCK_EXIT_FAILURE;
   dds_entity_t wr[DOCK_T_COUNT], rd[DOCK_T_COUNT];
   int wmax[DOCK_T_COUNT], rmax[DOCK_T_COUNT];
   for (int i = 0; i < DOCK_T_COUNT; i++) {
@@ -258,7 +258,7 @@ int main(int argc, char **argv)
   char abs[PATH_MAX], uri[PATH_MAX + 16];
   if (realpath(config, abs) == NULL) {
     fprintf(stderr, NAME ": --dds-config %s: cannot read it\n", config);
-    return 2;
+    return DOCK_EXIT_BAD_INPUT;
   }
   /* never Cyclone's default configuration: the file given is loopback-only */
   snprintf(uri, sizeof uri, "file://%s", abs);
@@ -267,7 +267,7 @@ int main(int argc, char **argv)
   if (pp < 0) {
     fprintf(stderr, NAME ": cannot create the DDS participant on domain %ld with %s: %s\n", domain, uri,
             dds_strretcode(pp));
-    return 1;
+    return DOCK_EXIT_FAILURE;
   }
   int rc = o.mode == MODE_DISCOVER ? discover(pp, duration)
            : o.mode == MODE_WRITE_ACTUATOR ? write_actuator(pp, duration)

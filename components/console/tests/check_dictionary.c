@@ -12,6 +12,7 @@
 
 #include "dock_idl_fields.h"
 #include "dock_qos.h"
+#include "dock_exit.h"
 
 static bool numeric(dock_field_kind k) { return k != DOCK_F_STRING && k != DOCK_F_SEQ; }
 
@@ -66,7 +67,7 @@ int main(int argc, char **argv)
 {
   if (argc != 3) {
     fprintf(stderr, "usage: check_dictionary DICTIONARY.json DOCKING_ID\n");
-    return 2;
+    return DOCK_EXIT_BAD_INPUT;
   }
   FILE *in = fopen(argv[1], "rb");
   static char text[1 << 22];
@@ -76,7 +77,7 @@ int main(int argc, char **argv)
   cJSON *dict = cJSON_Parse(text);
   if (dict == NULL) {
     printf("FAIL: %s is no JSON\n", argv[1]);
-    return 1;
+    return DOCK_EXIT_FAILURE;
   }
   int miss = 0, points = 0;
   const cJSON *id = cJSON_GetObjectItem(dict, "docking_id");
@@ -88,8 +89,8 @@ int main(int argc, char **argv)
   cJSON_Delete(dict);
   if (miss > 0) {
     printf("FAIL: %d of the IDL's %d numeric points missing or with another unit\n", miss, points);
-    return 1;
+    return DOCK_EXIT_FAILURE;
   }
   printf("ok: all %d numeric points of the %d topics, each with the IDL's unit\n", points, (int)DOCK_T_COUNT);
-  return 0;
+  return DOCK_EXIT_OK;
 }
