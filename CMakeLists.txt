@@ -44,6 +44,7 @@ add_subdirectory(components/impedance)
 add_subdirectory(components/latch-monitor)
 add_subdirectory(plant/command-guard)
 add_subdirectory(gnc)
+add_subdirectory(runfiles)
 add_subdirectory(sim)
 add_subdirectory(explore)
 

@@ -1,15 +1,13 @@
 # The in-process run (the lockstep contract the DDS stack reproduces), its files, its figures.
-add_library(dock_run STATIC dock_run.c dock_warnings.c dock_limits.c)
+# (its files' writers, and the limits and warnings the summary judges, are runfiles/'s: the recorder
+# writes the same files)
+add_library(dock_run STATIC dock_run.c)
 target_include_directories(dock_run PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
-target_link_libraries(dock_run PUBLIC dock_plant_sensors dock_impedance dock_latch_monitor dock_gnc)
-dock_export_library(dock_run run dock_run.h dock_warnings.h dock_limits.h)
-
-add_library(dock_output STATIC dock_output.c)
-target_link_libraries(dock_output PUBLIC dock_run PkgConfig::CJSON)
-dock_export_library(dock_output output dock_output.h)
+target_link_libraries(dock_run PUBLIC dock_output dock_plant_sensors dock_impedance dock_latch_monitor dock_gnc)
+dock_export_library(dock_run run dock_run.h)
 
 add_library(dock_sim STATIC dock_plot.c dock_gnuplot.c)
-target_link_libraries(dock_sim PUBLIC dock_output)
+target_link_libraries(dock_sim PUBLIC dock_run dock_output)
 # ImpactDocking::sim: the in-process run with its files and figures (what dock-sim is made of)
 dock_export_library(dock_sim sim dock_gnuplot.h)
 

@@ -18,31 +18,12 @@
 #include <stdint.h>
 
 #include "dock_params.h"
-#include "dock_latch_monitor.h"
-#include "dock_loads.h"
-#include "dock_sensors.h"
 #include "dock_plant.h"
+#include "dock_run_result.h" /* the run's rows, events and result: what the run files hold (runfiles/) */
 
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-/** Receives rows and events as the run produces them; any callback may be NULL. */
-typedef struct dock_run_sink {
-  void *user;
-  int (*on_row)(void *user, const dock_row *row);
-  int (*on_event)(void *user, const dock_plant_event *ev);
-} dock_run_sink;
-
-typedef struct dock_run_result {
-  dock_latch_summary summary;
-  double U;              /**< [m/s] approach velocity used */
-  bool U_planned;        /**< U came from the planner, not the scenario */
-  int64_t samples;       /**< [-] rows emitted */
-  double t_end;          /**< [s] time of the last row */
-  int64_t rejected_commands; /**< [-] commands the plant refused */
-  dock_loads loads;      /**< [-] peak loads and strokes over the rows emitted */
-} dock_run_result;
 
 /** The approach velocity of a scenario: U if given, else the planner's U_cmd. */
 int dock_run_approach_velocity(const dock_params *prm, double *U, bool *planned, dock_error *err);

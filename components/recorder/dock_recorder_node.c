@@ -1,6 +1,6 @@
 /*
  * dock-recorder: writes trajectory.csv and summary.json from PlantTruth and LatchStatus with
- * sim/dock_output.h's writers, the code dock-sim uses, so both give the same bytes.
+ * runfiles/dock_output.h's writers, the code dock-sim uses, so both give the same bytes.
  * ScenarioParams and ApproachPlan are TRANSIENT_LOCAL: a recorder that joins late gets them.
  *
  * Nothing lost (docs/fault-tolerance.md): every row is flushed to trajectory.csv.tmp as it

@@ -12,7 +12,7 @@
 #include <stdio.h>
 
 #include "dock_limits.h"
-#include "dock_run.h"
+#include "dock_run_result.h"
 
 #ifdef __cplusplus
 extern "C" {
