@@ -112,14 +112,14 @@ static const dock_opt_program explore_prog = {
     .max_args = 1,
     .unknown = another_studys};
 
-/* The study's options, in command-line order, through its parse. */
+/* The study's options, in command-line order, through its parse. @return DOCK_OPT_GO or the exit status. */
 static int study_options(cli *c, const dock_opt_result *res, int table)
 {
   dock_error e;
   for (int i = 0; i < res->n_given; i++)
     if (res->given[i].table == table && c->study->parse(c->st, res->given[i].opt->name, res->given[i].value, &e) != DOCK_OK)
       return bad("%s", e.msg);
-  return 0;
+  return DOCK_OPT_GO;
 }
 
 /* A study that names its outputs never overwrites them: a folder holding one is refused before
