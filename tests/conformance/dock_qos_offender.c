@@ -51,6 +51,8 @@ typedef struct offender_opts {
 static const dock_opt offender_flag_opts[] = {
     {.name = "domain", .kind = DOCK_OPT_INT, .arg = "N", OFF(node.domain), .min = 0, .max = 232, .help = "DDS domain id (default 0)"},
     {.name = "dds-config", .kind = DOCK_OPT_FILE, .arg = "FILE", OFF(node.dds_config), .help = "Cyclone DDS XML config"},
+    {.name = "docking-id", .kind = DOCK_OPT_UINT32, .arg = "N", OFF(node.docking_id), .min = 0, .max = 4294967295.0,
+     .help = "the docking its endpoints' partition and samples name (default 1)"},
     {.name = "duration", .kind = DOCK_OPT_REAL, .arg = "S", OFF(duration), .min = 0, .max = 600, .help = "[s] stay S seconds (default 5)"},
     {.name = "best-effort", .kind = DOCK_OPT_FLAG, OFF(flag), .flags = DOCK_OPT_REPEAT, .help = "the next endpoint is BEST_EFFORT"},
     {.name = "volatile", .kind = DOCK_OPT_FLAG, OFF(flag), .flags = DOCK_OPT_REPEAT, .help = "the next endpoint is VOLATILE"},
