@@ -30,6 +30,7 @@
 #include "dock_endpoints.h"
 #include "dock_gates.h"
 #include "dock_health.h"
+#include "dock_opt.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -89,15 +90,15 @@ typedef struct dock_component {
   const char *name;                 /**< "dock-plant": the program and the log prefix */
   Docking_ComponentId id;
   const char *summary;              /**< one line for --help */
-  const char *usage;                /**< its own flags for --help ("" if none) */
+  /** Its own flags (dock_opt.h), their offsets into its state; NULL if none. Parsed after
+   *  defaults, with the scenario and node flags (dock_node_parse_flags). */
+  const dock_opt *opts;
   size_t size;                      /**< [bytes] of its state, zeroed by the framework */
   bool owns_scenario;               /**< it publishes ScenarioParams (dock-gnc); the others wait for it */
   bool needs_plan;                  /**< it waits for the ApproachPlan of the scenario too */
   bool watch_peer_health;           /**< a peer reporting FAILED ends its run; it may name start peers (dock_exec_set_start_peers) */
   /** Its state's defaults, before its flags are parsed. May be NULL (all zero). */
   void (*defaults)(void *self);
-  /** Its own flag at argv[i]: slots consumed, 0 if not one of its own, -1 if bad (printed). May be NULL. */
-  int (*parse)(void *self, int argc, char **argv, int i);
   /** Before the scenario: declare inputs and outputs, so that discovery shows them and a QoS
    * mismatch is reported while the component still waits. May be NULL. */
   int (*declare)(void *self, dock_exec *x);
@@ -116,6 +117,10 @@ typedef struct dock_component {
 /** Parse argv, run @p c to its end, return the exit status (dock_exit.h). Blocks SIGINT and
  * SIGTERM in the calling thread and starts the process's signal thread once. */
 int dock_exec_main(const dock_component *c, int argc, char **argv);
+
+/** The scenario of this process's own --scenario and --set (the defaults if none), finalized.
+ *  @return DOCK_OK, or DOCK_ERR_BAD_PARAM with @p err set. */
+int dock_exec_own_scenario(const dock_exec *x, dock_params *p, dock_error *err);
 
 /** Declare an input (in configure). @return DOCK_OK or DOCK_ERR_IO (logged). */
 int dock_exec_input_add(dock_exec *x, const dock_input *in);
@@ -152,9 +157,6 @@ const Docking_ApproachPlan *dock_exec_plan(const dock_exec *x);
 /** The common flags (dock_options.h): the docking id, the time mode, the timeouts [s], whether a
  * --scenario or --set was given. */
 const dock_node_opts *dock_exec_options(const dock_exec *x);
-/** The scenario of this process's own --scenario/--set flags (the defaults without any), not the
- * network's. @return DOCK_OK or a failure, @p err says why. */
-int dock_exec_own_scenario(const dock_exec *x, dock_params *p, dock_error *err);
 /** [N] This host's actuator limit, below the scenario's F_c_max (the plant, in configure): the
  * run's parameters and the sample checks' bound on the commands take it, for this node only. */
 void dock_exec_lower_actuator_limit(dock_exec *x, double F_c_max_N);

@@ -21,11 +21,6 @@ const Docking_ApproachPlan *dock_exec_plan(const dock_exec *x) { return &x->plan
 
 const dock_node_opts *dock_exec_options(const dock_exec *x) { return &x->n.opt; }
 
-int dock_exec_own_scenario(const dock_exec *x, dock_params *p, dock_error *err)
-{
-  return dock_cli_load_scenario(x->argc, x->argv, p, err);
-}
-
 /* The commands are checked against the limits at dispatch (dock_check.h): they follow the lowered
  * F_c_max, as the plant's guards do. */
 void dock_exec_lower_actuator_limit(dock_exec *x, double F_c_max_N)
