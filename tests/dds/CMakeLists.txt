@@ -14,7 +14,12 @@ add_executable(dock-forged-status dock_forged_status.c)
 target_link_libraries(dock-forged-status PRIVATE dock_node)
 add_executable(dock-live-probe dock_live_probe.c)
 target_link_libraries(dock-live-probe PRIVATE dock_node)
-set_target_properties(dock-bad-commander dock-health-spoofer dock-foreign-flood dock-forged-status dock-live-probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+# dock-plant with the sample check's force bound out of the way: the command guard's limit judged alone
+add_executable(dock-plant-guard-only dock_plant_guard_only.c)
+target_link_libraries(dock-plant-guard-only PRIVATE dock_plant_node)
+target_link_options(dock-plant-guard-only PRIVATE -Wl,--wrap=dock_exec_input_add)
+set_target_properties(dock-bad-commander dock-health-spoofer dock-foreign-flood dock-forged-status dock-live-probe
+                      dock-plant-guard-only PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 
 set(DDS_BIN ${CMAKE_BINARY_DIR}/bin)
 set(DDS_TBIN ${CMAKE_BINARY_DIR}/tests)
@@ -125,6 +130,14 @@ dds_add_test(dds_second_actuator_writer_no_takeover_after_lease_lapse 224 120
              sh ${HERE}/hostile_commands.sh second-writer-lapse ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/second_writer_lapse 224)
 dds_add_test(dds_second_actuator_writer_refused_in_realtime 37 120
              sh ${HERE}/hostile_commands.sh second-writer-realtime ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/second_writer_rt 37)
+# The plant's second barriers reached with the first out of the way (second_barriers.sh): the
+# command guard's actuator limit judging the real controller's commands (the sample check's force
+# bound moved aside in dock-plant-guard-only), and its duplicate rule judging the obeyed writer's
+# second command for a step (domains 173, 174)
+dds_add_test(dds_guard_force_limit_refuses_real_commands_with_check_out_of_the_way 173 180
+             sh ${HERE}/second_barriers.sh force-limit ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/barrier_force_limit 173)
+dds_add_test(dds_guard_refuses_obeyed_writers_duplicate_run_unchanged 174 120
+             sh ${HERE}/second_barriers.sh duplicate ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/barrier_duplicate 174)
 # issue 28, items 3 and 5: 17 copies a step from a refused command writer; a forged LatchStatus
 # writer's run_complete (domains 171, 172)
 dds_add_test(dds_refused_writer_copies_never_push_the_real_command_out 171 150
@@ -167,11 +180,11 @@ dds_add_test(dds_sigterm_to_plant_mid_step_realtime_exit_3_others_stopped 203 12
              sh ${HERE}/signals.sh plant TERM realtime ${DDS_BIN} ${DDS_WORK}/sig_plant_realtime 203)
 
 # Recorder gaps (issue 10): the main job (./scripts/demo.sh's dock-launch run of case F) reports no
-# gap; a recorder stopped (SIGSTOP) for 1.5 s mid-run loses LatchStatus samples and says so.
+# gap; a recorder stopped (SIGSTOP) mid-run until its loss is certain (recorder_gaps.sh) reports it.
 dds_add_test(dds_main_job_case_F_recorder_reports_no_gap 204 120
              sh ${HERE}/recorder_gaps.sh none ${DDS_BIN} ${DDS_WORK}/gaps_main_job 204)
 dds_add_test(dds_stopped_recorder_latch_status_gap_reported 205 120
-             sh ${HERE}/recorder_gaps.sh gap ${DDS_BIN} ${DDS_WORK}/gaps_stopped_recorder 205 1.5)
+             sh ${HERE}/recorder_gaps.sh gap ${DDS_BIN} ${DDS_WORK}/gaps_stopped_recorder 205)
 
 # recording.h5 (issue 12, docs/recording.md): the default lockstep run (case F) records every topic;
 # h5py reads it back: rows per step, PlantTruth = trajectory.csv double for double (domain 231). The

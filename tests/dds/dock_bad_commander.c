@@ -9,6 +9,10 @@
  *                        use and one duplicate, all refused and counted
  *   DOCK_BAD_CONST=F     answer every sample with F newtons: as a second writer next to the real
  *                        controller (issue 16, item 3), whose commands the plant must refuse
+ *   DOCK_BAD_DUP_AT=K    after the answer to step K, a second command for step K with 50 N, from
+ *                        the obeyed writer and within the sample checks: the command guard's
+ *                        duplicate rule must refuse it (with DOCK_BAD_NAN_AT=K+1 the period of
+ *                        step K+1 holds the first answer, so an accepted duplicate shows in a row)
  *   DOCK_BAD_FLOOD=N     write every command N + 1 times (N <= 16; issue 16, item 5): a flood
  *                        the plant must detect and report
  * The plant must reject those, count them and keep holding the last valid command (0),
@@ -126,7 +130,7 @@ int main(int argc, char **argv)
   int st = dock_node_parse_simple(NAME, argc, argv, "usage: " NAME " [flags]\nA fault injector (see the source).\n", &opt);
   if (st >= 0) return st;
   long long nan_at = env_step("DOCK_BAD_NAN_AT"), over_at = env_step("DOCK_BAD_OVER_AT");
-  long long steps_at = env_step("DOCK_BAD_STEPS_AT");
+  long long steps_at = env_step("DOCK_BAD_STEPS_AT"), dup_at = env_step("DOCK_BAD_DUP_AT");
   const char *cst = getenv("DOCK_BAD_CONST");
   double f_const = (cst != NULL && cst[0] != '\0') ? atof(cst) : 0.0;
   long long flood = env_step("DOCK_BAD_FLOOD");
@@ -171,6 +175,12 @@ int main(int argc, char **argv)
         if (dds_write(wr, &c) != DDS_RETCODE_OK) rc = DOCK_ERR_IO;
         for (long long r = 0; r < flood && rc == DOCK_OK; r++)
           if (dds_write(wr, &c) != DDS_RETCODE_OK) rc = DOCK_ERR_IO;
+        if (s->step == dup_at && rc == DOCK_OK) {
+          Docking_ActuatorCommand dup = c;
+          dup.F_c_issued = dup.F_c_applied = 50.0;
+          dock_node_log(&n, "step %lld: a second command for step %lld, 50 N", (long long)s->step, (long long)s->step);
+          if (dds_write(wr, &dup) != DDS_RETCODE_OK) rc = DOCK_ERR_IO;
+        }
         /* at the first step from steps_at on: in real time a loaded host may skip that very one */
         if (steps_at >= 0 && !steps_sent && s->step >= steps_at) {
           steps_sent = true;
