@@ -69,6 +69,9 @@ static void say_binding(dock_exec *x, const dock_exec_input *e, dock_bind_verdic
   }
   snprintf(d, sizeof d, "%s reports RUNNING as %s %s: its %s is never obeyed", who, role,
            v == DOCK_BIND_CONFLICT ? "beside the participant bound in that role" : "but was written off at a lapse", topic);
+  /* before the start nobody can tell which of two is ours: the run does not start (dock_x_setup) */
+  if (v == DOCK_BIND_CONFLICT && x->n.state != Docking_RUNNING && x->role_conflict[0] == '\0')
+    snprintf(x->role_conflict, sizeof x->role_conflict, "%s", d);
   dock_node_log_at(&x->n, DOCK_LOG_WARNING, "warning: %s", d);
   dock_node_health(&x->n, x->n.state, x->pacer_step, 0.0, d);
 }

@@ -99,6 +99,7 @@ struct dock_exec {
   dock_flood_window foreign_flood[DOCK_T_COUNT]; /**< their flood check */
   dock_end end;
   char running_detail[192];         /**< the RUNNING health detail (configure may set it) */
+  char role_conflict[240];          /**< before the start: two participants claimed one role (the start fails) */
   volatile int stop_requested;      /**< dock_exec_request_stop */
 };
 

@@ -131,6 +131,11 @@ int dock_x_setup(dock_exec *x)
   for (int t = 0; t < DOCK_T_COUNT; t++)
     if (x->out[t] < 0) return DOCK_ERR_IO;
   if ((rc = start_gate(x)) != DOCK_OK) return rc;
+  if (x->role_conflict[0] != '\0') {
+    dock_node_log(&x->n, "not starting: %s (two participants in one role before the start: which is ours cannot be told)",
+                  x->role_conflict);
+    return DOCK_ERR_STATE;
+  }
   init_answer_gate(x);
   return x->c->start ? x->c->start(x->self, x) : DOCK_OK;
 }

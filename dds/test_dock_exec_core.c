@@ -172,6 +172,12 @@ static void test_pin_memory_is_unbounded(void)
   for (dock_writer_id w = 100; w < 1100; w++) CU_ASSERT_EQUAL(dock_pin_judge(&p, w, &h), DOCK_PIN_REFUSE);
   CU_ASSERT_EQUAL(dock_pin_offer(&p, &h, false), DOCK_BIND_WRITTEN_OFF);
   CU_ASSERT_EQUAL(p.n_seen, 1000);
+  /* and of participants written off: 12 beside the bound one at a lapse, none ever bound */
+  dock_participant_id many[13];
+  many[0] = a;
+  for (int i = 1; i < 13; i++) many[i] = pp((unsigned char)(20 + i));
+  dock_pin_lapsed(&p, many, 13);
+  for (int i = 1; i < 13; i++) CU_ASSERT_EQUAL(dock_pin_offer(&p, &many[i], false), DOCK_BIND_WRITTEN_OFF);
   dock_pin_fini(&p);
 }
 

@@ -128,6 +128,14 @@ dds_add_test(dds_second_actuator_writer_refused_and_reported 44 120
 # the real controller's lease lapses (SIGSTOP 0.4 s) with the second writer matched: no take-over
 dds_add_test(dds_second_actuator_writer_no_takeover_after_lease_lapse 224 120
              sh ${HERE}/hostile_commands.sh second-writer-lapse ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/second_writer_lapse 224)
+# A writer present before the run, one joining during the controller's lapse, twelve beside it
+# at a lapse: the commands are bound to the participant proven as dock-impedance (domains 175-177)
+dds_add_test(dds_prestart_writer_never_commands_the_actuator 175 180
+             sh ${HERE}/hostile_commands.sh prestart-writer ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/prestart_writer 175)
+dds_add_test(dds_postlapse_writer_never_commands_the_actuator 176 180
+             sh ${HERE}/hostile_commands.sh postlapse-writer ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/postlapse_writer 176)
+dds_add_test(dds_twelve_writers_at_a_lapse_never_command_the_actuator 177 240
+             sh ${HERE}/hostile_commands.sh twelve-writers-lapse ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/twelve_writers 177)
 dds_add_test(dds_second_actuator_writer_refused_in_realtime 37 120
              sh ${HERE}/hostile_commands.sh second-writer-realtime ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/second_writer_rt 37)
 # The plant's second barriers reached with the first out of the way (second_barriers.sh): the

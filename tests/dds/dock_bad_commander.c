@@ -13,6 +13,8 @@
  *                        the obeyed writer and within the sample checks: the command guard's
  *                        duplicate rule must refuse it (with DOCK_BAD_NAN_AT=K+1 the period of
  *                        step K+1 holds the first answer, so an accepted duplicate shows in a row)
+ *   DOCK_BAD_EARLY=1     with DOCK_BAD_CONST: also write a command for step 0 as soon as its writer has
+ *                        matched, before the plant has sent step 0: the first writer the plant hears
  *   DOCK_BAD_FLOOD=N     write every command N + 1 times (N <= 16; issue 16, item 5): a flood
  *                        the plant must detect and report
  * The plant must reject those, count them and keep holding the last valid command (0),
@@ -93,6 +95,14 @@ static dds_entity_t split_writer(dock_node *n)
   return wr;
 }
 
+/* DOCK_BAD_EARLY: step 0's command before the plant asked for it. @return DOCK_OK or DOCK_ERR_IO. */
+static int write_early(dds_entity_t wr, uint32_t docking_id, double f)
+{
+  if (env_step("DOCK_BAD_EARLY") != 1) return DOCK_OK;
+  const Docking_ActuatorCommand c = {.docking_id = docking_id, .step = 0, .t = 0.0, .F_c_issued = f, .F_c_applied = f};
+  return dds_write(wr, &c) == DDS_RETCODE_OK ? DOCK_OK : DOCK_ERR_IO;
+}
+
 /* Commands for hostile steps (far ahead, far behind, the extremes, -1, the next, the same), once.
  * @return DOCK_OK or DOCK_ERR_IO. */
 static int send_hostile_steps(dock_node *n, dds_entity_t wr, const Docking_ActuatorCommand *c)
@@ -139,8 +149,7 @@ int main(int argc, char **argv)
   if (flood > 16) flood = 16; /* bounded */
   dock_node_install_signals();
   if (dock_node_init(&n, NAME, Docking_IMPEDANCE, &opt) != DOCK_OK) return DOCK_EXIT_FAILURE;
-  long long skip_at = env_step("DOCK_BAD_SKIP_AT"), late_ms = env_step("DOCK_BAD_LATE_MS");
-  long long late_from = env_step("DOCK_BAD_LATE_FROM");
+  long long skip_at = env_step("DOCK_BAD_SKIP_AT"), late_ms = env_step("DOCK_BAD_LATE_MS"), late_from = env_step("DOCK_BAD_LATE_FROM");
   const char *bad_qos = getenv("DOCK_BAD_QOS");
   dds_entity_t rd = dock_node_reader(&n, DOCK_T_PROBE_SENSOR);
   /* the role's other readers (the QoS table: dock-impedance reads the scenario and the plan), so
@@ -150,6 +159,7 @@ int main(int argc, char **argv)
   dds_entity_t wr = command_writer(&n, split, bad_qos);
   dds_entity_t ents[] = {rd, wr};
   int rc = (rd < 0 || wr < 0) ? DOCK_ERR_IO : dock_node_wait_matched(&n, ents, 2, 0, NULL, 0);
+  if (rc == DOCK_OK) rc = write_early(wr, opt.docking_id, f_const);
   if (rc == DOCK_OK && env_step("DOCK_BAD_NO_RUNNING") != 1)
     dock_node_health(&n, Docking_RUNNING, 0, 0.0, "commanding F_c = 0 with injected faults");
   int64_t last = -1, t0 = dock_now_ns();

@@ -17,6 +17,16 @@
 #   second-writer-lapse : lockstep, the second writer matched (answering 600 ms late); then the real
 #                     controller is stopped (SIGSTOP) 1.2 s, its 100 ms lease lapses, and continued: the second writer
 #                     must not take over (the trajectory is dock-sim's, the run completes)
+#   prestart-writer : lockstep; a writer of ActuatorCommand in a participant of its own that
+#                     publishes no health (dock-bad-commander DOCK_BAD_SPLIT), answering every step
+#                     with 50 N and writing step 0's before the plant asks (the first writer heard),
+#                     present before the stack starts: it never commands the actuator
+#                     (the trajectory is dock-sim's), it is refused and reported
+#   postlapse-writer : lockstep; the real controller stopped 1.2 s (its lease lapses), and a new
+#                     writer as above joins during the stop: it is never obeyed, the controller is
+#                     again once it continues (the trajectory is dock-sim's)
+#   twelve-writers-lapse : lockstep; twelve writers as above beside the real controller (more
+#                     than any refusal ring), which then lapses: none takes over
 # Usage: hostile_commands.sh MODE BIN_DIR TEST_BIN_DIR WORK DOMAIN
 set -u
 mode=$1 bin=$2 tbin=$3 work=$4 domain=$5
@@ -110,6 +120,48 @@ print(int(any(r["step"] == 6 and r["refused"] == 0 and r["F_c_applied"] == 0.0 f
     else
       echo "ok: the second writer was refused and reported; no row applied its 50 N (real time)"
     fi ;;
+  prestart-writer | postlapse-writer | twelve-writers-lapse)
+    scn="--set U=0.7" n=1 early=0
+    # before the run, it also writes step 0's command as soon as it has matched the plant's reader:
+    # the first writer the plant hears, for certain
+    [ "$mode" = prestart-writer ] && early=1
+    [ "$mode" = prestart-writer ] || scn="$scn --set settle_time=8"
+    [ "$mode" = twelve-writers-lapse ] && n=12
+    # shellcheck disable=SC2086
+    "$bin/dock-sim" $scn --out "$work/sim" >/dev/null 2>"$work/sim.err" || fail "dock-sim"
+    writers=""
+    start_writers() { # N: split writers of 50 N (no health from their participant)
+      i=0
+      while [ $i -lt "$1" ]; do
+        env DOCK_BAD_CONST=50 DOCK_BAD_SPLIT=1 DOCK_BAD_EARLY=$early timeout 90 "$tbin/dock-bad-commander" --domain "$domain" \
+          --startup-timeout 60 >/dev/null 2>"$work/writer$i.err" &
+        writers="$writers $!" i=$((i + 1))
+      done
+    }
+    [ "$mode" = postlapse-writer ] || start_writers "$n"
+    [ "$mode" = prestart-writer ] && sleep 1 # matched with nothing yet: it waits for a plant
+    # shellcheck disable=SC2086
+    timeout 120 "$bin/dock-launch" --domain "$domain" --no-plot $scn --out "$work/dds" >/dev/null 2>"$work/dds.err" &
+    launch=$!
+    i=0
+    while ! grep -q "dock-plant: RUNNING" "$work/dds.err" 2>/dev/null && [ $i -lt 600 ]; do sleep 0.1; i=$((i + 1)); done
+    if [ "$mode" != prestart-writer ]; then
+      imp=$(sed -n 's/^dock-impedance \([0-9]*\)$/\1/p' "$work/dds/launch.pids")
+      [ -n "$imp" ] || fail "no dock-impedance pid in launch.pids"
+      kill -STOP "$imp"
+      [ "$mode" = postlapse-writer ] && { sleep 0.3; start_writers 1; }
+      sleep 1.2; kill -CONT "$imp"
+      echo "stopped dock-impedance (pid $imp) for 1.2 s or more: its lease lapsed"
+    fi
+    wait "$launch"; rc=$?
+    # shellcheck disable=SC2086
+    kill $writers 2>/dev/null; wait 2>/dev/null
+    [ $rc -eq 0 ] || fail "dock-launch exited $rc"
+    grep -qE "dock-plant: a (second )?writer of ActuatorCommand \(dock-bad-commander\) is refused" "$work/dds.err" ||
+      fail "the hostile writer was not reported"
+    no_50N_row "$work/dds" || fail "a row applied a hostile writer's 50 N"
+    cmp "$work/sim/trajectory.csv" "$work/dds/trajectory.csv" || fail "a hostile writer's command was applied (trajectory differs)"
+    echo "ok ($mode, $n writer(s)): never obeyed; trajectory byte-identical to dock-sim" ;;
   second-writer-copies)
     # a refused second ActuatorCommand writer answering each step with 17 copies of 50 N: the
     # plant's command reader keeps every sample (KEEP_ALL), so none pushes the real answer out
