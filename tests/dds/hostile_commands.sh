@@ -201,6 +201,11 @@ print(int(any(r["step"] == 6 and r["refused"] == 0 and r["F_c_applied"] == 0.0 f
     grep -q "dock-plant: a second writer of LatchStatus (dock-forged-status) is refused" "$work/dds.err" ||
       fail "the forged status writer was not refused"
     cmp "$work/sim/trajectory.csv" "$work/dds/trajectory.csv" || fail "the forged status changed the run (trajectory differs from dock-sim)"
+    # the recorder keeps the proven monitor's statuses only: one writer in recording.h5's table
+    nw=$(/usr/bin/python3 -c 'import sys, h5py
+t = h5py.File(sys.argv[1] + "/recording.h5", "r")["LatchStatus"][:]
+print(len(set(bytes(r["writer_guid"]) for r in t)))' "$work/dds") || fail "cannot read the recorded LatchStatus table"
+    [ "$nw" = 1 ] || fail "recording.h5 holds LatchStatus of $nw writers: the forger's statuses were recorded as the run's"
     v_rec=$(sed -n 's/.*"verdict":[[:space:]]*"\([A-Z_]*\)".*/\1/p' "$work/dds/summary.json" | head -1)
     [ "$v_rec" = "$v_sim" ] || fail "the recorded verdict is $v_rec, dock-sim's $v_sim"
     echo "ok: the forged run_complete was refused; trajectory byte-identical to dock-sim, verdict $v_rec" ;;
