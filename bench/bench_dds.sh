@@ -218,8 +218,14 @@ EOF
   tot=$(calc %.2f "$u + $s")
   echo "$label T=$T: wall $wall s, CPU $tot s ($seen s seen per thread in /proc), $((w + c)) context switches" \
        "(all processes), $(get "${label}_${T}_udp") UDP datagrams, last step ${step:-?}, verdict ${verdict:-?}"
-  awk -v a="$seen" -v b="$tot" 'BEGIN {exit !(a > 0.2 && a <= 1.05 * b && a >= 0.8 * b)}' ||
-    die "lockstep $label T=$T: the threads seen in /proc ($seen s) do not add up to rusage's $tot s"
+  # a run shorter than a second ends between the poller's looks at processes started without
+  # dock-launch (the no-recorder lever): its per-thread split is then said to be partial, not
+  # fatal (steps/s and CPU per step come from rusage, differenced against the long run)
+  if ! awk -v a="$seen" -v b="$tot" 'BEGIN {exit !(a > 0.2 && a <= 1.05 * b && a >= 0.8 * b)}'; then
+    awk -v w="$wall" 'BEGIN {exit !(w < 1.0)}' ||
+      die "lockstep $label T=$T: the threads seen in /proc ($seen s) do not add up to rusage's $tot s"
+    echo "$label T=$T: note: the per-thread split is partial ($seen of $tot s seen in a $wall s run)"
+  fi
 }
 
 # lockstep_pair LABEL [FLAGS]: T = 20 and T = 2, differenced

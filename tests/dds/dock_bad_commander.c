@@ -95,6 +95,14 @@ static dds_entity_t split_writer(dock_node *n)
   return wr;
 }
 
+/* The role's other readers (the QoS table: dock-impedance reads the scenario and the plan), so
+ * that a negative candidate of dock-conformance breaks only the contract it is meant to. */
+static int role_readers(dock_node *n)
+{
+  bool ok = dock_node_reader(n, DOCK_T_SCENARIO_PARAMS) >= 0 && dock_node_reader(n, DOCK_T_APPROACH_PLAN) >= 0;
+  return ok ? DOCK_OK : DOCK_ERR_IO;
+}
+
 /* DOCK_BAD_EARLY: step 0's command before the plant asked for it. @return DOCK_OK or DOCK_ERR_IO. */
 static int write_early(dds_entity_t wr, uint32_t docking_id, double f)
 {
@@ -152,9 +160,7 @@ int main(int argc, char **argv)
   long long skip_at = env_step("DOCK_BAD_SKIP_AT"), late_ms = env_step("DOCK_BAD_LATE_MS"), late_from = env_step("DOCK_BAD_LATE_FROM");
   const char *bad_qos = getenv("DOCK_BAD_QOS");
   dds_entity_t rd = dock_node_reader(&n, DOCK_T_PROBE_SENSOR);
-  /* the role's other readers (the QoS table: dock-impedance reads the scenario and the plan), so
-   * that a negative candidate of dock-conformance breaks only the contract it is meant to */
-  if (dock_node_reader(&n, DOCK_T_SCENARIO_PARAMS) < 0 || dock_node_reader(&n, DOCK_T_APPROACH_PLAN) < 0) return DOCK_EXIT_FAILURE;
+  if (role_readers(&n) != DOCK_OK) return DOCK_EXIT_FAILURE;
   const bool split = env_step("DOCK_BAD_SPLIT") == 1;
   dds_entity_t wr = command_writer(&n, split, bad_qos);
   dds_entity_t ents[] = {rd, wr};

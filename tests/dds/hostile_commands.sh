@@ -125,7 +125,7 @@ print(int(any(r["step"] == 6 and r["refused"] == 0 and r["F_c_applied"] == 0.0 f
     # before the run, it also writes step 0's command as soon as it has matched the plant's reader:
     # the first writer the plant hears, for certain
     [ "$mode" = prestart-writer ] && early=1
-    [ "$mode" = prestart-writer ] || scn="$scn --set settle_time=8"
+    # lockstep waits for the stopped controller: the run cannot end during the lapse, so no longer run is needed
     [ "$mode" = twelve-writers-lapse ] && n=12
     # shellcheck disable=SC2086
     "$bin/dock-sim" $scn --out "$work/sim" >/dev/null 2>"$work/sim.err" || fail "dock-sim"
