@@ -26,6 +26,11 @@ add_test(NAME cli_option_library_unit COMMAND test_dock_opt)
 add_test(NAME cli_no_hand_written_option_loop COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/check_option_loops.py
                                                       ${PROJECT_SOURCE_DIR})
 
+# Every C and C++ file as the project's .clang-format writes it (scripts/check_format.sh)
+add_test(NAME code_formatted_as_clang_format_writes_it COMMAND sh ${PROJECT_SOURCE_DIR}/scripts/check_format.sh
+                                                               ${PROJECT_SOURCE_DIR})
+set_tests_properties(code_formatted_as_clang_format_writes_it PROPERTIES SKIP_RETURN_CODE 77)
+
 # No function of the tree over 80 lines (dds/ and components/ excluded until their split lands).
 add_test(NAME code_no_function_over_80_lines COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/function_lengths.py
                                                      ${PROJECT_SOURCE_DIR})

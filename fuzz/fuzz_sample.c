@@ -84,7 +84,8 @@ static void seed_sample(void *s)
     case DOCK_T_APPROACH_PLAN: {
       Docking_ApproachPlan *p = s;
       p->docking_id = 1;
-      // clang-format off: the plan's figures side by side, as a table
+      /* the plan's figures side by side, as a table */
+      // clang-format off
       p->mu_i = p->mu_c = p->mu_t = p->m_i_ef = 10;
       p->e_I = 0.1; p->U_post_ratio = 0.9; p->t_imp = 0.1; p->K_i = 1e4;
       p->U_min = p->U_min_anchored = 0.5; p->U_cmd = p->U_planned = 0.55;

@@ -152,6 +152,8 @@ dds_add_test(dds_refused_writer_copies_never_push_the_real_command_out 171 150
              sh ${HERE}/hostile_commands.sh second-writer-copies ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/second_writer_copies 171)
 dds_add_test(dds_forged_latch_status_never_ends_the_run 172 150
              sh ${HERE}/hostile_commands.sh forged-status ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/forged_status 172)
+dds_add_test(dds_forged_latch_status_never_steers_the_gnc 178 150
+             sh ${HERE}/hostile_commands.sh forged-status-guided ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/forged_status_guided 178)
 dds_add_test(dds_spoofed_health_ignored_and_reported 39 120
              sh ${HERE}/spoofed_health.sh ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/spoofed_health 39)
 # a commands' writer whose participant publishes no health: the recorder cannot know it hears it

@@ -17,6 +17,8 @@
 #   second-writer-lapse : lockstep, the second writer matched (answering 600 ms late); then the real
 #                     controller is stopped (SIGSTOP) 1.2 s, its 100 ms lease lapses, and continued: the second writer
 #                     must not take over (the trajectory is dock-sim's, the run completes)
+#   forged-status   : a second LatchStatus writer forges run_complete before contact: never obeyed
+#   forged-status-guided : the same in a guided approach, where dock-gnc's thrust follows the status
 #   prestart-writer : lockstep; a writer of ActuatorCommand in a participant of its own that
 #                     publishes no health (dock-bad-commander DOCK_BAD_SPLIT), answering every step
 #                     with 50 N and writing step 0's before the plant asks (the first writer heard),
@@ -183,10 +185,13 @@ print(int(any(r["step"] == 6 and r["refused"] == 0 and r["F_c_applied"] == 0.0 f
       fail "the second writer was not reported"
     cmp "$work/sim/trajectory.csv" "$work/dds/trajectory.csv" || fail "trajectory differs from dock-sim"
     echo "ok: 17 copies a step from a refused writer: trajectory byte-identical to dock-sim" ;;
-  forged-status)
+  forged-status | forged-status-guided)
     # a second LatchStatus writer forges run_complete LATCHED_FIRST_IMPACT from step 300, before
-    # any contact: the plant obeys the monitor it heard first and runs to dock-sim's end
+    # any contact: the plant, the recorder and the GNC obey the proven monitor only, and the run
+    # goes to dock-sim's end (guided: the GNC's thrust follows the status, so a forgery it took
+    # would change the trajectory)
     scn="--set U=0.7"
+    [ "$mode" = forged-status-guided ] && scn="--set approach=guided"
     # shellcheck disable=SC2086
     "$bin/dock-sim" $scn --out "$work/sim" >/dev/null 2>"$work/sim.err" || fail "dock-sim"
     v_sim=$(sed -n 's/.*"verdict":[[:space:]]*"\([A-Z_]*\)".*/\1/p' "$work/sim/summary.json" | head -1)
