@@ -10,8 +10,9 @@
 #   no LimitMEMLOCK= unless the unit passes --rt-priority (dds/dock_rt.c locks memory only then);
 #   the recorder's --runs (a new folder per run in it) is under /var/lib/dock, created by StateDirectory=dock; no unit names a
 #   ReadWritePaths= that nothing creates; a Restart=no unit claims no rejoin or restart settings;
-#   Type=notify with WatchdogSec= (dds/dock_sd.c notifies); User=dock, a user the installed
-#   sysusers.d file creates; real-time priority from the unit (CPUSchedulingPolicy=fifo, a
+#   Type=notify with WatchdogSec= (dds/dock_sd.c notifies); User= and Group= the unit's own role
+#   (dock-plant runs as dock-plant), a user the installed sysusers.d file creates, no two units
+#   one user; secured as shipped (--security-dir of the host's keystore, no --dds-config beside it); real-time priority from the unit (CPUSchedulingPolicy=fifo, a
 #   LimitRTPRIO= ceiling equal to CPUSchedulingPriority=); each of the four role targets wants
 #   units that are installed, and every unit is wanted by exactly one.
 # Usage: systemd_verify.sh BUILD_DIR
@@ -56,7 +57,10 @@ for u in $units; do
   fi
   grep -qx 'Type=notify' "$u" || { echo "FAIL: $name: not Type=notify"; bad=1; }
   grep -Eqx 'WatchdogSec=[1-9][0-9]*(ms|s)?' "$u" || { echo "FAIL: $name: no WatchdogSec="; bad=1; }
-  grep -qx 'User=dock' "$u" || { echo "FAIL: $name: not User=dock"; bad=1; }
+  role=${name%.service}
+  grep -qx "User=$role" "$u" && grep -qx "Group=$role" "$u" || { echo "FAIL: $name: not User=$role and Group=$role"; bad=1; }
+  echo "$exec_line" | grep -q -- " --security-dir [^ ]*/keystore " && ! echo "$exec_line" | grep -q -- '--dds-config' ||
+    { echo "FAIL: $name: not secured as shipped (--security-dir .../keystore alone)"; bad=1; }
   prio=$(sed -n 's/^CPUSchedulingPriority=//p' "$u")
   grep -qx 'CPUSchedulingPolicy=fifo' "$u" && [ -n "$prio" ] || { echo "FAIL: $name: no fifo priority from the unit"; bad=1; }
   grep -qx "LimitRTPRIO=$prio" "$u" || { echo "FAIL: $name: LimitRTPRIO= is not CPUSchedulingPriority=$prio"; bad=1; }
@@ -74,6 +78,11 @@ for t in $targets; do
   done
 done
 sysusers=$(find "$root" -path '*/sysusers.d/impact-docking.conf')
-[ -n "$sysusers" ] && grep -Eq '^u dock ' "$sysusers" || { echo "FAIL: no sysusers.d/impact-docking.conf creating user dock"; bad=1; }
+[ -n "$sysusers" ] || { echo "FAIL: no sysusers.d/impact-docking.conf"; bad=1; }
+for u in $units; do
+  role=$(basename "$u" .service)
+  grep -Eq "^u $role " "$sysusers" 2>/dev/null || { echo "FAIL: sysusers.d/impact-docking.conf does not create $role"; bad=1; }
+done
+[ "$(grep -c '^u ' "$sysusers" 2>/dev/null)" -eq "$n" ] || { echo "FAIL: sysusers.d/impact-docking.conf: not one user per unit"; bad=1; }
 [ $bad -eq 0 ] || exit 1
-echo "ok: every unit verified; clean stop is success, notify with a watchdog, user dock, priority from the unit, no memory lock, the recorder's state directory, no rejoin claimed, one role target each"
+echo "ok: every unit verified; clean stop is success, notify with a watchdog, a user per role, secured, priority from the unit, no memory lock, the recorder's state directory, no rejoin claimed, one role target each"

@@ -140,7 +140,8 @@ case "$case_" in
       case $role in '' | '#'*) continue ;; esac
       if [ "$role" != dock-console ]; then
         unit="$src/deploy/avionics/systemd/$role.service.in"
-        grep -q "^ExecStart=.*/avionics/cyclonedds-$host\.xml " "$unit" && grep -q "^WantedBy=dock-$host\.target" "$unit" ||
+        # the unit runs the role's keystore folder (made from cyclonedds-HOST.xml, checked below)
+        grep -q "^ExecStart=.* --security-dir [^ ]*/keystore " "$unit" && grep -q "^WantedBy=dock-$host\.target" "$unit" ||
           fail "deploy/avionics/roles.txt runs $role on $host, its unit does not"
       fi
       sed -n '/<Domain[ >]/,/<\/Domain>/p' "$src/deploy/avionics/cyclonedds-$host.xml" | sed '1d;$d' >"$work/want"

@@ -30,10 +30,10 @@ fail() {
 }
 
 sh "$SRC/deploy/security/make-test-pki.sh" --hosts "$WORK/pki" >"$WORK/pki.log" 2>&1 || fail "make-test-pki.sh --hosts: $(cat "$WORK/pki.log")"
-# each config is its host's role config (the one the component's unit names) plus <Security>
+# each config is its host's role config (roles.txt: the host whose target wants its unit) plus <Security>
 for c in $roles; do
-  h=$(sed -n 's|^ExecStart=.*/avionics/\(cyclonedds-[a-z]*\.xml\).*|\1|p' "$SRC/deploy/avionics/systemd/$c.service.in")
-  [ -n "$h" ] || fail "the unit of $c names no host config"
+  h=$(sed 's/#.*//' "$SRC/deploy/avionics/roles.txt" | awk -v r="$c" '$1 == r { print "cyclonedds-" $2 ".xml" }')
+  [ -n "$h" ] || fail "$c has no host in deploy/avionics/roles.txt"
   sed -n '/<Domain[ >]/,/<\/Domain>/p' "$SRC/deploy/avionics/$h" | sed '1d;$d' >"$WORK/$c.want"
   sed -n '/<Domain[ >]/,/<Security>/p' "$WORK/pki/$c/cyclonedds.xml" | sed '1d;$d' >"$WORK/$c.got"
   cmp -s "$WORK/$c.want" "$WORK/$c.got" || fail "$c's secure config is not $h plus <Security>: $(diff "$WORK/$c.want" "$WORK/$c.got" | head -5)"

@@ -1,0 +1,35 @@
+#!/bin/sh
+# The units as installed, scored by systemd: a DESTDIR install of this build, then
+# `systemd-analyze security --offline=true --threshold=40` on every installed dock-*.service. Each
+# unit's overall exposure is printed; the test fails if any is above 4.0 (systemd 252 compares
+# --threshold with the exposure in tenths: 40 is 4.0, its default 100 is 10.0), or if the score
+# cannot be read. The shipped units scored 8.5 EXPOSED each before their hardening.
+# Usage: systemd_security.sh BUILD_DIR
+set -u
+build=$1
+command -v systemd-analyze >/dev/null || { echo "FAIL: systemd-analyze missing (package systemd, scripts/packages/package.txt)"; exit 1; }
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+root=$tmp/root
+DESTDIR=$root cmake --install "$build" >"$tmp/install.log" 2>&1 || { cat "$tmp/install.log"; fail "cmake --install failed"; }
+units=$(find "$root" -name 'dock-*.service' | sort)
+n=$(echo "$units" | grep -c .)
+[ "$n" -eq 5 ] || fail "$n units installed, expected 5: $units"
+bad=0
+for u in $units; do
+  name=$(basename "$u")
+  systemd-analyze security --offline=true --threshold=40 "$u" >"$tmp/$name.txt" 2>&1
+  rc=$?
+  score=$(sed -n 's/.*Overall exposure level for [^:]*: \([0-9.]*\) .*/\1/p' "$tmp/$name.txt")
+  [ -n "$score" ] || { cat "$tmp/$name.txt"; fail "$name: no overall exposure in systemd-analyze's output"; }
+  echo "$name: exposure $score ($(sed -n 's/.*Overall exposure level for [^:]*: [0-9.]* \([A-Z]*\).*/\1/p' "$tmp/$name.txt"))"
+  # both: systemd's own verdict, and the figure read here (a --threshold that meant something else)
+  if [ $rc -ne 0 ] || ! awk -v s="$score" 'BEGIN { exit !(s <= 4.0) }'; then
+    grep '✗' "$tmp/$name.txt" | sed 's/^/    /'
+    echo "FAIL: $name scores $score, above 4.0 (systemd-analyze exit $rc): the exposures above"
+    bad=1
+  fi
+done
+[ $bad -eq 0 ] || exit 1
+echo "ok: every unit at or below 4.0 in systemd-analyze security ($(systemd-analyze --version | head -n 1))"
