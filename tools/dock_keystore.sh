@@ -15,6 +15,7 @@ ks_usage() {
   cat <<'EOF'
 Usage: dock-keystore init-ca [OPTION]... CA_DIR
   or:  dock-keystore host [OPTION]... CA_DIR KEYSTORE_DIR (ROLE... | --host HOST | --all)
+  or:  dock-keystore own KEYSTORE_DIR [ROLE...]
   or:  dock-keystore check [--warn-days N] KEYSTORE_DIR [ROLE...]
 The DDS Security material of the docking stack: a certificate authority kept apart, and one
 keystore per host with one folder per role (its identity, its signed grant, the signed governance,
@@ -33,11 +34,20 @@ the CA certificates and its Cyclone DDS config).
                     other roles' folders are not touched.
       --host HOST   the roles of avionics host HOST (gnc, chaser, target, sim: avionics/roles.txt)
       --all         every role of grants.txt
+  own KEYSTORE_DIR [ROLE...]
+                    on the host, as root: hand each role's folder (default every role there) to
+                    the system user of the same name, the user its unit runs as
+                    (sysusers.d/impact-docking.conf): the folder and its files owned by ROLE:ROLE,
+                    the folder 0700, the key 0600; the keystore folder stays root's. No role's user
+                    can read another's key. A role with no such user (dock-console: no unit) keeps
+                    its owner, and is named. A renewal by 'host' keeps a folder's owner.
   check KEYSTORE_DIR [ROLE...]
                     check each role's folder as its node will use it (default every role there):
                     chains, signatures, subjects, validity by this host's clock, key modes, the
-                    config's file references, and no private key but the roles' own; exit 1 if any
-                    fails, one line per role.
+                    config's file references, no private key but the roles' own, nothing group- or
+                    world-writable, every file root's, the keystore owner's or (in ROLE/) ROLE's,
+                    and, where a system user ROLE exists, its key readable by that user; exit 1
+                    if any fails, one line per role.
 
 Options of init-ca:
   --org NAME        organisation in every subject (default "Impact Docking")
@@ -454,7 +464,13 @@ ks_cmd_host() {
   done
   mkdir -p "$ks_work/old"
   for r in $roles; do
-    [ ! -e "$ksd/$r" ] || mv "$ksd/$r" "$ks_work/old/$r" || ks_die "$ksd/$r: cannot move the old material aside"
+    # a renewed folder keeps its owner and mode (dock-keystore own: the role's user, 0700)
+    if [ -e "$ksd/$r" ]; then
+      own=$(stat -c %u:%g "$ksd/$r") mode=$(stat -c %a "$ksd/$r")
+      [ "$own" = "$(id -u):$(id -g)" ] || chown -R "$own" "$ks_work/new/$r" || ks_die "$ksd/$r: cannot give the new material to $own"
+      chmod "$mode" "$ks_work/new/$r"
+      mv "$ksd/$r" "$ks_work/old/$r" || ks_die "$ksd/$r: cannot move the old material aside"
+    fi
     mv "$ks_work/new/$r" "$ksd/$r" || ks_die "$ksd/$r: cannot move the new material into place"
   done
   ks_cleanup
@@ -472,6 +488,12 @@ ks_check_role() {
   done
   mode=$(stat -c %a "$d/identity_key.pem")
   case $mode in 600 | 400) ;; *) echo "identity_key.pem has mode $mode: readable by others (chmod 600)"; return 1 ;; esac
+  # where the role's system user exists (its unit runs as it), the key must be that user's
+  u=$(ks_uid_of "$(basename "$d")")
+  if [ -n "$u" ] && [ "$(stat -c %u "$d/identity_key.pem")" != "$u" ]; then
+    echo "identity_key.pem belongs to uid $(stat -c %u "$d/identity_key.pem"), not to $(basename "$d") (uid $u), the user its unit runs as: $ks_prog own $(dirname "$d") $(basename "$d")"
+    return 1
+  fi
   err=$(openssl verify -CAfile "$d/identity_ca.pem" "$d/identity.pem" 2>&1) ||
     { echo "identity.pem does not verify against identity_ca.pem: $(echo "$err" | grep -i error | head -n 1)"; return 1; }
   for doc in governance permissions; do
@@ -509,13 +531,22 @@ ks_check_role() {
   return 0
 }
 
+# the uid of the system user named $1, or nothing
+ks_uid_of() { getent passwd "$1" 2>/dev/null | cut -d: -f3; }
+
 # ks_check_modes DIR: the folder and everything in it is neither group- nor world-writable and
-# belongs to root or to the keystore's own owner (the units' user, `chown -R dock:dock`); prints
-# each breach, returns 1 if there is one
+# belongs to root, to the keystore's own owner, or, inside a role's folder ROLE/, to the system
+# user ROLE (dock-keystore own); prints each breach, returns 1 if there is one
 ks_check_modes() {
   owner=$(stat -c %u "$1")
-  breaches=$(find "$1" \( -type d -o -type f \) \( -perm /022 -o \( ! -uid 0 ! -uid "$owner" \) \) \
-    -printf '%p (mode %m, owner %u)\n' 2>/dev/null)
+  breaches=$(find "$1" -mindepth 1 -maxdepth 1 -type d -printf '%f\n' | while read -r r; do
+    u=$(ks_uid_of "$r")
+    find "$1/$r" \( -type d -o -type f \) \( -perm /022 -o \( ! -uid 0 ! -uid "$owner" ! -uid "${u:-0}" \) \) \
+      -printf '%p (mode %m, owner %u)\n' 2>/dev/null
+  done
+  { find "$1" -maxdepth 0; find "$1" -mindepth 1 -maxdepth 1 -type f; } | while read -r f; do
+    find "$f" -maxdepth 0 \( -perm /022 -o \( ! -uid 0 ! -uid "$owner" \) \) -printf '%p (mode %m, owner %u)\n' 2>/dev/null
+  done)
   [ -z "$breaches" ] && return 0
   echo "$breaches" | sed 's/^/writable by others or not ours: /'
   return 1
@@ -567,6 +598,34 @@ ks_cmd_check() {
   return $bad
 }
 
+# ---- own
+
+ks_cmd_own() {
+  case ${1:-} in -*) ks_bad "own: unknown option '$1' (see --help)" ;; esac
+  [ $# -ge 1 ] || ks_bad "usage: $ks_prog own KEYSTORE_DIR [ROLE...]"
+  ksd=$1
+  shift
+  [ -d "$ksd" ] || ks_bad "$ksd: no such folder"
+  [ "$(id -u)" = 0 ] || ks_die "own: only root can give the role folders to their users"
+  roles=$*
+  [ -n "$roles" ] || roles=$(for c in "$ksd"/*/cyclonedds.xml; do [ -f "$c" ] && basename "$(dirname "$c")"; done | tr '\n' ' ')
+  [ -n "$roles" ] || ks_bad "$ksd: no role folder (ROLE/cyclonedds.xml) in it"
+  given="" kept=""
+  for r in $roles; do
+    [ -f "$ksd/$r/identity_key.pem" ] || ks_bad "$r: no role folder $ksd/$r"
+    if [ -z "$(ks_uid_of "$r")" ]; then
+      kept="$kept $r"
+      continue
+    fi
+    # the folder closed first, then handed over: never a moment where another user can read it
+    chmod 700 "$ksd/$r" && chmod 600 "$ksd/$r/identity_key.pem" && chown -R "$r:$(id -gn "$r")" "$ksd/$r" ||
+      ks_die "$ksd/$r: cannot give it to $r"
+    given="$given $r"
+  done
+  chown root:root "$ksd" && chmod 755 "$ksd" || ks_die "$ksd: cannot keep it root's"
+  echo "$ks_prog: ${given:+each its own user's (0700, key 0600):$given}${given:+${kept:+; }}${kept:+no system user of that name, owner kept:$kept}"
+}
+
 # ---- main
 
 ks_main() {
@@ -592,8 +651,9 @@ ks_main() {
   case $cmd in
     init-ca) ks_cmd_init_ca "$@" ;;
     host) ks_cmd_host "$@" ;;
+    own) ks_cmd_own "$@" ;;
     check) ks_cmd_check "$@" ;;
-    *) ks_bad "unknown command '$cmd' (init-ca, host, check; see --help)" ;;
+    *) ks_bad "unknown command '$cmd' (init-ca, host, own, check; see --help)" ;;
   esac
 }
 

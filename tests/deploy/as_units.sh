@@ -6,6 +6,8 @@
 # recorder's rows and arrival times, tests/deploy/kill_timing.py): zero force 2-12 ms after the
 # last command, the FaultReport at the recorder within 95-200 ms (one 100 ms lease: every unit
 # runs in real time), GNC backs away (from the recorded rows: tests/deploy/check_backs_away.py).
+# The units run secured (each role its folder of the host's keystore, made here with the installed
+# dock-keystore), so this is the secured stack as shipped.
 # Usage: as_units.sh SRC BUILD_DIR WORK DOMAIN
 set -u
 SRC=$1 BUILD=$2 WORK=$3 DOMAIN=$4
@@ -33,6 +35,12 @@ sed -e "s/^DOCK_DOMAIN=.*/DOCK_DOMAIN=$DOMAIN/" -e 's/^DOCK_PEER_GNC=.*/DOCK_PEE
     -e 's/^DOCK_PEER_CHASER=.*/DOCK_PEER_CHASER=10.77.0.12/' -e 's/^DOCK_PEER_TARGET=.*/DOCK_PEER_TARGET=10.77.0.13/' \
     -e 's/^DOCK_PEER_SIM=.*/DOCK_PEER_SIM=10.77.0.14/' "$SRC/deploy/avionics/systemd/dock.env.example" >"$etc/dock.env"
 { cat "$SRC/scenarios/case_F.ini"; printf '\n[approach]\napproach = guided\n[run]\nT = 8\n'; } >"$etc/scenario.ini"
+# the host's keystore, as an integrator makes it with the installed dock-keystore (the units run
+# secured: --security-dir of it), every role's folder from its avionics host config; the CA apart
+bindir=$ROOT$(dirname "$(sed -n 's/^ExecStart=\([^ ]*\).*/\1/p' "$u1")")
+"$bindir/dock-keystore" init-ca "$WORK/ca" >"$WORK/keystore.log" 2>&1 &&
+  "$bindir/dock-keystore" host "$WORK/ca" "$etc/keystore" --all >>"$WORK/keystore.log" 2>&1 &&
+  "$bindir/dock-keystore" check "$etc/keystore" >>"$WORK/keystore.log" 2>&1 || fail "dock-keystore: $(tail -3 "$WORK/keystore.log")"
 # 2. each unit's command line, expanded as systemd does (${VAR} and $VAR from its EnvironmentFile)
 command_of() { # UNIT HOST_ADDR: prints the expanded command, one word per line
   u="$units/$1.service"

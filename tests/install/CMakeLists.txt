@@ -59,3 +59,9 @@ set_tests_properties(install_systemd_units_verify PROPERTIES TIMEOUT 120 LABELS 
 add_test(NAME install_systemd_units_security_score
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/systemd_security.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(install_systemd_units_security_score PROPERTIES TIMEOUT 120 LABELS install)
+# One user per role: the installed sysusers.d users (in a private copy of the user database), a
+# keystore handed over by `dock-keystore own`: each unit's User= reads its role's key, no other's
+add_test(NAME install_units_user_per_role_reads_own_key_only
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/keystore_owners.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(install_units_user_per_role_reads_own_key_only PROPERTIES TIMEOUT 120 LABELS install
+                     SKIP_RETURN_CODE 77)
