@@ -50,7 +50,7 @@ set(CPACK_DEBIAN_RUNTIME_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_DEPENDS "python3, python3-h5py, openssl")
 # dock-sim --plot and dock-launch (unless --no-plot) render the figures with gnuplot
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_RECOMMENDS "gnuplot-nox | gnuplot")
-# the postinst creates the units' user dock (systemd-sysusers); 0755 in the control archive
+# the postinst creates the units' users, one per role (systemd-sysusers); 0755 in the control archive
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_CONTROL_EXTRA ${PROJECT_SOURCE_DIR}/deploy/debian/postinst)
 set(CPACK_DEBIAN_RUNTIME_PACKAGE_CONTROL_STRICT_PERMISSION ON)
 # one string (separate arguments would make a list, joined with ';'): synopsis, then the long text

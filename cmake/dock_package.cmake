@@ -59,7 +59,7 @@ endforeach()
 # one target per host role (gnc, chaser, target, sim), wanting that host's units
 file(GLOB DOCK_UNIT_TARGETS ${PROJECT_SOURCE_DIR}/deploy/avionics/systemd/*.target)
 install(FILES ${DOCK_UNIT_TARGETS} DESTINATION ${DOCK_INSTALL_SYSTEMDUNITDIR} COMPONENT runtime)
-# the units' User=dock: systemd-sysusers creates it from here (at boot; the package's postinst at once)
+# the units' users, one per role (User=dock-plant, ...): systemd-sysusers creates them from here (at boot; the package's postinst at once)
 set(DOCK_INSTALL_SYSUSERSDIR "lib/sysusers.d" CACHE STRING "Where the sysusers.d file goes (relative: under the prefix)")
 install(FILES deploy/avionics/systemd/impact-docking.sysusers DESTINATION ${DOCK_INSTALL_SYSUSERSDIR}
         RENAME impact-docking.conf COMPONENT runtime)
