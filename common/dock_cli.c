@@ -14,14 +14,22 @@ static int add_set(const char *value, void *dest, char *why, size_t len)
   return 0;
 }
 
-const dock_opt dock_cli_scenario_opts[] = {
-    {.name = "scenario", .kind = DOCK_OPT_STRING, .arg = "FILE", .offset = offsetof(dock_cli_scenario, file),
-     .help = "INI scenario (sections chaser, target, contact, impedance, approach, run)"},
-    {.name = "set", .kind = DOCK_OPT_CALL, .arg = "NAME=VALUE", .flags = DOCK_OPT_REPEAT, .check = add_set,
-     .help = "override one parameter (applied after the file, in order)"},
-    {.name = "help-params", .kind = DOCK_OPT_ACTION, .action = dock_params_write_markdown,
-     .help = "list every parameter with unit, default and valid range"},
-    {0}};
+const dock_opt dock_cli_scenario_opts[] = {{.name = "scenario",
+                                            .kind = DOCK_OPT_STRING,
+                                            .arg = "FILE",
+                                            .offset = offsetof(dock_cli_scenario, file),
+                                            .help = "INI scenario (sections chaser, target, contact, impedance, approach, run)"},
+                                           {.name = "set",
+                                            .kind = DOCK_OPT_CALL,
+                                            .arg = "NAME=VALUE",
+                                            .flags = DOCK_OPT_REPEAT,
+                                            .check = add_set,
+                                            .help = "override one parameter (applied after the file, in order)"},
+                                           {.name = "help-params",
+                                            .kind = DOCK_OPT_ACTION,
+                                            .action = dock_params_write_markdown,
+                                            .help = "list every parameter with unit, default and valid range"},
+                                           {0}};
 
 int dock_cli_scenario_given(const dock_cli_scenario *s) { return s->file != NULL || s->n_sets > 0; }
 

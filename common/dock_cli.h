@@ -22,9 +22,9 @@ extern "C" {
 
 /** What the scenario flags gave, filled by dock_opt_parse() with dock_cli_scenario_opts. */
 typedef struct dock_cli_scenario {
-  const char *file;                     /**< --scenario FILE (NULL: the defaults, case F) */
-  int n_sets;                           /**< [-] how many --set */
-  const char *sets[DOCK_CLI_MAX_SETS];  /**< --set NAME=VALUE, in command-line order */
+  const char *file;                    /**< --scenario FILE (NULL: the defaults, case F) */
+  int n_sets;                          /**< [-] how many --set */
+  const char *sets[DOCK_CLI_MAX_SETS]; /**< --set NAME=VALUE, in command-line order */
 } dock_cli_scenario;
 
 /** --scenario FILE, --set NAME=VALUE (repeatable), --help-params; base: a dock_cli_scenario. */

@@ -33,10 +33,7 @@ typedef struct merged {
   char shorts[128];
 } merged;
 
-static void merged_free(merged *m)
-{
-  free(m->opt), free(m->table), free(m->lo);
-}
+static void merged_free(merged *m) { free(m->opt), free(m->table), free(m->lo); }
 
 static int merge(const dock_opt_table *tables, int n, merged *m)
 {
@@ -150,11 +147,26 @@ static int store(const dock_opt *o, void *base, const char *v, char *why, size_t
       if (check_file(v, why, len) != 0) return -1;
       /* fall through */
     case DOCK_OPT_STRING: *(const char **)(void *)dest = v; return 0;
-    case DOCK_OPT_INT: if (parse_integer(o, v, &i, why, len)) return -1; *(int *)(void *)dest = (int)i; return 0;
-    case DOCK_OPT_UINT32: if (parse_integer(o, v, &i, why, len)) return -1; *(uint32_t *)(void *)dest = (uint32_t)i; return 0;
-    case DOCK_OPT_LLONG: if (parse_integer(o, v, &i, why, len)) return -1; *(long long *)(void *)dest = i; return 0;
-    case DOCK_OPT_REAL: if (parse_real(o, v, &r, why, len)) return -1; *(double *)(void *)dest = r; return 0;
-    case DOCK_OPT_ENUM: if (parse_enum(o, v, &e, why, len)) return -1; *(int *)(void *)dest = e; return 0;
+    case DOCK_OPT_INT:
+      if (parse_integer(o, v, &i, why, len)) return -1;
+      *(int *)(void *)dest = (int)i;
+      return 0;
+    case DOCK_OPT_UINT32:
+      if (parse_integer(o, v, &i, why, len)) return -1;
+      *(uint32_t *)(void *)dest = (uint32_t)i;
+      return 0;
+    case DOCK_OPT_LLONG:
+      if (parse_integer(o, v, &i, why, len)) return -1;
+      *(long long *)(void *)dest = i;
+      return 0;
+    case DOCK_OPT_REAL:
+      if (parse_real(o, v, &r, why, len)) return -1;
+      *(double *)(void *)dest = r;
+      return 0;
+    case DOCK_OPT_ENUM:
+      if (parse_enum(o, v, &e, why, len)) return -1;
+      *(int *)(void *)dest = e;
+      return 0;
     case DOCK_OPT_CALL: return o->check(v, dest, why, len) == 0 ? 0 : -1;
     default: snprintf(why, len, "takes no value"); return -1;
   }
@@ -258,17 +270,20 @@ static int parse_loop(parse_state *s, int argc, char **copy)
   opterr = 0;
   optind = 0; /* glibc: a full reset, so that a parse can run again (composed executors, tests) */
   while (st == DOCK_OPT_GO && (c = getopt_long(argc, copy, s->m.shorts, s->m.lo, NULL)) != -1) {
-    if (c == 1) st = operand(s, optarg);
-    else if (c >= OPT_CODE0) st = take(s, c - OPT_CODE0, optarg);
-    else if (c != '?' && c != ':' && index_of_short(&s->m, c) >= 0) st = take(s, index_of_short(&s->m, c), optarg);
-    else st = refused(s, c, copy[optind - 1]);
+    if (c == 1)
+      st = operand(s, optarg);
+    else if (c >= OPT_CODE0)
+      st = take(s, c - OPT_CODE0, optarg);
+    else if (c != '?' && c != ':' && index_of_short(&s->m, c) >= 0)
+      st = take(s, index_of_short(&s->m, c), optarg);
+    else
+      st = refused(s, c, copy[optind - 1]);
   }
   for (int i = optind; st == DOCK_OPT_GO && i < argc; i++) st = operand(s, copy[i]); /* after "--" */
   return st;
 }
 
-int dock_opt_parse(const dock_opt_program *prog, const dock_opt_table *tables, int n, int argc, char **argv,
-                   dock_opt_result *res)
+int dock_opt_parse(const dock_opt_program *prog, const dock_opt_table *tables, int n, int argc, char **argv, dock_opt_result *res)
 {
   parse_state s = {.prog = prog, .tables = tables, .n_tables = n, .res = res};
   if (res) memset(res, 0, sizeof *res);
@@ -303,8 +318,10 @@ static void help_line(const dock_opt *o, FILE *out)
   char sh[8] = "    ";
   if (o->short_name) snprintf(sh, sizeof sh, "-%c, ", o->short_name);
   int n = snprintf(left, sizeof left, "  %s--%s%s%s", sh, o->name, o->arg ? " " : "", o->arg ? o->arg : "");
-  if (n + 2 > HELP_COL) fprintf(out, "%s\n%*s", left, HELP_COL, "");
-  else fprintf(out, "%-*s", HELP_COL, left);
+  if (n + 2 > HELP_COL)
+    fprintf(out, "%s\n%*s", left, HELP_COL, "");
+  else
+    fprintf(out, "%-*s", HELP_COL, left);
   for (const char *h = o->help ? o->help : ""; *h; h++) {
     fputc(*h, out);
     if (*h == '\n') fprintf(out, "%*s", HELP_COL, "");

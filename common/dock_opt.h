@@ -40,24 +40,24 @@ typedef enum dock_opt_kind {
 
 /** Flags of an option. */
 enum {
-  DOCK_OPT_REPEAT = 1u << 0,   /**< may be given more than once (else "given twice" is bad input) */
-  DOCK_OPT_MIN_OPEN = 1u << 1  /**< REAL: min itself is refused (a positive number: min 0) */
+  DOCK_OPT_REPEAT = 1u << 0,  /**< may be given more than once (else "given twice" is bad input) */
+  DOCK_OPT_MIN_OPEN = 1u << 1 /**< REAL: min itself is refused (a positive number: min 0) */
 };
 
 /** One option of a table; a table ends with an entry whose name is NULL. */
 typedef struct dock_opt {
-  const char *name;        /**< long name without "--" ("scenario") */
-  char short_name;         /**< 'h' for -h, or 0 */
+  const char *name; /**< long name without "--" ("scenario") */
+  char short_name;  /**< 'h' for -h, or 0 */
   dock_opt_kind kind;
-  const char *arg;         /**< the value's name in --help ("FILE", "N"); NULL: takes no value */
-  const char *help;        /**< the help text; '\n' starts a continuation line */
-  size_t offset;           /**< where the value goes: offsetof(the table's struct, field) */
-  double min, max;         /**< INT, UINT32, LLONG, REAL: the valid range (inclusive unless MIN_OPEN) */
-  unsigned flags;          /**< DOCK_OPT_REPEAT, DOCK_OPT_MIN_OPEN */
-  const char *what;        /**< the error line's name of the value ("seconds"); NULL: "an integer"/"a number" */
-  const char *const *words;                       /**< ENUM: the accepted words, NULL-terminated */
+  const char *arg;          /**< the value's name in --help ("FILE", "N"); NULL: takes no value */
+  const char *help;         /**< the help text; '\n' starts a continuation line */
+  size_t offset;            /**< where the value goes: offsetof(the table's struct, field) */
+  double min, max;          /**< INT, UINT32, LLONG, REAL: the valid range (inclusive unless MIN_OPEN) */
+  unsigned flags;           /**< DOCK_OPT_REPEAT, DOCK_OPT_MIN_OPEN */
+  const char *what;         /**< the error line's name of the value ("seconds"); NULL: "an integer"/"a number" */
+  const char *const *words; /**< ENUM: the accepted words, NULL-terminated */
   int (*check)(const char *value, void *dest, char *why, size_t len); /**< CALL: 0, or -1 with why */
-  void (*action)(FILE *out);                      /**< ACTION: print and exit 0 */
+  void (*action)(FILE *out);                                          /**< ACTION: print and exit 0 */
 } dock_opt;
 
 /** A table and the struct its offsets are in (NULL for a table of HELP, VERSION, ACTION only). */
@@ -68,11 +68,11 @@ typedef struct dock_opt_table {
 
 /** What --help says besides the options. */
 typedef struct dock_opt_program {
-  const char *name;        /**< "dock-sim": the prefix of every error line */
-  const char *synopsis;    /**< the Usage: line after the name ("[--out DIR] [flags]") */
-  const char *intro;       /**< lines after the Usage: line, each ending with '\n' (may be NULL) */
-  const char *epilog;      /**< lines after the options (exit statuses, ...; may be NULL) */
-  int max_args;            /**< how many operands (not options) it takes: 0 none, -1 any number */
+  const char *name;            /**< "dock-sim": the prefix of every error line */
+  const char *synopsis;        /**< the Usage: line after the name ("[--out DIR] [flags]") */
+  const char *intro;           /**< lines after the Usage: line, each ending with '\n' (may be NULL) */
+  const char *epilog;          /**< lines after the options (exit statuses, ...; may be NULL) */
+  int max_args;                /**< how many operands (not options) it takes: 0 none, -1 any number */
   void (*intro_fn)(FILE *out); /**< printed after intro, when a part of the text is computed (may be NULL) */
   /** An option no table has (@p name as given, "--runs", without its =value): print a line of the
    *  program's own on stderr and return nonzero (e.g. "an option of another study"), or return 0
@@ -85,14 +85,14 @@ typedef struct dock_opt_program {
 /** One option as given, in command-line order. */
 typedef struct dock_opt_given {
   const dock_opt *opt;
-  int table;               /**< the index of its table in the list given to dock_opt_parse */
-  const char *value;       /**< NULL for an option that takes none */
+  int table;         /**< the index of its table in the list given to dock_opt_parse */
+  const char *value; /**< NULL for an option that takes none */
 } dock_opt_given;
 
 /** What a parse leaves beside the filled structs: the operands and the options given. */
 typedef struct dock_opt_result {
   int n_args;
-  char *args[DOCK_OPT_MAX_GIVEN];          /**< the operands, in order (they point into argv) */
+  char *args[DOCK_OPT_MAX_GIVEN]; /**< the operands, in order (they point into argv) */
   int n_given;
   dock_opt_given given[DOCK_OPT_MAX_GIVEN];
 } dock_opt_result;

@@ -9,7 +9,7 @@ typedef struct file_ctx {
   dock_params *p;
   const char *path;
   FILE *fp;
-  int line;          /* line the reader has just handed to inih */
+  int line; /* line the reader has just handed to inih */
   int status;
   dock_error *err;
   bool seen[DOCK_DP_COUNT];
@@ -27,8 +27,7 @@ static char *counting_reader(char *str, int num, void *stream)
   size_t n = strlen(r);
   if (n == (size_t)num - 1 && r[n - 1] != '\n' && !feof(c->fp)) {
     /* inih would read the rest as a new line: refuse instead of misreading it */
-    c->status = dock_fail(c->err, DOCK_ERR_BAD_PARAM, "%s:%d: line longer than %d characters", c->path, c->line,
-                          num - 2);
+    c->status = dock_fail(c->err, DOCK_ERR_BAD_PARAM, "%s:%d: line longer than %d characters", c->path, c->line, num - 2);
     return NULL;
   }
   return r;
@@ -47,13 +46,12 @@ static int on_entry(void *user, const char *section, const char *name, const cha
   }
   const dock_param_info *in = dock_param_info_of(id);
   if (section[0] == '\0') {
-    c->status = dock_fail(c->err, DOCK_ERR_BAD_PARAM, "%s: '%s' is outside any section; it belongs in [%s]", where,
-                          name, in->section);
+    c->status =
+        dock_fail(c->err, DOCK_ERR_BAD_PARAM, "%s: '%s' is outside any section; it belongs in [%s]", where, name, in->section);
     return 0;
   }
   if (strcmp(section, in->section) != 0) {
-    c->status = dock_fail(c->err, DOCK_ERR_BAD_PARAM, "%s: '%s' belongs in [%s], not [%s]", where, name,
-                          in->section, section);
+    c->status = dock_fail(c->err, DOCK_ERR_BAD_PARAM, "%s: '%s' belongs in [%s], not [%s]", where, name, in->section, section);
     return 0;
   }
   if (c->seen[id]) {
@@ -75,7 +73,6 @@ int dock_params_load_file(dock_params *p, const char *path, dock_error *err)
   if (c.status != DOCK_OK) return c.status;
   if (rc < 0) return dock_fail(err, DOCK_ERR_IO, "%s: cannot read scenario file", path);
   if (rc > 0)
-    return dock_fail(err, DOCK_ERR_BAD_PARAM, "%s:%d: malformed line (expected [section], name = value or a comment)",
-                     path, rc);
+    return dock_fail(err, DOCK_ERR_BAD_PARAM, "%s:%d: malformed line (expected [section], name = value or a comment)", path, rc);
   return DOCK_OK;
 }

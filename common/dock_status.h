@@ -17,12 +17,12 @@ extern "C" {
 
 typedef enum dock_status {
   DOCK_OK = 0,
-  DOCK_ERR_BAD_PARAM = -1,    /**< a parameter is unknown, malformed or out of its range */
-  DOCK_ERR_IO = -2,           /**< a file could not be opened, read or written */
-  DOCK_ERR_NUMERIC = -3,      /**< a numerical procedure failed (singular matrix, no root) */
-  DOCK_ERR_STATE = -4,        /**< a call made in the wrong state (e.g. step after the run ended) */
-  DOCK_ERR_BAD_INPUT = -5,    /**< an input sample is NaN, infinite or out of range */
-  DOCK_STOPPED = -6           /**< stopped on request before the end; the finished part is valid */
+  DOCK_ERR_BAD_PARAM = -1, /**< a parameter is unknown, malformed or out of its range */
+  DOCK_ERR_IO = -2,        /**< a file could not be opened, read or written */
+  DOCK_ERR_NUMERIC = -3,   /**< a numerical procedure failed (singular matrix, no root) */
+  DOCK_ERR_STATE = -4,     /**< a call made in the wrong state (e.g. step after the run ended) */
+  DOCK_ERR_BAD_INPUT = -5, /**< an input sample is NaN, infinite or out of range */
+  DOCK_STOPPED = -6        /**< stopped on request before the end; the finished part is valid */
 } dock_status;
 
 /** One line of diagnostic text that travels with a failing status. */

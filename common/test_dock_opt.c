@@ -16,11 +16,11 @@
 typedef struct t_opts {
   bool flag;
   const char *name;
-  int count;          /* [-] */
-  double seconds;     /* [s] */
-  int mode;           /* index in modes */
+  int count;      /* [-] */
+  double seconds; /* [s] */
+  int mode;       /* index in modes */
   const char *file;
-  unsigned id;        /* uint32 */
+  unsigned id; /* uint32 */
 } t_opts;
 
 static const char *const modes[] = {"lockstep", "realtime", NULL};
@@ -28,23 +28,44 @@ static const char *const modes[] = {"lockstep", "realtime", NULL};
 static const dock_opt t_table[] = {
     {.name = "flag", .kind = DOCK_OPT_FLAG, .offset = offsetof(t_opts, flag), .help = "a flag"},
     {.name = "name", .kind = DOCK_OPT_STRING, .arg = "TEXT", .offset = offsetof(t_opts, name), .help = "a text"},
-    {.name = "count", .kind = DOCK_OPT_INT, .arg = "N", .offset = offsetof(t_opts, count), .min = 1, .max = 10,
+    {.name = "count",
+     .kind = DOCK_OPT_INT,
+     .arg = "N",
+     .offset = offsetof(t_opts, count),
+     .min = 1,
+     .max = 10,
      .help = "a count\nits second line"},
-    {.name = "seconds", .kind = DOCK_OPT_REAL, .arg = "S", .offset = offsetof(t_opts, seconds), .min = 0, .max = 600,
-     .flags = DOCK_OPT_MIN_OPEN, .what = "seconds", .help = "a duration"},
-    {.name = "time", .kind = DOCK_OPT_ENUM, .arg = "MODE", .offset = offsetof(t_opts, mode), .words = modes,
+    {.name = "seconds",
+     .kind = DOCK_OPT_REAL,
+     .arg = "S",
+     .offset = offsetof(t_opts, seconds),
+     .min = 0,
+     .max = 600,
+     .flags = DOCK_OPT_MIN_OPEN,
+     .what = "seconds",
+     .help = "a duration"},
+    {.name = "time",
+     .kind = DOCK_OPT_ENUM,
+     .arg = "MODE",
+     .offset = offsetof(t_opts, mode),
+     .words = modes,
      .help = "lockstep or realtime"},
     {.name = "file", .kind = DOCK_OPT_FILE, .arg = "FILE", .offset = offsetof(t_opts, file), .help = "a file"},
-    {.name = "docking-identifier-long", .kind = DOCK_OPT_UINT32, .arg = "NUMBER", .offset = offsetof(t_opts, id),
-     .min = 0, .max = 4294967295.0, .help = "a long name"},
+    {.name = "docking-identifier-long",
+     .kind = DOCK_OPT_UINT32,
+     .arg = "NUMBER",
+     .offset = offsetof(t_opts, id),
+     .min = 0,
+     .max = 4294967295.0,
+     .help = "a long name"},
     {0}};
 
 static t_opts o;
 static dock_cli_scenario sc;
 static dock_opt_result res;
 static char out[8192], err[8192];
-static const dock_opt_program prog = {.name = "prog", .synopsis = "[flags] ARG...", .intro = "Does things.\n",
-                                      .epilog = "Exit status: 0 or 2.\n", .max_args = -1};
+static const dock_opt_program prog = {
+    .name = "prog", .synopsis = "[flags] ARG...", .intro = "Does things.\n", .epilog = "Exit status: 0 or 2.\n", .max_args = -1};
 static const dock_opt_program no_args = {.name = "prog", .max_args = 0};
 
 static void slurp(FILE *f, char *buf, size_t len)
@@ -94,8 +115,8 @@ static void expect_bad(int st, const char *line)
 
 static void test_values_stored(void)
 {
-  int st = PARSE("--flag", "--name", "x y", "--count", "10", "--seconds", "600", "--time", "realtime", "--file",
-                 "/dev/null", "--docking-identifier-long", "4294967295");
+  int st = PARSE("--flag", "--name", "x y", "--count", "10", "--seconds", "600", "--time", "realtime", "--file", "/dev/null",
+                 "--docking-identifier-long", "4294967295");
   CU_ASSERT_EQUAL(st, DOCK_OPT_GO);
   CU_ASSERT_STRING_EQUAL(err, "");
   CU_ASSERT(o.flag);
@@ -220,11 +241,14 @@ static void test_scenario_load(void)
 
 int main(void)
 {
-#define T(f) {#f, f}
-  static const test_entry tests[] = {T(test_values_stored),   T(test_equals_same_as_space), T(test_unknown_flag),
-                                     T(test_missing_argument), T(test_out_of_range),        T(test_bad_enum_word),
-                                     T(test_file_checked),     T(test_repeated_flag),       T(test_operands),
-                                     T(test_help_output),      T(test_scenario_load),       {NULL, NULL}};
+#define T(f) \
+  {          \
+#f, f    \
+  }
+  static const test_entry tests[] = {T(test_values_stored),    T(test_equals_same_as_space), T(test_unknown_flag),
+                                     T(test_missing_argument), T(test_out_of_range),         T(test_bad_enum_word),
+                                     T(test_file_checked),     T(test_repeated_flag),        T(test_operands),
+                                     T(test_help_output),      T(test_scenario_load),        {NULL, NULL}};
 #undef T
   return run_suite("dock_opt", tests);
 }

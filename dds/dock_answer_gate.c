@@ -10,12 +10,11 @@
 bool dock_has_match_in(dds_entity_t e, bool e_is_reader, const dds_guid_t *participant)
 {
   dds_instance_handle_t ih[MAX_PEERS];
-  dds_return_t k = e_is_reader ? dds_get_matched_publications(e, ih, MAX_PEERS)
-                               : dds_get_matched_subscriptions(e, ih, MAX_PEERS);
+  dds_return_t k = e_is_reader ? dds_get_matched_publications(e, ih, MAX_PEERS) : dds_get_matched_subscriptions(e, ih, MAX_PEERS);
   bool found = false;
   for (int i = 0; i < k && i < MAX_PEERS && !found; i++) {
-    dds_builtintopic_endpoint_t *ep = e_is_reader ? dds_get_matched_publication_data(e, ih[i])
-                                                  : dds_get_matched_subscription_data(e, ih[i]);
+    dds_builtintopic_endpoint_t *ep =
+        e_is_reader ? dds_get_matched_publication_data(e, ih[i]) : dds_get_matched_subscription_data(e, ih[i]);
     if (ep == NULL) continue;
     found = memcmp(&ep->participant_key, participant, sizeof *participant) == 0;
     dds_builtintopic_free_endpoint(ep);
@@ -77,8 +76,7 @@ static bool compute_open(const dock_answer_gate *g)
   return open;
 }
 
-int dock_answer_gate_init(dock_answer_gate *g, dds_entity_t pacer_rd, const dds_entity_t *outs, const bool *expected,
-                          int n)
+int dock_answer_gate_init(dock_answer_gate *g, dds_entity_t pacer_rd, const dds_entity_t *outs, const bool *expected, int n)
 {
   memset(g, 0, sizeof *g);
   g->pacer_rd = pacer_rd;

@@ -34,11 +34,11 @@ extern "C" {
 #endif
 
 typedef struct dock_answer_gate {
-  dds_entity_t pacer_rd;                /**< the pacing input's reader */
-  dds_entity_t answers[DOCK_T_COUNT];   /**< our writers that the pacer's participant reads */
+  dds_entity_t pacer_rd;              /**< the pacing input's reader */
+  dds_entity_t answers[DOCK_T_COUNT]; /**< our writers that the pacer's participant reads */
   int n_answers;
-  uint64_t seen_matches;                /**< [-] the match counts when @c open was last computed */
-  bool open;                            /**< [-] some pacer writer's participant hears every answer */
+  uint64_t seen_matches; /**< [-] the match counts when @c open was last computed */
+  bool open;             /**< [-] some pacer writer's participant hears every answer */
 } dock_answer_gate;
 
 /**
@@ -47,8 +47,7 @@ typedef struct dock_answer_gate {
  * a matched writer of @p pacer_rd. The gate is then open only if every answer is matched there.
  * @return the number of answers (0: the gate is always open).
  */
-int dock_answer_gate_init(dock_answer_gate *g, dds_entity_t pacer_rd, const dds_entity_t *outs, const bool *expected,
-                          int n);
+int dock_answer_gate_init(dock_answer_gate *g, dds_entity_t pacer_rd, const dds_entity_t *outs, const bool *expected, int n);
 /** Whether a pacing sample may be answered now. */
 bool dock_answer_gate_open(dock_answer_gate *g);
 /** Whether @p e (a reader if @p e_is_reader, else a writer) has a match in @p participant. */

@@ -56,7 +56,8 @@ int dock_chk_real_abs(const dock_chk *c, const char *field, const char *unit, do
 int dock_chk_header(const dock_chk *c, uint32_t docking_id, int64_t step, double t, bool t_is_k_dt)
 {
   const dock_sample_limits *l = c->l;
-  if (docking_id != l->docking_id) return dock_chk_refuse(c, "docking_id = %u: not this docking (%u)", (unsigned)docking_id, (unsigned)l->docking_id);
+  if (docking_id != l->docking_id)
+    return dock_chk_refuse(c, "docking_id = %u: not this docking (%u)", (unsigned)docking_id, (unsigned)l->docking_id);
   if (step < 0 || step > l->max_step) return dock_chk_refuse(c, "step out of range [0, %lld]", (long long)l->max_step);
   int rc = dock_chk_real_in(c, "t", "s", t, 0.0, l->dt > 0 ? ((double)l->max_step + 1.0) * l->dt : l->max_abs);
   if (rc != DOCK_OK) return rc;
@@ -84,16 +85,17 @@ int dock_chk_seq_in(const dock_chk *c, const char *field, uint32_t length, uint3
   return DOCK_OK;
 }
 
-#define TRY(x)                     \
-  do {                             \
-    int rc_ = (x);                 \
+#define TRY(x)                      \
+  do {                              \
+    int rc_ = (x);                  \
     if (rc_ != DOCK_OK) return rc_; \
   } while (0)
 
 int dock_check_scenario_params(const Docking_ScenarioParams *s, const dock_sample_limits *l, dock_error *err)
 {
   dock_chk c = {"ScenarioParams", (long long)s->step, l, err};
-  if (s->docking_id != l->docking_id) return dock_chk_refuse(&c, "docking_id = %u: not this docking (%u)", (unsigned)s->docking_id, (unsigned)l->docking_id);
+  if (s->docking_id != l->docking_id)
+    return dock_chk_refuse(&c, "docking_id = %u: not this docking (%u)", (unsigned)s->docking_id, (unsigned)l->docking_id);
   if (s->step != 0) return dock_chk_refuse(&c, "step must be 0 (the scenario precedes the run)");
   if (!(s->t == 0.0)) return dock_chk_refuse(&c, "t = %g s: must be 0", s->t);
   TRY(dock_chk_string_in(&c, "ini", s->ini, sizeof s->ini));
@@ -112,23 +114,26 @@ int dock_check_approach_plan(const Docking_ApproachPlan *s, const dock_sample_li
   /* design quantities: finite, with the sign physics gives them; stiffnesses and gains may be
    * large (a short t_imp makes K_i ~ 1e10 N/m), so only finiteness bounds them */
   const double big = DBL_MAX;
-  const struct { const char *name, *unit; double v, lo, hi; } f[] = {
-    {"mu_i", "kg", s->mu_i, 0, big},
-    {"mu_c", "kg", s->mu_c, 0, big},
-    {"mu_t", "kg", s->mu_t, 0, big},
-    {"m_i_ef", "kg", s->m_i_ef, 0, big},
-    {"e_I", "-", s->e_I, 0, big},
-    {"U_post_ratio", "-", s->U_post_ratio, -big, big},
-    {"t_imp", "s", s->t_imp, 0, big},
-    {"K_i", "N/m", s->K_i, 0, big},
-    {"U_min", "m/s", s->U_min, 0, big},
-    {"U_min_anchored", "m/s", s->U_min_anchored, 0, big},
-    {"U_cmd", "m/s", s->U_cmd, 0, big},
-    {"U_planned", "m/s", s->U_planned, 0, 100}, /* the parameter U's range, (0, 100] */
-    {"k_p", "N/m", s->k_p, -big, big},
-    {"k_d", "N s/m", s->k_d, -big, big},
-    {"omega_cl", "rad/s", s->omega_cl, 0, big},
-    {"t_settle", "s", s->t_settle, 0, big},
+  const struct {
+    const char *name, *unit;
+    double v, lo, hi;
+  } f[] = {
+      {"mu_i", "kg", s->mu_i, 0, big},
+      {"mu_c", "kg", s->mu_c, 0, big},
+      {"mu_t", "kg", s->mu_t, 0, big},
+      {"m_i_ef", "kg", s->m_i_ef, 0, big},
+      {"e_I", "-", s->e_I, 0, big},
+      {"U_post_ratio", "-", s->U_post_ratio, -big, big},
+      {"t_imp", "s", s->t_imp, 0, big},
+      {"K_i", "N/m", s->K_i, 0, big},
+      {"U_min", "m/s", s->U_min, 0, big},
+      {"U_min_anchored", "m/s", s->U_min_anchored, 0, big},
+      {"U_cmd", "m/s", s->U_cmd, 0, big},
+      {"U_planned", "m/s", s->U_planned, 0, 100}, /* the parameter U's range, (0, 100] */
+      {"k_p", "N/m", s->k_p, -big, big},
+      {"k_d", "N s/m", s->k_d, -big, big},
+      {"omega_cl", "rad/s", s->omega_cl, 0, big},
+      {"t_settle", "s", s->t_settle, 0, big},
   };
   for (size_t i = 0; i < sizeof f / sizeof f[0]; i++) TRY(dock_chk_real_in(&c, f[i].name, f[i].unit, f[i].v, f[i].lo, f[i].hi));
   if (!(s->U_planned > 0)) return dock_chk_refuse(&c, "U_planned = %g m/s: must be positive", s->U_planned);
@@ -183,7 +188,8 @@ int dock_check_latch_sensor(const Docking_LatchSensor *s, const dock_sample_limi
       return dock_chk_refuse(&c, "edges[%u]: the regular sample must be the last observation", (unsigned)i);
     snprintf(name, sizeof name, "edges[%u].t", (unsigned)i);
     TRY(dock_chk_real_in(&c, name, "s", e->t, fmax(t_lo, 0.0) - 1e-9, s->t + 1e-9 * fmax(1.0, s->t)));
-    if (e->t < prev) return dock_chk_refuse(&c, "edges[%u].t = %.17g s: before the previous edge (%.17g s)", (unsigned)i, e->t, prev);
+    if (e->t < prev)
+      return dock_chk_refuse(&c, "edges[%u].t = %.17g s: before the previous edge (%.17g s)", (unsigned)i, e->t, prev);
     prev = e->t;
     snprintf(name, sizeof name, "edges[%u].p", (unsigned)i);
     TRY(dock_chk_real_abs(&c, name, "m", e->p));
@@ -254,11 +260,15 @@ int dock_check_latch_status_fields(const Docking_LatchStatus *s, const dock_samp
     return dock_chk_refuse(&c, "contacts_before_latch = %d: out of range [0, contacts = %d]", (int)s->contacts_before_latch,
                            (int)s->contacts);
   if (s->latched && !s->has_t_latch) return dock_chk_refuse(&c, "latched but no t_latch");
-  const struct { const char *name; bool has; double v; } times[] = {
-    {"t_latch", s->has_t_latch, s->t_latch},
-    {"t_first_contact", s->has_t_first_contact, s->t_first_contact},
-    {"t_first_end", s->has_t_first_end, s->t_first_end},
-    {"t_model_limit", s->has_t_model_limit, s->t_model_limit},
+  const struct {
+    const char *name;
+    bool has;
+    double v;
+  } times[] = {
+      {"t_latch", s->has_t_latch, s->t_latch},
+      {"t_first_contact", s->has_t_first_contact, s->t_first_contact},
+      {"t_first_end", s->has_t_first_end, s->t_first_end},
+      {"t_model_limit", s->has_t_model_limit, s->t_model_limit},
   };
   for (size_t i = 0; i < sizeof times / sizeof times[0]; i++)
     if (times[i].has) TRY(dock_chk_real_in(&c, times[i].name, "s", times[i].v, 0.0, s->t + 1e-9 * fmax(1.0, s->t)));
@@ -271,7 +281,8 @@ int dock_check_latch_status_fields(const Docking_LatchStatus *s, const dock_samp
 int dock_check_component_health(const Docking_ComponentHealth *s, const dock_sample_limits *l, dock_error *err)
 {
   dock_chk c = {"ComponentHealth", (long long)s->step, l, err};
-  if (s->docking_id != l->docking_id) return dock_chk_refuse(&c, "docking_id = %u: not this docking (%u)", (unsigned)s->docking_id, (unsigned)l->docking_id);
+  if (s->docking_id != l->docking_id)
+    return dock_chk_refuse(&c, "docking_id = %u: not this docking (%u)", (unsigned)s->docking_id, (unsigned)l->docking_id);
   if ((int)s->component < (int)Docking_PLANT || (int)s->component > (int)Docking_RECORDER)
     return dock_chk_refuse(&c, "component = %d: not a ComponentId", (int)s->component);
   if ((int)s->state < (int)Docking_STARTING || (int)s->state > (int)Docking_FAILED)
@@ -285,7 +296,8 @@ int dock_check_component_health(const Docking_ComponentHealth *s, const dock_sam
 int dock_check_fault_report(const Docking_FaultReport *s, const dock_sample_limits *l, dock_error *err)
 {
   dock_chk c = {"FaultReport", (long long)s->step, l, err};
-  if (s->docking_id != l->docking_id) return dock_chk_refuse(&c, "docking_id = %u: not this docking (%u)", (unsigned)s->docking_id, (unsigned)l->docking_id);
+  if (s->docking_id != l->docking_id)
+    return dock_chk_refuse(&c, "docking_id = %u: not this docking (%u)", (unsigned)s->docking_id, (unsigned)l->docking_id);
   if ((int)s->kind < (int)Docking_COMMAND_LOST || (int)s->kind > (int)Docking_INPUT_FLOOD)
     return dock_chk_refuse(&c, "kind = %d: not a FaultKind", (int)s->kind);
   if (s->component < (int32_t)Docking_PLANT || s->component > (int32_t)Docking_RECORDER)
@@ -314,15 +326,10 @@ GENERIC(dock_check_component_health, Docking_ComponentHealth)
 GENERIC(dock_check_fault_report, Docking_FaultReport)
 
 const dock_sample_check_fn dock_sample_checks[DOCK_T_COUNT] = {
-  [DOCK_T_SCENARIO_PARAMS] = dock_check_scenario_params_any,
-  [DOCK_T_APPROACH_PLAN] = dock_check_approach_plan_any,
-  [DOCK_T_THRUST_COMMAND] = dock_check_thrust_command_any,
-  [DOCK_T_ACTUATOR_COMMAND] = dock_check_actuator_command_any,
-  [DOCK_T_PROBE_SENSOR] = dock_check_probe_sensor_any,
-  [DOCK_T_LATCH_SENSOR] = dock_check_latch_sensor_any,
-  [DOCK_T_RELNAV_SENSOR] = dock_check_relnav_sensor_any,
-  [DOCK_T_PLANT_TRUTH] = dock_check_plant_truth_fields_any,
-  [DOCK_T_LATCH_STATUS] = dock_check_latch_status_fields_any,
-  [DOCK_T_COMPONENT_HEALTH] = dock_check_component_health_any,
-  [DOCK_T_FAULT_REPORT] = dock_check_fault_report_any,
+    [DOCK_T_SCENARIO_PARAMS] = dock_check_scenario_params_any,  [DOCK_T_APPROACH_PLAN] = dock_check_approach_plan_any,
+    [DOCK_T_THRUST_COMMAND] = dock_check_thrust_command_any,    [DOCK_T_ACTUATOR_COMMAND] = dock_check_actuator_command_any,
+    [DOCK_T_PROBE_SENSOR] = dock_check_probe_sensor_any,        [DOCK_T_LATCH_SENSOR] = dock_check_latch_sensor_any,
+    [DOCK_T_RELNAV_SENSOR] = dock_check_relnav_sensor_any,      [DOCK_T_PLANT_TRUTH] = dock_check_plant_truth_fields_any,
+    [DOCK_T_LATCH_STATUS] = dock_check_latch_status_fields_any, [DOCK_T_COMPONENT_HEALTH] = dock_check_component_health_any,
+    [DOCK_T_FAULT_REPORT] = dock_check_fault_report_any,
 };

@@ -69,10 +69,10 @@ extern const dock_sample_check_fn dock_sample_checks[DOCK_T_COUNT];
 /* ---- The kit a domain check is written with: each refuses with one line naming the topic, the
  * step, the field and the value, and returns DOCK_ERR_BAD_INPUT; DOCK_OK when it holds. */
 typedef struct dock_chk {
-  const char *topic;           /**< "PlantTruth" */
-  long long step;              /**< [-] the sample's */
+  const char *topic; /**< "PlantTruth" */
+  long long step;    /**< [-] the sample's */
   const dock_sample_limits *l;
-  dock_error *err;             /**< may be NULL */
+  dock_error *err; /**< may be NULL */
 } dock_chk;
 
 int dock_chk_refuse(const dock_chk *c, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
@@ -85,12 +85,11 @@ int dock_chk_header(const dock_chk *c, uint32_t docking_id, int64_t step, double
 /** A bounded IDL string: NUL-terminated within @p cap bytes. */
 int dock_chk_string_in(const dock_chk *c, const char *field, const char *s, size_t cap);
 /** A bounded sequence: length within its bound and its buffer. */
-int dock_chk_seq_in(const dock_chk *c, const char *field, uint32_t length, uint32_t maximum, const void *buffer,
-                    uint32_t bound);
+int dock_chk_seq_in(const dock_chk *c, const char *field, uint32_t length, uint32_t maximum, const void *buffer, uint32_t bound);
 
-#define DOCK_CHK_TRY(x)              \
-  do {                               \
-    int rc_ = (x);                   \
+#define DOCK_CHK_TRY(x)             \
+  do {                              \
+    int rc_ = (x);                  \
     if (rc_ != DOCK_OK) return rc_; \
   } while (0)
 

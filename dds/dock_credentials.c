@@ -176,8 +176,9 @@ int dock_credentials_read(const char *config, dock_credentials *c, char *why, si
       }
     }
     /* the CAs' own starts too: a chain with a CA not valid yet is refused the same way */
-    static const struct { const char *tag, *what; } cas[] = {{"IdentityCA", "identity CA certificate"},
-                                                             {"PermissionsCA", "permissions CA certificate"}};
+    static const struct {
+      const char *tag, *what;
+    } cas[] = {{"IdentityCA", "identity CA certificate"}, {"PermissionsCA", "permissions CA certificate"}};
     for (size_t i = 0; i < 2; i++)
       if (file_of(xml, cas[i].tag, path, sizeof path) == 0 && cert_validity(path, &from, &to) == 0)
         add_start(c, cas[i].what, path, from);

@@ -25,8 +25,8 @@
 #define DOCK_CREDENTIALS_STARTS 4
 
 typedef struct dock_credential_start {
-  const char *what; /**< "identity certificate", "identity CA certificate", ... */
-  char path[4096];  /**< the file, as the config names it once ${VAR}s are expanded */
+  const char *what;  /**< "identity certificate", "identity CA certificate", ... */
+  char path[4096];   /**< the file, as the config names it once ${VAR}s are expanded */
   time_t not_before; /**< [s since the epoch] its notBefore, or the grant's <not_before> */
 } dock_credential_start;
 

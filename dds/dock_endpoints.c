@@ -55,21 +55,28 @@ static void own_policy_text(dock_topic_id id, uint32_t docking_id, dds_qos_polic
       break;
     case DDS_DURABILITY_QOS_POLICY_ID:
       if (dds_qget_durability(q, &dk))
-        snprintf(buf, len, "%s", dk == DDS_DURABILITY_VOLATILE ? "VOLATILE"
-                                 : dk == DDS_DURABILITY_TRANSIENT_LOCAL ? "TRANSIENT_LOCAL" : "TRANSIENT or PERSISTENT");
+        snprintf(buf, len, "%s",
+                 dk == DDS_DURABILITY_VOLATILE          ? "VOLATILE"
+                 : dk == DDS_DURABILITY_TRANSIENT_LOCAL ? "TRANSIENT_LOCAL"
+                                                        : "TRANSIENT or PERSISTENT");
       break;
     case DDS_DEADLINE_QOS_POLICY_ID:
       if (dds_qget_deadline(q, &d)) {
-        if (d == DDS_INFINITY) snprintf(buf, len, "infinite");
-        else snprintf(buf, len, "%lld ms", (long long)(d / DDS_MSECS(1)));
+        if (d == DDS_INFINITY)
+          snprintf(buf, len, "infinite");
+        else
+          snprintf(buf, len, "%lld ms", (long long)(d / DDS_MSECS(1)));
       }
       break;
     case DDS_LIVELINESS_QOS_POLICY_ID:
       if (dds_qget_liveliness(q, &lk, &d)) {
-        const char *k = lk == DDS_LIVELINESS_AUTOMATIC ? "AUTOMATIC"
-                        : lk == DDS_LIVELINESS_MANUAL_BY_PARTICIPANT ? "MANUAL_BY_PARTICIPANT" : "MANUAL_BY_TOPIC";
-        if (d == DDS_INFINITY) snprintf(buf, len, "%s, infinite lease", k);
-        else snprintf(buf, len, "%s, %lld ms lease", k, (long long)(d / DDS_MSECS(1)));
+        const char *k = lk == DDS_LIVELINESS_AUTOMATIC               ? "AUTOMATIC"
+                        : lk == DDS_LIVELINESS_MANUAL_BY_PARTICIPANT ? "MANUAL_BY_PARTICIPANT"
+                                                                     : "MANUAL_BY_TOPIC";
+        if (d == DDS_INFINITY)
+          snprintf(buf, len, "%s, infinite lease", k);
+        else
+          snprintf(buf, len, "%s, %lld ms lease", k, (long long)(d / DDS_MSECS(1)));
       }
       break;
     case DDS_PARTITION_QOS_POLICY_ID: {
@@ -94,8 +101,10 @@ static void mismatch_clause(const qos_event_ctx *c, dds_qos_policy_id_t pol, cha
   char own[64];
   own_policy_text(c->id, c->n->opt.docking_id, pol, own, sizeof own);
   if (pol == DDS_PARTITION_QOS_POLICY_ID)
-    snprintf(buf, len, "a %s in another partition (this one is in %s): another docking on this domain, or a "
-             "misconfigured peer", c->is_reader ? "writer" : "reader", own);
+    snprintf(buf, len,
+             "a %s in another partition (this one is in %s): another docking on this domain, or a "
+             "misconfigured peer",
+             c->is_reader ? "writer" : "reader", own);
   else if (pol == DDS_TYPE_CONSISTENCY_ENFORCEMENT_QOS_POLICY_ID || pol == DDS_DATA_REPRESENTATION_QOS_POLICY_ID)
     snprintf(buf, len, "a %s of another type or data representation (this one: %s, XCDR1)", c->is_reader ? "writer" : "reader",
              t->type_name);
@@ -123,8 +132,9 @@ static void on_requested_incompatible(dds_entity_t rd, const dds_requested_incom
   const dock_topic_info *t = dock_topic_info_of(c->id);
   char why[192];
   mismatch_clause(c, st.last_policy_id, why, sizeof why);
-  dock_node_log_at(c->n, DOCK_LOG_WARNING, "QoS mismatch: the reader of %s ignores %s; %u such writer%s so far (expected writer: %s; see dock-doctor)",
-                t->name, why, (unsigned)st.total_count, st.total_count == 1 ? "" : "s", t->writers);
+  dock_node_log_at(c->n, DOCK_LOG_WARNING,
+                   "QoS mismatch: the reader of %s ignores %s; %u such writer%s so far (expected writer: %s; see dock-doctor)",
+                   t->name, why, (unsigned)st.total_count, st.total_count == 1 ? "" : "s", t->writers);
 }
 
 static void on_offered_incompatible(dds_entity_t wr, const dds_offered_incompatible_qos_status_t st, void *arg)
@@ -135,9 +145,10 @@ static void on_offered_incompatible(dds_entity_t wr, const dds_offered_incompati
   const dock_topic_info *t = dock_topic_info_of(c->id);
   char why[192];
   mismatch_clause(c, st.last_policy_id, why, sizeof why);
-  dock_node_log_at(c->n, DOCK_LOG_WARNING, "QoS mismatch: the writer of %s does not serve %s; %u such reader%s so far (expected readers: %s; "
-                      "see dock-doctor)",
-                t->name, why, (unsigned)st.total_count, st.total_count == 1 ? "" : "s", t->readers);
+  dock_node_log_at(c->n, DOCK_LOG_WARNING,
+                   "QoS mismatch: the writer of %s does not serve %s; %u such reader%s so far (expected readers: %s; "
+                   "see dock-doctor)",
+                   t->name, why, (unsigned)st.total_count, st.total_count == 1 ? "" : "s", t->readers);
 }
 
 /* The first miss, then the 10th, 100th, ...: a stalled loop is reported, a long stall does not flood. */
@@ -157,8 +168,8 @@ static void on_requested_deadline_missed(dds_entity_t rd, const dds_requested_de
   qos_event_ctx *c = arg;
   const dock_topic_info *t = dock_topic_info_of(c->id);
   if (log_this_count(c, st.total_count))
-    dock_node_log_at(c->n, DOCK_LOG_NOTICE, "deadline missed: no %s sample from %s within %d ms (%u miss%s so far)", t->name, t->writers,
-                  c->n->opt.deadline_ms, (unsigned)st.total_count, st.total_count == 1 ? "" : "es");
+    dock_node_log_at(c->n, DOCK_LOG_NOTICE, "deadline missed: no %s sample from %s within %d ms (%u miss%s so far)", t->name,
+                     t->writers, c->n->opt.deadline_ms, (unsigned)st.total_count, st.total_count == 1 ? "" : "es");
 }
 
 static dds_listener_t *qos_event_listener(dock_node *n, dock_topic_id id, bool is_reader)
@@ -175,8 +186,7 @@ static dds_listener_t *qos_event_listener(dock_node *n, dock_topic_id id, bool i
      * (at the end, while it waits for acknowledgements), and a component that stops answering
      * is named by its step timeout. Every other reader, and the plant in real time, reports. */
     bool pacer = n->component == Docking_PLANT && n->opt.time_mode == DOCK_TIME_LOCKSTEP;
-    if (dock_topic_info_of(id)->deadline_ms > 0 && !pacer)
-      dds_lset_requested_deadline_missed(l, on_requested_deadline_missed);
+    if (dock_topic_info_of(id)->deadline_ms > 0 && !pacer) dds_lset_requested_deadline_missed(l, on_requested_deadline_missed);
   } else {
     dds_lset_offered_incompatible_qos(l, on_offered_incompatible);
   }
@@ -226,10 +236,10 @@ static dds_entity_t topic_of(dock_node *n, dock_topic_id id)
 }
 
 typedef enum reader_kind {
-  READER_DATA,        /* the table's QoS, in the waitset for data */
-  READER_UNATTACHED,  /* the table's QoS, read by polling */
-  READER_KEEP_ALL,    /* the table's QoS but KEEP_ALL, in the waitset (the recorder's) */
-  READER_LIVELINESS   /* BEST_EFFORT, VOLATILE, no listener, not in the waitset: only its writers' liveliness */
+  READER_DATA,       /* the table's QoS, in the waitset for data */
+  READER_UNATTACHED, /* the table's QoS, read by polling */
+  READER_KEEP_ALL,   /* the table's QoS but KEEP_ALL, in the waitset (the recorder's) */
+  READER_LIVELINESS  /* BEST_EFFORT, VOLATILE, no listener, not in the waitset: only its writers' liveliness */
 } reader_kind;
 
 static dds_entity_t create_reader(dock_node *n, dock_topic_id id, reader_kind kind)
@@ -281,7 +291,8 @@ dds_entity_t dock_node_writer(dock_node *n, dock_topic_id id)
   dds_entity_t wr = dds_create_writer(n->participant, tp, q, l);
   if (l) dds_delete_listener(l);
   dds_delete_qos(q);
-  if (wr < 0) dock_node_log(n, "cannot create a writer of %s: %s", dock_topic_info_of(id)->name, dds_strretcode(wr));
+  if (wr < 0)
+    dock_node_log(n, "cannot create a writer of %s: %s", dock_topic_info_of(id)->name, dds_strretcode(wr));
   else if (dock_topic_info_of(id)->lease_manual && n->n_manual_writers < DOCK_T_COUNT)
     n->manual_writers[n->n_manual_writers++] = wr;
   return wr;
@@ -354,8 +365,8 @@ int dock_node_describe_matches(dds_entity_t e, char *buf, size_t len)
   size_t used = 0;
   buf[0] = '\0';
   for (int i = 0; i < k; i++) {
-    dds_builtintopic_endpoint_t *ep = is_reader ? dds_get_matched_publication_data(e, ih[i])
-                                                : dds_get_matched_subscription_data(e, ih[i]);
+    dds_builtintopic_endpoint_t *ep =
+        is_reader ? dds_get_matched_publication_data(e, ih[i]) : dds_get_matched_subscription_data(e, ih[i]);
     char nm[80];
     if (ep) {
       peer_name(ep, nm, sizeof nm);
@@ -382,4 +393,3 @@ void dock_node_log_matched(const dock_node *n, const dds_entity_t *ents, int n_e
                   is_reader ? "reader" : "writer", k, is_reader ? "writer" : "reader", k == 1 ? "" : "s", who);
   }
 }
-

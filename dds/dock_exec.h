@@ -40,7 +40,7 @@ extern "C" {
 #define DOCK_EXEC_DONE 1
 
 #define DOCK_EXEC_MAX_INPUTS DOCK_T_COUNT /* the recorder reads every topic */
-#define DOCK_EXEC_MAX_START_PEERS 8 /* [-] the stack's other components, with room to spare */
+#define DOCK_EXEC_MAX_START_PEERS 8       /* [-] the stack's other components, with room to spare */
 
 /** The executor of one component: opaque to it (its state is the framework's, dock_exec_impl.h);
  * a component asks it through the calls below. */
@@ -69,7 +69,7 @@ enum {
 typedef struct dock_input {
   dock_topic_id topic;
   unsigned flags;
-  dock_input_fn on_sample;      /**< may be NULL for DOCK_IN_LIVELINESS_ONLY */
+  dock_input_fn on_sample; /**< may be NULL for DOCK_IN_LIVELINESS_ONLY */
   /** The check of each sample before @p on_sample: NULL for the framework's (dock_sample_checks:
    *  every IDL field); a component names its topic owner's domain check here (the plant's
    *  dock_plant_check_truth_any, the monitor's dock_latch_check_status_any), which includes it. */
@@ -79,24 +79,24 @@ typedef struct dock_input {
 /** Why a run ended (dock_exec_end), for the component's finish. */
 typedef enum dock_end {
   DOCK_END_NONE = 0,
-  DOCK_END_DONE,          /**< the step said DOCK_EXEC_DONE */
-  DOCK_END_FAILED,        /**< a handler, the step or the framework failed (logged) */
-  DOCK_END_PACER_GONE,    /**< the pacing input's writer left before the end */
-  DOCK_END_PACER_SILENT,  /**< the pacing input fell silent for longer than the step timeout */
-  DOCK_END_STOPPED        /**< SIGINT, SIGTERM, or the composed process asked it to stop */
+  DOCK_END_DONE,         /**< the step said DOCK_EXEC_DONE */
+  DOCK_END_FAILED,       /**< a handler, the step or the framework failed (logged) */
+  DOCK_END_PACER_GONE,   /**< the pacing input's writer left before the end */
+  DOCK_END_PACER_SILENT, /**< the pacing input fell silent for longer than the step timeout */
+  DOCK_END_STOPPED       /**< SIGINT, SIGTERM, or the composed process asked it to stop */
 } dock_end;
 
 typedef struct dock_component {
-  const char *name;                 /**< "dock-plant": the program and the log prefix */
+  const char *name; /**< "dock-plant": the program and the log prefix */
   Docking_ComponentId id;
-  const char *summary;              /**< one line for --help */
+  const char *summary; /**< one line for --help */
   /** Its own flags (dock_opt.h), their offsets into its state; NULL if none. Parsed after
    *  defaults, with the scenario and node flags (dock_node_parse_flags). */
   const dock_opt *opts;
-  size_t size;                      /**< [bytes] of its state, zeroed by the framework */
-  bool owns_scenario;               /**< it publishes ScenarioParams (dock-gnc); the others wait for it */
-  bool needs_plan;                  /**< it waits for the ApproachPlan of the scenario too */
-  bool watch_peer_health;           /**< a peer reporting FAILED ends its run; it may name start peers (dock_exec_set_start_peers) */
+  size_t size;            /**< [bytes] of its state, zeroed by the framework */
+  bool owns_scenario;     /**< it publishes ScenarioParams (dock-gnc); the others wait for it */
+  bool needs_plan;        /**< it waits for the ApproachPlan of the scenario too */
+  bool watch_peer_health; /**< a peer reporting FAILED ends its run; it may name start peers (dock_exec_set_start_peers) */
   /** Its state's defaults, before its flags are parsed. May be NULL (all zero). */
   void (*defaults)(void *self);
   /** Before the scenario: declare inputs and outputs, so that discovery shows them and a QoS

@@ -63,8 +63,10 @@ static void say_binding(dock_exec *x, const dock_exec_input *e, dock_bind_verdic
     return;
   }
   if (v == DOCK_BIND_SUCCESSOR) {
-    dock_node_log_at(&x->n, DOCK_LOG_WARNING, "%s: bound to %s, proven as %s after the bound participant left or lapsed "
-                     "(a restart)", topic, who, role);
+    dock_node_log_at(&x->n, DOCK_LOG_WARNING,
+                     "%s: bound to %s, proven as %s after the bound participant left or lapsed "
+                     "(a restart)",
+                     topic, who, role);
     return;
   }
   snprintf(d, sizeof d, "%s reports RUNNING as %s %s: its %s is never obeyed", who, role,
@@ -90,8 +92,8 @@ static bool bind_role(dock_exec *x, Docking_ComponentId c, dds_instance_handle_t
     memcpy(g.v, e->pin.participant.v, sizeof g.v);
     bool bound_in_role = e->pin.bound && dock_has_match_in(e->rd, true, &g);
     dock_bind_verdict v = running ? dock_pin_offer(&e->pin, &pp, bound_in_role)
-                        : (!e->pin.bound || memcmp(&pp, &e->pin.participant, sizeof pp) == 0) ? DOCK_BIND_SAME
-                                                                                               : DOCK_BIND_CONFLICT;
+                          : (!e->pin.bound || memcmp(&pp, &e->pin.participant, sizeof pp) == 0) ? DOCK_BIND_SAME
+                                                                                                : DOCK_BIND_CONFLICT;
     if (v == DOCK_BIND_CONFLICT || v == DOCK_BIND_WRITTEN_OFF) ok = false;
     if ((v == DOCK_BIND_FIRST || v == DOCK_BIND_SUCCESSOR) && e->n_pending > 0) e->replay = true; /* next round */
     if (v != DOCK_BIND_SAME && say && (v != DOCK_BIND_CONFLICT || running)) {
@@ -154,8 +156,8 @@ bool dock_x_health_sender_ok(void *ctx, const Docking_ComponentHealth *h, dds_in
     if (x->spoofed_health++ < MAX_REFUSAL_LOGS) {
       char d[240];
       snprintf(d, sizeof d, "ignored ComponentHealth naming %s (%s) from %s: not (or not yet) the participant in %s's role",
-               dock_component_name(h->component), h->state == Docking_FAILED ? "FAILED" : "a state",
-               who, dock_component_name(h->component));
+               dock_component_name(h->component), h->state == Docking_FAILED ? "FAILED" : "a state", who,
+               dock_component_name(h->component));
       dock_node_log(&x->n, "%s", d);
       dock_node_health(&x->n, x->n.state, x->pacer_step, 0.0, d);
     }
@@ -200,8 +202,7 @@ static void pending_keep(dock_exec *x, dock_exec_input *e, const void *sample, d
   void *copy = malloc(d->m_size);
   if (copy == NULL) return;
   memcpy(copy, sample, d->m_size);
-  e->pending[e->n_pending++] = (dock_exec_pending){.sample = copy, .writer = from, .participant = *pp,
-                                                   .source_ns = x->source_ns};
+  e->pending[e->n_pending++] = (dock_exec_pending){.sample = copy, .writer = from, .participant = *pp, .source_ns = x->source_ns};
 }
 
 int dock_x_replay_pending(dock_exec *x, dock_exec_input *e)
@@ -268,8 +269,8 @@ bool dock_x_from_bound_writer(dock_exec *x, dock_exec_input *e, const void *samp
     if (v == DOCK_PIN_UNBOUND)
       snprintf(d, sizeof d, "a writer of %s (%s) is refused: no participant has proven itself as %s yet", t->name, who, role);
     else
-      snprintf(d, sizeof d, "a second writer of %s (%s) is refused: only the participant proven as %s is obeyed", t->name,
-               who, role);
+      snprintf(d, sizeof d, "a second writer of %s (%s) is refused: only the participant proven as %s is obeyed", t->name, who,
+               role);
     dock_node_log(&x->n, "%s (further samples only counted)", d);
     dock_node_health(&x->n, x->n.state, x->pacer_step, 0.0, d);
   }

@@ -10,8 +10,8 @@ int64_t dock_flood_allowed(const dock_flood_window *w, int64_t clock_step, int p
   return (int64_t)per_period * (periods > 0 ? periods : 1) + DOCK_FLOOD_SLACK;
 }
 
-dock_flood_verdict dock_flood_judge(dock_flood_window *w, int64_t samples, int64_t now_ns, int64_t clock_step,
-                                    int per_period, int64_t *allowed)
+dock_flood_verdict dock_flood_judge(dock_flood_window *w, int64_t samples, int64_t now_ns, int64_t clock_step, int per_period,
+                                    int64_t *allowed)
 {
   dock_flood_verdict v = DOCK_FLOOD_NONE;
   if (w->start_ns == 0) { /* the first judgement opens the first window */
@@ -174,8 +174,7 @@ dock_hold_verdict dock_hold_judge(int64_t *held_since_ns, bool gate_open, int64_
 
 /* ---- History allowance ---- */
 
-int64_t dock_history_spare(dock_history_allowance *a, int64_t matched_total, int64_t clock_step, int64_t now_ns,
-                           int64_t got)
+int64_t dock_history_spare(dock_history_allowance *a, int64_t matched_total, int64_t clock_step, int64_t now_ns, int64_t got)
 {
   if (matched_total > a->writers_matched) {
     a->samples += (matched_total - a->writers_matched) * (clock_step + 2);

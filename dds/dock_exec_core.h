@@ -47,8 +47,8 @@ int64_t dock_flood_allowed(const dock_flood_window *w, int64_t clock_step, int p
  * window opens it at @p now_ns; a window ends once DOCK_FLOOD_WINDOW_NS have passed since its
  * start, and the next starts at @p now_ns.
  */
-dock_flood_verdict dock_flood_judge(dock_flood_window *w, int64_t samples, int64_t now_ns, int64_t clock_step,
-                                    int per_period, int64_t *allowed);
+dock_flood_verdict dock_flood_judge(dock_flood_window *w, int64_t samples, int64_t now_ns, int64_t clock_step, int per_period,
+                                    int64_t *allowed);
 
 /* ---- One writer per topic (DOCK_IN_ONE_WRITER), bound to the participant proven in its role ----
  * A command or status topic obeys only the writers of one participant: the one whose ComponentHealth
@@ -72,24 +72,24 @@ typedef struct dock_pin_seen {
 } dock_pin_seen;
 
 typedef struct dock_pin {
-  bool bound;                       /**< a participant was proven in the role */
-  dock_participant_id participant;  /**< that participant */
-  bool lapsed;                      /**< its obeyed writer lapsed since it was bound (a successor may be proven) */
-  dock_writer_id obeyed;            /**< the bound participant's writer last obeyed: the hot path's test (0: none) */
-  dock_pin_seen *seen;              /**< every writer heard, with its participant (malloc'ed; dock_pin_fini frees it) */
+  bool bound;                      /**< a participant was proven in the role */
+  dock_participant_id participant; /**< that participant */
+  bool lapsed;                     /**< its obeyed writer lapsed since it was bound (a successor may be proven) */
+  dock_writer_id obeyed;           /**< the bound participant's writer last obeyed: the hot path's test (0: none) */
+  dock_pin_seen *seen;             /**< every writer heard, with its participant (malloc'ed; dock_pin_fini frees it) */
   size_t n_seen, cap_seen;
   dock_participant_id *written_off; /**< participants in the role beside the bound one when it lapsed: never bound */
   size_t n_off, cap_off;
-  bool full;                        /**< a memory could not grow: nothing is obeyed or bound anew */
+  bool full; /**< a memory could not grow: nothing is obeyed or bound anew */
 } dock_pin;
 
 typedef enum dock_pin_verdict {
-  DOCK_PIN_OBEY = 0,        /**< the writer obeyed */
-  DOCK_PIN_OBEY_NEW,        /**< a writer of the bound participant heard for the first time (say so) */
-  DOCK_PIN_REFUSE_NEW,      /**< refused, for the first time (say so) */
-  DOCK_PIN_REFUSE,          /**< refused again */
-  DOCK_PIN_UNBOUND,         /**< refused: no participant is proven in the role yet (the caller may look for the proof) */
-  DOCK_PIN_KEPT             /**< never from dock_pin_judge: the caller kept the sample until a proof may come */
+  DOCK_PIN_OBEY = 0,   /**< the writer obeyed */
+  DOCK_PIN_OBEY_NEW,   /**< a writer of the bound participant heard for the first time (say so) */
+  DOCK_PIN_REFUSE_NEW, /**< refused, for the first time (say so) */
+  DOCK_PIN_REFUSE,     /**< refused again */
+  DOCK_PIN_UNBOUND,    /**< refused: no participant is proven in the role yet (the caller may look for the proof) */
+  DOCK_PIN_KEPT        /**< never from dock_pin_judge: the caller kept the sample until a proof may come */
 } dock_pin_verdict;
 
 /** The participant of @p w if it was heard before (no DDS call needed). */
@@ -98,11 +98,11 @@ bool dock_pin_lookup(const dock_pin *p, dock_writer_id w, dock_participant_id *p
 dock_pin_verdict dock_pin_judge(dock_pin *p, dock_writer_id from, const dock_participant_id *participant);
 
 typedef enum dock_bind_verdict {
-  DOCK_BIND_SAME = 0,       /**< the bound participant again */
-  DOCK_BIND_FIRST,          /**< the first proof: bound (say so) */
-  DOCK_BIND_SUCCESSOR,      /**< the bound one left the role or lapsed: the new one is bound (a restart; say so) */
-  DOCK_BIND_CONFLICT,       /**< another participant while the bound one holds the role: refused (say so) */
-  DOCK_BIND_WRITTEN_OFF     /**< a participant written off at a lapse, or the memory is full: refused */
+  DOCK_BIND_SAME = 0,   /**< the bound participant again */
+  DOCK_BIND_FIRST,      /**< the first proof: bound (say so) */
+  DOCK_BIND_SUCCESSOR,  /**< the bound one left the role or lapsed: the new one is bound (a restart; say so) */
+  DOCK_BIND_CONFLICT,   /**< another participant while the bound one holds the role: refused (say so) */
+  DOCK_BIND_WRITTEN_OFF /**< a participant written off at a lapse, or the memory is full: refused */
 } dock_bind_verdict;
 
 /** A participant proved itself in the role (RUNNING from it while in the role); @p bound_in_role:
@@ -118,18 +118,18 @@ void dock_pin_fini(dock_pin *p);
 
 /* ---- The pacing input: its writer gone, back, or silent ---- */
 typedef struct dock_pacer_watch {
-  bool started;     /**< a pacing sample came */
-  bool ended;       /**< its instance was disposed and all of it taken: the run is over */
-  int64_t last_ns;  /**< [ns] monotonic: its newest sample */
-  int64_t gone_ns;  /**< [ns] monotonic: its writer unmatched since (0: it is not) */
+  bool started;    /**< a pacing sample came */
+  bool ended;      /**< its instance was disposed and all of it taken: the run is over */
+  int64_t last_ns; /**< [ns] monotonic: its newest sample */
+  int64_t gone_ns; /**< [ns] monotonic: its writer unmatched since (0: it is not) */
 } dock_pacer_watch;
 
 typedef enum dock_pacer_verdict {
   DOCK_PACER_OK = 0,
-  DOCK_PACER_BACK,      /**< its writer is back after vanishing (say so) */
-  DOCK_PACER_VANISHED,  /**< its writer just vanished: it has the rejoin time to come back (say so) */
-  DOCK_PACER_LEFT,      /**< gone for longer than the rejoin time: the run is lost */
-  DOCK_PACER_SILENT     /**< no sample for longer than the timeout: the run is lost */
+  DOCK_PACER_BACK,     /**< its writer is back after vanishing (say so) */
+  DOCK_PACER_VANISHED, /**< its writer just vanished: it has the rejoin time to come back (say so) */
+  DOCK_PACER_LEFT,     /**< gone for longer than the rejoin time: the run is lost */
+  DOCK_PACER_SILENT    /**< no sample for longer than the timeout: the run is lost */
 } dock_pacer_verdict;
 
 /** Judge the pacer at @p now_ns: @p writer_gone (its writer is unmatched now; ignored before the
@@ -140,11 +140,11 @@ dock_pacer_verdict dock_pacer_judge(dock_pacer_watch *w, bool writer_gone, int64
 
 /* ---- Holding a pacing sample until its sender can hear our answers (dock_answer_gate.h) ---- */
 typedef enum dock_hold_verdict {
-  DOCK_HOLD_ANSWER = 0,   /**< answer it */
-  DOCK_HOLD_RELEASED,     /**< answer it: the sender hears us again after a hold (say so) */
-  DOCK_HOLD_BEGINS,       /**< hold it: the first round of a hold (say so) */
-  DOCK_HOLD_GOES_ON,      /**< hold it */
-  DOCK_HOLD_GIVES_UP      /**< answer it anyway: held longer than the rejoin time; stop holding */
+  DOCK_HOLD_ANSWER = 0, /**< answer it */
+  DOCK_HOLD_RELEASED,   /**< answer it: the sender hears us again after a hold (say so) */
+  DOCK_HOLD_BEGINS,     /**< hold it: the first round of a hold (say so) */
+  DOCK_HOLD_GOES_ON,    /**< hold it */
+  DOCK_HOLD_GIVES_UP    /**< answer it anyway: held longer than the rejoin time; stop holding */
 } dock_hold_verdict;
 
 /** @p held_since_ns: 0, or when the hold began (updated); @p gate_open: the sender reads every answer. */
@@ -165,8 +165,7 @@ typedef struct dock_history_allowance {
 
 /** @p got samples were taken at @p now_ns, control period @p clock_step, with @p matched_total
  * writers matched so far: @return how many of them are a new writer's history (not counted). */
-int64_t dock_history_spare(dock_history_allowance *a, int64_t matched_total, int64_t clock_step, int64_t now_ns,
-                           int64_t got);
+int64_t dock_history_spare(dock_history_allowance *a, int64_t matched_total, int64_t clock_step, int64_t now_ns, int64_t got);
 
 #ifdef __cplusplus
 }

@@ -35,25 +35,25 @@
 /* One declared input: its reader and what the executor keeps of it. */
 /** A role-bound sample kept until its participant may be proven (dock_exec_bind.c). */
 typedef struct dock_exec_pending {
-  void *sample;                     /**< a copy (malloc'ed) */
-  uint64_t writer;                  /**< its writer's instance handle */
+  void *sample;    /**< a copy (malloc'ed) */
+  uint64_t writer; /**< its writer's instance handle */
   dock_participant_id participant;
-  int64_t source_ns;                /**< [ns] its source timestamp */
+  int64_t source_ns; /**< [ns] its source timestamp */
 } dock_exec_pending;
-#define DOCK_EXEC_MAX_PENDING 16    /**< [-] samples kept per input: a restarted writer's first answers */
+#define DOCK_EXEC_MAX_PENDING 16 /**< [-] samples kept per input: a restarted writer's first answers */
 
 typedef struct dock_exec_input {
   dock_input decl;
   dds_entity_t rd;
   dock_watch watch;
-  int64_t refused;                  /**< [-] samples its check refused */
-  dock_pin pin;                     /**< DOCK_IN_ONE_WRITER: the participant bound, the writers heard (dock_exec_core.h) */
-  dock_flood_window flood;          /**< the flood check's window (dock_exec_core.h) */
-  dock_history_allowance history;   /**< what a newly matched writer's history may bring, not counted as a flood */
-  int64_t foreign;                  /**< [-] samples refused as another writer's */
+  int64_t refused;                /**< [-] samples its check refused */
+  dock_pin pin;                   /**< DOCK_IN_ONE_WRITER: the participant bound, the writers heard (dock_exec_core.h) */
+  dock_flood_window flood;        /**< the flood check's window (dock_exec_core.h) */
+  dock_history_allowance history; /**< what a newly matched writer's history may bring, not counted as a flood */
+  int64_t foreign;                /**< [-] samples refused as another writer's */
   dock_exec_pending pending[DOCK_EXEC_MAX_PENDING]; /**< kept while a successor may be proven */
   int n_pending;
-  bool replay;                      /**< a participant was bound: hand the kept samples on next round */
+  bool replay; /**< a participant was bound: hand the kept samples on next round */
 } dock_exec_input;
 
 /* The executor's state, behind the calls of dock_exec.h (dock_exec_access.c): a component never
@@ -64,43 +64,43 @@ struct dock_exec {
   void *self;
   int argc;
   char **argv;
-  dock_params prm;                  /**< the run's scenario, finalized */
-  uint64_t hash;                    /**< its ScenarioParams hash */
-  Docking_ApproachPlan plan;        /**< when needs_plan */
-  dock_sample_limits lim;           /**< what every received sample is checked against */
+  dock_params prm;           /**< the run's scenario, finalized */
+  uint64_t hash;             /**< its ScenarioParams hash */
+  Docking_ApproachPlan plan; /**< when needs_plan */
+  dock_sample_limits lim;    /**< what every received sample is checked against */
   dock_exec_input in[DOCK_EXEC_MAX_INPUTS];
   int n_in;
-  dds_entity_t out[DOCK_T_COUNT];   /**< writers, by topic */
+  dds_entity_t out[DOCK_T_COUNT]; /**< writers, by topic */
   bool out_required[DOCK_T_COUNT];
   dds_entity_t rd_health;
-  dds_entity_t rd_plan;             /**< the ApproachPlan's reader (when needs_plan): GNC's witness */
-  int64_t spoofed_health;           /**< [-] ComponentHealth samples whose sender may not speak for their component */
+  dds_entity_t rd_plan;   /**< the ApproachPlan's reader (when needs_plan): GNC's witness */
+  int64_t spoofed_health; /**< [-] ComponentHealth samples whose sender may not speak for their component */
   Docking_ComponentId start_peers[DOCK_EXEC_MAX_START_PEERS]; /**< peers that must report RUNNING before its start */
   int n_start_peers;
-  int64_t wake_ns;                  /**< [ns] monotonic: the component wants its step by then (0: none) */
-  int64_t now_ns;                   /**< [ns] monotonic time of this round's start */
-  int64_t taken_ns;                 /**< [ns] monotonic time the sample being handled was taken */
-  int64_t source_ns;                /**< [ns] its source timestamp: the writer's middleware stamped it when written */
-  dds_instance_handle_t publication;/**< its writer (dds_get_matched_publication_data of its reader) */
-  dds_entity_t rd_scn;              /**< the ScenarioParams reader (not the owner's): watched for a republished scenario */
-  int64_t scenario_republished;     /**< [-] ScenarioParams seen again after the start, with the run's hash (a restarted dock-gnc) */
-  int64_t scenario_foreign;         /**< [-] ... with another hash: ignored, logged, in the health */
-  dock_pacer_watch pacer;           /**< the pacing input's first and newest sample, its writer's absence, the end */
-  bool pacer_disposed;              /**< a pacing sample said its instance disposed (pacer_ended once the reader is empty) */
-  bool inputs_left;                 /**< this round left samples in an input's reader (its share of the round was used up):
+  int64_t wake_ns;                   /**< [ns] monotonic: the component wants its step by then (0: none) */
+  int64_t now_ns;                    /**< [ns] monotonic time of this round's start */
+  int64_t taken_ns;                  /**< [ns] monotonic time the sample being handled was taken */
+  int64_t source_ns;                 /**< [ns] its source timestamp: the writer's middleware stamped it when written */
+  dds_instance_handle_t publication; /**< its writer (dds_get_matched_publication_data of its reader) */
+  dds_entity_t rd_scn;               /**< the ScenarioParams reader (not the owner's): watched for a republished scenario */
+  int64_t scenario_republished; /**< [-] ScenarioParams seen again after the start, with the run's hash (a restarted dock-gnc) */
+  int64_t scenario_foreign;     /**< [-] ... with another hash: ignored, logged, in the health */
+  dock_pacer_watch pacer;       /**< the pacing input's first and newest sample, its writer's absence, the end */
+  bool pacer_disposed;          /**< a pacing sample said its instance disposed (pacer_ended once the reader is empty) */
+  bool inputs_left;             /**< this round left samples in an input's reader (its share of the round was used up):
                                          a component must not end on what it has taken while more waits */
-  int64_t pacer_step;               /**< [-] step of the newest pacing sample (-1: none) */
-  int64_t clock_step;               /**< [-] the node's control period: the pacer's step, or the plant's own */
-  dock_answer_gate gate;            /**< the pacing sample is answered only when its sender can hear us */
-  bool gate_on;                     /**< [-] the gate has answers to check (and has not given up) */
-  int64_t held_since_ns;            /**< [ns] monotonic: a pacing sample is held since (0: none is) */
-  int64_t pacer_held;               /**< [-] times a pacing sample was held (a rejoin) */
-  uint64_t foreign_seen[DOCK_T_COUNT]; /**< [-] another docking's samples of each topic judged so far */
+  int64_t pacer_step;           /**< [-] step of the newest pacing sample (-1: none) */
+  int64_t clock_step;           /**< [-] the node's control period: the pacer's step, or the plant's own */
+  dock_answer_gate gate;        /**< the pacing sample is answered only when its sender can hear us */
+  bool gate_on;                 /**< [-] the gate has answers to check (and has not given up) */
+  int64_t held_since_ns;        /**< [ns] monotonic: a pacing sample is held since (0: none is) */
+  int64_t pacer_held;           /**< [-] times a pacing sample was held (a rejoin) */
+  uint64_t foreign_seen[DOCK_T_COUNT];           /**< [-] another docking's samples of each topic judged so far */
   dock_flood_window foreign_flood[DOCK_T_COUNT]; /**< their flood check */
   dock_end end;
-  char running_detail[192];         /**< the RUNNING health detail (configure may set it) */
-  char role_conflict[240];          /**< before the start: two participants claimed one role (the start fails) */
-  volatile int stop_requested;      /**< dock_exec_request_stop */
+  char running_detail[192];    /**< the RUNNING health detail (configure may set it) */
+  char role_conflict[240];     /**< before the start: two participants claimed one role (the start fails) */
+  volatile int stop_requested; /**< dock_exec_request_stop */
 };
 
 /* dock_exec_start.c */

@@ -34,13 +34,13 @@ static bool hold_pacer(dock_exec *x, const dock_exec_input *e)
   switch (dock_hold_judge(&x->held_since_ns, dock_answer_gate_open(&x->gate), x->now_ns, PACER_REJOIN_NS)) {
     case DOCK_HOLD_ANSWER: return false;
     case DOCK_HOLD_RELEASED:
-      dock_node_log_at(&x->n, DOCK_LOG_NOTICE, "%s can hear our answers again after %.1f ms: answering its %s",
-                       t->writers, (double)(x->now_ns - since) * 1e-6, t->name);
+      dock_node_log_at(&x->n, DOCK_LOG_NOTICE, "%s can hear our answers again after %.1f ms: answering its %s", t->writers,
+                       (double)(x->now_ns - since) * 1e-6, t->name);
       return false;
     case DOCK_HOLD_BEGINS:
       x->pacer_held++;
-      dock_node_log_at(&x->n, DOCK_LOG_NOTICE, "holding %s: %s does not read our answers yet (starting or rejoining)",
-                       t->name, t->writers);
+      dock_node_log_at(&x->n, DOCK_LOG_NOTICE, "holding %s: %s does not read our answers yet (starting or rejoining)", t->name,
+                       t->writers);
       return true;
     case DOCK_HOLD_GOES_ON: return true;
     case DOCK_HOLD_GIVES_UP:
@@ -107,8 +107,9 @@ void dock_x_foreign_check(dock_exec *x)
     if (fresh == 0 && x->foreign_flood[id].samples == 0 && !x->foreign_flood[id].flooding) continue;
     const char *name = dock_topic_info_of((dock_topic_id)id)->name;
     if (x->foreign_seen[id] == 0 && fresh > 0)
-      dock_node_log_at(&x->n, DOCK_LOG_WARNING, "%s samples of another docking (newest: docking %u) in docking %u's partition: left out",
-                       name, (unsigned)last_id, (unsigned)x->n.opt.docking_id);
+      dock_node_log_at(&x->n, DOCK_LOG_WARNING,
+                       "%s samples of another docking (newest: docking %u) in docking %u's partition: left out", name,
+                       (unsigned)last_id, (unsigned)x->n.opt.docking_id);
     x->foreign_seen[id] = total;
     int64_t start_ns = x->foreign_flood[id].start_ns ? x->foreign_flood[id].start_ns : x->now_ns;
     int64_t in_window = x->foreign_flood[id].samples + fresh;
@@ -136,7 +137,7 @@ static void log_refusal(dock_exec *x, dock_exec_input *e, const dock_error *why)
 static int dispatch_one(dock_exec *x, dock_exec_input *e, const void *sample, const dds_sample_info_t *info)
 {
   const unsigned flags = e->decl.flags;
-  const sample_head *h = sample; /* an invalid sample (a dispose) still carries its key */
+  const sample_head *h = sample;                             /* an invalid sample (a dispose) still carries its key */
   if (!dock_node_mine(&x->n, h->docking_id)) return DOCK_OK; /* another docking on the same bus */
   /* the instance's state, not the sample's: every sample still unread says DISPOSED once the
    * dispose has arrived; the run is over when the last of them is taken (dispatch_input) */

@@ -95,8 +95,7 @@ static int check_pacer(dock_exec *x)
 static void sleep_until_ns(int64_t t_ns)
 {
   struct timespec ts = {.tv_sec = t_ns / 1000000000, .tv_nsec = t_ns % 1000000000};
-  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL) == EINTR) {
-  }
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL) == EINTR) {}
 }
 
 /* Until a sample, a watch change, the stop guard, the component's wake time or the next

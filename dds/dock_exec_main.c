@@ -104,8 +104,8 @@ int dock_exec_input_add(dock_exec *x, const dock_input *in)
   memset(e, 0, sizeof *e);
   e->decl = *in;
   e->rd = (in->flags & DOCK_IN_LIVELINESS_ONLY) ? dock_node_reader_liveliness(&x->n, in->topic)
-         : (in->flags & DOCK_IN_KEEP_ALL)        ? dock_node_reader_keep_all(&x->n, in->topic)
-                                                 : dock_node_reader(&x->n, in->topic);
+          : (in->flags & DOCK_IN_KEEP_ALL)      ? dock_node_reader_keep_all(&x->n, in->topic)
+                                                : dock_node_reader(&x->n, in->topic);
   if (e->rd < 0) return DOCK_ERR_IO; /* logged */
   if (in->flags & (DOCK_IN_WATCH | DOCK_IN_LIVELINESS_ONLY)) {
     const dock_topic_info *t = dock_topic_info_of(in->topic);
@@ -189,7 +189,8 @@ static int run_exec(dock_exec *x, const dock_node_opts *opt)
     rc = dock_x_run_loop(x);
   }
   dock_sd_stopping(rc == DOCK_OK ? "run over, finishing" : "stopping");
-  if (x->end == DOCK_END_NONE) x->end = rc == DOCK_OK ? DOCK_END_DONE : dock_node_stopping(&x->n) ? DOCK_END_STOPPED : DOCK_END_FAILED;
+  if (x->end == DOCK_END_NONE)
+    x->end = rc == DOCK_OK ? DOCK_END_DONE : dock_node_stopping(&x->n) ? DOCK_END_STOPPED : DOCK_END_FAILED;
   char detail[256];
   snprintf(detail, sizeof detail, "run over");
   if (x->c->finish) rc = x->c->finish(x->self, x, rc, detail, sizeof detail);

@@ -45,8 +45,7 @@ static int get_scenario(dock_exec *x)
   dds_entity_t rd_plan = x->c->needs_plan ? dock_node_reader_unattached(n, DOCK_T_APPROACH_PLAN) : 0;
   if (rd_scn < 0 || rd_plan < 0) return DOCK_ERR_IO;
   dock_node_health(n, Docking_WAITING, 0, 0.0,
-                   x->c->needs_plan ? "waiting for ScenarioParams and ApproachPlan from dock-gnc"
-                                    : "waiting for ScenarioParams");
+                   x->c->needs_plan ? "waiting for ScenarioParams and ApproachPlan from dock-gnc" : "waiting for ScenarioParams");
   int rc = dock_node_wait_scenario(n, rd_scn, n->opt.scenario_given ? &local : NULL, &x->prm, &x->hash);
   if (rc == DOCK_OK && rd_plan > 0) rc = dock_node_wait_plan(n, rd_plan, x->hash, &x->plan);
   x->rd_plan = rd_plan;

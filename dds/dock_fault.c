@@ -99,8 +99,8 @@ const char *dock_fault_kind_name(Docking_FaultKind k)
   return "?";
 }
 
-int dock_fault_publish(dock_node *n, dds_entity_t wr, Docking_FaultKind kind, Docking_ComponentId component,
-                       int64_t step, double t, bool active, bool contact_begun, double detect_ms, const char *detail)
+int dock_fault_publish(dock_node *n, dds_entity_t wr, Docking_FaultKind kind, Docking_ComponentId component, int64_t step,
+                       double t, bool active, bool contact_begun, double detect_ms, const char *detail)
 {
   Docking_FaultReport f;
   memset(&f, 0, sizeof f);
@@ -114,9 +114,10 @@ int dock_fault_publish(dock_node *n, dds_entity_t wr, Docking_FaultKind kind, Do
   f.contact_begun = contact_begun;
   f.detect_ms = detect_ms;
   snprintf(f.detail, sizeof f.detail, "%s", detail ? detail : "");
-  dock_node_log_at(n, active ? DOCK_LOG_ERR : DOCK_LOG_WARNING, "FAULT %s %s: %s (step %lld, %.1f ms after its last sample%s): %s", dock_fault_kind_name(kind),
-                active ? "raised" : "cleared", dock_component_name(component), (long long)step, detect_ms,
-                contact_begun ? ", contact had begun" : ", before contact", f.detail);
+  dock_node_log_at(n, active ? DOCK_LOG_ERR : DOCK_LOG_WARNING,
+                   "FAULT %s %s: %s (step %lld, %.1f ms after its last sample%s): %s", dock_fault_kind_name(kind),
+                   active ? "raised" : "cleared", dock_component_name(component), (long long)step, detect_ms,
+                   contact_begun ? ", contact had begun" : ", before contact", f.detail);
   int rc = wr > 0 ? dds_write(wr, &f) : DDS_RETCODE_OK;
   if (rc != DDS_RETCODE_OK) {
     dock_node_log(n, "publishing FaultReport failed: %s", dds_strretcode(rc));

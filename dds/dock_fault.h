@@ -18,16 +18,16 @@
 
 typedef struct dock_watch {
   dds_entity_t rd;
-  const char *topic;          /**< for messages */
-  Docking_ComponentId writer; /**< the component that writes it */
-  bool seen_alive;            /**< a writer was alive once */
-  bool lost;                  /**< declared lost now */
-  int64_t last_sample_ns;     /**< [ns] monotonic time of the newest sample taken (the node sets it) */
-  int64_t lost_ns;            /**< [ns] when the loss was detected */
-  int64_t notalive_ns;        /**< [ns] since when the writer has been seen not alive (0: alive) */
-  int losses;                 /**< [-] times declared lost */
+  const char *topic;                  /**< for messages */
+  Docking_ComponentId writer;         /**< the component that writes it */
+  bool seen_alive;                    /**< a writer was alive once */
+  bool lost;                          /**< declared lost now */
+  int64_t last_sample_ns;             /**< [ns] monotonic time of the newest sample taken (the node sets it) */
+  int64_t lost_ns;                    /**< [ns] when the loss was detected */
+  int64_t notalive_ns;                /**< [ns] since when the writer has been seen not alive (0: alive) */
+  int losses;                         /**< [-] times declared lost */
   dds_instance_handle_t last_changed; /**< the writer whose liveliness changed last (0: none) */
-  bool last_changed_died;     /**< [-] and that change was to not alive, or an alive writer unmatched */
+  bool last_changed_died;             /**< [-] and that change was to not alive, or an alive writer unmatched */
 } dock_watch;
 
 /** Watch @p rd (already a node reader); its liveliness and match changes wake @p n's waitset. */
@@ -64,8 +64,8 @@ int64_t dock_watch_grace_ns(const dock_node *n);
 double dock_watch_silence_ms(const dock_watch *w);
 
 /** Publish one FaultReport (logged). @return DOCK_OK or DOCK_ERR_IO. */
-int dock_fault_publish(dock_node *n, dds_entity_t wr, Docking_FaultKind kind, Docking_ComponentId component,
-                       int64_t step, double t, bool active, bool contact_begun, double detect_ms, const char *detail);
+int dock_fault_publish(dock_node *n, dds_entity_t wr, Docking_FaultKind kind, Docking_ComponentId component, int64_t step,
+                       double t, bool active, bool contact_begun, double detect_ms, const char *detail);
 
 const char *dock_fault_kind_name(Docking_FaultKind k);
 

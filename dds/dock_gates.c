@@ -55,8 +55,7 @@ int dock_node_wait_plan(dock_node *n, dds_entity_t reader, uint64_t hash, Dockin
   }
 }
 
-int dock_node_wait_scenario(dock_node *n, dds_entity_t reader, const dock_params *local, dock_params *p,
-                            uint64_t *hash)
+int dock_node_wait_scenario(dock_node *n, dds_entity_t reader, const dock_params *local, dock_params *p, uint64_t *hash)
 {
   int64_t t0 = dock_now_ns();
   bool warned = false;
@@ -96,15 +95,17 @@ int dock_node_wait_scenario(dock_node *n, dds_entity_t reader, const dock_params
       char who[256];
       warned = true;
       (void)dock_node_describe_matches(reader, who, sizeof who);
-      dock_node_log_at(n, DOCK_LOG_WARNING, "warning: after %g s no ScenarioParams yet (expected from dock-gnc; matched writers: %s); still "
+      dock_node_log_at(n, DOCK_LOG_WARNING,
+                       "warning: after %g s no ScenarioParams yet (expected from dock-gnc; matched writers: %s); still "
                        "waiting up to %g s (dock-doctor --domain %d explains why)",
-                    dock_node_match_warn_after(n), who, n->opt.startup_timeout, n->opt.domain);
+                       dock_node_match_warn_after(n), who, n->opt.startup_timeout, n->opt.domain);
     }
     if (deadline_passed(t0, n->opt.startup_timeout)) {
       dds_requested_incompatible_qos_status_t iq;
       if (dds_get_requested_incompatible_qos_status(reader, &iq) == DDS_RETCODE_OK && iq.total_count > 0)
-        dock_node_log(n, "no ScenarioParams within %g s on domain %d: a writer appeared but its %s QoS does not match "
-                         "(see the QoS mismatch above)",
+        dock_node_log(n,
+                      "no ScenarioParams within %g s on domain %d: a writer appeared but its %s QoS does not match "
+                      "(see the QoS mismatch above)",
                       n->opt.startup_timeout, n->opt.domain, dock_qos_policy_name(iq.last_policy_id));
       else
         dock_node_log(n, "no ScenarioParams within %g s: dock-gnc never appeared on domain %d", n->opt.startup_timeout,
@@ -196,10 +197,11 @@ static bool heard_enough(dock_node *n, const dds_entity_t *ents, int n_ents, con
   }
   if (*since_ns == 0) *since_ns = dock_now_ns();
   if (!deadline_passed(*since_ns, dock_node_match_warn_after(n))) return false;
-  dock_node_log_at(n, DOCK_LOG_WARNING, "warning: after %g s %s, the writer of %s, has sent no ComponentHealth here: starting "
+  dock_node_log_at(n, DOCK_LOG_WARNING,
+                   "warning: after %g s %s, the writer of %s, has sent no ComponentHealth here: starting "
                    "without knowing that it has matched our reader (what it writes before then is lost to us; every role "
-                   "publishes its health, docs/roles.md)", dock_node_match_warn_after(n), who,
-                   dock_node_topic_name(ents[i], tn, sizeof tn));
+                   "publishes its health, docs/roles.md)",
+                   dock_node_match_warn_after(n), who, dock_node_topic_name(ents[i], tn, sizeof tn));
   *waived = true;
   return true;
 }
@@ -239,7 +241,8 @@ int dock_node_wait_matched(dock_node *n, const dds_entity_t *ents, int n_ents, d
       /* Once: the usual cause of silent non-communication is a peer that exists but does not
        * match (QoS, type, partition, security, domain): say so long before the timeout. */
       warned = true;
-      dock_node_log_at(n, DOCK_LOG_WARNING, "warning: after %g s the %s of %s has matched no %s (expected: %s); still waiting up to %g s "
+      dock_node_log_at(n, DOCK_LOG_WARNING,
+                       "warning: after %g s the %s of %s has matched no %s (expected: %s); still waiting up to %g s "
                        "(dock-doctor --domain %d explains why)",
                        dock_node_match_warn_after(n), missing_is_reader ? "reader" : "writer",
                        dock_node_topic_name(ents[missing], tn, sizeof tn), missing_is_reader ? "writer" : "reader",

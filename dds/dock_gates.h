@@ -17,8 +17,7 @@ extern "C" {
  * was given scenario flags), the two must have the same values.
  * @return DOCK_OK, or a negative status (message logged). @p hash receives its hash.
  */
-int dock_node_wait_scenario(dock_node *n, dds_entity_t reader, const dock_params *local, dock_params *p,
-                            uint64_t *hash);
+int dock_node_wait_scenario(dock_node *n, dds_entity_t reader, const dock_params *local, dock_params *p, uint64_t *hash);
 
 /**
  * Wait for the ApproachPlan of the scenario with @p hash (a late joiner gets it: TRANSIENT_LOCAL).

@@ -32,8 +32,8 @@ static void say_held(mw_limiter *m)
 {
   if (m->held == 0) return;
   char text[96];
-  snprintf(text, sizeof text, "cyclone: %ld more line%s held back (at most %d a second)", m->held,
-           m->held == 1 ? "" : "s", DOCK_MW_LOG_PER_S);
+  snprintf(text, sizeof text, "cyclone: %ld more line%s held back (at most %d a second)", m->held, m->held == 1 ? "" : "s",
+           DOCK_MW_LOG_PER_S);
   dock_log_write(m->name, DOCK_LOG_WARNING, text);
   m->held = 0;
 }

@@ -152,18 +152,23 @@ static void warn_credentials(dock_node *n)
     dock_node_log_at(n, DOCK_LOG_WARNING, "warning: %s", why);
     return;
   }
-  const struct { const char *what; time_t end; } ends[] = {{"identity certificate", n->cred.identity_not_after},
-                                                           {"permissions grant", n->cred.grant_not_after}};
+  const struct {
+    const char *what;
+    time_t end;
+  } ends[] = {{"identity certificate", n->cred.identity_not_after}, {"permissions grant", n->cred.grant_not_after}};
   for (size_t i = 0; i < 2; i++) {
     double left = difftime(ends[i].end, time(NULL));
     if (ends[i].end == 0 || left > DOCK_CREDENTIALS_WARN_S) continue;
     char at[40];
     utc_text(ends[i].end, at, sizeof at);
     if (left <= 0)
-      dock_node_log_at(n, DOCK_LOG_WARNING, "warning: this node's DDS Security %s expired at %s: its participant will be refused", ends[i].what, at);
+      dock_node_log_at(n, DOCK_LOG_WARNING, "warning: this node's DDS Security %s expired at %s: its participant will be refused",
+                       ends[i].what, at);
     else
-      dock_node_log_at(n, DOCK_LOG_WARNING, "warning: this node's DDS Security %s expires in %.0f s (at %s): DDS Security deletes the "
-                       "participant then", ends[i].what, left, at);
+      dock_node_log_at(n, DOCK_LOG_WARNING,
+                       "warning: this node's DDS Security %s expires in %.0f s (at %s): DDS Security deletes the "
+                       "participant then",
+                       ends[i].what, left, at);
   }
 }
 
@@ -174,8 +179,9 @@ void dock_node_name_expiry(const dock_node *n)
   if (end == 0 || difftime(time(NULL), end) < 0) return;
   char at[40];
   utc_text(end, at, sizeof at);
-  dock_node_log(n, "DDS Security: this node's %s expired at %s, %.0f s ago: its participant was deleted then, "
-                   "which is why its peers fell silent",
+  dock_node_log(n,
+                "DDS Security: this node's %s expired at %s, %.0f s ago: its participant was deleted then, "
+                "which is why its peers fell silent",
                 end == n->cred.grant_not_after ? "permissions grant" : "identity certificate", at, difftime(time(NULL), end));
 }
 
@@ -198,8 +204,8 @@ dds_qos_t *dock_node_participant_qos(const char *name, bool secure)
   return pq;
 }
 
-int dock_node_open(dock_node *n, const char *name, Docking_ComponentId component, const dock_node_opts *opt,
-                   char *desc, size_t desc_len)
+int dock_node_open(dock_node *n, const char *name, Docking_ComponentId component, const dock_node_opts *opt, char *desc,
+                   size_t desc_len)
 {
   memset(n, 0, sizeof *n);
   n->name = name;

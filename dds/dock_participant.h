@@ -37,9 +37,9 @@ dds_qos_t *dock_node_participant_qos(const char *name, bool secure);
 /** The built-in configuration used when neither CYCLONEDDS_URI nor --dds-config is given: loopback
  * only, and an SPDP announcement every DOCK_SPDP_INTERVAL (1 s unless set), so that a peer whose
  * proxy was deleted by a forged participant message is rediscovered within it (docs/security.md). */
-#define DOCK_LOOPBACK_CONFIG                                                                        \
-  "<General><Interfaces><NetworkInterface name=\"lo\"/></Interfaces>"                               \
-  "<AllowMulticast>false</AllowMulticast></General>"                                                \
+#define DOCK_LOOPBACK_CONFIG                                                                                  \
+  "<General><Interfaces><NetworkInterface name=\"lo\"/></Interfaces>"                                         \
+  "<AllowMulticast>false</AllowMulticast></General>"                                                          \
   "<Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>20</MaxAutoParticipantIndex>" \
   "<Peers><Peer address=\"127.0.0.1\"/></Peers><SPDPInterval>${DOCK_SPDP_INTERVAL:-1s}</SPDPInterval></Discovery>"
 
@@ -52,10 +52,10 @@ dds_qos_t *dock_node_participant_qos(const char *name, bool secure);
  * keys never take memory there, and a reliable sample left out counts as delivered (it is
  * acknowledged, never retried). Every type of the IDL starts with its key docking_id. */
 typedef struct dock_docking_filter {
-  uint32_t docking_id;                  /**< the run's */
+  uint32_t docking_id; /**< the run's */
   /* written by the receive thread, read by the node's: __atomic builtins (this header is C++'s too) */
-  uint64_t foreign;                     /**< [-] samples of another docking left out */
-  uint32_t last_foreign_id;             /**< [-] the docking id of the newest one */
+  uint64_t foreign;         /**< [-] samples of another docking left out */
+  uint32_t last_foreign_id; /**< [-] the docking id of the newest one */
 } dock_docking_filter;
 
 struct dock_node;
@@ -72,7 +72,7 @@ typedef struct dock_qos_event_ctx {
 } dock_qos_event_ctx;
 
 typedef struct dock_node {
-  const char *name;                 /**< "dock-plant", the log prefix */
+  const char *name; /**< "dock-plant", the log prefix */
   Docking_ComponentId component;
   dock_node_opts opt;
   dds_entity_t participant;
@@ -81,11 +81,11 @@ typedef struct dock_node {
   dds_entity_t health_writer;
   Docking_HealthState state;
   bool state_published;
-  int64_t rejected_inputs;          /**< [-] counted by the node, published with its health */
-  dds_entity_t stop_gc;             /**< guard condition in the waitset: triggered to stop the node */
-  volatile int *stop_requested;     /**< the executor's own stop flag (NULL: only signals stop it) */
-  int64_t live_asserted_ns;         /**< [ns] last dds_assert_liveliness */
-  bool partition_said;              /**< a peer in another partition was reported (once: usually another docking) */
+  int64_t rejected_inputs;                   /**< [-] counted by the node, published with its health */
+  dds_entity_t stop_gc;                      /**< guard condition in the waitset: triggered to stop the node */
+  volatile int *stop_requested;              /**< the executor's own stop flag (NULL: only signals stop it) */
+  int64_t live_asserted_ns;                  /**< [ns] last dds_assert_liveliness */
+  bool partition_said;                       /**< a peer in another partition was reported (once: usually another docking) */
   dds_entity_t manual_writers[DOCK_T_COUNT]; /**< the writers with a MANUAL_BY_TOPIC lease, asserted by the loop */
   int64_t manual_written_ns[DOCK_T_COUNT];   /**< [ns] monotonic: each one's last write (a write asserts it too) */
   int n_manual_writers;
@@ -96,7 +96,7 @@ typedef struct dock_node {
    *  @p say: log a refusal (false when a sample already judged once is judged again). */
   bool (*health_sender_ok)(void *ctx, const Docking_ComponentHealth *h, dds_instance_handle_t writer, bool say);
   void *health_ctx;
-  dock_credentials cred;            /**< the DDS Security validity ends of this node (0: none) */
+  dock_credentials cred;                     /**< the DDS Security validity ends of this node (0: none) */
   dock_docking_filter filters[DOCK_T_COUNT]; /**< the docking filter of each topic made (topics[id]) */
 } dock_node;
 
@@ -115,16 +115,15 @@ bool dock_node_stopping(const dock_node *n);
  * credentials check, the participant, the waitset and the stop guard, for a process that writes
  * nothing (dock-console). @p desc gets the configuration used, for the caller's first line.
  */
-int dock_node_open(dock_node *n, const char *name, Docking_ComponentId component, const dock_node_opts *opt,
-                   char *desc, size_t desc_len);
+int dock_node_open(dock_node *n, const char *name, Docking_ComponentId component, const dock_node_opts *opt, char *desc,
+                   size_t desc_len);
 void dock_node_fini(dock_node *n);
 /** Log when this node's DDS Security credentials end (nothing without them). */
 void dock_node_name_expiry(const dock_node *n);
 
 /** One line at @p level: "NAME: TEXT", a notice as "NAME: note: TEXT"; with the sd-daemon
  * prefix "<N>" when stderr is the journal (systemd's JOURNAL_STREAM names it). */
-void dock_node_log_at(const dock_node *n, dock_log_level level, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
+void dock_node_log_at(const dock_node *n, dock_log_level level, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 
 /** One line to stderr, prefixed by the node name. */
 void dock_node_log(const dock_node *n, const char *fmt, ...)
@@ -154,7 +153,6 @@ char *dock_node_config_uri(const char *abs_file);
  * CYCLONEDDS_URI, else the built-in loopback one) for a program that is not a component
  * (dock-doctor, test peers): sets CYCLONEDDS_URI, describes the choice in @p desc. @return DOCK_OK or a negative status. */
 int dock_node_choose_config(const char *prog, const dock_node_opts *opt, char *desc, size_t len);
-
 
 
 #ifdef __cplusplus

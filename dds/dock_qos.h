@@ -35,18 +35,18 @@ typedef enum dock_topic_id {
 
 /** One row of the table. Durations in milliseconds; 0 means infinite. */
 typedef struct dock_topic_info {
-  const char *name;                  /**< topic name on the wire */
+  const char *name; /**< topic name on the wire */
   const dds_topic_descriptor_t *desc;
-  const char *type_name;             /**< IDL type, for the docs */
-  bool reliable;                     /**< RELIABLE, else BEST_EFFORT */
-  bool transient_local;              /**< TRANSIENT_LOCAL, else VOLATILE */
-  int history_depth;                 /**< KEEP_LAST depth; 0 = KEEP_ALL */
-  int deadline_ms;                   /**< [ms] 0: none */
-  int lease_ms;                      /**< [ms] AUTOMATIC liveliness lease, 0: infinite */
-  const char *writers;               /**< who publishes it */
-  const char *readers;               /**< who reads it */
-  const char *why;                   /**< reason for the QoS, one line */
-  bool lease_manual;                 /**< liveliness MANUAL_BY_TOPIC (each write, and the node's loop when idle, assert it), else AUTOMATIC */
+  const char *type_name; /**< IDL type, for the docs */
+  bool reliable;         /**< RELIABLE, else BEST_EFFORT */
+  bool transient_local;  /**< TRANSIENT_LOCAL, else VOLATILE */
+  int history_depth;     /**< KEEP_LAST depth; 0 = KEEP_ALL */
+  int deadline_ms;       /**< [ms] 0: none */
+  int lease_ms;          /**< [ms] AUTOMATIC liveliness lease, 0: infinite */
+  const char *writers;   /**< who publishes it */
+  const char *readers;   /**< who reads it */
+  const char *why;       /**< reason for the QoS, one line */
+  bool lease_manual;     /**< liveliness MANUAL_BY_TOPIC (each write, and the node's loop when idle, assert it), else AUTOMATIC */
 } dock_topic_info;
 
 /** [ms] how long a KEEP_ALL writer may block on a slow reader before write() fails. */

@@ -26,8 +26,10 @@ int dock_rt_parse_cpus(const char *list, unsigned long long *mask)
       if (end == q || hi < lo || hi > 63) return -1;
     }
     for (long c = lo; c <= hi; c++) m |= 1ull << c;
-    if (*end == ',') end++;
-    else if (*end != '\0') return -1;
+    if (*end == ',')
+      end++;
+    else if (*end != '\0')
+      return -1;
     p = end;
   }
   if (mask) *mask = m;
@@ -62,13 +64,12 @@ int dock_rt_apply(int priority, const char *cpu_list, char *why, unsigned long w
   (void)prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL); /* wake-ups on time, not up to 50 us late */
   struct sched_param sp = {.sched_priority = priority};
   if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0) {
-    snprintf(why, why_len, "--rt-priority %d: sched_setscheduler(SCHED_FIFO): %s (needs root or CAP_SYS_NICE)",
-             priority, strerror(errno));
+    snprintf(why, why_len, "--rt-priority %d: sched_setscheduler(SCHED_FIFO): %s (needs root or CAP_SYS_NICE)", priority,
+             strerror(errno));
     return -1;
   }
   if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
-    snprintf(why, why_len, "--rt-priority %d: mlockall: %s (needs CAP_IPC_LOCK or LimitMEMLOCK)", priority,
-             strerror(errno));
+    snprintf(why, why_len, "--rt-priority %d: mlockall: %s (needs CAP_IPC_LOCK or LimitMEMLOCK)", priority, strerror(errno));
     return -1;
   }
   prefault_stack();

@@ -8,7 +8,7 @@
 #include <stdint.h>
 
 typedef struct dock_rt_stats {
-  int64_t *age_ns;     /**< [ns] the durations recorded */
+  int64_t *age_ns; /**< [ns] the durations recorded */
   int64_t n, cap;
 } dock_rt_stats;
 

@@ -20,10 +20,7 @@ static void watchdog_init(void)
   if (sd_watchdog_enabled(0, &usec) > 0) watchdog_every_ns = (int64_t)usec * 1000 / 4;
 }
 
-void dock_sd_ready(const char *status)
-{
-  (void)sd_notifyf(0, "READY=1\nSTATUS=%s", status ? status : "running");
-}
+void dock_sd_ready(const char *status) { (void)sd_notifyf(0, "READY=1\nSTATUS=%s", status ? status : "running"); }
 
 void dock_sd_watchdog(int64_t now_ns)
 {
@@ -35,7 +32,4 @@ void dock_sd_watchdog(int64_t now_ns)
   (void)sd_notify(0, "WATCHDOG=1");
 }
 
-void dock_sd_stopping(const char *status)
-{
-  (void)sd_notifyf(0, "STOPPING=1\nSTATUS=%s", status ? status : "stopping");
-}
+void dock_sd_stopping(const char *status) { (void)sd_notifyf(0, "STOPPING=1\nSTATUS=%s", status ? status : "stopping"); }

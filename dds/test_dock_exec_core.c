@@ -37,7 +37,7 @@ static void test_flood_allowed_counts_periods(void)
   CU_ASSERT_EQUAL(dock_flood_allowed(&w, 10, 4), 4 + DOCK_FLOOD_SLACK);
   CU_ASSERT_EQUAL(dock_flood_allowed(&w, 19, 4), 40 + DOCK_FLOOD_SLACK);
   CU_ASSERT_EQUAL(dock_flood_allowed(&w, 5, 4), 4 + DOCK_FLOOD_SLACK); /* a clock that went back */
-  CU_ASSERT_EQUAL(dock_flood_allowed(&w, 1000, 0), DOCK_FLOOD_SLACK); /* another docking: no share */
+  CU_ASSERT_EQUAL(dock_flood_allowed(&w, 1000, 0), DOCK_FLOOD_SLACK);  /* another docking: no share */
 }
 
 /* Exactly the bound is no flood; one more begins one, once. */
@@ -73,8 +73,7 @@ static void test_flood_fast_lockstep_is_no_flood(void)
 {
   dock_flood_window w = fresh_window();
   int64_t t0 = w.start_ns;
-  for (int k = 0; k < 1000; k++)
-    CU_ASSERT_EQUAL(dock_flood_judge(&w, 2, t0 + k * 10000, k, 4, NULL), DOCK_FLOOD_NONE);
+  for (int k = 0; k < 1000; k++) CU_ASSERT_EQUAL(dock_flood_judge(&w, 2, t0 + k * 10000, k, 4, NULL), DOCK_FLOOD_NONE);
   CU_ASSERT_FALSE(w.flooding);
 }
 

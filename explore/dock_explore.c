@@ -59,16 +59,13 @@ int dock_range_parse(const char *text, const char *bare_name, dock_range *r, doc
   double n;
   if (c1 == NULL || c2 == NULL || parse_double(spec, c1, &r->lo) || parse_double(c1 + 1, c2, &r->hi) ||
       parse_double(c2 + 1, c2 + strlen(c2), &n))
-    return dock_fail(err, DOCK_ERR_BAD_PARAM, "range '%s': expected %sLO:HI:N with numbers", text,
-                     bare_name ? "" : "NAME=");
+    return dock_fail(err, DOCK_ERR_BAD_PARAM, "range '%s': expected %sLO:HI:N with numbers", text, bare_name ? "" : "NAME=");
   if (n != floor(n) || n < 1 || n > 100000)
     return dock_fail(err, DOCK_ERR_BAD_PARAM, "range '%s': N = %g must be a whole number from 1 to 100000", text, n);
   r->n = (int)n;
   if (r->hi < r->lo) return dock_fail(err, DOCK_ERR_BAD_PARAM, "range '%s' is empty: HI < LO", text);
-  if (r->n == 1 && r->hi != r->lo)
-    return dock_fail(err, DOCK_ERR_BAD_PARAM, "range '%s': N = 1 needs LO = HI", text);
-  if (r->n > 1 && r->hi == r->lo)
-    return dock_fail(err, DOCK_ERR_BAD_PARAM, "range '%s' is empty: LO = HI with N > 1", text);
+  if (r->n == 1 && r->hi != r->lo) return dock_fail(err, DOCK_ERR_BAD_PARAM, "range '%s': N = 1 needs LO = HI", text);
+  if (r->n > 1 && r->hi == r->lo) return dock_fail(err, DOCK_ERR_BAD_PARAM, "range '%s' is empty: LO = HI with N > 1", text);
   return DOCK_OK;
 }
 
@@ -194,8 +191,8 @@ int dock_dispersion_check(const dock_params *nominal, const dock_dispersion *d, 
   if (bad_lo || bad_hi) {
     char t[80];
     dock_dispersion_format(d, t, sizeof t);
-    return dock_fail(err, DOCK_ERR_BAD_PARAM, "dispersion %s around %g reaches [%g, %g], outside the valid range of %s",
-                     t, v, lo, hi, in->name);
+    return dock_fail(err, DOCK_ERR_BAD_PARAM, "dispersion %s around %g reaches [%g, %g], outside the valid range of %s", t, v, lo,
+                     hi, in->name);
   }
   return DOCK_OK;
 }
@@ -223,8 +220,8 @@ uint64_t dock_robust_draws_seed(uint64_t seed)
   return dock_splitmix64(&x) >> 11;          /* 53 bits: exact as a JSON number */
 }
 
-int dock_disperse(const dock_params *nominal, const dock_dispersion *d, int n_disp, uint64_t seed, uint64_t run,
-                  dock_params *out, double *values, dock_error *err)
+int dock_disperse(const dock_params *nominal, const dock_dispersion *d, int n_disp, uint64_t seed, uint64_t run, dock_params *out,
+                  double *values, dock_error *err)
 {
   *out = *nominal;
   for (int i = 0; i < n_disp; i++) {

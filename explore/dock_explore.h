@@ -26,10 +26,10 @@ extern "C" {
 
 /** `NAME=LO:HI:N`: N values of a real parameter from LO to HI inclusive, evenly spaced. */
 typedef struct dock_range {
-  dock_param_id id;   /**< DOCK_DP_COUNT for a pseudo-parameter (a study's own axis) */
+  dock_param_id id; /**< DOCK_DP_COUNT for a pseudo-parameter (a study's own axis) */
   char name[40];
-  double lo, hi;      /**< [unit of the parameter] */
-  int n;              /**< [-] >= 1; n == 1 means the single value lo (lo must equal hi) */
+  double lo, hi; /**< [unit of the parameter] */
+  int n;         /**< [-] >= 1; n == 1 means the single value lo (lo must equal hi) */
 } dock_range;
 
 /**
@@ -51,8 +51,8 @@ typedef enum dock_dispersion_kind { DOCK_DISP_UNIFORM = 0, DOCK_DISP_NORMAL = 1 
 typedef struct dock_dispersion {
   dock_param_id id;
   dock_dispersion_kind kind;
-  bool relative;      /**< amount is a fraction of the nominal value */
-  double amount;      /**< half-width (uniform) or sigma (normal); fraction if relative */
+  bool relative; /**< amount is a fraction of the nominal value */
+  double amount; /**< half-width (uniform) or sigma (normal); fraction if relative */
 } dock_dispersion;
 
 #define DOCK_MAX_DISPERSIONS 16
@@ -104,8 +104,8 @@ uint64_t dock_robust_draws_seed(uint64_t seed);
  * @p values[i] (the parameter's value).
  * @return DOCK_OK or DOCK_ERR_BAD_PARAM if a drawn value leaves the parameter's valid range.
  */
-int dock_disperse(const dock_params *nominal, const dock_dispersion *d, int n_disp, uint64_t seed, uint64_t run,
-                  dock_params *out, double *values, dock_error *err);
+int dock_disperse(const dock_params *nominal, const dock_dispersion *d, int n_disp, uint64_t seed, uint64_t run, dock_params *out,
+                  double *values, dock_error *err);
 /** Check that every value a dispersion can draw (+-amount, or +-3 sigma) is inside its valid range. */
 int dock_dispersion_check(const dock_params *nominal, const dock_dispersion *d, dock_error *err);
 
@@ -127,15 +127,14 @@ typedef int (*dock_work_fn)(void *ctx, long index, void *slot, dock_plant *pl, d
  * Share the results of every rank: on return every rank's @p slots and @p done hold every
  * index that any rank finished (index i is computed by rank i % nranks). NULL for one process.
  */
-typedef int (*dock_exchange_fn)(void *user, void *slots, unsigned char *done, long n, size_t slot_size,
-                                dock_error *err);
+typedef int (*dock_exchange_fn)(void *user, void *slots, unsigned char *done, long n, size_t slot_size, dock_error *err);
 
 typedef struct dock_parallel {
-  int threads;                     /**< worker threads in this process (>= 1) */
-  int rank, nranks;                /**< this process's share: indices with i % nranks == rank */
-  dock_exchange_fn exchange;       /**< gather across ranks (MPI), or NULL */
+  int threads;               /**< worker threads in this process (>= 1) */
+  int rank, nranks;          /**< this process's share: indices with i % nranks == rank */
+  dock_exchange_fn exchange; /**< gather across ranks (MPI), or NULL */
   void *exchange_user;
-  volatile sig_atomic_t *stop;     /**< set (by a SIGINT handler) to stop starting new indices; may be NULL */
+  volatile sig_atomic_t *stop; /**< set (by a SIGINT handler) to stop starting new indices; may be NULL */
   /** Progress: called from the calling thread about 10 times a second, and once at the end. */
   void (*progress)(void *user, long done, long total);
   void *progress_user;

@@ -22,19 +22,28 @@ static void on_sigint(int sig)
 
 typedef struct cli {
   const dock_study *study;
-  void *st;               /* the study's state: its options, then its results */
+  void *st; /* the study's state: its options, then its results */
   const char *out;
-  int threads;            /* 0: the default of explore_ranks_default_threads */
+  int threads; /* 0: the default of explore_ranks_default_threads */
   bool quiet;
-  dock_cli_scenario sc;   /* --scenario, --set */
+  dock_cli_scenario sc;    /* --scenario, --set */
   const char *study_value; /* where the parse puts the study's values: the study reads them from the record, in order */
 } cli;
 
 /* The driver's own options, besides the scenario flags and the study's. */
 static const dock_opt driver_opts[] = {
-    {.name = "threads", .kind = DOCK_OPT_INT, .arg = "N", .offset = offsetof(cli, threads), .min = 1, .max = 1024,
-     .what = "a count", .help = "worker threads (default: all cores; 1 per rank under MPI)"},
-    {.name = "out", .kind = DOCK_OPT_STRING, .arg = "DIR", .offset = offsetof(cli, out),
+    {.name = "threads",
+     .kind = DOCK_OPT_INT,
+     .arg = "N",
+     .offset = offsetof(cli, threads),
+     .min = 1,
+     .max = 1024,
+     .what = "a count",
+     .help = "worker threads (default: all cores; 1 per rank under MPI)"},
+    {.name = "out",
+     .kind = DOCK_OPT_STRING,
+     .arg = "DIR",
+     .offset = offsetof(cli, out),
      .help = "where STUDY.csv, STUDY.png, STUDY.json go (default out/explore)"},
     {.name = "quiet", .kind = DOCK_OPT_FLAG, .offset = offsetof(cli, quiet), .help = "no progress on stderr"},
     {0}};
@@ -99,8 +108,12 @@ static dock_opt *study_opts(const dock_study *s)
   for (const struct option *o = s ? s->options : NULL; o != NULL && o->name != NULL; o++) n++;
   dock_opt *t = calloc((size_t)n + 1, sizeof *t);
   for (int i = 0; t != NULL && i < n; i++)
-    t[i] = (dock_opt){.name = s->options[i].name, .kind = DOCK_OPT_STRING, .arg = "VALUE",
-                      .offset = offsetof(cli, study_value), .flags = DOCK_OPT_REPEAT, .help = "the study's (above)"};
+    t[i] = (dock_opt){.name = s->options[i].name,
+                      .kind = DOCK_OPT_STRING,
+                      .arg = "VALUE",
+                      .offset = offsetof(cli, study_value),
+                      .flags = DOCK_OPT_REPEAT,
+                      .help = "the study's (above)"};
   return t;
 }
 
@@ -158,8 +171,7 @@ static int parse_args(int argc, char **argv, cli *c)
   g_parsed = c->study;
   const dock_opt_table t[] = {{dock_cli_scenario_opts, &c->sc}, {driver_opts, c}, {own, c}, {dock_opt_standard, NULL}};
   int st = dock_opt_parse(&explore_prog, t, 4, argc, argv, &res);
-  if (st == DOCK_OPT_GO && c->study == NULL)
-    st = bad("name the study first: %s STUDY [options] (see --help)", EXPLORE_PROG);
+  if (st == DOCK_OPT_GO && c->study == NULL) st = bad("name the study first: %s STUDY [options] (see --help)", EXPLORE_PROG);
   if (st == DOCK_OPT_GO) st = study_options(c, &res, 2);
   free(own);
   if (st != DOCK_OPT_GO) return st == DOCK_EXIT_OK ? -1 : st;
@@ -173,8 +185,10 @@ static progress g_prog; /* the program's one progress line (main thread only) */
 static void on_phase(void *user, const char *label)
 {
   const cli *c = user;
-  if (label) progress_init(&g_prog, label, c->quiet);
-  else progress_end(&g_prog);
+  if (label)
+    progress_init(&g_prog, label, c->quiet);
+  else
+    progress_end(&g_prog);
 }
 
 /* The study's exit status, with its one line on stderr. */
@@ -197,8 +211,11 @@ static int exit_status(int rc, const explore_ranks *r, const dock_error *err)
 /* Run the study on every rank, then write it on rank 0. */
 static int run_study(cli *c, const explore_ranks *r, const dock_params *prm, int argc, char **argv, dock_error *err)
 {
-  study_run_env env = {prm, {c->threads, r->rank, r->nranks, explore_ranks_exchange(), NULL, &g_stop, progress_update, &g_prog},
-                       on_phase, c, &c->sc};
+  study_run_env env = {prm,
+                       {c->threads, r->rank, r->nranks, explore_ranks_exchange(), NULL, &g_stop, progress_update, &g_prog},
+                       on_phase,
+                       c,
+                       &c->sc};
   if (r->rank != 0 || c->quiet) env.par.progress = NULL;
   double t0 = explore_now();
   int rc = c->study->run(c->st, &env, err);

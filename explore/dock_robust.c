@@ -10,7 +10,7 @@
 typedef struct mc_ctx {
   dock_params nominal;
   const dock_refine_opts *o;
-  uint64_t seed;          /* the draws' seed: dock_robust_draws_seed(o->seed) */
+  uint64_t seed; /* the draws' seed: dock_robust_draws_seed(o->seed) */
 } mc_ctx;
 
 typedef struct mc_slot {
@@ -61,8 +61,7 @@ int dock_robust_probability(const dock_params *p, const dock_refine_opts *o, dou
 
 /* --robust: P(first-impact latch) over o->runs dispersed runs (the same draws at every velocity:
  * common random numbers) is at least o->P. */
-static int robust_judge(void *ctx, const dock_params *p, bool *pass, double *P, long *runs, long *errors,
-                        dock_error *err)
+static int robust_judge(void *ctx, const dock_params *p, bool *pass, double *P, long *runs, long *errors, dock_error *err)
 {
   const dock_refine_opts *o = ctx;
   int rc = dock_robust_probability(p, o, P, errors, err);

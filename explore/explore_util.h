@@ -30,7 +30,7 @@ int explore_parse_long(const char *s, long lo, long hi, long *v);
 typedef struct progress {
   const char *label;
   bool tty, quiet;
-  long last_shown;  /* last done count printed */
+  long last_shown; /* last done count printed */
   int last_pct;
   double t0;
 } progress;

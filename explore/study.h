@@ -29,8 +29,8 @@ extern "C" {
 
 /** What a study's run gets from the driver. */
 typedef struct study_run_env {
-  const dock_params *scenario;  /**< the base scenario, finalized */
-  dock_parallel par;            /**< threads, this rank's share, the exchange, the stop flag, progress */
+  const dock_params *scenario; /**< the base scenario, finalized */
+  dock_parallel par;           /**< threads, this rank's share, the exchange, the stop flag, progress */
   /** A phase begins (label) or ends (NULL): the driver's progress line. May be NULL. */
   void (*phase)(void *user, const char *label);
   void *phase_user;
@@ -41,19 +41,19 @@ typedef struct study_run_env {
 
 /** What a study's write gets from the driver (rank 0 only). */
 typedef struct study_out {
-  const char *prog;             /**< program name, for the lines on stderr */
-  const char *dir;              /**< --out: the study's folder (it exists) */
-  const dock_params *scenario;  /**< as in study_run_env */
-  int argc;                     /**< the command line, for STUDY.json's provenance */
+  const char *prog;            /**< program name, for the lines on stderr */
+  const char *dir;             /**< --out: the study's folder (it exists) */
+  const dock_params *scenario; /**< as in study_run_env */
+  int argc;                    /**< the command line, for STUDY.json's provenance */
   char *const *argv;
-  double wall_s;                /**< [s] wall time of run */
+  double wall_s; /**< [s] wall time of run */
 } study_out;
 
 typedef struct dock_study {
   const char *name;
-  const char *usage;                /**< its lines of --help */
-  const struct option *options;     /**< its own options, each "--name VALUE"; ends with a zero entry */
-  size_t size;                      /**< bytes of its state */
+  const char *usage;            /**< its lines of --help */
+  const struct option *options; /**< its own options, each "--name VALUE"; ends with a zero entry */
+  size_t size;                  /**< bytes of its state */
   void (*defaults)(void *st);
   /** One of its options (@p opt without the leading "--"). DOCK_ERR_BAD_PARAM: one line in @p err. */
   int (*parse)(void *st, const char *opt, const char *value, dock_error *err);

@@ -25,8 +25,10 @@ const char STUDY_PLOT_SETUP[] = DOCK_GNUPLOT_TERM_PLAIN "set datafile separator 
 
 void study_csv_num(sbuf *b, double v)
 {
-  if (isnan(v)) sb_printf(b, ",");
-  else sb_printf(b, ",%.17g", v);
+  if (isnan(v))
+    sb_printf(b, ",");
+  else
+    sb_printf(b, ",%.17g", v);
 }
 
 long study_count_done(const unsigned char *done, long n)
@@ -66,8 +68,7 @@ int study_plot(const char *dir, const char *name, const sbuf *script, dock_error
   return dock_gnuplot_render(dir, script->s, figures, 1, err);
 }
 
-cJSON *study_json_base(const study_out *o, const char *study, const dock_params *prm, bool interrupted, long done,
-                       long total)
+cJSON *study_json_base(const study_out *o, const char *study, const dock_params *prm, bool interrupted, long done, long total)
 {
   cJSON *root = cJSON_CreateObject();
   cJSON_AddStringToObject(root, "study", study);
@@ -86,9 +87,12 @@ cJSON *study_json_base(const study_out *o, const char *study, const dock_params 
     dock_params_format(prm, (dock_param_id)i, buf, sizeof buf);
     const dock_param_info *in = dock_param_info_of((dock_param_id)i);
     double v = dock_params_get(prm, (dock_param_id)i);
-    if (in->kind == DOCK_PARAM_ENUM) cJSON_AddStringToObject(sc, in->name, buf);
-    else if (isfinite(v)) cJSON_AddNumberToObject(sc, in->name, v);
-    else cJSON_AddNullToObject(sc, in->name); /* as in every JSON: U to be planned, a limit not given */
+    if (in->kind == DOCK_PARAM_ENUM)
+      cJSON_AddStringToObject(sc, in->name, buf);
+    else if (isfinite(v))
+      cJSON_AddNumberToObject(sc, in->name, v);
+    else
+      cJSON_AddNullToObject(sc, in->name); /* as in every JSON: U to be planned, a limit not given */
   }
   return root;
 }

@@ -41,8 +41,8 @@ int study_write_json(const char *dir, const char *study, struct cJSON *root, doc
 int study_plot(const char *dir, const char *name, const sbuf *script, dock_error *err);
 
 /** STUDY.json's common part: the study, interrupted, items done, provenance and the scenario. */
-struct cJSON *study_json_base(const study_out *o, const char *study, const dock_params *prm, bool interrupted,
-                              long done, long total);
+struct cJSON *study_json_base(const study_out *o, const char *study, const dock_params *prm, bool interrupted, long done,
+                              long total);
 /** "dispersions": [each of @p d as dock_dispersion_format writes it], in order. */
 void study_json_dispersions(struct cJSON *o, const dock_dispersion *d, int n);
 /** {"name", "lo", "hi", "n"} of @p r under @p key. */

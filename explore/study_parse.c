@@ -49,8 +49,7 @@ int study_parse_positive_list(const char *opt, const char *v, double *out, int m
     errno = 0;
     double x = strtod(p, &end);
     if (end == p || errno != 0 || !(x > 0) || !isfinite(x) || *n == max || (*end != ',' && *end != '\0'))
-      return dock_fail(err, DOCK_ERR_BAD_PARAM, "--%s '%s': expected up to %d positive numbers separated by commas", opt,
-                       v, max);
+      return dock_fail(err, DOCK_ERR_BAD_PARAM, "--%s '%s': expected up to %d positive numbers separated by commas", opt, v, max);
     out[(*n)++] = x;
     p = *end ? end + 1 : end;
   }

@@ -28,14 +28,14 @@ typedef struct study_prob_slot {
 
 typedef struct study_prob {
   /* inputs */
-  dock_params base;            /**< the scenario (finalized) */
-  dock_range x, y;             /**< x: U; y: another parameter, or none (id DOCK_DP_COUNT, n 1) */
+  dock_params base; /**< the scenario (finalized) */
+  dock_range x, y;  /**< x: U; y: another parameter, or none (id DOCK_DP_COUNT, n 1) */
   dock_dispersion disp[DOCK_MAX_DISPERSIONS];
   int n_disp;
   uint64_t seed;
-  long runs;                   /**< [-] runs per cell */
+  long runs; /**< [-] runs per cell */
   /* results */
-  long cells, n;               /**< x.n y.n cells (x fastest); cells x runs items (the run fastest) */
+  long cells, n; /**< x.n y.n cells (x fastest); cells x runs items (the run fastest) */
   study_prob_slot *slots;
   unsigned char *done;
   long *count, *errors, *runs_done; /**< per cell: first-impact latches, refused runs, runs finished */

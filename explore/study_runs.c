@@ -18,8 +18,8 @@ static int write_scenario(const char *dir, const char *file, const dock_params *
   return dock_write_file_atomic(path, text, err);
 }
 
-int dock_study_keep_run(const dock_study_draws *d, long i, const char *dir, dock_plant *pl, dock_run_result *res,
-                        char *cmd, size_t cmd_len, dock_error *err)
+int dock_study_keep_run(const dock_study_draws *d, long i, const char *dir, dock_plant *pl, dock_run_result *res, char *cmd,
+                        size_t cmd_len, dock_error *err)
 {
   dock_params truth;
   int rc = dock_disperse(d->nominal, d->disp, d->n_disp, d->seed, (uint64_t)i, &truth, NULL, err);

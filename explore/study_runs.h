@@ -22,7 +22,7 @@ extern "C" {
 #endif
 
 typedef struct dock_study_draws {
-  const dock_params *nominal;      /**< finalized, the design held (dock_explore_hold_design) */
+  const dock_params *nominal; /**< finalized, the design held (dock_explore_hold_design) */
   const dock_dispersion *disp;
   int n_disp;
   uint64_t seed;
@@ -33,8 +33,8 @@ typedef struct dock_study_draws {
  * complete ones). @p cmd gets the dock-sim command line that runs it again. @p res may be NULL.
  * @return DOCK_OK, or the failing status with @p err set.
  */
-int dock_study_keep_run(const dock_study_draws *d, long i, const char *dir, dock_plant *pl, dock_run_result *res,
-                        char *cmd, size_t cmd_len, dock_error *err);
+int dock_study_keep_run(const dock_study_draws *d, long i, const char *dir, dock_plant *pl, dock_run_result *res, char *cmd,
+                        size_t cmd_len, dock_error *err);
 
 #ifdef __cplusplus
 }

@@ -40,9 +40,9 @@
 
 #define XCDR1 1
 
-static dock_params prm;       /* case F with F_c_max = 100 N, guided (thrust and guidance in force) */
+static dock_params prm; /* case F with F_c_max = 100 N, guided (thrust and guidance in force) */
 static dock_sample_limits lim;
-static dock_plant pl0;        /* the plant at its initial state: every step starts from a copy */
+static dock_plant pl0; /* the plant at its initial state: every step starts from a copy */
 static dock_impedance ctl0;
 static dock_guidance gd0;
 
@@ -68,6 +68,18 @@ static void write_seed(const char *path, const void *sample, const dds_topic_des
 }
 
 /* A valid sample of the topic, for the seed. */
+static void seed_fault(Docking_FaultReport *f)
+{
+  *f = (Docking_FaultReport){.docking_id = 1,
+                             .kind = Docking_COMMAND_LOST,
+                             .step = 5,
+                             .t = 5e-3,
+                             .component = Docking_IMPEDANCE,
+                             .reporter = Docking_PLANT,
+                             .active = true,
+                             .detect_ms = 6.0};
+}
+
 static void seed_sample(void *s)
 {
   static Docking_LatchEdge edges[2];
@@ -137,11 +149,7 @@ static void seed_sample(void *s)
       snprintf(p->detail, sizeof p->detail, "answering ProbeSensor with ActuatorCommand");
       break;
     }
-    case DOCK_T_FAULT_REPORT:
-      *(Docking_FaultReport *)s = (Docking_FaultReport){.docking_id = 1, .kind = Docking_COMMAND_LOST, .step = 5, .t = 5e-3,
-                                                         .component = Docking_IMPEDANCE, .reporter = Docking_PLANT, .active = true,
-                                                         .detect_ms = 6.0};
-      break;
+    case DOCK_T_FAULT_REPORT: seed_fault(s); break;
     case DOCK_T_COUNT: break;
   }
 }
@@ -237,7 +245,8 @@ static void handle(const void *sample)
       dock_impedance c = ctl0;
       dock_impedance_input x = {s->extension, s->extension_rate, s->F_ix};
       double issued, applied;
-      if (dock_impedance_step(&c, &x, &issued, &applied) != DOCK_OK) die("dock_impedance_step", "refused an accepted ProbeSensor");
+      if (dock_impedance_step(&c, &x, &issued, &applied) != DOCK_OK)
+        die("dock_impedance_step", "refused an accepted ProbeSensor");
       if (!isfinite(issued) || !isfinite(applied)) die("dock_impedance_step", "non-finite command from an accepted sample");
       break;
     }

@@ -42,11 +42,17 @@ static double e_I_peak_over_m2(double m1, double m3, double m4, double *m2_at)
   double fa = dock_design_e_I(m1, exp(a), m3, m4), fb = dock_design_e_I(m1, exp(b), m3, m4);
   for (int k = 0; k < 200 && hi - lo > 1e-12; k++) {
     if (fa < fb) {
-      lo = a; a = b; fa = fb;
-      b = lo + g * (hi - lo); fb = dock_design_e_I(m1, exp(b), m3, m4);
+      lo = a;
+      a = b;
+      fa = fb;
+      b = lo + g * (hi - lo);
+      fb = dock_design_e_I(m1, exp(b), m3, m4);
     } else {
-      hi = b; b = a; fb = fa;
-      a = hi - g * (hi - lo); fa = dock_design_e_I(m1, exp(a), m3, m4);
+      hi = b;
+      b = a;
+      fb = fa;
+      a = hi - g * (hi - lo);
+      fa = dock_design_e_I(m1, exp(a), m3, m4);
     }
   }
   double m = exp(0.5 * (lo + hi));
@@ -73,8 +79,8 @@ int dock_design_m2_for_e_I(double m1, double m3, double m4, double e_I_wanted, d
   if (m2 == NULL) return dock_fail(err, DOCK_ERR_BAD_PARAM, "m2_for_e_I: no output given");
   *m2 = NAN;
   if (!(m1 > 0) || !(m3 > 0) || !(m4 > 0) || !isfinite(m1) || !isfinite(m3) || !isfinite(m4))
-    return dock_fail(err, DOCK_ERR_BAD_PARAM, "m2_for_e_I: masses m1 = %g, m3 = %g, m4 = %g kg must be positive and finite",
-                     m1, m3, m4);
+    return dock_fail(err, DOCK_ERR_BAD_PARAM, "m2_for_e_I: masses m1 = %g, m3 = %g, m4 = %g kg must be positive and finite", m1,
+                     m3, m4);
   if (!(e_I_wanted > 0) || !(e_I_wanted < 1))
     return dock_fail(err, DOCK_ERR_BAD_PARAM, "m2_for_e_I: e_I_wanted = %g must be in (0, 1)", e_I_wanted);
 
@@ -95,9 +101,12 @@ int dock_design_m2_for_e_I(double m1, double m3, double m4, double e_I_wanted, d
       double r1 = (q != 0) ? q / A : NAN;
       double r2 = (q != 0) ? C / q : NAN;
       bool p1 = r1 > 0 && isfinite(r1), p2 = r2 > 0 && isfinite(r2);
-      if (p1 && p2) root = fmin(r1, r2);
-      else if (p1) root = r1;
-      else if (p2) root = r2;
+      if (p1 && p2)
+        root = fmin(r1, r2);
+      else if (p1)
+        root = r1;
+      else if (p2)
+        root = r2;
     }
   }
   if (!(root > 0) || !isfinite(root)) {
@@ -157,14 +166,13 @@ int dock_design_compute(const dock_params *prm, dock_design *d, dock_error *err)
   r.omega_cl = sqrt(r.k_f / r.m_f);
   r.t_settle = settling_constant_2pct() / r.omega_cl;
 
-  if (dock_design_m2_for_e_I(prm->m1, prm->m3, prm->m4, prm->e_I_wanted, &r.m2_for_e_I, NULL) != DOCK_OK)
-    r.m2_for_e_I = NAN;
+  if (dock_design_m2_for_e_I(prm->m1, prm->m3, prm->m4, prm->e_I_wanted, &r.m2_for_e_I, NULL) != DOCK_OK) r.m2_for_e_I = NAN;
 
   r.req1_ok = r.e_I < 0.5;
   r.req2_ok = r.U_planned >= U_required;
 
-  bool finite = isfinite(r.e_I) && isfinite(r.t_imp) && isfinite(r.U_min) && isfinite(r.U_min_anchored) &&
-                isfinite(r.k_p) && isfinite(r.k_d) && isfinite(r.t_settle);
+  bool finite = isfinite(r.e_I) && isfinite(r.t_imp) && isfinite(r.U_min) && isfinite(r.U_min_anchored) && isfinite(r.k_p) &&
+                isfinite(r.k_d) && isfinite(r.t_settle);
   if (!finite)
     return dock_fail(err, DOCK_ERR_NUMERIC, "dock_design_compute: a design quantity is not finite (check the masses and gains)");
   *d = r;

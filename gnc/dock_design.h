@@ -18,26 +18,26 @@ extern "C" {
 #endif
 
 typedef struct dock_design {
-  double mu_i;            /**< [kg] m2 m3 / (m2 + m3), eq. 11 */
-  double mu_c;            /**< [kg] m1 m2 / (m1 + m2), eq. 5 */
-  double mu_t;            /**< [kg] m3 m4 / (m3 + m4), eq. 27 */
-  double m_c, m_t;        /**< [kg] Chaser and Target parent masses */
-  double m_i_ef;          /**< [kg] m_c m_t / (m_c + m_t), eq. 20 */
-  double e_I;             /**< [-] mu_i / m_i_ef, eq. 23 */
-  double U_post_ratio;    /**< [-] U+/U- = 1 - (1 + e*) e_I, eq. 21-22 */
-  double t_imp;           /**< [s] pi sqrt(mu_i / K_i), eq. 10 */
-  double K_i;             /**< [N/m] contact stiffness in force */
-  double U_min;           /**< [m/s] eq. 28 as printed (sqrt(k_ty / mu_t)) */
-  double U_min_anchored;  /**< [m/s] eq. 28 with the pawl anchored to the base (sqrt(k_ty / m3)) */
-  double U_cmd;           /**< [m/s] max(U_min, U_min_anchored) * U_margin */
-  double U_planned;       /**< [m/s] the approach velocity the run will use: U if given, else U_cmd */
-  double m_f, k_f, b_f;   /**< [kg], [N/m], [N s/m] impedance filter, b_f by eq. 29 unless given */
-  double k_p, k_d;        /**< [N/m], [N s/m] controller gains, eq. 7 */
-  double omega_cl;        /**< [rad/s] sqrt(k_f / m_f) */
-  double t_settle;        /**< [s] 2 % settling time of the critically damped loop, 5.83 / omega_cl */
-  double m2_for_e_I;      /**< [kg] probe mass giving e_I = e_I_wanted (inverse of eq. 23); NAN if none */
-  bool req1_ok;           /**< e_I < 1/2: the Chaser goes on after impact 1 */
-  bool req2_ok;           /**< planned velocity >= max(U_min, U_min_anchored) */
+  double mu_i;           /**< [kg] m2 m3 / (m2 + m3), eq. 11 */
+  double mu_c;           /**< [kg] m1 m2 / (m1 + m2), eq. 5 */
+  double mu_t;           /**< [kg] m3 m4 / (m3 + m4), eq. 27 */
+  double m_c, m_t;       /**< [kg] Chaser and Target parent masses */
+  double m_i_ef;         /**< [kg] m_c m_t / (m_c + m_t), eq. 20 */
+  double e_I;            /**< [-] mu_i / m_i_ef, eq. 23 */
+  double U_post_ratio;   /**< [-] U+/U- = 1 - (1 + e*) e_I, eq. 21-22 */
+  double t_imp;          /**< [s] pi sqrt(mu_i / K_i), eq. 10 */
+  double K_i;            /**< [N/m] contact stiffness in force */
+  double U_min;          /**< [m/s] eq. 28 as printed (sqrt(k_ty / mu_t)) */
+  double U_min_anchored; /**< [m/s] eq. 28 with the pawl anchored to the base (sqrt(k_ty / m3)) */
+  double U_cmd;          /**< [m/s] max(U_min, U_min_anchored) * U_margin */
+  double U_planned;      /**< [m/s] the approach velocity the run will use: U if given, else U_cmd */
+  double m_f, k_f, b_f;  /**< [kg], [N/m], [N s/m] impedance filter, b_f by eq. 29 unless given */
+  double k_p, k_d;       /**< [N/m], [N s/m] controller gains, eq. 7 */
+  double omega_cl;       /**< [rad/s] sqrt(k_f / m_f) */
+  double t_settle;       /**< [s] 2 % settling time of the critically damped loop, 5.83 / omega_cl */
+  double m2_for_e_I;     /**< [kg] probe mass giving e_I = e_I_wanted (inverse of eq. 23); NAN if none */
+  bool req1_ok;          /**< e_I < 1/2: the Chaser goes on after impact 1 */
+  bool req2_ok;          /**< planned velocity >= max(U_min, U_min_anchored) */
 } dock_design;
 
 /** Compute every design quantity of @p prm (finalized). */

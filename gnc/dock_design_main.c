@@ -25,10 +25,10 @@
 /* What the flags give; the search's are copied into a refine_report after the parse. */
 typedef struct design_flags {
   bool json, strict, refine;
-  double robust;           /* [-] --robust P (0: not given) */
-  long long runs, seed;    /* [-] --runs N, --seed S */
-  int threads;             /* [-] --threads N */
-  refine_report *rr;       /* --disperse SPEC goes straight into it */
+  double robust;        /* [-] --robust P (0: not given) */
+  long long runs, seed; /* [-] --runs N, --seed S */
+  int threads;          /* [-] --threads N */
+  refine_report *rr;    /* --disperse SPEC goes straight into it */
 } design_flags;
 
 static int add_dispersion(const char *value, void *dest, char *why, size_t len)
@@ -50,22 +50,55 @@ static int add_dispersion(const char *value, void *dest, char *why, size_t len)
 #define DF(field) .offset = offsetof(design_flags, field)
 static const dock_opt design_flag_opts[] = {
     {.name = "json", .kind = DOCK_OPT_FLAG, DF(json), .help = "print one JSON object instead of the table"},
-    {.name = "strict", .kind = DOCK_OPT_FLAG, DF(strict),
+    {.name = "strict",
+     .kind = DOCK_OPT_FLAG,
+     DF(strict),
      .help = "exit 1 if a requirement or a limit fails (default: report only, exit 0)"},
-    {.name = "refine", .kind = DOCK_OPT_FLAG, DF(refine),
+    {.name = "refine",
+     .kind = DOCK_OPT_FLAG,
+     DF(refine),
      .help = "find by simulation the lowest velocity that latches at impact 1 and plan\n"
              "U_cmd = that x U_margin (docs/explore.md: scan 0.1..4 x eq. 28, then bisection)"},
-    {.name = "robust", .kind = DOCK_OPT_REAL, .arg = "P", DF(robust), .min = 0, .max = 1, .flags = DOCK_OPT_MIN_OPEN,
+    {.name = "robust",
+     .kind = DOCK_OPT_REAL,
+     .arg = "P",
+     DF(robust),
+     .min = 0,
+     .max = 1,
+     .flags = DOCK_OPT_MIN_OPEN,
      .what = "a probability",
      .help = "the lowest velocity whose first-impact latch probability is >= P under\n"
              "--disperse, --runs, --seed, --threads; U_cmd = that x U_margin"},
-    {.name = "disperse", .kind = DOCK_OPT_CALL, .arg = "SPEC", DF(rr), .check = add_dispersion, .flags = DOCK_OPT_REPEAT,
+    {.name = "disperse",
+     .kind = DOCK_OPT_CALL,
+     .arg = "SPEC",
+     DF(rr),
+     .check = add_dispersion,
+     .flags = DOCK_OPT_REPEAT,
      .help = "with --robust: NAME=10%|NAME=0.01|NAME=normal:5% (repeatable)"},
-    {.name = "runs", .kind = DOCK_OPT_LLONG, .arg = "N", DF(runs), .min = 1, .max = 1e8, .what = "a whole number",
+    {.name = "runs",
+     .kind = DOCK_OPT_LLONG,
+     .arg = "N",
+     DF(runs),
+     .min = 1,
+     .max = 1e8,
+     .what = "a whole number",
      .help = "with --robust: Monte Carlo runs per velocity (default 200)"},
-    {.name = "seed", .kind = DOCK_OPT_LLONG, .arg = "S", DF(seed), .min = 0, .max = 2147483647.0, .what = "a whole number",
+    {.name = "seed",
+     .kind = DOCK_OPT_LLONG,
+     .arg = "S",
+     DF(seed),
+     .min = 0,
+     .max = 2147483647.0,
+     .what = "a whole number",
      .help = "with --robust: the random seed (default 1)"},
-    {.name = "threads", .kind = DOCK_OPT_INT, .arg = "N", DF(threads), .min = 1, .max = 1024, .what = "a whole number",
+    {.name = "threads",
+     .kind = DOCK_OPT_INT,
+     .arg = "N",
+     DF(threads),
+     .min = 1,
+     .max = 1024,
+     .what = "a whole number",
      .help = "with --robust: worker threads (default: all cores)"},
     {0}};
 

@@ -36,16 +36,16 @@ static int add_refine_json(cJSON *root, const refine_report *rr)
   if (o == NULL) return -1;
   const dock_refine_result *r = &rr->r;
   bool ok = cJSON_AddStringToObject(o, "method", rr->robust ? "robust" : "refine") != NULL &&
-            cJSON_AddBoolToObject(o, "found", r->found) != NULL && cJSON_AddBoolToObject(o, "at_scan_floor", r->at_floor) != NULL &&
-            add_number(o, "U_first_latch", r->U_first) && add_number(o, "U_below", r->U_below) &&
-            add_number(o, "U_cmd", r->U_cmd) && add_number(o, "U_min_required", r->U_req) &&
-            add_number(o, "simulations", (double)r->runs) && add_number(o, "failed_runs", (double)r->errors);
+            cJSON_AddBoolToObject(o, "found", r->found) != NULL &&
+            cJSON_AddBoolToObject(o, "at_scan_floor", r->at_floor) != NULL && add_number(o, "U_first_latch", r->U_first) &&
+            add_number(o, "U_below", r->U_below) && add_number(o, "U_cmd", r->U_cmd) &&
+            add_number(o, "U_min_required", r->U_req) && add_number(o, "simulations", (double)r->runs) &&
+            add_number(o, "failed_runs", (double)r->errors);
   if (ok && rr->robust) {
     bool any = dock_dispersions_any(rr->disp, rr->o.n_disp);
     ok = add_number(o, "P_wanted", rr->o.P) && add_number(o, "P_at_U_first", r->P_first) &&
          add_number(o, "P_at_U_below", r->P_below) && add_number(o, "runs_per_velocity", (double)rr->o.runs) &&
-         add_number(o, "seed", (double)rr->o.seed) &&
-         add_number(o, "draws_seed", (double)dock_robust_draws_seed(rr->o.seed)) &&
+         add_number(o, "seed", (double)rr->o.seed) && add_number(o, "draws_seed", (double)dock_robust_draws_seed(rr->o.seed)) &&
          cJSON_AddBoolToObject(o, "dispersed", any) != NULL;
     cJSON *a = ok ? cJSON_AddArrayToObject(o, "dispersions") : NULL;
     ok = a != NULL;
@@ -64,8 +64,10 @@ static bool add_req3_json(cJSON *reqs, const dock_design *d, const refine_report
   cJSON *r3 = cJSON_AddObjectToObject(reqs, "first_impact_latch_at_U_planned");
   bool ok = r3 != NULL && cJSON_AddBoolToObject(r3, "ok", pc->req3_ok) && add_number(r3, "U_planned", d->U_planned) &&
             add_number(r3, "U_first_latch", rr->r.U_first);
-  if (ok && rr->robust) ok = add_number(r3, "P", pc->P_at_U_planned) && add_number(r3, "P_wanted", rr->o.P);
-  else if (ok) ok = cJSON_AddStringToObject(r3, "verdict", pc->simulated ? dock_latch_verdict_name(pc->verdict) : "not simulated");
+  if (ok && rr->robust)
+    ok = add_number(r3, "P", pc->P_at_U_planned) && add_number(r3, "P_wanted", rr->o.P);
+  else if (ok)
+    ok = cJSON_AddStringToObject(r3, "verdict", pc->simulated ? dock_latch_verdict_name(pc->verdict) : "not simulated");
   return ok;
 }
 
@@ -73,21 +75,41 @@ int design_print_json(const dock_params *prm, const dock_design *d, const refine
 {
   cJSON *root = cJSON_CreateObject();
   bool ok = root != NULL;
-  const struct { const char *key; double v; } q[] = {
-    {"mu_i", d->mu_i}, {"mu_c", d->mu_c}, {"mu_t", d->mu_t}, {"m_c", d->m_c}, {"m_t", d->m_t},
-    {"m_i_ef", d->m_i_ef}, {"e_I", d->e_I}, {"e_star", prm->e_star}, {"U_post_ratio", d->U_post_ratio},
-    {"K_i", d->K_i}, {"t_imp", d->t_imp}, {"U_min", d->U_min}, {"U_min_anchored", d->U_min_anchored},
-    {"U_margin", prm->U_margin}, {"U_cmd", d->U_cmd}, {"U_planned", d->U_planned},
-    {"m_f", d->m_f}, {"k_f", d->k_f}, {"b_f", d->b_f}, {"k_p", d->k_p}, {"k_d", d->k_d},
-    {"omega_cl", d->omega_cl}, {"t_settle", d->t_settle}, {"e_I_wanted", prm->e_I_wanted},
-    {"m2_for_e_I", d->m2_for_e_I},
+  const struct {
+    const char *key;
+    double v;
+  } q[] = {
+      {"mu_i", d->mu_i},
+      {"mu_c", d->mu_c},
+      {"mu_t", d->mu_t},
+      {"m_c", d->m_c},
+      {"m_t", d->m_t},
+      {"m_i_ef", d->m_i_ef},
+      {"e_I", d->e_I},
+      {"e_star", prm->e_star},
+      {"U_post_ratio", d->U_post_ratio},
+      {"K_i", d->K_i},
+      {"t_imp", d->t_imp},
+      {"U_min", d->U_min},
+      {"U_min_anchored", d->U_min_anchored},
+      {"U_margin", prm->U_margin},
+      {"U_cmd", d->U_cmd},
+      {"U_planned", d->U_planned},
+      {"m_f", d->m_f},
+      {"k_f", d->k_f},
+      {"b_f", d->b_f},
+      {"k_p", d->k_p},
+      {"k_d", d->k_d},
+      {"omega_cl", d->omega_cl},
+      {"t_settle", d->t_settle},
+      {"e_I_wanted", prm->e_I_wanted},
+      {"m2_for_e_I", d->m2_for_e_I},
   };
   for (size_t i = 0; ok && i < sizeof q / sizeof q[0]; i++) ok = add_number(root, q[i].key, q[i].v);
   const char *source = prm->given[DOCK_DP_U] ? "given" : rr->asked && rr->r.found ? "refined U_cmd" : "U_cmd";
   if (ok) ok = cJSON_AddStringToObject(root, "U_source", source) != NULL;
   dock_error why;
-  if (ok && isnan(d->m2_for_e_I))
-    ok = cJSON_AddStringToObject(root, "m2_for_e_I_reason", m2_reason(prm, &why)) != NULL;
+  if (ok && isnan(d->m2_for_e_I)) ok = cJSON_AddStringToObject(root, "m2_for_e_I_reason", m2_reason(prm, &why)) != NULL;
 
   cJSON *reqs = ok ? cJSON_AddObjectToObject(root, "requirements") : NULL;
   cJSON *r1 = reqs ? cJSON_AddObjectToObject(reqs, "e_I_below_half") : NULL;
@@ -119,8 +141,10 @@ int design_print_json(const dock_params *prm, const dock_design *d, const refine
 static void row(const char *name, double v, const char *unit, const char *eq, const char *what)
 {
   char val[32];
-  if (isnan(v)) snprintf(val, sizeof val, "none");
-  else snprintf(val, sizeof val, "%.6g", v);
+  if (isnan(v))
+    snprintf(val, sizeof val, "none");
+  else
+    snprintf(val, sizeof val, "%.6g", v);
   printf("  %-15s %12s  %-7s %-10s %s\n", name, val, unit, eq, what);
 }
 
@@ -142,7 +166,9 @@ static void print_quantities(const dock_params *prm, const dock_design *d, const
   row("U_min_anchored", d->U_min_anchored, "m/s", "25 + 2", "pawl anchored to the base, sqrt(k_ty / m3)");
   row("U_cmd", d->U_cmd, "m/s", "-", "max(U_min, U_min_anchored) * U_margin");
   row("U_planned", d->U_planned, "m/s", "-",
-      prm->given[DOCK_DP_U] ? "U (given)" : rr->asked && rr->r.found ? "the search's U_cmd (U not given)" : "U_cmd (U not given)");
+      prm->given[DOCK_DP_U]      ? "U (given)"
+      : rr->asked && rr->r.found ? "the search's U_cmd (U not given)"
+                                 : "U_cmd (U not given)");
   row("m_f", d->m_f, "kg", "3", prm->given[DOCK_DP_m_f] ? "impedance mass (given)" : "impedance mass = m2");
   row("k_f", d->k_f, "N/m", "3", "impedance stiffness");
   row("b_f", d->b_f, "N s/m", "29", prm->given[DOCK_DP_b_f] ? "impedance damping (given)" : "2 sqrt(m_f k_f), critical");
@@ -161,8 +187,8 @@ static void print_refine(const refine_report *rr)
   const dock_refine_result *r = &rr->r;
   printf("\nSimulation-verified plan (%s)\n", rr->robust ? "--robust" : "--refine");
   if (rr->robust) {
-    printf("  first-impact latch probability >= %.6g over %ld dispersed runs per velocity (seed %llu)\n", rr->o.P,
-           rr->o.runs, (unsigned long long)rr->o.seed);
+    printf("  first-impact latch probability >= %.6g over %ld dispersed runs per velocity (seed %llu)\n", rr->o.P, rr->o.runs,
+           (unsigned long long)rr->o.seed);
     for (int i = 0; i < rr->o.n_disp; i++) {
       char t[96];
       dock_dispersion_format(&rr->disp[i], t, sizeof t);
@@ -176,12 +202,11 @@ static void print_refine(const refine_report *rr)
              (unsigned long long)dock_robust_draws_seed(rr->o.seed), (unsigned long long)rr->o.seed);
   }
   if (!r->found) {
-    printf("  no velocity in %.6g..%.6g m/s latches at impact 1%s: no plan\n", rr->o.scan_lo * r->U_req,
-           rr->o.scan_hi * r->U_req, rr->robust ? " often enough" : "");
+    printf("  no velocity in %.6g..%.6g m/s latches at impact 1%s: no plan\n", rr->o.scan_lo * r->U_req, rr->o.scan_hi * r->U_req,
+           rr->robust ? " often enough" : "");
   } else {
     printf("  U_first_latch   %12.6g  m/s  lowest velocity found that %s%s\n", r->U_first,
-           rr->robust ? "reaches P" : "latches at impact 1",
-           r->at_floor ? " (the lowest scanned: it may be lower)" : "");
+           rr->robust ? "reaches P" : "latches at impact 1", r->at_floor ? " (the lowest scanned: it may be lower)" : "");
     if (!r->at_floor) printf("  U_below         %12.6g  m/s  does not (bracket %.2g m/s)\n", r->U_below, r->U_first - r->U_below);
     if (rr->robust) printf("  P at U_first    %12.6g  -    (P at U_below %.6g)\n", r->P_first, r->P_below);
     printf("  U_cmd           %12.6g  m/s  U_first_latch x U_margin\n", r->U_cmd);
@@ -199,8 +224,8 @@ static void print_req3(const dock_design *d, const refine_report *rr, const plan
     printf("  3rd  first-impact latch FAILS  the search found no velocity that %s\n",
            rr->robust ? "reaches P" : "latches at impact 1");
   else if (rr->robust)
-    printf("  3rd  first-impact latch %s  P = %.6g at U_planned = %.6g m/s %s %.6g wanted\n", v, pc->P_at_U_planned,
-           d->U_planned, pc->req3_ok ? ">=" : "<", rr->o.P);
+    printf("  3rd  first-impact latch %s  P = %.6g at U_planned = %.6g m/s %s %.6g wanted\n", v, pc->P_at_U_planned, d->U_planned,
+           pc->req3_ok ? ">=" : "<", rr->o.P);
   else if (!pc->simulated)
     printf("  3rd  first-impact latch FAILS  not simulated at U_planned: %s\n", pc->why_not);
   else {
@@ -226,10 +251,12 @@ static void print_requirements(const dock_design *d, const refine_report *rr, co
   if (d->req2_ok)
     printf("  2nd  U >= U_min        OK     U_planned = %.6g m/s >= %.6g m/s\n", d->U_planned, U_req);
   else
-    printf("  2nd  U >= U_min        FAILS  U_planned = %.6g m/s < %.6g m/s: impact 1 cannot open the pawl\n",
-           d->U_planned, U_req);
-  if (rr->asked) print_req3(d, rr, pc);
-  else printf("  (eq. 28 is necessary, not sufficient: a first-impact latch also depends on k_t and k_f; --refine checks it)\n");
+    printf("  2nd  U >= U_min        FAILS  U_planned = %.6g m/s < %.6g m/s: impact 1 cannot open the pawl\n", d->U_planned,
+           U_req);
+  if (rr->asked)
+    print_req3(d, rr, pc);
+  else
+    printf("  (eq. 28 is necessary, not sufficient: a first-impact latch also depends on k_t and k_f; --refine checks it)\n");
 }
 
 static void print_limits(const dock_design *d, const refine_report *rr, const plan_check *pc)

@@ -23,14 +23,14 @@ typedef struct refine_report {
 /* The planned velocity checked by simulation: one run at U_planned for the user's limits and, when
  * a search was asked for, the search's own judge there (the 3rd requirement). */
 typedef struct plan_check {
-  bool simulated;              /* the run at U_planned was made */
-  char why_not[320];           /* why it was not (the simulator refused the scenario) */
-  dock_latch_verdict verdict;  /* of that run */
+  bool simulated;             /* the run at U_planned was made */
+  char why_not[320];          /* why it was not (the simulator refused the scenario) */
+  dock_latch_verdict verdict; /* of that run */
   int contacts;
   dock_limit lim[DOCK_N_LIMITS];
-  bool req3_ok;                /* --refine: that run latches at impact 1; --robust: P there >= P wanted */
-  double P_at_U_planned;       /* --robust: the first-impact latch fraction at U_planned (NaN otherwise) */
-  bool feasible;               /* every requirement and every limit */
+  bool req3_ok;          /* --refine: that run latches at impact 1; --robust: P there >= P wanted */
+  double P_at_U_planned; /* --robust: the first-impact latch fraction at U_planned (NaN otherwise) */
+  bool feasible;         /* every requirement and every limit */
 } plan_check;
 
 /* The table on stdout. */

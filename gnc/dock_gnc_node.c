@@ -26,15 +26,15 @@
 
 typedef struct gnc_node {
   dock_design d;
-  Docking_ScenarioParams scn;   /* the canonical scenario it publishes (8 kB of text: not on the stack) */
-  bool abort_approach;          /* a fault before contact: back away */
+  Docking_ScenarioParams scn; /* the canonical scenario it publishes (8 kB of text: not on the stack) */
+  bool abort_approach;        /* a fault before contact: back away */
   bool guided;
   dock_guidance gd;
   dock_guidance_mode mode_logged;
   bool have_nav, have_status;
-  Docking_RelNavSensor nav;     /* newest navigation sample */
-  Docking_LatchStatus status;   /* newest latch status */
-  int64_t thrust_step;          /* last step a thrust was commanded for */
+  Docking_RelNavSensor nav;   /* newest navigation sample */
+  Docking_LatchStatus status; /* newest latch status */
+  int64_t thrust_step;        /* last step a thrust was commanded for */
   int verdict_logged;
 } gnc_node;
 
@@ -77,7 +77,9 @@ static int publish_scenario(gnc_node *g, dock_exec *x)
     return rc;
   dock_exec_log(x, "scenario %016llx published; plan: e_I = %.4g, U_cmd = %.6g m/s, U = %.17g m/s (%s)",
                 (unsigned long long)dock_exec_scenario_hash(x), g->d.e_I, g->d.U_cmd, g->d.U_planned,
-                dock_exec_params(x)->given[DOCK_DP_U] ? "scenario" : refined ? "planner, refined by simulation" : "planner");
+                dock_exec_params(x)->given[DOCK_DP_U] ? "scenario"
+                : refined                             ? "planner, refined by simulation"
+                                                      : "planner");
   return DOCK_OK;
 }
 
@@ -130,16 +132,16 @@ static int on_fault(void *self, dock_exec *x, const void *sample, const dock_err
     /* lockstep: no period runs without its command, so simulated time stands still while the
      * controller is gone; there is nothing to abort from (a restarted one resumes the run) */
     dock_exec_log_at(x, DOCK_LOG_WARNING, "fault %s at step %lld in lockstep: the plant waits for its answer; no abort",
-                  dock_fault_kind_name(f->kind), (long long)f->step);
+                     dock_fault_kind_name(f->kind), (long long)f->step);
   } else if (contact) {
-    dock_exec_log_at(x, DOCK_LOG_WARNING, "fault %s at step %lld after contact began: no abort (%s)", dock_fault_kind_name(f->kind),
-                  (long long)f->step, g->guided ? "guidance goes on" : "coast approach");
+    dock_exec_log_at(x, DOCK_LOG_WARNING, "fault %s at step %lld after contact began: no abort (%s)",
+                     dock_fault_kind_name(f->kind), (long long)f->step, g->guided ? "guidance goes on" : "coast approach");
   } else if (!g->abort_approach) {
     g->abort_approach = true;
-    dock_exec_log_at(x, DOCK_LOG_WARNING, "ABORT at step %lld: %s before contact; %s", (long long)(g->have_nav ? g->nav.step : f->step),
-                  dock_fault_kind_name(f->kind),
-                  g->guided ? "guidance backs away (thrust away from the Target), then keeps station"
-                            : "coast approach: no thrust to command, the Chaser drifts on with the probe unpowered");
+    dock_exec_log_at(x, DOCK_LOG_WARNING, "ABORT at step %lld: %s before contact; %s",
+                     (long long)(g->have_nav ? g->nav.step : f->step), dock_fault_kind_name(f->kind),
+                     g->guided ? "guidance backs away (thrust away from the Target), then keeps station"
+                               : "coast approach: no thrust to command, the Chaser drifts on with the probe unpowered");
   }
   return DOCK_OK;
 }
@@ -153,7 +155,8 @@ static int command_thrust(gnc_node *g, dock_exec *x)
   dock_latch_summary seen;
   memset(&seen, 0, sizeof seen);
   dock_conv_summary_from_status(&g->status, &seen);
-  dock_guidance_input in = {g->nav.gap, g->nav.u_rel, dock_guidance_latch_from_summary(seen.latched, seen.has_u_rel_post, seen.U_rel_post_first)};
+  dock_guidance_input in = {g->nav.gap, g->nav.u_rel,
+                            dock_guidance_latch_from_summary(seen.latched, seen.has_u_rel_post, seen.U_rel_post_first)};
   if (g->abort_approach && in.latch == DOCK_GUIDANCE_LATCH_PENDING) in.latch = DOCK_GUIDANCE_LATCH_FAILED; /* back away */
   double F_thr = 0.0;
   if (dock_guidance_step(&g->gd, &in, &F_thr) != DOCK_OK) {
@@ -225,12 +228,12 @@ static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)
 }
 
 const dock_component dock_gnc_component = {
-  .name = "dock-gnc",
-  .id = Docking_GNC,
-  .summary = "The approach planner on DDS: publishes ScenarioParams and ApproachPlan, reads RelNavSensor and LatchStatus.",
-  .size = sizeof(gnc_node),
-  .owns_scenario = true,
-  .configure = configure,
-  .step = step,
-  .finish = finish,
+    .name = "dock-gnc",
+    .id = Docking_GNC,
+    .summary = "The approach planner on DDS: publishes ScenarioParams and ApproachPlan, reads RelNavSensor and LatchStatus.",
+    .size = sizeof(gnc_node),
+    .owns_scenario = true,
+    .configure = configure,
+    .step = step,
+    .finish = finish,
 };

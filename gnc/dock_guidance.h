@@ -49,8 +49,8 @@ typedef struct dock_guidance_config {
 } dock_guidance_config;
 
 typedef struct dock_guidance_input {
-  double gap;           /**< [m] x3 - x2, relative navigation */
-  double u_rel;         /**< [m/s] Chaser minus Target CoM velocity, relative navigation */
+  double gap;   /**< [m] x3 - x2, relative navigation */
+  double u_rel; /**< [m/s] Chaser minus Target CoM velocity, relative navigation */
   dock_guidance_latch_state latch;
 } dock_guidance_input;
 

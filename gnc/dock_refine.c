@@ -66,8 +66,7 @@ int dock_refine_latches_first(const dock_params *prm, const dock_params *design,
 }
 
 /* --refine: one run latches at impact 1; a run the core refuses mid-way is no latch, counted. */
-static int first_latch_judge(void *ctx, const dock_params *p, bool *pass, double *P, long *runs, long *errors,
-                             dock_error *err)
+static int first_latch_judge(void *ctx, const dock_params *p, bool *pass, double *P, long *runs, long *errors, dock_error *err)
 {
   (void)P;
   (*runs)++;
@@ -156,8 +155,8 @@ int dock_refine_plan(const dock_params *prm, double *U, bool *refined, dock_erro
   if (rc != DOCK_OK) return rc;
   if (!r.found)
     return dock_fail(err, DOCK_ERR_NUMERIC,
-                     "plan = refine: no first-impact latch between %g and %g x U_req = %.6g m/s; give U instead",
-                     o.scan_lo, o.scan_hi, r.U_req);
+                     "plan = refine: no first-impact latch between %g and %g x U_req = %.6g m/s; give U instead", o.scan_lo,
+                     o.scan_hi, r.U_req);
   *U = r.U_cmd;
   *refined = true;
   return DOCK_OK;

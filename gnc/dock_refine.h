@@ -37,10 +37,10 @@ typedef struct dock_refine_opts {
   /* --robust only */
   const struct dock_dispersion *disp;
   int n_disp;
-  long runs;               /**< [-] Monte Carlo runs per velocity (default 200) */
+  long runs; /**< [-] Monte Carlo runs per velocity (default 200) */
   uint64_t seed;
-  double P;                /**< [-] wanted first-impact latch probability, (0, 1] */
-  int threads;             /**< [-] worker threads for --robust (default 1) */
+  double P;    /**< [-] wanted first-impact latch probability, (0, 1] */
+  int threads; /**< [-] worker threads for --robust (default 1) */
 } dock_refine_opts;
 
 /** Defaults listed above. */

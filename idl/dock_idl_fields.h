@@ -10,7 +10,11 @@
 #include <stddef.h>
 
 typedef enum dock_field_kind {
-  DOCK_F_U32, DOCK_F_I32, DOCK_F_I64, DOCK_F_U64, DOCK_F_F64,
+  DOCK_F_U32,
+  DOCK_F_I32,
+  DOCK_F_I64,
+  DOCK_F_U64,
+  DOCK_F_F64,
   DOCK_F_BOOL,   /**< C bool, one byte */
   DOCK_F_ENUM,   /**< a C enum (int) */
   DOCK_F_STRING, /**< a bounded string: char[N + 1] in the struct */
@@ -20,7 +24,7 @@ typedef enum dock_field_kind {
 typedef struct dock_idl_struct dock_idl_struct;
 
 typedef struct dock_idl_field {
-  const char *name;            /**< the member's name */
+  const char *name; /**< the member's name */
   dock_field_kind kind;
   size_t offset, size;         /**< [bytes] in the C struct */
   int count;                   /**< [-] array length (1: a scalar); a sequence's bound */
@@ -30,8 +34,8 @@ typedef struct dock_idl_field {
 } dock_idl_field;
 
 struct dock_idl_struct {
-  const char *type_name;       /**< "Docking::PlantTruth", as the QoS table's type_name */
-  size_t size;                 /**< [bytes] sizeof the C struct */
+  const char *type_name; /**< "Docking::PlantTruth", as the QoS table's type_name */
+  size_t size;           /**< [bytes] sizeof the C struct */
   int n_fields;
   const dock_idl_field *fields;
 };

@@ -4,10 +4,7 @@
 #include <math.h>
 #include <string.h>
 
-void dock_loads_init(dock_loads *l)
-{
-  memset(l, 0, sizeof *l);
-}
+void dock_loads_init(dock_loads *l) { memset(l, 0, sizeof *l); }
 
 void dock_loads_add(dock_loads *l, const dock_row *row, double l_t)
 {

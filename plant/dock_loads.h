@@ -18,15 +18,15 @@ extern "C" {
 #endif
 
 typedef struct dock_loads {
-  bool any;               /**< [-] a row was added */
-  double F_contact_peak;  /**< [N] largest contact force F_ix before the capture (the impacts) */
-  double F_link_peak;     /**< [N] largest |F_ix| of the capture link, once captured (0 if never) */
-  double F_c_peak;        /**< [N] largest |F_c| the controller issued */
-  double stroke_min;      /**< [m] smallest arm stroke x2 - x1 */
-  double stroke_max;      /**< [m] largest arm stroke x2 - x1 */
-  double link_defl_min;   /**< [m] smallest drogue-link deflection x4 - x3 - l_t (< 0: compressed) */
-  double link_defl_max;   /**< [m] largest drogue-link deflection */
-  double y3_min;          /**< [m] lowest pawl position (its rest is -r2y) */
+  bool any;              /**< [-] a row was added */
+  double F_contact_peak; /**< [N] largest contact force F_ix before the capture (the impacts) */
+  double F_link_peak;    /**< [N] largest |F_ix| of the capture link, once captured (0 if never) */
+  double F_c_peak;       /**< [N] largest |F_c| the controller issued */
+  double stroke_min;     /**< [m] smallest arm stroke x2 - x1 */
+  double stroke_max;     /**< [m] largest arm stroke x2 - x1 */
+  double link_defl_min;  /**< [m] smallest drogue-link deflection x4 - x3 - l_t (< 0: compressed) */
+  double link_defl_max;  /**< [m] largest drogue-link deflection */
+  double y3_min;         /**< [m] lowest pawl position (its rest is -r2y) */
 } dock_loads;
 
 void dock_loads_init(dock_loads *l);

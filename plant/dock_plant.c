@@ -22,8 +22,8 @@ typedef struct watch {
 
 const char *dock_plant_event_name(dock_plant_event_kind kind)
 {
-  static const char *const names[DOCK_PLANT_EV_KIND_COUNT] = {
-      "CONTACT_BEGIN", "CONTACT_END", "FORCE_ZERO", "FORCE_RESUME", "CAPTURE", "MODEL_LIMIT", "P_MAX", "Y3_MAX"};
+  static const char *const names[DOCK_PLANT_EV_KIND_COUNT] = {"CONTACT_BEGIN", "CONTACT_END", "FORCE_ZERO", "FORCE_RESUME",
+                                                              "CAPTURE",       "MODEL_LIMIT", "P_MAX",      "Y3_MAX"};
   return (kind >= 0 && kind < DOCK_PLANT_EV_KIND_COUNT) ? names[kind] : "UNKNOWN";
 }
 
@@ -37,8 +37,14 @@ typedef struct mech {
 static void add_link(mech *s, int a, int b, double k, double c)
 {
   /* force k (q_a - q_b) + c (q_a' - q_b') pushing a back and b forward */
-  s->K[a][a] += k; s->K[a][b] -= k; s->K[b][a] -= k; s->K[b][b] += k;
-  s->C[a][a] += c; s->C[a][b] -= c; s->C[b][a] -= c; s->C[b][b] += c;
+  s->K[a][a] += k;
+  s->K[a][b] -= k;
+  s->K[b][a] -= k;
+  s->K[b][b] += k;
+  s->C[a][a] += c;
+  s->C[a][b] -= c;
+  s->C[b][a] -= c;
+  s->C[b][b] += c;
 }
 
 static bool phase_is_hc(const dock_plant *pl, dock_plant_phase ph)
@@ -50,7 +56,9 @@ static void assemble(const dock_plant *pl, const dock_params *prm, dock_plant_ph
 {
   memset(s, 0, sizeof *s);
   /* actuator: + on the probe, - on the base; thrust on the base */
-  s->G[0][0] = -1.0; s->G[1][0] = 1.0; s->G[0][1] = 1.0;
+  s->G[0][0] = -1.0;
+  s->G[1][0] = 1.0;
+  s->G[0][1] = 1.0;
   /* drogue link F_t = k_t (l_t - (x4 - x3)) + b_t (v3 - v4): - on 3, + on 4 */
   add_link(s, 2, 3, prm->k_t, prm->b_t);
   s->f0[2] -= prm->k_t * prm->l_t;
@@ -62,8 +70,10 @@ static void assemble(const dock_plant *pl, const dock_params *prm, dock_plant_ph
   if (ph == DOCK_PLANT_PHASE_CONTACT && !phase_is_hc(pl, ph)) {
     add_link(s, 1, 2, pl->K_i, pl->B_i);
     /* F_iy = tan(theta) F_ix acts on the pawl only (the cone's reaction is not modelled) */
-    s->K[4][1] -= pl->tan_theta * pl->K_i; s->K[4][2] += pl->tan_theta * pl->K_i;
-    s->C[4][1] -= pl->tan_theta * pl->B_i; s->C[4][2] += pl->tan_theta * pl->B_i;
+    s->K[4][1] -= pl->tan_theta * pl->K_i;
+    s->K[4][2] += pl->tan_theta * pl->K_i;
+    s->C[4][1] -= pl->tan_theta * pl->B_i;
+    s->C[4][2] += pl->tan_theta * pl->B_i;
   } else if (ph == DOCK_PLANT_PHASE_CAPTURED) {
     add_link(s, 1, 2, pl->K_i, pl->B_link);
   }
@@ -90,7 +100,7 @@ static void build_phase(dock_plant *pl, const dock_params *prm, dock_plant_phase
 {
   mech s;
   assemble(pl, prm, ph, &s);
-  double (*M)[DOCK_PLANT_NZ] = pl->M[ph];
+  double(*M)[DOCK_PLANT_NZ] = pl->M[ph];
   memset(M, 0, sizeof pl->M[ph]);
   for (int i = 0; i < 5; i++) {
     M[2 * i][2 * i + 1] = 1.0;
@@ -128,16 +138,23 @@ static void build_phase(dock_plant *pl, const dock_params *prm, dock_plant_phase
 
 int dock_plant_init(dock_plant *pl, const dock_params *prm, dock_error *err)
 {
-  if (prm == NULL || !prm->finalized)
-    return dock_fail(err, DOCK_ERR_BAD_PARAM, "dock_plant_init: parameters not finalized");
+  if (prm == NULL || !prm->finalized) return dock_fail(err, DOCK_ERR_BAD_PARAM, "dock_plant_init: parameters not finalized");
   memset(pl, 0, sizeof *pl);
-  pl->m[0] = prm->m1; pl->m[1] = prm->m2; pl->m[2] = prm->m3; pl->m[3] = prm->m4; pl->m[4] = prm->m3;
+  pl->m[0] = prm->m1;
+  pl->m[1] = prm->m2;
+  pl->m[2] = prm->m3;
+  pl->m[3] = prm->m4;
+  pl->m[4] = prm->m3;
   double mu_i = dock_mu_i(prm);
   pl->K_i = prm->K_i;
   pl->B_i = (prm->contact == DOCK_CONTACT_KV) ? dock_contact_damping(prm) : 0.0;
   pl->B_link = 2.0 * sqrt(prm->K_i * mu_i);
   pl->tan_theta = tan(prm->theta_deg * M_PI / 180.0);
-  pl->r2y = prm->r2y; pl->r3x = prm->r3x; pl->l_t = prm->l_t; pl->k_t = prm->k_t; pl->L0 = prm->L0;
+  pl->r2y = prm->r2y;
+  pl->r3x = prm->r3x;
+  pl->l_t = prm->l_t;
+  pl->k_t = prm->k_t;
+  pl->L0 = prm->L0;
   pl->k_ty = prm->k_ty;
   pl->hc_n = prm->hc_exponent;
   pl->e_star = prm->e_star;
@@ -212,7 +229,7 @@ static double hc_force(const dock_plant *pl, double p, double dp)
 }
 
 void dock_plant_contact_force_at(const dock_plant *pl, dock_plant_phase phase, const double x[DOCK_PLANT_NX], double *F_ix,
-                            double *F_iy)
+                                 double *F_iy)
 {
   double p = x[DOCK_PX2] - x[DOCK_PX3], dp = x[DOCK_PV2] - x[DOCK_PV3];
   double fx = 0.0, fy = 0.0;
@@ -221,11 +238,8 @@ void dock_plant_contact_force_at(const dock_plant *pl, dock_plant_phase phase, c
       fx = phase_is_hc(pl, phase) ? hc_force(pl, p, dp) : fmax(0.0, pl->K_i * p + pl->B_i * dp);
       fy = pl->tan_theta * fx;
       break;
-    case DOCK_PLANT_PHASE_CAPTURED:
-      fx = pl->K_i * p + pl->B_link * dp;
-      break;
-    default:
-      break;
+    case DOCK_PLANT_PHASE_CAPTURED: fx = pl->K_i * p + pl->B_link * dp; break;
+    default: break;
   }
   *F_ix = fx;
   *F_iy = fy;
@@ -270,7 +284,8 @@ static void rk4(const dock_plant *pl, dock_plant_phase ph, const double z0[DOCK_
 }
 
 /* State after tau inside one segment of phase ph. */
-static void propagate(const dock_plant *pl, dock_plant_phase ph, const double z0[DOCK_PLANT_NZ], double tau, double z[DOCK_PLANT_NZ])
+static void propagate(const dock_plant *pl, dock_plant_phase ph, const double z0[DOCK_PLANT_NZ], double tau,
+                      double z[DOCK_PLANT_NZ])
 {
   if (phase_is_hc(pl, ph))
     rk4(pl, ph, z0, tau, z);
@@ -318,7 +333,8 @@ static double qdot(const dock_plant *pl, dock_plant_phase ph, quantity q, const 
 {
   double zd[DOCK_PLANT_NZ];
   switch (q) {
-    case Q_P: case Q_PLIM: return z[DOCK_PV2] - z[DOCK_PV3];
+    case Q_P:
+    case Q_PLIM: return z[DOCK_PV2] - z[DOCK_PV3];
     case Q_Y3: return z[DOCK_PVY3];
     default: break;
   }
@@ -365,7 +381,8 @@ static const watch report_watches[] = {{Q_DP, -1, DOCK_PLANT_EV_P_MAX}, {Q_VY3, 
 static quantity derivative_quantity(quantity q)
 {
   switch (q) {
-    case Q_P: case Q_PLIM: return Q_DP;
+    case Q_P:
+    case Q_PLIM: return Q_DP;
     case Q_Y3: return Q_VY3;
     default: return Q_COUNT;
   }
@@ -388,8 +405,7 @@ static double seg_eval(const segment *sg, quantity q, int dir, double tau, doubl
 
 /* Root of the oriented function in (a, b] with f(a) < 0 <= f(b): Illinois false position with
  * bisection safeguard. Returns the smallest point found on the >= 0 side. */
-static int locate_root(const segment *sg, quantity q, int dir, double a, double fa, double b, double fb,
-                       double *root)
+static int locate_root(const segment *sg, quantity q, int dir, double a, double fa, double b, double fb, double *root)
 {
   int side = 0;
   for (int it = 0; it < ROOT_MAX_ITER; it++) {
@@ -402,11 +418,13 @@ static int locate_root(const segment *sg, quantity q, int dir, double a, double 
     if (!(c > a && c < b) || it >= 40) c = 0.5 * (a + b);
     double fc = seg_eval(sg, q, dir, c, NULL);
     if (fc >= 0.0) {
-      b = c; fb = fc;
+      b = c;
+      fb = fc;
       if (side == +1) fa *= 0.5;
       side = +1;
     } else {
-      a = c; fa = fc;
+      a = c;
+      fa = fc;
       if (side == -1) fb *= 0.5;
       side = -1;
     }
@@ -426,7 +444,10 @@ static int locate_turn(const segment *sg, const watch *w, double s, double d0, d
   for (int it = 0; it < 80 && b - a > ROOT_TOL_S; it++) {
     double m = 0.5 * (a + b), sl;
     (void)seg_eval(sg, w->q, w->dir, m, &sl);
-    if (sense * sl < 0.0) a = m; else b = m;
+    if (sense * sl < 0.0)
+      a = m;
+    else
+      b = m;
   }
   *tm = b;
   return DOCK_OK;
@@ -434,8 +455,8 @@ static int locate_turn(const segment *sg, const watch *w, double s, double d0, d
 
 /* Earliest crossing of the watch inside (0, s], given the values at both ends. @p leaving: the
  * quantity was crossed at the start of this segment and may start at exactly zero. */
-static int find_crossing(const segment *sg, const watch *w, double s, const double z1[DOCK_PLANT_NZ], bool leaving,
-                         double *tau, bool *found)
+static int find_crossing(const segment *sg, const watch *w, double s, const double z1[DOCK_PLANT_NZ], bool leaving, double *tau,
+                         bool *found)
 {
   const dock_plant *pl = sg->pl;
   double g0 = w->dir * qval(pl, w->q, sg->z0), g1 = w->dir * qval(pl, w->q, z1);
@@ -489,8 +510,8 @@ static int push_event(dock_plant_step_report *rep, dock_plant_event_kind kind, d
 }
 
 /* Report the located maxima inside (0, limit] of the segment, in time order. */
-static int report_maxima(const segment *sg, double limit, const double z1[DOCK_PLANT_NZ], double t0,
-                         dock_plant_step_report *rep, dock_error *err)
+static int report_maxima(const segment *sg, double limit, const double z1[DOCK_PLANT_NZ], double t0, dock_plant_step_report *rep,
+                         dock_error *err)
 {
   double when[N_REPORTS];
   int which[N_REPORTS], n = 0;
@@ -500,8 +521,8 @@ static int report_maxima(const segment *sg, double limit, const double z1[DOCK_P
     if (!(g0 < 0.0 && g1 >= 0.0)) continue;
     double tau;
     int rc = locate_root(sg, w->q, w->dir, 0.0, g0, limit, g1, &tau);
-    if (rc != DOCK_OK) return dock_fail(err, rc, "dock_plant_step: could not locate %s near t = %.9f s",
-                                        dock_plant_event_name(w->kind), t0);
+    if (rc != DOCK_OK)
+      return dock_fail(err, rc, "dock_plant_step: could not locate %s near t = %.9f s", dock_plant_event_name(w->kind), t0);
     int i = n++;
     while (i > 0 && when[i - 1] > tau) {
       when[i] = when[i - 1];
@@ -545,8 +566,7 @@ static int first_crossing(const segment *sg, const watch *ws, int nw, double s, 
     bool found;
     int rc = find_crossing(sg, &ws[i], s, z1, ws[i].q == just_crossed, &te, &found);
     if (rc != DOCK_OK)
-      return dock_fail(err, rc, "dock_plant_step: could not locate %s near t = %.9f s", dock_plant_event_name(ws[i].kind),
-                       t_at);
+      return dock_fail(err, rc, "dock_plant_step: could not locate %s near t = %.9f s", dock_plant_event_name(ws[i].kind), t_at);
     if (found && (*first < 0 || te < *t_first)) {
       *first = i;
       *t_first = te;
@@ -557,8 +577,8 @@ static int first_crossing(const segment *sg, const watch *ws, int nw, double s, 
 
 /* The phase after a switching event of @p kind in state @p ze. @return true when the run ended
  * there (the model limit): the state is kept as the plant's. */
-static bool switch_phase(dock_plant *pl, dock_plant_event_kind kind, const double ze[DOCK_PLANT_NZ],
-                         quantity *just_crossed, dock_plant_step_report *rep)
+static bool switch_phase(dock_plant *pl, dock_plant_event_kind kind, const double ze[DOCK_PLANT_NZ], quantity *just_crossed,
+                         dock_plant_step_report *rep)
 {
   switch (kind) {
     case DOCK_PLANT_EV_CONTACT_BEGIN:
@@ -569,7 +589,10 @@ static bool switch_phase(dock_plant *pl, dock_plant_event_kind kind, const doubl
     case DOCK_PLANT_EV_CONTACT_END: pl->phase = DOCK_PLANT_PHASE_APART; break;
     case DOCK_PLANT_EV_FORCE_ZERO: pl->phase = DOCK_PLANT_PHASE_SLACK; break;
     case DOCK_PLANT_EV_FORCE_RESUME: pl->phase = DOCK_PLANT_PHASE_CONTACT; break;
-    case DOCK_PLANT_EV_CAPTURE: pl->phase = DOCK_PLANT_PHASE_CAPTURED; *just_crossed = Q_COUNT; break;
+    case DOCK_PLANT_EV_CAPTURE:
+      pl->phase = DOCK_PLANT_PHASE_CAPTURED;
+      *just_crossed = Q_COUNT;
+      break;
     case DOCK_PLANT_EV_MODEL_LIMIT:
       memcpy(pl->x, ze, sizeof pl->x);
       pl->ended = true;
@@ -589,8 +612,8 @@ int dock_plant_step(dock_plant *pl, const dock_plant_input *in, dock_plant_step_
   if (pl->ended) return dock_fail(err, DOCK_ERR_STATE, "dock_plant_step: the run has ended (model limit)");
   if (!isfinite(in->F_c) || !isfinite(in->F_thr) || fabs(in->F_c) > pl->F_c_max) {
     pl->rejected_inputs++;
-    return dock_fail(err, DOCK_ERR_BAD_INPUT, "dock_plant_step: command rejected (F_c = %g N, F_thr = %g N, limit %g N)",
-                     in->F_c, in->F_thr, pl->F_c_max);
+    return dock_fail(err, DOCK_ERR_BAD_INPUT, "dock_plant_step: command rejected (F_c = %g N, F_thr = %g N, limit %g N)", in->F_c,
+                     in->F_thr, pl->F_c_max);
   }
   double z[DOCK_PLANT_NZ], z1[DOCK_PLANT_NZ];
   memcpy(z, pl->x, sizeof pl->x);

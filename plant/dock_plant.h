@@ -76,31 +76,31 @@ typedef struct dock_plant_event {
 typedef struct dock_plant_step_report {
   int n_events;
   dock_plant_event events[DOCK_PLANT_MAX_EVENTS];
-  bool ended;            /**< MODEL_LIMIT reached: the state stays at the limit instant */
-  double t_end;          /**< [s] end of the period, (k+1) dt: no event is later */
+  bool ended;   /**< MODEL_LIMIT reached: the state stays at the limit instant */
+  double t_end; /**< [s] end of the period, (k+1) dt: no event is later */
 } dock_plant_step_report;
 
 /** The inputs held over one control period. */
 typedef struct dock_plant_input {
-  double F_c;            /**< [N] actuator force, + on the probe, - on the base */
-  double F_thr;          /**< [N] GNC thrust on the base (body 1) */
+  double F_c;   /**< [N] actuator force, + on the probe, - on the base */
+  double F_thr; /**< [N] GNC thrust on the base (body 1) */
 } dock_plant_input;
 
 /** The plant. All fields are private to dock_plant.c but laid out here so callers own the memory. */
 typedef struct dock_plant {
   /* configuration (from dock_params at init) */
-  double m[5];           /**< [kg] m1 m2 m3 m4 and m3 again (pawl) */
-  double K_i;            /**< [N/m] contact stiffness */
-  double B_i;            /**< [N s/m] contact damping (KV, from e_star) */
-  double B_link;         /**< [N s/m] captured link damping 2 sqrt(K_i mu_i) */
-  double tan_theta;      /**< [-] */
+  double m[5];                   /**< [kg] m1 m2 m3 m4 and m3 again (pawl) */
+  double K_i;                    /**< [N/m] contact stiffness */
+  double B_i;                    /**< [N s/m] contact damping (KV, from e_star) */
+  double B_link;                 /**< [N s/m] captured link damping 2 sqrt(K_i mu_i) */
+  double tan_theta;              /**< [-] */
   double r2y, r3x, l_t, k_t, L0; /**< [m], [m], [m], [N/m], [m] */
-  double k_ty;           /**< [N/m] */
-  double hc_n, e_star;   /**< [-] */
-  int contact_model;     /**< dock_contact_model */
-  double dt;             /**< [s] control period */
-  double F_c_max;        /**< [N] commands beyond it are rejected */
-  double load_cell_bias; /**< [N] the probe load cell's bias (its reading: the contact force plus this) */
+  double k_ty;                   /**< [N/m] */
+  double hc_n, e_star;           /**< [-] */
+  int contact_model;             /**< dock_contact_model */
+  double dt;                     /**< [s] control period */
+  double F_c_max;                /**< [N] commands beyond it are rejected */
+  double load_cell_bias;         /**< [N] the probe load cell's bias (its reading: the contact force plus this) */
   /* per-phase matrices: M (derivative), D (balancing scale), Phi over one sub-step */
   double M[DOCK_PLANT_PHASE_COUNT][DOCK_PLANT_NZ][DOCK_PLANT_NZ];
   double Mbal[DOCK_PLANT_PHASE_COUNT][DOCK_PLANT_NZ][DOCK_PLANT_NZ];
@@ -110,12 +110,12 @@ typedef struct dock_plant {
   double phi_cols[DOCK_PLANT_PHASE_COUNT][DOCK_PLANT_NZ][DOCK_PLANT_NX];
   int nsub[DOCK_PLANT_PHASE_COUNT];    /**< sub-steps per control period */
   double hsub[DOCK_PLANT_PHASE_COUNT]; /**< [s] sub-step, dt / nsub */
-  double h_hc;           /**< [s] RK4 step for Hunt-Crossley contact */
+  double h_hc;                         /**< [s] RK4 step for Hunt-Crossley contact */
   /* state */
   double x[DOCK_PLANT_NX]; /**< [SI] x1 v1 x2 v2 x3 v3 x4 v4 y3 vy3 */
   dock_plant_phase phase;
-  double v_in;           /**< [m/s] approach rate at the onset of the current episode (HC) */
-  int64_t step;          /**< index k of the sample the state belongs to: t = k dt */
+  double v_in;  /**< [m/s] approach rate at the onset of the current episode (HC) */
+  int64_t step; /**< index k of the sample the state belongs to: t = k dt */
   bool ended;
   bool initialized;
   int64_t rejected_inputs; /**< [-] commands refused (NaN, infinite, beyond F_c_max) */
@@ -151,7 +151,7 @@ dock_plant_mode dock_plant_mode_of(const dock_plant *pl);
 void dock_plant_contact_force(const dock_plant *pl, double *F_ix, double *F_iy);
 /** Same, at an arbitrary state in a given phase. */
 void dock_plant_contact_force_at(const dock_plant *pl, dock_plant_phase phase, const double x[DOCK_PLANT_NX], double *F_ix,
-                            double *F_iy);
+                                 double *F_iy);
 
 /** [m/s] Chaser minus Target centre-of-mass velocity at state @p x. */
 double dock_plant_u_rel(const dock_plant *pl, const double x[DOCK_PLANT_NX]);

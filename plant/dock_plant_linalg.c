@@ -67,8 +67,7 @@ void dock_plant_expm(const double Mbal[N][N], const double scale[N], double tau,
     for (int j = 0; j < N; j++) out[i][j] = E[i][j] * scale[i] / scale[j];
 }
 
-void dock_plant_expm_action(const double Mbal[N][N], const double scale[N], double tau, const double z0[N],
-                       double z[N])
+void dock_plant_expm_action(const double Mbal[N][N], const double scale[N], double tau, const double z0[N], double z[N])
 {
   double w[N];
   for (int i = 0; i < N; i++) w[i] = z0[i] / scale[i];

@@ -11,11 +11,11 @@
 
 /** out = exp(Mbal * tau) in the original coordinates: D exp(Mbal tau) D^-1. */
 void dock_plant_expm(const double Mbal[DOCK_PLANT_NZ][DOCK_PLANT_NZ], const double scale[DOCK_PLANT_NZ], double tau,
-                double out[DOCK_PLANT_NZ][DOCK_PLANT_NZ]);
+                     double out[DOCK_PLANT_NZ][DOCK_PLANT_NZ]);
 
 /** z = exp(M tau) z0 without forming the matrix (Taylor series of the balanced system). */
 void dock_plant_expm_action(const double Mbal[DOCK_PLANT_NZ][DOCK_PLANT_NZ], const double scale[DOCK_PLANT_NZ], double tau,
-                       const double z0[DOCK_PLANT_NZ], double z[DOCK_PLANT_NZ]);
+                            const double z0[DOCK_PLANT_NZ], double z[DOCK_PLANT_NZ]);
 
 /** Infinity norm of a matrix. */
 double dock_plant_norm_inf(const double A[DOCK_PLANT_NZ][DOCK_PLANT_NZ]);

@@ -45,8 +45,8 @@ void dock_conv_event_from_sample(const Docking_PlantEvent *s, dock_plant_event *
   memcpy(ev->x, s->x, sizeof ev->x);
 }
 
-_Static_assert(sizeof ((Docking_PlantTruth *)0)->x / sizeof(double) == DOCK_PLANT_NX, "PlantTruth.x holds the plant's state");
-_Static_assert(sizeof ((Docking_PlantEvent *)0)->x / sizeof(double) == DOCK_PLANT_NX, "PlantEvent.x holds the plant's state");
+_Static_assert(sizeof((Docking_PlantTruth *)0)->x / sizeof(double) == DOCK_PLANT_NX, "PlantTruth.x holds the plant's state");
+_Static_assert(sizeof((Docking_PlantEvent *)0)->x / sizeof(double) == DOCK_PLANT_NX, "PlantEvent.x holds the plant's state");
 
 int dock_plant_check_truth(const Docking_PlantTruth *s, const dock_sample_limits *l, dock_error *err)
 {

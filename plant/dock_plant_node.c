@@ -31,9 +31,9 @@
 #define PRECISE_START_NS 300000
 
 typedef struct plant_node {
-  bool need_recorder;     /* wait for dock-recorder before step 0 */
-  int max_age;            /* [periods] a command older than this is never applied */
-  double actuator_limit;  /* [N] --actuator-limit (NAN: not given): this host's actuator limit */
+  bool need_recorder;    /* wait for dock-recorder before step 0 */
+  int max_age;           /* [periods] a command older than this is never applied */
+  double actuator_limit; /* [N] --actuator-limit (NAN: not given): this host's actuator limit */
   bool guided, realtime;
   dock_plant pl;
   int64_t k, k_last;      /* [-] the period to integrate next; the run's last sample */
@@ -41,9 +41,9 @@ typedef struct plant_node {
   command_guard act, thr; /* the actuator's and the thrusters' command guards */
   bool act_lost, thr_lost;
   bool have_status;
-  double t_capture;       /* [s] the plant's own capture event (NAN: none yet) */
-  bool model_limit;       /* the plant reached the model limit */
-  int status_refusals;    /* [-] statuses its own history contradicts */
+  double t_capture;           /* [s] the plant's own capture event (NAN: none yet) */
+  bool model_limit;           /* the plant reached the model limit */
+  int status_refusals;        /* [-] statuses its own history contradicts */
   Docking_LatchStatus status; /* the monitor's newest */
   int64_t dt_ns;              /* [ns] control period */
   int64_t t0_ns;              /* [ns] real time: the wall-clock start of period 0 */
@@ -51,18 +51,18 @@ typedef struct plant_node {
   dock_plant_step_report rep; /* the period that ended at sample k */
   bool have_rep;
   /* what the report gives (real time), and the safe state's timing */
-  dock_rt_stats latency;  /* [ns] sensor publication -> command arrival, per accepted command */
-  dock_rt_stats jitter;   /* [ns] period boundary -> the plant awake for it */
-  int64_t deadline_misses;/* [-] periods that began without the answer to the previous sample */
-  int64_t overruns;       /* [-] periods that began more than a period late: the schedule slips, it does not burst */
-  int64_t slip_ns;        /* [ns] total slip of the schedule */
-  int64_t late_applied;   /* [-] real time: periods that applied a command older than the previous sample's */
-  int64_t zero_held;      /* [-] periods at zero although a command was held: older than the bound */
-  int64_t last_act_ns;    /* [ns] arrival of the newest accepted ActuatorCommand */
+  dock_rt_stats latency;   /* [ns] sensor publication -> command arrival, per accepted command */
+  dock_rt_stats jitter;    /* [ns] period boundary -> the plant awake for it */
+  int64_t deadline_misses; /* [-] periods that began without the answer to the previous sample */
+  int64_t overruns;        /* [-] periods that began more than a period late: the schedule slips, it does not burst */
+  int64_t slip_ns;         /* [ns] total slip of the schedule */
+  int64_t late_applied;    /* [-] real time: periods that applied a command older than the previous sample's */
+  int64_t zero_held;       /* [-] periods at zero although a command was held: older than the bound */
+  int64_t last_act_ns;     /* [ns] arrival of the newest accepted ActuatorCommand */
   bool zeroing;
   int64_t zero_logs, refusal_logs;
   int64_t safe_step;
-  double safe_after_ms;   /* [ms] from the last command to the first zero-force period */
+  double safe_after_ms; /* [ms] from the last command to the first zero-force period */
 } plant_node;
 
 /* ---- The inputs: every command goes to its guard; the guard validates its step ---- */
@@ -70,8 +70,8 @@ typedef struct plant_node {
 static int64_t total_refused(const plant_node *pn)
 {
   const command_guard_counts *a = command_guard_counts_of(&pn->act), *t = command_guard_counts_of(&pn->thr);
-  return a->refused_value + a->refused_future + a->refused_duplicate + a->refused_stale + t->refused_value +
-         t->refused_future + t->refused_duplicate + t->refused_stale;
+  return a->refused_value + a->refused_future + a->refused_duplicate + a->refused_stale + t->refused_value + t->refused_future +
+         t->refused_duplicate + t->refused_stale;
 }
 
 /* A command the guard refused; one its check refused was counted already by the executor. */
@@ -82,9 +82,9 @@ static void log_refused(plant_node *pn, dock_exec *x, const char *topic, int64_t
   if (pn->refusal_logs++ >= MAX_LOGS) return;
   double held = 0.0;
   (void)command_guard_held(g, NULL, &held);
-  dock_exec_log(x, "step %lld: %s of step %lld rejected (%s%s%s); holding the last valid command, %g N%s",
-                (long long)pn->k, topic, (long long)step, command_guard_verdict_name(v), why ? ": " : "",
-                why ? why->msg : "", held, pn->refusal_logs == MAX_LOGS ? " (further ones only counted)" : "");
+  dock_exec_log(x, "step %lld: %s of step %lld rejected (%s%s%s); holding the last valid command, %g N%s", (long long)pn->k,
+                topic, (long long)step, command_guard_verdict_name(v), why ? ": " : "", why ? why->msg : "", held,
+                pn->refusal_logs == MAX_LOGS ? " (further ones only counted)" : "");
 }
 
 static int on_act(void *self, dock_exec *x, const void *sample, const dock_error *refused)
@@ -100,7 +100,8 @@ static int on_act(void *self, dock_exec *x, const void *sample, const dock_error
   }
   pn->last_act_ns = dock_exec_taken_ns(x);
   int64_t pub = 0;
-  if (pn->realtime && command_guard_published_at(&pn->act, c->step, &pub)) dock_rt_stats_add_age(&pn->latency, pn->last_act_ns - pub);
+  if (pn->realtime && command_guard_published_at(&pn->act, c->step, &pub))
+    dock_rt_stats_add_age(&pn->latency, pn->last_act_ns - pub);
   return DOCK_OK;
 }
 
@@ -165,9 +166,10 @@ static void on_watch(void *self, dock_exec *x, dock_topic_id topic, int change, 
   const dock_topic_info *t = dock_topic_info_of(topic);
   if (!pn->realtime && (act || thr)) {
     if (change > 0)
-      dock_exec_log_at(x, DOCK_LOG_WARNING, "%s lost at step %lld (%s not alive, %.1f ms after its last sample); lockstep: step %lld "
-                    "waits for a restarted %s to answer it", t->name, (long long)pn->k, t->writers, silence_ms,
-                    (long long)pn->k, t->writers);
+      dock_exec_log_at(x, DOCK_LOG_WARNING,
+                       "%s lost at step %lld (%s not alive, %.1f ms after its last sample); lockstep: step %lld "
+                       "waits for a restarted %s to answer it",
+                       t->name, (long long)pn->k, t->writers, silence_ms, (long long)pn->k, t->writers);
     else
       dock_exec_log(x, "%s from %s alive again at step %lld", t->name, t->writers, (long long)pn->k);
     return;
@@ -193,16 +195,17 @@ static void on_watch(void *self, dock_exec *x, dock_topic_id topic, int change, 
     snprintf(d, sizeof d, "SAFE: %s lost (%s not alive); zero actuator force from step %lld", t->name, t->writers,
              (long long)pn->safe_step);
     dock_exec_log_at(x, DOCK_LOG_WARNING, "%s; zero force %.1f ms after the last command, loss detected after %.1f ms", d,
-                  pn->safe_after_ms, silence_ms);
+                     pn->safe_after_ms, silence_ms);
     dock_exec_health(x, Docking_RUNNING, pn->k, dock_plant_time(&pn->pl), d);
   } else if (thr && !pn->thr_lost) {
     pn->thr_lost = true;
     command_guard_writer_lost(&pn->thr);
-    dock_exec_log_at(x, DOCK_LOG_WARNING, "SAFE: %s lost (%s not alive, %.1f ms after its last sample); zero thrust from step %lld",
-                  t->name, t->writers, silence_ms, (long long)pn->k);
+    dock_exec_log_at(x, DOCK_LOG_WARNING,
+                     "SAFE: %s lost (%s not alive, %.1f ms after its last sample); zero thrust from step %lld", t->name,
+                     t->writers, silence_ms, (long long)pn->k);
   } else if (topic == DOCK_T_LATCH_STATUS) {
-    dock_exec_log(x, "%s lost at step %lld (%s not alive, %.1f ms after its last sample); %s", t->name,
-                  (long long)pn->k, t->writers, silence_ms, pn->realtime ? "running on" : "waiting for it to rejoin");
+    dock_exec_log(x, "%s lost at step %lld (%s not alive, %.1f ms after its last sample); %s", t->name, (long long)pn->k,
+                  t->writers, silence_ms, pn->realtime ? "running on" : "waiting for it to rejoin");
   }
 }
 
@@ -290,15 +293,14 @@ static void select_commands(plant_node *pn, dock_exec *x, int64_t now, command_g
   pn->safe_step = pn->k;
   pn->safe_after_ms = (double)(now - pn->last_act_ns) * 1e-6;
   if (pn->zero_logs++ < MAX_LOGS)
-    dock_exec_log_at(x, DOCK_LOG_NOTICE, "step %lld: newest ActuatorCommand is of step %lld (%.1f ms old), beyond the bound of %d "
-                  "periods: refused, zero force (%.1f ms after it arrived)%s", (long long)pn->k, (long long)held_step,
-                  (double)a->age_ns * 1e-6, pn->max_age, pn->safe_after_ms, pn->zero_logs == MAX_LOGS ? " (further ones only counted)" : "");
+    dock_exec_log_at(x, DOCK_LOG_NOTICE,
+                     "step %lld: newest ActuatorCommand is of step %lld (%.1f ms old), beyond the bound of %d "
+                     "periods: refused, zero force (%.1f ms after it arrived)%s",
+                     (long long)pn->k, (long long)held_step, (double)a->age_ns * 1e-6, pn->max_age, pn->safe_after_ms,
+                     pn->zero_logs == MAX_LOGS ? " (further ones only counted)" : "");
 }
 
-static bool is_last(const plant_node *pn)
-{
-  return pn->k == pn->k_last || (pn->have_status && pn->status.run_complete);
-}
+static bool is_last(const plant_node *pn) { return pn->k == pn->k_last || (pn->have_status && pn->status.run_complete); }
 
 #define PERIOD_MODEL_LIMIT 2 /* run_period: the plant stopped at the model limit inside the period */
 
@@ -383,8 +385,7 @@ static int step_realtime(plant_node *pn, dock_exec *x)
   /* the last stretch is slept here, not in another dispatch round: the period starts on time */
   if (now < start && start - now <= PRECISE_START_NS) {
     struct timespec ts = {.tv_sec = start / 1000000000, .tv_nsec = start % 1000000000};
-    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL) != 0) {
-    }
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL) != 0) {}
     now = dock_now_ns();
   }
   if (now < start) {
@@ -426,17 +427,30 @@ static int clear_bool(const char *value, void *dest, char *why, size_t len)
 }
 
 #define PLANT(field) .offset = offsetof(plant_node, field)
-static const dock_opt plant_opts[] = {
-    {.name = "no-recorder", .kind = DOCK_OPT_CALL, PLANT(need_recorder), .check = clear_bool,
-     .help = "do not wait for dock-recorder before step 0"},
-    {.name = "actuator-limit", .kind = DOCK_OPT_REAL, .arg = "N", PLANT(actuator_limit), .min = 0,
-     .max = DOCK_SAMPLE_MAX_ABS, .flags = DOCK_OPT_MIN_OPEN, .what = "newtons",
-     .help = "[N] this host's actuator limit (default: F_c_max of its own --scenario/--set,\n"
-             "else 10000); a scenario may lower it for the run, never raise it"},
-    {.name = "max-command-age", .kind = DOCK_OPT_INT, .arg = "N", PLANT(max_age), .min = 0, .max = COMMAND_GUARD_RING - 2,
-     .help = "[periods] never apply a command older than N control periods (default 5):\n"
-             "zero force instead (docs/fault-tolerance.md)"},
-    {0}};
+static const dock_opt plant_opts[] = {{.name = "no-recorder",
+                                       .kind = DOCK_OPT_CALL,
+                                       PLANT(need_recorder),
+                                       .check = clear_bool,
+                                       .help = "do not wait for dock-recorder before step 0"},
+                                      {.name = "actuator-limit",
+                                       .kind = DOCK_OPT_REAL,
+                                       .arg = "N",
+                                       PLANT(actuator_limit),
+                                       .min = 0,
+                                       .max = DOCK_SAMPLE_MAX_ABS,
+                                       .flags = DOCK_OPT_MIN_OPEN,
+                                       .what = "newtons",
+                                       .help = "[N] this host's actuator limit (default: F_c_max of its own --scenario/--set,\n"
+                                               "else 10000); a scenario may lower it for the run, never raise it"},
+                                      {.name = "max-command-age",
+                                       .kind = DOCK_OPT_INT,
+                                       .arg = "N",
+                                       PLANT(max_age),
+                                       .min = 0,
+                                       .max = COMMAND_GUARD_RING - 2,
+                                       .help = "[periods] never apply a command older than N control periods (default 5):\n"
+                                               "zero force instead (docs/fault-tolerance.md)"},
+                                      {0}};
 
 /* The actuator's limit is this host's (issue 28, item 7): --actuator-limit, else the F_c_max of
  * this process's own --scenario/--set, else the parameter table's default (10 kN). Never the
@@ -477,12 +491,14 @@ static int limit_actuator(plant_node *pn, dock_exec *x)
   const double asked = dock_exec_params(x)->F_c_max;
   if (!(asked > own)) {
     if (asked < own)
-      dock_exec_log(x, "actuator limit %.17g N for this run (ScenarioParams lowers this plant's %.17g N, from %s)", asked,
-                    own, from);
+      dock_exec_log(x, "actuator limit %.17g N for this run (ScenarioParams lowers this plant's %.17g N, from %s)", asked, own,
+                    from);
     return DOCK_OK;
   }
-  dock_exec_log_at(x, DOCK_LOG_WARNING, "warning: ScenarioParams asks F_c_max = %.17g N, above this plant's actuator limit "
-                   "%.17g N (from %s): the plant keeps its own, and refuses every command beyond it", asked, own, from);
+  dock_exec_log_at(x, DOCK_LOG_WARNING,
+                   "warning: ScenarioParams asks F_c_max = %.17g N, above this plant's actuator limit "
+                   "%.17g N (from %s): the plant keeps its own, and refuses every command beyond it",
+                   asked, own, from);
   dock_exec_lower_actuator_limit(x, own);
   return DOCK_OK;
 }
@@ -596,19 +612,22 @@ static double q_us(const dock_rt_stats *s, double q) { return (double)dock_rt_st
 static void report_realtime(const plant_node *pn, dock_exec *x)
 {
   const command_guard_counts *a = command_guard_counts_of(&pn->act);
-  dock_exec_log(x, "realtime: %lld periods of %g ms; latency sensor-to-command p50 %.1f us p99 %.1f us p99.9 %.1f us "
+  dock_exec_log(x,
+                "realtime: %lld periods of %g ms; latency sensor-to-command p50 %.1f us p99 %.1f us p99.9 %.1f us "
                 "max %.1f us; deadline misses %lld; period-start jitter p50 %.1f us p99 %.1f us max %.1f us; "
                 "overruns %lld (schedule slipped %.1f ms)",
                 (long long)pn->k, dock_exec_params(x)->dt_control * 1e3, q_us(&pn->latency, 0.5), q_us(&pn->latency, 0.99),
                 q_us(&pn->latency, 0.999), q_us(&pn->latency, 1.0), (long long)pn->deadline_misses, q_us(&pn->jitter, 0.5),
                 q_us(&pn->jitter, 0.99), q_us(&pn->jitter, 1.0), (long long)pn->overruns, (double)pn->slip_ns * 1e-6);
-  dock_exec_log(x, "commands: bound %d periods; %lld applied late within the bound, %lld refused as older than the "
+  dock_exec_log(x,
+                "commands: bound %d periods; %lld applied late within the bound, %lld refused as older than the "
                 "bound, %lld periods at zero force for want of a fresh command, oldest applied %lld periods (%.3f ms, "
                 "bound %.3f ms); %lld refused on arrival (%lld value, %lld future, %lld duplicate, %lld stale)",
                 pn->max_age, (long long)pn->late_applied, (long long)pn->zero_held, (long long)a->periods_zero,
                 (long long)a->max_age_applied_periods, (double)a->max_age_applied_ns * 1e-6,
-                (pn->max_age + 1) * dock_exec_params(x)->dt_control * 1e3, (long long)total_refused(pn), (long long)a->refused_value,
-                (long long)a->refused_future, (long long)a->refused_duplicate, (long long)a->refused_stale);
+                (pn->max_age + 1) * dock_exec_params(x)->dt_control * 1e3, (long long)total_refused(pn),
+                (long long)a->refused_value, (long long)a->refused_future, (long long)a->refused_duplicate,
+                (long long)a->refused_stale);
 }
 
 static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)
@@ -637,18 +656,18 @@ static void defaults(void *self)
 }
 
 const dock_component dock_plant_component = {
-  .name = "dock-plant",
-  .id = Docking_PLANT,
-  .summary = "The docking plant on DDS: publishes the sensors, integrates each control period with the commands.",
-  .opts = plant_opts,
-  .size = sizeof(plant_node),
-  .needs_plan = true,
-  .watch_peer_health = true,
-  .defaults = defaults,
-  .declare = declare,
-  .configure = configure,
-  .start = start,
-  .step = step,
-  .on_watch = on_watch,
-  .finish = finish,
+    .name = "dock-plant",
+    .id = Docking_PLANT,
+    .summary = "The docking plant on DDS: publishes the sensors, integrates each control period with the commands.",
+    .opts = plant_opts,
+    .size = sizeof(plant_node),
+    .needs_plan = true,
+    .watch_peer_health = true,
+    .defaults = defaults,
+    .declare = declare,
+    .configure = configure,
+    .start = start,
+    .step = step,
+    .on_watch = on_watch,
+    .finish = finish,
 };

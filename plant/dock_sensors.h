@@ -33,7 +33,7 @@ typedef struct dock_row {
   double F_thr;            /**< [N] GNC thrust commanded at t */
   double F_c_applied;      /**< [N] actuator force applied over the period from t (F_c delayed, or zero: the guard) */
   dock_plant_mode mode;
-  int64_t cmd_step;      /**< [-] step of the command the actuator applies over the period from t (-1: none, zero force) */
+  int64_t cmd_step; /**< [-] step of the command the actuator applies over the period from t (-1: none, zero force) */
 } dock_row;
 
 /** The row of the plant's current sample @p k, with the commands issued at it and the force applied

@@ -23,7 +23,7 @@ extern "C" {
 #endif
 
 typedef enum dock_limit_state {
-  DOCK_LIMIT_NONE = 0,     /**< no limit given (+inf) */
+  DOCK_LIMIT_NONE = 0, /**< no limit given (+inf) */
   DOCK_LIMIT_OK = 1,
   DOCK_LIMIT_FAILS = 2,
   DOCK_LIMIT_UNCHECKED = 3 /**< the quantity is not known: no run (loads without a row) */
@@ -32,12 +32,12 @@ typedef enum dock_limit_state {
 enum { DOCK_LIMIT_U, DOCK_LIMIT_STROKE, DOCK_LIMIT_F_C, DOCK_N_LIMITS };
 
 typedef struct dock_limit {
-  const char *name;       /**< the parameter: "U_max", "stroke_max", "F_c_max" */
-  const char *quantity;   /**< what it bounds, e.g. "arm travel |x2 - x1 - L0|" */
+  const char *name;     /**< the parameter: "U_max", "stroke_max", "F_c_max" */
+  const char *quantity; /**< what it bounds, e.g. "arm travel |x2 - x1 - L0|" */
   const char *unit;
-  double value;           /**< [unit] the run's value (NaN when unchecked) */
-  double limit;           /**< [unit] the parameter's value (+inf: none) */
-  bool saturating;         /**< the limit is reached, not passed (F_c_max: the law clamps there) */
+  double value;    /**< [unit] the run's value (NaN when unchecked) */
+  double limit;    /**< [unit] the parameter's value (+inf: none) */
+  bool saturating; /**< the limit is reached, not passed (F_c_max: the law clamps there) */
   dock_limit_state state;
 } dock_limit;
 

@@ -29,8 +29,7 @@ static int make_dir(const char *dir, dock_error *err)
   if (mkdir(path, 0777) != 0 && errno != EEXIST)
     return dock_fail(err, DOCK_ERR_IO, "%s: cannot create directory: %s", path, strerror(errno));
   struct stat st;
-  if (stat(path, &st) != 0 || !S_ISDIR(st.st_mode))
-    return dock_fail(err, DOCK_ERR_IO, "%s: not a directory", path);
+  if (stat(path, &st) != 0 || !S_ISDIR(st.st_mode)) return dock_fail(err, DOCK_ERR_IO, "%s: not a directory", path);
   return DOCK_OK;
 }
 
@@ -73,8 +72,9 @@ int dock_trajectory_format_row(const dock_row *r, char *buf, size_t len)
   /* %.17g: every double prints as the shortest text that reads back to the same bits or longer */
   return snprintf(buf, len,
                   "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%lld,%.17g,%.17g\n",
-                  r->t, x[DOCK_PX1], x[DOCK_PV1], x[DOCK_PX2], x[DOCK_PV2], x[DOCK_PX3], x[DOCK_PV3], x[DOCK_PX4], x[DOCK_PV4], x[DOCK_PY3], x[DOCK_PVY3], r->F_ix, r->F_iy,
-                  r->F_c, r->mode == DOCK_PLANT_CAPTURED ? "CAPTURED" : "FREE", (long long)r->cmd_step, r->F_thr, r->F_c_applied);
+                  r->t, x[DOCK_PX1], x[DOCK_PV1], x[DOCK_PX2], x[DOCK_PV2], x[DOCK_PX3], x[DOCK_PV3], x[DOCK_PX4], x[DOCK_PV4],
+                  x[DOCK_PY3], x[DOCK_PVY3], r->F_ix, r->F_iy, r->F_c, r->mode == DOCK_PLANT_CAPTURED ? "CAPTURED" : "FREE",
+                  (long long)r->cmd_step, r->F_thr, r->F_c_applied);
 }
 
 int dock_trajectory_write(dock_trajectory_writer *w, const dock_row *row, dock_error *err)
@@ -223,8 +223,7 @@ cJSON *dock_limits_json(const dock_limit l[DOCK_N_LIMITS])
   return j;
 }
 
-cJSON *dock_summary_json(const dock_params *prm, const dock_run_result *res, const dock_plant_event *events,
-                         int n_events)
+cJSON *dock_summary_json(const dock_params *prm, const dock_run_result *res, const dock_plant_event *events, int n_events)
 {
   const dock_latch_summary *s = &res->summary;
   cJSON *o = cJSON_CreateObject();
@@ -291,15 +290,14 @@ cJSON *dock_summary_json(const dock_params *prm, const dock_run_result *res, con
   return o;
 }
 
-int dock_summary_write(const char *dir, const dock_params *prm, const dock_run_result *res,
-                       const dock_plant_event *events, int n_events, const cJSON *extra, dock_error *err)
+int dock_summary_write(const char *dir, const dock_params *prm, const dock_run_result *res, const dock_plant_event *events,
+                       int n_events, const cJSON *extra, dock_error *err)
 {
   int rc = make_dir(dir, err);
   if (rc != DOCK_OK) return rc;
   cJSON *o = dock_summary_json(prm, res, events, n_events);
   if (extra != NULL)
-    for (const cJSON *it = extra->child; it != NULL; it = it->next)
-      cJSON_AddItemToObject(o, it->string, cJSON_Duplicate(it, 1));
+    for (const cJSON *it = extra->child; it != NULL; it = it->next) cJSON_AddItemToObject(o, it->string, cJSON_Duplicate(it, 1));
   char *text = cJSON_Print(o);
   cJSON_Delete(o);
   if (text == NULL) return dock_fail(err, DOCK_ERR_IO, "summary.json: out of memory");
@@ -363,13 +361,16 @@ dock_run_dir_state dock_run_dir_check(const char *dir, char *what, size_t what_n
     } else {
       st = DOCK_RUN_DIR_UNFINISHED;
       snprintf(buf, sizeof buf, "the recording of a run that did not complete (recording.json: run_end %s)",
-               tmp ? "not final, trajectory.csv.tmp" : end ? end : "unreadable");
+               tmp   ? "not final, trajectory.csv.tmp"
+               : end ? end
+                     : "unreadable");
     }
     cJSON_Delete(j);
   } else if (tmp) {
     st = run ? DOCK_RUN_DIR_UNFINISHED : DOCK_RUN_DIR_FREE;
-    snprintf(buf, sizeof buf, run ? "the recording of a run whose recorder was killed (trajectory.csv.tmp, recording.run)"
-                                  : "a trajectory.csv.tmp that no recorder claims (no recording.run)");
+    snprintf(buf, sizeof buf,
+             run ? "the recording of a run whose recorder was killed (trajectory.csv.tmp, recording.run)"
+                 : "a trajectory.csv.tmp that no recorder claims (no recording.run)");
   } else if (exists_in(dir, "summary.json") || exists_in(dir, "trajectory.csv")) {
     st = DOCK_RUN_DIR_FINISHED;
     snprintf(buf, sizeof buf, "the output of a run that ended (summary.json or trajectory.csv)");

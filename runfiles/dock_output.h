@@ -26,8 +26,8 @@ extern "C" {
 
 typedef struct dock_trajectory_writer {
   FILE *fp;
-  char path[1024];       /**< final path */
-  char tmp_path[1040];   /**< path being written */
+  char path[1024];     /**< final path */
+  char tmp_path[1040]; /**< path being written */
 } dock_trajectory_writer;
 
 /** Create DIR if needed (one level, as the writers do). */
@@ -47,7 +47,7 @@ typedef struct dock_run_collector {
   dock_trajectory_writer *traj; /**< NULL: rows are not written */
   dock_plant_event *events;     /**< grown as events come; dock_run_collector_free releases it */
   int n_events, cap_events;
-  dock_error err;               /**< why a row could not be written */
+  dock_error err; /**< why a row could not be written */
 } dock_run_collector;
 /** The sink of dock_run() that fills @p c. */
 dock_run_sink dock_run_collector_sink(dock_run_collector *c);
@@ -61,15 +61,14 @@ int dock_trajectory_format_row(const dock_row *row, char *buf, size_t len);
  * @p events may be NULL with @p n_events 0; @p extra (a cJSON object, may be NULL) is merged in.
  */
 struct cJSON;
-int dock_summary_write(const char *dir, const dock_params *prm, const dock_run_result *res,
-                       const dock_plant_event *events, int n_events, const struct cJSON *extra, dock_error *err);
+int dock_summary_write(const char *dir, const dock_params *prm, const dock_run_result *res, const dock_plant_event *events,
+                       int n_events, const struct cJSON *extra, dock_error *err);
 
 /** The user's limits as {"U_max": {quantity, unit, value, limit, verdict}, ...} (caller deletes it). */
 struct cJSON *dock_limits_json(const dock_limit l[DOCK_N_LIMITS]);
 
 /** Build the summary JSON object (caller deletes it). */
-struct cJSON *dock_summary_json(const dock_params *prm, const dock_run_result *res, const dock_plant_event *events,
-                                int n_events);
+struct cJSON *dock_summary_json(const dock_params *prm, const dock_run_result *res, const dock_plant_event *events, int n_events);
 
 /** Render the figures from DIR/trajectory.csv (and summary.json) with gnuplot into PNG files in DIR. */
 int dock_plot_render(const char *dir, dock_error *err);

@@ -28,12 +28,12 @@ typedef struct dock_run_sink {
 
 typedef struct dock_run_result {
   dock_latch_summary summary;
-  double U;              /**< [m/s] approach velocity used */
-  bool U_planned;        /**< U came from the planner, not the scenario */
-  int64_t samples;       /**< [-] rows emitted */
-  double t_end;          /**< [s] time of the last row */
+  double U;                  /**< [m/s] approach velocity used */
+  bool U_planned;            /**< U came from the planner, not the scenario */
+  int64_t samples;           /**< [-] rows emitted */
+  double t_end;              /**< [s] time of the last row */
   int64_t rejected_commands; /**< [-] commands the plant refused */
-  dock_loads loads;      /**< [-] peak loads and strokes over the rows emitted */
+  dock_loads loads;          /**< [-] peak loads and strokes over the rows emitted */
 } dock_run_result;
 
 #ifdef __cplusplus

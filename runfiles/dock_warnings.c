@@ -20,8 +20,8 @@ static void add(dock_warning *w, int *n, const char *code, const char *fmt, ...)
 }
 
 /* The physical parameters a mission of one's own must give; left out, they are case F's. */
-static const dock_param_id MISSION[] = {DOCK_DP_m1, DOCK_DP_m2, DOCK_DP_m3, DOCK_DP_m4, DOCK_DP_k_t, DOCK_DP_b_t, DOCK_DP_k_ty, DOCK_DP_b_ty,
-                                        DOCK_DP_r2y, DOCK_DP_theta_deg, DOCK_DP_K_i, DOCK_DP_e_star};
+static const dock_param_id MISSION[] = {DOCK_DP_m1,   DOCK_DP_m2,   DOCK_DP_m3,  DOCK_DP_m4,        DOCK_DP_k_t, DOCK_DP_b_t,
+                                        DOCK_DP_k_ty, DOCK_DP_b_ty, DOCK_DP_r2y, DOCK_DP_theta_deg, DOCK_DP_K_i, DOCK_DP_e_star};
 
 /* By value, not by the `given` flags: the recorder's scenario comes as canonical text, in which
  * every value is written, so only the values tell the same story on both sides. */
@@ -48,17 +48,18 @@ int dock_warnings(const dock_params *p, const dock_loads *l, dock_warning *w)
   defaults_left(p, w, &n);
   if (p->theta_deg < 5)
     add(w, &n, "theta_deg_small", "theta_deg = %g: a cone angle below 5 degrees (radians given for degrees?)", p->theta_deg);
-  if (p->given[DOCK_DP_U] && p->U > 5)
-    add(w, &n, "U_large", "U = %g m/s: above 5 m/s (mm/s or cm/s meant?)", p->U);
+  if (p->given[DOCK_DP_U] && p->U > 5) add(w, &n, "U_large", "U = %g m/s: above 5 m/s (mm/s or cm/s meant?)", p->U);
   if (l == NULL || !l->any) return n;
   if (l->stroke_min < 0)
-    add(w, &n, "stroke_negative", "the arm stroke x2 - x1 reached %.4g m: the base passes through the probe (no end stop in the model)",
-        l->stroke_min);
+    add(w, &n, "stroke_negative",
+        "the arm stroke x2 - x1 reached %.4g m: the base passes through the probe (no end stop in the model)", l->stroke_min);
   if (l->link_defl_min < -p->l_t)
-    add(w, &n, "drogue_through_base", "the drogue link compressed by %.4g m, more than its %g m length: the drogue passes through its base",
-        -l->link_defl_min, p->l_t);
+    add(w, &n, "drogue_through_base",
+        "the drogue link compressed by %.4g m, more than its %g m length: the drogue passes through its base", -l->link_defl_min,
+        p->l_t);
   if (l->y3_min < -p->r2y - PENETRATION_SLACK_M)
-    add(w, &n, "pawl_beyond_rest", "the pawl reached y3 = %.4g m, beyond its rest at %g m (after the capture the model lets it swing through the probe)",
+    add(w, &n, "pawl_beyond_rest",
+        "the pawl reached y3 = %.4g m, beyond its rest at %g m (after the capture the model lets it swing through the probe)",
         l->y3_min, -p->r2y);
   return n;
 }

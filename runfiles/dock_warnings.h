@@ -19,8 +19,8 @@ extern "C" {
 #define DOCK_MAX_WARNINGS 8
 
 typedef struct dock_warning {
-  const char *code;  /**< stable name: "defaults", "theta_deg_small", "U_large", "stroke_negative", ... */
-  char text[240];    /**< one line for a person */
+  const char *code; /**< stable name: "defaults", "theta_deg_small", "U_large", "stroke_negative", ... */
+  char text[240];   /**< one line for a person */
 } dock_warning;
 
 /** Fills @p w (room for DOCK_MAX_WARNINGS); @p loads may be NULL (before a run). @return how many. */

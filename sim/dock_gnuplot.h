@@ -25,10 +25,10 @@ extern "C" {
  * subscript 2); DOCK_GNUPLOT_TERM_PLAIN prints every label as written, so that a parameter's name
  * such as `k_ty` or `e_star` reads as the name the user typed.
  */
-#define DOCK_GNUPLOT_TERM                                                                                 \
+#define DOCK_GNUPLOT_TERM                                                                                   \
   "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n  term = \"pngcairo enhanced font 'sans,11' linewidth " \
   "1.5\"\n} else {\n  term = 'png enhanced'\n}\n"
-#define DOCK_GNUPLOT_TERM_PLAIN                                                                             \
+#define DOCK_GNUPLOT_TERM_PLAIN                                                                               \
   "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n  term = \"pngcairo noenhanced font 'sans,11' linewidth " \
   "1.5\"\n} else {\n  term = 'png noenhanced'\n}\n"
 
@@ -40,8 +40,7 @@ extern "C" {
  *         what failed: gnuplot not installed, its exit status or signal with its last line of
  *         output, a figure missing or empty, a file that could not be written or renamed.
  */
-int dock_gnuplot_render(const char *dir, const char *script, const char *const *figures, int n_figures,
-                        dock_error *err);
+int dock_gnuplot_render(const char *dir, const char *script, const char *const *figures, int n_figures, dock_error *err);
 
 #ifdef __cplusplus
 }

@@ -25,11 +25,11 @@ static const char *const FIGURES[] = {"positions", "relative", "impact_force", "
 
 /** What the figures need to know about the trajectory beyond what gnuplot reads itself. */
 typedef struct plot_scan {
-  long rows;                         /**< [-] data rows */
-  int n_shaded;                      /**< [-] episodes in @c episode */
-  double episode[MAX_SHADED][2];     /**< [s] start and end of each contact episode */
+  long rows;                     /**< [-] data rows */
+  int n_shaded;                  /**< [-] episodes in @c episode */
+  double episode[MAX_SHADED][2]; /**< [s] start and end of each contact episode */
   bool captured;
-  double t_capture;                  /**< [s] first CAPTURED sample */
+  double t_capture; /**< [s] first CAPTURED sample */
 } plot_scan;
 
 /**
@@ -40,8 +40,7 @@ typedef struct plot_scan {
 static int scan_trajectory(const char *path, plot_scan *scan, dock_error *err)
 {
   FILE *fp = fopen(path, "r");
-  if (fp == NULL)
-    return dock_fail(err, DOCK_ERR_IO, "cannot open %s: %s", path, strerror(errno));
+  if (fp == NULL) return dock_fail(err, DOCK_ERR_IO, "cannot open %s: %s", path, strerror(errno));
 
   int rc = DOCK_OK;
   char *line = NULL;
@@ -52,8 +51,7 @@ static int scan_trajectory(const char *path, plot_scan *scan, dock_error *err)
   memset(scan, 0, sizeof *scan);
 
   n = getline(&line, &cap, fp);
-  if (n > 0 && line[n - 1] == '\n')
-    line[--n] = '\0';
+  if (n > 0 && line[n - 1] == '\n') line[--n] = '\0';
   if (n < 0 || strcmp(line, DOCK_TRAJECTORY_HEADER) != 0) {
     rc = dock_fail(err, DOCK_ERR_BAD_INPUT, "%s: header is not \"%s\"", path, DOCK_TRAJECTORY_HEADER);
     goto out;
@@ -61,13 +59,11 @@ static int scan_trajectory(const char *path, plot_scan *scan, dock_error *err)
   while ((n = getline(&line, &cap, fp)) > 0) {
     double v[14];
     char *p = line, *end;
-    if (line[n - 1] == '\n')
-      line[--n] = '\0';
+    if (line[n - 1] == '\n') line[--n] = '\0';
     for (int i = 0; i < 14; i++) {
       v[i] = strtod(p, &end);
       if (end == p || *end != ',') {
-        rc = dock_fail(err, DOCK_ERR_BAD_INPUT, "%s line %ld: column %d is not a number", path,
-                       scan->rows + 2, i + 1);
+        rc = dock_fail(err, DOCK_ERR_BAD_INPUT, "%s line %ld: column %d is not a number", path, scan->rows + 2, i + 1);
         goto out;
       }
       p = end + 1;
@@ -75,8 +71,7 @@ static int scan_trajectory(const char *path, plot_scan *scan, dock_error *err)
     size_t mode_len = strcspn(p, ","); /* cmd_step follows the mode */
     bool free_mode = mode_len == 4 && strncmp(p, "FREE", 4) == 0;
     if (!free_mode && !(mode_len == 8 && strncmp(p, "CAPTURED", 8) == 0)) {
-      rc = dock_fail(err, DOCK_ERR_BAD_INPUT, "%s line %ld: mode is neither FREE nor CAPTURED", path,
-                     scan->rows + 2);
+      rc = dock_fail(err, DOCK_ERR_BAD_INPUT, "%s line %ld: mode is neither FREE nor CAPTURED", path, scan->rows + 2);
       goto out;
     }
     t_prev = t;
@@ -90,8 +85,7 @@ static int scan_trajectory(const char *path, plot_scan *scan, dock_error *err)
       else
         scan->n_shaded--; /* too many to draw one by one: the last span absorbs the rest */
     }
-    if (!contact && in_contact)
-      scan->episode[scan->n_shaded++][1] = t;
+    if (!contact && in_contact) scan->episode[scan->n_shaded++][1] = t;
     in_contact = contact;
     if (!free_mode && !scan->captured) {
       scan->captured = true;
@@ -124,8 +118,7 @@ static void write_script(FILE *fp, const plot_scan *scan)
   fputs("set datafile separator ','\n"
         "data = 'trajectory.csv'\n"
         /* enhanced text: the labels below write subscripts as x_2 and F_{ix} */
-        DOCK_GNUPLOT_TERM
-        "set grid\n"
+        DOCK_GNUPLOT_TERM "set grid\n"
         /* Below the plot the legend never hides a curve; the fixed bottom margin keeps it clear of the
            t label, which gnuplot 5.4's automatic margin does not. xfix ends the t axis at the run's end. */
         "set key below horizontal box\n"
@@ -135,8 +128,8 @@ static void write_script(FILE *fp, const plot_scan *scan)
         fp);
   /* Shading and the capture marker are objects of the t axis: they appear in every figure below. */
   for (int i = 0; i < scan->n_shaded; i++)
-    fprintf(fp, "set object %d rect from %.17g, graph 0 to %.17g, graph 1 behind " CONTACT_STYLE "\n", i + 1,
-            scan->episode[i][0], scan->episode[i][1]);
+    fprintf(fp, "set object %d rect from %.17g, graph 0 to %.17g, graph 1 behind " CONTACT_STYLE "\n", i + 1, scan->episode[i][0],
+            scan->episode[i][1]);
   if (scan->captured)
     fprintf(fp,
             "set arrow 1 from %.17g, graph 0 to %.17g, graph 1 nohead dashtype 2 linecolor rgb '#c0392b'\n"
@@ -195,22 +188,19 @@ static void write_script(FILE *fp, const plot_scan *scan)
 
 int dock_plot_render(const char *dir, dock_error *err)
 {
-  if (dir == NULL || dir[0] == '\0')
-    return dock_fail(err, DOCK_ERR_BAD_PARAM, "plot: no output directory given");
+  if (dir == NULL || dir[0] == '\0') return dock_fail(err, DOCK_ERR_BAD_PARAM, "plot: no output directory given");
   if (strlen(dir) > 1000) /* leaves room in the buffer below for the file name */
     return dock_fail(err, DOCK_ERR_BAD_PARAM, "plot: directory path too long: %.200s...", dir);
   char path[1100];
   snprintf(path, sizeof path, "%s/trajectory.csv", dir);
   plot_scan scan;
   int rc = scan_trajectory(path, &scan, err);
-  if (rc != DOCK_OK)
-    return rc;
+  if (rc != DOCK_OK) return rc;
 
   char *script = NULL;
   size_t len = 0;
   FILE *fp = open_memstream(&script, &len);
-  if (fp == NULL)
-    return dock_fail(err, DOCK_ERR_IO, "plot: out of memory");
+  if (fp == NULL) return dock_fail(err, DOCK_ERR_IO, "plot: out of memory");
   write_script(fp, &scan);
   bool bad = ferror(fp) != 0;
   if (fclose(fp) != 0 || bad) {

@@ -19,9 +19,6 @@ int dock_run_approach_velocity(const dock_params *prm, double *U, bool *planned,
 }
 
 
-
-
-
 static int observe(dock_latch_monitor *lm, const dock_latch_obs *o, dock_error *err)
 {
   int rc = dock_latch_monitor_observe(lm, o);
@@ -79,7 +76,7 @@ int dock_run_designed(const dock_params *prm, const dock_params *design, dock_pl
     if (guided) {
       const dock_latch_summary *seen = dock_latch_monitor_summary(&lm);
       dock_guidance_input gin = {pl->x[DOCK_PX3] - pl->x[DOCK_PX2], dock_plant_u_rel(pl, pl->x),
-                            dock_guidance_latch_from_summary(seen->latched, seen->has_u_rel_post, seen->U_rel_post_first)};
+                                 dock_guidance_latch_from_summary(seen->latched, seen->has_u_rel_post, seen->U_rel_post_first)};
       if ((rc = dock_guidance_step(&gnc, &gin, &F_thr)) != DOCK_OK)
         return dock_fail(err, rc, "guidance refused its navigation sample at step %lld", (long long)k);
     }

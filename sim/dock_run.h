@@ -33,8 +33,7 @@ int dock_run_approach_velocity(const dock_params *prm, double *U, bool *planned,
  * Run @p prm (finalized) to its end. The scratch memory is the caller's (@p pl, about 20 kB).
  * @return DOCK_OK or the first failing status, with @p err set.
  */
-int dock_run(const dock_params *prm, dock_plant *pl, const dock_run_sink *sink, dock_run_result *res,
-             dock_error *err);
+int dock_run(const dock_params *prm, dock_plant *pl, const dock_run_sink *sink, dock_run_result *res, dock_error *err);
 /**
  * The same run, its controllers (impedance, guidance) configured from @p design, the values the
  * flight software holds, while the plant runs the truth @p prm (a study's dispersed draw). Both

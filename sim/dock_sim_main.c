@@ -20,20 +20,32 @@ typedef struct sim_opts {
   const char *out_dir;     /* --out DIR (NULL: no files) */
   const char *design_file; /* --design FILE (NULL: the controllers get the run's scenario) */
   bool plot, json;
-  long long bench_runs;    /* [-] --bench N (0: one run) */
+  long long bench_runs; /* [-] --bench N (0: one run) */
 } sim_opts;
 
 #define SIM(field) .offset = offsetof(sim_opts, field)
 static const dock_opt sim_flag_opts[] = {
-    {.name = "design", .kind = DOCK_OPT_FILE, .arg = "FILE", SIM(design_file),
+    {.name = "design",
+     .kind = DOCK_OPT_FILE,
+     .arg = "FILE",
+     SIM(design_file),
      .help = "configure the controllers from this scenario (the values the flight software\n"
              "holds) while the plant runs the one above (a study's draw: dock-explore --rerun)"},
-    {.name = "out", .kind = DOCK_OPT_STRING, .arg = "DIR", SIM(out_dir),
+    {.name = "out",
+     .kind = DOCK_OPT_STRING,
+     .arg = "DIR",
+     SIM(out_dir),
      .help = "write DIR/trajectory.csv and DIR/summary.json (a DIR that holds a run's files is\n"
              "refused, exit 2: never overwritten)"},
     {.name = "plot", .kind = DOCK_OPT_FLAG, SIM(plot), .help = "also render DIR/*.png with gnuplot (needs --out)"},
     {.name = "json", .kind = DOCK_OPT_FLAG, SIM(json), .help = "print summary.json to stdout instead of the text summary"},
-    {.name = "bench", .kind = DOCK_OPT_LLONG, .arg = "N", SIM(bench_runs), .min = 1, .max = 1e8, .what = "a count",
+    {.name = "bench",
+     .kind = DOCK_OPT_LLONG,
+     .arg = "N",
+     SIM(bench_runs),
+     .min = 1,
+     .max = 1e8,
+     .what = "a count",
      .help = "run N times in-process without output; print timing as JSON"},
     {0}};
 

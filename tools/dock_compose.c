@@ -19,8 +19,8 @@ typedef struct member {
   pthread_t thread;
   bool started;
   bool joinable;
-  volatile int done;   /* written by the member's thread once, read by the supervisor */
-  int status;          /* its exit status, once done */
+  volatile int done; /* written by the member's thread once, read by the supervisor */
+  int status;        /* its exit status, once done */
   int argc;
   char *argv[MAX_ARGS + 4];
 } member;

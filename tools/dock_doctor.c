@@ -28,17 +28,17 @@
 typedef struct participant {
   dds_guid_t key;
   char name[64];
-  bool named;          /* by its own QoS (a secure node's participant carries no name: issue 16, item 6) */
+  bool named; /* by its own QoS (a secure node's participant carries no name: issue 16, item 6) */
 } participant;
 
 typedef struct endpoint {
   bool is_writer;
   char topic[64];
   char type[96];
-  char who[64];        /* participant name */
+  char who[64]; /* participant name */
   dds_guid_t key, pp;
   doctor_qos q;
-  bool matched;        /* with at least one counterpart */
+  bool matched; /* with at least one counterpart */
 } endpoint;
 
 typedef struct topic_types {
@@ -58,9 +58,9 @@ typedef struct doctor {
   topic_types tt[MAX_EP];
   int n_tt;
   int problems;
-  int guided;          /* -1 unknown, else the scenario's approach is guided */
-  const char *only;    /* --only COMPONENT: expect only that component's endpoints */
-  const char *as;      /* --as NAME: the participant named NAME takes --only's role (a candidate) */
+  int guided;       /* -1 unknown, else the scenario's approach is guided */
+  const char *only; /* --only COMPONENT: expect only that component's endpoints */
+  const char *as;   /* --as NAME: the participant named NAME takes --only's role (a candidate) */
 } doctor;
 
 static bool guid_eq(const dds_guid_t *a, const dds_guid_t *b) { return memcmp(a->v, b->v, 12) == 0; }
@@ -77,8 +77,8 @@ static bool history_unannounced(const endpoint *e, const char *why)
 
 static void guid_text(const dds_guid_t *g, char *buf, size_t len)
 {
-  snprintf(buf, len, "%02x%02x%02x%02x:%02x%02x%02x%02x:%02x%02x%02x%02x", g->v[0], g->v[1], g->v[2], g->v[3], g->v[4],
-           g->v[5], g->v[6], g->v[7], g->v[8], g->v[9], g->v[10], g->v[11]);
+  snprintf(buf, len, "%02x%02x%02x%02x:%02x%02x%02x%02x:%02x%02x%02x%02x", g->v[0], g->v[1], g->v[2], g->v[3], g->v[4], g->v[5],
+           g->v[6], g->v[7], g->v[8], g->v[9], g->v[10], g->v[11]);
 }
 
 static void qos_name(const dds_qos_t *q, char *buf, size_t len)
@@ -173,8 +173,7 @@ static void collect_endpoints(doctor *d, dds_entity_t topic, bool is_writer)
   int n = dds_read(rd, buf, info, MAX_EP, MAX_EP);
   for (int i = 0; i < n && d->n_e < MAX_EP; i++) {
     dds_builtintopic_endpoint_t *s = buf[i];
-    if (!info[i].valid_data || info[i].instance_state != DDS_IST_ALIVE || guid_eq(&s->participant_key, &d->self))
-      continue;
+    if (!info[i].valid_data || info[i].instance_state != DDS_IST_ALIVE || guid_eq(&s->participant_key, &d->self)) continue;
     endpoint *e = &d->e[d->n_e++];
     memset(e, 0, sizeof *e);
     e->is_writer = is_writer;
@@ -185,9 +184,12 @@ static void collect_endpoints(doctor *d, dds_entity_t topic, bool is_writer)
     const char *pn = participant_name(d, &s->participant_key);
     char ud[64];
     qos_name(s->qos, ud, sizeof ud);
-    if (ud[0]) snprintf(e->who, sizeof e->who, "%s", ud);
-    else if (pn) memcpy(e->who, pn, strlen(pn) + 1); /* both 64 bytes */
-    else guid_text(&s->participant_key, e->who, sizeof e->who);
+    if (ud[0])
+      snprintf(e->who, sizeof e->who, "%s", ud);
+    else if (pn)
+      memcpy(e->who, pn, strlen(pn) + 1); /* both 64 bytes */
+    else
+      guid_text(&s->participant_key, e->who, sizeof e->who);
     /* a candidate in the role, under its own name (dock-conformance): judged as the role */
     if (d->as != NULL && d->only != NULL && strcmp(e->who, d->as) == 0) snprintf(e->who, sizeof e->who, "%s", d->only);
     doctor_qos_from(&e->q, s->qos, is_writer);
@@ -237,8 +239,10 @@ static void report_type(doctor *d, const char *topic, const dock_topic_info *t)
 {
   const topic_types *ty = types_of(d, topic);
   printf("\n%s", topic);
-  if (t) printf("  (documented: %s)", t->type_name);
-  else printf("  (NOT in the table of dds/dock_qos.c)");
+  if (t)
+    printf("  (documented: %s)", t->type_name);
+  else
+    printf("  (NOT in the table of dds/dock_qos.c)");
   if (ty) printf("  keys: %s; %s", ty->keys, ty->ext);
   printf("\n");
   if (t && ty) {
@@ -279,8 +283,7 @@ static void judge_documented(doctor *d, const endpoint *e, dock_topic_id tid, co
 {
   char why[400];
   if (strcmp(e->type, t->type_name) != 0) {
-    problem(d, "the %s of %s has type %s; the table says %s", e->is_writer ? "writer" : "reader", e->who, e->type,
-            t->type_name);
+    problem(d, "the %s of %s has type %s; the table says %s", e->is_writer ? "writer" : "reader", e->who, e->type, t->type_name);
     return;
   }
   if (doctor_check_documented(tid, &e->q, e->is_writer, why, sizeof why)) return;
@@ -291,14 +294,14 @@ static void judge_documented(doctor *d, const endpoint *e, dock_topic_id tid, co
   doctor_qos doc;
   doctor_qos_from(&doc, tq, true);
   dds_delete_qos(tq);
-  bool fits = !e->is_writer && doctor_explain_match("the table", t->type_name, &doc, e->who, e->type, &e->q, why2,
-                                                    sizeof why2);
+  bool fits = !e->is_writer && doctor_explain_match("the table", t->type_name, &doc, e->who, e->type, &e->q, why2, sizeof why2);
   doctor_qos_fini(&doc);
   if (fits)
     printf("    note: the reader of %s %s (it asks for less than the table offers: compatible)\n", e->who, why);
   else if (history_unannounced(e, why))
     printf("    note: the writer of %s announces no HISTORY (RTPS leaves it out; its vendor's GUID prefix is not "
-           "Cyclone's): the table's %s is not judged here\n", e->who, strstr(why, "the table says ") + 15);
+           "Cyclone's): the table's %s is not judged here\n",
+           e->who, strstr(why, "the table says ") + 15);
   else
     problem(d, "the %s of %s %s%s", e->is_writer ? "writer" : "reader", e->who, why, "");
 }
@@ -310,12 +313,12 @@ static void report_endpoint(doctor *d, endpoint *e, dock_topic_id tid, const doc
   doctor_qos_text(&e->q, e->is_writer, qt, sizeof qt);
   int matched = count_matches(d, e, names, sizeof names);
   e->matched = matched > 0;
-  printf("  %s %-19s %-26s %s; matched with %d%s%s%s\n", e->is_writer ? "writer" : "reader", e->who, e->type, qt,
-         matched, matched ? " (" : "", names, matched ? ")" : "");
+  printf("  %s %-19s %-26s %s; matched with %d%s%s%s\n", e->is_writer ? "writer" : "reader", e->who, e->type, qt, matched,
+         matched ? " (" : "", names, matched ? ")" : "");
   if (t) judge_documented(d, e, tid, t);
   if (!e->matched && (e->is_writer ? nr : nw) > 0)
-    problem(d, "the %s of %s matches none of the %s%s (see 'no match' above)", e->is_writer ? "writer" : "reader",
-            e->who, e->is_writer ? "readers" : "writers", "");
+    problem(d, "the %s of %s matches none of the %s%s (see 'no match' above)", e->is_writer ? "writer" : "reader", e->who,
+            e->is_writer ? "readers" : "writers", "");
 }
 
 static bool has_endpoint(const doctor *d, bool is_writer, const char *topic, const char *who)
@@ -378,21 +381,35 @@ static void learn_approach(doctor *d, dds_entity_t rd)
 
 /* What the flags give besides the node's. */
 typedef struct doctor_flags {
-  double listen;       /* [s] --listen S */
+  double listen; /* [s] --listen S */
   const char *only, *as;
 } doctor_flags;
 
-static const dock_opt doctor_flag_opts[] = {
-    {.name = "listen", .kind = DOCK_OPT_REAL, .arg = "S", .offset = offsetof(doctor_flags, listen), .min = 0, .max = 600,
-     .flags = DOCK_OPT_MIN_OPEN, .what = "seconds", .help = "listen to discovery for S seconds (default 2)"},
-    {.name = "only", .kind = DOCK_OPT_STRING, .arg = "COMPONENT", .offset = offsetof(doctor_flags, only),
-     .help = "expect only the endpoints of COMPONENT (e.g. dock-impedance)"},
-    {.name = "as", .kind = DOCK_OPT_STRING, .arg = "NAME", .offset = offsetof(doctor_flags, as),
-     .help = "with --only: the participant named NAME (its user data) is COMPONENT, a\n"
-             "candidate in that role under its own name"},
-    {.name = "markdown", .kind = DOCK_OPT_ACTION, .action = doctor_write_conformance_markdown,
-     .help = "print the conformance table (docs/conformance.md) and exit"},
-    {0}};
+static const dock_opt doctor_flag_opts[] = {{.name = "listen",
+                                             .kind = DOCK_OPT_REAL,
+                                             .arg = "S",
+                                             .offset = offsetof(doctor_flags, listen),
+                                             .min = 0,
+                                             .max = 600,
+                                             .flags = DOCK_OPT_MIN_OPEN,
+                                             .what = "seconds",
+                                             .help = "listen to discovery for S seconds (default 2)"},
+                                            {.name = "only",
+                                             .kind = DOCK_OPT_STRING,
+                                             .arg = "COMPONENT",
+                                             .offset = offsetof(doctor_flags, only),
+                                             .help = "expect only the endpoints of COMPONENT (e.g. dock-impedance)"},
+                                            {.name = "as",
+                                             .kind = DOCK_OPT_STRING,
+                                             .arg = "NAME",
+                                             .offset = offsetof(doctor_flags, as),
+                                             .help = "with --only: the participant named NAME (its user data) is COMPONENT, a\n"
+                                                     "candidate in that role under its own name"},
+                                            {.name = "markdown",
+                                             .kind = DOCK_OPT_ACTION,
+                                             .action = doctor_write_conformance_markdown,
+                                             .help = "print the conformance table (docs/conformance.md) and exit"},
+                                            {0}};
 
 static const dock_opt_program doctor_prog = {
     .name = NAME,
@@ -478,15 +495,16 @@ int main(int argc, char **argv)
   const char *names[MAX_EP];
   int nt = topic_list(&d, names, MAX_EP);
   printf("topics (%d documented; approach %s):", DOCK_T_COUNT,
-         d.guided < 0 ? "unknown (no ScenarioParams)" : d.guided ? "guided" : "coast");
+         d.guided < 0 ? "unknown (no ScenarioParams)"
+         : d.guided   ? "guided"
+                      : "coast");
   for (int i = 0; i < nt; i++) report_topic(&d, names[i]);
   if (d.n_p == 0)
     printf("\nPROBLEM: no participant at all on domain %d: the stack is not running, runs on another domain or "
            "network configuration, or uses DDS Security while this doctor does not (a secure and a plain participant "
            "do not see each other)\n",
            opt.domain);
-  printf("\n%s: %d problem%s\n", d.problems || d.n_p == 0 ? "UNHEALTHY" : "HEALTHY", d.problems,
-         d.problems == 1 ? "" : "s");
+  printf("\n%s: %d problem%s\n", d.problems || d.n_p == 0 ? "UNHEALTHY" : "HEALTHY", d.problems, d.problems == 1 ? "" : "s");
   for (int i = 0; i < d.n_e; i++) doctor_qos_fini(&d.e[i].q);
   dds_delete(d.pp);
   return d.problems || d.n_p == 0 ? DOCK_EXIT_FAILURE : DOCK_EXIT_OK;

@@ -25,7 +25,7 @@ typedef struct doctor_qos {
   dds_ownership_kind_t ownership;
   dds_destination_order_kind_t dest_order;
   uint32_t n_partitions;
-  char **partitions;         /**< NULL if none (the default partition "") */
+  char **partitions; /**< NULL if none (the default partition "") */
   uint32_t n_repr;
   dds_data_representation_id_t repr[4];
 } doctor_qos;
@@ -43,8 +43,8 @@ void doctor_qos_text(const doctor_qos *d, bool with_history, char *buf, size_t l
  * found, with the policy and both values), or NULL-length text when they are compatible.
  * @return true if they match.
  */
-bool doctor_explain_match(const char *w_name, const char *w_type, const doctor_qos *w, const char *r_name,
-                          const char *r_type, const doctor_qos *r, char *why, size_t len);
+bool doctor_explain_match(const char *w_name, const char *w_type, const doctor_qos *w, const char *r_name, const char *r_type,
+                          const doctor_qos *r, char *why, size_t len);
 
 /**
  * Where an endpoint's QoS differs from the table's row for its topic, in one sentence.

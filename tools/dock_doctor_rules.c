@@ -101,8 +101,8 @@ void doctor_qos_text(const doctor_qos *d, bool with_history, char *buf, size_t l
     else
       snprintf(hist, sizeof hist, " KEEP_LAST %d", (int)d->depth);
   }
-  snprintf(buf, len, "%s %s%s, deadline %s, liveliness %s %s", rel_name(d->reliability), dur_name(d->durability), hist,
-           dl, live_name(d->liveliness), ls);
+  snprintf(buf, len, "%s %s%s, deadline %s, liveliness %s %s", rel_name(d->reliability), dur_name(d->durability), hist, dl,
+           live_name(d->liveliness), ls);
 }
 
 static void partitions_text(const doctor_qos *d, char *buf, size_t len)
@@ -133,8 +133,8 @@ static bool partitions_meet(const doctor_qos *a, const doctor_qos *b)
   return false;
 }
 
-bool doctor_explain_match(const char *w_name, const char *w_type, const doctor_qos *w, const char *r_name,
-                          const char *r_type, const doctor_qos *r, char *why, size_t len)
+bool doctor_explain_match(const char *w_name, const char *w_type, const doctor_qos *w, const char *r_name, const char *r_type,
+                          const doctor_qos *r, char *why, size_t len)
 {
   char a[64], b[64];
   why[0] = '\0';
@@ -146,13 +146,12 @@ bool doctor_explain_match(const char *w_name, const char *w_type, const doctor_q
   if (!partitions_meet(w, r)) {
     partitions_text(w, a, sizeof a);
     partitions_text(r, b, sizeof b);
-    snprintf(why, len, "PARTITION: the writer (%s) is in %s and the reader (%s) in %s; they share none", w_name, a,
-             r_name, b);
+    snprintf(why, len, "PARTITION: the writer (%s) is in %s and the reader (%s) in %s; they share none", w_name, a, r_name, b);
     return false;
   }
   if (r->reliability == DDS_RELIABILITY_RELIABLE && w->reliability != DDS_RELIABILITY_RELIABLE) {
-    snprintf(why, len, "RELIABILITY: the reader (%s) requests RELIABLE but the writer (%s) offers only BEST_EFFORT",
-             r_name, w_name);
+    snprintf(why, len, "RELIABILITY: the reader (%s) requests RELIABLE but the writer (%s) offers only BEST_EFFORT", r_name,
+             w_name);
     return false;
   }
   if (w->durability < r->durability) {
@@ -163,20 +162,20 @@ bool doctor_explain_match(const char *w_name, const char *w_type, const doctor_q
   if (w->deadline > r->deadline) {
     dur_text(r->deadline, a, sizeof a);
     dur_text(w->deadline, b, sizeof b);
-    snprintf(why, len, "DEADLINE: the reader (%s) requests a sample every %s but the writer (%s) promises only every %s",
-             r_name, a, w_name, b);
+    snprintf(why, len, "DEADLINE: the reader (%s) requests a sample every %s but the writer (%s) promises only every %s", r_name,
+             a, w_name, b);
     return false;
   }
   if (w->liveliness < r->liveliness) {
-    snprintf(why, len, "LIVELINESS: the reader (%s) requests %s but the writer (%s) offers %s", r_name,
-             live_name(r->liveliness), w_name, live_name(w->liveliness));
+    snprintf(why, len, "LIVELINESS: the reader (%s) requests %s but the writer (%s) offers %s", r_name, live_name(r->liveliness),
+             w_name, live_name(w->liveliness));
     return false;
   }
   if (w->lease > r->lease) {
     dur_text(r->lease, a, sizeof a);
     dur_text(w->lease, b, sizeof b);
-    snprintf(why, len, "LIVELINESS: the reader (%s) requests a lease of at most %s but the writer (%s) offers %s",
-             r_name, a, w_name, b);
+    snprintf(why, len, "LIVELINESS: the reader (%s) requests a lease of at most %s but the writer (%s) offers %s", r_name, a,
+             w_name, b);
     return false;
   }
   if (w->ownership != r->ownership) {
@@ -186,8 +185,9 @@ bool doctor_explain_match(const char *w_name, const char *w_type, const doctor_q
     return false;
   }
   if (w->dest_order < r->dest_order) {
-    snprintf(why, len, "DESTINATION_ORDER: the reader (%s) requests BY_SOURCE_TIMESTAMP but the writer (%s) offers "
-                       "BY_RECEPTION_TIMESTAMP",
+    snprintf(why, len,
+             "DESTINATION_ORDER: the reader (%s) requests BY_SOURCE_TIMESTAMP but the writer (%s) offers "
+             "BY_RECEPTION_TIMESTAMP",
              r_name, w_name);
     return false;
   }
@@ -224,23 +224,26 @@ bool doctor_check_documented(dock_topic_id id, const doctor_qos *d, bool is_writ
   } else if (d->liveliness != e.liveliness || d->lease != e.lease) {
     dur_text(d->lease, a, sizeof a);
     dur_text(e.lease, b, sizeof b);
-    snprintf(why, len, "%s LIVELINESS %s %s; the table says %s %s", role, live_name(d->liveliness), a,
-             live_name(e.liveliness), b);
+    snprintf(why, len, "%s LIVELINESS %s %s; the table says %s %s", role, live_name(d->liveliness), a, live_name(e.liveliness),
+             b);
   } else if (is_writer && (d->history != e.history || (e.history == DDS_HISTORY_KEEP_LAST && d->depth != e.depth))) {
     /* History is not matched between endpoints, but a writer's history is what a late joiner
      * gets and what a slow reader may lose: it is part of the contract. */
-    if (e.history == DDS_HISTORY_KEEP_ALL) snprintf(a, sizeof a, "KEEP_ALL");
-    else snprintf(a, sizeof a, "KEEP_LAST %d", (int)e.depth);
-    if (d->history == DDS_HISTORY_KEEP_ALL) snprintf(b, sizeof b, "KEEP_ALL");
-    else snprintf(b, sizeof b, "KEEP_LAST %d", (int)d->depth);
+    if (e.history == DDS_HISTORY_KEEP_ALL)
+      snprintf(a, sizeof a, "KEEP_ALL");
+    else
+      snprintf(a, sizeof a, "KEEP_LAST %d", (int)e.depth);
+    if (d->history == DDS_HISTORY_KEEP_ALL)
+      snprintf(b, sizeof b, "KEEP_ALL");
+    else
+      snprintf(b, sizeof b, "KEEP_LAST %d", (int)d->depth);
     snprintf(why, len, "keeps HISTORY %s; the table says %s", b, a);
   }
   doctor_qos_fini(&e);
   return why[0] == '\0';
 }
 
-static const char *const all_components[] = {"dock-gnc", "dock-impedance", "dock-latch-monitor", "dock-plant",
-                                             "dock-recorder"};
+static const char *const all_components[] = {"dock-gnc", "dock-impedance", "dock-latch-monitor", "dock-plant", "dock-recorder"};
 #define N_COMPONENTS 5
 
 int doctor_components_in(const char *cell, const char *exclude, const char **out, int max)
@@ -295,13 +298,15 @@ void doctor_write_conformance_markdown(FILE *out)
     dds_delete_qos(q);
     char keys[128], hist[32], dl[32], ls[32];
     doctor_keys_text(t->desc, keys, sizeof keys);
-    if (d.history == DDS_HISTORY_KEEP_ALL) snprintf(hist, sizeof hist, "KEEP_ALL");
-    else snprintf(hist, sizeof hist, "KEEP_LAST %d", (int)d.depth);
+    if (d.history == DDS_HISTORY_KEEP_ALL)
+      snprintf(hist, sizeof hist, "KEEP_ALL");
+    else
+      snprintf(hist, sizeof hist, "KEEP_LAST %d", (int)d.depth);
     dur_text(d.deadline, dl, sizeof dl);
     dur_text(d.lease, ls, sizeof ls);
     fprintf(out, "| `%s` | `%s` | `%s` | %s | %s | %s | %s | %s | %s, %s | %s | %s |\n", t->name, t->type_name, keys,
-            doctor_extensibility(t->desc), rel_name(d.reliability), dur_name(d.durability), hist, dl,
-            live_name(d.liveliness), ls, t->writers, t->readers);
+            doctor_extensibility(t->desc), rel_name(d.reliability), dur_name(d.durability), hist, dl, live_name(d.liveliness), ls,
+            t->writers, t->readers);
     doctor_qos_fini(&d);
   }
 }

@@ -68,12 +68,16 @@ int dock_domain_claim(int domain, unsigned docking_id, const char *who, int *cla
       return -1;
     }
     if (domain >= 0) {
-      snprintf(why, why_len, "domain %d is in use by another run of docking %u on this host (%s); give another "
-               "--domain or --docking-id", d, docking_id, holder[0] ? holder : "its lock holder");
+      snprintf(why, why_len,
+               "domain %d is in use by another run of docking %u on this host (%s); give another "
+               "--domain or --docking-id",
+               d, docking_id, holder[0] ? holder : "its lock holder");
       return -1;
     }
   }
-  snprintf(why, why_len, "no domain in 0-%d free for docking %u on this host (each run of dock-launch holds one); "
-           "give --domain", DOCK_AUTO_DOMAINS - 1, docking_id);
+  snprintf(why, why_len,
+           "no domain in 0-%d free for docking %u on this host (each run of dock-launch holds one); "
+           "give --domain",
+           DOCK_AUTO_DOMAINS - 1, docking_id);
   return -1;
 }

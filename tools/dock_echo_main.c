@@ -27,9 +27,9 @@
 typedef struct echo_opts {
   dock_node_opts node;
   bool topic[DOCK_T_COUNT];
-  long long count;     /* [-] --count N: stop after N samples (0: never) */
-  double duration_s;   /* [s] --duration S: stop after S seconds (0: never) */
-  bool any_docking;    /* --any-docking: every docking's samples, not only --docking-id's */
+  long long count;   /* [-] --count N: stop after N samples (0: never) */
+  double duration_s; /* [s] --duration S: stop after S seconds (0: never) */
+  bool any_docking;  /* --any-docking: every docking's samples, not only --docking-id's */
 } echo_opts;
 
 static void topics_text(FILE *out)
@@ -39,14 +39,28 @@ static void topics_text(FILE *out)
   fprintf(out, ".\n");
 }
 
-static const dock_opt echo_flag_opts[] = {
-    {.name = "count", .kind = DOCK_OPT_LLONG, .arg = "N", .offset = offsetof(echo_opts, count), .min = 1, .max = 1e18,
-     .what = "a whole number of samples", .help = "stop after N samples (exit 0)"},
-    {.name = "duration", .kind = DOCK_OPT_REAL, .arg = "S", .offset = offsetof(echo_opts, duration_s), .min = 0,
-     .max = 1e7, .flags = DOCK_OPT_MIN_OPEN, .what = "seconds", .help = "[s] stop after S seconds (exit 0)"},
-    {.name = "any-docking", .kind = DOCK_OPT_FLAG, .offset = offsetof(echo_opts, any_docking),
-     .help = "every docking's samples (default: --docking-id's only)"},
-    {0}};
+static const dock_opt echo_flag_opts[] = {{.name = "count",
+                                           .kind = DOCK_OPT_LLONG,
+                                           .arg = "N",
+                                           .offset = offsetof(echo_opts, count),
+                                           .min = 1,
+                                           .max = 1e18,
+                                           .what = "a whole number of samples",
+                                           .help = "stop after N samples (exit 0)"},
+                                          {.name = "duration",
+                                           .kind = DOCK_OPT_REAL,
+                                           .arg = "S",
+                                           .offset = offsetof(echo_opts, duration_s),
+                                           .min = 0,
+                                           .max = 1e7,
+                                           .flags = DOCK_OPT_MIN_OPEN,
+                                           .what = "seconds",
+                                           .help = "[s] stop after S seconds (exit 0)"},
+                                          {.name = "any-docking",
+                                           .kind = DOCK_OPT_FLAG,
+                                           .offset = offsetof(echo_opts, any_docking),
+                                           .help = "every docking's samples (default: --docking-id's only)"},
+                                          {0}};
 
 static const dock_opt_program echo_prog = {
     .name = NAME,
@@ -123,8 +137,7 @@ static int writer_of(writer_ids *w, dds_entity_t rd, dds_instance_handle_t wr)
 }
 
 /* One JSON line. @return 0, or -1 if stdout cannot take it (a closed pipe, a full disk). */
-static int print_sample(writer_ids *w, dds_entity_t rd, int t, const void *sample, const dds_sample_info_t *si,
-                        dds_time_t rx_ns)
+static int print_sample(writer_ids *w, dds_entity_t rd, int t, const void *sample, const dds_sample_info_t *si, dds_time_t rx_ns)
 {
   const dock_topic_info *q = dock_topic_info_of((dock_topic_id)t);
   const dock_idl_struct *st = dock_idl_struct_of(q->type_name);
@@ -194,8 +207,10 @@ static int echo(const echo_opts *o, const sigset_t *stop)
   const dds_time_t end = o->duration_s > 0 ? dds_time() + (dds_duration_t)(o->duration_s * 1e9) : DDS_NEVER;
   const struct timespec zero = {0, 0};
   while (st < 0) {
-    if (sigtimedwait(stop, NULL, &zero) > 0) st = DOCK_EXIT_STOPPED;
-    else if (dds_time() >= end || (o->count > 0 && e.printed >= o->count)) st = DOCK_EXIT_OK;
+    if (sigtimedwait(stop, NULL, &zero) > 0)
+      st = DOCK_EXIT_STOPPED;
+    else if (dds_time() >= end || (o->count > 0 && e.printed >= o->count))
+      st = DOCK_EXIT_OK;
     if (st >= 0) break;
     (void)dds_waitset_wait(e.n.waitset, NULL, 0, DDS_MSECS(100));
     for (int t = 0; t < DOCK_T_COUNT && st < 0; t++) {

@@ -47,7 +47,7 @@ static const char *const child_names[C_COUNT] = {"dock-gnc", "dock-impedance", "
 typedef struct child {
   pid_t pid;
   bool running;
-  int status;     /* waitpid status once it ended */
+  int status; /* waitpid status once it ended */
 } child;
 
 typedef struct launch {
@@ -56,16 +56,16 @@ typedef struct launch {
   char bin_dir[PATH_MAX];
   const char *args[MAX_ARGS]; /* the flags every child gets */
   int n_args;
-  dock_node_opts node;          /* the node flags (dds/dock_node_flags.h): passed on to every process */
-  dock_cli_scenario scenario;   /* --scenario, --set: checked here, passed on */
+  dock_node_opts node;        /* the node flags (dds/dock_node_flags.h): passed on to every process */
+  dock_cli_scenario scenario; /* --scenario, --set: checked here, passed on */
   const char *out_dir;
-  const char *runs_dir;         /* --runs DIR (default runs/ when no --out): out_dir is made in it */
-  char run_dir[PATH_MAX];       /* the run's own folder in runs_dir */
+  const char *runs_dir;   /* --runs DIR (default runs/ when no --out): out_dir is made in it */
+  char run_dir[PATH_MAX]; /* the run's own folder in runs_dir */
   char config[PATH_MAX];
-  char security_dir[PATH_MAX]; /* --security-dir DIR, absolute ("" if not given): passed to every node */
+  char security_dir[PATH_MAX];    /* --security-dir DIR, absolute ("" if not given): passed to every node */
   double timeout, delay_recorder; /* [s] --timeout S, --delay-recorder S */
-  bool no_plot;                 /* --no-plot */
-  bool composed;                /* --composed: the components as threads of this process */
+  bool no_plot;                   /* --no-plot */
+  bool composed;                  /* --composed: the components as threads of this process */
   char domain_text[16];
   const char *replace[C_COUNT]; /* --replace NAME=PATH: another program in that role */
   bool console_flag;            /* --console */
@@ -98,8 +98,9 @@ static int check_replace(const char *v, void *dest, char *why, size_t len)
   for (int k = 0; eq != NULL && k < C_COUNT; k++)
     if (strlen(child_names[k]) == (size_t)(eq - v) && strncmp(child_names[k], v, (size_t)(eq - v)) == 0) which = k;
   if (which < 0 || eq[1] == '\0') {
-    snprintf(why, len, "expected NAME=PATH with NAME one of dock-gnc, dock-impedance, dock-latch-monitor, dock-plant, "
-                       "dock-recorder");
+    snprintf(why, len,
+             "expected NAME=PATH with NAME one of dock-gnc, dock-impedance, dock-latch-monitor, dock-plant, "
+             "dock-recorder");
     return -1;
   }
   replace[which] = eq + 1;
@@ -109,24 +110,46 @@ static int check_replace(const char *v, void *dest, char *why, size_t len)
 #define L_(field) .offset = offsetof(launch, field)
 #define SECONDS .kind = DOCK_OPT_REAL, .arg = "S", .min = 0, .max = 1e6, .what = "seconds"
 static const dock_opt launch_flag_opts[] = {
-    {.name = "out", .kind = DOCK_OPT_STRING, .arg = "DIR", L_(out_dir),
+    {.name = "out",
+     .kind = DOCK_OPT_STRING,
+     .arg = "DIR",
+     L_(out_dir),
      .help = "the run's folder; one that holds a run's files is refused (exit 2): never overwritten"},
-    {.name = "runs", .kind = DOCK_OPT_STRING, .arg = "DIR", L_(runs_dir),
+    {.name = "runs",
+     .kind = DOCK_OPT_STRING,
+     .arg = "DIR",
+     L_(runs_dir),
      .help = "a folder of runs (the default, without --out: runs/): the run gets a new folder in it,\n"
              "START-dockK, START its launch instant in UTC (20261217T012345.123Z), K the docking id"},
     {.name = "timeout", SECONDS, L_(timeout), .help = "give up on the whole run after S seconds (default 600)"},
-    {.name = "delay-recorder", SECONDS, L_(delay_recorder),
+    {.name = "delay-recorder",
+     SECONDS,
+     L_(delay_recorder),
      .help = "start dock-recorder S seconds after the others (a late joiner)"},
     {.name = "no-plot", .kind = DOCK_OPT_FLAG, L_(no_plot), .help = "do not render the plots"},
-    {.name = "replace", .kind = DOCK_OPT_CALL, .arg = "NAME=PATH", L_(replace), .check = check_replace,
-     .flags = DOCK_OPT_REPEAT, .help = "run PATH in the role of NAME (e.g. dock-impedance=./fault-injector)"},
-    {.name = "console", .kind = DOCK_OPT_FLAG, L_(console_flag),
+    {.name = "replace",
+     .kind = DOCK_OPT_CALL,
+     .arg = "NAME=PATH",
+     L_(replace),
+     .check = check_replace,
+     .flags = DOCK_OPT_REPEAT,
+     .help = "run PATH in the role of NAME (e.g. dock-impedance=./fault-injector)"},
+    {.name = "console",
+     .kind = DOCK_OPT_FLAG,
+     L_(console_flag),
      .help = "also start dock-console (the live mission console, docs/console.md) at 127.0.0.1:8090"},
-    {.name = "console-listen", .kind = DOCK_OPT_STRING, .arg = "A:P", L_(console),
+    {.name = "console-listen",
+     .kind = DOCK_OPT_STRING,
+     .arg = "A:P",
+     L_(console),
      .help = "... at this address instead (implies --console)"},
-    {.name = "console-linger", SECONDS, L_(console_linger),
+    {.name = "console-linger",
+     SECONDS,
+     L_(console_linger),
      .help = "the console serves the finished run S seconds more (default 0; Ctrl-C ends it)"},
-    {.name = "composed", .kind = DOCK_OPT_FLAG, L_(composed),
+    {.name = "composed",
+     .kind = DOCK_OPT_FLAG,
+     L_(composed),
      .help = "run the five components as threads of this one process (same topics, QoS, executor)"},
     {0}};
 
@@ -361,8 +384,8 @@ static int pass_on(launch *L, const dock_opt_result *res, int node_table, int sc
   for (int i = 0; i < res->n_given; i++) {
     const dock_opt_given *g = &res->given[i];
     const char *n = g->opt->name;
-    if ((g->table != node_table && g->table != scenario_table) || strcmp(n, "domain") == 0 ||
-        strcmp(n, "dds-config") == 0 || strcmp(n, "security-dir") == 0)
+    if ((g->table != node_table && g->table != scenario_table) || strcmp(n, "domain") == 0 || strcmp(n, "dds-config") == 0 ||
+        strcmp(n, "security-dir") == 0)
       continue;
     if (L->n_args + 2 > MAX_ARGS - 8) {
       fprintf(stderr, NAME ": too many flags\n");
@@ -416,8 +439,8 @@ static int settle_config(launch *L)
 static int parse(launch *L, int argc, char **argv)
 {
   static dock_opt_result res; /* 6 kB */
-  const dock_opt_table tables[] = {{launch_flag_opts, L}, {dock_cli_scenario_opts, &L->scenario},
-                                   {dock_node_flag_opts, &L->node}, {dock_opt_standard, NULL}};
+  const dock_opt_table tables[] = {
+      {launch_flag_opts, L}, {dock_cli_scenario_opts, &L->scenario}, {dock_node_flag_opts, &L->node}, {dock_opt_standard, NULL}};
   int st = dock_opt_parse(&launch_prog, tables, 4, argc, argv, &res);
   if (st != DOCK_OPT_GO) return st;
   if (L->out_dir != NULL && L->runs_dir != NULL) {

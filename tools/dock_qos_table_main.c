@@ -5,8 +5,8 @@
 #include "dock_qos.h"
 #include "dock_version.h"
 
-static const dock_opt_program prog = {.name = "dock-qos-table", .synopsis = "[--version]",
-                                      .intro = "Print the QoS of every docking topic as Markdown.\n"};
+static const dock_opt_program prog = {
+    .name = "dock-qos-table", .synopsis = "[--version]", .intro = "Print the QoS of every docking topic as Markdown.\n"};
 
 int main(int argc, char **argv)
 {

@@ -14,7 +14,7 @@
 #include "dock_node.h"
 
 typedef struct console_dds {
-  dock_node n;                       /**< the framework's node (its participant, waitset, readers, log) */
+  dock_node n; /**< the framework's node (its participant, waitset, readers, log) */
   dds_entity_t rd[DOCK_T_COUNT];
   console_store *store;
   console_deriver der;

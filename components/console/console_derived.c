@@ -5,8 +5,10 @@
 #include "console_derived.h"
 #include "dock_qos.h"
 
-#define F(kind, member, count, unit, doc) \
-  {#member, kind, offsetof(console_derived, member), sizeof ((console_derived *)0)->member, count, unit, doc, NULL}
+#define F(kind, member, count, unit, doc)                                                                          \
+  {                                                                                                                \
+#member, kind, offsetof(console_derived, member), sizeof((console_derived *)0)->member, count, unit, doc, NULL \
+  }
 static const dock_idl_field derived_fields[] = {
     F(DOCK_F_U32, docking_id, 1, "-", ""),
     F(DOCK_F_I64, step, 1, "-", "control period of the newest sample used"),

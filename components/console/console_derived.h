@@ -15,20 +15,20 @@
 #include "dock_fault_topic.h"
 #include "docking.h"
 
-#define CONSOLE_N_COMPONENTS 5 /* Docking::ComponentId PLANT .. RECORDER */
+#define CONSOLE_N_COMPONENTS 5  /* Docking::ComponentId PLANT .. RECORDER */
 #define CONSOLE_N_FAULT_KINDS 5 /* Docking::FaultKind COMMAND_LOST .. INPUT_FLOOD */
 
 /** One sample of the console's points. Starts as every topic does (docking_id, step, t). */
 typedef struct console_derived {
   uint32_t docking_id;
   int64_t step;
-  double t;                          /**< [s] */
-  double sensor_to_command_latency;  /**< [ms] ActuatorCommand of step k minus ProbeSensor of step k, source stamps */
-  double pawl_open_line;             /**< [m] the pawl is open at y3 >= 0 (dock_latch_monitor.h) */
-  double U_planned;                  /**< [m/s] ApproachPlan.U_planned, repeated to draw a line */
+  double t;                             /**< [s] */
+  double sensor_to_command_latency;     /**< [ms] ActuatorCommand of step k minus ProbeSensor of step k, source stamps */
+  double pawl_open_line;                /**< [m] the pawl is open at y3 >= 0 (dock_latch_monitor.h) */
+  double U_planned;                     /**< [m/s] ApproachPlan.U_planned, repeated to draw a line */
   int32_t health[CONSOLE_N_COMPONENTS]; /**< [-] HealthState (STARTING 0 .. FAILED 4), -1: never heard */
   int32_t alive[CONSOLE_N_COMPONENTS];  /**< [-] 1: its ComponentHealth writer is alive, 0: not (or never seen) */
-  int32_t active_faults;             /**< [-] FaultReport kinds active now */
+  int32_t active_faults;                /**< [-] FaultReport kinds active now */
 } console_derived;
 
 /** The field table of console_derived, in the generated table's form. */
@@ -37,7 +37,9 @@ extern const dock_idl_struct console_derived_struct;
 /** What the derivation remembers between samples. */
 typedef struct console_deriver {
   console_derived now;
-  struct { int64_t step, src_ns; } probe[256]; /**< recent ProbeSensor source stamps by step */
+  struct {
+    int64_t step, src_ns;
+  } probe[256]; /**< recent ProbeSensor source stamps by step */
   bool fault_active[CONSOLE_N_FAULT_KINDS];
 } console_deriver;
 

@@ -114,13 +114,33 @@ cJSON *console_field_json(const console_field *c, const void *sample)
 {
   const unsigned char *p = (const unsigned char *)sample + c->f->offset + (size_t)c->index * (c->f->size / (size_t)c->f->count);
   switch (c->f->kind) {
-    case DOCK_F_U32: { uint32_t v; memcpy(&v, p, sizeof v); return cJSON_CreateNumber(v); }
-    case DOCK_F_I32: { int32_t v; memcpy(&v, p, sizeof v); return cJSON_CreateNumber(v); }
-    case DOCK_F_I64: { int64_t v; memcpy(&v, p, sizeof v); return cJSON_CreateNumber((double)v); }
-    case DOCK_F_U64: { uint64_t v; memcpy(&v, p, sizeof v); return cJSON_CreateNumber((double)v); }
+    case DOCK_F_U32: {
+      uint32_t v;
+      memcpy(&v, p, sizeof v);
+      return cJSON_CreateNumber(v);
+    }
+    case DOCK_F_I32: {
+      int32_t v;
+      memcpy(&v, p, sizeof v);
+      return cJSON_CreateNumber(v);
+    }
+    case DOCK_F_I64: {
+      int64_t v;
+      memcpy(&v, p, sizeof v);
+      return cJSON_CreateNumber((double)v);
+    }
+    case DOCK_F_U64: {
+      uint64_t v;
+      memcpy(&v, p, sizeof v);
+      return cJSON_CreateNumber((double)v);
+    }
     case DOCK_F_F64: return double_json(p);
     case DOCK_F_BOOL: return cJSON_CreateNumber(*p ? 1 : 0);
-    case DOCK_F_ENUM: { int v; memcpy(&v, p, sizeof v); return cJSON_CreateNumber(v); }
+    case DOCK_F_ENUM: {
+      int v;
+      memcpy(&v, p, sizeof v);
+      return cJSON_CreateNumber(v);
+    }
     case DOCK_F_STRING: {
       char s[CONSOLE_MAX_TEXT + 1];
       snprintf(s, sizeof s, "%.*s", (int)c->f->size, (const char *)p);

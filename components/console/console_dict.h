@@ -25,12 +25,12 @@
 
 /** One telemetry point: a field of a topic, or one element of an array field. */
 typedef struct console_field {
-  int topic;                /**< dock_topic_id, or CONSOLE_TOPIC */
+  int topic; /**< dock_topic_id, or CONSOLE_TOPIC */
   const dock_idl_field *f;
-  int index;                /**< [-] the array element (0 for a scalar) */
-  char key[96];             /**< "LatchSensor.p", "PlantTruth.x[2]": the point's id in every request */
-  char name[64];            /**< "p", "x2" (an array's element is named by its comment's words if they count its elements) */
-  bool text;                /**< a string (formatted as text), else a number */
+  int index;     /**< [-] the array element (0 for a scalar) */
+  char key[96];  /**< "LatchSensor.p", "PlantTruth.x[2]": the point's id in every request */
+  char name[64]; /**< "p", "x2" (an array's element is named by its comment's words if they count its elements) */
+  bool text;     /**< a string (formatted as text), else a number */
 } console_field;
 
 typedef struct console_dict {

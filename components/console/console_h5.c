@@ -26,7 +26,8 @@ static int table_rows(hid_t f, const char *dir, int t, int64_t *n, dock_error *e
   char path[4200];
   snprintf(path, sizeof path, "--recording: %s/recording.h5", dir);
   hid_t ds = H5Dopen2(f, name, H5P_DEFAULT);
-  int rc = ds >= 0 ? h5_types_rows(ds, path, name, n, err) : dock_fail(err, DOCK_ERR_IO, "%s: cannot open the table %s", path, name);
+  int rc =
+      ds >= 0 ? h5_types_rows(ds, path, name, n, err) : dock_fail(err, DOCK_ERR_IO, "%s: cannot open the table %s", path, name);
   if (ds >= 0) H5Dclose(ds);
   return rc;
 }
@@ -50,7 +51,7 @@ static hid_t row_type(const console_dict *d, int t, size_t row_size)
   for (int i = 0; i < d->n; i++) {
     const console_field *c = &d->fields[i];
     if (c->topic != t || c->index != 0) continue; /* an array once, whole */
-    hid_t ft = h5_types_field(c->f); /* the recorder's map: the very type it wrote */
+    hid_t ft = h5_types_field(c->f);              /* the recorder's map: the very type it wrote */
     if (ft < 0) {
       H5Tclose(ct);
       return -1;
@@ -76,7 +77,8 @@ static int load_table(hid_t f, const char *dir, const console_dict *d, console_s
   int64_t rows = 0;
   int rc = mt >= 0 && ds >= 0 ? h5_types_check(ds, mt, path, console_topic_name(t), err) : DOCK_ERR_IO;
   if (rc == DOCK_OK) rc = h5_types_rows(ds, path, console_topic_name(t), &rows, err);
-  if (rc == DOCK_OK && rows != n) rc = dock_fail(err, DOCK_ERR_BAD_INPUT, "%s: the table %s changed while read", path, console_topic_name(t));
+  if (rc == DOCK_OK && rows != n)
+    rc = dock_fail(err, DOCK_ERR_BAD_INPUT, "%s: the table %s changed while read", path, console_topic_name(t));
   unsigned char *buf = rc == DOCK_OK ? calloc((size_t)n, row) : NULL;
   bool ok = buf != NULL && H5Dread(ds, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf) >= 0;
   for (int64_t i = 0; ok && i < n; i++) {

@@ -22,9 +22,9 @@
  * is Open MCT's bundle and the plugin, files of web/, no inline script. Open MCT's bundle compiles
  * its Vue templates at run time (new Function: 'unsafe-eval', seen refused in headless Chromium)
  * and Vue sets inline styles ('unsafe-inline' for styles only). */
-#define CONSOLE_CSP                                                                                        \
-  "default-src 'none'; script-src 'self' 'unsafe-eval'; style-src 'self' 'unsafe-inline'; "            \
-  "img-src 'self' data: blob:; font-src 'self' data:; connect-src 'self'; worker-src 'self' blob:; "   \
+#define CONSOLE_CSP                                                                                  \
+  "default-src 'none'; script-src 'self' 'unsafe-eval'; style-src 'self' 'unsafe-inline'; "          \
+  "img-src 'self' data: blob:; font-src 'self' data:; connect-src 'self'; worker-src 'self' blob:; " \
   "manifest-src 'self'; base-uri 'none'; form-action 'none'; frame-ancestors 'none'"
 
 /* Every answer carries them: files, JSON, refusals and the stream. */
@@ -168,11 +168,16 @@ static void *reap(void *arg)
 
 static const char *content_type(const char *path)
 {
-  static const char *const types[][2] = {{".html", "text/html; charset=utf-8"}, {".js", "text/javascript"},
-                                         {".css", "text/css"}, {".json", "application/json"},
-                                         {".png", "image/png"}, {".svg", "image/svg+xml"},
-                                         {".woff", "font/woff"}, {".woff2", "font/woff2"},
-                                         {".ttf", "font/ttf"}, {".ico", "image/x-icon"}};
+  static const char *const types[][2] = {{".html", "text/html; charset=utf-8"},
+                                         {".js", "text/javascript"},
+                                         {".css", "text/css"},
+                                         {".json", "application/json"},
+                                         {".png", "image/png"},
+                                         {".svg", "image/svg+xml"},
+                                         {".woff", "font/woff"},
+                                         {".woff2", "font/woff2"},
+                                         {".ttf", "font/ttf"},
+                                         {".ico", "image/x-icon"}};
   const char *dot = strrchr(path, '.');
   for (size_t i = 0; dot != NULL && i < sizeof types / sizeof types[0]; i++)
     if (strcmp(dot, types[i][0]) == 0) return types[i][1];
@@ -439,8 +444,8 @@ static enum MHD_Result serve_events(console_http *h, struct MHD_Connection *c)
 static int request_marker;   /* a request's first call */
 static int request_had_body; /* ... a request that sent a body: refused */
 
-static enum MHD_Result on_request(void *cls, struct MHD_Connection *c, const char *url, const char *method,
-                                  const char *version, const char *upload, size_t *upload_size, void **con_cls)
+static enum MHD_Result on_request(void *cls, struct MHD_Connection *c, const char *url, const char *method, const char *version,
+                                  const char *upload, size_t *upload_size, void **con_cls)
 {
   console_http *h = cls;
   (void)version;
@@ -461,8 +466,9 @@ static enum MHD_Result on_request(void *cls, struct MHD_Connection *c, const cha
     pthread_mutex_lock(&h->mu);
     h->counts.foreign_host++;
     pthread_mutex_unlock(&h->mu);
-    return refuse(c, MHD_HTTP_MISDIRECTED_REQUEST, "the Host header does not name this console (127.0.0.1:PORT, "
-                                                   "localhost:PORT, [::1]:PORT or its --listen address)");
+    return refuse(c, MHD_HTTP_MISDIRECTED_REQUEST,
+                  "the Host header does not name this console (127.0.0.1:PORT, "
+                  "localhost:PORT, [::1]:PORT or its --listen address)");
   }
   if (strcmp(method, "GET") != 0 && strcmp(method, "HEAD") != 0)
     return refuse(c, MHD_HTTP_METHOD_NOT_ALLOWED, "the console is read-only: GET only");
@@ -502,12 +508,11 @@ int console_http_start(console_http *h, const struct sockaddr_in *sa, dock_error
   h->listen_addr = sa->sin_addr.s_addr;
   h->listen_port = ntohs(sa->sin_port);
   /* MHD's own limit is the table's: a connection displaced but still closing keeps its slot */
-  h->daemon = MHD_start_daemon(MHD_USE_THREAD_PER_CONNECTION | MHD_USE_INTERNAL_POLLING_THREAD | MHD_USE_ERROR_LOG,
-                               ntohs(sa->sin_port), on_accept, h, on_request, h, MHD_OPTION_SOCK_ADDR, sa,
-                               MHD_OPTION_CONNECTION_LIMIT, (unsigned)CONSOLE_CONN_SLOTS, MHD_OPTION_CONNECTION_TIMEOUT,
-                               (unsigned)CONSOLE_IDLE_TIMEOUT_S, MHD_OPTION_CONNECTION_MEMORY_LIMIT, (size_t)(32 * 1024),
-                               MHD_OPTION_NOTIFY_CONNECTION, on_connection, h, MHD_OPTION_NOTIFY_COMPLETED, on_completed,
-                               h, MHD_OPTION_END);
+  h->daemon = MHD_start_daemon(
+      MHD_USE_THREAD_PER_CONNECTION | MHD_USE_INTERNAL_POLLING_THREAD | MHD_USE_ERROR_LOG, ntohs(sa->sin_port), on_accept, h,
+      on_request, h, MHD_OPTION_SOCK_ADDR, sa, MHD_OPTION_CONNECTION_LIMIT, (unsigned)CONSOLE_CONN_SLOTS,
+      MHD_OPTION_CONNECTION_TIMEOUT, (unsigned)CONSOLE_IDLE_TIMEOUT_S, MHD_OPTION_CONNECTION_MEMORY_LIMIT, (size_t)(32 * 1024),
+      MHD_OPTION_NOTIFY_CONNECTION, on_connection, h, MHD_OPTION_NOTIFY_COMPLETED, on_completed, h, MHD_OPTION_END);
   char a[INET_ADDRSTRLEN];
   inet_ntop(AF_INET, &sa->sin_addr, a, sizeof a);
   if (h->daemon == NULL)

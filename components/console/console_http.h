@@ -28,21 +28,21 @@
 
 /** [-] what the guard did, for /api/status */
 typedef struct console_http_counts {
-  int64_t displaced;    /**< [-] connections closed to admit a newer one (idle first) */
-  int64_t timed_out;    /**< [-] connections closed for want of a complete request in time */
+  int64_t displaced;         /**< [-] connections closed to admit a newer one (idle first) */
+  int64_t timed_out;         /**< [-] connections closed for want of a complete request in time */
   int64_t streams_displaced; /**< [-] live streams ended by a newer one beyond CONSOLE_MAX_STREAMS */
-  int64_t refused;      /**< [-] connections refused: every slot held by a young answer */
-  int64_t foreign_host; /**< [-] requests refused for their Host header (421) */
+  int64_t refused;           /**< [-] connections refused: every slot held by a young answer */
+  int64_t foreign_host;      /**< [-] requests refused for their Host header (421) */
 } console_http_counts;
 
 typedef struct console_http {
   struct MHD_Daemon *daemon;
-  uint32_t listen_addr;  /**< [-] IPv4, network order: the Host check's own address */
-  uint16_t listen_port;  /**< [-] the Host check's port */
-  pthread_mutex_t mu;    /**< guards conns and counts (the listening, connection and reaper threads) */
+  uint32_t listen_addr; /**< [-] IPv4, network order: the Host check's own address */
+  uint16_t listen_port; /**< [-] the Host check's port */
+  pthread_mutex_t mu;   /**< guards conns and counts (the listening, connection and reaper threads) */
   console_conns conns;
   console_http_counts counts;
-  pthread_t reaper;      /**< closes the connections that wait too long for their request */
+  pthread_t reaper; /**< closes the connections that wait too long for their request */
   bool reaper_running, stopping;
   const console_dict *dict;
   console_store *store;

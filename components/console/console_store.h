@@ -19,10 +19,10 @@
 #define CONSOLE_RING_BYTES_DEFAULT (8u << 20)
 
 typedef struct console_ring {
-  size_t sample_size;       /**< [bytes] the topic's C struct */
-  size_t row_size;          /**< [bytes] int64 source stamp, then the sample */
-  int64_t cap;              /**< [rows] */
-  int64_t total;            /**< [rows] added since the start (the newest is total - 1) */
+  size_t sample_size; /**< [bytes] the topic's C struct */
+  size_t row_size;    /**< [bytes] int64 source stamp, then the sample */
+  int64_t cap;        /**< [rows] */
+  int64_t total;      /**< [rows] added since the start (the newest is total - 1) */
   unsigned char *rows;
 } console_ring;
 
@@ -30,7 +30,7 @@ typedef struct console_store {
   pthread_mutex_t mu;
   pthread_cond_t added;
   console_ring r[CONSOLE_N_TOPICS];
-  bool closing;             /**< the console stops: streams end */
+  bool closing; /**< the console stops: streams end */
 } console_store;
 
 /** Rings of @p cap_rows[t] rows each (0: @p bytes / row size). @return DOCK_OK or DOCK_ERR_IO. */

@@ -24,18 +24,30 @@
 
 typedef struct console_opts {
   dock_node_opts node;
-  const char *listen;      /* --listen ADDR:PORT */
-  const char *recording;   /* --recording DIR: serve it, join no domain */
-  double ring_mb;          /* [MiB] --ring-mb: each topic's ring */
+  const char *listen;    /* --listen ADDR:PORT */
+  const char *recording; /* --recording DIR: serve it, join no domain */
+  double ring_mb;        /* [MiB] --ring-mb: each topic's ring */
 } console_opts;
 
 #define CON(field) .offset = offsetof(console_opts, field)
 static const dock_opt console_flag_opts[] = {
-    {.name = "listen", .kind = DOCK_OPT_STRING, .arg = "ADDR:PORT", CON(listen),
+    {.name = "listen",
+     .kind = DOCK_OPT_STRING,
+     .arg = "ADDR:PORT",
+     CON(listen),
      .help = "HTTP address, a numeric IPv4 one (default 127.0.0.1:8090: this host only)"},
-    {.name = "recording", .kind = DOCK_OPT_STRING, .arg = "DIR", CON(recording),
+    {.name = "recording",
+     .kind = DOCK_OPT_STRING,
+     .arg = "DIR",
+     CON(recording),
      .help = "serve the finished run in DIR/recording.h5 instead of a live domain"},
-    {.name = "ring-mb", .kind = DOCK_OPT_REAL, .arg = "N", CON(ring_mb), .min = 0.01, .max = 4096, .what = "MiB",
+    {.name = "ring-mb",
+     .kind = DOCK_OPT_REAL,
+     .arg = "N",
+     CON(ring_mb),
+     .min = 0.01,
+     .max = 4096,
+     .what = "MiB",
      .help = "[MiB] history kept per topic of the live run (default 8, the newest kept)"},
     {0}};
 
@@ -82,8 +94,10 @@ static int serve(const console_opts *o, console_dds *dds, sigset_t *stop)
       fprintf(stderr, NAME ": stopped by signal %d\n", sig);
       return DOCK_EXIT_STOPPED;
     }
-    if (o->recording == NULL) console_dds_poll(dds, DDS_MSECS(100));
-    else nanosleep(&nap, NULL);
+    if (o->recording == NULL)
+      console_dds_poll(dds, DDS_MSECS(100));
+    else
+      nanosleep(&nap, NULL);
   }
 }
 

@@ -136,9 +136,20 @@ static void test_host_names_of_this_console_only(void)
   uint32_t lo = htonl(INADDR_LOOPBACK), lan = inet_addr("192.168.7.20"), any = htonl(INADDR_ANY);
   const char *ok[] = {"127.0.0.1:8090", "localhost:8090", "LocalHost:8090", "[::1]:8090"};
   for (size_t i = 0; i < sizeof ok / sizeof ok[0]; i++) CU_ASSERT_TRUE(console_host_allowed(ok[i], lo, 8090));
-  const char *bad[] = {"evil.example:8090", "127.0.0.1", "localhost", "127.0.0.1:8091", "127.0.0.1:80900",
-                       "localhost.:8090", "127.0.0.1:8090.evil.example", "x.127.0.0.1:8090", "", " 127.0.0.1:8090",
-                       "127.0.0.2:8090", "192.168.7.20:8090", "[::1]", "127.0.0.1:08090"};
+  const char *bad[] = {"evil.example:8090",
+                       "127.0.0.1",
+                       "localhost",
+                       "127.0.0.1:8091",
+                       "127.0.0.1:80900",
+                       "localhost.:8090",
+                       "127.0.0.1:8090.evil.example",
+                       "x.127.0.0.1:8090",
+                       "",
+                       " 127.0.0.1:8090",
+                       "127.0.0.2:8090",
+                       "192.168.7.20:8090",
+                       "[::1]",
+                       "127.0.0.1:08090"};
   for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) CU_ASSERT_FALSE(console_host_allowed(bad[i], lo, 8090));
   CU_ASSERT_FALSE(console_host_allowed(NULL, lo, 8090));
   CU_ASSERT_TRUE(console_host_allowed("192.168.7.20:8090", lan, 8090)); /* the address it was told to listen on */
@@ -154,7 +165,10 @@ static void test_host_names_of_this_console_only(void)
 
 int main(void)
 {
-#define T(f) {#f, f}
+#define T(f) \
+  {          \
+#f, f    \
+  }
   static const test_entry tests[] = {T(test_admits_up_to_the_per_client_limit_without_eviction),
                                      T(test_client_at_its_limit_displaces_its_own_oldest_idle),
                                      T(test_total_limit_displaces_the_oldest_idle_of_anyone),

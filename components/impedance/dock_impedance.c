@@ -6,15 +6,15 @@
 
 int dock_impedance_config_from_params(const dock_params *prm, dock_impedance_config *cfg, dock_error *err)
 {
-  if (prm == NULL || !prm->finalized)
-    return dock_fail(err, DOCK_ERR_BAD_PARAM, "impedance: parameters not finalized");
+  if (prm == NULL || !prm->finalized) return dock_fail(err, DOCK_ERR_BAD_PARAM, "impedance: parameters not finalized");
   /* prm holds what the flight software knows: the design values, never a study's dispersed truth */
   double mu_c = dock_mu_c(prm);
   dock_impedance_gains(prm, &cfg->k_p, &cfg->k_d);
   if (prm->load_cell == DOCK_LOAD_CELL_NONE && prm->m_f != prm->m2)
     return dock_fail(err, DOCK_ERR_BAD_PARAM,
                      "impedance: m_f = %g differs from m2 = %g, which needs the probe's contact force (eq. 5): "
-                     "declare load_cell=ideal, or leave m_f at m2", prm->m_f, prm->m2);
+                     "declare load_cell=ideal, or leave m_f at m2",
+                     prm->m_f, prm->m2);
   cfg->k_force = prm->load_cell == DOCK_LOAD_CELL_NONE ? 0.0 : mu_c * (1.0 / prm->m2 - 1.0 / prm->m_f);
   cfg->L0 = prm->L0;
   cfg->F_c_max = prm->F_c_max;
@@ -27,10 +27,9 @@ int dock_impedance_init(dock_impedance *c, const dock_impedance_config *cfg, doc
   if (!isfinite(cfg->k_p) || !isfinite(cfg->k_d) || !isfinite(cfg->k_force) || !isfinite(cfg->L0))
     return dock_fail(err, DOCK_ERR_BAD_PARAM, "impedance: gains must be finite");
   if (cfg->delay_steps < 0 || cfg->delay_steps > DOCK_IMPEDANCE_MAX_DELAY)
-    return dock_fail(err, DOCK_ERR_BAD_PARAM, "impedance: control_delay_steps = %d outside [0, %d]",
-                     cfg->delay_steps, DOCK_IMPEDANCE_MAX_DELAY);
-  if (!(cfg->F_c_max > 0.0))
-    return dock_fail(err, DOCK_ERR_BAD_PARAM, "impedance: F_c_max = %g must be > 0", cfg->F_c_max);
+    return dock_fail(err, DOCK_ERR_BAD_PARAM, "impedance: control_delay_steps = %d outside [0, %d]", cfg->delay_steps,
+                     DOCK_IMPEDANCE_MAX_DELAY);
+  if (!(cfg->F_c_max > 0.0)) return dock_fail(err, DOCK_ERR_BAD_PARAM, "impedance: F_c_max = %g must be > 0", cfg->F_c_max);
   memset(c, 0, sizeof *c);
   c->cfg = *cfg;
   return DOCK_OK;

@@ -25,12 +25,12 @@ extern "C" {
 #define DOCK_IMPEDANCE_MAX_DELAY 1000
 
 typedef struct dock_impedance_config {
-  double k_p;        /**< [N/m] position gain, eq. 7 */
-  double k_d;        /**< [N s/m] rate gain, eq. 7 */
-  double k_force;    /**< [-] force-sensor gain mu_c (1/m2 - 1/m_f) with a load cell; 0 without one (then m_f = m2) */
-  double L0;         /**< [m] probe rest extension */
-  double F_c_max;    /**< [N] command limit (+inf: none) */
-  int delay_steps;   /**< [-] transport/compute delay in periods */
+  double k_p;      /**< [N/m] position gain, eq. 7 */
+  double k_d;      /**< [N s/m] rate gain, eq. 7 */
+  double k_force;  /**< [-] force-sensor gain mu_c (1/m2 - 1/m_f) with a load cell; 0 without one (then m_f = m2) */
+  double L0;       /**< [m] probe rest extension */
+  double F_c_max;  /**< [N] command limit (+inf: none) */
+  int delay_steps; /**< [-] transport/compute delay in periods */
 } dock_impedance_config;
 
 /** One sample of the Chaser's own sensors. */
@@ -43,7 +43,7 @@ typedef struct dock_impedance_input {
 typedef struct dock_impedance {
   dock_impedance_config cfg;
   double pending[DOCK_IMPEDANCE_MAX_DELAY + 1]; /**< [N] issued, not yet applied (ring) */
-  int64_t step;          /**< [-] samples taken since reset */
+  int64_t step;                                 /**< [-] samples taken since reset */
 } dock_impedance;
 
 /**

@@ -26,7 +26,8 @@ static int on_probe(void *self, dock_exec *x, const void *sample, const dock_err
   /* Joined a run under way (a restart): with no delay the controller is memoryless and answers
    * the sample as its predecessor would have; a delay line starts empty, as at step 0. */
   if (in->last_step < 0 && s->step > 0 && in->ctl.cfg.delay_steps > 0)
-    dock_exec_log(x, "restarted at step %lld with control_delay_steps = %d: the delay line starts empty, so the "
+    dock_exec_log(x,
+                  "restarted at step %lld with control_delay_steps = %d: the delay line starts empty, so the "
                   "next %d commands apply 0 N (an uninterrupted controller would apply its earlier ones)",
                   (long long)s->step, in->ctl.cfg.delay_steps, in->ctl.cfg.delay_steps);
   if (refused == NULL) { /* a refused one was logged and counted by the executor */
@@ -41,8 +42,8 @@ static int on_probe(void *self, dock_exec *x, const void *sample, const dock_err
   in->last_issued = issued;
   in->last_applied = applied;
   in->last_step = s->step;
-  Docking_ActuatorCommand c = {.docking_id = dock_exec_options(x)->docking_id, .step = s->step, .t = s->t,
-                               .F_c_issued = issued, .F_c_applied = applied};
+  Docking_ActuatorCommand c = {
+      .docking_id = dock_exec_options(x)->docking_id, .step = s->step, .t = s->t, .F_c_issued = issued, .F_c_applied = applied};
   return dock_exec_write(x, DOCK_T_ACTUATOR_COMMAND, &c, s->step);
 }
 
@@ -70,8 +71,8 @@ static int configure(void *self, dock_exec *x)
   /* the planner's gains (ApproachPlan) and the controller's are one formula: they must agree */
   const Docking_ApproachPlan *plan = dock_exec_plan(x);
   if (memcmp(&cfg.k_p, &plan->k_p, sizeof cfg.k_p) != 0 || memcmp(&cfg.k_d, &plan->k_d, sizeof cfg.k_d) != 0) {
-    dock_exec_log(x, "ApproachPlan gains k_p = %.17g N/m, k_d = %.17g N s/m differ from the controller's %.17g, %.17g",
-                  plan->k_p, plan->k_d, cfg.k_p, cfg.k_d);
+    dock_exec_log(x, "ApproachPlan gains k_p = %.17g N/m, k_d = %.17g N s/m differ from the controller's %.17g, %.17g", plan->k_p,
+                  plan->k_d, cfg.k_p, cfg.k_d);
     return DOCK_ERR_STATE;
   }
   dock_exec_set_running_detail(x, "answering ProbeSensor with ActuatorCommand");
@@ -94,13 +95,13 @@ static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)
 }
 
 const dock_component dock_impedance_component = {
-  .name = "dock-impedance",
-  .id = Docking_IMPEDANCE,
-  .summary = "The impedance controller on DDS: ProbeSensor in, ActuatorCommand out.",
-  .size = sizeof(imp_node),
-  .needs_plan = true,
-  .declare = declare,
-  .configure = configure,
-  .step = step,
-  .finish = finish,
+    .name = "dock-impedance",
+    .id = Docking_IMPEDANCE,
+    .summary = "The impedance controller on DDS: ProbeSensor in, ActuatorCommand out.",
+    .size = sizeof(imp_node),
+    .needs_plan = true,
+    .declare = declare,
+    .configure = configure,
+    .step = step,
+    .finish = finish,
 };

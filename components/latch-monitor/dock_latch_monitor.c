@@ -98,8 +98,7 @@ int dock_latch_monitor_observe(dock_latch_monitor *m, const dock_latch_obs *o)
       s->has_t_model_limit = true;
       s->t_model_limit = o->t;
       break;
-    default:
-      break;
+    default: break;
   }
   return DOCK_OK;
 }
@@ -118,8 +117,8 @@ void dock_latch_monitor_finish(dock_latch_monitor *m, double t_end)
   if (s->has_t_model_limit)
     s->verdict = DOCK_LATCH_VERDICT_MODEL_LIMIT;
   else if (s->latched)
-    s->verdict = s->contacts_before_latch <= 1 ? DOCK_LATCH_VERDICT_LATCHED_FIRST_IMPACT
-                                                : DOCK_LATCH_VERDICT_LATCHED_MULTIPLE_IMPACTS;
+    s->verdict =
+        s->contacts_before_latch <= 1 ? DOCK_LATCH_VERDICT_LATCHED_FIRST_IMPACT : DOCK_LATCH_VERDICT_LATCHED_MULTIPLE_IMPACTS;
   else if (s->has_u_rel_post && s->U_rel_post_first < 0.0)
     s->verdict = DOCK_LATCH_VERDICT_REBOUND;
   else

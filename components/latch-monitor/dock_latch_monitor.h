@@ -32,10 +32,10 @@ typedef enum dock_latch_obs_kind {
 /** One observation, in time order. */
 typedef struct dock_latch_obs {
   dock_latch_obs_kind kind;
-  double t;      /**< [s] */
-  double p;      /**< [m] penetration x2 - x3 */
-  double y3;     /**< [m] pawl position (open when >= 0) */
-  double u_rel;  /**< [m/s] Chaser minus Target CoM velocity */
+  double t;     /**< [s] */
+  double p;     /**< [m] penetration x2 - x3 */
+  double y3;    /**< [m] pawl position (open when >= 0) */
+  double u_rel; /**< [m/s] Chaser minus Target CoM velocity */
 } dock_latch_obs;
 
 typedef enum dock_latch_verdict {
@@ -53,24 +53,31 @@ const char *dock_latch_verdict_name(dock_latch_verdict v);
 typedef struct dock_latch_summary {
   dock_latch_verdict verdict;
   bool latched;
-  int contacts;               /**< [-] contact episodes (impacts) in FREE */
-  int contacts_before_latch;  /**< [-] impacts up to capture (0 if not latched) */
-  bool has_t_latch;         double t_latch;          /**< [s] capture instant */
-  bool has_t_first_contact; double t_first_contact;  /**< [s] onset of impact 1 */
-  bool has_t_first_end;     double t_first_end;      /**< [s] end of impact 1 */
-  bool has_y3_peak;         double y3_peak_after_first_impact; /**< [m] */
-  bool has_u_rel_pre;       double U_rel_pre;        /**< [m/s] just before impact 1 */
-  bool has_u_rel_post;      double U_rel_post_first; /**< [m/s] just after impact 1 */
-  double max_penetration;     /**< [m] largest p over the run, 0 if never > 0 */
-  bool has_t_model_limit;   double t_model_limit;    /**< [s] */
+  int contacts;              /**< [-] contact episodes (impacts) in FREE */
+  int contacts_before_latch; /**< [-] impacts up to capture (0 if not latched) */
+  bool has_t_latch;
+  double t_latch; /**< [s] capture instant */
+  bool has_t_first_contact;
+  double t_first_contact; /**< [s] onset of impact 1 */
+  bool has_t_first_end;
+  double t_first_end; /**< [s] end of impact 1 */
+  bool has_y3_peak;
+  double y3_peak_after_first_impact; /**< [m] */
+  bool has_u_rel_pre;
+  double U_rel_pre; /**< [m/s] just before impact 1 */
+  bool has_u_rel_post;
+  double U_rel_post_first; /**< [m/s] just after impact 1 */
+  double max_penetration;  /**< [m] largest p over the run, 0 if never > 0 */
+  bool has_t_model_limit;
+  double t_model_limit; /**< [s] */
 } dock_latch_summary;
 
 typedef struct dock_latch_monitor {
-  double settle_time;   /**< [s] the run ends at the last sample <= t_latch + settle_time */
+  double settle_time; /**< [s] the run ends at the last sample <= t_latch + settle_time */
   dock_latch_summary s;
   bool in_contact;
   bool ended;
-  double t_last;        /**< [s] time of the last observation */
+  double t_last; /**< [s] time of the last observation */
 } dock_latch_monitor;
 
 /** @p settle_time [s] >= 0. */

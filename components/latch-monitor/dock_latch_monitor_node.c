@@ -19,13 +19,13 @@
 typedef struct mon_node {
   dock_latch_monitor lm;
   int64_t k_last;
-  double t_last_sample;   /* [s] the last regular sample observed: the run's end time */
+  double t_last_sample; /* [s] the last regular sample observed: the run's end time */
   int64_t last_step;
   bool complete;
   int contacts_logged;
   bool latch_logged;
-  int pending_change;     /* a watch change before the run's first sample or command: judged once both came */
-  int64_t replayed;       /* LatchSensor samples of steps already observed, in the current replay */
+  int pending_change; /* a watch change before the run's first sample or command: judged once both came */
+  int64_t replayed;   /* LatchSensor samples of steps already observed, in the current replay */
 } mon_node;
 
 static void report_controller(mon_node *m, dock_exec *x, int change, double silence_ms);
@@ -51,8 +51,8 @@ static int observe_edges(mon_node *m, dock_exec *x, const Docking_LatchSensor *s
     int rc = dock_latch_monitor_observe(&m->lm, &o);
     if (rc != DOCK_OK) {
       dock_exec_count_rejected(x);
-      dock_exec_log(x, "step %lld: refused latch observation %u (kind %d, t = %.9f s): %s", (long long)s->step, i,
-                    (int)o.kind, o.t, dock_status_name(rc));
+      dock_exec_log(x, "step %lld: refused latch observation %u (kind %d, t = %.9f s): %s", (long long)s->step, i, (int)o.kind,
+                    o.t, dock_status_name(rc));
       return rc;
     }
     if (o.kind == DOCK_LATCH_OBS_SAMPLE) m->t_last_sample = o.t;
@@ -84,15 +84,17 @@ static int on_latch(void *self, dock_exec *x, const void *sample, const dock_err
 {
   mon_node *m = self;
   const Docking_LatchSensor *s = sample;
-  if (m->complete) return DOCK_OK; /* real time: the plant may run a few periods past the end */
+  if (m->complete) return DOCK_OK;                /* real time: the plant may run a few periods past the end */
   if (refused != NULL) return DOCK_ERR_BAD_INPUT; /* its edges are one period's: a malformed observation */
   /* A step already observed: the durable history replayed after the plant's proxy was rebuilt (a
    * lease lapsed on a loaded host, a forged participant message). Observed once only; the newest
    * one's status is written again, in case the answer was lost with the match. */
   if (m->last_step >= 0 && s->step <= m->last_step) {
     if (m->replayed++ == 0)
-      dock_exec_log_at(x, DOCK_LOG_NOTICE, "LatchSensor of step %lld again (the plant's history replayed after a rematch): "
-                       "already observed, skipped", (long long)s->step);
+      dock_exec_log_at(x, DOCK_LOG_NOTICE,
+                       "LatchSensor of step %lld again (the plant's history replayed after a rematch): "
+                       "already observed, skipped",
+                       (long long)s->step);
     return s->step == m->last_step ? write_status(m, x, s) : DOCK_OK;
   }
   m->replayed = 0;
@@ -136,14 +138,16 @@ static void report_controller(mon_node *m, dock_exec *x, int change, double sile
   char d[200];
   bool lockstep = dock_exec_options(x)->time_mode == DOCK_TIME_LOCKSTEP;
   if (change > 0 && lockstep)
-    snprintf(d, sizeof d, "no live ActuatorCommand writer: lockstep, the plant waits for a restarted controller to "
-                          "answer its step (simulated time stands still); GNC does not abort");
+    snprintf(d, sizeof d,
+             "no live ActuatorCommand writer: lockstep, the plant waits for a restarted controller to "
+             "answer its step (simulated time stands still); GNC does not abort");
   else if (change > 0)
     snprintf(d, sizeof d, "no live ActuatorCommand writer: the plant commands zero force; %s",
              s->contacts > 0 ? "contact has begun: GNC holds" : "no contact yet: GNC aborts the approach");
   else
     snprintf(d, sizeof d, "ActuatorCommand writer alive again (%s)",
-             lockstep ? "lockstep: it answers the step the plant waits for" : "real time: the plant obeys its fresh commands again");
+             lockstep ? "lockstep: it answers the step the plant waits for"
+                      : "real time: the plant obeys its fresh commands again");
   (void)dock_exec_publish_fault(x, Docking_COMMAND_LOST, Docking_IMPEDANCE, m->last_step,
                                 m->last_step >= 0 ? (double)m->last_step * dock_exec_params(x)->dt_control : 0.0, change > 0,
                                 s->contacts > 0, silence_ms, d);
@@ -196,13 +200,13 @@ static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)
 }
 
 const dock_component dock_latch_monitor_component = {
-  .name = "dock-latch-monitor",
-  .id = Docking_LATCH_MONITOR,
-  .summary = "The latch monitor on DDS: LatchSensor in, LatchStatus out.",
-  .size = sizeof(mon_node),
-  .declare = declare,
-  .configure = configure,
-  .step = step,
-  .on_watch = on_watch,
-  .finish = finish,
+    .name = "dock-latch-monitor",
+    .id = Docking_LATCH_MONITOR,
+    .summary = "The latch monitor on DDS: LatchSensor in, LatchStatus out.",
+    .size = sizeof(mon_node),
+    .declare = declare,
+    .configure = configure,
+    .step = step,
+    .on_watch = on_watch,
+    .finish = finish,
 };

@@ -4,26 +4,26 @@
 #include <stdio.h>
 #include <string.h>
 
-#define COPY_SUMMARY(DST, SRC)                                   \
-  do {                                                           \
-    (DST)->latched = (SRC)->latched;                             \
-    (DST)->contacts = (SRC)->contacts;                           \
-    (DST)->contacts_before_latch = (SRC)->contacts_before_latch; \
-    (DST)->has_t_latch = (SRC)->has_t_latch;                     \
-    (DST)->t_latch = (SRC)->t_latch;                             \
-    (DST)->has_t_first_contact = (SRC)->has_t_first_contact;     \
-    (DST)->t_first_contact = (SRC)->t_first_contact;             \
-    (DST)->has_t_first_end = (SRC)->has_t_first_end;             \
-    (DST)->t_first_end = (SRC)->t_first_end;                     \
-    (DST)->has_y3_peak = (SRC)->has_y3_peak;                     \
+#define COPY_SUMMARY(DST, SRC)                                             \
+  do {                                                                     \
+    (DST)->latched = (SRC)->latched;                                       \
+    (DST)->contacts = (SRC)->contacts;                                     \
+    (DST)->contacts_before_latch = (SRC)->contacts_before_latch;           \
+    (DST)->has_t_latch = (SRC)->has_t_latch;                               \
+    (DST)->t_latch = (SRC)->t_latch;                                       \
+    (DST)->has_t_first_contact = (SRC)->has_t_first_contact;               \
+    (DST)->t_first_contact = (SRC)->t_first_contact;                       \
+    (DST)->has_t_first_end = (SRC)->has_t_first_end;                       \
+    (DST)->t_first_end = (SRC)->t_first_end;                               \
+    (DST)->has_y3_peak = (SRC)->has_y3_peak;                               \
     (DST)->y3_peak_after_first_impact = (SRC)->y3_peak_after_first_impact; \
-    (DST)->has_u_rel_pre = (SRC)->has_u_rel_pre;                 \
-    (DST)->U_rel_pre = (SRC)->U_rel_pre;                         \
-    (DST)->has_u_rel_post = (SRC)->has_u_rel_post;               \
-    (DST)->U_rel_post_first = (SRC)->U_rel_post_first;           \
-    (DST)->max_penetration = (SRC)->max_penetration;             \
-    (DST)->has_t_model_limit = (SRC)->has_t_model_limit;         \
-    (DST)->t_model_limit = (SRC)->t_model_limit;                 \
+    (DST)->has_u_rel_pre = (SRC)->has_u_rel_pre;                           \
+    (DST)->U_rel_pre = (SRC)->U_rel_pre;                                   \
+    (DST)->has_u_rel_post = (SRC)->has_u_rel_post;                         \
+    (DST)->U_rel_post_first = (SRC)->U_rel_post_first;                     \
+    (DST)->max_penetration = (SRC)->max_penetration;                       \
+    (DST)->has_t_model_limit = (SRC)->has_t_model_limit;                   \
+    (DST)->t_model_limit = (SRC)->t_model_limit;                           \
   } while (0)
 
 void dock_conv_status_from_summary(const dock_latch_summary *sum, Docking_LatchStatus *s)

@@ -68,45 +68,45 @@ static bool stepwise(dock_topic_id t)
 }
 
 typedef struct rec_node {
-  dock_loads loads;          /* peak loads and strokes over the rows (summary.json, as dock-sim's) */
+  dock_loads loads; /* peak loads and strokes over the rows (summary.json, as dock-sim's) */
   dock_exec *x;
-  const char *out_dir;       /* the run's folder: --out, or (--runs) dir_buf once chosen */
-  const char *runs_dir;      /* --runs DIR (or the default runs/): the run's folder is made in it */
+  const char *out_dir;  /* the run's folder: --out, or (--runs) dir_buf once chosen */
+  const char *runs_dir; /* --runs DIR (or the default runs/): the run's folder is made in it */
   char dir_buf[1024];
   dock_trajectory_writer traj;
   bool traj_open;
   int64_t next_step, rejected;
   /* arrival times (CLOCK_MONOTONIC ns, the host's clock) and the rows' source timestamps (stamped
    * by the plant's middleware when written): the fault tests judge the plant with them */
-  rx_log commands;           /* commands.csv: every ActuatorCommand received */
-  rx_log truth_rx;           /* truth_rx.csv: when each PlantTruth row arrived */
+  rx_log commands; /* commands.csv: every ActuatorCommand received */
+  rx_log truth_rx; /* truth_rx.csv: when each PlantTruth row arrived */
   double t_end;
   bool have_last, have_final, plant_ended;
-  int64_t final_ns;          /* when the last row and the final verdict were both in (0: not yet) */
+  int64_t final_ns; /* when the last row and the final verdict were both in (0: not yet) */
   Docking_LatchStatus final;
   dock_plant_event *events;
   int n_events, cap_events;
   /* how the run ended, what never arrived, which faults were reported */
-  rec_end end;               /* "complete", "plant_lost", "monitor_lost", "stopped_by_signal", ... */
+  rec_end end; /* "complete", "plant_lost", "monitor_lost", "stopped_by_signal", ... */
   rec_gaps g_truth, g_status;
   bool have_status;
   Docking_LatchStatus newest; /* the newest status: the summary of a run that never completed */
   cJSON *faults;
-  bool recording;            /* past the start gate: whatever the end, the files are written */
+  bool recording; /* past the start gate: whatever the end, the files are written */
   /* a predecessor's recording (a restart): found at configure, resumed at the first row */
-  rec_prev prev;             /* its trajectory (.csv.tmp after SIGKILL, .csv after a clean stop), end and recording.run */
-  bool decided;              /* the first row has come: fresh or resumed */
+  rec_prev prev; /* its trajectory (.csv.tmp after SIGKILL, .csv after a clean stop), end and recording.run */
+  bool decided;  /* the first row has come: fresh or resumed */
   bool resumed;
-  rec_disk disk;             /* resumed: the file's header and whole rows */
+  rec_disk disk; /* resumed: the file's header and whole rows */
   int64_t verified, unverified, appended;
-  int64_t first_rx;          /* step of the first row received (-1: none) */
+  int64_t first_rx; /* step of the first row received (-1: none) */
   /* recording.h5: every sample of every recorded topic */
   bool record[DOCK_T_COUNT]; /* the topics recorded (--record; default all) */
   bool record_given;
   h5_record h5;
   bool h5_attached, h5_written;
-  char h5_note[600];         /* what became of a predecessor's recording.h5 ("" if none) */
-  rec_gaps seq[DOCK_T_COUNT];    /* per recorded topic: samples received, steps missing (where steps are a sequence) */
+  char h5_note[600];                 /* what became of a predecessor's recording.h5 ("" if none) */
+  rec_gaps seq[DOCK_T_COUNT];        /* per recorded topic: samples received, steps missing (where steps are a sequence) */
   dds_instance_handle_t guid_of[16]; /* the writers seen: their handles and GUIDs (a cache) */
   char guid_hex[16][33];
   int n_guids;
@@ -128,7 +128,8 @@ static int add_event(rec_node *r, const dock_plant_event *ev)
 /* The run this recording is of: the plant's PlantTruth writer and the scenario. */
 static void run_identity(rec_node *r, dock_exec *x, char *buf, size_t len)
 {
-  dds_builtintopic_endpoint_t *ep = dds_get_matched_publication_data(dock_exec_reader(x, DOCK_T_PLANT_TRUTH), dock_exec_publication(x));
+  dds_builtintopic_endpoint_t *ep =
+      dds_get_matched_publication_data(dock_exec_reader(x, DOCK_T_PLANT_TRUTH), dock_exec_publication(x));
   char g[40] = "unknown";
   if (ep != NULL) {
     for (int i = 0; i < 16; i++) snprintf(g + 2 * i, 3, "%02x", ep->key.v[i]);
@@ -177,7 +178,7 @@ static int resume_file(rec_node *r, dock_exec *x)
 static int h5_create(rec_node *r, dock_exec *x)
 {
   dock_error err = {{0}};
-  static const size_t ini_len = sizeof ((Docking_ScenarioParams *)0)->ini;
+  static const size_t ini_len = sizeof((Docking_ScenarioParams *)0)->ini;
   char *ini = malloc(ini_len);
   int rc = ini != NULL ? dock_scenario_to_text(dock_exec_params(x), ini, ini_len, &err) : DOCK_ERR_IO;
   h5_run_info info = {ini, dock_exec_scenario_hash(x), dock_exec_options(x)->docking_id};
@@ -214,8 +215,10 @@ static int h5_resume(rec_node *r, dock_exec *x)
   snprintf(from, sizeof from, "%s/recording.h5.tmp", r->out_dir);
   snprintf(to, sizeof to, "%s/recording.h5.damaged", r->out_dir);
   bool kept = rename(from, to) == 0;
-  snprintf(r->h5_note, sizeof r->h5_note, "the predecessor's recording.h5 could not be reopened (%s)%s; a new one begun: "
-           "it has what the durable topics replayed and what came since", err.msg, kept ? ", kept as recording.h5.damaged" : "");
+  snprintf(r->h5_note, sizeof r->h5_note,
+           "the predecessor's recording.h5 could not be reopened (%s)%s; a new one begun: "
+           "it has what the durable topics replayed and what came since",
+           err.msg, kept ? ", kept as recording.h5.damaged" : "");
   dock_exec_log(x, "%s", r->h5_note);
   return h5_create(r, x);
 }
@@ -279,8 +282,7 @@ static int choose_run_dir_at(rec_node *r, dock_exec *x, const char *id, long lon
   if (r->prev.run[0] == '\0') {
     /* no recording.run, which a recorder writes first of all: another recorder's folder made this
      * very millisecond (the same name), or a stray one; never shared */
-    dock_exec_log_at(x, DOCK_LOG_ERR, "%s exists and names no run (no recording.run): refused, never overwritten",
-                     r->out_dir);
+    dock_exec_log_at(x, DOCK_LOG_ERR, "%s exists and names no run (no recording.run): refused, never overwritten", r->out_dir);
     return DOCK_ERR_STATE;
   }
   return DOCK_OK;
@@ -305,8 +307,10 @@ static int decide(rec_node *r, dock_exec *x)
   rec_decision d = rec_decide(&r->prev, id);
   if (d == REC_REFUSE) {
     /* never overwritten: another run's recording stays as it is, and this recorder ends */
-    dock_exec_log_at(x, DOCK_LOG_ERR, "%s holds the unfinished recording of another run (%s; this one %s): refused, "
-                     "never overwritten; give another --out", r->out_dir, r->prev.run, id);
+    dock_exec_log_at(x, DOCK_LOG_ERR,
+                     "%s holds the unfinished recording of another run (%s; this one %s): refused, "
+                     "never overwritten; give another --out",
+                     r->out_dir, r->prev.run, id);
     return DOCK_ERR_STATE;
   }
   if (d == REC_RESUME) {
@@ -358,12 +362,15 @@ static int record(rec_node *r, dock_exec *x, dock_topic_id topic, const void *sa
   if (!r->record[topic]) return DOCK_OK;
   struct timespec now;
   clock_gettime(CLOCK_REALTIME, &now);
-  h5_rx rx = {dock_exec_source_ns(x), (int64_t)now.tv_sec * 1000000000 + now.tv_nsec, dock_exec_taken_ns(x), {0}, refused != NULL};
+  h5_rx rx = {
+      dock_exec_source_ns(x), (int64_t)now.tv_sec * 1000000000 + now.tv_nsec, dock_exec_taken_ns(x), {0}, refused != NULL};
   snprintf(rx.writer_guid, sizeof rx.writer_guid, "%s", writer_guid(r, x, topic));
   /* a refused sample is recorded (marked) but never moves the sequence: its step may be anything a
    * hostile peer sent (INT64_MAX overflowed step + 1 in the sanitizer build) */
-  if (stepwise(topic) && refused == NULL) rec_gaps_see(&r->seq[topic], ((const step_head *)sample)->step);
-  else r->seq[topic].received++;
+  if (stepwise(topic) && refused == NULL)
+    rec_gaps_see(&r->seq[topic], ((const step_head *)sample)->step);
+  else
+    r->seq[topic].received++;
   dock_error err = {{0}};
   if (h5_record_add(&r->h5, topic, sample, &rx, &err) != DOCK_OK) {
     dock_exec_log(x, "%s", err.msg);
@@ -374,10 +381,10 @@ static int record(rec_node *r, dock_exec *x, dock_topic_id topic, const void *sa
 }
 
 /* The topics recorded and read for nothing else: a row each. */
-#define RECORD_ONLY(fn, topic)                                                                 \
-  static int fn(void *self, dock_exec *x, const void *sample, const dock_error *refused)       \
-  {                                                                                            \
-    return record(self, x, topic, sample, refused);                                            \
+#define RECORD_ONLY(fn, topic)                                                           \
+  static int fn(void *self, dock_exec *x, const void *sample, const dock_error *refused) \
+  {                                                                                      \
+    return record(self, x, topic, sample, refused);                                      \
   }
 RECORD_ONLY(on_scenario, DOCK_T_SCENARIO_PARAMS)
 RECORD_ONLY(on_plan, DOCK_T_APPROACH_PLAN)
@@ -565,14 +572,24 @@ static int parse_out(const char *dir, void *dest, char *why, size_t len)
 }
 
 static const dock_opt recorder_opts[] = {
-    {.name = "out", .kind = DOCK_OPT_CALL, .arg = "DIR", .check = parse_out,
+    {.name = "out",
+     .kind = DOCK_OPT_CALL,
+     .arg = "DIR",
+     .check = parse_out,
      .help = "the run's folder: a finished run's is refused (exit 2), an unfinished one resumed\n"
              "if it is this run's, refused if not (never overwritten)"},
-    {.name = "runs", .kind = DOCK_OPT_CALL, .arg = "DIR", .check = parse_runs,
+    {.name = "runs",
+     .kind = DOCK_OPT_CALL,
+     .arg = "DIR",
+     .check = parse_runs,
      .help = "a folder of runs (the default: runs/): the run's own folder DIR/START-dockK is made\n"
              "in it, START the UTC source timestamp of PlantTruth step 0 (20261217T012345.123Z);\n"
              "a restarted recorder finds it again and appends"},
-    {.name = "record", .kind = DOCK_OPT_CALL, .arg = "TOPIC,...", .flags = DOCK_OPT_REPEAT, .check = parse_record,
+    {.name = "record",
+     .kind = DOCK_OPT_CALL,
+     .arg = "TOPIC,...",
+     .flags = DOCK_OPT_REPEAT,
+     .check = parse_record,
      .help = "the topics recording.h5 has a table for (default: all eleven)"},
     {0}};
 
@@ -592,18 +609,18 @@ static int declare(void *self, dock_exec *x)
    * recorded; ThrustCommand's writer exists only in a guided approach. */
   const unsigned all = DOCK_IN_KEEP_ALL | DOCK_IN_REQUIRED;
   const dock_input in[] = {
-    {DOCK_T_PLANT_TRUTH, DOCK_IN_PACER | all, on_truth, dock_plant_check_truth_any},
-    /* the verdict is the proven monitor's: another writer's statuses are refused, counted, reported */
-    {DOCK_T_LATCH_STATUS, all | DOCK_IN_ONE_WRITER | DOCK_IN_WATCH, on_status, dock_latch_check_status_any},
-    {DOCK_T_FAULT_REPORT, all, on_fault, NULL},
-    {DOCK_T_ACTUATOR_COMMAND, all, on_command, NULL}, /* every command the plant may apply is logged */
-    {DOCK_T_SCENARIO_PARAMS, all, on_scenario, NULL},
-    {DOCK_T_APPROACH_PLAN, all, on_plan, NULL},
-    {DOCK_T_THRUST_COMMAND, DOCK_IN_KEEP_ALL, on_thrust, NULL},
-    {DOCK_T_PROBE_SENSOR, all, on_probe, NULL},
-    {DOCK_T_LATCH_SENSOR, all, on_latch_sensor, NULL},
-    {DOCK_T_RELNAV_SENSOR, all, on_relnav, NULL},
-    {DOCK_T_COMPONENT_HEALTH, all, on_health, NULL}, /* last: at the start it vouches for the readers made
+      {DOCK_T_PLANT_TRUTH, DOCK_IN_PACER | all, on_truth, dock_plant_check_truth_any},
+      /* the verdict is the proven monitor's: another writer's statuses are refused, counted, reported */
+      {DOCK_T_LATCH_STATUS, all | DOCK_IN_ONE_WRITER | DOCK_IN_WATCH, on_status, dock_latch_check_status_any},
+      {DOCK_T_FAULT_REPORT, all, on_fault, NULL},
+      {DOCK_T_ACTUATOR_COMMAND, all, on_command, NULL}, /* every command the plant may apply is logged */
+      {DOCK_T_SCENARIO_PARAMS, all, on_scenario, NULL},
+      {DOCK_T_APPROACH_PLAN, all, on_plan, NULL},
+      {DOCK_T_THRUST_COMMAND, DOCK_IN_KEEP_ALL, on_thrust, NULL},
+      {DOCK_T_PROBE_SENSOR, all, on_probe, NULL},
+      {DOCK_T_LATCH_SENSOR, all, on_latch_sensor, NULL},
+      {DOCK_T_RELNAV_SENSOR, all, on_relnav, NULL},
+      {DOCK_T_COMPONENT_HEALTH, all, on_health, NULL}, /* last: at the start it vouches for the readers made
                                                   before it (dock_heard, dds/dock_answer_gate.h) */
   };
   int rc;
@@ -613,7 +630,8 @@ static int declare(void *self, dock_exec *x)
   for (size_t i = 0; i < sizeof in / sizeof in[0]; i++) listed[in[i].topic] = true;
   for (int t = 0; t < DOCK_T_COUNT; t++)
     if (!listed[t]) {
-      dock_exec_log_at(x, DOCK_LOG_ERR, "topic %s of the QoS table has no input in the recorder", dock_topic_info_of((dock_topic_id)t)->name);
+      dock_exec_log_at(x, DOCK_LOG_ERR, "topic %s of the QoS table has no input in the recorder",
+                       dock_topic_info_of((dock_topic_id)t)->name);
       return DOCK_ERR_STATE;
     }
   for (size_t i = 0; i < sizeof in / sizeof in[0]; i++) {
@@ -660,13 +678,15 @@ static int configure(void *self, dock_exec *x)
     char hash[20];
     snprintf(hash, sizeof hash, "%016llx", (unsigned long long)dock_exec_scenario_hash(x));
     if (rec_prev_other_scenario(&r->prev, hash)) {
-      dock_exec_log_at(x, DOCK_LOG_ERR, "--out %s holds the unfinished recording of another scenario (%s, this one %s): "
-                       "refused, never overwritten; give another --out", r->out_dir, strchr(r->prev.run, ' ') + 1, hash);
+      dock_exec_log_at(x, DOCK_LOG_ERR,
+                       "--out %s holds the unfinished recording of another scenario (%s, this one %s): "
+                       "refused, never overwritten; give another --out",
+                       r->out_dir, strchr(r->prev.run, ' ') + 1, hash);
       return DOCK_ERR_BAD_PARAM;
     }
     if (r->prev.path[0] != '\0')
-      dock_exec_log(x, "found a recording that did not end (%s, %s): resumed at the first row if it is this run's",
-                    r->prev.path, r->prev.end);
+      dock_exec_log(x, "found a recording that did not end (%s, %s): resumed at the first row if it is this run's", r->prev.path,
+                    r->prev.end);
   }
   /* a guided approach has a ThrustCommand writer from step 0: matched (and heard from) before the
    * start like the other commands, or its first commands are lost to a VOLATILE reader */
@@ -731,19 +751,24 @@ static void end_reason(rec_node *r, dock_exec *x)
 {
   long long last = (long long)r->next_step - 1;
   switch (dock_exec_end(x)) {
-    case DOCK_END_PACER_GONE: rec_end_as(&r->end, "plant_lost", "dock-plant left before the last row (after step %lld)", last); break;
+    case DOCK_END_PACER_GONE:
+      rec_end_as(&r->end, "plant_lost", "dock-plant left before the last row (after step %lld)", last);
+      break;
     case DOCK_END_STOPPED:
       /* stopped while the plant was already away (a dock-launch stopping the run because the plant
        * ended): say so, the signal alone would hide why the run is short */
       if (dock_exec_pacer_away_since_ns(x) != 0)
-        rec_end_as(&r->end, "stopped_by_signal", "dock-recorder stopped by signal %d after step %lld; dock-plant had left %.3f s before",
-               dock_node_stop_signal(), last, (double)(dock_now_ns() - dock_exec_pacer_away_since_ns(x)) * 1e-9);
+        rec_end_as(&r->end, "stopped_by_signal",
+                   "dock-recorder stopped by signal %d after step %lld; dock-plant had left %.3f s before",
+                   dock_node_stop_signal(), last, (double)(dock_now_ns() - dock_exec_pacer_away_since_ns(x)) * 1e-9);
       else
-        rec_end_as(&r->end, "stopped_by_signal", "dock-recorder stopped by signal %d after step %lld", dock_node_stop_signal(), last);
+        rec_end_as(&r->end, "stopped_by_signal", "dock-recorder stopped by signal %d after step %lld", dock_node_stop_signal(),
+                   last);
       break;
     case DOCK_END_PACER_SILENT:
       if (r->have_last)
-        rec_end_as(&r->end, "monitor_lost", "the last row came but no final LatchStatus within %g s", dock_exec_options(x)->step_timeout);
+        rec_end_as(&r->end, "monitor_lost", "the last row came but no final LatchStatus within %g s",
+                   dock_exec_options(x)->step_timeout);
       else
         rec_end_as(&r->end, "plant_silent", "no PlantTruth for %g s after step %lld", dock_exec_options(x)->step_timeout, last);
       break;
@@ -757,8 +782,10 @@ static const char *loss_why(dock_topic_id t, char *buf, size_t len)
   const dock_topic_info *q = dock_topic_info_of(t);
   if (!q->reliable) return "the writer is BEST_EFFORT: a sample lost on the network is not resent";
   if (q->history_depth == 0) return NULL;
-  snprintf(buf, len, "the writer keeps the newest %d per instance (KEEP_LAST): a sample this reader has not acknowledged "
-           "is replaced once %d newer ones are written; %s", q->history_depth, q->history_depth,
+  snprintf(buf, len,
+           "the writer keeps the newest %d per instance (KEEP_LAST): a sample this reader has not acknowledged "
+           "is replaced once %d newer ones are written; %s",
+           q->history_depth, q->history_depth,
            stepwise(t) ? "\"missing\" counts the steps that never came" : "undetectable here");
   return buf;
 }
@@ -850,7 +877,8 @@ static int write_files(rec_node *r)
   char path[1100];
   snprintf(path, sizeof path, "%s/recording.json", r->out_dir);
   char *text = cJSON_Print(rec);
-  if (dock_trajectory_close(&r->traj, &err) != DOCK_OK || rx_log_write(&r->commands, r->out_dir, "commands.csv", &err) != DOCK_OK ||
+  if (dock_trajectory_close(&r->traj, &err) != DOCK_OK ||
+      rx_log_write(&r->commands, r->out_dir, "commands.csv", &err) != DOCK_OK ||
       rx_log_write(&r->truth_rx, r->out_dir, "truth_rx.csv", &err) != DOCK_OK ||
       dock_summary_write(r->out_dir, dock_exec_params(r->x), &res, r->events, r->n_events, extra, &err) != DOCK_OK ||
       text == NULL || dock_write_file_atomic(path, text, &err) != DOCK_OK) {
@@ -861,9 +889,9 @@ static int write_files(rec_node *r)
   cJSON_Delete(rec);
   cJSON_Delete(extra);
   if (rc != DOCK_OK) return rc;
-  dock_exec_log(r->x, "wrote %s/trajectory.csv (%lld rows%s), summary.json and recording.json: %s, run end %s%s%s",
-                r->out_dir, (long long)(r->disk.rows + r->appended), r->resumed ? ", resumed" : "", dock_latch_verdict_name(res.summary.verdict), r->end.how,
-                r->have_final ? "" : " (verdict not final)",
+  dock_exec_log(r->x, "wrote %s/trajectory.csv (%lld rows%s), summary.json and recording.json: %s, run end %s%s%s", r->out_dir,
+                (long long)(r->disk.rows + r->appended), r->resumed ? ", resumed" : "",
+                dock_latch_verdict_name(res.summary.verdict), r->end.how, r->have_final ? "" : " (verdict not final)",
                 r->g_truth.missing || r->g_status.missing ? ", with gaps" : "");
   return DOCK_OK;
 }
@@ -900,8 +928,10 @@ static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)
     if (rc == DOCK_OK) rc = wr;
   }
   /* only if the files could not be written; a resumed recording's rows are never removed */
-  if (r->traj_open && r->resumed && r->traj.fp != NULL) fclose(r->traj.fp);
-  else if (r->traj_open) dock_trajectory_abort(&r->traj);
+  if (r->traj_open && r->resumed && r->traj.fp != NULL)
+    fclose(r->traj.fp);
+  else if (r->traj_open)
+    dock_trajectory_abort(&r->traj);
   /* not closed by write_files: a predecessor's file, or one that could not be finished, stays as it is */
   h5_record_abandon(&r->h5);
   rec_disk_free(&r->disk);
@@ -914,16 +944,16 @@ static int finish(void *self, dock_exec *x, int rc, char *detail, size_t len)
 }
 
 const dock_component dock_recorder_component = {
-  .name = "dock-recorder",
-  .id = Docking_RECORDER,
-  .summary = "Records PlantTruth and LatchStatus into DIR/trajectory.csv and DIR/summary.json, and every sample of "
-             "every topic into DIR/recording.h5; DIR is --out, or a new folder of its own in --runs (default runs/).",
-  .opts = recorder_opts,
-  .size = sizeof(rec_node),
-  .needs_plan = true,
-  .declare = declare,
-  .configure = configure,
-  .start = start,
-  .step = step,
-  .finish = finish,
+    .name = "dock-recorder",
+    .id = Docking_RECORDER,
+    .summary = "Records PlantTruth and LatchStatus into DIR/trajectory.csv and DIR/summary.json, and every sample of "
+               "every topic into DIR/recording.h5; DIR is --out, or a new folder of its own in --runs (default runs/).",
+    .opts = recorder_opts,
+    .size = sizeof(rec_node),
+    .needs_plan = true,
+    .declare = declare,
+    .configure = configure,
+    .start = start,
+    .step = step,
+    .finish = finish,
 };

@@ -26,12 +26,13 @@ static hid_t row_type(const dock_idl_struct *st, size_t head, size_t row_size)
 {
   hid_t ct = H5Tcreate(H5T_COMPOUND, row_size);
   hid_t guid = H5Tcopy(H5T_C_S1);
-  H5Tset_size(guid, sizeof ((h5_rx *)0)->writer_guid);
+  H5Tset_size(guid, sizeof((h5_rx *)0)->writer_guid);
   bool ok = H5Tinsert(ct, "src_ns", offsetof(h5_rx, src_ns), H5T_NATIVE_INT64) >= 0 &&
             H5Tinsert(ct, "rx_ns", offsetof(h5_rx, rx_ns), H5T_NATIVE_INT64) >= 0 &&
             H5Tinsert(ct, "rx_mono_ns", offsetof(h5_rx, rx_mono_ns), H5T_NATIVE_INT64) >= 0 &&
             H5Tinsert(ct, "writer_guid", offsetof(h5_rx, writer_guid), guid) >= 0 &&
-            H5Tinsert(ct, "refused", offsetof(h5_rx, refused), H5T_NATIVE_UINT8) >= 0 && h5_types_insert_fields(ct, st, head) >= 0;
+            H5Tinsert(ct, "refused", offsetof(h5_rx, refused), H5T_NATIVE_UINT8) >= 0 &&
+            h5_types_insert_fields(ct, st, head) >= 0;
   H5Tclose(guid);
   if (!ok) {
     H5Tclose(ct);
@@ -44,11 +45,13 @@ static hid_t row_type(const dock_idl_struct *st, size_t head, size_t row_size)
 static void qos_text(const dock_topic_info *q, char *buf, size_t len)
 {
   char hist[32];
-  if (q->history_depth > 0) snprintf(hist, sizeof hist, "KEEP_LAST %d", q->history_depth);
-  else snprintf(hist, sizeof hist, "KEEP_ALL");
+  if (q->history_depth > 0)
+    snprintf(hist, sizeof hist, "KEEP_LAST %d", q->history_depth);
+  else
+    snprintf(hist, sizeof hist, "KEEP_ALL");
   snprintf(buf, len, "%s, %s, writer history %s, deadline %d ms, lease %d ms (%s; 0: infinite); written by %s; read by %s",
-           q->reliable ? "RELIABLE" : "BEST_EFFORT", q->transient_local ? "TRANSIENT_LOCAL" : "VOLATILE", hist,
-           q->deadline_ms, q->lease_ms, q->lease_manual ? "MANUAL_BY_TOPIC" : "AUTOMATIC", q->writers, q->readers);
+           q->reliable ? "RELIABLE" : "BEST_EFFORT", q->transient_local ? "TRANSIENT_LOCAL" : "VOLATILE", hist, q->deadline_ms,
+           q->lease_ms, q->lease_manual ? "MANUAL_BY_TOPIC" : "AUTOMATIC", q->writers, q->readers);
 }
 
 static int table_init(h5_table *t, dock_topic_id id, dock_error *err)
@@ -90,8 +93,7 @@ static int table_create(h5_record *h, dock_topic_id id, dock_error *err)
   qos_text(q, qos, sizeof qos);
   const char *one[1] = {qos};
   if (h5_types_attr_columns(t->ds, t->st, rx_names, rx_units, rx_docs, sizeof rx_names / sizeof rx_names[0]) != 0 ||
-      h5_types_attr_strings(t->ds, "qos", one, 1) != 0 ||
-      H5LTset_attribute_string(h->file, q->name, "type", q->type_name) < 0)
+      h5_types_attr_strings(t->ds, "qos", one, 1) != 0 || H5LTset_attribute_string(h->file, q->name, "type", q->type_name) < 0)
     return dock_fail(err, DOCK_ERR_IO, "%s: cannot write the attributes of %s", h->tmp_path, q->name);
   return DOCK_OK;
 }
@@ -314,7 +316,8 @@ int h5_record_close(h5_record *h, dock_error *err)
     if (h->on[i]) rc = table_append(h, &h->t[i], err);
   close_all(h);
   if (rc != DOCK_OK) return rc;
-  if (rename(h->tmp_path, h->path) != 0) return dock_fail(err, DOCK_ERR_IO, "%s: cannot rename: %s", h->tmp_path, strerror(errno));
+  if (rename(h->tmp_path, h->path) != 0)
+    return dock_fail(err, DOCK_ERR_IO, "%s: cannot rename: %s", h->tmp_path, strerror(errno));
   return DOCK_OK;
 }
 
@@ -344,12 +347,16 @@ int h5_record_read(const char *dir, dock_topic_id topic, h5_rows *r, dock_error 
   r->st = t.st;
   r->head = t.head;
   r->row_size = t.row_size;
-  if (f < 0 && access(path, R_OK) != 0) rc = dock_fail(err, DOCK_ERR_IO, "%s: cannot read it: %s", path, strerror(errno));
-  else if (f < 0) rc = dock_fail(err, DOCK_ERR_IO, "%s: cannot open it as HDF5 (is it dock-recorder's recording.h5?)", path);
-  else if (ds < 0) rc = dock_fail(err, DOCK_ERR_IO, "%s: no table %s", path, name);
+  if (f < 0 && access(path, R_OK) != 0)
+    rc = dock_fail(err, DOCK_ERR_IO, "%s: cannot read it: %s", path, strerror(errno));
+  else if (f < 0)
+    rc = dock_fail(err, DOCK_ERR_IO, "%s: cannot open it as HDF5 (is it dock-recorder's recording.h5?)", path);
+  else if (ds < 0)
+    rc = dock_fail(err, DOCK_ERR_IO, "%s: no table %s", path, name);
   else if ((rc = h5_types_check(ds, t.mtype, path, name, err)) == DOCK_OK) /* rank and columns before a read */
     rc = h5_types_rows(ds, path, name, &r->n, err);
-  if (rc == DOCK_OK && (r->rows = calloc(r->n > 0 ? (size_t)r->n : 1, t.row_size)) == NULL) /* zeroed: bytes no column fills stay 0 */
+  if (rc == DOCK_OK &&
+      (r->rows = calloc(r->n > 0 ? (size_t)r->n : 1, t.row_size)) == NULL) /* zeroed: bytes no column fills stay 0 */
     rc = dock_fail(err, DOCK_ERR_IO, "out of memory for the table %s", name);
   else if (rc == DOCK_OK && r->n > 0 && H5Dread(ds, t.mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, r->rows) < 0)
     rc = dock_fail(err, DOCK_ERR_IO, "%s: cannot read the table %s (not the columns dock-recorder writes?)", path, name);

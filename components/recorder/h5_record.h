@@ -24,30 +24,30 @@
 
 /** The columns every row starts with: how it arrived. */
 typedef struct h5_rx {
-  int64_t src_ns;         /**< [ns] source timestamp: the writer's middleware stamped it (its CLOCK_REALTIME) */
-  int64_t rx_ns;          /**< [ns] CLOCK_REALTIME here when the recorder took it */
-  int64_t rx_mono_ns;     /**< [ns] CLOCK_MONOTONIC here when taken (the clock of truth_rx.csv, commands.csv) */
-  char writer_guid[33];   /**< [-] the writer's GUID, 32 hex digits */
-  uint8_t refused;        /**< [-] 1: the sample check of its topic refused it (dds/dock_check.c) */
+  int64_t src_ns;       /**< [ns] source timestamp: the writer's middleware stamped it (its CLOCK_REALTIME) */
+  int64_t rx_ns;        /**< [ns] CLOCK_REALTIME here when the recorder took it */
+  int64_t rx_mono_ns;   /**< [ns] CLOCK_MONOTONIC here when taken (the clock of truth_rx.csv, commands.csv) */
+  char writer_guid[33]; /**< [-] the writer's GUID, 32 hex digits */
+  uint8_t refused;      /**< [-] 1: the sample check of its topic refused it (dds/dock_check.c) */
 } h5_rx;
 
 typedef struct h5_table {
   const dock_idl_struct *st;
   hid_t ds, mtype;
-  size_t head;              /**< [bytes] offset of the sample in a row */
-  size_t row_size;          /**< [bytes] */
-  unsigned char *rows;      /**< rows buffered (until the file is attached, as many as come) */
+  size_t head;         /**< [bytes] offset of the sample in a row */
+  size_t row_size;     /**< [bytes] */
+  unsigned char *rows; /**< rows buffered (until the file is attached, as many as come) */
   int n_buf, cap;
-  bool skip_replayed;       /**< resumed: rows of a step the file has are a durable history's replay */
-  size_t step_off;          /**< [bytes] offset of the sample's step */
-  int64_t written;          /**< [-] rows in the file */
-  int64_t last_step;        /**< [-] step of the newest row in the file when resumed (-1: none) */
+  bool skip_replayed; /**< resumed: rows of a step the file has are a durable history's replay */
+  size_t step_off;    /**< [bytes] offset of the sample's step */
+  int64_t written;    /**< [-] rows in the file */
+  int64_t last_step;  /**< [-] step of the newest row in the file when resumed (-1: none) */
 } h5_table;
 
 typedef struct h5_record {
   hid_t file;
   char path[1100], tmp_path[1110];
-  bool on[DOCK_T_COUNT];    /**< the topics recorded */
+  bool on[DOCK_T_COUNT]; /**< the topics recorded */
   h5_table t[DOCK_T_COUNT];
 } h5_record;
 

@@ -92,8 +92,8 @@ int h5_types_attr_strings(hid_t obj, const char *name, const char *const *v, siz
 
 #define MAX_COLUMNS 96
 
-int h5_types_attr_columns(hid_t ds, const dock_idl_struct *st, const char *const *pre_names,
-                          const char *const *pre_units, const char *const *pre_docs, size_t n_pre)
+int h5_types_attr_columns(hid_t ds, const dock_idl_struct *st, const char *const *pre_names, const char *const *pre_units,
+                          const char *const *pre_docs, size_t n_pre)
 {
   const char *names[MAX_COLUMNS], *units[MAX_COLUMNS], *docs[MAX_COLUMNS];
   char owned[MAX_COLUMNS][64];
@@ -183,10 +183,12 @@ static int member_check(hid_t want, hid_t have, const char *col, char *why, size
   if ((cw == H5T_INTEGER && (sw != sh || H5Tget_sign(want) != H5Tget_sign(have))) || (cw == H5T_FLOAT && sw != sh))
     return snprintf(why, n, "column %s is %s of %zu bytes%s, the map says %zu bytes%s", col, class_name(ch), sh,
                     cw == H5T_INTEGER && H5Tget_sign(have) == H5T_SGN_NONE ? " unsigned" : "", sw,
-                    cw == H5T_INTEGER && H5Tget_sign(want) == H5T_SGN_NONE ? " unsigned" : ""), -1;
+                    cw == H5T_INTEGER && H5Tget_sign(want) == H5T_SGN_NONE ? " unsigned" : ""),
+           -1;
   if (cw == H5T_STRING && (H5Tis_variable_str(have) > 0 || sh > sw))
     return snprintf(why, n, "column %s is a string of %s bytes, the map says at most %zu", col,
-                    H5Tis_variable_str(have) > 0 ? "any number of" : "more", sw), -1;
+                    H5Tis_variable_str(have) > 0 ? "any number of" : "more", sw),
+           -1;
   if (cw == H5T_COMPOUND) return compound_check(want, have, col, why, n);
   if (cw != H5T_ARRAY) return 0;
   if (array_check(want, have, col, why, n) != 0) return -1;

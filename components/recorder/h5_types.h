@@ -45,8 +45,8 @@ int h5_types_attr_strings(hid_t obj, const char *name, const char *const *v, siz
 /** The attributes field_names, field_units and field_docs of @p ds: the @p n_pre columns given
  *  first (how a row arrived), then every column of @p st in the order of the compound (a
  *  sequence's element fields follow it as "edges.t"). @return 0, or -1 on failure. */
-int h5_types_attr_columns(hid_t ds, const dock_idl_struct *st, const char *const *pre_names,
-                          const char *const *pre_units, const char *const *pre_docs, size_t n_pre);
+int h5_types_attr_columns(hid_t ds, const dock_idl_struct *st, const char *const *pre_names, const char *const *pre_units,
+                          const char *const *pre_docs, size_t n_pre);
 
 /** [-] the rows of table @p ds (named @p table in the file @p path), which must have rank 1:
  *  DOCK_OK, or DOCK_ERR_BAD_INPUT with one line naming the file, the table and its rank. */

@@ -25,11 +25,11 @@ struct cJSON;
 
 typedef struct rec_gaps {
   const char *topic;
-  int64_t next;                        /**< [-] the step due next (-1: none seen yet, any first step is no gap) */
-  int64_t missing;                     /**< [-] samples missing */
-  int64_t ranges[REC_GAPS_RANGES][2];  /**< [-] the first missing ranges, first and last step */
+  int64_t next;                       /**< [-] the step due next (-1: none seen yet, any first step is no gap) */
+  int64_t missing;                    /**< [-] samples missing */
+  int64_t ranges[REC_GAPS_RANGES][2]; /**< [-] the first missing ranges, first and last step */
   int n_ranges;
-  int64_t received;                    /**< [-] samples seen */
+  int64_t received; /**< [-] samples seen */
 } rec_gaps;
 
 /** A topic whose step due first is @p first (-1: none expected). */
@@ -43,9 +43,9 @@ struct cJSON *rec_gaps_json(const rec_gaps *g);
 /* ---- The run's folder: a predecessor's recording, and whether this run resumes it */
 
 typedef struct rec_prev {
-  char path[1100];  /**< its trajectory: DIR/trajectory.csv.tmp (killed) or DIR/trajectory.csv (stopped); "" if none */
-  char end[32];     /**< "killed" (no recording.json end), or its run_end */
-  char run[128];    /**< its recording.run: "PLANT-WRITER-GUID SCENARIO-HASH" ("" if none) */
+  char path[1100]; /**< its trajectory: DIR/trajectory.csv.tmp (killed) or DIR/trajectory.csv (stopped); "" if none */
+  char end[32];    /**< "killed" (no recording.json end), or its run_end */
+  char run[128];   /**< its recording.run: "PLANT-WRITER-GUID SCENARIO-HASH" ("" if none) */
 } rec_prev;
 
 /** What DIR holds of a predecessor: a trajectory.csv.tmp, or a trajectory.csv with a recording.json
@@ -67,11 +67,11 @@ rec_decision rec_decide(const rec_prev *p, const char *run_id);
 /* ---- Resume: the predecessor's trajectory taken over, row k verified */
 
 typedef struct rec_disk {
-  char *text;        /**< the file's text: the header and whole rows */
-  size_t len;        /**< [bytes] */
-  size_t *line_off;  /**< [bytes] offset of row i's line in text */
-  int64_t rows;      /**< [-] whole rows on disk */
-  long long cut;     /**< [bytes] an unfinished last line cut off (0: none) */
+  char *text;       /**< the file's text: the header and whole rows */
+  size_t len;       /**< [bytes] */
+  size_t *line_off; /**< [bytes] offset of row i's line in text */
+  int64_t rows;     /**< [-] whole rows on disk */
+  long long cut;    /**< [bytes] an unfinished last line cut off (0: none) */
 } rec_disk;
 
 /** Read @p path, which must start with the line @p header, index its whole rows and cut an
@@ -89,7 +89,7 @@ int64_t rec_resume_from(int64_t disk_rows, int64_t first_step);
 /* ---- How the run ended */
 
 typedef struct rec_end {
-  const char *how;    /**< "complete", "plant_lost", "monitor_lost", "stopped_by_signal", ... (NULL: not yet) */
+  const char *how; /**< "complete", "plant_lost", "monitor_lost", "stopped_by_signal", ... (NULL: not yet) */
   char detail[256];
 } rec_end;
 

@@ -235,7 +235,7 @@ static void test_disk_other_header_left_as_it_is(void)
 static void test_resume_from(void)
 {
   CU_ASSERT_EQUAL(rec_resume_from(100, 0), 0);
-  CU_ASSERT_EQUAL(rec_resume_from(100, 40), 40);   /* rows 0..39 on disk unverified */
+  CU_ASSERT_EQUAL(rec_resume_from(100, 40), 40); /* rows 0..39 on disk unverified */
   CU_ASSERT_EQUAL(rec_resume_from(100, 100), 100);
   CU_ASSERT_EQUAL(rec_resume_from(100, 130), 100); /* 100..129 missing: a gap */
 }
@@ -277,7 +277,10 @@ int main(int argc, char **argv)
     return DOCK_EXIT_BAD_INPUT;
   }
   snprintf(work, sizeof work, "%s", argv[1]);
-#define T(f) {#f, f}
+#define T(f) \
+  {          \
+#f, f    \
+  }
   static const test_entry tests[] = {T(test_gaps_in_order_none),
                                      T(test_gaps_one_range_exact_edges),
                                      T(test_gaps_first_step_missing_from_0),

@@ -23,16 +23,16 @@
 typedef struct cmp_row { /* only numbers: a slot travels between MPI ranks as bytes */
   dock_design d;
   dock_refine_result thr;
-  bool refined_plan;       /* the velocity flown is plan = refine's */
-  dock_run_result run;     /* the run at the velocity flown */
-  bool run_error;          /* the core refused it mid-way */
+  bool refined_plan;   /* the velocity flown is plan = refine's */
+  dock_run_result run; /* the run at the velocity flown */
+  bool run_error;      /* the core refused it mid-way */
 } cmp_row;
 
 typedef struct cmp_study {
   const char *file[CMP_MAX]; /* --case FILE, in order (argv's strings, alive to the end) */
   int n_case;
   /* results */
-  dock_params prm[CMP_MAX];  /* each case as dock-sim reads it */
+  dock_params prm[CMP_MAX]; /* each case as dock-sim reads it */
   cmp_row *rows;
   unsigned char *done;
 } cmp_study;
@@ -66,8 +66,7 @@ static int load_case(const cmp_study *s, int k, const study_run_env *env, dock_p
   dock_cli_scenario c = *env->flags;
   c.file = s->file[k];
   dock_error e;
-  if (dock_cli_scenario_load(&c, p, &e) != DOCK_OK)
-    return dock_fail(err, DOCK_ERR_BAD_PARAM, "--case %s: %s", s->file[k], e.msg);
+  if (dock_cli_scenario_load(&c, p, &e) != DOCK_OK) return dock_fail(err, DOCK_ERR_BAD_PARAM, "--case %s: %s", s->file[k], e.msg);
   return DOCK_OK;
 }
 
@@ -144,12 +143,21 @@ static void csv_row(sbuf *b, const cmp_study *s, int k)
   const dock_loads *l = &r->run.loads;
   bool any = !r->run_error && l->any;
   sb_printf(b, "%d,%s", k, s->file[k]);
-  const double v[] = {r->d.e_I, r->d.U_min, r->d.U_min_anchored, r->d.U_cmd,
-                      r->thr.found ? r->thr.U_first : NAN, r->thr.found ? r->thr.U_below : NAN, r->run.U};
+  const double v[] = {r->d.e_I,
+                      r->d.U_min,
+                      r->d.U_min_anchored,
+                      r->d.U_cmd,
+                      r->thr.found ? r->thr.U_first : NAN,
+                      r->thr.found ? r->thr.U_below : NAN,
+                      r->run.U};
   for (size_t j = 0; j < sizeof v / sizeof v[0]; j++) study_csv_num(b, v[j]);
-  sb_printf(b, ",%s,%s,%d", s->prm[k].given[DOCK_DP_U] ? "scenario" : r->refined_plan ? "refine" : "eq28", verdict_of(r),
-            r->run.summary.contacts);
-  const double w[] = {l->F_contact_peak, l->F_link_peak, l->F_c_peak, l->stroke_min, l->stroke_max, l->link_defl_min, l->link_defl_max};
+  sb_printf(b, ",%s,%s,%d",
+            s->prm[k].given[DOCK_DP_U] ? "scenario"
+            : r->refined_plan          ? "refine"
+                                       : "eq28",
+            verdict_of(r), r->run.summary.contacts);
+  const double w[] = {l->F_contact_peak, l->F_link_peak,   l->F_c_peak,     l->stroke_min,
+                      l->stroke_max,     l->link_defl_min, l->link_defl_max};
   for (size_t j = 0; j < sizeof w / sizeof w[0]; j++) study_csv_num(b, any ? w[j] : NAN);
   dock_limit lim[DOCK_N_LIMITS];
   row_limits(s, k, lim);
@@ -170,8 +178,10 @@ static int write_csv(const cmp_study *s, const char *dir, dock_error *err)
 
 static void add_num(cJSON *o, const char *key, double v)
 {
-  if (isfinite(v)) cJSON_AddNumberToObject(o, key, v);
-  else cJSON_AddNullToObject(o, key); /* as in every STUDY.json: no such number */
+  if (isfinite(v))
+    cJSON_AddNumberToObject(o, key, v);
+  else
+    cJSON_AddNullToObject(o, key); /* as in every STUDY.json: no such number */
 }
 
 static cJSON *json_case(const cmp_study *s, int k)
@@ -227,17 +237,18 @@ static void plot_bars(const cmp_study *s, sbuf *g, const char *ylabel, const int
   for (int k = 0; k < s->n_case; k++) sb_printf(g, "%s'%d' %d", k ? ", " : "", k, k);
   sb_printf(g, ")\nset boxwidth %.3f\nplot ", 0.8 / n);
   for (int j = 0; j < n; j++)
-    sb_printf(g, "%s'compare.csv' skip 1 using ($1 + %.4f):%d with boxes title '%s'", j ? ", " : "", (j - (n - 1) / 2.0) * 0.8 / n,
-              cols[j], titles[j]);
+    sb_printf(g, "%s'compare.csv' skip 1 using ($1 + %.4f):%d with boxes title '%s'", j ? ", " : "",
+              (j - (n - 1) / 2.0) * 0.8 / n, cols[j], titles[j]);
   sb_printf(g, "\n");
 }
 
 static int write_plot(const cmp_study *s, const char *dir, dock_error *err)
 {
   sbuf g = {0};
-  sb_printf(&g, "%sset terminal @term size 1000,900\nset output 'compare.png.tmp'\nset key outside right\n"
-                "set style fill solid 0.8\nset multiplot layout 2,1 title 'Designs side by side (cases as in compare.csv)'\n"
-                "set xlabel 'case [-]'\n",
+  sb_printf(&g,
+            "%sset terminal @term size 1000,900\nset output 'compare.png.tmp'\nset key outside right\n"
+            "set style fill solid 0.8\nset multiplot layout 2,1 title 'Designs side by side (cases as in compare.csv)'\n"
+            "set xlabel 'case [-]'\n",
             STUDY_PLOT_SETUP);
   const int vc[] = {4, 5, 7, 9};
   const char *const vt[] = {"eq. 28 as printed", "eq. 28 anchored", "first-impact threshold", "U flown"};
@@ -292,6 +303,9 @@ static const struct option cmp_options[] = {{"case", required_argument, NULL, 0}
 static const char *const cmp_outputs[] = {"compare.csv", "compare.json", "compare.png", NULL};
 
 const dock_study study_compare = {
-    "compare",
-    "  compare     designs side by side: --case FILE (repeatable, up to 16; --set applies to every case)\n",
-    cmp_options, sizeof(cmp_study), cmp_defaults, cmp_parse, cmp_check, cmp_run, cmp_write, cmp_release, cmp_outputs};
+    "compare",    "  compare     designs side by side: --case FILE (repeatable, up to 16; --set applies to every case)\n",
+    cmp_options,  sizeof(cmp_study),
+    cmp_defaults, cmp_parse,
+    cmp_check,    cmp_run,
+    cmp_write,    cmp_release,
+    cmp_outputs};

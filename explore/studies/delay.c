@@ -25,30 +25,30 @@ static const char *const END_NAMES[] = {"none", "contact_end", "capture"};
 
 /* The energy bookkeeping of impact 1, fed by the run's rows and events (dock_run_sink). */
 typedef struct impact_energy {
-  const dock_plant *pl;  /* for dock_plant_energy_x (its configuration only) */
-  int state;             /* 0 before impact 1, 1 inside it, 2 after */
-  int end;               /* END_* */
-  double F_held;         /* [N] the actuator force applied over the current period */
-  double d_last;         /* [m] x2 - x1 where the work was last summed */
-  double E_in, E_out;    /* [J] x-axis energy at impact 1's onset and end */
-  double W;              /* [J] actuator work over impact 1: F_held (x2 - x1) increments, exact for a held force */
+  const dock_plant *pl; /* for dock_plant_energy_x (its configuration only) */
+  int state;            /* 0 before impact 1, 1 inside it, 2 after */
+  int end;              /* END_* */
+  double F_held;        /* [N] the actuator force applied over the current period */
+  double d_last;        /* [m] x2 - x1 where the work was last summed */
+  double E_in, E_out;   /* [J] x-axis energy at impact 1's onset and end */
+  double W;             /* [J] actuator work over impact 1: F_held (x2 - x1) increments, exact for a held force */
 } impact_energy;
 
 typedef struct delay_item {
-  dock_refine_result r;  /* the threshold at this (dt, delay) */
+  dock_refine_result r; /* the threshold at this (dt, delay) */
   int verdict, contacts, end;
   double E_in, E_out, W, U_post;
 } delay_item;
 
 typedef struct delay_study {
-  double dt[DELAY_MAX_DT];   /* [s] --dt: the control periods */
+  double dt[DELAY_MAX_DT]; /* [s] --dt: the control periods */
   int n_dt;
-  long max_delay;            /* --max-delay N: delays 0..N periods */
-  dock_refine_opts ro;       /* the threshold search (--tol, --scan) */
+  long max_delay;      /* --max-delay N: delays 0..N periods */
+  dock_refine_opts ro; /* the threshold search (--tol, --scan) */
   /* results */
   dock_params base;
-  double U;                  /* [m/s] the velocity of the energy runs (the scenario's, or its plan) */
-  long n_delay, n;           /* max_delay + 1; n_dt x n_delay items, the delay fastest */
+  double U;        /* [m/s] the velocity of the energy runs (the scenario's, or its plan) */
+  long n_delay, n; /* max_delay + 1; n_dt x n_delay items, the delay fastest */
   delay_item *items;
   unsigned char *done;
 } delay_study;
@@ -230,8 +230,10 @@ static int write_csv(const delay_study *s, const char *dir, dock_error *err)
 
 static void add_num(cJSON *o, const char *key, double v)
 {
-  if (isfinite(v)) cJSON_AddNumberToObject(o, key, v);
-  else cJSON_AddNullToObject(o, key); /* as in every STUDY.json: no such number */
+  if (isfinite(v))
+    cJSON_AddNumberToObject(o, key, v);
+  else
+    cJSON_AddNullToObject(o, key); /* as in every STUDY.json: no such number */
 }
 
 static cJSON *json_row(const delay_study *s, long i)
@@ -281,16 +283,19 @@ static void plot_panel(const delay_study *s, sbuf *g, const char *title, const c
 {
   sb_printf(g, "set title '%s'\nset xlabel 'control delay [ms]'\nset ylabel '%s'\nplot ", title, ylabel);
   for (int j = 0; j < s->n_dt; j++)
-    sb_printf(g, "%s'delay.csv' skip 1 using (($1 == %.17g) ? 1000 * $3 : NaN):%d with linespoints linewidth 2 pointtype 7 "
-                 "title 'dt_control = %g ms'", j ? ", " : "", s->dt[j], col, 1000 * s->dt[j]);
+    sb_printf(g,
+              "%s'delay.csv' skip 1 using (($1 == %.17g) ? 1000 * $3 : NaN):%d with linespoints linewidth 2 pointtype 7 "
+              "title 'dt_control = %g ms'",
+              j ? ", " : "", s->dt[j], col, 1000 * s->dt[j]);
   sb_printf(g, "\n");
 }
 
 static int write_plot(const delay_study *s, const char *dir, dock_error *err)
 {
   sbuf g = {0};
-  sb_printf(&g, "%sset terminal @term size 1000,900\nset output 'delay.png.tmp'\nset key outside right\n"
-                "set multiplot layout 2,1 title 'Control delay and period (energy runs at U = %.6g m/s)'\n",
+  sb_printf(&g,
+            "%sset terminal @term size 1000,900\nset output 'delay.png.tmp'\nset key outside right\n"
+            "set multiplot layout 2,1 title 'Control delay and period (energy runs at U = %.6g m/s)'\n",
             STUDY_PLOT_SETUP, s->U);
   plot_panel(s, &g, "lowest velocity that latches at impact 1", "U [m/s]", 4);
   plot_panel(s, &g, "energy the delay adds to impact 1 (against delay 0)", "E_added [J]", 17);
@@ -334,8 +339,10 @@ static void delay_release(void *st)
   free(s->done);
 }
 
-static const struct option delay_options[] = {{"dt", required_argument, NULL, 0}, {"max-delay", required_argument, NULL, 0},
-                                              {"tol", required_argument, NULL, 0}, {"scan", required_argument, NULL, 0},
+static const struct option delay_options[] = {{"dt", required_argument, NULL, 0},
+                                              {"max-delay", required_argument, NULL, 0},
+                                              {"tol", required_argument, NULL, 0},
+                                              {"scan", required_argument, NULL, 0},
                                               {NULL, 0, NULL, 0}};
 static const char *const delay_outputs[] = {"delay.csv", "delay.json", "delay.png", NULL};
 
@@ -343,5 +350,12 @@ const dock_study study_delay = {
     "delay",
     "  delay       per control period and delay: the first-impact latch threshold and the energy of impact 1\n"
     "              --dt LIST (0.0005,0.001,0.002 s)  --max-delay N (delays 0..N periods, 10)  --tol --scan (as sensitivity)\n",
-    delay_options, sizeof(delay_study), delay_defaults, delay_parse, NULL, delay_run, delay_write, delay_release,
+    delay_options,
+    sizeof(delay_study),
+    delay_defaults,
+    delay_parse,
+    NULL,
+    delay_run,
+    delay_write,
+    delay_release,
     delay_outputs};

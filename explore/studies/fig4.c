@@ -30,19 +30,19 @@ typedef struct f4_point { /* the best k_f of one point */
 
 typedef struct fig4_study {
   dock_range kt, m2, m3, kfr;
-  int golden;                /* golden-section steps after the grid */
-  dock_refine_opts ro;       /* the velocity search */
+  int golden;          /* golden-section steps after the grid */
+  dock_refine_opts ro; /* the velocity search */
   /* results */
   dock_params base;
-  long np, nc;               /* points; points x k_f grid */
+  long np, nc; /* points; points x k_f grid */
   f4_curve *cv;
   f4_point *pts;
   unsigned char *dc, *dp;
-  bool case_F;               /* the scenario's mission is case F's: the paper's point applies */
-  char not_case_F[160];      /* otherwise, the parameters that differ */
+  bool case_F;                   /* the scenario's mission is case F's: the paper's point applies */
+  char not_case_F[160];          /* otherwise, the parameters that differ */
   double *pair_eq28, *pair_anch; /* [m/s] eq. 28 (as printed, anchored) per mass pair (m2 slow, m3 fast) */
-  bool paper_done;           /* the paper's point was searched */
-  dock_refine_result paper;  /* at k_t = 360, k_f = 513.3 with the scenario's masses */
+  bool paper_done;               /* the paper's point was searched */
+  dock_refine_result paper;      /* at k_t = 360, k_f = 513.3 with the scenario's masses */
   dock_params paper_prm;
 } fig4_study;
 
@@ -203,8 +203,9 @@ static int check_axes(const fig4_study *s, dock_error *err)
 
 /* The physical parameters of the paper's figure 4 besides k_t and k_f: its point k_f = 513.3 at
  * k_t = 360 belongs to case F's mission, and means nothing on another one. */
-static const dock_param_id CASE_F_MISSION[] = {DOCK_DP_m1, DOCK_DP_m2, DOCK_DP_m3, DOCK_DP_m4, DOCK_DP_b_t, DOCK_DP_l_t, DOCK_DP_k_ty, DOCK_DP_b_ty,
-                                               DOCK_DP_r2y, DOCK_DP_theta_deg, DOCK_DP_contact, DOCK_DP_K_i, DOCK_DP_e_star};
+static const dock_param_id CASE_F_MISSION[] = {DOCK_DP_m1,      DOCK_DP_m2,   DOCK_DP_m3,    DOCK_DP_m4,  DOCK_DP_b_t,
+                                               DOCK_DP_l_t,     DOCK_DP_k_ty, DOCK_DP_b_ty,  DOCK_DP_r2y, DOCK_DP_theta_deg,
+                                               DOCK_DP_contact, DOCK_DP_K_i,  DOCK_DP_e_star};
 
 static void check_case_F(fig4_study *s)
 {
@@ -340,8 +341,10 @@ static void add_paper_point(cJSON *root, const fig4_study *s)
   cJSON_AddNumberToObject(po, "m3", pp->m3);
   cJSON_AddNumberToObject(po, "k_t", 360);
   cJSON_AddNumberToObject(po, "k_f", 513.3);
-  if (rr->found) cJSON_AddNumberToObject(po, "U_first_latch", rr->U_first);
-  else cJSON_AddNullToObject(po, "U_first_latch");
+  if (rr->found)
+    cJSON_AddNumberToObject(po, "U_first_latch", rr->U_first);
+  else
+    cJSON_AddNullToObject(po, "U_first_latch");
   cJSON_AddNumberToObject(po, "U_eq28", rr->U_req);
   printf("paper's point (m2 = %g, m3 = %g, k_t = 360, k_f = 513.3): lowest first-impact latch U = %.5f m/s (eq. 28: %.5f)\n",
          pp->m2, pp->m3, rr->U_first, rr->U_req);
@@ -379,14 +382,16 @@ static int write_json(const fig4_study *s, const study_out *o, long runs, dock_e
 /* Panel 1: the best k_f / k_t against k_t, one curve per mass pair (and the paper's point on case F). */
 static void plot_best_ratio(const fig4_study *s, sbuf *g)
 {
-  sb_printf(g, "set title 'best k_f/k_t against k_t (grid %g..%g x %d, %d golden steps)'\n"
-               "set xlabel 'k_t [N/m]'\nset ylabel 'k_f/k_t [-]'\nset yrange [0:*]\nplot ",
+  sb_printf(g,
+            "set title 'best k_f/k_t against k_t (grid %g..%g x %d, %d golden steps)'\n"
+            "set xlabel 'k_t [N/m]'\nset ylabel 'k_f/k_t [-]'\nset yrange [0:*]\nplot ",
             s->kfr.lo, s->kfr.hi, s->kfr.n, s->golden);
   for (int i2 = 0; i2 < s->m2.n; i2++)
     for (int i3 = 0; i3 < s->m3.n; i3++) {
       double m2 = dock_range_value(&s->m2, i2), m3 = dock_range_value(&s->m3, i3);
-      sb_printf(g, "'fig4.csv' skip 1 using (($1==%.17g && $2==%.17g) ? $3 : NaN):5 with linespoints linewidth 2 "
-                   "pointtype 7 title 'm2 = %g kg, m3 = %g kg', ",
+      sb_printf(g,
+                "'fig4.csv' skip 1 using (($1==%.17g && $2==%.17g) ? $3 : NaN):5 with linespoints linewidth 2 "
+                "pointtype 7 title 'm2 = %g kg, m3 = %g kg', ",
                 m2, m3, m2, m3);
     }
   sb_printf(g, "'fig4.csv' skip 1 using 3:($12 == 1 ? $5 : NaN) with points pointtype 6 pointsize 2.5 linecolor rgb 'black' "
@@ -406,9 +411,10 @@ static void plot_best_U(const fig4_study *s, sbuf *g)
   for (int i2 = 0; i2 < s->m2.n; i2++)
     for (int i3 = 0; i3 < s->m3.n; i3++, lt++) {
       double m2 = dock_range_value(&s->m2, i2), m3 = dock_range_value(&s->m3, i3);
-      sb_printf(g, "%s'fig4.csv' skip 1 using (($1==%.17g && $2==%.17g) ? $3 : NaN):6 with linespoints linewidth 2 "
-                   "pointtype 7 linecolor %d title 'm2 = %g kg, m3 = %g kg', "
-                   "'fig4.csv' skip 1 using (($1==%.17g && $2==%.17g) ? $3 : NaN):8 with lines dashtype 2 linecolor %d notitle",
+      sb_printf(g,
+                "%s'fig4.csv' skip 1 using (($1==%.17g && $2==%.17g) ? $3 : NaN):6 with linespoints linewidth 2 "
+                "pointtype 7 linecolor %d title 'm2 = %g kg, m3 = %g kg', "
+                "'fig4.csv' skip 1 using (($1==%.17g && $2==%.17g) ? $3 : NaN):8 with lines dashtype 2 linecolor %d notitle",
                 lt > 1 ? ", " : "", m2, m3, lt, m2, m3, m2, m3, lt);
     }
   sb_printf(g, "\n");
@@ -425,19 +431,22 @@ static void plot_pair(const fig4_study *s, int i2, int i3, sbuf *g)
 {
   double m2 = dock_range_value(&s->m2, i2), m3 = dock_range_value(&s->m3, i3);
   int pair = i2 * s->m3.n + i3;
-  sb_printf(g, "set title 'lowest first-impact latch velocity against k_f, m2 = %g kg, m3 = %g kg'\n"
-               "set xlabel 'k_f [N/m]'\nset ylabel 'U [m/s]'\nset yrange [*:*]\nplot ",
+  sb_printf(g,
+            "set title 'lowest first-impact latch velocity against k_f, m2 = %g kg, m3 = %g kg'\n"
+            "set xlabel 'k_f [N/m]'\nset ylabel 'U [m/s]'\nset yrange [*:*]\nplot ",
             m2, m3);
   for (int ik = 0; ik < s->kt.n; ik++) {
     double kt = dock_range_value(&s->kt, ik);
-    sb_printf(g, "'fig4_curves.csv' skip 1 using (($1==%.17g && $2==%.17g && $3==%.17g) ? $5 : NaN):6 with linespoints "
-                 "linewidth 2 pointtype 7 pointsize 0.6 linecolor rgb '%s' dashtype %d title 'k_t = %g N/m', ",
+    sb_printf(g,
+              "'fig4_curves.csv' skip 1 using (($1==%.17g && $2==%.17g && $3==%.17g) ? $5 : NaN):6 with linespoints "
+              "linewidth 2 pointtype 7 pointsize 0.6 linecolor rgb '%s' dashtype %d title 'k_t = %g N/m', ",
               m2, m3, kt, CURVE_COLOURS[ik % N_CURVE_COLOURS], 1 + ik / N_CURVE_COLOURS, kt);
   }
-  sb_printf(g, "'fig4.csv' skip 1 using (($1==%.17g && $2==%.17g) ? $4 : NaN):6 with points pointtype 4 pointsize 2 "
-               "linecolor rgb 'black' title 'best k_f per k_t', "
-               "%.17g with lines dashtype 2 linewidth 2 linecolor rgb 'black' title 'eq. 28 as printed (%.4g m/s)', "
-               "%.17g with lines dashtype 3 linewidth 2 linecolor rgb 'black' title 'eq. 28 anchored (%.4g m/s)'\n",
+  sb_printf(g,
+            "'fig4.csv' skip 1 using (($1==%.17g && $2==%.17g) ? $4 : NaN):6 with points pointtype 4 pointsize 2 "
+            "linecolor rgb 'black' title 'best k_f per k_t', "
+            "%.17g with lines dashtype 2 linewidth 2 linecolor rgb 'black' title 'eq. 28 as printed (%.4g m/s)', "
+            "%.17g with lines dashtype 3 linewidth 2 linecolor rgb 'black' title 'eq. 28 anchored (%.4g m/s)'\n",
             m2, m3, s->pair_eq28[pair], s->pair_eq28[pair], s->pair_anch[pair], s->pair_anch[pair]);
 }
 
@@ -447,10 +456,12 @@ static int write_plot(const fig4_study *s, const char *dir, dock_error *err)
 {
   int panels = 2 + s->m2.n * s->m3.n, cols = 2, rows = (panels + cols - 1) / cols;
   sbuf g = {0};
-  sb_printf(&g, "%sset terminal @term size %d,%d\nset output 'fig4.png.tmp'\n"
-                "set multiplot layout %d,%d title 'Figure 4 by simulation search: the k_f with the lowest first-impact latch velocity'\n"
-                "set key outside right\n",
-            STUDY_PLOT_SETUP, 1800, 60 + 420 * rows, rows, cols);
+  sb_printf(
+      &g,
+      "%sset terminal @term size %d,%d\nset output 'fig4.png.tmp'\n"
+      "set multiplot layout %d,%d title 'Figure 4 by simulation search: the k_f with the lowest first-impact latch velocity'\n"
+      "set key outside right\n",
+      STUDY_PLOT_SETUP, 1800, 60 + 420 * rows, rows, cols);
   plot_best_ratio(s, &g);
   plot_best_U(s, &g);
   for (int i2 = 0; i2 < s->m2.n; i2++)
@@ -489,10 +500,10 @@ static void fig4_release(void *st)
   free(s->dp);
 }
 
-static const struct option fig4_options[] = {
-    {"kt", required_argument, NULL, 0},   {"m2", required_argument, NULL, 0},     {"m3", required_argument, NULL, 0},
-    {"kf-ratio", required_argument, NULL, 0}, {"golden", required_argument, NULL, 0}, {"scan", required_argument, NULL, 0},
-    {"tol", required_argument, NULL, 0},  {NULL, 0, NULL, 0}};
+static const struct option fig4_options[] = {{"kt", required_argument, NULL, 0},     {"m2", required_argument, NULL, 0},
+                                             {"m3", required_argument, NULL, 0},     {"kf-ratio", required_argument, NULL, 0},
+                                             {"golden", required_argument, NULL, 0}, {"scan", required_argument, NULL, 0},
+                                             {"tol", required_argument, NULL, 0},    {NULL, 0, NULL, 0}};
 
 const dock_study study_fig4 = {
     "fig4",
@@ -500,4 +511,12 @@ const dock_study study_fig4 = {
     "              --kt LO:HI:N (300:700:9)  --m2 LO:HI:N (20:40:2)  --m3 LO:HI:N (20:40:2)\n"
     "              --kf-ratio LO:HI:N (k_f/k_t grid, 0.25:4:16)  --golden N (refinement steps, 4)\n"
     "              --scan LO:HI:N (factors of eq. 28's U, 0.1:4:40)  --tol DU (1e-4 m/s)\n",
-    fig4_options, sizeof(fig4_study), fig4_defaults, fig4_parse, NULL, fig4_run, fig4_write, fig4_release, NULL};
+    fig4_options,
+    sizeof(fig4_study),
+    fig4_defaults,
+    fig4_parse,
+    NULL,
+    fig4_run,
+    fig4_write,
+    fig4_release,
+    NULL};

@@ -13,13 +13,13 @@
 #define MAX_CURVES 16
 
 typedef struct fig6_study {
-  dock_range ratio;          /* m4/m3, log-spaced */
-  double cr[MAX_CURVES];     /* [-] m1/m2 of each curve */
+  dock_range ratio;      /* m4/m3, log-spaced */
+  double cr[MAX_CURVES]; /* [-] m1/m2 of each curve */
   int n_cr;
   /* results */
-  double *rt;                /* [-] ratio.n values of m4/m3 */
-  double *e_I;               /* [-] ratio.n x n_cr, row-major */
-  dock_params prm;           /* the scenario: m1, m3 and its own point */
+  double *rt;      /* [-] ratio.n values of m4/m3 */
+  double *e_I;     /* [-] ratio.n x n_cr, row-major */
+  dock_params prm; /* the scenario: m1, m3 and its own point */
 } fig6_study;
 
 static void fig6_defaults(void *st)
@@ -41,8 +41,8 @@ static int parse_ratios(fig6_study *s, const char *v, dock_error *err)
     errno = 0;
     double r = strtod(p, &end);
     if (end == p || errno != 0 || !(r > 0) || !isfinite(r) || s->n_cr == MAX_CURVES || (*end != ',' && *end != '\0'))
-      return dock_fail(err, DOCK_ERR_BAD_PARAM,
-                       "--chaser-ratios '%s': expected up to 16 positive numbers separated by commas", v);
+      return dock_fail(err, DOCK_ERR_BAD_PARAM, "--chaser-ratios '%s': expected up to 16 positive numbers separated by commas",
+                       v);
     s->cr[s->n_cr++] = r;
     p = *end ? end + 1 : end;
   }
@@ -120,16 +120,18 @@ static int write_plot(const fig6_study *s, const char *dir, dock_error *err)
 {
   const dock_params *prm = &s->prm;
   sbuf g = {0};
-  sb_printf(&g, "%sset terminal @term size 1000,650\nset output 'fig6.png.tmp'\n"
-                "set title \"Figure 6: coefficient of effective masses e_I (eq. 23), m1 = %g kg, m3 = %g kg\"\n"
-                "set logscale x\nset xlabel 'Target mass ratio m4/m3 [-]'\nset ylabel 'e_I [-]'\nset yrange [0:1.05]\n"
-                "set key outside right\nplot ",
+  sb_printf(&g,
+            "%sset terminal @term size 1000,650\nset output 'fig6.png.tmp'\n"
+            "set title \"Figure 6: coefficient of effective masses e_I (eq. 23), m1 = %g kg, m3 = %g kg\"\n"
+            "set logscale x\nset xlabel 'Target mass ratio m4/m3 [-]'\nset ylabel 'e_I [-]'\nset yrange [0:1.05]\n"
+            "set key outside right\nplot ",
             STUDY_PLOT_SETUP, prm->m1, prm->m3);
   for (int j = 0; j < s->n_cr; j++)
     sb_printf(&g, "'fig6.csv' skip 1 using 1:%d with lines linewidth 2 title 'm1/m2 = %g', ", j + 2, s->cr[j]);
-  sb_printf(&g, "0.5 with lines dashtype 2 linecolor rgb 'black' title 'e_I = 1/2', "
-                "'+' using (%.17g):(%.17g) every ::0::0 with points pointtype 7 pointsize 1.5 linecolor rgb 'red' title 'scenario'\n"
-                "unset output\n",
+  sb_printf(&g,
+            "0.5 with lines dashtype 2 linecolor rgb 'black' title 'e_I = 1/2', "
+            "'+' using (%.17g):(%.17g) every ::0::0 with points pointtype 7 pointsize 1.5 linecolor rgb 'red' title 'scenario'\n"
+            "unset output\n",
             prm->m4 / prm->m3, dock_design_e_I(prm->m1, prm->m2, prm->m3, prm->m4));
   int rc = study_plot(dir, "fig6", &g, err);
   sb_free(&g);
@@ -145,9 +147,8 @@ static int fig6_write(const void *st, const study_out *o, bool stopped, dock_err
   if (rc == DOCK_OK) rc = write_plot(s, o->dir, err);
   if (rc == DOCK_OK) {
     const dock_params *prm = &s->prm;
-    printf("fig6: %d ratios x %d curves; scenario e_I = %.6g at m4/m3 = %g, m1/m2 = %g -> %s/fig6.{csv,png,json}\n",
-           s->ratio.n, s->n_cr, dock_design_e_I(prm->m1, prm->m2, prm->m3, prm->m4), prm->m4 / prm->m3,
-           prm->m1 / prm->m2, o->dir);
+    printf("fig6: %d ratios x %d curves; scenario e_I = %.6g at m4/m3 = %g, m1/m2 = %g -> %s/fig6.{csv,png,json}\n", s->ratio.n,
+           s->n_cr, dock_design_e_I(prm->m1, prm->m2, prm->m3, prm->m4), prm->m4 / prm->m3, prm->m1 / prm->m2, o->dir);
   }
   return rc;
 }
@@ -166,4 +167,12 @@ const dock_study study_fig6 = {
     "fig6",
     "  fig6        e_I (eq. 23) against m4/m3 for several m1/m2 (analytic)\n"
     "              --ratio LO:HI:N (m4/m3, log-spaced; 0.01:1000:101)  --chaser-ratios R,R,... (0.03,0.3,1,3,10,37.5,100)\n",
-    fig6_options, sizeof(fig6_study), fig6_defaults, fig6_parse, NULL, fig6_run, fig6_write, fig6_release, NULL};
+    fig6_options,
+    sizeof(fig6_study),
+    fig6_defaults,
+    fig6_parse,
+    NULL,
+    fig6_run,
+    fig6_write,
+    fig6_release,
+    NULL};

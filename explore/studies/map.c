@@ -19,12 +19,12 @@ typedef struct map_study {
   dock_range x, y;
   /* results */
   dock_params base;
-  long n;                      /* x.n * y.n cells, x fastest */
+  long n; /* x.n * y.n cells, x fastest */
   map_cell *cells;
   unsigned char *done;
-  bool has_U;                  /* one axis is U: eq. 28 along the other */
-  double *U_eq28, *U_anch;     /* [m/s] per value of the other axis */
-  dock_design d0;              /* the base scenario's design */
+  bool has_U;              /* one axis is U: eq. 28 along the other */
+  double *U_eq28, *U_anch; /* [m/s] per value of the other axis */
+  dock_design d0;          /* the base scenario's design */
 } map_study;
 
 static void map_defaults(void *st)
@@ -136,8 +136,10 @@ static int map_run(void *st, const study_run_env *env, dock_error *err)
 static int write_cells(const map_study *s, const char *dir, long *counts, dock_error *err)
 {
   sbuf b = {0};
-  sb_printf(&b, "ix,iy,%s,%s,verdict,code,contacts,contacts_before_latch,U,U_rel_post_first,y3_peak_after_first_impact,t_latch,max_penetration\n",
-            s->x.name, s->y.name);
+  sb_printf(
+      &b,
+      "ix,iy,%s,%s,verdict,code,contacts,contacts_before_latch,U,U_rel_post_first,y3_peak_after_first_impact,t_latch,max_penetration\n",
+      s->x.name, s->y.name);
   for (long i = 0; i < s->n; i++) {
     if (!s->done[i]) continue;
     const map_cell *e = &s->cells[i];
@@ -182,8 +184,10 @@ static void add_lowest_U(cJSON *root, const map_study *s)
     }
     cJSON *o = cJSON_CreateObject();
     cJSON_AddNumberToObject(o, other->name, dock_range_value(other, i));
-    if (isnan(best)) cJSON_AddNullToObject(o, "U");
-    else cJSON_AddNumberToObject(o, "U", best);
+    if (isnan(best))
+      cJSON_AddNullToObject(o, "U");
+    else
+      cJSON_AddNumberToObject(o, "U", best);
     cJSON_AddItemToArray(lo, o);
   }
 }
@@ -209,12 +213,13 @@ static int write_plot(const map_study *s, const char *dir, dock_error *err)
   const dock_range *x = &s->x, *y = &s->y;
   double dx = x->n > 1 ? (x->hi - x->lo) / (x->n - 1) : 1, dy = y->n > 1 ? (y->hi - y->lo) / (y->n - 1) : 1;
   sbuf g = {0};
-  sb_printf(&g, "%sset terminal @term size 1000,700\nset output 'map.png.tmp'\n"
-                "set title 'Latch map: verdict over %s and %s (%dx%d runs)'\n"
-                "set xlabel '%s [%s]'\nset ylabel '%s [%s]'\nset xrange [%.17g:%.17g]\nset yrange [%.17g:%.17g]\n"
-                "set cbrange [0.5:6.5]\nunset colorbox\nset key outside right\n"
-                "set palette defined (1 '%s', 2 '%s', 3 '%s', 4 '%s', 5 '%s', 6 '%s')\nset palette maxcolors 6\n"
-                "plot 'map.csv' skip 1 using 3:4:6 with image notitle",
+  sb_printf(&g,
+            "%sset terminal @term size 1000,700\nset output 'map.png.tmp'\n"
+            "set title 'Latch map: verdict over %s and %s (%dx%d runs)'\n"
+            "set xlabel '%s [%s]'\nset ylabel '%s [%s]'\nset xrange [%.17g:%.17g]\nset yrange [%.17g:%.17g]\n"
+            "set cbrange [0.5:6.5]\nunset colorbox\nset key outside right\n"
+            "set palette defined (1 '%s', 2 '%s', 3 '%s', 4 '%s', 5 '%s', 6 '%s')\nset palette maxcolors 6\n"
+            "plot 'map.csv' skip 1 using 3:4:6 with image notitle",
             STUDY_PLOT_SETUP, x->name, y->name, x->n, y->n, x->name, dock_param_info_of(x->id)->unit, y->name,
             dock_param_info_of(y->id)->unit, x->lo - dx / 2, x->hi + dx / 2, y->lo - dy / 2, y->hi + dy / 2,
             study_verdict_colour(1), study_verdict_colour(2), study_verdict_colour(3), study_verdict_colour(4),
@@ -223,11 +228,13 @@ static int write_plot(const map_study *s, const char *dir, dock_error *err)
     sb_printf(&g, ", keyentry with boxes fillcolor rgb '%s' fillstyle solid title '%s'", study_verdict_colour(k),
               study_verdict_name(k));
   if (x->id == DOCK_DP_U)
-    sb_printf(&g, ", 'map_eq28.csv' skip 1 using 2:1 with lines linewidth 2 linecolor rgb 'black' title 'eq. 28 as printed', "
-                  "'map_eq28.csv' skip 1 using 3:1 with lines linewidth 2 dashtype 2 linecolor rgb 'black' title 'eq. 28 anchored'");
+    sb_printf(&g,
+              ", 'map_eq28.csv' skip 1 using 2:1 with lines linewidth 2 linecolor rgb 'black' title 'eq. 28 as printed', "
+              "'map_eq28.csv' skip 1 using 3:1 with lines linewidth 2 dashtype 2 linecolor rgb 'black' title 'eq. 28 anchored'");
   else if (y->id == DOCK_DP_U)
-    sb_printf(&g, ", 'map_eq28.csv' skip 1 using 1:2 with lines linewidth 2 linecolor rgb 'black' title 'eq. 28 as printed', "
-                  "'map_eq28.csv' skip 1 using 1:3 with lines linewidth 2 dashtype 2 linecolor rgb 'black' title 'eq. 28 anchored'");
+    sb_printf(&g,
+              ", 'map_eq28.csv' skip 1 using 1:2 with lines linewidth 2 linecolor rgb 'black' title 'eq. 28 as printed', "
+              "'map_eq28.csv' skip 1 using 1:3 with lines linewidth 2 dashtype 2 linecolor rgb 'black' title 'eq. 28 anchored'");
   sb_printf(&g, "\nunset output\n");
   int rc = study_plot(dir, "map", &g, err);
   sb_free(&g);
@@ -244,8 +251,9 @@ static int map_write(const void *st, const study_out *o, bool stopped, dock_erro
   if (rc == DOCK_OK) rc = write_json(s, o, counts, nd, err);
   if (rc == DOCK_OK) rc = write_plot(s, o->dir, err);
   if (rc == DOCK_OK) {
-    printf("map: %ld of %ld cells (%s x %s): FIRST %ld, MULTIPLE %ld, REBOUND %ld, NO_CAPTURE %ld, MODEL_LIMIT %ld, RUN_ERROR %ld -> %s/map.{csv,png,json}\n",
-           nd, s->n, s->x.name, s->y.name, counts[1], counts[2], counts[3], counts[4], counts[5], counts[6], o->dir);
+    printf(
+        "map: %ld of %ld cells (%s x %s): FIRST %ld, MULTIPLE %ld, REBOUND %ld, NO_CAPTURE %ld, MODEL_LIMIT %ld, RUN_ERROR %ld -> %s/map.{csv,png,json}\n",
+        nd, s->n, s->x.name, s->y.name, counts[1], counts[2], counts[3], counts[4], counts[5], counts[6], o->dir);
     fprintf(stderr, "%s: map: %ld runs in %.3f s\n", o->prog, s->n, o->wall_s);
   }
   return rc;
@@ -263,8 +271,15 @@ static void map_release(void *st)
 static const struct option map_options[] = {
     {"x", required_argument, NULL, 0}, {"y", required_argument, NULL, 0}, {NULL, 0, NULL, 0}};
 
-const dock_study study_map = {
-    "map",
-    "  map         the verdict over a grid of two parameters\n"
-    "              --x NAME=LO:HI:N (U=0.4:1.2:41)  --y NAME=LO:HI:N (k_f=100:2000:39)\n",
-    map_options, sizeof(map_study), map_defaults, map_parse, map_check, map_run, map_write, map_release, NULL};
+const dock_study study_map = {"map",
+                              "  map         the verdict over a grid of two parameters\n"
+                              "              --x NAME=LO:HI:N (U=0.4:1.2:41)  --y NAME=LO:HI:N (k_f=100:2000:39)\n",
+                              map_options,
+                              sizeof(map_study),
+                              map_defaults,
+                              map_parse,
+                              map_check,
+                              map_run,
+                              map_write,
+                              map_release,
+                              NULL};

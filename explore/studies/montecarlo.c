@@ -25,19 +25,27 @@
 typedef struct mc_column {
   const char *name, *unit;
 } mc_column;
-static const mc_column OUTCOMES[] = {
-    {"contacts", "-"}, {"U_rel_post_first", "m/s"}, {"y3_peak_after_first_impact", "m"}, {"t_latch", "s"},
-    {"max_penetration", "m"}, {"F_contact_peak", "N"}, {"F_link_peak", "N"}, {"F_c_peak", "N"},
-    {"stroke_min", "m"}, {"stroke_max", "m"}, {"link_deflection_min", "m"}, {"link_deflection_max", "m"},
-    {"contact1_duration", "s"}};
+static const mc_column OUTCOMES[] = {{"contacts", "-"},
+                                     {"U_rel_post_first", "m/s"},
+                                     {"y3_peak_after_first_impact", "m"},
+                                     {"t_latch", "s"},
+                                     {"max_penetration", "m"},
+                                     {"F_contact_peak", "N"},
+                                     {"F_link_peak", "N"},
+                                     {"F_c_peak", "N"},
+                                     {"stroke_min", "m"},
+                                     {"stroke_max", "m"},
+                                     {"link_deflection_min", "m"},
+                                     {"link_deflection_max", "m"},
+                                     {"contact1_duration", "s"}};
 #define N_OUTCOMES ((int)(sizeof OUTCOMES / sizeof OUTCOMES[0]))
 
 typedef struct mc_run {
   double v[DOCK_MAX_DISPERSIONS];
   int verdict, contacts;
   double U_post, y3_peak, t_latch, max_pen;
-  double t_contact1;  /* [s] duration of the first contact (NaN: none ended) */
-  dock_loads loads;   /* peak loads and strokes: what a review asks of the worst runs */
+  double t_contact1;                  /* [s] duration of the first contact (NaN: none ended) */
+  dock_loads loads;                   /* peak loads and strokes: what a review asks of the worst runs */
   unsigned char limit[DOCK_N_LIMITS]; /* dock_limit_state of U_max, stroke_max, F_c_max in this run */
 } mc_run;
 
@@ -46,17 +54,17 @@ typedef struct mc_study {
   uint64_t seed;
   dock_dispersion disp[DOCK_MAX_DISPERSIONS];
   int n_disp;
-  long rerun;             /* --rerun I: run I again, in full (-1: the study) */
-  long keep_n;            /* --keep-runs: the worst N runs kept in full (0: none; -1: all) */
-  char axis[2][48];       /* --plot-x, --plot-y: columns of montecarlo.csv ("": the default) */
+  long rerun;       /* --rerun I: run I again, in full (-1: the study) */
+  long keep_n;      /* --keep-runs: the worst N runs kept in full (0: none; -1: all) */
+  char axis[2][48]; /* --plot-x, --plot-y: columns of montecarlo.csv ("": the default) */
   /* results */
-  dock_params nominal;    /* the scenario at its nominal U, the design held */
+  dock_params nominal; /* the scenario at its nominal U, the design held */
   mc_run *r;
   unsigned char *done;
   long n_done;
-  long *order;            /* the n_done finished runs, worst first */
+  long *order; /* the n_done finished runs, worst first */
   long counts[STUDY_N_VERDICTS + 1];
-  long limit_fails[DOCK_N_LIMITS]; /* runs that FAIL each user limit */
+  long limit_fails[DOCK_N_LIMITS];  /* runs that FAIL each user limit */
   dock_limit limits[DOCK_N_LIMITS]; /* the nominal's limits (their values and names) */
 } mc_study;
 
@@ -87,11 +95,14 @@ static int mc_parse(void *st, const char *opt, const char *v, dock_error *err)
       return dock_fail(err, DOCK_ERR_BAD_PARAM, "--rerun '%s': expected a run index from 0", v);
     s->rerun = n;
   } else { /* keep-runs */
-    if (strcmp(v, "all") == 0) s->keep_n = -1;
-    else if (strcmp(v, "worst") == 0) s->keep_n = N_WORST;
+    if (strcmp(v, "all") == 0)
+      s->keep_n = -1;
+    else if (strcmp(v, "worst") == 0)
+      s->keep_n = N_WORST;
     else if (explore_parse_long(v, 1, 100000000, &n))
       return dock_fail(err, DOCK_ERR_BAD_PARAM, "--keep-runs '%s': expected N, worst or all", v);
-    else s->keep_n = n;
+    else
+      s->keep_n = n;
   }
   return DOCK_OK;
 }
@@ -122,7 +133,8 @@ static int mc_check(void *st, dock_error *err)
       return dock_fail(err, DOCK_ERR_BAD_PARAM,
                        "--plot-%c '%s': not a column of montecarlo.csv (run, a dispersed parameter, or an outcome: "
                        "contacts, U_rel_post_first, y3_peak_after_first_impact, t_latch, max_penetration, F_*_peak, "
-                       "stroke_min/max, link_deflection_min/max, contact1_duration)", a ? 'y' : 'x', s->axis[a]);
+                       "stroke_min/max, link_deflection_min/max, contact1_duration)",
+                       a ? 'y' : 'x', s->axis[a]);
   return DOCK_OK;
 }
 
@@ -173,7 +185,7 @@ static int severity(int v)
 /* The sort key of a run: qsort gets no context, so each key carries what the order needs. */
 typedef struct worst_key {
   int severity;
-  double peak;   /* the pawl peak after impact 1; -inf when none */
+  double peak; /* the pawl peak after impact 1; -inf when none */
   long run;
 } worst_key;
 
@@ -361,8 +373,10 @@ static void add_limits(cJSON *root, const mc_study *s)
     cJSON *o = cJSON_AddObjectToObject(lj, l->name);
     cJSON_AddStringToObject(o, "quantity", l->quantity);
     cJSON_AddStringToObject(o, "unit", l->unit);
-    if (isinf(l->limit)) cJSON_AddNullToObject(o, "limit");
-    else cJSON_AddNumberToObject(o, "limit", l->limit);
+    if (isinf(l->limit))
+      cJSON_AddNullToObject(o, "limit");
+    else
+      cJSON_AddNumberToObject(o, "limit", l->limit);
     cJSON_AddNumberToObject(o, "runs_failing", (double)s->limit_fails[k]);
     cJSON_AddNumberToObject(o, "p_fails", s->n_done ? (double)s->limit_fails[k] / (double)s->n_done : 0);
     double lo, hi;
@@ -386,12 +400,16 @@ static void add_worst(cJSON *root, const mc_study *s)
     cJSON_AddNumberToObject(o, "run", (double)s->order[q]);
     cJSON_AddStringToObject(o, "verdict", study_verdict_name(r->verdict));
     cJSON_AddNumberToObject(o, "contacts", r->contacts);
-    if (isnan(r->y3_peak)) cJSON_AddNullToObject(o, "y3_peak_after_first_impact");
-    else cJSON_AddNumberToObject(o, "y3_peak_after_first_impact", r->y3_peak);
+    if (isnan(r->y3_peak))
+      cJSON_AddNullToObject(o, "y3_peak_after_first_impact");
+    else
+      cJSON_AddNumberToObject(o, "y3_peak_after_first_impact", r->y3_peak);
     for (int k = 0; k < s->n_disp; k++) cJSON_AddNumberToObject(o, dock_param_info_of(s->disp[k].id)->name, r->v[k]);
     cJSON_AddItemToArray(wj, o);
   }
-  cJSON_AddStringToObject(root, "worst_order", "RUN_ERROR, MODEL_LIMIT, REBOUND, NO_CAPTURE, LATCHED_MULTIPLE_IMPACTS, LATCHED_FIRST_IMPACT; within one, the lowest pawl peak after impact 1 first");
+  cJSON_AddStringToObject(
+      root, "worst_order",
+      "RUN_ERROR, MODEL_LIMIT, REBOUND, NO_CAPTURE, LATCHED_MULTIPLE_IMPACTS, LATCHED_FIRST_IMPACT; within one, the lowest pawl peak after impact 1 first");
 }
 
 /* montecarlo.json; with --keep-runs, the kept runs are run (and checked) before it is written. */
@@ -400,8 +418,12 @@ static int write_json(const mc_study *s, const study_out *o, dock_error *err)
   cJSON *root = study_json_base(o, "montecarlo", &s->nominal, s->n_done < s->runs, s->n_done, s->runs);
   cJSON_AddNumberToObject(root, "runs", (double)s->n_done);
   cJSON_AddNumberToObject(root, "seed", (double)s->seed);
-  cJSON_AddStringToObject(root, "prng", "xoshiro256**, one stream per run and dispersed parameter: splitmix64 of (seed ^ splitmix64(FNV-1a of its name), run index)");
-  cJSON_AddStringToObject(root, "design_held", "the controller holds the nominal design (m_f, k_f, b_f and the gains of the nominal masses, no load cell term unless declared); the plant runs the dispersed values");
+  cJSON_AddStringToObject(
+      root, "prng",
+      "xoshiro256**, one stream per run and dispersed parameter: splitmix64 of (seed ^ splitmix64(FNV-1a of its name), run index)");
+  cJSON_AddStringToObject(
+      root, "design_held",
+      "the controller holds the nominal design (m_f, k_f, b_f and the gains of the nominal masses, no load cell term unless declared); the plant runs the dispersed values");
   study_json_dispersions(root, s->disp, s->n_disp);
   add_probabilities(root, s);
   add_limits(root, s);
@@ -431,15 +453,16 @@ static int write_plot(const mc_study *s, const char *dir, dock_error *err)
     snprintf(title, sizeof title, "Monte Carlo, %ld runs (U = %.4g m/s): nothing dispersed, every run %s", s->n_done,
              s->nominal.U, study_verdict_name(nominal_verdict(s)));
   sbuf g = {0};
-  sb_printf(&g, "%sset terminal @term size 1000,700\nset output 'montecarlo.png.tmp'\n"
-                "set title \"%s\"\n"
-                "set xlabel '%s [%s]'\nset ylabel '%s [%s]'\nset key outside right\n"
-                "set cbrange [0.5:6.5]\nunset colorbox\nset palette defined (1 '%s', 2 '%s', 3 '%s', 4 '%s', 5 '%s', 6 '%s')\n"
-                "set palette maxcolors 6\n"
-                "plot 'montecarlo.csv' skip 1 using %d:%d:%d with points pointtype 7 pointsize 0.8 palette notitle",
-            STUDY_PLOT_SETUP, title, s->axis[0], xu, s->axis[1], yu, study_verdict_colour(1),
-            study_verdict_colour(2), study_verdict_colour(3), study_verdict_colour(4), study_verdict_colour(5),
-            study_verdict_colour(6), xc, yc, s->n_disp + 3);
+  sb_printf(&g,
+            "%sset terminal @term size 1000,700\nset output 'montecarlo.png.tmp'\n"
+            "set title \"%s\"\n"
+            "set xlabel '%s [%s]'\nset ylabel '%s [%s]'\nset key outside right\n"
+            "set cbrange [0.5:6.5]\nunset colorbox\nset palette defined (1 '%s', 2 '%s', 3 '%s', 4 '%s', 5 '%s', 6 '%s')\n"
+            "set palette maxcolors 6\n"
+            "plot 'montecarlo.csv' skip 1 using %d:%d:%d with points pointtype 7 pointsize 0.8 palette notitle",
+            STUDY_PLOT_SETUP, title, s->axis[0], xu, s->axis[1], yu, study_verdict_colour(1), study_verdict_colour(2),
+            study_verdict_colour(3), study_verdict_colour(4), study_verdict_colour(5), study_verdict_colour(6), xc, yc,
+            s->n_disp + 3);
   for (int k = 1; k <= STUDY_N_VERDICTS; k++)
     sb_printf(&g, ", keyentry with points pointtype 7 linecolor rgb '%s' title '%s %ld'", study_verdict_colour(k),
               study_verdict_name(k), s->counts[k]);
@@ -470,9 +493,13 @@ static void print_report(const mc_study *s, const study_out *o)
     }
   for (int k = 0; k < DOCK_N_LIMITS; k++) {
     const dock_limit *l = &s->limits[k];
-    if (isinf(l->limit)) printf("  limit %-10s no limit given\n", l->name);
-    else if (s->limit_fails[k] == 0) printf("  limit %-10s OK in every run (%s, %.6g %s)\n", l->name, l->quantity, l->limit, l->unit);
-    else printf("  limit %-10s FAILS in %ld of %ld runs (%s, %.6g %s)\n", l->name, s->limit_fails[k], nd, l->quantity, l->limit, l->unit);
+    if (isinf(l->limit))
+      printf("  limit %-10s no limit given\n", l->name);
+    else if (s->limit_fails[k] == 0)
+      printf("  limit %-10s OK in every run (%s, %.6g %s)\n", l->name, l->quantity, l->limit, l->unit);
+    else
+      printf("  limit %-10s FAILS in %ld of %ld runs (%s, %.6g %s)\n", l->name, s->limit_fails[k], nd, l->quantity, l->limit,
+             l->unit);
   }
   printf("  -> %s/montecarlo.{csv,png,json}\n", o->dir);
   fprintf(stderr, "%s: montecarlo: %ld runs in %.3f s\n", o->prog, s->runs, o->wall_s);
@@ -498,11 +525,10 @@ static void mc_release(void *st)
   free(s->order);
 }
 
-static const struct option mc_options[] = {
-    {"runs", required_argument, NULL, 0},  {"seed", required_argument, NULL, 0},
-    {"disperse", required_argument, NULL, 0}, {"rerun", required_argument, NULL, 0},
-    {"keep-runs", required_argument, NULL, 0}, {"plot-x", required_argument, NULL, 0},
-    {"plot-y", required_argument, NULL, 0}, {NULL, 0, NULL, 0}};
+static const struct option mc_options[] = {{"runs", required_argument, NULL, 0},      {"seed", required_argument, NULL, 0},
+                                           {"disperse", required_argument, NULL, 0},  {"rerun", required_argument, NULL, 0},
+                                           {"keep-runs", required_argument, NULL, 0}, {"plot-x", required_argument, NULL, 0},
+                                           {"plot-y", required_argument, NULL, 0},    {NULL, 0, NULL, 0}};
 
 const dock_study study_montecarlo = {
     "montecarlo",
@@ -511,4 +537,12 @@ const dock_study study_montecarlo = {
     "              --keep-runs N|worst|all (keep the N worst runs, the 10 worst, or every run in DIR/runs/)\n"
     "              --plot-x NAME --plot-y NAME (the figure's axes: run, a dispersed parameter or an outcome\n"
     "              column such as F_c_peak or stroke_min; default the first two dispersed)\n",
-    mc_options, sizeof(mc_study), mc_defaults, mc_parse, mc_check, mc_run_study, mc_write, mc_release, NULL};
+    mc_options,
+    sizeof(mc_study),
+    mc_defaults,
+    mc_parse,
+    mc_check,
+    mc_run_study,
+    mc_write,
+    mc_release,
+    NULL};

@@ -13,7 +13,7 @@
 #include "study_prob.h"
 
 typedef struct pm_study {
-  study_prob g;   /* the grid, its options and its results */
+  study_prob g; /* the grid, its options and its results */
 } pm_study;
 
 static void pm_defaults(void *st)
@@ -87,8 +87,10 @@ static void add_lowest(cJSON *root, const study_prob *g)
       }
       char key[16];
       snprintf(key, sizeof key, "%g", levels[l]);
-      if (isnan(U)) cJSON_AddNullToObject(o, key);
-      else cJSON_AddNumberToObject(o, key, U);
+      if (isnan(U))
+        cJSON_AddNullToObject(o, key);
+      else
+        cJSON_AddNumberToObject(o, key, U);
     }
     cJSON_AddItemToArray(a, o);
   }
@@ -103,8 +105,11 @@ static int write_json(const pm_study *s, const study_out *o, dock_error *err)
   study_json_range(root, "y", &g->y);
   cJSON_AddNumberToObject(root, "runs_per_cell", (double)g->runs);
   cJSON_AddNumberToObject(root, "seed", (double)g->seed);
-  cJSON_AddStringToObject(root, "prng", "as montecarlo: run r draws in every cell what montecarlo --set U=.. --set Y=.. --seed S draws in run r");
-  cJSON_AddStringToObject(root, "design_held", "the controller holds each cell's design (its own k_f, b_f derived from it unless given); the plant runs the dispersed values");
+  cJSON_AddStringToObject(
+      root, "prng", "as montecarlo: run r draws in every cell what montecarlo --set U=.. --set Y=.. --seed S draws in run r");
+  cJSON_AddStringToObject(
+      root, "design_held",
+      "the controller holds each cell's design (its own k_f, b_f derived from it unless given); the plant runs the dispersed values");
   cJSON_AddBoolToObject(root, "dispersed", study_prob_dispersed(g));
   study_json_dispersions(root, g->disp, g->n_disp);
   add_lowest(root, g);
@@ -119,12 +124,13 @@ static int write_plot(const pm_study *s, const char *dir, dock_error *err)
   const dock_range *x = &g->x, *y = &g->y;
   double dx = x->n > 1 ? (x->hi - x->lo) / (x->n - 1) : 1, dy = y->n > 1 ? (y->hi - y->lo) / (y->n - 1) : 1;
   sbuf b = {0};
-  sb_printf(&b, "%sset terminal @term size 1000,700\nset output 'prob-map.png.tmp'\n"
-                "set title \"P(first-impact latch) over U and %s (%ld runs per cell%s)\"\n"
-                "set xlabel 'U [m/s]'\nset ylabel '%s [%s]'\nset cblabel 'P(first-impact latch) [-]'\n"
-                "set xrange [%.17g:%.17g]\nset yrange [%.17g:%.17g]\nset cbrange [0:1]\n"
-                "set palette defined (0 '#d1495b', 0.5 '#f2c12e', 1 '#2e9e44')\n"
-                "plot 'prob-map.csv' skip 1 using 3:4:7 with image notitle\nunset output\n",
+  sb_printf(&b,
+            "%sset terminal @term size 1000,700\nset output 'prob-map.png.tmp'\n"
+            "set title \"P(first-impact latch) over U and %s (%ld runs per cell%s)\"\n"
+            "set xlabel 'U [m/s]'\nset ylabel '%s [%s]'\nset cblabel 'P(first-impact latch) [-]'\n"
+            "set xrange [%.17g:%.17g]\nset yrange [%.17g:%.17g]\nset cbrange [0:1]\n"
+            "set palette defined (0 '#d1495b', 0.5 '#f2c12e', 1 '#2e9e44')\n"
+            "plot 'prob-map.csv' skip 1 using 3:4:7 with image notitle\nunset output\n",
             STUDY_PLOT_SETUP, y->name, g->runs, study_prob_dispersed(g) ? "" : "; nothing dispersed", y->name,
             dock_param_info_of(y->id)->unit, x->lo - dx / 2, x->hi + dx / 2, y->lo - dy / 2, y->hi + dy / 2);
   int rc = study_plot(dir, "prob-map", &b, err);
@@ -137,7 +143,8 @@ static void print_report(const pm_study *s, const study_out *o)
   const study_prob *g = &s->g;
   printf("prob-map: P(first-impact latch) over %d velocities x %d values of %s, %ld runs per cell, seed %llu\n", g->x.n, g->y.n,
          g->y.name, g->runs, (unsigned long long)g->seed);
-  if (!study_prob_dispersed(g)) printf("  nothing dispersed: every run of a cell is its nominal run; P is 0 or 1, with no interval\n");
+  if (!study_prob_dispersed(g))
+    printf("  nothing dispersed: every run of a cell is its nominal run; P is 0 or 1, with no interval\n");
   for (int iy = 0; iy < g->y.n; iy++) {
     printf("  %s = %-10.6g P:", g->y.name, dock_range_value(&g->y, iy));
     for (int ix = 0; ix < g->x.n; ix++) {
@@ -163,8 +170,8 @@ static int pm_write(const void *st, const study_out *o, bool stopped, dock_error
 
 static void pm_release(void *st) { study_prob_release(&((pm_study *)st)->g); }
 
-static const struct option pm_options[] = {{"U", required_argument, NULL, 0},    {"y", required_argument, NULL, 0},
-                                           {"runs", required_argument, NULL, 0}, {"seed", required_argument, NULL, 0},
+static const struct option pm_options[] = {{"U", required_argument, NULL, 0},        {"y", required_argument, NULL, 0},
+                                           {"runs", required_argument, NULL, 0},     {"seed", required_argument, NULL, 0},
                                            {"disperse", required_argument, NULL, 0}, {NULL, 0, NULL, 0}};
 static const char *const pm_outputs[] = {"prob-map.csv", "prob-map.json", "prob-map.png", NULL};
 
@@ -172,4 +179,12 @@ const dock_study study_prob_map = {
     "prob-map",
     "  prob-map    P(first-impact latch) over U x a parameter, a Monte Carlo per cell on the same draws\n"
     "              --U LO:HI:N (0.55:0.80:11 m/s)  --y NAME=LO:HI:N (k_f=100:2000:11)  --runs N (100)  --seed  --disperse\n",
-    pm_options, sizeof(pm_study), pm_defaults, pm_parse, pm_check, pm_run, pm_write, pm_release, pm_outputs};
+    pm_options,
+    sizeof(pm_study),
+    pm_defaults,
+    pm_parse,
+    pm_check,
+    pm_run,
+    pm_write,
+    pm_release,
+    pm_outputs};

@@ -18,8 +18,8 @@ static const double LEVELS[] = {0.5, 0.9, 0.95, 0.99};
 #define N_LEVELS ((int)(sizeof LEVELS / sizeof LEVELS[0]))
 
 typedef struct pu_study {
-  study_prob g;               /* the grid, its options and its results */
-  dock_refine_result thr;     /* the nominal scenario's threshold (the curve's step with nothing dispersed) */
+  study_prob g;           /* the grid, its options and its results */
+  dock_refine_result thr; /* the nominal scenario's threshold (the curve's step with nothing dispersed) */
 } pu_study;
 
 static void pu_defaults(void *st)
@@ -90,7 +90,10 @@ static int write_runs(const pu_study *s, const char *dir, dock_error *err)
     study_csv_num(&b, lowest);
     sb_printf(&b, ",");
     for (long c = 0; c < g->cells; c++)
-      sb_printf(&b, "%c", !g->done[c * g->runs + r] ? '-' : g->slots[c * g->runs + r].error ? 'E' : '0' + g->slots[c * g->runs + r].first);
+      sb_printf(&b, "%c",
+                !g->done[c * g->runs + r]         ? '-'
+                : g->slots[c * g->runs + r].error ? 'E'
+                                                  : '0' + g->slots[c * g->runs + r].first);
     sb_printf(&b, "\n");
   }
   int rc = study_write_text(dir, "prob-u-runs.csv", &b, err);
@@ -102,8 +105,10 @@ static void add_dispersions(cJSON *root, const study_prob *g)
 {
   cJSON_AddNumberToObject(root, "runs_per_U", (double)g->runs);
   cJSON_AddNumberToObject(root, "seed", (double)g->seed);
-  cJSON_AddStringToObject(root, "prng", "as montecarlo: run r draws at every U what montecarlo --set U=.. --seed S draws in run r");
-  cJSON_AddStringToObject(root, "design_held", "the controller holds the nominal design at each U; the plant runs the dispersed values");
+  cJSON_AddStringToObject(root, "prng",
+                          "as montecarlo: run r draws at every U what montecarlo --set U=.. --seed S draws in run r");
+  cJSON_AddStringToObject(root, "design_held",
+                          "the controller holds the nominal design at each U; the plant runs the dispersed values");
   cJSON_AddBoolToObject(root, "dispersed", study_prob_dispersed(g));
   study_json_dispersions(root, g->disp, g->n_disp);
 }
@@ -116,8 +121,10 @@ static cJSON *json_point(const study_prob *g, long c)
   cJSON_AddNumberToObject(o, "runs", (double)g->runs_done[c]);
   cJSON_AddNumberToObject(o, "first_impact_latches", (double)g->count[c]);
   cJSON_AddNumberToObject(o, "run_errors", (double)g->errors[c]);
-  if (g->runs_done[c]) cJSON_AddNumberToObject(o, "p", P);
-  else cJSON_AddNullToObject(o, "p");
+  if (g->runs_done[c])
+    cJSON_AddNumberToObject(o, "p", P);
+  else
+    cJSON_AddNullToObject(o, "p");
   if (!study_prob_dispersed(g) || !g->runs_done[c]) {
     cJSON_AddNullToObject(o, "ci95_wilson"); /* nothing to estimate: every run is the nominal one */
     return o;
@@ -146,15 +153,19 @@ static int write_json(const pu_study *s, const study_out *o, dock_error *err)
   study_json_range(root, "U_range", &g->x);
   add_dispersions(root, g);
   cJSON *th = cJSON_AddObjectToObject(root, "nominal_threshold");
-  if (s->thr.found) cJSON_AddNumberToObject(th, "U_first_latch", s->thr.U_first);
-  else cJSON_AddNullToObject(th, "U_first_latch");
+  if (s->thr.found)
+    cJSON_AddNumberToObject(th, "U_first_latch", s->thr.U_first);
+  else
+    cJSON_AddNullToObject(th, "U_first_latch");
   cJSON *lv = cJSON_AddObjectToObject(root, "lowest_U_on_grid_with_P_at_least");
   for (int k = 0; k < N_LEVELS; k++) {
     char key[16];
     snprintf(key, sizeof key, "%g", LEVELS[k]);
     double U = lowest_U(g, LEVELS[k]);
-    if (isnan(U)) cJSON_AddNullToObject(lv, key);
-    else cJSON_AddNumberToObject(lv, key, U);
+    if (isnan(U))
+      cJSON_AddNullToObject(lv, key);
+    else
+      cJSON_AddNumberToObject(lv, key, U);
   }
   cJSON *pts = cJSON_AddArrayToObject(root, "points");
   for (long c = 0; c < g->cells; c++) cJSON_AddItemToArray(pts, json_point(g, c));
@@ -167,13 +178,15 @@ static int write_plot(const pu_study *s, const char *dir, dock_error *err)
 {
   const study_prob *g = &s->g;
   sbuf b = {0};
-  sb_printf(&b, "%sset terminal @term size 1000,600\nset output 'prob-u.png.tmp'\n"
-                "set title \"First-impact latch probability against U (%ld runs per U, the same draws at every U%s)\"\n"
-                "set xlabel 'U [m/s]'\nset ylabel 'P(first-impact latch) [-]'\nset yrange [-0.02:1.02]\nset key inside left top\n",
+  sb_printf(&b,
+            "%sset terminal @term size 1000,600\nset output 'prob-u.png.tmp'\n"
+            "set title \"First-impact latch probability against U (%ld runs per U, the same draws at every U%s)\"\n"
+            "set xlabel 'U [m/s]'\nset ylabel 'P(first-impact latch) [-]'\nset yrange [-0.02:1.02]\nset key inside left top\n",
             STUDY_PLOT_SETUP, g->runs, study_prob_dispersed(g) ? "" : "; nothing dispersed");
   if (s->thr.found)
-    sb_printf(&b, "set arrow from %.17g, graph 0 to %.17g, graph 1 nohead dashtype 2 linecolor rgb 'black'\n"
-                  "set label 'nominal threshold %.5g m/s' at %.17g, graph 0.05 offset 1,0\n",
+    sb_printf(&b,
+              "set arrow from %.17g, graph 0 to %.17g, graph 1 nohead dashtype 2 linecolor rgb 'black'\n"
+              "set label 'nominal threshold %.5g m/s' at %.17g, graph 0.05 offset 1,0\n",
               s->thr.U_first, s->thr.U_first, s->thr.U_first, s->thr.U_first);
   if (study_prob_dispersed(g))
     sb_printf(&b, "plot 'prob-u.csv' skip 1 using 1:4:5:6 with yerrorbars pointtype 7 linecolor rgb '#2e9e44' "
@@ -203,9 +216,11 @@ static void print_report(const pu_study *s, const study_out *o)
   for (long c = 0; c < g->cells; c++) {
     double lo, hi, P = study_prob_p(g, c, &lo, &hi);
     if (!g->runs_done[c]) continue;
-    if (disp) printf("  U = %.6g m/s  P = %.4f  95%% CI [%.4f, %.4f]  (%ld of %ld)\n", dock_range_value(&g->x, (int)c), P, lo, hi,
-                     g->count[c], g->runs_done[c]);
-    else printf("  U = %.6g m/s  P = %.0f\n", dock_range_value(&g->x, (int)c), P);
+    if (disp)
+      printf("  U = %.6g m/s  P = %.4f  95%% CI [%.4f, %.4f]  (%ld of %ld)\n", dock_range_value(&g->x, (int)c), P, lo, hi,
+             g->count[c], g->runs_done[c]);
+    else
+      printf("  U = %.6g m/s  P = %.0f\n", dock_range_value(&g->x, (int)c), P);
   }
   printf("  -> %s/prob-u.{csv,png,json}, prob-u-runs.csv\n", o->dir);
   fprintf(stderr, "%s: prob-u: %ld runs in %.3f s\n", o->prog, g->n, o->wall_s);
@@ -225,8 +240,10 @@ static int pu_write(const void *st, const study_out *o, bool stopped, dock_error
 
 static void pu_release(void *st) { study_prob_release(&((pu_study *)st)->g); }
 
-static const struct option pu_options[] = {{"U", required_argument, NULL, 0}, {"runs", required_argument, NULL, 0},
-                                           {"seed", required_argument, NULL, 0}, {"disperse", required_argument, NULL, 0},
+static const struct option pu_options[] = {{"U", required_argument, NULL, 0},
+                                           {"runs", required_argument, NULL, 0},
+                                           {"seed", required_argument, NULL, 0},
+                                           {"disperse", required_argument, NULL, 0},
                                            {NULL, 0, NULL, 0}};
 static const char *const pu_outputs[] = {"prob-u.csv", "prob-u-runs.csv", "prob-u.json", "prob-u.png", NULL};
 
@@ -234,4 +251,12 @@ const dock_study study_prob_u = {
     "prob-u",
     "  prob-u      P(first-impact latch) against U, a Monte Carlo at each U on the same draws\n"
     "              --U LO:HI:N (0.55:0.80:26 m/s)  --runs N (200 per U)  --seed S (1)  --disperse SPEC (as montecarlo)\n",
-    pu_options, sizeof(pu_study), pu_defaults, pu_parse, NULL, pu_run, pu_write, pu_release, pu_outputs};
+    pu_options,
+    sizeof(pu_study),
+    pu_defaults,
+    pu_parse,
+    NULL,
+    pu_run,
+    pu_write,
+    pu_release,
+    pu_outputs};

@@ -18,8 +18,8 @@ typedef struct rk_item {
 } rk_item;
 
 typedef struct rk_study {
-  dock_range kf;              /* --kf LO:HI:N */
-  dock_refine_opts ro;        /* --P, --runs, --seed, --tol, --scan; the dispersions */
+  dock_range kf;       /* --kf LO:HI:N */
+  dock_refine_opts ro; /* --P, --runs, --seed, --tol, --scan; the dispersions */
   dock_dispersion disp[DOCK_MAX_DISPERSIONS];
   /* results */
   dock_params base;
@@ -99,7 +99,8 @@ static long best_kf(const rk_study *s)
 {
   long best = -1;
   for (long i = 0; i < s->kf.n; i++)
-    if (s->done[i] && s->items[i].robust.found && (best < 0 || s->items[i].robust.U_first < s->items[best].robust.U_first)) best = i;
+    if (s->done[i] && s->items[i].robust.found && (best < 0 || s->items[i].robust.U_first < s->items[best].robust.U_first))
+      best = i;
   return best;
 }
 
@@ -112,8 +113,13 @@ static int write_csv(const rk_study *s, const char *dir, dock_error *err)
     if (!s->done[i]) continue;
     const dock_refine_result *r = &s->items[i].robust, *f = &s->items[i].refine;
     sb_printf(&b, "%.17g", dock_range_value(&s->kf, (int)i));
-    const double v[] = {r->found ? r->U_first : NAN, r->found ? r->U_below : NAN, r->P_first, r->P_below, r->U_cmd,
-                        f->found ? f->U_first : NAN, f->found ? f->U_below : NAN,
+    const double v[] = {r->found ? r->U_first : NAN,
+                        r->found ? r->U_below : NAN,
+                        r->P_first,
+                        r->P_below,
+                        r->U_cmd,
+                        f->found ? f->U_first : NAN,
+                        f->found ? f->U_below : NAN,
                         r->found && f->found ? r->U_first - f->U_first : NAN};
     for (size_t j = 0; j < sizeof v / sizeof v[0]; j++) study_csv_num(&b, v[j]);
     sb_printf(&b, ",%d,%d,%ld\n", r->found, r->at_floor, r->errors);
@@ -125,8 +131,10 @@ static int write_csv(const rk_study *s, const char *dir, dock_error *err)
 
 static void add_num(cJSON *o, const char *key, double v)
 {
-  if (isfinite(v)) cJSON_AddNumberToObject(o, key, v);
-  else cJSON_AddNullToObject(o, key); /* as in every STUDY.json: no such number */
+  if (isfinite(v))
+    cJSON_AddNumberToObject(o, key, v);
+  else
+    cJSON_AddNullToObject(o, key); /* as in every STUDY.json: no such number */
 }
 
 static void add_search(cJSON *root, const rk_study *s)
@@ -171,12 +179,13 @@ static int write_json(const rk_study *s, const study_out *o, dock_error *err)
 static int write_plot(const rk_study *s, const char *dir, dock_error *err)
 {
   sbuf g = {0};
-  sb_printf(&g, "%sset terminal @term size 1000,600\nset output 'robust-kf.png.tmp'\n"
-                "set title 'Robust approach velocity against k_f (P >= %g over %ld runs per velocity)'\n"
-                "set xlabel 'k_f [N/m]'\nset ylabel 'U [m/s]'\nset key inside left top\n"
-                "plot 'robust-kf.csv' skip 1 using 1:2 with linespoints linewidth 2 pointtype 7 title 'lowest U with P >= %g', "
-                "'' skip 1 using 1:7 with linespoints linewidth 2 pointtype 6 dashtype 2 title 'single-run threshold (--refine)'\n"
-                "unset output\n",
+  sb_printf(&g,
+            "%sset terminal @term size 1000,600\nset output 'robust-kf.png.tmp'\n"
+            "set title 'Robust approach velocity against k_f (P >= %g over %ld runs per velocity)'\n"
+            "set xlabel 'k_f [N/m]'\nset ylabel 'U [m/s]'\nset key inside left top\n"
+            "plot 'robust-kf.csv' skip 1 using 1:2 with linespoints linewidth 2 pointtype 7 title 'lowest U with P >= %g', "
+            "'' skip 1 using 1:7 with linespoints linewidth 2 pointtype 6 dashtype 2 title 'single-run threshold (--refine)'\n"
+            "unset output\n",
             STUDY_PLOT_SETUP, s->ro.P, s->ro.runs, s->ro.P);
   int rc = study_plot(dir, "robust-kf", &g, err);
   sb_free(&g);
@@ -187,14 +196,16 @@ static void print_report(const rk_study *s, const study_out *o)
 {
   printf("robust-kf: the lowest U with P(first-impact latch) >= %g over %ld runs, against k_f (draws seed %llu)\n", s->ro.P,
          s->ro.runs, (unsigned long long)dock_robust_draws_seed(s->ro.seed));
-  if (!dock_dispersions_any(s->disp, s->ro.n_disp)) printf("  nothing dispersed: every run is the nominal one, the answer --refine's\n");
+  if (!dock_dispersions_any(s->disp, s->ro.n_disp))
+    printf("  nothing dispersed: every run is the nominal one, the answer --refine's\n");
   for (long i = 0; i < s->kf.n; i++) {
     if (!s->done[i]) continue;
     const dock_refine_result *r = &s->items[i].robust, *f = &s->items[i].refine;
     if (r->found)
       printf("  k_f = %-9.6g U_robust = %.6f m/s (P %.3f; %.6f: P %.3f)  single-run threshold %.6f\n",
              dock_range_value(&s->kf, (int)i), r->U_first, r->P_first, r->U_below, r->P_below, f->U_first);
-    else printf("  k_f = %-9.6g no velocity of the scan reaches P = %g\n", dock_range_value(&s->kf, (int)i), s->ro.P);
+    else
+      printf("  k_f = %-9.6g no velocity of the scan reaches P = %g\n", dock_range_value(&s->kf, (int)i), s->ro.P);
   }
   long b = best_kf(s);
   if (b >= 0) printf("  lowest robust U on the grid: k_f = %g N/m\n", dock_range_value(&s->kf, (int)b));
@@ -220,10 +231,10 @@ static void rk_release(void *st)
   free(s->done);
 }
 
-static const struct option rk_options[] = {
-    {"kf", required_argument, NULL, 0},   {"P", required_argument, NULL, 0},        {"runs", required_argument, NULL, 0},
-    {"seed", required_argument, NULL, 0}, {"disperse", required_argument, NULL, 0}, {"tol", required_argument, NULL, 0},
-    {"scan", required_argument, NULL, 0}, {NULL, 0, NULL, 0}};
+static const struct option rk_options[] = {{"kf", required_argument, NULL, 0},       {"P", required_argument, NULL, 0},
+                                           {"runs", required_argument, NULL, 0},     {"seed", required_argument, NULL, 0},
+                                           {"disperse", required_argument, NULL, 0}, {"tol", required_argument, NULL, 0},
+                                           {"scan", required_argument, NULL, 0},     {NULL, 0, NULL, 0}};
 static const char *const rk_outputs[] = {"robust-kf.csv", "robust-kf.json", "robust-kf.png", NULL};
 
 const dock_study study_robust_kf = {
@@ -231,4 +242,12 @@ const dock_study study_robust_kf = {
     "  robust-kf   against k_f: the lowest U whose first-impact latch probability is >= P (dock-design --robust)\n"
     "              --kf LO:HI:N (100:2000:11 N/m)  --P P (0.9)  --runs N (200)  --seed S (1)  --disperse SPEC\n"
     "              --tol DU (1e-4 m/s)  --scan LO:HI:N (0.1:4:40)\n",
-    rk_options, sizeof(rk_study), rk_defaults, rk_parse, NULL, rk_run, rk_write, rk_release, rk_outputs};
+    rk_options,
+    sizeof(rk_study),
+    rk_defaults,
+    rk_parse,
+    NULL,
+    rk_run,
+    rk_write,
+    rk_release,
+    rk_outputs};

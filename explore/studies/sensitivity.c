@@ -17,26 +17,26 @@
 
 typedef struct sens_param {
   dock_param_id id;
-  bool own_step;     /* NAME=STEP given */
-  bool relative;     /* the step is a fraction of the nominal value */
-  double step;       /* [-] fraction, or [unit] absolute */
+  bool own_step; /* NAME=STEP given */
+  bool relative; /* the step is a fraction of the nominal value */
+  double step;   /* [-] fraction, or [unit] absolute */
 } sens_param;
 
 typedef struct sens_item {
-  bool valid;        /* the moved value is one the scenario accepts */
-  double value;      /* [unit] the parameter's value in this entry */
+  bool valid;   /* the moved value is one the scenario accepts */
+  double value; /* [unit] the parameter's value in this entry */
   dock_refine_result r;
-  char why[sizeof ((dock_error *)0)->msg]; /* !valid: the scenario's refusal */
+  char why[sizeof((dock_error *)0)->msg]; /* !valid: the scenario's refusal */
 } sens_item;
 
 typedef struct sens_study {
   sens_param par[SENS_MAX];
   int n_par;
-  double step;             /* [-] the relative step of a parameter without its own (--step) */
-  dock_refine_opts ro;     /* the threshold search (--tol, --scan) */
+  double step;         /* [-] the relative step of a parameter without its own (--step) */
+  dock_refine_opts ro; /* the threshold search (--tol, --scan) */
   /* results */
   dock_params base;
-  long n;                  /* 1 + 2 n_par: the nominal, then (down, up) per parameter */
+  long n; /* 1 + 2 n_par: the nominal, then (down, up) per parameter */
   sens_item *items;
   unsigned char *done;
 } sens_study;
@@ -62,8 +62,8 @@ static int parse_step(const char *name, const char *t, bool is_int, sens_param *
   bool ok = len > 0 && end == t + len - (p->relative ? 1 : 0) && isfinite(x) && x >= 0;
   if (ok && is_int && !p->relative) ok = x == floor(x);
   if (!ok)
-    return dock_fail(err, DOCK_ERR_BAD_PARAM, "--vary %s=%s: expected a step such as 10%% or an amount >= 0 in %s's unit%s",
-                     name, t, name, is_int ? " (a whole number: it is an integer)" : "");
+    return dock_fail(err, DOCK_ERR_BAD_PARAM, "--vary %s=%s: expected a step such as 10%% or an amount >= 0 in %s's unit%s", name,
+                     t, name, is_int ? " (a whole number: it is an integer)" : "");
   p->own_step = true;
   p->step = p->relative ? x / 100.0 : x;
   return DOCK_OK;
@@ -110,7 +110,8 @@ static int sens_check(void *st, dock_error *err)
   (void)err;
   sens_study *s = st;
   if (s->n_par == 0) /* no --vary: the default list, each with --step */
-    for (int k = 0; k < N_DEFAULT_PARAMS; k++) s->par[s->n_par++] = (sens_param){dock_param_find(DEFAULT_PARAMS[k]), false, false, 0};
+    for (int k = 0; k < N_DEFAULT_PARAMS; k++)
+      s->par[s->n_par++] = (sens_param){dock_param_find(DEFAULT_PARAMS[k]), false, false, 0};
   return DOCK_OK;
 }
 
@@ -227,7 +228,8 @@ static int write_csv(const sens_study *s, const char *dir, dock_error *err)
   sbuf b = {0};
   const sens_item *nom = &s->items[0];
   sens_delta none = {0, NAN, NAN, false, false};
-  sb_printf(&b, "parameter,unit,level,value,U_first_latch,U_below,change,relative_move,elasticity,found,at_U_floor,resolved,note\n");
+  sb_printf(&b,
+            "parameter,unit,level,value,U_first_latch,U_below,change,relative_move,elasticity,found,at_U_floor,resolved,note\n");
   if (s->done[0]) csv_row(&b, "nominal", "-", "nominal", nom, &none);
   for (int k = 0; k < s->n_par; k++) {
     const dock_param_info *in = dock_param_info_of(s->par[k].id);
@@ -245,8 +247,10 @@ static int write_csv(const sens_study *s, const char *dir, dock_error *err)
 
 static void add_num(cJSON *o, const char *key, double v)
 {
-  if (isfinite(v)) cJSON_AddNumberToObject(o, key, v);
-  else cJSON_AddNullToObject(o, key); /* as in every STUDY.json: no such number */
+  if (isfinite(v))
+    cJSON_AddNumberToObject(o, key, v);
+  else
+    cJSON_AddNullToObject(o, key); /* as in every STUDY.json: no such number */
 }
 
 static void add_entry(cJSON *o, const char *key, const sens_study *s, long i, double v0)
@@ -269,7 +273,8 @@ static int write_json(const sens_study *s, const study_out *o, dock_error *err)
 {
   long nd = study_count_done(s->done, s->n);
   cJSON *root = study_json_base(o, "sensitivity", &s->base, nd < s->n, nd, s->n);
-  cJSON_AddStringToObject(root, "threshold", "the lowest U that latches at impact 1: dock-design --refine's search (scan, then bisection to tol)");
+  cJSON_AddStringToObject(root, "threshold",
+                          "the lowest U that latches at impact 1: dock-design --refine's search (scan, then bisection to tol)");
   cJSON_AddNumberToObject(root, "step", s->step);
   cJSON_AddNumberToObject(root, "tol", s->ro.tol);
   cJSON *nom = cJSON_AddObjectToObject(root, "nominal");
@@ -296,10 +301,11 @@ static int write_json(const sens_study *s, const study_out *o, dock_error *err)
 static int write_plot(const sens_study *s, const char *dir, dock_error *err)
 {
   sbuf g = {0};
-  sb_printf(&g, "%sset terminal @term size 1000,600\nset output 'sensitivity.png.tmp'\n"
-                "set title 'First-impact latch threshold, one parameter at a time (nominal %.6g m/s)'\n"
-                "set xlabel 'parameter moved down and up [-]'\nset ylabel 'change of the threshold [m/s]'\n"
-                "set style fill solid 0.8\nset boxwidth 0.35\nset key outside right\nset xrange [-0.6:%d.6]\nset xtics (",
+  sb_printf(&g,
+            "%sset terminal @term size 1000,600\nset output 'sensitivity.png.tmp'\n"
+            "set title 'First-impact latch threshold, one parameter at a time (nominal %.6g m/s)'\n"
+            "set xlabel 'parameter moved down and up [-]'\nset ylabel 'change of the threshold [m/s]'\n"
+            "set style fill solid 0.8\nset boxwidth 0.35\nset key outside right\nset xrange [-0.6:%d.6]\nset xtics (",
             STUDY_PLOT_SETUP, s->items[0].r.U_first, s->n_par - 1);
   for (int k = 0; k < s->n_par; k++) sb_printf(&g, "%s'%s' %d", k ? ", " : "", dock_param_info_of(s->par[k].id)->name, k);
   sb_printf(&g, ")\nplot 'sensitivity.csv' skip 2 using ((strcol(3) eq 'down') ? int($0 / 2) - 0.18 : NaN):7 with boxes "
@@ -315,13 +321,15 @@ static void print_entry(const sens_study *s, const dock_param_info *in, int l, l
 {
   const sens_item *it = &s->items[i];
   sens_delta d = delta_of(s, &s->items[0], it, v0);
-  if (!it->valid) printf("  %-20s %-4s %-14.8g  -- %s\n", in->name, LEVEL[l], it->value, it->why);
-  else if (!it->r.found) printf("  %-20s %-4s %-14.8g  -- no first-impact latch in the scan\n", in->name, LEVEL[l], it->value);
+  if (!it->valid)
+    printf("  %-20s %-4s %-14.8g  -- %s\n", in->name, LEVEL[l], it->value, it->why);
+  else if (!it->r.found)
+    printf("  %-20s %-4s %-14.8g  -- no first-impact latch in the scan\n", in->name, LEVEL[l], it->value);
   else if (*note_of(it, &d))
     printf("  %-20s %-4s %-14.8g  -- %s\n", in->name, LEVEL[l], it->value, note_of(it, &d));
   else
-    printf("  %-20s %-4s %-14.8g  U* = %.7f m/s  change %+.7f m/s%s\n", in->name, LEVEL[l], it->value, it->r.U_first,
-           d.change, d.resolved ? "" : " (within the search's tolerance)");
+    printf("  %-20s %-4s %-14.8g  U* = %.7f m/s  change %+.7f m/s%s\n", in->name, LEVEL[l], it->value, it->r.U_first, d.change,
+           d.resolved ? "" : " (within the search's tolerance)");
 }
 
 static void print_report(const sens_study *s, const study_out *o)
@@ -329,8 +337,10 @@ static void print_report(const sens_study *s, const study_out *o)
   const sens_item *nom = &s->items[0];
   printf("sensitivity: the first-impact latch threshold U*, one parameter at a time (step %g %%, tolerance %g m/s)\n",
          100 * s->step, s->ro.tol);
-  if (nom->r.found) printf("  nominal U* = %.7f m/s (%.7f does not latch at impact 1)\n", nom->r.U_first, nom->r.U_below);
-  else printf("  nominal: no first-impact latch in the scan: there is no threshold to move\n");
+  if (nom->r.found)
+    printf("  nominal U* = %.7f m/s (%.7f does not latch at impact 1)\n", nom->r.U_first, nom->r.U_below);
+  else
+    printf("  nominal: no first-impact latch in the scan: there is no threshold to move\n");
   for (int k = 0; k < s->n_par; k++) {
     const dock_param_info *in = dock_param_info_of(s->par[k].id);
     for (int l = 0; l < 2; l++)
@@ -358,8 +368,10 @@ static void sens_release(void *st)
   free(s->done);
 }
 
-static const struct option sens_options[] = {{"vary", required_argument, NULL, 0}, {"step", required_argument, NULL, 0},
-                                             {"tol", required_argument, NULL, 0}, {"scan", required_argument, NULL, 0},
+static const struct option sens_options[] = {{"vary", required_argument, NULL, 0},
+                                             {"step", required_argument, NULL, 0},
+                                             {"tol", required_argument, NULL, 0},
+                                             {"scan", required_argument, NULL, 0},
                                              {NULL, 0, NULL, 0}};
 static const char *const sens_outputs[] = {"sensitivity.csv", "sensitivity.json", "sensitivity.png", NULL};
 
@@ -368,5 +380,12 @@ const dock_study study_sensitivity = {
     "  sensitivity the first-impact latch threshold, one parameter at a time, down and up\n"
     "              --vary NAME[=STEP] (repeatable; default K_i, e_star, b_t, control_delay_steps, dt_control)\n"
     "              --step X% (10%; an integer by at least 1)  --tol DU (1e-6 m/s)  --scan LO:HI:N (0.1:4:40)\n",
-    sens_options, sizeof(sens_study), sens_defaults, sens_parse, sens_check, sens_run, sens_write, sens_release,
+    sens_options,
+    sizeof(sens_study),
+    sens_defaults,
+    sens_parse,
+    sens_check,
+    sens_run,
+    sens_write,
+    sens_release,
     sens_outputs};

@@ -8,12 +8,12 @@ int command_guard_init(command_guard *g, const command_guard_config *cfg, dock_e
 {
   if (g == NULL || cfg == NULL) return dock_fail(err, DOCK_ERR_BAD_PARAM, "command_guard: no guard or no config");
   if (cfg->max_age_periods < 0 || cfg->max_age_periods > COMMAND_GUARD_RING - 2)
-    return dock_fail(err, DOCK_ERR_BAD_PARAM, "command_guard: max_age_periods = %d outside [0, %d]",
-                     cfg->max_age_periods, COMMAND_GUARD_RING - 2);
+    return dock_fail(err, DOCK_ERR_BAD_PARAM, "command_guard: max_age_periods = %d outside [0, %d]", cfg->max_age_periods,
+                     COMMAND_GUARD_RING - 2);
   /* the wall-time bound (max_age + 1) * period_ns must be representable */
   if (cfg->period_ns <= 0 || cfg->period_ns > INT64_MAX / (cfg->max_age_periods + 1))
-    return dock_fail(err, DOCK_ERR_BAD_PARAM, "command_guard: period_ns = %lld outside [1, %lld]",
-                     (long long)cfg->period_ns, (long long)(INT64_MAX / (cfg->max_age_periods + 1)));
+    return dock_fail(err, DOCK_ERR_BAD_PARAM, "command_guard: period_ns = %lld outside [1, %lld]", (long long)cfg->period_ns,
+                     (long long)(INT64_MAX / (cfg->max_age_periods + 1)));
   if (!isfinite(cfg->limit) || !(cfg->limit > 0.0))
     return dock_fail(err, DOCK_ERR_BAD_PARAM, "command_guard: limit = %g must be finite and > 0", cfg->limit);
   memset(g, 0, sizeof *g);
@@ -57,10 +57,7 @@ static bool pub_of(const command_guard *g, int64_t s, int64_t *pub_ns)
   return true;
 }
 
-static bool value_ok(const command_guard *g, double x)
-{
-  return isfinite(x) && fabs(x) <= g->cfg.limit;
-}
+static bool value_ok(const command_guard *g, double x) { return isfinite(x) && fabs(x) <= g->cfg.limit; }
 
 /* The step checks, before the step is used for anything. Order matters only for the verdict
  * reported: each check leaves a narrower range for the next, so no subtraction overflows. */
@@ -88,8 +85,7 @@ static command_guard_verdict count_verdict(command_guard *g, command_guard_verdi
   return v;
 }
 
-command_guard_verdict command_guard_offer(command_guard *g, int64_t k_now, int64_t step, double applied,
-                                          double issued)
+command_guard_verdict command_guard_offer(command_guard *g, int64_t k_now, int64_t step, double applied, double issued)
 {
   if (g->safe) return count_verdict(g, COMMAND_GUARD_REFUSED_SAFE);
   command_guard_verdict v = check_step(g, k_now, step);
@@ -105,10 +101,7 @@ command_guard_verdict command_guard_offer(command_guard *g, int64_t k_now, int64
   return count_verdict(g, COMMAND_GUARD_ACCEPTED);
 }
 
-bool command_guard_answered(const command_guard *g, int64_t k)
-{
-  return g->answered >= 0 && k <= g->answered;
-}
+bool command_guard_answered(const command_guard *g, int64_t k) { return g->answered >= 0 && k <= g->answered; }
 
 /* Both bounds for the held command; fills the ages it could compute. */
 static bool held_within_bounds(const command_guard *g, int64_t k, int64_t now_ns, command_guard_output *out)
@@ -118,7 +111,7 @@ static bool held_within_bounds(const command_guard *g, int64_t k, int64_t now_ns
   out->age_periods = age;
   int64_t pub;
   if (!pub_of(g, g->held_step, &pub)) return false; /* out of the ring: older than any bound */
-  if (now_ns < pub) return false; /* a clock running backwards proves no bound */
+  if (now_ns < pub) return false;                   /* a clock running backwards proves no bound */
   /* now >= pub: the difference fits in uint64 even when the int64 one would overflow */
   uint64_t wall = (uint64_t)now_ns - (uint64_t)pub;
   out->age_ns = wall > (uint64_t)INT64_MAX ? INT64_MAX : (int64_t)wall;
@@ -151,10 +144,7 @@ void command_guard_select(command_guard *g, int64_t k, int64_t now_ns, command_g
   count_period(g, out);
 }
 
-void command_guard_writer_lost(command_guard *g)
-{
-  g->safe = true;
-}
+void command_guard_writer_lost(command_guard *g) { g->safe = true; }
 
 void command_guard_writer_alive(command_guard *g)
 {
@@ -169,10 +159,7 @@ void command_guard_writer_alive(command_guard *g)
 
 bool command_guard_published_at(const command_guard *g, int64_t step, int64_t *pub_ns) { return pub_of(g, step, pub_ns); }
 
-bool command_guard_safe(const command_guard *g)
-{
-  return g->safe;
-}
+bool command_guard_safe(const command_guard *g) { return g->safe; }
 
 bool command_guard_held(const command_guard *g, int64_t *step, double *applied)
 {
@@ -181,10 +168,7 @@ bool command_guard_held(const command_guard *g, int64_t *step, double *applied)
   return g->have_held;
 }
 
-const command_guard_counts *command_guard_counts_of(const command_guard *g)
-{
-  return &g->counts;
-}
+const command_guard_counts *command_guard_counts_of(const command_guard *g) { return &g->counts; }
 
 const char *command_guard_verdict_name(command_guard_verdict v)
 {

@@ -123,8 +123,7 @@ void command_guard_sensed(command_guard *g, int64_t k, int64_t pub_ns);
  * A command of @p step with values @p applied and @p issued [N], received while the newest
  * published sensor sample is @p k_now. Any int64 step is safe to pass.
  */
-command_guard_verdict command_guard_offer(command_guard *g, int64_t k_now, int64_t step, double applied,
-                                          double issued);
+command_guard_verdict command_guard_offer(command_guard *g, int64_t k_now, int64_t step, double applied, double issued);
 /**
  * True once step @p k, or a later one, was answered (accepted, or refused for its value):
  * no command of step k can be accepted any more, so a lockstep plant may run period k.

@@ -15,8 +15,7 @@
 
 static command_guard_config cfg_with(bool resume)
 {
-  return (command_guard_config){.max_age_periods = MAX_AGE, .period_ns = PERIOD_NS, .limit = LIMIT,
-                                .resume_after_loss = resume};
+  return (command_guard_config){.max_age_periods = MAX_AGE, .period_ns = PERIOD_NS, .limit = LIMIT, .resume_after_loss = resume};
 }
 
 static void make(command_guard *g, bool resume)
@@ -569,16 +568,16 @@ static void test_counts_every_verdict_and_period(void)
   make(&g, true);
   sense_up_to(&g, 20);
   CU_ASSERT_FATAL(command_guard_offer(&g, 10, 10, 1.0, 1.0) == COMMAND_GUARD_ACCEPTED);
-  command_guard_offer(&g, 10, 11, 1.0, 1.0);           /* future */
-  command_guard_offer(&g, 10, 10, 1.0, 1.0);           /* duplicate */
-  command_guard_offer(&g, 10, 9, 1.0, 1.0);            /* stale */
+  command_guard_offer(&g, 10, 11, 1.0, 1.0);                    /* future */
+  command_guard_offer(&g, 10, 10, 1.0, 1.0);                    /* duplicate */
+  command_guard_offer(&g, 10, 9, 1.0, 1.0);                     /* stale */
   for (int64_t k = 10; k <= 16; k++) sel(&g, k, k * PERIOD_NS); /* 1 fresh, 5 held, 1 zero */
   CU_ASSERT_FATAL(command_guard_offer(&g, 17, 17, 1.0, 1.0) == COMMAND_GUARD_ACCEPTED);
-  command_guard_offer(&g, 18, 18, NAN, 1.0);           /* value */
-  sel(&g, 18, 18 * PERIOD_NS);                         /* held, age 1: the oldest stays 5 */
+  command_guard_offer(&g, 18, 18, NAN, 1.0); /* value */
+  sel(&g, 18, 18 * PERIOD_NS);               /* held, age 1: the oldest stays 5 */
   command_guard_writer_lost(&g);
-  command_guard_offer(&g, 19, 19, 1.0, 1.0);           /* safe */
-  sel(&g, 19, 19 * PERIOD_NS);                         /* zero */
+  command_guard_offer(&g, 19, 19, 1.0, 1.0); /* safe */
+  sel(&g, 19, 19 * PERIOD_NS);               /* zero */
   const command_guard_counts *c = command_guard_counts_of(&g);
   CU_ASSERT_EQUAL(c->accepted, 2);
   CU_ASSERT_EQUAL(c->refused_value, 1);
@@ -745,7 +744,10 @@ static void test_realtime_silent_controller(void)
 
 int main(void)
 {
-#define T(f) {#f, f}
+#define T(f) \
+  {          \
+#f, f    \
+  }
   static const test_entry tests[] = {T(test_init_starts_empty),
                                      T(test_init_refuses_null),
                                      T(test_init_max_age_edges),

@@ -54,10 +54,10 @@ static int judge_topic(const topic_count *ct, dock_topic_id id, const char *cons
     hist_total += ct->historical[k];
     if (ct->historical[k] > hist_max) hist_max = ct->historical[k];
   }
-  printf("%-16s %-15s %-11s writers %u, instances %d, written before joining: %d (max %d per instance), live: %ld\n",
-         t->name, t->transient_local ? "TRANSIENT_LOCAL" : "VOLATILE",
-         t->history_depth > 0 ? (t->history_depth == 1 ? "KEEP_LAST 1" : "KEEP_LAST n") : "KEEP_ALL",
-         (unsigned)ss.total_count, ct->n_inst, hist_total, hist_max, ct->live);
+  printf("%-16s %-15s %-11s writers %u, instances %d, written before joining: %d (max %d per instance), live: %ld\n", t->name,
+         t->transient_local ? "TRANSIENT_LOCAL" : "VOLATILE",
+         t->history_depth > 0 ? (t->history_depth == 1 ? "KEEP_LAST 1" : "KEEP_LAST n") : "KEEP_ALL", (unsigned)ss.total_count,
+         ct->n_inst, hist_total, hist_max, ct->live);
   if (ss.total_count == 0) {
     if (!opt_topic) {
       printf("FAIL: %s: no writer matched the late joiner\n", t->name);
@@ -76,8 +76,8 @@ static int judge_topic(const topic_count *ct, dock_topic_id id, const char *cons
     bad++;
   }
   if (t->transient_local && t->history_depth > 0 && hist_max > t->history_depth) {
-    printf("FAIL: %s keeps KEEP_LAST %d but the late joiner got %d old samples of one instance\n", t->name,
-           t->history_depth, hist_max);
+    printf("FAIL: %s keeps KEEP_LAST %d but the late joiner got %d old samples of one instance\n", t->name, t->history_depth,
+           hist_max);
     bad++;
   }
   return bad;
@@ -95,8 +95,10 @@ static void collect(topic_count *c, double listen, dds_time_t created)
       int n = dds_take(c[i].rd, buf, info, 64, 64);
       for (int k = 0; k < n; k++) {
         if (!info[k].valid_data) continue;
-        if (info[k].source_timestamp < created) c[i].historical[instance_slot(&c[i], info[k].instance_handle)]++;
-        else c[i].live++;
+        if (info[k].source_timestamp < created)
+          c[i].historical[instance_slot(&c[i], info[k].instance_handle)]++;
+        else
+          c[i].live++;
       }
       if (n > 0) {
         any = true;
@@ -125,18 +127,29 @@ static int add_optional(const char *topic, void *dest, char *why, size_t len)
   return 0;
 }
 
-static const dock_opt joiner_flag_opts[] = {
-    {.name = "listen", .kind = DOCK_OPT_REAL, .arg = "S", .offset = offsetof(joiner_opts, listen), .min = 0, .max = 600,
-     .flags = DOCK_OPT_MIN_OPEN, .what = "seconds", .help = "[s] how long it listens (default 1.5)"},
-    {.name = "optional", .kind = DOCK_OPT_CALL, .arg = "TOPIC", .flags = DOCK_OPT_REPEAT, .check = add_optional,
-     .help = "a topic that may have no writer or history (repeatable)"},
-    {0}};
+static const dock_opt joiner_flag_opts[] = {{.name = "listen",
+                                             .kind = DOCK_OPT_REAL,
+                                             .arg = "S",
+                                             .offset = offsetof(joiner_opts, listen),
+                                             .min = 0,
+                                             .max = 600,
+                                             .flags = DOCK_OPT_MIN_OPEN,
+                                             .what = "seconds",
+                                             .help = "[s] how long it listens (default 1.5)"},
+                                            {.name = "optional",
+                                             .kind = DOCK_OPT_CALL,
+                                             .arg = "TOPIC",
+                                             .flags = DOCK_OPT_REPEAT,
+                                             .check = add_optional,
+                                             .help = "a topic that may have no writer or history (repeatable)"},
+                                            {0}};
 
 int main(int argc, char **argv)
 {
   dock_node_opts opt;
   joiner_opts j = {.listen = 1.5};
-  const dock_opt_program prog = {.name = NAME, .synopsis = "[flags]",
+  const dock_opt_program prog = {.name = NAME,
+                                 .synopsis = "[flags]",
                                  .intro = "Joins a running docking late; checks durability and history against the QoS table.\n"};
   int st = dock_node_parse_flags(&prog, joiner_flag_opts, &j, argc, argv, &opt, NULL);
   if (st != DOCK_OPT_GO) return st;

@@ -41,33 +41,79 @@ static void write_one(dds_entity_t wr, const dds_topic_descriptor_t *td)
 /* The flags: the modifiers and endpoints are taken in command-line order from the parse's record. */
 typedef struct offender_opts {
   dock_node_opts node;
-  double duration;       /* [s] --duration S */
-  bool flag;             /* --best-effort, --volatile (their order is read from the record) */
-  int deadline_ms;       /* [ms] --deadline-ms N (the next endpoint's) */
-  const char *value;     /* --partition, --type-of, --writer, --reader (idem) */
+  double duration;   /* [s] --duration S */
+  bool flag;         /* --best-effort, --volatile (their order is read from the record) */
+  int deadline_ms;   /* [ms] --deadline-ms N (the next endpoint's) */
+  const char *value; /* --partition, --type-of, --writer, --reader (idem) */
 } offender_opts;
 
 #define OFF(field) .offset = offsetof(offender_opts, field)
 static const dock_opt offender_flag_opts[] = {
-    {.name = "domain", .kind = DOCK_OPT_INT, .arg = "N", OFF(node.domain), .min = 0, .max = 232, .help = "DDS domain id (default 0)"},
+    {.name = "domain",
+     .kind = DOCK_OPT_INT,
+     .arg = "N",
+     OFF(node.domain),
+     .min = 0,
+     .max = 232,
+     .help = "DDS domain id (default 0)"},
     {.name = "dds-config", .kind = DOCK_OPT_FILE, .arg = "FILE", OFF(node.dds_config), .help = "Cyclone DDS XML config"},
-    {.name = "docking-id", .kind = DOCK_OPT_UINT32, .arg = "N", OFF(node.docking_id), .min = 0, .max = 4294967295.0,
+    {.name = "docking-id",
+     .kind = DOCK_OPT_UINT32,
+     .arg = "N",
+     OFF(node.docking_id),
+     .min = 0,
+     .max = 4294967295.0,
      .help = "the docking its endpoints' partition and samples name (default 1)"},
-    {.name = "duration", .kind = DOCK_OPT_REAL, .arg = "S", OFF(duration), .min = 0, .max = 600, .help = "[s] stay S seconds (default 5)"},
-    {.name = "best-effort", .kind = DOCK_OPT_FLAG, OFF(flag), .flags = DOCK_OPT_REPEAT, .help = "the next endpoint is BEST_EFFORT"},
+    {.name = "duration",
+     .kind = DOCK_OPT_REAL,
+     .arg = "S",
+     OFF(duration),
+     .min = 0,
+     .max = 600,
+     .help = "[s] stay S seconds (default 5)"},
+    {.name = "best-effort",
+     .kind = DOCK_OPT_FLAG,
+     OFF(flag),
+     .flags = DOCK_OPT_REPEAT,
+     .help = "the next endpoint is BEST_EFFORT"},
     {.name = "volatile", .kind = DOCK_OPT_FLAG, OFF(flag), .flags = DOCK_OPT_REPEAT, .help = "the next endpoint is VOLATILE"},
-    {.name = "deadline-ms", .kind = DOCK_OPT_INT, .arg = "N", OFF(deadline_ms), .min = 1, .max = 1e6, .flags = DOCK_OPT_REPEAT,
+    {.name = "deadline-ms",
+     .kind = DOCK_OPT_INT,
+     .arg = "N",
+     OFF(deadline_ms),
+     .min = 1,
+     .max = 1e6,
+     .flags = DOCK_OPT_REPEAT,
      .help = "[ms] the next endpoint's deadline"},
-    {.name = "partition", .kind = DOCK_OPT_STRING, .arg = "P", OFF(value), .flags = DOCK_OPT_REPEAT,
+    {.name = "partition",
+     .kind = DOCK_OPT_STRING,
+     .arg = "P",
+     OFF(value),
+     .flags = DOCK_OPT_REPEAT,
      .help = "the next endpoint's own partition"},
-    {.name = "type-of", .kind = DOCK_OPT_STRING, .arg = "T2", OFF(value), .flags = DOCK_OPT_REPEAT,
+    {.name = "type-of",
+     .kind = DOCK_OPT_STRING,
+     .arg = "T2",
+     OFF(value),
+     .flags = DOCK_OPT_REPEAT,
      .help = "the next endpoint has the type of topic T2"},
-    {.name = "writer", .kind = DOCK_OPT_STRING, .arg = "TOPIC", OFF(value), .flags = DOCK_OPT_REPEAT, .help = "a writer of TOPIC"},
-    {.name = "reader", .kind = DOCK_OPT_STRING, .arg = "TOPIC", OFF(value), .flags = DOCK_OPT_REPEAT, .help = "a reader of TOPIC"},
+    {.name = "writer",
+     .kind = DOCK_OPT_STRING,
+     .arg = "TOPIC",
+     OFF(value),
+     .flags = DOCK_OPT_REPEAT,
+     .help = "a writer of TOPIC"},
+    {.name = "reader",
+     .kind = DOCK_OPT_STRING,
+     .arg = "TOPIC",
+     OFF(value),
+     .flags = DOCK_OPT_REPEAT,
+     .help = "a reader of TOPIC"},
     {0}};
 
 static const dock_opt_program offender_prog = {
-    .name = NAME, .synopsis = "[--domain N] [--dds-config F] [--duration S] { [modifiers] (--writer TOPIC | --reader TOPIC) }...",
+    .name = NAME,
+    .synopsis = "[--domain N] [--dds-config F] [--duration S] { [modifiers] (--writer TOPIC | --reader TOPIC) }...",
     .intro = "A participant whose endpoints break the docking contract; the modifiers apply to the next endpoint only.\n"};
 
 int main(int argc, char **argv)
@@ -97,10 +143,14 @@ int main(int argc, char **argv)
   const char *partition = NULL;
   for (int i = 0; i < res.n_given; i++) {
     const char *f = res.given[i].opt->name, *v = res.given[i].value;
-    if (strcmp(f, "best-effort") == 0) best_effort = true;
-    else if (strcmp(f, "volatile") == 0) is_volatile = true;
-    else if (strcmp(f, "deadline-ms") == 0) deadline_ms = atoi(v);
-    else if (strcmp(f, "partition") == 0) partition = v;
+    if (strcmp(f, "best-effort") == 0)
+      best_effort = true;
+    else if (strcmp(f, "volatile") == 0)
+      is_volatile = true;
+    else if (strcmp(f, "deadline-ms") == 0)
+      deadline_ms = atoi(v);
+    else if (strcmp(f, "partition") == 0)
+      partition = v;
     else if (strcmp(f, "type-of") == 0) {
       if ((type_of = topic_id(v)) < 0) return DOCK_EXIT_BAD_INPUT;
     } else if (strcmp(f, "writer") == 0 || strcmp(f, "reader") == 0) {
@@ -119,13 +169,10 @@ int main(int argc, char **argv)
         const char *ps[1] = {partition};
         dds_qset_partition(q, 1, ps);
       }
-      dds_entity_t e = tp < 0 ? tp
-                       : is_writer ? dds_create_writer(pp, tp, q, NULL)
-                                   : dds_create_reader(pp, tp, q, NULL);
+      dds_entity_t e = tp < 0 ? tp : is_writer ? dds_create_writer(pp, tp, q, NULL) : dds_create_reader(pp, tp, q, NULL);
       dds_delete_qos(q);
       if (e < 0) {
-        fprintf(stderr, NAME ": cannot create the %s of %s: %s\n", is_writer ? "writer" : "reader", t->name,
-                dds_strretcode(e));
+        fprintf(stderr, NAME ": cannot create the %s of %s: %s\n", is_writer ? "writer" : "reader", t->name, dds_strretcode(e));
         return DOCK_EXIT_FAILURE;
       }
       if (is_writer) write_one(e, td);

@@ -119,9 +119,9 @@ static dock_latch_monitor lm_run(const dock_latch_obs *obs, int n)
 
 static void test_capture_after_first_impact_is_first_impact_latch(void)
 {
-  dock_latch_obs o[] = {{DOCK_LATCH_OBS_SAMPLE, 0.0, -0.6, -0.3, 0.7},      {DOCK_LATCH_OBS_CONTACT_BEGIN, 0.8, 0.0, -0.3, 0.7},
-                   {DOCK_LATCH_OBS_P_MAX, 0.85, 0.03, -0.29, 0.69},   {DOCK_LATCH_OBS_CONTACT_END, 0.9, 0.0, -0.2, 0.68},
-                   {DOCK_LATCH_OBS_Y3_MAX, 1.5, -0.1, 0.12, 0.68},    {DOCK_LATCH_OBS_CAPTURE, 1.2, 0.0, 0.05, 0.68}};
+  dock_latch_obs o[] = {{DOCK_LATCH_OBS_SAMPLE, 0.0, -0.6, -0.3, 0.7},   {DOCK_LATCH_OBS_CONTACT_BEGIN, 0.8, 0.0, -0.3, 0.7},
+                        {DOCK_LATCH_OBS_P_MAX, 0.85, 0.03, -0.29, 0.69}, {DOCK_LATCH_OBS_CONTACT_END, 0.9, 0.0, -0.2, 0.68},
+                        {DOCK_LATCH_OBS_Y3_MAX, 1.5, -0.1, 0.12, 0.68},  {DOCK_LATCH_OBS_CAPTURE, 1.2, 0.0, 0.05, 0.68}};
   /* the capture observation is out of order on purpose: the monitor refuses it */
   dock_latch_monitor m;
   dock_error err;
@@ -145,8 +145,8 @@ static void test_capture_after_first_impact_is_first_impact_latch(void)
 static void test_capture_after_second_impact_is_multiple(void)
 {
   dock_latch_obs o[] = {{DOCK_LATCH_OBS_CONTACT_BEGIN, 1.0, 0.0, -0.3, 0.3}, {DOCK_LATCH_OBS_CONTACT_END, 1.1, 0.0, -0.25, 0.29},
-                   {DOCK_LATCH_OBS_Y3_MAX, 1.5, -0.05, -0.16, 0.29},    {DOCK_LATCH_OBS_CONTACT_BEGIN, 2.0, 0.0, -0.2, 0.29},
-                   {DOCK_LATCH_OBS_Y3_MAX, 2.5, 0.01, 0.1, 0.28},       {DOCK_LATCH_OBS_CAPTURE, 2.6, 0.01, 0.0, 0.28}};
+                        {DOCK_LATCH_OBS_Y3_MAX, 1.5, -0.05, -0.16, 0.29},    {DOCK_LATCH_OBS_CONTACT_BEGIN, 2.0, 0.0, -0.2, 0.29},
+                        {DOCK_LATCH_OBS_Y3_MAX, 2.5, 0.01, 0.1, 0.28},       {DOCK_LATCH_OBS_CAPTURE, 2.6, 0.01, 0.0, 0.28}};
   dock_latch_monitor m = lm_run(o, 6);
   const dock_latch_summary *s = dock_latch_monitor_summary(&m);
   CU_ASSERT_EQUAL(s->verdict, DOCK_LATCH_VERDICT_LATCHED_MULTIPLE_IMPACTS);
@@ -157,10 +157,12 @@ static void test_capture_after_second_impact_is_multiple(void)
 
 static void test_reversed_chaser_is_rebound_else_no_capture(void)
 {
-  dock_latch_obs back[] = {{DOCK_LATCH_OBS_CONTACT_BEGIN, 1.0, 0.0, -0.3, 0.05}, {DOCK_LATCH_OBS_CONTACT_END, 1.1, 0.0, -0.29, -0.04}};
+  dock_latch_obs back[] = {{DOCK_LATCH_OBS_CONTACT_BEGIN, 1.0, 0.0, -0.3, 0.05},
+                           {DOCK_LATCH_OBS_CONTACT_END, 1.1, 0.0, -0.29, -0.04}};
   dock_latch_monitor m = lm_run(back, 2);
   CU_ASSERT_EQUAL(dock_latch_monitor_summary(&m)->verdict, DOCK_LATCH_VERDICT_REBOUND);
-  dock_latch_obs on[] = {{DOCK_LATCH_OBS_CONTACT_BEGIN, 1.0, 0.0, -0.3, 0.05}, {DOCK_LATCH_OBS_CONTACT_END, 1.1, 0.0, -0.29, 0.04}};
+  dock_latch_obs on[] = {{DOCK_LATCH_OBS_CONTACT_BEGIN, 1.0, 0.0, -0.3, 0.05},
+                         {DOCK_LATCH_OBS_CONTACT_END, 1.1, 0.0, -0.29, 0.04}};
   m = lm_run(on, 2);
   CU_ASSERT_EQUAL(dock_latch_monitor_summary(&m)->verdict, DOCK_LATCH_VERDICT_NO_CAPTURE);
   dock_latch_obs lim[] = {{DOCK_LATCH_OBS_CONTACT_BEGIN, 1.0, 0.0, -0.3, 1.0}, {DOCK_LATCH_OBS_MODEL_LIMIT, 1.1, 0.1, -0.1, 0.9}};
@@ -266,8 +268,7 @@ static void test_file_sets_values_in_their_sections(void)
 {
   dock_params p;
   dock_error err = {{0}};
-  CU_ASSERT_EQUAL_FATAL(parse_text("; comment\n[chaser]\nm1 = 40\n[contact]\ncontact = hc ; inline\n", &p, &err),
-                        DOCK_OK);
+  CU_ASSERT_EQUAL_FATAL(parse_text("; comment\n[chaser]\nm1 = 40\n[contact]\ncontact = hc ; inline\n", &p, &err), DOCK_OK);
   CU_ASSERT_EQUAL(p.m1, 40.0);
   CU_ASSERT_EQUAL(p.contact, DOCK_CONTACT_HC);
   CU_ASSERT(p.given[DOCK_DP_m1] && !p.given[DOCK_DP_m2]);

@@ -19,17 +19,16 @@
 static char g_bin[600], g_out[600];
 
 /* The fake: what it does is the first word of its script, "#MODE" on line 1. */
-static const char FAKE[] =
-    "#!/bin/sh\n"
-    "mode=$(head -n 1 \"$1\")\n"
-    "case $mode in\n"
-    "  '#ok')      printf 'new' > a.png.tmp; printf 'new' > b.png.tmp; exit 0 ;;\n"
-    "  '#fail')    printf 'half' > a.png.tmp; echo 'line 3: undefined variable: x' >&2; exit 3 ;;\n"
-    "  '#empty')   printf 'new' > a.png.tmp; : > b.png.tmp; exit 0 ;;\n"
-    "  '#missing') printf 'new' > a.png.tmp; exit 0 ;;\n"
-    "  '#signal')  printf 'half' > a.png.tmp; kill -KILL $$ ;;\n"
-    "esac\n"
-    "exit 9\n";
+static const char FAKE[] = "#!/bin/sh\n"
+                           "mode=$(head -n 1 \"$1\")\n"
+                           "case $mode in\n"
+                           "  '#ok')      printf 'new' > a.png.tmp; printf 'new' > b.png.tmp; exit 0 ;;\n"
+                           "  '#fail')    printf 'half' > a.png.tmp; echo 'line 3: undefined variable: x' >&2; exit 3 ;;\n"
+                           "  '#empty')   printf 'new' > a.png.tmp; : > b.png.tmp; exit 0 ;;\n"
+                           "  '#missing') printf 'new' > a.png.tmp; exit 0 ;;\n"
+                           "  '#signal')  printf 'half' > a.png.tmp; kill -KILL $$ ;;\n"
+                           "esac\n"
+                           "exit 9\n";
 
 static void put(const char *path, const char *text)
 {

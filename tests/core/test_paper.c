@@ -42,8 +42,8 @@ static void test_table2_post_impact_velocity_converges_to_eq_21(void)
       CU_ASSERT_FATAL(r.summary.has_u_rel_post);
       CU_ASSERT_DOUBLE_EQUAL(r.summary.U_rel_pre, 0.05, 1e-12);
       double e = fabs(r.summary.U_rel_post_first - d.U_post_ratio * 0.05);
-      printf("\n    case %s %s: U+ = %.6f, eq. 21 %.6f, error %.3g", cases[c].name, t_imps[i],
-             r.summary.U_rel_post_first, d.U_post_ratio * 0.05, e);
+      printf("\n    case %s %s: U+ = %.6f, eq. 21 %.6f, error %.3g", cases[c].name, t_imps[i], r.summary.U_rel_post_first,
+             d.U_post_ratio * 0.05, e);
       CU_ASSERT(e < 5e-4);
       CU_ASSERT(e < prev); /* shrinks as the contact gets more impulsive */
       prev = e;
@@ -121,7 +121,7 @@ static void test_heavy_case_A_fast_ends_model_limit(void)
 }
 
 typedef struct thrust_probe {
-  double F_thr_last_free;   /* [N] thrust at the last sample before contact */
+  double F_thr_last_free; /* [N] thrust at the last sample before contact */
   int rows_thrusting;
   const dock_plant *pl;
 } thrust_probe;
@@ -142,7 +142,7 @@ static void test_guided_approach_cuts_thrust_before_contact_and_latches(void)
   dock_run_result r;
   dock_error err;
   CU_ASSERT_FATAL(dock_run(&p, &pl, &sink, &r, &err) == DOCK_OK);
-  CU_ASSERT(t.rows_thrusting > 1000);   /* it did accelerate from rest */
+  CU_ASSERT(t.rows_thrusting > 1000);      /* it did accelerate from rest */
   CU_ASSERT_EQUAL(t.F_thr_last_free, 0.0); /* and the impact is free-floating */
   CU_ASSERT_EQUAL(r.summary.verdict, DOCK_LATCH_VERDICT_LATCHED_FIRST_IMPACT);
   CU_ASSERT_DOUBLE_EQUAL(r.summary.U_rel_pre, 0.7, 0.05);
@@ -187,8 +187,8 @@ static int check_row_round_trip(void *user, const dock_row *row)
   int *bad = user;
   char line[512];
   dock_trajectory_format_row(row, line, sizeof line);
-  const double want[] = {row->t,     row->x[0], row->x[1], row->x[2], row->x[3], row->x[4], row->x[5], row->x[6],
-                         row->x[7],  row->x[8], row->x[9], row->F_ix, row->F_iy, row->F_c};
+  const double want[] = {row->t,    row->x[0], row->x[1], row->x[2], row->x[3], row->x[4], row->x[5],
+                         row->x[6], row->x[7], row->x[8], row->x[9], row->F_ix, row->F_iy, row->F_c};
   char *p = line;
   for (int i = 0; i < 14; i++) {
     char *end;
@@ -224,8 +224,7 @@ int main(void)
       {"test_heavy_case_A_fast_ends_model_limit", test_heavy_case_A_fast_ends_model_limit},
       {"test_guided_approach_cuts_thrust_before_contact_and_latches",
        test_guided_approach_cuts_thrust_before_contact_and_latches},
-      {"test_event_at_period_end_is_not_later_than_the_next_sample",
-       test_event_at_period_end_is_not_later_than_the_next_sample},
+      {"test_event_at_period_end_is_not_later_than_the_next_sample", test_event_at_period_end_is_not_later_than_the_next_sample},
       {"test_trajectory_numbers_read_back_bit_exact", test_trajectory_numbers_read_back_bit_exact},
       {NULL, NULL}};
   return run_suite("paper", tests);

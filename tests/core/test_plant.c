@@ -16,8 +16,8 @@ static int find_event(const dock_plant_step_report *r, dock_plant_event_kind k)
 }
 
 /* Run open loop with a constant command, collecting the times of one event kind. */
-static int run_open_loop(const dock_params *prm, double U, double F_c, double t_end, dock_plant_event_kind kind,
-                         double *times, int max_times)
+static int run_open_loop(const dock_params *prm, double U, double F_c, double t_end, dock_plant_event_kind kind, double *times,
+                         int max_times)
 {
   dock_error err;
   CU_ASSERT_FATAL(dock_plant_init(&pl, prm, &err) == DOCK_OK);
@@ -198,8 +198,8 @@ static void test_damped_contact_locates_force_zero_and_loses_energy(void)
   double t_f = (M_PI - atan(2.0 * z * r / (1.0 - 2.0 * z * z))) / (w * r);
   double e_c = exp(-z * w * t_f) * fabs(cos(w * r * t_f) - z / r * sin(w * r * t_f));
   double lost = e_in - e_out, want = (1.0 - e_c * e_c) * ke_rel;
-  printf("\n    impact 1 loses %.6g J, the isolated pair %.6g J (e_c = %.4f, e* = %.2f), dp %.4g -> %.4g m/s",
-         lost, want, e_c, p.e_star, dp_in, dp_out);
+  printf("\n    impact 1 loses %.6g J, the isolated pair %.6g J (e_c = %.4f, e* = %.2f), dp %.4g -> %.4g m/s", lost, want, e_c,
+         p.e_star, dp_in, dp_out);
   CU_ASSERT(lost > 0.0);
   CU_ASSERT_DOUBLE_EQUAL(lost, want, 0.001 * ke_rel);
   /* and the energy agrees with the velocities: what the pair lost is what the local motion lost */

@@ -62,11 +62,20 @@ static dds_entity_t odd_writer(dock_node *n, dock_topic_id id, const dds_topic_d
 {
   const dock_topic_info *t = dock_topic_info_of(id);
   /* the descriptor's members are const: a copy is initialised, not assigned */
-  const dds_topic_descriptor_t renamed = desc == NULL ? *t->desc : (dds_topic_descriptor_t){
-    .m_size = desc->m_size, .m_align = desc->m_align, .m_flagset = desc->m_flagset, .m_nkeys = desc->m_nkeys,
-    .m_typename = t->desc->m_typename, .m_keys = desc->m_keys, .m_nops = desc->m_nops, .m_ops = desc->m_ops,
-    .m_meta = desc->m_meta, .type_information = desc->type_information, .type_mapping = desc->type_mapping,
-    .restrict_data_representation = desc->restrict_data_representation};
+  const dds_topic_descriptor_t renamed =
+      desc == NULL ? *t->desc
+                   : (dds_topic_descriptor_t){.m_size = desc->m_size,
+                                              .m_align = desc->m_align,
+                                              .m_flagset = desc->m_flagset,
+                                              .m_nkeys = desc->m_nkeys,
+                                              .m_typename = t->desc->m_typename,
+                                              .m_keys = desc->m_keys,
+                                              .m_nops = desc->m_nops,
+                                              .m_ops = desc->m_ops,
+                                              .m_meta = desc->m_meta,
+                                              .type_information = desc->type_information,
+                                              .type_mapping = desc->type_mapping,
+                                              .restrict_data_representation = desc->restrict_data_representation};
   dds_entity_t tp = dds_create_topic(n->participant, &renamed, t->name, NULL, NULL);
   if (tp < 0) return tp;
   dds_qos_t *q = dock_qos_create(id, n->opt.docking_id);
@@ -157,7 +166,8 @@ int main(int argc, char **argv)
   if (flood > 16) flood = 16; /* bounded */
   dock_node_install_signals();
   if (dock_node_init(&n, NAME, Docking_IMPEDANCE, &opt) != DOCK_OK) return DOCK_EXIT_FAILURE;
-  long long skip_at = env_step("DOCK_BAD_SKIP_AT"), late_ms = env_step("DOCK_BAD_LATE_MS"), late_from = env_step("DOCK_BAD_LATE_FROM");
+  long long skip_at = env_step("DOCK_BAD_SKIP_AT"), late_ms = env_step("DOCK_BAD_LATE_MS"),
+            late_from = env_step("DOCK_BAD_LATE_FROM");
   const char *bad_qos = getenv("DOCK_BAD_QOS");
   dds_entity_t rd = dock_node_reader(&n, DOCK_T_PROBE_SENSOR);
   if (role_readers(&n) != DOCK_OK) return DOCK_EXIT_FAILURE;
@@ -187,8 +197,7 @@ int main(int argc, char **argv)
         if (s->step == nan_at) f = NAN;
         if (s->step == over_at) f = 1e9;
         if (f != f_const) dock_node_log(&n, "step %lld: injecting F_c = %g", (long long)s->step, f);
-        Docking_ActuatorCommand c = {.docking_id = s->docking_id, .step = s->step, .t = s->t, .F_c_issued = f,
-                                     .F_c_applied = f};
+        Docking_ActuatorCommand c = {.docking_id = s->docking_id, .step = s->step, .t = s->t, .F_c_issued = f, .F_c_applied = f};
         if (dds_write(wr, &c) != DDS_RETCODE_OK) rc = DOCK_ERR_IO;
         for (long long r = 0; r < flood && rc == DOCK_OK; r++)
           if (dds_write(wr, &c) != DDS_RETCODE_OK) rc = DOCK_ERR_IO;

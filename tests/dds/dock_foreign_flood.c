@@ -25,10 +25,10 @@
 #define NAME "dock-foreign-flood"
 
 typedef struct flood_opts {
-  int samples;       /* [-] per batch */
+  int samples; /* [-] per batch */
   bool before, during;
-  double after_s;    /* [s] after the plant's RUNNING */
-  double hold_s;     /* [s] */
+  double after_s; /* [s] after the plant's RUNNING */
+  double hold_s;  /* [s] */
 } flood_opts;
 
 
@@ -70,13 +70,31 @@ static int parse_when(const char *w, void *dest, char *why, size_t len)
 }
 
 static const dock_opt flood_flag_opts[] = {
-    {.name = "samples", .kind = DOCK_OPT_INT, .arg = "N", .offset = offsetof(flood_opts, samples), .min = 1, .max = 100000,
+    {.name = "samples",
+     .kind = DOCK_OPT_INT,
+     .arg = "N",
+     .offset = offsetof(flood_opts, samples),
+     .min = 1,
+     .max = 100000,
      .help = "ComponentHealth samples per batch (default 300)"},
-    {.name = "when", .kind = DOCK_OPT_CALL, .arg = "WHEN", .check = parse_when,
+    {.name = "when",
+     .kind = DOCK_OPT_CALL,
+     .arg = "WHEN",
+     .check = parse_when,
      .help = "before, during or both (default): before the plant's RUNNING, after it, or both"},
-    {.name = "after", .kind = DOCK_OPT_REAL, .arg = "S", .offset = offsetof(flood_opts, after_s), .min = 0, .max = 1e6,
+    {.name = "after",
+     .kind = DOCK_OPT_REAL,
+     .arg = "S",
+     .offset = offsetof(flood_opts, after_s),
+     .min = 0,
+     .max = 1e6,
      .help = "[s] the second batch this long after the plant's RUNNING (default 0.5)"},
-    {.name = "hold", .kind = DOCK_OPT_REAL, .arg = "S", .offset = offsetof(flood_opts, hold_s), .min = 0, .max = 1e6,
+    {.name = "hold",
+     .kind = DOCK_OPT_REAL,
+     .arg = "S",
+     .offset = offsetof(flood_opts, hold_s),
+     .min = 0,
+     .max = 1e6,
      .help = "[s] stay this long (default 120)"},
     {0}};
 
@@ -86,8 +104,8 @@ static int parse_flood(int argc, char **argv, flood_opts *f, dock_node_opts *o)
   f->before = f->during = true;
   f->after_s = 0.5;
   f->hold_s = 120;
-  const dock_opt_program prog = {.name = NAME, .synopsis = "[flags]",
-                                 .intro = "Writes ComponentHealth for N other docking ids in the run's partition.\n"};
+  const dock_opt_program prog = {
+      .name = NAME, .synopsis = "[flags]", .intro = "Writes ComponentHealth for N other docking ids in the run's partition.\n"};
   return dock_node_parse_flags(&prog, flood_flag_opts, f, argc, argv, o, NULL);
 }
 
@@ -130,8 +148,10 @@ int main(int argc, char **argv)
       running = test_plant_running(rd, opt.docking_id);
       dds_sleepfor(DDS_MSECS(10));
     }
-    if (!running) dock_node_log(&n, "dock-plant never reported RUNNING");
-    else dds_sleepfor(DDS_SECS(1) * f.after_s);
+    if (!running)
+      dock_node_log(&n, "dock-plant never reported RUNNING");
+    else
+      dds_sleepfor(DDS_SECS(1) * f.after_s);
     rc |= running ? write_batch(&n, wr, opt.docking_id + 1 + (uint32_t)f.samples + 1000, f.samples) : 1;
   }
   int64_t t1 = dock_now_ns();

@@ -37,20 +37,29 @@ typedef struct forge_opts {
   int count;      /* [-] --count N: statuses forged */
 } forge_opts;
 
-static const dock_opt forge_flag_opts[] = {
-    {.name = "from-step", .kind = DOCK_OPT_LLONG, .arg = "K", .offset = offsetof(forge_opts, from), .min = 0, .max = 1e15,
-     .help = "forge from LatchSensor step K on (default 300)"},
-    {.name = "count", .kind = DOCK_OPT_INT, .arg = "N", .offset = offsetof(forge_opts, count), .min = 1, .max = 1e9,
-     .help = "forge N statuses (default 20)"},
-    {0}};
+static const dock_opt forge_flag_opts[] = {{.name = "from-step",
+                                            .kind = DOCK_OPT_LLONG,
+                                            .arg = "K",
+                                            .offset = offsetof(forge_opts, from),
+                                            .min = 0,
+                                            .max = 1e15,
+                                            .help = "forge from LatchSensor step K on (default 300)"},
+                                           {.name = "count",
+                                            .kind = DOCK_OPT_INT,
+                                            .arg = "N",
+                                            .offset = offsetof(forge_opts, count),
+                                            .min = 1,
+                                            .max = 1e9,
+                                            .help = "forge N statuses (default 20)"},
+                                           {0}};
 
 int main(int argc, char **argv)
 {
   static dock_node n;
   dock_node_opts opt;
   forge_opts f = {.from = 300, .count = 20};
-  const dock_opt_program prog = {.name = NAME, .synopsis = "[flags]",
-                                 .intro = "Forges LatchStatus run_complete LATCHED_FIRST_IMPACT (a hostile writer).\n"};
+  const dock_opt_program prog = {
+      .name = NAME, .synopsis = "[flags]", .intro = "Forges LatchStatus run_complete LATCHED_FIRST_IMPACT (a hostile writer).\n"};
   int st = dock_node_parse_flags(&prog, forge_flag_opts, &f, argc, argv, &opt, NULL);
   if (st >= 0) return st;
   dock_node_install_signals();

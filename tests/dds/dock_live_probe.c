@@ -38,7 +38,8 @@ int main(int argc, char **argv)
 {
   static dock_node n;
   dock_node_opts opt;
-  const dock_opt_program prog = {.name = NAME, .synopsis = "[flags]", .intro = "Counts ActuatorCommand liveliness lapses before the first command.\n"};
+  const dock_opt_program prog = {
+      .name = NAME, .synopsis = "[flags]", .intro = "Counts ActuatorCommand liveliness lapses before the first command.\n"};
   int st = dock_node_parse_flags(&prog, NULL, NULL, argc, argv, &opt, NULL);
   if (st >= 0) return st;
   dock_node_install_signals();

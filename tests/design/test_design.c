@@ -24,7 +24,10 @@ static dock_params with_masses(double m1, double m2, double m3, double m4)
   dock_params p;
   dock_error err = {{0}};
   dock_params_defaults(&p);
-  p.m1 = m1; p.m2 = m2; p.m3 = m3; p.m4 = m4;
+  p.m1 = m1;
+  p.m2 = m2;
+  p.m3 = m3;
+  p.m4 = m4;
   CU_ASSERT_EQUAL_FATAL(dock_params_finalize(&p, &err), DOCK_OK);
   return p;
 }
@@ -75,9 +78,9 @@ static void test_case_F_effective_masses_and_e_I(void)
 static void test_case_F_gains_k_p_500_k_d_279(void)
 {
   dock_design d = case_F();
-  CU_ASSERT_DOUBLE_EQUAL(d.m_f, 40, 0);    /* m_f = m2, 1st requirement */
+  CU_ASSERT_DOUBLE_EQUAL(d.m_f, 40, 0); /* m_f = m2, 1st requirement */
   CU_ASSERT_DOUBLE_EQUAL(d.k_f, 513.3, 0);
-  ASSERT_PRINTED(d.b_f, 1, 286.6);         /* eq. 29 with k_f = 513.3, not the printed 282.8 */
+  ASSERT_PRINTED(d.b_f, 1, 286.6); /* eq. 29 with k_f = 513.3, not the printed 282.8 */
   ASSERT_PRINTED(d.k_p, 1, 500.0);
   ASSERT_PRINTED(d.k_d, 0, 279);
   CU_ASSERT_DOUBLE_EQUAL(d.k_p, d.k_f * d.mu_c / d.m_f, 1e-12);
@@ -139,11 +142,14 @@ static void test_case_F_t_imp_from_K_i_and_K_i_from_t_imp(void)
 
 static void test_table2_eq21_B_to_E(void)
 {
-  const struct { const char *name; double m1, m2, m3, m4, decimals, U_plus; } c[] = {
-    {"B", 150, 40, 30, 2500, 4, 0.0403},
-    {"C", 1500, 1500, 2000, 2000, 4, 0.0},
-    {"D", 200, 50, 400, 500, 5, 0.02728},
-    {"E", 80, 1500, 30, 400, 4, 0.0413},
+  const struct {
+    const char *name;
+    double m1, m2, m3, m4, decimals, U_plus;
+  } c[] = {
+      {"B", 150, 40, 30, 2500, 4, 0.0403},
+      {"C", 1500, 1500, 2000, 2000, 4, 0.0},
+      {"D", 200, 50, 400, 500, 5, 0.02728},
+      {"E", 80, 1500, 30, 400, 4, 0.0413},
   };
   for (size_t i = 0; i < sizeof c / sizeof c[0]; i++) {
     dock_params p = with_masses(c[i].m1, c[i].m2, c[i].m3, c[i].m4);
@@ -175,7 +181,7 @@ static void test_inverse_eq23_round_trips(void)
   }
 
   /* A sweep over all six cases' m1, m3, m4 and a range of probes: e_I(m2_for_e_I(e_I(m2))) = e_I(m2). */
-  const double cases[][3] = {{40, 2000, 20}, {150, 30, 2500}, {1500, 2000, 2000},
+  const double cases[][3] = {{40, 2000, 20},  {150, 30, 2500}, {1500, 2000, 2000},
                              {200, 400, 500}, {80, 30, 400},   {1500, 20, 2000}};
   for (size_t c = 0; c < 6; c++) {
     for (double probe = 0.5; probe < 1e5; probe *= 3.7) {

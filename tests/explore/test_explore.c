@@ -47,10 +47,10 @@ static dock_latch_verdict verdict_at(const dock_params *base, double U)
 
 /* Every row's command against the impedance law written out here with the given gains. */
 typedef struct gain_check {
-  double k_p, k_d, L0;             /* [N/m], [N s/m], [m] the gains the commands must follow */
-  double k_p_true, k_d_true;       /* [N/m], [N s/m] the gains the truth's masses would give */
-  long rows, off;                  /* [-] rows seen, rows whose command is not the law's */
-  double max_dev_true;             /* [N] largest distance of a command from the truth's law */
+  double k_p, k_d, L0;       /* [N/m], [N s/m], [m] the gains the commands must follow */
+  double k_p_true, k_d_true; /* [N/m], [N s/m] the gains the truth's masses would give */
+  long rows, off;            /* [-] rows seen, rows whose command is not the law's */
+  double max_dev_true;       /* [N] largest distance of a command from the truth's law */
 } gain_check;
 
 static int check_row_gains(void *user, const dock_row *r)
@@ -119,14 +119,15 @@ static void test_fig6_values_match_eq_23(void)
   /* Library at chosen points, including the paper's case F (m4/m3 = 100, m1/m2 = 1500/40). */
   const double pts[][4] = {{1500, 40, 20, 2000}, {40, 1500, 2000, 20}, {150, 40, 30, 2500}, {1500, 1500, 2000, 2000}};
   for (int i = 0; i < 4; i++)
-    CU_ASSERT_DOUBLE_EQUAL(dock_design_e_I(pts[i][0], pts[i][1], pts[i][2], pts[i][3]), eq23(pts[i][0], pts[i][1], pts[i][2], pts[i][3]), 1e-14);
+    CU_ASSERT_DOUBLE_EQUAL(dock_design_e_I(pts[i][0], pts[i][1], pts[i][2], pts[i][3]),
+                           eq23(pts[i][0], pts[i][1], pts[i][2], pts[i][3]), 1e-14);
   CU_ASSERT_DOUBLE_EQUAL(eq23(40, 1500, 2000, 20), 0.9809, 5e-5); /* the paper's case A */
   CU_ASSERT(eq23(1500, 40, 20, 2000) < 0.02);                     /* the paper's case F */
 
   /* The program's fig6.csv: m4/m3 = 1, 10, 100, 1000 for m1/m2 = 37.5 and 2 (m1 = 1500, m3 = 20). */
   char cmd[2048];
-  snprintf(cmd, sizeof cmd, "'%s' fig6 --ratio 1:1000:4 --chaser-ratios 37.5,2 --quiet --out '%s/fig6' >/dev/null",
-           EXPLORE_PROG, WORK_DIR);
+  snprintf(cmd, sizeof cmd, "'%s' fig6 --ratio 1:1000:4 --chaser-ratios 37.5,2 --quiet --out '%s/fig6' >/dev/null", EXPLORE_PROG,
+           WORK_DIR);
   CU_ASSERT_EQUAL_FATAL(system(cmd), 0);
   char path[1024];
   snprintf(path, sizeof path, "%s/fig6/fig6.csv", WORK_DIR);
@@ -284,15 +285,22 @@ static void test_early_stop_agrees_with_the_full_run(void)
  * and from 1477776061723855037. */
 static void test_rng_matches_published_vectors(void)
 {
-  static const uint64_t xoshiro[10] = {11520u, 0u, 1509978240u, 1215971899390074240u, 1216172134540287360u,
-                                       607988272756665600u, 16172922978634559625u, 8476171486693032832u,
-                                       10595114339597558777u, 2904607092377533576u};
+  static const uint64_t xoshiro[10] = {11520u,
+                                       0u,
+                                       1509978240u,
+                                       1215971899390074240u,
+                                       1216172134540287360u,
+                                       607988272756665600u,
+                                       16172922978634559625u,
+                                       8476171486693032832u,
+                                       10595114339597558777u,
+                                       2904607092377533576u};
   dock_rng g = {{1, 2, 3, 4}};
   for (int i = 0; i < 10; i++) CU_ASSERT_EQUAL(dock_rng_next(&g), xoshiro[i]);
   uint64_t x = 0;
   CU_ASSERT_EQUAL(dock_splitmix64(&x), 0xE220A8397B1DCDAFu);
-  static const uint64_t splitmix[5] = {1985237415132408290u, 2979275885539914483u, 13511426838097143398u,
-                                       8488337342461049707u, 15141737807933549159u};
+  static const uint64_t splitmix[5] = {1985237415132408290u, 2979275885539914483u, 13511426838097143398u, 8488337342461049707u,
+                                       15141737807933549159u};
   x = 1477776061723855037u;
   for (int i = 0; i < 5; i++) CU_ASSERT_EQUAL(dock_splitmix64(&x), splitmix[i]);
 }
@@ -409,8 +417,10 @@ static void test_parallel_results_do_not_depend_on_thread_count(void)
     dock_parallel par = {t, 0, 1, NULL, NULL, NULL, NULL, NULL};
     CU_ASSERT_EQUAL_FATAL(dock_parallel_for(N, sizeof *s, s, done, work, &c, &par, &e), DOCK_OK);
     for (int i = 0; i < N; i++) CU_ASSERT_EQUAL(done[i], 1);
-    if (t == 1) memcpy(ref, s, N * sizeof *s);
-    else CU_ASSERT_EQUAL(memcmp(ref, s, N * sizeof *s), 0);
+    if (t == 1)
+      memcpy(ref, s, N * sizeof *s);
+    else
+      CU_ASSERT_EQUAL(memcmp(ref, s, N * sizeof *s), 0);
     free(s);
   }
   int first = 0;
@@ -424,7 +434,8 @@ int main(void)
   if (CU_initialize_registry() != CUE_SUCCESS) return DOCK_EXIT_FAILURE;
   CU_pSuite s = CU_add_suite("explore", NULL, NULL);
   CU_add_test(s, "fig6 values match eq. 23", test_fig6_values_match_eq_23);
-  CU_add_test(s, "a dispersed m2 leaves the controller at nominal gains", test_dispersed_m2_leaves_the_controller_at_nominal_gains);
+  CU_add_test(s, "a dispersed m2 leaves the controller at nominal gains",
+              test_dispersed_m2_leaves_the_controller_at_nominal_gains);
   CU_add_test(s, "a latch-map cell equals a dock-sim run", test_map_cell_equals_dock_sim_run);
   CU_add_test(s, "refined velocity brackets the first-impact latch", test_refined_velocity_brackets_the_first_impact_latch);
   CU_add_test(s, "early stop agrees with the full run", test_early_stop_agrees_with_the_full_run);

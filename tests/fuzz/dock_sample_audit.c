@@ -48,34 +48,48 @@ static const struct {
   dock_topic_id id;
   check_fn check;
 } audited[DOCK_T_COUNT] = {
-  [DOCK_T_SCENARIO_PARAMS] = {DOCK_T_SCENARIO_PARAMS, w_dock_check_scenario_params},
-  [DOCK_T_APPROACH_PLAN] = {DOCK_T_APPROACH_PLAN, w_dock_check_approach_plan},
-  [DOCK_T_THRUST_COMMAND] = {DOCK_T_THRUST_COMMAND, w_dock_check_thrust_command},
-  [DOCK_T_ACTUATOR_COMMAND] = {DOCK_T_ACTUATOR_COMMAND, w_dock_check_actuator_command},
-  [DOCK_T_PROBE_SENSOR] = {DOCK_T_PROBE_SENSOR, w_dock_check_probe_sensor},
-  [DOCK_T_LATCH_SENSOR] = {DOCK_T_LATCH_SENSOR, w_dock_check_latch_sensor},
-  [DOCK_T_RELNAV_SENSOR] = {DOCK_T_RELNAV_SENSOR, w_dock_check_relnav_sensor},
-  [DOCK_T_PLANT_TRUTH] = {DOCK_T_PLANT_TRUTH, w_dock_plant_check_truth},
-  [DOCK_T_LATCH_STATUS] = {DOCK_T_LATCH_STATUS, w_dock_latch_check_status},
-  [DOCK_T_COMPONENT_HEALTH] = {DOCK_T_COMPONENT_HEALTH, w_dock_check_component_health},
-  [DOCK_T_FAULT_REPORT] = {DOCK_T_FAULT_REPORT, w_dock_check_fault_report},
+    [DOCK_T_SCENARIO_PARAMS] = {DOCK_T_SCENARIO_PARAMS, w_dock_check_scenario_params},
+    [DOCK_T_APPROACH_PLAN] = {DOCK_T_APPROACH_PLAN, w_dock_check_approach_plan},
+    [DOCK_T_THRUST_COMMAND] = {DOCK_T_THRUST_COMMAND, w_dock_check_thrust_command},
+    [DOCK_T_ACTUATOR_COMMAND] = {DOCK_T_ACTUATOR_COMMAND, w_dock_check_actuator_command},
+    [DOCK_T_PROBE_SENSOR] = {DOCK_T_PROBE_SENSOR, w_dock_check_probe_sensor},
+    [DOCK_T_LATCH_SENSOR] = {DOCK_T_LATCH_SENSOR, w_dock_check_latch_sensor},
+    [DOCK_T_RELNAV_SENSOR] = {DOCK_T_RELNAV_SENSOR, w_dock_check_relnav_sensor},
+    [DOCK_T_PLANT_TRUTH] = {DOCK_T_PLANT_TRUTH, w_dock_plant_check_truth},
+    [DOCK_T_LATCH_STATUS] = {DOCK_T_LATCH_STATUS, w_dock_latch_check_status},
+    [DOCK_T_COMPONENT_HEALTH] = {DOCK_T_COMPONENT_HEALTH, w_dock_check_component_health},
+    [DOCK_T_FAULT_REPORT] = {DOCK_T_FAULT_REPORT, w_dock_check_fault_report},
 };
 #define N_AUDITED (sizeof audited / sizeof audited[0])
 
 typedef struct audit_opts {
-  const char *config;  /* --dds-config FILE (required) */
-  int domain;          /* --domain N (required) */
-  double duration;     /* [s] --duration S (required) */
+  const char *config; /* --dds-config FILE (required) */
+  int domain;         /* --domain N (required) */
+  double duration;    /* [s] --duration S (required) */
 } audit_opts;
 
-static const dock_opt audit_flag_opts[] = {
-    {.name = "dds-config", .kind = DOCK_OPT_FILE, .arg = "FILE", .offset = offsetof(audit_opts, config),
-     .help = "the loopback-only Cyclone config"},
-    {.name = "domain", .kind = DOCK_OPT_INT, .arg = "N", .offset = offsetof(audit_opts, domain), .min = 0, .max = 232,
-     .help = "DDS domain id"},
-    {.name = "duration", .kind = DOCK_OPT_REAL, .arg = "S", .offset = offsetof(audit_opts, duration), .min = 0, .max = 600,
-     .flags = DOCK_OPT_MIN_OPEN, .what = "seconds", .help = "[s] how long it audits"},
-    {0}};
+static const dock_opt audit_flag_opts[] = {{.name = "dds-config",
+                                            .kind = DOCK_OPT_FILE,
+                                            .arg = "FILE",
+                                            .offset = offsetof(audit_opts, config),
+                                            .help = "the loopback-only Cyclone config"},
+                                           {.name = "domain",
+                                            .kind = DOCK_OPT_INT,
+                                            .arg = "N",
+                                            .offset = offsetof(audit_opts, domain),
+                                            .min = 0,
+                                            .max = 232,
+                                            .help = "DDS domain id"},
+                                           {.name = "duration",
+                                            .kind = DOCK_OPT_REAL,
+                                            .arg = "S",
+                                            .offset = offsetof(audit_opts, duration),
+                                            .min = 0,
+                                            .max = 600,
+                                            .flags = DOCK_OPT_MIN_OPEN,
+                                            .what = "seconds",
+                                            .help = "[s] how long it audits"},
+                                           {0}};
 
 /* @return DOCK_OPT_GO to go on, else the exit status */
 static int parse_args(int argc, char **argv, audit_opts *o)

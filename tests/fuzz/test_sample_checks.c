@@ -21,12 +21,12 @@ static dock_error err;
     if (strstr(err.msg, field) == NULL) fprintf(stderr, "message: %s\n", err.msg); \
     CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, field));                                \
   } while (0)
-#define ACCEPTED(call)                                       \
-  do {                                                       \
-    memset(&err, 0, sizeof err);                             \
-    int rc_ = (call);                                        \
+#define ACCEPTED(call)                                             \
+  do {                                                             \
+    memset(&err, 0, sizeof err);                                   \
+    int rc_ = (call);                                              \
     if (rc_ != DOCK_OK) fprintf(stderr, "refused: %s\n", err.msg); \
-    CU_ASSERT_EQUAL(rc_, DOCK_OK);                           \
+    CU_ASSERT_EQUAL(rc_, DOCK_OK);                                 \
   } while (0)
 
 static void setup_limits(void)

@@ -117,7 +117,7 @@ template <class Q> static void table_qos(Q &q, dock_topic_id id)
     q.history().kind = KEEP_ALL_HISTORY_QOS;
   }
   q.deadline().period = ns_duration(dl);
-  q.liveliness().kind = lk == DDS_LIVELINESS_AUTOMATIC ? AUTOMATIC_LIVELINESS_QOS
+  q.liveliness().kind = lk == DDS_LIVELINESS_AUTOMATIC               ? AUTOMATIC_LIVELINESS_QOS
                         : lk == DDS_LIVELINESS_MANUAL_BY_PARTICIPANT ? MANUAL_BY_PARTICIPANT_LIVELINESS_QOS
                                                                      : MANUAL_BY_TOPIC_LIVELINESS_QOS;
   q.liveliness().lease_duration = ns_duration(lease);
@@ -130,8 +130,10 @@ static bool safe_environment()
 {
   const char *prof = getenv("FASTRTPS_DEFAULT_PROFILES_FILE");
   if (prof == nullptr || access(prof, R_OK) != 0) {
-    fprintf(stderr, "%s: FASTRTPS_DEFAULT_PROFILES_FILE must name the loopback-only profile (Fast DDS multicasts "
-                    "by default)\n", NAME);
+    fprintf(stderr,
+            "%s: FASTRTPS_DEFAULT_PROFILES_FILE must name the loopback-only profile (Fast DDS multicasts "
+            "by default)\n",
+            NAME);
     return false;
   }
   /* In the test's own namespace the only interface is lo: anything else means traffic could leave. */
@@ -141,8 +143,10 @@ static bool safe_environment()
     if (strcmp(i->if_name, "lo") != 0) only_lo = false;
   if (ifs) if_freenameindex(ifs);
   if (!only_lo) {
-    fprintf(stderr, "%s: refusing to run Fast DDS where a network interface other than lo exists: run it in a "
-                    "network namespace made by the test (tests/interop/netns.sh)\n", NAME);
+    fprintf(stderr,
+            "%s: refusing to run Fast DDS where a network interface other than lo exists: run it in a "
+            "network namespace made by the test (tests/interop/netns.sh)\n",
+            NAME);
     return false;
   }
   return true;
@@ -156,12 +160,12 @@ static bool add_security(DomainParticipantQos &pq)
   const char *dir = getenv("DOCK_FASTDDS_SECURITY_DIR");
   if (dir == nullptr || dir[0] == '\0') return true;
   static const char *const files[][2] = {
-    {"dds.sec.auth.builtin.PKI-DH.identity_ca", "identity_ca.pem"},
-    {"dds.sec.auth.builtin.PKI-DH.identity_certificate", "identity.pem"},
-    {"dds.sec.auth.builtin.PKI-DH.private_key", "identity_key.pem"},
-    {"dds.sec.access.builtin.Access-Permissions.permissions_ca", "permissions_ca.pem"},
-    {"dds.sec.access.builtin.Access-Permissions.governance", "governance.p7s"},
-    {"dds.sec.access.builtin.Access-Permissions.permissions", "permissions.p7s"},
+      {"dds.sec.auth.builtin.PKI-DH.identity_ca", "identity_ca.pem"},
+      {"dds.sec.auth.builtin.PKI-DH.identity_certificate", "identity.pem"},
+      {"dds.sec.auth.builtin.PKI-DH.private_key", "identity_key.pem"},
+      {"dds.sec.access.builtin.Access-Permissions.permissions_ca", "permissions_ca.pem"},
+      {"dds.sec.access.builtin.Access-Permissions.governance", "governance.p7s"},
+      {"dds.sec.access.builtin.Access-Permissions.permissions", "permissions.p7s"},
   };
   auto &props = pq.properties().properties();
   props.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
@@ -220,10 +224,7 @@ struct peer {
   }
 };
 
-static double now_s()
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+static double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 #ifdef PEER_SENSORS
 static int run(peer &P, uint32_t docking_id, const char *out_path, double timeout)
@@ -325,7 +326,8 @@ struct imp_peer {
 /* The scenario from ScenarioParams (its hash checked), asserting @p live's liveliness while waiting.
  * @return 0, 1 (none or a bad one: said), or EXIT_STOPPED */
 __attribute__((unused)) /* the GNC owns the scenario: it does not wait for one */
-static int wait_scenario(imp_peer &I, DataReader *rs, DataWriter *live, double startup_timeout, dock_params *prm)
+static int
+wait_scenario(imp_peer &I, DataReader *rs, DataWriter *live, double startup_timeout, dock_params *prm)
 {
   double t0 = now_s();
   for (;;) {
@@ -385,15 +387,14 @@ static void plan_to_sample(const Docking_ApproachPlan &c, Docking::ApproachPlan 
 static double thrust_of(dock_guidance &gd, const Docking::RelNavSensor &nav, const Docking::LatchStatus &st, bool abort)
 {
   dock_guidance_input in = {nav.gap(), nav.u_rel(),
-                       dock_guidance_latch_from_summary(st.latched(), st.has_u_rel_post(), st.U_rel_post_first())};
+                            dock_guidance_latch_from_summary(st.latched(), st.has_u_rel_post(), st.U_rel_post_first())};
   if (abort && in.latch == DOCK_GUIDANCE_LATCH_PENDING) in.latch = DOCK_GUIDANCE_LATCH_FAILED; /* back away */
   double F_thr = 0.0;
   if (dock_guidance_step(&gd, &in, &F_thr) != DOCK_OK) F_thr = 0.0; /* NaN navigation: thrust cut */
   return F_thr;
 }
 
-static int run(peer &P, uint32_t docking_id, double startup_timeout, double step_timeout, bool realtime,
-               const dock_params &prm)
+static int run(peer &P, uint32_t docking_id, double startup_timeout, double step_timeout, bool realtime, const dock_params &prm)
 {
   imp_peer I;
   I.docking_id = docking_id;
@@ -660,12 +661,13 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
       return EXIT_STOPPED;
     }
     wst->assert_liveliness();
-    if (any) quiet_since = now_s();
+    if (any)
+      quiet_since = now_s();
     else if (now_s() - quiet_since > (last < 0 ? startup_timeout : step_timeout)) {
       fprintf(stderr, "%s: no LatchSensor sample for %g s\n", NAME, now_s() - quiet_since);
       return 1;
-    }
-    else rl->wait_for_unread_message(Duration_t(0, 10000000));
+    } else
+      rl->wait_for_unread_message(Duration_t(0, 10000000));
   }
   if (!complete) {
     fprintf(stderr, "%s: dock-plant ended the run at step %lld before the monitor's end\n", NAME, (long long)last);
@@ -757,12 +759,13 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
       return EXIT_STOPPED;
     }
     wa->assert_liveliness(); /* MANUAL_BY_TOPIC lease (the table's short ones): idle periods too */
-    if (any) quiet_since = now_s();
+    if (any)
+      quiet_since = now_s();
     else if (now_s() - quiet_since > (last < 0 ? startup_timeout : step_timeout)) {
       fprintf(stderr, "%s: no ProbeSensor sample for %g s\n", NAME, now_s() - quiet_since);
       return 1;
-    }
-    else rp->wait_for_unread_message(Duration_t(0, 10000000));
+    } else
+      rp->wait_for_unread_message(Duration_t(0, 10000000));
   }
   wa->wait_for_acknowledgments(Duration_t(2, 0));
   char d[96];
@@ -779,15 +782,15 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
  * accepted and not used; the scenario flags are read by the GNC (the scenario's owner) and not used
  * by the others (the scenario comes from dock-gnc). No designated initializers: C++11. */
 struct peer_opts {
-  double timeout;   /* [s] --timeout S */
-  const char *out;  /* --out FILE */
+  double timeout;  /* [s] --timeout S */
+  const char *out; /* --out FILE */
 };
 
 static const dock_opt peer_flag_opts[] = {
     {"timeout", 0, DOCK_OPT_REAL, "S", "[s] stop after S seconds (dock-fastdds-sensors; default 60)",
      offsetof(peer_opts, timeout), 0, 1e6, DOCK_OPT_MIN_OPEN, "seconds", nullptr, nullptr, nullptr},
-    {"out", 0, DOCK_OPT_STRING, "FILE", "write every sample it gets to FILE (dock-fastdds-sensors)",
-     offsetof(peer_opts, out), 0, 0, 0, nullptr, nullptr, nullptr, nullptr},
+    {"out", 0, DOCK_OPT_STRING, "FILE", "write every sample it gets to FILE (dock-fastdds-sensors)", offsetof(peer_opts, out), 0,
+     0, 0, nullptr, nullptr, nullptr, nullptr},
     {}};
 
 int main(int argc, char **argv)

@@ -38,8 +38,8 @@
 #include <unistd.h>
 
 #define NAME "dock-forge-pmd"
-#define N_INDICES 21      /* participant indices 0..20 (deploy/cyclonedds-loopback.xml: MaxAutoParticipantIndex 20) */
-#define MAX_DOMAIN 232    /* the largest id the RTPS port mapping allows with 21 indices */
+#define N_INDICES 21   /* participant indices 0..20 (deploy/cyclonedds-loopback.xml: MaxAutoParticipantIndex 20) */
+#define MAX_DOMAIN 232 /* the largest id the RTPS port mapping allows with 21 indices */
 #define MAX_COUNT 100
 #define MAX_INTERVAL_MS 10000
 #define FIRST_SEQ (1LL << 24)
@@ -72,13 +72,19 @@ static int parse_prefix(const char *s, prefix *p)
   for (const char *c = s; *c; c++) {
     if (*c == ':' || *c == '.' || *c == '-' || *c == ' ') continue;
     int v;
-    if (*c >= '0' && *c <= '9') v = *c - '0';
-    else if (*c >= 'a' && *c <= 'f') v = *c - 'a' + 10;
-    else if (*c >= 'A' && *c <= 'F') v = *c - 'A' + 10;
-    else return -1;
+    if (*c >= '0' && *c <= '9')
+      v = *c - '0';
+    else if (*c >= 'a' && *c <= 'f')
+      v = *c - 'a' + 10;
+    else if (*c >= 'A' && *c <= 'F')
+      v = *c - 'A' + 10;
+    else
+      return -1;
     if (n >= 24) return -1;
-    if (n % 2 == 0) p->b[n / 2] = (unsigned char)(v << 4);
-    else p->b[n / 2] |= (unsigned char)v;
+    if (n % 2 == 0)
+      p->b[n / 2] = (unsigned char)(v << 4);
+    else
+      p->b[n / 2] |= (unsigned char)v;
     n++;
   }
   return n == 24 ? 0 : -1;
@@ -97,8 +103,8 @@ static int parse_long(const char *s, long lo, long hi, long *out)
 static void prefix_text(const prefix *p, char *buf, size_t len)
 {
   const unsigned char *b = p->b;
-  snprintf(buf, len, "%02x%02x%02x%02x:%02x%02x%02x%02x:%02x%02x%02x%02x", b[0], b[1], b[2], b[3], b[4], b[5], b[6],
-           b[7], b[8], b[9], b[10], b[11]);
+  snprintf(buf, len, "%02x%02x%02x%02x:%02x%02x%02x%02x:%02x%02x%02x%02x", b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7], b[8],
+           b[9], b[10], b[11]);
 }
 
 /* A little-endian message under construction. */
@@ -227,8 +233,10 @@ int main(int argc, char **argv)
       if (parse_prefix(v, &src) != 0) return bad(f, v, "not a GUID prefix (24 hex digits)");
       have_src = 1;
     } else if (strcmp(f, "--dst") == 0) {
-      if (strcmp(v, "all") == 0) dst_all = 1;
-      else if (parse_prefix(v, &dst) != 0) return bad(f, v, "neither 'all' nor a GUID prefix (24 hex digits)");
+      if (strcmp(v, "all") == 0)
+        dst_all = 1;
+      else if (parse_prefix(v, &dst) != 0)
+        return bad(f, v, "neither 'all' nor a GUID prefix (24 hex digits)");
       have_dst = 1;
     } else if (strcmp(f, "--about") == 0) {
       if (parse_prefix(v, &about) != 0) return bad(f, v, "not a GUID prefix (24 hex digits)");
@@ -252,8 +260,10 @@ int main(int argc, char **argv)
   char src_t[40], dst_t[40], about_t[40];
   prefix_text(&src, src_t, sizeof src_t);
   prefix_text(&about, about_t, sizeof about_t);
-  if (dst_all) snprintf(dst_t, sizeof dst_t, "all");
-  else prefix_text(&dst, dst_t, sizeof dst_t);
+  if (dst_all)
+    snprintf(dst_t, sizeof dst_t, "all");
+  else
+    prefix_text(&dst, dst_t, sizeof dst_t);
   int status = 0;
   for (long c = 0; c < count; c++) {
     msg m;
@@ -263,21 +273,20 @@ int main(int argc, char **argv)
     for (int k = 0; k < N_INDICES; k++) {
       struct sockaddr_in to = loopback_to((uint16_t)(port0 + 2 * k));
       if (to.sin_addr.s_addr != htonl(INADDR_LOOPBACK)) abort(); /* cannot happen: never anything else */
-      if (sendto(s, m.b, m.n, 0, (const struct sockaddr *)&to, sizeof to) == (ssize_t)m.n) sent++;
+      if (sendto(s, m.b, m.n, 0, (const struct sockaddr *)&to, sizeof to) == (ssize_t)m.n)
+        sent++;
       else if (errno != ECONNREFUSED) {
         fprintf(stderr, NAME ": sendto 127.0.0.1:%d: %s\n", port0 + 2 * k, strerror(errno));
         status = 1;
       }
     }
     printf(NAME ": set %ld/%ld: GAP [1,%lld) + DATA #%lld DISPOSE|UNREGISTER of %s, as %s on 0x000200c2, to %s: "
-           "%d datagrams of %zu bytes to 127.0.0.1 ports %d..%d\n",
-           c + 1, count, (long long)seq, (long long)seq, about_t, src_t, dst_t, sent, m.n, port0,
-           port0 + 2 * (N_INDICES - 1));
+                "%d datagrams of %zu bytes to 127.0.0.1 ports %d..%d\n",
+           c + 1, count, (long long)seq, (long long)seq, about_t, src_t, dst_t, sent, m.n, port0, port0 + 2 * (N_INDICES - 1));
     fflush(stdout);
     if (c + 1 < count && interval_ms > 0) {
       struct timespec ts = {interval_ms / 1000, (interval_ms % 1000) * 1000000L};
-      while (nanosleep(&ts, &ts) != 0 && errno == EINTR) {
-      }
+      while (nanosleep(&ts, &ts) != 0 && errno == EINTR) {}
     }
   }
   close(s);

@@ -46,10 +46,10 @@
 #define NAME "dock-sec-probe"
 
 typedef struct probe_opts {
-  const char *config;  /* --dds-config FILE (required) */
-  int domain;          /* --domain N (required) */
-  int mode;            /* --mode: MODE_DISCOVER, ... */
-  double duration;     /* [s] --duration S (required) */
+  const char *config; /* --dds-config FILE (required) */
+  int domain;         /* --domain N (required) */
+  int mode;           /* --mode: MODE_DISCOVER, ... */
+  double duration;    /* [s] --duration S (required) */
 } probe_opts;
 
 enum { MODE_DISCOVER, MODE_WRITE_ACTUATOR, MODE_MATRIX };
@@ -59,10 +59,21 @@ static const char *const mode_words[] = {"discover", "write-actuator", "matrix",
 static const dock_opt probe_flag_opts[] = {
     {.name = "dds-config", .kind = DOCK_OPT_FILE, .arg = "FILE", PROBE(config), .help = "the loopback-only Cyclone config"},
     {.name = "domain", .kind = DOCK_OPT_INT, .arg = "N", PROBE(domain), .min = 0, .max = 230, .help = "DDS domain id"},
-    {.name = "mode", .kind = DOCK_OPT_ENUM, .arg = "MODE", PROBE(mode), .words = mode_words,
+    {.name = "mode",
+     .kind = DOCK_OPT_ENUM,
+     .arg = "MODE",
+     PROBE(mode),
+     .words = mode_words,
      .help = "discover, write-actuator or matrix"},
-    {.name = "duration", .kind = DOCK_OPT_REAL, .arg = "S", PROBE(duration), .min = 0, .max = 600,
-     .flags = DOCK_OPT_MIN_OPEN, .what = "seconds", .help = "[s] how long it runs"},
+    {.name = "duration",
+     .kind = DOCK_OPT_REAL,
+     .arg = "S",
+     PROBE(duration),
+     .min = 0,
+     .max = 600,
+     .flags = DOCK_OPT_MIN_OPEN,
+     .what = "seconds",
+     .help = "[s] how long it runs"},
     {0}};
 
 static const dock_opt_program probe_prog = {
@@ -138,8 +149,8 @@ static int discover(dds_entity_t pp, double duration)
     }
     dds_sleepfor(DDS_MSECS(5));
   }
-  printf("discover: participants=%d endpoints=%d matched_writers=%d actuator_samples=%d topics=%s\n", participants,
-         endpoints, matched_max, samples, names[0] ? names : "-");
+  printf("discover: participants=%d endpoints=%d matched_writers=%d actuator_samples=%d topics=%s\n", participants, endpoints,
+         matched_max, samples, names[0] ? names : "-");
   return 0;
 }
 
@@ -161,8 +172,7 @@ static int write_actuator(dds_entity_t pp, double duration)
   int written = 0, matched_max = 0;
   int64_t end = dds_time() + (int64_t)(duration * 1e9);
   while (dds_time() < end) {
-    Docking_ActuatorCommand c = {.docking_id = 1, .step = 1000000 + written, .t = 0.0, .F_c_issued = NAN,
-                                 .F_c_applied = NAN};
+    Docking_ActuatorCommand c = {.docking_id = 1, .step = 1000000 + written, .t = 0.0, .F_c_issued = NAN, .F_c_applied = NAN};
     if (dds_write(wr, &c) == DDS_RETCODE_OK) written++;
     dds_publication_matched_status_t m;
     if (dds_get_publication_matched_status(wr, &m) == DDS_RETCODE_OK && (int)m.current_count > matched_max)
@@ -194,7 +204,7 @@ static int remote_matches(dds_entity_t ep, bool is_writer, const dds_guid_t *own
   int remote = 0;
   for (int i = 0; i < n && i < 64; i++) {
     dds_builtintopic_endpoint_t *e =
-      is_writer ? dds_get_matched_subscription_data(ep, h[i]) : dds_get_matched_publication_data(ep, h[i]);
+        is_writer ? dds_get_matched_subscription_data(ep, h[i]) : dds_get_matched_publication_data(ep, h[i]);
     if (e == NULL) continue;
     if (!same_guid(&e->participant_key, own)) remote++;
     dds_builtintopic_free_endpoint(e);
@@ -220,8 +230,8 @@ static int matrix(dds_entity_t pp, double duration)
       dds_delete_qos(q);
     }
     wmax[i] = rmax[i] = 0;
-    printf("matrix: %s topic=%s writer=%s reader=%s\n", ti->name, verdict_of(tp, b1, sizeof b1),
-           verdict_of(wr[i], b2, sizeof b2), verdict_of(rd[i], b3, sizeof b3));
+    printf("matrix: %s topic=%s writer=%s reader=%s\n", ti->name, verdict_of(tp, b1, sizeof b1), verdict_of(wr[i], b2, sizeof b2),
+           verdict_of(rd[i], b3, sizeof b3));
   }
   fflush(stdout);
   int64_t end = dds_time() + (int64_t)(duration * 1e9);
@@ -265,11 +275,10 @@ int main(int argc, char **argv)
   setenv("CYCLONEDDS_URI", uri, 1);
   dds_entity_t pp = dds_create_participant((dds_domainid_t)domain, NULL, NULL);
   if (pp < 0) {
-    fprintf(stderr, NAME ": cannot create the DDS participant on domain %ld with %s: %s\n", domain, uri,
-            dds_strretcode(pp));
+    fprintf(stderr, NAME ": cannot create the DDS participant on domain %ld with %s: %s\n", domain, uri, dds_strretcode(pp));
     return DOCK_EXIT_FAILURE;
   }
-  int rc = o.mode == MODE_DISCOVER ? discover(pp, duration)
+  int rc = o.mode == MODE_DISCOVER         ? discover(pp, duration)
            : o.mode == MODE_WRITE_ACTUATOR ? write_actuator(pp, duration)
                                            : matrix(pp, duration);
   fflush(stdout);

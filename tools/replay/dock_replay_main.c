@@ -37,8 +37,8 @@ typedef struct replay_role {
 static bool status_complete(const void *answer) { return ((const Docking_LatchStatus *)answer)->run_complete; }
 
 static const replay_role roles[] = {
-  {"dock-impedance", Docking_IMPEDANCE, DOCK_T_PROBE_SENSOR, DOCK_T_ACTUATOR_COMMAND, true, NULL},
-  {"dock-latch-monitor", Docking_LATCH_MONITOR, DOCK_T_LATCH_SENSOR, DOCK_T_LATCH_STATUS, false, status_complete},
+    {"dock-impedance", Docking_IMPEDANCE, DOCK_T_PROBE_SENSOR, DOCK_T_ACTUATOR_COMMAND, true, NULL},
+    {"dock-latch-monitor", Docking_LATCH_MONITOR, DOCK_T_LATCH_SENSOR, DOCK_T_LATCH_STATUS, false, status_complete},
 };
 #define N_ROLES (sizeof roles / sizeof roles[0])
 
@@ -52,18 +52,18 @@ typedef struct replay_opts {
 /* The recording, in the order it is replayed. */
 typedef struct replay_rec {
   h5_rows in, out, scn, plan;
-  int64_t n;                     /* [-] steps to replay */
-  int64_t *in_row, *out_row;     /* per replayed step: its input row, its recorded answer's row (-1: none) */
+  int64_t n;                        /* [-] steps to replay */
+  int64_t *in_row, *out_row;        /* per replayed step: its input row, its recorded answer's row (-1: none) */
   Docking_ScenarioParams *scenario; /* what the component is given (8 kB: not on the stack) */
   Docking_ApproachPlan plan_sample;
-  bool changed_scenario;         /* --scenario / --set: not the recording's */
+  bool changed_scenario; /* --scenario / --set: not the recording's */
 } replay_rec;
 
 /* What the replay found. */
 typedef struct replay_result {
   int64_t replayed, mismatches, first_step, fields_first, unrecorded;
   replay_diff first;
-  char failure[300];             /* why it stopped early ("" : it did not) */
+  char failure[300]; /* why it stopped early ("" : it did not) */
 } replay_result;
 
 static int parse_role(const char *value, void *dest, char *why, size_t len)
@@ -78,10 +78,17 @@ static int parse_role(const char *value, void *dest, char *why, size_t len)
 }
 
 static const dock_opt replay_flag_opts[] = {
-    {.name = "role", .kind = DOCK_OPT_CALL, .arg = "ROLE", .offset = offsetof(replay_opts, role), .check = parse_role,
+    {.name = "role",
+     .kind = DOCK_OPT_CALL,
+     .arg = "ROLE",
+     .offset = offsetof(replay_opts, role),
+     .check = parse_role,
      .help = "dock-impedance (ProbeSensor in, ActuatorCommand compared) or dock-latch-monitor\n"
              "(LatchSensor in, LatchStatus compared)"},
-    {.name = "json", .kind = DOCK_OPT_STRING, .arg = "FILE", .offset = offsetof(replay_opts, json),
+    {.name = "json",
+     .kind = DOCK_OPT_STRING,
+     .arg = "FILE",
+     .offset = offsetof(replay_opts, json),
      .help = "also write the result as one JSON object"},
     {0}};
 
@@ -147,8 +154,10 @@ static int index_steps(replay_rec *r, const char *what, dock_error *err)
     int64_t k = step_of(&r->out, i), lo = 0, hi = r->n - 1;
     while (lo < hi) {
       int64_t mid = (lo + hi) / 2;
-      if (step_of(&r->in, r->in_row[mid]) < k) lo = mid + 1;
-      else hi = mid;
+      if (step_of(&r->in, r->in_row[mid]) < k)
+        lo = mid + 1;
+      else
+        hi = mid;
     }
     if (step_of(&r->in, r->in_row[lo]) == k && r->out_row[lo] < 0) r->out_row[lo] = i;
   }
@@ -328,8 +337,8 @@ static int await_answer(replay_dds *d, const replay_role *role, replay_rec *r, i
     if (dock_node_stopping(&d->n)) return DOCK_ERR_STATE;
     if (role_failed(d, role, res)) return DOCK_ERR_STATE;
     if (dock_writer_gone(d->rd_out, &gone_since)) {
-      snprintf(res->failure, sizeof res->failure, "%s left before answering step %" PRId64 " (no %s writer any more)",
-               role->name, k, dock_topic_info_of(role->answer)->name);
+      snprintf(res->failure, sizeof res->failure, "%s left before answering step %" PRId64 " (no %s writer any more)", role->name,
+               k, dock_topic_info_of(role->answer)->name);
       return DOCK_ERR_STATE;
     }
     if ((double)(dock_now_ns() - t0) * 1e-9 > d->n.opt.step_timeout) {
@@ -350,13 +359,16 @@ static int after_the_end(replay_dds *d, const replay_role *role, replay_rec *r, 
   for (int64_t i = j + 1; i < r->n; i++) answered += r->out_row[i] >= 0;
   int64_t k = step_of(&r->in, r->in_row[j]);
   if (answered == 0) {
-    dock_node_log(&d->n, "%s ended its run at step %" PRId64 ", as the recorded one did: the %" PRId64
-                  " recorded inputs after it, which it answered neither, are not replayed", role->name, k, r->n - j - 1);
+    dock_node_log(&d->n,
+                  "%s ended its run at step %" PRId64 ", as the recorded one did: the %" PRId64
+                  " recorded inputs after it, which it answered neither, are not replayed",
+                  role->name, k, r->n - j - 1);
     return DOCK_OK;
   }
-  snprintf(res->failure, sizeof res->failure, "%s ended its run at step %" PRId64 ": %" PRId64
-           " recorded steps after it not replayed (%" PRId64 " of them answered in the recording)", role->name, k,
-           r->n - j - 1, answered);
+  snprintf(res->failure, sizeof res->failure,
+           "%s ended its run at step %" PRId64 ": %" PRId64 " recorded steps after it not replayed (%" PRId64
+           " of them answered in the recording)",
+           role->name, k, r->n - j - 1, answered);
   return DOCK_ERR_STATE;
 }
 
@@ -393,9 +405,12 @@ static void json_string(FILE *f, const char *s)
 {
   fputc('"', f);
   for (; *s; s++) {
-    if (*s == '"' || *s == '\\') fprintf(f, "\\%c", *s);
-    else if ((unsigned char)*s < 0x20) fprintf(f, "\\u%04x", (unsigned)*s);
-    else fputc(*s, f);
+    if (*s == '"' || *s == '\\')
+      fprintf(f, "\\%c", *s);
+    else if ((unsigned char)*s < 0x20)
+      fprintf(f, "\\u%04x", (unsigned)*s);
+    else
+      fputc(*s, f);
   }
   fputc('"', f);
 }
@@ -406,8 +421,10 @@ static int write_json(const char *path, const replay_opts *o, const replay_rec *
   if (f == NULL) return -1;
   fprintf(f, "{\"role\": \"%s\", \"recording\": ", o->role->name);
   json_string(f, o->recording);
-  fprintf(f, ", \"scenario_hash\": \"%016" PRIx64 "\", \"scenario_changed\": %s, \"steps_recorded\": %" PRId64
-             ", \"steps_replayed\": %" PRId64 ", \"mismatches\": %" PRId64 ", \"unrecorded_answers\": %" PRId64 ", \"first_mismatch\": ",
+  fprintf(f,
+          ", \"scenario_hash\": \"%016" PRIx64 "\", \"scenario_changed\": %s, \"steps_recorded\": %" PRId64
+          ", \"steps_replayed\": %" PRId64 ", \"mismatches\": %" PRId64 ", \"unrecorded_answers\": %" PRId64
+          ", \"first_mismatch\": ",
           r->scenario->hash, r->changed_scenario ? "true" : "false", r->n, res->replayed, res->mismatches, res->unrecorded);
   if (res->mismatches > 0) {
     fprintf(f, "{\"step\": %" PRId64 ", \"field\": ", res->first_step);
@@ -423,8 +440,10 @@ static int write_json(const char *path, const replay_opts *o, const replay_rec *
     fprintf(f, "null");
   }
   fprintf(f, ", \"failure\": ");
-  if (res->failure[0]) json_string(f, res->failure);
-  else fprintf(f, "null");
+  if (res->failure[0])
+    json_string(f, res->failure);
+  else
+    fprintf(f, "null");
   fprintf(f, "}\n");
   return fclose(f) == 0 ? 0 : -1;
 }

@@ -43,13 +43,31 @@ static void value_text(const dock_idl_field *f, const unsigned char *p, char *bu
     int e;
   } v;
   switch (f->kind) {
-    case DOCK_F_U32: memcpy(&v.u32, p, sizeof v.u32); snprintf(buf, len, "%" PRIu32, v.u32); break;
-    case DOCK_F_I32: memcpy(&v.i32, p, sizeof v.i32); snprintf(buf, len, "%" PRId32, v.i32); break;
-    case DOCK_F_I64: memcpy(&v.i64, p, sizeof v.i64); snprintf(buf, len, "%" PRId64, v.i64); break;
-    case DOCK_F_U64: memcpy(&v.u64, p, sizeof v.u64); snprintf(buf, len, "%" PRIu64, v.u64); break;
-    case DOCK_F_F64: memcpy(&v.f64, p, sizeof v.f64); snprintf(buf, len, "%.17g", v.f64); break;
+    case DOCK_F_U32:
+      memcpy(&v.u32, p, sizeof v.u32);
+      snprintf(buf, len, "%" PRIu32, v.u32);
+      break;
+    case DOCK_F_I32:
+      memcpy(&v.i32, p, sizeof v.i32);
+      snprintf(buf, len, "%" PRId32, v.i32);
+      break;
+    case DOCK_F_I64:
+      memcpy(&v.i64, p, sizeof v.i64);
+      snprintf(buf, len, "%" PRId64, v.i64);
+      break;
+    case DOCK_F_U64:
+      memcpy(&v.u64, p, sizeof v.u64);
+      snprintf(buf, len, "%" PRIu64, v.u64);
+      break;
+    case DOCK_F_F64:
+      memcpy(&v.f64, p, sizeof v.f64);
+      snprintf(buf, len, "%.17g", v.f64);
+      break;
     case DOCK_F_BOOL: snprintf(buf, len, "%s", *p ? "true" : "false"); break;
-    case DOCK_F_ENUM: memcpy(&v.e, p, sizeof v.e); snprintf(buf, len, "%d", v.e); break;
+    case DOCK_F_ENUM:
+      memcpy(&v.e, p, sizeof v.e);
+      snprintf(buf, len, "%d", v.e);
+      break;
     case DOCK_F_STRING: snprintf(buf, len, "\"%.*s\"", (int)(len > 4 ? len - 4 : 0), (const char *)p); break;
     case DOCK_F_SEQ: snprintf(buf, len, "?"); break;
   }
@@ -77,8 +95,8 @@ static int note(int n, replay_diff *first, const char *name, const dock_idl_fiel
   return n + 1;
 }
 
-static int compare_struct(const dock_idl_struct *st, const char *prefix, const unsigned char *a, const unsigned char *b,
-                          int n, replay_diff *first);
+static int compare_struct(const dock_idl_struct *st, const char *prefix, const unsigned char *a, const unsigned char *b, int n,
+                          replay_diff *first);
 
 static int compare_seq(const dock_idl_field *f, const char *name, const unsigned char *a, const unsigned char *b, int n,
                        replay_diff *first)
@@ -104,8 +122,8 @@ static int compare_seq(const dock_idl_field *f, const char *name, const unsigned
   return n;
 }
 
-static int compare_struct(const dock_idl_struct *st, const char *prefix, const unsigned char *a, const unsigned char *b,
-                          int n, replay_diff *first)
+static int compare_struct(const dock_idl_struct *st, const char *prefix, const unsigned char *a, const unsigned char *b, int n,
+                          replay_diff *first)
 {
   for (int k = 0; k < st->n_fields; k++) {
     const dock_idl_field *f = &st->fields[k];
@@ -120,8 +138,10 @@ static int compare_struct(const dock_idl_struct *st, const char *prefix, const u
       const unsigned char *pa = a + f->offset + (size_t)i * elem_size(f), *pb = b + f->offset + (size_t)i * elem_size(f);
       if (same(f, pa, pb)) continue;
       char at[140];
-      if (count > 1) name_of(at, sizeof at, "%s[%d]", name, i);
-      else name_of(at, sizeof at, "%s", name);
+      if (count > 1)
+        name_of(at, sizeof at, "%s[%d]", name, i);
+      else
+        name_of(at, sizeof at, "%s", name);
       n = note(n, first, at, f, pa, pb);
     }
   }

@@ -11,10 +11,10 @@
 
 /** The first field that differs, in words. */
 typedef struct replay_diff {
-  char field[128];     /**< "ActuatorCommand.F_c_applied", "LatchSensor.edges[2].t" */
-  char recorded[96];   /**< its recorded value, as text (%.17g for a double) */
-  char replayed[96];   /**< the live component's */
-  const char *unit;    /**< as the IDL says ("N", "-") */
+  char field[128];   /**< "ActuatorCommand.F_c_applied", "LatchSensor.edges[2].t" */
+  char recorded[96]; /**< its recorded value, as text (%.17g for a double) */
+  char replayed[96]; /**< the live component's */
+  const char *unit;  /**< as the IDL says ("N", "-") */
 } replay_diff;
 
 /** The short name of a type ("Docking::ActuatorCommand" -> "ActuatorCommand"). */

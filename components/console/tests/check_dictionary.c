@@ -19,8 +19,8 @@ static bool numeric(dock_field_kind k) { return k != DOCK_F_STRING && k != DOCK_
 static const cJSON *topic_named(const cJSON *dict, const char *name)
 {
   const cJSON *t;
-  cJSON_ArrayForEach(t, cJSON_GetObjectItem(dict, "topics"))
-    if (strcmp(cJSON_GetStringValue(cJSON_GetObjectItem(t, "name")), name) == 0) return t;
+  cJSON_ArrayForEach(t, cJSON_GetObjectItem(dict, "topics")) if (strcmp(cJSON_GetStringValue(cJSON_GetObjectItem(t, "name")),
+                                                                        name) == 0) return t;
   return NULL;
 }
 
@@ -28,7 +28,8 @@ static const cJSON *topic_named(const cJSON *dict, const char *name)
 static int check_point(const cJSON *topic, const char *key, const char *unit)
 {
   const cJSON *f;
-  cJSON_ArrayForEach(f, cJSON_GetObjectItem(topic, "fields")) {
+  cJSON_ArrayForEach(f, cJSON_GetObjectItem(topic, "fields"))
+  {
     if (strcmp(cJSON_GetStringValue(cJSON_GetObjectItem(f, "key")), key) != 0) continue;
     const char *u = cJSON_GetStringValue(cJSON_GetObjectItem(f, "unit"));
     if (u != NULL && strcmp(u, unit) == 0) return 0;
@@ -54,8 +55,10 @@ static int check_topic(const cJSON *dict, dock_topic_id id, int *points)
     if (!numeric(f->kind)) continue;
     for (int i = 0; i < f->count; i++) {
       char key[160];
-      if (f->count > 1) snprintf(key, sizeof key, "%s.%s[%d]", q->name, f->name, i);
-      else snprintf(key, sizeof key, "%s.%s", q->name, f->name);
+      if (f->count > 1)
+        snprintf(key, sizeof key, "%s.%s[%d]", q->name, f->name, i);
+      else
+        snprintf(key, sizeof key, "%s.%s", q->name, f->name);
       miss += check_point(t, key, f->unit);
       (*points)++;
     }

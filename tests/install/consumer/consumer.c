@@ -65,7 +65,7 @@ int main(int argc, char **argv)
     return DOCK_EXIT_FAILURE;
   }
   printf("library %s (git %s)\n", dock_version(), dock_git_revision());
-  printf("verdict %s contacts %d U %.17g U_required %.17g\n", dock_latch_verdict_name(res.summary.verdict),
-         res.summary.contacts, res.U, dock_design_U_required(&d));
+  printf("verdict %s contacts %d U %.17g U_required %.17g\n", dock_latch_verdict_name(res.summary.verdict), res.summary.contacts,
+         res.U, dock_design_U_required(&d));
   return DOCK_EXIT_OK;
 }

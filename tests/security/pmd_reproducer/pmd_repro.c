@@ -40,14 +40,11 @@ static double now_s(void)
 
 static void prefix_text(const dds_guid_t *g, char *buf, size_t len)
 {
-  snprintf(buf, len, "%02x%02x%02x%02x:%02x%02x%02x%02x:%02x%02x%02x%02x", g->v[0], g->v[1], g->v[2], g->v[3], g->v[4],
-           g->v[5], g->v[6], g->v[7], g->v[8], g->v[9], g->v[10], g->v[11]);
+  snprintf(buf, len, "%02x%02x%02x%02x:%02x%02x%02x%02x:%02x%02x%02x%02x", g->v[0], g->v[1], g->v[2], g->v[3], g->v[4], g->v[5],
+           g->v[6], g->v[7], g->v[8], g->v[9], g->v[10], g->v[11]);
 }
 
-static dds_entity_t make_topic(dds_entity_t pp)
-{
-  return dds_create_topic(pp, &PmdRepro_Msg_desc, "PmdRepro", NULL, NULL);
-}
+static dds_entity_t make_topic(dds_entity_t pp) { return dds_create_topic(pp, &PmdRepro_Msg_desc, "PmdRepro", NULL, NULL); }
 
 /* The child: participant R and its reader; reports its GUID prefix on @p out, then its
  * subscription-matched count on every change, until the parent closes @p in. */
@@ -151,14 +148,18 @@ static int parse_args(int argc, char **argv, repro_args *a)
   for (int i = 2; i < argc; i++) {
     if (i + 1 >= argc) return -1;
     const char *f = argv[i], *v = argv[++i];
-    if (strcmp(f, "--domain") == 0) a->domain = atoi(v);
-    else if (strcmp(f, "--spdp-interval") == 0) a->spdp = v;
-    else if (strcmp(f, "--forge-after") == 0) a->forge_after = atof(v);
-    else if (strcmp(f, "--watch") == 0) a->watch = atof(v);
-    else return -1;
+    if (strcmp(f, "--domain") == 0)
+      a->domain = atoi(v);
+    else if (strcmp(f, "--spdp-interval") == 0)
+      a->spdp = v;
+    else if (strcmp(f, "--forge-after") == 0)
+      a->forge_after = atof(v);
+    else if (strcmp(f, "--watch") == 0)
+      a->watch = atof(v);
+    else
+      return -1;
   }
-  bool ok = a->domain >= 0 && a->domain <= 232 && a->forge_after >= 0 && a->forge_after <= 60 && a->watch > 0 &&
-            a->watch <= 120;
+  bool ok = a->domain >= 0 && a->domain <= 232 && a->forge_after >= 0 && a->forge_after <= 60 && a->watch > 0 && a->watch <= 120;
   return ok ? 0 : -1;
 }
 
@@ -184,8 +185,10 @@ static int watch_writer(dds_entity_t wr, int last, double t_forge, double watch)
     return 1;
   }
   printf("pmd-repro: REPRODUCED: W deleted its proxy of R %.3f s after the forgery; ", t_lost);
-  if (t_back >= 0) printf("R was rediscovered (next SPDP) %.3f s after the forgery\n", t_back);
-  else printf("not rediscovered within %g s\n", watch);
+  if (t_back >= 0)
+    printf("R was rediscovered (next SPDP) %.3f s after the forgery\n", t_back);
+  else
+    printf("not rediscovered within %g s\n", watch);
   return 0;
 }
 
@@ -202,8 +205,7 @@ int main(int argc, char **argv)
   }
   /* loopback only, unicast discovery: no packet leaves this host */
   set_loopback_config(spdp);
-  printf("pmd-repro: Cyclone DDS %s, domain %d, loopback only, SPDPInterval %s\n", DDS_VERSION, domain,
-         spdp ? spdp : "default");
+  printf("pmd-repro: Cyclone DDS %s, domain %d, loopback only, SPDPInterval %s\n", DDS_VERSION, domain, spdp ? spdp : "default");
 
   int to_parent[2], to_child[2];
   if (pipe(to_parent) != 0 || pipe(to_child) != 0) return 1;
