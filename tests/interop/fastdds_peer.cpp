@@ -82,7 +82,6 @@ static const char *const NAME = "dock-impedance"; /* the role it plays; dock-doc
 /* SIGTERM or SIGINT: the loops end and the program exits 3, as every component does */
 static std::atomic<bool> stop_signal{false};
 static void on_stop(int) { stop_signal = true; }
-static const int EXIT_STOPPED = 3;
 
 static Duration_t ns_duration(dds_duration_t d)
 {
@@ -234,12 +233,12 @@ static int run(peer &P, uint32_t docking_id, const char *out_path, double timeou
   DataReader *rn = P.reader(DOCK_T_RELNAV_SENSOR, TypeSupport(new Docking::RelNavSensorPubSubType()), true);
   if (!rp || !rl || !rn) {
     fprintf(stderr, "%s: cannot create the readers\n", NAME);
-    return 1;
+    return DOCK_EXIT_FAILURE;
   }
   FILE *out = fopen(out_path, "w");
   if (!out) {
     fprintf(stderr, "%s: cannot write %s\n", NAME, out_path);
-    return 1;
+    return DOCK_EXIT_FAILURE;
   }
   fprintf(stderr, "%s: subscribed to ProbeSensor, LatchSensor, RelNavSensor\n", NAME);
   long n[3] = {0, 0, 0};
@@ -262,7 +261,7 @@ static int run(peer &P, uint32_t docking_id, const char *out_path, double timeou
       if (info.instance_state == NOT_ALIVE_NO_WRITERS_INSTANCE_STATE) {
         fprintf(stderr, "%s: the plant left without ending the run\n", NAME);
         fclose(out);
-        return 1;
+        return DOCK_EXIT_FAILURE;
       }
     }
     Docking::LatchSensor ls;
@@ -324,7 +323,7 @@ struct imp_peer {
 };
 
 /* The scenario from ScenarioParams (its hash checked), asserting @p live's liveliness while waiting.
- * @return 0, 1 (none or a bad one: said), or EXIT_STOPPED */
+ * @return DOCK_EXIT_OK, DOCK_EXIT_FAILURE (none or a bad one: said), or DOCK_EXIT_STOPPED */
 __attribute__((unused)) /* the GNC owns the scenario: it does not wait for one */
 static int
 wait_scenario(imp_peer &I, DataReader *rs, DataWriter *live, double startup_timeout, dock_params *prm)
@@ -340,14 +339,14 @@ wait_scenario(imp_peer &I, DataReader *rs, DataWriter *live, double startup_time
           dock_scenario_from_text(s.ini().c_str(), "ScenarioParams", prm, &err) != DOCK_OK) {
         fprintf(stderr, "%s: bad ScenarioParams\n", NAME);
         I.health(Docking::FAILED, 0, "bad ScenarioParams");
-        return 1;
+        return DOCK_EXIT_FAILURE;
       }
-      return 0;
+      return DOCK_EXIT_OK;
     }
-    if (stop_signal) return EXIT_STOPPED;
+    if (stop_signal) return DOCK_EXIT_STOPPED;
     if (now_s() - t0 > startup_timeout) {
       fprintf(stderr, "%s: no ScenarioParams within %g s\n", NAME, startup_timeout);
-      return 1;
+      return DOCK_EXIT_FAILURE;
     }
     if (live) live->assert_liveliness();
     rs->wait_for_unread_message(Duration_t(0, 10000000));
@@ -412,7 +411,7 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
   DataReader *rh = P.reader(DOCK_T_COMPONENT_HEALTH, TypeSupport(new Docking::ComponentHealthPubSubType()));
   if (!I.wh || !wscn || !wplan || (guided && !wthr) || !rnav || !rst || !rf || !rh) {
     fprintf(stderr, "%s: cannot create the readers and writers\n", NAME);
-    return 1;
+    return DOCK_EXIT_FAILURE;
   }
   I.health(Docking::STARTING, 0, "Fast DDS 2.9 peer (tests/interop)");
   static Docking_ScenarioParams scn; /* 8 kB of text: not on the stack */
@@ -423,14 +422,14 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
   if (dock_gnc_scenario_and_plan(&prm, docking_id, &scn, &cplan, &d, &refined, &err) != DOCK_OK) {
     fprintf(stderr, "%s: %s\n", NAME, err.msg);
     I.health(Docking::FAILED, 0, "no plan");
-    return 1;
+    return DOCK_EXIT_FAILURE;
   }
   dock_guidance gd;
   dock_guidance_config gcfg;
   if (guided && (dock_guidance_config_from_params(&prm, d.U_planned, &gcfg, &err) != DOCK_OK ||
                  dock_guidance_init(&gd, &gcfg, &err) != DOCK_OK)) {
     fprintf(stderr, "%s: %s\n", NAME, err.msg);
-    return 1;
+    return DOCK_EXIT_FAILURE;
   }
   if (guided) dock_guidance_reset(&gd);
   Docking::ScenarioParams s;
@@ -443,7 +442,7 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
   plan_to_sample(cplan, p);
   if (!wscn->write(&s) || !wplan->write(&p)) {
     fprintf(stderr, "%s: publishing the scenario and the plan failed\n", NAME);
-    return 1;
+    return DOCK_EXIT_FAILURE;
   }
   fprintf(stderr, "%s: scenario %016llx published; plan: U = %.17g m/s\n", NAME, (unsigned long long)scn.hash, d.U_planned);
   I.health(Docking::WAITING, 0, "waiting for dock-plant");
@@ -455,10 +454,10 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
     rst->get_subscription_matched_status(b);
     if (wthr) wthr->get_publication_matched_status(c);
     if (a.current_count > 0 && b.current_count > 0 && (!wthr || c.current_count > 0)) break;
-    if (stop_signal) return EXIT_STOPPED;
+    if (stop_signal) return DOCK_EXIT_STOPPED;
     if (now_s() - t0 > startup_timeout) {
       fprintf(stderr, "%s: RelNavSensor/LatchStatus/ThrustCommand did not match within %g s\n", NAME, startup_timeout);
-      return 1;
+      return DOCK_EXIT_FAILURE;
     }
     if (wthr) wthr->assert_liveliness();
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -506,25 +505,25 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
       thrust_step = (long long)nav.step();
       if (!wthr->write(&c)) {
         fprintf(stderr, "%s: publishing ThrustCommand of step %lld failed\n", NAME, thrust_step);
-        return 1;
+        return DOCK_EXIT_FAILURE;
       }
       continue; /* the next status may already be here */
     }
     if (stop_signal) {
       fprintf(stderr, "%s: stopped by signal at step %lld\n", NAME, last);
-      return EXIT_STOPPED;
+      return DOCK_EXIT_STOPPED;
     }
     if (wthr) wthr->assert_liveliness();
     if (!any && now_s() - quiet_since > (last < 0 ? startup_timeout : step_timeout)) {
       fprintf(stderr, "%s: no RelNavSensor sample for %g s\n", NAME, now_s() - quiet_since);
-      return 1;
+      return DOCK_EXIT_FAILURE;
     }
     if (!any) rnav->wait_for_unread_message(Duration_t(0, 1000000));
   }
   if (wthr) wthr->wait_for_acknowledgments(Duration_t(2, 0));
   I.health(Docking::DONE, last, "run over");
   I.wh->wait_for_acknowledgments(Duration_t(1, 0));
-  return 0;
+  return DOCK_EXIT_OK;
 }
 #elif defined(PEER_MONITOR)
 static void status_from_summary(const dock_latch_summary *m, Docking::LatchStatus &st)
@@ -584,7 +583,7 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
   DataWriter *wf = P.writer(DOCK_T_FAULT_REPORT, TypeSupport(new Docking::FaultReportPubSubType()));
   if (!I.wh || !rs || !rl || !ra || !wst || !wf) {
     fprintf(stderr, "%s: cannot create the readers and writers\n", NAME);
-    return 1;
+    return DOCK_EXIT_FAILURE;
   }
   I.health(Docking::STARTING, 0, "Fast DDS 2.9 peer (tests/interop)");
   I.health(Docking::WAITING, 0, "waiting for ScenarioParams");
@@ -595,7 +594,7 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
   dock_error err;
   if (dock_latch_monitor_init(&lm, prm.settle_time, &err) != DOCK_OK) {
     fprintf(stderr, "%s: %s\n", NAME, err.msg);
-    return 1;
+    return DOCK_EXIT_FAILURE;
   }
   const int64_t k_last = dock_params_last_sample(&prm);
   double t0 = now_s();
@@ -605,10 +604,10 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
     rl->get_subscription_matched_status(a);
     wst->get_publication_matched_status(b);
     if (a.current_count > 0 && b.current_count > 0) break;
-    if (stop_signal) return EXIT_STOPPED;
+    if (stop_signal) return DOCK_EXIT_STOPPED;
     if (now_s() - t0 > startup_timeout) {
       fprintf(stderr, "%s: LatchSensor/LatchStatus did not match within %g s\n", NAME, startup_timeout);
-      return 1;
+      return DOCK_EXIT_FAILURE;
     }
     wst->assert_liveliness();
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -629,7 +628,7 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
         dock_latch_obs o = {(dock_latch_obs_kind)e.kind(), e.t(), e.p(), e.y3(), e.u_rel()};
         if (dock_latch_monitor_observe(&lm, &o) != DOCK_OK) {
           fprintf(stderr, "%s: step %lld: refused a latch observation\n", NAME, (long long)s.step());
-          return 1;
+          return DOCK_EXIT_FAILURE;
         }
         if (o.kind == DOCK_LATCH_OBS_SAMPLE) t_last_sample = o.t;
       }
@@ -644,7 +643,7 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
       st.run_complete(complete);
       if (!wst->write(&st)) {
         fprintf(stderr, "%s: publishing LatchStatus of step %lld failed\n", NAME, (long long)s.step());
-        return 1;
+        return DOCK_EXIT_FAILURE;
       }
     }
     LivelinessChangedStatus lc;
@@ -658,27 +657,27 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
     }
     if (stop_signal) {
       fprintf(stderr, "%s: stopped by signal at step %lld\n", NAME, (long long)last);
-      return EXIT_STOPPED;
+      return DOCK_EXIT_STOPPED;
     }
     wst->assert_liveliness();
     if (any)
       quiet_since = now_s();
     else if (now_s() - quiet_since > (last < 0 ? startup_timeout : step_timeout)) {
       fprintf(stderr, "%s: no LatchSensor sample for %g s\n", NAME, now_s() - quiet_since);
-      return 1;
+      return DOCK_EXIT_FAILURE;
     } else
       rl->wait_for_unread_message(Duration_t(0, 10000000));
   }
   if (!complete) {
     fprintf(stderr, "%s: dock-plant ended the run at step %lld before the monitor's end\n", NAME, (long long)last);
-    return 1;
+    return DOCK_EXIT_FAILURE;
   }
   wst->wait_for_acknowledgments(Duration_t(2, 0));
   char d[96];
   snprintf(d, sizeof d, "verdict %s", dock_latch_verdict_name(dock_latch_monitor_summary(&lm)->verdict));
   I.health(Docking::DONE, last, d);
   I.wh->wait_for_acknowledgments(Duration_t(1, 0));
-  return 0;
+  return DOCK_EXIT_OK;
 }
 #else
 static int run(peer &P, uint32_t docking_id, double startup_timeout, double step_timeout)
@@ -693,7 +692,7 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
   DataWriter *wa = P.writer(DOCK_T_ACTUATOR_COMMAND, TypeSupport(new Docking::ActuatorCommandPubSubType()));
   if (!I.wh || !rs || !rplan || !rp || !wa) {
     fprintf(stderr, "%s: cannot create the readers and writers\n", NAME);
-    return 1;
+    return DOCK_EXIT_FAILURE;
   }
   I.health(Docking::STARTING, 0, "Fast DDS 2.9 peer (tests/interop)");
   I.health(Docking::WAITING, 0, "waiting for ScenarioParams");
@@ -706,7 +705,7 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
   dock_error err;
   if (dock_impedance_config_from_params(&prm, &cfg, &err) != DOCK_OK || dock_impedance_init(&ctl, &cfg, &err) != DOCK_OK) {
     fprintf(stderr, "%s: %s\n", NAME, err.msg);
-    return 1;
+    return DOCK_EXIT_FAILURE;
   }
   /* the start gate: our own endpoints matched before RUNNING, as every component does */
   for (;;) {
@@ -715,10 +714,10 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
     rp->get_subscription_matched_status(a);
     wa->get_publication_matched_status(b);
     if (a.current_count > 0 && b.current_count > 0) break;
-    if (stop_signal) return EXIT_STOPPED;
+    if (stop_signal) return DOCK_EXIT_STOPPED;
     if (now_s() - t0 > startup_timeout) {
       fprintf(stderr, "%s: the plant's ProbeSensor/ActuatorCommand did not match within %g s\n", NAME, startup_timeout);
-      return 1;
+      return DOCK_EXIT_FAILURE;
     }
     wa->assert_liveliness();
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -739,7 +738,7 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
       double issued = 0, applied = 0;
       if (dock_impedance_step(&ctl, &x, &issued, &applied) != DOCK_OK) {
         fprintf(stderr, "%s: step %lld: refused a ProbeSensor sample\n", NAME, (long long)s.step());
-        return 1;
+        return DOCK_EXIT_FAILURE;
       }
       Docking::ActuatorCommand c;
       c.docking_id(docking_id);
@@ -749,21 +748,21 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
       c.F_c_applied(applied);
       if (!wa->write(&c)) {
         fprintf(stderr, "%s: publishing ActuatorCommand of step %lld failed\n", NAME, (long long)s.step());
-        return 1;
+        return DOCK_EXIT_FAILURE;
       }
       last = (long long)s.step();
     }
     if (ended) break;
     if (stop_signal) {
       fprintf(stderr, "%s: stopped by signal at step %lld\n", NAME, last);
-      return EXIT_STOPPED;
+      return DOCK_EXIT_STOPPED;
     }
     wa->assert_liveliness(); /* MANUAL_BY_TOPIC lease (the table's short ones): idle periods too */
     if (any)
       quiet_since = now_s();
     else if (now_s() - quiet_since > (last < 0 ? startup_timeout : step_timeout)) {
       fprintf(stderr, "%s: no ProbeSensor sample for %g s\n", NAME, now_s() - quiet_since);
-      return 1;
+      return DOCK_EXIT_FAILURE;
     } else
       rp->wait_for_unread_message(Duration_t(0, 10000000));
   }
@@ -773,7 +772,7 @@ static int run(peer &P, uint32_t docking_id, double startup_timeout, double step
   I.health(Docking::DONE, last, d);
   wa->wait_for_acknowledgments(Duration_t(1, 0));
   I.wh->wait_for_acknowledgments(Duration_t(1, 0));
-  return 0;
+  return DOCK_EXIT_OK;
 }
 #endif /* PEER_GNC, PEER_MONITOR */
 #endif /* PEER_SENSORS */
