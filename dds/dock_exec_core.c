@@ -80,7 +80,7 @@ dock_pin_verdict dock_pin_judge(dock_pin *p, dock_writer_id from, const dock_par
   if (!heard && p->full) return DOCK_PIN_REFUSE_NEW; /* fail closed */
   if (same_participant(participant, &p->participant)) {
     p->obeyed = from;
-    p->lapsed = false; /* back (a lease lapse of a stopped host, a rediscovered proxy): no successor now */
+    p->lapsed = p->gone = false; /* back (a lease lapse of a stopped host, a rediscovered proxy): no successor now */
     return heard ? DOCK_PIN_OBEY : DOCK_PIN_OBEY_NEW;
   }
   return heard ? DOCK_PIN_REFUSE : DOCK_PIN_REFUSE_NEW;
@@ -101,7 +101,7 @@ dock_bind_verdict dock_pin_offer(dock_pin *p, const dock_participant_id *partici
   dock_bind_verdict v = p->bound ? DOCK_BIND_SUCCESSOR : DOCK_BIND_FIRST;
   p->bound = true;
   p->participant = *participant;
-  p->lapsed = false;
+  p->lapsed = p->gone = false;
   p->obeyed = 0;
   return v;
 }

@@ -75,6 +75,8 @@ typedef struct dock_pin {
   bool bound;                      /**< a participant was proven in the role */
   dock_participant_id participant; /**< that participant */
   bool lapsed;                     /**< its obeyed writer lapsed since it was bound (a successor may be proven) */
+  bool gone;                       /**< that writer was unmatched, not only not alive (the caller sets it): the topic counts lost,
+                  whatever other writers are alive, until it is back */
   dock_writer_id obeyed;           /**< the bound participant's writer last obeyed: the hot path's test (0: none) */
   dock_pin_seen *seen;             /**< every writer heard, with its participant (malloc'ed; dock_pin_fini frees it) */
   size_t n_seen, cap_seen;

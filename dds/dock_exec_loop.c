@@ -29,7 +29,12 @@ static void lapse_binding(dock_exec_input *e)
     memcpy(in_role[n++].v, ep->participant_key.v, sizeof in_role[0].v);
     dds_builtintopic_free_endpoint(ep);
   }
+  /* unmatched (its proxy removed: a forged dispose, its host gone), not only not alive: the topic
+   * counts lost even while another writer is alive beside it, which is never obeyed */
+  dds_builtintopic_endpoint_t *still = dds_get_matched_publication_data(e->rd, e->pin.obeyed);
+  if (still != NULL) dds_builtintopic_free_endpoint(still);
   dock_pin_lapsed(&e->pin, in_role, n);
+  e->pin.gone = still == NULL;
 }
 
 static void poll_watches(dock_exec *x)
@@ -38,6 +43,7 @@ static void poll_watches(dock_exec *x)
   for (int i = 0; i < x->n_in; i++) {
     dock_exec_input *e = &x->in[i];
     if (!(e->decl.flags & (DOCK_IN_WATCH | DOCK_IN_LIVELINESS_ONLY))) continue;
+    e->watch.held_lost = (e->decl.flags & DOCK_IN_ONE_WRITER) && e->pin.gone;
     int ch = dock_watch_poll(&e->watch, grace);
     /* the writer obeyed is not alive any more: a participant proven in its role after this (a
      * restarted controller, before the old one's participant lease has run out) may be bound */

@@ -40,7 +40,7 @@ int dock_watch_poll(dock_watch *w, int64_t grace_ns)
     /* to not alive, or unmatched while alive (its proxy removed): either way it stopped speaking */
     w->last_changed_died = l.not_alive_count_change > 0 || l.alive_count_change < 0;
   }
-  bool alive = m.current_count > 0 && (grace_ns > 0 || l.alive_count > 0);
+  bool alive = !w->held_lost && m.current_count > 0 && (grace_ns > 0 || l.alive_count > 0);
   if (alive) {
     w->seen_alive = true;
     w->notalive_ns = 0;

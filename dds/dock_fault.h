@@ -28,6 +28,8 @@ typedef struct dock_watch {
   int losses;                         /**< [-] times declared lost */
   dds_instance_handle_t last_changed; /**< the writer whose liveliness changed last (0: none) */
   bool last_changed_died;             /**< [-] and that change was to not alive, or an alive writer unmatched */
+  bool held_lost;                     /**< set by the caller: the topic counts lost whatever writers are alive (the one writer it
+                       obeys is gone, dock_pin) */
 } dock_watch;
 
 /** Watch @p rd (already a node reader); its liveliness and match changes wake @p n's waitset. */

@@ -13,6 +13,7 @@
  *                        the obeyed writer and within the sample checks: the command guard's
  *                        duplicate rule must refuse it (with DOCK_BAD_NAN_AT=K+1 the period of
  *                        step K+1 holds the first answer, so an accepted duplicate shows in a row)
+ *   DOCK_BAD_QUIET_UNTIL=K  answer nothing before step K: a writer matched but silent until then
  *   DOCK_BAD_EARLY=1     with DOCK_BAD_CONST: also write a command for step 0 as soon as its writer has
  *                        matched, before the plant has sent step 0: the first writer the plant hears
  *   DOCK_BAD_FLOOD=N     write every command N + 1 times (N <= 16; issue 16, item 5): a flood
@@ -162,12 +163,11 @@ int main(int argc, char **argv)
   const char *cst = getenv("DOCK_BAD_CONST");
   double f_const = (cst != NULL && cst[0] != '\0') ? atof(cst) : 0.0;
   long long flood = env_step("DOCK_BAD_FLOOD");
-  if (flood < 0) flood = 0;
-  if (flood > 16) flood = 16; /* bounded */
+  flood = flood < 0 ? 0 : flood > 16 ? 16 : flood; /* bounded */
   dock_node_install_signals();
   if (dock_node_init(&n, NAME, Docking_IMPEDANCE, &opt) != DOCK_OK) return DOCK_EXIT_FAILURE;
   long long skip_at = env_step("DOCK_BAD_SKIP_AT"), late_ms = env_step("DOCK_BAD_LATE_MS"),
-            late_from = env_step("DOCK_BAD_LATE_FROM");
+            late_from = env_step("DOCK_BAD_LATE_FROM"), quiet_until = env_step("DOCK_BAD_QUIET_UNTIL");
   const char *bad_qos = getenv("DOCK_BAD_QOS");
   dds_entity_t rd = dock_node_reader(&n, DOCK_T_PROBE_SENSOR);
   if (role_readers(&n) != DOCK_OK) return DOCK_EXIT_FAILURE;
@@ -186,8 +186,8 @@ int main(int argc, char **argv)
     int got = dds_take(rd, buf, info, 8, 8);
     for (int i = 0; i < got; i++) {
       const Docking_ProbeSensor *s = buf[i];
-      if (info[i].valid_data && s->step == skip_at) {
-        dock_node_log(&n, "step %lld: not answered", (long long)s->step);
+      if (info[i].valid_data && (s->step == skip_at || s->step < quiet_until)) {
+        if (s->step == skip_at) dock_node_log(&n, "step %lld: not answered", (long long)s->step);
       } else if (info[i].valid_data) {
         if (late_ms > 0 && s->step >= late_from) {
           struct timespec late = {late_ms / 1000, (late_ms % 1000) * 1000000L};

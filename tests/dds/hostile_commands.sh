@@ -27,7 +27,7 @@
 #   postlapse-writer : lockstep; the real controller stopped 1.2 s (its lease lapses), and a new
 #                     writer as above joins during the stop: it is never obeyed, the controller is
 #                     again once it continues (the trajectory is dock-sim's)
-#   twelve-writers-lapse : lockstep; twelve writers as above beside the real controller (more
+#   twelve-writers-lapse : lockstep; twelve writers as above join beside the real controller (more
 #                     than any refusal ring), which then lapses: none takes over
 # Usage: hostile_commands.sh MODE BIN_DIR TEST_BIN_DIR WORK DOMAIN
 set -u
@@ -128,7 +128,11 @@ print(int(any(r["step"] == 6 and r["refused"] == 0 and r["F_c_applied"] == 0.0 f
     # the first writer the plant hears, for certain
     [ "$mode" = prestart-writer ] && early=1
     # lockstep waits for the stopped controller: the run cannot end during the lapse, so no longer run is needed
-    [ "$mode" = twelve-writers-lapse ] && n=12
+    # twelve join once the run is under way (started before it, their health samples, all of one
+    # instance, would push the controller's RUNNING out of the plant's KEEP_LAST 8 health history
+    # before its start gate reads it: a limit docs/security.md names), and the run is long enough
+    # for them to match before the controller is stopped
+    [ "$mode" = twelve-writers-lapse ] && n=12 scn="$scn --set settle_time=8"
     # shellcheck disable=SC2086
     "$bin/dock-sim" $scn --out "$work/sim" >/dev/null 2>"$work/sim.err" || fail "dock-sim"
     writers=""
@@ -140,13 +144,21 @@ print(int(any(r["step"] == 6 and r["refused"] == 0 and r["F_c_applied"] == 0.0 f
         writers="$writers $!" i=$((i + 1))
       done
     }
-    [ "$mode" = postlapse-writer ] || start_writers "$n"
+    [ "$mode" = prestart-writer ] && start_writers "$n"
     [ "$mode" = prestart-writer ] && sleep 1 # matched with nothing yet: it waits for a plant
     # shellcheck disable=SC2086
     timeout 120 "$bin/dock-launch" --domain "$domain" --no-plot $scn --out "$work/dds" >/dev/null 2>"$work/dds.err" &
     launch=$!
     i=0
     while ! grep -q "dock-plant: RUNNING" "$work/dds.err" 2>/dev/null && [ $i -lt 600 ]; do sleep 0.1; i=$((i + 1)); done
+    if [ "$mode" = twelve-writers-lapse ]; then
+      start_writers "$n"
+      i=0
+      while [ "$(cat "$work"/writer*.err 2>/dev/null | grep -c 'dock-bad-commander: RUNNING')" -lt "$n" ] && [ $i -lt 300 ]; do
+        sleep 0.1; i=$((i + 1))
+      done
+      [ $i -lt 300 ] || fail "the $n writers did not all match the plant within 30 s"
+    fi
     if [ "$mode" != prestart-writer ]; then
       imp=$(sed -n 's/^dock-impedance \([0-9]*\)$/\1/p' "$work/dds/launch.pids")
       [ -n "$imp" ] || fail "no dock-impedance pid in launch.pids"

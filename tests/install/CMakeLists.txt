@@ -1,5 +1,5 @@
 # The install and the Debian packages (issue 11): each test installs or packages the build
-# tree into a temporary place and uses it from there alone. Domains 165-179.
+# tree into a temporary place and uses it from there alone. Domains 165-169 (the dds tests use 171-178).
 # every installed program answers --version (installed into a temporary prefix)
 add_test(NAME install_every_program_answers_version
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/version_test.sh --install ${PROJECT_BINARY_DIR} ${PROJECT_VERSION}

@@ -58,6 +58,14 @@ add_test(NAME security_forged_pmd_dispose_stack_rides_through_or_ends_cleanly
                  ${CMAKE_CURRENT_BINARY_DIR}/forged_pmd 98 lockstep realtime)
 set_tests_properties(security_forged_pmd_dispose_stack_rides_through_or_ends_cleanly PROPERTIES
                      TIMEOUT 120 LABELS "dds;security" ENVIRONMENT "${PMD_ENV}")
+# The forgery with a silent writer beside the controller, speaking once the controller is gone:
+# never obeyed (a writer unmatched while alive counts as lapsed; the others in the role are
+# written off; domain 183)
+add_test(NAME security_forged_pmd_dispose_silent_writer_never_commands_the_actuator
+         COMMAND ${PMD_TEST} --silent-writer ${CMAKE_BINARY_DIR}/bin ${CMAKE_BINARY_DIR}/tests ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/forged_pmd_silent 183 realtime)
+set_tests_properties(security_forged_pmd_dispose_silent_writer_never_commands_the_actuator PROPERTIES
+                     TIMEOUT 120 LABELS "dds;security" ENVIRONMENT "${PMD_ENV}" RUN_SERIAL TRUE)
 # --security-dir: each process its own role's config from one keystore folder (domain 217)
 add_test(NAME security_dir_gives_each_process_its_role_config_matches_sim
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/security_dir.sh ${CMAKE_BINARY_DIR}/bin ${SEC_PKI}

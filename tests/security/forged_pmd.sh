@@ -13,6 +13,10 @@
 #   --spdp-interval D   add <Discovery><SPDPInterval>D</SPDPInterval> to every config (e.g. 1s)
 #   --runs N     repeat each case N times (default 1)
 #   --forge-after S   send the forgery S s after the plant began running (default 5)
+#   --silent-writer   (real time) beside the stack, a writer of ActuatorCommand in a participant of
+#                your own that publishes no health, matched but silent until just after the
+#                forgery, then answering every step with 50 N: while the controller is gone the
+#                plant must never obey it (no row applies 50 N; its refusal is logged)
 # Every participant runs with a loopback-only config; every forged datagram goes to 127.0.0.1.
 #
 # What happens on Cyclone 0.10.2 (docs/security-pmd.md): the plain stack rides through (the
@@ -63,9 +67,10 @@ case "$role" in
     ;;
 esac
 
-pki="" spdp="" runs=1 FORGE_AFTER_S=5
+pki="" spdp="" runs=1 FORGE_AFTER_S=5 silent=0
 while [ $# -gt 0 ]; do
   case "$1" in
+    --silent-writer) silent=1; shift ;;
     --forge-after) FORGE_AFTER_S=$2; shift 2 ;;
     --pki) pki=$2; shift 2 ;;
     --spdp-interval) spdp=$2; shift 2 ;;
@@ -178,6 +183,15 @@ run_case() {
   done
   has "^dock-plant: RUNNING" "$err" || { give_up "the plant never ran: $(tail -5 "$err" | tr '\n' ' ')"; return 1; }
   t_run=$(now)
+  silent_pid=""
+  if [ $silent -eq 1 ]; then
+    # at 1 kHz the step is the milliseconds since the plant's RUNNING: silent until 50 ms after the
+    # forgery, inside the controller's absence (0.6 s at least: the next SPDP announcement)
+    quiet=$((FORGE_AFTER_S * 1000 + 50))
+    env DOCK_BAD_CONST=50 DOCK_BAD_SPLIT=1 DOCK_BAD_QUIET_UNTIL=$quiet timeout 60 "$tbin/dock-bad-commander" \
+      --domain "$domain" --dds-config "$work/cfg/loopback.xml" --startup-timeout 30 >/dev/null 2>"$d/silent.err" &
+    silent_pid=$!
+  fi
   sleep "$FORGE_AFTER_S"
   if has "impact 1 begins" "$err"; then
     give_up "contact began before the forged packet could be sent (machine too fast for the scenario)"
@@ -196,6 +210,7 @@ run_case() {
   wait "$launch_pid"
   rc_launch=$?
   launch_pid=""
+  [ -n "$silent_pid" ] && { kill "$silent_pid" 2>/dev/null; wait "$silent_pid" 2>/dev/null; }
   t_end=$(now)
   [ -z "$t_safe" ] && after "$n0" "^dock-plant: (SAFE: ActuatorCommand lost|ActuatorCommand lost at step)" "$err" && t_safe=$t_end && n1=$n0
   [ -n "$t_safe" ] && [ -z "$t_back" ] && after "$n1" "^dock-plant: ActuatorCommand from dock-impedance alive again" "$err" && t_back=$t_end
@@ -261,6 +276,16 @@ run_case() {
   [ -n "$stopped" ] && echo "stopped in order by dock-launch after the failure above (SIGTERM, exit 3):$stopped"
   # a forgery that did nothing shows nothing: riding through it proves nothing (issue 23, item 6)
   [ -n "$t_safe" ] || fail "the forgery had no effect: the plant never lost dock-impedance (nothing shown)"
+  if [ $silent -eq 1 ]; then
+    # its premise: it spoke to the plant (refused, said once); its effect: no row applies its 50 N
+    has "^dock-plant: a (second )?writer of ActuatorCommand \(dock-bad-commander\) is refused" "$err" ||
+      fail "the silent writer was never heard by the plant (its premise: speaking during the controller's absence)"
+    if [ -s "$d/out/trajectory.csv" ] && awk -F, 'NR > 1 && ($14 == 50 || $14 == -50) { bad++ } END { exit bad == 0 }' "$d/out/trajectory.csv"; then
+      fail "a row applied the silent writer's 50 N: it commanded the actuator while the controller was gone"
+    else
+      echo "silent writer: spoke from step $quiet, refused; no row applies its 50 N"
+    fi
+  fi
   if has "did not stop within .* of SIGTERM; killing it" "$err"; then fail "dock-launch had to SIGKILL: $(grep 'killing it' "$err" | head -1)"; fi
   if has "no verdict within" "$err" || [ "$rc_launch" -eq 124 ] || [ "$rc_launch" -eq 137 ]; then fail "the run hung until the timeout"; fi
   said=$(grep -E '^dock-launch: .*(stopping|no verdict|killing)' "$err" | head -1 | cut -c1-160)
