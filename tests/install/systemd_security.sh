@@ -9,15 +9,8 @@
 # Usage: systemd_security.sh BUILD_DIR
 set -u
 build=$1
-command -v systemd-analyze >/dev/null || { echo "FAIL: systemd-analyze missing (package systemd, scripts/packages/package.txt)"; exit 1; }
-tmp=$(mktemp -d) || exit 1
-trap 'rm -rf "$tmp"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
-root=$tmp/root
-DESTDIR=$root cmake --install "$build" >"$tmp/install.log" 2>&1 || { cat "$tmp/install.log"; fail "cmake --install failed"; }
-units=$(find "$root" -name 'dock-*.service' | sort)
-n=$(echo "$units" | grep -c .)
-[ "$n" -eq 5 ] || fail "$n units installed, expected 5: $units"
+. "$(dirname "$0")/units_lib.sh"
+install_units "$build"
 bad=0
 for u in $units; do
   name=$(basename "$u")
