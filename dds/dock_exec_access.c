@@ -7,7 +7,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "dock_cli.h"
 
 /* ---- The run ---- */
 
