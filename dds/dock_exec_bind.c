@@ -117,23 +117,17 @@ void dock_x_gate_on_bound_roles(dock_exec *x)
   }
 }
 
-/* [-] health samples read at once: 8 kept per component, and a few components more than ours */
-#define PROOF_HEALTH_MAX 64
-
 /* A role-bound sample from a writer of no bound participant while none is bound or the bound one
  * lapsed (a restarted monitor's first status, before its RUNNING was taken here): look at the
  * health held now (read, not taken: the loop takes it as usual) for a RUNNING in that role. A
  * sample is said once, at its first reading: this runs for every such sample during a lapse. */
 static void prove_now(dock_exec *x, Docking_ComponentId role)
 {
-  Docking_ComponentHealth samples[PROOF_HEALTH_MAX]; /* our own samples, not a loan (read_start_health says why) */
-  void *buf[PROOF_HEALTH_MAX];
-  dds_sample_info_t info[PROOF_HEALTH_MAX];
-  memset(samples, 0, sizeof samples);
-  for (int i = 0; i < PROOF_HEALTH_MAX; i++) buf[i] = &samples[i];
-  int got = x->rd_health > 0 ? dds_read(x->rd_health, buf, info, PROOF_HEALTH_MAX, PROOF_HEALTH_MAX) : 0;
+  Docking_ComponentHealth samples[DOCK_HEALTH_READ_MAX];
+  dds_sample_info_t info[DOCK_HEALTH_READ_MAX];
+  int got = x->rd_health > 0 ? dock_node_read_health(x->rd_health, samples, info) : 0;
   for (int i = 0; i < got; i++) {
-    const Docking_ComponentHealth *h = buf[i];
+    const Docking_ComponentHealth *h = &samples[i];
     if (info[i].valid_data && dock_node_mine(&x->n, h->docking_id) && h->component == role && h->state == Docking_RUNNING)
       (void)dock_x_health_sender_ok(x, h, info[i].publication_handle, info[i].sample_state == DDS_SST_NOT_READ);
   }

@@ -135,8 +135,17 @@ double dock_node_match_warn_after(const dock_node *n)
   return w > 5.0 ? 5.0 : w;
 }
 
-/* [-] health samples read at once: 8 kept per component, and a few components more than ours */
-#define START_HEALTH_MAX 64
+int dock_node_read_health(dds_entity_t health_reader, Docking_ComponentHealth samples[DOCK_HEALTH_READ_MAX],
+                          dds_sample_info_t info[DOCK_HEALTH_READ_MAX])
+{
+  /* Into our own samples (flat: no strings to free), not a loan: Cyclone 0.10.2 keeps one loan per
+   * reader, sized by its largest read, and a later loaned read fills that many pointers into the
+   * caller's smaller array (dds_read.c, m_loan_size): the executor takes this reader 8 at a time. */
+  void *buf[DOCK_HEALTH_READ_MAX];
+  memset(samples, 0, DOCK_HEALTH_READ_MAX * sizeof *samples);
+  for (int i = 0; i < DOCK_HEALTH_READ_MAX; i++) buf[i] = &samples[i];
+  return dds_read(health_reader, buf, info, DOCK_HEALTH_READ_MAX, DOCK_HEALTH_READ_MAX);
+}
 
 /* The start's reading of ComponentHealth: read, never taken (the loop or the recorder takes them
  * later), so that a sample judged before its sender's role endpoint had matched is judged again
@@ -145,18 +154,12 @@ double dock_node_match_warn_after(const dock_node *n)
  * peers are RUNNING; a FAILED one ends the wait. */
 static int read_start_health(dock_node *n, dds_entity_t health_reader, bool judge, bool running[8], dock_heard *heard)
 {
-  /* Into our own samples (flat: no strings to free), not a loan: Cyclone 0.10.2 keeps one loan per
-   * reader, sized by its largest read, and a later loaned read fills that many pointers into the
-   * caller's smaller array (dds_read.c, m_loan_size): the executor takes this reader 8 at a time. */
-  Docking_ComponentHealth samples[START_HEALTH_MAX];
-  void *buf[START_HEALTH_MAX];
-  dds_sample_info_t info[START_HEALTH_MAX];
-  memset(samples, 0, sizeof samples);
-  for (int i = 0; i < START_HEALTH_MAX; i++) buf[i] = &samples[i];
-  int got = dds_read(health_reader, buf, info, START_HEALTH_MAX, START_HEALTH_MAX);
+  Docking_ComponentHealth samples[DOCK_HEALTH_READ_MAX];
+  dds_sample_info_t info[DOCK_HEALTH_READ_MAX];
+  int got = dock_node_read_health(health_reader, samples, info);
   int rc = DOCK_OK;
   for (int i = 0; i < got && rc == DOCK_OK; i++) {
-    const Docking_ComponentHealth *h = buf[i];
+    const Docking_ComponentHealth *h = &samples[i];
     if (!info[i].valid_data || !dock_node_mine(n, h->docking_id)) continue;
     dock_heard_note(heard, health_reader, info[i].publication_handle);
     if (!judge || (int)h->component >= 8) continue;

@@ -34,6 +34,12 @@ int dock_node_wait_plan(dock_node *n, dds_entity_t reader, uint64_t hash, Dockin
  * RUNNING there. The health samples are read, not taken.
  * @return DOCK_OK, or a negative status naming what never appeared.
  */
+/** [-] ComponentHealth samples read at once: 8 kept per component, and a few components more than ours */
+#define DOCK_HEALTH_READ_MAX 64
+/** Read (never take) up to DOCK_HEALTH_READ_MAX samples of @p health_reader into @p samples, our
+ * own copies (not a loan). @return how many, or < 0 on a DDS error. */
+int dock_node_read_health(dds_entity_t health_reader, Docking_ComponentHealth samples[DOCK_HEALTH_READ_MAX],
+                          dds_sample_info_t info[DOCK_HEALTH_READ_MAX]);
 int dock_node_wait_matched(dock_node *n, const dds_entity_t *ents, int n_ents, dds_entity_t health_reader,
                            const Docking_ComponentId *peers, int n_peers);
 
