@@ -84,6 +84,16 @@ add_test(NAME security_forged_pmd_dispose_secure_stack_rides_through_or_ends_cle
                  ${CMAKE_CURRENT_BINARY_DIR}/forged_pmd_secure 99 secure-lockstep secure-realtime)
 set_tests_properties(security_forged_pmd_dispose_secure_stack_rides_through_or_ends_cleanly PROPERTIES
                      TIMEOUT 120 LABELS "dds;security" FIXTURES_REQUIRED security_pki ENVIRONMENT "CYCLONEDDS_URI=")
+# Riding through on the secured stack as deployed: Cyclone 0.10.2 does not authenticate the removed
+# peer again, so the cut-off controller gives up after its step timeout (3 s, the plant's 10 s) and
+# its supervisor starts it again (the unit's Restart=on-failure); the new participant authenticates
+# afresh and is bound as the successor. Lockstep byte-identical to dock-sim; real time zero force
+# for the outage, then the new controller's commands within the bound (domain 184)
+add_test(NAME security_forged_pmd_dispose_secure_supervised_controller_rejoins
+         COMMAND ${PMD_TEST} --supervise --pki ${SEC_PKI} ${CMAKE_BINARY_DIR}/bin ${CMAKE_BINARY_DIR}/tests ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/forged_pmd_supervised 184 secure-lockstep secure-realtime)
+set_tests_properties(security_forged_pmd_dispose_secure_supervised_controller_rejoins PROPERTIES
+                     TIMEOUT 150 LABELS "dds;security" FIXTURES_REQUIRED security_pki ENVIRONMENT "${PMD_ENV}")
 
 # The minimal reproducer for the Cyclone DDS maintainers (built, not run by CTest).
 add_subdirectory(pmd_reproducer)

@@ -6,7 +6,7 @@
 # Cyclone 0.10.2 deletes the proxy participant it names: the plant loses the controller until
 # the controller's next SPDP announcement rediscovers it.
 #
-# Usage: forged_pmd.sh [--pki DIR] [--spdp-interval D] [--runs N] [--forge-after S] BIN TBIN SRC WORK DOMAIN CASE...
+# Usage: forged_pmd.sh [--pki DIR] [--spdp-interval D] [--runs N] [--forge-after S] [--silent-writer] [--supervise] BIN TBIN SRC WORK DOMAIN CASE...
 #   CASE         lockstep | realtime (the stack as dock-launch starts it, loopback config)
 #                secure-lockstep | secure-realtime (every component with its own identity and
 #                the project's governance, as tests/security/security_test.sh starts it; --pki)
@@ -17,6 +17,10 @@
 #                your own that publishes no health, matched but silent until just after the
 #                forgery, then answering every step with 50 N: while the controller is gone the
 #                plant must never obey it (no row applies 50 N; its refusal is logged)
+#   --supervise  dock-impedance runs as its unit does (Restart=on-failure, RestartSec=200ms) with a
+#                step timeout of 3 s (the plant's is 10 s): the run must ride through: the cut-off
+#                controller gives up, its new participant authenticates afresh and is obeyed;
+#                lockstep byte-identical to dock-sim, real time zero force until then (judge_rejoin)
 # Every participant runs with a loopback-only config; every forged datagram goes to 127.0.0.1.
 #
 # What happens on Cyclone 0.10.2 (docs/security-pmd.md): the plain stack rides through (the
@@ -54,22 +58,38 @@ case "$role" in
       done
       shift "$n"
     fi
-    "$prog" "$@" &
-    child=$!
-    trap 'kill -TERM "$child" 2>/dev/null' TERM INT HUP
+    # --supervise: this role runs as its unit does, Restart=on-failure with RestartSec=200ms (at
+    # most 3 restarts), with its own --step-timeout (shorter than the plant's, which waits for it)
+    supervised=0
+    case " ${PMD_SUPERVISE:-} " in *" $role "*) supervised=1 ;; esac
+    # (dock-launch passes on no --step-timeout here: the nodes' default, 10 s, is the plant's)
+    [ $supervised -eq 1 ] && set -- "$@" --step-timeout "$PMD_SUPERVISE_STEP_TIMEOUT"
+    stopping=0 restarts=0
+    trap 'stopping=1; kill -TERM "$child" 2>/dev/null' TERM INT HUP
     while :; do
-      wait "$child"
-      rc=$?
-      kill -0 "$child" 2>/dev/null || break
+      "$prog" "$@" &
+      child=$!
+      while :; do
+        wait "$child"
+        rc=$?
+        kill -0 "$child" 2>/dev/null || break
+      done
+      [ $supervised -eq 1 ] && [ $stopping -eq 0 ] && [ "$rc" -eq 1 ] && [ $restarts -lt 3 ] || break
+      restarts=$((restarts + 1))
+      echo "$rc $(date +%s.%N)" >>"$PMD_STATUS_DIR/$role.restarts"
+      sleep 0.2
+      [ $stopping -eq 0 ] || break # stopped during the pause: no new process
     done
     echo "$rc $(date +%s.%N)" >"$PMD_STATUS_DIR/$role"
     exit "$rc"
     ;;
 esac
 
-pki="" spdp="" runs=1 FORGE_AFTER_S=5 silent=0
+pki="" spdp="" runs=1 FORGE_AFTER_S=5 silent=0 supervise=0
+SUPERVISE_STEP_TIMEOUT_S=3
 while [ $# -gt 0 ]; do
   case "$1" in
+    --supervise) supervise=1; shift ;;
     --silent-writer) silent=1; shift ;;
     --forge-after) FORGE_AFTER_S=$2; shift 2 ;;
     --pki) pki=$2; shift 2 ;;
@@ -78,7 +98,7 @@ while [ $# -gt 0 ]; do
     *) break ;;
   esac
 done
-[ $# -ge 6 ] || { echo "usage: forged_pmd.sh [--pki DIR] [--spdp-interval D] [--runs N] [--forge-after S] BIN TBIN SRC WORK DOMAIN CASE..."; exit 2; }
+[ $# -ge 6 ] || { echo "usage: forged_pmd.sh [--pki DIR] [--spdp-interval D] [--runs N] [--forge-after S] [--silent-writer] [--supervise] BIN TBIN SRC WORK DOMAIN CASE..."; exit 2; }
 abs() { (cd "$1" && pwd); }
 bin=$(abs "$1") tbin=$(abs "$2") src=$(abs "$3") work=$4 domain=$5
 shift 5
@@ -149,6 +169,43 @@ give_up() {
   return 1
 }
 
+# judge_rejoin CASE DIR (--supervise): the controller, cut off by the forgery, gave up after its
+# step timeout and its supervisor started it again: a new participant, authenticated afresh; the
+# plant bound it (a successor after a lapse) and the run completed. Judged from the recorded rows:
+# lockstep byte-identical to dock-sim (the plant waited at its step); real time: zero force from
+# the forgery until the new controller's commands (at least the step timeout), then its commands,
+# each within the bound, to the end of the run.
+judge_rejoin() {
+  jc=$1 jd=$2
+  n_restart=0
+  [ -s "$jd/status/dock-impedance.restarts" ] && n_restart=$(wc -l <"$jd/status/dock-impedance.restarts")
+  echo "dock-impedance restarted $n_restart time(s) by its supervisor (Restart=on-failure, 200 ms)"
+  [ "$n_restart" -ge 1 ] || fail "the controller was never restarted (its premise: cut off, it gives up after its step timeout)"
+  [ -n "$t_back" ] || fail "the plant never obeyed a restarted controller"
+  [ "$rc_launch" -eq 0 ] && [ -n "$summary" ] || fail "the run did not complete after the rejoin"
+  [ -s "$jd/out/trajectory.csv" ] || { fail "no trajectory.csv"; return; }
+  case "$jc" in
+    *lockstep)
+      if cmp -s "$work/sim/trajectory.csv" "$jd/out/trajectory.csv"; then echo "trajectory.csv byte-identical to dock-sim's"
+      else fail "trajectory.csv differs from dock-sim's"; fi ;;
+    *realtime)
+      tol_ns=500000
+      [ -n "${DOCK_SANITIZED:-}" ] && tol_ns=2000000
+      for f in commands.csv truth_rx.csv; do [ -s "$jd/out/$f" ] || fail "the recorder wrote no $f"; done
+      judged=$(awk -F, -v bound=5 -v dt_ns=1000000 -v tol_ns="$tol_ns" -f "$src/tests/deploy/applied_commands.awk" \
+        "$jd/out/commands.csv" "$jd/out/truth_rx.csv" "$jd/out/trajectory.csv") || fail "a command beyond the bound was applied: $judged"
+      # the outage: the longest run of zero-force rows; after it, rows that apply a command
+      set -- $(awk -F, 'NR > 1 { if ($16 == -1) { z++; if (z > zmax) { zmax = z; after = 0 } } else { z = 0; after++ } }
+        END { print zmax + 0, after + 0 }' "$jd/out/trajectory.csv")
+      echo "rows: $judged; outage $1 rows at zero force, then $2 rows of the new controller's commands"
+      min_out=$((SUPERVISE_STEP_TIMEOUT_S * 1000))
+      max_out=$(((SUPERVISE_STEP_TIMEOUT_S + 4) * 1000)) # + restart, start and authentication (2.6 s measured)
+      [ "$1" -ge "$min_out" ] || fail "the outage was $1 rows at zero force, shorter than the controller's step timeout ($min_out)"
+      [ "$1" -le "$max_out" ] || fail "the outage was $1 rows at zero force, longer than the step timeout + 4 s ($max_out)"
+      [ "$2" -ge 1000 ] || fail "only $2 rows after the outage applied a command: the new controller was not obeyed" ;;
+  esac
+}
+
 # run_case CASE DIR: one run; prints its lines and "run: ok|FAIL ..." last; returns 0 if it met the requirement
 run_case() {
   c=$1 d=$2
@@ -159,7 +216,10 @@ run_case() {
     *) sec="" doc_cfg="$work/cfg/loopback.xml" ;;
   esac
   # shellcheck disable=SC2046
+  sup_roles=""
+  [ $supervise -eq 1 ] && sup_roles="dock-impedance"
   PMD_REAL_BIN=$bin PMD_STATUS_DIR=$d/status DOCK_SEC_DIR=$sec \
+    PMD_SUPERVISE=$sup_roles PMD_SUPERVISE_STEP_TIMEOUT=$SUPERVISE_STEP_TIMEOUT_S \
     timeout -k 5 100 "$bin/dock-launch" --domain "$domain" --no-plot --timeout 80 --startup-timeout 20 \
     --dds-config "$work/cfg/loopback.xml" $(replace_flags) $(flags_of "$c") --out "$d/out" >"$d/launch.txt" 2>"$err" &
   launch_pid=$!
@@ -286,6 +346,7 @@ run_case() {
       echo "silent writer: spoke from step $quiet, refused; no row applies its 50 N"
     fi
   fi
+  [ $supervise -eq 1 ] && judge_rejoin "$c" "$d"
   if has "did not stop within .* of SIGTERM; killing it" "$err"; then fail "dock-launch had to SIGKILL: $(grep 'killing it' "$err" | head -1)"; fi
   if has "no verdict within" "$err" || [ "$rc_launch" -eq 124 ] || [ "$rc_launch" -eq 137 ]; then fail "the run hung until the timeout"; fi
   said=$(grep -E '^dock-launch: .*(stopping|no verdict|killing)' "$err" | head -1 | cut -c1-160)
@@ -304,6 +365,12 @@ run_case() {
   return 1
 }
 
+if [ $supervise -eq 1 ]; then
+  case " $* " in
+    *lockstep*) "$bin/dock-sim" $(flags_of lockstep | sed 's/--time lockstep //') --out "$work/sim" >"$work/sim.txt" 2>&1 ||
+      { echo "FAIL: dock-sim: $(tail -1 "$work/sim.txt")"; exit 1; } ;;
+  esac
+fi
 all_ok=1
 summary_lines=""
 for c in "$@"; do
