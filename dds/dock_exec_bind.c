@@ -118,18 +118,19 @@ void dock_x_gate_on_bound_roles(dock_exec *x)
 }
 
 /* A role-bound sample from a writer of no bound participant while none is bound or the bound one
- * lapsed (a restarted monitor's first status, before its RUNNING was taken here): look at the
- * health held now (read, not taken: the loop takes it as usual) for a RUNNING in that role. A
- * sample is said once, at its first reading: this runs for every such sample during a lapse. */
+ * lapsed (a restarted monitor's first status, before its RUNNING was judged here): look at each
+ * writer's newest health (the ledger, the reader emptied into it first) for a RUNNING in that role.
+ * An entry is said once, at its first judgement: this runs for every such sample during a lapse. */
 static void prove_now(dock_exec *x, Docking_ComponentId role)
 {
-  Docking_ComponentHealth samples[DOCK_HEALTH_READ_MAX];
-  dds_sample_info_t info[DOCK_HEALTH_READ_MAX];
-  int got = x->rd_health > 0 ? dock_node_read_health(x->rd_health, samples, info) : 0;
-  for (int i = 0; i < got; i++) {
-    const Docking_ComponentHealth *h = &samples[i];
-    if (info[i].valid_data && dock_node_mine(&x->n, h->docking_id) && h->component == role && h->state == Docking_RUNNING)
-      (void)dock_x_health_sender_ok(x, h, info[i].publication_handle, info[i].sample_state == DDS_SST_NOT_READ);
+  dock_health_ledger *l = &x->health_ledger;
+  if (x->rd_health <= 0 || dock_node_pull_health(x->rd_health, x->n.opt.docking_id, l) < 0) return;
+  for (size_t i = 0; i < l->n; i++) {
+    const Docking_ComponentHealth *h = &l->e[i].last;
+    if (h->component != role || h->state != Docking_RUNNING) continue;
+    bool say = l->e[i].fresh;
+    dock_health_ledger_judged(l, i);
+    (void)dock_x_health_sender_ok(x, h, l->e[i].writer, say);
   }
 }
 

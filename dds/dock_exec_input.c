@@ -204,27 +204,24 @@ int dock_x_dispatch_input(dock_exec *x, dock_exec_input *e)
   }
 }
 
-/* A peer that reports FAILED ends the run at once (watch_peer_health). */
+/* The health heard since the last round, each writer's newest (dock_health_ledger.h): a peer that
+ * reports FAILED ends the run at once (watch_peer_health); a RUNNING in a role may bind it. */
 int dock_x_take_health(dock_exec *x)
 {
-  void *buf[8];
-  dds_sample_info_t info[8];
-  int rc = DOCK_OK, got;
-  do {
-    buf[0] = NULL;
-    got = dds_take(x->rd_health, buf, info, 8, 8);
-    for (int i = 0; i < got; i++) {
-      const Docking_ComponentHealth *h = buf[i];
-      if (!info[i].valid_data || !dock_node_mine(&x->n, h->docking_id) || h->component == x->c->id) continue;
-      if (dock_check_component_health(h, &x->lim, NULL) != DOCK_OK) continue;
-      if (!dock_x_health_sender_ok(x, h, info[i].publication_handle, true)) continue;
-      if (h->state == Docking_FAILED && x->c->watch_peer_health && rc == DOCK_OK) {
-        dock_node_log(&x->n, "%s reports FAILED: %s", dock_component_name(h->component), h->detail);
-        rc = DOCK_ERR_STATE;
-      }
+  dock_health_ledger *l = &x->health_ledger;
+  if (dock_node_pull_health(x->rd_health, x->n.opt.docking_id, l) < 0) return DOCK_ERR_IO;
+  int rc = DOCK_OK;
+  for (size_t i = 0; i < l->n && l->n_fresh > 0; i++) {
+    if (!l->e[i].fresh) continue;
+    dock_health_ledger_judged(l, i);
+    const Docking_ComponentHealth *h = &l->e[i].last;
+    if (h->component == x->c->id || dock_check_component_health(h, &x->lim, NULL) != DOCK_OK) continue;
+    if (!dock_x_health_sender_ok(x, h, l->e[i].writer, true)) continue;
+    if (h->state == Docking_FAILED && x->c->watch_peer_health && rc == DOCK_OK) {
+      dock_node_log(&x->n, "%s reports FAILED: %s", dock_component_name(h->component), h->detail);
+      rc = DOCK_ERR_STATE;
     }
-    if (got > 0) dds_return_loan(x->rd_health, buf, got);
-  } while (got == 8);
+  }
   return rc;
 }
 

@@ -199,6 +199,7 @@ static int run_exec(dock_exec *x, const dock_node_opts *opt)
     dock_pin_fini(&x->in[i].pin);
     dock_x_pending_free(&x->in[i]);
   }
+  dock_health_ledger_fini(&x->health_ledger);
   /* the step its end reports: the newest pacing sample's, or the own clock's of a node without one (the plant) */
   return dock_node_finish(&x->n, rc, dock_x_pacer_of(x) != NULL ? x->pacer_step : x->clock_step, 0.0, detail);
 }

@@ -121,8 +121,11 @@ int dock_x_setup(dock_exec *x)
   bool bound_inputs = false; /* a DOCK_IN_ONE_WRITER input is bound by the health of its role */
   for (int i = 0; i < x->n_in; i++) bound_inputs |= (x->in[i].decl.flags & DOCK_IN_ONE_WRITER) != 0;
   if (x->c->watch_peer_health || bound_inputs) {
-    x->rd_health = dock_node_reader(&x->n, DOCK_T_COMPONENT_HEALTH);
+    /* KEEP_ALL and emptied into the ledger at every reading: a reader's 8 per component would let
+     * eight samples from anyone naming a component push its real RUNNING out (dock_health_ledger.h) */
+    x->rd_health = dock_node_reader_keep_all(&x->n, DOCK_T_COMPONENT_HEALTH);
     if (x->rd_health < 0) return DOCK_ERR_IO;
+    x->n.health_ledger = &x->health_ledger;
     x->n.health_sender_ok = dock_x_health_sender_ok;
     x->n.health_ctx = x;
   }

@@ -16,6 +16,7 @@
 #include "dock_endpoints.h"
 #include "dock_fault.h"
 #include "dock_health.h"
+#include "dock_health_ledger.h"
 #include "dock_scenario_text.h"
 
 static bool deadline_passed(int64_t t0, double seconds) { return (double)(dock_now_ns() - t0) * 1e-9 > seconds; }
@@ -147,31 +148,68 @@ int dock_node_read_health(dds_entity_t health_reader, Docking_ComponentHealth sa
   return dds_read(health_reader, buf, info, DOCK_HEALTH_READ_MAX, DOCK_HEALTH_READ_MAX);
 }
 
-/* The start's reading of ComponentHealth: read, never taken (the loop or the recorder takes them
- * later), so that a sample judged before its sender's role endpoint had matched is judged again
- * once it has (a console matched by the plant's PlantTruth writer before the recorder was: the
- * recorder's RUNNING was refused once and never sent again). Notes who was heard from, and which
- * peers are RUNNING; a FAILED one ends the wait. */
+int dock_node_pull_health(dds_entity_t health_reader, uint32_t docking_id, dock_health_ledger *ledger)
+{
+  enum { BATCH = 16 };
+  Docking_ComponentHealth samples[BATCH];
+  dds_sample_info_t info[BATCH];
+  void *buf[BATCH];
+  int noted = 0, got;
+  do {
+    /* our own copies, not a loan (see dock_node_read_health) */
+    memset(samples, 0, sizeof samples);
+    for (int i = 0; i < BATCH; i++) buf[i] = &samples[i];
+    if ((got = dds_take(health_reader, buf, info, BATCH, BATCH)) < 0) return got;
+    for (int i = 0; i < got; i++)
+      if (info[i].valid_data && samples[i].docking_id == docking_id &&
+          dock_health_ledger_note(ledger, info[i].publication_handle, &samples[i]) == DOCK_OK)
+        noted++;
+  } while (got == BATCH);
+  return noted;
+}
+
+/* One health sample at the start: who was heard from, and which peers are RUNNING; a FAILED one
+ * ends the wait. @p say: its first judgement (said once; judged again quietly while the matches
+ * grow). */
+static int judge_start_health(dock_node *n, dds_entity_t health_reader, const Docking_ComponentHealth *h,
+                              dds_instance_handle_t writer, bool say, bool judge, bool running[8], dock_heard *heard)
+{
+  if (!dock_node_mine(n, h->docking_id)) return DOCK_OK;
+  dock_heard_note(heard, health_reader, writer);
+  if (!judge || (int)h->component >= 8) return DOCK_OK;
+  if (n->health_sender_ok != NULL && !n->health_sender_ok(n->health_ctx, h, writer, say)) return DOCK_OK;
+  if (h->state == Docking_RUNNING) running[h->component] = true;
+  if (h->state == Docking_FAILED) {
+    dock_node_log(n, "%s failed before the start: %s", dock_component_name(h->component), h->detail);
+    return DOCK_ERR_STATE;
+  }
+  return DOCK_OK;
+}
+
+/* The start's reading of ComponentHealth, so that a sample judged before its sender's role
+ * endpoint had matched is judged again once it has (a console matched by the plant's PlantTruth
+ * writer before the recorder was: the recorder's RUNNING was refused once and never sent again).
+ * With the node's ledger: the reader emptied into it, every entry judged; without: read, never
+ * taken (the loop or the recorder takes them later). */
 static int read_start_health(dock_node *n, dds_entity_t health_reader, bool judge, bool running[8], dock_heard *heard)
 {
+  int rc = DOCK_OK;
+  dock_health_ledger *l = n->health_ledger;
+  if (l != NULL) {
+    if (dock_node_pull_health(health_reader, n->opt.docking_id, l) < 0) return DOCK_ERR_IO;
+    for (size_t i = 0; i < l->n && rc == DOCK_OK; i++) {
+      rc = judge_start_health(n, health_reader, &l->e[i].last, l->e[i].writer, l->e[i].fresh, judge, running, heard);
+      if (judge) dock_health_ledger_judged(l, i);
+    }
+    return rc;
+  }
   Docking_ComponentHealth samples[DOCK_HEALTH_READ_MAX];
   dds_sample_info_t info[DOCK_HEALTH_READ_MAX];
   int got = dock_node_read_health(health_reader, samples, info);
-  int rc = DOCK_OK;
-  for (int i = 0; i < got && rc == DOCK_OK; i++) {
-    const Docking_ComponentHealth *h = &samples[i];
-    if (!info[i].valid_data || !dock_node_mine(n, h->docking_id)) continue;
-    dock_heard_note(heard, health_reader, info[i].publication_handle);
-    if (!judge || (int)h->component >= 8) continue;
-    /* said once per sample (its first reading), judged again quietly while the matches grow */
-    bool say = info[i].sample_state == DDS_SST_NOT_READ;
-    if (n->health_sender_ok != NULL && !n->health_sender_ok(n->health_ctx, h, info[i].publication_handle, say)) continue;
-    if (h->state == Docking_RUNNING) running[h->component] = true;
-    if (h->state == Docking_FAILED) {
-      dock_node_log(n, "%s failed before the start: %s", dock_component_name(h->component), h->detail);
-      rc = DOCK_ERR_STATE;
-    }
-  }
+  for (int i = 0; i < got && rc == DOCK_OK; i++)
+    if (info[i].valid_data)
+      rc = judge_start_health(n, health_reader, &samples[i], info[i].publication_handle,
+                              info[i].sample_state == DDS_SST_NOT_READ, judge, running, heard);
   return rc;
 }
 

@@ -31,11 +31,18 @@ int dock_node_wait_plan(dock_node *n, dds_entity_t reader, uint64_t hash, Dockin
  * @p health_reader (0: none), until every writer matched with a RELIABLE VOLATILE reader of
  * @p ents is heard from on ComponentHealth (dock_heard: it has matched that reader too; the
  * health reader must be created after those readers), and each component in @p peers reports
- * RUNNING there. The health samples are read, not taken.
+ * RUNNING there. The health samples are read, not taken; or, with the node's health_ledger
+ * set, taken into it, and its entries judged (each writer's newest sample: no one can push a
+ * writer's RUNNING out of the reader's history).
  * @return DOCK_OK, or a negative status naming what never appeared.
  */
 /** [-] ComponentHealth samples read at once: 8 kept per component, and a few components more than ours */
 #define DOCK_HEALTH_READ_MAX 64
+struct dock_health_ledger;
+/** Take every sample of @p health_reader (KEEP_ALL) into @p ledger: the valid ones of our docking
+ * (@p docking_id), each the newest of its writer. @return how many were noted, or < 0 on a DDS
+ * error. */
+int dock_node_pull_health(dds_entity_t health_reader, uint32_t docking_id, struct dock_health_ledger *ledger);
 /** Read (never take) up to DOCK_HEALTH_READ_MAX samples of @p health_reader into @p samples, our
  * own copies (not a loan). @return how many, or < 0 on a DDS error. */
 int dock_node_read_health(dds_entity_t health_reader, Docking_ComponentHealth samples[DOCK_HEALTH_READ_MAX],

@@ -96,6 +96,10 @@ typedef struct dock_node {
    *  @p say: log a refusal (false when a sample already judged once is judged again). */
   bool (*health_sender_ok)(void *ctx, const Docking_ComponentHealth *h, dds_instance_handle_t writer, bool say);
   void *health_ctx;
+  /** When set (the executor's, with a KEEP_ALL health reader), the start gate empties its health
+   *  reader into this and judges the newest sample of each writer (dock_health_ledger.h); unset,
+   *  it reads the reader's history */
+  struct dock_health_ledger *health_ledger;
   dock_credentials cred;                     /**< the DDS Security validity ends of this node (0: none) */
   dock_docking_filter filters[DOCK_T_COUNT]; /**< the docking filter of each topic made (topics[id]) */
 } dock_node;

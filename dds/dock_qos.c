@@ -46,7 +46,7 @@ static const dock_topic_info table[DOCK_T_COUNT] = {
     [DOCK_T_COMPONENT_HEALTH] =
         {"ComponentHealth", &Docking_ComponentHealth_desc, "Docking::ComponentHealth", true, true, 8, 0, 2000, "every process",
          "dock-plant, dock-gnc, dock-launch, dock-recorder",
-         "the latest states of each component, also for a late joiner; 8 deep so that a spoofed sample cannot overwrite a real one",
+         "the latest states of each component, also for a late joiner; the executor's reader keeps all and each writer's newest apart (dock_health_ledger.h), so no sample from anyone can push a real state out",
          false},
     [DOCK_T_FAULT_REPORT] = {"FaultReport", &Docking_FaultReport_desc, "Docking::FaultReport", true, true, 1, 0, 0,
                              "dock-latch-monitor, dock-plant", "dock-gnc, dock-recorder",

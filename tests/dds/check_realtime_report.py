@@ -9,7 +9,8 @@ The report line (docs/lockstep.md) must parse, every figure must be a finite num
   - latency p50 <= p99 <= p99.9 <= max, all > 0; p50 below one period (the median command meets
     its deadline);
   - period-start jitter p50 <= p99 <= max, all >= 0, max <= one period (a later start is an overrun);
-  - deadline misses fewer than half of the periods, and within 2 % of the periods (at least 5) of
+  - deadline misses fewer than 10 % of the periods (a nominal run here: 0.9 %; the benchmark's 20 s
+    at normal scheduling 1.4 %), and within 2 % of the periods (at least 5) of
     the misses seen in the rows: a row k >= 1 whose applied command (cmd_step) is not k - 1;
   - the commands line's "oldest applied N periods" equals the rows' largest k - cmd_step and is
     within its stated bound.
@@ -34,7 +35,7 @@ def main():
     err_path, traj_path = sys.argv[1], sys.argv[2]
     dt_us = float(sys.argv[3]) if len(sys.argv) > 3 else 1000.0
     slow = bool(os.environ.get("DOCK_SANITIZED"))
-    p50_bound, miss_share = (5 * dt_us, 0.9) if slow else (dt_us, 0.5)
+    p50_bound, miss_share = (5 * dt_us, 0.9) if slow else (dt_us, 0.1)
     text = open(err_path, errors="replace").read()
     m = RT.search(text)
     if not m:

@@ -56,16 +56,33 @@ rows=$(($(wc -l <"$run/trajectory.csv") - 1))
 gaps=$(awk -F, 'NR > 1 { k = NR - 2; if ($1 < k * 0.001 - 1e-9 || $1 > k * 0.001 + 1e-9) bad++ } END { print bad + 0 }' "$run/trajectory.csv")
 [ "$rows" -gt 3000 ] && [ "$gaps" -eq 0 ] || fail "trajectory.csv: $rows rows, $gaps out of step"
 grep -q '"run_end":[[:space:]]*"complete' "$run/recording.json" || fail "recording.json does not say the run end is complete"
-# the rows: zero force while cut off (F_c column 14 zero over a stretch of 50 rows or more), the
-# controller's commands applied again in the last second (cmd_step, column 16, is k - 1)
+# the rows: the longest zero-force stretch (F_c, column 14), the controller's commands applied
+# again in the last second (cmd_step, column 16, is k - 1)
 judged=$(awk -F, -v last="$((rows - 1000))" 'NR > 1 { k = NR - 2; if ($14 == 0) { z++; if (z > zmax) zmax = z } else z = 0
                            if (k >= last && $16 == k - 1) fresh++ }
                   END { printf "zero_stretch=%d fresh_last_s=%d\n", zmax, fresh }' "$run/trajectory.csv")
 echo "from the recorded rows: $judged"
-zs=${judged#zero_stretch=}; zs=${zs%% *}
 fr=${judged#*fresh_last_s=}
-[ "$zs" -ge 50 ] || fail "no stretch of zero force while the controller was cut off ($judged)"
 [ "$fr" -ge 500 ] || fail "the controller's fresh commands were not applied again after the outage ($judged)"
+# the safe state against the cut itself (outage.txt: the link's down and up, host clock; the rows'
+# source stamps, truth_rx.csv, the same clock): every row the plant wrote from 12 ms after the
+# link went down (5 periods' age bound, as a kill) until it came up applies zero force (cmd_step
+# -1, F_c 0), and the controller is obeyed again within 2 s of the link's return (1 s lease + 1 s
+# SPDP); the rows between cover the cut (at least 95 % of its milliseconds)
+down=$(sed -n 's/^link chaser down at \([0-9.]*\)$/\1/p' "$WORK/hosts/outage.txt")
+up=$(sed -n 's/^link chaser up at \([0-9.]*\)$/\1/p' "$WORK/hosts/outage.txt")
+cut=$(awk -F, -v down="$down" -v up="$up" '
+  FILENAME == ARGV[1] && FNR > 1 { src[$1] = $3 / 1e9; next }
+  FNR > 1 { k = FNR - 2; if (!(k in src)) next; w = src[k]
+    if (w >= down + 0.012 && w <= up) { n++; if ($16 != -1 || $14 != 0) { bad++; if (!first) first = k } }
+    if (w > up && $16 >= 0 && !back) back = w - up }
+  END { printf "rows_cut=%d not_zero=%d first_bad=%d back_after_s=%.3f cut_ms=%.0f\n", n, bad, first, back, (up - down) * 1000 }' \
+  "$run/truth_rx.csv" "$run/trajectory.csv")
+echo "against the link's down and up: $cut"
+set -- $(echo "$cut" | tr '=' ' ' | awk '{ print $2, $4, $8, $10 }')
+[ "$2" -eq 0 ] || fail "a row applied a command while the link was cut ($cut)"
+awk -v n="$1" -v ms="$4" 'BEGIN { exit !(n >= 0.95 * (ms - 12)) }' || fail "the rows do not cover the cut ($cut)"
+awk -v b="$3" 'BEGIN { exit !(b > 0 && b <= 2.0) }' || fail "the controller was not obeyed again within 2 s of the link's return ($cut)"
 middleware_lines_bounded
 echo "ok: the $OUTAGE s outage ridden through: $judged; middleware lines at most 5 a second:" \
      "$(grep -c ": cyclone: " "$WORK/hosts/impedance.log") in the controller's log"

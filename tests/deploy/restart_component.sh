@@ -209,9 +209,15 @@ assert 0 <= safe_ms <= hi, f"zero force {safe_ms:.1f} ms after the last command 
 assert not late, f"a command of the killed controller applied after the safe state: rows {late[:5]}"
 assert not stale, f"a command older than 5 periods applied: rows {stale[:5]}"
 assert all(cmd[k] == -1 for k in range(z, f0)), "a non-zero force between the kill and the new controller"
-assert resume_ms < 10000, "the new controller took more than 10 s to be obeyed"
+# obeyed again 108 ms after the restart measured (docs/fault-tolerance.md): a new process, its
+# discovery and its proof by the start gate; 1 s bound (3 s sanitized), 10x the figure
+resume_max = 3000 if sanitized else 1000
+assert resume_ms < resume_max, f"the new controller was obeyed {resume_ms:.0f} ms after its restart (bound {resume_max} ms)"
 assert len(fresh) >= 0.9 * (len(cmd) - f0), "the new controller's commands are not applied as a rule"
 EOF
+    # GNC aborted on the lost controller before contact: from the recorded rows and bus samples
+    # (thrust away from the Target, closing speed falling), not from its log line
+    /usr/bin/python3 "$SRC/tests/deploy/check_backs_away.py" "$OUT" || die "GNC did not back away after the controller was lost"
     ;;
   gnc)
     h1=$(sed -nE 's/.*scenario ([0-9a-f]{16}) published.*/\1/p' "$WORK/gnc.log")
@@ -221,6 +227,32 @@ EOF
     grep -h "SAFE: ThrustCommand lost\|ThrustCommand from dock-gnc alive again\|published again" "$WORK"/plant.log
     grep -q "ThrustCommand from dock-gnc alive again.*fresh commands" "$WORK/plant.log" || die "the plant did not obey the new GNC"
     grep -q "published again (a restarted dock-gnc)" "$WORK/plant.log" || die "the plant did not see the republished scenario"
+    # zero thrust while it is gone, from the recorded rows: every row the plant wrote after the
+    # killed GNC's last command had aged past the bound (5 periods; 12 ms after the kill) and before
+    # the new GNC was even started applies F_thr = 0; thrust applied before the kill and after the
+    # restart (the premise: a guided approach that thrusts)
+    python3 - "$OUT" "$kill_ms" "$restart_ms" <<'EOF' || die "thrust was applied while dock-gnc was gone"
+import sys
+out, kill_ms, restart_ms = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+rows = open(out + "/trajectory.csv").read().splitlines()
+col = rows[0].split(",").index("F_thr")
+f_thr = [float(r.split(",")[col]) for r in rows[1:]]
+rx, src = {}, {}
+for l in open(out + "/truth_rx.csv").read().splitlines()[1:]:
+    s, r, w = (int(v) for v in l.split(","))
+    rx[s], src[s] = r / 1e6, w / 1e6
+offset = min(rx[s] - src[s] for s in rx)  # source stamps onto the recorder's monotonic clock
+when = {s: src[s] + offset for s in src}
+gone = [k for k in range(len(f_thr)) if k in when and kill_ms + 12 <= when[k] <= restart_ms]
+before = [k for k in range(len(f_thr)) if k in when and when[k] < kill_ms and f_thr[k] != 0]
+after = [k for k in range(len(f_thr)) if k in when and when[k] > restart_ms and f_thr[k] != 0]
+print(f"rows while dock-gnc was gone: {len(gone)}, thrust in {sum(1 for k in gone if f_thr[k] != 0)}; "
+      f"rows thrusting before the kill {len(before)}, after the restart {len(after)}")
+assert len(gone) >= 100, "fewer than 100 rows between the kill and the restart: no outage judged"
+assert before and after, "no thrust before the kill or after the restart: nothing to judge"
+bad = [k for k in gone if f_thr[k] != 0]
+assert not bad, f"thrust applied while dock-gnc was gone: rows {bad[:5]}, F_thr {[f_thr[k] for k in bad[:5]]}"
+EOF
     ;;
 esac
 v=$(sed -n 's/.*"verdict":[[:space:]]*"\([A-Z_]*\)".*/\1/p' "$OUT/summary.json")
