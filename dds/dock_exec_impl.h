@@ -73,10 +73,10 @@ struct dock_exec {
   int n_in;
   dds_entity_t out[DOCK_T_COUNT]; /**< writers, by topic */
   bool out_required[DOCK_T_COUNT];
-  dds_entity_t rd_health;            /**< KEEP_ALL, emptied into health_ledger at every reading */
+  dds_entity_t rd_health;           /**< KEEP_ALL, emptied into health_ledger at every reading */
   dock_health_ledger health_ledger; /**< each writer's newest ComponentHealth: what the start, the binding and the loop judge */
-  dds_entity_t rd_plan;   /**< the ApproachPlan's reader (when needs_plan): GNC's witness */
-  int64_t spoofed_health; /**< [-] ComponentHealth samples whose sender may not speak for their component */
+  dds_entity_t rd_plan;             /**< the ApproachPlan's reader (when needs_plan): GNC's witness */
+  int64_t spoofed_health;           /**< [-] ComponentHealth samples whose sender may not speak for their component */
   Docking_ComponentId start_peers[DOCK_EXEC_MAX_START_PEERS]; /**< peers that must report RUNNING before its start */
   int n_start_peers;
   int64_t wake_ns;                   /**< [ns] monotonic: the component wants its step by then (0: none) */

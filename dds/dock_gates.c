@@ -208,8 +208,8 @@ static int read_start_health(dock_node *n, dds_entity_t health_reader, bool judg
   int got = dock_node_read_health(health_reader, samples, info);
   for (int i = 0; i < got && rc == DOCK_OK; i++)
     if (info[i].valid_data)
-      rc = judge_start_health(n, health_reader, &samples[i], info[i].publication_handle,
-                              info[i].sample_state == DDS_SST_NOT_READ, judge, running, heard);
+      rc = judge_start_health(n, health_reader, &samples[i], info[i].publication_handle, info[i].sample_state == DDS_SST_NOT_READ,
+                              judge, running, heard);
   return rc;
 }
 

@@ -10,7 +10,7 @@ import os
 import re
 import sys
 
-ALLOWED_LINKS = {"dock_exec_core", "dock_idl", "dock_common", "CycloneDDS::ddsc", "Threads::Threads",
+ALLOWED_LINKS = {"dock_exec_core", "dock_health_ledger", "dock_idl", "dock_common", "CycloneDDS::ddsc", "Threads::Threads",
                  "OpenSSL::Crypto", "PkgConfig::SYSTEMD", "PkgConfig::CUNIT", "PUBLIC", "PRIVATE", "INTERFACE"}
 GENERATED = {"docking.h", "dock_fault_topic.h"}  # idlc's output of idl/*.idl
 MAX_LINES = 600
