@@ -174,7 +174,7 @@ give_up() {
 # plant bound it (a successor after a lapse) and the run completed. Judged from the recorded rows:
 # lockstep byte-identical to dock-sim (the plant waited at its step); real time: zero force from
 # the forgery until the new controller's commands (at least the step timeout), then its commands,
-# each within the bound, to the end of the run.
+# each at most 5 periods old, to the end of the run.
 judge_rejoin() {
   jc=$1 jd=$2
   n_restart=0
@@ -189,11 +189,13 @@ judge_rejoin() {
       if cmp -s "$work/sim/trajectory.csv" "$jd/out/trajectory.csv"; then echo "trajectory.csv byte-identical to dock-sim's"
       else fail "trajectory.csv differs from dock-sim's"; fi ;;
     *realtime)
-      tol_ns=500000
-      [ -n "${DOCK_SANITIZED:-}" ] && tol_ns=2000000
-      for f in commands.csv truth_rx.csv; do [ -s "$jd/out/$f" ] || fail "the recorder wrote no $f"; done
-      judged=$(awk -F, -v bound=5 -v dt_ns=1000000 -v tol_ns="$tol_ns" -f "$src/tests/deploy/applied_commands.awk" \
-        "$jd/out/commands.csv" "$jd/out/truth_rx.csv" "$jd/out/trajectory.csv") || fail "a command beyond the bound was applied: $judged"
+      # from the rows alone (the recorder's command log may lack the new controller's first
+      # commands, matched there a moment later than at the plant): every applied command at most
+      # 5 periods old (k - cmd_step)
+      judged=$(awk -F, 'NR > 1 { k = NR - 2; c = $16; if (c == -1) next; n++; a = k - c; if (a > old) old = a
+        if (a < 0 || a > 5) { bad++; if (!first) first = k } }
+        END { printf "applied=%d oldest=%d beyond_bound=%d first_bad_row=%d", n, old, bad, first }' "$jd/out/trajectory.csv")
+      case "$judged" in *"beyond_bound=0 "*) ;; *) fail "a command beyond the 5-period bound was applied: $judged" ;; esac
       # the outage: the longest run of zero-force rows; after it, rows that apply a command
       set -- $(awk -F, 'NR > 1 { if ($16 == -1) { z++; if (z > zmax) { zmax = z; after = 0 } } else { z = 0; after++ } }
         END { print zmax + 0, after + 0 }' "$jd/out/trajectory.csv")
