@@ -401,6 +401,13 @@ static int pass_on(launch *L, const dock_opt_result *res, int node_table, int sc
 }
 
 /* --dds-config (or the default one), --security-dir, and what cannot be --composed. */
+/* Whether the user's environment names a Cyclone config (CYCLONEDDS_URI set, not empty). */
+static bool user_config(void)
+{
+  const char *env = getenv("CYCLONEDDS_URI");
+  return env != NULL && env[0] != '\0';
+}
+
 static int settle_config(launch *L)
 {
   if (L->node.security_dir != NULL && realpath(L->node.security_dir, L->security_dir) == NULL) {
@@ -412,7 +419,9 @@ static int settle_config(launch *L)
       fprintf(stderr, NAME ": --dds-config %s: cannot read it\n", L->node.dds_config);
       return DOCK_EXIT_BAD_INPUT;
     }
-  } else if (L->security_dir[0] == '\0' && default_config(L) != 0) {
+  } else if (L->security_dir[0] == '\0' && !user_config() && default_config(L) != 0) {
+    /* the loopback file only when nothing names a config: a user's CYCLONEDDS_URI is used alone
+     * (added to it, a config naming an interface gave "the same interface may not be selected twice") */
     return DOCK_EXIT_BAD_INPUT;
   }
   for (int k = 0; L->composed && k < C_COUNT; k++)
@@ -546,7 +555,7 @@ static pid_t start_console(const launch *L)
   const char *cargs[MAX_ARGS];
   int nc = 0;
   for (int i = 0; i < L->n_args; i++) cargs[nc++] = L->args[i];
-  if (L->composed) {
+  if (L->composed && L->config[0] != '\0') {
     cargs[nc++] = "--dds-config";
     cargs[nc++] = L->config;
   }
@@ -558,17 +567,20 @@ static pid_t start_console(const launch *L)
 /* The five components, as threads of this process or as processes. @return the exit status. */
 static int run_stack(launch *L)
 {
+  const char *with = L->config[0] != '\0' ? L->config : user_config() ? getenv("CYCLONEDDS_URI") : ""; /* the user's alone */
   if (L->composed) {
-    char *uri = dock_node_config_uri(L->config); /* added to CYCLONEDDS_URI, as each node does */
-    if (uri == NULL || setenv("CYCLONEDDS_URI", uri, 1) != 0) {
+    char *uri = L->config[0] != '\0' ? dock_node_config_uri(L->config) : NULL; /* added to CYCLONEDDS_URI, as each node does */
+    if (L->config[0] != '\0' && (uri == NULL || setenv("CYCLONEDDS_URI", uri, 1) != 0)) {
       fprintf(stderr, NAME ": cannot set CYCLONEDDS_URI\n");
+      free(uri);
       return DOCK_EXIT_FAILURE;
     }
     free(uri);
-    fprintf(stderr, NAME ": starting the components as threads of this process with %s\n", L->config);
+    fprintf(stderr, NAME ": starting the components as threads of this process with %s\n", with);
     return dock_compose_run(L->args, L->n_args, L->out_dir, L->delay_recorder, L->timeout);
   }
-  fprintf(stderr, NAME ": starting the processes with %s%s%s\n", L->config, L->config[0] && L->security_dir[0] ? " and " : "",
+  fprintf(stderr, NAME ": starting the processes with %s%s%s\n", L->security_dir[0] && !L->config[0] ? "" : with,
+          L->config[0] && L->security_dir[0] ? " and " : "",
           L->security_dir[0] ? "each role's config in --security-dir" : "");
   int status = supervise(L);
   stop_all(L, 5.0);

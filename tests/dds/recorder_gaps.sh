@@ -57,8 +57,11 @@ if [ "$mode" = gap ]; then
   until grep -q "read-only" "$work/echo.err" 2>/dev/null; do
     i=$((i + 1)); [ $i -lt 200 ] || fail "dock-echo did not start"; sleep 0.05
   done
+  # the fragment, then the loopback file (a user's CYCLONEDDS_URI alone is used alone by dock-launch)
+  loopback="$bin/../share/cyclonedds-loopback.xml"
+  [ -r "$loopback" ] || fail "no $loopback"
   CYCLONEDDS_URI="<Internal><Watermarks><WhcHighInit>4MB</WhcHighInit><WhcHigh>4MB</WhcHigh></Watermarks></Internal>" \
-    "$bin/dock-launch" --domain "$domain" --no-plot --out "$out" >"$work/stdout" 2>"$work/err" &
+    "$bin/dock-launch" --domain "$domain" --no-plot --dds-config "$loopback" --out "$out" >"$work/stdout" 2>"$work/err" &
 else
   "$bin/dock-launch" --domain "$domain" --no-plot --out "$out" >"$work/stdout" 2>"$work/err" &
 fi
