@@ -167,7 +167,8 @@ static void on_requested_deadline_missed(dds_entity_t rd, const dds_requested_de
   (void)rd;
   qos_event_ctx *c = arg;
   const dock_topic_info *t = dock_topic_info_of(c->id);
-  if (log_this_count(c, st.total_count))
+  /* in lockstep a deadline means nothing (the plant waits for every answer): not said */
+  if (c->n->opt.time_mode == DOCK_TIME_REALTIME && log_this_count(c, st.total_count))
     dock_node_log_at(c->n, DOCK_LOG_NOTICE, "deadline missed: no %s sample from %s within %d ms (%u miss%s so far)", t->name,
                      t->writers, c->n->opt.deadline_ms, (unsigned)st.total_count, st.total_count == 1 ? "" : "es");
 }

@@ -218,7 +218,7 @@ int dock_x_take_health(dock_exec *x)
     if (h->component == x->c->id || dock_check_component_health(h, &x->lim, NULL) != DOCK_OK) continue;
     if (!dock_x_health_sender_ok(x, h, l->e[i].writer, true)) continue;
     if (h->state == Docking_FAILED && x->c->watch_peer_health && rc == DOCK_OK) {
-      dock_node_log(&x->n, "%s reports FAILED: %s", dock_component_name(h->component), h->detail);
+      dock_node_log_at(&x->n, DOCK_LOG_ERR, "%s reports FAILED: %s", dock_component_name(h->component), h->detail);
       rc = DOCK_ERR_STATE;
     }
   }

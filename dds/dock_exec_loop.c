@@ -78,10 +78,11 @@ static int check_pacer(dock_exec *x)
     v = dock_pacer_judge(&x->pacer, gone, x->now_ns, up_s, step_s, PACER_REJOIN_NS); /* and not silent */
   }
   if (v == DOCK_PACER_VANISHED) {
-    dock_node_log(&x->n, "%s vanished after step %lld; waiting up to %.0f s for it to come back", t->writers,
-                  (long long)x->pacer_step, PACER_REJOIN_NS * 1e-9);
+    dock_node_log_at(&x->n, DOCK_LOG_WARNING, "%s vanished after step %lld; waiting up to %.0f s for it to come back", t->writers,
+                     (long long)x->pacer_step, PACER_REJOIN_NS * 1e-9);
   } else if (v == DOCK_PACER_LEFT) {
-    dock_node_log(&x->n, "%s left before the end of the run (after step %lld)", t->writers, (long long)x->pacer_step);
+    dock_node_log_at(&x->n, DOCK_LOG_ERR, "%s left before the end of the run (after step %lld)", t->writers,
+                     (long long)x->pacer_step);
     x->end = DOCK_END_PACER_GONE;
     return DOCK_ERR_STATE;
   } else if (v == DOCK_PACER_SILENT) {
@@ -89,9 +90,10 @@ static int check_pacer(dock_exec *x)
     bool matched = dock_node_describe_matches(p->rd, who, sizeof who) > 0;
     /* a writer still matched but silent to us may have dropped this participant: a forged
      * participant message deletes proxies on Cyclone 0.10.2 (docs/security.md) */
-    dock_node_log(&x->n, "no %s sample for %g s: %s %s", t->name, x->pacer.started ? step_s : up_s, t->writers,
-                  matched && x->pacer.started ? "is still matched but sends nothing to us (it may have dropped this participant)"
-                                              : "stopped publishing");
+    dock_node_log_at(&x->n, DOCK_LOG_ERR, "no %s sample for %g s: %s %s", t->name, x->pacer.started ? step_s : up_s, t->writers,
+                     matched && x->pacer.started
+                         ? "is still matched but sends nothing to us (it may have dropped this participant)"
+                         : "stopped publishing");
     x->end = DOCK_END_PACER_SILENT;
     return DOCK_ERR_STATE;
   }

@@ -48,8 +48,8 @@ int dock_node_wait_plan(dock_node *n, dds_entity_t reader, uint64_t hash, Dockin
     }
     if (dock_node_stopping(n)) return DOCK_ERR_STATE;
     if ((double)(dock_now_ns() - t0) * 1e-9 > n->opt.startup_timeout) {
-      dock_node_log(n, "no ApproachPlan for scenario %016llx within %g s (dock-gnc)", (unsigned long long)hash,
-                    n->opt.startup_timeout);
+      dock_node_log_at(n, DOCK_LOG_ERR, "no ApproachPlan for scenario %016llx within %g s (dock-gnc)", (unsigned long long)hash,
+                       n->opt.startup_timeout);
       return DOCK_ERR_STATE;
     }
     start_wait_pause(n, 10);
@@ -104,13 +104,13 @@ int dock_node_wait_scenario(dock_node *n, dds_entity_t reader, const dock_params
     if (deadline_passed(t0, n->opt.startup_timeout)) {
       dds_requested_incompatible_qos_status_t iq;
       if (dds_get_requested_incompatible_qos_status(reader, &iq) == DDS_RETCODE_OK && iq.total_count > 0)
-        dock_node_log(n,
-                      "no ScenarioParams within %g s on domain %d: a writer appeared but its %s QoS does not match "
-                      "(see the QoS mismatch above)",
-                      n->opt.startup_timeout, n->opt.domain, dock_qos_policy_name(iq.last_policy_id));
+        dock_node_log_at(n, DOCK_LOG_ERR,
+                         "no ScenarioParams within %g s on domain %d: a writer appeared but its %s QoS does not match "
+                         "(see the QoS mismatch above)",
+                         n->opt.startup_timeout, n->opt.domain, dock_qos_policy_name(iq.last_policy_id));
       else
-        dock_node_log(n, "no ScenarioParams within %g s: dock-gnc never appeared on domain %d", n->opt.startup_timeout,
-                      n->opt.domain);
+        dock_node_log_at(n, DOCK_LOG_ERR, "no ScenarioParams within %g s: dock-gnc never appeared on domain %d",
+                         n->opt.startup_timeout, n->opt.domain);
       return DOCK_ERR_STATE;
     }
     /* Not the waitset: other readers' untaken samples would make it spin. */
@@ -180,7 +180,7 @@ static int judge_start_health(dock_node *n, dds_entity_t health_reader, const Do
   if (n->health_sender_ok != NULL && !n->health_sender_ok(n->health_ctx, h, writer, say)) return DOCK_OK;
   if (h->state == Docking_RUNNING) running[h->component] = true;
   if (h->state == Docking_FAILED) {
-    dock_node_log(n, "%s failed before the start: %s", dock_component_name(h->component), h->detail);
+    dock_node_log_at(n, DOCK_LOG_ERR, "%s failed before the start: %s", dock_component_name(h->component), h->detail);
     return DOCK_ERR_STATE;
   }
   return DOCK_OK;
@@ -291,14 +291,15 @@ int dock_node_wait_matched(dock_node *n, const dds_entity_t *ents, int n_ents, d
     }
     if (deadline_passed(t0, n->opt.startup_timeout)) {
       if (missing >= 0)
-        dock_node_log(n, "no %s of %s appeared within %g s on domain %d", missing_is_reader ? "writer" : "reader",
-                      dock_node_topic_name(ents[missing], tn, sizeof tn), n->opt.startup_timeout, n->opt.domain);
+        dock_node_log_at(n, DOCK_LOG_ERR, "no %s of %s appeared within %g s on domain %d",
+                         missing_is_reader ? "writer" : "reader", dock_node_topic_name(ents[missing], tn, sizeof tn),
+                         n->opt.startup_timeout, n->opt.domain);
       else if (missing_peer >= 0)
-        dock_node_log(n, "%s never became ready within %g s on domain %d", dock_component_name(peers[missing_peer]),
-                      n->opt.startup_timeout, n->opt.domain);
+        dock_node_log_at(n, DOCK_LOG_ERR, "%s never became ready within %g s on domain %d",
+                         dock_component_name(peers[missing_peer]), n->opt.startup_timeout, n->opt.domain);
       else
-        dock_node_log(n, "the writers of our readers were not heard from within %g s on domain %d", n->opt.startup_timeout,
-                      n->opt.domain);
+        dock_node_log_at(n, DOCK_LOG_ERR, "the writers of our readers were not heard from within %g s on domain %d",
+                         n->opt.startup_timeout, n->opt.domain);
       return DOCK_ERR_STATE;
     }
     start_wait_pause(n, 20);

@@ -60,10 +60,12 @@ void dock_node_health(dock_node *n, Docking_HealthState state, int64_t step, dou
   h.detail[len] = '\0';
   if (n->health_writer > 0) (void)dds_write(n->health_writer, &h);
   if (!n->state_published || state != n->state) {
+    /* a failure at error priority (journalctl -p warning shows it); every other state is progress */
+    dock_log_level level = state == Docking_FAILED ? DOCK_LOG_ERR : DOCK_LOG_INFO;
     if (detail && detail[0])
-      dock_node_log(n, "%s (step %lld): %s", state_name(state), (long long)step, detail);
+      dock_node_log_at(n, level, "%s (step %lld): %s", state_name(state), (long long)step, detail);
     else
-      dock_node_log(n, "%s (step %lld)", state_name(state), (long long)step);
+      dock_node_log_at(n, level, "%s (step %lld)", state_name(state), (long long)step);
   }
   n->state = state;
   n->state_published = true;

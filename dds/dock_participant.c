@@ -86,7 +86,7 @@ static int add_config_file(dock_node *n, const char *flag, const char *file)
 {
   char abs[PATH_MAX];
   if (realpath(file, abs) == NULL || access(abs, R_OK) != 0) {
-    dock_node_log(n, "%s: %s: cannot read it (%s)", flag, file, strerror(errno));
+    dock_node_log_at(n, DOCK_LOG_ERR, "%s: %s: cannot read it (%s)", flag, file, strerror(errno));
     return DOCK_ERR_IO;
   }
   char *uri = dock_node_config_uri(abs);
@@ -179,10 +179,10 @@ void dock_node_name_expiry(const dock_node *n)
   if (end == 0 || difftime(time(NULL), end) < 0) return;
   char at[40];
   utc_text(end, at, sizeof at);
-  dock_node_log(n,
-                "DDS Security: this node's %s expired at %s, %.0f s ago: its participant was deleted then, "
-                "which is why its peers fell silent",
-                end == n->cred.grant_not_after ? "permissions grant" : "identity certificate", at, difftime(time(NULL), end));
+  dock_node_log_at(n, DOCK_LOG_ERR,
+                   "DDS Security: this node's %s expired at %s, %.0f s ago: its participant was deleted then, "
+                   "which is why its peers fell silent",
+                   end == n->cred.grant_not_after ? "permissions grant" : "identity certificate", at, difftime(time(NULL), end));
 }
 
 /* The component's name travels with every endpoint (user data, outside matching), so that peers
@@ -220,22 +220,22 @@ int dock_node_open(dock_node *n, const char *name, Docking_ComponentId component
    * file nor the clock */
   char why[1600];
   if (n->cred.secure && dock_credentials_started(&n->cred, time(NULL), why, sizeof why) != 0) {
-    dock_node_log(n, "%s", why);
+    dock_node_log_at(n, DOCK_LOG_ERR, "%s", why);
     return DOCK_ERR_BAD_PARAM;
   }
   dds_qos_t *pq = dock_node_participant_qos(name, n->cred.secure);
   n->participant = dds_create_participant((dds_domainid_t)opt->domain, pq, NULL);
   dds_delete_qos(pq);
   if (n->participant < 0) {
-    dock_node_log(n, "cannot create the DDS participant on domain %d with %s: %s", opt->domain, desc,
-                  dds_strretcode(n->participant));
+    dock_node_log_at(n, DOCK_LOG_ERR, "cannot create the DDS participant on domain %d with %s: %s", opt->domain, desc,
+                     dds_strretcode(n->participant));
     return DOCK_ERR_IO;
   }
   n->waitset = dds_create_waitset(n->participant);
   n->stop_gc = dds_create_guardcondition(n->participant);
   if (n->waitset > 0 && n->stop_gc > 0) (void)dds_waitset_attach(n->waitset, n->stop_gc, n->stop_gc);
   if (n->waitset < 0 || n->stop_gc < 0) {
-    dock_node_log(n, "cannot create the waitset: %s", dds_strretcode(n->waitset < 0 ? n->waitset : n->stop_gc));
+    dock_node_log_at(n, DOCK_LOG_ERR, "cannot create the waitset: %s", dds_strretcode(n->waitset < 0 ? n->waitset : n->stop_gc));
     dds_delete(n->participant);
     n->participant = 0;
     return DOCK_ERR_IO;

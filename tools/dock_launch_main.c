@@ -580,8 +580,7 @@ static int run_stack(launch *L)
     return dock_compose_run(L->args, L->n_args, L->out_dir, L->delay_recorder, L->timeout);
   }
   fprintf(stderr, NAME ": starting the processes with %s%s%s\n", L->security_dir[0] && !L->config[0] ? "" : with,
-          L->config[0] && L->security_dir[0] ? " and " : "",
-          L->security_dir[0] ? "each role's config in --security-dir" : "");
+          L->config[0] && L->security_dir[0] ? " and " : "", L->security_dir[0] ? "each role's config in --security-dir" : "");
   int status = supervise(L);
   stop_all(L, 5.0);
   return status;
