@@ -152,6 +152,8 @@ static void on_offered_incompatible(dds_entity_t wr, const dds_offered_incompati
 }
 
 /* The first miss, then the 10th, 100th, ...: a stalled loop is reported, a long stall does not flood. */
+#define LOCKSTEP_DEADLINE_SAID 10u /* [-] misses before lockstep says one */
+
 static bool log_this_count(qos_event_ctx *c, uint32_t total)
 {
   if (total == 0) return false;
@@ -167,8 +169,11 @@ static void on_requested_deadline_missed(dds_entity_t rd, const dds_requested_de
   (void)rd;
   qos_event_ctx *c = arg;
   const dock_topic_info *t = dock_topic_info_of(c->id);
-  /* in lockstep a deadline means nothing (the plant waits for every answer): not said */
-  if (c->n->opt.time_mode == DOCK_TIME_REALTIME && log_this_count(c, st.total_count))
+  /* in lockstep a missed deadline is no fault (the plant waits for every answer): said from the
+   * tenth miss on (a stall of 10 deadlines, a stopped process, or misses that keep coming), never
+   * for a single late sample */
+  if (c->n->opt.time_mode == DOCK_TIME_LOCKSTEP && st.total_count < LOCKSTEP_DEADLINE_SAID) return;
+  if (log_this_count(c, st.total_count))
     dock_node_log_at(c->n, DOCK_LOG_NOTICE, "deadline missed: no %s sample from %s within %d ms (%u miss%s so far)", t->name,
                      t->writers, c->n->opt.deadline_ms, (unsigned)st.total_count, st.total_count == 1 ? "" : "es");
 }
