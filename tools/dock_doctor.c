@@ -16,6 +16,7 @@
 
 #include "dock_doctor.h"
 #include "dock_exit.h"
+#include "dock_fault.h"
 #include "dock_node.h"
 #include "dock_node_flags.h"
 #include "dock_opt.h"
@@ -58,7 +59,9 @@ typedef struct doctor {
   topic_types tt[MAX_EP];
   int n_tt;
   int problems;
-  int guided;       /* -1 unknown, else the scenario's approach is guided */
+  int guided;                                          /* -1 unknown, else the scenario's approach is guided */
+  Docking_FaultReport faults[Docking_INPUT_FLOOD + 1]; /* the docking's newest FaultReport of each kind */
+  bool fault_seen[Docking_INPUT_FLOOD + 1];
   const char *only; /* --only COMPONENT: expect only that component's endpoints */
   const char *as;   /* --as NAME: the participant named NAME takes --only's role (a candidate) */
 } doctor;
@@ -379,6 +382,46 @@ static void learn_approach(doctor *d, dds_entity_t rd)
   if (n > 0) dds_return_loan(rd, buf, n);
 }
 
+/* The docking's FaultReports (TRANSIENT_LOCAL, the newest of each kind: a doctor that joins late
+ * gets them), into our own copies. */
+static void learn_faults(doctor *d, dds_entity_t rd, uint32_t docking_id)
+{
+  enum { MAX = 16 };
+  Docking_FaultReport f[MAX];
+  dds_sample_info_t info[MAX];
+  void *buf[MAX];
+  memset(f, 0, sizeof f);
+  for (int i = 0; i < MAX; i++) buf[i] = &f[i];
+  int n = dds_read(rd, buf, info, MAX, MAX);
+  for (int i = 0; i < n; i++) {
+    int k = (int)f[i].kind;
+    if (!info[i].valid_data || f[i].docking_id != docking_id || k < 0 || k > Docking_INPUT_FLOOD) continue;
+    if (d->fault_seen[k] && d->faults[k].step > f[i].step) continue; /* two reporters: the newer */
+    d->faults[k] = f[i];
+    d->fault_seen[k] = true;
+  }
+}
+
+/* The active faults, each a problem. */
+static void report_faults(doctor *d)
+{
+  int active = 0;
+  for (int k = 0; k <= Docking_INPUT_FLOOD; k++) active += d->fault_seen[k] && d->faults[k].active;
+  printf("\nfaults (%d active):\n", active);
+  for (int k = 0; k <= Docking_INPUT_FLOOD; k++) {
+    const Docking_FaultReport *f = &d->faults[k];
+    if (!d->fault_seen[k]) continue;
+    printf("  %s %s: %s, reported by %s at step %lld (t = %.3f s%s): %s\n", dock_fault_kind_name(f->kind),
+           f->active ? "ACTIVE" : "cleared", dock_component_name((Docking_ComponentId)f->component),
+           dock_component_name((Docking_ComponentId)f->reporter), (long long)f->step, f->t,
+           f->contact_begun ? ", contact had begun" : "", f->detail);
+    if (f->active) {
+      printf("PROBLEM: %s is active: %s\n", dock_fault_kind_name(f->kind), f->detail);
+      d->problems++;
+    }
+  }
+}
+
 /* What the flags give besides the node's. */
 typedef struct doctor_flags {
   double listen; /* [s] --listen S */
@@ -415,10 +458,11 @@ static const dock_opt_program doctor_prog = {
     .name = NAME,
     .synopsis = "[flags]",
     .intro = "Joins the domain, listens to discovery and explains who talks to whom and, when two endpoints\n"
-             "do not match, why. Exits 1 when a documented endpoint (dds/dock_qos.c) is missing, differs from\n"
-             "the table or matches nobody.\n",
-    .epilog = "Exit status: 0 every documented endpoint is present, as documented and matched; 1 one is missing,\n"
-              "differs from the table or matches nobody; 2 bad flags.\n"};
+             "do not match, why, and lists the docking's faults (FaultReport). Exits 1 when a documented endpoint\n"
+             "(dds/dock_qos.c) is missing, differs from the table or matches nobody, or a fault is active.\n",
+    .epilog = "Exit status: 0 every documented endpoint is present, as documented and matched, and no fault of\n"
+              "the docking (--docking-id) is active; 1 one is missing, differs from the table or matches nobody, or a\n"
+              "FaultReport is active; 2 bad flags.\n"};
 
 /* The participant, after the configuration rule of every node; a secure one only when its
  * credentials have started. @return DOCK_OK or the exit status. */
@@ -453,9 +497,16 @@ static void listen_and_collect(doctor *d, uint32_t docking_id, double listen)
   dds_qos_t *q = dock_qos_create(DOCK_T_SCENARIO_PARAMS, docking_id);
   dds_entity_t rd_scn = dds_create_reader(d->pp, tp, q, NULL);
   dds_delete_qos(q);
+  const dock_topic_info *fr = dock_topic_info_of(DOCK_T_FAULT_REPORT);
+  dds_entity_t tf = dds_create_topic(d->pp, fr->desc, fr->name, NULL, NULL);
+  q = dock_qos_create(DOCK_T_FAULT_REPORT, docking_id);
+  dds_entity_t rd_fault = dds_create_reader(d->pp, tf, q, NULL);
+  dds_delete_qos(q);
   dds_sleepfor((dds_duration_t)(listen * 1e9));
   learn_approach(d, rd_scn);
+  learn_faults(d, rd_fault, docking_id);
   dds_delete(rd_scn);
+  dds_delete(rd_fault);
   collect_participants(d);
   collect_endpoints(d, DDS_BUILTIN_TOPIC_DCPSPUBLICATION, true);
   collect_endpoints(d, DDS_BUILTIN_TOPIC_DCPSSUBSCRIPTION, false);
@@ -499,6 +550,7 @@ int main(int argc, char **argv)
          : d.guided   ? "guided"
                       : "coast");
   for (int i = 0; i < nt; i++) report_topic(&d, names[i]);
+  report_faults(&d);
   if (d.n_p == 0)
     printf("\nPROBLEM: no participant at all on domain %d: the stack is not running, runs on another domain or "
            "network configuration, or uses DDS Security while this doctor does not (a secure and a plain participant "

@@ -23,6 +23,9 @@ add_test(NAME conformance_doc_matches_code
          COMMAND sh ${HERE}/check_conformance_doc.sh ${CONF_BIN}/dock-doctor ${CMAKE_SOURCE_DIR}/docs/conformance.md)
 set_tests_properties(conformance_doc_matches_code PROPERTIES TIMEOUT 10 LABELS conformance)
 conf_add_test(conformance_discovery_matches_table_and_idl 80 60 sh ${HERE}/healthy_doctor.sh ${CONF_BIN} ${CONF_WORK}/healthy 80)
+# dock-doctor lists the docking's active faults (issue 24, item 5; domain 188, real time: alone)
+conf_add_test(conformance_doctor_lists_active_faults_realtime 188 60 sh ${HERE}/doctor_faults.sh ${CONF_BIN} ${CONF_WORK}/doctor_faults 188)
+set_tests_properties(conformance_doctor_lists_active_faults_realtime PROPERTIES RUN_SERIAL TRUE)
 conf_add_test(conformance_incompatible_qos_reported_and_explained 81 30
               sh ${HERE}/incompatible_qos.sh ${CONF_BIN} ${CONF_TBIN} ${CONF_WORK}/incompatible 81)
 conf_add_test(conformance_deadline_miss_reported 82 60 sh ${HERE}/deadline_miss.sh ${CONF_BIN} ${CONF_WORK}/deadline 82)
