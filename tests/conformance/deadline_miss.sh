@@ -1,6 +1,6 @@
 #!/bin/sh
 # DEADLINE is a diagnostic that works: the plant is stopped (SIGSTOP) for 0.4 s in the middle of
-# case A; dock-impedance and dock-latch-monitor report that their sensor topic missed its 50 ms
+# case A; dock-impedance and dock-latch-monitor report that their sensor topic missed its 10 ms
 # deadline, and after SIGCONT the run ends with dock-sim's verdict and trajectory.
 # Usage: deadline_miss.sh BIN WORK DOMAIN
 set -u
