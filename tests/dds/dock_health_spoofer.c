@@ -4,10 +4,10 @@
  * item 4). The plant must ignore it and say so; the run goes on.
  * Usage: dock-health-spoofer [common flags]; exits 0 once it has sent 3 claims, 1 if the plant
  * never ran within the start-up timeout.
- * DOCK_SPOOF_BEFORE_START=1: instead, from its start until the plant runs, 16 claims
- * "dock-impedance WAITING" every millisecond, so that a reader keeping 8 samples per component
- * has lost the real dock-impedance's RUNNING (said once, at its start) before any reading of it,
- * 20 ms apart, can see it; exits 0 once the plant ran, 1 if it never did (the start denied).
+ * DOCK_SPOOF_BEFORE_START=1: instead, from its start until the plant runs, claims
+ * "dock-impedance WAITING" (flood_until_the_plant_runs), so that a reader keeping 8 samples per
+ * component has lost the real dock-impedance's RUNNING (said once, at its start) before any
+ * reading of it can see it; exits 0 once the plant ran, 1 if it never did (the start denied).
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -20,7 +20,29 @@
 #define NAME "dock-health-spoofer"
 
 
-/* The claims before the start, until the plant runs (true) or the start-up timeout (false). */
+/* Take what @p rd holds: the plant's RUNNING (@p plant), the real dock-impedance's RUNNING
+ * (@p impedance: our own claims say WAITING). */
+static void scan_health(dds_entity_t rd, uint32_t docking_id, bool *plant, bool *impedance)
+{
+  void *buf[16] = {NULL};
+  dds_sample_info_t info[16];
+  int got;
+  do {
+    got = dds_take(rd, buf, info, 16, 16);
+    for (int i = 0; i < got; i++) {
+      const Docking_ComponentHealth *h = buf[i];
+      if (!info[i].valid_data || h->docking_id != docking_id || h->state != Docking_RUNNING) continue;
+      *plant |= h->component == Docking_PLANT;
+      *impedance |= h->component == Docking_IMPEDANCE;
+    }
+    if (got > 0) dds_return_loan(rd, buf, got);
+  } while (got == 16);
+}
+
+/* The claims before the start, until the plant runs (true) or the start-up timeout (false): 16
+ * every millisecond, and 64 at once right after the real dock-impedance's RUNNING has come here
+ * (so they reach the plant tens of microseconds after it: its start gate, reading every 20 ms,
+ * cannot read in between, so a reader keeping 8 has lost the RUNNING for certain). */
 static bool flood_until_the_plant_runs(dock_node *n, dds_entity_t rd, const dock_node_opts *opt)
 {
   Docking_ComponentHealth h;
@@ -29,19 +51,20 @@ static bool flood_until_the_plant_runs(dock_node *n, dds_entity_t rd, const dock
   h.component = Docking_IMPEDANCE;
   h.state = Docking_WAITING;
   snprintf(h.detail, sizeof h.detail, "spoofed, before the start");
-  int64_t t0 = dock_now_ns(), sent = 0;
-  bool running = false;
+  int64_t t0 = dock_now_ns(), sent = 0, after_running = -1;
+  bool running = false, real = false;
   while (!running && !dock_node_stop_signal() && (double)(dock_now_ns() - t0) * 1e-9 < opt->startup_timeout) {
-    for (int k = 0; k < 16; k++, sent++) {
+    scan_health(rd, opt->docking_id, &running, &real);
+    int burst = real && after_running < 0 ? 64 : 16;
+    if (real && after_running < 0) after_running = sent;
+    for (int k = 0; k < burst; k++, sent++) {
       h.step = sent;
       (void)dds_write(n->health_writer, &h);
     }
-    /* its own claims come back to this reader too: emptied, so that the plant's sample is seen */
-    for (int k = 0; k < 16 && !running; k++) running = test_plant_running(rd, opt->docking_id);
     dds_sleepfor(DDS_MSECS(1));
   }
-  dock_node_log(n, "%lld claims naming dock-impedance sent before the plant %s", (long long)sent,
-                running ? "ran" : "ran (it never did)");
+  dock_node_log(n, "%lld claims naming dock-impedance sent before the plant %s; 64 right after the real RUNNING: %s",
+                (long long)sent, running ? "ran" : "ran (it never did)", after_running >= 0 ? "yes" : "no (never seen)");
   return running;
 }
 

@@ -18,8 +18,10 @@ sleep 1
 rc=$?
 wait "$spoof"; src=$?
 sent=$(sed -n 's/^dock-health-spoofer: \([0-9]*\) claims naming dock-impedance sent before the plant .*/\1/p' "$work/spoof.err")
-# its premise: it flooded from before the plant's start until the plant ran, more than 8 per 20 ms
+# its premise: it flooded from before the plant's start until the plant ran, more than 8 per 20 ms,
+# and sent 64 right after the real RUNNING (seen by its own reader)
 [ -n "$sent" ] && [ "$sent" -gt 1000 ] || fail "the spoofer sent ${sent:-no} claims: no flood to survive"
+grep -q "64 right after the real RUNNING: yes" "$work/spoof.err" || fail "the spoofer never saw the real RUNNING (its premise)"
 [ $rc -eq 0 ] || fail "dock-launch exited $rc: the claims denied the start ($sent claims)"
 [ $src -eq 0 ] || fail "the spoofer never saw the plant run"
 grep -q "dock-plant: ignored ComponentHealth naming dock-impedance (a state) from dock-health-spoofer" "$work/dds.err" ||
