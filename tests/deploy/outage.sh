@@ -82,7 +82,9 @@ echo "against the link's down and up: $cut"
 set -- $(echo "$cut" | tr '=' ' ' | awk '{ print $2, $4, $8, $10 }')
 [ "$2" -eq 0 ] || fail "a row applied a command while the link was cut ($cut)"
 awk -v n="$1" -v ms="$4" 'BEGIN { exit !(n >= 0.95 * (ms - 12)) }' || fail "the rows do not cover the cut ($cut)"
-awk -v b="$3" 'BEGIN { exit !(b > 0 && b <= 2.0) }' || fail "the controller was not obeyed again within 2 s of the link's return ($cut)"
+back_max=2.0
+[ -n "${DOCK_SANITIZED:-}" ] && back_max=4.0 # a sanitized build rediscovers more slowly
+awk -v b="$3" -v m="$back_max" 'BEGIN { exit !(b > 0 && b <= m) }' || fail "the controller was not obeyed again within $back_max s of the link's return ($cut)"
 middleware_lines_bounded
 echo "ok: the $OUTAGE s outage ridden through: $judged; middleware lines at most 5 a second:" \
      "$(grep -c ": cyclone: " "$WORK/hosts/impedance.log") in the controller's log"
