@@ -30,6 +30,9 @@ static int try_domain(const char *dir, int d, unsigned docking_id, const char *w
   lock_path(path, sizeof path, dir, d, docking_id);
   int fd = open(path, O_RDWR | O_CREAT | O_CLOEXEC, 0666);
   if (fd < 0) return -2;
+  /* every user of the host locks the same files: 0666 whatever our umask (only the owner can
+   * change it: someone else's file is left as it is) */
+  (void)fchmod(fd, 0666);
   if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
     ssize_t n = read(fd, holder, holder_len - 1);
     holder[n > 0 ? n : 0] = '\0';
@@ -50,7 +53,9 @@ int dock_domain_claim(int domain, unsigned docking_id, const char *who, int *cla
 {
   char dir[PATH_MAX - 64], holder[PATH_MAX + 64];
   lock_dir(dir, sizeof dir);
-  if (mkdir(dir, 01777) != 0 && errno != EEXIST) {
+  if (mkdir(dir, 01777) == 0) {
+    (void)chmod(dir, 01777); /* mkdir's mode is cut by the umask: 1755 under 022 kept other users out */
+  } else if (errno != EEXIST) {
     snprintf(why, why_len, "cannot create %s: %s", dir, strerror(errno));
     return -1;
   }
