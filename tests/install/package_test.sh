@@ -77,4 +77,13 @@ echo "ok: extracted into $tmp/root; no file names $src or $build"
 # 3. the extracted packages alone
 prepare_tmp "$src" "$build" "$tmp" || fail "in-tree dock-sim or copies"
 run_hidden "$src" "$build" "$tmp" "$tmp/root/usr" "$domain" || fail "the run from the extracted packages (above)"
+
+# 4. -dev alone: an outside project finds and builds against it (its config once checked for the
+# runtime package's data folder, which -dev does not ship)
+dpkg-deb -x "$dev" "$tmp/devroot" || fail "dpkg-deb -x of -dev"
+[ ! -d "$tmp/devroot/usr/share/impact_docking" ] || fail "-dev ships share/impact_docking: the test shows nothing"
+cmake -S "$src/tests/install/consumer" -B "$tmp/dev-consumer" -DCMAKE_PREFIX_PATH="$tmp/devroot/usr" >"$tmp/dev-consumer.log" 2>&1 &&
+  cmake --build "$tmp/dev-consumer" >>"$tmp/dev-consumer.log" 2>&1 ||
+  { tail -n 15 "$tmp/dev-consumer.log"; fail "find_package(ImpactDocking) with only -dev extracted"; }
+echo "ok: an outside project builds with find_package(ImpactDocking) and only -dev extracted"
 echo "ok: package test in $(( $(date +%s) - t0 )) s"
