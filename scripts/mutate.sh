@@ -17,6 +17,8 @@
 #   MUTATE_TIMEOUT  ctest --timeout per test [s] (default 600)
 #   MUTATE_BUDGET   wall time allowed for one mutant's tests [s] (default 1800)
 #   MUTATE_JOBS     ctest -j (default 1: the machine is shared)
+#   MUTATE_BUILD_TIMEOUT  wall time allowed for one mutant's build [s] (default 900); a build that
+#                   hangs is not judged (ERROR), never counted as killed
 set -eu
 cd "$(dirname "$0")/.."
 repo=$PWD
@@ -27,8 +29,9 @@ bld=$dir/build
 per_test=${MUTATE_TIMEOUT:-600}
 budget=${MUTATE_BUDGET:-1800}
 jobs=${MUTATE_JOBS:-1}
-for v in "$per_test" "$budget" "$jobs"; do
-  case $v in ''|*[!0-9]*) echo "mutate.sh: MUTATE_TIMEOUT, MUTATE_BUDGET and MUTATE_JOBS must be whole numbers, got '$v'" >&2; exit 2 ;; esac
+build_budget=${MUTATE_BUILD_TIMEOUT:-900}
+for v in "$per_test" "$budget" "$jobs" "$build_budget"; do
+  case $v in ''|*[!0-9]*) echo "mutate.sh: MUTATE_TIMEOUT, MUTATE_BUDGET, MUTATE_JOBS and MUTATE_BUILD_TIMEOUT must be whole numbers, got '$v'" >&2; exit 2 ;; esac
 done
 command -v unshare >/dev/null || { echo "mutate.sh: unshare (util-linux) is needed to run the tests off the network" >&2; exit 2; }
 
@@ -110,7 +113,16 @@ while read -r m; do
     row "$name" REFUSED 0 "$why"; bad=1; continue
   fi
   log=$dir/$name.log
-  if ! cmake --build "$bld" -j2 </dev/null >"$log" 2>&1; then
+  # bounded: a mutant that makes a program serve on --help hangs help2man in the build (seen)
+  set +e
+  timeout -k 10 "$build_budget" cmake --build "$bld" -j2 </dev/null >"$log" 2>&1
+  brc=$?
+  set -e
+  if [ "$brc" -eq 124 ] || [ "$brc" -eq 137 ]; then
+    pkill -f "$bld/bin/" 2>/dev/null || true # what the build was running, left behind
+    git -C "$tree" checkout -q -- "$file"
+    row "$name" ERROR $(( $(date +%s) - t0 )) "the build hung past ${build_budget} s: not judged (mend the mutant)"; bad=1; continue
+  elif [ "$brc" -ne 0 ]; then
     err=$(grep -m 1 -E 'error|Error' "$log" | cut -c 1-120)
     git -C "$tree" checkout -q -- "$file"
     row "$name" killed $(( $(date +%s) - t0 )) "by the build: $err"; continue
