@@ -20,8 +20,8 @@
 #define NAME "dock-health-spoofer"
 
 
-/* Take what @p rd holds: the plant's RUNNING (@p plant), the real dock-impedance's RUNNING
- * (@p impedance: our own claims say WAITING). */
+/* Take what @p rd holds (never our own samples): the plant's RUNNING (@p plant), the real
+ * dock-impedance's RUNNING (@p impedance). */
 static void scan_health(dds_entity_t rd, uint32_t docking_id, bool *plant, bool *impedance)
 {
   void *buf[16] = {NULL};
@@ -68,6 +68,18 @@ static bool flood_until_the_plant_runs(dock_node *n, dds_entity_t rd, const dock
   return running;
 }
 
+/* A ComponentHealth reader that never gets this participant's own samples: 16 of our claims
+ * after the real RUNNING would push it out of an 8-deep history before we looked. */
+static dds_entity_t others_health_reader(dock_node *n)
+{
+  dds_qos_t *q = dock_qos_create(DOCK_T_COMPONENT_HEALTH, n->opt.docking_id);
+  dds_qset_history(q, DDS_HISTORY_KEEP_ALL, DDS_LENGTH_UNLIMITED);
+  dds_qset_ignorelocal(q, DDS_IGNORELOCAL_PARTICIPANT);
+  dds_entity_t rd = dds_create_reader(n->participant, n->topics[DOCK_T_COMPONENT_HEALTH], q, NULL);
+  dds_delete_qos(q);
+  return rd;
+}
+
 int main(int argc, char **argv)
 {
   static dock_node n;
@@ -80,7 +92,7 @@ int main(int argc, char **argv)
   dds_entity_t rd = dock_node_reader_unattached(&n, DOCK_T_COMPONENT_HEALTH);
   const char *before = getenv("DOCK_SPOOF_BEFORE_START");
   if (rd > 0 && before != NULL && strcmp(before, "1") == 0) {
-    bool ran = flood_until_the_plant_runs(&n, rd, &opt);
+    bool ran = flood_until_the_plant_runs(&n, others_health_reader(&n), &opt);
     dock_node_fini(&n);
     return ran ? DOCK_EXIT_OK : DOCK_EXIT_FAILURE;
   }
