@@ -152,7 +152,7 @@ static void on_offered_incompatible(dds_entity_t wr, const dds_offered_incompati
 }
 
 /* The first miss, then the 10th, 100th, ...: a stalled loop is reported, a long stall does not flood. */
-#define LOCKSTEP_DEADLINE_SAID 10u /* [-] misses before lockstep says one */
+#define LOCKSTEP_DEADLINE_SAID 10 /* [-] misses in a row before lockstep says one */
 
 static bool log_this_count(qos_event_ctx *c, uint32_t total)
 {
@@ -169,10 +169,13 @@ static void on_requested_deadline_missed(dds_entity_t rd, const dds_requested_de
   (void)rd;
   qos_event_ctx *c = arg;
   const dock_topic_info *t = dock_topic_info_of(c->id);
-  /* in lockstep a missed deadline is no fault (the plant waits for every answer): said from the
-   * tenth miss on (a stall of 10 deadlines, a stopped process, or misses that keep coming), never
-   * for a single late sample */
-  if (c->n->opt.time_mode == DOCK_TIME_LOCKSTEP && st.total_count < LOCKSTEP_DEADLINE_SAID) return;
+  /* in lockstep a missed deadline is no fault (the plant waits for every answer, and a slow machine
+   * stretches steps past it): said only for a stall, ten deadlines in a row without a sample (a
+   * stopped process), never for late samples that keep coming (a sanitized build's run) */
+  int64_t now = dock_now_ns(), period_ns = (int64_t)c->n->opt.deadline_ms * 1000000;
+  c->miss_run = c->last_miss_ns != 0 && now - c->last_miss_ns <= period_ns * 3 / 2 ? c->miss_run + 1 : 1;
+  c->last_miss_ns = now;
+  if (c->n->opt.time_mode == DOCK_TIME_LOCKSTEP && c->miss_run < LOCKSTEP_DEADLINE_SAID) return;
   if (log_this_count(c, st.total_count))
     dock_node_log_at(c->n, DOCK_LOG_NOTICE, "deadline missed: no %s sample from %s within %d ms (%u miss%s so far)", t->name,
                      t->writers, c->n->opt.deadline_ms, (unsigned)st.total_count, st.total_count == 1 ? "" : "es");

@@ -68,7 +68,9 @@ typedef struct dock_qos_event_ctx {
   struct dock_node *n;
   dock_topic_id id;
   bool is_reader;
-  int logged_deadline; /**< [-] total_count at the last deadline line */
+  int logged_deadline;  /**< [-] total_count at the last deadline line */
+  int64_t last_miss_ns; /**< [ns] monotonic: the previous missed deadline (lockstep: runs of misses) */
+  int miss_run;         /**< [-] missed deadlines in a row, each within 1.5 deadlines of the one before */
 } dock_qos_event_ctx;
 
 typedef struct dock_node {

@@ -178,7 +178,7 @@ dds_add_test(dds_log_fault_free_realtime_run_nothing_above_notice 197 120
              sh ${HERE}/log_levels.sh quiet ${DDS_BIN} ${DDS_WORK}/log_quiet 197)
 dds_add_test(dds_log_killed_controller_safe_state_warning_fault_err 198 120
              sh ${HERE}/log_levels.sh fault ${DDS_BIN} ${DDS_WORK}/log_fault 198)
-# every failure line at error priority, a lockstep run quiet (issue 24, item 5; domain 187)
+# every failure line at error priority, a lockstep run nothing at warning or above (issue 24, item 5; domain 187)
 dds_add_test(dds_failure_lines_at_error_priority 187 120
              sh ${HERE}/log_levels.sh failures ${DDS_BIN} ${DDS_WORK}/log_failures 187)
 # Two dockings on one domain (issue 10): each docking's endpoints in their own partition.

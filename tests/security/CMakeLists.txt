@@ -89,9 +89,15 @@ set_tests_properties(security_forged_pmd_dispose_secure_stack_rides_through_or_e
 # its supervisor starts it again (the unit's Restart=on-failure); the new participant authenticates
 # afresh and is bound as the successor. Lockstep byte-identical to dock-sim; real time zero force
 # for the outage, then the new controller's commands within the bound (domain 184)
+# (a sanitized build runs the real-time case only: its secured lockstep takes 35,000 steps at about
+# 400 a second, past the launcher's 80 s; the byte identity is the normal build's)
+set(SUPERVISED_CASES secure-lockstep secure-realtime)
+if(DOCK_SANITIZE)
+  set(SUPERVISED_CASES secure-realtime)
+endif()
 add_test(NAME security_forged_pmd_dispose_secure_supervised_controller_rejoins
          COMMAND ${PMD_TEST} --supervise --pki ${SEC_PKI} ${CMAKE_BINARY_DIR}/bin ${CMAKE_BINARY_DIR}/tests ${CMAKE_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/forged_pmd_supervised 184 secure-lockstep secure-realtime)
+                 ${CMAKE_CURRENT_BINARY_DIR}/forged_pmd_supervised 184 ${SUPERVISED_CASES})
 set_tests_properties(security_forged_pmd_dispose_secure_supervised_controller_rejoins PROPERTIES
                      TIMEOUT 150 LABELS "dds;security" FIXTURES_REQUIRED security_pki ENVIRONMENT "${PMD_ENV}")
 
