@@ -43,6 +43,7 @@
 
 #include "bad_types.h"
 #include "dock_fault.h"
+#include "dock_answer_gate.h"
 #include "dock_node.h"
 
 #define NAME "dock-bad-commander"
@@ -180,7 +181,19 @@ int main(int argc, char **argv)
     dock_node_health(&n, Docking_RUNNING, 0, 0.0, "commanding F_c = 0 with injected faults");
   int64_t last = -1, t0 = dock_now_ns();
   bool ended = false, steps_sent = false;
+  /* answer only while the plant can hear us, as every node does (dock_answer_gate.h): our gate
+   * above needs our writer matched with anyone (the recorder), and the plant's step 0, answered
+   * before our writer had matched its reader, was waited for until its step timeout (seen in CI) */
+  dock_answer_gate gate;
+  const bool expected[1] = {true};
+  /* (not a writer of odd QoS, DOCK_BAD_QOS: it may not match the plant at all, by design) */
+  const bool gated = rc == DOCK_OK && bad_qos == NULL && dock_answer_gate_init(&gate, rd, &wr, expected, 1) > 0;
   while (rc == DOCK_OK && !ended) {
+    if (gated && !dock_answer_gate_open(&gate)) {
+      dds_sleepfor(DDS_MSECS(1));
+      if (dock_node_stop_signal()) break;
+      continue;
+    }
     void *buf[8] = {NULL};
     dds_sample_info_t info[8];
     int got = dds_take(rd, buf, info, 8, 8);
