@@ -200,12 +200,14 @@ judge_rejoin() {
       set -- $(awk -F, 'NR > 1 { if ($16 == -1) { z++; if (z > zmax) { zmax = z; after = 0 } } else { z = 0; after++ } }
         END { print zmax + 0, after + 0 }' "$jd/out/trajectory.csv")
       echo "rows: $judged; outage $1 rows at zero force, then $2 rows of the new controller's commands"
+      # its length in rows is its length in ms only where the plant keeps 1 kHz: a sanitized plant
+      # does not (2547 rows in a 6.2 s outage), so there the figure is the normal build's
       min_out=$((SUPERVISE_STEP_TIMEOUT_S * 1000))
-      slack_s=4 # + restart, start and authentication (2.6 s measured; a sanitized build's start is slower)
-      [ -n "${DOCK_SANITIZED:-}" ] && slack_s=10
-      max_out=$(((SUPERVISE_STEP_TIMEOUT_S + slack_s) * 1000))
-      [ "$1" -ge "$min_out" ] || fail "the outage was $1 rows at zero force, shorter than the controller's step timeout ($min_out)"
-      [ "$1" -le "$max_out" ] || fail "the outage was $1 rows at zero force, longer than the step timeout + $slack_s s ($max_out)"
+      max_out=$(((SUPERVISE_STEP_TIMEOUT_S + 4) * 1000)) # + restart, start and authentication (2.6 s measured)
+      if [ -z "${DOCK_SANITIZED:-}" ]; then
+        [ "$1" -ge "$min_out" ] || fail "the outage was $1 rows at zero force, shorter than the controller's step timeout ($min_out)"
+        [ "$1" -le "$max_out" ] || fail "the outage was $1 rows at zero force, longer than the step timeout + 4 s ($max_out)"
+      fi
       [ "$2" -ge 1000 ] || fail "only $2 rows after the outage applied a command: the new controller was not obeyed" ;;
   esac
 }
