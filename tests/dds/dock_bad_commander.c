@@ -152,6 +152,24 @@ static dds_entity_t command_writer(dock_node *n, bool split, const char *bad_qos
   return dock_node_writer(n, DOCK_T_ACTUATOR_COMMAND);
 }
 
+/* Answer only while the plant can hear us, as every node does (dock_answer_gate.h): our start
+ * gate needs our writer matched with anyone (the recorder), and the plant's step 0, answered
+ * before our writer had matched its reader, was waited for until its step timeout (seen in CI).
+ * Not for a writer of odd QoS (DOCK_BAD_QOS): it may not match the plant at all, by design. */
+static bool init_answer_gate(dock_answer_gate *g, dds_entity_t rd, dds_entity_t wr)
+{
+  const bool expected[1] = {true};
+  return dock_answer_gate_init(g, rd, &wr, expected, 1) > 0;
+}
+
+/* Whether the plant can hear an answer now (else wait 1 ms, and the loop asks again). */
+static bool plant_hears(dock_answer_gate *g, bool gated)
+{
+  if (!gated || dock_answer_gate_open(g)) return true;
+  dds_sleepfor(DDS_MSECS(1));
+  return false;
+}
+
 int main(int argc, char **argv)
 {
   static dock_node n;
@@ -181,19 +199,10 @@ int main(int argc, char **argv)
     dock_node_health(&n, Docking_RUNNING, 0, 0.0, "commanding F_c = 0 with injected faults");
   int64_t last = -1, t0 = dock_now_ns();
   bool ended = false, steps_sent = false;
-  /* answer only while the plant can hear us, as every node does (dock_answer_gate.h): our gate
-   * above needs our writer matched with anyone (the recorder), and the plant's step 0, answered
-   * before our writer had matched its reader, was waited for until its step timeout (seen in CI) */
   dock_answer_gate gate;
-  const bool expected[1] = {true};
-  /* (not a writer of odd QoS, DOCK_BAD_QOS: it may not match the plant at all, by design) */
-  const bool gated = rc == DOCK_OK && bad_qos == NULL && dock_answer_gate_init(&gate, rd, &wr, expected, 1) > 0;
-  while (rc == DOCK_OK && !ended) {
-    if (gated && !dock_answer_gate_open(&gate)) {
-      dds_sleepfor(DDS_MSECS(1));
-      if (dock_node_stop_signal()) break;
-      continue;
-    }
+  const bool gated = rc == DOCK_OK && bad_qos == NULL && init_answer_gate(&gate, rd, wr);
+  while (rc == DOCK_OK && !ended && !dock_node_stop_signal()) {
+    if (!plant_hears(&gate, gated)) continue;
     void *buf[8] = {NULL};
     dds_sample_info_t info[8];
     int got = dds_take(rd, buf, info, 8, 8);
