@@ -155,7 +155,7 @@ dds_add_test(dds_forged_latch_status_never_ends_the_run 172 150
 dds_add_test(dds_forged_latch_status_never_steers_the_gnc 178 150
              sh ${HERE}/hostile_commands.sh forged-status-guided ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/forged_status_guided 178)
 dds_add_test(dds_spoofed_health_ignored_and_reported 39 120
-             sh ${HERE}/spoofed_health.sh ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/spoofed_health 39)
+             sh ${HERE}/spoofed_health.sh during ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/spoofed_health 39)
 # a user's CYCLONEDDS_URI naming lo is used alone, not with the launcher's loopback file added
 # (five processes and --composed, each byte-identical to dock-sim; domain 186)
 dds_add_test(dds_users_cyclonedds_uri_used_alone_matches_sim 186 240
@@ -166,7 +166,7 @@ dds_add_test(dds_launch_locks_shared_by_users 189 120
 # claims naming dock-impedance, 16 a millisecond from before the start: the real RUNNING is never
 # pushed out of the start gate's view (each writer's newest kept, dock_health_ledger.h; domain 185)
 dds_add_test(dds_health_claims_before_start_never_deny_it 185 120
-             sh ${HERE}/spoofed_health_before_start.sh ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/spoofed_health_before_start 185)
+             sh ${HERE}/spoofed_health.sh before ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/spoofed_health_before_start 185)
 # a commands' writer whose participant publishes no health: the recorder cannot know it hears it
 dds_add_test(dds_recorder_waits_to_hear_the_commands_writer 121 120
              sh ${HERE}/split_commander.sh ${DDS_BIN} ${DDS_TBIN} ${DDS_WORK}/split_commander 121)
