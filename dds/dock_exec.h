@@ -83,7 +83,8 @@ typedef enum dock_end {
   DOCK_END_FAILED,       /**< a handler, the step or the framework failed (logged) */
   DOCK_END_PACER_GONE,   /**< the pacing input's writer left before the end */
   DOCK_END_PACER_SILENT, /**< the pacing input fell silent for longer than the step timeout */
-  DOCK_END_STOPPED       /**< SIGINT, SIGTERM, or the composed process asked it to stop */
+  DOCK_END_STOPPED,      /**< SIGINT, SIGTERM, or the composed process asked it to stop */
+  DOCK_END_STALLED       /**< the run's clock did not run for longer than its peers wait for it */
 } dock_end;
 
 typedef struct dock_component {

@@ -150,7 +150,8 @@ dock_pacer_verdict dock_pacer_judge(dock_pacer_watch *w, bool writer_gone, int64
     return DOCK_PACER_VANISHED;
   }
   if (gone && now_ns - w->gone_ns > rejoin_ns) return DOCK_PACER_LEFT;
-  if (w->gone_ns != 0) return DOCK_PACER_OK; /* silence while it is away is its absence, not a stall */
+  if (w->gone_ns != 0) return DOCK_PACER_OK;                       /* silence while it is away is its absence, not a stall */
+  if (!w->started && startup_timeout_s <= 0) return DOCK_PACER_OK; /* no start-up bound: wait for it */
   double quiet_s = (double)(now_ns - w->last_ns) * 1e-9;
   double limit_s = w->started ? step_timeout_s : startup_timeout_s;
   return quiet_s > limit_s ? DOCK_PACER_SILENT : DOCK_PACER_OK;

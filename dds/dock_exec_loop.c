@@ -128,11 +128,27 @@ static void wait_round(dock_exec *x)
   (void)dds_waitset_wait(x->n.waitset, NULL, 0, timer ? left - PRECISE_SLEEP_NS : left);
 }
 
+/* The run's clock (a node without a pacing input: the plant) did not run for longer than its
+ * peers wait for a vanished pacer (PACER_REJOIN_NS after its participant's lease): they may have
+ * ended the run, so it ends too, named, instead of going on alone; a shorter stall (SIGSTOP, a
+ * starved host) is ridden through. A paced node's stall is its peers' business (their watches). */
+static int check_own_stall(dock_exec *x, int64_t prev_round_ns)
+{
+  if (prev_round_ns == 0 || dock_x_pacer_of(x) != NULL || x->now_ns - prev_round_ns <= PACER_REJOIN_NS) return DOCK_OK;
+  dock_node_log_at(&x->n, DOCK_LOG_ERR,
+                   "stalled: this node did not run for %.2f s (stopped or starved), longer than the %.0f s its peers "
+                   "wait for it: the run is lost",
+                   (double)(x->now_ns - prev_round_ns) * 1e-9, PACER_REJOIN_NS * 1e-9);
+  x->end = DOCK_END_STALLED;
+  return DOCK_ERR_STATE;
+}
+
 int dock_x_run_loop(dock_exec *x)
 {
   x->pacer.last_ns = dock_now_ns();
-  for (;;) {
+  for (int64_t prev_round_ns = 0;; prev_round_ns = x->now_ns) {
     x->now_ns = dock_now_ns();
+    if (check_own_stall(x, prev_round_ns) != DOCK_OK) return DOCK_ERR_STATE;
     dock_live_assert(&x->n);
     dock_sd_watchdog(x->now_ns); /* a hung loop stops both: peers lose its writers, systemd restarts it */
     if (dock_node_stopping(&x->n)) {

@@ -182,10 +182,15 @@ static int run_exec(dock_exec *x, const dock_node_opts *opt)
   x->n.stop_requested = &x->stop_requested;
   x->pacer_step = -1;
   registry_set(x, true);
+  /* started, for systemd, once on the domain: the wait for the run's peers (other hosts that boot
+   * later) is the node's, under its watchdog, and never holds up a target's start */
+  dock_sd_ready("on the domain, waiting for the run's peers");
   int rc = dock_x_setup(x);
   if (rc == DOCK_OK) {
     dock_node_health(&x->n, Docking_RUNNING, 0, 0.0, x->running_detail);
-    dock_sd_ready(x->running_detail[0] ? x->running_detail : "RUNNING");
+    char status[sizeof x->running_detail + 16];
+    snprintf(status, sizeof status, "RUNNING%s%s", x->running_detail[0] ? ": " : "", x->running_detail);
+    dock_sd_status(status);
     rc = dock_x_run_loop(x);
   }
   dock_sd_stopping(rc == DOCK_OK ? "run over, finishing" : "stopping");

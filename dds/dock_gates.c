@@ -18,8 +18,18 @@
 #include "dock_health.h"
 #include "dock_health_ledger.h"
 #include "dock_scenario_text.h"
+#include "dock_sd.h"
 
-static bool deadline_passed(int64_t t0, double seconds) { return (double)(dock_now_ns() - t0) * 1e-9 > seconds; }
+/* seconds 0: no bound (--startup-timeout 0, as the installed units wait for hosts that boot later) */
+static bool deadline_passed(int64_t t0, double seconds) { return seconds > 0 && (double)(dock_now_ns() - t0) * 1e-9 > seconds; }
+
+/* "up to 30 s", or "for as long as it takes" without a bound */
+static const char *wait_bound(const dock_node *n, char *buf, size_t len)
+{
+  if (n->opt.startup_timeout <= 0) return "for as long as it takes";
+  snprintf(buf, len, "up to %g s", n->opt.startup_timeout);
+  return buf;
+}
 
 /* A start-up wait between two looks: the node's writers already exist (declared before the
  * scenario, matched during the gate), so their liveliness is asserted as the loop will: a peer
@@ -28,6 +38,7 @@ static bool deadline_passed(int64_t t0, double seconds) { return (double)(dock_n
 static void start_wait_pause(dock_node *n, int ms)
 {
   dock_live_assert(n);
+  dock_sd_watchdog(dock_now_ns()); /* READY came before this wait: a unit's watchdog covers it */
   dds_sleepfor(DDS_MSECS(ms));
 }
 
@@ -47,7 +58,7 @@ int dock_node_wait_plan(dock_node *n, dds_entity_t reader, uint64_t hash, Dockin
       continue;
     }
     if (dock_node_stopping(n)) return DOCK_ERR_STATE;
-    if ((double)(dock_now_ns() - t0) * 1e-9 > n->opt.startup_timeout) {
+    if (deadline_passed(t0, n->opt.startup_timeout)) {
       dock_node_log_at(n, DOCK_LOG_ERR, "no ApproachPlan for scenario %016llx within %g s (dock-gnc)", (unsigned long long)hash,
                        n->opt.startup_timeout);
       return DOCK_ERR_STATE;
@@ -93,13 +104,13 @@ int dock_node_wait_scenario(dock_node *n, dds_entity_t reader, const dock_params
       continue;
     }
     if (!warned && deadline_passed(t0, dock_node_match_warn_after(n))) {
-      char who[256];
+      char who[256], bound[32];
       warned = true;
       (void)dock_node_describe_matches(reader, who, sizeof who);
       dock_node_log_at(n, DOCK_LOG_WARNING,
                        "warning: after %g s no ScenarioParams yet (expected from dock-gnc; matched writers: %s); still "
-                       "waiting up to %g s (dock-doctor --domain %d explains why)",
-                       dock_node_match_warn_after(n), who, n->opt.startup_timeout, n->opt.domain);
+                       "waiting %s (dock-doctor --domain %d explains why)",
+                       dock_node_match_warn_after(n), who, wait_bound(n, bound, sizeof bound), n->opt.domain);
     }
     if (deadline_passed(t0, n->opt.startup_timeout)) {
       dds_requested_incompatible_qos_status_t iq;
@@ -133,7 +144,7 @@ static const char *expected_peer(dds_entity_t e, bool is_reader)
 double dock_node_match_warn_after(const dock_node *n)
 {
   double w = n->opt.startup_timeout / 2;
-  return w > 5.0 ? 5.0 : w;
+  return w > 5.0 || w <= 0 ? 5.0 : w;
 }
 
 int dock_node_read_health(dds_entity_t health_reader, Docking_ComponentHealth samples[DOCK_HEALTH_READ_MAX],
@@ -272,22 +283,23 @@ int dock_node_wait_matched(dock_node *n, const dds_entity_t *ents, int n_ents, d
       dock_node_log_matched(n, ents, n_ents);
       return DOCK_OK;
     }
-    char tn[64];
+    char tn[64], bound[32];
     const bool warn_now = !warned && deadline_passed(t0, dock_node_match_warn_after(n));
     if (warn_now && missing_peer >= 0) {
       warned = true;
-      dock_node_log_at(n, DOCK_LOG_WARNING, "warning: after %g s %s has not reported RUNNING; still waiting up to %g s",
-                       dock_node_match_warn_after(n), dock_component_name(peers[missing_peer]), n->opt.startup_timeout);
+      dock_node_log_at(n, DOCK_LOG_WARNING, "warning: after %g s %s has not reported RUNNING; still waiting %s",
+                       dock_node_match_warn_after(n), dock_component_name(peers[missing_peer]),
+                       wait_bound(n, bound, sizeof bound));
     } else if (warn_now && missing >= 0) {
       /* Once: the usual cause of silent non-communication is a peer that exists but does not
        * match (QoS, type, partition, security, domain): say so long before the timeout. */
       warned = true;
       dock_node_log_at(n, DOCK_LOG_WARNING,
-                       "warning: after %g s the %s of %s has matched no %s (expected: %s); still waiting up to %g s "
+                       "warning: after %g s the %s of %s has matched no %s (expected: %s); still waiting %s "
                        "(dock-doctor --domain %d explains why)",
                        dock_node_match_warn_after(n), missing_is_reader ? "reader" : "writer",
                        dock_node_topic_name(ents[missing], tn, sizeof tn), missing_is_reader ? "writer" : "reader",
-                       expected_peer(ents[missing], missing_is_reader), n->opt.startup_timeout, n->opt.domain);
+                       expected_peer(ents[missing], missing_is_reader), wait_bound(n, bound, sizeof bound), n->opt.domain);
     }
     if (deadline_passed(t0, n->opt.startup_timeout)) {
       if (missing >= 0)

@@ -58,9 +58,9 @@ const dock_opt dock_node_flag_opts[] = {
      NODE(startup_timeout),
      .min = 0,
      .max = 1e6,
-     .flags = DOCK_OPT_MIN_OPEN,
      .what = "seconds",
-     .help = "give up if peers do not appear within S seconds (default 30)"},
+     .help = "give up if peers do not appear within S seconds (default 30;\n"
+             "0: wait for as long as it takes, as the installed units do)"},
     {.name = "step-timeout",
      .kind = DOCK_OPT_REAL,
      .arg = "S",

@@ -204,6 +204,34 @@ dds_qos_t *dock_node_participant_qos(const char *name, bool secure)
   return pq;
 }
 
+/* The participant; without a start-up bound (--startup-timeout 0: the installed units) a failure
+ * is tried again every second until it works or a signal stops the node. While the host's link
+ * is down (an admin-down interface, a cable out) Cyclone finds no interface of the config and
+ * fails at once; a unit restarted every 200 ms for that hit systemd's start limit (5 in 10 s) and
+ * stayed failed after the link came back. Said once, at error priority, and again every minute. */
+static dds_entity_t create_participant(dock_node *n, const char *desc)
+{
+  dds_qos_t *pq = dock_node_participant_qos(n->name, n->cred.secure);
+  dds_entity_t pp;
+  int tries = 1;
+  for (;; tries++) {
+    pp = dds_create_participant((dds_domainid_t)n->opt.domain, pq, NULL);
+    if (pp >= 0 || n->opt.startup_timeout > 0 || dock_node_stop_signal() != 0) break;
+    if (tries % 60 == 1)
+      dock_node_log_at(n, DOCK_LOG_ERR,
+                       "cannot create the DDS participant on domain %d with %s: %s (try %d; trying again every second)",
+                       n->opt.domain, desc, dds_strretcode(pp), tries);
+    dds_sleepfor(DDS_SECS(1));
+  }
+  dds_delete_qos(pq);
+  if (pp < 0)
+    dock_node_log_at(n, DOCK_LOG_ERR, "cannot create the DDS participant on domain %d with %s: %s", n->opt.domain, desc,
+                     dds_strretcode(pp));
+  else if (tries > 1)
+    dock_node_log_at(n, DOCK_LOG_WARNING, "the DDS participant on domain %d was created at try %d", n->opt.domain, tries);
+  return pp;
+}
+
 int dock_node_open(dock_node *n, const char *name, Docking_ComponentId component, const dock_node_opts *opt, char *desc,
                    size_t desc_len)
 {
@@ -223,14 +251,8 @@ int dock_node_open(dock_node *n, const char *name, Docking_ComponentId component
     dock_node_log_at(n, DOCK_LOG_ERR, "%s", why);
     return DOCK_ERR_BAD_PARAM;
   }
-  dds_qos_t *pq = dock_node_participant_qos(name, n->cred.secure);
-  n->participant = dds_create_participant((dds_domainid_t)opt->domain, pq, NULL);
-  dds_delete_qos(pq);
-  if (n->participant < 0) {
-    dock_node_log_at(n, DOCK_LOG_ERR, "cannot create the DDS participant on domain %d with %s: %s", opt->domain, desc,
-                     dds_strretcode(n->participant));
-    return DOCK_ERR_IO;
-  }
+  n->participant = create_participant(n, desc);
+  if (n->participant < 0) return DOCK_ERR_IO;
   n->waitset = dds_create_waitset(n->participant);
   n->stop_gc = dds_create_guardcondition(n->participant);
   if (n->waitset > 0 && n->stop_gc > 0) (void)dds_waitset_attach(n->waitset, n->stop_gc, n->stop_gc);

@@ -22,6 +22,8 @@ static void watchdog_init(void)
 
 void dock_sd_ready(const char *status) { (void)sd_notifyf(0, "READY=1\nSTATUS=%s", status ? status : "running"); }
 
+void dock_sd_status(const char *status) { (void)sd_notifyf(0, "STATUS=%s", status ? status : "running"); }
+
 void dock_sd_watchdog(int64_t now_ns)
 {
   pthread_once(&watchdog_once, watchdog_init);

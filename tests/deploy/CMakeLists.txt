@@ -50,6 +50,13 @@ deploy_add_test(deploy_realtime_5pct_loss_on_command_link_safe_no_stale_command 
 # the deployment exactly as the installed units start it (issue 10): the documented fault response
 deploy_add_test(deploy_as_installed_units_killed_controller_fault_within_lease 300
                 sh ${SRC}/tests/retry_premise.sh 3 sh ${DEP}/as_units.sh ${SRC} ${PROJECT_BINARY_DIR} ${DEP_WORK}/as_units 79)
+# a stalled plant under the shipped units, run as systemd runs them (tests/deploy/unit_runner.py:
+# their own WatchdogSec=, Restart= and start limits): a stall the peers ride through completes; a
+# longer one ends the run once, cleanly, and the restarted nodes wait for the next run
+deploy_add_test(deploy_units_plant_stalled_1500ms_run_completes 240
+                sh ${DEP}/units_stall.sh ${SRC} ${PROJECT_BINARY_DIR} ${DEP_WORK}/units_stall 190 1.5)
+deploy_add_test(deploy_units_plant_stalled_4s_run_ends_once 240
+                sh ${DEP}/units_stall.sh ${SRC} ${PROJECT_BINARY_DIR} ${DEP_WORK}/units_stall_4s 191 4)
 # a cut link longer than the participant lease (1 s in the role configs): ridden through (issue 10)
 deploy_add_test(deploy_realtime_chaser_link_cut_1500ms_ridden_through 120
                 sh ${DEP}/outage.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/outage 78 1.5 realtime)
