@@ -3,8 +3,8 @@
 # (dock.env from dock.env.example) and the host's keystore made with the installed dock-keystore,
 # then each unit's ExecStart= expanded as systemd does (${VAR} and $VAR from its EnvironmentFile)
 # and run on its namespace host (deploy/avionics/netns-hosts.sh), secured as shipped.
-# Set before sourcing: SRC BUILD WORK DOMAIN; optional SCENARIO_EXTRA (lines appended to the
-# installed scenario.ini: case F, guided, T = 8 s). Defines fail, units_up, start_unit, pids.
+# Set before sourcing: SRC BUILD WORK DOMAIN; optional SCENARIO_T (the run's length in the
+# installed scenario.ini, case F, guided: 8 s by default). Defines fail, units_up, start_unit, pids.
 #   start_unit UNIT HOST ADDR LOG [RUNNER_SECONDS]: the unit's command on HOST, its output in
 #   WORK/LOG.log, its pid in PID_LOG; with RUNNER_SECONDS, under tests/deploy/unit_runner.py (the
 #   unit's own Type=, WatchdogSec=, Restart= and start limits, events in WORK/LOG.events)
@@ -37,7 +37,7 @@ mkdir -p "$etc"
 sed -e "s/^DOCK_DOMAIN=.*/DOCK_DOMAIN=$DOMAIN/" -e 's/^DOCK_PEER_GNC=.*/DOCK_PEER_GNC=10.77.0.11/' \
     -e 's/^DOCK_PEER_CHASER=.*/DOCK_PEER_CHASER=10.77.0.12/' -e 's/^DOCK_PEER_TARGET=.*/DOCK_PEER_TARGET=10.77.0.13/' \
     -e 's/^DOCK_PEER_SIM=.*/DOCK_PEER_SIM=10.77.0.14/' "$SRC/deploy/avionics/systemd/dock.env.example" >"$etc/dock.env"
-{ cat "$SRC/scenarios/case_F.ini"; printf '\n[approach]\napproach = guided\n[run]\nT = 8\n%s\n' "${SCENARIO_EXTRA:-}"; } >"$etc/scenario.ini"
+{ cat "$SRC/scenarios/case_F.ini"; printf '\n[approach]\napproach = guided\n[run]\nT = %s\n' "${SCENARIO_T:-8}"; } >"$etc/scenario.ini"
 # the host's keystore (the units run secured: --security-dir of it), every role's folder from its
 # avionics host config; the CA apart
 bindir=$ROOT$(dirname "$(sed -n 's/^ExecStart=\([^ ]*\).*/\1/p' "$u1")")
