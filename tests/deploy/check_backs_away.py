@@ -18,6 +18,7 @@ Usage: check_backs_away.py RUN_DIR
 import configparser
 import csv
 import json
+import os
 import sys
 
 import h5py  # python3-h5py (scripts/packages/recording.txt): missing is a failure, not a skip
@@ -61,9 +62,17 @@ def main():
     u = [float(r["v1"]) - float(r["v4"]) for r in rows]
     du = u[hi] - u[lo]
     need = 0.5 * thrust_max * WINDOW_S / m1
+    applied = sum(float(r["F_thr"]) for r in rows[lo:hi]) / w  # [N] mean thrust the plant applied
+    if os.environ.get("DOCK_SANITIZED"):
+        # a sanitized GNC under load writes a third of its periods (190 of 500 seen), and the plant
+        # applies a fresh thrust only: the velocity is judged against what was applied, of which a
+        # tenth of thrust_max at least; the normal build's figure above is the claim
+        if applied > -0.1 * thrust_max:
+            fail("the plant applied %.1f N on average after the abort, not a tenth of thrust_max away" % applied)
+        need = 0.5 * -applied * WINDOW_S / m1
     print("fault at step %d; ThrustCommand in steps %d-%d: %d samples, mean %.1f N (thrust_max %g N), %d not away; "
-          "closing velocity %.4f -> %.4f m/s (%+.4f, need <= %.4f), at the end %.4f m/s"
-          % (a, lo + 1, hi, len(cmds), mean, thrust_max, len(toward), u[lo], u[hi], du, -need, u[-1]))
+          "applied %.1f N; closing velocity %.4f -> %.4f m/s (%+.4f, need <= %.4f), at the end %.4f m/s"
+          % (a, lo + 1, hi, len(cmds), mean, thrust_max, len(toward), applied, u[lo], u[hi], du, -need, u[-1]))
     if toward:
         fail("%d ThrustCommand samples after the abort do not point away from the Target (first %g N)" % (len(toward), toward[0]))
     if mean > -0.5 * thrust_max:
