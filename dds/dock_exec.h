@@ -84,7 +84,8 @@ typedef enum dock_end {
   DOCK_END_PACER_GONE,   /**< the pacing input's writer left before the end */
   DOCK_END_PACER_SILENT, /**< the pacing input fell silent for longer than the step timeout */
   DOCK_END_STOPPED,      /**< SIGINT, SIGTERM, or the composed process asked it to stop */
-  DOCK_END_STALLED       /**< the run's clock did not run for longer than its peers wait for it */
+  DOCK_END_STALLED,      /**< the run's clock did not run for longer than its peers wait for it */
+  DOCK_END_NEW_RUN       /**< the pacing topic came from another participant: a restarted plant's new run */
 } dock_end;
 
 typedef struct dock_component {

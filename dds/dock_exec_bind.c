@@ -10,8 +10,7 @@
 
 #include "dock_answer_gate.h"
 
-/* The participant of writer @p w matched with reader @p rd (false: not matched, or gone). */
-static bool participant_of(dds_entity_t rd, dds_instance_handle_t w, dock_participant_id *p)
+bool dock_x_participant_of(dds_entity_t rd, dds_instance_handle_t w, dock_participant_id *p)
 {
   dds_builtintopic_endpoint_t *ep = dds_get_matched_publication_data(rd, w);
   if (ep == NULL) return false;
@@ -87,7 +86,7 @@ static bool bind_role(dock_exec *x, Docking_ComponentId c, dds_instance_handle_t
   for (int i = 0; i < x->n_in; i++) {
     dock_exec_input *e = &x->in[i];
     if (!(e->decl.flags & DOCK_IN_ONE_WRITER) || role_writing(e->decl.topic) != c) continue;
-    if (!have && !(have = participant_of(x->rd_health, writer, &pp))) return false;
+    if (!have && !(have = dock_x_participant_of(x->rd_health, writer, &pp))) return false;
     dds_guid_t g;
     memcpy(g.v, e->pin.participant.v, sizeof g.v);
     bool bound_in_role = e->pin.bound && dock_has_match_in(e->rd, true, &g);
@@ -227,7 +226,7 @@ static dock_pin_verdict judge_writer(dock_exec *x, dock_exec_input *e, const voi
 {
   const Docking_ComponentId role = role_writing(e->decl.topic);
   dock_participant_id pp;
-  if (!dock_pin_lookup(&e->pin, from, &pp) && !participant_of(e->rd, from, &pp)) return DOCK_PIN_REFUSE;
+  if (!dock_pin_lookup(&e->pin, from, &pp) && !dock_x_participant_of(e->rd, from, &pp)) return DOCK_PIN_REFUSE;
   dock_pin_verdict v = dock_pin_judge(&e->pin, from, &pp);
   if (v <= DOCK_PIN_OBEY_NEW) {
     if (e->n_pending > 0) pending_drop(x, e, true); /* the bound one is back: no successor */

@@ -54,7 +54,9 @@ typedef struct dock_exec_input {
   int64_t foreign;                /**< [-] samples refused as another writer's */
   dock_exec_pending pending[DOCK_EXEC_MAX_PENDING]; /**< kept while a successor may be proven */
   int n_pending;
-  bool replay; /**< a participant was bound: hand the kept samples on next round */
+  bool replay;                      /**< a participant was bound: hand the kept samples on next round */
+  bool pacer_role;                  /**< written by the pacer's role (the plant): from its participant alone */
+  dds_instance_handle_t run_writer; /**< that participant's writer, last seen (0: none yet) */
 } dock_exec_input;
 
 /* The executor's state, behind the calls of dock_exec.h (dock_exec_access.c): a component never
@@ -88,16 +90,18 @@ struct dock_exec {
   int64_t scenario_republished; /**< [-] ScenarioParams seen again after the start, with the run's hash (a restarted dock-gnc) */
   int64_t scenario_foreign;     /**< [-] ... with another hash: ignored, logged, in the health */
   dock_pacer_watch pacer;       /**< the pacing input's first and newest sample, its writer's absence, the end */
-  bool pacer_disposed;          /**< a pacing sample said its instance disposed (pacer_ended once the reader is empty) */
-  bool inputs_left;             /**< this round left samples in an input's reader (its share of the round was used up):
+  bool run_participant_known;   /**< the pacer's role has been heard from */
+  dock_participant_id run_participant; /**< the participant of that role in this run (another one: a new run) */
+  bool pacer_disposed;                 /**< a pacing sample said its instance disposed (pacer_ended once the reader is empty) */
+  bool inputs_left;                    /**< this round left samples in an input's reader (its share of the round was used up):
                                          a component must not end on what it has taken while more waits */
-  int64_t pacer_step;           /**< [-] step of the newest pacing sample (-1: none) */
-  int64_t clock_step;           /**< [-] the node's control period: the pacer's step, or the plant's own */
-  dock_answer_gate gate;        /**< the pacing sample is answered only when its sender can hear us */
-  bool gate_on;                 /**< [-] the gate has answers to check (and has not given up) */
-  int64_t held_since_ns;        /**< [ns] monotonic: a pacing sample is held since (0: none is) */
-  int64_t pacer_held;           /**< [-] times a pacing sample was held (a rejoin) */
-  uint64_t foreign_seen[DOCK_T_COUNT];           /**< [-] another docking's samples of each topic judged so far */
+  int64_t pacer_step;                  /**< [-] step of the newest pacing sample (-1: none) */
+  int64_t clock_step;                  /**< [-] the node's control period: the pacer's step, or the plant's own */
+  dock_answer_gate gate;               /**< the pacing sample is answered only when its sender can hear us */
+  bool gate_on;                        /**< [-] the gate has answers to check (and has not given up) */
+  int64_t held_since_ns;               /**< [ns] monotonic: a pacing sample is held since (0: none is) */
+  int64_t pacer_held;                  /**< [-] times a pacing sample was held (a rejoin) */
+  uint64_t foreign_seen[DOCK_T_COUNT]; /**< [-] another docking's samples of each topic judged so far */
   dock_flood_window foreign_flood[DOCK_T_COUNT]; /**< their flood check */
   dock_end end;
   char running_detail[192];    /**< the RUNNING health detail (configure may set it) */
@@ -107,6 +111,9 @@ struct dock_exec {
 
 /* dock_exec_start.c */
 int dock_x_setup(dock_exec *x);
+/* dock_exec_main.c */
+/** [ns] monotonic: when the process was last continued after a stop (SIGCONT; 0: never). */
+int64_t dock_x_continued_ns(void);
 /* dock_exec_loop.c */
 int dock_x_run_loop(dock_exec *x);
 dock_exec_input *dock_x_pacer_of(dock_exec *x);
@@ -126,5 +133,7 @@ void dock_x_pending_free(dock_exec_input *e);
  * the start gate while its endpoint is matched, binds the input before the first sample. */
 void dock_x_gate_on_bound_roles(dock_exec *x);
 bool dock_x_health_sender_ok(void *ctx, const Docking_ComponentHealth *h, dds_instance_handle_t writer, bool say);
+/** The participant of writer @p w matched with reader @p rd (false: not matched, or gone). */
+bool dock_x_participant_of(dds_entity_t rd, dds_instance_handle_t w, dock_participant_id *p);
 
 #endif

@@ -134,6 +134,34 @@ static void log_refusal(dock_exec *x, dock_exec_input *e, const dock_error *why)
 }
 
 
+/* The pacing topic, and every topic of its writer's role (the plant's sensors), comes from one
+ * participant for a run. A sample of another participant (a restarted plant, which begins again at
+ * step 0) belongs to a new run: this one is over, interrupted, never spliced with it (the new run
+ * is for a restarted node to join). The same participant rediscovered (a forged dispose, a lapsed
+ * lease) keeps its GUID and goes on. Looked up only when an input's writer changes: the hot path
+ * compares a handle. */
+static int check_run_writer(dock_exec *x, dock_exec_input *e, const sample_head *h, dds_instance_handle_t from)
+{
+  if (from == e->run_writer) return DOCK_OK;
+  dock_participant_id p;
+  if (!dock_x_participant_of(e->rd, from, &p)) return DOCK_OK; /* gone again: nothing to tell by */
+  if (!x->run_participant_known || memcmp(&p, &x->run_participant, sizeof p) == 0) {
+    x->run_participant_known = true;
+    x->run_participant = p;
+    e->run_writer = from;
+    return DOCK_OK;
+  }
+  const dock_topic_info *t = dock_topic_info_of(e->decl.topic);
+  char who[96];
+  dock_node_writer_name(e->rd, from, who, sizeof who);
+  dock_node_log_at(&x->n, DOCK_LOG_ERR,
+                   "%s of step %lld from %s, another participant than this run's %s (restarted): a new run; this "
+                   "one is over, interrupted after step %lld",
+                   t->name, (long long)h->step, who, t->writers, (long long)x->pacer_step);
+  x->end = DOCK_END_NEW_RUN;
+  return DOCK_ERR_STATE;
+}
+
 static int dispatch_one(dock_exec *x, dock_exec_input *e, const void *sample, const dds_sample_info_t *info)
 {
   const unsigned flags = e->decl.flags;
@@ -147,6 +175,7 @@ static int dispatch_one(dock_exec *x, dock_exec_input *e, const void *sample, co
   x->source_ns = info->source_timestamp;
   x->publication = info->publication_handle;
   if (flags & DOCK_IN_LIVELINESS_ONLY) return DOCK_OK;
+  if (e->pacer_role && check_run_writer(x, e, h, info->publication_handle) != DOCK_OK) return DOCK_ERR_STATE;
   if ((flags & DOCK_IN_ONE_WRITER) && !dock_x_from_bound_writer(x, e, sample, info->publication_handle)) return DOCK_OK;
   return dock_x_deliver(x, e, sample);
 }

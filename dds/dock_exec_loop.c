@@ -128,15 +128,20 @@ static void wait_round(dock_exec *x)
   (void)dds_waitset_wait(x->n.waitset, NULL, 0, timer ? left - PRECISE_SLEEP_NS : left);
 }
 
-/* The run's clock (a node without a pacing input: the plant) did not run for longer than its
- * peers wait for a vanished pacer (PACER_REJOIN_NS after its participant's lease): they may have
- * ended the run, so it ends too, named, instead of going on alone; a shorter stall (SIGSTOP, a
- * starved host) is ridden through. A paced node's stall is its peers' business (their watches). */
+/* The run's clock (a node without a pacing input: the plant) was stopped (SIGSTOP: its
+ * participant fell silent too) and did not run for longer than its peers wait for a vanished pacer
+ * (PACER_REJOIN_NS after its participant's lease): they may have ended the run, so it ends too,
+ * named, instead of going on alone; a shorter stop is ridden through. A loop that only waited (a
+ * write held back by a slow KEEP_ALL reader) kept its participant alive: its peers wait for it up
+ * to their step timeout, and so it goes on. A paced node's stop is its peers' business. */
 static int check_own_stall(dock_exec *x, int64_t prev_round_ns)
 {
   if (prev_round_ns == 0 || dock_x_pacer_of(x) != NULL || x->now_ns - prev_round_ns <= PACER_REJOIN_NS) return DOCK_OK;
+  /* the signal thread notes the SIGCONT as this loop wakes: a moment for it (after long rounds only) */
+  for (int i = 0; i < 50 && dock_x_continued_ns() < prev_round_ns; i++) dds_sleepfor(DDS_MSECS(1));
+  if (dock_x_continued_ns() < prev_round_ns) return DOCK_OK; /* not stopped in between */
   dock_node_log_at(&x->n, DOCK_LOG_ERR,
-                   "stalled: this node did not run for %.2f s (stopped or starved), longer than the %.0f s its peers "
+                   "stalled: this node was stopped and did not run for %.2f s, longer than the %.0f s its peers "
                    "wait for it: the run is lost",
                    (double)(x->now_ns - prev_round_ns) * 1e-9, PACER_REJOIN_NS * 1e-9);
   x->end = DOCK_END_STALLED;

@@ -4,6 +4,7 @@
 #include <errno.h>
 #include <pthread.h>
 #include <signal.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -37,6 +38,11 @@ void dock_exec_stop_all(int sig)
   pthread_mutex_unlock(&registry_lock);
 }
 
+/* [ns] monotonic: when the process was last continued after a stop (SIGSTOP, SIGTSTP; 0: never) */
+static _Atomic int64_t continued_ns;
+
+int64_t dock_x_continued_ns(void) { return atomic_load(&continued_ns); }
+
 static void *signal_thread(void *arg)
 {
   (void)arg;
@@ -44,9 +50,14 @@ static void *signal_thread(void *arg)
   sigemptyset(&set);
   sigaddset(&set, SIGINT);
   sigaddset(&set, SIGTERM);
+  sigaddset(&set, SIGCONT);
   for (;;) {
     int sig = 0;
-    if (sigwait(&set, &sig) == 0) dock_exec_stop_all(sig);
+    if (sigwait(&set, &sig) != 0) continue;
+    if (sig == SIGCONT)
+      atomic_store(&continued_ns, dock_now_ns()); /* the process ran again: its loop judges the stop (dock_exec_loop.c) */
+    else
+      dock_exec_stop_all(sig);
   }
   return NULL;
 }
@@ -65,6 +76,7 @@ void dock_exec_take_signals(void)
   sigemptyset(&set);
   sigaddset(&set, SIGINT);
   sigaddset(&set, SIGTERM);
+  sigaddset(&set, SIGCONT); /* blocked, it still continues the process; the signal thread notes when */
   pthread_sigmask(SIG_BLOCK, &set, NULL);
   pthread_once(&signals_once, start_signal_thread);
 }
@@ -178,6 +190,7 @@ static int run_exec(dock_exec *x, const dock_node_opts *opt)
     return DOCK_EXIT_FAILURE;
   }
   int init = dock_node_init(&x->n, x->c->name, x->c->id, opt);
+  if (init != DOCK_OK && dock_node_stop_signal() != 0) return DOCK_EXIT_STOPPED; /* while it waited for its link */
   if (init != DOCK_OK) return init == DOCK_ERR_BAD_PARAM ? DOCK_EXIT_BAD_INPUT : DOCK_EXIT_FAILURE;
   x->n.stop_requested = &x->stop_requested;
   x->pacer_step = -1;

@@ -107,6 +107,15 @@ static void init_answer_gate(dock_exec *x)
   x->gate_on = dock_answer_gate_init(&x->gate, p->rd, outs, expected, n) > 0;
 }
 
+/* The inputs written by the pacing topic's writer (the plant's sensors): one participant's for a
+ * run (check_run_writer, dock_exec_input.c). */
+static void mark_pacer_role(dock_exec *x)
+{
+  dock_exec_input *p = dock_x_pacer_of(x);
+  if (p == NULL) return;
+  const char *role = dock_topic_info_of(p->decl.topic)->writers;
+  for (int i = 0; i < x->n_in; i++) x->in[i].pacer_role = strcmp(dock_topic_info_of(x->in[i].decl.topic)->writers, role) == 0;
+}
 
 int dock_x_setup(dock_exec *x)
 {
@@ -130,6 +139,7 @@ int dock_x_setup(dock_exec *x)
     x->n.health_ctx = x;
   }
   dock_x_gate_on_bound_roles(x);
+  mark_pacer_role(x);
   for (int t = 0; t < DOCK_T_COUNT; t++)
     if (x->out[t] < 0) return DOCK_ERR_IO;
   if ((rc = start_gate(x)) != DOCK_OK) return rc;

@@ -224,7 +224,9 @@ static dds_entity_t create_participant(dock_node *n, const char *desc)
     dds_sleepfor(DDS_SECS(1));
   }
   dds_delete_qos(pq);
-  if (pp < 0)
+  if (pp < 0 && tries > 1 && dock_node_stop_signal() != 0)
+    dock_node_log(n, "stopped by signal %d while trying to create the DDS participant", dock_node_stop_signal());
+  else if (pp < 0)
     dock_node_log_at(n, DOCK_LOG_ERR, "cannot create the DDS participant on domain %d with %s: %s", n->opt.domain, desc,
                      dds_strretcode(pp));
   else if (tries > 1)

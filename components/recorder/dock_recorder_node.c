@@ -765,6 +765,9 @@ static void end_reason(rec_node *r, dock_exec *x)
         rec_end_as(&r->end, "stopped_by_signal", "dock-recorder stopped by signal %d after step %lld", dock_node_stop_signal(),
                    last);
       break;
+    case DOCK_END_NEW_RUN: /* a restarted plant: its rows are another run's, for another folder */
+      rec_end_as(&r->end, "interrupted", "a new dock-plant began another run after step %lld: this run was interrupted", last);
+      break;
     case DOCK_END_PACER_SILENT:
       if (r->have_last)
         rec_end_as(&r->end, "monitor_lost", "the last row came but no final LatchStatus within %g s",

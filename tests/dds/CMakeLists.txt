@@ -160,6 +160,9 @@ dds_add_test(dds_spoofed_health_ignored_and_reported 39 120
 # (five processes and --composed, each byte-identical to dock-sim; domain 186)
 dds_add_test(dds_users_cyclonedds_uri_used_alone_matches_sim 186 240
              sh ${HERE}/user_config_alone.sh ${DDS_BIN} ${CMAKE_SOURCE_DIR} ${DDS_WORK}/user_config_alone 186)
+# a node whose interface is not there yet keeps trying under --startup-timeout 0 (the units)
+dds_add_test(dds_node_waits_for_its_interface_then_joins 226 60
+             sh ${HERE}/wait_for_interface.sh ${DDS_BIN} ${DDS_WORK}/wait_for_interface 226)
 # the domain locks are every user's: root first under umask 022, then nobody (issue 24, item 7; domain 189)
 dds_add_test(dds_launch_locks_shared_by_users 189 120
              sh ${HERE}/lock_shared_by_users.sh ${DDS_BIN} ${DDS_WORK}/lock_shared_by_users 189)

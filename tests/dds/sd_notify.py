@@ -21,9 +21,11 @@ import time
 
 BIN, WORK, DOMAIN = sys.argv[1], sys.argv[2], sys.argv[3]
 NODES = ["dock-gnc", "dock-impedance", "dock-latch-monitor", "dock-recorder", "dock-plant"]
-# 400 ms: pings every 100 ms (a quarter); a gap may reach 200 ms on a loaded 2-core machine
-# before this fails. Sanitized builds run several times slower.
-WATCHDOG_USEC = 1000000 if os.environ.get("DOCK_SANITIZED") else 400000
+# 1 s, the units' WatchdogSec= (the plant's is longer): pings every 250 ms (a quarter); a gap may
+# reach 500 ms, twice the ping interval, before this fails. The start-up wait is watched too (a
+# recorder setting up its files on a loaded machine went 327 ms without one), so the bound that
+# was 200 ms with 400 ms is the units' own now.
+WATCHDOG_USEC = 1000000
 HALF_S = WATCHDOG_USEC / 2 / 1e6
 
 

@@ -57,6 +57,11 @@ deploy_add_test(deploy_units_plant_stalled_1500ms_run_completes 240
                 sh ${DEP}/units_stall.sh ${SRC} ${PROJECT_BINARY_DIR} ${DEP_WORK}/units_stall 190 1.5)
 deploy_add_test(deploy_units_plant_stalled_4s_run_ends_once 240
                 sh ${DEP}/units_stall.sh ${SRC} ${PROJECT_BINARY_DIR} ${DEP_WORK}/units_stall_4s 191 4)
+# a restarted plant is a new run: never spliced into the old one, which ends interrupted
+deploy_add_test(deploy_restarted_plant_realtime_new_run_old_one_interrupted 120
+                sh ${DEP}/restart_plant.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/restart_plant_rt 227 realtime)
+deploy_add_test(deploy_restarted_plant_lockstep_new_run_old_one_interrupted 120
+                sh ${DEP}/restart_plant.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/restart_plant_ls 228 lockstep)
 # boot order under the shipped units: a SIM host up 35 s before the others (the default wait is 30 s)
 deploy_add_test(deploy_units_sim_host_35s_early_run_completes 240
                 sh ${DEP}/units_boot_order.sh ${SRC} ${PROJECT_BINARY_DIR} ${DEP_WORK}/units_boot_order 194 35)
