@@ -6,13 +6,14 @@ itself, so a test that uses this runner fails when a unit's setting does not do 
 Emulated (systemd.service(5), systemd.unit(5)):
   Type=notify        the unit is started at READY=1 (on its own NOTIFY_SOCKET); TimeoutStartSec=
                      bounds the wait (then SIGTERM, a failure)
-  WatchdogSec=       WATCHDOG_USEC given to the process; armed at READY=1, reset by each WATCHDOG=1;
-                     when it runs out: SIGABRT (WatchdogSignal=), a failure ("watchdog")
+  WatchdogSec=       WATCHDOG_USEC given to the process; armed at READY=1, reset by each WATCHDOG=1,
+                     disarmed by STOPPING=1 (the unit is deactivating: systemd watches only a
+                     running one); when it runs out: SIGABRT (WatchdogSignal=), a failure ("watchdog")
   Restart=           no | on-failure | always; RestartSec= before the next start;
                      RestartPreventExitStatus= and SuccessExitStatus= (exit statuses only)
   StartLimitIntervalSec=, StartLimitBurst=  (systemd's defaults 10 s and 5): a start beyond the
                      burst within the interval is refused and the unit stays failed
-  TimeoutStopSec=    after SIGTERM (the test's stop), then SIGKILL
+  TimeoutStopSec=    after STOPPING=1 or SIGTERM (the test's stop), then SIGKILL, a failure
 The runner stops after --for seconds (then SIGTERM to the process), or when the unit has ended
 for good (no restart due). Every event is a JSON line in EVENTS, with its CLOCK_MONOTONIC time:
   start (pid), ready, watchdog (the kill), stop (the runner's bound reached: SIGTERM), exit
@@ -117,6 +118,7 @@ class Unit:
         self.starts.append(time.monotonic())
         self.ready_at = None if self.notify else time.monotonic()
         self.fed_at = self.ready_at
+        self.stopping_at = None
         self.killed_for = None
         self.event("start", pid=self.proc.pid, n=len(self.starts))
 
@@ -131,12 +133,19 @@ class Unit:
                 self.event("ready")
             if "WATCHDOG=1" in msg:
                 self.fed_at = now
+            if "STOPPING=1" in msg and self.stopping_at is None:
+                self.stopping_at = now
 
     def supervise(self, now):
         """While the process runs: the start timeout and the watchdog, as systemd judges them."""
         if self.killed_for:
             return
-        if self.ready_at is None and now - self.starts[-1] > self.start_timeout_s:
+        if self.stopping_at is not None:
+            if now - self.stopping_at > self.stop_timeout_s:
+                self.killed_for = "stop-timeout"
+                self.proc.send_signal(signal.SIGKILL)
+                self.event("stop_timeout")
+        elif self.ready_at is None and now - self.starts[-1] > self.start_timeout_s:
             self.killed_for = "start-timeout"
             self.proc.send_signal(signal.SIGTERM)
             self.event("start_timeout")
