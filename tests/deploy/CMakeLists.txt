@@ -62,14 +62,19 @@ deploy_add_test(deploy_restarted_plant_realtime_new_run_old_one_interrupted 120
                 sh ${DEP}/restart_plant.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/restart_plant_rt 227 realtime)
 deploy_add_test(deploy_restarted_plant_lockstep_new_run_old_one_interrupted 120
                 sh ${DEP}/restart_plant.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/restart_plant_ls 228 lockstep)
-# boot order under the shipped units: a SIM host up 35 s before the others (the default wait is 30 s)
-deploy_add_test(deploy_units_sim_host_35s_early_run_completes 240
-                sh ${DEP}/units_boot_order.sh ${SRC} ${PROJECT_BINARY_DIR} ${DEP_WORK}/units_boot_order 194 35)
-# long cuts of the controller's link under the shipped units: the controller comes back
-deploy_add_test(deploy_units_controller_link_cut_5s_controller_comes_back 240
-                sh ${DEP}/units_cut.sh ${SRC} ${PROJECT_BINARY_DIR} ${DEP_WORK}/units_cut_5s 192 5)
-deploy_add_test(deploy_units_controller_link_cut_8s_controller_comes_back 240
-                sh ${DEP}/units_cut.sh ${SRC} ${PROJECT_BINARY_DIR} ${DEP_WORK}/units_cut_8s 193 8)
+# Not in the sanitized build: what they judge is the units' policy (start-up wait, restarts, start
+# limits), whose code the sanitized build runs in dds_node_waits_for_its_interface_then_joins and
+# the stall tests above; three more minutes of sanitized runs would add no coverage.
+if(NOT DOCK_SANITIZE)
+  # boot order under the shipped units: a SIM host up 35 s before the others (the default wait is 30 s)
+  deploy_add_test(deploy_units_sim_host_35s_early_run_completes 240
+                  sh ${DEP}/units_boot_order.sh ${SRC} ${PROJECT_BINARY_DIR} ${DEP_WORK}/units_boot_order 194 35)
+  # long cuts of the controller's link under the shipped units: the controller comes back
+  deploy_add_test(deploy_units_controller_link_cut_5s_controller_comes_back 240
+                  sh ${DEP}/units_cut.sh ${SRC} ${PROJECT_BINARY_DIR} ${DEP_WORK}/units_cut_5s 192 5)
+  deploy_add_test(deploy_units_controller_link_cut_8s_controller_comes_back 240
+                  sh ${DEP}/units_cut.sh ${SRC} ${PROJECT_BINARY_DIR} ${DEP_WORK}/units_cut_8s 193 8)
+endif()
 # a cut link longer than the participant lease (1 s in the role configs): ridden through (issue 10)
 deploy_add_test(deploy_realtime_chaser_link_cut_1500ms_ridden_through 120
                 sh ${DEP}/outage.sh ${SRC} ${DEP_BIN} ${DEP_WORK}/outage 78 1.5 realtime)

@@ -15,22 +15,12 @@ import json
 import os
 import sys
 
+from unit_events import events_of, fail  # beside this file
+
 BOUND = 5  # [periods] the plant's command age bound (--max-command-age, default)
 FRESH_MIN_S = 1.0  # [s] of rows with fresh commands after the link came back
 BACK_WITHIN_S = 5.0  # [s] the first of them after the link came back: a participant try a second, the start
 DT_S = 0.001  # [s] the control period of case F
-
-
-def fail(why):
-    print(why)
-    sys.exit(1)
-
-
-def events_of(work, unit):
-    path = os.path.join(work, unit + ".events")
-    if not os.path.exists(path):
-        fail("no events of dock-%s's runner" % unit)
-    return [json.loads(line) for line in open(path)]
 
 
 def check_controller(work):

@@ -18,21 +18,11 @@ import json
 import os
 import sys
 
+from unit_events import events_of, fail  # beside this file
+
 UNITS = ["plant", "gnc", "impedance", "monitor", "recorder"]
 RIDE_THROUGH_S = 3.0  # [s] the peers' wait for a vanished plant (docs/fault-tolerance.md)
 WAITED_AFTER_RESTART_S = 35.0  # [s] beyond the default --startup-timeout of 30 s
-
-
-def fail(why):
-    print(why)
-    sys.exit(1)
-
-
-def events_of(work, unit):
-    path = os.path.join(work, unit + ".events")
-    if not os.path.exists(path):
-        fail("no events of dock-%s's runner" % unit)
-    return [json.loads(line) for line in open(path)]
 
 
 def check_units(work):

@@ -4,7 +4,8 @@
 # then each unit's ExecStart= expanded as systemd does (${VAR} and $VAR from its EnvironmentFile)
 # and run on its namespace host (deploy/avionics/netns-hosts.sh), secured as shipped.
 # Set before sourcing: SRC BUILD WORK DOMAIN; optional SCENARIO_T (the run's length in the
-# installed scenario.ini, case F, guided: 8 s by default). Defines fail, units_up, start_unit, pids.
+# installed scenario.ini, case F, guided: 8 s by default). Defines fail, units_up, start_unit, pids,
+# and for the tests under the unit runner: start_units_run, wait_plant_running, wait_runners.
 #   start_unit UNIT HOST ADDR LOG [RUNNER_SECONDS]: the unit's command on HOST, its output in
 #   WORK/LOG.log, its pid in PID_LOG; with RUNNER_SECONDS, under tests/deploy/unit_runner.py (the
 #   unit's own Type=, WatchdogSec=, Restart= and start limits, events in WORK/LOG.events)
@@ -83,4 +84,33 @@ start_unit() { # UNIT HOST ADDR LOG [RUNNER_SECONDS]
   ) &
   pids="$pids $!"
   eval "PID_$log=$!"
+}
+
+# Under the unit runner for RUN_FOR s each (tests/deploy/unit_runner.py): the four other hosts'
+# units (start_units_run rest), the SIM host's (sim), or all five (all).
+start_units_run() { # all | sim | rest
+  if [ "$1" != sim ]; then
+    start_unit dock-gnc gnc 10.77.0.11 gnc "$RUN_FOR"
+    start_unit dock-impedance chaser 10.77.0.12 impedance "$RUN_FOR"
+    start_unit dock-latch-monitor target 10.77.0.13 monitor "$RUN_FOR"
+  fi
+  if [ "$1" != rest ]; then
+    start_unit dock-recorder sim 10.77.0.14 recorder "$RUN_FOR"
+    start_unit dock-plant sim 10.77.0.14 plant "$RUN_FOR"
+  fi
+}
+wait_plant_running() {
+  i=0
+  while ! grep -q "dock-plant: RUNNING" "$WORK/plant.log" 2>/dev/null && [ $i -lt 300 ]; do sleep 0.1; i=$((i + 1)); done
+  grep -q "dock-plant: RUNNING" "$WORK/plant.log" || fail "the plant never ran"
+}
+# until every runner has ended (the unit ended for good or the runner's bound came)
+wait_runners() {
+  for l in plant gnc impedance monitor recorder; do
+    eval "p=\$PID_$l"
+    j=0
+    while kill -0 "$p" 2>/dev/null && [ $j -lt $((RUN_FOR * 10 + 50)) ]; do sleep 0.1; j=$((j + 1)); done
+    kill -0 "$p" 2>/dev/null && fail "the runner of dock-$l did not end"
+  done
+  run_dir=$(ls -d "$WORK"/state/runs/*-dock1 2>/dev/null)
 }

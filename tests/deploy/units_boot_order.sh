@@ -13,19 +13,10 @@ SRC=$1 BUILD=$2 WORK=$3 DOMAIN=$4 EARLY_S=$5
 . "$SRC/tests/deploy/installed_hosts.sh"
 RUN_FOR=$((EARLY_S + 60)) # [s] each runner's bound
 units_up
-start_unit dock-recorder sim 10.77.0.14 recorder $RUN_FOR
-start_unit dock-plant sim 10.77.0.14 plant $RUN_FOR
+start_units_run sim
 sleep "$EARLY_S"
-start_unit dock-gnc gnc 10.77.0.11 gnc $RUN_FOR
-start_unit dock-impedance chaser 10.77.0.12 impedance $RUN_FOR
-start_unit dock-latch-monitor target 10.77.0.13 monitor $RUN_FOR
-for l in plant gnc impedance monitor recorder; do
-  eval "p=\$PID_$l"
-  j=0
-  while kill -0 "$p" 2>/dev/null && [ $j -lt $((RUN_FOR * 10 + 50)) ]; do sleep 0.1; j=$((j + 1)); done
-  kill -0 "$p" 2>/dev/null && fail "the runner of dock-$l did not end"
-done
-run_dir=$(ls -d "$WORK"/state/runs/*-dock1 2>/dev/null)
+start_units_run rest
+wait_runners
 verdict=$(python3 - "$WORK" "$run_dir" "$EARLY_S" <<'PY'
 import json, os, sys
 work, run_dir, early = sys.argv[1], sys.argv[2], float(sys.argv[3])

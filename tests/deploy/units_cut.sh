@@ -17,14 +17,8 @@ SCENARIO_T=24
 . "$SRC/tests/deploy/installed_hosts.sh"
 RUN_FOR=60 # [s] each runner's bound: the run takes 24 s after a start-up of a few
 units_up
-start_unit dock-gnc gnc 10.77.0.11 gnc $RUN_FOR
-start_unit dock-impedance chaser 10.77.0.12 impedance $RUN_FOR
-start_unit dock-latch-monitor target 10.77.0.13 monitor $RUN_FOR
-start_unit dock-recorder sim 10.77.0.14 recorder $RUN_FOR
-start_unit dock-plant sim 10.77.0.14 plant $RUN_FOR
-i=0
-while ! grep -q "dock-plant: RUNNING" "$WORK/plant.log" 2>/dev/null && [ $i -lt 300 ]; do sleep 0.1; i=$((i + 1)); done
-grep -q "dock-plant: RUNNING" "$WORK/plant.log" || fail "the plant never ran"
+start_units_run all
+wait_plant_running
 sleep 1
 # the cut and its instants in one process (CLOCK_MONOTONIC, the recorder's clock): down when
 # `ip link set down` has returned, up when `ip link set up` was called
@@ -38,12 +32,6 @@ subprocess.run(["ip", "-n", ns, "link", "set", "av0", "up"], check=True)
 print(down, up)' "$PREFIX-chaser" "$CUT_S") || fail "cannot cut and restore the chaser link"
 down_ns=${cut% *} up_ns=${cut#* }
 echo "the chaser link was down for $(( (up_ns - down_ns) / 1000000 )) ms"
-for l in plant gnc impedance monitor recorder; do
-  eval "p=\$PID_$l"
-  j=0
-  while kill -0 "$p" 2>/dev/null && [ $j -lt $((RUN_FOR * 10 + 50)) ]; do sleep 0.1; j=$((j + 1)); done
-  kill -0 "$p" 2>/dev/null && fail "the runner of dock-$l did not end"
-done
-run_dir=$(ls -d "$WORK"/state/runs/*-dock1 2>/dev/null)
+wait_runners
 verdict=$(python3 "$SRC/tests/deploy/check_units_cut.py" "$WORK" "$run_dir" "$down_ns" "$up_ns" 2>&1) || fail "$verdict"
 echo "$verdict"

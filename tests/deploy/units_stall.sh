@@ -19,26 +19,14 @@ SRC=$1 BUILD=$2 WORK=$3 DOMAIN=$4 STALL_S=$5
 RUN_FOR=60 # [s] each runner's bound: the run takes 8 s after a start-up of a few; beyond the
 # ride-through, the restarted nodes are watched until then
 units_up
-start_unit dock-gnc gnc 10.77.0.11 gnc $RUN_FOR
-start_unit dock-impedance chaser 10.77.0.12 impedance $RUN_FOR
-start_unit dock-latch-monitor target 10.77.0.13 monitor $RUN_FOR
-start_unit dock-recorder sim 10.77.0.14 recorder $RUN_FOR
-start_unit dock-plant sim 10.77.0.14 plant $RUN_FOR
-i=0
-while ! grep -q "dock-plant: RUNNING" "$WORK/plant.log" 2>/dev/null && [ $i -lt 300 ]; do sleep 0.1; i=$((i + 1)); done
-grep -q "dock-plant: RUNNING" "$WORK/plant.log" || fail "the plant never ran"
+start_units_run all
+wait_plant_running
 sleep 1
 plant=$(python3 -c 'import json, sys; print([json.loads(l) for l in open(sys.argv[1])][0]["pid"])' "$WORK/plant.events") ||
   fail "no start of the plant in its runner's events"
 python3 -c 'import os, sys, time; p = int(sys.argv[1]); os.kill(p, 19); time.sleep(float(sys.argv[2])); os.kill(p, 18)' \
   "$plant" "$STALL_S" || fail "could not stop and continue the plant (pid $plant)"
 echo "the plant (pid $plant) was stopped for $STALL_S s"
-for l in plant gnc impedance monitor recorder; do
-  eval "p=\$PID_$l"
-  j=0
-  while kill -0 "$p" 2>/dev/null && [ $j -lt $((RUN_FOR * 10 + 50)) ]; do sleep 0.1; j=$((j + 1)); done
-  kill -0 "$p" 2>/dev/null && fail "the runner of dock-$l did not end"
-done
-run_dir=$(ls -d "$WORK"/state/runs/*-dock1 2>/dev/null)
+wait_runners
 verdict=$(python3 "$SRC/tests/deploy/check_units_stall.py" "$WORK" "$run_dir" "$STALL_S" 2>&1) || fail "$verdict"
 echo "$verdict"
