@@ -30,7 +30,10 @@ def main(argv):
     found = []
     for d, dirs, files in os.walk(root):
         rel = os.path.relpath(d, root)
-        if any(p in SKIPPED for p in rel.split(os.sep)) or "CMakeCache.txt" in files:
+        # a build folder, or another checkout inside the tree (a git worktree such as
+        # scripts/mutate.sh's build-mutate/tree: its .git is a file): not this tree's source
+        other_checkout = rel != "." and ".git" in files
+        if any(p in SKIPPED for p in rel.split(os.sep)) or "CMakeCache.txt" in files or other_checkout:
             dirs[:] = []
             continue
         for f in sorted(files):
