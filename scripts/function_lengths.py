@@ -45,7 +45,9 @@ def main(argv):
     for d, dirs, files in os.walk(root):
         rel = os.path.relpath(d, root)
         top = rel.split(os.sep)[0]
-        if top in EXCLUDED or any(p in SKIPPED for p in rel.split(os.sep)) or "CMakeCache.txt" in files:
+        # another checkout inside the tree (scripts/mutate.sh's worktree: its .git is a file) is not this tree
+        other_checkout = rel != "." and ".git" in files
+        if top in EXCLUDED or any(p in SKIPPED for p in rel.split(os.sep)) or "CMakeCache.txt" in files or other_checkout:
             dirs[:] = []
             continue
         for f in files:
