@@ -159,15 +159,8 @@ class Unit:
         failed = self.killed_for is not None or rc not in self.success
         self.event("exit", status=rc, failed=failed, reason=self.killed_for or ("exit-code" if failed else "success"))
         self.sock.close()
-        if self.restart == "always":
-            due = True
-        elif self.restart == "on-failure":
-            due = failed and rc not in self.prevent
-        else:
-            due = False
-        if rc in self.prevent:
-            due = False
-        return due
+        due = self.restart == "always" or (self.restart == "on-failure" and failed)
+        return due and rc not in self.prevent  # RestartPreventExitStatus= holds for any Restart=
 
     def limit_hit(self, now):
         recent = [t for t in self.starts if now - t < self.limit_s]
